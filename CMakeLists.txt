@@ -1,0 +1,46 @@
+cmake_minimum_required(VERSION 3.18)
+project(grainlog VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(GRAINLOG_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(GRAINLOG_BUILD_BENCH "Build the Google Benchmark programs" ON)
+option(GRAINLOG_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+
+# Results must not depend on the machine's FMA support: no contraction of a*b+c.
+add_compile_options(-Wall -Wextra -ffp-contract=off)
+if(GRAINLOG_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+find_package(OpenMP REQUIRED COMPONENTS CXX)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(HDF5 REQUIRED COMPONENTS C CXX)
+find_package(Boost 1.71 REQUIRED COMPONENTS program_options)
+
+# The git revision is recorded in every run's outputs.
+execute_process(COMMAND git rev-parse --short=12 HEAD
+                WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
+                OUTPUT_VARIABLE GRAINLOG_GIT_REVISION
+                OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+if(NOT GRAINLOG_GIT_REVISION)
+  set(GRAINLOG_GIT_REVISION "unknown")
+endif()
+
+add_subdirectory(log_format)
+add_subdirectory(engine)
+add_subdirectory(reanalysis)
+
+if(GRAINLOG_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(GRAINLOG_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()

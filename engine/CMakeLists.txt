@@ -1,0 +1,35 @@
+# engine: the time-stepping simulation. Knows nothing of analysis; its only
+# product is the run (macro series, packings; the run log in log_format).
+add_library(grainlog_engine
+  src/config.cpp
+  src/contact_forces.cpp
+  src/contact_store.cpp
+  src/csv_table.cpp
+  src/errors.cpp
+  src/grains.cpp
+  src/integrator.cpp
+  src/lammps_data.cpp
+  src/neighbor_list.cpp
+  src/observables.cpp
+  src/packing.cpp
+  src/packing_generation.cpp
+  src/packing_table.cpp
+  src/periodic_cell.cpp
+  src/protocols.cpp
+  src/rattlers.cpp
+  src/simulation.cpp
+  src/state_capture.cpp
+  src/text_parsing.cpp
+)
+target_include_directories(grainlog_engine PUBLIC include PRIVATE src)
+target_link_libraries(grainlog_engine PUBLIC grainlog_log_format OpenMP::OpenMP_CXX)
+
+add_executable(grainlog-sim
+  app/cli.cpp
+  app/macro_csv.cpp
+  app/main.cpp
+  app/progress_line.cpp
+  app/run_engine.cpp
+)
+target_compile_definitions(grainlog-sim PRIVATE GRAINLOG_VERSION="${PROJECT_VERSION}-${GRAINLOG_GIT_REVISION}")
+target_link_libraries(grainlog-sim PRIVATE grainlog_engine Boost::program_options)

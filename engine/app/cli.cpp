@@ -1,0 +1,164 @@
+#include "cli.h"
+
+#include <boost/program_options.hpp>
+#include <fstream>
+#include <sstream>
+
+#include "grainlog/engine/errors.h"
+
+namespace po = boost::program_options;
+
+namespace grainlog::app {
+namespace {
+
+// Registers one key bound to a config field, with its default shown as the
+// shortest exact text.
+template <typename T>
+void key(po::options_description& d, const char* name, T& field, const std::string& help) {
+  std::string shown;
+  if constexpr (std::is_floating_point_v<T>)
+    shown = formatNumber(field);
+  else if constexpr (std::is_integral_v<T>)
+    shown = std::to_string(field);
+  else
+    shown = field.empty() ? "\"\"" : field;
+  d.add_options()(name, po::value<T>(&field)->default_value(field, shown), help.c_str());
+}
+
+// The config keys. Every field of EngineConfig appears exactly once here.
+po::options_description configOptions(EngineConfig& c, std::string& protocol) {
+  po::options_description d("Config keys (INI: [section] then key = value; or --section.key=value)");
+  key(d, "grains.count", c.grains.count, "number of disks N");
+  key(d, "grains.size_ratio", c.grains.size_ratio, "Dmax/Dmin; disk areas uniform in [Amin, ratio^2 Amin]");
+  key(d, "grains.seed", c.grains.seed, "seed of the size draw and of the random gas");
+  key(d, "grains.from_file", c.grains.from_file,
+      "start from this packing: a grainlog .h5 state, a LAMMPS data file (atom_style sphere) or a .csv table");
+  key(d, "contact.kappa", c.contact.kappa, "kn/sigma3, normal stiffness level (dimensionless)");
+  key(d, "contact.stiffness_ratio", c.contact.stiffness_ratio, "kt/kn");
+  key(d, "contact.mu", c.contact.mu, "Coulomb friction coefficient of the biaxial test (preparation uses 0)");
+  key(d, "contact.damping_ratio", c.contact.damping_ratio, "zeta, normal viscous damping / critical damping");
+  key(d, "time.step_factor", c.time.step_factor, "dt = factor * sqrt(m_min/kn) (paper: 1/25)");
+  key(d, "cell.mass_ratio", c.cell.mass_ratio, "cell mass per axis / total grain mass");
+  key(d, "cell.damping", c.cell.damping, "cell viscous damping as a ratio: c_h = 2 damping sqrt(M kn)");
+  key(d, "neighbor.skin", c.neighbor.skin, "Verlet-list skin, in units of Dmin");
+  key(d, "prepare.phi_initial", c.prepare.phi_initial, "packing fraction of the initial random gas");
+  key(d, "prepare.inertial_number", c.prepare.inertial_number,
+      "cap on the compression rate, as I = |hdot/h| sqrt(mbar/sigma3)");
+  key(d, "prepare.stress_tolerance", c.prepare.stress_tolerance, "equilibrium: |sigma_aa - sigma3|/sigma3 below this");
+  key(d, "prepare.velocity_tolerance", c.prepare.velocity_tolerance,
+      "equilibrium: rms velocity / sqrt(sigma3/rho), and the cell's I, below this");
+  key(d, "prepare.force_tolerance", c.prepare.force_tolerance,
+      "equilibrium: mean |net force| / mean normal force below this");
+  key(d, "prepare.check_every", c.prepare.check_every, "steps between equilibrium checks");
+  key(d, "prepare.max_steps", c.prepare.max_steps, "error if not in equilibrium after this many steps");
+  key(d, "biaxial.dsigma1", c.biaxial.dsigma1, "sigma1 increment per time step, units of sigma3 (paper: 1e-6)");
+  key(d, "biaxial.stop_tau", c.biaxial.stop_tau, "stop when tau/sigma3 = (sigma1 - sigma3)/sigma3 reaches this");
+  key(d, "biaxial.stop_eps1", c.biaxial.stop_eps1, "stop when the axial strain eps1 reaches this");
+  key(d, "biaxial.stop_inertial_number", c.biaxial.stop_inertial_number,
+      "stop when I (over one macro interval) reaches this");
+  d.add_options()("run.protocol", po::value<std::string>(&protocol)->default_value(protocol),
+                  "prepare, biaxial (needs grains.from_file) or prepare+biaxial");
+  key(d, "run.max_steps", c.run.max_steps, "hard cap on the steps of this invocation");
+  key(d, "run.threads", c.run.threads, "OpenMP threads (results are identical for any value)");
+  key(d, "output.dir", c.output.dir, "directory for everything the run writes (created)");
+  key(d, "output.macro_every", c.output.macro_every, "steps between rows of macro.csv");
+  key(d, "numerics.max_overlap", c.numerics.max_overlap,
+      "stop with an error if an overlap exceeds this fraction of the smaller radius");
+  return d;
+}
+
+po::options_description programOptions() {
+  po::options_description d("Options");
+  d.add_options()("help,h", "print this help and exit")(
+      "overwrite", "replace the outputs of an earlier run in output.dir")(
+      "convert", po::value<std::vector<std::string>>()->multitoken(),
+      "IN OUT: convert a packing between formats (.h5, .data/.lmp, .csv) and exit")(
+      "config", po::value<std::string>(), "INI config file (also the first positional argument)");
+  return d;
+}
+
+Protocol parseProtocol(const std::string& text) {
+  if (text == "prepare") return Protocol::kPrepare;
+  if (text == "biaxial") return Protocol::kBiaxial;
+  if (text == "prepare+biaxial") return Protocol::kPrepareThenBiaxial;
+  throw InputError(invalidValue("run.protocol", text, "must be prepare, biaxial or prepare+biaxial"));
+}
+
+std::string anyText(const boost::any& v) {
+  if (auto* d = boost::any_cast<double>(&v)) return formatNumber(*d);
+  if (auto* i = boost::any_cast<int64_t>(&v)) return std::to_string(*i);
+  if (auto* u = boost::any_cast<uint64_t>(&v)) return std::to_string(*u);
+  if (auto* n = boost::any_cast<int>(&v)) return std::to_string(*n);
+  if (auto* s = boost::any_cast<std::string>(&v)) return *s;
+  return "?";
+}
+
+// Every config key in effect, grouped by section, as an INI file.
+std::string resolvedIni(const po::variables_map& vm, const po::options_description& keys) {
+  std::ostringstream out;
+  std::string section;
+  std::map<std::string, std::string> sorted;
+  for (const auto& option : keys.options()) sorted[option->long_name()] = anyText(vm[option->long_name()].value());
+  for (const auto& [name, value] : sorted) {
+    const std::string sec = name.substr(0, name.find('.'));
+    if (sec != section) {
+      out << (section.empty() ? "" : "\n") << "[" << sec << "]\n";
+      section = sec;
+    }
+    out << name.substr(name.find('.') + 1) << " = " << value << "\n";
+  }
+  return out.str();
+}
+
+}  // namespace
+
+std::string helpText() {
+  EngineConfig defaults;
+  std::string protocol = protocolName(defaults.run.protocol);
+  std::ostringstream out;
+  out << "Usage: grainlog-sim [CONFIG.ini] [--section.key=value ...] [--overwrite]\n"
+         "       grainlog-sim --convert IN OUT\n\n"
+         "Runs a 2D frictional-disk DEM simulation in a stress-controlled periodic cell\n"
+         "(preparation and/or biaxial test) and writes macro.csv and packings into output.dir.\n"
+         "Units: sigma3 = 1, Dmax = 1, 2D mass density = 1. Defaults are the paper's values.\n\n"
+      << programOptions() << "\n"
+      << configOptions(defaults, protocol);
+  return out.str();
+}
+
+CommandLine parseCommandLine(int argc, const char* const* argv) {
+  CommandLine cl;
+  std::string protocol = protocolName(cl.config.run.protocol);
+  po::options_description keys = configOptions(cl.config, protocol);
+  po::options_description all;
+  all.add(programOptions()).add(keys);
+  po::positional_options_description positional;
+  positional.add("config", 1);
+  po::variables_map vm;
+  try {
+    po::store(po::command_line_parser(argc, argv).options(all).positional(positional).run(), vm);
+    if (vm.count("config")) {
+      cl.config_file = vm["config"].as<std::string>();
+      std::ifstream in(cl.config_file);
+      if (!in) throw InputError("config file " + cl.config_file + ": cannot open it");
+      // Values given on the command line were stored first and win.
+      po::store(po::parse_config_file(in, keys, false), vm);
+    }
+    po::notify(vm);
+  } catch (const po::error& e) {
+    throw InputError(std::string(cl.config_file.empty() ? "" : cl.config_file + ": ") + e.what());
+  }
+  cl.help = vm.count("help") > 0;
+  cl.overwrite = vm.count("overwrite") > 0;
+  if (vm.count("convert")) {
+    const auto files = vm["convert"].as<std::vector<std::string>>();
+    if (files.size() != 2) throw InputError("--convert needs two files: IN OUT");
+    cl.convert_from = files[0];
+    cl.convert_to = files[1];
+  }
+  cl.config.run.protocol = parseProtocol(protocol);
+  cl.resolved_ini = resolvedIni(vm, keys);
+  return cl;
+}
+
+}  // namespace grainlog::app

@@ -1,0 +1,26 @@
+// The engine's front end: INI config files and command-line overrides
+// (Boost.Program_options) filling EngineConfig. Only this layer sees strings.
+#pragma once
+
+#include <string>
+
+#include "grainlog/engine/config.h"
+
+namespace grainlog::app {
+
+struct CommandLine {
+  EngineConfig config;
+  bool help = false;
+  bool overwrite = false;
+  std::string config_file;
+  std::string convert_from, convert_to;  // --convert IN OUT
+  std::string resolved_ini;              // every key = value in effect, INI syntax
+};
+
+// Throws InputError on unknown keys, malformed values, or a missing file.
+CommandLine parseCommandLine(int argc, const char* const* argv);
+
+// The --help text: usage and every key with its default, unit and meaning.
+std::string helpText();
+
+}  // namespace grainlog::app

@@ -1,0 +1,30 @@
+// grainlog-sim: the engine's command-line program.
+#include <cstdio>
+#include <exception>
+
+#include "cli.h"
+#include "grainlog/engine/errors.h"
+#include "grainlog/log_format/state_file.h"
+#include "run_engine.h"
+
+int main(int argc, char** argv) {
+  using namespace grainlog;
+  try {
+    const app::CommandLine cl = app::parseCommandLine(argc, argv);
+    if (cl.help) {
+      std::fputs(app::helpText().c_str(), stdout);
+      return app::kExitOk;
+    }
+    if (!cl.convert_from.empty()) return app::convertPacking(cl);
+    return app::runEngine(cl);
+  } catch (const InputError& e) {
+    std::fprintf(stderr, "grainlog-sim: invalid input: %s\n", e.what());
+    return app::kExitBadInput;
+  } catch (const log::FormatError& e) {
+    std::fprintf(stderr, "grainlog-sim: %s\n", e.what());
+    return app::kExitFailure;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "grainlog-sim: error: %s\n", e.what());
+    return app::kExitFailure;
+  }
+}

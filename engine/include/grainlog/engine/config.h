@@ -1,0 +1,99 @@
+// Engine configuration: plain structs with in-class defaults (the paper's
+// values). Units throughout: sigma3 = 1, Dmax = 1, 2D mass density rho = 1.
+// The front end (engine/app) fills these from INI files and the command line;
+// the engine never sees strings. validate() names the key and the value it
+// rejects.
+#pragma once
+
+#include <cstdint>
+#include <limits>
+#include <string>
+
+namespace grainlog {
+
+inline constexpr double kInfinity = std::numeric_limits<double>::infinity();
+
+struct GrainsConfig {
+  int64_t count = 10000;      // number of disks N
+  double size_ratio = 3.0;    // Dmax / Dmin; areas uniform in [Amin, ratio^2 Amin]
+  int64_t seed = 1;           // seed of the size draw and of the random gas (>= 0)
+  std::string from_file;      // start from a packing (ours .h5, LAMMPS data, CSV); empty: generate
+};
+
+struct ContactConfig {
+  double kappa = 1000.0;        // kn / sigma3 (dimensionless stiffness level)
+  double stiffness_ratio = 1.0; // kt / kn
+  double mu = 1.0;              // Coulomb friction coefficient of the biaxial test
+  double damping_ratio = 0.98;  // zeta: normal viscous damping as a fraction of critical
+};
+
+struct TimeConfig {
+  double step_factor = 1.0 / 25.0;  // dt = step_factor * sqrt(m_min / kn)
+};
+
+struct CellConfig {
+  // Cell mass per stress-controlled axis, as a ratio to the total grain mass.
+  // With the default the cell's own period is a small fraction of the elastic
+  // wave crossing time (docs/validation.md measures its effect).
+  double mass_ratio = 1e-3;
+  // Viscous cell damping c_h as a damping ratio: c_h = 2 damping sqrt(M kn).
+  double damping = 0.0;
+};
+
+struct NeighborConfig {
+  double skin = 0.3;  // Verlet skin, in units of Dmin
+};
+
+struct PrepareConfig {
+  double phi_initial = 0.4;           // packing fraction of the random dilute gas
+  double inertial_number = 1e-2;      // cap on |hdot/h| sqrt(mbar/sigma3) while compressing
+  double stress_tolerance = 1e-4;     // |sigma_aa - sigma3| / sigma3, each axis
+  double velocity_tolerance = 1e-5;   // rms fluctuating velocity / sqrt(sigma3/rho)
+  double force_tolerance = 1e-3;      // mean |net force| / mean normal force (non-rattlers)
+  int64_t check_every = 200;          // steps between equilibrium checks
+  int64_t max_steps = 20000000;       // give up (error) after this many prepare steps
+};
+
+struct BiaxialConfig {
+  double dsigma1 = 1e-6;               // increment of sigma1 per time step, units of sigma3
+  double stop_tau = 4.0;               // stop when tau / sigma3 reaches this
+  double stop_eps1 = 0.2;              // stop when the axial strain reaches this
+  double stop_inertial_number = 2e-2;  // stop when I (over one macro interval) reaches this
+};
+
+enum class Protocol { kPrepare, kBiaxial, kPrepareThenBiaxial };
+
+struct RunConfig {
+  Protocol protocol = Protocol::kPrepareThenBiaxial;
+  int64_t max_steps = 100000000;  // hard cap on the steps of one invocation
+  int threads = 1;                // OpenMP threads; results do not depend on it
+};
+
+struct OutputConfig {
+  std::string dir = "out";     // everything a run writes goes there
+  int64_t macro_every = 200;   // steps between rows of macro.csv
+};
+
+struct NumericsConfig {
+  double max_overlap = 0.2;  // stop with an error if an overlap exceeds this fraction of the smaller radius
+};
+
+struct EngineConfig {
+  GrainsConfig grains;
+  ContactConfig contact;
+  TimeConfig time;
+  CellConfig cell;
+  NeighborConfig neighbor;
+  PrepareConfig prepare;
+  BiaxialConfig biaxial;
+  RunConfig run;
+  OutputConfig output;
+  NumericsConfig numerics;
+};
+
+// Throws ConfigError naming the first invalid key and its value.
+void validate(const EngineConfig& config);
+
+const char* protocolName(Protocol protocol);
+
+}  // namespace grainlog

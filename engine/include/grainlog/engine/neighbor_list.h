@@ -1,0 +1,52 @@
+// Verlet neighbour list with a skin, built from cell lists (bins) in reduced
+// coordinates of the periodic cell. A pair (i, j) is listed when its
+// nearest-image distance is below R_i + R_j + skin. The list stays valid as
+// long as no unlisted pair can have come into contact, which accounts for
+// both grain displacements and the cell's own deformation since the build:
+// a listed-out pair was at least R_i + R_j + skin apart; after the cell
+// scales each axis by at least c = min_a h_a / h_a_build and the grains move
+// by d_i, d_j, it is at least c (R_i + R_j + skin) - d_i - d_j apart.
+#pragma once
+
+#include <array>
+#include <string>
+#include <vector>
+
+#include "grainlog/engine/contact_store.h"
+#include "grainlog/engine/grains.h"
+#include "grainlog/engine/periodic_cell.h"
+
+namespace grainlog {
+
+class NeighborList {
+ public:
+  explicit NeighborList(double skin = 0.1) : skin_(skin) {}
+
+  double skin() const { return skin_; }
+  long buildCount() const { return builds_; }
+
+  // True when some pair could be in contact without being listed.
+  bool needsRebuild(const Grains& grains, const PeriodicCell& cell) const;
+
+  // The cell must exceed twice the listing range on each axis, so that the
+  // nearest image is the only one in reach; otherwise an error message.
+  std::string checkCellSize(const Grains& grains, const PeriodicCell& cell) const;
+
+  // Lists the pairs in reach and hands them to the contact store, which
+  // carries their history.
+  void build(const Grains& grains, const PeriodicCell& cell, ContactStore& contacts);
+
+ private:
+  void recordReference(const Grains& grains, const PeriodicCell& cell);
+
+  double skin_;
+  long builds_ = 0;
+  std::vector<double> sx_build_, sy_build_;
+  std::array<double, 2> h_build_{0.0, 0.0};
+  double max_radius_ = 0.0;
+};
+
+// Slow, obviously correct oracle: all pairs by brute force, same criterion.
+std::vector<uint64_t> bruteForcePairKeys(const Grains& grains, const PeriodicCell& cell, double skin);
+
+}  // namespace grainlog

@@ -1,0 +1,21 @@
+// Initial configurations: polydisperse sizes and a random dilute gas.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "grainlog/engine/grains.h"
+#include "grainlog/engine/periodic_cell.h"
+
+namespace grainlog {
+
+// N radii whose areas are uniform in [Amin, ratio^2 Amin], scaled so that the
+// largest possible diameter is 1 (Dmax = 1, Dmin = 1 / size_ratio).
+std::vector<double> polydisperseRadii(int64_t count, double size_ratio, uint64_t seed);
+
+// Places the grains at random without overlap (random sequential addition)
+// in a square cell sized for packing fraction phi, at rest. Throws
+// InputError if phi is too dense to place them.
+PeriodicCell placeRandomGas(Grains& grains, double phi, uint64_t seed);
+
+}  // namespace grainlog

@@ -1,0 +1,40 @@
+// Deterministic parallel loops. Reductions are split into chunks of a fixed
+// size that does not depend on the thread count; each chunk is summed in
+// order and the chunk sums are combined in order. The result is therefore
+// bit-identical on 1 or many threads.
+#pragma once
+
+#include <cstddef>
+#include <vector>
+
+namespace grainlog {
+
+inline constexpr size_t kReductionChunk = 2048;
+
+inline size_t chunkCount(size_t n) { return (n + kReductionChunk - 1) / kReductionChunk; }
+
+// body(begin, end) -> Partial for each chunk; partials are then folded in
+// chunk order with Partial::operator+=.
+template <typename Partial, typename Body>
+Partial chunkedReduce(size_t n, int threads, Body body) {
+  const size_t chunks = chunkCount(n);
+  std::vector<Partial> partial(chunks);
+#pragma omp parallel for schedule(static) num_threads(threads) if (threads > 1 && chunks > 1)
+  for (size_t c = 0; c < chunks; ++c) {
+    const size_t begin = c * kReductionChunk;
+    const size_t end = begin + kReductionChunk < n ? begin + kReductionChunk : n;
+    partial[c] = body(begin, end);
+  }
+  Partial total{};
+  for (const Partial& p : partial) total += p;
+  return total;
+}
+
+// body(i) for i in [0, n), no reduction; order of side effects must not matter.
+template <typename Body>
+void parallelFor(size_t n, int threads, Body body) {
+#pragma omp parallel for schedule(static) num_threads(threads) if (threads > 1 && n > kReductionChunk)
+  for (size_t i = 0; i < n; ++i) body(i);
+}
+
+}  // namespace grainlog

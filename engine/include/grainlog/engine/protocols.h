@@ -1,0 +1,64 @@
+// The loading protocols (SPEC.md, "Protocols"), driving a Simulation:
+//   preparation   dilute gas, mu = 0, isotropic sigma3, compressed at a
+//                 bounded rate until mechanical equilibrium;
+//   biaxial test  mu from the config, sigma_xx = sigma3 held, sigma_yy =
+//                 sigma1 raised by dsigma1 every step, until a stop rule.
+#pragma once
+
+#include <cstdint>
+#include <string>
+
+#include "grainlog/engine/config.h"
+#include "grainlog/engine/observables.h"
+#include "grainlog/engine/simulation.h"
+
+namespace grainlog {
+
+inline constexpr double kSigma3 = 1.0;  // the unit of stress
+
+struct ProgressState {
+  int64_t step = 0;
+  std::string phase;
+  double tau = 0.0;
+  double eps1 = 0.0;
+  double inertial_number = 0.0;  // of the last macro sample
+  int64_t steps_left = -1;       // estimate; -1 when unknown
+};
+
+class RunObserver {
+ public:
+  virtual ~RunObserver() = default;
+  virtual void onMacroSample(const MacroSample& sample) = 0;
+  virtual void onProgress(const ProgressState& state) { (void)state; }
+};
+
+// Steps this invocation may still take (run.max_steps).
+struct StepBudget {
+  int64_t remaining = 0;
+};
+
+struct PhaseOutcome {
+  StepStatus status;        // not ok: the run must stop with this error
+  std::string stop_reason;  // which rule ended the phase
+  MacroSample last;         // the phase's last macro sample
+};
+
+// The engine's settings for a config and grain set: dt = factor sqrt(m_min/kn),
+// skin in units of the smallest diameter, threads, overlap limit.
+SimulationSettings simulationSettings(const EngineConfig& config, const Grains& grains);
+ContactLaw contactLaw(const EngineConfig& config, double mu);
+// Cell mass and damping from the config (ratios to the grains' mass and kn).
+void applyCellInertia(const EngineConfig& config, const Grains& grains, PeriodicCell& cell);
+
+void configurePreparation(Simulation& sim, const EngineConfig& config);
+PhaseOutcome runPreparation(Simulation& sim, const EngineConfig& config, const PhaseReference& reference,
+                            StepBudget& budget, RunObserver& observer);
+
+void configureBiaxial(Simulation& sim, const EngineConfig& config);
+PhaseOutcome runBiaxial(Simulation& sim, const EngineConfig& config, const PhaseReference& reference,
+                        StepBudget& budget, RunObserver& observer);
+
+// Strains of a phase that starts now count from the current cell.
+PhaseReference phaseReferenceNow(const Simulation& sim, const std::string& phase);
+
+}  // namespace grainlog

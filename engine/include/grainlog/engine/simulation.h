@@ -1,0 +1,96 @@
+// One DEM system: grains, their contacts and the periodic cell, advanced by
+// velocity Verlet. The step is a short list of named phases:
+//   kick (first half)  grains and cell: u, omega, hdot += dt/2 * acceleration
+//   drift              cell h, then reduced positions s += dt h_mid^-1 u
+//   neighbours         rebuild the Verlet list when a contact could be missed
+//   pair forces        contact law on every listed pair (slip onsets flagged here)
+//   gather             net force and torque per grain, in a fixed order
+//   cell (second half) grains' second kick, internal stress, cell acceleration
+// Damping and tangential increments use the half-step velocities, as is usual
+// in DEM. Protocols (engine/protocols.h) drive it; it knows nothing of them.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "grainlog/engine/contact_forces.h"
+#include "grainlog/engine/contact_law.h"
+#include "grainlog/engine/contact_store.h"
+#include "grainlog/engine/grains.h"
+#include "grainlog/engine/integrator.h"
+#include "grainlog/engine/neighbor_list.h"
+#include "grainlog/engine/periodic_cell.h"
+#include "grainlog/engine/phase_profile.h"
+#include "grainlog/engine/step_status.h"
+#include "grainlog/engine/stress.h"
+
+namespace grainlog {
+
+struct SimulationSettings {
+  double dt = 1e-4;               // time step
+  double skin = 0.1;              // Verlet skin (length)
+  int threads = 1;                // results are identical for any value
+  double max_overlap_ratio = 0.2; // error when an overlap exceeds this fraction of the smaller radius
+};
+
+class Simulation {
+ public:
+  Simulation(Grains grains, PeriodicCell cell, ContactLaw law, SimulationSettings settings);
+
+  // Lists neighbours, applies saved contact history (if any) and evaluates
+  // forces of the initial state without advancing tangential springs; must
+  // precede the first step.
+  StepStatus initialize(const ContactHistory& history = {});
+  StepStatus step();
+
+  // Switches the contact law (the preparation is frictionless, the test is
+  // not); contacts keep their state.
+  void setContactLaw(const ContactLaw& law);
+
+  const Grains& grains() const { return grains_; }
+  Grains& grains() { return grains_; }
+  const PeriodicCell& cell() const { return cell_; }
+  PeriodicCell& cell() { return cell_; }
+  const ContactStore& contacts() const { return contacts_; }
+  ContactStore& contacts() { return contacts_; }
+  const ContactLaw& law() const { return law_; }
+  const NeighborList& neighbors() const { return neighbors_; }
+  const SimulationSettings& settings() const { return settings_; }
+  const PhaseProfile& profile() const { return profile_; }
+
+  int64_t stepCount() const { return step_; }
+  void setStepCount(int64_t step) { step_ = step; }
+  double time() const { return static_cast<double>(step_) * settings_.dt; }
+  double dt() const { return settings_.dt; }
+
+  // Of the last evaluated state (after initialize() or step()).
+  const StressTensor& internalStress() const { return internal_stress_; }
+  const PairSums& pairSums() const { return pair_sums_; }
+  const KineticSums& kinetic() const { return kinetic_; }
+
+  // Pairs that began to slide in the last step, in key order.
+  std::vector<uint32_t> slipOnsets() const;
+
+ private:
+  void kickFirstHalf();
+  CellStepKinematics drift();
+  StepStatus refreshNeighbors(bool force);
+  void computeForces(const std::array<double, 2>& h, const std::array<double, 2>& rate, double tangential_dt);
+  void completeKick();
+  StepStatus checkHealth() const;
+  void assignPairDamping();
+
+  Grains grains_;
+  PeriodicCell cell_;
+  ContactLaw law_;
+  SimulationSettings settings_;
+  NeighborList neighbors_;
+  ContactStore contacts_;
+  PhaseProfile profile_;
+  int64_t step_ = 0;
+  StressTensor internal_stress_;
+  PairSums pair_sums_;
+  KineticSums kinetic_;
+};
+
+}  // namespace grainlog

@@ -1,0 +1,123 @@
+#include "grainlog/engine/contact_forces.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "grainlog/engine/parallel.h"
+
+namespace grainlog {
+
+PairSums& PairSums::operator+=(const PairSums& o) {
+  force_branch += o.force_branch;
+  max_overlap_ratio = std::max(max_overlap_ratio, o.max_overlap_ratio);
+  touching += o.touching;
+  sliding += o.sliding;
+  slip_onsets += o.slip_onsets;
+  return *this;
+}
+
+namespace {
+
+// One chunk of pairs. kFriction selects the tangential path at compile time:
+// a frictionless scene keeps no tangential history at all.
+template <bool kFriction>
+PairSums evaluateChunk(const ContactLaw& law, const Grains& g, const std::array<double, 2>& h,
+                       const std::array<double, 2>& rate, double tangential_dt, ContactStore& c, size_t begin,
+                       size_t end) {
+  const GrainState& s = g.state;
+  const double* radius = g.props.radius.data();
+  PairSums sums;
+  for (size_t p = begin; p < end; ++p) {
+    const uint32_t i = c.i[p], j = c.j[p];
+    double dsx = s.sx[j] - s.sx[i];
+    double dsy = s.sy[j] - s.sy[i];
+    dsx -= std::rint(dsx);
+    dsy -= std::rint(dsy);
+    const double lx = h[0] * dsx, ly = h[1] * dsy;  // branch vector, i to j (nearest image)
+    const double dist2 = lx * lx + ly * ly;
+    const double ri = radius[i], rj = radius[j];
+    const double contact_distance = ri + rj;
+    if (dist2 >= contact_distance * contact_distance) {
+      c.flags[p] = 0;  // not touching: the contact, if any, has ended
+      c.ft[p] = 0.0;
+      c.fn[p] = 0.0;
+      c.force_x[p] = 0.0;
+      c.force_y[p] = 0.0;
+      continue;
+    }
+    const double dist = std::sqrt(dist2);
+    const double nx = lx / dist, ny = ly / dist;
+    const double overlap = contact_distance - dist;
+    // Relative velocity of the contact points: fluctuating + affine (hdot h^-1 l).
+    const double vx = s.ux[j] - s.ux[i] + rate[0] * lx;
+    const double vy = s.uy[j] - s.uy[i] + rate[1] * ly;
+    const double vn = vx * nx + vy * ny;
+    double fn, ft = 0.0;
+    uint8_t flags = contact_flag::kTouching;
+    if constexpr (kFriction) {
+      // t = (-n_y, n_x); spins move i's contact point by +omega_i R_i t and
+      // j's by -omega_j R_j t.
+      const double vt = -vx * ny + vy * nx - (s.spin[i] * ri + s.spin[j] * rj);
+      const ContactForce f = law.evaluate(overlap, vn, vt, c.ft[p], c.damping[p], tangential_dt);
+      fn = f.fn;
+      ft = f.ft;
+      if (f.sliding) {
+        flags |= contact_flag::kSliding;
+        ++sums.sliding;
+        if (!(c.flags[p] & contact_flag::kSliding)) {
+          flags |= contact_flag::kSlipOnset;
+          ++sums.slip_onsets;
+        }
+      }
+    } else {
+      fn = law.evaluateNormal(overlap, vn, c.damping[p]);
+    }
+    const double fx = fn * nx - ft * ny;
+    const double fy = fn * ny + ft * nx;
+    c.fn[p] = fn;
+    c.ft[p] = ft;
+    c.flags[p] = flags;
+    c.force_x[p] = fx;
+    c.force_y[p] = fy;
+    ++sums.touching;
+    sums.force_branch.xx += fx * lx;
+    sums.force_branch.yy += fy * ly;
+    sums.force_branch.xy += 0.5 * (fx * ly + fy * lx);
+    sums.max_overlap_ratio = std::max(sums.max_overlap_ratio, overlap / std::min(ri, rj));
+  }
+  return sums;
+}
+
+}  // namespace
+
+PairSums computePairForces(const ContactLaw& law, const Grains& grains, const std::array<double, 2>& h,
+                           const std::array<double, 2>& rate, double tangential_dt, ContactStore& contacts,
+                           int threads) {
+  return chunkedReduce<PairSums>(contacts.size(), threads, [&](size_t begin, size_t end) {
+    return law.frictional()
+               ? evaluateChunk<true>(law, grains, h, rate, tangential_dt, contacts, begin, end)
+               : evaluateChunk<false>(law, grains, h, rate, tangential_dt, contacts, begin, end);
+  });
+}
+
+void gatherGrainForces(const ContactStore& c, Grains& grains, int threads) {
+  GrainState& s = grains.state;
+  const double* radius = grains.props.radius.data();
+  parallelFor(grains.size(), threads, [&](size_t g) {
+    double fx = 0.0, fy = 0.0, ft_sum = 0.0;
+    for (uint32_t e = c.grain_offset[g]; e < c.grain_offset[g + 1]; ++e) {
+      const uint32_t entry = c.grain_entries[e];
+      const uint32_t p = entry >> 1;
+      const double sign = (entry & 1u) ? 1.0 : -1.0;  // the pair's force acts on j, its opposite on i
+      fx += sign * c.force_x[p];
+      fy += sign * c.force_y[p];
+      ft_sum += c.ft[p];
+    }
+    s.fx[g] = fx;
+    s.fy[g] = fy;
+    // Both grains feel torque -R f_t: (-R_j n) x (f_t t) on j, (R_i n) x (-f_t t) on i.
+    s.torque[g] = -radius[g] * ft_sum;
+  });
+}
+
+}  // namespace grainlog

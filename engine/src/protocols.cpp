@@ -1,0 +1,171 @@
+#include "grainlog/engine/protocols.h"
+
+#include <cmath>
+#include <functional>
+#include <optional>
+#include <sstream>
+
+namespace grainlog {
+namespace {
+
+constexpr int64_t kProgressEvery = 1024;
+
+// Returns the reason to stop, if any. `sampled` tells whether `last` was
+// taken at this step.
+using StopRule = std::function<std::optional<std::string>(const Simulation&, const MacroSample& last, bool sampled)>;
+using StepsLeft = std::function<int64_t(const Simulation&)>;
+
+// The loop both protocols share: step, sample every macro_every steps (on
+// the global step count, so a resumed run samples the same steps), report
+// progress, and stop on the phase's rule, the step budget or an error.
+PhaseOutcome runPhase(Simulation& sim, const PhaseReference& ref, int64_t macro_every, StepBudget& budget,
+                      RunObserver& observer, const StopRule& stop, const StepsLeft& steps_left) {
+  PhaseOutcome out;
+  out.last = measureMacro(sim, ref, nullptr);
+  observer.onMacroSample(out.last);
+  if (auto reason = stop(sim, out.last, true)) {
+    out.stop_reason = *reason;
+    return out;
+  }
+  while (true) {
+    if (budget.remaining <= 0) {
+      out.stop_reason = "run.max_steps";
+      break;
+    }
+    out.status = sim.step();
+    --budget.remaining;
+    if (!out.status.ok()) return out;
+    const bool sampled = sim.stepCount() % macro_every == 0;
+    if (sampled) {
+      out.last = measureMacro(sim, ref, &out.last);
+      observer.onMacroSample(out.last);
+    }
+    if (auto reason = stop(sim, out.last, sampled)) {
+      out.stop_reason = *reason;
+      break;
+    }
+    if (sim.stepCount() % kProgressEvery == 0) {
+      const PeriodicCell& cell = sim.cell();
+      ProgressState p;
+      p.step = sim.stepCount();
+      p.phase = ref.phase;
+      p.tau = (cell.axis[1].targetStress() - cell.axis[0].targetStress()) / ref.sigma3;
+      p.eps1 = (ref.h_y0 - cell.h[1]) / ref.h_y0;
+      p.inertial_number = out.last.inertial_number;
+      const int64_t left = steps_left(sim);
+      p.steps_left = left < 0 ? budget.remaining : std::min(left, budget.remaining);
+      observer.onProgress(p);
+    }
+  }
+  // The phase's final state is always in the series.
+  if (out.last.step != sim.stepCount()) {
+    out.last = measureMacro(sim, ref, &out.last);
+    observer.onMacroSample(out.last);
+  }
+  return out;
+}
+
+void holdStress(AxisLoading& axis, double stress, double increment) {
+  axis.control = AxisControl::kStress;
+  axis.stress_start = stress;
+  axis.stress_increment = increment;
+  axis.ramp_step = 0;
+}
+
+}  // namespace
+
+SimulationSettings simulationSettings(const EngineConfig& config, const Grains& grains) {
+  SimulationSettings s;
+  const double kn = config.contact.kappa * kSigma3;
+  s.dt = config.time.step_factor * std::sqrt(grains.minMass() / kn);
+  s.skin = config.neighbor.skin * 2.0 * grains.minRadius();
+  s.threads = config.run.threads;
+  s.max_overlap_ratio = config.numerics.max_overlap;
+  return s;
+}
+
+ContactLaw contactLaw(const EngineConfig& config, double mu) {
+  const double kn = config.contact.kappa * kSigma3;
+  return ContactLaw(kn, config.contact.stiffness_ratio * kn, mu, config.contact.damping_ratio);
+}
+
+void applyCellInertia(const EngineConfig& config, const Grains& grains, PeriodicCell& cell) {
+  const double kn = config.contact.kappa * kSigma3;
+  cell.mass = config.cell.mass_ratio * grains.totalMass();
+  cell.damping = 2.0 * config.cell.damping * std::sqrt(cell.mass * kn);
+}
+
+void configurePreparation(Simulation& sim, const EngineConfig& config) {
+  sim.setContactLaw(contactLaw(config, 0.0));
+  PeriodicCell& cell = sim.cell();
+  holdStress(cell.axis[0], kSigma3, 0.0);
+  holdStress(cell.axis[1], kSigma3, 0.0);
+  // I = rate sqrt(mbar / sigma3) bounds the compression rate of the gas.
+  cell.max_strain_rate = config.prepare.inertial_number / std::sqrt(sim.grains().meanMass() / kSigma3);
+}
+
+PhaseOutcome runPreparation(Simulation& sim, const EngineConfig& config, const PhaseReference& ref,
+                            StepBudget& budget, RunObserver& observer) {
+  const PrepareConfig& pc = config.prepare;
+  const int64_t start = sim.stepCount();
+  bool gave_up = false;
+  StopRule stop = [&](const Simulation& s, const MacroSample&, bool) -> std::optional<std::string> {
+    const int64_t done = s.stepCount() - start;
+    if (done == 0 || done % pc.check_every != 0) return std::nullopt;
+    const EquilibriumMeasures e = measureEquilibrium(s, 3, kSigma3);
+    if (e.stress_error < pc.stress_tolerance && e.velocity_rms < pc.velocity_tolerance &&
+        e.unbalanced_force < pc.force_tolerance && e.cell_rate < pc.velocity_tolerance)
+      return std::string("equilibrium");
+    if (done >= pc.max_steps) {
+      gave_up = true;
+      return std::string("prepare.max_steps");
+    }
+    return std::nullopt;
+  };
+  PhaseOutcome out = runPhase(sim, ref, config.output.macro_every, budget, observer, stop,
+                              [](const Simulation&) { return int64_t{-1}; });
+  if (gave_up) {
+    const EquilibriumMeasures e = measureEquilibrium(sim, 3, kSigma3);
+    std::ostringstream msg;
+    msg << "the preparation did not reach equilibrium in prepare.max_steps = " << pc.max_steps
+        << " steps (stress error " << e.stress_error << ", rms velocity " << e.velocity_rms
+        << ", unbalanced force " << e.unbalanced_force << ", cell rate " << e.cell_rate
+        << "); raise prepare.max_steps or loosen the prepare tolerances";
+    out.status = StepStatus{StepError::kNoEquilibrium, msg.str()};
+  }
+  return out;
+}
+
+PhaseReference phaseReferenceNow(const Simulation& sim, const std::string& phase) {
+  return PhaseReference{phase, sim.cell().h[1], sim.cell().area(), kSigma3};
+}
+
+void configureBiaxial(Simulation& sim, const EngineConfig& config) {
+  sim.setContactLaw(contactLaw(config, config.contact.mu));
+  PeriodicCell& cell = sim.cell();
+  holdStress(cell.axis[0], kSigma3, 0.0);
+  holdStress(cell.axis[1], kSigma3, config.biaxial.dsigma1 * kSigma3);
+  cell.max_strain_rate = PeriodicCell::kNoRateCap;
+}
+
+PhaseOutcome runBiaxial(Simulation& sim, const EngineConfig& config, const PhaseReference& reference,
+                        StepBudget& budget, RunObserver& observer) {
+  const BiaxialConfig& bc = config.biaxial;
+  StopRule stop = [&](const Simulation& s, const MacroSample& last, bool sampled) -> std::optional<std::string> {
+    const PeriodicCell& cell = s.cell();
+    const double tau = (cell.axis[1].targetStress() - cell.axis[0].targetStress()) / kSigma3;
+    if (tau >= bc.stop_tau) return std::string("biaxial.stop_tau");
+    if ((reference.h_y0 - cell.h[1]) / reference.h_y0 >= bc.stop_eps1) return std::string("biaxial.stop_eps1");
+    if (sampled && last.inertial_number >= bc.stop_inertial_number)
+      return std::string("biaxial.stop_inertial_number");
+    return std::nullopt;
+  };
+  StepsLeft left = [&](const Simulation& s) -> int64_t {
+    const PeriodicCell& cell = s.cell();
+    const double tau = (cell.axis[1].targetStress() - cell.axis[0].targetStress()) / kSigma3;
+    return bc.dsigma1 > 0 ? static_cast<int64_t>((bc.stop_tau - tau) / bc.dsigma1) : -1;
+  };
+  return runPhase(sim, reference, config.output.macro_every, budget, observer, stop, left);
+}
+
+}  // namespace grainlog

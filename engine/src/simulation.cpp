@@ -1,0 +1,133 @@
+#include "grainlog/engine/simulation.h"
+
+#include <cmath>
+#include <sstream>
+
+namespace grainlog {
+
+Simulation::Simulation(Grains grains, PeriodicCell cell, ContactLaw law, SimulationSettings settings)
+    : grains_(std::move(grains)),
+      cell_(cell),
+      law_(law),
+      settings_(settings),
+      neighbors_(settings.skin) {}
+
+StepStatus Simulation::initialize(const ContactHistory& history) {
+  if (StepStatus status = refreshNeighbors(true); !status.ok()) return status;
+  contacts_.carryHistory(history.key, history.ft, history.flags);
+  const std::array<double, 2> rate{cell_.hdot[0] / cell_.h[0], cell_.hdot[1] / cell_.h[1]};
+  computeForces(cell_.h, rate, 0.0);
+  kinetic_ = measureKinetic(grains_, settings_.threads);
+  internal_stress_ = pair_sums_.force_branch;
+  internal_stress_ += kinetic_.momentum_flux;
+  internal_stress_ = internal_stress_.scaled(1.0 / cell_.area());
+  // Cell acceleration of the initial state, without advancing its ramps.
+  for (int a = 0; a < 2; ++a) {
+    if (cell_.axis[a].control != AxisControl::kStress) continue;
+    const double drive = cell_.area() / cell_.h[a] *
+                         (internal_stress_.component(a) - cell_.axis[a].targetStress());
+    cell_.hddot[a] = (drive - cell_.damping * cell_.hdot[a]) / cell_.mass;
+  }
+  return checkHealth();
+}
+
+StepStatus Simulation::step() {
+  kickFirstHalf();
+  const CellStepKinematics kinematics = drift();
+  if (StepStatus status = refreshNeighbors(false); !status.ok()) return status;
+  computeForces(kinematics.h_new, kinematics.rate, settings_.dt);
+  completeKick();
+  ++step_;
+  return checkHealth();
+}
+
+void Simulation::setContactLaw(const ContactLaw& law) {
+  law_ = law;
+  assignPairDamping();
+  if (!law_.frictional()) {
+    for (size_t p = 0; p < contacts_.size(); ++p) {
+      contacts_.ft[p] = 0.0;
+      contacts_.flags[p] &= contact_flag::kTouching;
+    }
+  }
+}
+
+std::vector<uint32_t> Simulation::slipOnsets() const {
+  std::vector<uint32_t> onsets;
+  if (pair_sums_.slip_onsets == 0) return onsets;
+  onsets.reserve(static_cast<size_t>(pair_sums_.slip_onsets));
+  for (size_t p = 0; p < contacts_.size(); ++p)
+    if (contacts_.flags[p] & contact_flag::kSlipOnset) onsets.push_back(static_cast<uint32_t>(p));
+  return onsets;
+}
+
+void Simulation::kickFirstHalf() {
+  ScopedPhase timer(profile_, Phase::kKick);
+  kickGrains(grains_, 0.5 * settings_.dt, settings_.threads);
+  kickCellFirstHalf(cell_, settings_.dt);
+}
+
+CellStepKinematics Simulation::drift() {
+  ScopedPhase timer(profile_, Phase::kDrift);
+  const CellStepKinematics kinematics = driftCell(cell_, settings_.dt);
+  driftGrains(grains_, kinematics, settings_.dt, settings_.threads);
+  return kinematics;
+}
+
+StepStatus Simulation::refreshNeighbors(bool force) {
+  ScopedPhase timer(profile_, Phase::kNeighbors);
+  if (!force && !neighbors_.needsRebuild(grains_, cell_)) return StepStatus::success();
+  if (std::string problem = neighbors_.checkCellSize(grains_, cell_); !problem.empty())
+    return {StepError::kCellTooSmall, problem};
+  neighbors_.build(grains_, cell_, contacts_);
+  assignPairDamping();
+  return StepStatus::success();
+}
+
+void Simulation::computeForces(const std::array<double, 2>& h, const std::array<double, 2>& rate,
+                               double tangential_dt) {
+  {
+    ScopedPhase timer(profile_, Phase::kPairForces);
+    pair_sums_ = computePairForces(law_, grains_, h, rate, tangential_dt, contacts_, settings_.threads);
+  }
+  ScopedPhase timer(profile_, Phase::kGather);
+  gatherGrainForces(contacts_, grains_, settings_.threads);
+}
+
+void Simulation::completeKick() {
+  ScopedPhase timer(profile_, Phase::kCell);
+  kinetic_ = kickGrainsAndMeasure(grains_, 0.5 * settings_.dt, settings_.threads);
+  internal_stress_ = pair_sums_.force_branch;
+  internal_stress_ += kinetic_.momentum_flux;
+  internal_stress_ = internal_stress_.scaled(1.0 / cell_.area());
+  kickCellSecondHalf(cell_, settings_.dt, internal_stress_);
+}
+
+StepStatus Simulation::checkHealth() const {
+  const bool finite = std::isfinite(internal_stress_.xx) && std::isfinite(internal_stress_.yy) &&
+                      std::isfinite(cell_.h[0]) && std::isfinite(cell_.h[1]) && std::isfinite(kinetic_.energy);
+  if (!finite) {
+    std::ostringstream msg;
+    msg << "the state is no longer finite at step " << step_
+        << " (NaN or infinity); a smaller time.step_factor or a larger cell.mass_ratio usually cures it";
+    return {StepError::kNotFinite, msg.str()};
+  }
+  if (pair_sums_.max_overlap_ratio > settings_.max_overlap_ratio) {
+    std::ostringstream msg;
+    msg << "an overlap reached " << pair_sums_.max_overlap_ratio << " of a grain radius at step " << step_
+        << " (numerics.max_overlap = " << settings_.max_overlap_ratio
+        << "); the grains are too soft for the load (raise contact.kappa) or the step too large";
+    return {StepError::kOverlapTooLarge, msg.str()};
+  }
+  return StepStatus::success();
+}
+
+void Simulation::assignPairDamping() {
+  const auto& mass = grains_.props.mass;
+  for (size_t p = 0; p < contacts_.size(); ++p) {
+    const double mi = mass[contacts_.i[p]], mj = mass[contacts_.j[p]];
+    contacts_.damping[p] = law_.normalDamping(mi * mj / (mi + mj));
+  }
+}
+
+}  // namespace grainlog

@@ -1,0 +1,30 @@
+// A state record in one HDF5 file (h5ls, h5dump and h5py read it). Layout
+// and versioning are documented in log_format/FORMAT.md. Files are written
+// under a temporary name, flushed to disk and renamed into place, so a
+// reader never sees a half-written file.
+#pragma once
+
+#include <stdexcept>
+#include <string>
+
+#include "grainlog/log_format/state_record.h"
+
+namespace grainlog::log {
+
+inline constexpr int kStateFormatMajor = 1;
+inline constexpr int kStateFormatMinor = 0;
+
+// A file that is not a state file, is damaged, or is of a newer major version.
+class FormatError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+// program_version: the writer's version, recorded in the file.
+void writeStateFile(const std::string& path, const StateRecord& state, const std::string& program_version);
+StateRecord readStateFile(const std::string& path);
+
+// True when the file begins with the HDF5 signature.
+bool looksLikeHdf5(const std::string& path);
+
+}  // namespace grainlog::log

@@ -1,0 +1,16 @@
+// Publishing a finished file under its final name in one atomic step.
+#pragma once
+
+#include <string>
+
+namespace grainlog::log {
+
+// A temporary name beside `path` (same directory, so rename is atomic).
+std::string temporaryPathFor(const std::string& path);
+
+// Flushes `temporary` to disk, renames it to `path` and flushes the
+// directory entry, so that after a crash either the old or the new file
+// exists, never a partial one. Throws FormatError on failure.
+void publishFile(const std::string& temporary, const std::string& path);
+
+}  // namespace grainlog::log

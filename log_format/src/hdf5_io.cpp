@@ -1,0 +1,179 @@
+#include "hdf5_io.h"
+
+#include "grainlog/log_format/state_file.h"
+
+namespace grainlog::log::h5 {
+namespace {
+
+// Native memory type and fixed little-endian file type of each element type.
+template <typename T>
+struct Types;
+template <>
+struct Types<double> {
+  static hid_t memory() { return H5T_NATIVE_DOUBLE; }
+  static hid_t file() { return H5T_IEEE_F64LE; }
+};
+template <>
+struct Types<uint64_t> {
+  static hid_t memory() { return H5T_NATIVE_UINT64; }
+  static hid_t file() { return H5T_STD_U64LE; }
+};
+template <>
+struct Types<int64_t> {
+  static hid_t memory() { return H5T_NATIVE_INT64; }
+  static hid_t file() { return H5T_STD_I64LE; }
+};
+template <>
+struct Types<uint32_t> {
+  static hid_t memory() { return H5T_NATIVE_UINT32; }
+  static hid_t file() { return H5T_STD_U32LE; }
+};
+template <>
+struct Types<int32_t> {
+  static hid_t memory() { return H5T_NATIVE_INT32; }
+  static hid_t file() { return H5T_STD_I32LE; }
+};
+template <>
+struct Types<uint8_t> {
+  static hid_t memory() { return H5T_NATIVE_UINT8; }
+  static hid_t file() { return H5T_STD_U8LE; }
+};
+
+[[noreturn]] void fail(const std::string& file, const std::string& what) {
+  throw FormatError(file + ": " + what);
+}
+
+void check(herr_t status, const std::string& what) {
+  if (status < 0) throw FormatError("HDF5 write failed: " + what);
+}
+
+// Object creation properties with time stamps off (byte-identical files).
+Handle untimedCreationList(hid_t cls) {
+  Handle plist(H5Pcreate(cls), H5Pclose);
+  H5Pset_obj_track_times(plist.id(), 0);
+  return plist;
+}
+
+Handle simpleSpace(size_t rows, size_t cols) {
+  hsize_t dims[2] = {rows, cols};
+  return Handle(H5Screate_simple(cols == 1 ? 1 : 2, dims, nullptr), H5Sclose);
+}
+
+}  // namespace
+
+void silenceLibraryErrors() { H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr); }
+
+Handle createFile(const std::string& path) {
+  Handle fcpl = untimedCreationList(H5P_FILE_CREATE);
+  Handle file(H5Fcreate(path.c_str(), H5F_ACC_TRUNC, fcpl.id(), H5P_DEFAULT), H5Fclose);
+  if (!file.valid()) throw FormatError(path + ": cannot create the file");
+  return file;
+}
+
+Handle createGroup(hid_t parent, const std::string& name) {
+  Handle gcpl = untimedCreationList(H5P_GROUP_CREATE);
+  Handle group(H5Gcreate2(parent, name.c_str(), H5P_DEFAULT, gcpl.id(), H5P_DEFAULT), H5Gclose);
+  if (!group.valid()) throw FormatError("HDF5 write failed: group " + name);
+  return group;
+}
+
+template <typename T>
+void writeArray(hid_t parent, const std::string& name, const T* data, size_t rows, size_t cols) {
+  Handle space = simpleSpace(rows, cols);
+  Handle dcpl = untimedCreationList(H5P_DATASET_CREATE);
+  Handle set(H5Dcreate2(parent, name.c_str(), Types<T>::file(), space.id(), H5P_DEFAULT, dcpl.id(), H5P_DEFAULT),
+             H5Dclose);
+  if (!set.valid()) throw FormatError("HDF5 write failed: dataset " + name);
+  if (rows * cols > 0) check(H5Dwrite(set.id(), Types<T>::memory(), H5S_ALL, H5S_ALL, H5P_DEFAULT, data), name);
+}
+
+template <typename T>
+void writeAttribute(hid_t object, const std::string& name, const T* data, size_t count) {
+  Handle space = simpleSpace(count, 1);
+  Handle attr(H5Acreate2(object, name.c_str(), Types<T>::file(), space.id(), H5P_DEFAULT, H5P_DEFAULT), H5Aclose);
+  if (!attr.valid()) throw FormatError("HDF5 write failed: attribute " + name);
+  check(H5Awrite(attr.id(), Types<T>::memory(), data), name);
+}
+
+void writeStringAttribute(hid_t object, const std::string& name, const std::string& value) {
+  Handle type(H5Tcopy(H5T_C_S1), H5Tclose);
+  H5Tset_size(type.id(), value.empty() ? 1 : value.size());
+  H5Tset_strpad(type.id(), H5T_STR_NULLPAD);
+  Handle space(H5Screate(H5S_SCALAR), H5Sclose);
+  Handle attr(H5Acreate2(object, name.c_str(), type.id(), space.id(), H5P_DEFAULT, H5P_DEFAULT), H5Aclose);
+  if (!attr.valid()) throw FormatError("HDF5 write failed: attribute " + name);
+  const std::string padded = value.empty() ? std::string(1, '\0') : value;
+  check(H5Awrite(attr.id(), type.id(), padded.data()), name);
+}
+
+Handle openFile(const std::string& path) {
+  Handle file(H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), H5Fclose);
+  if (!file.valid()) fail(path, "not a readable HDF5 file (missing, truncated or damaged)");
+  return file;
+}
+
+Handle openGroup(hid_t parent, const std::string& name, const std::string& file) {
+  if (H5Lexists(parent, name.c_str(), H5P_DEFAULT) <= 0) fail(file, "missing group /" + name);
+  Handle group(H5Gopen2(parent, name.c_str(), H5P_DEFAULT), H5Gclose);
+  if (!group.valid()) fail(file, "cannot open group /" + name);
+  return group;
+}
+
+template <typename T>
+std::vector<T> readArray(hid_t parent, const std::string& name, const std::string& file, long rows, size_t cols) {
+  if (H5Lexists(parent, name.c_str(), H5P_DEFAULT) <= 0) fail(file, "missing dataset " + name);
+  Handle set(H5Dopen2(parent, name.c_str(), H5P_DEFAULT), H5Dclose);
+  if (!set.valid()) fail(file, "cannot open dataset " + name);
+  Handle space(H5Dget_space(set.id()), H5Sclose);
+  const int rank = H5Sget_simple_extent_ndims(space.id());
+  hsize_t dims[2] = {0, 1};
+  if (rank < 1 || rank > 2 || H5Sget_simple_extent_dims(space.id(), dims, nullptr) < 0)
+    fail(file, "dataset " + name + " has an unexpected shape");
+  const size_t got_cols = rank == 2 ? dims[1] : 1;
+  if (got_cols != cols || (rows >= 0 && dims[0] != static_cast<hsize_t>(rows)))
+    fail(file, "dataset " + name + " has " + std::to_string(dims[0]) + " x " + std::to_string(got_cols) +
+                   " elements, expected " + std::to_string(rows) + " x " + std::to_string(cols));
+  std::vector<T> out(dims[0] * cols);
+  if (!out.empty() && H5Dread(set.id(), Types<T>::memory(), H5S_ALL, H5S_ALL, H5P_DEFAULT, out.data()) < 0)
+    fail(file, "cannot read dataset " + name + " (damaged?)");
+  return out;
+}
+
+bool hasAttribute(hid_t object, const std::string& name) { return H5Aexists(object, name.c_str()) > 0; }
+
+template <typename T>
+void readAttribute(hid_t object, const std::string& name, const std::string& file, T* data, size_t count) {
+  if (!hasAttribute(object, name)) fail(file, "missing attribute " + name);
+  Handle attr(H5Aopen(object, name.c_str(), H5P_DEFAULT), H5Aclose);
+  Handle space(H5Aget_space(attr.id()), H5Sclose);
+  if (static_cast<size_t>(H5Sget_simple_extent_npoints(space.id())) != count)
+    fail(file, "attribute " + name + " has the wrong number of values");
+  if (H5Aread(attr.id(), Types<T>::memory(), data) < 0) fail(file, "cannot read attribute " + name);
+}
+
+std::string readStringAttribute(hid_t object, const std::string& name, const std::string& file) {
+  if (!hasAttribute(object, name)) fail(file, "missing attribute " + name);
+  Handle attr(H5Aopen(object, name.c_str(), H5P_DEFAULT), H5Aclose);
+  Handle type(H5Aget_type(attr.id()), H5Tclose);
+  if (H5Tget_class(type.id()) != H5T_STRING || H5Tis_variable_str(type.id()) > 0)
+    fail(file, "attribute " + name + " is not a fixed-length string");
+  std::string value(H5Tget_size(type.id()), '\0');
+  if (H5Aread(attr.id(), type.id(), value.data()) < 0) fail(file, "cannot read attribute " + name);
+  value.resize(value.find('\0') == std::string::npos ? value.size() : value.find('\0'));
+  return value;
+}
+
+#define GRAINLOG_INSTANTIATE(T)                                                                               \
+  template void writeArray<T>(hid_t, const std::string&, const T*, size_t, size_t);                           \
+  template void writeAttribute<T>(hid_t, const std::string&, const T*, size_t);                               \
+  template std::vector<T> readArray<T>(hid_t, const std::string&, const std::string&, long, size_t);          \
+  template void readAttribute<T>(hid_t, const std::string&, const std::string&, T*, size_t);
+GRAINLOG_INSTANTIATE(double)
+GRAINLOG_INSTANTIATE(uint64_t)
+GRAINLOG_INSTANTIATE(int64_t)
+GRAINLOG_INSTANTIATE(uint32_t)
+GRAINLOG_INSTANTIATE(int32_t)
+GRAINLOG_INSTANTIATE(uint8_t)
+#undef GRAINLOG_INSTANTIATE
+
+}  // namespace grainlog::log::h5

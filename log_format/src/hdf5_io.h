@@ -1,0 +1,91 @@
+// Thin RAII over the HDF5 C API, internal to log_format. The C API is used
+// because the 1.10 C++ API cannot switch off object time stamps on groups,
+// and time stamps would make two identical runs write different bytes.
+#pragma once
+
+#include <hdf5.h>
+
+#include <array>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace grainlog::log::h5 {
+
+class Handle {
+ public:
+  using Closer = herr_t (*)(hid_t);
+  Handle() = default;
+  Handle(hid_t id, Closer closer) : id_(id), closer_(closer) {}
+  Handle(const Handle&) = delete;
+  Handle& operator=(const Handle&) = delete;
+  Handle(Handle&& o) noexcept : id_(o.id_), closer_(o.closer_) { o.id_ = -1; }
+  Handle& operator=(Handle&& o) noexcept {
+    reset();
+    id_ = o.id_;
+    closer_ = o.closer_;
+    o.id_ = -1;
+    return *this;
+  }
+  ~Handle() { reset(); }
+  hid_t id() const { return id_; }
+  bool valid() const { return id_ >= 0; }
+  void reset() {
+    if (id_ >= 0 && closer_) closer_(id_);
+    id_ = -1;
+  }
+
+ private:
+  hid_t id_ = -1;
+  Closer closer_ = nullptr;
+};
+
+// Silences HDF5's own error printing; our errors say what went wrong.
+void silenceLibraryErrors();
+
+// --- writing -------------------------------------------------------------
+Handle createFile(const std::string& path);
+Handle createGroup(hid_t parent, const std::string& name);
+
+template <typename T>
+void writeArray(hid_t parent, const std::string& name, const T* data, size_t rows, size_t cols = 1);
+template <typename T>
+void writeArray(hid_t parent, const std::string& name, const std::vector<T>& v) {
+  writeArray(parent, name, v.data(), v.size());
+}
+template <typename T>
+void writeAttribute(hid_t object, const std::string& name, const T* data, size_t count);
+template <typename T>
+void writeAttribute(hid_t object, const std::string& name, const T& value) {
+  writeAttribute(object, name, &value, 1);
+}
+template <typename T, size_t N>
+void writeAttribute(hid_t object, const std::string& name, const std::array<T, N>& value) {
+  writeAttribute(object, name, value.data(), N);
+}
+void writeStringAttribute(hid_t object, const std::string& name, const std::string& value);
+
+// --- reading (throws FormatError naming the file and the object) ----------
+Handle openFile(const std::string& path);
+Handle openGroup(hid_t parent, const std::string& name, const std::string& file);
+
+// Reads a dataset of `rows` x `cols` elements; rows = -1 accepts any.
+template <typename T>
+std::vector<T> readArray(hid_t parent, const std::string& name, const std::string& file, long rows,
+                         size_t cols = 1);
+template <typename T>
+void readAttribute(hid_t object, const std::string& name, const std::string& file, T* data, size_t count);
+template <typename T>
+T readAttribute(hid_t object, const std::string& name, const std::string& file) {
+  T value{};
+  readAttribute(object, name, file, &value, 1);
+  return value;
+}
+template <typename T, size_t N>
+void readAttribute(hid_t object, const std::string& name, const std::string& file, std::array<T, N>& value) {
+  readAttribute(object, name, file, value.data(), N);
+}
+std::string readStringAttribute(hid_t object, const std::string& name, const std::string& file);
+bool hasAttribute(hid_t object, const std::string& name);
+
+}  // namespace grainlog::log::h5

@@ -1,0 +1,207 @@
+#include "grainlog/log_format/state_file.h"
+
+#include <cstdio>
+#include <cstring>
+#include <fstream>
+
+#include "atomic_file.h"
+#include "hdf5_io.h"
+
+namespace grainlog::log {
+namespace {
+
+constexpr const char* kFormatName = "grainlog-state";
+
+// SoA pairs <-> N x 2 datasets.
+std::vector<double> interleave(const std::vector<double>& a, const std::vector<double>& b) {
+  std::vector<double> out(2 * a.size());
+  for (size_t k = 0; k < a.size(); ++k) {
+    out[2 * k] = a[k];
+    out[2 * k + 1] = b[k];
+  }
+  return out;
+}
+std::vector<int32_t> interleave(const std::vector<int32_t>& a, const std::vector<int32_t>& b) {
+  std::vector<int32_t> out(2 * a.size());
+  for (size_t k = 0; k < a.size(); ++k) {
+    out[2 * k] = a[k];
+    out[2 * k + 1] = b[k];
+  }
+  return out;
+}
+template <typename T>
+void split(const std::vector<T>& in, std::vector<T>& a, std::vector<T>& b) {
+  a.resize(in.size() / 2);
+  b.resize(in.size() / 2);
+  for (size_t k = 0; k < a.size(); ++k) {
+    a[k] = in[2 * k];
+    b[k] = in[2 * k + 1];
+  }
+}
+
+void writeCell(hid_t root, const StateRecord& s) {
+  h5::Handle cell = h5::createGroup(root, "cell");
+  const CellRecord& c = s.cell;
+  h5::writeAttribute(cell.id(), "h", c.h);
+  h5::writeAttribute(cell.id(), "hdot", c.hdot);
+  h5::writeAttribute(cell.id(), "hddot", c.hddot);
+  h5::writeAttribute(cell.id(), "control", c.control);
+  h5::writeAttribute(cell.id(), "stress_start", c.stress_start);
+  h5::writeAttribute(cell.id(), "stress_increment", c.stress_increment);
+  h5::writeAttribute(cell.id(), "ramp_step", c.ramp_step);
+  h5::writeAttribute(cell.id(), "strain_rate", c.strain_rate);
+  h5::writeAttribute(cell.id(), "mass", c.mass);
+  h5::writeAttribute(cell.id(), "damping", c.damping);
+  h5::writeAttribute(cell.id(), "max_strain_rate", c.max_strain_rate);
+  h5::writeAttribute(cell.id(), "reference_h_y0", s.reference_h_y0);
+  h5::writeAttribute(cell.id(), "reference_area0", s.reference_area0);
+}
+
+void readCell(hid_t root, const std::string& path, StateRecord& s) {
+  h5::Handle cell = h5::openGroup(root, "cell", path);
+  CellRecord& c = s.cell;
+  h5::readAttribute(cell.id(), "h", path, c.h);
+  h5::readAttribute(cell.id(), "hdot", path, c.hdot);
+  h5::readAttribute(cell.id(), "hddot", path, c.hddot);
+  h5::readAttribute(cell.id(), "control", path, c.control);
+  h5::readAttribute(cell.id(), "stress_start", path, c.stress_start);
+  h5::readAttribute(cell.id(), "stress_increment", path, c.stress_increment);
+  h5::readAttribute(cell.id(), "ramp_step", path, c.ramp_step);
+  h5::readAttribute(cell.id(), "strain_rate", path, c.strain_rate);
+  c.mass = h5::readAttribute<double>(cell.id(), "mass", path);
+  c.damping = h5::readAttribute<double>(cell.id(), "damping", path);
+  c.max_strain_rate = h5::readAttribute<double>(cell.id(), "max_strain_rate", path);
+  s.reference_h_y0 = h5::readAttribute<double>(cell.id(), "reference_h_y0", path);
+  s.reference_area0 = h5::readAttribute<double>(cell.id(), "reference_area0", path);
+  for (int a = 0; a < 2; ++a)
+    if (!(c.h[a] > 0.0)) throw FormatError(path + ": /cell h must be positive");
+}
+
+void writeGrains(hid_t root, const StateRecord& s) {
+  h5::Handle g = h5::createGroup(root, "grains");
+  const size_t n = s.grainCount();
+  h5::writeArray(g.id(), "id", s.id);
+  h5::writeArray(g.id(), "radius", s.radius);
+  h5::writeArray(g.id(), "mass", s.mass);
+  h5::writeArray(g.id(), "reduced_position", interleave(s.sx, s.sy).data(), n, 2);
+  h5::writeArray(g.id(), "image", interleave(s.image_x, s.image_y).data(), n, 2);
+  h5::writeArray(g.id(), "velocity", interleave(s.ux, s.uy).data(), n, 2);
+  h5::writeArray(g.id(), "spin", s.spin);
+  h5::writeArray(g.id(), "force", interleave(s.fx, s.fy).data(), n, 2);
+  h5::writeArray(g.id(), "torque", s.torque);
+}
+
+void readGrains(hid_t root, const std::string& path, StateRecord& s) {
+  h5::Handle g = h5::openGroup(root, "grains", path);
+  s.id = h5::readArray<uint32_t>(g.id(), "id", path, -1);
+  const long n = static_cast<long>(s.id.size());
+  s.radius = h5::readArray<double>(g.id(), "radius", path, n);
+  s.mass = h5::readArray<double>(g.id(), "mass", path, n);
+  split(h5::readArray<double>(g.id(), "reduced_position", path, n, 2), s.sx, s.sy);
+  split(h5::readArray<int32_t>(g.id(), "image", path, n, 2), s.image_x, s.image_y);
+  split(h5::readArray<double>(g.id(), "velocity", path, n, 2), s.ux, s.uy);
+  s.spin = h5::readArray<double>(g.id(), "spin", path, n);
+  split(h5::readArray<double>(g.id(), "force", path, n, 2), s.fx, s.fy);
+  s.torque = h5::readArray<double>(g.id(), "torque", path, n);
+  for (long k = 0; k < n; ++k) {
+    if (s.id[k] != static_cast<uint32_t>(k)) throw FormatError(path + ": /grains/id must list 0..N-1 in order");
+    if (!(s.radius[k] > 0.0) || !(s.mass[k] > 0.0))
+      throw FormatError(path + ": grain " + std::to_string(k) + " has a non-positive radius or mass");
+  }
+}
+
+void writeContacts(hid_t root, const StateRecord& s) {
+  h5::Handle c = h5::createGroup(root, "contacts");
+  h5::writeArray(c.id(), "key", s.contact_key);
+  h5::writeArray(c.id(), "tangential_force", s.contact_ft);
+  h5::writeArray(c.id(), "flags", s.contact_flags);
+}
+
+void readContacts(hid_t root, const std::string& path, StateRecord& s) {
+  h5::Handle c = h5::openGroup(root, "contacts", path);
+  s.contact_key = h5::readArray<uint64_t>(c.id(), "key", path, -1);
+  const long n = static_cast<long>(s.contact_key.size());
+  s.contact_ft = h5::readArray<double>(c.id(), "tangential_force", path, n);
+  s.contact_flags = h5::readArray<uint8_t>(c.id(), "flags", path, n);
+  for (long p = 1; p < n; ++p)
+    if (s.contact_key[p] <= s.contact_key[p - 1]) throw FormatError(path + ": /contacts/key must be ascending");
+  for (uint64_t key : s.contact_key)
+    if ((key >> 32) >= s.id.size() || (key & 0xffffffffu) >= s.id.size() || (key >> 32) >= (key & 0xffffffffu))
+      throw FormatError(path + ": /contacts/key holds a pair that is not (lower id, higher id) of this packing");
+}
+
+void writeNeighbors(hid_t root, const StateRecord& s) {
+  h5::Handle nb = h5::createGroup(root, "neighbors");
+  h5::writeArray(nb.id(), "reference_position", interleave(s.neighbor_sx, s.neighbor_sy).data(),
+                 s.neighbor_sx.size(), 2);
+  h5::writeAttribute(nb.id(), "reference_h", s.neighbor_h);
+}
+
+void readNeighbors(hid_t root, const std::string& path, StateRecord& s) {
+  h5::Handle nb = h5::openGroup(root, "neighbors", path);
+  split(h5::readArray<double>(nb.id(), "reference_position", path, -1, 2), s.neighbor_sx, s.neighbor_sy);
+  if (!s.neighbor_sx.empty() && s.neighbor_sx.size() != s.grainCount())
+    throw FormatError(path + ": /neighbors/reference_position must be empty or hold every grain");
+  h5::readAttribute(nb.id(), "reference_h", path, s.neighbor_h);
+}
+
+}  // namespace
+
+bool looksLikeHdf5(const std::string& path) {
+  static const unsigned char kSignature[8] = {0x89, 'H', 'D', 'F', '\r', '\n', 0x1a, '\n'};
+  std::ifstream in(path, std::ios::binary);
+  unsigned char head[8] = {};
+  in.read(reinterpret_cast<char*>(head), 8);
+  return in.gcount() == 8 && std::memcmp(head, kSignature, 8) == 0;
+}
+
+void writeStateFile(const std::string& path, const StateRecord& s, const std::string& program_version) {
+  h5::silenceLibraryErrors();
+  const std::string temporary = temporaryPathFor(path);
+  try {
+    h5::Handle file = h5::createFile(temporary);
+    const hid_t root = file.id();
+    h5::writeStringAttribute(root, "format", kFormatName);
+    h5::writeAttribute(root, "format_version", std::array<int32_t, 2>{kStateFormatMajor, kStateFormatMinor});
+    h5::writeStringAttribute(root, "program_version", program_version);
+    h5::writeStringAttribute(root, "phase", s.phase);
+    h5::writeStringAttribute(root, "units", "sigma3 = 1, Dmax = 1, 2D mass density = 1");
+    h5::writeAttribute(root, "step", s.step);
+    h5::writeAttribute(root, "dt", s.dt);
+    writeCell(root, s);
+    writeGrains(root, s);
+    writeContacts(root, s);
+    writeNeighbors(root, s);
+    if (H5Fflush(root, H5F_SCOPE_GLOBAL) < 0) throw FormatError(temporary + ": flush failed");
+  } catch (...) {
+    std::remove(temporary.c_str());
+    throw;
+  }
+  publishFile(temporary, path);
+}
+
+StateRecord readStateFile(const std::string& path) {
+  h5::silenceLibraryErrors();
+  if (!looksLikeHdf5(path)) throw FormatError(path + ": not an HDF5 file");
+  h5::Handle file = h5::openFile(path);
+  const hid_t root = file.id();
+  if (!h5::hasAttribute(root, "format") || h5::readStringAttribute(root, "format", path) != kFormatName)
+    throw FormatError(path + ": an HDF5 file, but not a grainlog state file (no format = grainlog-state)");
+  std::array<int32_t, 2> version{};
+  h5::readAttribute(root, "format_version", path, version);
+  if (version[0] > kStateFormatMajor)
+    throw FormatError(path + ": state format " + std::to_string(version[0]) + "." + std::to_string(version[1]) +
+                      " is newer than this build reads (" + std::to_string(kStateFormatMajor) +
+                      ".x); use a newer grainlog");
+  StateRecord s;
+  s.phase = h5::readStringAttribute(root, "phase", path);
+  s.step = h5::readAttribute<int64_t>(root, "step", path);
+  s.dt = h5::readAttribute<double>(root, "dt", path);
+  readCell(root, path, s);
+  readGrains(root, path, s);
+  readContacts(root, path, s);
+  readNeighbors(root, path, s);
+  return s;
+}
+
+}  // namespace grainlog::log
