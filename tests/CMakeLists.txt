@@ -1,1 +1,31 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
 
+add_library(grainlog_test_support STATIC support/builders.cpp)
+target_include_directories(grainlog_test_support PUBLIC support)
+target_link_libraries(grainlog_test_support PUBLIC grainlog_engine)
+
+add_executable(grainlog_tests
+  test_cell_control.cpp
+  test_config.cpp
+  test_contact_law.cpp
+  test_determinism.cpp
+  test_energy.cpp
+  test_momentum.cpp
+  test_neighbor_list.cpp
+  test_packing_io.cpp
+  test_periodic_boundary.cpp
+  test_rattlers.cpp
+  test_sliding_contact.cpp
+  test_two_disk_collision.cpp
+)
+target_link_libraries(grainlog_tests PRIVATE grainlog_test_support GTest::gtest_main)
+gtest_discover_tests(grainlog_tests DISCOVERY_TIMEOUT 60)
+
+# The command-line program, driven as a user would.
+add_executable(grainlog_cli_tests test_cli.cpp)
+target_link_libraries(grainlog_cli_tests PRIVATE GTest::gtest_main)
+target_compile_definitions(grainlog_cli_tests PRIVATE GRAINLOG_SIM="$<TARGET_FILE:grainlog-sim>"
+                                                      GRAINLOG_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+add_dependencies(grainlog_cli_tests grainlog-sim)
+gtest_discover_tests(grainlog_cli_tests DISCOVERY_TIMEOUT 60)

@@ -139,26 +139,28 @@ int runEngine(const CommandLine& cl) {
 
   PreparedStats prepared;
   PhaseOutcome outcome;
+  PhaseReference ref = phaseReferenceNow(sim, "prepare");
   if (prepare) {
     configurePreparation(sim, config);
     if (StepStatus s = sim.initialize(packing.history); !s.ok()) return failRun(s, config.output.dir);
-    const PhaseReference ref = phaseReferenceNow(sim, "prepare");
     outcome = runPreparation(sim, config, ref, budget, observer);
     observer.endPhase();
     if (!outcome.status.ok()) return failRun(outcome.status, config.output.dir);
-    saveState(dir / "prepared.h5", sim, ref);
-    prepared = {true, outcome.last.phi, outcome.last.z_star, outcome.last.rattler_fraction};
+    if (outcome.stop_reason == "equilibrium") {
+      saveState(dir / "prepared.h5", sim, ref);
+      prepared = {true, outcome.last.phi, outcome.last.z_star, outcome.last.rattler_fraction};
+    }
   }
-  if (biaxial && (!prepare || outcome.stop_reason == "equilibrium")) {
+  if (biaxial && (!prepare || prepared.present)) {
     configureBiaxial(sim, config);
     if (!prepare)
       if (StepStatus s = sim.initialize(packing.history); !s.ok()) return failRun(s, config.output.dir);
-    const PhaseReference ref = phaseReferenceNow(sim, "biaxial");
+    ref = phaseReferenceNow(sim, "biaxial");
     outcome = runBiaxial(sim, config, ref, budget, observer);
     observer.endPhase();
     if (!outcome.status.ok()) return failRun(outcome.status, config.output.dir);
-    saveState(dir / "final.h5", sim, ref);
   }
+  saveState(dir / "final.h5", sim, ref);
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   writeText(dir / "result.ini", resultIni(outcome.stop_reason, sim, prepared, outcome.last));
   printSummary(sim, sim.stepCount(), seconds, outcome.stop_reason);

@@ -41,6 +41,7 @@ PairSums evaluateChunk(const ContactLaw& law, const Grains& g, const std::array<
       c.flags[p] = 0;  // not touching: the contact, if any, has ended
       c.ft[p] = 0.0;
       c.fn[p] = 0.0;
+      c.overlap[p] = 0.0;
       c.force_x[p] = 0.0;
       c.force_y[p] = 0.0;
       continue;
@@ -55,9 +56,12 @@ PairSums evaluateChunk(const ContactLaw& law, const Grains& g, const std::array<
     double fn, ft = 0.0;
     uint8_t flags = contact_flag::kTouching;
     if constexpr (kFriction) {
-      // t = (-n_y, n_x); spins move i's contact point by +omega_i R_i t and
-      // j's by -omega_j R_j t.
-      const double vt = -vx * ny + vy * nx - (s.spin[i] * ri + s.spin[j] * rj);
+      // The contact point sits mid-overlap, at lever arms a = R - delta/2
+      // from both centres (a_i + a_j = |l|), so that each contact conserves
+      // angular momentum exactly. t = (-n_y, n_x); spins move i's contact
+      // point by +omega_i a_i t and j's by -omega_j a_j t.
+      const double half_overlap = 0.5 * overlap;
+      const double vt = -vx * ny + vy * nx - (s.spin[i] * (ri - half_overlap) + s.spin[j] * (rj - half_overlap));
       const ContactForce f = law.evaluate(overlap, vn, vt, c.ft[p], c.damping[p], tangential_dt);
       fn = f.fn;
       ft = f.ft;
@@ -76,6 +80,7 @@ PairSums evaluateChunk(const ContactLaw& law, const Grains& g, const std::array<
     const double fy = fn * ny + ft * nx;
     c.fn[p] = fn;
     c.ft[p] = ft;
+    c.overlap[p] = overlap;
     c.flags[p] = flags;
     c.force_x[p] = fx;
     c.force_y[p] = fy;
@@ -104,19 +109,20 @@ void gatherGrainForces(const ContactStore& c, Grains& grains, int threads) {
   GrainState& s = grains.state;
   const double* radius = grains.props.radius.data();
   parallelFor(grains.size(), threads, [&](size_t g) {
-    double fx = 0.0, fy = 0.0, ft_sum = 0.0;
+    double fx = 0.0, fy = 0.0, torque = 0.0;
     for (uint32_t e = c.grain_offset[g]; e < c.grain_offset[g + 1]; ++e) {
       const uint32_t entry = c.grain_entries[e];
       const uint32_t p = entry >> 1;
       const double sign = (entry & 1u) ? 1.0 : -1.0;  // the pair's force acts on j, its opposite on i
       fx += sign * c.force_x[p];
       fy += sign * c.force_y[p];
-      ft_sum += c.ft[p];
+      // Both grains feel torque -a f_t, a = R - delta/2:
+      // (-a_j n) x (f_t t) on j, (a_i n) x (-f_t t) on i.
+      torque -= (radius[g] - 0.5 * c.overlap[p]) * c.ft[p];
     }
     s.fx[g] = fx;
     s.fy[g] = fy;
-    // Both grains feel torque -R f_t: (-R_j n) x (f_t t) on j, (R_i n) x (-f_t t) on i.
-    s.torque[g] = -radius[g] * ft_sum;
+    s.torque[g] = torque;
   });
 }
 

@@ -36,6 +36,7 @@ void ContactStore::replacePairs(const std::vector<uint64_t>& new_keys, const std
   carryHistory(old_key, old_ft, old_flags);
   damping.assign(n, 0.0);
   fn.assign(n, 0.0);
+  overlap.assign(n, 0.0);
   force_x.assign(n, 0.0);
   force_y.assign(n, 0.0);
   buildGrainRows(*this, grain_count);

@@ -1,6 +1,6 @@
 // CSV grain tables:
 //   # cell = HX HY              (required; the cell is [0, HX) x [0, HY))
-//   x,y,radius[,id,mass,vx,vy,spin]   (header; columns in any order)
+//   x,y,radius[,id,mass,vx,vy,spin,image_x,image_y]   (header; any order)
 //   one row per grain
 // Without a mass column grains are disks of density 1 (m = pi R^2).
 #include <cmath>
@@ -77,6 +77,8 @@ Packing readCsvTable(const std::string& path) {
     r.vx = value("vx", 0.0);
     r.vy = value("vy", 0.0);
     r.spin = value("spin", 0.0);
+    if (column.count("image_x")) r.image_x = static_cast<int>(text::parseInteger(fields[column["image_x"]], "image_x", where));
+    if (column.count("image_y")) r.image_y = static_cast<int>(text::parseInteger(fields[column["image_y"]], "image_y", where));
     rows.push_back(r);
   }
   if (!cell_seen) throw InputError(path + ": missing the '# cell = HX HY' line giving the periodic cell");
@@ -90,11 +92,11 @@ void writeCsvTable(const std::string& path, const Packing& p) {
   const Grains& g = p.grains;
   std::fprintf(f, "# grainlog grain table (units: sigma3 = 1, Dmax = 1, 2D density 1)\n");
   std::fprintf(f, "# cell = %.17g %.17g\n", p.cell.h[0], p.cell.h[1]);
-  std::fprintf(f, "id,x,y,radius,mass,vx,vy,spin\n");
+  std::fprintf(f, "id,x,y,radius,mass,vx,vy,spin,image_x,image_y\n");
   for (size_t k = 0; k < g.size(); ++k)
-    std::fprintf(f, "%u,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g\n", g.props.id[k], g.state.sx[k] * p.cell.h[0],
+    std::fprintf(f, "%u,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%d,%d\n", g.props.id[k], g.state.sx[k] * p.cell.h[0],
                  g.state.sy[k] * p.cell.h[1], g.props.radius[k], g.props.mass[k], g.state.ux[k], g.state.uy[k],
-                 g.state.spin[k]);
+                 g.state.spin[k], g.state.image_x[k], g.state.image_y[k]);
   const bool ok = std::fflush(f) == 0;
   if (std::fclose(f) != 0 || !ok) throw InputError(path + ": write failed");
 }

@@ -1,5 +1,6 @@
 #include "grainlog/engine/packing_generation.h"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 
@@ -64,7 +65,13 @@ PeriodicCell placeRandomGas(Grains& grains, double phi, uint64_t seed) {
   Random random(seed ^ 0x9e3779b97f4a7c15ull);  // a stream apart from the size draw
   PlacementGrid grid(side, 2.0 * grains.maxRadius());
   constexpr int kAttemptsPerGrain = 100000;
-  for (uint32_t k = 0; k < grains.size(); ++k) {
+  // Largest first: small grains fit in the gaps the large ones leave, which
+  // lets random addition reach denser gases. Ids keep their random sizes.
+  std::vector<uint32_t> order(grains.size());
+  for (uint32_t k = 0; k < order.size(); ++k) order[k] = k;
+  std::stable_sort(order.begin(), order.end(),
+                   [&](uint32_t a, uint32_t b) { return grains.props.radius[a] > grains.props.radius[b]; });
+  for (uint32_t k : order) {
     const double r = grains.props.radius[k];
     bool placed = false;
     for (int attempt = 0; attempt < kAttemptsPerGrain && !placed; ++attempt) {

@@ -7,7 +7,10 @@
 //             contact whose trial force exceeds the cone is set on it and is
 //             sliding.
 // V is the velocity of j's contact point relative to i's, n points from i to
-// j, t = (-n_y, n_x); the force on j is f_n n + f_t t.
+// j, t = (-n_y, n_x); the force on j is f_n n + f_t t. The contact point is
+// taken mid-overlap (lever arms R - delta/2), which makes every contact
+// conserve angular momentum exactly (SPEC.md writes R; the difference is
+// O(delta/R) ~ 1/kappa).
 #pragma once
 
 #include <cmath>

@@ -42,6 +42,7 @@ struct ContactStore {
   std::vector<uint8_t> flags;
   // Results of the current step.
   std::vector<double> fn;
+  std::vector<double> overlap;           // delta, 0 when not touching
   std::vector<double> force_x, force_y;  // total force on j (the opposite acts on i)
   // Per grain, the pairs it belongs to (compressed rows): entry = 2 * pair + (grain is j).
   std::vector<uint32_t> grain_offset;

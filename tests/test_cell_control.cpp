@@ -1,0 +1,116 @@
+// The cell under stress control settles where the internal stress equals
+// the imposed one; a strain-rate-controlled axis follows its rate exactly.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "builders.h"
+#include "grainlog/engine/packing_generation.h"
+#include "grainlog/engine/protocols.h"
+
+using namespace grainlog;
+
+namespace {
+
+class NullObserver : public RunObserver {
+ public:
+  void onMacroSample(const MacroSample& m) override { last = m; }
+  MacroSample last;
+};
+
+EngineConfig smallConfig(int64_t n) {
+  EngineConfig c;
+  c.grains.count = n;
+  c.output.macro_every = 1000;
+  return c;
+}
+
+Simulation gasSimulation(const EngineConfig& config) {
+  Grains g(polydisperseRadii(config.grains.count, config.grains.size_ratio, 5), 1.0);
+  PeriodicCell cell = placeRandomGas(g, config.prepare.phi_initial, 5);
+  applyCellInertia(config, g, cell);
+  const SimulationSettings settings = simulationSettings(config, g);
+  return Simulation(std::move(g), cell, contactLaw(config, 0.0), settings);
+}
+
+}  // namespace
+
+TEST(CellControl, PreparationConvergesToImposedStressOnEachAxis) {
+  const EngineConfig config = smallConfig(150);
+  Simulation sim = gasSimulation(config);
+  configurePreparation(sim, config);
+  ASSERT_TRUE(sim.initialize().ok());
+  NullObserver observer;
+  StepBudget budget{3000000};
+  const PhaseOutcome out = runPreparation(sim, config, phaseReferenceNow(sim, "prepare"), budget, observer);
+  ASSERT_TRUE(out.status.ok()) << out.status.message;
+  EXPECT_EQ(out.stop_reason, "equilibrium");
+  EXPECT_NEAR(sim.internalStress().xx, kSigma3, 1e-4);
+  EXPECT_NEAR(sim.internalStress().yy, kSigma3, 1e-4);
+  EXPECT_GT(out.last.phi, 0.80);
+  EXPECT_LT(out.last.phi, 0.88);
+}
+
+TEST(CellControl, FrictionalPackingFollowsAnisotropicTarget) {
+  EngineConfig config = smallConfig(150);
+  Simulation sim = gasSimulation(config);
+  configurePreparation(sim, config);
+  ASSERT_TRUE(sim.initialize().ok());
+  NullObserver observer;
+  StepBudget budget{3000000};
+  ASSERT_TRUE(runPreparation(sim, config, phaseReferenceNow(sim, "prepare"), budget, observer).status.ok());
+  // Now mu = 1 and a deviatoric target: sigma_xx = 1, sigma_yy = 1.3.
+  sim.setContactLaw(contactLaw(config, 1.0));
+  sim.cell().axis[1].stress_start = 1.3;
+  double worst_late = 0.0;
+  for (int k = 0; k < 400000; ++k) {
+    ASSERT_TRUE(sim.step().ok());
+    if (k > 350000)
+      worst_late = std::max({worst_late, std::fabs(sim.internalStress().xx - 1.0),
+                             std::fabs(sim.internalStress().yy - 1.3)});
+  }
+  EXPECT_LT(worst_late, 1e-4);
+  EXPECT_LT(sim.cell().h[1], sim.cell().h[0] * 1.2) << "sanity: the cell did not run away";
+}
+
+TEST(CellControl, StrainRateAxisFollowsPrescribedRate) {
+  const EngineConfig config = smallConfig(150);
+  Simulation sim = gasSimulation(config);
+  configurePreparation(sim, config);
+  ASSERT_TRUE(sim.initialize().ok());
+  NullObserver observer;
+  StepBudget budget{3000000};
+  ASSERT_TRUE(runPreparation(sim, config, phaseReferenceNow(sim, "prepare"), budget, observer).status.ok());
+  // x compressed at a true strain rate, y under stress control.
+  PeriodicCell& cell = sim.cell();
+  cell.axis[0].control = AxisControl::kStrainRate;
+  cell.axis[0].strain_rate = -2e-3;
+  const double hx0 = cell.h[0], t0 = sim.time();
+  for (int k = 0; k < 20000; ++k) ASSERT_TRUE(sim.step().ok());
+  const double expected = hx0 * std::exp(-2e-3 * (sim.time() - t0));
+  EXPECT_NEAR(sim.cell().h[0], expected, 1e-12 * expected);
+  EXPECT_GT(sim.internalStress().xx, 1.0) << "compressing x loads the packing along x";
+}
+
+TEST(CellControl, PackingPushingHarderMakesCellGrow) {
+  // Compression positive: internal stress above the target accelerates h outward.
+  PeriodicCell cell;
+  cell.mass = 2.0;
+  cell.axis[0].stress_start = 1.0;
+  cell.axis[1].stress_start = 1.0;
+  cell.h = {4.0, 5.0};
+  kickCellSecondHalf(cell, 0.01, StressTensor{1.5, 0.5, 0.0});
+  EXPECT_GT(cell.hdot[0], 0.0);
+  EXPECT_LT(cell.hdot[1], 0.0);
+  // M hddot = (S / h_a)(sigma_int - sigma_ext): the force on a side is the stress times the other side.
+  EXPECT_DOUBLE_EQ(cell.hddot[0], 5.0 * 0.5 / 2.0);
+  EXPECT_DOUBLE_EQ(cell.hddot[1], 4.0 * -0.5 / 2.0);
+}
+
+TEST(CellControl, RampAddsExactIncrements) {
+  AxisLoading axis;
+  axis.stress_start = 1.0;
+  axis.stress_increment = 1e-6;
+  axis.ramp_step = 10000000;
+  EXPECT_NEAR(axis.targetStress(), 11.0, 1e-12);
+}

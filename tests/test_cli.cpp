@@ -1,0 +1,155 @@
+// grainlog-sim driven as a user drives it: help, bad input, overwrite
+// protection, outputs, and byte-identical reruns.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+namespace fs = std::filesystem;
+
+namespace {
+
+struct Result {
+  int exit_code;
+  std::string output;  // stdout and stderr
+};
+
+class Cli : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() / ("grainlog_cli_" + std::to_string(::getpid()) + "_" +
+                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+
+  Result run(const std::string& args) const {
+    const fs::path log = dir_ / "cli_output.txt";
+    const std::string command = std::string(GRAINLOG_SIM) + " " + args + " > " + log.string() + " 2>&1";
+    const int status = std::system(command.c_str());
+    return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, read(log)};
+  }
+  static std::string read(const fs::path& path) {
+    std::ifstream in(path, std::ios::binary);
+    return std::string((std::istreambuf_iterator<char>(in)), {});
+  }
+  std::string out(const std::string& name) const { return (dir_ / name).string(); }
+  void write(const std::string& name, const std::string& text) const { std::ofstream(dir_ / name) << text; }
+
+  // A tiny prepare+biaxial run that finishes in about a second.
+  std::string tiny(const std::string& run_dir) const {
+    return "--grains.count=60 --biaxial.dsigma1=1e-4 --biaxial.stop_tau=0.3 --output.macro_every=500 "
+           "--output.dir=" + out(run_dir);
+  }
+
+  void expectBadInput(const std::string& args, const std::string& fragment) const {
+    const Result r = run(args + " --output.dir=" + out("never"));
+    EXPECT_EQ(r.exit_code, 2) << args << "\n" << r.output;
+    EXPECT_NE(r.output.find(fragment), std::string::npos) << args << "\n" << r.output;
+    EXPECT_FALSE(fs::exists(out("never"))) << args << ": bad input must write nothing";
+  }
+
+  fs::path dir_;
+};
+
+}  // namespace
+
+TEST_F(Cli, HelpListsEveryRequiredKeyWithDefault) {
+  const Result r = run("--help");
+  EXPECT_EQ(r.exit_code, 0);
+  for (const char* key :
+       {"grains.count", "grains.size_ratio", "grains.seed", "grains.from_file", "contact.kappa", "contact.mu",
+        "contact.damping_ratio", "time.step_factor", "cell.mass_ratio", "cell.damping", "biaxial.dsigma1",
+        "biaxial.stop_tau", "biaxial.stop_eps1", "biaxial.stop_inertial_number", "run.protocol", "run.max_steps",
+        "run.threads", "output.dir", "output.macro_every"})
+    EXPECT_NE(r.output.find(std::string("--") + key + " arg (="), std::string::npos) << key;
+  EXPECT_NE(r.output.find("contact.kappa arg (=1000)"), std::string::npos);
+  EXPECT_NE(r.output.find("biaxial.dsigma1 arg (=1e-06)"), std::string::npos);
+}
+
+TEST_F(Cli, RejectsBadInputWithKeyValueAndExitTwo) {
+  write("unknown.ini", "[grains]\ncount = 100\ncolour = red\n");
+  expectBadInput(out("unknown.ini"), "grains.colour");
+  expectBadInput("--grains.colour=red", "grains.colour");
+  expectBadInput("--grains.count=1", "grains.count = 1");
+  expectBadInput("--grains.count=abc", "grains.count");
+  expectBadInput("--grains.size_ratio=0.5", "grains.size_ratio = 0.5");
+  expectBadInput("--contact.kappa=0", "contact.kappa = 0");
+  expectBadInput("--contact.mu=-1", "contact.mu = -1");
+  expectBadInput("--contact.damping_ratio=-0.5", "contact.damping_ratio = -0.5");
+  expectBadInput("--time.step_factor=0", "time.step_factor = 0");
+  expectBadInput("--time.step_factor=1", "time.step_factor = 1");
+  expectBadInput("--prepare.phi_initial=0.95", "prepare.phi_initial = 0.95");
+  expectBadInput("--run.protocol=shear", "run.protocol = shear");
+  expectBadInput("--grains.from_file=" + out("nothing.h5"), "no such file");
+  write("bad.csv", "# cell = 4 4\nx,y,radius\n1,1,zero\n");
+  expectBadInput("--grains.from_file=" + out("bad.csv"), "radius = 'zero'");
+  write("dup.data", "t\n\n2 atoms\n0 9 xlo xhi\n0 9 ylo yhi\n\nAtoms # sphere\n\n7 1 1 1 2 2 0\n7 1 1 1 5 5 0\n");
+  expectBadInput("--grains.from_file=" + out("dup.data"), "id 7 already used");
+  write("short.data", "t\n\n2 atoms\n0 9 xlo xhi\n0 9 ylo yhi\n\nAtoms # sphere\n\n1 1 1 2 2 0\n2 1 1 1 5 5 0\n");
+  expectBadInput("--grains.from_file=" + out("short.data"), "found 6");
+  expectBadInput(out("missing.ini"), "cannot open");
+}
+
+TEST_F(Cli, TinyRunWritesItsOutputsAndRefusesToOverwrite) {
+  const Result first = run(tiny("run"));
+  ASSERT_EQ(first.exit_code, 0) << first.output;
+  for (const char* name : {"macro.csv", "run.ini", "result.ini", "prepared.h5", "final.h5"})
+    EXPECT_TRUE(fs::exists(dir_ / "run" / name)) << name;
+  const std::string macro = read(dir_ / "run" / "macro.csv");
+  EXPECT_EQ(macro.substr(0, macro.find('\n')),
+            "step,time,sigma_xx,sigma_yy,sigma_xy,tau,eps1,dS_S0,inertial_number,phi,z_star,rattler_fraction,"
+            "sliding_fraction,contacts,kinetic_energy,phase");
+  EXPECT_NE(macro.find(",prepare\n"), std::string::npos);
+  EXPECT_NE(macro.find(",biaxial\n"), std::string::npos);
+  EXPECT_NE(read(dir_ / "run" / "result.ini").find("stop_reason = biaxial.stop_tau"), std::string::npos);
+  EXPECT_NE(read(dir_ / "run" / "run.ini").find("count = 60"), std::string::npos);
+
+  const Result again = run(tiny("run") + " --grains.seed=2");
+  EXPECT_EQ(again.exit_code, 2);
+  EXPECT_NE(again.output.find("--overwrite"), std::string::npos) << again.output;
+  EXPECT_EQ(read(dir_ / "run" / "macro.csv"), macro) << "a refused run must not touch the old one";
+  const Result forced = run(tiny("run") + " --grains.seed=2 --overwrite");
+  EXPECT_EQ(forced.exit_code, 0) << forced.output;
+  EXPECT_NE(read(dir_ / "run" / "macro.csv"), macro);
+}
+
+TEST_F(Cli, ConfigFileValuesAndOverrides) {
+  write("c.ini", "[grains]\ncount = 60\n[biaxial]\ndsigma1 = 1e-4\nstop_tau = 0.2\n[output]\nmacro_every = 500\n");
+  const Result r = run(out("c.ini") + " --biaxial.stop_tau=0.1 --output.dir=" + out("run"));
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const std::string ini = read(dir_ / "run" / "run.ini");
+  EXPECT_NE(ini.find("stop_tau = 0.1\n"), std::string::npos) << ini;
+  EXPECT_NE(ini.find("dsigma1 = 0.0001\n"), std::string::npos) << ini;
+}
+
+TEST_F(Cli, SameConfigWritesSameBytesOnAnyThreadCount) {
+  const std::string args = "--grains.count=2400 --run.max_steps=1500 --output.macro_every=100 ";
+  ASSERT_EQ(run(args + "--output.dir=" + out("a")).exit_code, 0);
+  ASSERT_EQ(run(args + "--output.dir=" + out("b")).exit_code, 0);
+  ASSERT_EQ(run(args + "--run.threads=2 --output.dir=" + out("c")).exit_code, 0);
+  for (const char* name : {"macro.csv", "final.h5", "result.ini"}) {
+    const std::string a = read(dir_ / "a" / name);
+    EXPECT_FALSE(a.empty()) << name;
+    EXPECT_EQ(a, read(dir_ / "b" / name)) << name;
+    EXPECT_EQ(a, read(dir_ / "c" / name)) << name << " differs with 2 threads";
+  }
+}
+
+TEST_F(Cli, PackingConversionRoundTripsThroughLammpsAndCsv) {
+  ASSERT_EQ(run(tiny("run")).exit_code, 0);
+  const std::string prepared = (dir_ / "run" / "prepared.h5").string();
+  ASSERT_EQ(run("--convert " + prepared + " " + out("p.data")).exit_code, 0);
+  ASSERT_EQ(run("--convert " + out("p.data") + " " + out("p.csv")).exit_code, 0);
+  EXPECT_NE(read(dir_ / "p.data").find("60 atoms"), std::string::npos);
+  // A biaxial test from the imported packing runs.
+  const Result r = run("--run.protocol=biaxial --grains.from_file=" + out("p.csv") +
+                       " --biaxial.dsigma1=1e-4 --biaxial.stop_tau=0.2 --output.macro_every=500 --output.dir=" +
+                       out("from_csv"));
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+}

@@ -1,0 +1,73 @@
+// The same initial state gives the same trajectory, bit for bit, on any
+// number of threads.
+#include <gtest/gtest.h>
+
+#include <cstring>
+
+#include "builders.h"
+
+using namespace grainlog;
+
+namespace {
+
+template <typename T>
+bool sameBits(const std::vector<T>& a, const std::vector<T>& b) {
+  return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(T)) == 0;
+}
+
+Simulation denseGas(int threads) {
+  PeriodicCell cell;
+  // Enough grains and pairs for several reduction chunks per thread.
+  Grains g = scene::randomGas(10000, 0.5, 0.05, 21, cell);
+  cell.mass = 5.0;
+  cell.axis[0].stress_start = 1.0;
+  cell.axis[1].stress_start = 1.0;
+  cell.axis[1].stress_increment = 1e-4;
+  return Simulation(std::move(g), cell, ContactLaw(1000.0, 1000.0, 1.0, 0.98), scene::settingsWith(3e-4, threads, 0.25));
+}
+
+void expectIdentical(const Simulation& a, const Simulation& b) {
+  const GrainState& x = a.grains().state;
+  const GrainState& y = b.grains().state;
+  EXPECT_TRUE(sameBits(x.sx, y.sx));
+  EXPECT_TRUE(sameBits(x.sy, y.sy));
+  EXPECT_TRUE(sameBits(x.ux, y.ux));
+  EXPECT_TRUE(sameBits(x.uy, y.uy));
+  EXPECT_TRUE(sameBits(x.spin, y.spin));
+  EXPECT_TRUE(sameBits(x.torque, y.torque));
+  EXPECT_TRUE(sameBits(a.contacts().key, b.contacts().key));
+  EXPECT_TRUE(sameBits(a.contacts().ft, b.contacts().ft));
+  EXPECT_TRUE(sameBits(a.contacts().flags, b.contacts().flags));
+  EXPECT_EQ(std::memcmp(a.cell().h.data(), b.cell().h.data(), sizeof(a.cell().h)), 0);
+  EXPECT_EQ(std::memcmp(&a.internalStress(), &b.internalStress(), sizeof(StressTensor)), 0);
+}
+
+}  // namespace
+
+TEST(Determinism, SameStateSameTrajectory) {
+  Simulation a = denseGas(1), b = denseGas(1);
+  ASSERT_TRUE(a.initialize().ok());
+  ASSERT_TRUE(b.initialize().ok());
+  for (int k = 0; k < 200; ++k) {
+    ASSERT_TRUE(a.step().ok());
+    ASSERT_TRUE(b.step().ok());
+  }
+  expectIdentical(a, b);
+}
+
+TEST(Determinism, OneAndFourThreadsAgreeBitForBit) {
+  Simulation one = denseGas(1), four = denseGas(4);
+  ASSERT_TRUE(one.initialize().ok());
+  ASSERT_TRUE(four.initialize().ok());
+  ASSERT_GT(one.contacts().size(), 4 * 2048u) << "too small to exercise the parallel reductions";
+  long onsets = 0;
+  for (int k = 0; k < 300; ++k) {
+    ASSERT_TRUE(one.step().ok());
+    ASSERT_TRUE(four.step().ok());
+    ASSERT_EQ(std::memcmp(&one.internalStress(), &four.internalStress(), sizeof(StressTensor)), 0) << "step " << k;
+    onsets += one.pairSums().slip_onsets;
+    EXPECT_EQ(one.slipOnsets(), four.slipOnsets());
+  }
+  EXPECT_GT(onsets, 0);
+  expectIdentical(one, four);
+}

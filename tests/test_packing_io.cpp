@@ -1,0 +1,163 @@
+// Packings in and out: our state file, LAMMPS data and CSV tables, round
+// trips and clear errors for broken files.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+
+#include "builders.h"
+#include "grainlog/engine/errors.h"
+#include "grainlog/engine/packing.h"
+#include "grainlog/engine/state_capture.h"
+#include "grainlog/log_format/state_file.h"
+
+using namespace grainlog;
+namespace fs = std::filesystem;
+
+namespace {
+
+class PackingIo : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() / ("grainlog_io_" + std::to_string(::getpid()) + "_" +
+                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::create_directories(dir_);
+    PeriodicCell cell;
+    packing_.grains = scene::randomGas(50, 0.5, 0.01, 4, cell);
+    packing_.grains.state.image_x[3] = 2;
+    packing_.grains.state.image_y[7] = -1;
+    packing_.cell = cell;
+    packing_.cell.h[1] *= 1.1;
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+  std::string path(const std::string& name) const { return (dir_ / name).string(); }
+  void writeFile(const std::string& name, const std::string& text) const { std::ofstream(path(name)) << text; }
+
+  // Expects loading `name` to fail with a message containing every fragment.
+  void expectRejected(const std::string& name, std::initializer_list<const char*> fragments) const {
+    try {
+      loadPacking(path(name));
+      ADD_FAILURE() << name << " was accepted";
+    } catch (const InputError& e) {
+      for (const char* f : fragments) EXPECT_NE(std::string(e.what()).find(f), std::string::npos) << e.what();
+    }
+  }
+
+  void expectSamePacking(const Packing& a, const Packing& b, double tolerance) const {
+    ASSERT_EQ(a.grains.size(), b.grains.size());
+    for (int k = 0; k < 2; ++k) EXPECT_NEAR(a.cell.h[k], b.cell.h[k], tolerance);
+    for (size_t k = 0; k < a.grains.size(); ++k) {
+      EXPECT_NEAR(a.grains.props.radius[k], b.grains.props.radius[k], tolerance);
+      EXPECT_NEAR(a.grains.props.mass[k], b.grains.props.mass[k], tolerance);
+      EXPECT_NEAR(a.grains.state.sx[k], b.grains.state.sx[k], tolerance);
+      EXPECT_NEAR(a.grains.state.sy[k], b.grains.state.sy[k], tolerance);
+      EXPECT_EQ(a.grains.state.image_x[k], b.grains.state.image_x[k]);
+      EXPECT_EQ(a.grains.state.image_y[k], b.grains.state.image_y[k]);
+      EXPECT_NEAR(a.grains.state.ux[k], b.grains.state.ux[k], tolerance);
+      EXPECT_NEAR(a.grains.state.spin[k], b.grains.state.spin[k], tolerance);
+    }
+  }
+
+  fs::path dir_;
+  Packing packing_;
+};
+
+}  // namespace
+
+TEST_F(PackingIo, StateFileRoundTripIsExact) {
+  packing_.history = {{contactKey(1, 2), contactKey(3, 9)}, {0.5, -0.25}, {1, 3}};
+  writePacking(path("p.h5"), packing_, "test");
+  EXPECT_EQ(detectPackingFormat(path("p.h5")), PackingFormat::kState);
+  const Packing back = loadPacking(path("p.h5"));
+  expectSamePacking(packing_, back, 0.0);
+  EXPECT_EQ(back.history.key, packing_.history.key);
+  EXPECT_EQ(back.history.ft, packing_.history.ft);
+  EXPECT_EQ(back.history.flags, packing_.history.flags);
+}
+
+TEST_F(PackingIo, StateFileIsByteIdenticalWhenWrittenTwice) {
+  writePacking(path("a.h5"), packing_, "test");
+  writePacking(path("b.h5"), packing_, "test");
+  std::ifstream a(path("a.h5"), std::ios::binary), b(path("b.h5"), std::ios::binary);
+  const std::string bytes_a((std::istreambuf_iterator<char>(a)), {}), bytes_b((std::istreambuf_iterator<char>(b)), {});
+  EXPECT_FALSE(bytes_a.empty());
+  EXPECT_EQ(bytes_a, bytes_b);
+}
+
+TEST_F(PackingIo, LammpsDataRoundTripKeepsMassesAndPositions) {
+  writePacking(path("p.data"), packing_, "test");
+  EXPECT_EQ(detectPackingFormat(path("p.data")), PackingFormat::kLammpsData);
+  expectSamePacking(packing_, loadPacking(path("p.data")), 1e-12);
+}
+
+TEST_F(PackingIo, LammpsDensityIsThreeDimensional) {
+  // A 2D disk of mass pi R^2 is exported with density 3 / (4 R).
+  writeFile("one.data",
+            "title\n\n2 atoms\n1 atom types\n0 10 xlo xhi\n0 10 ylo yhi\n-0.5 0.5 zlo zhi\n\nAtoms # sphere\n\n"
+            "1 1 1.0 1.5 2 2 0\n2 1 0.5 3.0 5 5 0\n");
+  const Packing p = loadPacking(path("one.data"));
+  EXPECT_NEAR(p.grains.props.mass[0], M_PI * 0.25, 1e-14);
+  EXPECT_NEAR(p.grains.props.mass[1], M_PI * 0.0625, 1e-14);
+}
+
+TEST_F(PackingIo, CsvRoundTrip) {
+  writePacking(path("p.csv"), packing_, "test");
+  EXPECT_EQ(detectPackingFormat(path("p.csv")), PackingFormat::kCsv);
+  expectSamePacking(packing_, loadPacking(path("p.csv")), 1e-12);
+}
+
+TEST_F(PackingIo, CsvMinimalTableGetsDiskMasses) {
+  writeFile("m.csv", "# cell = 4 3\nx,y,radius\n1,1,0.5\n5,2.5,0.25\n");
+  const Packing p = loadPacking(path("m.csv"));
+  ASSERT_EQ(p.grains.size(), 2u);
+  EXPECT_NEAR(p.grains.props.mass[1], M_PI * 0.0625, 1e-15);
+  EXPECT_NEAR(p.grains.state.sx[1], 0.25, 1e-15);  // x = 5 wraps to 1 in a cell of 4
+  EXPECT_EQ(p.grains.state.image_x[1], 1);
+}
+
+TEST_F(PackingIo, RejectsBrokenLammpsFiles) {
+  const std::string head = "title\n\n2 atoms\n1 atom types\n0 10 xlo xhi\n0 10 ylo yhi\n-0.5 0.5 zlo zhi\n\nAtoms # sphere\n\n";
+  writeFile("dup.data", head + "1 1 1 1 2 2 0\n1 1 1 1 5 5 0\n");
+  expectRejected("dup.data", {"dup.data:12", "id 1 already used on line 11"});
+  writeFile("short.data", head + "1 1 1 1 2 2\n2 1 1 1 5 5 0\n");
+  expectRejected("short.data", {"short.data:11", "7 or 10 fields", "found 6"});
+  writeFile("count.data", head + "1 1 1 1 2 2 0\n");
+  expectRejected("count.data", {"announces 2 atoms", "lists 1"});
+  writeFile("nan.data", head + "1 1 abc 1 2 2 0\n2 1 1 1 5 5 0\n");
+  expectRejected("nan.data", {"diameter = 'abc'"});
+  writeFile("z.data", head + "1 1 1 1 2 2 0.5\n2 1 1 1 5 5 0\n");
+  expectRejected("z.data", {"z = 0.5"});
+  writeFile("nobox.data", "title\n\n2 atoms\n\nAtoms # sphere\n\n1 1 1 1 2 2 0\n2 1 1 1 5 5 0\n");
+  expectRejected("nobox.data", {"xlo xhi"});
+  writeFile("style.data", "title\n\n2 atoms\n0 10 xlo xhi\n0 10 ylo yhi\n\nAtoms # atomic\n\n1 1 2 2 0\n");
+  expectRejected("style.data", {"style 'atomic'"});
+}
+
+TEST_F(PackingIo, RejectsBrokenCsvAndUnknownFiles) {
+  writeFile("nocell.csv", "x,y,radius\n1,1,0.5\n2,2,0.5\n");
+  expectRejected("nocell.csv", {"# cell = HX HY"});
+  writeFile("col.csv", "# cell = 4 4\nx,y\n1,1\n");
+  expectRejected("col.csv", {"col.csv:2", "'radius'"});
+  writeFile("text.csv", "# cell = 4 4\nx,y,radius\n1,1,0.5\n1,oops,0.5\n");
+  expectRejected("text.csv", {"text.csv:4", "y = 'oops'"});
+  writeFile("neg.csv", "# cell = 4 4\nx,y,radius\n1,1,0.5\n1,2,-0.5\n");
+  expectRejected("neg.csv", {"radius = -0.5"});
+  writeFile("junk.txt", "hello\n");
+  expectRejected("junk.txt", {"junk.txt", "not a grainlog state file"});
+  expectRejected("missing.h5", {"missing.h5", "no such file"});
+}
+
+TEST_F(PackingIo, RejectsDamagedAndForeignStateFiles) {
+  writePacking(path("good.h5"), packing_, "test");
+  const auto size = fs::file_size(path("good.h5"));
+  fs::copy_file(path("good.h5"), path("cut.h5"));
+  fs::resize_file(path("cut.h5"), size / 2);
+  expectRejected("cut.h5", {"cut.h5"});
+  // An HDF5 file that is not ours.
+  log::StateRecord other = stateFromPacking(packing_);
+  other.id[5] = 99;
+  log::writeStateFile(path("ids.h5"), other, "test");
+  expectRejected("ids.h5", {"/grains/id"});
+}
