@@ -1,1 +1,3 @@
-
+find_package(benchmark REQUIRED)
+add_executable(grainlog_kernel_bench kernel_bench.cpp)
+target_link_libraries(grainlog_kernel_bench PRIVATE grainlog_engine benchmark::benchmark)

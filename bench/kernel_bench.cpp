@@ -1,0 +1,99 @@
+// Google Benchmark of the step's kernels on a dense packing.
+//
+//   build/bench/grainlog_kernel_bench [--benchmark_filter=...]
+//   GRAINLOG_BENCH_PACKING=runs/bench/prepared_10000/prepared.h5 build/bench/grainlog_kernel_bench
+//
+// With GRAINLOG_BENCH_PACKING the kernels run on that packing (bench/throughput.sh
+// prepares one); otherwise on a random gas squeezed affinely to phi = 0.84,
+// which has as many contacts per grain but is not in equilibrium.
+#include <benchmark/benchmark.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <memory>
+
+#include "grainlog/engine/config.h"
+#include "grainlog/engine/contact_forces.h"
+#include "grainlog/engine/packing.h"
+#include "grainlog/engine/packing_generation.h"
+#include "grainlog/engine/protocols.h"
+#include "grainlog/engine/simulation.h"
+
+using namespace grainlog;
+
+namespace {
+
+Packing benchPacking(int64_t n) {
+  if (const char* path = std::getenv("GRAINLOG_BENCH_PACKING")) return loadPacking(path);
+  Packing p;
+  p.grains = Grains(polydisperseRadii(n, 3.0, 1), 1.0);
+  p.cell = placeRandomGas(p.grains, 0.5, 1);
+  const double squeeze = std::sqrt(0.5 / 0.84);
+  p.cell.h = {p.cell.h[0] * squeeze, p.cell.h[1] * squeeze};
+  return p;
+}
+
+std::unique_ptr<Simulation> benchSimulation(int64_t n, int threads) {
+  EngineConfig config;
+  config.run.threads = threads;
+  Packing p = benchPacking(n);
+  applyCellInertia(config, p.grains, p.cell);
+  auto sim = std::make_unique<Simulation>(p.grains, p.cell, contactLaw(config, config.contact.mu),
+                                          simulationSettings(config, p.grains));
+  sim->initialize(p.history);
+  return sim;
+}
+
+void setCounters(benchmark::State& state, const Simulation& sim) {
+  state.counters["grains"] = static_cast<double>(sim.grains().size());
+  state.counters["pairs"] = static_cast<double>(sim.contacts().size());
+  state.counters["particle_steps/s"] = benchmark::Counter(static_cast<double>(sim.grains().size()) *
+                                                              static_cast<double>(state.iterations()),
+                                                          benchmark::Counter::kIsRate);
+}
+
+void BM_PairForces(benchmark::State& state) {
+  auto sim = benchSimulation(state.range(0), static_cast<int>(state.range(1)));
+  for (auto _ : state) {
+    PairSums sums = computePairForces(sim->law(), sim->grains(), sim->cell().h, {0.0, 0.0}, sim->dt(),
+                                      sim->contacts(), sim->settings().threads);
+    benchmark::DoNotOptimize(sums);
+  }
+  setCounters(state, *sim);
+}
+
+void BM_Gather(benchmark::State& state) {
+  auto sim = benchSimulation(state.range(0), static_cast<int>(state.range(1)));
+  for (auto _ : state) {
+    gatherGrainForces(sim->contacts(), sim->grains(), sim->settings().threads);
+    benchmark::ClobberMemory();
+  }
+  setCounters(state, *sim);
+}
+
+void BM_NeighborBuild(benchmark::State& state) {
+  auto sim = benchSimulation(state.range(0), 1);
+  NeighborList list(sim->settings().skin);
+  ContactStore store;
+  for (auto _ : state) {
+    list.build(sim->grains(), sim->cell(), store);
+    benchmark::DoNotOptimize(store.key.data());
+  }
+  setCounters(state, *sim);
+}
+
+void BM_Step(benchmark::State& state) {
+  auto sim = benchSimulation(state.range(0), static_cast<int>(state.range(1)));
+  sim->cell().axis[0].control = AxisControl::kStrainRate;  // hold the cell: the squeezed gas would expand
+  sim->cell().axis[1].control = AxisControl::kStrainRate;
+  for (auto _ : state) benchmark::DoNotOptimize(sim->step());
+  setCounters(state, *sim);
+}
+
+}  // namespace
+
+BENCHMARK(BM_PairForces)->Args({10000, 1})->Args({10000, 2})->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_Gather)->Args({10000, 1})->Args({10000, 2})->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_NeighborBuild)->Args({10000, 1})->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_Step)->Args({2500, 1})->Args({10000, 1})->Args({10000, 2})->Unit(benchmark::kMicrosecond);
+BENCHMARK_MAIN();

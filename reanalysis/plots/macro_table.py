@@ -1,0 +1,56 @@
+#!/usr/bin/python3
+"""Prints the paper's macroscopic numbers for runs, side by side with it.
+
+  /usr/bin/python3 reanalysis/plots/macro_table.py RUN_DIR [RUN_DIR ...] [--markdown]
+"""
+import argparse
+import os
+import sys
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from macro_series import summary  # noqa: E402
+
+ROWS = [
+    ("phi_i", "packing fraction after preparation", "~0.85", "{:.4f}"),
+    ("z_star_i", "backbone coordination after preparation", "4", "{:.3f}"),
+    ("x0_i", "rattler fraction after preparation", "-", "{:.3f}"),
+    ("tau_c", "tau_c / sigma3 (I leaves < 1e-4 for good)", "~2", "{:.3f}"),
+    ("mu_macro", "tau_c / (tau_c + 2 sigma3)", "~0.5", "{:.3f}"),
+    ("max_I_below_0.9tau_c", "max I for tau < 0.9 tau_c", "< 1e-4", "{:.2e}"),
+    ("median_I_above_tau_c", "median I for tau > tau_c", "1e-3..1e-2", "{:.2e}"),
+    ("max_I", "largest I reached", "1e-3..1e-2", "{:.2e}"),
+    ("min_dS_S0", "peak contraction dS/S0", "< 0", "{:.2e}"),
+    ("dS_S0_at_tau_c", "dS/S0 at tau_c", "< 0", "{:.2e}"),
+    ("contracts_then_dilates", "contraction then dilation", "yes", "{}"),
+    ("max_dev_sigma_xx", "max |sigma_xx - sigma3|, tau < 0.9 tau_c", "-", "{:.2e}"),
+    ("max_dev_sigma_yy", "max |sigma_yy - sigma1|, tau < 0.9 tau_c", "-", "{:.2e}"),
+]
+
+
+def fmt(fmt_string, value):
+    if value is None:
+        return "n/a"
+    return fmt_string.format(value)
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__)
+    parser.add_argument("runs", nargs="+")
+    parser.add_argument("--markdown", action="store_true", help="print a markdown table")
+    args = parser.parse_args()
+    stats = [summary(r) for r in args.runs]
+    names = [os.path.basename(os.path.normpath(r)) for r in args.runs]
+    if args.markdown:
+        print("| quantity | paper | " + " | ".join(names) + " |")
+        print("|---|---|" + "---|" * len(names))
+        for key, text, paper, f in ROWS:
+            print(f"| {text} | {paper} | " + " | ".join(fmt(f, s.get(key)) for s in stats) + " |")
+    else:
+        width = max(len(t) for _, t, _, _ in ROWS)
+        print(f"{'quantity':<{width}}  {'paper':>10}  " + "  ".join(f"{n:>14}" for n in names))
+        for key, text, paper, f in ROWS:
+            print(f"{text:<{width}}  {paper:>10}  " + "  ".join(f"{fmt(f, s.get(key)):>14}" for s in stats))
+
+
+if __name__ == "__main__":
+    main()
