@@ -3,10 +3,12 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 
 #include "builders.h"
 #include "grainlog/engine/packing_generation.h"
 #include "grainlog/engine/protocols.h"
+#include "grainlog/engine/state_capture.h"
 
 using namespace grainlog;
 
@@ -33,6 +35,29 @@ Simulation gasSimulation(const EngineConfig& config) {
   return Simulation(std::move(g), cell, contactLaw(config, 0.0), settings);
 }
 
+// One prepared packing for the tests that start from equilibrium.
+const Packing& preparedPacking() {
+  static const Packing packing = [] {
+    const EngineConfig config = smallConfig(150);
+    Simulation sim = gasSimulation(config);
+    configurePreparation(sim, config);
+    EXPECT_TRUE(sim.initialize().ok());
+    NullObserver observer;
+    StepBudget budget{3000000};
+    EXPECT_TRUE(runPreparation(sim, config, phaseReferenceNow(sim, "prepare"), budget, observer).status.ok());
+    return packingFromSimulation(sim);
+  }();
+  return packing;
+}
+
+// A frictional system from the prepared packing, its cell as left by the preparation.
+Simulation preparedSimulation(const EngineConfig& config) {
+  const Packing& p = preparedPacking();
+  Simulation sim(p.grains, p.cell, contactLaw(config, 1.0), simulationSettings(config, p.grains));
+  EXPECT_TRUE(sim.initialize(p.history).ok());
+  return sim;
+}
+
 }  // namespace
 
 TEST(CellControl, PreparationConvergesToImposedStressOnEachAxis) {
@@ -52,20 +77,13 @@ TEST(CellControl, PreparationConvergesToImposedStressOnEachAxis) {
 }
 
 TEST(CellControl, FrictionalPackingFollowsAnisotropicTarget) {
-  EngineConfig config = smallConfig(150);
-  Simulation sim = gasSimulation(config);
-  configurePreparation(sim, config);
-  ASSERT_TRUE(sim.initialize().ok());
-  NullObserver observer;
-  StepBudget budget{3000000};
-  ASSERT_TRUE(runPreparation(sim, config, phaseReferenceNow(sim, "prepare"), budget, observer).status.ok());
-  // Now mu = 1 and a deviatoric target: sigma_xx = 1, sigma_yy = 1.3.
-  sim.setContactLaw(contactLaw(config, 1.0));
+  Simulation sim = preparedSimulation(smallConfig(150));
+  // mu = 1 and a deviatoric target: sigma_xx = 1, sigma_yy = 1.3.
   sim.cell().axis[1].stress_start = 1.3;
   double worst_late = 0.0;
-  for (int k = 0; k < 400000; ++k) {
+  for (int k = 0; k < 150000; ++k) {
     ASSERT_TRUE(sim.step().ok());
-    if (k > 350000)
+    if (k > 100000)
       worst_late = std::max({worst_late, std::fabs(sim.internalStress().xx - 1.0),
                              std::fabs(sim.internalStress().yy - 1.3)});
   }
@@ -73,14 +91,39 @@ TEST(CellControl, FrictionalPackingFollowsAnisotropicTarget) {
   EXPECT_LT(sim.cell().h[1], sim.cell().h[0] * 1.2) << "sanity: the cell did not run away";
 }
 
+// Steps for the internal stress to come within 1% of a sudden jump of the
+// target, in a prepared frictional packing.
+long settlingSteps(double mass_ratio) {
+  EngineConfig config = smallConfig(150);
+  config.cell.mass_ratio = mass_ratio;
+  Simulation sim = preparedSimulation(config);
+  applyCellInertia(config, sim.grains(), sim.cell());
+  const double jump = 1e-2;
+  sim.cell().axis[1].stress_start += jump;
+  long last_outside = 0;
+  for (long k = 1; k <= 40000; ++k) {
+    EXPECT_TRUE(sim.step().ok());
+    if (std::fabs(sim.internalStress().yy - sim.cell().axis[1].targetStress()) > 0.01 * jump) last_outside = k;
+  }
+  return last_outside;
+}
+
+TEST(CellControl, CellOscillationDiesOutWithinAnElasticWaveCrossing) {
+  // The elastic wave crossing time is T ~ 100 sqrt(N) steps (the paper's
+  // window); with the default cell mass the cell settles well within it, so
+  // the loading (1e-6 sigma3 per step) changes the target by far less than
+  // the cell's own transient in that time.
+  const long steps = settlingSteps(EngineConfig{}.cell.mass_ratio);
+  std::printf("settling steps: default mass %ld\n", steps);
+  EXPECT_LT(steps, static_cast<long>(100 * std::sqrt(150.0)));
+  // A cell as heavy as the grains rings much longer.
+  const long heavy = settlingSteps(1.0);
+  std::printf("settling steps: mass ratio 1: %ld\n", heavy);
+  EXPECT_GT(heavy, 3 * steps);
+}
+
 TEST(CellControl, StrainRateAxisFollowsPrescribedRate) {
-  const EngineConfig config = smallConfig(150);
-  Simulation sim = gasSimulation(config);
-  configurePreparation(sim, config);
-  ASSERT_TRUE(sim.initialize().ok());
-  NullObserver observer;
-  StepBudget budget{3000000};
-  ASSERT_TRUE(runPreparation(sim, config, phaseReferenceNow(sim, "prepare"), budget, observer).status.ok());
+  Simulation sim = preparedSimulation(smallConfig(150));
   // x compressed at a true strain rate, y under stress control.
   PeriodicCell& cell = sim.cell();
   cell.axis[0].control = AxisControl::kStrainRate;

@@ -4,6 +4,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -117,6 +118,17 @@ TEST_F(Cli, TinyRunWritesItsOutputsAndRefusesToOverwrite) {
   const Result forced = run(tiny("run") + " --grains.seed=2 --overwrite");
   EXPECT_EQ(forced.exit_code, 0) << forced.output;
   EXPECT_NE(read(dir_ / "run" / "macro.csv"), macro);
+}
+
+TEST_F(Cli, NumericalBlowUpStopsWithClearErrorAndKeepsOutputs) {
+  // Grains this soft overlap far more than numerics.max_overlap allows.
+  const Result r = run("--grains.count=60 --contact.kappa=2 --numerics.max_overlap=0.05 --output.macro_every=100 "
+                       "--output.dir=" + out("soft"));
+  EXPECT_EQ(r.exit_code, 3) << r.output;
+  EXPECT_NE(r.output.find("numerics.max_overlap = 0.05"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("raise contact.kappa"), std::string::npos) << r.output;
+  const std::string macro = read(dir_ / "soft" / "macro.csv");
+  EXPECT_GT(std::count(macro.begin(), macro.end(), '\n'), 2) << "rows written before the failure are kept";
 }
 
 TEST_F(Cli, ConfigFileValuesAndOverrides) {
