@@ -35,24 +35,30 @@ Simulation gasSimulation(const EngineConfig& config) {
   return Simulation(std::move(g), cell, contactLaw(config, 0.0), settings);
 }
 
-// One prepared packing for the tests that start from equilibrium.
-const Packing& preparedPacking() {
-  static const Packing packing = [] {
+// One preparation, shared by the tests: its outcome and the packing it left.
+struct Prepared {
+  PhaseOutcome outcome;
+  StressTensor stress;
+  Packing packing;
+};
+
+const Prepared& prepared() {
+  static const Prepared result = [] {
     const EngineConfig config = smallConfig(150);
     Simulation sim = gasSimulation(config);
     configurePreparation(sim, config);
     EXPECT_TRUE(sim.initialize().ok());
     NullObserver observer;
     StepBudget budget{3000000};
-    EXPECT_TRUE(runPreparation(sim, config, phaseReferenceNow(sim, "prepare"), budget, observer).status.ok());
-    return packingFromSimulation(sim);
+    PhaseOutcome outcome = runPreparation(sim, config, phaseReferenceNow(sim, "prepare"), budget, observer);
+    return Prepared{outcome, sim.internalStress(), packingFromSimulation(sim)};
   }();
-  return packing;
+  return result;
 }
 
 // A frictional system from the prepared packing, its cell as left by the preparation.
 Simulation preparedSimulation(const EngineConfig& config) {
-  const Packing& p = preparedPacking();
+  const Packing& p = prepared().packing;
   Simulation sim(p.grains, p.cell, contactLaw(config, 1.0), simulationSettings(config, p.grains));
   EXPECT_TRUE(sim.initialize(p.history).ok());
   return sim;
@@ -61,17 +67,11 @@ Simulation preparedSimulation(const EngineConfig& config) {
 }  // namespace
 
 TEST(CellControl, PreparationConvergesToImposedStressOnEachAxis) {
-  const EngineConfig config = smallConfig(150);
-  Simulation sim = gasSimulation(config);
-  configurePreparation(sim, config);
-  ASSERT_TRUE(sim.initialize().ok());
-  NullObserver observer;
-  StepBudget budget{3000000};
-  const PhaseOutcome out = runPreparation(sim, config, phaseReferenceNow(sim, "prepare"), budget, observer);
+  const PhaseOutcome& out = prepared().outcome;
   ASSERT_TRUE(out.status.ok()) << out.status.message;
   EXPECT_EQ(out.stop_reason, "equilibrium");
-  EXPECT_NEAR(sim.internalStress().xx, kSigma3, 1e-4);
-  EXPECT_NEAR(sim.internalStress().yy, kSigma3, 1e-4);
+  EXPECT_NEAR(prepared().stress.xx, kSigma3, 1e-4);
+  EXPECT_NEAR(prepared().stress.yy, kSigma3, 1e-4);
   EXPECT_GT(out.last.phi, 0.80);
   EXPECT_LT(out.last.phi, 0.88);
 }

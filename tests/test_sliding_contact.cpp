@@ -8,17 +8,33 @@
 
 using namespace grainlog;
 
+namespace {
+
+// Two disks of radius 0.5 touching along x at the given distance, listed.
+struct TouchingPair {
+  explicit TouchingPair(double distance)
+      : cell(scene::strainControlledCell(10.0, 10.0)),
+        grains(scene::grainsAt({0.5, 0.5}, {{{5.0, 5.0}}, {{5.0 + distance, 5.0}}}, cell)) {
+    NeighborList(0.1).build(grains, cell, contacts);
+  }
+  PairSums evaluate(const ContactLaw& law, double dt) {
+    return computePairForces(law, grains, cell.h, {0.0, 0.0}, dt, contacts, 1);
+  }
+  PeriodicCell cell;
+  Grains grains;
+  ContactStore contacts;
+};
+
+}  // namespace
+
 TEST(SlidingContact, LoadsSlidesOnceAndSticksWhenUnloaded) {
-  PeriodicCell cell = scene::strainControlledCell(10.0, 10.0);
-  Grains g = scene::grainsAt({0.5, 0.5}, {{{5.0, 5.0}}, {{5.999, 5.0}}}, cell);  // overlap 1e-3 along x
+  TouchingPair pair(0.999);  // overlap 1e-3 along x
+  Grains& g = pair.grains;
+  const ContactStore& contacts = pair.contacts;
   const double kn = 1000.0, mu = 0.505, dt = 1e-3, v = 0.01;  // cone 0.505: never hit exactly
   const ContactLaw law(kn, kn, mu, 0.0);
-  ContactStore contacts;
-  NeighborList neighbors(0.1);
-  neighbors.build(g, cell, contacts);
   ASSERT_EQ(contacts.size(), 1u);
-  const std::array<double, 2> rate{0.0, 0.0};
-  auto evaluate = [&]() { return computePairForces(law, g, cell.h, rate, dt, contacts, 1); };
+  auto evaluate = [&]() { return pair.evaluate(law, dt); };
 
   const double cone = mu * kn * 1e-3;
   const double increment = kn * v * dt;  // 0.01 per step
@@ -57,35 +73,27 @@ TEST(SlidingContact, LoadsSlidesOnceAndSticksWhenUnloaded) {
 }
 
 TEST(SlidingContact, SeparationEndsTheContactAndItsHistory) {
-  PeriodicCell cell = scene::strainControlledCell(10.0, 10.0);
-  Grains g = scene::grainsAt({0.5, 0.5}, {{{5.0, 5.0}}, {{5.999, 5.0}}}, cell);
+  TouchingPair pair(0.999);
+  Grains& g = pair.grains;
+  const ContactStore& contacts = pair.contacts;
   const ContactLaw law(1000.0, 1000.0, 0.5, 0.0);
-  ContactStore contacts;
-  NeighborList neighbors(0.1);
-  neighbors.build(g, cell, contacts);
   scene::setVelocity(g, 1, 0.0, 0.01);
-  const std::array<double, 2> rate{0.0, 0.0};
-  for (int k = 0; k < 10; ++k) computePairForces(law, g, cell.h, rate, 1e-3, contacts, 1);
+  for (int k = 0; k < 10; ++k) pair.evaluate(law, 1e-3);
   EXPECT_NE(contacts.ft[0], 0.0);
-  g.state.sx[1] = 6.01 / cell.h[0];  // now apart
-  computePairForces(law, g, cell.h, rate, 1e-3, contacts, 1);
+  g.state.sx[1] = 6.01 / pair.cell.h[0];  // now apart
+  pair.evaluate(law, 1e-3);
   EXPECT_EQ(contacts.ft[0], 0.0);
   EXPECT_EQ(contacts.flags[0], 0);
-  g.state.sx[1] = 5.999 / cell.h[0];  // touching again: a new contact, no memory
-  const PairSums sums = computePairForces(law, g, cell.h, rate, 1e-3, contacts, 1);
+  g.state.sx[1] = 5.999 / pair.cell.h[0];  // touching again: a new contact, no memory
+  const PairSums sums = pair.evaluate(law, 1e-3);
   EXPECT_NEAR(contacts.ft[0], -1000.0 * 0.01 * 1e-3, 1e-15);
   EXPECT_EQ(sums.slip_onsets, 0);
 }
 
 TEST(SlidingContact, NewContactThatSlidesAtOnceIsAnOnset) {
-  PeriodicCell cell = scene::strainControlledCell(10.0, 10.0);
-  Grains g = scene::grainsAt({0.5, 0.5}, {{{5.0, 5.0}}, {{5.9999, 5.0}}}, cell);
-  const ContactLaw law(1000.0, 1000.0, 0.5, 0.0);
-  ContactStore contacts;
-  NeighborList neighbors(0.1);
-  neighbors.build(g, cell, contacts);
-  scene::setVelocity(g, 1, 0.0, 10.0);  // huge tangential speed: trial force far outside the cone
-  const PairSums sums = computePairForces(law, g, cell.h, {0.0, 0.0}, 1e-3, contacts, 1);
+  TouchingPair pair(0.9999);
+  scene::setVelocity(pair.grains, 1, 0.0, 10.0);  // huge tangential speed: trial force far outside the cone
+  const PairSums sums = pair.evaluate(ContactLaw(1000.0, 1000.0, 0.5, 0.0), 1e-3);
   EXPECT_EQ(sums.slip_onsets, 1);
-  EXPECT_TRUE(contacts.flags[0] & contact_flag::kSlipOnset);
+  EXPECT_TRUE(pair.contacts.flags[0] & contact_flag::kSlipOnset);
 }

@@ -46,7 +46,8 @@ def critical_tau(b, limit=QUASI_STATIC_LIMIT):
 
     The last macro sample with I below `limit`; tau_c is the tau of the
     sample after it. Returns None if the run never left (or never was in)
-    the quasi-static range.
+    the quasi-static range. With limit = 1e-3 it gives where dense flow
+    (I >= 1e-3) sets in for good.
     """
     inertial = b["inertial_number"][1:]  # the first row has no interval
     tau = b["tau"][1:]
@@ -73,7 +74,9 @@ def summary(run_dir):
     inertial, tau = b["inertial_number"][1:], b["tau"][1:]
     early = tau < 0.9 * tau_c
     s["max_I_below_0.9tau_c"] = float(inertial[early].max())
+    s["frac_I_above_limit_below_0.9tau_c"] = float(np.mean(inertial[early] >= QUASI_STATIC_LIMIT))
     s["median_I_above_tau_c"] = float(np.median(inertial[tau > tau_c]))
+    s["tau_dense"] = critical_tau(b, limit=1e-3)
     s["max_I"] = float(inertial.max())
     qs = b["tau"] < 0.9 * tau_c
     s["max_dev_sigma_xx"] = float(np.abs(b["sigma_xx"][qs] - 1.0).max())
