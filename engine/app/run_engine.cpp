@@ -88,6 +88,8 @@ std::string resultIni(const std::string& stop_reason, const Simulation& sim, con
   out += "stop_reason = " + stop_reason + "\n";
   out += "final_step = " + std::to_string(sim.stepCount()) + "\n";
   out += "dt = " + formatNumber(sim.dt()) + "\n";
+  out += "grains = " + std::to_string(sim.grains().size()) + "\n";
+  out += "mean_grain_mass = " + formatNumber(sim.grains().meanMass()) + "\n";
   out += "final_phase = " + last.phase + "\n";
   out += "final_tau = " + formatNumber(last.tau) + "\n";
   out += "final_eps1 = " + formatNumber(last.eps1) + "\n";

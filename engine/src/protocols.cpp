@@ -1,6 +1,7 @@
 #include "grainlog/engine/protocols.h"
 
 #include <cmath>
+#include <cstdio>
 #include <functional>
 #include <optional>
 #include <sstream>
@@ -13,13 +14,14 @@ constexpr int64_t kProgressEvery = 1024;
 // Returns the reason to stop, if any. `sampled` tells whether `last` was
 // taken at this step.
 using StopRule = std::function<std::optional<std::string>(const Simulation&, const MacroSample& last, bool sampled)>;
-using StepsLeft = std::function<int64_t(const Simulation&)>;
+// Fills what only the phase knows: steps left (estimate) and a detail text.
+using DescribeProgress = std::function<void(const Simulation&, ProgressState&)>;
 
 // The loop both protocols share: step, sample every macro_every steps (on
 // the global step count, so a resumed run samples the same steps), report
 // progress, and stop on the phase's rule, the step budget or an error.
 PhaseOutcome runPhase(Simulation& sim, const PhaseReference& ref, int64_t macro_every, StepBudget& budget,
-                      RunObserver& observer, const StopRule& stop, const StepsLeft& steps_left) {
+                      RunObserver& observer, const StopRule& stop, const DescribeProgress& describe) {
   PhaseOutcome out;
   out.last = measureMacro(sim, ref, nullptr);
   observer.onMacroSample(out.last);
@@ -52,8 +54,8 @@ PhaseOutcome runPhase(Simulation& sim, const PhaseReference& ref, int64_t macro_
       p.tau = (cell.axis[1].targetStress() - cell.axis[0].targetStress()) / ref.sigma3;
       p.eps1 = (ref.h_y0 - cell.h[1]) / ref.h_y0;
       p.inertial_number = out.last.inertial_number;
-      const int64_t left = steps_left(sim);
-      p.steps_left = left < 0 ? budget.remaining : std::min(left, budget.remaining);
+      describe(sim, p);
+      if (p.steps_left >= 0) p.steps_left = std::min(p.steps_left, budget.remaining);
       observer.onProgress(p);
     }
   }
@@ -109,10 +111,11 @@ PhaseOutcome runPreparation(Simulation& sim, const EngineConfig& config, const P
   const PrepareConfig& pc = config.prepare;
   const int64_t start = sim.stepCount();
   bool gave_up = false;
+  EquilibriumMeasures e;
   StopRule stop = [&](const Simulation& s, const MacroSample&, bool) -> std::optional<std::string> {
     const int64_t done = s.stepCount() - start;
     if (done == 0 || done % pc.check_every != 0) return std::nullopt;
-    const EquilibriumMeasures e = measureEquilibrium(s, 3, kSigma3);
+    e = measureEquilibrium(s, 3, kSigma3);
     if (e.stress_error < pc.stress_tolerance && e.velocity_rms < pc.velocity_tolerance &&
         e.unbalanced_force < pc.force_tolerance && e.cell_rate < pc.velocity_tolerance)
       return std::string("equilibrium");
@@ -122,10 +125,16 @@ PhaseOutcome runPreparation(Simulation& sim, const EngineConfig& config, const P
     }
     return std::nullopt;
   };
-  PhaseOutcome out = runPhase(sim, ref, config.output.macro_every, budget, observer, stop,
-                              [](const Simulation&) { return int64_t{-1}; });
+  // Each measure over its tolerance: all below 1 means equilibrium.
+  DescribeProgress describe = [&](const Simulation&, ProgressState& p) {
+    char text[160];
+    std::snprintf(text, sizeof text, "/tolerance: stress %.2g vel %.2g force %.2g cell %.2g",
+                  e.stress_error / pc.stress_tolerance, e.velocity_rms / pc.velocity_tolerance,
+                  e.unbalanced_force / pc.force_tolerance, e.cell_rate / pc.velocity_tolerance);
+    p.detail = text;
+  };
+  PhaseOutcome out = runPhase(sim, ref, config.output.macro_every, budget, observer, stop, describe);
   if (gave_up) {
-    const EquilibriumMeasures e = measureEquilibrium(sim, 3, kSigma3);
     std::ostringstream msg;
     msg << "the preparation did not reach equilibrium in prepare.max_steps = " << pc.max_steps
         << " steps (stress error " << e.stress_error << ", rms velocity " << e.velocity_rms
@@ -160,12 +169,10 @@ PhaseOutcome runBiaxial(Simulation& sim, const EngineConfig& config, const Phase
       return std::string("biaxial.stop_inertial_number");
     return std::nullopt;
   };
-  StepsLeft left = [&](const Simulation& s) -> int64_t {
-    const PeriodicCell& cell = s.cell();
-    const double tau = (cell.axis[1].targetStress() - cell.axis[0].targetStress()) / kSigma3;
-    return bc.dsigma1 > 0 ? static_cast<int64_t>((bc.stop_tau - tau) / bc.dsigma1) : -1;
+  DescribeProgress describe = [&](const Simulation&, ProgressState& p) {
+    p.steps_left = bc.dsigma1 > 0 ? static_cast<int64_t>((bc.stop_tau - p.tau) / bc.dsigma1) : -1;
   };
-  return runPhase(sim, reference, config.output.macro_every, budget, observer, stop, left);
+  return runPhase(sim, reference, config.output.macro_every, budget, observer, stop, describe);
 }
 
 }  // namespace grainlog

@@ -57,6 +57,14 @@ def critical_tau(b, limit=QUASI_STATIC_LIMIT):
     return float(tau[below[-1] + 1])
 
 
+def inertial_over(b, samples, mean_mass):
+    """I from the strain change over `samples` macro intervals (a longer window
+    than the engine's column), with the tau at each window's end."""
+    e, t = b["eps1"], b["time"]
+    rate = np.abs(e[samples:] - e[:-samples]) / (t[samples:] - t[:-samples])
+    return rate * np.sqrt(mean_mass), b["tau"][samples:]
+
+
 def summary(run_dir):
     """The paper's macroscopic numbers for one run (see docs/validation.md)."""
     m = read_macro(os.path.join(run_dir, "macro.csv"))
@@ -74,6 +82,9 @@ def summary(run_dir):
     inertial, tau = b["inertial_number"][1:], b["tau"][1:]
     early = tau < 0.9 * tau_c
     s["max_I_below_0.9tau_c"] = float(inertial[early].max())
+    windowed, tau_w = inertial_over(b, 10, float(res["mean_grain_mass"]))
+    s["window_steps"] = int(10 * (b["step"][1] - b["step"][0]))
+    s["max_I_window_below_0.9tau_c"] = float(windowed[tau_w < 0.9 * tau_c].max())
     s["frac_I_above_limit_below_0.9tau_c"] = float(np.mean(inertial[early] >= QUASI_STATIC_LIMIT))
     s["median_I_above_tau_c"] = float(np.median(inertial[tau > tau_c]))
     s["tau_dense"] = critical_tau(b, limit=1e-3)

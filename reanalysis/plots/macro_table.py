@@ -17,6 +17,7 @@ ROWS = [
     ("tau_c", "tau_c / sigma3 (I leaves < 1e-4 for good)", "~2", "{:.3f}"),
     ("mu_macro", "tau_c / (tau_c + 2 sigma3)", "~0.5", "{:.3f}"),
     ("max_I_below_0.9tau_c", "max I for tau < 0.9 tau_c", "< 1e-4", "{:.2e}"),
+    ("max_I_window_below_0.9tau_c", "same, I over 10 macro intervals", "< 1e-4", "{:.2e}"),
     ("frac_I_above_limit_below_0.9tau_c", "fraction of samples with I >= 1e-4, tau < 0.9 tau_c", "0", "{:.4f}"),
     ("median_I_above_tau_c", "median I for tau > tau_c", "1e-3..1e-2", "{:.2e}"),
     ("tau_dense", "tau / sigma3 from which I >= 1e-3 for good", "-", "{:.3f}"),
@@ -24,8 +25,8 @@ ROWS = [
     ("min_dS_S0", "peak contraction dS/S0", "< 0", "{:.2e}"),
     ("dS_S0_at_tau_c", "dS/S0 at tau_c", "< 0", "{:.2e}"),
     ("contracts_then_dilates", "contraction then dilation", "yes", "{}"),
-    ("max_dev_sigma_xx", "max |sigma_xx - sigma3|, tau < 0.9 tau_c", "-", "{:.2e}"),
-    ("max_dev_sigma_yy", "max |sigma_yy - sigma1|, tau < 0.9 tau_c", "-", "{:.2e}"),
+    ("max_dev_sigma_xx", "max abs(sigma_xx - sigma3), tau < 0.9 tau_c", "-", "{:.2e}"),
+    ("max_dev_sigma_yy", "max abs(sigma_yy - sigma1), tau < 0.9 tau_c", "-", "{:.2e}"),
 ]
 
 

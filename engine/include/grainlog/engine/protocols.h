@@ -23,6 +23,7 @@ struct ProgressState {
   double eps1 = 0.0;
   double inertial_number = 0.0;  // of the last macro sample
   int64_t steps_left = -1;       // estimate; -1 when unknown
+  std::string detail;            // phase-specific, e.g. distance to equilibrium
 };
 
 class RunObserver {
