@@ -10,6 +10,7 @@ root=$(cd "$(dirname "$0")/.." && pwd)
 n=${1:-10000}; steps=${2:-20000}; threads=${3:-1}; repeats=${4:-3}
 sim="$root/build/engine/grainlog-sim"
 prepared="$root/runs/bench/prepared_$n"
+mkdir -p "$root/runs/bench"
 if [ ! -f "$prepared/prepared.h5" ]; then
   echo "preparing a packing of $n grains (once) in $prepared ..."
   "$sim" --grains.count="$n" --run.protocol=prepare --output.dir="$prepared" --overwrite > "$prepared.log"

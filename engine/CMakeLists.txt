@@ -8,6 +8,7 @@ add_library(grainlog_engine
   src/errors.cpp
   src/grains.cpp
   src/integrator.cpp
+  src/log_records.cpp
   src/lammps_data.cpp
   src/neighbor_list.cpp
   src/observables.cpp
@@ -30,6 +31,7 @@ add_executable(grainlog-sim
   app/main.cpp
   app/progress_line.cpp
   app/run_engine.cpp
+  app/run_recorder.cpp
 )
 target_compile_definitions(grainlog-sim PRIVATE GRAINLOG_VERSION="${PROJECT_VERSION}-${GRAINLOG_GIT_REVISION}")
 target_link_libraries(grainlog-sim PRIVATE grainlog_engine Boost::program_options)

@@ -1,11 +1,16 @@
 # log_format: writes and reads run logs. Depends on neither the engine nor
 # the reanalysis.
+find_package(ZLIB REQUIRED)
 add_library(grainlog_log_format
   src/atomic_file.cpp
+  src/block_stream.cpp
+  src/byte_codec.cpp
   src/hdf5_io.cpp
+  src/records.cpp
+  src/run_log.cpp
   src/state_file.cpp
 )
 target_include_directories(grainlog_log_format PUBLIC include PRIVATE src)
 target_include_directories(grainlog_log_format SYSTEM PRIVATE ${HDF5_C_INCLUDE_DIRS} ${HDF5_INCLUDE_DIRS})
-target_link_libraries(grainlog_log_format PRIVATE ${HDF5_C_LIBRARIES})
+target_link_libraries(grainlog_log_format PRIVATE ${HDF5_C_LIBRARIES} ZLIB::ZLIB)
 target_compile_definitions(grainlog_log_format PRIVATE ${HDF5_C_DEFINITIONS})

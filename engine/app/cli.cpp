@@ -5,6 +5,8 @@
 #include <sstream>
 
 #include "grainlog/engine/errors.h"
+#include "grainlog/log_format/format_error.h"
+#include "grainlog/log_format/run_log.h"
 
 namespace po = boost::program_options;
 
@@ -58,10 +60,16 @@ po::options_description configOptions(EngineConfig& c, std::string& protocol) {
       "stop when I (over one macro interval) reaches this");
   d.add_options()("run.protocol", po::value<std::string>(&protocol)->default_value(protocol),
                   "prepare, biaxial (needs grains.from_file) or prepare+biaxial");
-  key(d, "run.max_steps", c.run.max_steps, "hard cap on the steps of this invocation");
+  key(d, "run.max_steps", c.run.max_steps, "hard cap on the run's global step count");
   key(d, "run.threads", c.run.threads, "OpenMP threads (results are identical for any value)");
   key(d, "output.dir", c.output.dir, "directory for everything the run writes (created)");
-  key(d, "output.macro_every", c.output.macro_every, "steps between rows of macro.csv");
+  key(d, "output.macro_every", c.output.macro_every, "steps between rows of macro.csv and blocks of the log");
+  key(d, "output.snapshot_every_steps", c.output.snapshot_every_steps,
+      "steps between snapshots; 0: 100 sqrt(N), the paper's window T");
+  key(d, "output.snapshot_every_eps1", c.output.snapshot_every_eps1,
+      "axial strain between snapshots in the biaxial test (0: off)");
+  key(d, "output.snapshot_max_inertial_number", c.output.snapshot_max_inertial_number,
+      "the strain cadence pauses while the last sample's I is at or above this (dense flow)");
   key(d, "numerics.max_overlap", c.numerics.max_overlap,
       "stop with an error if an overlap exceeds this fraction of the smaller radius");
   return d;
@@ -73,7 +81,10 @@ po::options_description programOptions() {
       "overwrite", "replace the outputs of an earlier run in output.dir")(
       "convert", po::value<std::vector<std::string>>()->multitoken(),
       "IN OUT: convert a packing between formats (.h5, .data/.lmp, .csv) and exit")(
-      "config", po::value<std::string>(), "INI config file (also the first positional argument)");
+      "config", po::value<std::string>(), "INI config file (also the first positional argument)")(
+      "resume", po::value<std::string>(),
+      "LOG: continue the run logged in LOG from its last snapshot (config from the log; only run.max_steps "
+      "and run.threads may be given)");
   return d;
 }
 
@@ -91,6 +102,25 @@ std::string anyText(const boost::any& v) {
   if (auto* n = boost::any_cast<int>(&v)) return std::to_string(*n);
   if (auto* s = boost::any_cast<std::string>(&v)) return *s;
   return "?";
+}
+
+// A resumed run is the logged run: only its length and thread count may change.
+void requireResumableOverrides(const po::parsed_options& given, bool has_config_file) {
+  if (has_config_file) throw InputError("--resume takes the config from the log; give no config file");
+  for (const po::option& o : given.options) {
+    if (o.string_key == "resume" || o.string_key == "run.max_steps" || o.string_key == "run.threads") continue;
+    if (o.string_key.find('.') == std::string::npos) continue;  // program options
+    throw InputError(invalidValue(o.string_key, o.value.empty() ? std::string() : o.value.front(),
+                                  "cannot change when resuming; only run.max_steps and run.threads can"));
+  }
+}
+
+std::string loggedConfig(const std::string& dir) {
+  try {
+    return log::readRunHeader(dir + "/header.h5").config_ini;
+  } catch (const log::FormatError& e) {
+    throw InputError("--resume " + dir + ": not a readable run log: " + e.what());
+  }
 }
 
 // Every config key in effect, grouped by section, as an INI file.
@@ -117,9 +147,11 @@ std::string helpText() {
   std::string protocol = protocolName(defaults.run.protocol);
   std::ostringstream out;
   out << "Usage: grainlog-sim [CONFIG.ini] [--section.key=value ...] [--overwrite]\n"
+         "       grainlog-sim --resume LOG [--run.max_steps=S] [--run.threads=T]\n"
          "       grainlog-sim --convert IN OUT\n\n"
          "Runs a 2D frictional-disk DEM simulation in a stress-controlled periodic cell\n"
-         "(preparation and/or biaxial test) and writes macro.csv and packings into output.dir.\n"
+         "(preparation and/or biaxial test) and writes its run log (header.h5, stream.glog,\n"
+         "snapshots/), macro.csv and packings into output.dir.\n"
          "Units: sigma3 = 1, Dmax = 1, 2D mass density = 1. Defaults are the paper's values.\n\n"
       << programOptions() << "\n"
       << configOptions(defaults, protocol);
@@ -136,8 +168,15 @@ CommandLine parseCommandLine(int argc, const char* const* argv) {
   positional.add("config", 1);
   po::variables_map vm;
   try {
-    po::store(po::command_line_parser(argc, argv).options(all).positional(positional).run(), vm);
-    if (vm.count("config")) {
+    const po::parsed_options given = po::command_line_parser(argc, argv).options(all).positional(positional).run();
+    po::store(given, vm);
+    if (vm.count("resume")) {
+      cl.resume_dir = vm["resume"].as<std::string>();
+      requireResumableOverrides(given, vm.count("config") > 0);
+      // Values given on the command line were stored first and win.
+      std::istringstream logged(loggedConfig(cl.resume_dir));
+      po::store(po::parse_config_file(logged, keys, false), vm);
+    } else if (vm.count("config")) {
       cl.config_file = vm["config"].as<std::string>();
       std::ifstream in(cl.config_file);
       if (!in) throw InputError("config file " + cl.config_file + ": cannot open it");
@@ -157,6 +196,7 @@ CommandLine parseCommandLine(int argc, const char* const* argv) {
     cl.convert_to = files[1];
   }
   cl.config.run.protocol = parseProtocol(protocol);
+  if (!cl.resume_dir.empty()) cl.config.output.dir = cl.resume_dir;  // the log may have moved
   cl.resolved_ini = resolvedIni(vm, keys);
   return cl;
 }

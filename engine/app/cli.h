@@ -14,6 +14,7 @@ struct CommandLine {
   bool overwrite = false;
   std::string config_file;
   std::string convert_from, convert_to;  // --convert IN OUT
+  std::string resume_dir;                // --resume LOG
   std::string resolved_ini;              // every key = value in effect, INI syntax
 };
 

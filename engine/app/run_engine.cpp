@@ -7,39 +7,23 @@
 #include <memory>
 
 #include "grainlog/engine/errors.h"
+#include "grainlog/engine/log_records.h"
 #include "grainlog/engine/packing.h"
 #include "grainlog/engine/packing_generation.h"
 #include "grainlog/engine/protocols.h"
 #include "grainlog/engine/state_capture.h"
 #include "grainlog/log_format/state_file.h"
-#include "macro_csv.h"
-#include "progress_line.h"
-
-#ifndef GRAINLOG_VERSION
-#define GRAINLOG_VERSION "unknown"
-#endif
+#include "program_version.h"
+#include "run_recorder.h"
 
 namespace fs = std::filesystem;
 
 namespace grainlog::app {
 namespace {
 
-const std::string kProgramVersion = std::string("grainlog ") + GRAINLOG_VERSION;
-
 // Files a run writes; an output.dir holding any of them is an earlier run.
-const char* const kRunFiles[] = {"macro.csv", "run.ini", "result.ini", "prepared.h5", "final.h5"};
-
-class FileObserver : public RunObserver {
- public:
-  FileObserver(const std::string& macro_path, bool progress) : macro_(macro_path), progress_(progress) {}
-  void onMacroSample(const MacroSample& sample) override { macro_.write(sample); }
-  void onProgress(const ProgressState& state) override { progress_.update(state); }
-  void endPhase() { progress_.finish(); }
-
- private:
-  MacroCsvWriter macro_;
-  ProgressLine progress_;
-};
+const char* const kRunFiles[] = {"macro.csv", "run.ini",     "result.ini", "prepared.h5",
+                                 "final.h5",  "header.h5",   "stream.glog", "snapshots"};
 
 Packing initialPacking(const EngineConfig& config) {
   if (!config.grains.from_file.empty()) return loadPacking(config.grains.from_file);
@@ -64,7 +48,7 @@ void prepareOutputDirectory(const std::string& dir, bool overwrite) {
   }
   fs::create_directories(dir);
   if (overwrite)
-    for (const char* name : kRunFiles) fs::remove(fs::path(dir) / name);
+    for (const char* name : kRunFiles) fs::remove_all(fs::path(dir) / name);
 }
 
 void writeText(const fs::path& path, const std::string& text) {
@@ -122,7 +106,110 @@ int failRun(const StepStatus& status, const std::string& dir) {
 
 }  // namespace
 
+namespace {
+
+// Where the phases pick up: at the start of the run, or inside a phase from
+// a snapshot.
+struct PhaseEntry {
+  bool resumed = false;        // the simulation is restored; no initialize()
+  bool in_biaxial = false;     // resumed inside the biaxial test
+  PhaseReference reference;    // of the resumed phase
+  MacroSample last_sample;     // the resumed phase's last logged sample
+  ContactHistory history;      // for initialize() of a new run
+  PeriodicCell restored_cell;  // loading state of the resumed phase
+  PreparedStats prepared;
+};
+
+void continueLoading(Simulation& sim, const PhaseEntry& entry) {
+  if (!entry.resumed) return;
+  sim.cell().axis = entry.restored_cell.axis;
+  sim.cell().max_strain_rate = entry.restored_cell.max_strain_rate;
+}
+
+// Runs what is left of the protocol, then writes final.h5 and result.ini.
+int runPhases(const EngineConfig& config, Simulation& sim, RunRecorder& recorder, const PhaseEntry& entry) {
+  const fs::path dir(config.output.dir);
+  StepBudget budget{config.run.max_steps - sim.stepCount()};
+  const auto start = std::chrono::steady_clock::now();
+  const int64_t start_step = sim.stepCount();
+  const bool prepare = config.run.protocol != Protocol::kBiaxial && !entry.in_biaxial;
+  const bool biaxial = config.run.protocol != Protocol::kPrepare;
+
+  PreparedStats prepared = entry.prepared;
+  PhaseOutcome outcome;
+  PhaseReference ref = entry.resumed ? entry.reference : phaseReferenceNow(sim, "prepare");
+  bool resuming = entry.resumed;
+  if (prepare) {
+    configurePreparation(sim, config);
+    continueLoading(sim, entry);
+    if (!resuming)
+      if (StepStatus s = sim.initialize(entry.history); !s.ok()) return failRun(s, config.output.dir);
+    outcome = runPreparation(sim, config, ref, budget, recorder, resuming ? &entry.last_sample : nullptr);
+    resuming = false;
+    recorder.endPhase();
+    if (!outcome.status.ok()) return failRun(outcome.status, config.output.dir);
+    if (outcome.stop_reason == "equilibrium") {
+      saveState(dir / "prepared.h5", sim, ref);
+      prepared = {true, outcome.last.phi, outcome.last.z_star, outcome.last.rattler_fraction};
+    }
+  }
+  if (biaxial && (!prepare || prepared.present)) {
+    configureBiaxial(sim, config);
+    if (resuming) {
+      continueLoading(sim, entry);
+    } else {
+      if (!prepare)
+        if (StepStatus s = sim.initialize(entry.history); !s.ok()) return failRun(s, config.output.dir);
+      ref = phaseReferenceNow(sim, "biaxial");
+    }
+    outcome = runBiaxial(sim, config, ref, budget, recorder, resuming ? &entry.last_sample : nullptr);
+    recorder.endPhase();
+    if (!outcome.status.ok()) return failRun(outcome.status, config.output.dir);
+  }
+  recorder.finish(sim.stepCount());
+  saveState(dir / "final.h5", sim, ref);
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  writeText(dir / "result.ini", resultIni(outcome.stop_reason, sim, prepared, outcome.last));
+  printSummary(sim, sim.stepCount() - start_step, seconds, outcome.stop_reason);
+  return kExitOk;
+}
+
+log::RunHeader runHeader(const EngineConfig& config, const std::string& resolved_ini, const Simulation& sim) {
+  log::RunHeader h;
+  h.config_ini = resolved_ini;
+  h.program_version = kProgramVersion;
+  h.seed = config.grains.seed;
+  h.dt = sim.dt();
+  h.mu = config.contact.mu;
+  const GrainProperties& g = sim.grains().props;
+  h.radius.resize(g.id.size());
+  h.mass.resize(g.id.size());
+  for (size_t k = 0; k < g.id.size(); ++k) {
+    h.radius[g.id[k]] = g.radius[k];
+    h.mass[g.id[k]] = g.mass[k];
+  }
+  return h;
+}
+
+SnapshotCadence snapshotCadence(const EngineConfig& config, size_t grain_count) {
+  return {snapshotEverySteps(config, grain_count), config.output.snapshot_every_eps1,
+          config.output.snapshot_max_inertial_number};
+}
+
+// Rows an uninterrupted run would not have: the closing sample that a run
+// stopped by run.max_steps adds off the macro cadence, at the step of the
+// snapshot it is resumed from.
+std::function<bool(const log::MacroRecord&)> closingRowAt(const log::StateRecord& snapshot, int64_t macro_every) {
+  return [=](const log::MacroRecord& row) {
+    return row.step == snapshot.step && row.phase == snapshot.phase && row.step % macro_every != 0 &&
+           row.step != snapshot.phase_start_step;
+  };
+}
+
+}  // namespace
+
 int runEngine(const CommandLine& cl) {
+  if (!cl.resume_dir.empty()) return resumeEngine(cl);
   const EngineConfig& config = cl.config;
   validate(config);
   Packing packing = initialPacking(config);  // may throw InputError: nothing is written yet
@@ -133,40 +220,58 @@ int runEngine(const CommandLine& cl) {
   applyCellInertia(config, packing.grains, packing.cell);
   const SimulationSettings settings = simulationSettings(config, packing.grains);
   Simulation sim(std::move(packing.grains), packing.cell, contactLaw(config, 0.0), settings);
-  FileObserver observer((dir / "macro.csv").string(), stderrIsTerminal());
-  StepBudget budget{config.run.max_steps};
-  const auto start = std::chrono::steady_clock::now();
-  const bool prepare = config.run.protocol != Protocol::kBiaxial;
-  const bool biaxial = config.run.protocol != Protocol::kPrepare;
+  RunRecorder recorder(std::make_unique<log::RunLogWriter>(dir.string(), runHeader(config, cl.resolved_ini, sim)),
+                       (dir / "macro.csv").string(), stderrIsTerminal(), snapshotCadence(config, sim.grains().size()),
+                       0.0);
+  PhaseEntry entry;
+  entry.history = std::move(packing.history);
+  return runPhases(config, sim, recorder, entry);
+}
 
-  PreparedStats prepared;
-  PhaseOutcome outcome;
-  PhaseReference ref = phaseReferenceNow(sim, "prepare");
-  if (prepare) {
-    configurePreparation(sim, config);
-    if (StepStatus s = sim.initialize(packing.history); !s.ok()) return failRun(s, config.output.dir);
-    outcome = runPreparation(sim, config, ref, budget, observer);
-    observer.endPhase();
-    if (!outcome.status.ok()) return failRun(outcome.status, config.output.dir);
-    if (outcome.stop_reason == "equilibrium") {
-      saveState(dir / "prepared.h5", sim, ref);
-      prepared = {true, outcome.last.phi, outcome.last.z_star, outcome.last.rattler_fraction};
-    }
+int resumeEngine(const CommandLine& cl) {
+  const EngineConfig& config = cl.config;
+  validate(config);
+  const std::string& dir = config.output.dir;
+  const log::RunLogReader reader(dir);
+  if (reader.snapshots().empty())
+    throw InputError("--resume " + dir + ": the log has no snapshot yet; start the run again with --overwrite");
+  const log::StateRecord snapshot = reader.readSnapshot(reader.snapshots().back());
+  if (snapshot.phase != "prepare" && snapshot.phase != "biaxial")
+    throw log::FormatError(reader.snapshots().back().path + ": phase '" + snapshot.phase + "' cannot be resumed");
+  if (snapshot.step >= config.run.max_steps)
+    throw InputError(invalidValue("run.max_steps", std::to_string(config.run.max_steps),
+                                  "the log's last snapshot is at step " + std::to_string(snapshot.step) +
+                                      "; give a larger run.max_steps to continue"));
+
+  PhaseEntry entry;
+  entry.resumed = true;
+  entry.in_biaxial = snapshot.phase == "biaxial";
+  entry.reference = {snapshot.phase, snapshot.reference_h_y0, snapshot.reference_area0, kSigma3,
+                     snapshot.phase_start_step};
+  const auto drop = closingRowAt(snapshot, config.output.macro_every);
+  std::vector<log::MacroRecord> kept;
+  for (const log::MacroRecord& row : reader.macroSeries())
+    if (row.step <= snapshot.step && !drop(row)) kept.push_back(row);
+  for (const log::MacroRecord& row : kept) {
+    if (row.phase == snapshot.phase) entry.last_sample = macroSample(row);
+    if (row.phase == "prepare" && entry.in_biaxial)
+      entry.prepared = {true, row.phi, row.z_star, row.rattler_fraction};
   }
-  if (biaxial && (!prepare || prepared.present)) {
-    configureBiaxial(sim, config);
-    if (!prepare)
-      if (StepStatus s = sim.initialize(packing.history); !s.ok()) return failRun(s, config.output.dir);
-    ref = phaseReferenceNow(sim, "biaxial");
-    outcome = runBiaxial(sim, config, ref, budget, observer);
-    observer.endPhase();
-    if (!outcome.status.ok()) return failRun(outcome.status, config.output.dir);
-  }
-  saveState(dir / "final.h5", sim, ref);
-  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  writeText(dir / "result.ini", resultIni(outcome.stop_reason, sim, prepared, outcome.last));
-  printSummary(sim, sim.stepCount(), seconds, outcome.stop_reason);
-  return kExitOk;
+  if (kept.empty() || entry.last_sample.phase != snapshot.phase)
+    throw log::FormatError(dir + ": the log holds no macro sample of the snapshot's phase before step " +
+                           std::to_string(snapshot.step));
+
+  StepStatus status;
+  const SimulationSettings settings = simulationSettings(config, packingFromState(snapshot).grains);
+  Simulation sim = restoreSimulation(snapshot, contactLaw(config, entry.in_biaxial ? config.contact.mu : 0.0),
+                                     settings, status);
+  if (!status.ok()) return failRun(status, dir);
+  entry.restored_cell = sim.cell();
+
+  RunRecorder recorder(std::make_unique<log::RunLogWriter>(dir, snapshot.step, drop), (fs::path(dir) / "macro.csv").string(),
+                       stderrIsTerminal(), snapshotCadence(config, sim.grains().size()), snapshot.next_snapshot_eps1);
+  for (const log::MacroRecord& row : kept) recorder.replayMacroRow(macroSample(row));
+  return runPhases(config, sim, recorder, entry);
 }
 
 int convertPacking(const CommandLine& cl) {

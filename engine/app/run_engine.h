@@ -11,7 +11,9 @@ inline constexpr int kExitFailure = 1;     // I/O failure
 inline constexpr int kExitBadInput = 2;    // invalid config or input file; nothing written
 inline constexpr int kExitRunError = 3;    // the numerics failed; what was written is kept
 
+// A new run, or (--resume) the continuation of a logged one.
 int runEngine(const CommandLine& command_line);
+int resumeEngine(const CommandLine& command_line);
 int convertPacking(const CommandLine& command_line);
 
 }  // namespace grainlog::app

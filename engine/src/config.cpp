@@ -1,5 +1,6 @@
 #include "grainlog/engine/config.h"
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 #include <type_traits>
@@ -38,6 +39,11 @@ void requireNonNegative(const char* key, double value) {
 }
 
 }  // namespace
+
+int64_t snapshotEverySteps(const EngineConfig& config, size_t grain_count) {
+  if (config.output.snapshot_every_steps > 0) return config.output.snapshot_every_steps;
+  return std::max<int64_t>(1, std::llround(100.0 * std::sqrt(static_cast<double>(grain_count))));
+}
 
 const char* protocolName(Protocol protocol) {
   switch (protocol) {
@@ -95,6 +101,10 @@ void validate(const EngineConfig& c) {
           std::string("biaxial"), "a biaxial test alone needs a prepared packing: set grains.from_file");
   require(!c.output.dir.empty(), "output.dir", std::string("\"\""), "must name a directory");
   require(c.output.macro_every >= 1, "output.macro_every", c.output.macro_every, "must be >= 1");
+  require(c.output.snapshot_every_steps >= 0, "output.snapshot_every_steps", c.output.snapshot_every_steps,
+          "must be >= 0 (0: 100 sqrt(N))");
+  requireNonNegative("output.snapshot_every_eps1", c.output.snapshot_every_eps1);
+  requirePositive("output.snapshot_max_inertial_number", c.output.snapshot_max_inertial_number);
   require(std::isfinite(c.numerics.max_overlap) && c.numerics.max_overlap > 0.0 && c.numerics.max_overlap <= 1.0,
           "numerics.max_overlap", c.numerics.max_overlap, "must be in (0, 1]");
 }

@@ -21,13 +21,19 @@ using DescribeProgress = std::function<void(const Simulation&, ProgressState&)>;
 // the global step count, so a resumed run samples the same steps), report
 // progress, and stop on the phase's rule, the step budget or an error.
 PhaseOutcome runPhase(Simulation& sim, const PhaseReference& ref, int64_t macro_every, StepBudget& budget,
-                      RunObserver& observer, const StopRule& stop, const DescribeProgress& describe) {
+                      RunObserver& observer, const StopRule& stop, const DescribeProgress& describe,
+                      const MacroSample* resumed_last) {
   PhaseOutcome out;
-  out.last = measureMacro(sim, ref, nullptr);
-  observer.onMacroSample(out.last);
-  if (auto reason = stop(sim, out.last, true)) {
-    out.stop_reason = *reason;
-    return out;
+  if (resumed_last) {
+    out.last = *resumed_last;  // the phase's start was sampled before the snapshot
+  } else {
+    out.last = measureMacro(sim, ref, nullptr);
+    observer.onMacroSample(out.last);
+    observer.onState(sim, ref, true);
+    if (auto reason = stop(sim, out.last, true)) {
+      out.stop_reason = *reason;
+      return out;
+    }
   }
   while (true) {
     if (budget.remaining <= 0) {
@@ -42,6 +48,7 @@ PhaseOutcome runPhase(Simulation& sim, const PhaseReference& ref, int64_t macro_
       out.last = measureMacro(sim, ref, &out.last);
       observer.onMacroSample(out.last);
     }
+    observer.onState(sim, ref, false);
     if (auto reason = stop(sim, out.last, sampled)) {
       out.stop_reason = *reason;
       break;
@@ -107,9 +114,9 @@ void configurePreparation(Simulation& sim, const EngineConfig& config) {
 }
 
 PhaseOutcome runPreparation(Simulation& sim, const EngineConfig& config, const PhaseReference& ref,
-                            StepBudget& budget, RunObserver& observer) {
+                            StepBudget& budget, RunObserver& observer, const MacroSample* resumed_last) {
   const PrepareConfig& pc = config.prepare;
-  const int64_t start = sim.stepCount();
+  const int64_t start = ref.start_step;
   bool gave_up = false;
   EquilibriumMeasures e;
   StopRule stop = [&](const Simulation& s, const MacroSample&, bool) -> std::optional<std::string> {
@@ -133,7 +140,7 @@ PhaseOutcome runPreparation(Simulation& sim, const EngineConfig& config, const P
                   e.unbalanced_force / pc.force_tolerance, e.cell_rate / pc.velocity_tolerance);
     p.detail = text;
   };
-  PhaseOutcome out = runPhase(sim, ref, config.output.macro_every, budget, observer, stop, describe);
+  PhaseOutcome out = runPhase(sim, ref, config.output.macro_every, budget, observer, stop, describe, resumed_last);
   if (gave_up) {
     std::ostringstream msg;
     msg << "the preparation did not reach equilibrium in prepare.max_steps = " << pc.max_steps
@@ -146,7 +153,7 @@ PhaseOutcome runPreparation(Simulation& sim, const EngineConfig& config, const P
 }
 
 PhaseReference phaseReferenceNow(const Simulation& sim, const std::string& phase) {
-  return PhaseReference{phase, sim.cell().h[1], sim.cell().area(), kSigma3};
+  return PhaseReference{phase, sim.cell().h[1], sim.cell().area(), kSigma3, sim.stepCount()};
 }
 
 void configureBiaxial(Simulation& sim, const EngineConfig& config) {
@@ -158,7 +165,7 @@ void configureBiaxial(Simulation& sim, const EngineConfig& config) {
 }
 
 PhaseOutcome runBiaxial(Simulation& sim, const EngineConfig& config, const PhaseReference& reference,
-                        StepBudget& budget, RunObserver& observer) {
+                        StepBudget& budget, RunObserver& observer, const MacroSample* resumed_last) {
   const BiaxialConfig& bc = config.biaxial;
   StopRule stop = [&](const Simulation& s, const MacroSample& last, bool sampled) -> std::optional<std::string> {
     const PeriodicCell& cell = s.cell();
@@ -172,7 +179,7 @@ PhaseOutcome runBiaxial(Simulation& sim, const EngineConfig& config, const Phase
   DescribeProgress describe = [&](const Simulation&, ProgressState& p) {
     p.steps_left = bc.dsigma1 > 0 ? static_cast<int64_t>((bc.stop_tau - p.tau) / bc.dsigma1) : -1;
   };
-  return runPhase(sim, reference, config.output.macro_every, budget, observer, stop, describe);
+  return runPhase(sim, reference, config.output.macro_every, budget, observer, stop, describe, resumed_last);
 }
 
 }  // namespace grainlog

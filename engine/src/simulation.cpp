@@ -31,6 +31,23 @@ StepStatus Simulation::initialize(const ContactHistory& history) {
   return checkHealth();
 }
 
+StepStatus Simulation::restore(const std::vector<double>& reference_x, const std::vector<double>& reference_y,
+                               const std::array<double, 2>& reference_h, const ContactHistory& history) {
+  if (reference_x.size() != grains_.size() || reference_y.size() != grains_.size())
+    return {StepError::kNotFinite, "the saved state has no neighbour-list reference for every grain"};
+  Grains at_build = grains_;
+  at_build.state.sx = reference_x;
+  at_build.state.sy = reference_y;
+  PeriodicCell cell_at_build = cell_;
+  cell_at_build.h = reference_h;
+  if (std::string problem = neighbors_.checkCellSize(at_build, cell_at_build); !problem.empty())
+    return {StepError::kCellTooSmall, problem};
+  neighbors_.build(at_build, cell_at_build, contacts_);
+  assignPairDamping();
+  contacts_.carryHistory(history.key, history.ft, history.flags);
+  return StepStatus::success();
+}
+
 StepStatus Simulation::step() {
   kickFirstHalf();
   const CellStepKinematics kinematics = drift();

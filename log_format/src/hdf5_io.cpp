@@ -65,7 +65,12 @@ void silenceLibraryErrors() { H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr); }
 
 Handle createFile(const std::string& path) {
   Handle fcpl = untimedCreationList(H5P_FILE_CREATE);
-  Handle file(H5Fcreate(path.c_str(), H5F_ACC_TRUNC, fcpl.id(), H5P_DEFAULT), H5Fclose);
+  // The 1.10 file format indexes a single-chunk dataset without a B-tree:
+  // small compressed snapshots stay small (readable by HDF5 >= 1.10).
+  Handle fapl(H5Pcreate(H5P_FILE_ACCESS), H5Pclose);
+  if (!fapl.valid() || H5Pset_libver_bounds(fapl.id(), H5F_LIBVER_V110, H5F_LIBVER_LATEST) < 0)
+    throw FormatError(path + ": cannot set the HDF5 format version");
+  Handle file(H5Fcreate(path.c_str(), H5F_ACC_TRUNC, fcpl.id(), fapl.id()), H5Fclose);
   if (!file.valid()) throw FormatError(path + ": cannot create the file");
   return file;
 }
@@ -77,10 +82,22 @@ Handle createGroup(hid_t parent, const std::string& name) {
   return group;
 }
 
+// Arrays of a grain or contact per row are stored as one chunk, byte-shuffled
+// and deflated (h5py and h5dump read them transparently): snapshots are
+// written thousands of times per run.
+void compressLargeDatasets(hid_t dcpl, size_t rows, size_t cols) {
+  constexpr size_t kCompressFrom = 64;
+  if (rows * cols < kCompressFrom) return;
+  const hsize_t chunk[2] = {static_cast<hsize_t>(rows), static_cast<hsize_t>(cols)};
+  if (H5Pset_chunk(dcpl, cols > 1 ? 2 : 1, chunk) < 0 || H5Pset_shuffle(dcpl) < 0 || H5Pset_deflate(dcpl, 1) < 0)
+    throw FormatError("HDF5: cannot set up compression");
+}
+
 template <typename T>
 void writeArray(hid_t parent, const std::string& name, const T* data, size_t rows, size_t cols) {
   Handle space = simpleSpace(rows, cols);
   Handle dcpl = untimedCreationList(H5P_DATASET_CREATE);
+  compressLargeDatasets(dcpl.id(), rows, cols);
   Handle set(H5Dcreate2(parent, name.c_str(), Types<T>::file(), space.id(), H5P_DEFAULT, dcpl.id(), H5P_DEFAULT),
              H5Dclose);
   if (!set.valid()) throw FormatError("HDF5 write failed: dataset " + name);

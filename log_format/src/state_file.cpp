@@ -167,6 +167,8 @@ void writeStateFile(const std::string& path, const StateRecord& s, const std::st
     h5::writeStringAttribute(root, "phase", s.phase);
     h5::writeStringAttribute(root, "units", "sigma3 = 1, Dmax = 1, 2D mass density = 1");
     h5::writeAttribute(root, "step", s.step);
+    h5::writeAttribute(root, "phase_start_step", s.phase_start_step);
+    h5::writeAttribute(root, "next_snapshot_eps1", s.next_snapshot_eps1);
     h5::writeAttribute(root, "dt", s.dt);
     writeCell(root, s);
     writeGrains(root, s);
@@ -196,6 +198,8 @@ StateRecord readStateFile(const std::string& path) {
   StateRecord s;
   s.phase = h5::readStringAttribute(root, "phase", path);
   s.step = h5::readAttribute<int64_t>(root, "step", path);
+  s.phase_start_step = h5::readAttribute<int64_t>(root, "phase_start_step", path);
+  s.next_snapshot_eps1 = h5::readAttribute<double>(root, "next_snapshot_eps1", path);
   s.dt = h5::readAttribute<double>(root, "dt", path);
   readCell(root, path, s);
   readGrains(root, path, s);

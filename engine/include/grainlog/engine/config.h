@@ -65,13 +65,22 @@ enum class Protocol { kPrepare, kBiaxial, kPrepareThenBiaxial };
 
 struct RunConfig {
   Protocol protocol = Protocol::kPrepareThenBiaxial;
-  int64_t max_steps = 100000000;  // hard cap on the steps of one invocation
+  int64_t max_steps = 100000000;  // hard cap on the run's global step count (resuming counts from the start)
   int threads = 1;                // OpenMP threads; results do not depend on it
 };
 
 struct OutputConfig {
   std::string dir = "out";     // everything a run writes goes there
-  int64_t macro_every = 200;   // steps between rows of macro.csv
+  int64_t macro_every = 200;   // steps between rows of macro.csv (and blocks of the log's stream)
+  // Snapshot cadences of the run log. Steps: 0 means 100 sqrt(N), the
+  // paper's stress-rate window T in steps, so that every window T..16T has
+  // snapshots at both ends. Strain: every this much axial strain in the
+  // biaxial test (the paper's d eps_p = 1e-5); 0 turns it off.
+  int64_t snapshot_every_steps = 0;
+  double snapshot_every_eps1 = 1e-5;
+  // The strain cadence pauses in dense flow: while the last macro sample's
+  // I is at or above this.
+  double snapshot_max_inertial_number = 1e-2;
 };
 
 struct NumericsConfig {
@@ -95,5 +104,8 @@ struct EngineConfig {
 void validate(const EngineConfig& config);
 
 const char* protocolName(Protocol protocol);
+
+// output.snapshot_every_steps with 0 resolved to 100 sqrt(N).
+int64_t snapshotEverySteps(const EngineConfig& config, size_t grain_count);
 
 }  // namespace grainlog

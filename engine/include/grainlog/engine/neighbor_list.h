@@ -36,6 +36,12 @@ class NeighborList {
   // carries their history.
   void build(const Grains& grains, const PeriodicCell& cell, ContactStore& contacts);
 
+  // The positions and cell of the last build: a restart rebuilds from them
+  // and gets the very same list.
+  const std::vector<double>& referenceX() const { return sx_build_; }
+  const std::vector<double>& referenceY() const { return sy_build_; }
+  const std::array<double, 2>& referenceH() const { return h_build_; }
+
  private:
   void recordReference(const Grains& grains, const PeriodicCell& cell);
 

@@ -12,10 +12,11 @@ namespace grainlog {
 
 // Where strains count from: the start of the current phase.
 struct PhaseReference {
-  std::string phase;   // "prepare" or "biaxial"
-  double h_y0 = 1.0;   // axial period at the start
-  double area0 = 1.0;  // cell area at the start
-  double sigma3 = 1.0; // the confining stress
+  std::string phase;       // "prepare" or "biaxial"
+  double h_y0 = 1.0;       // axial period at the start
+  double area0 = 1.0;      // cell area at the start
+  double sigma3 = 1.0;     // the confining stress
+  int64_t start_step = 0;  // the step the phase began at
 };
 
 struct MacroSample {

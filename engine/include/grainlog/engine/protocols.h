@@ -31,9 +31,17 @@ class RunObserver {
   virtual ~RunObserver() = default;
   virtual void onMacroSample(const MacroSample& sample) = 0;
   virtual void onProgress(const ProgressState& state) { (void)state; }
+  // After every step (after its macro sample, if any), and once when a
+  // phase starts (phase_start, after the phase's first sample): where slip
+  // onsets are read and snapshots taken.
+  virtual void onState(const Simulation& sim, const PhaseReference& ref, bool phase_start) {
+    (void)sim;
+    (void)ref;
+    (void)phase_start;
+  }
 };
 
-// Steps this invocation may still take (run.max_steps).
+// Steps the run may still take (run.max_steps caps the global step count).
 struct StepBudget {
   int64_t remaining = 0;
 };
@@ -52,12 +60,14 @@ ContactLaw contactLaw(const EngineConfig& config, double mu);
 void applyCellInertia(const EngineConfig& config, const Grains& grains, PeriodicCell& cell);
 
 void configurePreparation(Simulation& sim, const EngineConfig& config);
+// resumed_last: when continuing a phase from a snapshot, its last macro
+// sample before the snapshot (the phase's start is then not sampled again).
 PhaseOutcome runPreparation(Simulation& sim, const EngineConfig& config, const PhaseReference& reference,
-                            StepBudget& budget, RunObserver& observer);
+                            StepBudget& budget, RunObserver& observer, const MacroSample* resumed_last = nullptr);
 
 void configureBiaxial(Simulation& sim, const EngineConfig& config);
 PhaseOutcome runBiaxial(Simulation& sim, const EngineConfig& config, const PhaseReference& reference,
-                        StepBudget& budget, RunObserver& observer);
+                        StepBudget& budget, RunObserver& observer, const MacroSample* resumed_last = nullptr);
 
 // Strains of a phase that starts now count from the current cell.
 PhaseReference phaseReferenceNow(const Simulation& sim, const std::string& phase);

@@ -43,6 +43,14 @@ class Simulation {
   StepStatus initialize(const ContactHistory& history = {});
   StepStatus step();
 
+  // Instead of initialize(), for a restart: the neighbour list is rebuilt
+  // from its saved reference (positions and cell of its last build), then
+  // the saved history applied; forces, torques and the cell's acceleration
+  // are those of the saved state. The next step is then the step the saved
+  // run would have taken, bit for bit.
+  StepStatus restore(const std::vector<double>& reference_x, const std::vector<double>& reference_y,
+                     const std::array<double, 2>& reference_h, const ContactHistory& history);
+
   // Switches the contact law (the preparation is frictionless, the test is
   // not); contacts keep their state.
   void setContactLaw(const ContactLaw& law);

@@ -10,7 +10,13 @@
 
 namespace grainlog {
 
-log::StateRecord captureState(const Simulation& sim, const PhaseReference& reference);
+// The full state, for a bit-identical restart. `next_snapshot_eps1` is the
+// log writer's strain-cadence trigger, kept with the state.
+log::StateRecord captureState(const Simulation& sim, const PhaseReference& reference, double next_snapshot_eps1 = 0);
+
+// A Simulation continuing exactly from a captured state.
+Simulation restoreSimulation(const log::StateRecord& state, const ContactLaw& law, const SimulationSettings& settings,
+                             StepStatus& status);
 log::StateRecord stateFromPacking(const Packing& packing);
 Packing packingFromState(const log::StateRecord& state);
 Packing packingFromSimulation(const Simulation& sim);

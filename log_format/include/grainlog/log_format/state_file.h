@@ -4,21 +4,15 @@
 // reader never sees a half-written file.
 #pragma once
 
-#include <stdexcept>
 #include <string>
 
+#include "grainlog/log_format/format_error.h"
 #include "grainlog/log_format/state_record.h"
 
 namespace grainlog::log {
 
 inline constexpr int kStateFormatMajor = 1;
 inline constexpr int kStateFormatMinor = 0;
-
-// A file that is not a state file, is damaged, or is of a newer major version.
-class FormatError : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
 
 // program_version: the writer's version, recorded in the file.
 void writeStateFile(const std::string& path, const StateRecord& state, const std::string& program_version);

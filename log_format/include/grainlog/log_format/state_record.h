@@ -28,8 +28,10 @@ struct StateRecord {
   int64_t step = 0;
   double dt = 0.0;
   std::string phase;                 // "prepare", "biaxial" or "packing"
+  int64_t phase_start_step = 0;      // the step the phase began at
   double reference_h_y0 = 0.0;       // where the phase's strains count from
   double reference_area0 = 0.0;
+  double next_snapshot_eps1 = 0.0;   // the strain-cadence snapshot trigger
   CellRecord cell;
 
   std::vector<uint32_t> id;

@@ -1,0 +1,57 @@
+// What a run records as it goes: macro.csv, the run log (slip onsets, macro
+// samples, snapshots at both cadences) and the progress line. The engine's
+// protocols call it; it decides nothing about the physics.
+#pragma once
+
+#include <memory>
+#include <string>
+
+#include "grainlog/engine/protocols.h"
+#include "grainlog/log_format/run_log.h"
+#include "macro_csv.h"
+#include "progress_line.h"
+
+namespace grainlog::app {
+
+struct SnapshotCadence {
+  int64_t every_steps = 1;   // on the global step count
+  double every_eps1 = 0.0;   // of axial strain in the biaxial test; 0: off
+  // The strain cadence pauses while the last sample's I is at or above
+  // this (dense flow: a strain window there lasts a few steps).
+  double max_inertial_number = 1e-2;
+};
+
+class RunRecorder : public RunObserver {
+ public:
+  // next_snapshot_eps1: the strain trigger, from the snapshot a resumed run
+  // continues from (0 for a new run: the biaxial start sets it).
+  RunRecorder(std::unique_ptr<log::RunLogWriter> log, const std::string& macro_csv_path, bool progress,
+              const SnapshotCadence& cadence, double next_snapshot_eps1);
+
+  // A resumed run rewrites macro.csv with the rows the log kept.
+  void replayMacroRow(const MacroSample& sample) {
+    macro_csv_.write(sample);
+    last_inertial_number_ = sample.inertial_number;
+  }
+
+  void onMacroSample(const MacroSample& sample) override;
+  void onProgress(const ProgressState& state) override { progress_.update(state); }
+  void onState(const Simulation& sim, const PhaseReference& ref, bool phase_start) override;
+
+  void endPhase() { progress_.finish(); }
+  // Everything pending goes to the log (the run's last step).
+  void finish(int64_t last_step) { log_->flush(last_step); }
+  const log::RunLogWriter& log() const { return *log_; }
+
+ private:
+  bool snapshotDue(const Simulation& sim, const PhaseReference& ref, bool phase_start);
+
+  std::unique_ptr<log::RunLogWriter> log_;
+  MacroCsvWriter macro_csv_;
+  ProgressLine progress_;
+  SnapshotCadence cadence_;
+  double next_snapshot_eps1_;
+  double last_inertial_number_ = 0.0;
+};
+
+}  // namespace grainlog::app

@@ -1,0 +1,99 @@
+// An append-only stream of framed, checksummed, compressed blocks (the run
+// log's event and macro stream). Each block is a fixed 48-byte header then
+// its payload:
+//
+//   offset size field
+//   0      4    magic "GLBK"
+//   4      2    format major, 2 minor
+//   8      2    record type, 2 encoding (0 raw, 1 zlib)
+//   12     4    stored payload bytes, 4 raw payload bytes
+//   20     4    CRC-32 of the stored payload
+//   24     8    first step, 8 last step covered by the block
+//   40     4    reserved (0)
+//   44     4    CRC-32 of header bytes 0..43
+//
+// A writer killed at any instant leaves at most one incomplete block at the
+// end; the reader stops cleanly before it. A block whose checksums fail is
+// reported with its offset and never decoded.
+#pragma once
+
+#include <cstdint>
+#include <cstdio>
+#include <string>
+#include <vector>
+
+namespace grainlog::log {
+
+inline constexpr int kStreamFormatMajor = 1;
+inline constexpr int kStreamFormatMinor = 0;
+inline constexpr size_t kBlockHeaderBytes = 48;
+
+enum class RecordType : uint16_t {
+  kSlipEvents = 1,  // slip onsets of a range of steps
+  kMacro = 2,       // macro samples
+};
+
+struct BlockInfo {
+  RecordType type = RecordType::kSlipEvents;
+  int64_t first_step = 0;
+  int64_t last_step = 0;
+  uint64_t offset = 0;        // of the block header in the file
+  uint32_t stored_bytes = 0;  // payload as stored
+  uint32_t raw_bytes = 0;     // payload decoded
+};
+
+class BlockWriter {
+ public:
+  // Opens `path` for appending; truncate_to >= 0 first cuts the file there
+  // (resuming drops what followed the last snapshot). Creates the file.
+  explicit BlockWriter(const std::string& path, int64_t truncate_to = -1);
+  ~BlockWriter();
+  BlockWriter(const BlockWriter&) = delete;
+  BlockWriter& operator=(const BlockWriter&) = delete;
+
+  // Compresses (when it pays) and appends one block; it reaches the
+  // operating system at once, so a killed process loses nothing written.
+  void append(RecordType type, int64_t first_step, int64_t last_step, const std::vector<uint8_t>& raw);
+  // Forces written blocks to the disk (survives power loss).
+  void sync();
+  uint64_t size() const { return size_; }
+  uint64_t storedPayloadBytes(RecordType type) const;
+
+ private:
+  std::FILE* file_ = nullptr;
+  std::string path_;
+  uint64_t size_ = 0;
+  uint64_t stored_[3] = {0, 0, 0};
+};
+
+// How reading a stream ended.
+struct StreamEnd {
+  enum Kind { kClean, kTruncated, kCorrupt, kNewerVersion } kind = kClean;
+  uint64_t offset = 0;  // where the first unreadable byte is
+  std::string message;
+};
+
+class BlockReader {
+ public:
+  explicit BlockReader(const std::string& path);
+  ~BlockReader();
+  BlockReader(const BlockReader&) = delete;
+  BlockReader& operator=(const BlockReader&) = delete;
+
+  // The next complete, intact block; false at the end of what is readable
+  // (see end()). `payload` receives the decoded bytes.
+  bool next(BlockInfo& info, std::vector<uint8_t>& payload);
+  const StreamEnd& end() const { return end_; }
+  uint64_t fileSize() const { return file_size_; }
+
+ private:
+  bool stop(StreamEnd::Kind kind, uint64_t offset, const std::string& why);
+  std::FILE* file_ = nullptr;
+  std::string path_;
+  uint64_t offset_ = 0;
+  uint64_t file_size_ = 0;
+  StreamEnd end_;
+  bool done_ = false;
+};
+
+}  // namespace grainlog::log

@@ -1,0 +1,40 @@
+// The records of the run log's stream, as plain data, and their encodings.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace grainlog::log {
+
+// A contact that went from stuck (or new) to sliding during `step`. At onset
+// the tangential force sits on the Coulomb cone, ft = +-mu fn.
+struct SlipEvent {
+  int64_t step = 0;
+  uint32_t i = 0, j = 0;  // grain ids, i < j
+  float fn = 0.0f;
+  float ft = 0.0f;
+};
+
+// One macro sample (a row of macro.csv).
+struct MacroRecord {
+  int64_t step = 0;
+  double time = 0, sigma_xx = 0, sigma_yy = 0, sigma_xy = 0, tau = 0, eps1 = 0, dS_S0 = 0;
+  double inertial_number = 0, phi = 0, z_star = 0, rattler_fraction = 0, sliding_fraction = 0;
+  int64_t contacts = 0;
+  double kinetic_energy = 0;
+  std::string phase;
+};
+
+// Slip events, sorted by (step, i, j), steps within [first_step, ...]:
+// column-wise (step deltas, id deltas, j - i with the sign of ft, fn as
+// byte planes) so that the block compressor finds the regularities. ft is
+// stored only when it is off the cone +-mu fn (mu is in the payload).
+std::vector<uint8_t> encodeSlipEvents(const std::vector<SlipEvent>& events, int64_t first_step, double mu);
+std::vector<SlipEvent> decodeSlipEvents(const std::vector<uint8_t>& payload, int64_t first_step,
+                                        const std::string& where);
+
+std::vector<uint8_t> encodeMacro(const std::vector<MacroRecord>& rows);
+std::vector<MacroRecord> decodeMacro(const std::vector<uint8_t>& payload, const std::string& where);
+
+}  // namespace grainlog::log

@@ -1,0 +1,129 @@
+// A run log is a directory (the run's output.dir):
+//
+//   header.h5               what the run is: config, versions, seed, grain radii and masses
+//   stream.glog             append-only blocks: slip onsets and macro samples (block_stream.h)
+//   snapshots/step_N.h5     full states (state_file.h), one file each, written atomically
+//
+// The writer flushes blocks at every macro sample and snapshot, so a killed
+// run loses at most the steps since its last sample; a snapshot also forces
+// the stream to disk. Resuming truncates the stream after the snapshot it
+// restarts from and appends the same blocks an uninterrupted run would.
+// Layout and versions: log_format/FORMAT.md.
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "grainlog/log_format/block_stream.h"
+#include "grainlog/log_format/records.h"
+#include "grainlog/log_format/state_record.h"
+
+namespace grainlog::log {
+
+inline constexpr int kLogFormatMajor = 1;
+inline constexpr int kLogFormatMinor = 0;
+
+struct RunHeader {
+  std::string config_ini;       // every config key = value
+  std::string program_version;  // writer
+  int64_t seed = 0;
+  double dt = 0.0;
+  double mu = 0.0;              // friction of the biaxial test (slip events' cone)
+  std::vector<double> radius, mass;  // by grain id
+};
+
+class RunLogWriter {
+ public:
+  // Starts a new log in `dir` (which must not hold one): writes header.h5.
+  RunLogWriter(const std::string& dir, const RunHeader& header);
+  // Continues the log in `dir` after the snapshot at `snapshot_step`:
+  // drops every block past it, and the trailing macro rows at that step
+  // that `drop_row` names (those an uninterrupted run would not have).
+  RunLogWriter(const std::string& dir, int64_t snapshot_step, const std::function<bool(const MacroRecord&)>& drop_row);
+
+  // Slip onsets of one step (sorted by i, j), kept until the next flush.
+  void addSlipEvents(const std::vector<SlipEvent>& events);
+  void addMacro(const MacroRecord& row);
+  // Writes what is pending as blocks ending at `through_step`.
+  void flush(int64_t through_step);
+  // Flushes, writes the snapshot file atomically, forces the stream to disk.
+  void writeSnapshot(const StateRecord& state, const std::string& program_version);
+
+  uint64_t eventCount() const { return events_written_; }
+  const BlockWriter& stream() const { return *stream_; }
+
+ private:
+  std::string dir_;
+  std::unique_ptr<BlockWriter> stream_;
+  std::vector<SlipEvent> pending_events_;
+  std::vector<MacroRecord> pending_macro_;
+  int64_t block_start_step_ = 0;  // first step the next block covers
+  double mu_ = 0.0;
+  uint64_t events_written_ = 0;
+};
+
+struct SnapshotEntry {
+  int64_t step = 0;
+  std::string path;
+};
+
+// Reads a log, complete or still being written: what is complete is read,
+// the rest reported (stream_end()).
+class RunLogReader {
+ public:
+  explicit RunLogReader(const std::string& dir);
+
+  const RunHeader& header() const { return header_; }
+  const std::vector<SnapshotEntry>& snapshots() const { return snapshots_; }
+  StateRecord readSnapshot(const SnapshotEntry& entry) const;
+
+  // Calls on_events / on_macro for each block in order, up to the first
+  // unreadable byte; returns how the stream ended.
+  template <typename OnEvents, typename OnMacro>
+  StreamEnd scan(OnEvents on_events, OnMacro on_macro) const;
+
+  std::vector<MacroRecord> macroSeries() const;
+  std::vector<SlipEvent> slipEvents(int64_t from_step, int64_t to_step) const;
+
+  std::string streamPath() const { return dir_ + "/stream.glog"; }
+  std::string headerPath() const { return dir_ + "/header.h5"; }
+
+ private:
+  std::string dir_;
+  RunHeader header_;
+  std::vector<SnapshotEntry> snapshots_;
+};
+
+// True when `dir` holds a run log (a header).
+bool isRunLog(const std::string& dir);
+
+// The stream offset where a resume from the snapshot at `step` cuts: past
+// the last block ending at or before `step`, but before a macro block all
+// of whose rows `drop_row` names. Stops at the first unreadable block.
+uint64_t streamOffsetThrough(const std::string& stream_path, int64_t step,
+                             const std::function<bool(const MacroRecord&)>& drop_row = {});
+
+void writeRunHeader(const std::string& path, const RunHeader& header);
+RunHeader readRunHeader(const std::string& path);
+
+std::string snapshotPath(const std::string& dir, int64_t step);
+
+template <typename OnEvents, typename OnMacro>
+StreamEnd RunLogReader::scan(OnEvents on_events, OnMacro on_macro) const {
+  BlockReader reader(streamPath());
+  BlockInfo info;
+  std::vector<uint8_t> payload;
+  while (reader.next(info, payload)) {
+    const std::string where = streamPath() + " block at byte " + std::to_string(info.offset);
+    if (info.type == RecordType::kSlipEvents)
+      on_events(info, decodeSlipEvents(payload, info.first_step, where));
+    else if (info.type == RecordType::kMacro)
+      on_macro(info, decodeMacro(payload, where));
+  }
+  return reader.end();
+}
+
+}  // namespace grainlog::log

@@ -1,0 +1,151 @@
+#include "grainlog/log_format/block_stream.h"
+
+#include <unistd.h>
+#include <zlib.h>
+
+#include <cerrno>
+#include <cstring>
+#include <filesystem>
+
+#include "grainlog/log_format/byte_codec.h"
+#include "grainlog/log_format/format_error.h"
+
+namespace grainlog::log {
+namespace {
+
+constexpr uint32_t kMagic = 0x4b424c47;  // "GLBK" little-endian
+constexpr uint16_t kEncodingRaw = 0, kEncodingZlib = 1;
+constexpr uint32_t kMaxPayload = 1u << 30;
+
+uint32_t crc(const uint8_t* data, size_t n) {
+  return static_cast<uint32_t>(crc32_z(crc32_z(0L, Z_NULL, 0), data, n));
+}
+
+std::string ioError(const std::string& path, const char* what) {
+  return path + ": " + what + ": " + std::strerror(errno);
+}
+
+}  // namespace
+
+BlockWriter::BlockWriter(const std::string& path, int64_t truncate_to) : path_(path) {
+  if (truncate_to >= 0 && std::filesystem::exists(path))
+    std::filesystem::resize_file(path, static_cast<uintmax_t>(truncate_to));
+  file_ = std::fopen(path.c_str(), "ab");
+  if (!file_) throw FormatError(ioError(path, "cannot open for appending"));
+  size_ = std::filesystem::file_size(path);
+}
+
+BlockWriter::~BlockWriter() {
+  if (file_) std::fclose(file_);
+}
+
+void BlockWriter::append(RecordType type, int64_t first_step, int64_t last_step, const std::vector<uint8_t>& raw) {
+  if (raw.size() > kMaxPayload) throw FormatError(path_ + ": block payload too large");
+  std::vector<uint8_t> packed(compressBound(raw.size()));
+  uLongf packed_size = packed.size();
+  uint16_t encoding = kEncodingRaw;
+  const std::vector<uint8_t>* stored = &raw;
+  if (!raw.empty() && compress2(packed.data(), &packed_size, raw.data(), raw.size(), 6) == Z_OK &&
+      packed_size < raw.size()) {
+    packed.resize(packed_size);
+    encoding = kEncodingZlib;
+    stored = &packed;
+  }
+  ByteWriter h;
+  h.putU32(kMagic);
+  h.putU16(kStreamFormatMajor);
+  h.putU16(kStreamFormatMinor);
+  h.putU16(static_cast<uint16_t>(type));
+  h.putU16(encoding);
+  h.putU32(static_cast<uint32_t>(stored->size()));
+  h.putU32(static_cast<uint32_t>(raw.size()));
+  h.putU32(crc(stored->data(), stored->size()));
+  h.putI64(first_step);
+  h.putI64(last_step);
+  h.putU32(0);
+  h.putU32(crc(h.bytes().data(), h.bytes().size()));
+  if (std::fwrite(h.bytes().data(), 1, kBlockHeaderBytes, file_) != kBlockHeaderBytes ||
+      (!stored->empty() && std::fwrite(stored->data(), 1, stored->size(), file_) != stored->size()) ||
+      std::fflush(file_) != 0)
+    throw FormatError(ioError(path_, "write failed"));
+  size_ += kBlockHeaderBytes + stored->size();
+  const auto t = static_cast<size_t>(type);
+  if (t < 3) stored_[t] += stored->size();
+}
+
+void BlockWriter::sync() {
+  if (std::fflush(file_) != 0 || ::fdatasync(::fileno(file_)) != 0) throw FormatError(ioError(path_, "sync failed"));
+}
+
+uint64_t BlockWriter::storedPayloadBytes(RecordType type) const {
+  const auto t = static_cast<size_t>(type);
+  return t < 3 ? stored_[t] : 0;
+}
+
+BlockReader::BlockReader(const std::string& path) : path_(path) {
+  file_ = std::fopen(path.c_str(), "rb");
+  if (!file_) throw FormatError(ioError(path, "cannot open"));
+  std::error_code ec;
+  file_size_ = std::filesystem::file_size(path, ec);
+}
+
+BlockReader::~BlockReader() {
+  if (file_) std::fclose(file_);
+}
+
+bool BlockReader::stop(StreamEnd::Kind kind, uint64_t offset, const std::string& why) {
+  end_ = {kind, offset, path_ + " at byte " + std::to_string(offset) + ": " + why};
+  done_ = true;
+  return false;
+}
+
+bool BlockReader::next(BlockInfo& info, std::vector<uint8_t>& payload) {
+  if (done_) return false;
+  uint8_t header[kBlockHeaderBytes];
+  const size_t got = std::fread(header, 1, kBlockHeaderBytes, file_);
+  if (got == 0) return stop(StreamEnd::kClean, offset_, "end of stream");
+  if (got < kBlockHeaderBytes) return stop(StreamEnd::kTruncated, offset_, "incomplete block header (interrupted write)");
+  ByteReader h(header, kBlockHeaderBytes, path_);
+  const uint32_t magic = h.getU32();
+  const uint16_t major = h.getU16();
+  h.getU16();  // minor: any minor of our major reads
+  const uint16_t type = h.getU16();
+  const uint16_t encoding = h.getU16();
+  const uint32_t stored = h.getU32();
+  const uint32_t raw = h.getU32();
+  const uint32_t payload_crc = h.getU32();
+  const int64_t first = h.getI64();
+  const int64_t last = h.getI64();
+  h.getU32();
+  const uint32_t header_crc = h.getU32();
+  if (magic != kMagic || header_crc != crc(header, kBlockHeaderBytes - 4)) {
+    // A header cut by the end of the file reads as garbage too: call it
+    // truncated only if nothing follows that could be a block.
+    return stop(StreamEnd::kCorrupt, offset_, "block header fails its checksum (damaged data)");
+  }
+  if (major > kStreamFormatMajor)
+    return stop(StreamEnd::kNewerVersion, offset_,
+                "stream format " + std::to_string(major) + ".x is newer than this build reads (" +
+                    std::to_string(kStreamFormatMajor) + ".x); use a newer grainlog");
+  if (stored > kMaxPayload || raw > kMaxPayload || (encoding != kEncodingRaw && encoding != kEncodingZlib))
+    return stop(StreamEnd::kCorrupt, offset_, "block header holds impossible sizes");
+  std::vector<uint8_t> buffer(stored);
+  if (std::fread(buffer.data(), 1, stored, file_) != stored)
+    return stop(StreamEnd::kTruncated, offset_, "incomplete block payload (interrupted write)");
+  if (crc(buffer.data(), buffer.size()) != payload_crc)
+    return stop(StreamEnd::kCorrupt, offset_, "block payload fails its checksum (damaged data)");
+  if (encoding == kEncodingZlib) {
+    payload.resize(raw);
+    uLongf out = raw;
+    if (uncompress(payload.data(), &out, buffer.data(), buffer.size()) != Z_OK || out != raw)
+      return stop(StreamEnd::kCorrupt, offset_, "block payload does not decompress");
+  } else {
+    if (stored != raw) return stop(StreamEnd::kCorrupt, offset_, "raw block with inconsistent sizes");
+    payload.swap(buffer);
+  }
+  info = {static_cast<RecordType>(type), first, last, offset_, stored, raw};
+  offset_ += kBlockHeaderBytes + stored;
+  return true;
+}
+
+}  // namespace grainlog::log

@@ -1,0 +1,185 @@
+#include "grainlog/log_format/run_log.h"
+
+#include <algorithm>
+#include <cstdio>
+#include <filesystem>
+
+#include "atomic_file.h"
+#include "grainlog/log_format/format_error.h"
+#include "grainlog/log_format/state_file.h"
+#include "hdf5_io.h"
+
+namespace fs = std::filesystem;
+
+namespace grainlog::log {
+namespace {
+
+constexpr const char* kHeaderFormat = "grainlog-run-log";
+
+std::string streamPathOf(const std::string& dir) { return dir + "/stream.glog"; }
+std::string headerPathOf(const std::string& dir) { return dir + "/header.h5"; }
+
+}  // namespace
+
+std::string snapshotPath(const std::string& dir, int64_t step) {
+  char name[64];
+  std::snprintf(name, sizeof name, "/snapshots/step_%012lld.h5", static_cast<long long>(step));
+  return dir + name;
+}
+
+bool isRunLog(const std::string& dir) { return fs::exists(headerPathOf(dir)); }
+
+void writeRunHeader(const std::string& path, const RunHeader& h) {
+  h5::silenceLibraryErrors();
+  const std::string temporary = temporaryPathFor(path);
+  try {
+    h5::Handle file = h5::createFile(temporary);
+    const hid_t root = file.id();
+    h5::writeStringAttribute(root, "format", kHeaderFormat);
+    h5::writeAttribute(root, "format_version", std::array<int32_t, 2>{kLogFormatMajor, kLogFormatMinor});
+    h5::writeAttribute(root, "stream_format_version", std::array<int32_t, 2>{kStreamFormatMajor, kStreamFormatMinor});
+    h5::writeAttribute(root, "state_format_version", std::array<int32_t, 2>{kStateFormatMajor, kStateFormatMinor});
+    h5::writeStringAttribute(root, "program_version", h.program_version);
+    h5::writeStringAttribute(root, "units", "sigma3 = 1, Dmax = 1, 2D mass density = 1");
+    h5::writeStringAttribute(root, "config", h.config_ini);
+    h5::writeAttribute(root, "seed", h.seed);
+    h5::writeAttribute(root, "dt", h.dt);
+    h5::writeAttribute(root, "mu", h.mu);
+    h5::Handle grains = h5::createGroup(root, "grains");
+    h5::writeArray(grains.id(), "radius", h.radius);
+    h5::writeArray(grains.id(), "mass", h.mass);
+    if (H5Fflush(root, H5F_SCOPE_GLOBAL) < 0) throw FormatError(temporary + ": flush failed");
+  } catch (...) {
+    std::remove(temporary.c_str());
+    throw;
+  }
+  publishFile(temporary, path);
+}
+
+RunHeader readRunHeader(const std::string& path) {
+  h5::silenceLibraryErrors();
+  if (!looksLikeHdf5(path)) throw FormatError(path + ": missing or not an HDF5 file (is this a run log?)");
+  h5::Handle file = h5::openFile(path);
+  const hid_t root = file.id();
+  if (!h5::hasAttribute(root, "format") || h5::readStringAttribute(root, "format", path) != kHeaderFormat)
+    throw FormatError(path + ": not a grainlog run-log header");
+  std::array<int32_t, 2> version{};
+  h5::readAttribute(root, "format_version", path, version);
+  if (version[0] > kLogFormatMajor)
+    throw FormatError(path + ": run-log format " + std::to_string(version[0]) + "." + std::to_string(version[1]) +
+                      " is newer than this build reads (" + std::to_string(kLogFormatMajor) + ".x); use a newer grainlog");
+  RunHeader h;
+  h.program_version = h5::readStringAttribute(root, "program_version", path);
+  h.config_ini = h5::readStringAttribute(root, "config", path);
+  h.seed = h5::readAttribute<int64_t>(root, "seed", path);
+  h.dt = h5::readAttribute<double>(root, "dt", path);
+  h.mu = h5::readAttribute<double>(root, "mu", path);
+  h5::Handle grains = h5::openGroup(root, "grains", path);
+  h.radius = h5::readArray<double>(grains.id(), "radius", path, -1);
+  h.mass = h5::readArray<double>(grains.id(), "mass", path, static_cast<long>(h.radius.size()));
+  return h;
+}
+
+uint64_t streamOffsetThrough(const std::string& stream_path, int64_t step,
+                             const std::function<bool(const MacroRecord&)>& drop_row) {
+  if (!fs::exists(stream_path)) return 0;
+  BlockReader reader(stream_path);
+  BlockInfo info;
+  std::vector<uint8_t> payload;
+  uint64_t offset = 0;
+  while (reader.next(info, payload)) {
+    if (info.last_step > step) break;
+    if (info.type == RecordType::kMacro && drop_row) {
+      const std::vector<MacroRecord> rows = decodeMacro(payload, stream_path);
+      if (!rows.empty() && std::all_of(rows.begin(), rows.end(), drop_row)) break;
+    }
+    offset = info.offset + kBlockHeaderBytes + info.stored_bytes;
+  }
+  return offset;
+}
+
+RunLogWriter::RunLogWriter(const std::string& dir, const RunHeader& header) : dir_(dir), mu_(header.mu) {
+  if (isRunLog(dir)) throw FormatError(dir + ": already holds a run log");
+  fs::create_directories(dir + "/snapshots");
+  writeRunHeader(headerPathOf(dir), header);
+  stream_ = std::make_unique<BlockWriter>(streamPathOf(dir), 0);
+}
+
+RunLogWriter::RunLogWriter(const std::string& dir, int64_t snapshot_step,
+                           const std::function<bool(const MacroRecord&)>& drop_row)
+    : dir_(dir) {
+  mu_ = readRunHeader(headerPathOf(dir)).mu;
+  // Snapshot temporaries of the killed writer are not snapshots.
+  for (const auto& entry : fs::directory_iterator(dir + "/snapshots"))
+    if (entry.path().filename().string().find(".tmp") != std::string::npos) fs::remove(entry.path());
+  const uint64_t keep = streamOffsetThrough(streamPathOf(dir), snapshot_step, drop_row);
+  stream_ = std::make_unique<BlockWriter>(streamPathOf(dir), static_cast<int64_t>(keep));
+  block_start_step_ = snapshot_step + 1;
+}
+
+void RunLogWriter::addSlipEvents(const std::vector<SlipEvent>& events) {
+  pending_events_.insert(pending_events_.end(), events.begin(), events.end());
+}
+
+void RunLogWriter::addMacro(const MacroRecord& row) { pending_macro_.push_back(row); }
+
+void RunLogWriter::flush(int64_t through_step) {
+  if (!pending_events_.empty()) {
+    stream_->append(RecordType::kSlipEvents, block_start_step_, through_step,
+                    encodeSlipEvents(pending_events_, block_start_step_, mu_));
+    events_written_ += pending_events_.size();
+    pending_events_.clear();
+  }
+  if (!pending_macro_.empty()) {
+    stream_->append(RecordType::kMacro, pending_macro_.front().step, through_step, encodeMacro(pending_macro_));
+    pending_macro_.clear();
+  }
+  block_start_step_ = through_step + 1;
+}
+
+void RunLogWriter::writeSnapshot(const StateRecord& state, const std::string& program_version) {
+  flush(state.step);
+  stream_->sync();
+  writeStateFile(snapshotPath(dir_, state.step), state, program_version);
+}
+
+RunLogReader::RunLogReader(const std::string& dir) : dir_(dir) {
+  header_ = readRunHeader(headerPathOf(dir));
+  const fs::path snapshots = fs::path(dir) / "snapshots";
+  if (fs::is_directory(snapshots)) {
+    for (const auto& entry : fs::directory_iterator(snapshots)) {
+      const std::string name = entry.path().filename().string();
+      long long step = 0;
+      char tail = 0;
+      // step_NNNNNNNNNNNN.h5 exactly; temporaries (.tmp-PID) are not snapshots yet.
+      if (name.size() == 20 && std::sscanf(name.c_str(), "step_%12lld.h%c", &step, &tail) == 2 && tail == '5' &&
+          name.compare(name.size() - 3, 3, ".h5") == 0)
+        snapshots_.push_back({step, entry.path().string()});
+    }
+  }
+  std::sort(snapshots_.begin(), snapshots_.end(),
+            [](const SnapshotEntry& a, const SnapshotEntry& b) { return a.step < b.step; });
+}
+
+StateRecord RunLogReader::readSnapshot(const SnapshotEntry& entry) const { return readStateFile(entry.path); }
+
+std::vector<MacroRecord> RunLogReader::macroSeries() const {
+  std::vector<MacroRecord> rows;
+  scan([](const BlockInfo&, const std::vector<SlipEvent>&) {},
+       [&](const BlockInfo&, const std::vector<MacroRecord>& m) { rows.insert(rows.end(), m.begin(), m.end()); });
+  return rows;
+}
+
+std::vector<SlipEvent> RunLogReader::slipEvents(int64_t from_step, int64_t to_step) const {
+  std::vector<SlipEvent> out;
+  scan(
+      [&](const BlockInfo& info, const std::vector<SlipEvent>& events) {
+        if (info.last_step < from_step || info.first_step > to_step) return;
+        for (const SlipEvent& e : events)
+          if (e.step >= from_step && e.step <= to_step) out.push_back(e);
+      },
+      [](const BlockInfo&, const std::vector<MacroRecord>&) {});
+  return out;
+}
+
+}  // namespace grainlog::log
