@@ -6,6 +6,7 @@ add_library(grainlog_log_format
   src/block_stream.cpp
   src/byte_codec.cpp
   src/hdf5_io.cpp
+  src/macro_csv.cpp
   src/records.cpp
   src/run_log.cpp
   src/state_file.cpp

@@ -1,5 +1,5 @@
 // macro.csv: one row per macro sample, flushed as written, so a killed run
-// keeps every row it reported.
+// keeps every row it reported. Row format: log_format/macro_csv.h.
 #pragma once
 
 #include <cstdio>
@@ -8,10 +8,6 @@
 #include "grainlog/engine/observables.h"
 
 namespace grainlog::app {
-
-inline constexpr const char* kMacroHeader =
-    "step,time,sigma_xx,sigma_yy,sigma_xy,tau,eps1,dS_S0,inertial_number,phi,z_star,rattler_fraction,"
-    "sliding_fraction,contacts,kinetic_energy,phase";
 
 class MacroCsvWriter {
  public:

@@ -55,6 +55,14 @@ void copyGrains(const Grains& g, log::StateRecord& s) {
   s.torque = g.state.torque;
 }
 
+// In the order of ContactStore::history(): the touching pairs by key.
+std::vector<double> touchingNormalForces(const ContactStore& c) {
+  std::vector<double> fn;
+  for (size_t p = 0; p < c.size(); ++p)
+    if (c.flags[p] & contact_flag::kTouching) fn.push_back(c.fn[p]);
+  return fn;
+}
+
 }  // namespace
 
 log::StateRecord captureState(const Simulation& sim, const PhaseReference& reference, double next_snapshot_eps1) {
@@ -72,6 +80,7 @@ log::StateRecord captureState(const Simulation& sim, const PhaseReference& refer
   s.contact_key = h.key;
   s.contact_ft = h.ft;
   s.contact_flags = h.flags;
+  s.contact_fn = touchingNormalForces(sim.contacts());
   s.neighbor_sx = sim.neighbors().referenceX();
   s.neighbor_sy = sim.neighbors().referenceY();
   s.neighbor_h = sim.neighbors().referenceH();

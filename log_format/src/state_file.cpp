@@ -115,6 +115,7 @@ void writeContacts(hid_t root, const StateRecord& s) {
   h5::writeArray(c.id(), "key", s.contact_key);
   h5::writeArray(c.id(), "tangential_force", s.contact_ft);
   h5::writeArray(c.id(), "flags", s.contact_flags);
+  if (!s.contact_fn.empty()) h5::writeArray(c.id(), "normal_force", s.contact_fn);
 }
 
 void readContacts(hid_t root, const std::string& path, StateRecord& s) {
@@ -123,6 +124,8 @@ void readContacts(hid_t root, const std::string& path, StateRecord& s) {
   const long n = static_cast<long>(s.contact_key.size());
   s.contact_ft = h5::readArray<double>(c.id(), "tangential_force", path, n);
   s.contact_flags = h5::readArray<uint8_t>(c.id(), "flags", path, n);
+  if (H5Lexists(c.id(), "normal_force", H5P_DEFAULT) > 0)
+    s.contact_fn = h5::readArray<double>(c.id(), "normal_force", path, n);
   for (long p = 1; p < n; ++p)
     if (s.contact_key[p] <= s.contact_key[p - 1]) throw FormatError(path + ": /contacts/key must be ascending");
   for (uint64_t key : s.contact_key)

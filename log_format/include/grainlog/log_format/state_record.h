@@ -44,6 +44,9 @@ struct StateRecord {
   std::vector<uint64_t> contact_key;  // (min id << 32) | max id, ascending
   std::vector<double> contact_ft;
   std::vector<uint8_t> contact_flags;
+  // Normal force of each contact at this step (for analysis; a restart does
+  // not need it). Empty in packings that do not record it.
+  std::vector<double> contact_fn;
 
   // The neighbour list's reference (positions and cell at its last build):
   // a restart rebuilds the very same pair list from it.

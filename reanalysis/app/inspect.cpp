@@ -1,0 +1,173 @@
+// `inspect`: what a run log holds and what each part costs. With --follow
+// it watches a log being written (reading only complete, checksummed
+// blocks and atomically published snapshots, so the writer is undisturbed)
+// and prints the full report when the run has finished.
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <limits>
+#include <thread>
+
+#include "arguments.h"
+#include "grainlog/log_format/run_log.h"
+#include "stream_report.h"
+
+namespace fs = std::filesystem;
+
+namespace grainlog::reanalysis::app {
+namespace {
+
+struct Range {
+  double low = std::numeric_limits<double>::infinity(), high = -std::numeric_limits<double>::infinity();
+  void add(double v) {
+    low = std::min(low, v);
+    high = std::max(high, v);
+  }
+  bool empty() const { return low > high; }
+};
+
+struct LogSummary {
+  uint64_t events = 0, macro_rows = 0;
+  uint64_t event_bytes = 0, macro_bytes = 0;  // stored, with block headers
+  uint64_t event_blocks = 0, macro_blocks = 0;
+  Range steps, event_steps, eps1, tau;
+  Range phase_steps[2];  // prepare, biaxial
+  log::StreamEnd end;
+};
+
+LogSummary summarize(const log::RunLogReader& reader) {
+  LogSummary s;
+  s.end = reader.scan(
+      [&](const log::BlockInfo& info, const std::vector<log::SlipEvent>& events) {
+        s.events += events.size();
+        s.event_bytes += log::kBlockHeaderBytes + info.stored_bytes;
+        ++s.event_blocks;
+        if (!events.empty()) {
+          s.event_steps.add(static_cast<double>(events.front().step));
+          s.event_steps.add(static_cast<double>(events.back().step));
+        }
+      },
+      [&](const log::BlockInfo& info, const std::vector<log::MacroRecord>& rows) {
+        s.macro_rows += rows.size();
+        s.macro_bytes += log::kBlockHeaderBytes + info.stored_bytes;
+        ++s.macro_blocks;
+        for (const log::MacroRecord& m : rows) {
+          s.steps.add(static_cast<double>(m.step));
+          const bool biaxial = m.phase == "biaxial";
+          s.phase_steps[biaxial ? 1 : 0].add(static_cast<double>(m.step));
+          if (biaxial) {
+            s.eps1.add(m.eps1);
+            s.tau.add(m.tau);
+          }
+        }
+      });
+  return s;
+}
+
+uint64_t sizeOf(const fs::path& p) {
+  std::error_code ec;
+  if (fs::is_directory(p, ec)) {
+    uint64_t total = 0;
+    for (const auto& e : fs::recursive_directory_iterator(p, ec))
+      if (e.is_regular_file(ec)) total += e.file_size(ec);
+    return total;
+  }
+  const auto size = fs::file_size(p, ec);
+  return ec ? 0 : size;
+}
+
+std::string rangeText(const Range& r, const char* format) {
+  if (r.empty()) return "none";
+  char text[128];
+  const std::string f = std::string(format) + " .. " + format;
+  std::snprintf(text, sizeof text, f.c_str(), r.low, r.high);
+  return text;
+}
+
+double per(uint64_t bytes, double count) { return count > 0 ? static_cast<double>(bytes) / count : 0.0; }
+
+void printReport(const std::string& dir, const log::RunLogReader& reader, const LogSummary& s) {
+  const log::RunHeader& h = reader.header();
+  const double grains = static_cast<double>(h.radius.size());
+  const size_t snapshots = reader.snapshots().size();
+  std::printf("log            %s\n", dir.c_str());
+  std::printf("format         run log %d.x (stream %d.x), written by %s\n", log::kLogFormatMajor,
+              log::kStreamFormatMajor, h.program_version.c_str());
+  std::printf("grains         %zu   seed %lld   dt %.10g   mu %.6g\n", h.radius.size(),
+              static_cast<long long>(h.seed), h.dt, h.mu);
+  std::printf("steps          %s (macro series)\n", rangeText(s.steps, "%.0f").c_str());
+  std::printf("  prepare      %s\n", rangeText(s.phase_steps[0], "%.0f").c_str());
+  std::printf("  biaxial      %s\n", rangeText(s.phase_steps[1], "%.0f").c_str());
+  std::printf("eps1           %s\n", rangeText(s.eps1, "%.6g").c_str());
+  std::printf("tau/sigma3     %s\n", rangeText(s.tau, "%.6g").c_str());
+  std::printf("slip events    %llu (steps %s)\n", static_cast<unsigned long long>(s.events),
+              rangeText(s.event_steps, "%.0f").c_str());
+  std::printf("macro rows     %llu\n", static_cast<unsigned long long>(s.macro_rows));
+  std::printf("snapshots      %zu", snapshots);
+  if (snapshots > 0)
+    std::printf(" (steps %lld .. %lld)", static_cast<long long>(reader.snapshots().front().step),
+                static_cast<long long>(reader.snapshots().back().step));
+  std::printf("\n");
+  const char* state = s.end.kind == log::StreamEnd::kClean       ? "complete"
+                      : s.end.kind == log::StreamEnd::kTruncated ? "ends in an incomplete block"
+                                                                 : "DAMAGED";
+  std::printf("stream         %s", state);
+  if (s.end.kind != log::StreamEnd::kClean) std::printf(" at byte %llu", static_cast<unsigned long long>(s.end.offset));
+  std::printf("\n\nsizes (bytes)\n");
+  const uint64_t header = sizeOf(reader.headerPath()), stream = sizeOf(reader.streamPath());
+  const uint64_t snapshot_bytes = sizeOf(fs::path(dir) / "snapshots"), csv = sizeOf(fs::path(dir) / "macro.csv");
+  std::printf("  header.h5         %12llu\n", static_cast<unsigned long long>(header));
+  std::printf("  stream.glog       %12llu\n", static_cast<unsigned long long>(stream));
+  std::printf("    slip events     %12llu  %.3f B/event, %llu blocks\n", static_cast<unsigned long long>(s.event_bytes),
+              per(s.event_bytes, static_cast<double>(s.events)), static_cast<unsigned long long>(s.event_blocks));
+  std::printf("    macro rows      %12llu  %.1f B/row\n", static_cast<unsigned long long>(s.macro_bytes),
+              per(s.macro_bytes, static_cast<double>(s.macro_rows)));
+  std::printf("  snapshots/        %12llu  %.0f B/snapshot, %.1f B/grain/snapshot\n",
+              static_cast<unsigned long long>(snapshot_bytes), per(snapshot_bytes, static_cast<double>(snapshots)),
+              per(snapshot_bytes, static_cast<double>(snapshots) * grains));
+  std::printf("  macro.csv         %12llu\n", static_cast<unsigned long long>(csv));
+  std::printf("  total             %12llu\n", static_cast<unsigned long long>(header + stream + snapshot_bytes + csv));
+  std::printf("\nconfig\n");
+  std::fputs(h.config_ini.c_str(), stdout);
+}
+
+}  // namespace
+
+int inspectCommand(const Arguments& args) {
+  po::options_description options("inspect options");
+  std::string dir;
+  double interval = 2.0;
+  options.add_options()("log", po::value<std::string>(&dir)->required(), "the run log")(
+      "follow", "watch a log being written: a line per change, the report when the run ends")(
+      "interval", po::value<double>(&interval), "seconds between looks with --follow (default 2)");
+  po::positional_options_description positional;
+  positional.add("log", 1);
+  po::variables_map vm;
+  if (!parseArguments(args, "Usage: grainlog-reanalyze inspect LOG [--follow [--interval S]]", options, positional,
+                      vm))
+    return kExitOk;
+  if (!(interval > 0)) throw std::invalid_argument("--interval " + std::to_string(interval) + ": must be > 0");
+  if (vm.count("follow")) {
+    double last_step = -1;
+    // The engine writes result.ini last, when the run has ended.
+    while (!fs::exists(fs::path(dir) / "result.ini")) {
+      const log::RunLogReader reader(dir);
+      const LogSummary s = summarize(reader);
+      if (s.end.kind == log::StreamEnd::kCorrupt) break;
+      if (!s.steps.empty() && s.steps.high != last_step) {
+        last_step = s.steps.high;
+        std::printf("step %.0f  tau/sigma3 %s  events %llu  snapshots %zu\n", s.steps.high,
+                    s.tau.empty() ? "-" : std::to_string(s.tau.high).c_str(), static_cast<unsigned long long>(s.events),
+                    reader.snapshots().size());
+        std::fflush(stdout);
+      }
+      std::this_thread::sleep_for(std::chrono::duration<double>(interval));
+    }
+  }
+  const log::RunLogReader reader(dir);
+  const LogSummary s = summarize(reader);
+  printReport(dir, reader, s);
+  return s.end.kind == log::StreamEnd::kTruncated ? kExitOk : reportStreamEnd(s.end, "inspect");
+}
+
+}  // namespace grainlog::reanalysis::app

@@ -1,0 +1,48 @@
+// grainlog-reanalyze: reads run logs (through log_format only, never the
+// engine) and rebuilds what a study needs from them.
+#include <cstdio>
+#include <cstring>
+#include <exception>
+#include <map>
+#include <stdexcept>
+
+#include "commands.h"
+#include "grainlog/log_format/format_error.h"
+
+namespace {
+
+const char* const kUsage =
+    "Usage: grainlog-reanalyze COMMAND LOG [options]   (COMMAND --help for its options)\n"
+    "  inspect LOG [--follow]             parameters, ranges, counts and sizes of a run log\n"
+    "  macro LOG                          the macro series as CSV (the engine's macro.csv header)\n"
+    "  events LOG [--from-step A] [--to-step B]   slip onsets as CSV step,i,j,fn,ft\n"
+    "  export LOG --snapshots A:B --format vtk|h5md|lammps-dump|csv [--out DIR]\n";
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  using namespace grainlog::reanalysis::app;
+  const std::map<std::string, int (*)(const Arguments&)> commands = {
+      {"inspect", inspectCommand}, {"macro", macroCommand}, {"events", eventsCommand}, {"export", exportCommand}};
+  if (argc < 2 || std::strcmp(argv[1], "--help") == 0 || std::strcmp(argv[1], "-h") == 0) {
+    std::fputs(kUsage, argc < 2 ? stderr : stdout);
+    return argc < 2 ? kExitBadInput : kExitOk;
+  }
+  const auto command = commands.find(argv[1]);
+  if (command == commands.end()) {
+    std::fprintf(stderr, "grainlog-reanalyze: unknown command '%s'\n%s", argv[1], kUsage);
+    return kExitBadInput;
+  }
+  try {
+    return command->second(Arguments(argv + 2, argv + argc));
+  } catch (const std::invalid_argument& e) {
+    std::fprintf(stderr, "grainlog-reanalyze %s: invalid input: %s\n", argv[1], e.what());
+    return kExitBadInput;
+  } catch (const grainlog::log::FormatError& e) {
+    std::fprintf(stderr, "grainlog-reanalyze %s: %s\n", argv[1], e.what());
+    return kExitFailure;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "grainlog-reanalyze %s: error: %s\n", argv[1], e.what());
+    return kExitFailure;
+  }
+}

@@ -1,0 +1,59 @@
+// `macro` and `events`: the log's stream as CSV on stdout.
+#include <cstdio>
+#include <limits>
+
+#include "arguments.h"
+#include "grainlog/log_format/macro_csv.h"
+#include "grainlog/log_format/run_log.h"
+#include "stream_report.h"
+
+namespace grainlog::reanalysis::app {
+
+int macroCommand(const Arguments& args) {
+  po::options_description options("macro options");
+  std::string dir;
+  options.add_options()("log", po::value<std::string>(&dir)->required(), "the run log (the run's output.dir)");
+  po::positional_options_description positional;
+  positional.add("log", 1);
+  po::variables_map vm;
+  if (!parseArguments(args, "Usage: grainlog-reanalyze macro LOG", options, positional, vm)) return kExitOk;
+  const log::RunLogReader reader(dir);
+  std::fputs(log::kMacroCsvHeader, stdout);
+  std::fputc('\n', stdout);
+  const log::StreamEnd end = reader.scan([](const log::BlockInfo&, const std::vector<log::SlipEvent>&) {},
+                                         [](const log::BlockInfo&, const std::vector<log::MacroRecord>& rows) {
+                                           for (const log::MacroRecord& m : rows)
+                                             std::fputs(log::macroCsvRow(m).c_str(), stdout);
+                                         });
+  return reportStreamEnd(end, "macro");
+}
+
+int eventsCommand(const Arguments& args) {
+  po::options_description options("events options");
+  std::string dir;
+  int64_t from = std::numeric_limits<int64_t>::min(), to = std::numeric_limits<int64_t>::max();
+  options.add_options()("log", po::value<std::string>(&dir)->required(), "the run log")(
+      "from-step", po::value<int64_t>(&from), "first step (inclusive)")("to-step", po::value<int64_t>(&to),
+                                                                        "last step (inclusive)");
+  po::positional_options_description positional;
+  positional.add("log", 1);
+  po::variables_map vm;
+  if (!parseArguments(args, "Usage: grainlog-reanalyze events LOG [--from-step A] [--to-step B]", options, positional,
+                      vm))
+    return kExitOk;
+  if (from > to)
+    throw std::invalid_argument("--from-step " + std::to_string(from) + " is after --to-step " + std::to_string(to));
+  const log::RunLogReader reader(dir);
+  std::puts("step,i,j,fn,ft");
+  const log::StreamEnd end = reader.scan(
+      [&](const log::BlockInfo& info, const std::vector<log::SlipEvent>& events) {
+        if (info.last_step < from || info.first_step > to) return;
+        for (const log::SlipEvent& e : events)
+          if (e.step >= from && e.step <= to)
+            std::printf("%lld,%u,%u,%.9g,%.9g\n", static_cast<long long>(e.step), e.i, e.j, e.fn, e.ft);
+      },
+      [](const log::BlockInfo&, const std::vector<log::MacroRecord>&) {});
+  return reportStreamEnd(end, "events");
+}
+
+}  // namespace grainlog::reanalysis::app

@@ -1,0 +1,45 @@
+// OVITO (and VMD): one LAMMPS text dump, dump.lammpstrj, a frame per
+// snapshot. Ids are 1-based as in LAMMPS (grain id + 1); positions are
+// wrapped, ix iy the image counters; z is 0 in a thin slab.
+#include <filesystem>
+
+#include "grainlog/reanalysis/snapshot_export.h"
+#include "text_output.h"
+
+namespace grainlog::reanalysis {
+namespace {
+
+class LammpsDumpExporter : public SnapshotExporter {
+ public:
+  explicit LammpsDumpExporter(const std::string& dir)
+      : file_((std::filesystem::create_directories(dir), dir + "/dump.lammpstrj")) {}
+
+  void add(const SnapshotView& v, double) override {
+    const log::StateRecord& s = v.state();
+    const Vec2 h = v.cellSize();
+    file_.print("ITEM: TIMESTEP\n%lld\nITEM: NUMBER OF ATOMS\n%zu\nITEM: BOX BOUNDS pp pp pp\n0 %.17g\n0 %.17g\n"
+                "-0.5 0.5\nITEM: ATOMS id type radius x y z vx vy vz ix iy omegaz fx fy\n",
+                static_cast<long long>(s.step), v.grainCount(), h[0], h[1]);
+    for (size_t k = 0; k < v.grainCount(); ++k) {
+      const Vec2 r = v.position(k), u = v.velocity(k);
+      file_.print("%u 1 %.17g %.17g %.17g 0 %.17g %.17g 0 %d %d %.17g %.17g %.17g\n", s.id[k] + 1, s.radius[k], r[0],
+                  r[1], u[0], u[1], s.image_x[k], s.image_y[k], s.spin[k], s.fx[k], s.fy[k]);
+    }
+  }
+
+  std::vector<std::string> finish() override {
+    file_.close();
+    return {file_.path()};
+  }
+
+ private:
+  TextFile file_;
+};
+
+}  // namespace
+
+std::unique_ptr<SnapshotExporter> makeLammpsDumpExporter(const std::string& out_dir) {
+  return std::make_unique<LammpsDumpExporter>(out_dir);
+}
+
+}  // namespace grainlog::reanalysis

@@ -1,0 +1,49 @@
+// A text file that reports a failed write by name, for the exporters.
+#pragma once
+
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
+#include <stdexcept>
+#include <string>
+
+namespace grainlog::reanalysis {
+
+class TextFile {
+ public:
+  explicit TextFile(const std::string& path) : path_(path), file_(std::fopen(path.c_str(), "w")) {
+    if (!file_) throw std::runtime_error(path + ": cannot create: " + std::strerror(errno));
+  }
+  ~TextFile() {
+    if (file_) std::fclose(file_);
+  }
+  TextFile(const TextFile&) = delete;
+  TextFile& operator=(const TextFile&) = delete;
+
+  template <typename... Args>
+  void print(const char* format, Args... args) {
+    if (std::fprintf(file_, format, args...) < 0) fail();
+  }
+  void write(const std::string& text) {
+    if (std::fputs(text.c_str(), file_) < 0) fail();
+  }
+  void close() {
+    const int rc = std::fclose(file_);
+    file_ = nullptr;
+    if (rc != 0) fail();
+  }
+  const std::string& path() const { return path_; }
+
+ private:
+  [[noreturn]] void fail() { throw std::runtime_error(path_ + ": write failed: " + std::strerror(errno)); }
+  std::string path_;
+  std::FILE* file_;
+};
+
+inline std::string stepName(const char* prefix, int64_t step, const char* suffix) {
+  char name[96];
+  std::snprintf(name, sizeof name, "%s%012lld%s", prefix, static_cast<long long>(step), suffix);
+  return name;
+}
+
+}  // namespace grainlog::reanalysis
