@@ -11,6 +11,7 @@ add_executable(grainlog_tests
   test_contact_law.cpp
   test_determinism.cpp
   test_energy.cpp
+  test_log_stream.cpp
   test_momentum.cpp
   test_neighbor_list.cpp
   test_packing_io.cpp
@@ -19,13 +20,16 @@ add_executable(grainlog_tests
   test_sliding_contact.cpp
   test_two_disk_collision.cpp
 )
-target_link_libraries(grainlog_tests PRIVATE grainlog_test_support GTest::gtest_main)
+find_package(ZLIB REQUIRED)
+target_link_libraries(grainlog_tests PRIVATE grainlog_test_support GTest::gtest_main ZLIB::ZLIB ${HDF5_C_LIBRARIES})
+target_include_directories(grainlog_tests SYSTEM PRIVATE ${HDF5_C_INCLUDE_DIRS} ${HDF5_INCLUDE_DIRS})
 gtest_discover_tests(grainlog_tests DISCOVERY_TIMEOUT 60)
 
 # The command-line program, driven as a user would.
-add_executable(grainlog_cli_tests test_cli.cpp)
-target_link_libraries(grainlog_cli_tests PRIVATE GTest::gtest_main)
+add_executable(grainlog_cli_tests test_cli.cpp test_run_log_cli.cpp)
+target_link_libraries(grainlog_cli_tests PRIVATE grainlog_test_support GTest::gtest_main)
 target_compile_definitions(grainlog_cli_tests PRIVATE GRAINLOG_SIM="$<TARGET_FILE:grainlog-sim>"
+                                                      GRAINLOG_REANALYZE="$<TARGET_FILE:grainlog-reanalyze>"
                                                       GRAINLOG_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
-add_dependencies(grainlog_cli_tests grainlog-sim)
+add_dependencies(grainlog_cli_tests grainlog-sim grainlog-reanalyze)
 gtest_discover_tests(grainlog_cli_tests DISCOVERY_TIMEOUT 60)

@@ -1,8 +1,6 @@
 // grainlog-sim driven as a user drives it: help, bad input, overwrite
 // protection, outputs, and byte-identical reruns.
 #include <gtest/gtest.h>
-#include <sys/wait.h>
-#include <unistd.h>
 
 #include <algorithm>
 #include <cstdlib>
@@ -10,37 +8,18 @@
 #include <fstream>
 #include <sstream>
 
+#include "program_runner.h"
+
 namespace fs = std::filesystem;
 
 namespace {
 
-struct Result {
-  int exit_code;
-  std::string output;  // stdout and stderr
-};
+using grainlog::testing::Result;
 
-class Cli : public ::testing::Test {
+class Cli : public grainlog::testing::ScratchDirectory {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("grainlog_cli_" + std::to_string(::getpid()) + "_" +
-                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-
-  Result run(const std::string& args) const {
-    const fs::path log = dir_ / "cli_output.txt";
-    const std::string command = std::string(GRAINLOG_SIM) + " " + args + " > " + log.string() + " 2>&1";
-    const int status = std::system(command.c_str());
-    return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, read(log)};
-  }
-  static std::string read(const fs::path& path) {
-    std::ifstream in(path, std::ios::binary);
-    return std::string((std::istreambuf_iterator<char>(in)), {});
-  }
-  std::string out(const std::string& name) const { return (dir_ / name).string(); }
-  void write(const std::string& name, const std::string& text) const { std::ofstream(dir_ / name) << text; }
+  Result run(const std::string& args) const { return runProgram(GRAINLOG_SIM, args); }
+  static std::string read(const fs::path& path) { return grainlog::testing::readFile(path); }
 
   // A tiny prepare+biaxial run that finishes in about a second.
   std::string tiny(const std::string& run_dir) const {
@@ -54,8 +33,6 @@ class Cli : public ::testing::Test {
     EXPECT_NE(r.output.find(fragment), std::string::npos) << args << "\n" << r.output;
     EXPECT_FALSE(fs::exists(out("never"))) << args << ": bad input must write nothing";
   }
-
-  fs::path dir_;
 };
 
 }  // namespace
@@ -145,7 +122,7 @@ TEST_F(Cli, SameConfigWritesSameBytesOnAnyThreadCount) {
   ASSERT_EQ(run(args + "--output.dir=" + out("a")).exit_code, 0);
   ASSERT_EQ(run(args + "--output.dir=" + out("b")).exit_code, 0);
   ASSERT_EQ(run(args + "--run.threads=2 --output.dir=" + out("c")).exit_code, 0);
-  for (const char* name : {"macro.csv", "final.h5", "result.ini"}) {
+  for (const char* name : {"macro.csv", "final.h5", "result.ini", "stream.glog", "snapshots/step_000000000000.h5"}) {
     const std::string a = read(dir_ / "a" / name);
     EXPECT_FALSE(a.empty()) << name;
     EXPECT_EQ(a, read(dir_ / "b" / name)) << name;

@@ -118,17 +118,20 @@ bool BlockReader::next(BlockInfo& info, std::vector<uint8_t>& payload) {
   const int64_t last = h.getI64();
   h.getU32();
   const uint32_t header_crc = h.getU32();
-  if (magic != kMagic || header_crc != crc(header, kBlockHeaderBytes - 4)) {
-    // A header cut by the end of the file reads as garbage too: call it
-    // truncated only if nothing follows that could be a block.
+  // A complete header that fails its checksum is damage: a killed writer
+  // leaves a short file, never wrong bytes.
+  if (magic != kMagic || header_crc != crc(header, kBlockHeaderBytes - 4))
     return stop(StreamEnd::kCorrupt, offset_, "block header fails its checksum (damaged data)");
-  }
   if (major > kStreamFormatMajor)
     return stop(StreamEnd::kNewerVersion, offset_,
                 "stream format " + std::to_string(major) + ".x is newer than this build reads (" +
                     std::to_string(kStreamFormatMajor) + ".x); use a newer grainlog");
-  if (stored > kMaxPayload || raw > kMaxPayload || (encoding != kEncodingRaw && encoding != kEncodingZlib))
+  // zlib expands at most ~1032:1; anything claiming more is not ours.
+  if (stored > kMaxPayload || raw > kMaxPayload || (encoding != kEncodingRaw && encoding != kEncodingZlib) ||
+      (encoding == kEncodingZlib && raw > 1032ull * stored + 64))
     return stop(StreamEnd::kCorrupt, offset_, "block header holds impossible sizes");
+  if (offset_ + kBlockHeaderBytes + stored > file_size_)
+    return stop(StreamEnd::kTruncated, offset_, "incomplete block payload (interrupted write)");
   std::vector<uint8_t> buffer(stored);
   if (std::fread(buffer.data(), 1, stored, file_) != stored)
     return stop(StreamEnd::kTruncated, offset_, "incomplete block payload (interrupted write)");

@@ -42,7 +42,7 @@ std::vector<uint8_t> encodeSlipEvents(const std::vector<SlipEvent>& events, int6
   std::vector<float> explicit_ft;
   for (const SlipEvent& e : events) {
     if (e.j <= e.i) throw FormatError("slip event with grain ids not in (lower, higher) order");
-    uint64_t flags = e.ft < 0.0f ? kFtNegative : 0;
+    uint64_t flags = std::signbit(e.ft) ? kFtNegative : 0;
     if (std::fabs(e.ft) != static_cast<float>(mu * e.fn)) {
       flags |= kFtExplicit;
       explicit_ft.push_back(e.ft);

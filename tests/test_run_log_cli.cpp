@@ -1,0 +1,217 @@
+// The run log as users meet it: grainlog-sim writes it, --resume continues
+// it bit for bit (after a clean stop or a kill -9 at a random moment), and
+// grainlog-reanalyze reads it (inspect, macro, events, export), also when
+// it is damaged.
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <filesystem>
+#include <random>
+#include <regex>
+
+#include "program_runner.h"
+
+namespace fs = std::filesystem;
+using grainlog::testing::readFile;
+using grainlog::testing::Result;
+
+namespace {
+
+// A packing of 100 grains, prepared once for the whole suite.
+class RunLog : public grainlog::testing::ScratchDirectory {
+ protected:
+  static void SetUpTestSuite() {
+    packing_dir_ = fs::temp_directory_path() / ("grainlog_runlog_packing_" + std::to_string(::getpid()));
+    fs::remove_all(packing_dir_);
+    const std::string command = std::string(GRAINLOG_SIM) + " " + kPrepare + " --run.protocol=prepare --output.dir=" +
+                                packing_dir_.string() + " > /dev/null 2>&1";
+    ASSERT_EQ(std::system(command.c_str()), 0);
+  }
+  static void TearDownTestSuite() { fs::remove_all(packing_dir_); }
+
+  static constexpr const char* kPrepare =
+      "--grains.count=100 --prepare.phi_initial=0.6 --prepare.inertial_number=0.1 --output.macro_every=200";
+
+  Result sim(const std::string& args) const { return runProgram(GRAINLOG_SIM, args); }
+  Result reanalyze(const std::string& args) const { return runProgram(GRAINLOG_REANALYZE, args); }
+
+  // The biaxial test of the prepared packing to tau = 2 (20000 steps),
+  // snapshots every 3000 steps and every 2e-4 of strain.
+  std::string biaxial(const std::string& run_dir) const {
+    return std::string("--run.protocol=biaxial --grains.from_file=") + (packing_dir_ / "prepared.h5").string() +
+           " --biaxial.dsigma1=1e-4 --biaxial.stop_tau=2 --output.macro_every=200 "
+           "--output.snapshot_every_steps=3000 --output.snapshot_every_eps1=2e-4 --output.dir=" +
+           out(run_dir);
+  }
+
+  // Every file a resumed run must reproduce (header.h5 holds the command
+  // line's run.max_steps and output.dir, so it may differ).
+  void expectSameLog(const std::string& a, const std::string& b) const {
+    for (const char* name : {"stream.glog", "macro.csv", "final.h5", "result.ini"}) {
+      const std::string bytes = readFile(dir_ / a / name);
+      EXPECT_FALSE(bytes.empty()) << name;
+      EXPECT_TRUE(bytes == readFile(dir_ / b / name)) << name << " differs between " << a << " and " << b;
+    }
+    std::vector<std::string> names_a, names_b;
+    for (const auto& e : fs::directory_iterator(dir_ / a / "snapshots")) names_a.push_back(e.path().filename());
+    for (const auto& e : fs::directory_iterator(dir_ / b / "snapshots")) names_b.push_back(e.path().filename());
+    std::sort(names_a.begin(), names_a.end());
+    std::sort(names_b.begin(), names_b.end());
+    ASSERT_EQ(names_a, names_b) << "the same snapshots";
+    EXPECT_GT(names_a.size(), 5u);
+    for (const std::string& name : names_a)
+      EXPECT_TRUE(readFile(dir_ / a / "snapshots" / name) == readFile(dir_ / b / "snapshots" / name)) << name;
+  }
+
+  static size_t countLines(const std::string& text) { return static_cast<size_t>(std::count(text.begin(), text.end(), '\n')); }
+
+  static fs::path packing_dir_;
+};
+
+fs::path RunLog::packing_dir_;
+
+}  // namespace
+
+TEST_F(RunLog, ResumeAfterAStopIsBitIdenticalInBothPhases) {
+  ASSERT_EQ(sim(biaxial("whole")).exit_code, 0);
+  ASSERT_EQ(sim(biaxial("split") + " --run.max_steps=9321").exit_code, 0);
+  const Result resumed = sim("--resume " + out("split") + " --run.max_steps=100000000 --run.threads=2");
+  ASSERT_EQ(resumed.exit_code, 0) << resumed.output;
+  expectSameLog("whole", "split");
+
+  // In the preparation, from the gas: stop at 33333 and resume to 60000.
+  const std::string prepare = std::string(kPrepare) + " --run.protocol=prepare --output.snapshot_every_steps=5000 ";
+  ASSERT_EQ(sim(prepare + "--run.max_steps=60000 --output.dir=" + out("p_whole")).exit_code, 0);
+  ASSERT_EQ(sim(prepare + "--run.max_steps=33333 --output.dir=" + out("p_split")).exit_code, 0);
+  ASSERT_EQ(sim("--resume " + out("p_split") + " --run.max_steps=60000").exit_code, 0);
+  expectSameLog("p_whole", "p_split");
+}
+
+TEST_F(RunLog, KilledAtRandomMomentsStaysReadableAndResumesBitIdentically) {
+  const auto start = std::chrono::steady_clock::now();
+  ASSERT_EQ(sim(biaxial("whole")).exit_code, 0);
+  const double duration = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  std::mt19937 rng(::testing::UnitTest::GetInstance()->random_seed());
+  std::uniform_real_distribution<double> moment(0.05 * duration, 0.9 * duration);
+  int interrupted = 0;
+  for (int trial = 0; trial < 4; ++trial) {
+    const std::string run = "killed" + std::to_string(trial);
+    const double seconds = moment(rng);
+    const std::string kill = "( " + std::string(GRAINLOG_SIM) + " " + biaxial(run) + " & pid=$!; sleep " +
+                             std::to_string(seconds) + "; kill -9 $pid; wait $pid ) > /dev/null 2>&1";
+    std::system(kill.c_str());
+    SCOPED_TRACE("killed after " + std::to_string(seconds) + " s");
+    if (!fs::exists(dir_ / run / "header.h5")) continue;  // killed before it began
+    if (!fs::exists(dir_ / run / "result.ini")) ++interrupted;
+    const Result inspect = reanalyze("inspect " + out(run));
+    EXPECT_EQ(inspect.exit_code, 0) << inspect.output;
+    const Result macro = reanalyze("macro " + out(run));
+    EXPECT_EQ(macro.exit_code, 0) << macro.output;
+    const Result resumed = sim("--resume " + out(run));
+    if (resumed.exit_code == 2 && resumed.output.find("no snapshot yet") != std::string::npos) continue;
+    ASSERT_EQ(resumed.exit_code, 0) << resumed.output;
+    expectSameLog("whole", run);
+  }
+  EXPECT_GT(interrupted, 0) << "no kill landed inside a run";
+}
+
+TEST_F(RunLog, ResumeRefusesChangesAndDamage) {
+  ASSERT_EQ(sim(biaxial("run") + " --run.max_steps=12000").exit_code, 0);
+  Result r = sim("--resume " + out("run") + " --contact.mu=0.5");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.output.find("contact.mu"), std::string::npos) << r.output;
+  r = sim("--resume " + out("nothing_here"));
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.output.find("nothing_here"), std::string::npos) << r.output;
+  r = sim("--resume " + out("run"));  // its run.max_steps is reached
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.output.find("run.max_steps"), std::string::npos) << r.output;
+
+  // A damaged stream is never cut back silently.
+  const fs::path stream = dir_ / "run" / "stream.glog";
+  std::string bytes = readFile(stream);
+  bytes[bytes.size() / 3] ^= 0x20;
+  std::ofstream(stream, std::ios::binary | std::ios::trunc) << bytes;
+  r = sim("--resume " + out("run") + " --run.max_steps=30000");
+  EXPECT_EQ(r.exit_code, 1) << r.output;
+  EXPECT_NE(r.output.find("at byte"), std::string::npos) << r.output;
+  EXPECT_EQ(readFile(stream), bytes) << "a refused resume must not touch the log";
+  r = reanalyze("inspect " + out("run"));
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.output.find("DAMAGED at byte"), std::string::npos) << r.output;
+}
+
+TEST_F(RunLog, AnExistingLogIsNeverOverwrittenUnlessAsked) {
+  ASSERT_EQ(sim(biaxial("run") + " --run.max_steps=3000").exit_code, 0);
+  const std::string stream = readFile(dir_ / "run" / "stream.glog");
+  fs::remove(dir_ / "run" / "macro.csv");  // even without the engine's other files
+  const Result again = sim(biaxial("run"));
+  EXPECT_EQ(again.exit_code, 2);
+  EXPECT_NE(again.output.find("--overwrite"), std::string::npos) << again.output;
+  EXPECT_EQ(readFile(dir_ / "run" / "stream.glog"), stream);
+  EXPECT_EQ(sim(biaxial("run") + " --overwrite --run.max_steps=6000").exit_code, 0);
+  EXPECT_NE(readFile(dir_ / "run" / "stream.glog"), stream);
+}
+
+TEST_F(RunLog, ReanalyzeReadsEveryPart) {
+  ASSERT_EQ(sim(biaxial("run")).exit_code, 0);
+  const Result inspect = reanalyze("inspect " + out("run"));
+  ASSERT_EQ(inspect.exit_code, 0) << inspect.output;
+  std::smatch m;
+  ASSERT_TRUE(std::regex_search(inspect.output, m, std::regex("slip events +([0-9]+)"))) << inspect.output;
+  const size_t events = std::stoul(m[1]);
+  EXPECT_GT(events, 10u);
+  EXPECT_NE(inspect.output.find("stream         complete"), std::string::npos);
+  EXPECT_NE(inspect.output.find("B/event"), std::string::npos);
+  EXPECT_NE(inspect.output.find("B/grain/snapshot"), std::string::npos);
+  EXPECT_NE(inspect.output.find("dsigma1 = 0.0001"), std::string::npos) << "the config is shown";
+
+  const Result macro = reanalyze("macro " + out("run"));
+  EXPECT_EQ(macro.exit_code, 0);
+  EXPECT_EQ(macro.output, readFile(dir_ / "run" / "macro.csv")) << "the same bytes as the engine's CSV";
+
+  const Result all = reanalyze("events " + out("run"));
+  ASSERT_EQ(all.exit_code, 0);
+  EXPECT_EQ(all.output.substr(0, 15), "step,i,j,fn,ft\n");
+  EXPECT_EQ(countLines(all.output), events + 1);
+  const Result some = reanalyze("events " + out("run") + " --from-step 3000 --to-step 9000");
+  ASSERT_EQ(some.exit_code, 0);
+  EXPECT_LT(countLines(some.output), countLines(all.output));
+  std::istringstream rows(some.output);
+  std::string row;
+  std::getline(rows, row);
+  while (std::getline(rows, row)) {
+    const long step = std::stol(row.substr(0, row.find(',')));
+    EXPECT_GE(step, 3000);
+    EXPECT_LE(step, 9000);
+  }
+
+  EXPECT_EQ(reanalyze("export " + out("run") + " --snapshots 0:6000 --format vtk --out " + out("vtk")).exit_code, 0);
+  const std::string pvd = readFile(dir_ / "vtk" / "series.pvd");
+  EXPECT_NE(pvd.find("part=\"1\""), std::string::npos);
+  EXPECT_TRUE(fs::exists(dir_ / "vtk" / "grains_000000003000.vtu"));
+  EXPECT_NE(readFile(dir_ / "vtk" / "contacts_000000003000.vtu").find("normal_force"), std::string::npos);
+  EXPECT_EQ(reanalyze("export " + out("run") + " --snapshots all --format lammps-dump --out " + out("dump")).exit_code,
+            0);
+  const std::string dump = readFile(dir_ / "dump" / "dump.lammpstrj");
+  size_t frames = 0;
+  for (size_t at = dump.find("ITEM: TIMESTEP"); at != std::string::npos; at = dump.find("ITEM: TIMESTEP", at + 1))
+    ++frames;
+  EXPECT_EQ(frames, static_cast<size_t>(std::distance(fs::directory_iterator(dir_ / "run" / "snapshots"),
+                                                      fs::directory_iterator{})));
+  EXPECT_EQ(reanalyze("export " + out("run") + " --snapshots 3000:3000 --format csv --out " + out("csv")).exit_code, 0);
+  EXPECT_EQ(countLines(readFile(dir_ / "csv" / "grains_000000003000.csv")), 101u);
+  EXPECT_EQ(reanalyze("export " + out("run") + " --snapshots :9000 --format h5md --out " + out("h5md")).exit_code, 0);
+  EXPECT_EQ(readFile(dir_ / "h5md" / "trajectory.h5md").substr(1, 3), "HDF");
+
+  const Result bad_format = reanalyze("export " + out("run") + " --snapshots all --format xyz");
+  EXPECT_EQ(bad_format.exit_code, 2);
+  EXPECT_NE(bad_format.output.find("xyz"), std::string::npos);
+  const Result bad_range = reanalyze("export " + out("run") + " --snapshots 9:x --format csv");
+  EXPECT_EQ(bad_range.exit_code, 2);
+  EXPECT_NE(bad_range.output.find("'x'"), std::string::npos) << bad_range.output;
+  EXPECT_EQ(reanalyze("frobnicate " + out("run")).exit_code, 2);
+  const Result not_a_log = reanalyze("inspect " + out("nowhere"));
+  EXPECT_EQ(not_a_log.exit_code, 1);
+  EXPECT_NE(not_a_log.output.find("nowhere"), std::string::npos);
+}
