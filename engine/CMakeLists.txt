@@ -19,6 +19,7 @@ add_library(grainlog_engine
   src/protocols.cpp
   src/rattlers.cpp
   src/simulation.cpp
+  src/spatial_order.cpp
   src/state_capture.cpp
   src/text_parsing.cpp
 )

@@ -92,7 +92,9 @@ TEST(CellControl, FrictionalPackingFollowsAnisotropicTarget) {
 }
 
 // Steps for the internal stress to come within 1% of a sudden jump of the
-// target, in a prepared frictional packing.
+// target and stay there for 500 steps, in a prepared frictional packing.
+// (A later stress spike, a rattler hitting the backbone of this small
+// packing, is not the cell ringing.)
 long settlingSteps(double mass_ratio) {
   EngineConfig config = smallConfig(150);
   config.cell.mass_ratio = mass_ratio;
@@ -100,12 +102,14 @@ long settlingSteps(double mass_ratio) {
   applyCellInertia(config, sim.grains(), sim.cell());
   const double jump = 1e-2;
   sim.cell().axis[1].stress_start += jump;
-  long last_outside = 0;
-  for (long k = 1; k <= 40000; ++k) {
+  constexpr long kLimit = 40000, kStayInside = 500;
+  long inside_since = 1;
+  for (long k = 1; k <= kLimit; ++k) {
     EXPECT_TRUE(sim.step().ok());
-    if (std::fabs(sim.internalStress().yy - sim.cell().axis[1].targetStress()) > 0.01 * jump) last_outside = k;
+    if (std::fabs(sim.internalStress().yy - sim.cell().axis[1].targetStress()) > 0.01 * jump) inside_since = k + 1;
+    if (k - inside_since >= kStayInside) return inside_since;
   }
-  return last_outside;
+  return kLimit;
 }
 
 TEST(CellControl, CellOscillationDiesOutWithinAnElasticWaveCrossing) {

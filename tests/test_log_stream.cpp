@@ -277,3 +277,27 @@ TEST(LogHeader, RoundTripsAndRefusesANewerMajorVersion) {
     EXPECT_NE(std::string(e.what()).find("newer"), std::string::npos) << e.what();
   }
 }
+
+TEST(LogRecords, ReducedForcePrecisionStaysWithinItsBoundAndSavesBytes) {
+  std::mt19937_64 rng(4);
+  const std::vector<SlipEvent> events = randomEvents(rng, 0, 4000, 1.0);
+  const std::vector<uint8_t> exact = encodeSlipEvents(events, 0, 1.0, kExactForceBits);
+  const std::vector<uint8_t> reduced = encodeSlipEvents(events, 0, 1.0, 10);
+  const std::vector<SlipEvent> back = decodeSlipEvents(reduced, 0, "test");
+  ASSERT_EQ(back.size(), events.size());
+  for (size_t k = 0; k < events.size(); ++k) {
+    EXPECT_EQ(back[k].i, events[k].i);
+    EXPECT_EQ(back[k].j, events[k].j);
+    EXPECT_LE(std::fabs(back[k].fn - events[k].fn), std::ldexp(std::fabs(events[k].fn), -11)) << k;
+    EXPECT_LE(std::fabs(back[k].ft - events[k].ft), std::ldexp(std::fabs(events[k].ft), -11) + 1e-30) << k;
+    EXPECT_EQ(std::signbit(back[k].ft), std::signbit(events[k].ft));
+  }
+  // The dropped bits are zeros in the byte planes: the compressor's work.
+  std::vector<uint8_t> packed_exact(compressBound(exact.size())), packed_reduced(compressBound(reduced.size()));
+  uLongf n_exact = packed_exact.size(), n_reduced = packed_reduced.size();
+  ASSERT_EQ(compress2(packed_exact.data(), &n_exact, exact.data(), exact.size(), 6), Z_OK);
+  ASSERT_EQ(compress2(packed_reduced.data(), &n_reduced, reduced.data(), reduced.size(), 6), Z_OK);
+  EXPECT_LT(n_reduced + events.size(), n_exact) << "at least a byte per event saved";
+  EXPECT_EQ(roundForce(1.0f + std::ldexp(1.0f, -11), 10), 1.0f + std::ldexp(1.0f, -10)) << "rounds half up";
+  EXPECT_EQ(roundForce(1.0f + std::ldexp(1.0f, -12), 10), 1.0f);
+}

@@ -70,6 +70,8 @@ po::options_description configOptions(EngineConfig& c, std::string& protocol) {
       "axial strain between snapshots in the biaxial test (0: off)");
   key(d, "output.snapshot_max_inertial_number", c.output.snapshot_max_inertial_number,
       "the strain cadence pauses while the last sample's I is at or above this (dense flow)");
+  key(d, "output.event_force_bits", c.output.event_force_bits,
+      "mantissa bits kept of slip events' fn, ft (23: float32 exact; 10: relative error < 2^-11)");
   key(d, "numerics.max_overlap", c.numerics.max_overlap,
       "stop with an error if an overlap exceeds this fraction of the smaller radius");
   return d;

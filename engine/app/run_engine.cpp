@@ -181,6 +181,7 @@ log::RunHeader runHeader(const EngineConfig& config, const std::string& resolved
   h.seed = config.grains.seed;
   h.dt = sim.dt();
   h.mu = config.contact.mu;
+  h.event_force_bits = config.output.event_force_bits;
   const GrainProperties& g = sim.grains().props;
   h.radius.resize(g.id.size());
   h.mass.resize(g.id.size());

@@ -18,7 +18,7 @@ struct SnapshotCadence {
   double every_eps1 = 0.0;   // of axial strain in the biaxial test; 0: off
   // The strain cadence pauses while the last sample's I is at or above
   // this (dense flow: a strain window there lasts a few steps).
-  double max_inertial_number = 1e-2;
+  double max_inertial_number = 1e-3;
 };
 
 class RunRecorder : public RunObserver {

@@ -105,6 +105,8 @@ void validate(const EngineConfig& c) {
           "must be >= 0 (0: 100 sqrt(N))");
   requireNonNegative("output.snapshot_every_eps1", c.output.snapshot_every_eps1);
   requirePositive("output.snapshot_max_inertial_number", c.output.snapshot_max_inertial_number);
+  require(c.output.event_force_bits >= 0 && c.output.event_force_bits <= 23, "output.event_force_bits",
+          c.output.event_force_bits, "must be 0..23 (23: float32 exactly)");
   require(std::isfinite(c.numerics.max_overlap) && c.numerics.max_overlap > 0.0 && c.numerics.max_overlap <= 1.0,
           "numerics.max_overlap", c.numerics.max_overlap, "must be in (0, 1]");
 }

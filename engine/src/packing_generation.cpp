@@ -6,6 +6,7 @@
 
 #include "grainlog/engine/errors.h"
 #include "grainlog/engine/random.h"
+#include "grainlog/engine/spatial_order.h"
 
 namespace grainlog {
 
@@ -89,7 +90,23 @@ PeriodicCell placeRandomGas(Grains& grains, double phi, uint64_t seed) {
       throw InputError(invalidValue("prepare.phi_initial", formatNumber(phi), why.str()));
     }
   }
+  relabelAlongHilbertCurve(grains);
   return cell;
+}
+
+void relabelAlongHilbertCurve(Grains& grains) {
+  const std::vector<uint32_t> order = hilbertOrder(grains.state.sx, grains.state.sy);
+  std::vector<double> radius(order.size()), mass(order.size()), sx(order.size()), sy(order.size());
+  for (size_t k = 0; k < order.size(); ++k) {
+    radius[k] = grains.props.radius[order[k]];
+    mass[k] = grains.props.mass[order[k]];
+    sx[k] = grains.state.sx[order[k]];
+    sy[k] = grains.state.sy[order[k]];
+  }
+  Grains relabelled(radius, mass);
+  relabelled.state.sx = std::move(sx);
+  relabelled.state.sy = std::move(sy);
+  grains = std::move(relabelled);
 }
 
 }  // namespace grainlog

@@ -1,5 +1,6 @@
 #include "grainlog/log_format/records.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 
@@ -25,9 +26,22 @@ float floatOf(uint32_t b) {
 
 }  // namespace
 
-std::vector<uint8_t> encodeSlipEvents(const std::vector<SlipEvent>& events, int64_t first_step, double mu) {
+float roundForce(float force, int force_mantissa_bits) {
+  if (force_mantissa_bits >= kExactForceBits || !std::isfinite(force)) return force;
+  const int drop = kExactForceBits - std::max(force_mantissa_bits, 0);
+  uint32_t bits = bitsOf(force);
+  bits += 1u << (drop - 1);  // half an ulp of the kept precision: round to nearest
+  bits &= ~((1u << drop) - 1u);
+  return floatOf(bits);
+}
+
+std::vector<uint8_t> encodeSlipEvents(const std::vector<SlipEvent>& events, int64_t first_step, double mu,
+                                      int force_mantissa_bits) {
+  if (force_mantissa_bits < 0 || force_mantissa_bits > kExactForceBits)
+    throw FormatError("slip event force precision must be 0..23 mantissa bits");
   ByteWriter w;
   w.putF64(mu);
+  w.putU8(static_cast<uint8_t>(force_mantissa_bits));
   w.putVarint(events.size());
   int64_t step = first_step;
   for (const SlipEvent& e : events) {
@@ -40,17 +54,20 @@ std::vector<uint8_t> encodeSlipEvents(const std::vector<SlipEvent>& events, int6
     previous_i = e.i;
   }
   std::vector<float> explicit_ft;
+  std::vector<uint32_t> fn_bits;
+  fn_bits.reserve(events.size());
   for (const SlipEvent& e : events) {
     if (e.j <= e.i) throw FormatError("slip event with grain ids not in (lower, higher) order");
     uint64_t flags = std::signbit(e.ft) ? kFtNegative : 0;
     if (std::fabs(e.ft) != static_cast<float>(mu * e.fn)) {
       flags |= kFtExplicit;
-      explicit_ft.push_back(e.ft);
+      explicit_ft.push_back(roundForce(e.ft, force_mantissa_bits));
     }
     w.putVarint((static_cast<uint64_t>(e.j - e.i) << 2) | flags);
+    fn_bits.push_back(bitsOf(roundForce(e.fn, force_mantissa_bits)));
   }
   for (int plane = 0; plane < 4; ++plane)
-    for (const SlipEvent& e : events) w.putU8(static_cast<uint8_t>(bitsOf(e.fn) >> (8 * plane)));
+    for (uint32_t b : fn_bits) w.putU8(static_cast<uint8_t>(b >> (8 * plane)));
   for (float ft : explicit_ft) w.putF32(ft);
   return std::move(w.bytes());
 }
@@ -59,6 +76,7 @@ std::vector<SlipEvent> decodeSlipEvents(const std::vector<uint8_t>& payload, int
                                         const std::string& where) {
   ByteReader r(payload, where);
   const double mu = r.getF64();
+  if (r.getU8() > kExactForceBits) throw FormatError(where + ": slip event force precision out of range");
   const uint64_t n = r.getVarint();
   if (n > payload.size()) throw FormatError(where + ": slip event count exceeds the block");
   std::vector<SlipEvent> events(n);

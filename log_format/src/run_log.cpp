@@ -45,6 +45,7 @@ void writeRunHeader(const std::string& path, const RunHeader& h) {
     h5::writeAttribute(root, "seed", h.seed);
     h5::writeAttribute(root, "dt", h.dt);
     h5::writeAttribute(root, "mu", h.mu);
+    h5::writeAttribute(root, "event_force_mantissa_bits", static_cast<int32_t>(h.event_force_bits));
     h5::Handle grains = h5::createGroup(root, "grains");
     h5::writeArray(grains.id(), "radius", h.radius);
     h5::writeArray(grains.id(), "mass", h.mass);
@@ -74,6 +75,7 @@ RunHeader readRunHeader(const std::string& path) {
   h.seed = h5::readAttribute<int64_t>(root, "seed", path);
   h.dt = h5::readAttribute<double>(root, "dt", path);
   h.mu = h5::readAttribute<double>(root, "mu", path);
+  h.event_force_bits = h5::readAttribute<int32_t>(root, "event_force_mantissa_bits", path);
   h5::Handle grains = h5::openGroup(root, "grains", path);
   h.radius = h5::readArray<double>(grains.id(), "radius", path, -1);
   h.mass = h5::readArray<double>(grains.id(), "mass", path, static_cast<long>(h.radius.size()));
@@ -98,7 +100,8 @@ uint64_t streamOffsetThrough(const std::string& stream_path, int64_t step,
   return offset;
 }
 
-RunLogWriter::RunLogWriter(const std::string& dir, const RunHeader& header) : dir_(dir), mu_(header.mu) {
+RunLogWriter::RunLogWriter(const std::string& dir, const RunHeader& header)
+    : dir_(dir), mu_(header.mu), event_force_bits_(header.event_force_bits) {
   if (isRunLog(dir)) throw FormatError(dir + ": already holds a run log");
   fs::create_directories(dir + "/snapshots");
   writeRunHeader(headerPathOf(dir), header);
@@ -108,7 +111,9 @@ RunLogWriter::RunLogWriter(const std::string& dir, const RunHeader& header) : di
 RunLogWriter::RunLogWriter(const std::string& dir, int64_t snapshot_step,
                            const std::function<bool(const MacroRecord&)>& drop_row)
     : dir_(dir) {
-  mu_ = readRunHeader(headerPathOf(dir)).mu;
+  const RunHeader header = readRunHeader(headerPathOf(dir));
+  mu_ = header.mu;
+  event_force_bits_ = header.event_force_bits;
   // Snapshot temporaries of the killed writer are not snapshots.
   for (const auto& entry : fs::directory_iterator(dir + "/snapshots"))
     if (entry.path().filename().string().find(".tmp") != std::string::npos) fs::remove(entry.path());
@@ -126,7 +131,7 @@ void RunLogWriter::addMacro(const MacroRecord& row) { pending_macro_.push_back(r
 void RunLogWriter::flush(int64_t through_step) {
   if (!pending_events_.empty()) {
     stream_->append(RecordType::kSlipEvents, block_start_step_, through_step,
-                    encodeSlipEvents(pending_events_, block_start_step_, mu_));
+                    encodeSlipEvents(pending_events_, block_start_step_, mu_, event_force_bits_));
     events_written_ += pending_events_.size();
     pending_events_.clear();
   }

@@ -80,7 +80,10 @@ struct OutputConfig {
   double snapshot_every_eps1 = 1e-5;
   // The strain cadence pauses in dense flow: while the last macro sample's
   // I is at or above this.
-  double snapshot_max_inertial_number = 1e-2;
+  double snapshot_max_inertial_number = 1e-3;
+  // Mantissa bits kept of the slip events' forces (23: float32 exactly;
+  // 10: float16's relative precision, 2^-11).
+  int event_force_bits = 10;
 };
 
 struct NumericsConfig {

@@ -14,8 +14,14 @@ namespace grainlog {
 std::vector<double> polydisperseRadii(int64_t count, double size_ratio, uint64_t seed);
 
 // Places the grains at random without overlap (random sequential addition)
-// in a square cell sized for packing fraction phi, at rest. Throws
-// InputError if phi is too dense to place them.
+// in a square cell sized for packing fraction phi, at rest, then relabels
+// them along a Hilbert curve (relabelAlongHilbertCurve). Throws InputError
+// if phi is too dense to place them.
 PeriodicCell placeRandomGas(Grains& grains, double phi, uint64_t seed);
+
+// Gives ids (and storage) in the order of a Hilbert curve through the
+// grains' positions: neighbours get close ids, which keeps the log's id
+// deltas small and the contact loop's memory accesses local. Grains at rest.
+void relabelAlongHilbertCurve(Grains& grains);
 
 }  // namespace grainlog

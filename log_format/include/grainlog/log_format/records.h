@@ -30,7 +30,15 @@ struct MacroRecord {
 // column-wise (step deltas, id deltas, j - i with the sign of ft, fn as
 // byte planes) so that the block compressor finds the regularities. ft is
 // stored only when it is off the cone +-mu fn (mu is in the payload).
-std::vector<uint8_t> encodeSlipEvents(const std::vector<SlipEvent>& events, int64_t first_step, double mu);
+// Forces keep `force_mantissa_bits` of float32's 23 mantissa bits (rounded
+// to nearest; 23 stores them exactly, 10 is float16's precision, a
+// relative error below 2^-11): the dropped bits are zeros, which the
+// compressor removes.
+inline constexpr int kExactForceBits = 23;
+std::vector<uint8_t> encodeSlipEvents(const std::vector<SlipEvent>& events, int64_t first_step, double mu,
+                                      int force_mantissa_bits = kExactForceBits);
+// The value a force is stored as.
+float roundForce(float force, int force_mantissa_bits);
 std::vector<SlipEvent> decodeSlipEvents(const std::vector<uint8_t>& payload, int64_t first_step,
                                         const std::string& where);
 

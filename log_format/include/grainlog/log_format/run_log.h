@@ -32,6 +32,7 @@ struct RunHeader {
   int64_t seed = 0;
   double dt = 0.0;
   double mu = 0.0;              // friction of the biaxial test (slip events' cone)
+  int event_force_bits = kExactForceBits;  // mantissa bits kept of slip events' forces
   std::vector<double> radius, mass;  // by grain id
 };
 
@@ -62,6 +63,7 @@ class RunLogWriter {
   std::vector<MacroRecord> pending_macro_;
   int64_t block_start_step_ = 0;  // first step the next block covers
   double mu_ = 0.0;
+  int event_force_bits_ = kExactForceBits;
   uint64_t events_written_ = 0;
 };
 
