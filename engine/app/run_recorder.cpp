@@ -1,5 +1,6 @@
 #include "run_recorder.h"
 
+#include <chrono>
 #include <cmath>
 
 #include "grainlog/engine/log_records.h"
@@ -7,6 +8,20 @@
 #include "program_version.h"
 
 namespace grainlog::app {
+namespace {
+
+// Adds the lifetime of the scope to a counter.
+class ScopedSeconds {
+ public:
+  explicit ScopedSeconds(double& total) : total_(total), start_(std::chrono::steady_clock::now()) {}
+  ~ScopedSeconds() { total_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count(); }
+
+ private:
+  double& total_;
+  std::chrono::steady_clock::time_point start_;
+};
+
+}  // namespace
 
 RunRecorder::RunRecorder(std::unique_ptr<log::RunLogWriter> log, const std::string& macro_csv_path, bool progress,
                          const SnapshotCadence& cadence, double next_snapshot_eps1)
@@ -19,15 +34,23 @@ RunRecorder::RunRecorder(std::unique_ptr<log::RunLogWriter> log, const std::stri
 void RunRecorder::onMacroSample(const MacroSample& sample) {
   macro_csv_.write(sample);
   last_inertial_number_ = sample.inertial_number;
+  ScopedSeconds timer(seconds_writing_log_);
   log_->addMacro(macroRecord(sample));
   // One flush per sample: a killed run loses at most one macro interval.
   log_->flush(sample.step);
 }
 
 void RunRecorder::onState(const Simulation& sim, const PhaseReference& ref, bool phase_start) {
-  if (!phase_start) log_->addSlipEvents(slipEventsOfLastStep(sim));
-  if (snapshotDue(sim, ref, phase_start))
+  // Timed only when there is work: reading the clock every step would cost
+  // more than the check.
+  if (!phase_start && sim.pairSums().slip_onsets > 0) {
+    ScopedSeconds timer(seconds_writing_log_);
+    log_->addSlipEvents(slipEventsOfLastStep(sim));
+  }
+  if (snapshotDue(sim, ref, phase_start)) {
+    ScopedSeconds timer(seconds_writing_log_);
     log_->writeSnapshot(captureState(sim, ref, next_snapshot_eps1_), kProgramVersion);
+  }
 }
 
 bool RunRecorder::snapshotDue(const Simulation& sim, const PhaseReference& ref, bool phase_start) {

@@ -42,6 +42,8 @@ class RunRecorder : public RunObserver {
   // Everything pending goes to the log (the run's last step).
   void finish(int64_t last_step) { log_->flush(last_step); }
   const log::RunLogWriter& log() const { return *log_; }
+  // Wall time spent encoding and writing the log (not macro.csv).
+  double secondsWritingLog() const { return seconds_writing_log_; }
 
  private:
   bool snapshotDue(const Simulation& sim, const PhaseReference& ref, bool phase_start);
@@ -52,6 +54,7 @@ class RunRecorder : public RunObserver {
   SnapshotCadence cadence_;
   double next_snapshot_eps1_;
   double last_inertial_number_ = 0.0;
+  double seconds_writing_log_ = 0.0;
 };
 
 }  // namespace grainlog::app

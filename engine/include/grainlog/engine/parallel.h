@@ -15,15 +15,23 @@ inline size_t chunkCount(size_t n) { return (n + kReductionChunk - 1) / kReducti
 
 // body(begin, end) -> Partial for each chunk; partials are then folded in
 // chunk order with Partial::operator+=.
+//
+// A serial run never enters an OpenMP region: even a one-thread region
+// costs a team set-up, which at a few hundred grains is a third of a step.
 template <typename Partial, typename Body>
 Partial chunkedReduce(size_t n, int threads, Body body) {
   const size_t chunks = chunkCount(n);
   std::vector<Partial> partial(chunks);
-#pragma omp parallel for schedule(static) num_threads(threads) if (threads > 1 && chunks > 1)
-  for (size_t c = 0; c < chunks; ++c) {
+  auto run_chunk = [&](size_t c) {
     const size_t begin = c * kReductionChunk;
     const size_t end = begin + kReductionChunk < n ? begin + kReductionChunk : n;
     partial[c] = body(begin, end);
+  };
+  if (threads > 1 && chunks > 1) {
+#pragma omp parallel for schedule(static) num_threads(threads)
+    for (size_t c = 0; c < chunks; ++c) run_chunk(c);
+  } else {
+    for (size_t c = 0; c < chunks; ++c) run_chunk(c);
   }
   Partial total{};
   for (const Partial& p : partial) total += p;
@@ -33,8 +41,12 @@ Partial chunkedReduce(size_t n, int threads, Body body) {
 // body(i) for i in [0, n), no reduction; order of side effects must not matter.
 template <typename Body>
 void parallelFor(size_t n, int threads, Body body) {
-#pragma omp parallel for schedule(static) num_threads(threads) if (threads > 1 && n > kReductionChunk)
-  for (size_t i = 0; i < n; ++i) body(i);
+  if (threads > 1 && n > kReductionChunk) {
+#pragma omp parallel for schedule(static) num_threads(threads)
+    for (size_t i = 0; i < n; ++i) body(i);
+  } else {
+    for (size_t i = 0; i < n; ++i) body(i);
+  }
 }
 
 }  // namespace grainlog
