@@ -11,12 +11,23 @@ endif()
 option(GRAINLOG_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(GRAINLOG_BUILD_BENCH "Build the Google Benchmark programs" ON)
 option(GRAINLOG_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(GRAINLOG_FUZZ "Build only log_format and its libFuzzer target (needs clang)" OFF)
 
 # Results must not depend on the machine's FMA support: no contraction of a*b+c.
 add_compile_options(-Wall -Wextra -ffp-contract=off)
 if(GRAINLOG_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
+endif()
+
+if(GRAINLOG_FUZZ)
+  # Instrument the library under test; libFuzzer supplies main.
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+  find_package(HDF5 REQUIRED COMPONENTS C)
+  add_subdirectory(log_format)
+  add_subdirectory(tests/fuzz)
+  return()
 endif()
 
 find_package(OpenMP REQUIRED COMPONENTS CXX)

@@ -2,7 +2,8 @@
 # One setup step for a fresh Debian machine: install the Debian packages the
 # project needs (only those missing), then configure and build in Release.
 #   scripts/setup.sh [BUILD_DIR]      (default: build)
-# Environment: GRAINLOG_BUILD_TYPE (Release), GRAINLOG_CMAKE_ARGS (extra args).
+# Environment: GRAINLOG_BUILD_TYPE (Release), GRAINLOG_CMAKE_ARGS (extra args),
+# GRAINLOG_EXTRA_PACKAGES (more Debian packages, e.g. the test step's clang).
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 build_dir=${1:-$root/build}
@@ -15,6 +16,8 @@ packages=(
   libgtest-dev googletest libbenchmark-dev
   python3 python3-numpy python3-matplotlib python3-h5py
 )
+# shellcheck disable=SC2206
+packages+=(${GRAINLOG_EXTRA_PACKAGES:-})
 
 missing=()
 for p in "${packages[@]}"; do

@@ -1,17 +1,29 @@
 #!/usr/bin/env bash
 # Sets up (packages, Release build) and runs the whole test suite, then
 # builds it again under AddressSanitizer + UndefinedBehaviorSanitizer and
-# runs it there too (skip that with GRAINLOG_SKIP_SANITIZERS=1).
+# runs it there too, then fuzzes the log reader with libFuzzer (clang) for
+# GRAINLOG_FUZZ_SECONDS (30). GRAINLOG_SKIP_SANITIZERS=1 skips both extras.
 #   scripts/test.sh
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 cd "$root"
 jobs=$(nproc 2>/dev/null || echo 2)
-scripts/setup.sh
+GRAINLOG_EXTRA_PACKAGES="clang libclang-rt-dev ${GRAINLOG_EXTRA_PACKAGES:-}" scripts/setup.sh
 ctest --test-dir build --output-on-failure -j "$jobs"
 if [ "${GRAINLOG_SKIP_SANITIZERS:-0}" != 1 ]; then
   cmake -S . -B build-sanitize -DCMAKE_BUILD_TYPE=RelWithDebInfo -DGRAINLOG_SANITIZE=ON -DGRAINLOG_BUILD_BENCH=OFF
   cmake --build build-sanitize -j "$jobs"
   ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
     ctest --test-dir build-sanitize --output-on-failure -j "$jobs"
+
+  # Fuzz the stream reader, seeded with the stream of a small real run.
+  CC=clang CXX=clang++ cmake -S . -B build-fuzz -DCMAKE_BUILD_TYPE=RelWithDebInfo -DGRAINLOG_FUZZ=ON
+  cmake --build build-fuzz -j "$jobs"
+  mkdir -p build-fuzz/corpus
+  build/engine/grainlog-sim --grains.count=60 --prepare.phi_initial=0.6 --prepare.inertial_number=0.1 \
+    --biaxial.dsigma1=1e-4 --biaxial.stop_tau=1 --output.macro_every=200 --output.dir=build-fuzz/seed_run \
+    --overwrite > /dev/null
+  cp build-fuzz/seed_run/stream.glog build-fuzz/corpus/seed_run.glog
+  (cd build-fuzz && ./tests/fuzz/fuzz_log_reader -max_total_time="${GRAINLOG_FUZZ_SECONDS:-30}" \
+    -rss_limit_mb=2048 -print_final_stats=1 corpus)
 fi

@@ -1,0 +1,50 @@
+// libFuzzer target for the run log's readers: arbitrary bytes as a stream
+// file (BlockReader) and as block payloads (the record decoders). Every
+// input must end in data or a FormatError / StreamEnd report: no crash, no
+// hang, no sanitizer finding. Built with clang: see tests/fuzz/CMakeLists.txt.
+#include <unistd.h>
+
+#include <cstdint>
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include "grainlog/log_format/block_stream.h"
+#include "grainlog/log_format/format_error.h"
+#include "grainlog/log_format/records.h"
+
+using namespace grainlog::log;
+
+namespace {
+
+void decodeAs(RecordType type, const std::vector<uint8_t>& payload, int64_t first_step) {
+  try {
+    if (type == RecordType::kSlipEvents)
+      (void)decodeSlipEvents(payload, first_step, "fuzz");
+    else
+      (void)decodeMacro(payload, "fuzz");
+  } catch (const FormatError&) {
+  }
+}
+
+}  // namespace
+
+extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
+  const std::vector<uint8_t> bytes(data, data + size);
+  decodeAs(RecordType::kSlipEvents, bytes, 0);
+  decodeAs(RecordType::kMacro, bytes, 0);
+
+  static const std::string path = "/tmp/grainlog_fuzz_stream_" + std::to_string(::getpid()) + ".glog";
+  std::FILE* f = std::fopen(path.c_str(), "wb");
+  if (!f) return 0;
+  std::fwrite(data, 1, size, f);
+  std::fclose(f);
+  try {
+    BlockReader reader(path);
+    BlockInfo info;
+    std::vector<uint8_t> payload;
+    while (reader.next(info, payload)) decodeAs(info.type, payload, info.first_step);
+  } catch (const FormatError&) {
+  }
+  return 0;
+}
