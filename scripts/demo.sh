@@ -1,12 +1,17 @@
 #!/usr/bin/env bash
 # The quick demo: set up (packages, Release build), simulate a 400-grain
-# packing through the transition to dense flow, then draw the paper's
-# Figure 2 for it and print the macroscopic numbers beside the paper's.
+# packing through the transition to dense flow (writing its run log), look
+# inside the log, export its last snapshots for ParaView, then draw the
+# paper's Figure 2 for it and print the macroscopic numbers beside the paper's.
 #   scripts/demo.sh            outputs in runs/quick/
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 cd "$root"
 scripts/setup.sh
 build/engine/grainlog-sim examples/quick.ini --overwrite
+build/reanalysis/grainlog-reanalyze inspect runs/quick | sed -n '1,24p'
+last=$(ls runs/quick/snapshots | tail -n 1 | sed -E 's/step_0*([0-9]+)\.h5/\1/')
+build/reanalysis/grainlog-reanalyze export runs/quick --snapshots "$((last > 20000 ? last - 20000 : 0)):$last" \
+  --format vtk --out runs/quick/vtk
 /usr/bin/python3 reanalysis/plots/plot_macro.py runs/quick --out runs/quick/figure2.png
 /usr/bin/python3 reanalysis/plots/macro_table.py runs/quick

@@ -106,8 +106,8 @@ SmallStream writeSmallStream(const std::string& name) {
   for (int b = 0; b < 4; ++b) {
     std::vector<SlipEvent> events = randomEvents(rng, step, 20 + 15 * static_cast<size_t>(b), 0.5);
     const int64_t last = events.back().step;
-    writer.append(RecordType::kSlipEvents, step, last, encodeSlipEvents(events, step, 0.5));
-    writer.append(RecordType::kMacro, last, last, encodeMacro({macroRow(last, "biaxial")}));
+    writer.append(RecordType::kInterval, step, last,
+                  encodeInterval(events, step, 0.5, kExactForceBits, {macroRow(last, "biaxial")}));
     s.event_blocks.push_back(events);
     step = last + 1;
   }
@@ -121,7 +121,7 @@ std::vector<std::vector<SlipEvent>> readEventBlocks(const fs::path& path, Stream
   BlockInfo info;
   std::vector<uint8_t> payload;
   while (reader.next(info, payload))
-    if (info.type == RecordType::kSlipEvents) blocks.push_back(decodeSlipEvents(payload, info.first_step, "test"));
+    if (info.type == RecordType::kInterval) blocks.push_back(decodeInterval(payload, info.first_step, "test").events);
   end = reader.end();
   return blocks;
 }
@@ -149,6 +149,32 @@ TEST(LogRecords, SlipEventsRoundTripExactlyOnAndOffTheCone) {
                                                  << events[k].step << " " << back[k].j << " " << events[k].j << " "
                                                  << back[k].ft << " " << events[k].ft;
   }
+}
+
+TEST(LogRecords, ChatteringPairsRoundTripThroughTheRecentPairList) {
+  // Onsets drawn from 100 pairs: repeats at every rank, and beyond the
+  // list's reach (64), as contacts at the Coulomb limit produce them.
+  std::mt19937_64 rng(5);
+  std::vector<SlipEvent> events;
+  int64_t step = 10;
+  for (int k = 0; k < 20000; ++k) {
+    step += static_cast<int64_t>(rng() % 3);
+    SlipEvent e;
+    e.step = step;
+    e.i = static_cast<uint32_t>(1000 + 7 * (rng() % 100));
+    e.j = e.i + 1 + static_cast<uint32_t>(e.i % 5);
+    e.fn = 0.5f + static_cast<float>(rng() % 1000) * 1e-3f;
+    e.ft = rng() % 2 ? e.fn : -e.fn;
+    if (!events.empty() && events.back().step == e.step && events.back().i >= e.i) continue;  // keep (step, i) order
+    events.push_back(e);
+  }
+  const std::vector<MacroRecord> rows{macroRow(step, "biaxial")};
+  const IntervalRecord back = decodeInterval(encodeInterval(events, 10, 1.0, kExactForceBits, rows), 10, "test");
+  ASSERT_EQ(back.events.size(), events.size());
+  for (size_t k = 0; k < events.size(); ++k) ASSERT_TRUE(sameEvent(back.events[k], events[k])) << "event " << k;
+  ASSERT_EQ(back.macro.size(), 1u);
+  EXPECT_EQ(back.macro[0].step, step);
+  EXPECT_LT(encodeSlipEvents(events, 10, 1.0).size(), 8 * events.size()) << "repeats cost less than a full pair";
 }
 
 TEST(LogRecords, OnConeForceCostsNoBytes) {
@@ -214,7 +240,7 @@ TEST(LogStream, TruncatedAtEveryOffsetReadsACleanPrefix) {
       EXPECT_NE(end.message.find(std::to_string(end.offset)), std::string::npos) << end.message;
     }
   }
-  EXPECT_EQ(clean_ends, 2 * s.event_blocks.size() + 1) << "clean exactly at block boundaries";
+  EXPECT_EQ(clean_ends, s.event_blocks.size() + 1) << "clean exactly at block boundaries";
 }
 
 TEST(LogStream, FlippedBytesAreDetectedWithTheirBlockOffset) {

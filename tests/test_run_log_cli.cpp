@@ -215,3 +215,15 @@ TEST_F(RunLog, ReanalyzeReadsEveryPart) {
   EXPECT_EQ(not_a_log.exit_code, 1);
   EXPECT_NE(not_a_log.output.find("nowhere"), std::string::npos);
 }
+
+TEST_F(RunLog, FollowingALiveLogReadsItWithoutDisturbingTheWriter) {
+  ASSERT_EQ(sim(biaxial("quiet")).exit_code, 0);
+  const std::string both = "( " + std::string(GRAINLOG_SIM) + " " + biaxial("watched") + " > /dev/null 2>&1 & " +
+                           "sleep 0.05; " + GRAINLOG_REANALYZE + " inspect " + out("watched") +
+                           " --follow --interval 0.02 > " + out("follow.txt") + " 2>&1; wait )";
+  ASSERT_EQ(std::system(both.c_str()), 0);
+  const std::string follow = readFile(dir_ / "follow.txt");
+  EXPECT_NE(follow.find("step "), std::string::npos) << follow;
+  EXPECT_NE(follow.find("stream         complete"), std::string::npos) << "the final report, once the run ended";
+  expectSameLog("quiet", "watched");
+}

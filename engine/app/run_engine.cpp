@@ -254,11 +254,10 @@ int resumeEngine(const CommandLine& cl) {
                      snapshot.phase_start_step};
   const auto drop = closingRowAt(snapshot, config.output.macro_every);
   std::vector<log::MacroRecord> kept;
-  const log::StreamEnd end = reader.scan([](const log::BlockInfo&, const std::vector<log::SlipEvent>&) {},
-                                         [&](const log::BlockInfo&, const std::vector<log::MacroRecord>& rows) {
-                                           for (const log::MacroRecord& row : rows)
-                                             if (row.step <= snapshot.step && !drop(row)) kept.push_back(row);
-                                         });
+  const log::StreamEnd end = reader.scan([&](const log::BlockInfo&, const log::IntervalRecord& block) {
+    for (const log::MacroRecord& row : block.macro)
+      if (row.step <= snapshot.step && !drop(row)) kept.push_back(row);
+  });
   // Resuming cuts the stream after the snapshot: past damage that would
   // silently drop good records, so the user decides.
   if (end.kind == log::StreamEnd::kCorrupt || end.kind == log::StreamEnd::kNewerVersion)

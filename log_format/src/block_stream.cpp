@@ -69,17 +69,10 @@ void BlockWriter::append(RecordType type, int64_t first_step, int64_t last_step,
       std::fflush(file_) != 0)
     throw FormatError(ioError(path_, "write failed"));
   size_ += kBlockHeaderBytes + stored->size();
-  const auto t = static_cast<size_t>(type);
-  if (t < 3) stored_[t] += stored->size();
 }
 
 void BlockWriter::sync() {
   if (std::fflush(file_) != 0 || ::fdatasync(::fileno(file_)) != 0) throw FormatError(ioError(path_, "sync failed"));
-}
-
-uint64_t BlockWriter::storedPayloadBytes(RecordType type) const {
-  const auto t = static_cast<size_t>(type);
-  return t < 3 ? stored_[t] : 0;
 }
 
 BlockReader::BlockReader(const std::string& path) : path_(path) {

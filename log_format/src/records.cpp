@@ -35,6 +35,43 @@ float roundForce(float force, int force_mantissa_bits) {
   return floatOf(bits);
 }
 
+namespace {
+
+// Contacts at the Coulomb limit chatter: most onsets in a block repeat a
+// pair seen a few onsets before. Pairs are therefore coded by their rank in
+// a move-to-front list of the block's recent pairs (one byte), and a
+// repeat's fn by its bits XOR the pair's previous fn (mostly zero bytes).
+constexpr size_t kRecentPairs = 64;
+
+struct RecentPair {
+  uint64_t key;
+  uint32_t fn_bits;
+};
+
+class RecentPairs {
+ public:
+  // Rank of `key` (0 most recent), or -1.
+  int find(uint64_t key) const {
+    for (size_t r = 0; r < list_.size(); ++r)
+      if (list_[r].key == key) return static_cast<int>(r);
+    return -1;
+  }
+  const RecentPair& at(int rank) const { return list_[static_cast<size_t>(rank)]; }
+  // Moves the pair to the front (inserting it if new) with its latest fn.
+  void touch(int rank, uint64_t key, uint32_t fn_bits) {
+    if (rank >= 0) list_.erase(list_.begin() + rank);
+    list_.insert(list_.begin(), RecentPair{key, fn_bits});
+    if (list_.size() > kRecentPairs) list_.pop_back();
+  }
+
+ private:
+  std::vector<RecentPair> list_;
+};
+
+uint64_t pairKey(uint32_t i, uint32_t j) { return (static_cast<uint64_t>(i) << 32) | j; }
+
+}  // namespace
+
 std::vector<uint8_t> encodeSlipEvents(const std::vector<SlipEvent>& events, int64_t first_step, double mu,
                                       int force_mantissa_bits) {
   if (force_mantissa_bits < 0 || force_mantissa_bits > kExactForceBits)
@@ -45,17 +82,16 @@ std::vector<uint8_t> encodeSlipEvents(const std::vector<SlipEvent>& events, int6
   w.putVarint(events.size());
   int64_t step = first_step;
   for (const SlipEvent& e : events) {
+    if (e.step < step) throw FormatError("slip events out of step order");
     w.putVarint(static_cast<uint64_t>(e.step - step));
     step = e.step;
   }
-  int64_t previous_i = 0;
-  for (const SlipEvent& e : events) {
-    w.putSigned(static_cast<int64_t>(e.i) - previous_i);
-    previous_i = e.i;
-  }
+  RecentPairs recent;
+  std::vector<uint32_t> fn_code;
   std::vector<float> explicit_ft;
-  std::vector<uint32_t> fn_bits;
-  fn_bits.reserve(events.size());
+  fn_code.reserve(events.size());
+  uint32_t previous_fn = 0;
+  int64_t previous_new_i = 0;
   for (const SlipEvent& e : events) {
     if (e.j <= e.i) throw FormatError("slip event with grain ids not in (lower, higher) order");
     uint64_t flags = std::signbit(e.ft) ? kFtNegative : 0;
@@ -63,11 +99,24 @@ std::vector<uint8_t> encodeSlipEvents(const std::vector<SlipEvent>& events, int6
       flags |= kFtExplicit;
       explicit_ft.push_back(roundForce(e.ft, force_mantissa_bits));
     }
-    w.putVarint((static_cast<uint64_t>(e.j - e.i) << 2) | flags);
-    fn_bits.push_back(bitsOf(roundForce(e.fn, force_mantissa_bits)));
+    const uint32_t fn_bits = bitsOf(roundForce(e.fn, force_mantissa_bits));
+    const uint64_t key = pairKey(e.i, e.j);
+    const int rank = recent.find(key);
+    if (rank >= 0) {
+      w.putVarint((static_cast<uint64_t>(rank + 1) << 2) | flags);
+      fn_code.push_back(fn_bits ^ recent.at(rank).fn_bits);
+    } else {
+      w.putVarint(flags);
+      w.putSigned(static_cast<int64_t>(e.i) - previous_new_i);
+      w.putVarint(e.j - e.i);
+      previous_new_i = e.i;
+      fn_code.push_back(fn_bits ^ previous_fn);
+    }
+    recent.touch(rank, key, fn_bits);
+    previous_fn = fn_bits;
   }
   for (int plane = 0; plane < 4; ++plane)
-    for (uint32_t b : fn_bits) w.putU8(static_cast<uint8_t>(b >> (8 * plane)));
+    for (uint32_t b : fn_code) w.putU8(static_cast<uint8_t>(b >> (8 * plane)));
   for (float ft : explicit_ft) w.putF32(ft);
   return std::move(w.bytes());
 }
@@ -81,28 +130,57 @@ std::vector<SlipEvent> decodeSlipEvents(const std::vector<uint8_t>& payload, int
   if (n > payload.size()) throw FormatError(where + ": slip event count exceeds the block");
   std::vector<SlipEvent> events(n);
   int64_t step = first_step;
-  for (SlipEvent& e : events) e.step = step += static_cast<int64_t>(r.getVarint());
-  int64_t i = 0;
   for (SlipEvent& e : events) {
-    i += r.getSigned();
-    if (i < 0 || i > UINT32_MAX) throw FormatError(where + ": slip event grain id out of range");
-    e.i = static_cast<uint32_t>(i);
+    const uint64_t delta = r.getVarint();
+    if (delta > (uint64_t{1} << 62)) throw FormatError(where + ": slip event step out of range");
+    e.step = step += static_cast<int64_t>(delta);
   }
+  // Pairs: a rank in the recent list, or a new pair in full.
   std::vector<uint64_t> flags(n);
-  for (size_t k = 0; k < n; ++k) {
-    const uint64_t code = r.getVarint();
-    const uint64_t j = events[k].i + (code >> 2);
-    if (j > UINT32_MAX) throw FormatError(where + ": slip event grain id out of range");
-    events[k].j = static_cast<uint32_t>(j);
-    flags[k] = code & 3;
+  std::vector<int> rank_of(n);
+  std::vector<uint64_t> keys(n);
+  {
+    std::vector<uint64_t> recent;  // keys only; fn is resolved below
+    int64_t previous_new_i = 0;
+    for (size_t k = 0; k < n; ++k) {
+      const uint64_t code = r.getVarint();
+      flags[k] = code & 3;
+      const uint64_t rank_plus_one = code >> 2;
+      uint64_t key = 0;
+      if (rank_plus_one > 0) {
+        if (rank_plus_one > recent.size()) throw FormatError(where + ": slip event refers to an unknown pair");
+        key = recent[rank_plus_one - 1];
+        recent.erase(recent.begin() + static_cast<long>(rank_plus_one - 1));
+      } else {
+        const int64_t i = previous_new_i + r.getSigned();
+        const uint64_t gap = r.getVarint();
+        if (i < 0 || i > UINT32_MAX || gap == 0 || static_cast<uint64_t>(i) + gap > UINT32_MAX)
+          throw FormatError(where + ": slip event grain id out of range");
+        previous_new_i = i;
+        key = pairKey(static_cast<uint32_t>(i), static_cast<uint32_t>(i + static_cast<int64_t>(gap)));
+      }
+      rank_of[k] = static_cast<int>(rank_plus_one) - 1;
+      keys[k] = key;
+      recent.insert(recent.begin(), key);
+      if (recent.size() > kRecentPairs) recent.pop_back();
+    }
   }
-  std::vector<uint32_t> bits(n, 0);
+  std::vector<uint32_t> fn_code(n, 0);
   for (int plane = 0; plane < 4; ++plane)
-    for (size_t k = 0; k < n; ++k) bits[k] |= static_cast<uint32_t>(r.getU8()) << (8 * plane);
+    for (size_t k = 0; k < n; ++k) fn_code[k] |= static_cast<uint32_t>(r.getU8()) << (8 * plane);
+  RecentPairs recent;
+  uint32_t previous_fn = 0;
   for (size_t k = 0; k < n; ++k) {
-    events[k].fn = floatOf(bits[k]);
-    const float on_cone = static_cast<float>(mu * events[k].fn);
-    events[k].ft = (flags[k] & kFtExplicit) ? r.getF32() : ((flags[k] & kFtNegative) ? -on_cone : on_cone);
+    SlipEvent& e = events[k];
+    e.i = static_cast<uint32_t>(keys[k] >> 32);
+    e.j = static_cast<uint32_t>(keys[k] & 0xffffffffu);
+    const int rank = rank_of[k];
+    const uint32_t fn_bits = fn_code[k] ^ (rank >= 0 ? recent.at(rank).fn_bits : previous_fn);
+    recent.touch(rank, keys[k], fn_bits);
+    previous_fn = fn_bits;
+    e.fn = floatOf(fn_bits);
+    const float on_cone = static_cast<float>(mu * e.fn);
+    e.ft = (flags[k] & kFtExplicit) ? r.getF32() : ((flags[k] & kFtNegative) ? -on_cone : on_cone);
   }
   return events;
 }
@@ -135,6 +213,37 @@ std::vector<MacroRecord> decodeMacro(const std::vector<uint8_t>& payload, const 
     m.phase = r.getString();
   }
   return rows;
+}
+
+}  // namespace grainlog::log
+
+namespace grainlog::log {
+
+std::vector<uint8_t> encodeInterval(const std::vector<SlipEvent>& events, int64_t first_step, double mu,
+                                    int force_mantissa_bits, const std::vector<MacroRecord>& macro) {
+  const std::vector<uint8_t> event_section = encodeSlipEvents(events, first_step, mu, force_mantissa_bits);
+  const std::vector<uint8_t> macro_section = encodeMacro(macro);
+  ByteWriter w;
+  w.putVarint(event_section.size());
+  std::vector<uint8_t> out = std::move(w.bytes());
+  out.insert(out.end(), event_section.begin(), event_section.end());
+  out.insert(out.end(), macro_section.begin(), macro_section.end());
+  return out;
+}
+
+IntervalRecord decodeInterval(const std::vector<uint8_t>& payload, int64_t first_step, const std::string& where) {
+  ByteReader r(payload, where);
+  const uint64_t event_bytes = r.getVarint();
+  const size_t start = payload.size() - r.remaining();
+  if (event_bytes > payload.size() - start) throw FormatError(where + ": slip event section exceeds the block");
+  IntervalRecord out;
+  out.event_bytes = static_cast<size_t>(event_bytes);
+  out.macro_bytes = payload.size() - start - out.event_bytes;
+  const auto events_begin = payload.begin() + static_cast<long>(start);
+  const auto macro_begin = events_begin + static_cast<long>(event_bytes);
+  out.events = decodeSlipEvents(std::vector<uint8_t>(events_begin, macro_begin), first_step, where);
+  out.macro = decodeMacro(std::vector<uint8_t>(macro_begin, payload.end()), where);
+  return out;
 }
 
 }  // namespace grainlog::log

@@ -91,9 +91,10 @@ uint64_t streamOffsetThrough(const std::string& stream_path, int64_t step,
   uint64_t offset = 0;
   while (reader.next(info, payload)) {
     if (info.last_step > step) break;
-    if (info.type == RecordType::kMacro && drop_row) {
-      const std::vector<MacroRecord> rows = decodeMacro(payload, stream_path);
-      if (!rows.empty() && std::all_of(rows.begin(), rows.end(), drop_row)) break;
+    if (drop_row) {
+      const IntervalRecord block = decodeInterval(payload, info.first_step, stream_path);
+      if (block.events.empty() && !block.macro.empty() && std::all_of(block.macro.begin(), block.macro.end(), drop_row))
+        break;
     }
     offset = info.offset + kBlockHeaderBytes + info.stored_bytes;
   }
@@ -129,14 +130,14 @@ void RunLogWriter::addSlipEvents(const std::vector<SlipEvent>& events) {
 void RunLogWriter::addMacro(const MacroRecord& row) { pending_macro_.push_back(row); }
 
 void RunLogWriter::flush(int64_t through_step) {
-  if (!pending_events_.empty()) {
-    stream_->append(RecordType::kSlipEvents, block_start_step_, through_step,
-                    encodeSlipEvents(pending_events_, block_start_step_, mu_, event_force_bits_));
+  if (!pending_events_.empty() || !pending_macro_.empty()) {
+    // A block may hold only the phase-start sample of a step it already
+    // covered; its step range still starts after the previous block's.
+    const int64_t first = std::min(block_start_step_, through_step);
+    stream_->append(RecordType::kInterval, first, through_step,
+                    encodeInterval(pending_events_, first, mu_, event_force_bits_, pending_macro_));
     events_written_ += pending_events_.size();
     pending_events_.clear();
-  }
-  if (!pending_macro_.empty()) {
-    stream_->append(RecordType::kMacro, pending_macro_.front().step, through_step, encodeMacro(pending_macro_));
     pending_macro_.clear();
   }
   block_start_step_ = through_step + 1;
@@ -170,20 +171,17 @@ StateRecord RunLogReader::readSnapshot(const SnapshotEntry& entry) const { retur
 
 std::vector<MacroRecord> RunLogReader::macroSeries() const {
   std::vector<MacroRecord> rows;
-  scan([](const BlockInfo&, const std::vector<SlipEvent>&) {},
-       [&](const BlockInfo&, const std::vector<MacroRecord>& m) { rows.insert(rows.end(), m.begin(), m.end()); });
+  scan([&](const BlockInfo&, const IntervalRecord& b) { rows.insert(rows.end(), b.macro.begin(), b.macro.end()); });
   return rows;
 }
 
 std::vector<SlipEvent> RunLogReader::slipEvents(int64_t from_step, int64_t to_step) const {
   std::vector<SlipEvent> out;
-  scan(
-      [&](const BlockInfo& info, const std::vector<SlipEvent>& events) {
-        if (info.last_step < from_step || info.first_step > to_step) return;
-        for (const SlipEvent& e : events)
-          if (e.step >= from_step && e.step <= to_step) out.push_back(e);
-      },
-      [](const BlockInfo&, const std::vector<MacroRecord>&) {});
+  scan([&](const BlockInfo& info, const IntervalRecord& b) {
+    if (info.last_step < from_step || info.first_step > to_step) return;
+    for (const SlipEvent& e : b.events)
+      if (e.step >= from_step && e.step <= to_step) out.push_back(e);
+  });
   return out;
 }
 

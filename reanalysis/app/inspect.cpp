@@ -9,6 +9,7 @@
 #include <thread>
 
 #include "arguments.h"
+#include "grainlog/log_format/format_error.h"
 #include "grainlog/log_format/run_log.h"
 #include "stream_report.h"
 
@@ -27,9 +28,10 @@ struct Range {
 };
 
 struct LogSummary {
-  uint64_t events = 0, macro_rows = 0;
-  uint64_t event_bytes = 0, macro_bytes = 0;  // stored, with block headers
-  uint64_t event_blocks = 0, macro_blocks = 0;
+  uint64_t events = 0, macro_rows = 0, blocks = 0;
+  // Stored bytes (headers included) of the stream, split between events
+  // and macro rows in proportion to their decoded sizes in each block.
+  double event_bytes = 0, macro_bytes = 0;
   Range steps, event_steps, eps1, tau;
   Range phase_steps[2];  // prepare, biaxial
   log::StreamEnd end;
@@ -37,30 +39,29 @@ struct LogSummary {
 
 LogSummary summarize(const log::RunLogReader& reader) {
   LogSummary s;
-  s.end = reader.scan(
-      [&](const log::BlockInfo& info, const std::vector<log::SlipEvent>& events) {
-        s.events += events.size();
-        s.event_bytes += log::kBlockHeaderBytes + info.stored_bytes;
-        ++s.event_blocks;
-        if (!events.empty()) {
-          s.event_steps.add(static_cast<double>(events.front().step));
-          s.event_steps.add(static_cast<double>(events.back().step));
-        }
-      },
-      [&](const log::BlockInfo& info, const std::vector<log::MacroRecord>& rows) {
-        s.macro_rows += rows.size();
-        s.macro_bytes += log::kBlockHeaderBytes + info.stored_bytes;
-        ++s.macro_blocks;
-        for (const log::MacroRecord& m : rows) {
-          s.steps.add(static_cast<double>(m.step));
-          const bool biaxial = m.phase == "biaxial";
-          s.phase_steps[biaxial ? 1 : 0].add(static_cast<double>(m.step));
-          if (biaxial) {
-            s.eps1.add(m.eps1);
-            s.tau.add(m.tau);
-          }
-        }
-      });
+  s.end = reader.scan([&](const log::BlockInfo& info, const log::IntervalRecord& block) {
+    ++s.blocks;
+    const double stored = static_cast<double>(log::kBlockHeaderBytes + info.stored_bytes);
+    const double raw = static_cast<double>(block.event_bytes + block.macro_bytes);
+    const double event_share = block.macro.empty() ? 1.0 : block.events.empty() ? 0.0 : block.event_bytes / raw;
+    s.event_bytes += stored * event_share;
+    s.macro_bytes += stored * (1.0 - event_share);
+    s.events += block.events.size();
+    if (!block.events.empty()) {
+      s.event_steps.add(static_cast<double>(block.events.front().step));
+      s.event_steps.add(static_cast<double>(block.events.back().step));
+    }
+    s.macro_rows += block.macro.size();
+    for (const log::MacroRecord& m : block.macro) {
+      s.steps.add(static_cast<double>(m.step));
+      const bool biaxial = m.phase == "biaxial";
+      s.phase_steps[biaxial ? 1 : 0].add(static_cast<double>(m.step));
+      if (biaxial) {
+        s.eps1.add(m.eps1);
+        s.tau.add(m.tau);
+      }
+    }
+  });
   return s;
 }
 
@@ -117,11 +118,13 @@ void printReport(const std::string& dir, const log::RunLogReader& reader, const 
   const uint64_t header = sizeOf(reader.headerPath()), stream = sizeOf(reader.streamPath());
   const uint64_t snapshot_bytes = sizeOf(fs::path(dir) / "snapshots"), csv = sizeOf(fs::path(dir) / "macro.csv");
   std::printf("  header.h5         %12llu\n", static_cast<unsigned long long>(header));
-  std::printf("  stream.glog       %12llu\n", static_cast<unsigned long long>(stream));
-  std::printf("    slip events     %12llu  %.3f B/event, %llu blocks\n", static_cast<unsigned long long>(s.event_bytes),
-              per(s.event_bytes, static_cast<double>(s.events)), static_cast<unsigned long long>(s.event_blocks));
-  std::printf("    macro rows      %12llu  %.1f B/row\n", static_cast<unsigned long long>(s.macro_bytes),
-              per(s.macro_bytes, static_cast<double>(s.macro_rows)));
+  std::printf("  stream.glog       %12llu  %llu blocks, %.3f B/event all included\n",
+              static_cast<unsigned long long>(stream), static_cast<unsigned long long>(s.blocks),
+              per(stream, static_cast<double>(s.events)));
+  std::printf("    slip events    ~%12.0f  %.3f B/event\n", s.event_bytes,
+              s.events > 0 ? s.event_bytes / static_cast<double>(s.events) : 0.0);
+  std::printf("    macro rows     ~%12.0f  %.1f B/row\n", s.macro_bytes,
+              s.macro_rows > 0 ? s.macro_bytes / static_cast<double>(s.macro_rows) : 0.0);
   std::printf("  snapshots/        %12llu  %.0f B/snapshot, %.1f B/grain/snapshot\n",
               static_cast<unsigned long long>(snapshot_bytes), per(snapshot_bytes, static_cast<double>(snapshots)),
               per(snapshot_bytes, static_cast<double>(snapshots) * grains));
@@ -131,39 +134,59 @@ void printReport(const std::string& dir, const log::RunLogReader& reader, const 
   std::fputs(h.config_ini.c_str(), stdout);
 }
 
+// Prints a line whenever the log grows, until the run has ended (the engine
+// writes result.ini last) or nothing changed for idle_timeout seconds (a
+// killed writer never finishes).
+void follow(const std::string& dir, double interval, double idle_timeout) {
+  using Clock = std::chrono::steady_clock;
+  auto last_change = Clock::now();
+  auto idle = [&] { return std::chrono::duration<double>(Clock::now() - last_change).count() > idle_timeout; };
+  while (!log::isRunLog(dir)) {  // the run may not have started yet
+    if (idle()) throw log::FormatError(dir + ": no run log appeared within --idle-timeout");
+    std::this_thread::sleep_for(std::chrono::duration<double>(interval));
+  }
+  double last_step = -1;
+  while (!fs::exists(fs::path(dir) / "result.ini")) {
+    const log::RunLogReader reader(dir);
+    const LogSummary s = summarize(reader);
+    if (s.end.kind == log::StreamEnd::kCorrupt) return;
+    if (!s.steps.empty() && s.steps.high != last_step) {
+      last_step = s.steps.high;
+      last_change = Clock::now();
+      std::printf("step %.0f  tau/sigma3 %s  events %llu  snapshots %zu\n", s.steps.high,
+                  s.tau.empty() ? "-" : std::to_string(s.tau.high).c_str(), static_cast<unsigned long long>(s.events),
+                  reader.snapshots().size());
+      std::fflush(stdout);
+    }
+    if (idle()) {
+      std::printf("(no change for %.0f s: the writer has stopped or was killed)\n", idle_timeout);
+      return;
+    }
+    std::this_thread::sleep_for(std::chrono::duration<double>(interval));
+  }
+}
+
 }  // namespace
 
 int inspectCommand(const Arguments& args) {
   po::options_description options("inspect options");
   std::string dir;
-  double interval = 2.0;
+  double interval = 2.0, idle_timeout = 600.0;
   options.add_options()("log", po::value<std::string>(&dir)->required(), "the run log")(
       "follow", "watch a log being written: a line per change, the report when the run ends")(
-      "interval", po::value<double>(&interval), "seconds between looks with --follow (default 2)");
+      "interval", po::value<double>(&interval), "seconds between looks with --follow (default 2)")(
+      "idle-timeout", po::value<double>(&idle_timeout),
+      "with --follow, give up after this many seconds without change (default 600)");
   po::positional_options_description positional;
   positional.add("log", 1);
   po::variables_map vm;
-  if (!parseArguments(args, "Usage: grainlog-reanalyze inspect LOG [--follow [--interval S]]", options, positional,
-                      vm))
+  if (!parseArguments(args, "Usage: grainlog-reanalyze inspect LOG [--follow [--interval S] [--idle-timeout S]]",
+                      options, positional, vm))
     return kExitOk;
   if (!(interval > 0)) throw std::invalid_argument("--interval " + std::to_string(interval) + ": must be > 0");
-  if (vm.count("follow")) {
-    double last_step = -1;
-    // The engine writes result.ini last, when the run has ended.
-    while (!fs::exists(fs::path(dir) / "result.ini")) {
-      const log::RunLogReader reader(dir);
-      const LogSummary s = summarize(reader);
-      if (s.end.kind == log::StreamEnd::kCorrupt) break;
-      if (!s.steps.empty() && s.steps.high != last_step) {
-        last_step = s.steps.high;
-        std::printf("step %.0f  tau/sigma3 %s  events %llu  snapshots %zu\n", s.steps.high,
-                    s.tau.empty() ? "-" : std::to_string(s.tau.high).c_str(), static_cast<unsigned long long>(s.events),
-                    reader.snapshots().size());
-        std::fflush(stdout);
-      }
-      std::this_thread::sleep_for(std::chrono::duration<double>(interval));
-    }
-  }
+  if (!(idle_timeout > 0))
+    throw std::invalid_argument("--idle-timeout " + std::to_string(idle_timeout) + ": must be > 0");
+  if (vm.count("follow")) follow(dir, interval, idle_timeout);
   const log::RunLogReader reader(dir);
   const LogSummary s = summarize(reader);
   printReport(dir, reader, s);

@@ -20,11 +20,9 @@ int macroCommand(const Arguments& args) {
   const log::RunLogReader reader(dir);
   std::fputs(log::kMacroCsvHeader, stdout);
   std::fputc('\n', stdout);
-  const log::StreamEnd end = reader.scan([](const log::BlockInfo&, const std::vector<log::SlipEvent>&) {},
-                                         [](const log::BlockInfo&, const std::vector<log::MacroRecord>& rows) {
-                                           for (const log::MacroRecord& m : rows)
-                                             std::fputs(log::macroCsvRow(m).c_str(), stdout);
-                                         });
+  const log::StreamEnd end = reader.scan([](const log::BlockInfo&, const log::IntervalRecord& block) {
+    for (const log::MacroRecord& m : block.macro) std::fputs(log::macroCsvRow(m).c_str(), stdout);
+  });
   return reportStreamEnd(end, "macro");
 }
 
@@ -45,14 +43,12 @@ int eventsCommand(const Arguments& args) {
     throw std::invalid_argument("--from-step " + std::to_string(from) + " is after --to-step " + std::to_string(to));
   const log::RunLogReader reader(dir);
   std::puts("step,i,j,fn,ft");
-  const log::StreamEnd end = reader.scan(
-      [&](const log::BlockInfo& info, const std::vector<log::SlipEvent>& events) {
-        if (info.last_step < from || info.first_step > to) return;
-        for (const log::SlipEvent& e : events)
-          if (e.step >= from && e.step <= to)
-            std::printf("%lld,%u,%u,%.9g,%.9g\n", static_cast<long long>(e.step), e.i, e.j, e.fn, e.ft);
-      },
-      [](const log::BlockInfo&, const std::vector<log::MacroRecord>&) {});
+  const log::StreamEnd end = reader.scan([&](const log::BlockInfo& info, const log::IntervalRecord& block) {
+    if (info.last_step < from || info.first_step > to) return;
+    for (const log::SlipEvent& e : block.events)
+      if (e.step >= from && e.step <= to)
+        std::printf("%lld,%u,%u,%.9g,%.9g\n", static_cast<long long>(e.step), e.i, e.j, e.fn, e.ft);
+  });
   return reportStreamEnd(end, "events");
 }
 

@@ -17,12 +17,10 @@ using namespace grainlog::log;
 
 namespace {
 
-void decodeAs(RecordType type, const std::vector<uint8_t>& payload, int64_t first_step) {
+template <typename Decode>
+void tryDecode(Decode decode) {
   try {
-    if (type == RecordType::kSlipEvents)
-      (void)decodeSlipEvents(payload, first_step, "fuzz");
-    else
-      (void)decodeMacro(payload, "fuzz");
+    decode();
   } catch (const FormatError&) {
   }
 }
@@ -31,8 +29,9 @@ void decodeAs(RecordType type, const std::vector<uint8_t>& payload, int64_t firs
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   const std::vector<uint8_t> bytes(data, data + size);
-  decodeAs(RecordType::kSlipEvents, bytes, 0);
-  decodeAs(RecordType::kMacro, bytes, 0);
+  tryDecode([&] { (void)decodeSlipEvents(bytes, 0, "fuzz"); });
+  tryDecode([&] { (void)decodeMacro(bytes, "fuzz"); });
+  tryDecode([&] { (void)decodeInterval(bytes, 0, "fuzz"); });
 
   static const std::string path = "/tmp/grainlog_fuzz_stream_" + std::to_string(::getpid()) + ".glog";
   std::FILE* f = std::fopen(path.c_str(), "wb");
@@ -43,7 +42,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     BlockReader reader(path);
     BlockInfo info;
     std::vector<uint8_t> payload;
-    while (reader.next(info, payload)) decodeAs(info.type, payload, info.first_step);
+    while (reader.next(info, payload)) tryDecode([&] { (void)decodeInterval(payload, info.first_step, "fuzz"); });
   } catch (const FormatError&) {
   }
   return 0;

@@ -29,12 +29,11 @@ inline constexpr int kStreamFormatMinor = 0;
 inline constexpr size_t kBlockHeaderBytes = 48;
 
 enum class RecordType : uint16_t {
-  kSlipEvents = 1,  // slip onsets of a range of steps
-  kMacro = 2,       // macro samples
+  kInterval = 1,  // slip onsets and macro samples of a range of steps (records.h)
 };
 
 struct BlockInfo {
-  RecordType type = RecordType::kSlipEvents;
+  RecordType type = RecordType::kInterval;
   int64_t first_step = 0;
   int64_t last_step = 0;
   uint64_t offset = 0;        // of the block header in the file
@@ -57,13 +56,11 @@ class BlockWriter {
   // Forces written blocks to the disk (survives power loss).
   void sync();
   uint64_t size() const { return size_; }
-  uint64_t storedPayloadBytes(RecordType type) const;
 
  private:
   std::FILE* file_ = nullptr;
   std::string path_;
   uint64_t size_ = 0;
-  uint64_t stored_[3] = {0, 0, 0};
 };
 
 // How reading a stream ended.

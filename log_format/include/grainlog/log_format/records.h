@@ -27,9 +27,10 @@ struct MacroRecord {
 };
 
 // Slip events, sorted by (step, i, j), steps within [first_step, ...]:
-// column-wise (step deltas, id deltas, j - i with the sign of ft, fn as
-// byte planes) so that the block compressor finds the regularities. ft is
-// stored only when it is off the cone +-mu fn (mu is in the payload).
+// column-wise (step deltas; pairs as a rank among the recent pairs or in
+// full, with the sign of ft; fn as byte planes) so that the block
+// compressor finds the regularities (log_format/FORMAT.md). ft is stored
+// only when it is off the cone +-mu fn (mu is in the payload).
 // Forces keep `force_mantissa_bits` of float32's 23 mantissa bits (rounded
 // to nearest; 23 stores them exactly, 10 is float16's precision, a
 // relative error below 2^-11): the dropped bits are zeros, which the
@@ -44,5 +45,18 @@ std::vector<SlipEvent> decodeSlipEvents(const std::vector<uint8_t>& payload, int
 
 std::vector<uint8_t> encodeMacro(const std::vector<MacroRecord>& rows);
 std::vector<MacroRecord> decodeMacro(const std::vector<uint8_t>& payload, const std::string& where);
+
+// What one stream block holds: the slip onsets of its steps and the macro
+// samples taken in them (one block per macro interval: one header, one
+// compression, for both).
+struct IntervalRecord {
+  std::vector<SlipEvent> events;
+  std::vector<MacroRecord> macro;
+  size_t event_bytes = 0, macro_bytes = 0;  // decoded size of each section
+};
+
+std::vector<uint8_t> encodeInterval(const std::vector<SlipEvent>& events, int64_t first_step, double mu,
+                                    int force_mantissa_bits, const std::vector<MacroRecord>& macro);
+IntervalRecord decodeInterval(const std::vector<uint8_t>& payload, int64_t first_step, const std::string& where);
 
 }  // namespace grainlog::log

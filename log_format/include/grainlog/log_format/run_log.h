@@ -4,9 +4,9 @@
 //   stream.glog             append-only blocks: slip onsets and macro samples (block_stream.h)
 //   snapshots/step_N.h5     full states (state_file.h), one file each, written atomically
 //
-// The writer flushes blocks at every macro sample and snapshot, so a killed
-// run loses at most the steps since its last sample; a snapshot also forces
-// the stream to disk. Resuming truncates the stream after the snapshot it
+// The writer flushes a block at every macro sample and snapshot, so a
+// killed run loses at most the steps since its last sample; a snapshot also
+// forces the stream to disk. Resuming truncates the stream after the snapshot it
 // restarts from and appends the same blocks an uninterrupted run would.
 // Layout and versions: log_format/FORMAT.md.
 #pragma once
@@ -48,7 +48,7 @@ class RunLogWriter {
   // Slip onsets of one step (sorted by i, j), kept until the next flush.
   void addSlipEvents(const std::vector<SlipEvent>& events);
   void addMacro(const MacroRecord& row);
-  // Writes what is pending as blocks ending at `through_step`.
+  // Writes what is pending as one block ending at `through_step`.
   void flush(int64_t through_step);
   // Flushes, writes the snapshot file atomically, forces the stream to disk.
   void writeSnapshot(const StateRecord& state, const std::string& program_version);
@@ -82,10 +82,10 @@ class RunLogReader {
   const std::vector<SnapshotEntry>& snapshots() const { return snapshots_; }
   StateRecord readSnapshot(const SnapshotEntry& entry) const;
 
-  // Calls on_events / on_macro for each block in order, up to the first
-  // unreadable byte; returns how the stream ended.
-  template <typename OnEvents, typename OnMacro>
-  StreamEnd scan(OnEvents on_events, OnMacro on_macro) const;
+  // Calls on_block(const BlockInfo&, const IntervalRecord&) for each block
+  // in order, up to the first unreadable byte; returns how the stream ended.
+  template <typename OnBlock>
+  StreamEnd scan(OnBlock on_block) const;
 
   std::vector<MacroRecord> macroSeries() const;
   std::vector<SlipEvent> slipEvents(int64_t from_step, int64_t to_step) const;
@@ -103,8 +103,9 @@ class RunLogReader {
 bool isRunLog(const std::string& dir);
 
 // The stream offset where a resume from the snapshot at `step` cuts: past
-// the last block ending at or before `step`, but before a macro block all
-// of whose rows `drop_row` names. Stops at the first unreadable block.
+// the last block ending at or before `step`, but before a block of macro
+// rows only, all of which `drop_row` names. Stops at the first unreadable
+// block.
 uint64_t streamOffsetThrough(const std::string& stream_path, int64_t step,
                              const std::function<bool(const MacroRecord&)>& drop_row = {});
 
@@ -113,17 +114,14 @@ RunHeader readRunHeader(const std::string& path);
 
 std::string snapshotPath(const std::string& dir, int64_t step);
 
-template <typename OnEvents, typename OnMacro>
-StreamEnd RunLogReader::scan(OnEvents on_events, OnMacro on_macro) const {
+template <typename OnBlock>
+StreamEnd RunLogReader::scan(OnBlock on_block) const {
   BlockReader reader(streamPath());
   BlockInfo info;
   std::vector<uint8_t> payload;
   while (reader.next(info, payload)) {
     const std::string where = streamPath() + " block at byte " + std::to_string(info.offset);
-    if (info.type == RecordType::kSlipEvents)
-      on_events(info, decodeSlipEvents(payload, info.first_step, where));
-    else if (info.type == RecordType::kMacro)
-      on_macro(info, decodeMacro(payload, where));
+    if (info.type == RecordType::kInterval) on_block(info, decodeInterval(payload, info.first_step, where));
   }
   return reader.end();
 }
