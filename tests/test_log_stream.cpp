@@ -121,7 +121,7 @@ std::vector<std::vector<SlipEvent>> readEventBlocks(const fs::path& path, Stream
   BlockInfo info;
   std::vector<uint8_t> payload;
   while (reader.next(info, payload))
-    if (info.type == RecordType::kInterval) blocks.push_back(decodeInterval(payload, info.first_step, "test").events);
+    if (info.type == RecordType::kInterval) blocks.push_back(decodeInterval(payload, info.first_step, info.last_step, "test").events);
   end = reader.end();
   return blocks;
 }
@@ -169,7 +169,7 @@ TEST(LogRecords, ChatteringPairsRoundTripThroughTheRecentPairList) {
     events.push_back(e);
   }
   const std::vector<MacroRecord> rows{macroRow(step, "biaxial")};
-  const IntervalRecord back = decodeInterval(encodeInterval(events, 10, 1.0, kExactForceBits, rows), 10, "test");
+  const IntervalRecord back = decodeInterval(encodeInterval(events, 10, 1.0, kExactForceBits, rows), 10, step, "test");
   ASSERT_EQ(back.events.size(), events.size());
   for (size_t k = 0; k < events.size(); ++k) ASSERT_TRUE(sameEvent(back.events[k], events[k])) << "event " << k;
   ASSERT_EQ(back.macro.size(), 1u);

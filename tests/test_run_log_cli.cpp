@@ -37,9 +37,10 @@ class RunLog : public grainlog::testing::ScratchDirectory {
 
   // The biaxial test of the prepared packing to tau = 2 (20000 steps),
   // snapshots every 3000 steps and every 2e-4 of strain.
-  std::string biaxial(const std::string& run_dir) const {
+  std::string biaxial(const std::string& run_dir, int macro_every = 200) const {
     return std::string("--run.protocol=biaxial --grains.from_file=") + (packing_dir_ / "prepared.h5").string() +
-           " --biaxial.dsigma1=1e-4 --biaxial.stop_tau=2 --output.macro_every=200 "
+           " --biaxial.dsigma1=1e-4 --biaxial.stop_tau=2 --output.macro_every=" + std::to_string(macro_every) +
+           " "
            "--output.snapshot_every_steps=3000 --output.snapshot_every_eps1=2e-4 --output.dir=" +
            out(run_dir);
   }
@@ -226,4 +227,17 @@ TEST_F(RunLog, FollowingALiveLogReadsItWithoutDisturbingTheWriter) {
   EXPECT_NE(follow.find("step "), std::string::npos) << follow;
   EXPECT_NE(follow.find("stream         complete"), std::string::npos) << "the final report, once the run ended";
   expectSameLog("quiet", "watched");
+}
+
+TEST_F(RunLog, SlipOnsetsOfASampledStepGoInThatStepsBlock) {
+  // A sample every step: every onset happens on a sampled step.
+  const std::string args = biaxial("every", 1) + " --run.max_steps=16000";
+  ASSERT_EQ(sim(args).exit_code, 0);
+  const Result events = reanalyze("events " + out("every"));
+  ASSERT_EQ(events.exit_code, 0) << events.output.substr(0, 2000);
+  EXPECT_GT(countLines(events.output), 30u) << "the scene must have slip onsets";
+  ASSERT_EQ(sim(biaxial("every_split", 1) + " --run.max_steps=9500").exit_code, 0);
+  ASSERT_EQ(sim("--resume " + out("every_split") + " --run.max_steps=16000").exit_code, 0);
+  for (const char* name : {"stream.glog", "macro.csv", "final.h5"})
+    EXPECT_TRUE(readFile(dir_ / "every" / name) == readFile(dir_ / "every_split" / name)) << name;
 }

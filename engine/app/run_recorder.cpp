@@ -36,8 +36,7 @@ void RunRecorder::onMacroSample(const MacroSample& sample) {
   last_inertial_number_ = sample.inertial_number;
   ScopedSeconds timer(seconds_writing_log_);
   log_->addMacro(macroRecord(sample));
-  // One flush per sample: a killed run loses at most one macro interval.
-  log_->flush(sample.step);
+  sample_pending_ = true;  // written with the step's slip onsets, in onState
 }
 
 void RunRecorder::onState(const Simulation& sim, const PhaseReference& ref, bool phase_start) {
@@ -46,6 +45,12 @@ void RunRecorder::onState(const Simulation& sim, const PhaseReference& ref, bool
   if (!phase_start && sim.pairSums().slip_onsets > 0) {
     ScopedSeconds timer(seconds_writing_log_);
     log_->addSlipEvents(slipEventsOfLastStep(sim));
+  }
+  // One block per sample: a killed run loses at most one macro interval.
+  if (sample_pending_) {
+    ScopedSeconds timer(seconds_writing_log_);
+    log_->flush(sim.stepCount());
+    sample_pending_ = false;
   }
   if (snapshotDue(sim, ref, phase_start)) {
     ScopedSeconds timer(seconds_writing_log_);

@@ -39,8 +39,12 @@ class RunRecorder : public RunObserver {
   void onState(const Simulation& sim, const PhaseReference& ref, bool phase_start) override;
 
   void endPhase() { progress_.finish(); }
-  // Everything pending goes to the log (the run's last step).
-  void finish(int64_t last_step) { log_->flush(last_step); }
+  // Everything pending goes to the log (the run's last step, after its
+  // closing sample).
+  void finish(int64_t last_step) {
+    log_->flush(last_step);
+    sample_pending_ = false;
+  }
   const log::RunLogWriter& log() const { return *log_; }
   // Wall time spent encoding and writing the log (not macro.csv).
   double secondsWritingLog() const { return seconds_writing_log_; }
@@ -55,6 +59,7 @@ class RunRecorder : public RunObserver {
   double next_snapshot_eps1_;
   double last_inertial_number_ = 0.0;
   double seconds_writing_log_ = 0.0;
+  bool sample_pending_ = false;
 };
 
 }  // namespace grainlog::app

@@ -231,7 +231,8 @@ std::vector<uint8_t> encodeInterval(const std::vector<SlipEvent>& events, int64_
   return out;
 }
 
-IntervalRecord decodeInterval(const std::vector<uint8_t>& payload, int64_t first_step, const std::string& where) {
+IntervalRecord decodeInterval(const std::vector<uint8_t>& payload, int64_t first_step, int64_t last_step,
+                              const std::string& where) {
   ByteReader r(payload, where);
   const uint64_t event_bytes = r.getVarint();
   const size_t start = payload.size() - r.remaining();
@@ -243,6 +244,9 @@ IntervalRecord decodeInterval(const std::vector<uint8_t>& payload, int64_t first
   const auto macro_begin = events_begin + static_cast<long>(event_bytes);
   out.events = decodeSlipEvents(std::vector<uint8_t>(events_begin, macro_begin), first_step, where);
   out.macro = decodeMacro(std::vector<uint8_t>(macro_begin, payload.end()), where);
+  if (!out.events.empty() && out.events.back().step > last_step)
+    throw FormatError(where + ": slip event at step " + std::to_string(out.events.back().step) +
+                      " past the block's last step " + std::to_string(last_step));
   return out;
 }
 

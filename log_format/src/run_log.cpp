@@ -92,7 +92,7 @@ uint64_t streamOffsetThrough(const std::string& stream_path, int64_t step,
   while (reader.next(info, payload)) {
     if (info.last_step > step) break;
     if (drop_row) {
-      const IntervalRecord block = decodeInterval(payload, info.first_step, stream_path);
+      const IntervalRecord block = decodeInterval(payload, info.first_step, info.last_step, stream_path);
       if (block.events.empty() && !block.macro.empty() && std::all_of(block.macro.begin(), block.macro.end(), drop_row))
         break;
     }

@@ -31,7 +31,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   const std::vector<uint8_t> bytes(data, data + size);
   tryDecode([&] { (void)decodeSlipEvents(bytes, 0, "fuzz"); });
   tryDecode([&] { (void)decodeMacro(bytes, "fuzz"); });
-  tryDecode([&] { (void)decodeInterval(bytes, 0, "fuzz"); });
+  tryDecode([&] { (void)decodeInterval(bytes, 0, INT64_MAX, "fuzz"); });
 
   static const std::string path = "/tmp/grainlog_fuzz_stream_" + std::to_string(::getpid()) + ".glog";
   std::FILE* f = std::fopen(path.c_str(), "wb");
@@ -42,7 +42,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     BlockReader reader(path);
     BlockInfo info;
     std::vector<uint8_t> payload;
-    while (reader.next(info, payload)) tryDecode([&] { (void)decodeInterval(payload, info.first_step, "fuzz"); });
+    while (reader.next(info, payload)) tryDecode([&] { (void)decodeInterval(payload, info.first_step, info.last_step, "fuzz"); });
   } catch (const FormatError&) {
   }
   return 0;

@@ -57,6 +57,8 @@ struct IntervalRecord {
 
 std::vector<uint8_t> encodeInterval(const std::vector<SlipEvent>& events, int64_t first_step, double mu,
                                     int force_mantissa_bits, const std::vector<MacroRecord>& macro);
-IntervalRecord decodeInterval(const std::vector<uint8_t>& payload, int64_t first_step, const std::string& where);
+// Throws FormatError unless every event lies in [first_step, last_step].
+IntervalRecord decodeInterval(const std::vector<uint8_t>& payload, int64_t first_step, int64_t last_step,
+                              const std::string& where);
 
 }  // namespace grainlog::log

@@ -121,7 +121,7 @@ StreamEnd RunLogReader::scan(OnBlock on_block) const {
   std::vector<uint8_t> payload;
   while (reader.next(info, payload)) {
     const std::string where = streamPath() + " block at byte " + std::to_string(info.offset);
-    if (info.type == RecordType::kInterval) on_block(info, decodeInterval(payload, info.first_step, where));
+    if (info.type == RecordType::kInterval) on_block(info, decodeInterval(payload, info.first_step, info.last_step, where));
   }
   return reader.end();
 }
