@@ -14,10 +14,14 @@
 #include <cstring>
 #include <tuple>
 
+#include "builders.h"
+#include "grainlog/engine/protocols.h"
+#include "grainlog/engine/state_capture.h"
 #include "grainlog/log_format/block_stream.h"
 #include "grainlog/log_format/format_error.h"
 #include "grainlog/log_format/records.h"
 #include "grainlog/log_format/run_log.h"
+#include "grainlog/log_format/state_file.h"
 
 namespace fs = std::filesystem;
 using namespace grainlog::log;
@@ -326,4 +330,73 @@ TEST(LogRecords, ReducedForcePrecisionStaysWithinItsBoundAndSavesBytes) {
   EXPECT_LT(n_reduced + events.size(), n_exact) << "at least a byte per event saved";
   EXPECT_EQ(roundForce(1.0f + std::ldexp(1.0f, -11), 10), 1.0f + std::ldexp(1.0f, -10)) << "rounds half up";
   EXPECT_EQ(roundForce(1.0f + std::ldexp(1.0f, -12), 10), 1.0f);
+}
+
+namespace {
+
+// A small real state: a gas of 40 grains after a few steps.
+StateRecord smallState() {
+  grainlog::PeriodicCell cell;
+  grainlog::Grains grains = grainlog::scene::randomGas(40, 0.5, 0.1, 3, cell);
+  grainlog::Simulation sim(std::move(grains), cell, grainlog::ContactLaw(1000.0, 1000.0, 0.5, 0.1),
+                           grainlog::scene::settingsWith(1e-3));
+  EXPECT_TRUE(sim.initialize().ok());
+  for (int k = 0; k < 50; ++k) EXPECT_TRUE(sim.step().ok());
+  return grainlog::captureState(sim, grainlog::phaseReferenceNow(sim, "biaxial"));
+}
+
+}  // namespace
+
+TEST(LogFiles, TruncatedSnapshotsAndHeadersAreClearErrors) {
+  const fs::path snapshot = scratch("snapshot.h5"), header = scratch("hdr.h5"), cut = scratch("cut.h5");
+  writeStateFile(snapshot.string(), smallState(), "grainlog test");
+  RunHeader h;
+  h.config_ini = "[grains]\ncount = 40\n";
+  h.radius.assign(40, 0.3);
+  h.mass.assign(40, 0.2);
+  writeRunHeader(header.string(), h);
+  for (const fs::path& file : {snapshot, header}) {
+    const std::vector<uint8_t> bytes = readBytes(file);
+    for (size_t n = 0; n < bytes.size(); n += 1 + n / 16) {
+      writeBytes(cut, bytes, n);
+      try {
+        if (file == snapshot)
+          (void)readStateFile(cut.string());
+        else
+          (void)readRunHeader(cut.string());
+        ADD_FAILURE() << file << " cut at " << n << " of " << bytes.size() << " read as valid";
+      } catch (const FormatError& e) {
+        EXPECT_NE(std::string(e.what()).find(cut.string()), std::string::npos) << "names the file: " << e.what();
+      }
+    }
+  }
+}
+
+TEST(LogFiles, FlippedBytesInASnapshotAreErrorsOrHarmless) {
+  const fs::path snapshot = scratch("flip_snapshot.h5"), damaged = scratch("flip_damaged.h5");
+  const StateRecord original = smallState();
+  writeStateFile(snapshot.string(), original, "grainlog test");
+  const std::vector<uint8_t> bytes = readBytes(snapshot);
+  size_t errors = 0, harmless = 0;
+  for (size_t at = 0; at < bytes.size(); at += 5) {
+    std::vector<uint8_t> copy = bytes;
+    copy[at] ^= 0x10;
+    writeBytes(damaged, copy, copy.size());
+    try {
+      const StateRecord s = readStateFile(damaged.string());
+      // Unused bytes (padding, free space) may change without harm.
+      ASSERT_EQ(s.sx, original.sx) << "flip at " << at << " changed a position";
+      ASSERT_EQ(s.ux, original.ux) << "flip at " << at;
+      ASSERT_EQ(s.fx, original.fx) << "flip at " << at;
+      ASSERT_EQ(s.contact_key, original.contact_key) << "flip at " << at;
+      ASSERT_EQ(s.contact_ft, original.contact_ft) << "flip at " << at;
+      ASSERT_EQ(s.neighbor_sx, original.neighbor_sx) << "flip at " << at;
+      ASSERT_EQ(s.step, original.step) << "flip at " << at;
+      ASSERT_EQ(s.cell.h, original.cell.h) << "flip at " << at;
+      ++harmless;
+    } catch (const FormatError&) {
+      ++errors;
+    }
+  }
+  EXPECT_GT(errors, harmless) << "most bytes of a snapshot matter";
 }
