@@ -180,6 +180,7 @@ int runPhases(const EngineConfig& config, Simulation& sim, RunRecorder& recorder
 log::RunHeader runHeader(const EngineConfig& config, const std::string& resolved_ini, const Simulation& sim) {
   log::RunHeader h;
   h.config_ini = resolved_ini;
+  h.config_reference = helpText();
   h.program_version = kProgramVersion;
   h.seed = config.grains.seed;
   h.dt = sim.dt();

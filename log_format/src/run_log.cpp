@@ -42,6 +42,7 @@ void writeRunHeader(const std::string& path, const RunHeader& h) {
     h5::writeStringAttribute(root, "program_version", h.program_version);
     h5::writeStringAttribute(root, "units", "sigma3 = 1, Dmax = 1, 2D mass density = 1");
     h5::writeStringAttribute(root, "config", h.config_ini);
+    h5::writeStringAttribute(root, "config_reference", h.config_reference);
     h5::writeAttribute(root, "seed", h.seed);
     h5::writeAttribute(root, "dt", h.dt);
     h5::writeAttribute(root, "mu", h.mu);
@@ -72,6 +73,7 @@ RunHeader readRunHeader(const std::string& path) {
   RunHeader h;
   h.program_version = h5::readStringAttribute(root, "program_version", path);
   h.config_ini = h5::readStringAttribute(root, "config", path);
+  h.config_reference = h5::readStringAttribute(root, "config_reference", path);
   h.seed = h5::readAttribute<int64_t>(root, "seed", path);
   h.dt = h5::readAttribute<double>(root, "dt", path);
   h.mu = h5::readAttribute<double>(root, "mu", path);

@@ -28,6 +28,7 @@ inline constexpr int kLogFormatMinor = 0;
 
 struct RunHeader {
   std::string config_ini;       // every config key = value
+  std::string config_reference; // every key's default, unit and meaning (the engine's --help)
   std::string program_version;  // writer
   int64_t seed = 0;
   double dt = 0.0;
