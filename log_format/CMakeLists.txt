@@ -5,6 +5,7 @@ add_library(grainlog_log_format
   src/atomic_file.cpp
   src/block_stream.cpp
   src/byte_codec.cpp
+  src/compressed_section.cpp
   src/hdf5_io.cpp
   src/macro_csv.cpp
   src/records.cpp

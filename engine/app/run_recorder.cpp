@@ -10,6 +10,9 @@
 namespace grainlog::app {
 namespace {
 
+constexpr size_t kMaxRowsPerBlock = 64;
+constexpr size_t kMaxEventsPerBlock = 1 << 16;
+
 // Adds the lifetime of the scope to a counter.
 class ScopedSeconds {
  public:
@@ -46,11 +49,15 @@ void RunRecorder::onState(const Simulation& sim, const PhaseReference& ref, bool
     ScopedSeconds timer(seconds_writing_log_);
     log_->addSlipEvents(slipEventsOfLastStep(sim));
   }
-  // One block per sample: a killed run loses at most one macro interval.
+  // A block per snapshot (below): what a killed run loses past its last
+  // snapshot, --resume recomputes; fewer, larger blocks compress better.
+  // Without snapshots, a block every kMaxRowsPerBlock samples bounds memory.
   if (sample_pending_) {
-    ScopedSeconds timer(seconds_writing_log_);
-    log_->flush(sim.stepCount());
     sample_pending_ = false;
+    if (log_->pendingMacroRows() >= kMaxRowsPerBlock || log_->pendingEvents() >= kMaxEventsPerBlock) {
+      ScopedSeconds timer(seconds_writing_log_);
+      log_->flush(sim.stepCount());
+    }
   }
   if (snapshotDue(sim, ref, phase_start)) {
     ScopedSeconds timer(seconds_writing_log_);

@@ -39,13 +39,14 @@ BlockWriter::~BlockWriter() {
   if (file_) std::fclose(file_);
 }
 
-void BlockWriter::append(RecordType type, int64_t first_step, int64_t last_step, const std::vector<uint8_t>& raw) {
+void BlockWriter::append(RecordType type, int64_t first_step, int64_t last_step, const std::vector<uint8_t>& raw,
+                         bool compress) {
   if (raw.size() > kMaxPayload) throw FormatError(path_ + ": block payload too large");
   std::vector<uint8_t> packed(compressBound(raw.size()));
   uLongf packed_size = packed.size();
   uint16_t encoding = kEncodingRaw;
   const std::vector<uint8_t>* stored = &raw;
-  if (!raw.empty() && compress2(packed.data(), &packed_size, raw.data(), raw.size(), 6) == Z_OK &&
+  if (compress && !raw.empty() && compress2(packed.data(), &packed_size, raw.data(), raw.size(), 6) == Z_OK &&
       packed_size < raw.size()) {
     packed.resize(packed_size);
     encoding = kEncodingZlib;

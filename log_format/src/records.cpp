@@ -1,9 +1,11 @@
 #include "grainlog/log_format/records.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstring>
 
+#include "compressed_section.h"
 #include "grainlog/log_format/byte_codec.h"
 #include "grainlog/log_format/format_error.h"
 
@@ -185,17 +187,58 @@ std::vector<SlipEvent> decodeSlipEvents(const std::vector<uint8_t>& payload, int
   return events;
 }
 
+namespace {
+
+// The float64 columns of a macro row, in stream order.
+constexpr int kMacroDoubles = 13;
+
+std::array<double, kMacroDoubles> doubleValues(const MacroRecord& m) {
+  return {m.time, m.sigma_xx, m.sigma_yy, m.sigma_xy, m.tau, m.eps1, m.dS_S0, m.inertial_number,
+          m.phi, m.z_star, m.rattler_fraction, m.sliding_fraction, m.kinetic_energy};
+}
+
+std::array<double*, kMacroDoubles> doubleColumns(MacroRecord& m) {
+  return {&m.time, &m.sigma_xx, &m.sigma_yy, &m.sigma_xy, &m.tau, &m.eps1, &m.dS_S0, &m.inertial_number,
+          &m.phi, &m.z_star, &m.rattler_fraction, &m.sliding_fraction, &m.kinetic_energy};
+}
+
+uint64_t bits64(double v) {
+  uint64_t b;
+  std::memcpy(&b, &v, 8);
+  return b;
+}
+
+double double64(uint64_t b) {
+  double v;
+  std::memcpy(&v, &b, 8);
+  return v;
+}
+
+}  // namespace
+
 std::vector<uint8_t> encodeMacro(const std::vector<MacroRecord>& rows) {
+  // Column by column; each value XOR the row before, so that what changes
+  // slowly (sign, exponent, leading digits) becomes zero bytes.
   ByteWriter w;
   w.putVarint(rows.size());
+  int64_t previous_step = 0, previous_contacts = 0;
   for (const MacroRecord& m : rows) {
-    w.putI64(m.step);
-    for (double v : {m.time, m.sigma_xx, m.sigma_yy, m.sigma_xy, m.tau, m.eps1, m.dS_S0, m.inertial_number, m.phi,
-                     m.z_star, m.rattler_fraction, m.sliding_fraction, m.kinetic_energy})
-      w.putF64(v);
-    w.putI64(m.contacts);
-    w.putString(m.phase);
+    w.putSigned(m.step - previous_step);
+    previous_step = m.step;
   }
+  for (int c = 0; c < kMacroDoubles; ++c) {
+    uint64_t previous = 0;
+    for (const MacroRecord& m : rows) {
+      const uint64_t b = bits64(doubleValues(m)[c]);
+      w.putU64(b ^ previous);
+      previous = b;
+    }
+  }
+  for (const MacroRecord& m : rows) {
+    w.putSigned(m.contacts - previous_contacts);
+    previous_contacts = m.contacts;
+  }
+  for (const MacroRecord& m : rows) w.putString(m.phase);
   return std::move(w.bytes());
 }
 
@@ -204,46 +247,35 @@ std::vector<MacroRecord> decodeMacro(const std::vector<uint8_t>& payload, const 
   const uint64_t n = r.getVarint();
   if (n > payload.size()) throw FormatError(where + ": macro row count exceeds the block");
   std::vector<MacroRecord> rows(n);
-  for (MacroRecord& m : rows) {
-    m.step = r.getI64();
-    for (double* v : {&m.time, &m.sigma_xx, &m.sigma_yy, &m.sigma_xy, &m.tau, &m.eps1, &m.dS_S0, &m.inertial_number,
-                      &m.phi, &m.z_star, &m.rattler_fraction, &m.sliding_fraction, &m.kinetic_energy})
-      *v = r.getF64();
-    m.contacts = r.getI64();
-    m.phase = r.getString();
+  int64_t step = 0, contacts = 0;
+  for (MacroRecord& m : rows) m.step = step += r.getSigned();
+  for (int c = 0; c < kMacroDoubles; ++c) {
+    uint64_t previous = 0;
+    for (MacroRecord& m : rows) {
+      previous ^= r.getU64();
+      *doubleColumns(m)[c] = double64(previous);
+    }
   }
+  for (MacroRecord& m : rows) m.contacts = contacts += r.getSigned();
+  for (MacroRecord& m : rows) m.phase = r.getString();
   return rows;
 }
 
-}  // namespace grainlog::log
-
-namespace grainlog::log {
-
 std::vector<uint8_t> encodeInterval(const std::vector<SlipEvent>& events, int64_t first_step, double mu,
                                     int force_mantissa_bits, const std::vector<MacroRecord>& macro) {
-  const std::vector<uint8_t> event_section = encodeSlipEvents(events, first_step, mu, force_mantissa_bits);
-  const std::vector<uint8_t> macro_section = encodeMacro(macro);
   ByteWriter w;
-  w.putVarint(event_section.size());
-  std::vector<uint8_t> out = std::move(w.bytes());
-  out.insert(out.end(), event_section.begin(), event_section.end());
-  out.insert(out.end(), macro_section.begin(), macro_section.end());
-  return out;
+  putCompressedSection(w, encodeSlipEvents(events, first_step, mu, force_mantissa_bits));
+  putCompressedSection(w, encodeMacro(macro));
+  return std::move(w.bytes());
 }
 
 IntervalRecord decodeInterval(const std::vector<uint8_t>& payload, int64_t first_step, int64_t last_step,
                               const std::string& where) {
   ByteReader r(payload, where);
-  const uint64_t event_bytes = r.getVarint();
-  const size_t start = payload.size() - r.remaining();
-  if (event_bytes > payload.size() - start) throw FormatError(where + ": slip event section exceeds the block");
   IntervalRecord out;
-  out.event_bytes = static_cast<size_t>(event_bytes);
-  out.macro_bytes = payload.size() - start - out.event_bytes;
-  const auto events_begin = payload.begin() + static_cast<long>(start);
-  const auto macro_begin = events_begin + static_cast<long>(event_bytes);
-  out.events = decodeSlipEvents(std::vector<uint8_t>(events_begin, macro_begin), first_step, where);
-  out.macro = decodeMacro(std::vector<uint8_t>(macro_begin, payload.end()), where);
+  out.events = decodeSlipEvents(getCompressedSection(r, out.event_bytes, where), first_step, where);
+  out.macro = decodeMacro(getCompressedSection(r, out.macro_bytes, where), where);
+  if (r.remaining() != 0) throw FormatError(where + ": bytes after the block's sections");
   if (!out.events.empty() && out.events.back().step > last_step)
     throw FormatError(where + ": slip event at step " + std::to_string(out.events.back().step) +
                       " past the block's last step " + std::to_string(last_step));

@@ -73,7 +73,8 @@ RunHeader readRunHeader(const std::string& path) {
   RunHeader h;
   h.program_version = h5::readStringAttribute(root, "program_version", path);
   h.config_ini = h5::readStringAttribute(root, "config", path);
-  h.config_reference = h5::readStringAttribute(root, "config_reference", path);
+  if (h5::hasAttribute(root, "config_reference"))  // added in 1.0's development; optional
+    h.config_reference = h5::readStringAttribute(root, "config_reference", path);
   h.seed = h5::readAttribute<int64_t>(root, "seed", path);
   h.dt = h5::readAttribute<double>(root, "dt", path);
   h.mu = h5::readAttribute<double>(root, "mu", path);
@@ -136,8 +137,9 @@ void RunLogWriter::flush(int64_t through_step) {
     // A block may hold only the phase-start sample of a step it already
     // covered; its step range still starts after the previous block's.
     const int64_t first = std::min(block_start_step_, through_step);
+    // Its sections are compressed apart (records.h): the block is not again.
     stream_->append(RecordType::kInterval, first, through_step,
-                    encodeInterval(pending_events_, first, mu_, event_force_bits_, pending_macro_));
+                    encodeInterval(pending_events_, first, mu_, event_force_bits_, pending_macro_), false);
     events_written_ += pending_events_.size();
     pending_events_.clear();
     pending_macro_.clear();

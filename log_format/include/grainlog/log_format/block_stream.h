@@ -50,9 +50,11 @@ class BlockWriter {
   BlockWriter(const BlockWriter&) = delete;
   BlockWriter& operator=(const BlockWriter&) = delete;
 
-  // Compresses (when it pays) and appends one block; it reaches the
-  // operating system at once, so a killed process loses nothing written.
-  void append(RecordType type, int64_t first_step, int64_t last_step, const std::vector<uint8_t>& raw);
+  // Compresses (when asked and when it pays) and appends one block; it
+  // reaches the operating system at once, so a killed process loses nothing
+  // written.
+  void append(RecordType type, int64_t first_step, int64_t last_step, const std::vector<uint8_t>& raw,
+              bool compress = true);
   // Forces written blocks to the disk (survives power loss).
   void sync();
   uint64_t size() const { return size_; }

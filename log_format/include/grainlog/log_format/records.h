@@ -47,12 +47,11 @@ std::vector<uint8_t> encodeMacro(const std::vector<MacroRecord>& rows);
 std::vector<MacroRecord> decodeMacro(const std::vector<uint8_t>& payload, const std::string& where);
 
 // What one stream block holds: the slip onsets of its steps and the macro
-// samples taken in them (one block per macro interval: one header, one
-// compression, for both).
+// samples taken in them, each section compressed on its own.
 struct IntervalRecord {
   std::vector<SlipEvent> events;
   std::vector<MacroRecord> macro;
-  size_t event_bytes = 0, macro_bytes = 0;  // decoded size of each section
+  size_t event_bytes = 0, macro_bytes = 0;  // stored size of each section in the payload
 };
 
 std::vector<uint8_t> encodeInterval(const std::vector<SlipEvent>& events, int64_t first_step, double mu,

@@ -4,9 +4,10 @@
 //   stream.glog             append-only blocks: slip onsets and macro samples (block_stream.h)
 //   snapshots/step_N.h5     full states (state_file.h), one file each, written atomically
 //
-// The writer flushes a block at every macro sample and snapshot, so a
-// killed run loses at most the steps since its last sample; a snapshot also
-// forces the stream to disk. Resuming truncates the stream after the snapshot it
+// The engine flushes a block at every snapshot (and after at most 64 macro
+// samples without one), so a killed run loses at most the steps since its
+// last snapshot, which --resume recomputes; a snapshot also forces the
+// stream to disk. Resuming truncates the stream after the snapshot it
 // restarts from and appends the same blocks an uninterrupted run would.
 // Layout and versions: log_format/FORMAT.md.
 #pragma once
@@ -55,6 +56,8 @@ class RunLogWriter {
   void writeSnapshot(const StateRecord& state, const std::string& program_version);
 
   uint64_t eventCount() const { return events_written_; }
+  size_t pendingEvents() const { return pending_events_.size(); }
+  size_t pendingMacroRows() const { return pending_macro_.size(); }
   const BlockWriter& stream() const { return *stream_; }
 
  private:
