@@ -1,6 +1,7 @@
 # log_format: writes and reads run logs. Depends on neither the engine nor
 # the reanalysis.
 find_package(ZLIB REQUIRED)
+find_package(Threads REQUIRED)
 add_library(grainlog_log_format
   src/atomic_file.cpp
   src/block_stream.cpp
@@ -10,9 +11,10 @@ add_library(grainlog_log_format
   src/macro_csv.cpp
   src/records.cpp
   src/run_log.cpp
+  src/snapshot_worker.cpp
   src/state_file.cpp
 )
 target_include_directories(grainlog_log_format PUBLIC include PRIVATE src)
 target_include_directories(grainlog_log_format SYSTEM PRIVATE ${HDF5_C_INCLUDE_DIRS} ${HDF5_INCLUDE_DIRS})
-target_link_libraries(grainlog_log_format PRIVATE ${HDF5_C_LIBRARIES} ZLIB::ZLIB)
+target_link_libraries(grainlog_log_format PRIVATE ${HDF5_C_LIBRARIES} ZLIB::ZLIB Threads::Threads)
 target_compile_definitions(grainlog_log_format PRIVATE ${HDF5_C_DEFINITIONS})

@@ -63,7 +63,7 @@ po::options_description configOptions(EngineConfig& c, std::string& protocol) {
   key(d, "run.max_steps", c.run.max_steps, "hard cap on the run's global step count");
   key(d, "run.threads", c.run.threads, "OpenMP threads (results are identical for any value)");
   key(d, "output.dir", c.output.dir, "directory for everything the run writes (created)");
-  key(d, "output.macro_every", c.output.macro_every, "steps between rows of macro.csv and blocks of the log");
+  key(d, "output.macro_every", c.output.macro_every, "steps between macro samples (rows of macro.csv and of the log)");
   key(d, "output.snapshot_every_steps", c.output.snapshot_every_steps,
       "steps between snapshots; 0: 100 sqrt(N), the paper's window T");
   key(d, "output.snapshot_every_eps1", c.output.snapshot_every_eps1,

@@ -86,7 +86,7 @@ std::string resultIni(const std::string& stop_reason, const Simulation& sim, con
 }
 
 void printSummary(const Simulation& sim, int64_t steps, double seconds, const std::string& stop_reason,
-                  double log_seconds) {
+                  double log_seconds, double snapshot_seconds) {
   const double rate = seconds > 0 ? static_cast<double>(steps) * static_cast<double>(sim.grains().size()) / seconds : 0;
   std::printf("grainlog-sim: %lld steps of %zu grains in %.2f s (%.3g particle-steps/s, %d thread%s); stopped by %s\n",
               static_cast<long long>(steps), sim.grains().size(), seconds, rate, sim.settings().threads,
@@ -97,8 +97,10 @@ void printSummary(const Simulation& sim, int64_t steps, double seconds, const st
     std::printf(" %s %.1f%%", phaseName(static_cast<Phase>(k)),
                 p.total() > 0 ? 100.0 * p.seconds(static_cast<Phase>(k)) / p.total() : 0.0);
   std::printf("; neighbour builds %ld\n", sim.neighbors().buildCount());
-  std::printf("grainlog-sim: writing the run log took %.2f s, %.1f%% of the run\n", log_seconds,
-              seconds > 0 ? 100.0 * log_seconds / seconds : 0.0);
+  std::printf("grainlog-sim: the run log cost the steps %.2f s (%.1f%% of the run); its snapshot thread wrote "
+              "for %.2f s beside them (%.1f%%)\n",
+              log_seconds, seconds > 0 ? 100.0 * log_seconds / seconds : 0.0, snapshot_seconds,
+              seconds > 0 ? 100.0 * snapshot_seconds / seconds : 0.0);
 }
 
 int failRun(const StepStatus& status, const std::string& dir) {
@@ -152,6 +154,7 @@ int runPhases(const EngineConfig& config, Simulation& sim, RunRecorder& recorder
     recorder.endPhase();
     if (!outcome.status.ok()) return failRun(outcome.status, config.output.dir);
     if (outcome.stop_reason == "equilibrium") {
+      recorder.drainSnapshots();  // HDF5 is used by one thread at a time
       saveState(dir / "prepared.h5", sim, ref);
       prepared = {true, outcome.last.phi, outcome.last.z_star, outcome.last.rattler_fraction};
     }
@@ -170,10 +173,12 @@ int runPhases(const EngineConfig& config, Simulation& sim, RunRecorder& recorder
     if (!outcome.status.ok()) return failRun(outcome.status, config.output.dir);
   }
   recorder.finish(sim.stepCount());
+  recorder.drainSnapshots();
   saveState(dir / "final.h5", sim, ref);
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   writeText(dir / "result.ini", resultIni(outcome.stop_reason, sim, prepared, outcome.last));
-  printSummary(sim, sim.stepCount() - start_step, seconds, outcome.stop_reason, recorder.secondsWritingLog());
+  printSummary(sim, sim.stepCount() - start_step, seconds, outcome.stop_reason, recorder.secondsWritingLog(),
+               recorder.secondsWritingSnapshots());
   return kExitOk;
 }
 

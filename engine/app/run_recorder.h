@@ -46,8 +46,12 @@ class RunRecorder : public RunObserver {
     sample_pending_ = false;
   }
   const log::RunLogWriter& log() const { return *log_; }
-  // Wall time spent encoding and writing the log (not macro.csv).
+  // Waits for the snapshots being written (before any other HDF5 use).
+  void drainSnapshots() { log_->drainSnapshots(); }
+  // Time the steps spent on the log (encoding, the stream, handing snapshots
+  // over), and time the snapshot thread spent writing beside them.
   double secondsWritingLog() const { return seconds_writing_log_; }
+  double secondsWritingSnapshots() const { return log_->snapshotSeconds(); }
 
  private:
   bool snapshotDue(const Simulation& sim, const PhaseReference& ref, bool phase_start);

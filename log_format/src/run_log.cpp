@@ -8,6 +8,7 @@
 #include "grainlog/log_format/format_error.h"
 #include "grainlog/log_format/state_file.h"
 #include "hdf5_io.h"
+#include "snapshot_worker.h"
 
 namespace fs = std::filesystem;
 
@@ -110,7 +111,10 @@ RunLogWriter::RunLogWriter(const std::string& dir, const RunHeader& header)
   fs::create_directories(dir + "/snapshots");
   writeRunHeader(headerPathOf(dir), header);
   stream_ = std::make_unique<BlockWriter>(streamPathOf(dir), 0);
+  snapshots_ = std::make_unique<SnapshotWorker>([this] { stream_->sync(); });
 }
+
+RunLogWriter::~RunLogWriter() = default;  // the worker joins after writing its queue
 
 RunLogWriter::RunLogWriter(const std::string& dir, int64_t snapshot_step,
                            const std::function<bool(const MacroRecord&)>& drop_row)
@@ -123,6 +127,7 @@ RunLogWriter::RunLogWriter(const std::string& dir, int64_t snapshot_step,
     if (entry.path().filename().string().find(".tmp") != std::string::npos) fs::remove(entry.path());
   const uint64_t keep = streamOffsetThrough(streamPathOf(dir), snapshot_step, drop_row);
   stream_ = std::make_unique<BlockWriter>(streamPathOf(dir), static_cast<int64_t>(keep));
+  snapshots_ = std::make_unique<SnapshotWorker>([this] { stream_->sync(); });
   block_start_step_ = snapshot_step + 1;
 }
 
@@ -147,11 +152,15 @@ void RunLogWriter::flush(int64_t through_step) {
   block_start_step_ = through_step + 1;
 }
 
-void RunLogWriter::writeSnapshot(const StateRecord& state, const std::string& program_version) {
+void RunLogWriter::writeSnapshot(StateRecord state, const std::string& program_version) {
   flush(state.step);
-  stream_->sync();
-  writeStateFile(snapshotPath(dir_, state.step), state, program_version);
+  const std::string path = snapshotPath(dir_, state.step);
+  snapshots_->submit(std::move(state), path, program_version);
 }
+
+void RunLogWriter::drainSnapshots() { snapshots_->drain(); }
+
+double RunLogWriter::snapshotSeconds() const { return snapshots_->busySeconds(); }
 
 RunLogReader::RunLogReader(const std::string& dir) : dir_(dir) {
   header_ = readRunHeader(headerPathOf(dir));

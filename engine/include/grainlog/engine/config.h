@@ -71,7 +71,7 @@ struct RunConfig {
 
 struct OutputConfig {
   std::string dir = "out";     // everything a run writes goes there
-  int64_t macro_every = 200;   // steps between rows of macro.csv (and blocks of the log's stream)
+  int64_t macro_every = 200;   // steps between macro samples (rows of macro.csv and of the log)
   // Snapshot cadences of the run log. Steps: 0 means 100 sqrt(N), the
   // paper's stress-rate window T in steps, so that every window T..16T has
   // snapshots at both ends. Strain: every this much axial strain in the

@@ -38,6 +38,8 @@ struct RunHeader {
   std::vector<double> radius, mass;  // by grain id
 };
 
+class SnapshotWorker;
+
 class RunLogWriter {
  public:
   // Starts a new log in `dir` (which must not hold one): writes header.h5.
@@ -46,14 +48,24 @@ class RunLogWriter {
   // drops every block past it, and the trailing macro rows at that step
   // that `drop_row` names (those an uninterrupted run would not have).
   RunLogWriter(const std::string& dir, int64_t snapshot_step, const std::function<bool(const MacroRecord&)>& drop_row);
+  ~RunLogWriter();  // writes the snapshots still queued
+  RunLogWriter(const RunLogWriter&) = delete;
+  RunLogWriter& operator=(const RunLogWriter&) = delete;
 
   // Slip onsets of one step (sorted by i, j), kept until the next flush.
   void addSlipEvents(const std::vector<SlipEvent>& events);
   void addMacro(const MacroRecord& row);
   // Writes what is pending as one block ending at `through_step`.
   void flush(int64_t through_step);
-  // Flushes, writes the snapshot file atomically, forces the stream to disk.
-  void writeSnapshot(const StateRecord& state, const std::string& program_version);
+  // Flushes the stream, then has the snapshot written on the writer's own
+  // thread (the stream forced to disk first, the file published
+  // atomically). HDF5 is not thread-safe: drainSnapshots() before any other
+  // HDF5 call of this process.
+  void writeSnapshot(StateRecord state, const std::string& program_version);
+  // Waits until every snapshot is on disk; throws if one could not be written.
+  void drainSnapshots();
+  // Seconds the snapshot thread spent writing (off the steps' path).
+  double snapshotSeconds() const;
 
   uint64_t eventCount() const { return events_written_; }
   size_t pendingEvents() const { return pending_events_.size(); }
@@ -63,6 +75,7 @@ class RunLogWriter {
  private:
   std::string dir_;
   std::unique_ptr<BlockWriter> stream_;
+  std::unique_ptr<SnapshotWorker> snapshots_;
   std::vector<SlipEvent> pending_events_;
   std::vector<MacroRecord> pending_macro_;
   int64_t block_start_step_ = 0;  // first step the next block covers
