@@ -37,12 +37,12 @@ class RunLog : public grainlog::testing::ScratchDirectory {
 
   // The biaxial test of the prepared packing to tau = 2 (20000 steps),
   // snapshots every 3000 steps and every 2e-4 of strain.
-  std::string biaxial(const std::string& run_dir, int macro_every = 200) const {
+  std::string biaxial(const std::string& run_dir, int macro_every = 200,
+                      const std::string& snapshots = "--output.snapshot_every_steps=3000 "
+                                                     "--output.snapshot_every_eps1=2e-4") const {
     return std::string("--run.protocol=biaxial --grains.from_file=") + (packing_dir_ / "prepared.h5").string() +
-           " --biaxial.dsigma1=1e-4 --biaxial.stop_tau=2 --output.macro_every=" + std::to_string(macro_every) +
-           " "
-           "--output.snapshot_every_steps=3000 --output.snapshot_every_eps1=2e-4 --output.dir=" +
-           out(run_dir);
+           " --biaxial.dsigma1=1e-4 --biaxial.stop_tau=2 --output.macro_every=" + std::to_string(macro_every) + " " +
+           snapshots + " --output.dir=" + out(run_dir);
   }
 
   // Every file a resumed run must reproduce (header.h5 holds the command
@@ -80,6 +80,14 @@ TEST_F(RunLog, ResumeAfterAStopIsBitIdenticalInBothPhases) {
   ASSERT_EQ(resumed.exit_code, 0) << resumed.output;
   expectSameLog("whole", "split");
 
+  // From a strain snapshot inside a block (blocks end only at step-cadence
+  // snapshots, and after 64 samples): the block is rebuilt.
+  const std::string sparse = "--output.snapshot_every_steps=1000000 --output.snapshot_every_eps1=1e-4";
+  ASSERT_EQ(sim(biaxial("strain_whole", 200, sparse) + " --run.max_steps=16000").exit_code, 0);
+  ASSERT_EQ(sim(biaxial("strain_split", 200, sparse) + " --run.max_steps=9321").exit_code, 0);
+  ASSERT_EQ(sim("--resume " + out("strain_split") + " --run.max_steps=16000").exit_code, 0);
+  expectSameLog("strain_whole", "strain_split");
+
   // In the preparation, from the gas: stop at 33333 and resume to 60000.
   const std::string prepare = std::string(kPrepare) + " --run.protocol=prepare --output.snapshot_every_steps=5000 ";
   ASSERT_EQ(sim(prepare + "--run.max_steps=60000 --output.dir=" + out("p_whole")).exit_code, 0);
@@ -109,7 +117,7 @@ TEST_F(RunLog, KilledAtRandomMomentsStaysReadableAndResumesBitIdentically) {
     const Result macro = reanalyze("macro " + out(run));
     EXPECT_EQ(macro.exit_code, 0) << macro.output;
     const Result resumed = sim("--resume " + out(run));
-    if (resumed.exit_code == 2 && resumed.output.find("no snapshot yet") != std::string::npos) continue;
+    if (resumed.exit_code == 2 && resumed.output.find("no snapshot to resume from yet") != std::string::npos) continue;
     ASSERT_EQ(resumed.exit_code, 0) << resumed.output;
     expectSameLog("whole", run);
   }

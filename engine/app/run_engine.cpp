@@ -243,11 +243,31 @@ int resumeEngine(const CommandLine& cl) {
   validate(config);
   const std::string& dir = config.output.dir;
   const log::RunLogReader reader(dir);
-  if (reader.snapshots().empty())
-    throw InputError("--resume " + dir + ": the log has no snapshot yet; start the run again with --overwrite");
-  const log::StateRecord snapshot = reader.readSnapshot(reader.snapshots().back());
+  std::vector<log::MacroRecord> series;
+  const log::StreamEnd end = reader.scan([&](const log::BlockInfo&, const log::IntervalRecord& block) {
+    series.insert(series.end(), block.macro.begin(), block.macro.end());
+  });
+  // Resuming cuts the stream after a snapshot: past damage that would
+  // silently drop good records, so the user decides.
+  if (end.kind == log::StreamEnd::kCorrupt || end.kind == log::StreamEnd::kNewerVersion)
+    throw log::FormatError(end.message + "; not resuming (it would discard the log from there on)");
+
+  // The latest snapshot whose records reached the stream (a killed run may
+  // have written a snapshot whose block it never wrote).
+  log::StateRecord snapshot;
+  log::ResumePoint point;
+  std::function<bool(const log::MacroRecord&)> drop;
+  for (auto s = reader.snapshots().rbegin(); s != reader.snapshots().rend() && !point.covered; ++s) {
+    snapshot = reader.readSnapshot(*s);
+    drop = closingRowAt(snapshot, config.output.macro_every);
+    point = log::resumePoint(reader.streamPath(), snapshot.step, drop);
+  }
+  if (!point.covered)
+    throw InputError("--resume " + dir + ": the log has no snapshot to resume from yet; start the run again with "
+                     "--overwrite");
   if (snapshot.phase != "prepare" && snapshot.phase != "biaxial")
-    throw log::FormatError(reader.snapshots().back().path + ": phase '" + snapshot.phase + "' cannot be resumed");
+    throw log::FormatError(dir + ": snapshot at step " + std::to_string(snapshot.step) + ": phase '" +
+                           snapshot.phase + "' cannot be resumed");
   if (snapshot.step >= config.run.max_steps)
     throw InputError(invalidValue("run.max_steps", std::to_string(config.run.max_steps),
                                   "the log's last snapshot is at step " + std::to_string(snapshot.step) +
@@ -258,16 +278,9 @@ int resumeEngine(const CommandLine& cl) {
   entry.in_biaxial = snapshot.phase == "biaxial";
   entry.reference = {snapshot.phase, snapshot.reference_h_y0, snapshot.reference_area0, kSigma3,
                      snapshot.phase_start_step};
-  const auto drop = closingRowAt(snapshot, config.output.macro_every);
   std::vector<log::MacroRecord> kept;
-  const log::StreamEnd end = reader.scan([&](const log::BlockInfo&, const log::IntervalRecord& block) {
-    for (const log::MacroRecord& row : block.macro)
-      if (row.step <= snapshot.step && !drop(row)) kept.push_back(row);
-  });
-  // Resuming cuts the stream after the snapshot: past damage that would
-  // silently drop good records, so the user decides.
-  if (end.kind == log::StreamEnd::kCorrupt || end.kind == log::StreamEnd::kNewerVersion)
-    throw log::FormatError(end.message + "; not resuming (it would discard the log from there on)");
+  for (const log::MacroRecord& row : series)
+    if (row.step <= snapshot.step && !drop(row)) kept.push_back(row);
   for (const log::MacroRecord& row : kept) {
     if (row.phase == snapshot.phase) entry.last_sample = macroSample(row);
     if (row.phase == "prepare" && entry.in_biaxial)
@@ -284,7 +297,7 @@ int resumeEngine(const CommandLine& cl) {
   if (!status.ok()) return failRun(status, dir);
   entry.restored_cell = sim.cell();
 
-  RunRecorder recorder(std::make_unique<log::RunLogWriter>(dir, snapshot.step, drop), (fs::path(dir) / "macro.csv").string(),
+  RunRecorder recorder(std::make_unique<log::RunLogWriter>(dir, point), (fs::path(dir) / "macro.csv").string(),
                        stderrIsTerminal(), snapshotCadence(config, sim.grains().size()), snapshot.next_snapshot_eps1);
   for (const log::MacroRecord& row : kept) recorder.replayMacroRow(macroSample(row));
   return runPhases(config, sim, recorder, entry);

@@ -59,28 +59,35 @@ void RunRecorder::onState(const Simulation& sim, const PhaseReference& ref, bool
       log_->flush(sim.stepCount());
     }
   }
-  if (snapshotDue(sim, ref, phase_start)) {
+  if (const SnapshotReason reason = snapshotDue(sim, ref, phase_start); reason != SnapshotReason::kNone) {
     ScopedSeconds timer(seconds_writing_log_);
-    log_->writeSnapshot(captureState(sim, ref, next_snapshot_eps1_), kProgramVersion);
+    // Blocks end at the step-cadence snapshots only: the strain cadence is
+    // dense in the quasi-static test, and small blocks compress badly. A
+    // resume from a strain snapshot rebuilds the block it falls in.
+    log_->writeSnapshot(captureState(sim, ref, next_snapshot_eps1_), kProgramVersion,
+                        reason == SnapshotReason::kStepCadence);
   }
 }
 
-bool RunRecorder::snapshotDue(const Simulation& sim, const PhaseReference& ref, bool phase_start) {
+RunRecorder::SnapshotReason RunRecorder::snapshotDue(const Simulation& sim, const PhaseReference& ref,
+                                                    bool phase_start) {
   const bool strain_cadence = ref.phase == "biaxial" && cadence_.every_eps1 > 0.0;
   if (phase_start) {
     next_snapshot_eps1_ = strain_cadence ? cadence_.every_eps1 : 0.0;
-    return true;
+    return SnapshotReason::kStepCadence;
   }
-  bool due = sim.stepCount() % cadence_.every_steps == 0;
+  SnapshotReason reason =
+      sim.stepCount() % cadence_.every_steps == 0 ? SnapshotReason::kStepCadence : SnapshotReason::kNone;
   if (strain_cadence) {
     const double eps1 = (ref.h_y0 - sim.cell().h[1]) / ref.h_y0;
     if (eps1 >= next_snapshot_eps1_) {
       // The next multiple of the cadence above eps1 (a fast step may cross several).
       next_snapshot_eps1_ = (std::floor(eps1 / cadence_.every_eps1) + 1.0) * cadence_.every_eps1;
-      due = due || last_inertial_number_ < cadence_.max_inertial_number;
+      if (reason == SnapshotReason::kNone && last_inertial_number_ < cadence_.max_inertial_number)
+        reason = SnapshotReason::kStrainCadence;
     }
   }
-  return due;
+  return reason;
 }
 
 }  // namespace grainlog::app

@@ -54,7 +54,8 @@ class RunRecorder : public RunObserver {
   double secondsWritingSnapshots() const { return log_->snapshotSeconds(); }
 
  private:
-  bool snapshotDue(const Simulation& sim, const PhaseReference& ref, bool phase_start);
+  enum class SnapshotReason { kNone, kStepCadence, kStrainCadence };  // a phase start counts as the step cadence
+  SnapshotReason snapshotDue(const Simulation& sim, const PhaseReference& ref, bool phase_start);
 
   std::unique_ptr<log::RunLogWriter> log_;
   MacroCsvWriter macro_csv_;

@@ -86,23 +86,36 @@ RunHeader readRunHeader(const std::string& path) {
   return h;
 }
 
-uint64_t streamOffsetThrough(const std::string& stream_path, int64_t step,
-                             const std::function<bool(const MacroRecord&)>& drop_row) {
-  if (!fs::exists(stream_path)) return 0;
+ResumePoint resumePoint(const std::string& stream_path, int64_t step,
+                        const std::function<bool(const MacroRecord&)>& drop_row) {
+  ResumePoint point;
+  point.step = step;
+  point.covered = step < 0;
+  if (!fs::exists(stream_path)) return point;
   BlockReader reader(stream_path);
   BlockInfo info;
   std::vector<uint8_t> payload;
-  uint64_t offset = 0;
   while (reader.next(info, payload)) {
-    if (info.last_step > step) break;
-    if (drop_row) {
-      const IntervalRecord block = decodeInterval(payload, info.first_step, info.last_step, stream_path);
-      if (block.events.empty() && !block.macro.empty() && std::all_of(block.macro.begin(), block.macro.end(), drop_row))
-        break;
+    const IntervalRecord block = decodeInterval(payload, info.first_step, info.last_step, stream_path);
+    const bool drops = drop_row && std::any_of(block.macro.begin(), block.macro.end(), drop_row);
+    if (info.last_step < step || (info.last_step == step && !drops)) {
+      point.keep_bytes = info.offset + kBlockHeaderBytes + info.stored_bytes;
+      point.block_start_step = info.last_step + 1;
+      point.covered = info.last_step == step;
+      if (point.covered) break;
+      continue;
     }
-    offset = info.offset + kBlockHeaderBytes + info.stored_bytes;
+    // The block runs past the snapshot (or ends there with a closing row):
+    // it is cut, and what it held up to the snapshot is pending again.
+    point.block_start_step = info.first_step;
+    for (const SlipEvent& e : block.events)
+      if (e.step <= step) point.pending_events.push_back(e);
+    for (const MacroRecord& m : block.macro)
+      if (m.step <= step && !(drop_row && drop_row(m))) point.pending_macro.push_back(m);
+    point.covered = true;
+    break;
   }
-  return offset;
+  return point;
 }
 
 RunLogWriter::RunLogWriter(const std::string& dir, const RunHeader& header)
@@ -116,19 +129,19 @@ RunLogWriter::RunLogWriter(const std::string& dir, const RunHeader& header)
 
 RunLogWriter::~RunLogWriter() = default;  // the worker joins after writing its queue
 
-RunLogWriter::RunLogWriter(const std::string& dir, int64_t snapshot_step,
-                           const std::function<bool(const MacroRecord&)>& drop_row)
-    : dir_(dir) {
+RunLogWriter::RunLogWriter(const std::string& dir, const ResumePoint& from) : dir_(dir) {
+  if (!from.covered) throw FormatError(dir + ": the stream does not reach step " + std::to_string(from.step));
   const RunHeader header = readRunHeader(headerPathOf(dir));
   mu_ = header.mu;
   event_force_bits_ = header.event_force_bits;
   // Snapshot temporaries of the killed writer are not snapshots.
   for (const auto& entry : fs::directory_iterator(dir + "/snapshots"))
     if (entry.path().filename().string().find(".tmp") != std::string::npos) fs::remove(entry.path());
-  const uint64_t keep = streamOffsetThrough(streamPathOf(dir), snapshot_step, drop_row);
-  stream_ = std::make_unique<BlockWriter>(streamPathOf(dir), static_cast<int64_t>(keep));
+  stream_ = std::make_unique<BlockWriter>(streamPathOf(dir), static_cast<int64_t>(from.keep_bytes));
   snapshots_ = std::make_unique<SnapshotWorker>([this] { stream_->sync(); });
-  block_start_step_ = snapshot_step + 1;
+  block_start_step_ = from.block_start_step;
+  pending_events_ = from.pending_events;
+  pending_macro_ = from.pending_macro;
 }
 
 void RunLogWriter::addSlipEvents(const std::vector<SlipEvent>& events) {
@@ -152,8 +165,8 @@ void RunLogWriter::flush(int64_t through_step) {
   block_start_step_ = through_step + 1;
 }
 
-void RunLogWriter::writeSnapshot(StateRecord state, const std::string& program_version) {
-  flush(state.step);
+void RunLogWriter::writeSnapshot(StateRecord state, const std::string& program_version, bool flush_first) {
+  if (flush_first) flush(state.step);
   const std::string path = snapshotPath(dir_, state.step);
   snapshots_->submit(std::move(state), path, program_version);
 }

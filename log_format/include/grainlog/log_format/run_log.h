@@ -44,10 +44,8 @@ class RunLogWriter {
  public:
   // Starts a new log in `dir` (which must not hold one): writes header.h5.
   RunLogWriter(const std::string& dir, const RunHeader& header);
-  // Continues the log in `dir` after the snapshot at `snapshot_step`:
-  // drops every block past it, and the trailing macro rows at that step
-  // that `drop_row` names (those an uninterrupted run would not have).
-  RunLogWriter(const std::string& dir, int64_t snapshot_step, const std::function<bool(const MacroRecord&)>& drop_row);
+  // Continues the log in `dir` from a resume point (resumePoint()).
+  RunLogWriter(const std::string& dir, const struct ResumePoint& from);
   ~RunLogWriter();  // writes the snapshots still queued
   RunLogWriter(const RunLogWriter&) = delete;
   RunLogWriter& operator=(const RunLogWriter&) = delete;
@@ -57,11 +55,12 @@ class RunLogWriter {
   void addMacro(const MacroRecord& row);
   // Writes what is pending as one block ending at `through_step`.
   void flush(int64_t through_step);
-  // Flushes the stream, then has the snapshot written on the writer's own
-  // thread (the stream forced to disk first, the file published
-  // atomically). HDF5 is not thread-safe: drainSnapshots() before any other
-  // HDF5 call of this process.
-  void writeSnapshot(StateRecord state, const std::string& program_version);
+  // Has the snapshot written on the writer's own thread (the stream forced
+  // to disk first, the file published atomically); flush_first: the pending
+  // records go to the stream first (a block ends at the snapshot). HDF5 is
+  // not thread-safe: drainSnapshots() before any other HDF5 call of this
+  // process.
+  void writeSnapshot(StateRecord state, const std::string& program_version, bool flush_first);
   // Waits until every snapshot is on disk; throws if one could not be written.
   void drainSnapshots();
   // Seconds the snapshot thread spent writing (off the steps' path).
@@ -119,12 +118,23 @@ class RunLogReader {
 // True when `dir` holds a run log (a header).
 bool isRunLog(const std::string& dir);
 
-// The stream offset where a resume from the snapshot at `step` cuts: past
-// the last block ending at or before `step`, but before a block of macro
-// rows only, all of which `drop_row` names. Stops at the first unreadable
-// block.
-uint64_t streamOffsetThrough(const std::string& stream_path, int64_t step,
-                             const std::function<bool(const MacroRecord&)>& drop_row = {});
+// Where the stream continues when a run resumes from its snapshot at `step`:
+// cut after the last block that ends at or before `step`, unless that block
+// ends exactly there with a row `drop_row` names (a closing row that an
+// uninterrupted run would not have); the records of the cut block that are
+// at or before `step` are pending again, so the resumed run rebuilds that
+// block exactly. `covered` is false when the readable stream stops before
+// `step` (the snapshot's records were lost): resume from an earlier one.
+struct ResumePoint {
+  int64_t step = 0;
+  uint64_t keep_bytes = 0;
+  int64_t block_start_step = 0;
+  std::vector<SlipEvent> pending_events;
+  std::vector<MacroRecord> pending_macro;
+  bool covered = false;
+};
+ResumePoint resumePoint(const std::string& stream_path, int64_t step,
+                        const std::function<bool(const MacroRecord&)>& drop_row = {});
 
 void writeRunHeader(const std::string& path, const RunHeader& header);
 RunHeader readRunHeader(const std::string& path);
