@@ -11,7 +11,7 @@ scripts/setup.sh
 build/engine/grainlog-sim examples/quick.ini --overwrite
 build/reanalysis/grainlog-reanalyze inspect runs/quick | sed -n '1,24p'
 last=$(ls runs/quick/snapshots | tail -n 1 | sed -E 's/step_0*([0-9]+)\.h5/\1/')
-build/reanalysis/grainlog-reanalyze export runs/quick --snapshots "$((last > 20000 ? last - 20000 : 0)):$last" \
+build/reanalysis/grainlog-reanalyze export runs/quick --snapshots "$((last > 5000 ? last - 5000 : 0)):$last" \
   --format vtk --out runs/quick/vtk
 /usr/bin/python3 reanalysis/plots/plot_macro.py runs/quick --out runs/quick/figure2.png
 /usr/bin/python3 reanalysis/plots/macro_table.py runs/quick
