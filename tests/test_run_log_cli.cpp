@@ -7,7 +7,6 @@
 #include <chrono>
 #include <filesystem>
 #include <random>
-#include <regex>
 
 #include "program_runner.h"
 
@@ -166,9 +165,9 @@ TEST_F(RunLog, ReanalyzeReadsEveryPart) {
   ASSERT_EQ(sim(biaxial("run")).exit_code, 0);
   const Result inspect = reanalyze("inspect " + out("run"));
   ASSERT_EQ(inspect.exit_code, 0) << inspect.output;
-  std::smatch m;
-  ASSERT_TRUE(std::regex_search(inspect.output, m, std::regex("slip events +([0-9]+)"))) << inspect.output;
-  const size_t events = std::stoul(m[1]);
+  const size_t at = inspect.output.find("slip events");
+  ASSERT_NE(at, std::string::npos) << inspect.output;
+  const size_t events = std::stoul(inspect.output.substr(inspect.output.find_first_of("0123456789", at)));
   EXPECT_GT(events, 10u);
   EXPECT_NE(inspect.output.find("stream         complete"), std::string::npos);
   EXPECT_NE(inspect.output.find("B/event"), std::string::npos);

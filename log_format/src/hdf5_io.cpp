@@ -178,7 +178,10 @@ std::string readStringAttribute(hid_t object, const std::string& name, const std
   Handle type(H5Aget_type(attr.id()), H5Tclose);
   if (H5Tget_class(type.id()) != H5T_STRING || H5Tis_variable_str(type.id()) > 0)
     fail(file, "attribute " + name + " is not a fixed-length string");
-  std::string value(H5Tget_size(type.id()), '\0');
+  constexpr size_t kMaxString = 16u << 20;  // a damaged size must not allocate gigabytes
+  const size_t size = H5Tget_size(type.id());
+  if (size == 0 || size > kMaxString) fail(file, "attribute " + name + " has an impossible length");
+  std::string value(size, '\0');
   if (H5Aread(attr.id(), type.id(), value.data()) < 0) fail(file, "cannot read attribute " + name);
   value.resize(value.find('\0') == std::string::npos ? value.size() : value.find('\0'));
   return value;
