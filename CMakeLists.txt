@@ -35,14 +35,14 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(HDF5 REQUIRED COMPONENTS C CXX)
 find_package(Boost 1.71 REQUIRED COMPONENTS program_options)
 
-# The git revision is recorded in every run's outputs.
-execute_process(COMMAND git rev-parse --short=12 HEAD
-                WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
-                OUTPUT_VARIABLE GRAINLOG_GIT_REVISION
-                OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
-if(NOT GRAINLOG_GIT_REVISION)
-  set(GRAINLOG_GIT_REVISION "unknown")
-endif()
+# The git revision is recorded in every run's outputs: generated at every
+# build, so it names the source the programs were built from.
+set(GRAINLOG_GENERATED_DIR ${CMAKE_BINARY_DIR}/generated)
+add_custom_target(grainlog_version ALL
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${CMAKE_SOURCE_DIR} -DOUT=${GRAINLOG_GENERATED_DIR}/grainlog_version.h
+          -DVERSION=${PROJECT_VERSION} -P ${CMAKE_SOURCE_DIR}/cmake/git_version.cmake
+  BYPRODUCTS ${GRAINLOG_GENERATED_DIR}/grainlog_version.h
+  COMMENT "Recording the git revision")
 
 add_subdirectory(log_format)
 add_subdirectory(engine)

@@ -34,5 +34,6 @@ add_executable(grainlog-sim
   app/run_engine.cpp
   app/run_recorder.cpp
 )
-target_compile_definitions(grainlog-sim PRIVATE GRAINLOG_VERSION="${PROJECT_VERSION}-${GRAINLOG_GIT_REVISION}")
+target_include_directories(grainlog-sim PRIVATE ${GRAINLOG_GENERATED_DIR})
+add_dependencies(grainlog-sim grainlog_version)
 target_link_libraries(grainlog-sim PRIVATE grainlog_engine Boost::program_options)

@@ -3,9 +3,7 @@
 
 #include <string>
 
-#ifndef GRAINLOG_VERSION
-#define GRAINLOG_VERSION "unknown"
-#endif
+#include "grainlog_version.h"  // generated at build time: cmake/git_version.cmake
 
 namespace grainlog::app {
 
