@@ -49,9 +49,10 @@ void RunRecorder::onState(const Simulation& sim, const PhaseReference& ref, bool
     ScopedSeconds timer(seconds_writing_log_);
     log_->addSlipEvents(slipEventsOfLastStep(sim));
   }
-  // A block per snapshot (below): what a killed run loses past its last
-  // snapshot, --resume recomputes; fewer, larger blocks compress better.
-  // Without snapshots, a block every kMaxRowsPerBlock samples bounds memory.
+  // A block per step-cadence snapshot (below): what a killed run loses past
+  // its last snapshot, --resume recomputes; fewer, larger blocks compress
+  // better. Without snapshots, a block every kMaxRowsPerBlock samples (or
+  // kMaxEventsPerBlock onsets) bounds memory.
   if (sample_pending_) {
     sample_pending_ = false;
     if (log_->pendingMacroRows() >= kMaxRowsPerBlock || log_->pendingEvents() >= kMaxEventsPerBlock) {

@@ -72,6 +72,7 @@ RunHeader readRunHeader(const std::string& path) {
     throw FormatError(path + ": run-log format " + std::to_string(version[0]) + "." + std::to_string(version[1]) +
                       " is newer than this build reads (" + std::to_string(kLogFormatMajor) + ".x); use a newer grainlog");
   RunHeader h;
+  h.format_version = version;
   h.program_version = h5::readStringAttribute(root, "program_version", path);
   h.config_ini = h5::readStringAttribute(root, "config", path);
   if (h5::hasAttribute(root, "config_reference"))  // added in 1.0's development; optional

@@ -12,6 +12,7 @@
 // Layout and versions: log_format/FORMAT.md.
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <functional>
 #include <memory>
@@ -31,6 +32,7 @@ struct RunHeader {
   std::string config_ini;       // every config key = value
   std::string config_reference; // every key's default, unit and meaning (the engine's --help)
   std::string program_version;  // writer
+  std::array<int32_t, 2> format_version{kLogFormatMajor, kLogFormatMinor};  // as read from the file
   int64_t seed = 0;
   double dt = 0.0;
   double mu = 0.0;              // friction of the biaxial test (slip events' cone)
