@@ -87,21 +87,22 @@ Handle createGroup(hid_t parent, const std::string& name) {
 // own metadata); arrays of a grain or contact per row are also
 // byte-shuffled and deflated (h5py and h5dump read them transparently):
 // snapshots are written thousands of times per run.
-void protectAndCompress(hid_t dcpl, size_t rows, size_t cols) {
+void protectAndCompress(hid_t dcpl, size_t rows, size_t cols, Storage storage) {
   if (rows * cols == 0) return;  // nothing to protect; HDF5 cannot chunk it
   constexpr size_t kCompressFrom = 64;
   const hsize_t chunk[2] = {static_cast<hsize_t>(rows), static_cast<hsize_t>(cols)};
   if (H5Pset_chunk(dcpl, cols > 1 ? 2 : 1, chunk) < 0) throw FormatError("HDF5: cannot set up chunks");
-  if (rows * cols >= kCompressFrom && (H5Pset_shuffle(dcpl) < 0 || H5Pset_deflate(dcpl, 1) < 0))
+  if (storage == Storage::kDeflate && rows * cols >= kCompressFrom &&
+      (H5Pset_shuffle(dcpl) < 0 || H5Pset_deflate(dcpl, 1) < 0))
     throw FormatError("HDF5: cannot set up compression");
   if (H5Pset_fletcher32(dcpl) < 0) throw FormatError("HDF5: cannot set up checksums");
 }
 
 template <typename T>
-void writeArray(hid_t parent, const std::string& name, const T* data, size_t rows, size_t cols) {
+void writeArray(hid_t parent, const std::string& name, const T* data, size_t rows, size_t cols, Storage storage) {
   Handle space = simpleSpace(rows, cols);
   Handle dcpl = untimedCreationList(H5P_DATASET_CREATE);
-  protectAndCompress(dcpl.id(), rows, cols);
+  protectAndCompress(dcpl.id(), rows, cols, storage);
   Handle set(H5Dcreate2(parent, name.c_str(), Types<T>::file(), space.id(), H5P_DEFAULT, dcpl.id(), H5P_DEFAULT),
              H5Dclose);
   if (!set.valid()) throw FormatError("HDF5 write failed: dataset " + name);
@@ -188,7 +189,7 @@ std::string readStringAttribute(hid_t object, const std::string& name, const std
 }
 
 #define GRAINLOG_INSTANTIATE(T)                                                                               \
-  template void writeArray<T>(hid_t, const std::string&, const T*, size_t, size_t);                           \
+  template void writeArray<T>(hid_t, const std::string&, const T*, size_t, size_t, Storage);                  \
   template void writeAttribute<T>(hid_t, const std::string&, const T*, size_t);                               \
   template std::vector<T> readArray<T>(hid_t, const std::string&, const std::string&, long, size_t);          \
   template void readAttribute<T>(hid_t, const std::string&, const std::string&, T*, size_t);

@@ -47,11 +47,18 @@ void silenceLibraryErrors();
 Handle createFile(const std::string& path);
 Handle createGroup(hid_t parent, const std::string& name);
 
+// Every array carries a Fletcher-32 checksum. kDeflate also shuffles and
+// deflates it; kRaw is for float64 data with random mantissas (positions,
+// velocities, contact forces), which deflate shrinks by under 15% at most of
+// a snapshot's writing time (docs/log.md).
+enum class Storage { kDeflate, kRaw };
+
 template <typename T>
-void writeArray(hid_t parent, const std::string& name, const T* data, size_t rows, size_t cols = 1);
+void writeArray(hid_t parent, const std::string& name, const T* data, size_t rows, size_t cols = 1,
+                Storage storage = Storage::kDeflate);
 template <typename T>
-void writeArray(hid_t parent, const std::string& name, const std::vector<T>& v) {
-  writeArray(parent, name, v.data(), v.size());
+void writeArray(hid_t parent, const std::string& name, const std::vector<T>& v, Storage storage = Storage::kDeflate) {
+  writeArray(parent, name, v.data(), v.size(), 1, storage);
 }
 template <typename T>
 void writeAttribute(hid_t object, const std::string& name, const T* data, size_t count);

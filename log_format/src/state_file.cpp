@@ -81,12 +81,13 @@ void writeGrains(hid_t root, const StateRecord& s) {
   h5::Handle g = h5::createGroup(root, "grains");
   const size_t n = s.grainCount();
   h5::writeArray(g.id(), "id", s.id);
-  h5::writeArray(g.id(), "radius", s.radius);
-  h5::writeArray(g.id(), "mass", s.mass);
-  h5::writeArray(g.id(), "reduced_position", interleave(s.sx, s.sy).data(), n, 2);
+  // Random-mantissa float64 arrays are stored raw (h5::Storage).
+  h5::writeArray(g.id(), "radius", s.radius, h5::Storage::kRaw);
+  h5::writeArray(g.id(), "mass", s.mass, h5::Storage::kRaw);
+  h5::writeArray(g.id(), "reduced_position", interleave(s.sx, s.sy).data(), n, 2, h5::Storage::kRaw);
   h5::writeArray(g.id(), "image", interleave(s.image_x, s.image_y).data(), n, 2);
-  h5::writeArray(g.id(), "velocity", interleave(s.ux, s.uy).data(), n, 2);
-  h5::writeArray(g.id(), "spin", s.spin);
+  h5::writeArray(g.id(), "velocity", interleave(s.ux, s.uy).data(), n, 2, h5::Storage::kRaw);
+  h5::writeArray(g.id(), "spin", s.spin, h5::Storage::kRaw);
   h5::writeArray(g.id(), "force", interleave(s.fx, s.fy).data(), n, 2);
   h5::writeArray(g.id(), "torque", s.torque);
 }
@@ -113,9 +114,9 @@ void readGrains(hid_t root, const std::string& path, StateRecord& s) {
 void writeContacts(hid_t root, const StateRecord& s) {
   h5::Handle c = h5::createGroup(root, "contacts");
   h5::writeArray(c.id(), "key", s.contact_key);
-  h5::writeArray(c.id(), "tangential_force", s.contact_ft);
+  h5::writeArray(c.id(), "tangential_force", s.contact_ft, h5::Storage::kRaw);
   h5::writeArray(c.id(), "flags", s.contact_flags);
-  if (!s.contact_fn.empty()) h5::writeArray(c.id(), "normal_force", s.contact_fn);
+  if (!s.contact_fn.empty()) h5::writeArray(c.id(), "normal_force", s.contact_fn, h5::Storage::kRaw);
 }
 
 void readContacts(hid_t root, const std::string& path, StateRecord& s) {
@@ -136,7 +137,7 @@ void readContacts(hid_t root, const std::string& path, StateRecord& s) {
 void writeNeighbors(hid_t root, const StateRecord& s) {
   h5::Handle nb = h5::createGroup(root, "neighbors");
   h5::writeArray(nb.id(), "reference_position", interleave(s.neighbor_sx, s.neighbor_sy).data(),
-                 s.neighbor_sx.size(), 2);
+                 s.neighbor_sx.size(), 2, h5::Storage::kRaw);
   h5::writeAttribute(nb.id(), "reference_h", s.neighbor_h);
 }
 
