@@ -10,6 +10,6 @@ root=$(cd "$(dirname "$0")/../.." && pwd)
 for log in "$@"; do
   echo "== $log"
   "$root/build/reanalysis/grainlog-reanalyze" inspect "$log" | sed -n '2,24p'
-  if [ -f "$log.log" ]; then grep -E "particle-steps|writing the run log" "$log.log"; fi
+  if [ -f "$log.log" ]; then grep -E "particle-steps|run log" "$log.log"; fi
   /usr/bin/python3 "$root/docs/scripts/snapshot_precision.py" "$log" --pairs 6 | tail -n 1
 done
