@@ -27,11 +27,14 @@ class Cli : public grainlog::testing::ScratchDirectory {
            "--output.dir=" + out(run_dir);
   }
 
-  void expectBadInput(const std::string& args, const std::string& fragment) const {
+  // Success when `args` exit with 2, a message containing `fragment`, and nothing written.
+  ::testing::AssertionResult badInput(const std::string& args, const std::string& fragment) const {
     const Result r = run(args + " --output.dir=" + out("never"));
-    EXPECT_EQ(r.exit_code, 2) << args << "\n" << r.output;
-    EXPECT_NE(r.output.find(fragment), std::string::npos) << args << "\n" << r.output;
-    EXPECT_FALSE(fs::exists(out("never"))) << args << ": bad input must write nothing";
+    if (r.exit_code != 2) return ::testing::AssertionFailure() << args << ": exit " << r.exit_code << "\n" << r.output;
+    if (r.output.find(fragment) == std::string::npos)
+      return ::testing::AssertionFailure() << args << ": the message lacks '" << fragment << "'\n" << r.output;
+    if (fs::exists(out("never"))) return ::testing::AssertionFailure() << args << ": bad input must write nothing";
+    return ::testing::AssertionSuccess();
   }
 };
 
@@ -52,26 +55,26 @@ TEST_F(Cli, HelpListsEveryRequiredKeyWithDefault) {
 
 TEST_F(Cli, RejectsBadInputWithKeyValueAndExitTwo) {
   write("unknown.ini", "[grains]\ncount = 100\ncolour = red\n");
-  expectBadInput(out("unknown.ini"), "grains.colour");
-  expectBadInput("--grains.colour=red", "grains.colour");
-  expectBadInput("--grains.count=1", "grains.count = 1");
-  expectBadInput("--grains.count=abc", "grains.count");
-  expectBadInput("--grains.size_ratio=0.5", "grains.size_ratio = 0.5");
-  expectBadInput("--contact.kappa=0", "contact.kappa = 0");
-  expectBadInput("--contact.mu=-1", "contact.mu = -1");
-  expectBadInput("--contact.damping_ratio=-0.5", "contact.damping_ratio = -0.5");
-  expectBadInput("--time.step_factor=0", "time.step_factor = 0");
-  expectBadInput("--time.step_factor=1", "time.step_factor = 1");
-  expectBadInput("--prepare.phi_initial=0.95", "prepare.phi_initial = 0.95");
-  expectBadInput("--run.protocol=shear", "run.protocol = shear");
-  expectBadInput("--grains.from_file=" + out("nothing.h5"), "no such file");
+  EXPECT_TRUE(badInput(out("unknown.ini"), "grains.colour"));
+  EXPECT_TRUE(badInput("--grains.colour=red", "grains.colour"));
+  EXPECT_TRUE(badInput("--grains.count=1", "grains.count = 1"));
+  EXPECT_TRUE(badInput("--grains.count=abc", "grains.count"));
+  EXPECT_TRUE(badInput("--grains.size_ratio=0.5", "grains.size_ratio = 0.5"));
+  EXPECT_TRUE(badInput("--contact.kappa=0", "contact.kappa = 0"));
+  EXPECT_TRUE(badInput("--contact.mu=-1", "contact.mu = -1"));
+  EXPECT_TRUE(badInput("--contact.damping_ratio=-0.5", "contact.damping_ratio = -0.5"));
+  EXPECT_TRUE(badInput("--time.step_factor=0", "time.step_factor = 0"));
+  EXPECT_TRUE(badInput("--time.step_factor=1", "time.step_factor = 1"));
+  EXPECT_TRUE(badInput("--prepare.phi_initial=0.95", "prepare.phi_initial = 0.95"));
+  EXPECT_TRUE(badInput("--run.protocol=shear", "run.protocol = shear"));
+  EXPECT_TRUE(badInput("--grains.from_file=" + out("nothing.h5"), "no such file"));
   write("bad.csv", "# cell = 4 4\nx,y,radius\n1,1,zero\n");
-  expectBadInput("--grains.from_file=" + out("bad.csv"), "radius = 'zero'");
+  EXPECT_TRUE(badInput("--grains.from_file=" + out("bad.csv"), "radius = 'zero'"));
   write("dup.data", "t\n\n2 atoms\n0 9 xlo xhi\n0 9 ylo yhi\n\nAtoms # sphere\n\n7 1 1 1 2 2 0\n7 1 1 1 5 5 0\n");
-  expectBadInput("--grains.from_file=" + out("dup.data"), "id 7 already used");
+  EXPECT_TRUE(badInput("--grains.from_file=" + out("dup.data"), "id 7 already used"));
   write("short.data", "t\n\n2 atoms\n0 9 xlo xhi\n0 9 ylo yhi\n\nAtoms # sphere\n\n1 1 1 2 2 0\n2 1 1 1 5 5 0\n");
-  expectBadInput("--grains.from_file=" + out("short.data"), "found 6");
-  expectBadInput(out("missing.ini"), "cannot open");
+  EXPECT_TRUE(badInput("--grains.from_file=" + out("short.data"), "found 6"));
+  EXPECT_TRUE(badInput(out("missing.ini"), "cannot open"));
 }
 
 TEST_F(Cli, TinyRunWritesItsOutputsAndRefusesToOverwrite) {

@@ -10,38 +10,43 @@ using namespace grainlog;
 
 namespace {
 
-void expectRejected(const std::function<void(EngineConfig&)>& edit, const std::string& key, const std::string& value) {
+// Success when validate() refuses the edited config naming "key = value".
+::testing::AssertionResult rejected(const std::function<void(EngineConfig&)>& edit, const std::string& key,
+                                    const std::string& value) {
   EngineConfig c;
   edit(c);
   try {
     validate(c);
-    ADD_FAILURE() << key << " = " << value << " was accepted";
   } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find(key + " = " + value), std::string::npos) << e.what();
+    if (std::string(e.what()).find(key + " = " + value) != std::string::npos) return ::testing::AssertionSuccess();
+    return ::testing::AssertionFailure() << "the message does not name " << key << " = " << value << ": " << e.what();
   }
+  return ::testing::AssertionFailure() << key << " = " << value << " was accepted";
 }
 
 }  // namespace
 
-TEST(Config, DefaultsAreValid) { EXPECT_NO_THROW(validate(EngineConfig{})); }
+TEST(Config, DefaultsAreValid) {
+  EXPECT_NO_THROW(validate(EngineConfig{}));
+}
 
 TEST(Config, RejectsEachInvalidValueByName) {
-  expectRejected([](EngineConfig& c) { c.grains.count = 1; }, "grains.count", "1");
-  expectRejected([](EngineConfig& c) { c.grains.size_ratio = 0.5; }, "grains.size_ratio", "0.5");
-  expectRejected([](EngineConfig& c) { c.grains.seed = -3; }, "grains.seed", "-3");
-  expectRejected([](EngineConfig& c) { c.contact.kappa = 0; }, "contact.kappa", "0");
-  expectRejected([](EngineConfig& c) { c.contact.kappa = -5; }, "contact.kappa", "-5");
-  expectRejected([](EngineConfig& c) { c.contact.mu = -0.1; }, "contact.mu", "-0.1");
-  expectRejected([](EngineConfig& c) { c.contact.damping_ratio = -1; }, "contact.damping_ratio", "-1");
-  expectRejected([](EngineConfig& c) { c.contact.damping_ratio = 100; }, "contact.damping_ratio", "100");
-  expectRejected([](EngineConfig& c) { c.time.step_factor = 0; }, "time.step_factor", "0");
-  expectRejected([](EngineConfig& c) { c.time.step_factor = 0.5; }, "time.step_factor", "0.5");
-  expectRejected([](EngineConfig& c) { c.cell.mass_ratio = 0; }, "cell.mass_ratio", "0");
-  expectRejected([](EngineConfig& c) { c.prepare.phi_initial = 0.9; }, "prepare.phi_initial", "0.9");
-  expectRejected([](EngineConfig& c) { c.biaxial.dsigma1 = -1e-6; }, "biaxial.dsigma1", "-1e-06");
-  expectRejected([](EngineConfig& c) { c.run.threads = 0; }, "run.threads", "0");
-  expectRejected([](EngineConfig& c) { c.output.macro_every = 0; }, "output.macro_every", "0");
-  expectRejected([](EngineConfig& c) { c.run.protocol = Protocol::kBiaxial; }, "run.protocol", "biaxial");
+  EXPECT_TRUE(rejected([](EngineConfig& c) { c.grains.count = 1; }, "grains.count", "1"));
+  EXPECT_TRUE(rejected([](EngineConfig& c) { c.grains.size_ratio = 0.5; }, "grains.size_ratio", "0.5"));
+  EXPECT_TRUE(rejected([](EngineConfig& c) { c.grains.seed = -3; }, "grains.seed", "-3"));
+  EXPECT_TRUE(rejected([](EngineConfig& c) { c.contact.kappa = 0; }, "contact.kappa", "0"));
+  EXPECT_TRUE(rejected([](EngineConfig& c) { c.contact.kappa = -5; }, "contact.kappa", "-5"));
+  EXPECT_TRUE(rejected([](EngineConfig& c) { c.contact.mu = -0.1; }, "contact.mu", "-0.1"));
+  EXPECT_TRUE(rejected([](EngineConfig& c) { c.contact.damping_ratio = -1; }, "contact.damping_ratio", "-1"));
+  EXPECT_TRUE(rejected([](EngineConfig& c) { c.contact.damping_ratio = 100; }, "contact.damping_ratio", "100"));
+  EXPECT_TRUE(rejected([](EngineConfig& c) { c.time.step_factor = 0; }, "time.step_factor", "0"));
+  EXPECT_TRUE(rejected([](EngineConfig& c) { c.time.step_factor = 0.5; }, "time.step_factor", "0.5"));
+  EXPECT_TRUE(rejected([](EngineConfig& c) { c.cell.mass_ratio = 0; }, "cell.mass_ratio", "0"));
+  EXPECT_TRUE(rejected([](EngineConfig& c) { c.prepare.phi_initial = 0.9; }, "prepare.phi_initial", "0.9"));
+  EXPECT_TRUE(rejected([](EngineConfig& c) { c.biaxial.dsigma1 = -1e-6; }, "biaxial.dsigma1", "-1e-06"));
+  EXPECT_TRUE(rejected([](EngineConfig& c) { c.run.threads = 0; }, "run.threads", "0"));
+  EXPECT_TRUE(rejected([](EngineConfig& c) { c.output.macro_every = 0; }, "output.macro_every", "0"));
+  EXPECT_TRUE(rejected([](EngineConfig& c) { c.run.protocol = Protocol::kBiaxial; }, "run.protocol", "biaxial"));
 }
 
 TEST(Config, NumbersAreShownExactlyAndShort) {

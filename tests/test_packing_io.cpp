@@ -35,14 +35,17 @@ class PackingIo : public ::testing::Test {
   std::string path(const std::string& name) const { return (dir_ / name).string(); }
   void writeFile(const std::string& name, const std::string& text) const { std::ofstream(path(name)) << text; }
 
-  // Expects loading `name` to fail with a message containing every fragment.
-  void expectRejected(const std::string& name, std::initializer_list<const char*> fragments) const {
+  // Success when loading `name` fails with a message containing every fragment.
+  ::testing::AssertionResult rejected(const std::string& name, std::initializer_list<const char*> fragments) const {
     try {
       loadPacking(path(name));
-      ADD_FAILURE() << name << " was accepted";
     } catch (const InputError& e) {
-      for (const char* f : fragments) EXPECT_NE(std::string(e.what()).find(f), std::string::npos) << e.what();
+      for (const char* f : fragments)
+        if (std::string(e.what()).find(f) == std::string::npos)
+          return ::testing::AssertionFailure() << "the message lacks '" << f << "': " << e.what();
+      return ::testing::AssertionSuccess();
     }
+    return ::testing::AssertionFailure() << name << " was accepted";
   }
 
   void expectSamePacking(const Packing& a, const Packing& b, double tolerance) const {
@@ -120,33 +123,33 @@ TEST_F(PackingIo, CsvMinimalTableGetsDiskMasses) {
 TEST_F(PackingIo, RejectsBrokenLammpsFiles) {
   const std::string head = "title\n\n2 atoms\n1 atom types\n0 10 xlo xhi\n0 10 ylo yhi\n-0.5 0.5 zlo zhi\n\nAtoms # sphere\n\n";
   writeFile("dup.data", head + "1 1 1 1 2 2 0\n1 1 1 1 5 5 0\n");
-  expectRejected("dup.data", {"dup.data:12", "id 1 already used on line 11"});
+  EXPECT_TRUE(rejected("dup.data", {"dup.data:12", "id 1 already used on line 11"}));
   writeFile("short.data", head + "1 1 1 1 2 2\n2 1 1 1 5 5 0\n");
-  expectRejected("short.data", {"short.data:11", "7 or 10 fields", "found 6"});
+  EXPECT_TRUE(rejected("short.data", {"short.data:11", "7 or 10 fields", "found 6"}));
   writeFile("count.data", head + "1 1 1 1 2 2 0\n");
-  expectRejected("count.data", {"announces 2 atoms", "lists 1"});
+  EXPECT_TRUE(rejected("count.data", {"announces 2 atoms", "lists 1"}));
   writeFile("nan.data", head + "1 1 abc 1 2 2 0\n2 1 1 1 5 5 0\n");
-  expectRejected("nan.data", {"diameter = 'abc'"});
+  EXPECT_TRUE(rejected("nan.data", {"diameter = 'abc'"}));
   writeFile("z.data", head + "1 1 1 1 2 2 0.5\n2 1 1 1 5 5 0\n");
-  expectRejected("z.data", {"z = 0.5"});
+  EXPECT_TRUE(rejected("z.data", {"z = 0.5"}));
   writeFile("nobox.data", "title\n\n2 atoms\n\nAtoms # sphere\n\n1 1 1 1 2 2 0\n2 1 1 1 5 5 0\n");
-  expectRejected("nobox.data", {"xlo xhi"});
+  EXPECT_TRUE(rejected("nobox.data", {"xlo xhi"}));
   writeFile("style.data", "title\n\n2 atoms\n0 10 xlo xhi\n0 10 ylo yhi\n\nAtoms # atomic\n\n1 1 2 2 0\n");
-  expectRejected("style.data", {"style 'atomic'"});
+  EXPECT_TRUE(rejected("style.data", {"style 'atomic'"}));
 }
 
 TEST_F(PackingIo, RejectsBrokenCsvAndUnknownFiles) {
   writeFile("nocell.csv", "x,y,radius\n1,1,0.5\n2,2,0.5\n");
-  expectRejected("nocell.csv", {"# cell = HX HY"});
+  EXPECT_TRUE(rejected("nocell.csv", {"# cell = HX HY"}));
   writeFile("col.csv", "# cell = 4 4\nx,y\n1,1\n");
-  expectRejected("col.csv", {"col.csv:2", "'radius'"});
+  EXPECT_TRUE(rejected("col.csv", {"col.csv:2", "'radius'"}));
   writeFile("text.csv", "# cell = 4 4\nx,y,radius\n1,1,0.5\n1,oops,0.5\n");
-  expectRejected("text.csv", {"text.csv:4", "y = 'oops'"});
+  EXPECT_TRUE(rejected("text.csv", {"text.csv:4", "y = 'oops'"}));
   writeFile("neg.csv", "# cell = 4 4\nx,y,radius\n1,1,0.5\n1,2,-0.5\n");
-  expectRejected("neg.csv", {"radius = -0.5"});
+  EXPECT_TRUE(rejected("neg.csv", {"radius = -0.5"}));
   writeFile("junk.txt", "hello\n");
-  expectRejected("junk.txt", {"junk.txt", "not a grainlog state file"});
-  expectRejected("missing.h5", {"missing.h5", "no such file"});
+  EXPECT_TRUE(rejected("junk.txt", {"junk.txt", "not a grainlog state file"}));
+  EXPECT_TRUE(rejected("missing.h5", {"missing.h5", "no such file"}));
 }
 
 TEST_F(PackingIo, RejectsDamagedAndForeignStateFiles) {
@@ -154,10 +157,10 @@ TEST_F(PackingIo, RejectsDamagedAndForeignStateFiles) {
   const auto size = fs::file_size(path("good.h5"));
   fs::copy_file(path("good.h5"), path("cut.h5"));
   fs::resize_file(path("cut.h5"), size / 2);
-  expectRejected("cut.h5", {"cut.h5"});
+  EXPECT_TRUE(rejected("cut.h5", {"cut.h5"}));
   // An HDF5 file that is not ours.
   log::StateRecord other = stateFromPacking(packing_);
   other.id[5] = 99;
   log::writeStateFile(path("ids.h5"), other, "test");
-  expectRejected("ids.h5", {"/grains/id"});
+  EXPECT_TRUE(rejected("ids.h5", {"/grains/id"}));
 }
