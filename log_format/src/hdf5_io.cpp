@@ -1,5 +1,9 @@
 #include "hdf5_io.h"
 
+#include <cstdio>
+
+#include "atomic_file.h"
+
 #include "grainlog/log_format/state_file.h"
 
 namespace grainlog::log::h5 {
@@ -186,6 +190,31 @@ std::string readStringAttribute(hid_t object, const std::string& name, const std
   if (H5Aread(attr.id(), type.id(), value.data()) < 0) fail(file, "cannot read attribute " + name);
   value.resize(value.find('\0') == std::string::npos ? value.size() : value.find('\0'));
   return value;
+}
+
+void writeFileAtomically(const std::string& path, const std::function<void(hid_t root)>& fill) {
+  silenceLibraryErrors();
+  const std::string temporary = temporaryPathFor(path);
+  try {
+    Handle file = createFile(temporary);
+    fill(file.id());
+    if (H5Fflush(file.id(), H5F_SCOPE_GLOBAL) < 0) throw FormatError(temporary + ": flush failed");
+  } catch (...) {
+    std::remove(temporary.c_str());
+    throw;
+  }
+  publishFile(temporary, path);
+}
+
+std::array<int32_t, 2> checkedFormatVersion(hid_t root, const std::string& path, const std::string& what,
+                                            int reader_major) {
+  std::array<int32_t, 2> version{};
+  readAttribute(root, "format_version", path, version);
+  if (version[0] > reader_major)
+    throw FormatError(path + ": " + what + " " + std::to_string(version[0]) + "." + std::to_string(version[1]) +
+                      " is newer than this build reads (" + std::to_string(reader_major) +
+                      ".x); use a newer grainlog");
+  return version;
 }
 
 #define GRAINLOG_INSTANTIATE(T)                                                                               \

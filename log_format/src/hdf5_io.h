@@ -7,6 +7,7 @@
 
 #include <array>
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -40,11 +41,22 @@ class Handle {
   Closer closer_ = nullptr;
 };
 
+// The root attribute format_version (major, minor) of a file of ours;
+// throws FormatError naming both versions if the major is newer than
+// `reader_major`. `what` names the format ("state format").
+std::array<int32_t, 2> checkedFormatVersion(hid_t root, const std::string& path, const std::string& what,
+                                            int reader_major);
+
 // Silences HDF5's own error printing; our errors say what went wrong.
 void silenceLibraryErrors();
 
 // --- writing -------------------------------------------------------------
 Handle createFile(const std::string& path);
+
+// Writes an HDF5 file atomically: `fill` writes the root group of a
+// temporary file beside `path`, which is then flushed, closed and published
+// (atomic_file.h); on failure the temporary is removed.
+void writeFileAtomically(const std::string& path, const std::function<void(hid_t root)>& fill);
 Handle createGroup(hid_t parent, const std::string& name);
 
 // Every array carries a Fletcher-32 checksum. kDeflate also shuffles and

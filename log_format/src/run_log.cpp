@@ -4,7 +4,6 @@
 #include <cstdio>
 #include <filesystem>
 
-#include "atomic_file.h"
 #include "grainlog/log_format/format_error.h"
 #include "grainlog/log_format/state_file.h"
 #include "hdf5_io.h"
@@ -31,11 +30,7 @@ std::string snapshotPath(const std::string& dir, int64_t step) {
 bool isRunLog(const std::string& dir) { return fs::exists(headerPathOf(dir)); }
 
 void writeRunHeader(const std::string& path, const RunHeader& h) {
-  h5::silenceLibraryErrors();
-  const std::string temporary = temporaryPathFor(path);
-  try {
-    h5::Handle file = h5::createFile(temporary);
-    const hid_t root = file.id();
+  h5::writeFileAtomically(path, [&](hid_t root) {
     h5::writeStringAttribute(root, "format", kHeaderFormat);
     h5::writeAttribute(root, "format_version", std::array<int32_t, 2>{kLogFormatMajor, kLogFormatMinor});
     h5::writeAttribute(root, "stream_format_version", std::array<int32_t, 2>{kStreamFormatMajor, kStreamFormatMinor});
@@ -51,12 +46,7 @@ void writeRunHeader(const std::string& path, const RunHeader& h) {
     h5::Handle grains = h5::createGroup(root, "grains");
     h5::writeArray(grains.id(), "radius", h.radius);
     h5::writeArray(grains.id(), "mass", h.mass);
-    if (H5Fflush(root, H5F_SCOPE_GLOBAL) < 0) throw FormatError(temporary + ": flush failed");
-  } catch (...) {
-    std::remove(temporary.c_str());
-    throw;
-  }
-  publishFile(temporary, path);
+  });
 }
 
 RunHeader readRunHeader(const std::string& path) {
@@ -66,13 +56,8 @@ RunHeader readRunHeader(const std::string& path) {
   const hid_t root = file.id();
   if (!h5::hasAttribute(root, "format") || h5::readStringAttribute(root, "format", path) != kHeaderFormat)
     throw FormatError(path + ": not a grainlog run-log header");
-  std::array<int32_t, 2> version{};
-  h5::readAttribute(root, "format_version", path, version);
-  if (version[0] > kLogFormatMajor)
-    throw FormatError(path + ": run-log format " + std::to_string(version[0]) + "." + std::to_string(version[1]) +
-                      " is newer than this build reads (" + std::to_string(kLogFormatMajor) + ".x); use a newer grainlog");
   RunHeader h;
-  h.format_version = version;
+  h.format_version = h5::checkedFormatVersion(root, path, "run-log format", kLogFormatMajor);
   h.program_version = h5::readStringAttribute(root, "program_version", path);
   h.config_ini = h5::readStringAttribute(root, "config", path);
   if (h5::hasAttribute(root, "config_reference"))  // added in 1.0's development; optional

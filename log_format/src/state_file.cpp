@@ -4,7 +4,6 @@
 #include <cstring>
 #include <fstream>
 
-#include "atomic_file.h"
 #include "hdf5_io.h"
 
 namespace grainlog::log {
@@ -160,11 +159,7 @@ bool looksLikeHdf5(const std::string& path) {
 }
 
 void writeStateFile(const std::string& path, const StateRecord& s, const std::string& program_version) {
-  h5::silenceLibraryErrors();
-  const std::string temporary = temporaryPathFor(path);
-  try {
-    h5::Handle file = h5::createFile(temporary);
-    const hid_t root = file.id();
+  h5::writeFileAtomically(path, [&](hid_t root) {
     h5::writeStringAttribute(root, "format", kFormatName);
     h5::writeAttribute(root, "format_version", std::array<int32_t, 2>{kStateFormatMajor, kStateFormatMinor});
     h5::writeStringAttribute(root, "program_version", program_version);
@@ -178,12 +173,7 @@ void writeStateFile(const std::string& path, const StateRecord& s, const std::st
     writeGrains(root, s);
     writeContacts(root, s);
     writeNeighbors(root, s);
-    if (H5Fflush(root, H5F_SCOPE_GLOBAL) < 0) throw FormatError(temporary + ": flush failed");
-  } catch (...) {
-    std::remove(temporary.c_str());
-    throw;
-  }
-  publishFile(temporary, path);
+  });
 }
 
 StateRecord readStateFile(const std::string& path) {
@@ -193,12 +183,7 @@ StateRecord readStateFile(const std::string& path) {
   const hid_t root = file.id();
   if (!h5::hasAttribute(root, "format") || h5::readStringAttribute(root, "format", path) != kFormatName)
     throw FormatError(path + ": an HDF5 file, but not a grainlog state file (no format = grainlog-state)");
-  std::array<int32_t, 2> version{};
-  h5::readAttribute(root, "format_version", path, version);
-  if (version[0] > kStateFormatMajor)
-    throw FormatError(path + ": state format " + std::to_string(version[0]) + "." + std::to_string(version[1]) +
-                      " is newer than this build reads (" + std::to_string(kStateFormatMajor) +
-                      ".x); use a newer grainlog");
+  h5::checkedFormatVersion(root, path, "state format", kStateFormatMajor);
   StateRecord s;
   s.phase = h5::readStringAttribute(root, "phase", path);
   s.step = h5::readAttribute<int64_t>(root, "step", path);
