@@ -4,6 +4,7 @@
 #include <array>
 #include <cmath>
 #include <cstring>
+#include <utility>
 
 #include "compressed_section.h"
 #include "grainlog/log_format/byte_codec.h"
@@ -14,17 +15,17 @@ namespace {
 
 constexpr uint64_t kFtNegative = 1, kFtExplicit = 2;
 
-uint32_t bitsOf(float v) {
-  uint32_t b;
-  std::memcpy(&b, &v, 4);
-  return b;
+// The same bits as another type of the same size (float <-> uint32_t, ...).
+template <typename To, typename From>
+To bitCast(const From& from) {
+  static_assert(sizeof(To) == sizeof(From), "bitCast needs types of one size");
+  To to;
+  std::memcpy(&to, &from, sizeof to);
+  return to;
 }
 
-float floatOf(uint32_t b) {
-  float v;
-  std::memcpy(&v, &b, 4);
-  return v;
-}
+uint32_t bitsOf(float v) { return bitCast<uint32_t>(v); }
+float floatOf(uint32_t b) { return bitCast<float>(b); }
 
 }  // namespace
 
@@ -192,26 +193,11 @@ namespace {
 // The float64 columns of a macro row, in stream order.
 constexpr int kMacroDoubles = 13;
 
-std::array<double, kMacroDoubles> doubleValues(const MacroRecord& m) {
-  return {m.time, m.sigma_xx, m.sigma_yy, m.sigma_xy, m.tau, m.eps1, m.dS_S0, m.inertial_number,
-          m.phi, m.z_star, m.rattler_fraction, m.sliding_fraction, m.kinetic_energy};
-}
-
-std::array<double*, kMacroDoubles> doubleColumns(MacroRecord& m) {
+// Pointers to a record's float64 columns (const for a const record).
+template <typename Record>
+std::array<decltype(&std::declval<Record&>().time), kMacroDoubles> doubleColumns(Record& m) {
   return {&m.time, &m.sigma_xx, &m.sigma_yy, &m.sigma_xy, &m.tau, &m.eps1, &m.dS_S0, &m.inertial_number,
           &m.phi, &m.z_star, &m.rattler_fraction, &m.sliding_fraction, &m.kinetic_energy};
-}
-
-uint64_t bits64(double v) {
-  uint64_t b;
-  std::memcpy(&b, &v, 8);
-  return b;
-}
-
-double double64(uint64_t b) {
-  double v;
-  std::memcpy(&v, &b, 8);
-  return v;
 }
 
 }  // namespace
@@ -229,7 +215,7 @@ std::vector<uint8_t> encodeMacro(const std::vector<MacroRecord>& rows) {
   for (int c = 0; c < kMacroDoubles; ++c) {
     uint64_t previous = 0;
     for (const MacroRecord& m : rows) {
-      const uint64_t b = bits64(doubleValues(m)[c]);
+      const uint64_t b = bitCast<uint64_t>(*doubleColumns(m)[c]);
       w.putU64(b ^ previous);
       previous = b;
     }
@@ -253,7 +239,7 @@ std::vector<MacroRecord> decodeMacro(const std::vector<uint8_t>& payload, const 
     uint64_t previous = 0;
     for (MacroRecord& m : rows) {
       previous ^= r.getU64();
-      *doubleColumns(m)[c] = double64(previous);
+      *doubleColumns(m)[c] = bitCast<double>(previous);
     }
   }
   for (MacroRecord& m : rows) m.contacts = contacts += r.getSigned();
