@@ -181,20 +181,4 @@ RunLogReader::RunLogReader(const std::string& dir) : dir_(dir) {
 
 StateRecord RunLogReader::readSnapshot(const SnapshotEntry& entry) const { return readStateFile(entry.path); }
 
-std::vector<MacroRecord> RunLogReader::macroSeries() const {
-  std::vector<MacroRecord> rows;
-  scan([&](const BlockInfo&, const IntervalRecord& b) { rows.insert(rows.end(), b.macro.begin(), b.macro.end()); });
-  return rows;
-}
-
-std::vector<SlipEvent> RunLogReader::slipEvents(int64_t from_step, int64_t to_step) const {
-  std::vector<SlipEvent> out;
-  scan([&](const BlockInfo& info, const IntervalRecord& b) {
-    if (info.last_step < from_step || info.first_step > to_step) return;
-    for (const SlipEvent& e : b.events)
-      if (e.step >= from_step && e.step <= to_step) out.push_back(e);
-  });
-  return out;
-}
-
 }  // namespace grainlog::log

@@ -105,8 +105,6 @@ class RunLogReader {
   template <typename OnBlock>
   StreamEnd scan(OnBlock on_block) const;
 
-  std::vector<MacroRecord> macroSeries() const;
-  std::vector<SlipEvent> slipEvents(int64_t from_step, int64_t to_step) const;
 
   std::string streamPath() const { return dir_ + "/stream.glog"; }
   std::string headerPath() const { return dir_ + "/header.h5"; }
