@@ -1,17 +1,30 @@
-# reanalysis: reads run logs through log_format, never calls the engine.
-# The library rebuilds fields from snapshots and exports them; the program
-# grainlog-reanalyze is its command line; plots/ holds the matplotlib scripts.
+# reanalysis: reads run logs through log_format and never runs the engine
+# (it shares only the engine's rattler rule, so both count rattlers alike).
+# The library rebuilds fields from snapshots, coarse-grains them and exports
+# them; the program grainlog-reanalyze is its command line; plots/ holds the
+# matplotlib scripts. CGAL is confined to src/tessellation.cpp.
+find_package(CGAL REQUIRED)
 add_library(grainlog_reanalysis
+  src/coarse_graining.cpp
+  src/crossover.cpp
   src/csv_export.cpp
+  src/element_strain.cpp
+  src/grain_stress.cpp
   src/h5md_export.cpp
   src/lammps_dump_export.cpp
+  src/multiscale.cpp
+  src/run_timeline.cpp
+  src/snapshot_analysis.cpp
   src/snapshot_export.cpp
   src/snapshot_view.cpp
+  src/tessellation.cpp
   src/vtk_export.cpp
+  src/window_selection.cpp
 )
 target_include_directories(grainlog_reanalysis PUBLIC include PRIVATE src)
 target_include_directories(grainlog_reanalysis SYSTEM PRIVATE ${HDF5_C_INCLUDE_DIRS} ${HDF5_INCLUDE_DIRS})
-target_link_libraries(grainlog_reanalysis PUBLIC grainlog_log_format PRIVATE ${HDF5_C_LIBRARIES})
+target_link_libraries(grainlog_reanalysis PUBLIC grainlog_log_format Eigen3::Eigen PRIVATE grainlog_engine CGAL::CGAL
+                                                                                           ${HDF5_C_LIBRARIES})
 target_compile_definitions(grainlog_reanalysis PRIVATE ${HDF5_C_DEFINITIONS})
 
 add_executable(grainlog-reanalyze

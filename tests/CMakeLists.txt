@@ -25,6 +25,11 @@ target_link_libraries(grainlog_tests PRIVATE grainlog_test_support GTest::gtest_
 target_include_directories(grainlog_tests SYSTEM PRIVATE ${HDF5_C_INCLUDE_DIRS} ${HDF5_INCLUDE_DIRS})
 gtest_discover_tests(grainlog_tests DISCOVERY_TIMEOUT 60)
 
+# The reanalysis library on cases with known answers.
+add_executable(grainlog_reanalysis_tests test_multiscale.cpp)
+target_link_libraries(grainlog_reanalysis_tests PRIVATE grainlog_test_support grainlog_reanalysis GTest::gtest_main)
+gtest_discover_tests(grainlog_reanalysis_tests DISCOVERY_TIMEOUT 60)
+
 # The command-line program, driven as a user would.
 add_executable(grainlog_cli_tests test_cli.cpp test_run_log_cli.cpp)
 target_link_libraries(grainlog_cli_tests PRIVATE grainlog_test_support GTest::gtest_main)

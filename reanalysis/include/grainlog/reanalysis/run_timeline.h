@@ -1,0 +1,43 @@
+// What the reanalysis knows of a run before it loads any snapshot: the
+// biaxial test's macro series (tau, eps1, I at every sample) and its
+// snapshots (from the phase's start on), and the run's critical point
+// detected from the series. Strains and states count in the biaxial test.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "grainlog/log_format/run_log.h"
+
+namespace grainlog::reanalysis {
+
+class RunTimeline {
+ public:
+  explicit RunTimeline(const log::RunLogReader& reader);  // reads the stream; throws without a biaxial test
+
+  const std::vector<log::MacroRecord>& macro() const { return macro_; }
+  const std::vector<log::SnapshotEntry>& snapshots() const { return snapshots_; }
+  int64_t biaxialStartStep() const { return biaxial_start_; }
+
+  // Linear interpolation of the macro series at a step (clamped at its ends).
+  double tauAt(int64_t step) const;
+  double eps1At(int64_t step) const;
+
+ private:
+  double interpolate(int64_t step, double log::MacroRecord::*column) const;
+
+  std::vector<log::MacroRecord> macro_;
+  std::vector<log::SnapshotEntry> snapshots_;
+  int64_t biaxial_start_ = 0;
+};
+
+// tau_c, the onset of sustained dense flow (docs/validation.md): the tau of
+// the biaxial sample right after the last one with I below
+// `quasi_static_inertial_number` (the paper's quasi-static range, I < 1e-4),
+// so that I has left that range for good. Throws std::runtime_error when the
+// series never leaves it (the run stopped before its critical point) or
+// never is in it (dense flow from the start, as at dsigma1 = 5e-6).
+double detectCriticalTau(const std::vector<log::MacroRecord>& macro, double quasi_static_inertial_number = 1e-4);
+
+}  // namespace grainlog::reanalysis

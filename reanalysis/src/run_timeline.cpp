@@ -1,0 +1,54 @@
+#include "grainlog/reanalysis/run_timeline.h"
+
+#include <algorithm>
+#include <stdexcept>
+
+namespace grainlog::reanalysis {
+
+RunTimeline::RunTimeline(const log::RunLogReader& reader) {
+  reader.scan([&](const log::BlockInfo&, const log::IntervalRecord& block) {
+    for (const log::MacroRecord& m : block.macro)
+      if (m.phase == "biaxial") macro_.push_back(m);
+  });
+  if (macro_.empty()) throw std::runtime_error("the log has no biaxial samples: nothing to analyse");
+  biaxial_start_ = macro_.front().step;  // the phase's first sample is taken at its start
+  for (const log::SnapshotEntry& s : reader.snapshots())
+    if (s.step >= biaxial_start_) snapshots_.push_back(s);
+}
+
+double RunTimeline::interpolate(int64_t step, double log::MacroRecord::*column) const {
+  if (macro_.empty()) throw std::runtime_error("the log has no macro series");
+  const auto after = std::lower_bound(macro_.begin(), macro_.end(), step,
+                                      [](const log::MacroRecord& m, int64_t s) { return m.step < s; });
+  if (after == macro_.begin()) return macro_.front().*column;
+  if (after == macro_.end()) return macro_.back().*column;
+  const log::MacroRecord& b = *after;
+  const log::MacroRecord& a = *(after - 1);
+  const double w = static_cast<double>(step - a.step) / static_cast<double>(b.step - a.step);
+  return a.*column + w * (b.*column - a.*column);
+}
+
+double RunTimeline::tauAt(int64_t step) const { return interpolate(step, &log::MacroRecord::tau); }
+double RunTimeline::eps1At(int64_t step) const { return interpolate(step, &log::MacroRecord::eps1); }
+
+double detectCriticalTau(const std::vector<log::MacroRecord>& macro, double quasi_static_inertial_number) {
+  long last_quasi_static = -1;
+  bool any_biaxial = false;  // the series may hold other phases
+  for (size_t i = 0; i < macro.size(); ++i) {
+    if (macro[i].phase != "biaxial") continue;
+    any_biaxial = true;
+    if (macro[i].inertial_number < quasi_static_inertial_number) last_quasi_static = static_cast<long>(i);
+  }
+  const std::string range = "I < " + std::to_string(quasi_static_inertial_number);
+  if (!any_biaxial) throw std::runtime_error("no critical point: the log has no biaxial samples");
+  if (last_quasi_static < 0)
+    throw std::runtime_error("no critical point: I is never in the quasi-static range (" + range +
+                             "); give tau_c with --tau-c");
+  const size_t next = static_cast<size_t>(last_quasi_static) + 1;
+  if (next >= macro.size() || macro[next].phase != "biaxial")
+    throw std::runtime_error("no critical point: the run ends in the quasi-static range (" + range +
+                             "); give tau_c with --tau-c");
+  return macro[next].tau;
+}
+
+}  // namespace grainlog::reanalysis
