@@ -17,6 +17,7 @@ add_library(grainlog_reanalysis
   src/snapshot_analysis.cpp
   src/snapshot_export.cpp
   src/snapshot_view.cpp
+  src/sweep.cpp
   src/tessellation.cpp
   src/vtk_export.cpp
   src/window_selection.cpp
@@ -31,6 +32,8 @@ add_executable(grainlog-reanalyze
   app/export_command.cpp
   app/inspect.cpp
   app/main.cpp
+  app/multiscale_command.cpp
+  app/multiscale_setup.cpp
   app/tables.cpp
 )
 target_link_libraries(grainlog-reanalyze PRIVATE grainlog_reanalysis Boost::program_options)

@@ -19,5 +19,6 @@ int inspectCommand(const Arguments& args);
 int macroCommand(const Arguments& args);
 int eventsCommand(const Arguments& args);
 int exportCommand(const Arguments& args);
+int multiscaleCommand(const Arguments& args);
 
 }  // namespace grainlog::reanalysis::app

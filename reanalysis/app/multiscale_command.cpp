@@ -1,0 +1,68 @@
+// `multiscale`: the paper's multi-scale curves <x^q>(L) of the stress rate
+// or the strain, for states x windows, each beside its null model, and
+// their crossover scales.
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+
+#include "arguments.h"
+#include "grainlog/reanalysis/sweep.h"
+#include "multiscale_setup.h"
+
+namespace grainlog::reanalysis::app {
+
+namespace {
+
+const char* const kUsage =
+    "Usage: grainlog-reanalyze multiscale LOG --field stress-rate|strain --states SPEC --windows LIST\n"
+    "                          [--q 1,2] [--out FILE.csv] [--crossover FILE.csv]\n"
+    "  SPEC: delta:0.4,0.1,0.005 | eps1:0.01,0.02 | step:1500000\n"
+    "  LIST: stress-rate windows as multiples of T = 100 sqrt(N) steps (1T,2T,16T) or steps (5000);\n"
+    "        strain windows as d eps1 (1e-5,3.2e-4) or multiples of d eps_p = 1e-5 (1p,32p)\n"
+    "  W, L and l_star are in units of Dmax; stress rates are per unit time (docs/reanalysis.md)";
+
+void writeTable(const std::string& path, const char* header, const SweepResult& result,
+                void (*rows)(std::ostream&, const Curve&)) {
+  std::ostringstream text;
+  text << header << '\n';
+  for (const Curve& c : result.curves) rows(text, c);
+  if (path.empty() || path == "-") {
+    std::cout << text.str();
+    return;
+  }
+  std::ofstream out(path, std::ios::binary | std::ios::trunc);
+  out << text.str();
+  if (!out.flush()) throw std::runtime_error("cannot write " + path);
+}
+
+}  // namespace
+
+int multiscaleCommand(const Arguments& args) {
+  po::options_description options("multiscale options");
+  std::string dir, field, states, windows, out, crossover;
+  MultiscaleOptions common;
+  options.add_options()("log", po::value<std::string>(&dir)->required(), "the run log")(
+      "field", po::value<std::string>(&field)->required(), "stress-rate or strain")(
+      "states", po::value<std::string>(&states)->required(), "delta:LIST, eps1:LIST or step:LIST")(
+      "windows", po::value<std::string>(&windows)->required(), "window sizes (see above)")(
+      "out", po::value<std::string>(&out)->default_value("-"), "curves CSV (- for stdout)")(
+      "crossover", po::value<std::string>(&crossover), "crossover scales CSV");
+  addMultiscaleOptions(options, common);
+  po::positional_options_description positional;
+  positional.add("log", 1);
+  po::variables_map vm;
+  if (!parseArguments(args, kUsage, options, positional, vm)) return kExitOk;
+
+  SweepRequest request = sweepRequest(common, parseField(field), states);
+  MultiscaleSession session(dir, common, request.states.kind == StateList::Kind::kDelta);
+  request.windows = session.parseWindows(request.field, windows);
+  const SweepResult result = runSweep(session.timeline(), session.cache(), request, session.tauC());
+  for (const std::string& s : result.skipped) std::fprintf(stderr, "grainlog-reanalyze multiscale: skipped %s\n", s.c_str());
+  if (result.curves.empty()) throw std::invalid_argument("no window of --windows " + windows + " fits in the log");
+  writeTable(out, kCurveCsvHeader, result, writeCurveRows);
+  if (!crossover.empty()) writeTable(crossover, kCrossoverCsvHeader, result, writeCrossoverRows);
+  return result.skipped.empty() ? kExitOk : kExitFailure;
+}
+
+}  // namespace grainlog::reanalysis::app

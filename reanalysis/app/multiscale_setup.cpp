@@ -1,0 +1,81 @@
+#include "multiscale_setup.h"
+
+#include <cmath>
+#include <cstdio>
+#include <stdexcept>
+
+namespace grainlog::reanalysis::app {
+
+namespace {
+
+std::vector<double> parseExponents(const std::string& text) {
+  std::vector<double> q;
+  std::stringstream in(text);
+  std::string item;
+  while (std::getline(in, item, ',')) {
+    size_t used = 0;
+    double v = 0.0;
+    try {
+      v = std::stod(item, &used);
+    } catch (const std::exception&) {
+      used = 0;
+    }
+    if (used == 0 || used != item.size() || !(v > 0.0) || !std::isfinite(v))
+      throw std::invalid_argument("--q '" + text + "': '" + item + "' is not a positive number");
+    q.push_back(v);
+  }
+  if (q.empty()) throw std::invalid_argument("--q '" + text + "': no exponent");
+  return q;
+}
+
+int rattlerMinContacts(const log::RunHeader& header) { return header.mu > 0.0 ? 2 : 3; }
+
+}  // namespace
+
+void addMultiscaleOptions(po::options_description& options, MultiscaleOptions& v) {
+  options.add_options()("q", po::value<std::string>(&v.q)->default_value(v.q), "moments <x^q>, a list")(
+      "tau-c", po::value<double>(&v.tau_c), "tau_c / sigma3 (default: detected from the macro series)")(
+      "quasi-static-I", po::value<double>(&v.quasi_static_inertial_number)->default_value(1e-4),
+      "the detector's quasi-static range, I below this")(
+      "null-seed", po::value<uint64_t>(&v.null_seed)->default_value(1), "seed of the null model's permutations")(
+      "smallest-box", po::value<double>(&v.ladder.smallest_box)->default_value(v.ladder.smallest_box),
+      "smallest box side, in Dmax")("box-ratio", po::value<double>(&v.ladder.ratio)->default_value(v.ladder.ratio),
+                                    "ratio of successive box sides (> 1)");
+}
+
+SweepRequest sweepRequest(const MultiscaleOptions& options, FieldKind field, const std::string& states) {
+  SweepRequest r;
+  r.field = field;
+  r.states = parseStates(states);
+  r.q = parseExponents(options.q);
+  r.null_seed = options.null_seed;
+  if (!(options.ladder.smallest_box > 0.0))
+    throw std::invalid_argument("--smallest-box " + std::to_string(options.ladder.smallest_box) + " must be positive");
+  if (!(options.ladder.ratio > 1.0))
+    throw std::invalid_argument("--box-ratio " + std::to_string(options.ladder.ratio) + " must be above 1");
+  r.ladder = options.ladder;
+  return r;
+}
+
+MultiscaleSession::MultiscaleSession(const std::string& dir, const MultiscaleOptions& options, bool need_tau_c)
+    : reader_(dir), timeline_(reader_), cache_(reader_, rattlerMinContacts(reader_.header())) {
+  if (options.tau_c < 0.0 || !std::isfinite(options.tau_c))
+    throw std::invalid_argument("--tau-c " + std::to_string(options.tau_c) + " must be positive");
+  if (options.tau_c > 0.0) {
+    tau_c_ = options.tau_c;
+    return;
+  }
+  try {
+    tau_c_ = detectCriticalTau(timeline_.macro(), options.quasi_static_inertial_number);
+  } catch (const std::runtime_error& e) {
+    if (need_tau_c) throw std::invalid_argument(e.what());
+    std::fprintf(stderr, "grainlog-reanalyze: %s; the delta column is nan\n", e.what());
+  }
+}
+
+std::vector<WindowRequest> MultiscaleSession::parseWindows(FieldKind field, const std::string& text) const {
+  if (field == FieldKind::kStrain) return parseStrainWindows(text);
+  return parseStressRateWindows(text, stepsPerElasticTime(reader_.header().radius.size()));
+}
+
+}  // namespace grainlog::reanalysis::app

@@ -1,0 +1,197 @@
+// grainlog-reanalyze multiscale as a user drives it, on a short biaxial test
+// of 200 grains: the table's layout, the windows it picks, the identity of
+// the whole-cell strain, determinism, and bad input.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <map>
+#include <sstream>
+
+#include "grainlog/log_format/run_log.h"
+#include "program_runner.h"
+
+namespace fs = std::filesystem;
+using grainlog::testing::readFile;
+using grainlog::testing::Result;
+
+namespace {
+
+std::vector<std::string> splitCsv(const std::string& line) {
+  std::vector<std::string> cells;
+  std::stringstream in(line);
+  std::string cell;
+  while (std::getline(in, cell, ',')) cells.push_back(cell);
+  return cells;
+}
+
+// Rows of a CSV as column name -> text.
+std::vector<std::map<std::string, std::string>> readTable(const std::string& text) {
+  std::stringstream in(text);
+  std::string line;
+  std::getline(in, line);
+  const std::vector<std::string> header = splitCsv(line);
+  std::vector<std::map<std::string, std::string>> rows;
+  while (std::getline(in, line)) {
+    const std::vector<std::string> cells = splitCsv(line);
+    EXPECT_EQ(cells.size(), header.size()) << line;
+    std::map<std::string, std::string> row;
+    for (size_t k = 0; k < header.size() && k < cells.size(); ++k) row[header[k]] = cells[k];
+    rows.push_back(row);
+  }
+  return rows;
+}
+
+std::string firstLine(const std::string& text) { return text.substr(0, text.find('\n')); }
+
+class Multiscale : public grainlog::testing::ScratchDirectory {
+ protected:
+  // One biaxial test for the suite: T = 100 sqrt(200) = 1414 steps, step
+  // snapshots every T and strain snapshots every 2e-4.
+  static void SetUpTestSuite() {
+    log_dir_ = fs::temp_directory_path() / ("grainlog_multiscale_" + std::to_string(::getpid()));
+    fs::remove_all(log_dir_);
+    const std::string sim = std::string(GRAINLOG_SIM) + " --grains.count=200 --prepare.phi_initial=0.6 "
+                            "--prepare.inertial_number=0.1 --output.macro_every=200 ";
+    const std::string prepare = sim + "--run.protocol=prepare --output.dir=" + (log_dir_ / "packing").string();
+    const std::string biaxial = sim + "--run.protocol=biaxial --grains.from_file=" +
+                                (log_dir_ / "packing" / "prepared.h5").string() +
+                                " --biaxial.dsigma1=2e-5 --biaxial.stop_tau=2.5 --output.snapshot_every_eps1=2e-4"
+                                " --output.dir=" + (log_dir_ / "run").string();
+    ASSERT_EQ(std::system((prepare + " > /dev/null 2>&1").c_str()), 0);
+    ASSERT_EQ(std::system((biaxial + " > /dev/null 2>&1").c_str()), 0);
+  }
+  static void TearDownTestSuite() { fs::remove_all(log_dir_); }
+
+  Result multiscale(const std::string& args) const {
+    return runProgram(GRAINLOG_REANALYZE, "multiscale " + (log_dir_ / "run").string() + " " + args);
+  }
+  static std::string logDir() { return (log_dir_ / "run").string(); }
+
+  static fs::path log_dir_;
+};
+
+fs::path Multiscale::log_dir_;
+
+}  // namespace
+
+TEST_F(Multiscale, WritesTheLongTableWithEveryCurveBesideItsNull) {
+  const Result r = multiscale("--field stress-rate --states delta:0.3,0.1 --windows 1T,2T --tau-c 2.4 --out " +
+                              out("curves.csv") + " --crossover " + out("crossover.csv"));
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const std::string text = readFile(out("curves.csv"));
+  EXPECT_EQ(firstLine(text),
+            "field,state_step,delta,tau,eps1,window_requested,window_used,step_from,step_to,W,L,n_boxes,q,moment,"
+            "moment_normalized");
+  const auto rows = readTable(text);
+  std::map<std::string, int> per_field;
+  for (const auto& row : rows) {
+    ++per_field[row.at("field")];
+    const long used = std::stol(row.at("window_used"));
+    EXPECT_EQ(used, std::stol(row.at("step_to")) - std::stol(row.at("step_from")));
+    EXPECT_EQ(row.at("state_step"), row.at("step_from"));
+    const long requested = row.at("window_requested") == "1T" ? 1414 : 2828;
+    EXPECT_LE(std::labs(used - requested), 1414 / 2 + 1) << "the nearest bracketing snapshot";
+    EXPECT_GT(std::stod(row.at("moment")), 0.0);
+    EXPECT_NEAR(std::stod(row.at("delta")), (2.4 - std::stod(row.at("tau"))) / 2.4, 1e-6);
+  }
+  EXPECT_GT(per_field["stress-rate"], 2 * 2 * 2 * 3) << "states x windows x q x at least 3 scales";
+  EXPECT_EQ(per_field["stress-rate"], per_field["stress-rate-null"]);
+  // The first scale normalises each curve; the last is the whole cell.
+  EXPECT_EQ(rows.front().at("moment_normalized"), "1");
+  const auto& whole = rows[per_field["stress-rate"] / 4 - 1];
+  EXPECT_EQ(whole.at("n_boxes"), "1");
+
+  const std::string crossover = readFile(out("crossover.csv"));
+  EXPECT_EQ(firstLine(crossover), "field,state_step,delta,window_used,q,l_star,l_star_err");
+  const auto fits = readTable(crossover);
+  EXPECT_EQ(fits.size(), 2u * 2 * 2 * 2) << "states x windows x q x (data, null)";
+  for (const auto& f : fits) {
+    const double l = std::stod(f.at("l_star"));
+    EXPECT_GE(l, 0.9);
+    EXPECT_LE(l, std::stod(whole.at("L")) + 1e-6);
+    EXPECT_GE(std::stod(f.at("l_star_err")), 0.0);
+  }
+}
+
+TEST_F(Multiscale, WholeCellStrainIsTheCellsStrainOverTheWindowUsed) {
+  const Result r = multiscale("--field strain --states delta:0.2 --windows 1p,4e-4 --q 1 --tau-c 2.4 --out " +
+                              out("strain.csv"));
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const grainlog::log::RunLogReader reader(logDir());
+  std::map<int64_t, grainlog::log::SnapshotEntry> by_step;
+  for (const auto& s : reader.snapshots()) by_step[s.step] = s;
+  int whole_cell_rows = 0;
+  for (const auto& row : readTable(readFile(out("strain.csv")))) {
+    if (row.at("n_boxes") != "1" || row.at("field") != "strain") continue;
+    ++whole_cell_rows;
+    const auto from = reader.readSnapshot(by_step.at(std::stol(row.at("step_from"))));
+    const auto to = reader.readSnapshot(by_step.at(std::stol(row.at("step_to"))));
+    const double d_eps_xx = to.cell.h[0] / from.cell.h[0] - 1, d_eps_yy = to.cell.h[1] / from.cell.h[1] - 1;
+    EXPECT_NEAR(std::stod(row.at("moment")), std::fabs(d_eps_yy - d_eps_xx), 1e-8 * std::fabs(d_eps_yy));
+    const double used = (from.cell.h[1] - to.cell.h[1]) / from.reference_h_y0;
+    EXPECT_NEAR(std::stod(row.at("window_used")), used, 1e-12);
+  }
+  EXPECT_EQ(whole_cell_rows, 2);
+}
+
+TEST_F(Multiscale, AWindowBetweenSnapshotsUsesTheNearestBracketingOne) {
+  // Step snapshots every 1414 steps (plus strain ones): ask for windows that
+  // fall between them.
+  const grainlog::log::RunLogReader reader(logDir());
+  const Result r = multiscale("--field stress-rate --states step:50000 --windows 300,1000,2000 --q 1 --out " +
+                              out("w.csv"));
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  std::vector<int64_t> steps;
+  for (const auto& s : reader.snapshots()) steps.push_back(s.step);
+  std::map<std::string, long> used;
+  long from = 0;
+  for (const auto& row : readTable(readFile(out("w.csv")))) {
+    used[row.at("window_requested")] = std::stol(row.at("window_used"));
+    from = std::stol(row.at("step_from"));
+  }
+  EXPECT_LE(from, 50000);
+  for (const auto& [text, size] : used) {
+    const long target = from + std::stol(text);
+    // The two snapshots after `from` that bracket the target; the nearer one is used.
+    auto after = std::lower_bound(steps.begin(), steps.end(), target);
+    ASSERT_NE(after, steps.end());
+    long best = *after - from;
+    if (after != steps.begin() && *(after - 1) > from && target - *(after - 1) < *after - target)
+      best = *(after - 1) - from;
+    EXPECT_EQ(size, best) << "window " << text;
+  }
+}
+
+TEST_F(Multiscale, SameInputGivesTheSameTableAndTheNullFollowsItsSeed) {
+  const std::string args = "--field strain --states delta:0.2 --windows 2e-4 --tau-c 2.4 ";
+  ASSERT_EQ(multiscale(args + "--out " + out("a.csv")).exit_code, 0);
+  ASSERT_EQ(multiscale(args + "--out " + out("b.csv")).exit_code, 0);
+  ASSERT_EQ(multiscale(args + "--null-seed 7 --out " + out("c.csv")).exit_code, 0);
+  EXPECT_EQ(readFile(out("a.csv")), readFile(out("b.csv")));
+  EXPECT_NE(readFile(out("a.csv")), readFile(out("c.csv")));
+}
+
+TEST_F(Multiscale, BadInputNamesTheFieldAndTheValue) {
+  const std::pair<const char*, const char*> cases[] = {
+      {"--field pressure --states delta:0.1 --windows 1T", "--field 'pressure'"},
+      {"--field stress-rate --states tau:0.1 --windows 1T", "unknown kind 'tau'"},
+      {"--field stress-rate --states delta:1.5 --windows 1T --tau-c 2", "delta '1.5'"},
+      {"--field stress-rate --states delta:0.1 --windows 2x --tau-c 2", "'2x' is not a number"},
+      {"--field strain --states delta:0.1 --windows -1e-5 --tau-c 2", "'-1e-5' must be positive"},
+      {"--field strain --states delta:0.1 --windows 1e-5 --q 0 --tau-c 2", "--q '0'"},
+      {"--field strain --states eps1:0.5 --windows 1e-5", "never reaches eps1"},
+      {"--field strain --states delta:0.1 --windows 1e-5 --box-ratio 1", "--box-ratio"},
+  };
+  for (const auto& [args, message] : cases) {
+    const Result r = multiscale(args);
+    EXPECT_EQ(r.exit_code, 2) << args << "\n" << r.output;
+    EXPECT_NE(r.output.find(message), std::string::npos) << args << "\n" << r.output;
+  }
+  const Result missing = runProgram(GRAINLOG_REANALYZE, "multiscale " + out("nothing") +
+                                                            " --field strain --states step:0 --windows 1e-5");
+  EXPECT_EQ(missing.exit_code, 1) << missing.output;
+  const Result too_long = multiscale("--field stress-rate --states delta:0.1 --windows 1000T --tau-c 2.4");
+  EXPECT_EQ(too_long.exit_code, 2) << too_long.output;
+  EXPECT_NE(too_long.output.find("1000T"), std::string::npos) << too_long.output;
+}
