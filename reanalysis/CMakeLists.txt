@@ -34,6 +34,10 @@ add_executable(grainlog-reanalyze
   app/main.cpp
   app/multiscale_command.cpp
   app/multiscale_setup.cpp
+  app/map_command.cpp
+  app/figures_command.cpp
+  app/plot_script.cpp
   app/tables.cpp
 )
 target_link_libraries(grainlog-reanalyze PRIVATE grainlog_reanalysis Boost::program_options)
+target_compile_definitions(grainlog-reanalyze PRIVATE GRAINLOG_PLOTS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/plots")

@@ -20,5 +20,7 @@ int macroCommand(const Arguments& args);
 int eventsCommand(const Arguments& args);
 int exportCommand(const Arguments& args);
 int multiscaleCommand(const Arguments& args);
+int mapCommand(const Arguments& args);
+int figuresCommand(const Arguments& args);
 
 }  // namespace grainlog::reanalysis::app

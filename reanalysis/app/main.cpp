@@ -17,7 +17,9 @@ const char* const kUsage =
     "  macro LOG                          the macro series as CSV (the engine's macro.csv header)\n"
     "  events LOG [--from-step A] [--to-step B]   slip onsets as CSV step,i,j,fn,ft\n"
     "  export LOG --snapshots A:B --format vtk|h5md|lammps-dump|csv [--out DIR]\n"
-    "  multiscale LOG --field stress-rate|strain --states SPEC --windows LIST [--out CSV] [--crossover CSV]\n";
+    "  multiscale LOG --field stress-rate|strain --states SPEC --windows LIST [--out CSV] [--crossover CSV]\n"
+    "  map LOG --field F --state SPEC --window W --W SIDE --out FILE.png   one coarse-grained field\n"
+    "  figures LOG --out DIR              the paper's Figures 3, 4 and 5 (tables and PNGs)\n";
 
 }  // namespace
 
@@ -25,7 +27,7 @@ int main(int argc, char** argv) {
   using namespace grainlog::reanalysis::app;
   const std::map<std::string, int (*)(const Arguments&)> commands = {
       {"inspect", inspectCommand}, {"macro", macroCommand}, {"events", eventsCommand}, {"export", exportCommand},
-      {"multiscale", multiscaleCommand}};
+      {"multiscale", multiscaleCommand}, {"map", mapCommand}, {"figures", figuresCommand}};
   if (argc < 2 || std::strcmp(argv[1], "--help") == 0 || std::strcmp(argv[1], "-h") == 0) {
     std::fputs(kUsage, argc < 2 ? stderr : stdout);
     return argc < 2 ? kExitBadInput : kExitOk;

@@ -16,7 +16,7 @@ namespace {
 
 const char* const kUsage =
     "Usage: grainlog-reanalyze multiscale LOG --field stress-rate|strain --states SPEC --windows LIST\n"
-    "                          [--q 1,2] [--out FILE.csv] [--crossover FILE.csv]\n"
+    "                          [--q 1,2] [--out FILE.csv] [--crossover FILE.csv] [--fluctuations]\n"
     "  SPEC: delta:0.4,0.1,0.005 | eps1:0.01,0.02 | step:1500000\n"
     "  LIST: stress-rate windows as multiples of T = 100 sqrt(N) steps (1T,2T,16T) or steps (5000);\n"
     "        strain windows as d eps1 (1e-5,3.2e-4) or multiples of d eps_p = 1e-5 (1p,32p)\n"

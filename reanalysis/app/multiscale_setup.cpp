@@ -40,7 +40,9 @@ void addMultiscaleOptions(po::options_description& options, MultiscaleOptions& v
       "null-seed", po::value<uint64_t>(&v.null_seed)->default_value(1), "seed of the null model's permutations")(
       "smallest-box", po::value<double>(&v.ladder.smallest_box)->default_value(v.ladder.smallest_box),
       "smallest box side, in Dmax")("box-ratio", po::value<double>(&v.ladder.ratio)->default_value(v.ladder.ratio),
-                                    "ratio of successive box sides (> 1)");
+                                    "ratio of successive box sides (> 1)")(
+      "fluctuations", po::bool_switch(&v.fluctuations),
+      "analyse the field less the cell's mean (fields named *-fluctuation)");
 }
 
 SweepRequest sweepRequest(const MultiscaleOptions& options, FieldKind field, const std::string& states) {
@@ -49,6 +51,7 @@ SweepRequest sweepRequest(const MultiscaleOptions& options, FieldKind field, con
   r.states = parseStates(states);
   r.q = parseExponents(options.q);
   r.null_seed = options.null_seed;
+  r.fluctuations = options.fluctuations;
   if (!(options.ladder.smallest_box > 0.0))
     throw std::invalid_argument("--smallest-box " + std::to_string(options.ladder.smallest_box) + " must be positive");
   if (!(options.ladder.ratio > 1.0))

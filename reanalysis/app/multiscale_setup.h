@@ -17,6 +17,7 @@ struct MultiscaleOptions {
   double quasi_static_inertial_number = 1e-4;
   uint64_t null_seed = 1;
   LadderSettings ladder;
+  bool fluctuations = false;
 };
 
 void addMultiscaleOptions(po::options_description& options, MultiscaleOptions& values);

@@ -106,6 +106,23 @@ std::vector<double> boxInvariants(const ItemField& field, const BoxTiling& tilin
   return x;
 }
 
+ItemField withoutCellMean(ItemField field) {
+  const auto remove = [](std::vector<Tensor2>& value, const std::vector<double>& area) {
+    if (value.empty()) return;
+    Tensor2 total = Tensor2::Zero();
+    double total_area = 0.0;
+    for (size_t i = 0; i < value.size(); ++i) {
+      total += value[i];
+      total_area += area[i];
+    }
+    const Tensor2 mean = total / total_area;
+    for (size_t i = 0; i < value.size(); ++i) value[i] -= area[i] * mean;
+  };
+  remove(field.value_end, field.area_end);
+  remove(field.value_start, field.area_start);
+  return field;
+}
+
 std::vector<uint32_t> randomPermutation(size_t n, uint64_t seed) {
   std::vector<uint32_t> p(n);
   for (size_t i = 0; i < n; ++i) p[i] = static_cast<uint32_t>(i);

@@ -1,5 +1,6 @@
 #include "grainlog/reanalysis/sweep.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <limits>
@@ -13,6 +14,7 @@ Curve describeWindow(const RunTimeline& timeline, const SweepRequest& request, S
                      SnapshotAnalysis& to, const WindowRequest& window, std::optional<double> tau_c) {
   Curve c;
   c.field = request.field;
+  c.fluctuations = request.fluctuations;
   c.state_step = from.step();
   c.tau = timeline.tauAt(from.step());
   c.delta = tau_c ? (*tau_c - c.tau) / *tau_c : std::numeric_limits<double>::quiet_NaN();
@@ -26,10 +28,13 @@ Curve describeWindow(const RunTimeline& timeline, const SweepRequest& request, S
   return c;
 }
 
-void scaleToDmax(Curve& c) {
+// Lengths in Dmax, then the crossover fits. The whole cell of a
+// fluctuation field is zero by construction (its round-off is dropped).
+void finishCurve(Curve& c) {
   for (ScalePoint& p : c.points) {
     p.L /= c.dmax;
     p.tiling.width /= c.dmax;
+    if (c.fluctuations && p.boxes == 1) std::fill(p.moment.begin(), p.moment.end(), 0.0);
   }
   std::vector<double> L;
   for (const ScalePoint& p : c.points) L.push_back(p.L);
@@ -46,7 +51,9 @@ std::string fmt(double v) {
   return buffer;
 }
 
-std::string curveName(const Curve& c) { return std::string(fieldName(c.field)) + (c.null_model ? "-null" : ""); }
+std::string curveName(const Curve& c) {
+  return std::string(fieldName(c.field)) + (c.fluctuations ? "-fluctuation" : "") + (c.null_model ? "-null" : "");
+}
 
 }  // namespace
 
@@ -65,7 +72,8 @@ SweepResult runSweep(const RunTimeline& timeline, SnapshotCache& cache, const Sw
       }
       SnapshotAnalysis& from = cache.at(snapshots[start]);
       SnapshotAnalysis& to = cache.at(snapshots[*end]);
-      const ItemField field = windowField(request.field, from, to);
+      ItemField field = windowField(request.field, from, to);
+      if (request.fluctuations) field = withoutCellMean(std::move(field));
       const std::vector<BoxTiling> ladder = ladderFor(from, request.ladder);
 
       Curve data = describeWindow(timeline, request, from, to, window, tau_c);
@@ -75,8 +83,8 @@ SweepResult runSweep(const RunTimeline& timeline, SnapshotCache& cache, const Sw
       const std::vector<uint32_t> permutation =
           randomPermutation(field.size(), request.null_seed + static_cast<uint64_t>(from.step()));
       null.points = coarseGrain(field, ladder, request.q, &permutation);
-      scaleToDmax(data);
-      scaleToDmax(null);
+      finishCurve(data);
+      finishCurve(null);
       result.curves.push_back(std::move(data));
       result.curves.push_back(std::move(null));
     }

@@ -54,6 +54,12 @@ std::vector<ScalePoint> coarseGrain(const ItemField& field, const std::vector<Bo
 // boxes with no item hold NaN.
 std::vector<double> boxInvariants(const ItemField& field, const BoxTiling& tiling);
 
+// The fluctuation field: each item's values less its area times the cell's
+// mean tensor, so that every box tensor becomes X_k - X_cell. Coarse-graining
+// a signed field can make scaling out of cancellation alone (SPEC.md, "Null
+// model"); without the mean rate, what remains is the field's structure.
+ItemField withoutCellMean(ItemField field);
+
 // A seeded random permutation of n items (Fisher-Yates on mt19937_64 with
 // our own bounded draw, so the same seed gives the same null everywhere).
 std::vector<uint32_t> randomPermutation(size_t n, uint64_t seed);

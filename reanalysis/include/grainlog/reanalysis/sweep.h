@@ -24,11 +24,13 @@ struct SweepRequest {
   std::vector<double> q{1.0, 2.0};
   LadderSettings ladder;
   uint64_t null_seed = 1;  // the null of the curve from step s is seeded null_seed + s
+  bool fluctuations = false;  // the field less the cell's mean (withoutCellMean)
 };
 
 struct Curve {
   FieldKind field = FieldKind::kStressRate;
   bool null_model = false;
+  bool fluctuations = false;
   int64_t state_step = 0;
   double delta = 0.0, tau = 0.0, eps1 = 0.0;  // of the state (delta NaN without tau_c)
   std::string window_requested;
