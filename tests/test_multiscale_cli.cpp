@@ -6,6 +6,7 @@
 #include <cmath>
 #include <filesystem>
 #include <map>
+#include <set>
 #include <sstream>
 
 #include "grainlog/log_format/run_log.h"
@@ -194,4 +195,46 @@ TEST_F(Multiscale, BadInputNamesTheFieldAndTheValue) {
   const Result too_long = multiscale("--field stress-rate --states delta:0.1 --windows 1000T --tau-c 2.4");
   EXPECT_EQ(too_long.exit_code, 2) << too_long.output;
   EXPECT_NE(too_long.output.find("1000T"), std::string::npos) << too_long.output;
+}
+
+TEST_F(Multiscale, FluctuationFieldVanishesOverTheWholeCell) {
+  const Result r = multiscale("--field stress-rate --states delta:0.2 --windows 1T --q 1 --tau-c 2.4 --fluctuations "
+                              "--out " + out("f.csv"));
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  int rows = 0;
+  for (const auto& row : readTable(readFile(out("f.csv")))) {
+    EXPECT_EQ(row.at("field").rfind("stress-rate-fluctuation", 0), 0u) << row.at("field");
+    if (row.at("n_boxes") == "1") EXPECT_EQ(row.at("moment"), "0");
+    else EXPECT_GT(std::stod(row.at("moment")), 0.0);
+    ++rows;
+  }
+  EXPECT_GT(rows, 6);
+}
+
+TEST_F(Multiscale, MapAndFiguresDrawFromTheLog) {
+  const Result map = runProgram(GRAINLOG_REANALYZE, "map " + logDir() +
+                                                         " --field strain --state delta:0.2 --window 2e-4 --W 2"
+                                                         " --tau-c 2.4 --out " + out("map.png"));
+  ASSERT_EQ(map.exit_code, 0) << map.output;
+  EXPECT_GT(fs::file_size(out("map.png")), 1000u);
+  const std::string table = readFile(out("map.png.csv"));
+  EXPECT_NE(table.find("ix,iy,x0,y0,width,height,value"), std::string::npos);
+
+  const Result figures = runProgram(GRAINLOG_REANALYZE, "figures " + logDir() + " --tau-c 2.4 --deltas 0.3,0.1"
+                                                             " --stress-windows 1T,2T --strain-windows 1p,4p --out " +
+                                                             out("figures"));
+  ASSERT_EQ(figures.exit_code, 0) << figures.output;
+  for (const char* name : {"fig3_tessellation.png", "fig4_stress_rate.png", "fig5_strain.png",
+                           "fig4_stress_rate_states.csv", "fig5_strain_windows_crossover.csv", "fig3_voronoi.csv"})
+    EXPECT_TRUE(fs::exists(fs::path(out("figures")) / name)) << name;
+  const auto states = readTable(readFile(fs::path(out("figures")) / "fig4_stress_rate_states.csv"));
+  std::set<std::string> steps;
+  for (const auto& row : states) steps.insert(row.at("state_step"));
+  EXPECT_EQ(steps.size(), 2u);
+
+  const Result bad = runProgram(GRAINLOG_REANALYZE, "map " + logDir() +
+                                                         " --field strain --state delta:0.2,0.1 --window 2e-4 --W 2"
+                                                         " --tau-c 2.4 --out " + out("x.png"));
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_NE(bad.output.find("give one state"), std::string::npos) << bad.output;
 }
