@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # The quick demo: set up (packages, Release build), simulate a 400-grain
 # packing through the transition to dense flow (writing its run log), look
-# inside the log, export its last snapshots for ParaView, then draw the
-# paper's Figure 2 for it and print the macroscopic numbers beside the paper's.
+# inside the log, export its last snapshots for ParaView, draw the paper's
+# Figure 2 for it and print the macroscopic numbers beside the paper's, then
+# rebuild the multi-scale fields from the log alone: Figures 3, 4 and 5.
 #   scripts/demo.sh            outputs in runs/quick/
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
@@ -15,3 +16,5 @@ build/reanalysis/grainlog-reanalyze export runs/quick --snapshots "$((last > 500
   --format vtk --out runs/quick/vtk
 /usr/bin/python3 reanalysis/plots/plot_macro.py runs/quick --out runs/quick/figure2.png
 /usr/bin/python3 reanalysis/plots/macro_table.py runs/quick
+build/reanalysis/grainlog-reanalyze figures runs/quick --out runs/quick/figures
+echo "demo: runs/quick/figure2.png, runs/quick/figures/fig3_tessellation.png, fig4_stress_rate.png, fig5_strain.png"

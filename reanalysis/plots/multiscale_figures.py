@@ -172,7 +172,7 @@ def tessellation_figure(directory, out):
     ax_v.add_collection(LineCollection(segments, colors="tab:red", linewidths=0.6))
     ax_v.set_title("radical (modified) Voronoi cells", fontsize=9)
     fig.tight_layout()
-    fig.savefig(out, dpi=130)
+    fig.savefig(out, dpi=90)
     plt.close(fig)
 
 
