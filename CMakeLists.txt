@@ -22,7 +22,9 @@ endif()
 
 if(GRAINLOG_FUZZ)
   # Instrument the library under test; libFuzzer supplies main.
-  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer)
+  # Undefined behaviour stops the fuzzer like a crash, so that CI fails on it.
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer
+                      -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
   find_package(HDF5 REQUIRED COMPONENTS C)
   add_subdirectory(log_format)

@@ -27,6 +27,14 @@ To bitCast(const From& from) {
 uint32_t bitsOf(float v) { return bitCast<uint32_t>(v); }
 float floatOf(uint32_t b) { return bitCast<float>(b); }
 
+// A running sum of decoded deltas; a damaged or hostile payload must not
+// overflow it (undefined behaviour), it is refused.
+int64_t checkedSum(int64_t sum, int64_t delta, const std::string& where, const char* what) {
+  int64_t result;
+  if (__builtin_add_overflow(sum, delta, &result)) throw FormatError(where + ": " + what + " out of range");
+  return result;
+}
+
 }  // namespace
 
 float roundForce(float force, int force_mantissa_bits) {
@@ -136,7 +144,7 @@ std::vector<SlipEvent> decodeSlipEvents(const std::vector<uint8_t>& payload, int
   for (SlipEvent& e : events) {
     const uint64_t delta = r.getVarint();
     if (delta > (uint64_t{1} << 62)) throw FormatError(where + ": slip event step out of range");
-    e.step = step += static_cast<int64_t>(delta);
+    e.step = step = checkedSum(step, static_cast<int64_t>(delta), where, "slip event step");
   }
   // Pairs: a rank in the recent list, or a new pair in full.
   std::vector<uint64_t> flags(n);
@@ -234,7 +242,7 @@ std::vector<MacroRecord> decodeMacro(const std::vector<uint8_t>& payload, const 
   if (n > payload.size()) throw FormatError(where + ": macro row count exceeds the block");
   std::vector<MacroRecord> rows(n);
   int64_t step = 0, contacts = 0;
-  for (MacroRecord& m : rows) m.step = step += r.getSigned();
+  for (MacroRecord& m : rows) m.step = step = checkedSum(step, r.getSigned(), where, "macro step");
   for (int c = 0; c < kMacroDoubles; ++c) {
     uint64_t previous = 0;
     for (MacroRecord& m : rows) {
@@ -242,7 +250,7 @@ std::vector<MacroRecord> decodeMacro(const std::vector<uint8_t>& payload, const 
       *doubleColumns(m)[c] = bitCast<double>(previous);
     }
   }
-  for (MacroRecord& m : rows) m.contacts = contacts += r.getSigned();
+  for (MacroRecord& m : rows) m.contacts = contacts = checkedSum(contacts, r.getSigned(), where, "macro contact count");
   for (MacroRecord& m : rows) m.phase = r.getString();
   return rows;
 }

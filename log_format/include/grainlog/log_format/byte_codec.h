@@ -85,7 +85,7 @@ class ByteReader {
   }
   void getBytes(void* out, size_t n) {
     need(n);
-    std::memcpy(out, p_, n);
+    if (n > 0) std::memcpy(out, p_, n);  // an empty vector's data() may be null
     p_ += n;
   }
   std::string getString();
