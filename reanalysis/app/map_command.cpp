@@ -52,21 +52,16 @@ int mapCommand(const Arguments& args) {
   SnapshotAnalysis& to = session.cache().at(timeline.snapshots()[*end]);
   ItemField field = windowField(request.field, from, to);
   if (request.fluctuations) field = withoutCellMean(std::move(field));
-  if (null_model) {
-    const std::vector<uint32_t> p = randomPermutation(field.size(), request.null_seed + static_cast<uint64_t>(from.step()));
-    ItemField permuted = field;
-    for (size_t i = 0; i < field.size(); ++i) {
-      permuted.value_end[i] = field.value_end[p[i]];
-      if (!field.value_start.empty()) permuted.value_start[i] = field.value_start[p[i]];
-    }
-    field = std::move(permuted);
-  }
+  // The same permutation as the sweep's null of this window.
+  const std::vector<uint32_t> permutation =
+      null_model ? randomPermutation(field.size(), request.null_seed + static_cast<uint64_t>(from.step()))
+                 : std::vector<uint32_t>{};
   BoxTiling tiling;
   const double dmax = from.largestDiameter();
   tiling.nx = std::max(1, static_cast<int>(std::lround(field.cell[0] / (side * dmax))));
   tiling.width = field.cell[0] / tiling.nx;
   tiling.ny = std::max(1, static_cast<int>(std::lround(field.cell[1] / tiling.width)));
-  const std::vector<double> x = boxInvariants(field, tiling);
+  const std::vector<double> x = boxInvariants(field, tiling, null_model ? &permutation : nullptr);
 
   std::ostringstream table;
   table << "# " << fieldName(request.field) << (request.fluctuations ? "-fluctuation" : "") << (null_model ? "-null" : "")

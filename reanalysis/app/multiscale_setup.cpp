@@ -9,22 +9,12 @@ namespace grainlog::reanalysis::app {
 namespace {
 
 std::vector<double> parseExponents(const std::string& text) {
+  const std::string what = "--q '" + text + "'";
   std::vector<double> q;
-  std::stringstream in(text);
-  std::string item;
-  while (std::getline(in, item, ',')) {
-    size_t used = 0;
-    double v = 0.0;
-    try {
-      v = std::stod(item, &used);
-    } catch (const std::exception&) {
-      used = 0;
-    }
-    if (used == 0 || used != item.size() || !(v > 0.0) || !std::isfinite(v))
-      throw std::invalid_argument("--q '" + text + "': '" + item + "' is not a positive number");
-    q.push_back(v);
+  for (const std::string& item : splitList(text, what)) {
+    q.push_back(parseNumber(item, what));
+    if (!(q.back() > 0.0)) throw std::invalid_argument(what + ": '" + item + "' must be positive");
   }
-  if (q.empty()) throw std::invalid_argument("--q '" + text + "': no exponent");
   return q;
 }
 

@@ -98,8 +98,9 @@ std::vector<ScalePoint> coarseGrain(const ItemField& field, const std::vector<Bo
   return curve;
 }
 
-std::vector<double> boxInvariants(const ItemField& field, const BoxTiling& tiling) {
-  const BoxSums sums = sumOverBoxes(field, tiling, nullptr);
+std::vector<double> boxInvariants(const ItemField& field, const BoxTiling& tiling,
+                                  const std::vector<uint32_t>* permutation) {
+  const BoxSums sums = sumOverBoxes(field, tiling, permutation);
   std::vector<double> x(sums.area_end.size(), std::numeric_limits<double>::quiet_NaN());
   for (size_t box = 0; box < x.size(); ++box)
     if (occupied(sums, box)) x[box] = shearInvariant(boxTensor(field, sums, box));

@@ -8,33 +8,6 @@ namespace grainlog::reanalysis {
 
 namespace {
 
-std::vector<std::string> splitList(const std::string& text, const std::string& what) {
-  std::vector<std::string> items;
-  size_t begin = 0;
-  while (begin <= text.size()) {
-    const size_t end = std::min(text.find(',', begin), text.size());
-    const std::string item = text.substr(begin, end - begin);
-    if (item.empty()) throw std::invalid_argument(what + " '" + text + "': empty item in the list");
-    items.push_back(item);
-    begin = end + 1;
-  }
-  return items;
-}
-
-// A finite number filling `text` exactly.
-double parseNumber(const std::string& text, const std::string& what) {
-  size_t used = 0;
-  double value = 0.0;
-  try {
-    value = std::stod(text, &used);
-  } catch (const std::exception&) {
-    used = 0;
-  }
-  if (used == 0 || used != text.size() || !std::isfinite(value))
-    throw std::invalid_argument(what + ": '" + text + "' is not a number");
-  return value;
-}
-
 double positive(double value, const std::string& text, const std::string& what) {
   if (!(value > 0.0)) throw std::invalid_argument(what + ": '" + text + "' must be positive");
   return value;
@@ -48,6 +21,32 @@ bool parseMultiple(const std::string& item, char suffix, double unit, const std:
 }
 
 }  // namespace
+
+std::vector<std::string> splitList(const std::string& text, const std::string& what) {
+  std::vector<std::string> items;
+  size_t begin = 0;
+  while (begin <= text.size()) {
+    const size_t end = std::min(text.find(',', begin), text.size());
+    const std::string item = text.substr(begin, end - begin);
+    if (item.empty()) throw std::invalid_argument(what + " '" + text + "': empty item in the list");
+    items.push_back(item);
+    begin = end + 1;
+  }
+  return items;
+}
+
+double parseNumber(const std::string& text, const std::string& what) {
+  size_t used = 0;
+  double value = 0.0;
+  try {
+    value = std::stod(text, &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  if (used == 0 || used != text.size() || !std::isfinite(value))
+    throw std::invalid_argument(what + ": '" + text + "' is not a number");
+  return value;
+}
 
 StateList parseStates(const std::string& text) {
   const std::string what = "--states";

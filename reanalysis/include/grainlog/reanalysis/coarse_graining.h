@@ -51,8 +51,9 @@ std::vector<ScalePoint> coarseGrain(const ItemField& field, const std::vector<Bo
                                     const std::vector<double>& q, const std::vector<uint32_t>* permutation = nullptr);
 
 // Per-box values at one tiling, for maps: box (ix, iy) at index iy * nx + ix;
-// boxes with no item hold NaN.
-std::vector<double> boxInvariants(const ItemField& field, const BoxTiling& tiling);
+// boxes with no item hold NaN; `permutation` as for coarseGrain.
+std::vector<double> boxInvariants(const ItemField& field, const BoxTiling& tiling,
+                                  const std::vector<uint32_t>* permutation = nullptr);
 
 // The fluctuation field: each item's values less its area times the cell's
 // mean tensor, so that every box tensor becomes X_k - X_cell. Coarse-graining
