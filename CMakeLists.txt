@@ -15,6 +15,21 @@ option(GRAINLOG_FUZZ "Build only log_format and its libFuzzer target (needs clan
 
 # Results must not depend on the machine's FMA support: no contraction of a*b+c.
 add_compile_options(-Wall -Wextra -ffp-contract=off)
+
+# x86-64-v3 (AVX2) where the build machine has it: the loops over grains and
+# pairs use the wider registers. The results are the same bits (IEEE
+# operations, no contraction, no reassociation); the programs then need an
+# AVX2 machine (-DGRAINLOG_X86_64_V3=OFF builds for any x86-64).
+option(GRAINLOG_X86_64_V3 "Compile for x86-64-v3 when the build machine supports it" ON)
+if(GRAINLOG_X86_64_V3 AND CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64" AND NOT GRAINLOG_FUZZ)
+  include(CheckCXXSourceRuns)
+  set(CMAKE_REQUIRED_FLAGS "-march=x86-64-v3")
+  check_cxx_source_runs("int main() { return __builtin_cpu_supports(\"avx2\") ? 0 : 1; }" GRAINLOG_HOST_HAS_X86_64_V3)
+  unset(CMAKE_REQUIRED_FLAGS)
+  if(GRAINLOG_HOST_HAS_X86_64_V3)
+    add_compile_options(-march=x86-64-v3)
+  endif()
+endif()
 if(GRAINLOG_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)

@@ -96,7 +96,8 @@ void printSummary(const Simulation& sim, int64_t steps, double seconds, const st
   for (int k = 0; k < static_cast<int>(Phase::kCount); ++k)
     std::printf(" %s %.1f%%", phaseName(static_cast<Phase>(k)),
                 p.total() > 0 ? 100.0 * p.seconds(static_cast<Phase>(k)) / p.total() : 0.0);
-  std::printf("; neighbour builds %ld\n", sim.neighbors().buildCount());
+  std::printf("; neighbour builds %ld; the phases are %.1f%% of the run\n", sim.neighbors().buildCount(),
+              seconds > 0 ? 100.0 * p.total() / seconds : 0.0);
   std::printf("grainlog-sim: the run log cost the steps %.2f s (%.1f%% of the run); its snapshot thread wrote "
               "for %.2f s beside them (%.1f%%)\n",
               log_seconds, seconds > 0 ? 100.0 * log_seconds / seconds : 0.0, snapshot_seconds,

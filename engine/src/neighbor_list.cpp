@@ -65,11 +65,12 @@ std::string NeighborList::checkCellSize(const Grains& grains, const PeriodicCell
 bool NeighborList::needsRebuild(const Grains& g, const PeriodicCell& cell) const {
   if (builds_ == 0 || sx_build_.size() != g.size()) return true;
   double max_d2 = 0.0;
-  for (size_t k = 0; k < g.size(); ++k) {
-    const double dx = cell.h[0] * nearestImage(g.state.sx[k] - sx_build_[k]);
-    const double dy = cell.h[1] * nearestImage(g.state.sy[k] - sy_build_[k]);
-    max_d2 = std::max(max_d2, dx * dx + dy * dy);
-  }
+  for (size_t k = 0; k < g.size(); ++k) max_d2 = std::max(max_d2, displacementSquared(g, cell, k));
+  return needsRebuild(max_d2, cell);
+}
+
+bool NeighborList::needsRebuild(double max_d2, const PeriodicCell& cell) const {
+  if (builds_ == 0) return true;
   const double shrink = std::min({1.0, cell.h[0] / h_build_[0], cell.h[1] / h_build_[1]});
   const double reach = 2.0 * max_radius_ + skin_;
   // Closest approach of an unlisted pair: shrink * (R_i + R_j + skin) - 2 d_max > R_i + R_j.

@@ -49,11 +49,12 @@ StepStatus Simulation::restore(const std::vector<double>& reference_x, const std
 }
 
 StepStatus Simulation::step() {
-  kickFirstHalf();
-  const CellStepKinematics kinematics = drift();
-  if (StepStatus status = refreshNeighbors(false); !status.ok()) return status;
-  computeForces(kinematics.h_new, kinematics.rate, settings_.dt);
-  completeKick();
+  double max_displacement_squared = 0.0;
+  const CellStepKinematics kinematics = kickAndDrift(max_displacement_squared);
+  if (StepStatus status = refreshNeighbors(false, max_displacement_squared); !status.ok()) return status;
+  evaluatePairs(kinematics.h_new, kinematics.rate, settings_.dt);
+  gatherAndKick();
+  updateCell();
   ++step_;
   return checkHealth();
 }
@@ -78,22 +79,23 @@ std::vector<uint32_t> Simulation::slipOnsets() const {
   return onsets;
 }
 
-void Simulation::kickFirstHalf() {
-  ScopedPhase timer(profile_, Phase::kKick);
-  kickGrains(grains_, 0.5 * settings_.dt, settings_.threads);
+// The cell's half kick and drift first (they need nothing of the grains'),
+// then one pass over the grains: kick, drift and the displacement since the
+// neighbour list's build. Each pass over the grains is a parallel region
+// and a trip through memory; the step makes three.
+CellStepKinematics Simulation::kickAndDrift(double& max_displacement_squared) {
+  ScopedPhase timer(profile_, Phase::kKickDrift);
   kickCellFirstHalf(cell_, settings_.dt);
-}
-
-CellStepKinematics Simulation::drift() {
-  ScopedPhase timer(profile_, Phase::kDrift);
   const CellStepKinematics kinematics = driftCell(cell_, settings_.dt);
-  driftGrains(grains_, kinematics, settings_.dt, settings_.threads);
+  max_displacement_squared = kickDriftAndMeasure(grains_, 0.5 * settings_.dt, kinematics, settings_.dt,
+                                                 settings_.threads,
+                                                 [&](size_t k) { return neighbors_.displacementSquared(grains_, cell_, k); });
   return kinematics;
 }
 
-StepStatus Simulation::refreshNeighbors(bool force) {
+StepStatus Simulation::refreshNeighbors(bool force, double max_displacement_squared) {
   ScopedPhase timer(profile_, Phase::kNeighbors);
-  if (!force && !neighbors_.needsRebuild(grains_, cell_)) return StepStatus::success();
+  if (!force && !neighbors_.needsRebuild(max_displacement_squared, cell_)) return StepStatus::success();
   if (std::string problem = neighbors_.checkCellSize(grains_, cell_); !problem.empty())
     return {StepError::kCellTooSmall, problem};
   neighbors_.build(grains_, cell_, contacts_);
@@ -101,19 +103,29 @@ StepStatus Simulation::refreshNeighbors(bool force) {
   return StepStatus::success();
 }
 
+void Simulation::evaluatePairs(const std::array<double, 2>& h, const std::array<double, 2>& rate,
+                               double tangential_dt) {
+  ScopedPhase timer(profile_, Phase::kPairForces);
+  pair_sums_ = computePairForces(law_, grains_, h, rate, tangential_dt, contacts_, settings_.threads);
+}
+
+// Forces of the initial state, without a kick.
 void Simulation::computeForces(const std::array<double, 2>& h, const std::array<double, 2>& rate,
                                double tangential_dt) {
-  {
-    ScopedPhase timer(profile_, Phase::kPairForces);
-    pair_sums_ = computePairForces(law_, grains_, h, rate, tangential_dt, contacts_, settings_.threads);
-  }
-  ScopedPhase timer(profile_, Phase::kGather);
+  evaluatePairs(h, rate, tangential_dt);
   gatherGrainForces(contacts_, grains_, settings_.threads);
 }
 
-void Simulation::completeKick() {
+// One pass: each grain's force from its pairs, its second half kick, and
+// the kinetic sums of the new velocities.
+void Simulation::gatherAndKick() {
+  ScopedPhase timer(profile_, Phase::kGatherKick);
+  gatherGrainForces(contacts_, grains_, settings_.threads);
+  kinetic_ = forceKickAndMeasure(grains_, 0.5 * settings_.dt, settings_.threads, [](size_t) {});
+}
+
+void Simulation::updateCell() {
   ScopedPhase timer(profile_, Phase::kCell);
-  kinetic_ = kickGrainsAndMeasure(grains_, 0.5 * settings_.dt, settings_.threads);
   internal_stress_ = pair_sums_.force_branch;
   internal_stress_ += kinetic_.momentum_flux;
   internal_stress_ = internal_stress_.scaled(1.0 / cell_.area());

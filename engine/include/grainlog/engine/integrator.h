@@ -3,7 +3,10 @@
 // ds/dt = h^-1 u for reduced positions.
 #pragma once
 
+#include <algorithm>
+
 #include "grainlog/engine/grains.h"
+#include "grainlog/engine/parallel.h"
 #include "grainlog/engine/periodic_cell.h"
 #include "grainlog/engine/stress.h"
 
@@ -20,16 +23,92 @@ struct KineticSums {
   }
 };
 
-// u += dt_half F / m, omega += dt_half Gamma / I.
-void kickGrains(Grains& grains, double dt_half, int threads);
+// One grain at a time, for the step's fused passes.
+namespace grain_update {
 
-// The same kick, also returning the kinetic sums of the kicked velocities.
-KineticSums kickGrainsAndMeasure(Grains& grains, double dt_half, int threads);
+// u += dt_half F / m, omega += dt_half Gamma / I.
+inline void kick(GrainState& s, const GrainProperties& p, size_t k, double dt_half) {
+  s.ux[k] += dt_half * s.fx[k] * p.inv_mass[k];
+  s.uy[k] += dt_half * s.fy[k] * p.inv_mass[k];
+  s.spin[k] += dt_half * s.torque[k] * p.inv_inertia[k];
+}
+
+inline void addKinetic(KineticSums& sums, const GrainState& s, const GrainProperties& p, size_t k) {
+  const double m = p.mass[k], ux = s.ux[k], uy = s.uy[k], w = s.spin[k];
+  sums.momentum_flux.xx += m * ux * ux;
+  sums.momentum_flux.yy += m * uy * uy;
+  sums.momentum_flux.xy += m * ux * uy;
+  sums.energy += 0.5 * (m * (ux * ux + uy * uy) + w * w / p.inv_inertia[k]);
+}
+
+// Keeps s in [0, 1); s + image is continuous.
+inline void wrap(double& s, int32_t& image) {
+  if (s >= 1.0) {
+    s -= 1.0;
+    ++image;
+  } else if (s < 0.0) {
+    s += 1.0;
+    --image;
+    if (s >= 1.0) {  // s was a tiny negative number and rounded to 1
+      s = 0.0;
+      ++image;
+    }
+  }
+}
+
+// s += u dt / h_mid (scale = dt / h_mid per axis), wrapped.
+inline void drift(GrainState& s, size_t k, double scale_x, double scale_y) {
+  s.sx[k] += scale_x * s.ux[k];
+  s.sy[k] += scale_y * s.uy[k];
+  wrap(s.sx[k], s.image_x[k]);
+  wrap(s.sy[k], s.image_y[k]);
+}
+
+struct Largest {
+  double value = 0.0;
+  Largest& operator+=(const Largest& o) {
+    value = std::max(value, o.value);
+    return *this;
+  }
+};
+
+}  // namespace grain_update
 
 // Kinetic sums of the current velocities.
 KineticSums measureKinetic(const Grains& grains, int threads);
 
-// s += dt u / h_mid, wrapped into [0, 1) with image counters.
-void driftGrains(Grains& grains, const CellStepKinematics& cell, double dt, int threads);
+// The first half kick and the drift of every grain in one pass over memory
+// (s advances with h_mid of `cell`); returns the largest `measure(k)` taken
+// after grain k's drift (the neighbour list's displacement test).
+template <typename Measure>
+double kickDriftAndMeasure(Grains& grains, double dt_half, const CellStepKinematics& cell, double dt, int threads,
+                           Measure measure) {
+  const double scale_x = dt / cell.h_mid[0], scale_y = dt / cell.h_mid[1];
+  return chunkedReduce<grain_update::Largest>(grains.size(), threads, [&](size_t begin, size_t end) {
+    grain_update::Largest largest;
+    for (size_t k = begin; k < end; ++k) {
+      grain_update::kick(grains.state, grains.props, k, dt_half);
+      grain_update::drift(grains.state, k, scale_x, scale_y);
+      largest.value = std::max(largest.value, measure(k));
+    }
+    return largest;
+  }).value;
+}
+
+// The second half kick, with the kinetic sums of the kicked velocities, in
+// one pass: `set_force(k)` first fills grain k's force and torque (the
+// gather of its pairs).
+template <typename SetForce>
+KineticSums forceKickAndMeasure(Grains& grains, double dt_half, int threads, SetForce set_force) {
+  return chunkedReduce<KineticSums>(grains.size(), threads, [&](size_t begin, size_t end) {
+    KineticSums sums;
+    for (size_t k = begin; k < end; ++k) {
+      set_force(k);
+      grain_update::kick(grains.state, grains.props, k, dt_half);
+      grain_update::addKinetic(sums, grains.state, grains.props, k);
+    }
+    return sums;
+  });
+}
 
 }  // namespace grainlog

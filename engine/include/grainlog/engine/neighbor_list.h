@@ -9,6 +9,7 @@
 #pragma once
 
 #include <array>
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -27,6 +28,17 @@ class NeighborList {
 
   // True when some pair could be in contact without being listed.
   bool needsRebuild(const Grains& grains, const PeriodicCell& cell) const;
+  // The same test from the largest squared displacement since the build,
+  // which the step measures in its drift pass (displacementSquared).
+  bool needsRebuild(double max_displacement_squared, const PeriodicCell& cell) const;
+  double displacementSquared(const Grains& g, const PeriodicCell& cell, size_t k) const {
+    if (k >= sx_build_.size()) return 0.0;  // never built: needsRebuild says so
+    double dsx = g.state.sx[k] - sx_build_[k], dsy = g.state.sy[k] - sy_build_[k];
+    dsx -= std::rint(dsx);  // nearest image
+    dsy -= std::rint(dsy);
+    const double dx = cell.h[0] * dsx, dy = cell.h[1] * dsy;
+    return dx * dx + dy * dy;
+  }
 
   // The cell must exceed twice the listing range on each axis, so that the
   // nearest image is the only one in reach; otherwise an error message.

@@ -6,10 +6,10 @@
 
 namespace grainlog {
 
-enum class Phase { kKick, kDrift, kNeighbors, kPairForces, kGather, kCell, kCount };
+enum class Phase { kKickDrift, kNeighbors, kPairForces, kGatherKick, kCell, kCount };
 
 inline const char* phaseName(Phase p) {
-  static const char* const names[] = {"kick", "drift", "neighbors", "pair_forces", "gather", "cell"};
+  static const char* const names[] = {"kick_drift", "neighbors", "pair_forces", "gather_kick", "cell"};
   return names[static_cast<int>(p)];
 }
 

@@ -80,11 +80,13 @@ class Simulation {
   std::vector<uint32_t> slipOnsets() const;
 
  private:
-  void kickFirstHalf();
-  CellStepKinematics drift();
-  StepStatus refreshNeighbors(bool force);
+  // The step's phases (ARCHITECTURE.md, "The step").
+  CellStepKinematics kickAndDrift(double& max_displacement_squared);
+  StepStatus refreshNeighbors(bool force, double max_displacement_squared = 0.0);
+  void evaluatePairs(const std::array<double, 2>& h, const std::array<double, 2>& rate, double tangential_dt);
+  void gatherAndKick();
+  void updateCell();
   void computeForces(const std::array<double, 2>& h, const std::array<double, 2>& rate, double tangential_dt);
-  void completeKick();
   StepStatus checkHealth() const;
   void assignPairDamping();
 
