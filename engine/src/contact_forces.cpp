@@ -19,11 +19,12 @@ PairSums& PairSums::operator+=(const PairSums& o) {
 namespace {
 
 // One chunk of pairs. kFriction selects the tangential path at compile time:
-// a frictionless scene keeps no tangential history at all.
+// a frictionless scene keeps no tangential history at all. With `scatter`,
+// each touching pair also adds its force and torques to its two grains.
 template <bool kFriction>
 PairSums evaluateChunk(const ContactLaw& law, const Grains& g, const std::array<double, 2>& h,
                        const std::array<double, 2>& rate, double tangential_dt, ContactStore& c, size_t begin,
-                       size_t end) {
+                       size_t end, GrainState* scatter) {
   const GrainState& s = g.state;
   const double* radius = g.props.radius.data();
   PairSums sums;
@@ -89,8 +90,28 @@ PairSums evaluateChunk(const ContactLaw& law, const Grains& g, const std::array<
     sums.force_branch.yy += fy * ly;
     sums.force_branch.xy += 0.5 * (fx * ly + fy * lx);
     sums.max_overlap_ratio = std::max(sums.max_overlap_ratio, overlap / std::min(ri, rj));
+    if (scatter) {
+      // The very operations of gatherGrainForce, in the same (pair) order:
+      // the same bits. Non-touching pairs add zeros there, nothing here.
+      scatter->fx[j] += fx;
+      scatter->fy[j] += fy;
+      scatter->fx[i] -= fx;
+      scatter->fy[i] -= fy;
+      scatter->torque[i] -= (ri - 0.5 * overlap) * ft;
+      scatter->torque[j] -= (rj - 0.5 * overlap) * ft;
+    }
   }
   return sums;
+}
+
+PairSums evaluateAll(const ContactLaw& law, const Grains& grains, const std::array<double, 2>& h,
+                     const std::array<double, 2>& rate, double tangential_dt, ContactStore& contacts, int threads,
+                     GrainState* scatter) {
+  return chunkedReduce<PairSums>(contacts.size(), threads, [&](size_t begin, size_t end) {
+    return law.frictional()
+               ? evaluateChunk<true>(law, grains, h, rate, tangential_dt, contacts, begin, end, scatter)
+               : evaluateChunk<false>(law, grains, h, rate, tangential_dt, contacts, begin, end, scatter);
+  });
 }
 
 }  // namespace
@@ -98,11 +119,17 @@ PairSums evaluateChunk(const ContactLaw& law, const Grains& g, const std::array<
 PairSums computePairForces(const ContactLaw& law, const Grains& grains, const std::array<double, 2>& h,
                            const std::array<double, 2>& rate, double tangential_dt, ContactStore& contacts,
                            int threads) {
-  return chunkedReduce<PairSums>(contacts.size(), threads, [&](size_t begin, size_t end) {
-    return law.frictional()
-               ? evaluateChunk<true>(law, grains, h, rate, tangential_dt, contacts, begin, end)
-               : evaluateChunk<false>(law, grains, h, rate, tangential_dt, contacts, begin, end);
-  });
+  return evaluateAll(law, grains, h, rate, tangential_dt, contacts, threads, nullptr);
+}
+
+PairSums computePairForcesAndScatter(const ContactLaw& law, Grains& grains, const std::array<double, 2>& h,
+                                     const std::array<double, 2>& rate, double tangential_dt,
+                                     ContactStore& contacts) {
+  GrainState& s = grains.state;
+  std::fill(s.fx.begin(), s.fx.end(), 0.0);
+  std::fill(s.fy.begin(), s.fy.end(), 0.0);
+  std::fill(s.torque.begin(), s.torque.end(), 0.0);
+  return evaluateAll(law, grains, h, rate, tangential_dt, contacts, 1, &s);
 }
 
 void gatherGrainForces(const ContactStore& c, Grains& grains, int threads) {

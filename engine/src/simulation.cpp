@@ -106,21 +106,27 @@ StepStatus Simulation::refreshNeighbors(bool force, double max_displacement_squa
 void Simulation::evaluatePairs(const std::array<double, 2>& h, const std::array<double, 2>& rate,
                                double tangential_dt) {
   ScopedPhase timer(profile_, Phase::kPairForces);
-  pair_sums_ = computePairForces(law_, grains_, h, rate, tangential_dt, contacts_, settings_.threads);
+  if (settings_.threads == 1) {
+    pair_sums_ = computePairForcesAndScatter(law_, grains_, h, rate, tangential_dt, contacts_);
+    forces_gathered_ = true;
+  } else {
+    pair_sums_ = computePairForces(law_, grains_, h, rate, tangential_dt, contacts_, settings_.threads);
+    forces_gathered_ = false;
+  }
 }
 
 // Forces of the initial state, without a kick.
 void Simulation::computeForces(const std::array<double, 2>& h, const std::array<double, 2>& rate,
                                double tangential_dt) {
   evaluatePairs(h, rate, tangential_dt);
-  gatherGrainForces(contacts_, grains_, settings_.threads);
+  if (!forces_gathered_) gatherGrainForces(contacts_, grains_, settings_.threads);
 }
 
 // One pass: each grain's force from its pairs, its second half kick, and
 // the kinetic sums of the new velocities.
 void Simulation::gatherAndKick() {
   ScopedPhase timer(profile_, Phase::kGatherKick);
-  gatherGrainForces(contacts_, grains_, settings_.threads);
+  if (!forces_gathered_) gatherGrainForces(contacts_, grains_, settings_.threads);
   kinetic_ = forceKickAndMeasure(grains_, 0.5 * settings_.dt, settings_.threads, [](size_t) {});
 }
 

@@ -29,6 +29,13 @@ PairSums computePairForces(const ContactLaw& law, const Grains& grains, const st
                            const std::array<double, 2>& rate, double tangential_dt, ContactStore& contacts,
                            int threads);
 
+// One thread's shortcut: computePairForces and, in the same pass, every
+// grain's net force and torque, summed in pair order like the gather, so
+// the bits are those of computePairForces + gatherGrainForces.
+PairSums computePairForcesAndScatter(const ContactLaw& law, Grains& grains, const std::array<double, 2>& h,
+                                     const std::array<double, 2>& rate, double tangential_dt,
+                                     ContactStore& contacts);
+
 // Net force and torque of grain g from its pairs' forces, summed in pair order.
 inline void gatherGrainForce(const ContactStore& c, Grains& grains, size_t g) {
   GrainState& s = grains.state;

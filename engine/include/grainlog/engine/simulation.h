@@ -100,6 +100,7 @@ class Simulation {
   int64_t step_ = 0;
   StressTensor internal_stress_;
   PairSums pair_sums_;
+  bool forces_gathered_ = false;  // one thread: the pair pass scattered them
   KineticSums kinetic_;
 };
 
