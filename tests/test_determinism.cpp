@@ -2,9 +2,11 @@
 // number of threads.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstring>
 
 #include "builders.h"
+#include "grainlog/engine/contact_forces.h"
 
 using namespace grainlog;
 
@@ -70,4 +72,25 @@ TEST(Determinism, OneAndFourThreadsAgreeBitForBit) {
   }
   EXPECT_GT(onsets, 0);
   expectIdentical(one, four);
+}
+
+// On one thread the pair pass adds each pair's force to its grains as it
+// goes (scatter); on more, a per-grain gather of the stored pair forces does
+// it. Both sum in pair order: the same bits.
+TEST(Determinism, ScatteredForcesAreTheGatheredOnes) {
+  for (int threads : {1, 2}) {
+    PeriodicCell cell = scene::strainControlledCell(1, 1, -1.0, -1.0);
+    Grains g = scene::randomGas(3000, 0.5, 0.0, 5, cell);
+    Simulation sim(std::move(g), cell, ContactLaw(1000.0, 1000.0, 0.5, 0.5), scene::settingsWith(3e-4, threads));
+    for (int k = 0; k < 900; ++k) {  // squeezed from phi = 0.5 to a stressed packing near 0.85
+      const StepStatus status = sim.step();
+      ASSERT_TRUE(status.ok()) << status.message;
+    }
+    ASSERT_GT(sim.pairSums().touching, 3000);
+    Grains gathered = sim.grains();
+    gatherGrainForces(sim.contacts(), gathered, 1);
+    EXPECT_TRUE(sameBits(sim.grains().state.fx, gathered.state.fx)) << threads << " threads";
+    EXPECT_TRUE(sameBits(sim.grains().state.fy, gathered.state.fy)) << threads << " threads";
+    EXPECT_TRUE(sameBits(sim.grains().state.torque, gathered.state.torque)) << threads << " threads";
+  }
 }

@@ -232,7 +232,10 @@ TEST(StressField, WholeCellReproducesTheEnginesContactStress) {
   // Friction on, so that tangential forces enter eq. (1) too.
   grainlog::Simulation sim(std::move(grains), cell, grainlog::ContactLaw(1000.0, 1000.0, 0.5, 0.5),
                            grainlog::scene::settingsWith(3e-4));
-  for (int k = 0; k < 1500; ++k) sim.step();
+  for (int k = 0; k < 900; ++k) {  // from phi = 0.5 to a stressed packing near 0.85
+    const grainlog::StepStatus status = sim.step();
+    ASSERT_TRUE(status.ok()) << status.message;
+  }
   grainlog::PhaseReference reference;
   reference.phase = "biaxial";
   gr::SnapshotAnalysis snapshot(grainlog::captureState(sim, reference), 2);

@@ -1,0 +1,90 @@
+#!/usr/bin/env bash
+# The race against LAMMPS on the same scene, side by side in one run:
+#   bench/vs_lammps.sh [STEPS=10000] [REPEATS=3] [SIZES="2500 10000 45000"] [THREADS="1 2"]
+# For each size: one packing for both codes (a prepared 2500-grain packing,
+# tiled 1x1, 2x2 or 6x3 times; written as a grainlog state and as a LAMMPS
+# data file with the same masses), the paper's contact law and parameters
+# (kn = kt = 1000 sigma3, mu = 1, zeta = 0.98), the same time step
+# dt = sqrt(m_min/kn)/25, the same skin (0.3 Dmin), the same number of steps,
+# a stress-controlled cell (sigma_xx = 1, sigma_yy ramped by 1e-6 per step).
+# grainlog-sim runs with its run log at the paper's cadence, as a user runs
+# it; LAMMPS (bench/lammps/biaxial.in) with thermo output at the end only.
+# The two run alternately REPEATS times on THREADS threads (grainlog, OpenMP)
+# or MPI ranks (LAMMPS); medians of particle-steps/s and their ratio are
+# printed. Installs Debian's lammps package if lmp is missing (the project's
+# setup and tests do not need it). Details: bench/lammps/README.md.
+set -euo pipefail
+root=$(cd "$(dirname "$0")/.." && pwd)
+steps=${1:-10000}; repeats=${2:-3}; sizes=${3:-"2500 10000 45000"}; thread_counts=${4:-"1 2"}
+sim="$root/build/engine/grainlog-sim"
+work="$root/runs/bench/vs_lammps"
+mkdir -p "$work"
+
+if ! command -v lmp > /dev/null; then
+  echo "vs_lammps: installing Debian's lammps package"
+  sudo_cmd=(); [ "$(id -u)" -ne 0 ] && sudo_cmd=(sudo)
+  "${sudo_cmd[@]}" apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive "${sudo_cmd[@]}" apt-get install -y -qq --no-install-recommends lammps openmpi-bin
+fi
+export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_btl_vader_single_copy_mechanism=none
+
+# The base packing: 2500 grains prepared once (frictionless isotropic compression to sigma3).
+base="$work/prepared_2500"
+if [ ! -f "$base/prepared.h5" ]; then
+  echo "vs_lammps: preparing the 2500-grain base packing (once) in $base ..."
+  "$sim" --grains.count=2500 --run.protocol=prepare --output.dir="$base" --overwrite > "$base.log"
+fi
+"$sim" --convert "$base/prepared.h5" "$work/base.csv" > /dev/null
+
+# tile NX NY OUT.csv: the base packing repeated NX x NY times (a valid periodic packing).
+tile() {
+  awk -F, -v nx="$1" -v ny="$2" '
+    /^# cell/ { split($0, c, " "); hx = c[4]; hy = c[5]; next }
+    /^#/ { comments = comments $0 "\n"; next }
+    /^id,/ { header = $0; next }
+    { rows[n++] = $0 }
+    END {
+      printf "%s# cell = %.17g %.17g\n%s\n", comments, nx * hx, ny * hy, header
+      for (a = 0; a < nx; ++a) for (b = 0; b < ny; ++b) for (k = 0; k < n; ++k) {
+        split(rows[k], f, ",")
+        printf "%d,%.17g,%.17g", (a * ny + b) * n + f[1], f[2] + a * hx, f[3] + b * hy
+        for (m = 4; m <= length(f); ++m) printf ",%s", f[m]
+        printf "\n"
+      }
+    }' "$work/base.csv" > "$3"
+}
+
+median() { sort -g | awk '{ v[NR] = $1 } END { print v[int((NR + 1) / 2)] }'; }
+
+printf '%-7s %-7s %-14s %-14s %-7s %s\n' N threads grainlog LAMMPS ratio "grainlog ns/particle-step"
+for n in $sizes; do
+  case $n in
+    2500) nx=1; ny=1 ;; 10000) nx=2; ny=2 ;; 45000) nx=6; ny=3 ;;
+    *) echo "vs_lammps: size $n is not one of 2500 10000 45000" >&2; exit 2 ;;
+  esac
+  tile $nx $ny "$work/packing_$n.csv"
+  "$sim" --convert "$work/packing_$n.csv" "$work/packing_$n.h5" > /dev/null
+  "$sim" --convert "$work/packing_$n.csv" "$work/packing_$n.data" > /dev/null
+  # dt, skin and LAMMPS's damping constant from the packing (columns radius 4, mass 5).
+  read -r dt skin gamman < <(awk -F, '!/^#/ && !/^id/ {
+      if (min_m == "" || $5 < min_m) min_m = $5; if (min_r == "" || $4 < min_r) min_r = $4; sum_m += $5; k++ }
+    END { printf "%.17g %.17g %.17g\n", 0.04 * sqrt(min_m / 1000), 0.3 * 2 * min_r, 2 * 0.98 * sqrt(1000 / (sum_m / k / 2)) }' \
+    "$work/packing_$n.csv")
+  for t in $thread_counts; do
+    ours=(); theirs=()
+    for r in $(seq "$repeats"); do
+      line=$("$sim" --run.protocol=biaxial --grains.from_file="$work/packing_$n.h5" --run.max_steps="$steps" \
+        --run.threads="$t" --output.dir="$work/run_$n" --overwrite 2>&1 | grep "particle-steps/s" | head -n 1)
+      ours+=("$(echo "$line" | sed -E 's/.*\(([0-9.e+]+) particle-steps\/s.*/\1/')")
+      (cd "$work" && mpirun -np "$t" lmp -in "$root/bench/lammps/biaxial.in" -var data "packing_$n.data" \
+        -var steps "$steps" -var dt "$dt" -var skin "$skin" -var gamman "$gamman" -log "lammps_$n.log" \
+        -screen none > /dev/null)
+      loop=$(grep -m1 "^Loop time" "$work/lammps_$n.log")
+      seconds=$(echo "$loop" | awk '{ print $4 }')
+      theirs+=("$(awk -v s="$steps" -v n="$n" -v t="$seconds" 'BEGIN { printf "%.6g", s * n / t }')")
+    done
+    a=$(printf '%s\n' "${ours[@]}" | median); b=$(printf '%s\n' "${theirs[@]}" | median)
+    awk -v n="$n" -v t="$t" -v a="$a" -v b="$b" 'BEGIN { printf "%-7s %-7s %-14.4g %-14.4g %-7.2f %.1f\n", n, t, a, b, a / b, 1e9 / a }'
+  done
+done
+echo "(particle-steps/s, medians of $repeats alternate runs of $steps steps; LAMMPS log of the last run in $work)"
