@@ -10,8 +10,8 @@
 # grainlog-sim runs with its run log at the paper's cadence, as a user runs
 # it; LAMMPS (bench/lammps/biaxial.in) with thermo output at the end only.
 # The two run alternately REPEATS times on THREADS threads (grainlog, OpenMP)
-# or MPI ranks (LAMMPS); medians of particle-steps/s and their ratio are
-# printed. Installs Debian's lammps package if lmp is missing (the project's
+# or MPI ranks (LAMMPS); the median and the best particle-steps/s of each,
+# and their ratios, are printed. Installs Debian's lammps package if lmp is missing (the project's
 # setup and tests do not need it). Details: bench/lammps/README.md.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
@@ -56,7 +56,8 @@ tile() {
 
 median() { sort -g | awk '{ v[NR] = $1 } END { print v[int((NR + 1) / 2)] }'; }
 
-printf '%-7s %-7s %-14s %-14s %-7s %s\n' N threads grainlog LAMMPS ratio "grainlog ns/particle-step"
+printf '%-6s %-8s %-20s %-20s %-14s %s\n' N threads "grainlog med/best" "LAMMPS med/best" "ratio med/best" \
+  "grainlog ns/particle-step (best)"
 for n in $sizes; do
   case $n in
     2500) nx=1; ny=1 ;; 10000) nx=2; ny=2 ;; 45000) nx=6; ny=3 ;;
@@ -84,7 +85,11 @@ for n in $sizes; do
       theirs+=("$(awk -v s="$steps" -v n="$n" -v t="$seconds" 'BEGIN { printf "%.6g", s * n / t }')")
     done
     a=$(printf '%s\n' "${ours[@]}" | median); b=$(printf '%s\n' "${theirs[@]}" | median)
-    awk -v n="$n" -v t="$t" -v a="$a" -v b="$b" 'BEGIN { printf "%-7s %-7s %-14.4g %-14.4g %-7.2f %.1f\n", n, t, a, b, a / b, 1e9 / a }'
+    a_best=$(printf '%s\n' "${ours[@]}" | sort -g | tail -n 1); b_best=$(printf '%s\n' "${theirs[@]}" | sort -g | tail -n 1)
+    awk -v n="$n" -v t="$t" -v a="$a" -v b="$b" -v ab="$a_best" -v bb="$b_best" 'BEGIN {
+      printf "%-6s %-8s %-20s %-20s %-14s %.1f\n", n, t, sprintf("%.3g/%.3g", a, ab), sprintf("%.3g/%.3g", b, bb),
+        sprintf("%.2f/%.2f", a / b, ab / bb), 1e9 / ab }'
   done
 done
-echo "(particle-steps/s, medians of $repeats alternate runs of $steps steps; LAMMPS log of the last run in $work)"
+echo "(particle-steps/s: median and best of $repeats alternate runs of $steps steps; on a shared machine the best"
+echo " is the least disturbed; LAMMPS log of the last run in $work)"
