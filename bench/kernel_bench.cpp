@@ -95,5 +95,5 @@ void BM_Step(benchmark::State& state) {
 BENCHMARK(BM_PairForces)->Args({10000, 1})->Args({10000, 2})->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_Gather)->Args({10000, 1})->Args({10000, 2})->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_NeighborBuild)->Args({10000, 1})->Unit(benchmark::kMicrosecond);
-BENCHMARK(BM_Step)->Args({2500, 1})->Args({10000, 1})->Args({10000, 2})->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_Step)->Args({2500, 1})->Args({2500, 2})->Args({10000, 1})->Args({10000, 2})->Unit(benchmark::kMicrosecond);
 BENCHMARK_MAIN();

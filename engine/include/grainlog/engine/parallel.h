@@ -9,7 +9,11 @@
 
 namespace grainlog {
 
-inline constexpr size_t kReductionChunk = 2048;
+// Small enough that two threads get an even share of a 2500-grain scene
+// (2048 left one thread with four fifths of its grains).
+inline constexpr size_t kReductionChunk = 256;
+// Loops over fewer items stay serial: a parallel region costs more.
+inline constexpr size_t kParallelMinimum = 2048;
 
 inline size_t chunkCount(size_t n) { return (n + kReductionChunk - 1) / kReductionChunk; }
 
@@ -27,7 +31,7 @@ Partial chunkedReduce(size_t n, int threads, Body body) {
     const size_t end = begin + kReductionChunk < n ? begin + kReductionChunk : n;
     partial[c] = body(begin, end);
   };
-  if (threads > 1 && chunks > 1) {
+  if (threads > 1 && n > kParallelMinimum) {
 #pragma omp parallel for schedule(static) num_threads(threads)
     for (size_t c = 0; c < chunks; ++c) run_chunk(c);
   } else {
@@ -41,7 +45,7 @@ Partial chunkedReduce(size_t n, int threads, Body body) {
 // body(i) for i in [0, n), no reduction; order of side effects must not matter.
 template <typename Body>
 void parallelFor(size_t n, int threads, Body body) {
-  if (threads > 1 && n > kReductionChunk) {
+  if (threads > 1 && n > kParallelMinimum) {
 #pragma omp parallel for schedule(static) num_threads(threads)
     for (size_t i = 0; i < n; ++i) body(i);
   } else {
