@@ -1,8 +1,9 @@
 // Coarse-graining of a tensor field over square boxes (Marsan et al. 2004,
 // Girard et al. 2010; SPEC.md "Reanalysis"). The field lives on items,
 // grains or mesh triangles, each with a location in the cell and an area;
-// a box holds the items located in it, its scale is L_k = sqrt(sum of their
-// areas), and its tensor is a ratio of sums over them:
+// a box holds the items located in it (where they are at the window's
+// start), its scale is L_k = sqrt(sum of their areas, area_end), and its
+// tensor is a ratio of sums over them:
 //
 //   X_k = ( sum value_end / sum area_end  -  sum value_start / sum area_start ) / duration
 //
