@@ -125,7 +125,7 @@ void Simulation::computeForces(const std::array<double, 2>& h, const std::array<
 // One pass: each grain's force from its pairs, its second half kick, and
 // the kinetic sums of the new velocities.
 void Simulation::gatherAndKick() {
-  ScopedPhase timer(profile_, Phase::kGatherKick);
+  ScopedPhase timer(profile_, Phase::kKick);
   if (!forces_gathered_) gatherGrainForces(contacts_, grains_, settings_.threads);
   kinetic_ = forceKickAndMeasure(grains_, 0.5 * settings_.dt, settings_.threads, [](size_t) {});
 }

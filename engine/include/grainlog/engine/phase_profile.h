@@ -6,10 +6,12 @@
 
 namespace grainlog {
 
-enum class Phase { kKickDrift, kNeighbors, kPairForces, kGatherKick, kCell, kCount };
+// kPairForces includes adding the forces to the grains on one thread;
+// kKick includes the gather that does it on several.
+enum class Phase { kKickDrift, kNeighbors, kPairForces, kKick, kCell, kCount };
 
 inline const char* phaseName(Phase p) {
-  static const char* const names[] = {"kick_drift", "neighbors", "pair_forces", "gather_kick", "cell"};
+  static const char* const names[] = {"kick_drift", "neighbors", "pair_forces", "kick", "cell"};
   return names[static_cast<int>(p)];
 }
 
