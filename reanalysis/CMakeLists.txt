@@ -19,6 +19,7 @@ add_library(grainlog_reanalysis
   src/snapshot_view.cpp
   src/sweep.cpp
   src/tessellation.cpp
+  src/text_values.cpp
   src/vtk_export.cpp
   src/window_selection.cpp
 )

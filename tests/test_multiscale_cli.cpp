@@ -183,6 +183,7 @@ TEST_F(Multiscale, BadInputNamesTheFieldAndTheValue) {
       {"--field strain --states delta:0.1 --windows 1e-5 --q 0 --tau-c 2", "--q '0'"},
       {"--field strain --states eps1:0.5 --windows 1e-5", "never reaches eps1"},
       {"--field strain --states delta:0.1 --windows 1e-5 --box-ratio 1", "--box-ratio"},
+      {"--field strain --states delta:0.1 --windows 1e-5 --smallest-box 1e-9 --tau-c 2", "--smallest-box 1e-09"},
   };
   for (const auto& [args, message] : cases) {
     const Result r = multiscale(args);

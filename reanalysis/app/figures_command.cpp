@@ -89,7 +89,7 @@ int figuresCommand(const Arguments& args) {
   positional.add("log", 1);
   po::variables_map vm;
   if (!parseArguments(args, kUsage, options, positional, vm)) return kExitOk;
-  if (!(region > 0.0)) throw std::invalid_argument("--region " + std::to_string(region) + " must be positive");
+  if (!(region > 0.0)) throw std::invalid_argument("--region " + showNumber(region) + " must be positive");
 
   MultiscaleSession session(dir, common, true);
   std::filesystem::create_directories(out);

@@ -36,7 +36,7 @@ int mapCommand(const Arguments& args) {
   positional.add("log", 1);
   po::variables_map vm;
   if (!parseArguments(args, kUsage, options, positional, vm)) return kExitOk;
-  if (!(side > 0.0)) throw std::invalid_argument("--W " + std::to_string(side) + " must be positive");
+  if (!(side > 0.0)) throw std::invalid_argument("--W " + showNumber(side) + " must be positive");
 
   SweepRequest request = sweepRequest(common, parseField(field_text), state);
   if (request.states.values.size() != 1) throw std::invalid_argument("--state '" + state + "': give one state");

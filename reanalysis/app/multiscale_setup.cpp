@@ -11,7 +11,7 @@ namespace {
 std::vector<double> parseExponents(const std::string& text) {
   const std::string what = "--q '" + text + "'";
   std::vector<double> q;
-  for (const std::string& item : splitList(text, what)) {
+  for (const std::string& item : splitList(text, "--q")) {
     q.push_back(parseNumber(item, what));
     if (!(q.back() > 0.0)) throw std::invalid_argument(what + ": '" + item + "' must be positive");
   }
@@ -42,10 +42,13 @@ SweepRequest sweepRequest(const MultiscaleOptions& options, FieldKind field, con
   r.q = parseExponents(options.q);
   r.null_seed = options.null_seed;
   r.fluctuations = options.fluctuations;
-  if (!(options.ladder.smallest_box > 0.0))
-    throw std::invalid_argument("--smallest-box " + std::to_string(options.ladder.smallest_box) + " must be positive");
+  // Boxes much smaller than a grain hold no grain centre: the micro-scale is
+  // about one mesh element (the paper's smallest L is 1.1 Dmax).
+  if (!(options.ladder.smallest_box >= 0.25))
+    throw std::invalid_argument("--smallest-box " + showNumber(options.ladder.smallest_box) +
+                                " must be at least 0.25 (Dmax)");
   if (!(options.ladder.ratio > 1.0))
-    throw std::invalid_argument("--box-ratio " + std::to_string(options.ladder.ratio) + " must be above 1");
+    throw std::invalid_argument("--box-ratio " + showNumber(options.ladder.ratio) + " must be above 1");
   r.ladder = options.ladder;
   return r;
 }
@@ -53,7 +56,7 @@ SweepRequest sweepRequest(const MultiscaleOptions& options, FieldKind field, con
 MultiscaleSession::MultiscaleSession(const std::string& dir, const MultiscaleOptions& options, bool need_tau_c)
     : reader_(dir), timeline_(reader_), cache_(reader_, rattlerMinContacts(reader_.header())) {
   if (options.tau_c < 0.0 || !std::isfinite(options.tau_c))
-    throw std::invalid_argument("--tau-c " + std::to_string(options.tau_c) + " must be positive");
+    throw std::invalid_argument("--tau-c " + showNumber(options.tau_c) + " must be positive");
   if (options.tau_c > 0.0) {
     tau_c_ = options.tau_c;
     return;

@@ -1,5 +1,7 @@
 #include "grainlog/reanalysis/coarse_graining.h"
 
+#include "grainlog/reanalysis/text_values.h"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -53,9 +55,13 @@ Tensor2 boxTensor(const ItemField& field, const BoxSums& s, size_t box) {
 
 std::vector<BoxTiling> boxLadder(Vec2 cell, double smallest, double ratio) {
   if (!(smallest > 0.0) || !(ratio > 1.0))
-    throw std::invalid_argument("box ladder: smallest box " + std::to_string(smallest) + " and ratio " +
-                                std::to_string(ratio) + " (need > 0 and > 1)");
-  const int most = std::max(1, static_cast<int>(std::floor(cell[0] / smallest)));
+    throw std::invalid_argument("box ladder: smallest box " + showNumber(smallest) + " and ratio " +
+                                showNumber(ratio) + " (need > 0 and > 1)");
+  const double widest_count = std::floor(cell[0] / smallest);
+  if (!(widest_count < 1e5))
+    throw std::invalid_argument("box ladder: " + showNumber(widest_count) + " boxes across the cell (smallest box " +
+                                showNumber(smallest) + ")");
+  const int most = std::max(1, static_cast<int>(widest_count));
   std::vector<BoxTiling> ladder;
   for (double n = most;; n /= ratio) {
     const int nx = std::max(1, static_cast<int>(std::lround(n)));

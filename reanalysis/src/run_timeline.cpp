@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <stdexcept>
 
+#include "grainlog/reanalysis/text_values.h"
+
 namespace grainlog::reanalysis {
 
 RunTimeline::RunTimeline(const log::RunLogReader& reader) {
@@ -39,7 +41,7 @@ double detectCriticalTau(const std::vector<log::MacroRecord>& macro, double quas
     any_biaxial = true;
     if (macro[i].inertial_number < quasi_static_inertial_number) last_quasi_static = static_cast<long>(i);
   }
-  const std::string range = "I < " + std::to_string(quasi_static_inertial_number);
+  const std::string range = "I < " + showNumber(quasi_static_inertial_number);
   if (!any_biaxial) throw std::runtime_error("no critical point: the log has no biaxial samples");
   if (last_quasi_static < 0)
     throw std::runtime_error("no critical point: I is never in the quasi-static range (" + range +

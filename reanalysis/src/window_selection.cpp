@@ -22,32 +22,6 @@ bool parseMultiple(const std::string& item, char suffix, double unit, const std:
 
 }  // namespace
 
-std::vector<std::string> splitList(const std::string& text, const std::string& what) {
-  std::vector<std::string> items;
-  size_t begin = 0;
-  while (begin <= text.size()) {
-    const size_t end = std::min(text.find(',', begin), text.size());
-    const std::string item = text.substr(begin, end - begin);
-    if (item.empty()) throw std::invalid_argument(what + " '" + text + "': empty item in the list");
-    items.push_back(item);
-    begin = end + 1;
-  }
-  return items;
-}
-
-double parseNumber(const std::string& text, const std::string& what) {
-  size_t used = 0;
-  double value = 0.0;
-  try {
-    value = std::stod(text, &used);
-  } catch (const std::exception&) {
-    used = 0;
-  }
-  if (used == 0 || used != text.size() || !std::isfinite(value))
-    throw std::invalid_argument(what + ": '" + text + "' is not a number");
-  return value;
-}
-
 StateList parseStates(const std::string& text) {
   const std::string what = "--states";
   const size_t colon = text.find(':');
@@ -107,13 +81,13 @@ size_t stateSnapshot(const RunTimeline& timeline, StateList::Kind kind, double v
   if (kind != StateList::Kind::kStep) {
     const bool by_delta = kind == StateList::Kind::kDelta;
     const double target = by_delta ? tau_c * (1.0 - value) : value;
-    name = (by_delta ? "delta " : "eps1 ") + std::to_string(value);
+    name = (by_delta ? "delta " : "eps1 ") + showNumber(value);
     const auto reached = std::find_if(macro.begin(), macro.end(), [&](const log::MacroRecord& m) {
       return (by_delta ? m.tau : m.eps1) >= target;
     });
     if (reached == macro.end())
       throw std::invalid_argument("--states: the biaxial test never reaches " + name + " (" +
-                                  (by_delta ? "tau " : "eps1 ") + std::to_string(target) + ")");
+                                  (by_delta ? "tau " : "eps1 ") + showNumber(target) + ")");
     step = reached->step;
   }
   const std::vector<log::SnapshotEntry>& snapshots = timeline.snapshots();

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "grainlog/reanalysis/run_timeline.h"
+#include "grainlog/reanalysis/text_values.h"
 
 namespace grainlog::reanalysis {
 
@@ -21,11 +22,6 @@ struct StateList {
   enum class Kind { kDelta, kEps1, kStep } kind = Kind::kDelta;
   std::vector<double> values;
 };
-
-// The items of a comma-separated list; `what` names the option in errors.
-std::vector<std::string> splitList(const std::string& text, const std::string& what);
-// A finite number filling `text` exactly.
-double parseNumber(const std::string& text, const std::string& what);
 
 // "delta:0.4,0.1,0.005", "eps1:0.01,0.02" or "step:1000000,2000000".
 StateList parseStates(const std::string& text);
