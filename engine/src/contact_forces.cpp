@@ -91,7 +91,7 @@ PairSums evaluateChunk(const ContactLaw& law, const Grains& g, const std::array<
     sums.force_branch.xy += 0.5 * (fx * ly + fy * lx);
     sums.max_overlap_ratio = std::max(sums.max_overlap_ratio, overlap / std::min(ri, rj));
     if (scatter) {
-      // The very operations of gatherGrainForce, in the same (pair) order:
+      // The very operations of gatherGrainForces, in the same (pair) order:
       // the same bits. Non-touching pairs add zeros there, nothing here.
       scatter->fx[j] += fx;
       scatter->fy[j] += fy;
@@ -133,7 +133,24 @@ PairSums computePairForcesAndScatter(const ContactLaw& law, Grains& grains, cons
 }
 
 void gatherGrainForces(const ContactStore& c, Grains& grains, int threads) {
-  parallelFor(grains.size(), threads, [&](size_t g) { gatherGrainForce(c, grains, g); });
+  GrainState& s = grains.state;
+  const double* radius = grains.props.radius.data();
+  parallelFor(grains.size(), threads, [&](size_t g) {
+    double fx = 0.0, fy = 0.0, torque = 0.0;
+    for (uint32_t e = c.grain_offset[g]; e < c.grain_offset[g + 1]; ++e) {
+      const uint32_t entry = c.grain_entries[e];
+      const uint32_t p = entry >> 1;
+      const double sign = (entry & 1u) ? 1.0 : -1.0;  // the pair's force acts on j, its opposite on i
+      fx += sign * c.force_x[p];
+      fy += sign * c.force_y[p];
+      // Both grains feel torque -a f_t, a = R - delta/2:
+      // (-a_j n) x (f_t t) on j, (a_i n) x (-f_t t) on i.
+      torque -= (radius[g] - 0.5 * c.overlap[p]) * c.ft[p];
+    }
+    s.fx[g] = fx;
+    s.fy[g] = fy;
+    s.torque[g] = torque;
+  });
 }
 
 }  // namespace grainlog

@@ -52,8 +52,8 @@ StepStatus Simulation::step() {
   double max_displacement_squared = 0.0;
   const CellStepKinematics kinematics = kickAndDrift(max_displacement_squared);
   if (StepStatus status = refreshNeighbors(false, max_displacement_squared); !status.ok()) return status;
-  evaluatePairs(kinematics.h_new, kinematics.rate, settings_.dt);
-  gatherAndKick();
+  computeForces(kinematics.h_new, kinematics.rate, settings_.dt);
+  kickSecondHalf();
   updateCell();
   ++step_;
   return checkHealth();
@@ -103,31 +103,26 @@ StepStatus Simulation::refreshNeighbors(bool force, double max_displacement_squa
   return StepStatus::success();
 }
 
-void Simulation::evaluatePairs(const std::array<double, 2>& h, const std::array<double, 2>& rate,
-                               double tangential_dt) {
-  ScopedPhase timer(profile_, Phase::kPairForces);
-  if (settings_.threads == 1) {
-    pair_sums_ = computePairForcesAndScatter(law_, grains_, h, rate, tangential_dt, contacts_);
-    forces_gathered_ = true;
-  } else {
-    pair_sums_ = computePairForces(law_, grains_, h, rate, tangential_dt, contacts_, settings_.threads);
-    forces_gathered_ = false;
-  }
-}
-
-// Forces of the initial state, without a kick.
+// Pair forces and every grain's net force and torque. One thread adds them
+// to the grains in the pair pass itself; several gather them per grain
+// afterwards (the same sums in the same order either way).
 void Simulation::computeForces(const std::array<double, 2>& h, const std::array<double, 2>& rate,
                                double tangential_dt) {
-  evaluatePairs(h, rate, tangential_dt);
-  if (!forces_gathered_) gatherGrainForces(contacts_, grains_, settings_.threads);
+  const bool scatter = settings_.threads == 1;
+  {
+    ScopedPhase timer(profile_, Phase::kPairForces);
+    pair_sums_ = scatter ? computePairForcesAndScatter(law_, grains_, h, rate, tangential_dt, contacts_)
+                         : computePairForces(law_, grains_, h, rate, tangential_dt, contacts_, settings_.threads);
+  }
+  if (scatter) return;
+  ScopedPhase timer(profile_, Phase::kGather);
+  gatherGrainForces(contacts_, grains_, settings_.threads);
 }
 
-// One pass: each grain's force from its pairs, its second half kick, and
-// the kinetic sums of the new velocities.
-void Simulation::gatherAndKick() {
+// The second half kick, with the kinetic sums of the new velocities.
+void Simulation::kickSecondHalf() {
   ScopedPhase timer(profile_, Phase::kKick);
-  if (!forces_gathered_) gatherGrainForces(contacts_, grains_, settings_.threads);
-  kinetic_ = forceKickAndMeasure(grains_, 0.5 * settings_.dt, settings_.threads, [](size_t) {});
+  kinetic_ = kickGrainsAndMeasure(grains_, 0.5 * settings_.dt, settings_.threads);
 }
 
 void Simulation::updateCell() {

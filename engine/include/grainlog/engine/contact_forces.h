@@ -36,27 +36,8 @@ PairSums computePairForcesAndScatter(const ContactLaw& law, Grains& grains, cons
                                      const std::array<double, 2>& rate, double tangential_dt,
                                      ContactStore& contacts);
 
-// Net force and torque of grain g from its pairs' forces, summed in pair order.
-inline void gatherGrainForce(const ContactStore& c, Grains& grains, size_t g) {
-  GrainState& s = grains.state;
-  const double radius = grains.props.radius[g];
-  double fx = 0.0, fy = 0.0, torque = 0.0;
-  for (uint32_t e = c.grain_offset[g]; e < c.grain_offset[g + 1]; ++e) {
-    const uint32_t entry = c.grain_entries[e];
-    const uint32_t p = entry >> 1;
-    const double sign = (entry & 1u) ? 1.0 : -1.0;  // the pair's force acts on j, its opposite on i
-    fx += sign * c.force_x[p];
-    fy += sign * c.force_y[p];
-    // Both grains feel torque -a f_t, a = R - delta/2:
-    // (-a_j n) x (f_t t) on j, (a_i n) x (-f_t t) on i.
-    torque -= (radius - 0.5 * c.overlap[p]) * c.ft[p];
-  }
-  s.fx[g] = fx;
-  s.fy[g] = fy;
-  s.torque[g] = torque;
-}
-
-// Net force and torque of every grain (the step fuses this with its kick).
+// Net force and torque of every grain from its pairs' forces, summed in
+// pair order (the step on several threads).
 void gatherGrainForces(const ContactStore& contacts, Grains& grains, int threads);
 
 }  // namespace grainlog

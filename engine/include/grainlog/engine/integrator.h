@@ -23,7 +23,7 @@ struct KineticSums {
   }
 };
 
-// One grain at a time, for the step's fused passes.
+// One grain at a time, for the step's fused pass (kickDriftAndMeasure).
 namespace grain_update {
 
 // u += dt_half F / m, omega += dt_half Gamma / I.
@@ -31,14 +31,6 @@ inline void kick(GrainState& s, const GrainProperties& p, size_t k, double dt_ha
   s.ux[k] += dt_half * s.fx[k] * p.inv_mass[k];
   s.uy[k] += dt_half * s.fy[k] * p.inv_mass[k];
   s.spin[k] += dt_half * s.torque[k] * p.inv_inertia[k];
-}
-
-inline void addKinetic(KineticSums& sums, const GrainState& s, const GrainProperties& p, size_t k) {
-  const double m = p.mass[k], ux = s.ux[k], uy = s.uy[k], w = s.spin[k];
-  sums.momentum_flux.xx += m * ux * ux;
-  sums.momentum_flux.yy += m * uy * uy;
-  sums.momentum_flux.xy += m * ux * uy;
-  sums.energy += 0.5 * (m * (ux * ux + uy * uy) + w * w / p.inv_inertia[k]);
 }
 
 // Keeps s in [0, 1); s + image is continuous.
@@ -95,20 +87,7 @@ double kickDriftAndMeasure(Grains& grains, double dt_half, const CellStepKinemat
   }).value;
 }
 
-// The second half kick, with the kinetic sums of the kicked velocities, in
-// one pass: `set_force(k)` first fills grain k's force and torque (the
-// gather of its pairs).
-template <typename SetForce>
-KineticSums forceKickAndMeasure(Grains& grains, double dt_half, int threads, SetForce set_force) {
-  return chunkedReduce<KineticSums>(grains.size(), threads, [&](size_t begin, size_t end) {
-    KineticSums sums;
-    for (size_t k = begin; k < end; ++k) {
-      set_force(k);
-      grain_update::kick(grains.state, grains.props, k, dt_half);
-      grain_update::addKinetic(sums, grains.state, grains.props, k);
-    }
-    return sums;
-  });
-}
+// The second half kick, with the kinetic sums of the kicked velocities.
+KineticSums kickGrainsAndMeasure(Grains& grains, double dt_half, int threads);
 
 }  // namespace grainlog

@@ -83,10 +83,9 @@ class Simulation {
   // The step's phases (ARCHITECTURE.md, "The step").
   CellStepKinematics kickAndDrift(double& max_displacement_squared);
   StepStatus refreshNeighbors(bool force, double max_displacement_squared = 0.0);
-  void evaluatePairs(const std::array<double, 2>& h, const std::array<double, 2>& rate, double tangential_dt);
-  void gatherAndKick();
-  void updateCell();
   void computeForces(const std::array<double, 2>& h, const std::array<double, 2>& rate, double tangential_dt);
+  void kickSecondHalf();
+  void updateCell();
   StepStatus checkHealth() const;
   void assignPairDamping();
 
@@ -100,7 +99,6 @@ class Simulation {
   int64_t step_ = 0;
   StressTensor internal_stress_;
   PairSums pair_sums_;
-  bool forces_gathered_ = false;  // one thread: the pair pass scattered them
   KineticSums kinetic_;
 };
 
