@@ -11,9 +11,12 @@ fluctuation field beside its null's; then l* across the windows at the last
 Delta.
 """
 import csv
-import math
+import os
 import sys
 from collections import OrderedDict
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "reanalysis", "plots"))
+from multiscale_figures import decay_exponent  # noqa: E402  (the figures' fit of rho and rho')
 
 
 def rows(path):
@@ -32,15 +35,6 @@ def curves(path):
         c["L"].append(float(r["L"]))
         c["m"].append(float(r["moment"]))
     return out
-
-
-def slope(L, m):
-    pts = [(math.log(x), math.log(y)) for x, y in zip(L[:-1], m[:-1]) if y > 0]
-    if len(pts) < 3:
-        return float("nan")
-    mx = sum(p[0] for p in pts) / len(pts)
-    my = sum(p[1] for p in pts) / len(pts)
-    return -sum((p[0] - mx) * (p[1] - my) for p in pts) / sum((p[0] - mx) ** 2 for p in pts)
 
 
 def crossover(path):
@@ -70,7 +64,7 @@ def field_tables(name, directory, prefix, symbol):
         f = fluct[(False, step, window)]
         fn = fluct[(True, step, window)]
         print("| %.3f | %.1f +- %.1f | %.1f +- %.1f | %.2f | %.2f | %.2f | %.2f |" % (
-            c["delta"], l, e, ln, en, l / ln, slope(c["L"], c["m"]), slope(f["L"], f["m"]), slope(fn["L"], fn["m"])))
+            c["delta"], l, e, ln, en, l / ln, decay_exponent(c["L"], c["m"]), decay_exponent(f["L"], f["m"]), decay_exponent(fn["L"], fn["m"])))
     windows = curves("%s/%s_windows.csv" % (directory, prefix))
     wstar = crossover("%s/%s_windows_crossover.csv" % (directory, prefix))
     print("\nwindows at Delta = %.3f:\n" % next(iter(windows.values()))["delta"])
@@ -82,7 +76,7 @@ def field_tables(name, directory, prefix, symbol):
         l, e = wstar[(False, step, c["used"])]
         ln, en = wstar[(True, step, c["used"])]
         print("| %s | %s | %.1f +- %.1f | %.1f +- %.1f | %.2f |" % (window, c["used"], l, e, ln, en,
-                                                                   slope(c["L"], c["m"])))
+                                                                   decay_exponent(c["L"], c["m"])))
 
 
 def main():

@@ -27,15 +27,8 @@ struct FigureTables {
 void writeSweep(FigureTables& out, const std::string& name, MultiscaleSession& session, const SweepRequest& request) {
   const SweepResult result = runSweep(session.timeline(), session.cache(), request, session.tauC());
   out.skipped.insert(out.skipped.end(), result.skipped.begin(), result.skipped.end());
-  std::ofstream curves(out.dir + "/" + name + ".csv", std::ios::trunc);
-  std::ofstream crossover(out.dir + "/" + name + "_crossover.csv", std::ios::trunc);
-  curves << kCurveCsvHeader << '\n';
-  crossover << kCrossoverCsvHeader << '\n';
-  for (const Curve& c : result.curves) {
-    writeCurveRows(curves, c);
-    writeCrossoverRows(crossover, c);
-  }
-  if (!curves.flush() || !crossover.flush()) throw std::runtime_error("cannot write " + out.dir + "/" + name + "*.csv");
+  writeTable(out.dir + "/" + name + ".csv", kCurveCsvHeader, result, writeCurveRows);
+  writeTable(out.dir + "/" + name + "_crossover.csv", kCrossoverCsvHeader, result, writeCrossoverRows);
 }
 
 // Figure 3: disks, their radical Voronoi cells and the backbone's Delaunay

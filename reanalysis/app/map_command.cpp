@@ -50,12 +50,9 @@ int mapCommand(const Arguments& args) {
   if (!end) throw std::invalid_argument("--window " + window + ": the log ends before it does");
   SnapshotAnalysis& from = session.cache().at(timeline.snapshots()[start]);
   SnapshotAnalysis& to = session.cache().at(timeline.snapshots()[*end]);
-  ItemField field = windowField(request.field, from, to);
-  if (request.fluctuations) field = withoutCellMean(std::move(field));
-  // The same permutation as the sweep's null of this window.
+  const ItemField field = sweepField(request, from, to);
   const std::vector<uint32_t> permutation =
-      null_model ? randomPermutation(field.size(), request.null_seed + static_cast<uint64_t>(from.step()))
-                 : std::vector<uint32_t>{};
+      null_model ? nullPermutation(request, field, from.step()) : std::vector<uint32_t>{};
   BoxTiling tiling;
   const double dmax = from.largestDiameter();
   tiling.nx = std::max(1, static_cast<int>(std::lround(field.cell[0] / (side * dmax))));

@@ -2,9 +2,6 @@
 // or the strain, for states x windows, each beside its null model, and
 // their crossover scales.
 #include <cstdio>
-#include <fstream>
-#include <iostream>
-#include <sstream>
 
 #include "arguments.h"
 #include "grainlog/reanalysis/sweep.h"
@@ -21,20 +18,6 @@ const char* const kUsage =
     "  LIST: stress-rate windows as multiples of T = 100 sqrt(N) steps (1T,2T,16T) or steps (5000);\n"
     "        strain windows as d eps1 (1e-5,3.2e-4) or multiples of d eps_p = 1e-5 (1p,32p)\n"
     "  W, L and l_star are in units of Dmax; stress rates are per unit time (docs/reanalysis.md)";
-
-void writeTable(const std::string& path, const char* header, const SweepResult& result,
-                void (*rows)(std::ostream&, const Curve&)) {
-  std::ostringstream text;
-  text << header << '\n';
-  for (const Curve& c : result.curves) rows(text, c);
-  if (path.empty() || path == "-") {
-    std::cout << text.str();
-    return;
-  }
-  std::ofstream out(path, std::ios::binary | std::ios::trunc);
-  out << text.str();
-  if (!out.flush()) throw std::runtime_error("cannot write " + path);
-}
 
 }  // namespace
 

@@ -2,6 +2,9 @@
 
 #include <cmath>
 #include <cstdio>
+#include <fstream>
+#include <iostream>
+#include <sstream>
 #include <stdexcept>
 
 namespace grainlog::reanalysis::app {
@@ -51,6 +54,20 @@ SweepRequest sweepRequest(const MultiscaleOptions& options, FieldKind field, con
     throw std::invalid_argument("--box-ratio " + showNumber(options.ladder.ratio) + " must be above 1");
   r.ladder = options.ladder;
   return r;
+}
+
+void writeTable(const std::string& path, const char* header, const SweepResult& result,
+                void (*rows)(std::ostream&, const Curve&)) {
+  std::ostringstream text;
+  text << header << '\n';
+  for (const Curve& c : result.curves) rows(text, c);
+  if (path.empty() || path == "-") {
+    std::cout << text.str();
+    return;
+  }
+  std::ofstream out(path, std::ios::binary | std::ios::trunc);
+  out << text.str();
+  if (!out.flush()) throw std::runtime_error("cannot write " + path);
 }
 
 MultiscaleSession::MultiscaleSession(const std::string& dir, const MultiscaleOptions& options, bool need_tau_c)

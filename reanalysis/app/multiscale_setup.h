@@ -23,6 +23,11 @@ struct MultiscaleOptions {
 void addMultiscaleOptions(po::options_description& options, MultiscaleOptions& values);
 SweepRequest sweepRequest(const MultiscaleOptions& options, FieldKind field, const std::string& states);
 
+// One of the sweep's tables (header, then `rows` of every curve) to `path`,
+// or to stdout for "-" or "".
+void writeTable(const std::string& path, const char* header, const SweepResult& result,
+                void (*rows)(std::ostream&, const Curve&));
+
 class MultiscaleSession {
  public:
   // `need_tau_c`: fail when tau_c is neither given nor detected.

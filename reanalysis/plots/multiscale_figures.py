@@ -68,6 +68,14 @@ def plot_curves(ax, rows, label_of, cmap, title, ylabel):
         ax.legend(fontsize=6, loc="lower left")
 
 
+def delta_axis(ax, ylabel, title):
+    """The x axis of the panels against Delta, log-scaled."""
+    ax.set_xscale("log")
+    ax.set_xlabel("Delta = (tau_c - tau) / tau_c")
+    ax.set_ylabel(ylabel)
+    ax.set_title(title, fontsize=9)
+
+
 def plot_crossover(ax, path):
     rows = [r for r in read_rows(path) if r["q"] == "1" and r["l_star"] != "nan"]
     for null, style, name in ((False, "o-", "field"), (True, "s:", "null model")):
@@ -75,11 +83,8 @@ def plot_crossover(ax, path):
         if sel:
             ax.errorbar([float(r["delta"]) for r in sel], [float(r["l_star"]) for r in sel],
                         yerr=[float(r["l_star_err"]) for r in sel], fmt=style, ms=4, capsize=2, label=name)
-    ax.set_xscale("log")
+    delta_axis(ax, "l* / Dmax", "(d) crossover scale l*, q = 1")
     ax.set_yscale("log")
-    ax.set_xlabel("Delta = (tau_c - tau) / tau_c")
-    ax.set_ylabel("l* / Dmax")
-    ax.set_title("(d) crossover scale l*, q = 1", fontsize=9)
     ax.legend(fontsize=7)
 
 
@@ -101,10 +106,7 @@ def plot_fluctuation_exponent(ax, rows):
         if sel:
             ax.plot([d for d, _ in sel], [r for _, r in sel], style, ms=4, label=name)
     ax.axhline(1.0, color="0.6", lw=0.8)
-    ax.set_xscale("log")
-    ax.set_xlabel("Delta = (tau_c - tau) / tau_c")
-    ax.set_ylabel("rho' (fluctuation ~ L^-rho')")
-    ax.set_title("(f) decay exponent of the fluctuation field (1: uncorrelated)", fontsize=9)
+    delta_axis(ax, "rho' (fluctuation ~ L^-rho')", "(f) decay exponent of the fluctuation field (1: uncorrelated)")
     ax.legend(fontsize=7)
 
 
@@ -116,10 +118,7 @@ def plot_crossover_ratio(ax, path):
     keys = [k for k in data if k in null and null[k] > 0]
     ax.plot([delta[k] for k in keys], [data[k] / null[k] for k in keys], "o-", ms=4)
     ax.axhline(1.0, color="0.6", lw=0.8)
-    ax.set_xscale("log")
-    ax.set_xlabel("Delta = (tau_c - tau) / tau_c")
-    ax.set_ylabel("l* / l*_null")
-    ax.set_title("(e) what exceeds the null", fontsize=9)
+    delta_axis(ax, "l* / l*_null", "(e) what exceeds the null")
 
 
 def field_figure(directory, prefix, symbol, window_unit, out):

@@ -57,6 +57,15 @@ std::string curveName(const Curve& c) {
 
 }  // namespace
 
+ItemField sweepField(const SweepRequest& request, SnapshotAnalysis& from, SnapshotAnalysis& to) {
+  ItemField field = windowField(request.field, from, to);
+  return request.fluctuations ? withoutCellMean(std::move(field)) : field;
+}
+
+std::vector<uint32_t> nullPermutation(const SweepRequest& request, const ItemField& field, int64_t from_step) {
+  return randomPermutation(field.size(), request.null_seed + static_cast<uint64_t>(from_step));
+}
+
 SweepResult runSweep(const RunTimeline& timeline, SnapshotCache& cache, const SweepRequest& request,
                      std::optional<double> tau_c) {
   SweepResult result;
@@ -72,16 +81,14 @@ SweepResult runSweep(const RunTimeline& timeline, SnapshotCache& cache, const Sw
       }
       SnapshotAnalysis& from = cache.at(snapshots[start]);
       SnapshotAnalysis& to = cache.at(snapshots[*end]);
-      ItemField field = windowField(request.field, from, to);
-      if (request.fluctuations) field = withoutCellMean(std::move(field));
+      const ItemField field = sweepField(request, from, to);
       const std::vector<BoxTiling> ladder = ladderFor(from, request.ladder);
 
       Curve data = describeWindow(timeline, request, from, to, window, tau_c);
       Curve null = data;
       null.null_model = true;
       data.points = coarseGrain(field, ladder, request.q);
-      const std::vector<uint32_t> permutation =
-          randomPermutation(field.size(), request.null_seed + static_cast<uint64_t>(from.step()));
+      const std::vector<uint32_t> permutation = nullPermutation(request, field, from.step());
       null.points = coarseGrain(field, ladder, request.q, &permutation);
       finishCurve(data);
       finishCurve(null);

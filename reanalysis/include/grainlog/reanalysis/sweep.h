@@ -47,6 +47,11 @@ struct SweepResult {
   std::vector<std::string> skipped;   // windows the log cannot serve, and why
 };
 
+// One window's field as the sweep analyses it (less the cell's mean when
+// the request asks for fluctuations), and the permutation of its null model.
+ItemField sweepField(const SweepRequest& request, SnapshotAnalysis& from, SnapshotAnalysis& to);
+std::vector<uint32_t> nullPermutation(const SweepRequest& request, const ItemField& field, int64_t from_step);
+
 // `tau_c` is needed for Delta states and for the delta column (NaN without).
 SweepResult runSweep(const RunTimeline& timeline, SnapshotCache& cache, const SweepRequest& request,
                      std::optional<double> tau_c);
