@@ -15,6 +15,13 @@ option(GRAINLOG_FUZZ "Build only log_format and its libFuzzer target (needs clan
 
 # Results must not depend on the machine's FMA support: no contraction of a*b+c.
 add_compile_options(-Wall -Wextra -ffp-contract=off)
+# GCC 12's SLP vectorizer fuses a*b - c*d, a*d + c*b pairs into vfmaddsub
+# even under -ffp-contract=off; the fused pair force then differed in its last
+# bit between two instantiations of the same loop (and between x86-64-v3 and
+# plain builds). Without SLP the engine's arithmetic is what the source says.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  add_compile_options(-fno-tree-slp-vectorize)
+endif()
 
 # x86-64-v3 (AVX2) where the build machine has it: the loops over grains and
 # pairs use the wider registers. The results are the same bits (IEEE

@@ -14,6 +14,7 @@
 
 #include "grainlog/engine/config.h"
 #include "grainlog/engine/contact_forces.h"
+#include "grainlog/engine/integrator.h"
 #include "grainlog/engine/packing.h"
 #include "grainlog/engine/packing_generation.h"
 #include "grainlog/engine/protocols.h"
@@ -62,6 +63,25 @@ void BM_PairForces(benchmark::State& state) {
   setCounters(state, *sim);
 }
 
+// The step's force phase: pair forces and each grain's sum in one pass.
+void BM_PairForcesAndScatter(benchmark::State& state) {
+  auto sim = benchSimulation(state.range(0), static_cast<int>(state.range(1)));
+  const ScatterPlan plan = planScatter(sim->contacts(), sim->grains().size(), sim->settings().threads);
+  for (auto _ : state) {
+    PairSums sums = computePairForcesAndScatter(sim->law(), sim->grains(), sim->cell().h, {0.0, 0.0}, sim->dt(),
+                                                sim->contacts(), plan);
+    benchmark::DoNotOptimize(sums);
+  }
+  setCounters(state, *sim);
+  state.counters["shared_grains"] = static_cast<double>(plan.shared_grains.size());
+}
+
+void BM_KickAndMeasure(benchmark::State& state) {
+  auto sim = benchSimulation(state.range(0), static_cast<int>(state.range(1)));
+  for (auto _ : state) benchmark::DoNotOptimize(kickGrainsAndMeasure(sim->grains(), 0.0, sim->settings().threads));
+  setCounters(state, *sim);
+}
+
 void BM_Gather(benchmark::State& state) {
   auto sim = benchSimulation(state.range(0), static_cast<int>(state.range(1)));
   for (auto _ : state) {
@@ -93,6 +113,8 @@ void BM_Step(benchmark::State& state) {
 }  // namespace
 
 BENCHMARK(BM_PairForces)->Args({10000, 1})->Args({10000, 2})->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_PairForcesAndScatter)->Args({10000, 1})->Args({10000, 2})->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_KickAndMeasure)->Args({10000, 1})->Args({10000, 2})->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_Gather)->Args({10000, 1})->Args({10000, 2})->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_NeighborBuild)->Args({10000, 1})->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_Step)->Args({2500, 1})->Args({2500, 2})->Args({10000, 1})->Args({10000, 2})->Unit(benchmark::kMicrosecond);

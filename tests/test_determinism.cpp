@@ -74,11 +74,12 @@ TEST(Determinism, OneAndFourThreadsAgreeBitForBit) {
   expectIdentical(one, four);
 }
 
-// On one thread the pair pass adds each pair's force to its grains as it
-// goes (scatter); on more, a per-grain gather of the stored pair forces does
-// it. Both sum in pair order: the same bits.
+// The pair pass adds each pair's force to its grains as it goes (scatter);
+// on several threads the grains whose pairs straddle two threads' shares
+// are gathered from the stored pair forces instead. Either way each grain's
+// sum is in pair order: the bits of a plain per-grain gather.
 TEST(Determinism, ScatteredForcesAreTheGatheredOnes) {
-  for (int threads : {1, 2}) {
+  for (int threads : {1, 2, 3, 4}) {
     PeriodicCell cell = scene::strainControlledCell(1, 1, -1.0, -1.0);
     Grains g = scene::randomGas(3000, 0.5, 0.0, 5, cell);
     Simulation sim(std::move(g), cell, ContactLaw(1000.0, 1000.0, 0.5, 0.5), scene::settingsWith(3e-4, threads));

@@ -1,5 +1,7 @@
 #include "grainlog/engine/contact_forces.h"
 
+#include <omp.h>
+
 #include <algorithm>
 #include <cmath>
 
@@ -20,11 +22,13 @@ namespace {
 
 // One chunk of pairs. kFriction selects the tangential path at compile time:
 // a frictionless scene keeps no tangential history at all. With `scatter`,
-// each touching pair also adds its force and torques to its two grains.
-template <bool kFriction>
+// each touching pair also adds its force and torques to its two grains,
+// except to grains marked in `shared` (kSkipShared: another thread's pairs
+// reach them too; they are gathered after the pass).
+template <bool kFriction, bool kSkipShared>
 PairSums evaluateChunk(const ContactLaw& law, const Grains& g, const std::array<double, 2>& h,
                        const std::array<double, 2>& rate, double tangential_dt, ContactStore& c, size_t begin,
-                       size_t end, GrainState* scatter) {
+                       size_t end, GrainState* scatter, const uint8_t* shared) {
   const GrainState& s = g.state;
   const double* radius = g.props.radius.data();
   PairSums sums;
@@ -93,64 +97,157 @@ PairSums evaluateChunk(const ContactLaw& law, const Grains& g, const std::array<
     if (scatter) {
       // The very operations of gatherGrainForces, in the same (pair) order:
       // the same bits. Non-touching pairs add zeros there, nothing here.
-      scatter->fx[j] += fx;
-      scatter->fy[j] += fy;
-      scatter->fx[i] -= fx;
-      scatter->fy[i] -= fy;
-      scatter->torque[i] -= (ri - 0.5 * overlap) * ft;
-      scatter->torque[j] -= (rj - 0.5 * overlap) * ft;
+      if (!kSkipShared || !shared[j]) {
+        scatter->fx[j] += fx;
+        scatter->fy[j] += fy;
+        scatter->torque[j] -= (rj - 0.5 * overlap) * ft;
+      }
+      if (!kSkipShared || !shared[i]) {
+        scatter->fx[i] -= fx;
+        scatter->fy[i] -= fy;
+        scatter->torque[i] -= (ri - 0.5 * overlap) * ft;
+      }
     }
   }
   return sums;
 }
 
-PairSums evaluateAll(const ContactLaw& law, const Grains& grains, const std::array<double, 2>& h,
-                     const std::array<double, 2>& rate, double tangential_dt, ContactStore& contacts, int threads,
-                     GrainState* scatter) {
-  return chunkedReduce<PairSums>(contacts.size(), threads, [&](size_t begin, size_t end) {
-    return law.frictional()
-               ? evaluateChunk<true>(law, grains, h, rate, tangential_dt, contacts, begin, end, scatter)
-               : evaluateChunk<false>(law, grains, h, rate, tangential_dt, contacts, begin, end, scatter);
-  });
+template <bool kSkipShared>
+PairSums evaluateRange(const ContactLaw& law, const Grains& grains, const std::array<double, 2>& h,
+                       const std::array<double, 2>& rate, double tangential_dt, ContactStore& contacts, size_t begin,
+                       size_t end, GrainState* scatter, const uint8_t* shared) {
+  return law.frictional() ? evaluateChunk<true, kSkipShared>(law, grains, h, rate, tangential_dt, contacts, begin,
+                                                             end, scatter, shared)
+                          : evaluateChunk<false, kSkipShared>(law, grains, h, rate, tangential_dt, contacts, begin,
+                                                              end, scatter, shared);
+}
+
+// Chunk c's pairs, [c * kReductionChunk, (c + 1) * kReductionChunk) cut at n.
+std::pair<size_t, size_t> chunkPairs(size_t c, size_t n) {
+  const size_t begin = c * kReductionChunk;
+  return {begin, std::min(begin + kReductionChunk, n)};
+}
+
+// Thread t of `parts` takes chunks [partBegin(t), partBegin(t + 1)).
+size_t partBegin(size_t chunks, int parts, int t) { return chunks * static_cast<size_t>(t) / parts; }
+
+int partOfChunk(size_t c, size_t chunks, int parts) {
+  int t = 0;
+  while (t + 1 < parts && partBegin(chunks, parts, t + 1) <= c) ++t;
+  return t;
+}
+
+void zeroGrainForces(GrainState& s, size_t begin, size_t end) {
+  std::fill(s.fx.begin() + begin, s.fx.begin() + end, 0.0);
+  std::fill(s.fy.begin() + begin, s.fy.begin() + end, 0.0);
+  std::fill(s.torque.begin() + begin, s.torque.begin() + end, 0.0);
+}
+
+// Grain g's net force and torque from its pairs' stored forces, in pair order.
+void gatherGrain(const ContactStore& c, const double* radius, GrainState& s, size_t g) {
+  double fx = 0.0, fy = 0.0, torque = 0.0;
+  for (uint32_t e = c.grain_offset[g]; e < c.grain_offset[g + 1]; ++e) {
+    const uint32_t entry = c.grain_entries[e];
+    const uint32_t p = entry >> 1;
+    const double sign = (entry & 1u) ? 1.0 : -1.0;  // the pair's force acts on j, its opposite on i
+    fx += sign * c.force_x[p];
+    fy += sign * c.force_y[p];
+    // Both grains feel torque -a f_t, a = R - delta/2:
+    // (-a_j n) x (f_t t) on j, (a_i n) x (-f_t t) on i.
+    torque -= (radius[g] - 0.5 * c.overlap[p]) * c.ft[p];
+  }
+  s.fx[g] = fx;
+  s.fy[g] = fy;
+  s.torque[g] = torque;
+}
+
+PairSums scatterOnOneThread(const ContactLaw& law, Grains& grains, const std::array<double, 2>& h,
+                            const std::array<double, 2>& rate, double tangential_dt, ContactStore& contacts) {
+  zeroGrainForces(grains.state, 0, grains.size());
+  PairSums total;
+  for (size_t c = 0, chunks = chunkCount(contacts.size()); c < chunks; ++c) {
+    const auto [begin, end] = chunkPairs(c, contacts.size());
+    total += evaluateRange<false>(law, grains, h, rate, tangential_dt, contacts, begin, end, &grains.state, nullptr);
+  }
+  return total;
+}
+
+// One parallel region: each thread zeroes its share of the grains, then
+// evaluates its share of the pairs and scatters to the grains only its
+// pairs reach; after a barrier the shared grains are gathered. Chunk sums
+// are folded in chunk order, as on one thread.
+PairSums scatterOnThreads(const ContactLaw& law, Grains& grains, const std::array<double, 2>& h,
+                          const std::array<double, 2>& rate, double tangential_dt, ContactStore& contacts,
+                          const ScatterPlan& plan) {
+  const size_t n = contacts.size();
+  const size_t chunks = chunkCount(n);
+  const int parts = plan.threads;
+  std::vector<PairSums> partial(chunks);
+  GrainState& s = grains.state;
+  const double* radius = grains.props.radius.data();
+#pragma omp parallel num_threads(parts)
+  {
+    // A team smaller than asked for (OMP_DYNAMIC, a thread limit) takes
+    // several parts per thread: the parts, not the team, fix the bits.
+    const int team = omp_get_num_threads();
+    for (int t = omp_get_thread_num(); t < parts; t += team)
+      zeroGrainForces(s, partBegin(grains.size(), parts, t), partBegin(grains.size(), parts, t + 1));
+#pragma omp barrier
+    for (int t = omp_get_thread_num(); t < parts; t += team) {
+      for (size_t c = partBegin(chunks, parts, t); c < partBegin(chunks, parts, t + 1); ++c) {
+        const auto [begin, end] = chunkPairs(c, n);
+        partial[c] = evaluateRange<true>(law, grains, h, rate, tangential_dt, contacts, begin, end, &s,
+                                         plan.shared.data());
+      }
+    }
+#pragma omp barrier
+#pragma omp for schedule(static)
+    for (size_t k = 0; k < plan.shared_grains.size(); ++k) gatherGrain(contacts, radius, s, plan.shared_grains[k]);
+  }
+  PairSums total;
+  for (const PairSums& p : partial) total += p;
+  return total;
 }
 
 }  // namespace
 
+ScatterPlan planScatter(const ContactStore& c, size_t grain_count, int threads) {
+  ScatterPlan plan;
+  if (threads <= 1 || c.size() <= kParallelMinimum) return plan;
+  plan.threads = threads;
+  plan.shared.assign(grain_count, 0);
+  const size_t chunks = chunkCount(c.size());
+  for (size_t g = 0; g < grain_count; ++g) {
+    if (c.grain_offset[g] == c.grain_offset[g + 1]) continue;  // no pairs: zeroed, never touched
+    const size_t first = c.grain_entries[c.grain_offset[g]] >> 1;
+    const size_t last = c.grain_entries[c.grain_offset[g + 1] - 1] >> 1;
+    if (partOfChunk(first / kReductionChunk, chunks, threads) != partOfChunk(last / kReductionChunk, chunks, threads)) {
+      plan.shared[g] = 1;
+      plan.shared_grains.push_back(static_cast<uint32_t>(g));
+    }
+  }
+  return plan;
+}
+
 PairSums computePairForces(const ContactLaw& law, const Grains& grains, const std::array<double, 2>& h,
                            const std::array<double, 2>& rate, double tangential_dt, ContactStore& contacts,
                            int threads) {
-  return evaluateAll(law, grains, h, rate, tangential_dt, contacts, threads, nullptr);
+  return chunkedReduce<PairSums>(contacts.size(), threads, [&](size_t begin, size_t end) {
+    return evaluateRange<false>(law, grains, h, rate, tangential_dt, contacts, begin, end, nullptr, nullptr);
+  });
 }
 
 PairSums computePairForcesAndScatter(const ContactLaw& law, Grains& grains, const std::array<double, 2>& h,
                                      const std::array<double, 2>& rate, double tangential_dt,
-                                     ContactStore& contacts) {
-  GrainState& s = grains.state;
-  std::fill(s.fx.begin(), s.fx.end(), 0.0);
-  std::fill(s.fy.begin(), s.fy.end(), 0.0);
-  std::fill(s.torque.begin(), s.torque.end(), 0.0);
-  return evaluateAll(law, grains, h, rate, tangential_dt, contacts, 1, &s);
+                                     ContactStore& contacts, const ScatterPlan& plan) {
+  if (plan.threads <= 1) return scatterOnOneThread(law, grains, h, rate, tangential_dt, contacts);
+  return scatterOnThreads(law, grains, h, rate, tangential_dt, contacts, plan);
 }
 
 void gatherGrainForces(const ContactStore& c, Grains& grains, int threads) {
   GrainState& s = grains.state;
   const double* radius = grains.props.radius.data();
-  parallelFor(grains.size(), threads, [&](size_t g) {
-    double fx = 0.0, fy = 0.0, torque = 0.0;
-    for (uint32_t e = c.grain_offset[g]; e < c.grain_offset[g + 1]; ++e) {
-      const uint32_t entry = c.grain_entries[e];
-      const uint32_t p = entry >> 1;
-      const double sign = (entry & 1u) ? 1.0 : -1.0;  // the pair's force acts on j, its opposite on i
-      fx += sign * c.force_x[p];
-      fy += sign * c.force_y[p];
-      // Both grains feel torque -a f_t, a = R - delta/2:
-      // (-a_j n) x (f_t t) on j, (a_i n) x (-f_t t) on i.
-      torque -= (radius[g] - 0.5 * c.overlap[p]) * c.ft[p];
-    }
-    s.fx[g] = fx;
-    s.fy[g] = fy;
-    s.torque[g] = torque;
-  });
+  parallelFor(grains.size(), threads, [&](size_t g) { gatherGrain(c, radius, s, g); });
 }
 
 }  // namespace grainlog

@@ -43,7 +43,7 @@ StepStatus Simulation::restore(const std::vector<double>& reference_x, const std
   if (std::string problem = neighbors_.checkCellSize(at_build, cell_at_build); !problem.empty())
     return {StepError::kCellTooSmall, problem};
   neighbors_.build(at_build, cell_at_build, contacts_);
-  assignPairDamping();
+  adoptNewPairs();
   contacts_.carryHistory(history.key, history.ft, history.flags);
   return StepStatus::success();
 }
@@ -99,24 +99,15 @@ StepStatus Simulation::refreshNeighbors(bool force, double max_displacement_squa
   if (std::string problem = neighbors_.checkCellSize(grains_, cell_); !problem.empty())
     return {StepError::kCellTooSmall, problem};
   neighbors_.build(grains_, cell_, contacts_);
-  assignPairDamping();
+  adoptNewPairs();
   return StepStatus::success();
 }
 
-// Pair forces and every grain's net force and torque. One thread adds them
-// to the grains in the pair pass itself; several gather them per grain
-// afterwards (the same sums in the same order either way).
+// Pair forces and every grain's net force and torque, in one pass.
 void Simulation::computeForces(const std::array<double, 2>& h, const std::array<double, 2>& rate,
                                double tangential_dt) {
-  const bool scatter = settings_.threads == 1;
-  {
-    ScopedPhase timer(profile_, Phase::kPairForces);
-    pair_sums_ = scatter ? computePairForcesAndScatter(law_, grains_, h, rate, tangential_dt, contacts_)
-                         : computePairForces(law_, grains_, h, rate, tangential_dt, contacts_, settings_.threads);
-  }
-  if (scatter) return;
-  ScopedPhase timer(profile_, Phase::kGather);
-  gatherGrainForces(contacts_, grains_, settings_.threads);
+  ScopedPhase timer(profile_, Phase::kPairForces);
+  pair_sums_ = computePairForcesAndScatter(law_, grains_, h, rate, tangential_dt, contacts_, scatter_plan_);
 }
 
 // The second half kick, with the kinetic sums of the new velocities.
@@ -150,6 +141,12 @@ StepStatus Simulation::checkHealth() const {
     return {StepError::kOverlapTooLarge, msg.str()};
   }
   return StepStatus::success();
+}
+
+// What depends on the pair list alone: damping and the threads' scatter plan.
+void Simulation::adoptNewPairs() {
+  assignPairDamping();
+  scatter_plan_ = planScatter(contacts_, grains_.size(), settings_.threads);
 }
 
 void Simulation::assignPairDamping() {

@@ -1,7 +1,10 @@
-// The two force phases of a step: evaluate every listed pair (in parallel,
-// each pair independently), then gather per grain in a fixed order. Both are
-// deterministic whatever the thread count.
+// The force phase of a step: evaluate every listed pair (in parallel, each
+// pair independently) and sum each grain's net force in a fixed (pair)
+// order. Deterministic whatever the thread count.
 #pragma once
+
+#include <cstdint>
+#include <vector>
 
 #include "grainlog/engine/contact_law.h"
 #include "grainlog/engine/contact_store.h"
@@ -29,15 +32,28 @@ PairSums computePairForces(const ContactLaw& law, const Grains& grains, const st
                            const std::array<double, 2>& rate, double tangential_dt, ContactStore& contacts,
                            int threads);
 
-// One thread's shortcut: computePairForces and, in the same pass, every
-// grain's net force and torque, summed in pair order like the gather, so
-// the bits are those of computePairForces + gatherGrainForces.
+// How a pass on several threads adds pair forces to grains without races:
+// each thread takes a contiguous share of the pairs (whole reduction
+// chunks); a grain whose pairs all lie in one share is scattered to by that
+// thread alone, a "shared" grain (pairs in two shares: few, since the pairs
+// are in the grains' spatial order) is gathered after the pass. Depends on
+// the pair list and the thread count only, so it is planned per rebuild.
+struct ScatterPlan {
+  int threads = 1;  // 1: the serial pass, nothing shared
+  std::vector<uint8_t> shared;          // per grain
+  std::vector<uint32_t> shared_grains;  // ascending
+};
+ScatterPlan planScatter(const ContactStore& contacts, size_t grain_count, int threads);
+
+// computePairForces and, in the same pass, every grain's net force and
+// torque, summed in pair order like the gather, so the bits are those of
+// computePairForces + gatherGrainForces on any thread count.
 PairSums computePairForcesAndScatter(const ContactLaw& law, Grains& grains, const std::array<double, 2>& h,
                                      const std::array<double, 2>& rate, double tangential_dt,
-                                     ContactStore& contacts);
+                                     ContactStore& contacts, const ScatterPlan& plan);
 
 // Net force and torque of every grain from its pairs' forces, summed in
-// pair order (the step on several threads).
+// pair order: the reference the scatter must match bit for bit.
 void gatherGrainForces(const ContactStore& contacts, Grains& grains, int threads);
 
 }  // namespace grainlog

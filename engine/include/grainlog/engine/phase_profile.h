@@ -6,12 +6,11 @@
 
 namespace grainlog {
 
-// On one thread kPairForces also adds the forces to the grains; on several,
-// kGather does it.
-enum class Phase { kKickDrift, kNeighbors, kPairForces, kGather, kKick, kCell, kCount };
+// kPairForces includes adding the forces to the grains.
+enum class Phase { kKickDrift, kNeighbors, kPairForces, kKick, kCell, kCount };
 
 inline const char* phaseName(Phase p) {
-  static const char* const names[] = {"kick_drift", "neighbors", "pair_forces", "gather", "kick", "cell"};
+  static const char* const names[] = {"kick_drift", "neighbors", "pair_forces", "kick", "cell"};
   return names[static_cast<int>(p)];
 }
 

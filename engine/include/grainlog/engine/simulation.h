@@ -87,6 +87,7 @@ class Simulation {
   void kickSecondHalf();
   void updateCell();
   StepStatus checkHealth() const;
+  void adoptNewPairs();
   void assignPairDamping();
 
   Grains grains_;
@@ -95,6 +96,7 @@ class Simulation {
   SimulationSettings settings_;
   NeighborList neighbors_;
   ContactStore contacts_;
+  ScatterPlan scatter_plan_;
   PhaseProfile profile_;
   int64_t step_ = 0;
   StressTensor internal_stress_;
