@@ -71,6 +71,7 @@ add_custom_target(grainlog_version ALL
 add_subdirectory(log_format)
 add_subdirectory(engine)
 add_subdirectory(reanalysis)
+add_subdirectory(campaign)
 
 if(GRAINLOG_BUILD_TESTS)
   enable_testing()

@@ -38,3 +38,10 @@ target_compile_definitions(grainlog_cli_tests PRIVATE GRAINLOG_SIM="$<TARGET_FIL
                                                       GRAINLOG_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 add_dependencies(grainlog_cli_tests grainlog-sim grainlog-reanalyze)
 gtest_discover_tests(grainlog_cli_tests DISCOVERY_TIMEOUT 60)
+
+# The campaign runner, driven as a user would (it runs grainlog-sim).
+add_executable(grainlog_campaign_tests test_campaign_cli.cpp)
+target_link_libraries(grainlog_campaign_tests PRIVATE grainlog_test_support GTest::gtest_main)
+target_compile_definitions(grainlog_campaign_tests PRIVATE GRAINLOG_CAMPAIGN="$<TARGET_FILE:grainlog-campaign>")
+add_dependencies(grainlog_campaign_tests grainlog-campaign grainlog-sim)
+gtest_discover_tests(grainlog_campaign_tests DISCOVERY_TIMEOUT 60)

@@ -1,0 +1,18 @@
+# campaign: ensembles of engine runs (sizes x loading rates x seeds) from one
+# INI file, on a local process pool or a Slurm job array. It runs the
+# engine's program, grainlog-sim, and reads nothing of its logs but whether
+# a run finished.
+add_library(grainlog_campaign
+  src/campaign_spec.cpp
+  src/process_pool.cpp
+  src/run_plan.cpp
+  src/run_task.cpp
+  src/slurm_script.cpp
+)
+target_include_directories(grainlog_campaign PUBLIC include)
+target_link_libraries(grainlog_campaign PUBLIC grainlog_engine PRIVATE Boost::program_options)
+
+add_executable(grainlog-campaign app/main.cpp)
+target_compile_definitions(grainlog-campaign PRIVATE GRAINLOG_SIM_PATH="$<TARGET_FILE:grainlog-sim>")
+add_dependencies(grainlog-campaign grainlog-sim)
+target_link_libraries(grainlog-campaign PRIVATE grainlog_campaign Boost::program_options)

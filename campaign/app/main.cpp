@@ -1,0 +1,204 @@
+// grainlog-campaign: an ensemble of engine runs from one INI description,
+// on a local process pool or as a Slurm job array.
+#include <unistd.h>
+
+#include <boost/program_options.hpp>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <iostream>
+
+#include "grainlog/campaign/campaign_spec.h"
+#include "grainlog/campaign/process_pool.h"
+#include "grainlog/campaign/run_plan.h"
+#include "grainlog/campaign/run_task.h"
+#include "grainlog/campaign/slurm_script.h"
+#include "grainlog/engine/errors.h"
+
+namespace fs = std::filesystem;
+namespace po = boost::program_options;
+using namespace grainlog;
+using namespace grainlog::campaign;
+
+namespace {
+
+constexpr int kExitOk = 0, kExitFailure = 1, kExitBadInput = 2;
+
+const char* const kUsage =
+    "Usage: grainlog-campaign CAMPAIGN.ini [--jobs N] [--retry-failed]   run every run not done yet\n"
+    "       grainlog-campaign CAMPAIGN.ini --status                      the state of each run\n"
+    "       grainlog-campaign CAMPAIGN.ini --slurm                       write OUTPUT/campaign.sbatch\n"
+    "       grainlog-campaign CAMPAIGN.ini --task K                      run K only (a Slurm array task)\n"
+    "\n"
+    "Runs an ensemble of grainlog-sim runs (groups of sizes and loading rates, one run per\n"
+    "seed) into OUTPUT/GROUP/seed_SEED, with OUTPUT/manifest.csv listing them. Restarting\n"
+    "a campaign skips finished runs and resumes killed ones from their logs. The file\n"
+    "format is in examples/campaign_small.ini.\n\n";
+
+struct Options {
+  fs::path campaign_file;
+  fs::path output;  // overrides campaign.output
+  fs::path engine;
+  int jobs = 1;
+  bool status = false, slurm = false, retry_failed = false;
+  long long task = -1;
+};
+
+fs::path defaultEngine() {
+  if (const char* env = std::getenv("GRAINLOG_SIM")) return env;
+  return GRAINLOG_SIM_PATH;
+}
+
+Options parseOptions(int argc, char** argv) {
+  po::options_description visible("Options");
+  visible.add_options()("help,h", "print this help and exit")(
+      "jobs", po::value<int>()->default_value(1), "runs at a time on this machine")(
+      "retry-failed", "run again the runs that failed before")("status", "print the state of each run and exit")(
+      "slurm", "write the Slurm job-array script OUTPUT/campaign.sbatch and exit")(
+      "task", po::value<long long>(), "run number K of the manifest only, then exit (what each array task runs)")(
+      "output", po::value<std::string>(), "campaign folder (default: the file's campaign.output)")(
+      "sim", po::value<std::string>(), "the grainlog-sim program (default: $GRAINLOG_SIM or the built one)");
+  po::options_description all;
+  all.add(visible).add_options()("campaign", po::value<std::string>());
+  po::positional_options_description positional;
+  positional.add("campaign", 1);
+  po::variables_map vm;
+  try {
+    po::store(po::command_line_parser(argc, argv).options(all).positional(positional).run(), vm);
+    po::notify(vm);
+  } catch (const po::error& e) {
+    throw InputError(e.what());
+  }
+  if (vm.count("help")) {
+    std::cout << kUsage << visible;
+    std::exit(kExitOk);
+  }
+  Options o;
+  if (!vm.count("campaign")) throw InputError("give a campaign file (grainlog-campaign --help)");
+  o.campaign_file = vm["campaign"].as<std::string>();
+  o.jobs = vm["jobs"].as<int>();
+  if (o.jobs < 1 || o.jobs > 4096) throw InputError(invalidValue("--jobs", std::to_string(o.jobs), "1 to 4096"));
+  o.status = vm.count("status") > 0;
+  o.slurm = vm.count("slurm") > 0;
+  o.retry_failed = vm.count("retry-failed") > 0;
+  if (vm.count("task")) o.task = vm["task"].as<long long>();
+  if (vm.count("output")) o.output = vm["output"].as<std::string>();
+  o.engine = vm.count("sim") ? fs::path(vm["sim"].as<std::string>()) : defaultEngine();
+  if (o.status + o.slurm + (o.task >= 0) > 1) throw InputError("give at most one of --status, --slurm, --task");
+  return o;
+}
+
+// Written to a temporary name and renamed: a reader never sees half a file.
+void publish(const fs::path& path, const std::string& text) {
+  const fs::path temporary = path.string() + ".tmp";
+  {
+    std::ofstream out(temporary, std::ios::binary);
+    out << text;
+    if (!out.flush()) throw std::runtime_error("cannot write " + temporary.string());
+  }
+  fs::rename(temporary, path);
+}
+
+std::string statusCsv(const std::vector<PlannedRun>& runs) {
+  std::string csv = "run,group,seed,state,dir\n";
+  for (const PlannedRun& r : runs)
+    csv += std::to_string(r.index) + "," + r.group->name + "," + std::to_string(r.seed) + "," +
+           runStateName(inspectRun(r)) + "," + r.dir.string() + "\n";
+  return csv;
+}
+
+int printStatus(const std::vector<PlannedRun>& runs) {
+  const std::string csv = statusCsv(runs);
+  std::fputs(csv.c_str(), stdout);
+  return kExitOk;
+}
+
+int writeSlurm(const CampaignSpec& spec, const Options& o, const std::vector<PlannedRun>& runs) {
+  SlurmSettings s;
+  s.campaign_program = fs::canonical("/proc/self/exe");
+  s.campaign_file = fs::canonical(o.campaign_file);
+  s.engine = fs::absolute(o.engine);
+  s.output = fs::absolute(spec.output);
+  s.run_count = runs.size();
+  fs::create_directories(spec.output / "slurm");
+  const fs::path script = spec.output / "campaign.sbatch";
+  publish(script, slurmScript(spec, s));
+  std::printf("grainlog-campaign: wrote %s (%zu array tasks); submit it with: sbatch %s\n", script.c_str(),
+              runs.size(), script.c_str());
+  return kExitOk;
+}
+
+int runOne(const CampaignSpec& spec, const Options& o, const std::vector<PlannedRun>& runs) {
+  if (o.task >= static_cast<long long>(runs.size()))
+    throw InputError(invalidValue("--task", std::to_string(o.task),
+                                  "the campaign has runs 0 to " + std::to_string(runs.size() - 1)));
+  const PlannedRun& run = runs[static_cast<size_t>(o.task)];
+  const TaskOutcome outcome = runTask(spec, run, {o.engine, o.retry_failed});
+  std::printf("grainlog-campaign: run %zu (%s): %s\n", run.index, run.dir.c_str(), taskOutcomeName(outcome));
+  return outcome == TaskOutcome::kFailed || outcome == TaskOutcome::kInterrupted ? kExitFailure : kExitOk;
+}
+
+int runAll(const CampaignSpec& spec, const Options& o, const std::vector<PlannedRun>& runs) {
+  std::vector<size_t> todo;
+  size_t done_before = 0;
+  for (const PlannedRun& r : runs) {
+    if (inspectRun(r) == RunState::kDone) ++done_before;
+    else todo.push_back(r.index);
+  }
+  std::printf("grainlog-campaign: %s: %zu runs, %zu done before, %zu to do, %d at a time\n", spec.name.c_str(),
+              runs.size(), done_before, todo.size(), o.jobs);
+  const bool terminal = ::isatty(STDOUT_FILENO);
+  const auto start = std::chrono::steady_clock::now();
+  size_t finished = 0, failed = 0, busy = 0;
+  runInProcessPool(
+      todo, o.jobs,
+      [&](size_t k) { return static_cast<int>(runTask(spec, runs[k], {o.engine, o.retry_failed})); },
+      [&](size_t k, int code) {
+        const auto outcome = static_cast<TaskOutcome>(code);
+        const bool known = code >= 0 && code <= static_cast<int>(TaskOutcome::kFailed);
+        ++finished;
+        if (!known || outcome == TaskOutcome::kFailed || outcome == TaskOutcome::kSkippedFailed ||
+            outcome == TaskOutcome::kInterrupted)
+          ++failed;
+        if (known && outcome == TaskOutcome::kBusy) ++busy;
+        const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        if (terminal) std::printf("\r\033[K");
+        std::printf("grainlog-campaign: run %zu (%s): %s\n", k, runs[k].dir.c_str(),
+                    known ? taskOutcomeName(outcome) : "the task crashed");
+        if (terminal && finished < todo.size())
+          std::printf("grainlog-campaign: %zu/%zu finished, %zu not done, %.0f s, ETA %.0f s", finished,
+                      todo.size(), failed + busy, seconds, seconds / finished * (todo.size() - finished));
+        std::fflush(stdout);
+      });
+  publish(spec.output / "status.csv", statusCsv(runs));
+  std::printf("grainlog-campaign: %zu of %zu runs done; %zu not done (see %s)\n",
+              runs.size() - failed - busy - (todo.size() - finished), runs.size(), failed + busy,
+              (spec.output / "status.csv").c_str());
+  return failed + busy == 0 ? kExitOk : kExitFailure;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  try {
+    const Options o = parseOptions(argc, argv);
+    CampaignSpec spec = readCampaign(o.campaign_file);
+    if (!o.output.empty()) spec.output = o.output;
+    if (!o.status && !o.slurm && !fs::is_regular_file(o.engine))  // a cluster path need not exist here
+      throw InputError(invalidValue("--sim", o.engine.string(), "no such program"));
+    const std::vector<PlannedRun> runs = planRuns(spec);
+    if (o.status) return printStatus(runs);
+    fs::create_directories(spec.output);
+    publish(spec.output / "manifest.csv", manifestCsv(runs));
+    if (o.slurm) return writeSlurm(spec, o, runs);
+    if (o.task >= 0) return runOne(spec, o, runs);
+    return runAll(spec, o, runs);
+  } catch (const InputError& e) {
+    std::fprintf(stderr, "grainlog-campaign: invalid input: %s\n", e.what());
+    return kExitBadInput;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "grainlog-campaign: error: %s\n", e.what());
+    return kExitFailure;
+  }
+}

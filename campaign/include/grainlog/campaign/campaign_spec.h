@@ -1,0 +1,54 @@
+// A campaign: an ensemble of engine runs (sizes x loading rates x seeds)
+// described by one INI file.
+//
+//   [campaign]
+//   name = small                 ; letters, digits, '_' and '-'
+//   base = paper_2500.ini        ; engine config, relative to this file
+//   output = runs/campaign_small ; relative to the working directory
+//   first_seed = 1
+//   threads_per_run = 1
+//
+//   [group.n1000]                ; one folder of runs per group
+//   grains = 1000                ; grains.count
+//   dsigma1 = 1e-6               ; biaxial.dsigma1
+//   samples = 32                 ; seeds first_seed .. first_seed + 31
+//   biaxial.stop_tau = 4         ; any other key: an engine override
+//
+//   [slurm]                      ; optional: #SBATCH --KEY=VALUE lines
+//   time = 12:00:00              ; time, partition, account, qos, mem
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <istream>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace grainlog::campaign {
+
+using EngineOverride = std::pair<std::string, std::string>;  // section.key, value
+
+struct RunGroup {
+  std::string name;
+  int64_t grains = 0;
+  double dsigma1 = 0.0;
+  int64_t samples = 0;
+  std::vector<EngineOverride> overrides;  // in file order
+};
+
+struct CampaignSpec {
+  std::string name;
+  std::filesystem::path base_config;  // resolved against the campaign file's folder
+  std::filesystem::path output;
+  int64_t first_seed = 1;
+  int threads_per_run = 1;
+  std::vector<RunGroup> groups;  // in file order
+  std::vector<std::pair<std::string, std::string>> slurm;  // sbatch option, value
+};
+
+// Throws InputError naming the key and the value on any bad entry.
+CampaignSpec parseCampaign(std::istream& in, const std::filesystem::path& campaign_dir);
+CampaignSpec readCampaign(const std::filesystem::path& file);
+
+}  // namespace grainlog::campaign

@@ -1,0 +1,16 @@
+// A local pool of worker processes: each task runs in a forked child, at
+// most `jobs` at a time, and its exit code comes back to the parent.
+#pragma once
+
+#include <cstddef>
+#include <functional>
+#include <vector>
+
+namespace grainlog::campaign {
+
+// task(k) runs in a child and returns its exit code (0..255); on_finish(k,
+// code) runs in the parent as each child ends, in the order they end.
+void runInProcessPool(const std::vector<size_t>& tasks, int jobs, const std::function<int(size_t)>& task,
+                      const std::function<void(size_t, int)>& on_finish);
+
+}  // namespace grainlog::campaign

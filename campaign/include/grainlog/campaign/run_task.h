@@ -1,0 +1,37 @@
+// One run of a campaign, brought to completion whatever state it was left
+// in: done runs are skipped, killed ones resumed from their logs (or
+// started over when the log holds no snapshot yet), new ones started.
+//
+// The run's folder sits beside three files: SEED.out (the engine's output,
+// appended), SEED.lock (held while the run is being worked on, by this
+// process and the engine it starts, so that two campaigns never write one
+// log) and SEED.failed (the exit status of a run that failed; such runs are
+// skipped until retried). An engine killed by a signal is an interruption,
+// not a failure: its run is resumed next time.
+#pragma once
+
+#include <filesystem>
+#include <string>
+
+#include "grainlog/campaign/campaign_spec.h"
+#include "grainlog/campaign/run_plan.h"
+
+namespace grainlog::campaign {
+
+enum class RunState { kNew, kStarted, kDone, kFailed };
+
+const char* runStateName(RunState s);
+RunState inspectRun(const PlannedRun& run);
+
+enum class TaskOutcome { kSkippedDone, kSkippedFailed, kBusy, kCompleted, kInterrupted, kFailed };
+
+const char* taskOutcomeName(TaskOutcome o);
+
+struct TaskOptions {
+  std::filesystem::path engine;  // grainlog-sim
+  bool retry_failed = false;
+};
+
+TaskOutcome runTask(const CampaignSpec& spec, const PlannedRun& run, const TaskOptions& options);
+
+}  // namespace grainlog::campaign

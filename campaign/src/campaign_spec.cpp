@@ -1,0 +1,146 @@
+#include "grainlog/campaign/campaign_spec.h"
+
+#include <algorithm>
+#include <boost/program_options.hpp>
+#include <cctype>
+#include <cmath>
+#include <fstream>
+#include <map>
+
+#include "grainlog/engine/errors.h"
+
+namespace grainlog::campaign {
+
+namespace po = boost::program_options;
+
+namespace {
+
+bool isPlainName(const std::string& s) {
+  if (s.empty()) return false;
+  for (char c : s)
+    if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-')) return false;
+  return true;
+}
+
+int64_t parseCount(const std::string& key, const std::string& text, int64_t minimum) {
+  size_t used = 0;
+  long long value = 0;
+  try {
+    value = std::stoll(text, &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  if (used == 0 || used != text.size()) throw InputError(invalidValue(key, text, "not an integer"));
+  if (value < minimum) throw InputError(invalidValue(key, text, "must be at least " + std::to_string(minimum)));
+  return value;
+}
+
+double parsePositive(const std::string& key, const std::string& text) {
+  size_t used = 0;
+  double value = 0.0;
+  try {
+    value = std::stod(text, &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  if (used == 0 || used != text.size()) throw InputError(invalidValue(key, text, "not a number"));
+  if (!(value > 0.0) || !std::isfinite(value)) throw InputError(invalidValue(key, text, "must be positive"));
+  return value;
+}
+
+// "group.NAME.key" -> (NAME, key); key may hold a dot (an engine section.key).
+void addGroupEntry(std::vector<RunGroup>& groups, const std::string& full_key, const std::string& value) {
+  const size_t dot = full_key.find('.', 6);
+  if (dot == std::string::npos || dot == 6)
+    throw InputError(invalidValue(full_key, value, "expected [group.NAME] then key = value"));
+  const std::string name = full_key.substr(6, dot - 6);
+  const std::string key = full_key.substr(dot + 1);
+  if (!isPlainName(name))
+    throw InputError(invalidValue("[group." + name + "]", name, "a group name is letters, digits, '_' and '-'"));
+  auto group = std::find_if(groups.begin(), groups.end(), [&](const RunGroup& g) { return g.name == name; });
+  if (group == groups.end()) group = groups.insert(groups.end(), RunGroup{name, 0, 0.0, 0, {}});
+  if (key == "grains") {
+    group->grains = parseCount(full_key, value, 2);
+  } else if (key == "dsigma1") {
+    group->dsigma1 = parsePositive(full_key, value);
+  } else if (key == "samples") {
+    group->samples = parseCount(full_key, value, 1);
+  } else if (key.find('.') != std::string::npos) {
+    if (key == "grains.count" || key == "grains.seed" || key == "biaxial.dsigma1" || key == "output.dir" ||
+        key == "run.threads")
+      throw InputError(invalidValue(full_key, value, "the campaign sets this key itself (use grains, dsigma1, "
+                                                     "samples, [campaign] first_seed and threads_per_run)"));
+    group->overrides.emplace_back(key, value);
+  } else {
+    throw InputError(invalidValue(full_key, value, "unknown group key (grains, dsigma1, samples, or an engine "
+                                                   "key as section.key)"));
+  }
+}
+
+}  // namespace
+
+CampaignSpec parseCampaign(std::istream& in, const std::filesystem::path& campaign_dir) {
+  po::options_description known;
+  known.add_options()("campaign.name", po::value<std::string>())("campaign.base", po::value<std::string>())(
+      "campaign.output", po::value<std::string>())("campaign.first_seed", po::value<std::string>())(
+      "campaign.threads_per_run", po::value<std::string>());
+  po::parsed_options parsed(&known);
+  try {
+    parsed = po::parse_config_file(in, known, true);
+  } catch (const po::error& e) {
+    throw InputError(std::string("campaign file: ") + e.what());
+  }
+  CampaignSpec spec;
+  std::map<std::string, std::string> seen;
+  for (const po::option& o : parsed.options) {
+    const std::string value = o.value.empty() ? std::string() : o.value.front();
+    if (seen.count(o.string_key)) throw InputError(invalidValue(o.string_key, value, "given twice"));
+    seen[o.string_key] = value;
+    if (o.string_key.rfind("group.", 0) == 0) {
+      addGroupEntry(spec.groups, o.string_key, value);
+    } else if (o.string_key.rfind("slurm.", 0) == 0) {
+      static const char* const allowed[] = {"time", "partition", "account", "qos", "mem"};
+      const std::string key = o.string_key.substr(6);
+      if (std::find(std::begin(allowed), std::end(allowed), key) == std::end(allowed))
+        throw InputError(invalidValue(o.string_key, value, "not one of time, partition, account, qos, mem"));
+      if (value.empty() || value.find_first_of(" \t\n'\"") != std::string::npos)
+        throw InputError(invalidValue(o.string_key, value, "must be one word"));
+      spec.slurm.emplace_back(key, value);
+    } else if (o.string_key == "campaign.name") {
+      if (!isPlainName(value)) throw InputError(invalidValue(o.string_key, value, "letters, digits, '_' and '-'"));
+      spec.name = value;
+    } else if (o.string_key == "campaign.base") {
+      spec.base_config = campaign_dir / value;
+    } else if (o.string_key == "campaign.output") {
+      spec.output = value;
+    } else if (o.string_key == "campaign.first_seed") {
+      spec.first_seed = parseCount(o.string_key, value, 0);
+    } else if (o.string_key == "campaign.threads_per_run") {
+      spec.threads_per_run = static_cast<int>(parseCount(o.string_key, value, 1));
+    } else {
+      throw InputError(
+          invalidValue(o.string_key, value, "unknown key (sections: [campaign], [group.NAME], [slurm])"));
+    }
+  }
+  if (spec.name.empty()) throw InputError(invalidValue("campaign.name", "", "required"));
+  if (spec.base_config.empty()) throw InputError(invalidValue("campaign.base", "", "required"));
+  if (!std::filesystem::is_regular_file(spec.base_config))
+    throw InputError(invalidValue("campaign.base", spec.base_config.string(), "no such file"));
+  if (spec.output.empty()) throw InputError(invalidValue("campaign.output", "", "required"));
+  if (spec.groups.empty()) throw InputError("campaign file: no [group.NAME] section: nothing to run");
+  for (const RunGroup& g : spec.groups) {
+    const std::string prefix = "group." + g.name + ".";
+    if (g.grains == 0) throw InputError(invalidValue(prefix + "grains", "", "required"));
+    if (g.dsigma1 == 0.0) throw InputError(invalidValue(prefix + "dsigma1", "", "required"));
+    if (g.samples == 0) throw InputError(invalidValue(prefix + "samples", "", "required"));
+  }
+  return spec;
+}
+
+CampaignSpec readCampaign(const std::filesystem::path& file) {
+  std::ifstream in(file);
+  if (!in) throw InputError(invalidValue("CAMPAIGN.ini", file.string(), "cannot be read"));
+  return parseCampaign(in, file.parent_path());
+}
+
+}  // namespace grainlog::campaign

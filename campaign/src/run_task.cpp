@@ -1,0 +1,134 @@
+#include "grainlog/campaign/run_task.h"
+
+#include <fcntl.h>
+#include <spawn.h>
+#include <sys/file.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
+#include <fstream>
+#include <stdexcept>
+#include <vector>
+
+extern char** environ;
+
+namespace grainlog::campaign {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+// The engine's exit status for invalid input; a resume gives it when the
+// log has no snapshot yet.
+constexpr int kEngineBadInput = 2;
+
+fs::path beside(const PlannedRun& run, const char* suffix) {
+  return run.dir.parent_path() / (run.dir.filename().string() + suffix);
+}
+
+// The run's lock: an exclusive flock on SEED.lock, not closed on exec, so
+// that the engine holds it too and it lasts as long as either process.
+class RunLock {
+ public:
+  explicit RunLock(const fs::path& path) : fd_(::open(path.c_str(), O_RDWR | O_CREAT, 0644)) {
+    if (fd_ < 0) throw std::runtime_error("cannot open " + path.string() + ": " + std::strerror(errno));
+    held_ = ::flock(fd_, LOCK_EX | LOCK_NB) == 0;
+  }
+  ~RunLock() { ::close(fd_); }
+  RunLock(const RunLock&) = delete;
+  RunLock& operator=(const RunLock&) = delete;
+  bool held() const { return held_; }
+
+ private:
+  int fd_;
+  bool held_ = false;
+};
+
+// Runs the engine with `args`, its output appended to `console`; returns
+// its exit status (128 + signal if it was killed).
+int runEngine(const fs::path& engine, const std::vector<std::string>& args, const fs::path& console) {
+  std::vector<std::string> argv_text = {engine.string()};
+  argv_text.insert(argv_text.end(), args.begin(), args.end());
+  std::vector<char*> argv;
+  for (std::string& a : argv_text) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  {
+    std::ofstream out(console, std::ios::app);
+    out << "# grainlog-campaign runs:";
+    for (const std::string& a : argv_text) out << ' ' << a;
+    out << '\n';
+  }
+  posix_spawn_file_actions_t files;
+  posix_spawn_file_actions_init(&files);
+  posix_spawn_file_actions_addopen(&files, STDIN_FILENO, "/dev/null", O_RDONLY, 0);
+  posix_spawn_file_actions_addopen(&files, STDOUT_FILENO, console.c_str(), O_WRONLY | O_CREAT | O_APPEND, 0644);
+  posix_spawn_file_actions_adddup2(&files, STDOUT_FILENO, STDERR_FILENO);
+  pid_t pid = 0;
+  const int spawned = posix_spawn(&pid, argv[0], &files, nullptr, argv.data(), environ);
+  posix_spawn_file_actions_destroy(&files);
+  if (spawned != 0) throw std::runtime_error("cannot start " + engine.string() + ": " + std::strerror(spawned));
+  int status = 0;
+  while (::waitpid(pid, &status, 0) < 0)
+    if (errno != EINTR) throw std::runtime_error(std::string("waitpid: ") + std::strerror(errno));
+  if (WIFSIGNALED(status)) return 128 + WTERMSIG(status);
+  return WEXITSTATUS(status);
+}
+
+}  // namespace
+
+const char* runStateName(RunState s) {
+  switch (s) {
+    case RunState::kNew: return "new";
+    case RunState::kStarted: return "started";
+    case RunState::kDone: return "done";
+    case RunState::kFailed: return "failed";
+  }
+  return "?";
+}
+
+const char* taskOutcomeName(TaskOutcome o) {
+  switch (o) {
+    case TaskOutcome::kSkippedDone: return "already done";
+    case TaskOutcome::kSkippedFailed: return "failed before (--retry-failed runs it again)";
+    case TaskOutcome::kBusy: return "being run by another process";
+    case TaskOutcome::kCompleted: return "completed";
+    case TaskOutcome::kInterrupted: return "interrupted (resumed next time)";
+    case TaskOutcome::kFailed: return "failed";
+  }
+  return "?";
+}
+
+RunState inspectRun(const PlannedRun& run) {
+  if (fs::exists(run.dir / "result.ini")) return RunState::kDone;
+  if (fs::exists(beside(run, ".failed"))) return RunState::kFailed;
+  if (fs::exists(run.dir / "header.h5")) return RunState::kStarted;
+  return RunState::kNew;
+}
+
+TaskOutcome runTask(const CampaignSpec& spec, const PlannedRun& run, const TaskOptions& options) {
+  fs::create_directories(run.dir.parent_path());
+  const RunLock lock(beside(run, ".lock"));
+  if (!lock.held()) return TaskOutcome::kBusy;
+  const RunState state = inspectRun(run);  // under the lock: no one else changes it now
+  if (state == RunState::kDone) return TaskOutcome::kSkippedDone;
+  if (state == RunState::kFailed && !options.retry_failed) return TaskOutcome::kSkippedFailed;
+  fs::remove(beside(run, ".failed"));
+
+  const fs::path console = beside(run, ".out");
+  int status = -1;
+  if (fs::exists(run.dir / "header.h5")) {
+    status = runEngine(options.engine, resumeArguments(spec, run), console);
+    if (status == kEngineBadInput)  // nothing to resume from: start over
+      status = runEngine(options.engine, freshRunArguments(spec, run), console);
+  } else {
+    status = runEngine(options.engine, freshRunArguments(spec, run), console);
+  }
+  if (status == 0 && fs::exists(run.dir / "result.ini")) return TaskOutcome::kCompleted;
+  if (status >= 128) return TaskOutcome::kInterrupted;  // killed, not failed: resumed next time
+  std::ofstream(beside(run, ".failed")) << "exit status " << status << "\n";
+  return TaskOutcome::kFailed;
+}
+
+}  // namespace grainlog::campaign

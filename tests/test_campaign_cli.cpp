@@ -1,0 +1,197 @@
+// grainlog-campaign driven as a user drives it: a campaign that is killed
+// and restarted loses nothing and repeats nothing; the Slurm script; bad
+// campaign files; failed and busy runs.
+#include <sys/stat.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "program_runner.h"
+
+namespace fs = std::filesystem;
+using grainlog::testing::readFile;
+using grainlog::testing::Result;
+
+namespace {
+
+// Runs of 150 grains, prepared and loaded to tau = 2 in about 1.5 s each,
+// with a snapshot every 3000 steps (so a kill leaves something to resume).
+constexpr const char* kBase =
+    "[grains]\ncount = 150\n"
+    "[prepare]\nphi_initial = 0.6\ninertial_number = 0.1\n"
+    "[biaxial]\nstop_tau = 2\n"
+    "[output]\nmacro_every = 200\nsnapshot_every_steps = 3000\nsnapshot_every_eps1 = 2e-4\n";
+
+class Campaign : public grainlog::testing::ScratchDirectory {
+ protected:
+  void SetUp() override {
+    ScratchDirectory::SetUp();
+    write("base.ini", kBase);
+  }
+
+  void writeCampaign(const std::string& name, const std::string& extra_group_keys = "", int samples = 2) const {
+    write(name, "[campaign]\nname = tiny\nbase = base.ini\noutput = " + out("out") +
+                    "\nfirst_seed = 7\n\n[group.a]\ngrains = 150\ndsigma1 = 2e-5\nsamples = " +
+                    std::to_string(samples) + "\n" + extra_group_keys);
+  }
+  Result campaign(const std::string& args) const { return runProgram(GRAINLOG_CAMPAIGN, args); }
+
+  // The files a finished run must hold, the same bit for bit in both runs.
+  void expectSameRun(const fs::path& a, const fs::path& b) const {
+    for (const char* name : {"stream.glog", "macro.csv", "final.h5", "result.ini"}) {
+      const std::string bytes = readFile(a / name);
+      EXPECT_FALSE(bytes.empty()) << a / name;
+      EXPECT_TRUE(bytes == readFile(b / name)) << name << " differs between " << a << " and " << b;
+    }
+    std::vector<std::string> names;
+    for (const auto& e : fs::directory_iterator(a / "snapshots")) names.push_back(e.path().filename());
+    EXPECT_GT(names.size(), 3u);
+    for (const std::string& n : names)
+      EXPECT_TRUE(readFile(a / "snapshots" / n) == readFile(b / "snapshots" / n)) << n;
+  }
+};
+
+TEST_F(Campaign, KilledAndRestartedItSkipsTheDoneAndResumesTheKilled) {
+  writeCampaign("c.ini");
+  // The reference: the same campaign uninterrupted, elsewhere.
+  const Result reference = campaign(out("c.ini") + " --jobs 2 --output " + out("reference"));
+  ASSERT_EQ(reference.exit_code, 0) << reference.output;
+
+  // One run at a time; the whole process group is killed once run 0 is done
+  // and run 1 has a snapshot.
+  const fs::path run0 = dir_ / "out/a/seed_0007", run1 = dir_ / "out/a/seed_0008";
+  const std::string kill = "cd " + dir_.string() + " && ( setsid " + GRAINLOG_CAMPAIGN + " c.ini --jobs 1 > killed.txt 2>&1 & pid=$!; " +
+                           "while [ ! -f " + (run0 / "result.ini").string() + " ] || [ -z \"$(ls " +
+                           (run1 / "snapshots").string() + " 2> /dev/null)\" ]; do sleep 0.02; done; " +
+                           "kill -9 -$pid; wait $pid ) > /dev/null 2>&1";
+  std::system(kill.c_str());
+  ASSERT_TRUE(fs::exists(run0 / "result.ini"));
+  if (fs::exists(run1 / "result.ini")) GTEST_SKIP() << "run 1 finished before the kill landed";
+  ASSERT_TRUE(fs::exists(run1 / "header.h5"));
+  const auto run0_time = fs::last_write_time(run0 / "result.ini");
+
+  const Result status = campaign(out("c.ini") + " --status");
+  EXPECT_NE(status.output.find(",7,done,"), std::string::npos) << status.output;
+  EXPECT_NE(status.output.find(",8,started,"), std::string::npos) << status.output;
+
+  const Result restarted = campaign(out("c.ini") + " --jobs 2");
+  ASSERT_EQ(restarted.exit_code, 0) << restarted.output;
+  EXPECT_NE(restarted.output.find("2 runs, 1 done before, 1 to do"), std::string::npos) << restarted.output;
+  EXPECT_EQ(fs::last_write_time(run0 / "result.ini"), run0_time) << "a finished run was run again";
+  EXPECT_NE(readFile(dir_ / "out/a/seed_0008.out").find(" --resume "), std::string::npos)
+      << "the killed run was not resumed from its log";
+  expectSameRun(dir_ / "reference/a/seed_0007", run0);
+  expectSameRun(dir_ / "reference/a/seed_0008", run1);
+  EXPECT_NE(readFile(dir_ / "out/status.csv").find(",8,done,"), std::string::npos);
+
+  const Result again = campaign(out("c.ini"));
+  EXPECT_EQ(again.exit_code, 0);
+  EXPECT_NE(again.output.find("2 done before, 0 to do"), std::string::npos) << again.output;
+}
+
+TEST_F(Campaign, ManifestListsEveryRunInOrder) {
+  write("c.ini", "[campaign]\nname = m\nbase = base.ini\noutput = " + out("out") +
+                     "\n[group.small]\ngrains = 1000\ndsigma1 = 1e-6\nsamples = 2\n"
+                     "[group.fast]\ngrains = 2500\ndsigma1 = 5e-6\nsamples = 1\nbiaxial.stop_tau = 3\n");
+  const Result r = campaign(out("c.ini") + " --slurm");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_EQ(readFile(dir_ / "out/manifest.csv"),
+            "run,group,grains,dsigma1,seed,dir\n"
+            "0,small,1000,1e-06,1," + out("out") + "/small/seed_0001\n"
+            "1,small,1000,1e-06,2," + out("out") + "/small/seed_0002\n"
+            "2,fast,2500,5e-06,1," + out("out") + "/fast/seed_0001\n");
+}
+
+TEST_F(Campaign, SlurmScriptRunsOneTaskPerRun) {
+  writeCampaign("c.ini", "", 3);
+  std::string text = readFile(dir_ / "c.ini");
+  write("c.ini", text + "[slurm]\ntime = 02:00:00\npartition = short\n");
+  const Result r = campaign(out("c.ini") + " --slurm --sim /opt/grainlog/bin/grainlog-sim");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const std::string script = readFile(dir_ / "out/campaign.sbatch");
+  const std::string program = fs::canonical(GRAINLOG_CAMPAIGN).string();
+  const std::string output = out("out");
+  EXPECT_EQ(script, "#!/bin/bash\n"
+                    "# Campaign 'tiny': 3 runs, one Slurm array task each.\n"
+                    "# Submit: sbatch '" + output + "/campaign.sbatch'\n"
+                    "# Resubmitting skips finished runs and resumes killed ones from their logs.\n"
+                    "#SBATCH --job-name=grainlog-tiny\n"
+                    "#SBATCH --array=0-2\n"
+                    "#SBATCH --ntasks=1\n"
+                    "#SBATCH --cpus-per-task=1\n"
+                    "#SBATCH --output=" + output + "/slurm/task_%a.out\n"
+                    "#SBATCH --time=02:00:00\n"
+                    "#SBATCH --partition=short\n"
+                    "exec '" + program + "' '" + fs::canonical(dir_ / "c.ini").string() + "' --output '" + output +
+                    "' --sim '/opt/grainlog/bin/grainlog-sim' --task \"$SLURM_ARRAY_TASK_ID\"\n");
+  EXPECT_TRUE(fs::is_directory(dir_ / "out/slurm")) << "sbatch does not create the --output folder";
+  // What one array task runs: one run, skipped the second time.
+  const Result task = campaign(out("c.ini") + " --task 2");
+  EXPECT_EQ(task.exit_code, 0) << task.output;
+  EXPECT_NE(task.output.find("seed_0009): completed"), std::string::npos) << task.output;
+  EXPECT_FALSE(fs::exists(dir_ / "out/a/seed_0007")) << "--task ran another run";
+  EXPECT_NE(campaign(out("c.ini") + " --task 2").output.find("already done"), std::string::npos);
+  const Result beyond = campaign(out("c.ini") + " --task 3");
+  EXPECT_EQ(beyond.exit_code, 2);
+  EXPECT_NE(beyond.output.find("--task"), std::string::npos) << beyond.output;
+}
+
+TEST_F(Campaign, AFailedRunIsReportedSkippedAndRetriedOnlyWhenAsked) {
+  writeCampaign("c.ini", "contact.mu = -1\n", 1);
+  const Result first = campaign(out("c.ini"));
+  EXPECT_EQ(first.exit_code, 1) << first.output;
+  EXPECT_NE(first.output.find("failed"), std::string::npos) << first.output;
+  EXPECT_NE(readFile(dir_ / "out/a/seed_0007.out").find("contact.mu"), std::string::npos)
+      << "the engine's own message is kept beside the run";
+  const Result second = campaign(out("c.ini"));
+  EXPECT_EQ(second.exit_code, 1);
+  EXPECT_NE(second.output.find("failed before"), std::string::npos) << second.output;
+  writeCampaign("c.ini", "", 1);  // fixed: now it runs
+  EXPECT_EQ(campaign(out("c.ini")).exit_code, 1) << "still skipped without --retry-failed";
+  const Result retried = campaign(out("c.ini") + " --retry-failed");
+  EXPECT_EQ(retried.exit_code, 0) << retried.output;
+  EXPECT_TRUE(fs::exists(dir_ / "out/a/seed_0007/result.ini"));
+  EXPECT_FALSE(fs::exists(dir_ / "out/a/seed_0007.failed"));
+}
+
+TEST_F(Campaign, ARunBeingWorkedOnElsewhereIsLeftAlone) {
+  writeCampaign("c.ini", "", 1);
+  fs::create_directories(dir_ / "out/a");
+  // flock(1) holds the run's lock as another campaign's task would.
+  const Result r = runProgram("flock", out("out/a/seed_0007.lock") + " " + GRAINLOG_CAMPAIGN + " " + out("c.ini") +
+                                           " --task 0");
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("being run by another process"), std::string::npos) << r.output;
+  EXPECT_FALSE(fs::exists(dir_ / "out/a/seed_0007/header.h5"));
+}
+
+TEST_F(Campaign, BadCampaignFilesNameTheKeyAndTheValue) {
+  const std::string head = "[campaign]\nname = t\nbase = base.ini\noutput = " + out("out") + "\n";
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {head + "[group.a]\ngrains = 100\ndsigma1 = 1e-6\nsamples = 0\n", "group.a.samples"},
+      {head + "[group.a]\ngrains = many\ndsigma1 = 1e-6\nsamples = 2\n", "group.a.grains = many"},
+      {head + "[group.a]\ngrains = 100\ndsigma1 = -1e-6\nsamples = 2\n", "group.a.dsigma1"},
+      {head + "[group.a]\ngrains = 100\nsamples = 2\n", "group.a.dsigma1"},
+      {head + "[group.a]\ngrains = 100\ndsigma1 = 1e-6\nsamples = 2\ncolour = red\n", "group.a.colour"},
+      {head + "[group.a]\ngrains = 100\ndsigma1 = 1e-6\nsamples = 2\noutput.dir = x\n", "group.a.output.dir"},
+      {head + "[group.a b]\ngrains = 100\ndsigma1 = 1e-6\nsamples = 2\n", "group.a b"},
+      {head, "no [group.NAME]"},
+      {"[campaign]\nname = t\nbase = missing.ini\noutput = o\n[group.a]\ngrains = 100\ndsigma1 = 1e-6\nsamples = 1\n", "missing.ini"},
+      {head + "[group.a]\ngrains = 100\ndsigma1 = 1e-6\nsamples = 2\n[slurm]\nnodes = 4\n", "slurm.nodes"},
+      {head + "[campaign]\nname = u\n", "campaign.name"},
+  };
+  for (const auto& [text, expected] : cases) {
+    write("bad.ini", text);
+    const Result r = campaign(out("bad.ini"));
+    EXPECT_EQ(r.exit_code, 2) << text << "\n" << r.output;
+    EXPECT_NE(r.output.find(expected), std::string::npos) << text << "\n" << r.output;
+    EXPECT_FALSE(fs::exists(dir_ / "out")) << "a refused campaign wrote something";
+  }
+  EXPECT_EQ(campaign(out("nothing.ini")).exit_code, 2);
+  writeCampaign("c.ini");
+  EXPECT_EQ(campaign(out("c.ini") + " --jobs 0").exit_code, 2);
+}
+
+}  // namespace
