@@ -17,6 +17,7 @@ add_library(grainlog_reanalysis
   src/snapshot_analysis.cpp
   src/snapshot_export.cpp
   src/snapshot_view.cpp
+  src/susceptibility.cpp
   src/sweep.cpp
   src/tessellation.cpp
   src/text_values.cpp
@@ -30,6 +31,7 @@ target_link_libraries(grainlog_reanalysis PUBLIC grainlog_log_format Eigen3::Eig
 target_compile_definitions(grainlog_reanalysis PRIVATE ${HDF5_C_DEFINITIONS})
 
 add_executable(grainlog-reanalyze
+  app/chi4_command.cpp
   app/export_command.cpp
   app/inspect.cpp
   app/main.cpp

@@ -239,3 +239,47 @@ TEST_F(Multiscale, MapAndFiguresDrawFromTheLog) {
   EXPECT_EQ(bad.exit_code, 2);
   EXPECT_NE(bad.output.find("give one state"), std::string::npos) << bad.output;
 }
+
+// chi4 reads the slip onsets and the initial snapshots: Q starts near 1 and
+// never grows with the window, chi4 >= 0, all three networks, the figure.
+TEST_F(Multiscale, Chi4TableAndFigureFromTheEventStream) {
+  const Result r = runProgram(GRAINLOG_REANALYZE, "chi4 " + logDir() + " " + logDir() +
+                                                      " --windows 1e-6,1e-5,1e-4,4e-4 --init-spacing 2e-4 --out " +
+                                                      out("chi4"));
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const std::string table = readFile(dir_ / "chi4" / "chi4.csv");
+  EXPECT_EQ(firstLine(table), "network,d_eps1,Q_mean,Q_var,chi4,n_samples,nc_mean");
+  const auto rows = readTable(table);
+  ASSERT_EQ(rows.size(), 12u);
+  std::map<std::string, double> previous;
+  for (const auto& row : rows) {
+    const double q = std::stod(row.at("Q_mean"));
+    EXPECT_GE(q, 0.0);
+    EXPECT_LE(q, 1.0);
+    if (previous.count(row.at("network"))) {
+      EXPECT_LE(q, previous[row.at("network")]) << "Q grew with the window";
+    }
+    previous[row.at("network")] = q;
+    EXPECT_GE(std::stod(row.at("chi4")), 0.0);
+    EXPECT_GT(std::stod(row.at("nc_mean")), 100.0);
+    EXPECT_EQ(std::stoi(row.at("n_samples")) % 2, 0) << "the same log twice gives samples in pairs";
+  }
+  EXPECT_LT(previous["all"], 1.0) << "no contact slid in the largest window";
+  EXPECT_NE(readFile(dir_ / "chi4" / "chi4_summary.csv").find("major,"), std::string::npos);
+  EXPECT_GT(fs::file_size(dir_ / "chi4" / "fig6_chi4.png"), 1000u);
+
+  // The alternative rule for contacts that open: never more contacts kept.
+  const Result slid = runProgram(GRAINLOG_REANALYZE, "chi4 " + logDir() +
+                                                         " --windows 1e-6,1e-5,1e-4,4e-4 --init-spacing 2e-4 "
+                                                         "--opened slid --out " + out("chi4_slid"));
+  ASSERT_EQ(slid.exit_code, 0) << slid.output;
+  const auto slid_rows = readTable(readFile(dir_ / "chi4_slid" / "chi4.csv"));
+  ASSERT_EQ(slid_rows.size(), rows.size());
+  for (size_t k = 0; k < rows.size(); ++k)
+    EXPECT_LE(std::stod(slid_rows[k].at("Q_mean")), std::stod(rows[k].at("Q_mean")) + 1e-12);
+
+  for (const char* bad : {"--opened maybe", "--windows 1e-5,1e-6", "--windows 0", "--init-spacing -1"}) {
+    const Result b = runProgram(GRAINLOG_REANALYZE, "chi4 " + logDir() + " --out " + out("bad") + " " + std::string(bad));
+    EXPECT_EQ(b.exit_code, 2) << bad << "\n" << b.output;
+  }
+}

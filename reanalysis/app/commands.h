@@ -22,5 +22,6 @@ int exportCommand(const Arguments& args);
 int multiscaleCommand(const Arguments& args);
 int mapCommand(const Arguments& args);
 int figuresCommand(const Arguments& args);
+int chi4Command(const Arguments& args);
 
 }  // namespace grainlog::reanalysis::app

@@ -1,0 +1,105 @@
+#include "grainlog/reanalysis/susceptibility.h"
+
+#include <algorithm>
+#include <stdexcept>
+#include <string>
+
+namespace grainlog::reanalysis {
+
+namespace {
+
+constexpr uint8_t kTouching = 1, kSliding = 2;  // the engine's contact flags (log_format/FORMAT.md)
+
+bool inNetwork(const StuckContacts& c, size_t k, Network n) {
+  return n == Network::kAll || (n == Network::kMajor) == (c.major[k] != 0);
+}
+
+}  // namespace
+
+const char* networkName(Network n) {
+  switch (n) {
+    case Network::kAll: return "all";
+    case Network::kMajor: return "major";
+    case Network::kMinor: return "minor";
+  }
+  return "?";
+}
+
+size_t StuckContacts::count(Network n) const {
+  size_t c = 0;
+  for (size_t k = 0; k < key.size(); ++k) c += inNetwork(*this, k, n);
+  return c;
+}
+
+StuckContacts stuckContacts(const log::StateRecord& s) {
+  if (s.contact_fn.size() != s.contact_key.size())
+    throw std::invalid_argument("the snapshot at step " + std::to_string(s.step) +
+                                " holds no normal forces: the major and minor networks cannot be told apart");
+  double sum = 0.0;
+  size_t touching = 0;
+  for (size_t k = 0; k < s.contact_key.size(); ++k)
+    if (s.contact_flags[k] & kTouching) {
+      sum += s.contact_fn[k];
+      ++touching;
+    }
+  const double mean = touching ? sum / static_cast<double>(touching) : 0.0;
+  StuckContacts c;
+  c.step = s.step;
+  for (size_t k = 0; k < s.contact_key.size(); ++k)
+    if ((s.contact_flags[k] & kTouching) && !(s.contact_flags[k] & kSliding)) {
+      c.key.push_back(s.contact_key[k]);
+      c.major.push_back(s.contact_fn[k] > mean);
+    }
+  return c;
+}
+
+std::vector<int64_t> firstOnsets(const StuckContacts& contacts, const std::vector<Onset>& onsets) {
+  std::vector<int64_t> first(contacts.key.size(), kNeverSlid);
+  auto e = std::upper_bound(onsets.begin(), onsets.end(), contacts.step,
+                            [](int64_t step, const Onset& o) { return step < o.step; });
+  for (; e != onsets.end(); ++e) {
+    const auto it = std::lower_bound(contacts.key.begin(), contacts.key.end(), e->key);
+    if (it == contacts.key.end() || *it != e->key) continue;
+    int64_t& f = first[static_cast<size_t>(it - contacts.key.begin())];
+    f = std::min(f, e->step);
+  }
+  return first;
+}
+
+void markOpenedAsSlid(const StuckContacts& contacts, const log::StateRecord& later, std::vector<int64_t>& first) {
+  for (size_t k = 0; k < contacts.key.size(); ++k) {
+    const auto it = std::lower_bound(later.contact_key.begin(), later.contact_key.end(), contacts.key[k]);
+    const bool touching = it != later.contact_key.end() && *it == contacts.key[k] &&
+                          (later.contact_flags[static_cast<size_t>(it - later.contact_key.begin())] & kTouching);
+    if (!touching) first[k] = std::min(first[k], later.step);
+  }
+}
+
+double selfOverlap(const StuckContacts& contacts, const std::vector<int64_t>& first, int64_t step_end, Network n) {
+  size_t kept = 0, total = 0;
+  for (size_t k = 0; k < first.size(); ++k) {
+    if (!inNetwork(contacts, k, n)) continue;
+    ++total;
+    kept += first[k] > step_end;
+  }
+  return total ? static_cast<double>(kept) / static_cast<double>(total) : 1.0;
+}
+
+OverlapMoments overlapMoments(const std::vector<double>& q, const std::vector<double>& nc) {
+  OverlapMoments m;
+  m.samples = q.size();
+  if (q.empty()) return m;
+  const double n = static_cast<double>(q.size());
+  for (size_t k = 0; k < q.size(); ++k) {
+    m.q_mean += q[k];
+    m.nc_mean += nc[k];
+  }
+  m.q_mean /= n;
+  m.nc_mean /= n;
+  for (double x : q) m.q_var += (x - m.q_mean) * (x - m.q_mean);
+  m.q_var /= n;
+  m.chi4 = m.nc_mean * m.q_var;
+  return m;
+}
+
+}  // namespace grainlog::reanalysis
