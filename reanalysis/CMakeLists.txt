@@ -6,6 +6,7 @@
 find_package(CGAL REQUIRED)
 add_library(grainlog_reanalysis
   src/coarse_graining.cpp
+  src/collapse_fit.cpp
   src/crossover.cpp
   src/csv_export.cpp
   src/element_strain.cpp

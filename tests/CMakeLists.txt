@@ -26,7 +26,7 @@ target_include_directories(grainlog_tests SYSTEM PRIVATE ${HDF5_C_INCLUDE_DIRS} 
 gtest_discover_tests(grainlog_tests DISCOVERY_TIMEOUT 60)
 
 # The reanalysis library on cases with known answers.
-add_executable(grainlog_reanalysis_tests test_multiscale.cpp test_susceptibility.cpp)
+add_executable(grainlog_reanalysis_tests test_collapse_fit.cpp test_multiscale.cpp test_susceptibility.cpp)
 target_link_libraries(grainlog_reanalysis_tests PRIVATE grainlog_test_support grainlog_reanalysis GTest::gtest_main)
 gtest_discover_tests(grainlog_reanalysis_tests DISCOVERY_TIMEOUT 60)
 

@@ -1,0 +1,103 @@
+// The collapse fits recover known exponents from synthetic l* data with
+// noise, and their bootstrap errors cover the truth.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include "grainlog/reanalysis/collapse_fit.h"
+
+using namespace grainlog::reanalysis;
+
+namespace {
+
+// `logs` samples per size of l* = L^d / (x^e L^d + C) times log-normal noise.
+std::vector<SampleCurve> syntheticCurves(const CollapseFit& truth, const std::vector<double>& sizes,
+                                         const std::vector<double>& controls, int logs, double noise,
+                                         uint64_t seed) {
+  std::mt19937_64 rng(seed);
+  std::normal_distribution<double> gauss(0.0, noise);
+  std::vector<SampleCurve> curves;
+  for (double L : sizes)
+    for (int s = 0; s < logs; ++s) {
+      SampleCurve c{L, controls, {}};
+      for (double x : controls) c.l_star.push_back(collapseModel(truth, L, x) * std::exp(gauss(rng)));
+      curves.push_back(c);
+    }
+  return curves;
+}
+
+}  // namespace
+
+TEST(CollapseFit, RecoversTheFiniteSizeExponentsWithoutNoise) {
+  CollapseFit truth;
+  truth.exponent = 1.3;
+  truth.c = 0.5;
+  truth.d = 1.0;
+  std::vector<CollapsePoint> points;
+  for (double L : {20.0, 40.0, 90.0})
+    for (double delta : {0.005, 0.01, 0.02, 0.05, 0.1, 0.2, 0.4})
+      points.push_back({L, delta, collapseModel(truth, L, delta)});
+  const CollapseFit fit = fitCollapse(points);
+  ASSERT_TRUE(fit.valid);
+  EXPECT_NEAR(fit.exponent, 1.3, 1e-6);
+  EXPECT_NEAR(fit.c, 0.5, 1e-6);
+  EXPECT_NEAR(fit.d, 1.0, 1e-6);
+  EXPECT_LT(fit.rms_log_residual, 1e-8);
+}
+
+TEST(CollapseFit, RecoversExponentsFromNoisyEnsemblesWithBootstrapErrors) {
+  CollapseFit truth;
+  truth.exponent = 1.3;
+  truth.c = 0.5;
+  truth.d = 1.0;
+  const std::vector<SampleCurve> curves = syntheticCurves(truth, {20.0, 40.0, 90.0},
+                                                          {0.005, 0.01, 0.02, 0.05, 0.1, 0.2, 0.4}, 16, 0.15, 3);
+  const CollapseEstimate e = estimateCollapse(curves, 100, 7);
+  ASSERT_TRUE(e.fit.valid);
+  EXPECT_GT(e.resamples, 90);
+  EXPECT_GT(e.exponent_err, 0.0);
+  EXPECT_LT(e.exponent_err, 0.3);
+  EXPECT_NEAR(e.fit.exponent, 1.3, 3.5 * e.exponent_err + 0.02);
+  EXPECT_NEAR(e.fit.c, 0.5, 3.5 * e.c_err + 0.02);
+  EXPECT_NEAR(e.fit.d, 1.0, 3.5 * e.d_err + 0.02);
+}
+
+TEST(CollapseFit, RecoversTheStrainWindowExponent) {
+  CollapseFit truth;
+  truth.exponent = 0.4;
+  truth.c = 0.5;
+  truth.d = 1.0;
+  const std::vector<SampleCurve> curves =
+      syntheticCurves(truth, {30.0, 60.0}, {1.0, 3.0, 7.0, 15.0, 31.0}, 12, 0.05, 11);
+  const CollapseEstimate e = estimateCollapse(curves, 60, 5);
+  ASSERT_TRUE(e.fit.valid);
+  EXPECT_NEAR(e.fit.exponent, 0.4, 3.5 * e.exponent_err + 0.02);
+}
+
+TEST(CollapseFit, OneSizeNeedsAFixedD) {
+  CollapseFit truth;
+  truth.exponent = 1.3;
+  truth.c = 0.5;
+  truth.d = 1.0;
+  std::vector<CollapsePoint> points;
+  for (double delta : {0.005, 0.01, 0.02, 0.05, 0.1, 0.2, 0.4}) points.push_back({40.0, delta, collapseModel(truth, 40.0, delta)});
+  const CollapseFit fit = fitCollapse(points, 1.0);
+  ASSERT_TRUE(fit.valid);
+  EXPECT_DOUBLE_EQ(fit.d, 1.0);
+  EXPECT_NEAR(fit.exponent, 1.3, 1e-6);
+  EXPECT_NEAR(fit.c, 0.5, 1e-6);
+  EXPECT_FALSE(fitCollapse({{40.0, 0.1, 3.0}, {40.0, 0.2, 2.0}}).valid) << "fewer points than parameters";
+}
+
+TEST(CollapseFit, EnsembleMeansAverageEachSizeAndControl) {
+  const std::vector<SampleCurve> curves = {{20.0, {0.1, 0.2}, {2.0, 1.0}},
+                                           {20.0, {0.1, 0.2}, {4.0, 3.0}},
+                                           {40.0, {0.1, 0.2}, {8.0, 0.0}}};  // l* = 0: no crossover, left out
+  const std::vector<CollapsePoint> p = ensembleMeans(curves);
+  ASSERT_EQ(p.size(), 3u);
+  EXPECT_DOUBLE_EQ(p[0].l_star, 3.0);
+  EXPECT_DOUBLE_EQ(p[1].l_star, 2.0);
+  EXPECT_DOUBLE_EQ(p[2].size, 40.0);
+  EXPECT_DOUBLE_EQ(p[2].l_star, 8.0);
+}
