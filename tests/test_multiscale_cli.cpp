@@ -283,3 +283,28 @@ TEST_F(Multiscale, Chi4TableAndFigureFromTheEventStream) {
     EXPECT_EQ(b.exit_code, 2) << bad << "\n" << b.output;
   }
 }
+
+// collapse on one size: d is held at 1, the rest fitted; tables and plot.
+TEST_F(Multiscale, CollapseFitsTheEnsembleAndWritesItsTables) {
+  const Result r = runProgram(GRAINLOG_REANALYZE, "collapse " + logDir() + " " + logDir() +
+                                                      " --deltas 0.3,0.1,0.05,0.02 --strain-windows 2p,4p "
+                                                      "--tau-c 2.4 --bootstrap 10 --out " + out("collapse"));
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const auto points = readTable(readFile(dir_ / "collapse" / "collapse_points.csv"));
+  ASSERT_EQ(points.size(), 2u * (4 + 4 + 2)) << "two logs x (4 stress + 4 strain + 2 window) curves";
+  for (const auto& p : points) {
+    EXPECT_GT(std::stod(p.at("l_star")), 0.0);
+    EXPECT_LE(std::stod(p.at("l_star")), std::stod(p.at("L")) * 1.0001) << "l* beyond the cell";
+    EXPECT_EQ(p.at("grains"), "200");
+  }
+  const std::string fits = readFile(dir_ / "collapse" / "collapse_fit.csv");
+  EXPECT_EQ(firstLine(fits), "fit,parameter,value,error,n_logs,n_sizes,resamples");
+  for (const char* row : {"stress_rate,nu,", "stress_rate,d_fixed,1,", "strain,nu,", "strain_window,alpha,", "rho_tau,rho,"})
+    EXPECT_NE(fits.find(row), std::string::npos) << row << "\n" << fits;
+  EXPECT_GT(fs::file_size(dir_ / "collapse" / "collapse.png"), 1000u);
+  const Result bad = runProgram(GRAINLOG_REANALYZE, "collapse " + logDir() + " --measure best --out " + out("x"));
+  EXPECT_EQ(bad.exit_code, 2) << bad.output;
+  EXPECT_NE(bad.output.find("--measure"), std::string::npos);
+  const Result below = runProgram(GRAINLOG_REANALYZE, "collapse " + logDir() + " --strain-windows 1p --out " + out("x"));
+  EXPECT_EQ(below.exit_code, 2) << below.output;
+}

@@ -23,5 +23,6 @@ int multiscaleCommand(const Arguments& args);
 int mapCommand(const Arguments& args);
 int figuresCommand(const Arguments& args);
 int chi4Command(const Arguments& args);
+int collapseCommand(const Arguments& args);
 
 }  // namespace grainlog::reanalysis::app
