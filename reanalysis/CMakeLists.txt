@@ -34,6 +34,7 @@ target_compile_definitions(grainlog_reanalysis PRIVATE ${HDF5_C_DEFINITIONS})
 add_executable(grainlog-reanalyze
   app/chi4_command.cpp
   app/collapse_command.cpp
+  app/compare_command.cpp
   app/export_command.cpp
   app/inspect.cpp
   app/main.cpp

@@ -24,5 +24,6 @@ int mapCommand(const Arguments& args);
 int figuresCommand(const Arguments& args);
 int chi4Command(const Arguments& args);
 int collapseCommand(const Arguments& args);
+int compareCommand(const Arguments& args);
 
 }  // namespace grainlog::reanalysis::app

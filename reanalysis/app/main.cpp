@@ -21,7 +21,8 @@ const char* const kUsage =
     "  map LOG --field F --state SPEC --window W --W SIDE --out FILE.png   one coarse-grained field\n"
     "  figures LOG --out DIR              the paper's Figures 3, 4 and 5 (tables and PNGs)\n"
     "  chi4 LOG... --out DIR [--windows LIST]   self-overlap Q and chi4 of the contacts (Figure 6)\n"
-    "  collapse LOG... --out DIR          nu, C, d, alpha, rho_tau with bootstrap errors over the logs\n";
+    "  collapse LOG... --out DIR          nu, C, d, alpha, rho_tau with bootstrap errors over the logs\n"
+    "  compare LOG... --out DIR           macro and l* curves of several logs, labelled by what differs\n";
 
 }  // namespace
 
@@ -30,7 +31,8 @@ int main(int argc, char** argv) {
   const std::map<std::string, int (*)(const Arguments&)> commands = {
       {"inspect", inspectCommand}, {"macro", macroCommand}, {"events", eventsCommand}, {"export", exportCommand},
       {"multiscale", multiscaleCommand}, {"map", mapCommand}, {"figures", figuresCommand},
-      {"chi4", chi4Command}, {"collapse", collapseCommand}};
+      {"chi4", chi4Command}, {"collapse", collapseCommand},
+      {"compare", compareCommand}};
   if (argc < 2 || std::strcmp(argv[1], "--help") == 0 || std::strcmp(argv[1], "-h") == 0) {
     std::fputs(kUsage, argc < 2 ? stderr : stdout);
     return argc < 2 ? kExitBadInput : kExitOk;
