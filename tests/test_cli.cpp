@@ -101,14 +101,47 @@ TEST_F(Cli, TinyRunWritesItsOutputsAndRefusesToOverwrite) {
 }
 
 TEST_F(Cli, NumericalBlowUpStopsWithClearErrorAndKeepsOutputs) {
-  // Grains this soft overlap far more than numerics.max_overlap allows.
-  const Result r = run("--grains.count=60 --contact.kappa=2 --numerics.max_overlap=0.05 --output.macro_every=100 "
-                       "--output.dir=" + out("soft"));
+  // A square lattice of touching disks, two of them thrown at each other
+  // across a gap far faster than the contact can stop them: the overlap
+  // passes numerics.max_overlap some 50 steps in. (Scenes too soft for their
+  // load are refused before they start.)
+  std::string grains = "# cell = 12 12\nx,y,radius,vx\n";
+  for (int i = 0; i < 12; ++i)
+    for (int j = 0; j < 12; ++j) {
+      if (j == 6 && (i == 6 || i == 7)) continue;  // the gap
+      const double vx = j == 6 && i == 5 ? 20.0 : j == 6 && i == 8 ? -20.0 : 0.0;
+      grains += std::to_string(0.5 + i) + "," + std::to_string(0.5 + j) + ",0.49," + std::to_string(vx) + "\n";
+    }
+  write("collision.csv", grains);
+  const Result r = run("--run.protocol=biaxial --grains.from_file=" + out("collision.csv") +
+                       " --biaxial.stop_inertial_number=1e6 --biaxial.stop_eps1=100 --output.macro_every=5 --output.dir=" + out("soft"));
   EXPECT_EQ(r.exit_code, 3) << r.output;
-  EXPECT_NE(r.output.find("numerics.max_overlap = 0.05"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("numerics.max_overlap = 0.2"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("raise contact.kappa"), std::string::npos) << r.output;
   const std::string macro = read(dir_ / "soft" / "macro.csv");
   EXPECT_GT(std::count(macro.begin(), macro.end(), '\n'), 2) << "rows written before the failure are kept";
+}
+
+// Scenes that cannot work are refused before they start, naming the key,
+// the value and the limit it crosses.
+TEST_F(Cli, ScenesBeyondTheEnginesLimitsAreRefusedUpFront) {
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {"--contact.kappa=100", "kappa must exceed 2.5e+02"},
+      {"--grains.count=9", "grains.count = 9: too few grains"},
+      {"--contact.damping_ratio=0", "never comes to rest"},
+      {"--cell.mass_ratio=1e-4", "too light for an undamped cell"},
+      {"--cell.mass_ratio=10", "too heavy"},
+  };
+  for (const auto& [args, message] : cases) {
+    const Result r = run(args + " --output.dir=" + out("refused"));
+    EXPECT_EQ(r.exit_code, 2) << args << "\n" << r.output;
+    EXPECT_NE(r.output.find(message), std::string::npos) << args << "\n" << r.output;
+    EXPECT_FALSE(fs::exists(dir_ / "refused")) << args << ": a refused run wrote something";
+  }
+  // Monodisperse disks are allowed, with a word on what they do.
+  const Result equal = run("--grains.count=60 --grains.size_ratio=1 --run.max_steps=10 --output.dir=" + out("equal"));
+  EXPECT_EQ(equal.exit_code, 0) << equal.output;
+  EXPECT_NE(equal.output.find("crystallise"), std::string::npos) << equal.output;
 }
 
 TEST_F(Cli, ConfigFileValuesAndOverrides) {

@@ -42,11 +42,42 @@ TEST(Config, RejectsEachInvalidValueByName) {
   EXPECT_TRUE(rejected([](EngineConfig& c) { c.time.step_factor = 0; }, "time.step_factor", "0"));
   EXPECT_TRUE(rejected([](EngineConfig& c) { c.time.step_factor = 0.5; }, "time.step_factor", "0.5"));
   EXPECT_TRUE(rejected([](EngineConfig& c) { c.cell.mass_ratio = 0; }, "cell.mass_ratio", "0"));
+  EXPECT_TRUE(rejected([](EngineConfig& c) { c.cell.mass_ratio = 1e-5; }, "cell.mass_ratio", "1e-05"));
+  EXPECT_TRUE(rejected([](EngineConfig& c) { c.cell.mass_ratio = 100; }, "cell.mass_ratio", "100"));
+  EXPECT_TRUE(rejected([](EngineConfig& c) { c.contact.kappa = 10; }, "contact.kappa", "10"));
+  EXPECT_TRUE(rejected([](EngineConfig& c) { c.grains.count = 4; }, "grains.count", "4"));
+  EXPECT_TRUE(rejected([](EngineConfig& c) { c.contact.damping_ratio = 0; }, "contact.damping_ratio", "0"));
   EXPECT_TRUE(rejected([](EngineConfig& c) { c.prepare.phi_initial = 0.9; }, "prepare.phi_initial", "0.9"));
   EXPECT_TRUE(rejected([](EngineConfig& c) { c.biaxial.dsigma1 = -1e-6; }, "biaxial.dsigma1", "-1e-06"));
   EXPECT_TRUE(rejected([](EngineConfig& c) { c.run.threads = 0; }, "run.threads", "0"));
   EXPECT_TRUE(rejected([](EngineConfig& c) { c.output.macro_every = 0; }, "output.macro_every", "0"));
   EXPECT_TRUE(rejected([](EngineConfig& c) { c.run.protocol = Protocol::kBiaxial; }, "run.protocol", "biaxial"));
+}
+
+TEST(Config, TheLimitsLeaveRoomForWhatRunsStably) {
+  // Measured to run (tests, docs/tradeoffs.md): these must stay accepted.
+  const std::vector<std::function<void(EngineConfig&)>> accepted = {
+      [](EngineConfig& c) { c.contact.kappa = 300; },
+      [](EngineConfig& c) { c.contact.kappa = 1e6; },
+      [](EngineConfig& c) { c.contact.mu = 0; },
+      [](EngineConfig& c) { c.contact.mu = 1e9; },
+      [](EngineConfig& c) { c.contact.damping_ratio = 1; },
+      [](EngineConfig& c) { c.grains.count = 16; },
+      [](EngineConfig& c) { c.grains.count = 45000; },
+      [](EngineConfig& c) { c.grains.size_ratio = 1; },
+      [](EngineConfig& c) { c.grains.size_ratio = 10; },
+      [](EngineConfig& c) { c.cell.mass_ratio = 1; },
+      [](EngineConfig& c) { c.cell.mass_ratio = 1e-6; c.cell.damping = 0.5; },
+      [](EngineConfig& c) { c.biaxial.dsigma1 = 1e-9; },
+      [](EngineConfig& c) { c.biaxial.dsigma1 = 1e-3; },
+      [](EngineConfig& c) { c.prepare.phi_initial = 0.001; },
+      [](EngineConfig& c) { c.run.protocol = Protocol::kBiaxial; c.grains.from_file = "p.h5"; c.contact.damping_ratio = 0; },
+  };
+  for (size_t k = 0; k < accepted.size(); ++k) {
+    EngineConfig c;
+    accepted[k](c);
+    EXPECT_NO_THROW(validate(c)) << "case " << k;
+  }
 }
 
 TEST(Config, NumbersAreShownExactlyAndShort) {

@@ -217,12 +217,22 @@ std::function<bool(const log::MacroRecord&)> closingRowAt(const log::StateRecord
   };
 }
 
+// Allowed, but not the paper's disorder: equal disks order.
+void warnOfMonodisperseDisks(const EngineConfig& config) {
+  if (config.grains.from_file.empty() && config.grains.size_ratio < 1.2)
+    std::fprintf(stderr,
+                 "grainlog-sim: note: grains.size_ratio = %g: disks this close in size crystallise into hexagonal "
+                 "order; the paper's disordered packings use 3\n",
+                 config.grains.size_ratio);
+}
+
 }  // namespace
 
 int runEngine(const CommandLine& cl) {
   if (!cl.resume_dir.empty()) return resumeEngine(cl);
   const EngineConfig& config = cl.config;
   validate(config);
+  warnOfMonodisperseDisks(config);
   Packing packing = initialPacking(config);  // may throw InputError: nothing is written yet
   prepareOutputDirectory(config.output.dir, cl.overwrite);
   const fs::path dir(config.output.dir);

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <string>
 #include <type_traits>
 
@@ -36,6 +37,85 @@ void requirePositive(const char* key, double value) {
 
 void requireNonNegative(const char* key, double value) {
   require(std::isfinite(value) && value >= 0.0, key, value, "must be a finite number >= 0");
+}
+
+// The limits below are estimates of what a scene does before it runs, so
+// that a run that cannot work is refused up front rather than failing after
+// hours. They use the generated packing's statistics (areas uniform in
+// [Amin, r^2 Amin], Dmax = 1) and sigma3 = 1.
+
+// Under a stress sigma a contact carries a force of order sigma D: an
+// overlap of about 2 sigma/kappa of a radius on average, and five times
+// that on the strongest chains and in the preparation's dynamic compression
+// (kappa = 51 and 100 still overshot 0.2 at tau = 4 in a 64-grain test).
+// The largest stress is sigma3 + biaxial.stop_tau.
+constexpr double kPeakOverlapPerMean = 5.0;
+
+// Estimates are shown to two digits.
+std::string estimate(double x) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.2g", x);
+  return text;
+}
+
+void checkStiffness(const EngineConfig& c) {
+  const double largest_stress = 1.0 + (c.run.protocol == Protocol::kPrepare ? 0.0 : c.biaxial.stop_tau);
+  const double needed = kPeakOverlapPerMean * 2.0 * largest_stress / c.numerics.max_overlap;
+  require(c.contact.kappa > needed, "contact.kappa", c.contact.kappa,
+          "too soft for numerics.max_overlap = " + formatNumber(c.numerics.max_overlap) + " up to sigma = " +
+              formatNumber(largest_stress) + " sigma3 (1 + biaxial.stop_tau): overlaps reach about 2 sigma/kappa "
+              "of a radius on average and five times that in the strongest contacts; kappa must exceed " +
+              estimate(needed) + " (paper: 1000)");
+}
+
+// The cell of a generated packing after preparation (phi ~ 0.84) must
+// exceed twice the interaction reach Dmax + skin, as the neighbour list
+// requires; small cells come out anisotropic (N = 12 had h_x 15% below the
+// estimate), hence the margin.
+constexpr double kCellMargin = 1.25;
+void checkCellHoldsTheGrains(const EngineConfig& c) {
+  if (!c.grains.from_file.empty()) return;  // the file's cell is checked when it is read
+  const double pi = 3.14159265358979323846;
+  const double r = c.grains.size_ratio;
+  const double mean_area = 0.5 * (pi / 4.0) * (1.0 + 1.0 / (r * r));
+  const double side = std::sqrt(static_cast<double>(c.grains.count) * mean_area / 0.84);
+  const double reach = 1.0 + c.neighbor.skin / r;
+  require(side > kCellMargin * 2.0 * reach, "grains.count", c.grains.count,
+          "too few grains: the packed cell would be about " + estimate(side) + " Dmax wide; the periodic "
+              "neighbour list needs more than twice the interaction reach Dmax + skin = " + estimate(reach) +
+              ", with a margin of " + estimate(kCellMargin) + " for the cell's anisotropy");
+}
+
+// Without viscous damping nothing takes the gas's energy away: the
+// preparation would never come to rest.
+void checkPreparationDissipates(const EngineConfig& c) {
+  require(c.run.protocol == Protocol::kBiaxial || c.contact.damping_ratio > 0.0, "contact.damping_ratio",
+          c.contact.damping_ratio,
+          "must be > 0 to prepare a packing: without damping the gas never comes to rest (a biaxial test alone, "
+          "from grains.from_file, may run undamped)");
+}
+
+// The cell's oscillation, in elastic times T = 100 sqrt(N) steps: with the
+// packing's stiffness ~ kn / 2 per axis, its period is
+// P = 2 pi sqrt((1 + r^2) m N) / factor steps, so P / T depends on the mass
+// ratio m, r and the step factor only. Measured (N = 64, cell.damping = 0,
+// 2e6 steps): with r = 3, m = 1e-3 (P/T = 0.16) and 1 (5.0) prepare and
+// load, m = 1e-4 (0.05) and 10 (16) never settle; with r = 1, m = 1e-3
+// (0.07) prepares and loads.
+constexpr double kLightestCell = 0.06, kHeaviestCell = 10.0;  // bounds on P / T
+
+void checkCellInertia(const EngineConfig& c) {
+  const double pi = 3.14159265358979323846;
+  const double r = c.grains.size_ratio;
+  const double period_per_t = 2.0 * pi * std::sqrt((1.0 + r * r) * c.cell.mass_ratio) / (100.0 * c.time.step_factor);
+  require(period_per_t <= kHeaviestCell, "cell.mass_ratio", c.cell.mass_ratio,
+          "too heavy: one oscillation of the cell would take " + estimate(period_per_t) +
+              " elastic times T = 100 sqrt(N) steps (at most " + formatNumber(kHeaviestCell) +
+              "); the cell could not follow the load and the preparation would not settle (paper: 0.001)");
+  require(period_per_t >= kLightestCell || c.cell.damping > 0.0, "cell.mass_ratio", c.cell.mass_ratio,
+          "too light for an undamped cell: it would ring with a period of " + estimate(period_per_t) +
+              " T (at least " + formatNumber(kLightestCell) + ") and the preparation would not settle; raise it "
+              "or set cell.damping > 0 (paper: 0.001)");
 }
 
 }  // namespace
@@ -109,6 +189,11 @@ void validate(const EngineConfig& c) {
           c.output.event_force_bits, "must be 0..23 (23: float32 exactly)");
   require(std::isfinite(c.numerics.max_overlap) && c.numerics.max_overlap > 0.0 && c.numerics.max_overlap <= 1.0,
           "numerics.max_overlap", c.numerics.max_overlap, "must be in (0, 1]");
+
+  checkStiffness(c);
+  checkCellHoldsTheGrains(c);
+  checkPreparationDissipates(c);
+  checkCellInertia(c);
 }
 
 }  // namespace grainlog
