@@ -17,6 +17,7 @@ add_executable(grainlog_tests
   test_packing_io.cpp
   test_periodic_boundary.cpp
   test_rattlers.cpp
+  test_reduced_models.cpp
   test_sliding_contact.cpp
   test_two_disk_collision.cpp
 )

@@ -95,6 +95,38 @@ TEST_F(RunLog, ResumeAfterAStopIsBitIdenticalInBothPhases) {
   expectSameLog("p_whole", "p_split");
 }
 
+// The minimal profile keeps every slip onset and macro row of the full log
+// and drops the strain snapshots and most step snapshots: the same events,
+// a fraction of the bytes, and it still resumes bit for bit.
+TEST_F(RunLog, MinimalProfileKeepsTheStreamAndDropsTheSnapshots) {
+  ASSERT_EQ(sim(biaxial("full")).exit_code, 0);
+  const std::string minimal = " --output.profile=minimal";
+  ASSERT_EQ(sim(biaxial("minimal", 200, "") + minimal).exit_code, 0);  // its own cadence: 100 T
+  const Result events_full = reanalyze("events " + out("full"));
+  const Result events_minimal = reanalyze("events " + out("minimal"));
+  ASSERT_EQ(events_minimal.exit_code, 0) << events_minimal.output;
+  EXPECT_GT(countLines(events_full.output), 100u);
+  EXPECT_EQ(events_full.output, events_minimal.output) << "the same slip onsets";
+  EXPECT_EQ(readFile(dir_ / "full" / "macro.csv"), readFile(dir_ / "minimal" / "macro.csv"));
+  const auto snapshots = [&](const char* run) {
+    size_t count = 0, bytes = 0;
+    for (const auto& e : fs::directory_iterator(dir_ / run / "snapshots")) {
+      ++count;
+      bytes += fs::file_size(e.path());
+    }
+    return std::make_pair(count, bytes);
+  };
+  EXPECT_LT(snapshots("minimal").second * 20, snapshots("full").second);
+  // An explicit step cadence wins over the profile's 100 T; strain snapshots stay off.
+  ASSERT_EQ(sim(biaxial("min_whole", 200, "--output.snapshot_every_steps=3000") + minimal).exit_code, 0);
+  ASSERT_EQ(sim(biaxial("min_split", 200, "--output.snapshot_every_steps=3000") + minimal + " --run.max_steps=9321")
+                .exit_code, 0);
+  ASSERT_EQ(sim("--resume " + out("min_split") + " --run.max_steps=100000000").exit_code, 0);
+  expectSameLog("min_whole", "min_split");
+  EXPECT_LT(snapshots("min_whole").first, snapshots("full").first) << "no strain snapshots";
+  EXPECT_NE(readFile(dir_ / "minimal" / "run.ini").find("profile = minimal"), std::string::npos);
+}
+
 TEST_F(RunLog, KilledAtRandomMomentsStaysReadableAndResumesBitIdentically) {
   const auto start = std::chrono::steady_clock::now();
   ASSERT_EQ(sim(biaxial("whole")).exit_code, 0);

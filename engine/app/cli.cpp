@@ -28,7 +28,7 @@ void key(po::options_description& d, const char* name, T& field, const std::stri
 }
 
 // The config keys. Every field of EngineConfig appears exactly once here.
-po::options_description configOptions(EngineConfig& c, std::string& protocol) {
+po::options_description configOptions(EngineConfig& c, std::string& protocol, std::string& profile) {
   po::options_description d("Config keys (INI: [section] then key = value; or --section.key=value)");
   key(d, "grains.count", c.grains.count, "number of disks N");
   key(d, "grains.size_ratio", c.grains.size_ratio, "Dmax/Dmin; disk areas uniform in [Amin, ratio^2 Amin]");
@@ -72,6 +72,9 @@ po::options_description configOptions(EngineConfig& c, std::string& protocol) {
       "the strain cadence pauses while the last sample's I is at or above this (dense flow)");
   key(d, "output.event_force_bits", c.output.event_force_bits,
       "mantissa bits kept of slip events' fn, ft (23: float32 exact; 10: relative error < 2^-11)");
+  d.add_options()("output.profile", po::value<std::string>(&profile)->default_value(profile),
+                  "full: snapshots every T and d eps_p (multi-scale analysis); minimal: slip onsets, macro series "
+                  "and a snapshot every 100 T (resume, chi4), no strain snapshots");
   key(d, "numerics.max_overlap", c.numerics.max_overlap,
       "stop with an error if an overlap exceeds this fraction of the smaller radius");
   return d;
@@ -88,6 +91,12 @@ po::options_description programOptions() {
       "LOG: continue the run logged in LOG from its last snapshot (config from the log; only run.max_steps "
       "and run.threads may be given)");
   return d;
+}
+
+LogProfile parseLogProfile(const std::string& text) {
+  if (text == "full") return LogProfile::kFull;
+  if (text == "minimal") return LogProfile::kMinimal;
+  throw InputError(invalidValue("output.profile", text, "must be full or minimal"));
 }
 
 Protocol parseProtocol(const std::string& text) {
@@ -147,6 +156,7 @@ std::string resolvedIni(const po::variables_map& vm, const po::options_descripti
 std::string helpText() {
   EngineConfig defaults;
   std::string protocol = protocolName(defaults.run.protocol);
+  std::string profile = logProfileName(defaults.output.profile);
   std::ostringstream out;
   out << "Usage: grainlog-sim [CONFIG.ini] [--section.key=value ...] [--overwrite]\n"
          "       grainlog-sim --resume LOG [--run.max_steps=S] [--run.threads=T]\n"
@@ -156,14 +166,15 @@ std::string helpText() {
          "snapshots/), macro.csv and packings into output.dir.\n"
          "Units: sigma3 = 1, Dmax = 1, 2D mass density = 1. Defaults are the paper's values.\n\n"
       << programOptions() << "\n"
-      << configOptions(defaults, protocol);
+      << configOptions(defaults, protocol, profile);
   return out.str();
 }
 
 CommandLine parseCommandLine(int argc, const char* const* argv) {
   CommandLine cl;
   std::string protocol = protocolName(cl.config.run.protocol);
-  po::options_description keys = configOptions(cl.config, protocol);
+  std::string profile = logProfileName(cl.config.output.profile);
+  po::options_description keys = configOptions(cl.config, protocol, profile);
   po::options_description all;
   all.add(programOptions()).add(keys);
   po::positional_options_description positional;
@@ -198,6 +209,7 @@ CommandLine parseCommandLine(int argc, const char* const* argv) {
     cl.convert_to = files[1];
   }
   cl.config.run.protocol = parseProtocol(protocol);
+  cl.config.output.profile = parseLogProfile(profile);
   if (!cl.resume_dir.empty()) cl.config.output.dir = cl.resume_dir;  // the log may have moved
   cl.resolved_ini = resolvedIni(vm, keys);
   return cl;

@@ -203,7 +203,7 @@ log::RunHeader runHeader(const EngineConfig& config, const std::string& resolved
 }
 
 SnapshotCadence snapshotCadence(const EngineConfig& config, size_t grain_count) {
-  return {snapshotEverySteps(config, grain_count), config.output.snapshot_every_eps1,
+  return {snapshotEverySteps(config, grain_count), snapshotEveryEps1(config),
           config.output.snapshot_max_inertial_number};
 }
 

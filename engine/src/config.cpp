@@ -122,8 +122,16 @@ void checkCellInertia(const EngineConfig& c) {
 
 int64_t snapshotEverySteps(const EngineConfig& config, size_t grain_count) {
   if (config.output.snapshot_every_steps > 0) return config.output.snapshot_every_steps;
-  return std::max<int64_t>(1, std::llround(100.0 * std::sqrt(static_cast<double>(grain_count))));
+  const double elastic_time = 100.0 * std::sqrt(static_cast<double>(grain_count));
+  const double factor = config.output.profile == LogProfile::kMinimal ? 100.0 : 1.0;
+  return std::max<int64_t>(1, std::llround(factor * elastic_time));
 }
+
+double snapshotEveryEps1(const EngineConfig& config) {
+  return config.output.profile == LogProfile::kMinimal ? 0.0 : config.output.snapshot_every_eps1;
+}
+
+const char* logProfileName(LogProfile profile) { return profile == LogProfile::kMinimal ? "minimal" : "full"; }
 
 const char* protocolName(Protocol protocol) {
   switch (protocol) {

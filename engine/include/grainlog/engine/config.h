@@ -69,6 +69,12 @@ struct RunConfig {
   int threads = 1;                // OpenMP threads; results do not depend on it
 };
 
+// What the run log keeps. full: snapshots every T and every d eps_p (what
+// the multi-scale analysis needs); minimal: the stream (every slip onset,
+// the macro series) and a snapshot every 100 T to resume from and to start
+// chi4 windows at; no strain snapshots.
+enum class LogProfile { kFull, kMinimal };
+
 struct OutputConfig {
   std::string dir = "out";     // everything a run writes goes there
   int64_t macro_every = 200;   // steps between macro samples (rows of macro.csv and of the log)
@@ -84,6 +90,7 @@ struct OutputConfig {
   // Mantissa bits kept of the slip events' forces (23: float32 exactly;
   // 10: float16's relative precision, 2^-11).
   int event_force_bits = 10;
+  LogProfile profile = LogProfile::kFull;
 };
 
 struct NumericsConfig {
@@ -108,7 +115,11 @@ void validate(const EngineConfig& config);
 
 const char* protocolName(Protocol protocol);
 
-// output.snapshot_every_steps with 0 resolved to 100 sqrt(N).
+// output.snapshot_every_steps with 0 resolved to 100 sqrt(N) (full) or
+// 100 times that (minimal).
 int64_t snapshotEverySteps(const EngineConfig& config, size_t grain_count);
+// output.snapshot_every_eps1, or 0 (off) in the minimal profile.
+double snapshotEveryEps1(const EngineConfig& config);
+const char* logProfileName(LogProfile profile);
 
 }  // namespace grainlog
