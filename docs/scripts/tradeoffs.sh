@@ -1,0 +1,48 @@
+#!/usr/bin/env bash
+# The speed/accuracy trade of each knob, measured (docs/tradeoffs.md):
+#   docs/scripts/tradeoffs.sh [N=400] [DSIGMA1=1e-5] [OUT=runs/tradeoffs]
+# One prepared packing (N grains, seed 1); every variant is the biaxial test
+# of that packing to dense flow with one knob changed from the paper's
+# value: time.step_factor, neighbor.skin, cell.mass_ratio, the log profile
+# and event precision, and biaxial.dsigma1. For each run: particle-steps/s,
+# log bytes, tau_c, I before tau_c, the macro curve's deviation from the
+# finest run of its knob, and l*_tau at Delta = 0.05 (window T); then the
+# tables (docs/scripts/tradeoffs_summary.py). Runs one at a time: cost
+# figures are comparable only on an otherwise idle machine.
+set -euo pipefail
+root=$(cd "$(dirname "$0")/../.." && pwd)
+n=${1:-400}; dsigma1=${2:-1e-5}; out=${3:-runs/tradeoffs}
+sim="$root/build/engine/grainlog-sim"; reanalyze="$root/build/reanalysis/grainlog-reanalyze"
+mkdir -p "$out"
+if [ ! -f "$out/packing/prepared.h5" ]; then
+  "$sim" --grains.count="$n" --run.protocol=prepare --output.dir="$out/packing" --overwrite > "$out/packing.log" 2>&1
+fi
+
+# name knob value [extra engine arguments]
+variant() {
+  local name=$1 knob=$2 value=$3; shift 3
+  local dir="$out/$name"
+  local rate_arg="--biaxial.dsigma1=$dsigma1"
+  case " $* " in *" --biaxial.dsigma1="*) rate_arg="" ;; esac
+  if [ ! -f "$dir/result.ini" ]; then
+    "$sim" --run.protocol=biaxial --grains.from_file="$out/packing/prepared.h5" $rate_arg \
+      --biaxial.stop_inertial_number=0.02 --output.macro_every=200 --output.dir="$dir" --overwrite "$@" \
+      > "$dir.log" 2>&1 || true
+  fi
+  local rate bytes lstar
+  rate=$(sed -nE 's/.*\(([0-9.e+]+) particle-steps\/s.*/\1/p' "$dir.log" | head -n 1)
+  bytes=$(du -sb "$dir" 2> /dev/null | cut -f1 || true)
+  lstar=$("$reanalyze" multiscale "$dir" --field stress-rate --states delta:0.05 --windows 1T --q 1 \
+            --out /dev/null --crossover - 2> /dev/null | awk -F, 'NR > 1 && $1 == "stress-rate" { print $6 }' | head -n 1 || true)
+  echo "$name,$knob,$value,${rate:-nan},$bytes,${lstar:-nan},$dir" >> "$out/runs.csv"
+}
+
+echo "name,knob,value,particle_steps_per_s,log_bytes,l_star_delta_0.05,dir" > "$out/runs.csv"
+for f in 0.1 0.04 0.02 0.01; do variant "dt_$f" time.step_factor "$f" --time.step_factor="$f"; done
+for s in 0.1 0.3 1.0; do variant "skin_$s" neighbor.skin "$s" --neighbor.skin="$s"; done
+for m in 1e-3 1e-2 0.1 1; do variant "mass_$m" cell.mass_ratio "$m" --cell.mass_ratio="$m"; done
+variant log_full output.profile full
+variant log_minimal output.profile minimal --output.profile=minimal
+variant bits_23 output.event_force_bits 23 --output.event_force_bits=23
+for r in 1e-6 3e-6 1e-5 3e-5 1e-4; do variant "rate_$r" biaxial.dsigma1 "$r" --biaxial.dsigma1="$r"; done
+/usr/bin/python3 "$root/docs/scripts/tradeoffs_summary.py" "$out/runs.csv" | tee "$out/tables.md"

@@ -1,0 +1,67 @@
+#!/usr/bin/python3
+"""Tables of docs/tradeoffs.md from docs/scripts/tradeoffs.sh's runs.csv:
+per knob, cost (particle-steps/s, log MB) beside the answers (tau_c, I
+before tau_c, the macro curve's deviation from the finest variant of the
+knob, l*_tau at Delta = 0.05).
+
+  /usr/bin/python3 docs/scripts/tradeoffs_summary.py runs.csv"""
+import csv
+import os
+import sys
+
+import numpy as np
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "reanalysis", "plots"))
+from macro_series import biaxial_part, read_macro, summary  # noqa: E402  (summary: phi, tau_c, I)
+
+# The finest (reference) value of each knob.
+REFERENCE = {"time.step_factor": "0.01", "neighbor.skin": "1.0", "cell.mass_ratio": "1e-3",
+             "output.profile": "full", "output.event_force_bits": "23", "biaxial.dsigma1": "1e-6"}
+
+
+def safe_summary(run):
+    """summary(), or {} for a run too short or too fast for it (no quasi-static part)."""
+    try:
+        return summary(run)
+    except (ValueError, KeyError, SystemExit):
+        return {}
+
+
+def eps1_deviation(run, reference, tau_limit):
+    """max |eps1(tau) - eps1_ref(tau)| / eps1_ref(tau_limit) over tau < tau_limit."""
+    a, b = biaxial_part(read_macro(os.path.join(run, "macro.csv"))), biaxial_part(read_macro(os.path.join(reference, "macro.csv")))
+    grid = np.linspace(0.05, tau_limit, 200)
+    ea = np.interp(grid, np.maximum.accumulate(a["tau"]), a["eps1"])
+    eb = np.interp(grid, np.maximum.accumulate(b["tau"]), b["eps1"])
+    return float(np.max(np.abs(ea - eb)) / eb[-1])
+
+
+def main(path):
+    rows = list(csv.DictReader(open(path)))
+    knobs = []
+    for r in rows:
+        if r["knob"] not in knobs:
+            knobs.append(r["knob"])
+    for knob in knobs:
+        mine = [r for r in rows if r["knob"] == knob]
+        ref = next((r for r in mine if r["value"] == REFERENCE.get(knob)), mine[-1])
+        ref_summary = safe_summary(ref["dir"])
+        print("\n**%s** (reference: %s)\n" % (knob, ref["value"]))
+        print("| value | particle-steps/s | log MB | tau_c | max I, tau < 0.9 tau_c | eps1(tau) deviation | l*_tau(0.05) Dmax |")
+        print("|---|---|---|---|---|---|---|")
+        for r in mine:
+            if not os.path.exists(os.path.join(r["dir"], "result.ini")):
+                print("| %s | failed: see %s.log | | | | | |" % (r["value"], r["dir"]))
+                continue
+            s = safe_summary(r["dir"])
+            tau_c = s.get("tau_c") or float("nan")
+            ref_tau_c = ref_summary.get("tau_c") or float("nan")
+            limit = 0.9 * min(tau_c, ref_tau_c)
+            dev = eps1_deviation(r["dir"], ref["dir"], limit) if limit == limit else float("nan")
+            print("| %s | %.3g | %.1f | %.3f | %.2e | %.1e | %s |" % (
+                r["value"], float(r["particle_steps_per_s"]), int(r["log_bytes"]) / 1e6, tau_c,
+                s.get("max_I_below_0.9tau_c") or float("nan"), dev, r["l_star_delta_0.05"]))
+
+
+if __name__ == "__main__":
+    main(sys.argv[1])
