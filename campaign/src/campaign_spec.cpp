@@ -1,6 +1,7 @@
 #include "grainlog/campaign/campaign_spec.h"
 
 #include <algorithm>
+#include <boost/lexical_cast.hpp>
 #include <boost/program_options.hpp>
 #include <cctype>
 #include <cmath>
@@ -22,28 +23,23 @@ bool isPlainName(const std::string& s) {
   return true;
 }
 
-int64_t parseCount(const std::string& key, const std::string& text, int64_t minimum) {
-  size_t used = 0;
-  long long value = 0;
+template <typename T>
+T parseValue(const std::string& key, const std::string& text, const char* kind) {
   try {
-    value = std::stoll(text, &used);
-  } catch (const std::exception&) {
-    used = 0;
+    return boost::lexical_cast<T>(text);
+  } catch (const boost::bad_lexical_cast&) {
+    throw InputError(invalidValue(key, text, std::string("not ") + kind));
   }
-  if (used == 0 || used != text.size()) throw InputError(invalidValue(key, text, "not an integer"));
+}
+
+int64_t parseCount(const std::string& key, const std::string& text, int64_t minimum) {
+  const int64_t value = parseValue<int64_t>(key, text, "an integer");
   if (value < minimum) throw InputError(invalidValue(key, text, "must be at least " + std::to_string(minimum)));
   return value;
 }
 
 double parsePositive(const std::string& key, const std::string& text) {
-  size_t used = 0;
-  double value = 0.0;
-  try {
-    value = std::stod(text, &used);
-  } catch (const std::exception&) {
-    used = 0;
-  }
-  if (used == 0 || used != text.size()) throw InputError(invalidValue(key, text, "not a number"));
+  const double value = parseValue<double>(key, text, "a number");
   if (!(value > 0.0) || !std::isfinite(value)) throw InputError(invalidValue(key, text, "must be positive"));
   return value;
 }

@@ -1,7 +1,8 @@
 #include "grainlog/campaign/run_plan.h"
 
 #include <cstdio>
-#include <cstdlib>
+
+#include "grainlog/engine/errors.h"
 
 namespace grainlog::campaign {
 
@@ -14,14 +15,7 @@ std::string seedFolder(int64_t seed) {
 }
 
 // The shortest text that reads back as the very same double.
-std::string exact(double x) {
-  char text[32];
-  for (int digits = 6; digits <= 17; ++digits) {
-    std::snprintf(text, sizeof text, "%.*g", digits, x);
-    if (std::strtod(text, nullptr) == x) break;
-  }
-  return text;
-}
+std::string exact(double x) { return formatNumber(x); }
 
 }  // namespace
 
