@@ -72,6 +72,7 @@ add_subdirectory(log_format)
 add_subdirectory(engine)
 add_subdirectory(reanalysis)
 add_subdirectory(campaign)
+add_subdirectory(examples)
 
 if(GRAINLOG_BUILD_TESTS)
   enable_testing()
