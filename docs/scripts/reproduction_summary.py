@@ -76,10 +76,11 @@ def main(campaign, out):
         for r in rows(path):
             fits[(measure, r["fit"], r["parameter"])] = r
     paper = {("stress_rate", "nu"): "1.3 +- 0.1", ("strain", "nu"): "1.3 +- 0.1", ("stress_rate", "C"): "0.5",
-             ("stress_rate", "d"): "1", ("strain", "d"): "1", ("strain_window", "alpha"): "0.4", ("rho_tau", "rho"): "0.38"}
+             ("stress_rate", "d"): "1", ("strain", "d"): "1", ("strain_window", "alpha"): "0.4", ("rho_tau", "rho"): "0.38",
+             ("rho_tau", "rho_q2"): "- (multifractal: 2 rho(1) if monofractal)"}
     names = {("stress_rate", "nu"): "nu_tau", ("strain", "nu"): "nu_gamma", ("stress_rate", "C"): "C (stress)",
              ("stress_rate", "d"): "d (stress)", ("strain", "d"): "d (strain)", ("strain_window", "alpha"): "alpha_gamma",
-             ("rho_tau", "rho"): "rho_tau"}
+             ("rho_tau", "rho"): "rho_tau", ("rho_tau", "rho_q2"): "rho_tau(q = 2)"}
     for (fit, parameter), name in names.items():
         for measure, folder in (("l*", "collapse"), ("l*/l*_null", "collapse_ratio")):
             r = fits.get((measure, fit, parameter))

@@ -27,9 +27,9 @@ const char* const kUsage =
     "                                  [--bootstrap B] [--seed S]\n"
     "  Fits l* = L^d / (Delta^nu L^d + C) over the logs' sizes for the stress rate (window T) and the\n"
     "  strain (window d eps_p), and l*_gamma = L^d / (xi^alpha L^d + C), xi = (d eps1 - d eps_p)/d eps_p,\n"
-    "  at the smallest Delta; rho_tau is the decay exponent of <tau-dot>(L) there. --measure ratio fits\n"
-    "  l*/l*_null (l* over its null model's, which also grows as the field is averaged). Errors: bootstrap\n"
-    "  over the logs of each size. Writes DIR/collapse_points.csv, DIR/collapse_fit.csv, DIR/collapse.png.";
+    "  at the smallest Delta; rho_tau(q) is the decay exponent of <tau-dot^q>(L) there (--q, default 1,2).\n"
+    "  --measure ratio fits l*/l*_null (l* over its null model's, which also grows as the field is\n"
+    "  averaged). Errors: bootstrap over the logs of each size. Writes DIR/collapse_points.csv, DIR/collapse_fit.csv, DIR/collapse.png.";
 
 constexpr double kPlastic = 1e-5;  // d eps_p
 
@@ -152,7 +152,7 @@ int collapseCommand(const Arguments& args) {
     if (!(w.size > kPlastic)) throw std::invalid_argument("--strain-windows: " + w.text + " is not above d eps_p = 1e-5");
 
   FitInput stress, strain, window;
-  std::map<double, std::vector<double>> rho_by_size;
+  std::map<double, std::vector<double>> rho_by_q;  // decay exponent of <tau-dot^q>(L) at the smallest Delta, per log
   size_t used = 0;
   for (const std::string& dir : logs) {
     std::optional<MultiscaleSession> session;
@@ -166,11 +166,14 @@ int collapseCommand(const Arguments& args) {
                               ? 0 : session->cache().at(session->timeline().snapshots().front()).state().radius.size();
     const auto by_delta = [&](const Curve& c) { return nearestRequested(delta_values, c.delta); };
     SweepRequest request = sweepRequest(common, FieldKind::kStressRate, "delta:" + study.deltas);
-    request.q = {1.0};
+    // q = 1 first: l* is read off it; the other moments give rho(q).
+    request.q.erase(std::remove(request.q.begin(), request.q.end(), 1.0), request.q.end());
+    request.q.insert(request.q.begin(), 1.0);
     request.windows = session->parseWindows(FieldKind::kStressRate, "1T");
     const SweepResult stress_result = runSweep(session->timeline(), session->cache(), request, session->tauC());
     addCurve(stress, "stress_rate", dir, grains, stress_result, study.measure, by_delta);
     request.field = FieldKind::kStrain;
+    request.q = {1.0};
     request.windows = session->parseWindows(FieldKind::kStrain, "1p");
     addCurve(strain, "strain", dir, grains, runSweep(session->timeline(), session->cache(), request, session->tauC()),
              study.measure, by_delta);
@@ -180,11 +183,12 @@ int collapseCommand(const Arguments& args) {
     addCurve(window, "strain_window", dir, grains,
              runSweep(session->timeline(), session->cache(), windows, session->tauC()), study.measure,
              [](const Curve& c) { return (parseStrainWindows(c.window_requested).front().size - kPlastic) / kPlastic; });
-    // rho_tau: the decay of <tau-dot>(L) at the smallest Delta.
+    // rho_tau(q): the decay of <tau-dot^q>(L) at the smallest Delta.
     for (size_t k = 0; k + 1 < stress_result.curves.size(); k += 2) {
       const Curve& c = stress_result.curves[k];
-      if (nearestRequested(delta_values, c.delta) == smallest_delta && !c.crossover.empty() && c.crossover[0].valid)
-        rho_by_size[static_cast<double>(grains)].push_back(c.crossover[0].decay_exponent);
+      if (nearestRequested(delta_values, c.delta) != smallest_delta) continue;
+      for (size_t q = 0; q < c.crossover.size() && q < c.q.size(); ++q)
+        if (c.crossover[q].valid) rho_by_q[c.q[q]].push_back(c.crossover[q].decay_exponent);
     }
     ++used;
     std::fprintf(stderr, "grainlog-reanalyze collapse: %s: N = %zu, tau_c = %s\n", dir.c_str(), grains,
@@ -210,14 +214,12 @@ int collapseCommand(const Arguments& args) {
     const CollapseEstimate e = estimateCollapse(s.input->curves, study.bootstrap, study.seed, fixed_d);
     fits << fitRows(s.name, s.exponent, e, s.input->curves.size(), sizes, fixed_d);
   }
-  std::vector<double> all_rho;
-  for (const auto& [size, values] : rho_by_size) all_rho.insert(all_rho.end(), values.begin(), values.end());
-  if (!all_rho.empty()) {
+  for (const auto& [q, values] : rho_by_q) {
     double mean = 0.0, var = 0.0;
-    for (double r : all_rho) mean += r / all_rho.size();
-    for (double r : all_rho) var += (r - mean) * (r - mean) / all_rho.size();
-    fits << "rho_tau,rho,"  << showNumber(mean) << ',' << showNumber(std::sqrt(var / all_rho.size())) << ','
-         << all_rho.size() << ',' << rho_by_size.size() << ",0\n";
+    for (double r : values) mean += r / values.size();
+    for (double r : values) var += (r - mean) * (r - mean) / values.size();
+    fits << "rho_tau," << (q == 1.0 ? std::string("rho") : "rho_q" + showNumber(q)) << ',' << showNumber(mean) << ','
+         << showNumber(std::sqrt(var / values.size())) << ',' << values.size() << ",,0\n";
   }
   std::ofstream(std::filesystem::path(out) / "collapse_fit.csv") << fits.str();
   runPlotScript("collapse_figure.py", {out, study.measure});
