@@ -86,8 +86,13 @@ def main(campaign, out):
             r = fits.get((measure, fit, parameter))
             if r is None:
                 continue
-            value = "n/a (no valid fit)" if r["value"] == "nan" else "%s +- %s (%s logs, %s sizes, %s resamples)" % (
-                r["value"], r["error"], r["n_logs"], r["n_sizes"], r["resamples"])
+            if r["value"] == "nan":
+                value = "n/a (no valid fit)"
+            elif fit == "rho_tau":
+                value = "%s +- %s (%s logs)" % (r["value"], r["error"], r["n_logs"])
+            else:
+                value = "%s +- %s (%s logs, %s sizes, %s resamples)" % (
+                    r["value"], r["error"], r["n_logs"], r["n_sizes"], r["resamples"])
             print("| %s, fitting %s | %s | %s | `grainlog-reanalyze collapse LOGS%s` |" % (
                 name, measure, paper[(fit, parameter)], value, "" if measure == "l*" else " --measure ratio"))
             if fit == "rho_tau":
