@@ -19,7 +19,10 @@ slow=$( (done_runs n1000; done_runs n2500) | tr '\n' ' ')
 
 "$reanalyze" collapse $slow --out "$out/collapse" > "$out/collapse.txt" 2> "$out/collapse.log"
 "$reanalyze" collapse $slow --measure ratio --out "$out/collapse_ratio" > "$out/collapse_ratio.txt" 2>> "$out/collapse.log"
-"$reanalyze" chi4 $slow --out "$out/chi4" > "$out/chi4.txt" 2> "$out/chi4.log"
+# chi4 = <Nc> var Q over the samples of one size (pooling sizes would add
+# their difference in Nc to the variance): the largest size done.
+chi4_logs=$(done_runs n2500 | tr '\n' ' '); [ -n "$chi4_logs" ] || chi4_logs=$(done_runs n1000 | tr '\n' ' ')
+"$reanalyze" chi4 $chi4_logs --out "$out/chi4" > "$out/chi4.txt" 2> "$out/chi4.log"
 fast=$(done_runs n1000_fast | head -n 2 | tr '\n' ' ')
 "$reanalyze" compare $(done_runs n1000 | head -n 2) $fast --no-multiscale --out "$out/compare" > "$out/compare.txt" 2>&1
 
