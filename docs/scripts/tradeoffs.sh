@@ -3,7 +3,7 @@
 #   docs/scripts/tradeoffs.sh [N=400] [DSIGMA1=1e-5] [OUT=runs/tradeoffs]
 # One prepared packing (N grains, seed 1); every variant is the biaxial test
 # of that packing to dense flow with one knob changed from the paper's
-# value: time.step_factor, neighbor.skin, cell.mass_ratio, the log profile
+# value: time.step_factor (at the same physical loading rate), neighbor.skin, cell.mass_ratio, the log profile
 # and event precision, and biaxial.dsigma1. For each run: particle-steps/s,
 # log bytes, tau_c, I before tau_c, the macro curve's deviation from the
 # finest run of its knob, and l*_tau at Delta = 0.05 (window T); then the
@@ -38,11 +38,17 @@ variant() {
 }
 
 echo "name,knob,value,particle_steps_per_s,log_bytes,l_star_delta_0.05,dir" > "$out/runs.csv"
-for f in 0.1 0.04 0.02 0.01; do variant "dt_$f" time.step_factor "$f" --time.step_factor="$f"; done
+# dsigma1 is per step: a smaller step would load faster in physical time.
+# The step-factor variants keep the paper's physical rate, dsigma1 f / 0.04.
+for f in 0.1 0.04 0.02 0.01; do
+  variant "dt_$f" time.step_factor "$f" --time.step_factor="$f" \
+    --biaxial.dsigma1="$(awk -v r="$dsigma1" -v f="$f" 'BEGIN { printf "%.6g", r * f / 0.04 }')"
+done
 for s in 0.1 0.3 1.0; do variant "skin_$s" neighbor.skin "$s" --neighbor.skin="$s"; done
 for m in 1e-3 1e-2 0.1 1; do variant "mass_$m" cell.mass_ratio "$m" --cell.mass_ratio="$m"; done
 variant log_full output.profile full
 variant log_minimal output.profile minimal --output.profile=minimal
+variant bits_10 output.event_force_bits 10 --output.event_force_bits=10
 variant bits_23 output.event_force_bits 23 --output.event_force_bits=23
 for r in 1e-6 3e-6 1e-5 3e-5 1e-4; do variant "rate_$r" biaxial.dsigma1 "$r" --biaxial.dsigma1="$r"; done
 /usr/bin/python3 "$root/docs/scripts/tradeoffs_summary.py" "$out/runs.csv" | tee "$out/tables.md"

@@ -12,7 +12,7 @@ import sys
 import numpy as np
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "reanalysis", "plots"))
-from macro_series import biaxial_part, read_macro, summary  # noqa: E402  (summary: phi, tau_c, I)
+from macro_series import biaxial_part, read_macro, read_result, summary  # noqa: E402
 
 # The finest (reference) value of each knob.
 REFERENCE = {"time.step_factor": "0.01", "neighbor.skin": "1.0", "cell.mass_ratio": "1e-3",
@@ -47,20 +47,21 @@ def main(path):
         ref = next((r for r in mine if r["value"] == REFERENCE.get(knob)), mine[-1])
         ref_summary = safe_summary(ref["dir"])
         print("\n**%s** (reference: %s)\n" % (knob, ref["value"]))
-        print("| value | particle-steps/s | log MB | tau_c | max I, tau < 0.9 tau_c | eps1(tau) deviation | l*_tau(0.05) Dmax |")
-        print("|---|---|---|---|---|---|---|")
+        print("| value | particle-steps/s | steps | log MB | tau_c | max I, tau < 0.9 tau_c | eps1(tau) deviation | l*_tau(0.05) Dmax |")
+        print("|---|---|---|---|---|---|---|---|")
         for r in mine:
             if not os.path.exists(os.path.join(r["dir"], "result.ini")):
-                print("| %s | failed: see %s.log | | | | | |" % (r["value"], r["dir"]))
+                print("| %s | failed: see %s.log | | | | | | |" % (r["value"], r["dir"]))
                 continue
             s = safe_summary(r["dir"])
             tau_c = s.get("tau_c") or float("nan")
             ref_tau_c = ref_summary.get("tau_c") or float("nan")
             limit = 0.9 * min(tau_c, ref_tau_c)
             dev = eps1_deviation(r["dir"], ref["dir"], limit) if limit == limit else float("nan")
-            print("| %s | %.3g | %.1f | %.3f | %.2e | %.1e | %s |" % (
-                r["value"], float(r["particle_steps_per_s"]), int(r["log_bytes"]) / 1e6, tau_c,
-                s.get("max_I_below_0.9tau_c") or float("nan"), dev, r["l_star_delta_0.05"]))
+            steps = read_result(r["dir"]).get("final_step", "nan")
+            print("| %s | %.3g | %s | %.1f | %.3f | %.2e | %.1e | %.3g |" % (
+                r["value"], float(r["particle_steps_per_s"]), steps, int(r["log_bytes"]) / 1e6, tau_c,
+                s.get("max_I_below_0.9tau_c") or float("nan"), dev, float(r["l_star_delta_0.05"] or "nan")))
 
 
 if __name__ == "__main__":
