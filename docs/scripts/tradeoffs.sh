@@ -50,5 +50,5 @@ variant log_full output.profile full
 variant log_minimal output.profile minimal --output.profile=minimal
 variant bits_10 output.event_force_bits 10 --output.event_force_bits=10
 variant bits_23 output.event_force_bits 23 --output.event_force_bits=23
-for r in 1e-6 3e-6 1e-5 3e-5 1e-4; do variant "rate_$r" biaxial.dsigma1 "$r" --biaxial.dsigma1="$r"; done
+for r in 1e-7 1e-6 3e-6 1e-5 3e-5 1e-4; do variant "rate_$r" biaxial.dsigma1 "$r" --biaxial.dsigma1="$r"; done
 /usr/bin/python3 "$root/docs/scripts/tradeoffs_summary.py" "$out/runs.csv" | tee "$out/tables.md"
