@@ -27,13 +27,18 @@ std::vector<SampleCurve> syntheticCurves(const CollapseFit& truth, const std::ve
   return curves;
 }
 
+CollapseFit model(double exponent, double c, double d) {
+  CollapseFit m;
+  m.exponent = exponent;
+  m.c = c;
+  m.d = d;
+  return m;
+}
+
 }  // namespace
 
 TEST(CollapseFit, RecoversTheFiniteSizeExponentsWithoutNoise) {
-  CollapseFit truth;
-  truth.exponent = 1.3;
-  truth.c = 0.5;
-  truth.d = 1.0;
+  const CollapseFit truth = model(1.3, 0.5, 1.0);  // the paper's nu, C, d
   std::vector<CollapsePoint> points;
   for (double L : {20.0, 40.0, 90.0})
     for (double delta : {0.005, 0.01, 0.02, 0.05, 0.1, 0.2, 0.4})
@@ -47,10 +52,7 @@ TEST(CollapseFit, RecoversTheFiniteSizeExponentsWithoutNoise) {
 }
 
 TEST(CollapseFit, RecoversExponentsFromNoisyEnsemblesWithBootstrapErrors) {
-  CollapseFit truth;
-  truth.exponent = 1.3;
-  truth.c = 0.5;
-  truth.d = 1.0;
+  const CollapseFit truth = model(1.3, 0.5, 1.0);  // the paper's nu, C, d
   const std::vector<SampleCurve> curves = syntheticCurves(truth, {20.0, 40.0, 90.0},
                                                           {0.005, 0.01, 0.02, 0.05, 0.1, 0.2, 0.4}, 16, 0.15, 3);
   const CollapseEstimate e = estimateCollapse(curves, 100, 7);
@@ -64,10 +66,7 @@ TEST(CollapseFit, RecoversExponentsFromNoisyEnsemblesWithBootstrapErrors) {
 }
 
 TEST(CollapseFit, RecoversTheStrainWindowExponent) {
-  CollapseFit truth;
-  truth.exponent = 0.4;
-  truth.c = 0.5;
-  truth.d = 1.0;
+  const CollapseFit truth = model(0.4, 0.5, 1.0);  // the paper's alpha
   const std::vector<SampleCurve> curves =
       syntheticCurves(truth, {30.0, 60.0}, {1.0, 3.0, 7.0, 15.0, 31.0}, 12, 0.05, 11);
   const CollapseEstimate e = estimateCollapse(curves, 60, 5);
@@ -76,10 +75,7 @@ TEST(CollapseFit, RecoversTheStrainWindowExponent) {
 }
 
 TEST(CollapseFit, OneSizeNeedsAFixedD) {
-  CollapseFit truth;
-  truth.exponent = 1.3;
-  truth.c = 0.5;
-  truth.d = 1.0;
+  const CollapseFit truth = model(1.3, 0.5, 1.0);  // the paper's nu, C, d
   std::vector<CollapsePoint> points;
   for (double delta : {0.005, 0.01, 0.02, 0.05, 0.1, 0.2, 0.4}) points.push_back({40.0, delta, collapseModel(truth, 40.0, delta)});
   const CollapseFit fit = fitCollapse(points, 1.0);

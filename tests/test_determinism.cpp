@@ -6,16 +6,13 @@
 #include <cstring>
 
 #include "builders.h"
+#include "same_bits.h"
 #include "grainlog/engine/contact_forces.h"
 
 using namespace grainlog;
+using grainlog::testing::sameBits;
 
 namespace {
-
-template <typename T>
-bool sameBits(const std::vector<T>& a, const std::vector<T>& b) {
-  return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(T)) == 0;
-}
 
 Simulation denseGas(int threads) {
   PeriodicCell cell;

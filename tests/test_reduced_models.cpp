@@ -6,15 +6,12 @@
 #include <cstring>
 
 #include "builders.h"
+#include "same_bits.h"
 
 using namespace grainlog;
+using grainlog::testing::sameBits;
 
 namespace {
-
-template <typename T>
-bool sameBits(const std::vector<T>& a, const std::vector<T>& b) {
-  return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(T)) == 0;
-}
 
 Simulation squeezedGas(const ContactLaw& law) {
   PeriodicCell cell = scene::strainControlledCell(1, 1, -1.0, -1.0);

@@ -73,22 +73,27 @@ TEST(Susceptibility, AnOpenedContactCountsAsSlidOnlyWhenAsked) {
   EXPECT_NEAR(selfOverlap(c, first, 200, Network::kAll), 1.0 / 3.0, 1e-15);
 }
 
-TEST(Susceptibility, IndependentSitesGiveQTimesOneMinusQ) {
-  // Nc sites each slide in the window with probability p, independently.
-  const size_t nc = 40, samples = 20000;
-  const double p = 0.3;
-  std::mt19937_64 rng(5);
+// Q and Nc of `samples` windows over `nc` stuck contacts; in each window
+// the contacts slide with probability p, each on its own or all together.
+static OverlapMoments sampledMoments(size_t nc, size_t samples, double p, bool together, uint64_t seed) {
+  std::mt19937_64 rng(seed);
   std::bernoulli_distribution slides(p);
   std::vector<double> q, n;
   for (size_t s = 0; s < samples; ++s) {
     const StuckContacts c = stuckContacts(snapshotWith(0, nc));
     std::vector<Onset> onsets;
+    const bool all_slide = together && slides(rng);
     for (size_t k = 0; k < nc; ++k)
-      if (slides(rng)) onsets.push_back({10, k + 1});
+      if (together ? all_slide : slides(rng)) onsets.push_back({10, k + 1});
     q.push_back(selfOverlap(c, firstOnsets(c, onsets), 10, Network::kAll));
     n.push_back(static_cast<double>(c.count(Network::kAll)));
   }
-  const OverlapMoments m = overlapMoments(q, n);
+  return overlapMoments(q, n);
+}
+
+TEST(Susceptibility, IndependentSitesGiveQTimesOneMinusQ) {
+  const double p = 0.3;
+  const OverlapMoments m = sampledMoments(40, 20000, p, false, 5);
   EXPECT_NEAR(m.q_mean, 1.0 - p, 0.01);
   EXPECT_DOUBLE_EQ(m.nc_mean, 40.0);
   // var(Q) = p(1-p)/Nc, so chi4 = p(1-p); its sampling error is ~1.4% here.
@@ -96,20 +101,9 @@ TEST(Susceptibility, IndependentSitesGiveQTimesOneMinusQ) {
 }
 
 TEST(Susceptibility, SitesThatSlideTogetherGiveTheLargestChi4) {
-  const size_t nc = 40, samples = 20000;
   const double p = 0.3;
-  std::mt19937_64 rng(6);
-  std::bernoulli_distribution slides(p);
-  std::vector<double> q, n;
-  for (size_t s = 0; s < samples; ++s) {
-    const StuckContacts c = stuckContacts(snapshotWith(0, nc));
-    std::vector<Onset> onsets;
-    if (slides(rng))
-      for (size_t k = 0; k < nc; ++k) onsets.push_back({10, k + 1});
-    q.push_back(selfOverlap(c, firstOnsets(c, onsets), 10, Network::kAll));
-    n.push_back(static_cast<double>(nc));
-  }
-  const OverlapMoments m = overlapMoments(q, n);
+  const size_t nc = 40;
+  const OverlapMoments m = sampledMoments(nc, 20000, p, true, 6);
   // Q is 0 or 1: var = Q(1-Q), chi4 = Nc Q(1-Q), the bound for any set of Nc sites.
   EXPECT_NEAR(m.chi4, nc * m.q_mean * (1.0 - m.q_mean), 1e-9 * nc);
   EXPECT_NEAR(m.q_mean, 1.0 - p, 0.01);
