@@ -14,6 +14,9 @@ namespace grainlog::campaign {
 
 namespace {
 
+// A task's exit code when it threw: outside any code a task returns.
+constexpr int kTaskThrew = 255;
+
 int exitCodeOf(int status) { return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status); }
 
 }  // namespace
@@ -28,7 +31,7 @@ void runInProcessPool(const std::vector<size_t>& tasks, int jobs, const std::fun
       const pid_t pid = ::fork();
       if (pid < 0) throw std::runtime_error(std::string("fork: ") + std::strerror(errno));
       if (pid == 0) {
-        int code = 1;
+        int code = kTaskThrew;
         try {
           code = task(tasks[next]);
         } catch (const std::exception& e) {
