@@ -39,6 +39,8 @@ void requireNonNegative(const char* key, double value) {
   require(std::isfinite(value) && value >= 0.0, key, value, "must be a finite number >= 0");
 }
 
+constexpr double kPi = 3.14159265358979323846;
+
 // The limits below are estimates of what a scene does before it runs, so
 // that a run that cannot work is refused up front rather than failing after
 // hours. They use the generated packing's statistics (areas uniform in
@@ -75,9 +77,8 @@ void checkStiffness(const EngineConfig& c) {
 constexpr double kCellMargin = 1.25;
 void checkCellHoldsTheGrains(const EngineConfig& c) {
   if (!c.grains.from_file.empty()) return;  // the file's cell is checked when it is read
-  const double pi = 3.14159265358979323846;
   const double r = c.grains.size_ratio;
-  const double mean_area = 0.5 * (pi / 4.0) * (1.0 + 1.0 / (r * r));
+  const double mean_area = 0.5 * (kPi / 4.0) * (1.0 + 1.0 / (r * r));
   const double side = std::sqrt(static_cast<double>(c.grains.count) * mean_area / 0.84);
   const double reach = 1.0 + c.neighbor.skin / r;
   require(side > kCellMargin * 2.0 * reach, "grains.count", c.grains.count,
@@ -105,9 +106,8 @@ void checkPreparationDissipates(const EngineConfig& c) {
 constexpr double kLightestCell = 0.06, kHeaviestCell = 10.0;  // bounds on P / T
 
 void checkCellInertia(const EngineConfig& c) {
-  const double pi = 3.14159265358979323846;
   const double r = c.grains.size_ratio;
-  const double period_per_t = 2.0 * pi * std::sqrt((1.0 + r * r) * c.cell.mass_ratio) / (100.0 * c.time.step_factor);
+  const double period_per_t = 2.0 * kPi * std::sqrt((1.0 + r * r) * c.cell.mass_ratio) / (100.0 * c.time.step_factor);
   require(period_per_t <= kHeaviestCell, "cell.mass_ratio", c.cell.mass_ratio,
           "too heavy: one oscillation of the cell would take " + estimate(period_per_t) +
               " elastic times T = 100 sqrt(N) steps (at most " + formatNumber(kHeaviestCell) +

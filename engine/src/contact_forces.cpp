@@ -122,12 +122,6 @@ PairSums evaluateRange(const ContactLaw& law, const Grains& grains, const std::a
                                                               end, scatter, shared);
 }
 
-// Chunk c's pairs, [c * kReductionChunk, (c + 1) * kReductionChunk) cut at n.
-std::pair<size_t, size_t> chunkPairs(size_t c, size_t n) {
-  const size_t begin = c * kReductionChunk;
-  return {begin, std::min(begin + kReductionChunk, n)};
-}
-
 // Thread t of `parts` takes chunks [partBegin(t), partBegin(t + 1)).
 size_t partBegin(size_t chunks, int parts, int t) { return chunks * static_cast<size_t>(t) / parts; }
 
@@ -166,7 +160,7 @@ PairSums scatterOnOneThread(const ContactLaw& law, Grains& grains, const std::ar
   zeroGrainForces(grains.state, 0, grains.size());
   PairSums total;
   for (size_t c = 0, chunks = chunkCount(contacts.size()); c < chunks; ++c) {
-    const auto [begin, end] = chunkPairs(c, contacts.size());
+    const auto [begin, end] = chunkBounds(c, contacts.size());
     total += evaluateRange<false>(law, grains, h, rate, tangential_dt, contacts, begin, end, &grains.state, nullptr);
   }
   return total;
@@ -195,7 +189,7 @@ PairSums scatterOnThreads(const ContactLaw& law, Grains& grains, const std::arra
 #pragma omp barrier
     for (int t = omp_get_thread_num(); t < parts; t += team) {
       for (size_t c = partBegin(chunks, parts, t); c < partBegin(chunks, parts, t + 1); ++c) {
-        const auto [begin, end] = chunkPairs(c, n);
+        const auto [begin, end] = chunkBounds(c, n);
         partial[c] = evaluateRange<true>(law, grains, h, rate, tangential_dt, contacts, begin, end, &s,
                                          plan.shared.data());
       }

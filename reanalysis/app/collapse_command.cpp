@@ -11,6 +11,7 @@
 #include <fstream>
 #include <map>
 #include <optional>
+#include <set>
 #include <sstream>
 
 #include "arguments.h"
@@ -114,11 +115,7 @@ std::string fitRows(const std::string& fit, const std::string& exponent_name, co
   return out.str();
 }
 
-size_t distinctSizes(const std::vector<SampleCurve>& curves) {
-  std::map<double, int> sizes;
-  for (const SampleCurve& c : curves) sizes[std::round(c.size * 1e6)]++;
-  return sizes.size();
-}
+size_t distinctSizes(const FitInput& in) { return std::set<size_t>(in.grains.begin(), in.grains.end()).size(); }
 
 }  // namespace
 
@@ -209,7 +206,7 @@ int collapseCommand(const Arguments& args) {
   } studies[] = {{"stress_rate", "nu", &stress}, {"strain", "nu", &strain}, {"strain_window", "alpha", &window}};
   for (const auto& s : studies) {
     poolSizesByGrainCount(*s.input);
-    const size_t sizes = distinctSizes(s.input->curves);
+    const size_t sizes = distinctSizes(*s.input);
     const double fixed_d = sizes < 2 ? 1.0 : 0.0;  // one size cannot tell d: the paper's d = 1
     const CollapseEstimate e = estimateCollapse(s.input->curves, study.bootstrap, study.seed, fixed_d);
     fits << fitRows(s.name, s.exponent, e, s.input->curves.size(), sizes, fixed_d);

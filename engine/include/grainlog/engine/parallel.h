@@ -5,6 +5,7 @@
 #pragma once
 
 #include <cstddef>
+#include <utility>
 #include <vector>
 
 namespace grainlog {
@@ -17,6 +18,12 @@ inline constexpr size_t kParallelMinimum = 2048;
 
 inline size_t chunkCount(size_t n) { return (n + kReductionChunk - 1) / kReductionChunk; }
 
+// Items [begin, end) of chunk c of n items.
+inline std::pair<size_t, size_t> chunkBounds(size_t c, size_t n) {
+  const size_t begin = c * kReductionChunk;
+  return {begin, begin + kReductionChunk < n ? begin + kReductionChunk : n};
+}
+
 // body(begin, end) -> Partial for each chunk; partials are then folded in
 // chunk order with Partial::operator+=.
 //
@@ -27,8 +34,7 @@ Partial chunkedReduce(size_t n, int threads, Body body) {
   const size_t chunks = chunkCount(n);
   std::vector<Partial> partial(chunks);
   auto run_chunk = [&](size_t c) {
-    const size_t begin = c * kReductionChunk;
-    const size_t end = begin + kReductionChunk < n ? begin + kReductionChunk : n;
+    const auto [begin, end] = chunkBounds(c, n);
     partial[c] = body(begin, end);
   };
   if (threads > 1 && n > kParallelMinimum) {
