@@ -127,9 +127,10 @@ void addLog(const std::string& dir, const std::vector<WindowRequest>& windows, c
       auto& nc = samples.nc[n];
       q.resize(windows.size());
       nc.resize(windows.size());
+      const double count = static_cast<double>(stuck.count(n));
       for (size_t w = 0; w < windows.size(); ++w) {
         q[w].push_back(selfOverlap(stuck, first, ends[w], n));
-        nc[w].push_back(static_cast<double>(stuck.count(n)));
+        nc[w].push_back(count);
       }
       samples.q_to_tau_c[n].push_back(selfOverlap(stuck, first, step_c, n));
     }
