@@ -7,6 +7,7 @@
 // prepares one); otherwise on a random gas squeezed affinely to phi = 0.84,
 // which has as many contacts per grain but is not in equilibrium.
 #include <benchmark/benchmark.h>
+#include <omp.h>
 
 #include <cmath>
 #include <cstdlib>
@@ -110,6 +111,55 @@ void BM_Step(benchmark::State& state) {
   setCounters(state, *sim);
 }
 
+// The ceiling for two threads on this machine: two independent one-thread
+// simulations stepping side by side in one process, sharing nothing but the
+// caches and memory the machine gives two cores. particle_steps/s counts
+// both; compare it with twice BM_Step's one-thread figure.
+void BM_TwoIndependentSteps(benchmark::State& state) {
+  constexpr int kStepsPerRound = 10;  // amortises the parallel region's start
+  std::unique_ptr<Simulation> sims[2] = {benchSimulation(state.range(0), 1), benchSimulation(state.range(0), 1)};
+  for (auto& sim : sims) {
+    sim->cell().axis[0].control = AxisControl::kStrainRate;
+    sim->cell().axis[1].control = AxisControl::kStrainRate;
+  }
+  for (auto _ : state) {
+#pragma omp parallel num_threads(2)
+    {
+      Simulation& sim = *sims[omp_get_thread_num() % 2];
+      for (int k = 0; k < kStepsPerRound; ++k) benchmark::DoNotOptimize(sim.step());
+    }
+  }
+  state.counters["particle_steps/s"] = benchmark::Counter(
+      2.0 * kStepsPerRound * static_cast<double>(sims[0]->grains().size()) * static_cast<double>(state.iterations()),
+      benchmark::Counter::kIsRate);
+}
+
+// What the step's synchronisation costs on two threads: an empty parallel
+// region, and one barrier inside a region (a step has three regions and
+// three barriers).
+void BM_EmptyParallelRegion(benchmark::State& state) {
+  int last = 0;
+  for (auto _ : state) {
+#pragma omp parallel num_threads(2)
+    {
+#pragma omp master
+      last = omp_get_num_threads();
+    }
+  }
+  benchmark::DoNotOptimize(last);
+}
+
+void BM_Barrier(benchmark::State& state) {
+  constexpr int kBarriers = 1000;
+  for (auto _ : state) {
+#pragma omp parallel num_threads(2)
+    for (int k = 0; k < kBarriers; ++k) {
+#pragma omp barrier
+    }
+  }
+  state.SetItemsProcessed(state.iterations() * kBarriers);
+}
+
 }  // namespace
 
 BENCHMARK(BM_PairForces)->Args({10000, 1})->Args({10000, 2})->Unit(benchmark::kMicrosecond);
@@ -118,4 +168,7 @@ BENCHMARK(BM_KickAndMeasure)->Args({10000, 1})->Args({10000, 2})->Unit(benchmark
 BENCHMARK(BM_Gather)->Args({10000, 1})->Args({10000, 2})->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_NeighborBuild)->Args({10000, 1})->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_Step)->Args({2500, 1})->Args({2500, 2})->Args({10000, 1})->Args({10000, 2})->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_TwoIndependentSteps)->Arg(10000)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_EmptyParallelRegion)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_Barrier)->Unit(benchmark::kMicrosecond);
 BENCHMARK_MAIN();
