@@ -97,15 +97,16 @@ PairSums evaluateChunk(const ContactLaw& law, const Grains& g, const std::array<
     if (scatter) {
       // The very operations of gatherGrainForces, in the same (pair) order:
       // the same bits. Non-touching pairs add zeros there, nothing here.
+      // Frictionless, ft = 0: the torques would stay the +0 they were zeroed to.
       if (!kSkipShared || !shared[j]) {
         scatter->fx[j] += fx;
         scatter->fy[j] += fy;
-        scatter->torque[j] -= (rj - 0.5 * overlap) * ft;
+        if constexpr (kFriction) scatter->torque[j] -= (rj - 0.5 * overlap) * ft;
       }
       if (!kSkipShared || !shared[i]) {
         scatter->fx[i] -= fx;
         scatter->fy[i] -= fy;
-        scatter->torque[i] -= (ri - 0.5 * overlap) * ft;
+        if constexpr (kFriction) scatter->torque[i] -= (ri - 0.5 * overlap) * ft;
       }
     }
   }

@@ -11,17 +11,22 @@ void addKinetic(KineticSums& sums, const GrainState& s, const GrainProperties& p
   sums.energy += 0.5 * (m * (ux * ux + uy * uy) + w * w / p.inv_inertia[k]);
 }
 
-}  // namespace
-
-KineticSums kickGrainsAndMeasure(Grains& grains, double dt_half, int threads) {
+template <bool kSpins>
+KineticSums kickAndMeasure(Grains& grains, double dt_half, int threads) {
   return chunkedReduce<KineticSums>(grains.size(), threads, [&](size_t begin, size_t end) {
     KineticSums sums;
     for (size_t k = begin; k < end; ++k) {
-      grain_update::kick(grains.state, grains.props, k, dt_half);
+      grain_update::kick<kSpins>(grains.state, grains.props, k, dt_half);
       addKinetic(sums, grains.state, grains.props, k);
     }
     return sums;
   });
+}
+
+}  // namespace
+
+KineticSums kickGrainsAndMeasure(Grains& grains, double dt_half, int threads, bool spins) {
+  return spins ? kickAndMeasure<true>(grains, dt_half, threads) : kickAndMeasure<false>(grains, dt_half, threads);
 }
 
 KineticSums measureKinetic(const Grains& grains, int threads) {

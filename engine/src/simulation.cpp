@@ -88,7 +88,7 @@ CellStepKinematics Simulation::kickAndDrift(double& max_displacement_squared) {
   kickCellFirstHalf(cell_, settings_.dt);
   const CellStepKinematics kinematics = driftCell(cell_, settings_.dt);
   max_displacement_squared = kickDriftAndMeasure(grains_, 0.5 * settings_.dt, kinematics, settings_.dt,
-                                                 settings_.threads,
+                                                 settings_.threads, law_.frictional(),
                                                  [&](size_t k) { return neighbors_.displacementSquared(grains_, cell_, k); });
   return kinematics;
 }
@@ -113,7 +113,7 @@ void Simulation::computeForces(const std::array<double, 2>& h, const std::array<
 // The second half kick, with the kinetic sums of the new velocities.
 void Simulation::kickSecondHalf() {
   ScopedPhase timer(profile_, Phase::kKick);
-  kinetic_ = kickGrainsAndMeasure(grains_, 0.5 * settings_.dt, settings_.threads);
+  kinetic_ = kickGrainsAndMeasure(grains_, 0.5 * settings_.dt, settings_.threads, law_.frictional());
 }
 
 void Simulation::updateCell() {

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <algorithm>
+#include <type_traits>
 
 #include "grainlog/engine/grains.h"
 #include "grainlog/engine/parallel.h"
@@ -26,11 +27,15 @@ struct KineticSums {
 // One grain at a time, for the step's fused pass (kickDriftAndMeasure).
 namespace grain_update {
 
-// u += dt_half F / m, omega += dt_half Gamma / I.
+// u += dt_half F / m, and with kSpins omega += dt_half Gamma / I. A scene
+// without tangential forces has no torques: its spins never change, and
+// they are not touched (kicking them by a zero torque would only turn a
+// spin of -0 into +0).
+template <bool kSpins>
 inline void kick(GrainState& s, const GrainProperties& p, size_t k, double dt_half) {
   s.ux[k] += dt_half * s.fx[k] * p.inv_mass[k];
   s.uy[k] += dt_half * s.fy[k] * p.inv_mass[k];
-  s.spin[k] += dt_half * s.torque[k] * p.inv_inertia[k];
+  if constexpr (kSpins) s.spin[k] += dt_half * s.torque[k] * p.inv_inertia[k];
 }
 
 // Keeps s in [0, 1); s + image is continuous.
@@ -72,22 +77,28 @@ KineticSums measureKinetic(const Grains& grains, int threads);
 // The first half kick and the drift of every grain in one pass over memory
 // (s advances with h_mid of `cell`); returns the largest `measure(k)` taken
 // after grain k's drift (the neighbour list's displacement test).
+// `spins`: whether the scene has torques (grain_update::kick).
 template <typename Measure>
 double kickDriftAndMeasure(Grains& grains, double dt_half, const CellStepKinematics& cell, double dt, int threads,
-                           Measure measure) {
+                           bool spins, Measure measure) {
   const double scale_x = dt / cell.h_mid[0], scale_y = dt / cell.h_mid[1];
-  return chunkedReduce<grain_update::Largest>(grains.size(), threads, [&](size_t begin, size_t end) {
-    grain_update::Largest largest;
-    for (size_t k = begin; k < end; ++k) {
-      grain_update::kick(grains.state, grains.props, k, dt_half);
-      grain_update::drift(grains.state, k, scale_x, scale_y);
-      largest.value = std::max(largest.value, measure(k));
-    }
-    return largest;
-  }).value;
+  auto pass = [&](auto spins_constant) {
+    constexpr bool kSpins = decltype(spins_constant)::value;
+    return chunkedReduce<grain_update::Largest>(grains.size(), threads, [&](size_t begin, size_t end) {
+      grain_update::Largest largest;
+      for (size_t k = begin; k < end; ++k) {
+        grain_update::kick<kSpins>(grains.state, grains.props, k, dt_half);
+        grain_update::drift(grains.state, k, scale_x, scale_y);
+        largest.value = std::max(largest.value, measure(k));
+      }
+      return largest;
+    }).value;
+  };
+  return spins ? pass(std::true_type{}) : pass(std::false_type{});
 }
 
-// The second half kick, with the kinetic sums of the kicked velocities.
-KineticSums kickGrainsAndMeasure(Grains& grains, double dt_half, int threads);
+// The second half kick, with the kinetic sums of the kicked velocities;
+// spins are kicked only if `spins`.
+KineticSums kickGrainsAndMeasure(Grains& grains, double dt_half, int threads, bool spins = true);
 
 }  // namespace grainlog
