@@ -67,6 +67,8 @@ TEST_F(Cli, RejectsBadInputWithKeyValueAndExitTwo) {
   EXPECT_TRUE(badInput("--time.step_factor=1", "time.step_factor = 1"));
   EXPECT_TRUE(badInput("--prepare.phi_initial=0.95", "prepare.phi_initial = 0.95"));
   EXPECT_TRUE(badInput("--run.protocol=shear", "run.protocol = shear"));
+  EXPECT_TRUE(badInput("--output.profile=tiny", "output.profile = tiny"));
+  EXPECT_TRUE(badInput("--output.strain_snapshot_precision=float16", "output.strain_snapshot_precision = float16"));
   EXPECT_TRUE(badInput("--grains.from_file=" + out("nothing.h5"), "no such file"));
   write("bad.csv", "# cell = 4 4\nx,y,radius\n1,1,zero\n");
   EXPECT_TRUE(badInput("--grains.from_file=" + out("bad.csv"), "radius = 'zero'"));

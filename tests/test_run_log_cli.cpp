@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <random>
 
+#include "grainlog/log_format/state_file.h"
 #include "program_runner.h"
 
 namespace fs = std::filesystem;
@@ -125,6 +126,67 @@ TEST_F(RunLog, MinimalProfileKeepsTheStreamAndDropsTheSnapshots) {
   expectSameLog("min_whole", "min_split");
   EXPECT_LT(snapshots("min_whole").first, snapshots("full").first) << "no strain snapshots";
   EXPECT_NE(readFile(dir_ / "minimal" / "run.ini").find("profile = minimal"), std::string::npos);
+}
+
+// float32 strain snapshots: the same run (the encoding never feeds back),
+// the step snapshots and the stream byte for byte, each strain snapshot's
+// floats rounded to float32 and nothing else changed, fewer bytes; and a
+// resume starts from the last exact snapshot and gives the same log.
+TEST_F(RunLog, Float32StrainSnapshotsRoundOnlyTheStrainSnapshots) {
+  const std::string float32 = " --output.strain_snapshot_precision=float32";
+  ASSERT_EQ(sim(biaxial("f64")).exit_code, 0);
+  ASSERT_EQ(sim(biaxial("f32") + float32).exit_code, 0);
+  for (const char* name : {"stream.glog", "macro.csv", "final.h5"})
+    EXPECT_TRUE(readFile(dir_ / "f64" / name) == readFile(dir_ / "f32" / name)) << name;
+  const auto rounded = [](const std::vector<double>& v) {
+    std::vector<double> out;
+    for (double x : v) out.push_back(static_cast<double>(static_cast<float>(x)));
+    return out;
+  };
+  size_t strain_snapshots = 0, exact_snapshots = 0, bytes64 = 0, bytes32 = 0;
+  for (const auto& e : fs::directory_iterator(dir_ / "f64" / "snapshots")) {
+    const fs::path name = e.path().filename();
+    const grainlog::log::StateRecord a = grainlog::log::readStateFile(e.path().string());
+    const grainlog::log::StateRecord b = grainlog::log::readStateFile((dir_ / "f32" / "snapshots" / name).string());
+    ASSERT_TRUE(a.exact) << name;
+    if (b.exact) {
+      ++exact_snapshots;
+      EXPECT_TRUE(readFile(e.path()) == readFile(dir_ / "f32" / "snapshots" / name)) << name;
+      continue;
+    }
+    ++strain_snapshots;
+    bytes64 += fs::file_size(e.path());
+    bytes32 += fs::file_size(dir_ / "f32" / "snapshots" / name);
+    EXPECT_EQ(b.step, a.step);
+    EXPECT_EQ(b.cell.h, a.cell.h) << "the cell stays exact";
+    EXPECT_EQ(b.radius, a.radius);
+    EXPECT_EQ(b.image_x, a.image_x);
+    EXPECT_EQ(b.contact_key, a.contact_key);
+    EXPECT_EQ(b.contact_flags, a.contact_flags);
+    EXPECT_EQ(b.sx, rounded(a.sx)) << name;
+    EXPECT_EQ(b.sy, rounded(a.sy)) << name;
+    EXPECT_EQ(b.ux, rounded(a.ux)) << name;
+    EXPECT_EQ(b.spin, rounded(a.spin)) << name;
+    EXPECT_EQ(b.fx, rounded(a.fx)) << name;
+    EXPECT_EQ(b.torque, rounded(a.torque)) << name;
+    EXPECT_EQ(b.contact_ft, rounded(a.contact_ft)) << name;
+    EXPECT_EQ(b.contact_fn, rounded(a.contact_fn)) << name;
+    EXPECT_NE(b.sx, a.sx) << "rounding changed nothing: not float32?";
+    EXPECT_TRUE(b.neighbor_sx.empty()) << "no resume reference in a float32 snapshot";
+  }
+  EXPECT_GT(strain_snapshots, 5u);
+  EXPECT_GT(exact_snapshots, 3u) << "the step snapshots";
+  // 100 grains: each file's fixed HDF5 overhead dilutes the saving (about
+  // 40% of the bytes at N = 10000, docs/tradeoffs.md).
+  EXPECT_LT(bytes32 * 10, bytes64 * 8) << bytes32 << " bytes against " << bytes64;
+
+  // Stopped past the float32 snapshot at step 9530: the resume starts from 9000.
+  ASSERT_EQ(sim(biaxial("f32_split") + float32 + " --run.max_steps=10000").exit_code, 0);
+  const Result resumed = sim("--resume " + out("f32_split") + " --run.max_steps=100000000");
+  ASSERT_EQ(resumed.exit_code, 0) << resumed.output;
+  expectSameLog("f32", "f32_split");
+  const Result inspect = reanalyze("inspect " + out("f32"));
+  EXPECT_EQ(inspect.exit_code, 0) << inspect.output;
 }
 
 TEST_F(RunLog, KilledAtRandomMomentsStaysReadableAndResumesBitIdentically) {

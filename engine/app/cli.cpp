@@ -27,8 +27,19 @@ void key(po::options_description& d, const char* name, T& field, const std::stri
   d.add_options()(name, po::value<T>(&field)->default_value(field, shown), help.c_str());
 }
 
+// The config keys whose values are words: read as text, then parsed into
+// their enums (wordsFrom, applyWords).
+struct WordKeys {
+  std::string protocol, profile, strain_snapshot_precision;
+};
+
+WordKeys wordsFrom(const EngineConfig& c) {
+  return {protocolName(c.run.protocol), logProfileName(c.output.profile),
+          snapshotPrecisionName(c.output.strain_snapshot_precision)};
+}
+
 // The config keys. Every field of EngineConfig appears exactly once here.
-po::options_description configOptions(EngineConfig& c, std::string& protocol, std::string& profile) {
+po::options_description configOptions(EngineConfig& c, WordKeys& words) {
   po::options_description d("Config keys (INI: [section] then key = value; or --section.key=value)");
   key(d, "grains.count", c.grains.count, "number of disks N");
   key(d, "grains.size_ratio", c.grains.size_ratio, "Dmax/Dmin; disk areas uniform in [Amin, ratio^2 Amin]");
@@ -58,7 +69,7 @@ po::options_description configOptions(EngineConfig& c, std::string& protocol, st
   key(d, "biaxial.stop_eps1", c.biaxial.stop_eps1, "stop when the axial strain eps1 reaches this");
   key(d, "biaxial.stop_inertial_number", c.biaxial.stop_inertial_number,
       "stop when I (over one macro interval) reaches this");
-  d.add_options()("run.protocol", po::value<std::string>(&protocol)->default_value(protocol),
+  d.add_options()("run.protocol", po::value<std::string>(&words.protocol)->default_value(words.protocol),
                   "prepare, biaxial (needs grains.from_file) or prepare+biaxial");
   key(d, "run.max_steps", c.run.max_steps, "hard cap on the run's global step count");
   key(d, "run.threads", c.run.threads, "OpenMP threads (results are identical for any value)");
@@ -72,9 +83,14 @@ po::options_description configOptions(EngineConfig& c, std::string& protocol, st
       "the strain cadence pauses while the last sample's I is at or above this (dense flow)");
   key(d, "output.event_force_bits", c.output.event_force_bits,
       "mantissa bits kept of slip events' fn, ft (23: float32 exact; 10: relative error < 2^-11)");
-  d.add_options()("output.profile", po::value<std::string>(&profile)->default_value(profile),
+  d.add_options()("output.profile", po::value<std::string>(&words.profile)->default_value(words.profile),
                   "full: snapshots every T and d eps_p (multi-scale analysis); minimal: slip onsets, macro series "
                   "and a snapshot every 100 T (resume, chi4), no strain snapshots");
+  d.add_options()("output.strain_snapshot_precision",
+                  po::value<std::string>(&words.strain_snapshot_precision)
+                      ->default_value(words.strain_snapshot_precision),
+                  "float64, or float32: the strain snapshots keep positions, velocities and forces as float32 "
+                  "(about half the log); step snapshots, the resume points, stay float64");
   key(d, "numerics.max_overlap", c.numerics.max_overlap,
       "stop with an error if an overlap exceeds this fraction of the smaller radius");
   return d;
@@ -91,6 +107,12 @@ po::options_description programOptions() {
       "LOG: continue the run logged in LOG from its last snapshot (config from the log; only run.max_steps "
       "and run.threads may be given)");
   return d;
+}
+
+SnapshotPrecision parseSnapshotPrecision(const std::string& text) {
+  if (text == "float64") return SnapshotPrecision::kFloat64;
+  if (text == "float32") return SnapshotPrecision::kFloat32;
+  throw InputError(invalidValue("output.strain_snapshot_precision", text, "must be float64 or float32"));
 }
 
 LogProfile parseLogProfile(const std::string& text) {
@@ -155,8 +177,7 @@ std::string resolvedIni(const po::variables_map& vm, const po::options_descripti
 
 std::string helpText() {
   EngineConfig defaults;
-  std::string protocol = protocolName(defaults.run.protocol);
-  std::string profile = logProfileName(defaults.output.profile);
+  WordKeys words = wordsFrom(defaults);
   std::ostringstream out;
   out << "Usage: grainlog-sim [CONFIG.ini] [--section.key=value ...] [--overwrite]\n"
          "       grainlog-sim --resume LOG [--run.max_steps=S] [--run.threads=T]\n"
@@ -166,15 +187,14 @@ std::string helpText() {
          "snapshots/), macro.csv and packings into output.dir.\n"
          "Units: sigma3 = 1, Dmax = 1, 2D mass density = 1. Defaults are the paper's values.\n\n"
       << programOptions() << "\n"
-      << configOptions(defaults, protocol, profile);
+      << configOptions(defaults, words);
   return out.str();
 }
 
 CommandLine parseCommandLine(int argc, const char* const* argv) {
   CommandLine cl;
-  std::string protocol = protocolName(cl.config.run.protocol);
-  std::string profile = logProfileName(cl.config.output.profile);
-  po::options_description keys = configOptions(cl.config, protocol, profile);
+  WordKeys words = wordsFrom(cl.config);
+  po::options_description keys = configOptions(cl.config, words);
   po::options_description all;
   all.add(programOptions()).add(keys);
   po::positional_options_description positional;
@@ -208,8 +228,9 @@ CommandLine parseCommandLine(int argc, const char* const* argv) {
     cl.convert_from = files[0];
     cl.convert_to = files[1];
   }
-  cl.config.run.protocol = parseProtocol(protocol);
-  cl.config.output.profile = parseLogProfile(profile);
+  cl.config.run.protocol = parseProtocol(words.protocol);
+  cl.config.output.profile = parseLogProfile(words.profile);
+  cl.config.output.strain_snapshot_precision = parseSnapshotPrecision(words.strain_snapshot_precision);
   if (!cl.resume_dir.empty()) cl.config.output.dir = cl.resume_dir;  // the log may have moved
   cl.resolved_ini = resolvedIni(vm, keys);
   return cl;

@@ -204,7 +204,8 @@ log::RunHeader runHeader(const EngineConfig& config, const std::string& resolved
 
 SnapshotCadence snapshotCadence(const EngineConfig& config, size_t grain_count) {
   return {snapshotEverySteps(config, grain_count), snapshotEveryEps1(config),
-          config.output.snapshot_max_inertial_number};
+          config.output.snapshot_max_inertial_number,
+          config.output.strain_snapshot_precision == SnapshotPrecision::kFloat64};
 }
 
 // Rows an uninterrupted run would not have: the closing sample that a run
@@ -263,13 +264,15 @@ int resumeEngine(const CommandLine& cl) {
   if (end.kind == log::StreamEnd::kCorrupt || end.kind == log::StreamEnd::kNewerVersion)
     throw log::FormatError(end.message + "; not resuming (it would discard the log from there on)");
 
-  // The latest snapshot whose records reached the stream (a killed run may
-  // have written a snapshot whose block it never wrote).
+  // The latest exact snapshot whose records reached the stream (a killed
+  // run may have written a snapshot whose block it never wrote; float32
+  // strain snapshots cannot restart a run bit for bit).
   log::StateRecord snapshot;
   log::ResumePoint point;
   std::function<bool(const log::MacroRecord&)> drop;
   for (auto s = reader.snapshots().rbegin(); s != reader.snapshots().rend() && !point.covered; ++s) {
     snapshot = reader.readSnapshot(*s);
+    if (!snapshot.exact) continue;
     drop = closingRowAt(snapshot, config.output.macro_every);
     point = log::resumePoint(reader.streamPath(), snapshot.step, drop);
   }

@@ -65,8 +65,9 @@ void RunRecorder::onState(const Simulation& sim, const PhaseReference& ref, bool
     // Blocks end at the step-cadence snapshots only: the strain cadence is
     // dense in the quasi-static test, and small blocks compress badly. A
     // resume from a strain snapshot rebuilds the block it falls in.
-    log_->writeSnapshot(captureState(sim, ref, next_snapshot_eps1_), kProgramVersion,
-                        reason == SnapshotReason::kStepCadence);
+    log::StateRecord state = captureState(sim, ref, next_snapshot_eps1_);
+    state.exact = reason == SnapshotReason::kStepCadence || cadence_.exact_strain_snapshots;
+    log_->writeSnapshot(std::move(state), kProgramVersion, reason == SnapshotReason::kStepCadence);
   }
 }
 

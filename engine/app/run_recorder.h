@@ -19,6 +19,9 @@ struct SnapshotCadence {
   // The strain cadence pauses while the last sample's I is at or above
   // this (dense flow: a strain window there lasts a few steps).
   double max_inertial_number = 1e-3;
+  // false: strain-cadence snapshots are written as float32 (output.
+  // strain_snapshot_precision); step-cadence ones are always exact.
+  bool exact_strain_snapshots = true;
 };
 
 class RunRecorder : public RunObserver {

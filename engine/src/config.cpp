@@ -133,6 +133,10 @@ double snapshotEveryEps1(const EngineConfig& config) {
 
 const char* logProfileName(LogProfile profile) { return profile == LogProfile::kMinimal ? "minimal" : "full"; }
 
+const char* snapshotPrecisionName(SnapshotPrecision precision) {
+  return precision == SnapshotPrecision::kFloat32 ? "float32" : "float64";
+}
+
 const char* protocolName(Protocol protocol) {
   switch (protocol) {
     case Protocol::kPrepare: return "prepare";

@@ -102,15 +102,32 @@ void protectAndCompress(hid_t dcpl, size_t rows, size_t cols, Storage storage) {
   if (H5Pset_fletcher32(dcpl) < 0) throw FormatError("HDF5: cannot set up checksums");
 }
 
-template <typename T>
-void writeArray(hid_t parent, const std::string& name, const T* data, size_t rows, size_t cols, Storage storage) {
+namespace {
+
+// A dataset of file type `file_type` from memory of type `memory_type`
+// (HDF5 converts between them).
+void writeDataset(hid_t parent, const std::string& name, const void* data, size_t rows, size_t cols, Storage storage,
+                  hid_t file_type, hid_t memory_type) {
   Handle space = simpleSpace(rows, cols);
   Handle dcpl = untimedCreationList(H5P_DATASET_CREATE);
   protectAndCompress(dcpl.id(), rows, cols, storage);
-  Handle set(H5Dcreate2(parent, name.c_str(), Types<T>::file(), space.id(), H5P_DEFAULT, dcpl.id(), H5P_DEFAULT),
-             H5Dclose);
+  Handle set(H5Dcreate2(parent, name.c_str(), file_type, space.id(), H5P_DEFAULT, dcpl.id(), H5P_DEFAULT), H5Dclose);
   if (!set.valid()) throw FormatError("HDF5 write failed: dataset " + name);
-  if (rows * cols > 0) check(H5Dwrite(set.id(), Types<T>::memory(), H5S_ALL, H5S_ALL, H5P_DEFAULT, data), name);
+  if (rows * cols > 0) check(H5Dwrite(set.id(), memory_type, H5S_ALL, H5S_ALL, H5P_DEFAULT, data), name);
+}
+
+}  // namespace
+
+template <typename T>
+void writeArray(hid_t parent, const std::string& name, const T* data, size_t rows, size_t cols, Storage storage) {
+  writeDataset(parent, name, data, rows, cols, storage, Types<T>::file(), Types<T>::memory());
+}
+
+void writeFloatArray(hid_t parent, const std::string& name, const double* data, size_t rows, size_t cols,
+                     Storage storage, FloatWidth width) {
+  // HDF5 rounds to nearest when it converts float64 to float32.
+  writeDataset(parent, name, data, rows, cols, storage, width == FloatWidth::k32 ? H5T_IEEE_F32LE : H5T_IEEE_F64LE,
+               H5T_NATIVE_DOUBLE);
 }
 
 template <typename T>

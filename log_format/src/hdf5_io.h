@@ -65,9 +65,20 @@ Handle createGroup(hid_t parent, const std::string& name);
 // a snapshot's writing time (docs/log.md).
 enum class Storage { kDeflate, kRaw };
 
+// How wide a float64 array is kept in the file. k32 rounds each value to
+// the nearest float32 (reduced-precision snapshots); reading it back with
+// readArray<double> gives that float32 value as a double.
+enum class FloatWidth { k64, k32 };
+
 template <typename T>
 void writeArray(hid_t parent, const std::string& name, const T* data, size_t rows, size_t cols = 1,
                 Storage storage = Storage::kDeflate);
+void writeFloatArray(hid_t parent, const std::string& name, const double* data, size_t rows, size_t cols,
+                     Storage storage, FloatWidth width);
+inline void writeFloatArray(hid_t parent, const std::string& name, const std::vector<double>& v, Storage storage,
+                            FloatWidth width) {
+  writeFloatArray(parent, name, v.data(), v.size(), 1, storage, width);
+}
 template <typename T>
 void writeArray(hid_t parent, const std::string& name, const std::vector<T>& v, Storage storage = Storage::kDeflate) {
   writeArray(parent, name, v.data(), v.size(), 1, storage);

@@ -19,6 +19,18 @@ constexpr const char* kHeaderFormat = "grainlog-run-log";
 std::string streamPathOf(const std::string& dir) { return dir + "/stream.glog"; }
 std::string headerPathOf(const std::string& dir) { return dir + "/header.h5"; }
 
+// The step of a snapshot's file name: step_NNNNNNNNNNNN.h5 exactly;
+// temporaries (.tmp-PID) are not snapshots yet.
+bool snapshotStepOf(const std::string& name, int64_t& step) {
+  long long parsed = 0;
+  char tail = 0;
+  if (name.size() != 20 || std::sscanf(name.c_str(), "step_%12lld.h%c", &parsed, &tail) != 2 || tail != '5' ||
+      name.compare(name.size() - 3, 3, ".h5") != 0)
+    return false;
+  step = parsed;
+  return true;
+}
+
 }  // namespace
 
 std::string snapshotPath(const std::string& dir, int64_t step) {
@@ -121,8 +133,15 @@ RunLogWriter::RunLogWriter(const std::string& dir, const ResumePoint& from) : di
   mu_ = header.mu;
   event_force_bits_ = header.event_force_bits;
   // Snapshot temporaries of the killed writer are not snapshots.
-  for (const auto& entry : fs::directory_iterator(dir + "/snapshots"))
-    if (entry.path().filename().string().find(".tmp") != std::string::npos) fs::remove(entry.path());
+  // Snapshots past the resume point (float32 strain snapshots, or one whose
+  // block was lost) go too: the resumed run writes them again, the same
+  // bytes, and a log never holds snapshots its stream does not reach.
+  for (const auto& entry : fs::directory_iterator(dir + "/snapshots")) {
+    const std::string name = entry.path().filename().string();
+    int64_t step = 0;
+    if (name.find(".tmp") != std::string::npos || (snapshotStepOf(name, step) && step > from.step))
+      fs::remove(entry.path());
+  }
   stream_ = std::make_unique<BlockWriter>(streamPathOf(dir), static_cast<int64_t>(from.keep_bytes));
   snapshots_ = std::make_unique<SnapshotWorker>([this] { stream_->sync(); });
   block_start_step_ = from.block_start_step;
@@ -166,13 +185,8 @@ RunLogReader::RunLogReader(const std::string& dir) : dir_(dir) {
   const fs::path snapshots = fs::path(dir) / "snapshots";
   if (fs::is_directory(snapshots)) {
     for (const auto& entry : fs::directory_iterator(snapshots)) {
-      const std::string name = entry.path().filename().string();
-      long long step = 0;
-      char tail = 0;
-      // step_NNNNNNNNNNNN.h5 exactly; temporaries (.tmp-PID) are not snapshots yet.
-      if (name.size() == 20 && std::sscanf(name.c_str(), "step_%12lld.h%c", &step, &tail) == 2 && tail == '5' &&
-          name.compare(name.size() - 3, 3, ".h5") == 0)
-        snapshots_.push_back({step, entry.path().string()});
+      int64_t step = 0;
+      if (snapshotStepOf(entry.path().filename().string(), step)) snapshots_.push_back({step, entry.path().string()});
     }
   }
   std::sort(snapshots_.begin(), snapshots_.end(),

@@ -76,19 +76,24 @@ void readCell(hid_t root, const std::string& path, StateRecord& s) {
     if (!(c.h[a] > 0.0)) throw FormatError(path + ": /cell h must be positive");
 }
 
+// A reduced-precision record keeps its changing float arrays as float32;
+// radii and masses, the packing's definition, stay exact.
+h5::FloatWidth widthOf(const StateRecord& s) { return s.exact ? h5::FloatWidth::k64 : h5::FloatWidth::k32; }
+
 void writeGrains(hid_t root, const StateRecord& s) {
   h5::Handle g = h5::createGroup(root, "grains");
   const size_t n = s.grainCount();
+  const h5::FloatWidth width = widthOf(s);
   h5::writeArray(g.id(), "id", s.id);
-  // Random-mantissa float64 arrays are stored raw (h5::Storage).
+  // Random-mantissa float arrays are stored raw (h5::Storage).
   h5::writeArray(g.id(), "radius", s.radius, h5::Storage::kRaw);
   h5::writeArray(g.id(), "mass", s.mass, h5::Storage::kRaw);
-  h5::writeArray(g.id(), "reduced_position", interleave(s.sx, s.sy).data(), n, 2, h5::Storage::kRaw);
+  h5::writeFloatArray(g.id(), "reduced_position", interleave(s.sx, s.sy).data(), n, 2, h5::Storage::kRaw, width);
   h5::writeArray(g.id(), "image", interleave(s.image_x, s.image_y).data(), n, 2);
-  h5::writeArray(g.id(), "velocity", interleave(s.ux, s.uy).data(), n, 2, h5::Storage::kRaw);
-  h5::writeArray(g.id(), "spin", s.spin, h5::Storage::kRaw);
-  h5::writeArray(g.id(), "force", interleave(s.fx, s.fy).data(), n, 2);
-  h5::writeArray(g.id(), "torque", s.torque);
+  h5::writeFloatArray(g.id(), "velocity", interleave(s.ux, s.uy).data(), n, 2, h5::Storage::kRaw, width);
+  h5::writeFloatArray(g.id(), "spin", s.spin, h5::Storage::kRaw, width);
+  h5::writeFloatArray(g.id(), "force", interleave(s.fx, s.fy).data(), n, 2, h5::Storage::kDeflate, width);
+  h5::writeFloatArray(g.id(), "torque", s.torque, h5::Storage::kDeflate, width);
 }
 
 void readGrains(hid_t root, const std::string& path, StateRecord& s) {
@@ -113,9 +118,10 @@ void readGrains(hid_t root, const std::string& path, StateRecord& s) {
 void writeContacts(hid_t root, const StateRecord& s) {
   h5::Handle c = h5::createGroup(root, "contacts");
   h5::writeArray(c.id(), "key", s.contact_key);
-  h5::writeArray(c.id(), "tangential_force", s.contact_ft, h5::Storage::kRaw);
+  h5::writeFloatArray(c.id(), "tangential_force", s.contact_ft, h5::Storage::kRaw, widthOf(s));
   h5::writeArray(c.id(), "flags", s.contact_flags);
-  if (!s.contact_fn.empty()) h5::writeArray(c.id(), "normal_force", s.contact_fn, h5::Storage::kRaw);
+  if (!s.contact_fn.empty())
+    h5::writeFloatArray(c.id(), "normal_force", s.contact_fn, h5::Storage::kRaw, widthOf(s));
 }
 
 void readContacts(hid_t root, const std::string& path, StateRecord& s) {
@@ -135,8 +141,10 @@ void readContacts(hid_t root, const std::string& path, StateRecord& s) {
 
 void writeNeighbors(hid_t root, const StateRecord& s) {
   h5::Handle nb = h5::createGroup(root, "neighbors");
-  h5::writeArray(nb.id(), "reference_position", interleave(s.neighbor_sx, s.neighbor_sy).data(),
-                 s.neighbor_sx.size(), 2, h5::Storage::kRaw);
+  // Only a resume reads the reference, and never from an inexact record.
+  const size_t rows = s.exact ? s.neighbor_sx.size() : 0;
+  h5::writeArray(nb.id(), "reference_position", interleave(s.neighbor_sx, s.neighbor_sy).data(), rows, 2,
+                 h5::Storage::kRaw);
   h5::writeAttribute(nb.id(), "reference_h", s.neighbor_h);
 }
 
@@ -169,6 +177,7 @@ void writeStateFile(const std::string& path, const StateRecord& s, const std::st
     h5::writeAttribute(root, "phase_start_step", s.phase_start_step);
     h5::writeAttribute(root, "next_snapshot_eps1", s.next_snapshot_eps1);
     h5::writeAttribute(root, "dt", s.dt);
+    h5::writeStringAttribute(root, "precision", s.exact ? "float64" : "float32");
     writeCell(root, s);
     writeGrains(root, s);
     writeContacts(root, s);
@@ -190,6 +199,12 @@ StateRecord readStateFile(const std::string& path) {
   s.phase_start_step = h5::readAttribute<int64_t>(root, "phase_start_step", path);
   s.next_snapshot_eps1 = h5::readAttribute<double>(root, "next_snapshot_eps1", path);
   s.dt = h5::readAttribute<double>(root, "dt", path);
+  if (h5::hasAttribute(root, "precision")) {  // state format 1.1 on; 1.0 files are exact
+    const std::string precision = h5::readStringAttribute(root, "precision", path);
+    if (precision != "float64" && precision != "float32")
+      throw FormatError(path + ": precision = '" + precision + "' (float64 or float32 expected)");
+    s.exact = precision == "float64";
+  }
   readCell(root, path, s);
   readGrains(root, path, s);
   readContacts(root, path, s);

@@ -75,6 +75,13 @@ struct RunConfig {
 // chi4 windows at; no strain snapshots.
 enum class LogProfile { kFull, kMinimal };
 
+// How the strain-cadence snapshots (the bulk of a full log) keep their
+// positions, velocities and forces: exactly, or rounded to float32 (about
+// half the bytes; docs/tradeoffs.md measures what it costs the strain
+// fields). Step-cadence snapshots, the points a run resumes from, stay
+// float64 either way.
+enum class SnapshotPrecision { kFloat64, kFloat32 };
+
 struct OutputConfig {
   std::string dir = "out";     // everything a run writes goes there
   int64_t macro_every = 200;   // steps between macro samples (rows of macro.csv and of the log)
@@ -91,6 +98,7 @@ struct OutputConfig {
   // 10: float16's relative precision, 2^-11).
   int event_force_bits = 10;
   LogProfile profile = LogProfile::kFull;
+  SnapshotPrecision strain_snapshot_precision = SnapshotPrecision::kFloat64;
 };
 
 struct NumericsConfig {
@@ -121,5 +129,6 @@ int64_t snapshotEverySteps(const EngineConfig& config, size_t grain_count);
 // output.snapshot_every_eps1, or 0 (off) in the minimal profile.
 double snapshotEveryEps1(const EngineConfig& config);
 const char* logProfileName(LogProfile profile);
+const char* snapshotPrecisionName(SnapshotPrecision precision);
 
 }  // namespace grainlog

@@ -12,7 +12,7 @@
 namespace grainlog::log {
 
 inline constexpr int kStateFormatMajor = 1;
-inline constexpr int kStateFormatMinor = 0;
+inline constexpr int kStateFormatMinor = 1;  // 1.1: the precision attribute
 
 // program_version: the writer's version, recorded in the file.
 void writeStateFile(const std::string& path, const StateRecord& state, const std::string& program_version);

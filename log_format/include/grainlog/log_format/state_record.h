@@ -53,6 +53,12 @@ struct StateRecord {
   std::vector<double> neighbor_sx, neighbor_sy;
   std::array<double, 2> neighbor_h{0.0, 0.0};
 
+  // false: a reduced-precision record. Its positions, velocities, spins,
+  // forces and contact forces are float32 values (written so, or read from
+  // such a file), and it holds no neighbour reference: an analysis
+  // snapshot, never a point to resume from.
+  bool exact = true;
+
   size_t grainCount() const { return id.size(); }
 };
 
