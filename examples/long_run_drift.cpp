@@ -4,7 +4,8 @@
 // band (its mean wanders, printed as the drift) and the total momentum at zero; plus the
 // sigma1 ramp after 1e7 increments of 1e-6, which must be exact to 1e-12.
 //
-//   build/examples/grainlog_long_run_drift [STEPS [STEP_FACTOR]]   (20 s per 1e7 steps; factor 0.04)
+//   build/examples/grainlog_long_run_drift [STEPS [STEP_FACTOR [SKIN]]]
+//   (20 s per 1e7 steps; defaults: factor 0.04, skin 0.3 Dmin as neighbor.skin)
 //
 // Exits 1 if a bound is crossed. Not part of the test suite (too long);
 // tests/test_energy.cpp checks the same over 4000 steps.
@@ -27,7 +28,7 @@ double elasticEnergy(const Simulation& sim) {
   return e;
 }
 
-Simulation undampedGas(size_t n, double phi, uint64_t seed, double step_factor) {
+Simulation undampedGas(size_t n, double phi, uint64_t seed, double step_factor, double skin_dmin) {
   Grains g(polydisperseRadii(static_cast<int64_t>(n), 3.0, seed), 1.0);
   PeriodicCell cell = placeRandomGas(g, phi, seed);
   for (auto& axis : cell.axis) {
@@ -50,7 +51,7 @@ Simulation undampedGas(size_t n, double phi, uint64_t seed, double step_factor) 
   const double kn = 1000.0;
   SimulationSettings settings;
   settings.dt = step_factor * std::sqrt(g.minMass() / kn);
-  settings.skin = 0.1;
+  settings.skin = skin_dmin * 2.0 * g.minRadius();
   return Simulation(std::move(g), cell, ContactLaw(kn, kn, 0.0, 0.0), settings);
 }
 
@@ -67,7 +68,12 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "STEP_FACTOR = %s: give a number in (0, 0.2]\n", argv[2]);
     return 2;
   }
-  Simulation sim = undampedGas(120, 0.6, 42, step_factor);
+  const double skin = argc > 3 ? std::atof(argv[3]) : 0.3;
+  if (!(skin > 0.0 && skin <= 2.0)) {
+    std::fprintf(stderr, "SKIN = %s: give a number in (0, 2] (units of Dmin)\n", argv[3]);
+    return 2;
+  }
+  Simulation sim = undampedGas(120, 0.6, 42, step_factor, skin);
   if (!sim.initialize().ok()) return 1;
   const double e0 = sim.kinetic().energy + elasticEnergy(sim);
   double worst_first_tenth = 0.0, worst = 0.0, worst_momentum = 0.0, momentum_scale = 0.0;
@@ -105,7 +111,8 @@ int main(int argc, char** argv) {
   ramp.ramp_step = 10000000;
   const double ramp_error = std::fabs(ramp.targetStress() - 11.0);
 
-  std::printf("%ld steps of 120 undamped frictionless disks (step factor %g):\n", steps, step_factor);
+  std::printf("%ld steps of 120 undamped frictionless disks (step factor %g, skin %g Dmin):\n", steps, step_factor,
+              skin);
   mean_first_tenth /= samples_tenth;
   mean_last_tenth /= samples_tenth;
   const double drift = std::fabs(mean_last_tenth - mean_first_tenth);
