@@ -3,8 +3,8 @@
 #   docs/scripts/tradeoffs.sh [N=400] [DSIGMA1=1e-5] [OUT=runs/tradeoffs]
 # One prepared packing (N grains, seed 1); every variant is the biaxial test
 # of that packing to dense flow with one knob changed from the paper's
-# value: time.step_factor (at the same physical loading rate), neighbor.skin, cell.mass_ratio, the log profile
-# and event precision, and biaxial.dsigma1. For each run: particle-steps/s,
+# value: time.step_factor (at the same physical loading rate), neighbor.skin, cell.mass_ratio, the log profile,
+# event precision, strain snapshot cadence and precision, and biaxial.dsigma1. For each run: particle-steps/s,
 # log bytes, tau_c, I before tau_c, the macro curve's deviation from the
 # finest run of its knob, l*_tau at Delta = 0.05 (window T), and the strain
 # field at Delta = 0.05 over a window d eps_p: l*_gamma and the finest
@@ -33,7 +33,7 @@ variant() {
       --biaxial.stop_inertial_number=0.02 --output.macro_every=200 --output.dir="$dir" --overwrite "$@" \
       > "$dir.log" 2>&1 || true
   fi
-  local rate bytes lstar strain lstar_gamma dgamma
+  local rate bytes lstar strain lstar_gamma dgamma window
   rate=$(sed -nE 's/.*\(([0-9.e+]+) particle-steps\/s.*/\1/p' "$dir.log" | head -n 1)
   bytes=$(du -sb "$dir" 2> /dev/null | cut -f1 || true)
   lstar=$("$reanalyze" multiscale "$dir" --field stress-rate --states delta:0.05 --windows 1T --q 1 \
@@ -44,7 +44,9 @@ variant() {
              --out "$dir.strain.csv" --crossover - 2> /dev/null || true)
   lstar_gamma=$(awk -F, 'NR > 1 && $1 == "strain" { print $6 }' <<< "$strain" | head -n 1)
   dgamma=$(awk -F, 'NR == 2 && $1 == "strain" { printf "%.4g", $14 / $7 }' "$dir.strain.csv" 2> /dev/null || true)
-  echo "$name,$knob,$value,${rate:-nan},$bytes,${lstar:-nan},${lstar_gamma:-nan},${dgamma:-nan},$dir" >> "$out/runs.csv"
+  window=$(awk -F, 'NR == 2 && $1 == "strain" { printf "%.3g", $7 }' "$dir.strain.csv" 2> /dev/null || true)
+  echo "$name,$knob,$value,${rate:-nan},$bytes,${lstar:-nan},${lstar_gamma:-nan},${dgamma:-nan},${window:-nan},$dir" \
+    >> "$out/runs.csv"
 }
 
 # knob value steps factor skin: the gas's energy error over 2e6 steps at factor 0.04's physical time.
@@ -60,7 +62,8 @@ for f in 0.1 0.04 0.02 0.01; do
 done
 for s in 0.1 0.3 1.0; do energy neighbor.skin "$s" 2000000 0.04 "$s"; done
 
-echo "name,knob,value,particle_steps_per_s,log_bytes,l_star_delta_0.05,l_star_gamma_delta_0.05,dgamma_per_deps_p,dir" > "$out/runs.csv"
+echo "name,knob,value,particle_steps_per_s,log_bytes,l_star_delta_0.05,l_star_gamma_delta_0.05,dgamma_per_deps_p,strain_window_used,dir" \
+  > "$out/runs.csv"
 # dsigma1 is per step: a smaller step would load faster in physical time.
 # The step-factor variants keep the paper's physical rate, dsigma1 f / 0.04.
 for f in 0.1 0.04 0.02 0.01; do
@@ -73,6 +76,9 @@ variant log_full output.profile full
 variant log_minimal output.profile minimal --output.profile=minimal
 variant bits_10 output.event_force_bits 10 --output.event_force_bits=10
 variant bits_23 output.event_force_bits 23 --output.event_force_bits=23
+# The strain cadence bounds the smallest strain window (1p asked: the
+# snapshots that bracket it are used).
+for e in 5e-6 1e-5 2e-5 4e-5; do variant "cadence_$e" output.snapshot_every_eps1 "$e" --output.snapshot_every_eps1="$e"; done
 variant snap_float64 output.strain_snapshot_precision float64
 variant snap_float32 output.strain_snapshot_precision float32 --output.strain_snapshot_precision=float32
 for r in 1e-7 1e-6 3e-6 1e-5 3e-5 1e-4; do variant "rate_$r" biaxial.dsigma1 "$r" --biaxial.dsigma1="$r"; done

@@ -2,7 +2,8 @@
 """Tables of docs/tradeoffs.md from docs/scripts/tradeoffs.sh's runs.csv and
 energy.csv: per knob, cost (particle-steps/s, log MB) beside the answers
 (tau_c, I before tau_c, the macro curve's deviation from the finest variant
-of the knob, l*_tau and l*_gamma at Delta = 0.05, <d gamma>/d eps_p, and the
+of the knob, l*_tau and l*_gamma at Delta = 0.05 with the strain window used,
+<d gamma>/d eps_p, and the
 energy error with zeta = 0 where the knob enters the equations of motion).
 
   /usr/bin/python3 docs/scripts/tradeoffs_summary.py runs.csv energy.csv"""
@@ -18,10 +19,11 @@ from macro_series import biaxial_part, read_macro, read_result, summary  # noqa:
 # The finest (reference) value of each knob.
 REFERENCE = {"time.step_factor": "0.01", "neighbor.skin": "1.0", "cell.mass_ratio": "1e-3",
              "output.profile": "full", "output.event_force_bits": "23", "biaxial.dsigma1": "1e-6",
-             "output.strain_snapshot_precision": "float64"}
+             "output.strain_snapshot_precision": "float64", "output.snapshot_every_eps1": "5e-6"}
 # Knobs that never enter the equations of motion: their runs move the grains
 # exactly as the reference does (checked: the same macro.csv bytes).
-OUTPUT_KNOBS = {"output.profile", "output.event_force_bits", "output.strain_snapshot_precision"}
+OUTPUT_KNOBS = {"output.profile", "output.event_force_bits", "output.strain_snapshot_precision",
+                "output.snapshot_every_eps1"}
 
 
 def safe_summary(run):
@@ -71,11 +73,12 @@ def main(path, energy_path):
         ref_summary = safe_summary(ref["dir"])
         print("\n**%s** (reference: %s)\n" % (knob, ref["value"]))
         print("| value | particle-steps/s | steps | log MB | tau_c | max I, tau < 0.9 tau_c | eps1(tau) deviation "
-              "| l*_tau(0.05) Dmax | l*_gamma(0.05) Dmax | <d gamma>/d eps_p | energy error, zeta = 0 |")
-        print("|---|---|---|---|---|---|---|---|---|---|---|")
+              "| l*_tau(0.05) Dmax | strain window used | l*_gamma(0.05) Dmax | <d gamma>/d eps_p "
+              "| energy error, zeta = 0 |")
+        print("|---|---|---|---|---|---|---|---|---|---|---|---|")
         for r in mine:
             if not os.path.exists(os.path.join(r["dir"], "result.ini")):
-                print("| %s | failed: see %s.log | | | | | | | | | |" % (r["value"], r["dir"]))
+                print("| %s | failed: see %s.log | | | | | | | | | | |" % (r["value"], r["dir"]))
                 continue
             s = safe_summary(r["dir"])
             tau_c = s.get("tau_c") or float("nan")
@@ -83,10 +86,10 @@ def main(path, energy_path):
             limit = 0.9 * min(tau_c, ref_tau_c)
             dev = eps1_deviation(r["dir"], ref["dir"], limit) if limit == limit else float("nan")
             steps = read_result(r["dir"]).get("final_step", "nan")
-            print("| %s | %.3g | %s | %.1f | %.3f | %.2e | %.1e | %.3g | %.3g | %.3g | %s |" % (
+            print("| %s | %.3g | %s | %.1f | %.3f | %.2e | %.1e | %.3g | %.2g | %.3g | %.3g | %s |" % (
                 r["value"], number(r["particle_steps_per_s"]), steps, int(r["log_bytes"]) / 1e6, tau_c,
                 s.get("max_I_below_0.9tau_c") or float("nan"), dev, number(r["l_star_delta_0.05"]),
-                number(r["l_star_gamma_delta_0.05"]), number(r["dgamma_per_deps_p"]),
+                number(r["strain_window_used"]), number(r["l_star_gamma_delta_0.05"]), number(r["dgamma_per_deps_p"]),
                 energy_column(knob, r["value"], energies, r["dir"], ref["dir"])))
 
 
