@@ -187,6 +187,13 @@ TEST_F(RunLog, Float32StrainSnapshotsRoundOnlyTheStrainSnapshots) {
   expectSameLog("f32", "f32_split");
   const Result inspect = reanalyze("inspect " + out("f32"));
   EXPECT_EQ(inspect.exit_code, 0) << inspect.output;
+  EXPECT_NE(inspect.output.find(", " + std::to_string(strain_snapshots) + " of them float32"), std::string::npos)
+      << inspect.output;
+  // A damaged snapshot is counted, not fatal, for inspect.
+  fs::resize_file(dir_ / "f32_split" / "snapshots" / "step_000000009530.h5", 1000);
+  const Result damaged = reanalyze("inspect " + out("f32_split"));
+  EXPECT_EQ(damaged.exit_code, 0) << damaged.output;
+  EXPECT_NE(damaged.output.find("1 UNREADABLE"), std::string::npos) << damaged.output;
 }
 
 TEST_F(RunLog, KilledAtRandomMomentsStaysReadableAndResumesBitIdentically) {

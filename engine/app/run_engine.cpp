@@ -271,8 +271,8 @@ int resumeEngine(const CommandLine& cl) {
   log::ResumePoint point;
   std::function<bool(const log::MacroRecord&)> drop;
   for (auto s = reader.snapshots().rbegin(); s != reader.snapshots().rend() && !point.covered; ++s) {
+    if (!log::isExactStateFile(s->path)) continue;
     snapshot = reader.readSnapshot(*s);
-    if (!snapshot.exact) continue;
     drop = closingRowAt(snapshot, config.output.macro_every);
     point = log::resumePoint(reader.streamPath(), snapshot.step, drop);
   }

@@ -156,7 +156,33 @@ void readNeighbors(hid_t root, const std::string& path, StateRecord& s) {
   h5::readAttribute(nb.id(), "reference_h", path, s.neighbor_h);
 }
 
+// The file, once it is known to be a state file of a version we read.
+h5::Handle openStateFile(const std::string& path) {
+  h5::silenceLibraryErrors();
+  if (!looksLikeHdf5(path)) throw FormatError(path + ": not an HDF5 file");
+  h5::Handle file = h5::openFile(path);
+  const hid_t root = file.id();
+  if (!h5::hasAttribute(root, "format") || h5::readStringAttribute(root, "format", path) != kFormatName)
+    throw FormatError(path + ": an HDF5 file, but not a grainlog state file (no format = grainlog-state)");
+  h5::checkedFormatVersion(root, path, "state format", kStateFormatMajor);
+  return file;
+}
+
+// The root attribute precision (state format 1.1 on; 1.0 files are exact).
+bool exactPrecision(hid_t root, const std::string& path) {
+  if (!h5::hasAttribute(root, "precision")) return true;
+  const std::string precision = h5::readStringAttribute(root, "precision", path);
+  if (precision != "float64" && precision != "float32")
+    throw FormatError(path + ": precision = '" + precision + "' (float64 or float32 expected)");
+  return precision == "float64";
+}
+
 }  // namespace
+
+bool isExactStateFile(const std::string& path) {
+  h5::Handle file = openStateFile(path);
+  return exactPrecision(file.id(), path);
+}
 
 bool looksLikeHdf5(const std::string& path) {
   static const unsigned char kSignature[8] = {0x89, 'H', 'D', 'F', '\r', '\n', 0x1a, '\n'};
@@ -186,25 +212,15 @@ void writeStateFile(const std::string& path, const StateRecord& s, const std::st
 }
 
 StateRecord readStateFile(const std::string& path) {
-  h5::silenceLibraryErrors();
-  if (!looksLikeHdf5(path)) throw FormatError(path + ": not an HDF5 file");
-  h5::Handle file = h5::openFile(path);
+  h5::Handle file = openStateFile(path);
   const hid_t root = file.id();
-  if (!h5::hasAttribute(root, "format") || h5::readStringAttribute(root, "format", path) != kFormatName)
-    throw FormatError(path + ": an HDF5 file, but not a grainlog state file (no format = grainlog-state)");
-  h5::checkedFormatVersion(root, path, "state format", kStateFormatMajor);
   StateRecord s;
   s.phase = h5::readStringAttribute(root, "phase", path);
   s.step = h5::readAttribute<int64_t>(root, "step", path);
   s.phase_start_step = h5::readAttribute<int64_t>(root, "phase_start_step", path);
   s.next_snapshot_eps1 = h5::readAttribute<double>(root, "next_snapshot_eps1", path);
   s.dt = h5::readAttribute<double>(root, "dt", path);
-  if (h5::hasAttribute(root, "precision")) {  // state format 1.1 on; 1.0 files are exact
-    const std::string precision = h5::readStringAttribute(root, "precision", path);
-    if (precision != "float64" && precision != "float32")
-      throw FormatError(path + ": precision = '" + precision + "' (float64 or float32 expected)");
-    s.exact = precision == "float64";
-  }
+  s.exact = exactPrecision(root, path);
   readCell(root, path, s);
   readGrains(root, path, s);
   readContacts(root, path, s);

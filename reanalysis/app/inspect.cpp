@@ -11,6 +11,7 @@
 #include "arguments.h"
 #include "grainlog/log_format/format_error.h"
 #include "grainlog/log_format/run_log.h"
+#include "grainlog/log_format/state_file.h"
 #include "stream_report.h"
 
 namespace fs = std::filesystem;
@@ -108,6 +109,16 @@ void printReport(const std::string& dir, const log::RunLogReader& reader, const 
   if (snapshots > 0)
     std::printf(" (steps %lld .. %lld)", static_cast<long long>(reader.snapshots().front().step),
                 static_cast<long long>(reader.snapshots().back().step));
+  size_t reduced = 0, unreadable = 0;  // float32: strain snapshots of output.strain_snapshot_precision
+  for (const log::SnapshotEntry& e : reader.snapshots()) {
+    try {
+      reduced += !log::isExactStateFile(e.path);
+    } catch (const log::FormatError&) {
+      ++unreadable;  // reported, not fatal: the rest of the log still reads
+    }
+  }
+  if (reduced > 0) std::printf(", %zu of them float32", reduced);
+  if (unreadable > 0) std::printf(", %zu UNREADABLE", unreadable);
   std::printf("\n");
   const char* state = s.end.kind == log::StreamEnd::kClean       ? "complete"
                       : s.end.kind == log::StreamEnd::kTruncated ? "ends in an incomplete block"

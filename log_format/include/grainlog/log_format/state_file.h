@@ -17,6 +17,9 @@ inline constexpr int kStateFormatMinor = 1;  // 1.1: the precision attribute
 // program_version: the writer's version, recorded in the file.
 void writeStateFile(const std::string& path, const StateRecord& state, const std::string& program_version);
 StateRecord readStateFile(const std::string& path);
+// Whether a state file is exact (precision float64, or a 1.0 file, which has
+// no precision attribute), from its root attributes alone: no array is read.
+bool isExactStateFile(const std::string& path);
 
 // True when the file begins with the HDF5 signature.
 bool looksLikeHdf5(const std::string& path);
