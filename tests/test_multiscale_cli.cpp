@@ -284,6 +284,31 @@ TEST_F(Multiscale, Chi4TableAndFigureFromTheEventStream) {
   }
 }
 
+// Logs of two sizes are never pooled: each size gets its own folder, with
+// what the size alone gives.
+TEST_F(Multiscale, Chi4KeepsEachSizeApart) {
+  const std::string sim = std::string(GRAINLOG_SIM) + " --grains.count=100 --prepare.phi_initial=0.6 "
+                          "--prepare.inertial_number=0.1 --output.macro_every=200 ";
+  ASSERT_EQ(std::system((sim + "--run.protocol=prepare --output.dir=" + out("small_packing") + " > /dev/null 2>&1").c_str()), 0);
+  ASSERT_EQ(std::system((sim + "--run.protocol=biaxial --grains.from_file=" + out("small_packing") +
+                         "/prepared.h5 --biaxial.dsigma1=2e-5 --biaxial.stop_tau=2.5 --output.snapshot_every_eps1=2e-4"
+                         " --output.dir=" + out("small") + " > /dev/null 2>&1").c_str()), 0);
+  const std::string windows = " --windows 1e-5,1e-4,4e-4 --init-spacing 2e-4 ";
+  const Result both = runProgram(GRAINLOG_REANALYZE, "chi4 " + logDir() + " " + out("small") + windows + "--out " + out("sizes"));
+  ASSERT_EQ(both.exit_code, 0) << both.output;
+  EXPECT_FALSE(fs::exists(dir_ / "sizes" / "chi4.csv")) << "two sizes pooled into one table";
+  const Result alone = runProgram(GRAINLOG_REANALYZE, "chi4 " + logDir() + windows + "--out " + out("alone"));
+  ASSERT_EQ(alone.exit_code, 0) << alone.output;
+  EXPECT_EQ(readFile(dir_ / "sizes" / "grains_200" / "chi4.csv"), readFile(dir_ / "alone" / "chi4.csv"));
+  const auto small = readTable(readFile(dir_ / "sizes" / "grains_100" / "chi4.csv"));
+  const auto large = readTable(readFile(dir_ / "sizes" / "grains_200" / "chi4.csv"));
+  ASSERT_EQ(small.size(), 9u);
+  ASSERT_EQ(large.size(), small.size());
+  for (size_t k = 0; k < small.size(); ++k)
+    EXPECT_LT(std::stod(small[k].at("nc_mean")), 0.7 * std::stod(large[k].at("nc_mean"))) << "half the grains";
+  EXPECT_GT(fs::file_size(dir_ / "sizes" / "grains_100" / "fig6_chi4.png"), 1000u);
+}
+
 // collapse on one size: d is held at 1, the rest fitted; tables and plot.
 TEST_F(Multiscale, CollapseFitsTheEnsembleAndWritesItsTables) {
   const Result r = runProgram(GRAINLOG_REANALYZE, "collapse " + logDir() + " " + logDir() +

@@ -33,7 +33,8 @@ const char* const kUsage =
     "  it as slid (w = 0), judged from the last snapshot before the window's end.\n"
     "  Writes DIR/chi4.csv, DIR/chi4_summary.csv (beta and d eps_p from a power law turning into a\n"
     "  plateau, the fractions never slid in the largest window and from eps1_init to tau_c, and slid\n"
-    "  by d eps_p) and DIR/fig6_chi4.png.";
+    "  by d eps_p) and DIR/fig6_chi4.png. Logs of different grain counts are never pooled: each size\n"
+    "  goes to DIR/grains_N.";
 
 const char* const kDefaultWindows = "0.01p,0.02p,0.05p,0.1p,0.2p,0.5p,1p,2p,5p,10p,20p";
 
@@ -150,6 +151,42 @@ double interpolateQ(const std::vector<double>& d, const std::vector<OverlapMomen
   return m.back().q_mean;
 }
 
+// chi4.csv, chi4_summary.csv and Figure 6 of one ensemble in `out`.
+void writeChi4(const Samples& samples, const std::vector<WindowRequest>& windows, const std::filesystem::path& out) {
+  std::filesystem::create_directories(out);
+  std::ofstream table(out / "chi4.csv");
+  table << "network,d_eps1,Q_mean,Q_var,chi4,n_samples,nc_mean\n";
+  std::ostringstream summary;
+  summary << "network,beta,d_eps_p,d_eps_p_err,never_slid_in_largest_window,never_slid_by_tau_c,slid_by_d_eps_p,"
+             "n_samples\n";
+  std::vector<double> d;
+  for (const WindowRequest& w : windows) d.push_back(w.size);
+  for (Network n : kNetworks) {
+    std::vector<OverlapMoments> moments;
+    std::vector<double> chi4;
+    for (size_t w = 0; w < windows.size(); ++w) {
+      moments.push_back(overlapMoments(samples.q.at(n)[w], samples.nc.at(n)[w]));
+      const OverlapMoments& m = moments.back();
+      chi4.push_back(m.chi4);
+      table << networkName(n) << ',' << showNumber(d[w]) << ',' << showNumber(m.q_mean) << ',' << showNumber(m.q_var)
+            << ',' << showNumber(m.chi4) << ',' << m.samples << ',' << showNumber(m.nc_mean) << '\n';
+    }
+    // chi4 ~ d^beta up to d eps_p, then flat: the kink model of the crossover fit.
+    const Crossover fit = fitCrossover(d, chi4);
+    summary << networkName(n) << ',' << (fit.valid ? showNumber(-fit.decay_exponent) : "nan") << ','
+            << (fit.valid ? showNumber(fit.l_star) : "nan") << ',' << (fit.valid ? showNumber(fit.l_star_err) : "nan")
+            << ',' << showNumber(moments.back().q_mean) << ','
+            << showNumber(overlapMoments(samples.q_to_tau_c.at(n), samples.nc.at(n).back()).q_mean) << ','
+            << (fit.valid ? showNumber(1.0 - interpolateQ(d, moments, fit.l_star)) : "nan") << ','
+            << moments.back().samples << '\n';
+  }
+  table.close();
+  std::ofstream(out / "chi4_summary.csv") << summary.str();
+  runPlotScript("chi4_figure.py", {(out / "chi4.csv").string(), (out / "chi4_summary.csv").string(),
+                                   (out / "fig6_chi4.png").string()});
+  std::fputs(summary.str().c_str(), stdout);
+}
+
 }  // namespace
 
 int chi4Command(const Arguments& args) {
@@ -175,44 +212,23 @@ int chi4Command(const Arguments& args) {
     if (!(windows[w].size > windows[w - 1].size))
       throw std::invalid_argument("--windows '" + o.windows + "': give the windows in ascending order");
 
-  Samples samples;
-  for (const std::string& dir : o.logs) addLog(dir, windows, o, samples);
-  if (samples.inits == 0) throw std::invalid_argument("no log gave an initial snapshot in its quasi-static region");
-
-  std::filesystem::create_directories(o.out);
-  std::ofstream table(std::filesystem::path(o.out) / "chi4.csv");
-  table << "network,d_eps1,Q_mean,Q_var,chi4,n_samples,nc_mean\n";
-  std::ostringstream summary;
-  summary << "network,beta,d_eps_p,d_eps_p_err,never_slid_in_largest_window,never_slid_by_tau_c,slid_by_d_eps_p,"
-             "n_samples\n";
-  std::vector<double> d;
-  for (const WindowRequest& w : windows) d.push_back(w.size);
-  for (Network n : kNetworks) {
-    std::vector<OverlapMoments> moments;
-    std::vector<double> chi4;
-    for (size_t w = 0; w < windows.size(); ++w) {
-      moments.push_back(overlapMoments(samples.q[n][w], samples.nc[n][w]));
-      const OverlapMoments& m = moments.back();
-      chi4.push_back(m.chi4);
-      table << networkName(n) << ',' << showNumber(d[w]) << ',' << showNumber(m.q_mean) << ',' << showNumber(m.q_var)
-            << ',' << showNumber(m.chi4) << ',' << m.samples << ',' << showNumber(m.nc_mean) << '\n';
-    }
-    // chi4 ~ d^beta up to d eps_p, then flat: the kink model of the crossover fit.
-    const Crossover fit = fitCrossover(d, chi4);
-    summary << networkName(n) << ',' << (fit.valid ? showNumber(-fit.decay_exponent) : "nan") << ','
-            << (fit.valid ? showNumber(fit.l_star) : "nan") << ',' << (fit.valid ? showNumber(fit.l_star_err) : "nan")
-            << ',' << showNumber(moments.back().q_mean) << ','
-            << showNumber(overlapMoments(samples.q_to_tau_c[n], samples.nc[n].back()).q_mean) << ','
-            << (fit.valid ? showNumber(1.0 - interpolateQ(d, moments, fit.l_star)) : "nan") << ','
-            << moments.back().samples << '\n';
+  // Samples of different sizes are never pooled: var Q would then hold the
+  // spread of Nc between sizes. One size writes to DIR; several, to
+  // DIR/grains_N each.
+  std::map<size_t, std::vector<std::string>> by_size;
+  for (const std::string& dir : o.logs) by_size[log::RunLogReader(dir).header().radius.size()].push_back(dir);
+  for (const auto& [grains, logs] : by_size) {
+    Samples samples;
+    for (const std::string& dir : logs) addLog(dir, windows, o, samples);
+    if (samples.inits == 0)
+      throw std::invalid_argument("no log of " + std::to_string(grains) +
+                                  " grains gave an initial snapshot in its quasi-static region");
+    const std::filesystem::path out =
+        by_size.size() == 1 ? std::filesystem::path(o.out) : std::filesystem::path(o.out) / ("grains_" + std::to_string(grains));
+    writeChi4(samples, windows, out);
+    std::printf("grainlog-reanalyze chi4: %zu samples from %zu logs of %zu grains -> %s\n", samples.inits, logs.size(),
+                grains, out.string().c_str());
   }
-  table.close();
-  std::ofstream(std::filesystem::path(o.out) / "chi4_summary.csv") << summary.str();
-  runPlotScript("chi4_figure.py", {(std::filesystem::path(o.out) / "chi4.csv").string(),
-                                   (std::filesystem::path(o.out) / "chi4_summary.csv").string(),
-                                   (std::filesystem::path(o.out) / "fig6_chi4.png").string()});
-  std::printf("grainlog-reanalyze chi4: %zu samples from %zu logs -> %s\n", samples.inits, o.logs.size(), o.out.c_str());
-  std::fputs(summary.str().c_str(), stdout);
   return kExitOk;
 }
 
