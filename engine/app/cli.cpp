@@ -90,7 +90,7 @@ po::options_description configOptions(EngineConfig& c, WordKeys& words) {
                   po::value<std::string>(&words.strain_snapshot_precision)
                       ->default_value(words.strain_snapshot_precision),
                   "float64, or float32: the strain snapshots keep positions, velocities and forces as float32 "
-                  "(about half the log); step snapshots, the resume points, stay float64");
+                  "(a third to a half less log); step snapshots, the resume points, stay float64");
   key(d, "numerics.max_overlap", c.numerics.max_overlap,
       "stop with an error if an overlap exceeds this fraction of the smaller radius");
   return d;
@@ -126,6 +126,12 @@ Protocol parseProtocol(const std::string& text) {
   if (text == "biaxial") return Protocol::kBiaxial;
   if (text == "prepare+biaxial") return Protocol::kPrepareThenBiaxial;
   throw InputError(invalidValue("run.protocol", text, "must be prepare, biaxial or prepare+biaxial"));
+}
+
+void applyWords(const WordKeys& words, EngineConfig& c) {
+  c.run.protocol = parseProtocol(words.protocol);
+  c.output.profile = parseLogProfile(words.profile);
+  c.output.strain_snapshot_precision = parseSnapshotPrecision(words.strain_snapshot_precision);
 }
 
 std::string anyText(const boost::any& v) {
@@ -228,9 +234,7 @@ CommandLine parseCommandLine(int argc, const char* const* argv) {
     cl.convert_from = files[0];
     cl.convert_to = files[1];
   }
-  cl.config.run.protocol = parseProtocol(words.protocol);
-  cl.config.output.profile = parseLogProfile(words.profile);
-  cl.config.output.strain_snapshot_precision = parseSnapshotPrecision(words.strain_snapshot_precision);
+  applyWords(words, cl.config);
   if (!cl.resume_dir.empty()) cl.config.output.dir = cl.resume_dir;  // the log may have moved
   cl.resolved_ini = resolvedIni(vm, keys);
   return cl;
