@@ -115,8 +115,12 @@ void BM_Step(benchmark::State& state) {
 // simulations stepping side by side in one process, sharing nothing but the
 // caches and memory the machine gives two cores. particle_steps/s counts
 // both; compare it with twice BM_Step's one-thread figure.
+// state.range(1) = 1: the copies meet at a barrier after every step, so
+// that their passes over memory and their pair passes coincide, as a
+// two-thread step's do (a barrier costs 1.5 us of a 400 us step).
 void BM_TwoIndependentSteps(benchmark::State& state) {
   constexpr int kStepsPerRound = 10;  // amortises the parallel region's start
+  const bool lockstep = state.range(1) != 0;
   std::unique_ptr<Simulation> sims[2] = {benchSimulation(state.range(0), 1), benchSimulation(state.range(0), 1)};
   for (auto& sim : sims) {
     sim->cell().axis[0].control = AxisControl::kStrainRate;
@@ -126,7 +130,12 @@ void BM_TwoIndependentSteps(benchmark::State& state) {
 #pragma omp parallel num_threads(2)
     {
       Simulation& sim = *sims[omp_get_thread_num() % 2];
-      for (int k = 0; k < kStepsPerRound; ++k) benchmark::DoNotOptimize(sim.step());
+      for (int k = 0; k < kStepsPerRound; ++k) {
+        benchmark::DoNotOptimize(sim.step());
+        if (lockstep) {
+#pragma omp barrier
+        }
+      }
     }
   }
   state.counters["particle_steps/s"] = benchmark::Counter(
@@ -168,7 +177,7 @@ BENCHMARK(BM_KickAndMeasure)->Args({10000, 1})->Args({10000, 2})->Unit(benchmark
 BENCHMARK(BM_Gather)->Args({10000, 1})->Args({10000, 2})->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_NeighborBuild)->Args({10000, 1})->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_Step)->Args({2500, 1})->Args({2500, 2})->Args({10000, 1})->Args({10000, 2})->Unit(benchmark::kMicrosecond);
-BENCHMARK(BM_TwoIndependentSteps)->Arg(10000)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_TwoIndependentSteps)->Args({10000, 0})->Args({10000, 1})->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_EmptyParallelRegion)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_Barrier)->Unit(benchmark::kMicrosecond);
 BENCHMARK_MAIN();
