@@ -15,7 +15,6 @@
 #include <string>
 
 #include "grainlog/engine/packing_generation.h"
-#include "grainlog/engine/random.h"
 #include "grainlog/engine/simulation.h"
 
 using namespace grainlog;
@@ -35,19 +34,7 @@ Simulation undampedGas(size_t n, double phi, uint64_t seed, double step_factor, 
     axis.control = AxisControl::kStrainRate;  // held fixed
     axis.strain_rate = 0.0;
   }
-  Random random(seed + 17);
-  double px = 0, py = 0, m = 0;
-  for (size_t k = 0; k < n; ++k) {
-    g.state.ux[k] = 0.05 * random.uniform(-1.7320508, 1.7320508);
-    g.state.uy[k] = 0.05 * random.uniform(-1.7320508, 1.7320508);
-    px += g.props.mass[k] * g.state.ux[k];
-    py += g.props.mass[k] * g.state.uy[k];
-    m += g.props.mass[k];
-  }
-  for (size_t k = 0; k < n; ++k) {
-    g.state.ux[k] -= px / m;
-    g.state.uy[k] -= py / m;
-  }
+  giveRandomVelocities(g, 0.05, 0.0, seed + 17);  // no spins: a frictionless gas never turns them
   const double kn = 1000.0;
   SimulationSettings settings;
   settings.dt = step_factor * std::sqrt(g.minMass() / kn);

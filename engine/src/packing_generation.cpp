@@ -21,6 +21,26 @@ std::vector<double> polydisperseRadii(int64_t count, double size_ratio, uint64_t
   return radii;
 }
 
+void giveRandomVelocities(Grains& grains, double speed, double spin_speed, uint64_t seed) {
+  constexpr double kUnitRms = 1.7320508;  // uniform in [-sqrt 3, sqrt 3] has rms 1
+  GrainState& s = grains.state;
+  const std::vector<double>& mass = grains.props.mass;
+  Random random(seed);
+  double px = 0, py = 0, m = 0;
+  for (size_t k = 0; k < grains.size(); ++k) {
+    s.ux[k] = speed * random.uniform(-kUnitRms, kUnitRms);
+    s.uy[k] = speed * random.uniform(-kUnitRms, kUnitRms);
+    if (spin_speed > 0.0) s.spin[k] = spin_speed * random.uniform(-1.0, 1.0);
+    px += mass[k] * s.ux[k];
+    py += mass[k] * s.uy[k];
+    m += mass[k];
+  }
+  for (size_t k = 0; k < grains.size(); ++k) {
+    s.ux[k] -= px / m;
+    s.uy[k] -= py / m;
+  }
+}
+
 namespace {
 
 // A coarse grid of already placed grains, for overlap checks in O(1).

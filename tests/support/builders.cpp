@@ -3,7 +3,6 @@
 #include <cmath>
 
 #include "grainlog/engine/packing_generation.h"
-#include "grainlog/engine/random.h"
 
 namespace grainlog::scene {
 
@@ -54,20 +53,7 @@ Grains randomGas(size_t n, double phi, double speed, uint64_t seed, PeriodicCell
   Grains g(polydisperseRadii(static_cast<int64_t>(n), 3.0, seed), 1.0);
   const PeriodicCell placed = placeRandomGas(g, phi, seed);
   cell.h = placed.h;
-  Random random(seed + 17);
-  double px = 0, py = 0, m = 0;
-  for (size_t k = 0; k < n; ++k) {
-    g.state.ux[k] = speed * random.uniform(-1.7320508, 1.7320508);
-    g.state.uy[k] = speed * random.uniform(-1.7320508, 1.7320508);
-    g.state.spin[k] = speed * random.uniform(-1.0, 1.0);
-    px += g.props.mass[k] * g.state.ux[k];
-    py += g.props.mass[k] * g.state.uy[k];
-    m += g.props.mass[k];
-  }
-  for (size_t k = 0; k < n; ++k) {
-    g.state.ux[k] -= px / m;
-    g.state.uy[k] -= py / m;
-  }
+  giveRandomVelocities(g, speed, speed, seed + 17);
   return g;
 }
 

@@ -19,6 +19,11 @@ std::vector<double> polydisperseRadii(int64_t count, double size_ratio, uint64_t
 // if phi is too dense to place them.
 PeriodicCell placeRandomGas(Grains& grains, double phi, uint64_t seed);
 
+// Thermal velocities for a gas: each component uniform with rms `speed`,
+// then the total momentum removed; with spin_speed > 0 each grain's spin
+// is drawn too, uniform in [-spin_speed, spin_speed], after its velocity.
+void giveRandomVelocities(Grains& grains, double speed, double spin_speed, uint64_t seed);
+
 // Gives ids (and storage) in the order of a Hilbert curve through the
 // grains' positions: neighbours get close ids, which keeps the log's id
 // deltas small and the contact loop's memory accesses local. Grains at rest.
