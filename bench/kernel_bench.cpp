@@ -12,6 +12,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <memory>
+#include <vector>
 
 #include "grainlog/engine/config.h"
 #include "grainlog/engine/contact_forces.h"
@@ -67,10 +68,11 @@ void BM_PairForces(benchmark::State& state) {
 // The step's force phase: pair forces and each grain's sum in one pass.
 void BM_PairForcesAndScatter(benchmark::State& state) {
   auto sim = benchSimulation(state.range(0), static_cast<int>(state.range(1)));
-  const ScatterPlan plan = planScatter(sim->contacts(), sim->grains().size(), sim->settings().threads);
+  WorkSplit even(sim->settings().threads);
+  const ScatterPlan plan = planScatter(sim->contacts(), sim->grains().size(), even);
   for (auto _ : state) {
     PairSums sums = computePairForcesAndScatter(sim->law(), sim->grains(), sim->cell().h, {0.0, 0.0}, sim->dt(),
-                                                sim->contacts(), plan);
+                                                sim->contacts(), plan, even);
     benchmark::DoNotOptimize(sums);
   }
   setCounters(state, *sim);
@@ -79,7 +81,8 @@ void BM_PairForcesAndScatter(benchmark::State& state) {
 
 void BM_KickAndMeasure(benchmark::State& state) {
   auto sim = benchSimulation(state.range(0), static_cast<int>(state.range(1)));
-  for (auto _ : state) benchmark::DoNotOptimize(kickGrainsAndMeasure(sim->grains(), 0.0, sim->settings().threads));
+  WorkSplit even(sim->settings().threads);
+  for (auto _ : state) benchmark::DoNotOptimize(kickGrainsAndMeasure(sim->grains(), 0.0, even));
   setCounters(state, *sim);
 }
 
@@ -103,10 +106,14 @@ void BM_NeighborBuild(benchmark::State& state) {
   setCounters(state, *sim);
 }
 
+// A whole step. state.range(2) = 1 fixes every pass's split even, as the
+// engine had it before the shares followed the threads' speed (WorkSplit).
 void BM_Step(benchmark::State& state) {
-  auto sim = benchSimulation(state.range(0), static_cast<int>(state.range(1)));
+  const int threads = static_cast<int>(state.range(1));
+  auto sim = benchSimulation(state.range(0), threads);
   sim->cell().axis[0].control = AxisControl::kStrainRate;  // hold the cell: the squeezed gas would expand
   sim->cell().axis[1].control = AxisControl::kStrainRate;
+  if (state.range(2) != 0) sim->fixWorkSplits(std::vector<double>(threads, 1.0 / threads));
   for (auto _ : state) benchmark::DoNotOptimize(sim->step());
   setCounters(state, *sim);
 }
@@ -176,7 +183,13 @@ BENCHMARK(BM_PairForcesAndScatter)->Args({10000, 1})->Args({10000, 2})->Unit(ben
 BENCHMARK(BM_KickAndMeasure)->Args({10000, 1})->Args({10000, 2})->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_Gather)->Args({10000, 1})->Args({10000, 2})->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_NeighborBuild)->Args({10000, 1})->Unit(benchmark::kMicrosecond);
-BENCHMARK(BM_Step)->Args({2500, 1})->Args({2500, 2})->Args({10000, 1})->Args({10000, 2})->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_Step)
+    ->Args({2500, 1, 0})
+    ->Args({2500, 2, 0})
+    ->Args({10000, 1, 0})
+    ->Args({10000, 2, 0})
+    ->Args({10000, 2, 1})
+    ->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_TwoIndependentSteps)->Args({10000, 0})->Args({10000, 1})->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_EmptyParallelRegion)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_Barrier)->Unit(benchmark::kMicrosecond);

@@ -22,6 +22,7 @@ add_library(grainlog_engine
   src/spatial_order.cpp
   src/state_capture.cpp
   src/text_parsing.cpp
+  src/work_split.cpp
 )
 target_include_directories(grainlog_engine PUBLIC include PRIVATE src)
 target_link_libraries(grainlog_engine PUBLIC grainlog_log_format OpenMP::OpenMP_CXX)

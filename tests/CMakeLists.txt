@@ -20,6 +20,7 @@ add_executable(grainlog_tests
   test_reduced_models.cpp
   test_sliding_contact.cpp
   test_two_disk_collision.cpp
+  test_work_split.cpp
 )
 find_package(ZLIB REQUIRED)
 target_link_libraries(grainlog_tests PRIVATE grainlog_test_support GTest::gtest_main ZLIB::ZLIB ${HDF5_C_LIBRARIES})

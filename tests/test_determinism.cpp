@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <cstring>
+#include <vector>
 
 #include "builders.h"
 #include "same_bits.h"
@@ -69,6 +70,48 @@ TEST(Determinism, OneAndFourThreadsAgreeBitForBit) {
   }
   EXPECT_GT(onsets, 0);
   expectIdentical(one, four);
+}
+
+// The threads' shares of each pass follow their measured speed
+// (WorkSplit), so they differ from run to run; the results must not. Here
+// they are put far from even and then moved mid-run (the pair pass plans
+// its scatter again), while a gas is squeezed into a stressed packing (a
+// dilute gas has too few touching pairs at a share's edge to tell): every
+// step's stress and the final state are the one-thread run's, and the
+// scattered forces are the gathered ones.
+TEST(Determinism, AnySharesOfTheWorkGiveTheSameBits) {
+  constexpr int kSteps = 900;  // phi = 0.5 to a stressed packing near 0.85
+  auto squeezedGas = [](int threads) {
+    PeriodicCell cell = scene::strainControlledCell(1, 1, -1.0, -1.0);
+    Grains g = scene::randomGas(3000, 0.5, 0.0, 5, cell);
+    return Simulation(std::move(g), cell, ContactLaw(1000.0, 1000.0, 0.5, 0.5), scene::settingsWith(3e-4, threads));
+  };
+  Simulation one = squeezedGas(1);
+  std::vector<StressTensor> reference;
+  for (int k = 0; k < kSteps; ++k) {
+    ASSERT_TRUE(one.step().ok());
+    reference.push_back(one.internalStress());
+  }
+  ASSERT_GT(one.pairSums().touching, 3000);
+  const std::vector<std::vector<std::vector<double>>> share_sequences = {
+      {{0.2, 0.8}, {0.7, 0.3}},
+      {{0.1, 0.6, 0.3}, {0.5, 0.0, 0.5}},
+  };
+  for (const auto& sequence : share_sequences) {
+    const int threads = static_cast<int>(sequence.front().size());
+    Simulation many = squeezedGas(threads);
+    for (int k = 0; k < kSteps; ++k) {
+      if (k % (kSteps / 2) == 0) many.fixWorkSplits(sequence[k / (kSteps / 2)]);
+      ASSERT_TRUE(many.step().ok());
+      ASSERT_EQ(std::memcmp(&reference[k], &many.internalStress(), sizeof(StressTensor)), 0)
+          << threads << " threads, step " << k;
+    }
+    expectIdentical(one, many);
+    Grains gathered = many.grains();
+    gatherGrainForces(many.contacts(), gathered, 1);
+    EXPECT_TRUE(sameBits(many.grains().state.fx, gathered.state.fx)) << threads << " threads";
+    EXPECT_TRUE(sameBits(many.grains().state.torque, gathered.state.torque)) << threads << " threads";
+  }
 }
 
 // The pair pass adds each pair's force to its grains as it goes (scatter);

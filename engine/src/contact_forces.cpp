@@ -123,13 +123,13 @@ PairSums evaluateRange(const ContactLaw& law, const Grains& grains, const std::a
                                                               end, scatter, shared);
 }
 
-// Thread t of `parts` takes chunks [partBegin(t), partBegin(t + 1)).
-size_t partBegin(size_t chunks, int parts, int t) { return chunks * static_cast<size_t>(t) / parts; }
+// Item t * n / parts of n: where thread t's even share of n items begins.
+size_t evenBegin(size_t n, int parts, int t) { return n * static_cast<size_t>(t) / parts; }
 
-int partOfChunk(size_t c, size_t chunks, int parts) {
-  int t = 0;
-  while (t + 1 < parts && partBegin(chunks, parts, t + 1) <= c) ++t;
-  return t;
+// The share of the plan that holds chunk c.
+int partOfChunk(const ScatterPlan& plan, size_t c) {
+  return static_cast<int>(std::upper_bound(plan.part_begin.begin(), plan.part_begin.end(), c) -
+                          plan.part_begin.begin()) - 1;
 }
 
 void zeroGrainForces(GrainState& s, size_t begin, size_t end) {
@@ -173,7 +173,7 @@ PairSums scatterOnOneThread(const ContactLaw& law, Grains& grains, const std::ar
 // are folded in chunk order, as on one thread.
 PairSums scatterOnThreads(const ContactLaw& law, Grains& grains, const std::array<double, 2>& h,
                           const std::array<double, 2>& rate, double tangential_dt, ContactStore& contacts,
-                          const ScatterPlan& plan) {
+                          const ScatterPlan& plan, WorkSplit& split) {
   const size_t n = contacts.size();
   const size_t chunks = chunkCount(n);
   const int parts = plan.threads;
@@ -186,14 +186,16 @@ PairSums scatterOnThreads(const ContactLaw& law, Grains& grains, const std::arra
     // several parts per thread: the parts, not the team, fix the bits.
     const int team = omp_get_num_threads();
     for (int t = omp_get_thread_num(); t < parts; t += team)
-      zeroGrainForces(s, partBegin(grains.size(), parts, t), partBegin(grains.size(), parts, t + 1));
+      zeroGrainForces(s, evenBegin(grains.size(), parts, t), evenBegin(grains.size(), parts, t + 1));
 #pragma omp barrier
     for (int t = omp_get_thread_num(); t < parts; t += team) {
-      for (size_t c = partBegin(chunks, parts, t); c < partBegin(chunks, parts, t + 1); ++c) {
+      const double start = omp_get_wtime();
+      for (size_t c = plan.part_begin[t]; c < plan.part_begin[t + 1]; ++c) {
         const auto [begin, end] = chunkBounds(c, n);
         partial[c] = evaluateRange<true>(law, grains, h, rate, tangential_dt, contacts, begin, end, &s,
                                          plan.shared.data());
       }
+      split.record(t, plan.part_begin[t + 1] - plan.part_begin[t], omp_get_wtime() - start);
     }
 #pragma omp barrier
 #pragma omp for schedule(static)
@@ -206,17 +208,18 @@ PairSums scatterOnThreads(const ContactLaw& law, Grains& grains, const std::arra
 
 }  // namespace
 
-ScatterPlan planScatter(const ContactStore& c, size_t grain_count, int threads) {
+ScatterPlan planScatter(const ContactStore& c, size_t grain_count, const WorkSplit& split) {
   ScatterPlan plan;
-  if (threads <= 1 || c.size() <= kParallelMinimum) return plan;
-  plan.threads = threads;
-  plan.shared.assign(grain_count, 0);
+  if (split.parts() <= 1 || c.size() <= kParallelMinimum) return plan;
+  plan.threads = split.parts();
   const size_t chunks = chunkCount(c.size());
+  for (int t = 0; t <= plan.threads; ++t) plan.part_begin.push_back(split.begin(chunks, t));
+  plan.shared.assign(grain_count, 0);
   for (size_t g = 0; g < grain_count; ++g) {
     if (c.grain_offset[g] == c.grain_offset[g + 1]) continue;  // no pairs: zeroed, never touched
     const size_t first = c.grain_entries[c.grain_offset[g]] >> 1;
     const size_t last = c.grain_entries[c.grain_offset[g + 1] - 1] >> 1;
-    if (partOfChunk(first / kReductionChunk, chunks, threads) != partOfChunk(last / kReductionChunk, chunks, threads)) {
+    if (partOfChunk(plan, first / kReductionChunk) != partOfChunk(plan, last / kReductionChunk)) {
       plan.shared[g] = 1;
       plan.shared_grains.push_back(static_cast<uint32_t>(g));
     }
@@ -234,9 +237,9 @@ PairSums computePairForces(const ContactLaw& law, const Grains& grains, const st
 
 PairSums computePairForcesAndScatter(const ContactLaw& law, Grains& grains, const std::array<double, 2>& h,
                                      const std::array<double, 2>& rate, double tangential_dt,
-                                     ContactStore& contacts, const ScatterPlan& plan) {
+                                     ContactStore& contacts, const ScatterPlan& plan, WorkSplit& split) {
   if (plan.threads <= 1) return scatterOnOneThread(law, grains, h, rate, tangential_dt, contacts);
-  return scatterOnThreads(law, grains, h, rate, tangential_dt, contacts, plan);
+  return scatterOnThreads(law, grains, h, rate, tangential_dt, contacts, plan, split);
 }
 
 void gatherGrainForces(const ContactStore& c, Grains& grains, int threads) {

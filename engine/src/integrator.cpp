@@ -12,8 +12,8 @@ void addKinetic(KineticSums& sums, const GrainState& s, const GrainProperties& p
 }
 
 template <bool kSpins>
-KineticSums kickAndMeasure(Grains& grains, double dt_half, int threads) {
-  return chunkedReduce<KineticSums>(grains.size(), threads, [&](size_t begin, size_t end) {
+KineticSums kickAndMeasure(Grains& grains, double dt_half, WorkSplit& split) {
+  return chunkedReduce<KineticSums>(grains.size(), split, [&](size_t begin, size_t end) {
     KineticSums sums;
     for (size_t k = begin; k < end; ++k) {
       grain_update::kick<kSpins>(grains.state, grains.props, k, dt_half);
@@ -25,8 +25,8 @@ KineticSums kickAndMeasure(Grains& grains, double dt_half, int threads) {
 
 }  // namespace
 
-KineticSums kickGrainsAndMeasure(Grains& grains, double dt_half, int threads, bool spins) {
-  return spins ? kickAndMeasure<true>(grains, dt_half, threads) : kickAndMeasure<false>(grains, dt_half, threads);
+KineticSums kickGrainsAndMeasure(Grains& grains, double dt_half, WorkSplit& split, bool spins) {
+  return spins ? kickAndMeasure<true>(grains, dt_half, split) : kickAndMeasure<false>(grains, dt_half, split);
 }
 
 KineticSums measureKinetic(const Grains& grains, int threads) {

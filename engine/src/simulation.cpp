@@ -10,7 +10,10 @@ Simulation::Simulation(Grains grains, PeriodicCell cell, ContactLaw law, Simulat
       cell_(cell),
       law_(law),
       settings_(settings),
-      neighbors_(settings.skin) {}
+      neighbors_(settings.skin),
+      kick_drift_split_(settings.threads),
+      pair_split_(settings.threads),
+      kick_split_(settings.threads) {}
 
 StepStatus Simulation::initialize(const ContactHistory& history) {
   if (StepStatus status = refreshNeighbors(true); !status.ok()) return status;
@@ -70,6 +73,13 @@ void Simulation::setContactLaw(const ContactLaw& law) {
   }
 }
 
+void Simulation::fixWorkSplits(const std::vector<double>& shares) {
+  kick_drift_split_.fix(shares);
+  pair_split_.fix(shares);
+  kick_split_.fix(shares);
+  scatter_plan_ = planScatter(contacts_, grains_.size(), pair_split_);
+}
+
 std::vector<uint32_t> Simulation::slipOnsets() const {
   std::vector<uint32_t> onsets;
   if (pair_sums_.slip_onsets == 0) return onsets;
@@ -88,8 +98,9 @@ CellStepKinematics Simulation::kickAndDrift(double& max_displacement_squared) {
   kickCellFirstHalf(cell_, settings_.dt);
   const CellStepKinematics kinematics = driftCell(cell_, settings_.dt);
   max_displacement_squared = kickDriftAndMeasure(grains_, 0.5 * settings_.dt, kinematics, settings_.dt,
-                                                 settings_.threads, law_.frictional(),
+                                                 kick_drift_split_, law_.frictional(),
                                                  [&](size_t k) { return neighbors_.displacementSquared(grains_, cell_, k); });
+  kick_drift_split_.endPass();
   return kinematics;
 }
 
@@ -107,13 +118,15 @@ StepStatus Simulation::refreshNeighbors(bool force, double max_displacement_squa
 void Simulation::computeForces(const std::array<double, 2>& h, const std::array<double, 2>& rate,
                                double tangential_dt) {
   ScopedPhase timer(profile_, Phase::kPairForces);
-  pair_sums_ = computePairForcesAndScatter(law_, grains_, h, rate, tangential_dt, contacts_, scatter_plan_);
+  pair_sums_ = computePairForcesAndScatter(law_, grains_, h, rate, tangential_dt, contacts_, scatter_plan_, pair_split_);
+  if (pair_split_.endPass()) scatter_plan_ = planScatter(contacts_, grains_.size(), pair_split_);
 }
 
 // The second half kick, with the kinetic sums of the new velocities.
 void Simulation::kickSecondHalf() {
   ScopedPhase timer(profile_, Phase::kKick);
-  kinetic_ = kickGrainsAndMeasure(grains_, 0.5 * settings_.dt, settings_.threads, law_.frictional());
+  kinetic_ = kickGrainsAndMeasure(grains_, 0.5 * settings_.dt, kick_split_, law_.frictional());
+  kick_split_.endPass();
 }
 
 void Simulation::updateCell() {
@@ -146,7 +159,7 @@ StepStatus Simulation::checkHealth() const {
 // What depends on the pair list alone: damping and the threads' scatter plan.
 void Simulation::adoptNewPairs() {
   assignPairDamping();
-  scatter_plan_ = planScatter(contacts_, grains_.size(), settings_.threads);
+  scatter_plan_ = planScatter(contacts_, grains_.size(), pair_split_);
 }
 
 void Simulation::assignPairDamping() {

@@ -11,6 +11,7 @@
 #include "grainlog/engine/grains.h"
 #include "grainlog/engine/periodic_cell.h"
 #include "grainlog/engine/stress.h"
+#include "grainlog/engine/work_split.h"
 
 namespace grainlog {
 
@@ -34,23 +35,27 @@ PairSums computePairForces(const ContactLaw& law, const Grains& grains, const st
 
 // How a pass on several threads adds pair forces to grains without races:
 // each thread takes a contiguous share of the pairs (whole reduction
-// chunks); a grain whose pairs all lie in one share is scattered to by that
-// thread alone, a "shared" grain (pairs in two shares: few, since the pairs
-// are in the grains' spatial order) is gathered after the pass. Depends on
-// the pair list and the thread count only, so it is planned per rebuild.
+// chunks, where `split` puts them); a grain whose pairs all lie in one share
+// is scattered to by that thread alone, a "shared" grain (pairs in two
+// shares: few, since the pairs are in the grains' spatial order) is
+// gathered after the pass. Depends on the pair list and the shares only, so
+// it is planned per rebuild and whenever the shares move.
 struct ScatterPlan {
   int threads = 1;  // 1: the serial pass, nothing shared
+  std::vector<size_t> part_begin;       // share t is chunks [part_begin[t], part_begin[t + 1])
   std::vector<uint8_t> shared;          // per grain
   std::vector<uint32_t> shared_grains;  // ascending
 };
-ScatterPlan planScatter(const ContactStore& contacts, size_t grain_count, int threads);
+ScatterPlan planScatter(const ContactStore& contacts, size_t grain_count, const WorkSplit& split);
 
 // computePairForces and, in the same pass, every grain's net force and
 // torque, summed in pair order like the gather, so the bits are those of
-// computePairForces + gatherGrainForces on any thread count.
+// computePairForces + gatherGrainForces on any thread count and any shares.
+// Each share's time is recorded in `split` (the one `plan` was made from);
+// the caller closes the pass.
 PairSums computePairForcesAndScatter(const ContactLaw& law, Grains& grains, const std::array<double, 2>& h,
                                      const std::array<double, 2>& rate, double tangential_dt,
-                                     ContactStore& contacts, const ScatterPlan& plan);
+                                     ContactStore& contacts, const ScatterPlan& plan, WorkSplit& split);
 
 // Net force and torque of every grain from its pairs' forces, summed in
 // pair order: the reference the scatter must match bit for bit.

@@ -23,6 +23,7 @@
 #include "grainlog/engine/phase_profile.h"
 #include "grainlog/engine/step_status.h"
 #include "grainlog/engine/stress.h"
+#include "grainlog/engine/work_split.h"
 
 namespace grainlog {
 
@@ -79,6 +80,11 @@ class Simulation {
   // Pairs that began to slide in the last step, in key order.
   std::vector<uint32_t> slipOnsets() const;
 
+  // Every pass's shares of the work fixed at these fractions, one per
+  // thread, instead of following the threads' measured speed (WorkSplit):
+  // for tests and benchmarks. Results are the same either way.
+  void fixWorkSplits(const std::vector<double>& shares);
+
  private:
   // The step's phases (ARCHITECTURE.md, "The step").
   CellStepKinematics kickAndDrift(double& max_displacement_squared);
@@ -96,6 +102,11 @@ class Simulation {
   SimulationSettings settings_;
   NeighborList neighbors_;
   ContactStore contacts_;
+  // One split per pass: the passes differ in what bounds them (memory for
+  // the grain passes, arithmetic for the pairs), so the cores' speeds do too.
+  WorkSplit kick_drift_split_;
+  WorkSplit pair_split_;
+  WorkSplit kick_split_;
   ScatterPlan scatter_plan_;
   PhaseProfile profile_;
   int64_t step_ = 0;
