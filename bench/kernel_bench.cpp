@@ -116,6 +116,9 @@ void BM_Step(benchmark::State& state) {
   if (state.range(2) != 0) sim->fixWorkSplits(std::vector<double>(threads, 1.0 / threads));
   for (auto _ : state) benchmark::DoNotOptimize(sim->step());
   setCounters(state, *sim);
+  state.counters["pair_share_0"] = sim->pairSplit().share(0);  // thread 0's share of the pairs at the end
+  state.counters["pair_moves_per_1000_steps"] =
+      1000.0 * static_cast<double>(sim->pairSplit().moves()) / static_cast<double>(sim->stepCount());
 }
 
 // The ceiling for two threads on this machine: two independent one-thread

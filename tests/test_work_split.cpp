@@ -55,6 +55,8 @@ TEST(WorkSplit, SharesMoveUntilTheThreadsFinishTogether) {
   EXPECT_NEAR(split.share(0), 1.0 / 3.0, 0.01);
   EXPECT_NEAR(split.share(0) + split.share(1), 1.0, 1e-12);
   EXPECT_FALSE(runWindow(split, {1.0, 2.0})) << "balanced to the dead band: no more moves";
+  EXPECT_GE(split.moves(), 2);
+  EXPECT_LE(split.moves(), 11);
 }
 
 TEST(WorkSplit, EqualSpeedsKeepEvenShares) {

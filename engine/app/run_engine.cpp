@@ -98,6 +98,11 @@ void printSummary(const Simulation& sim, int64_t steps, double seconds, const st
                 p.total() > 0 ? 100.0 * p.seconds(static_cast<Phase>(k)) / p.total() : 0.0);
   std::printf("; neighbour builds %ld; the phases are %.1f%% of the run\n", sim.neighbors().buildCount(),
               seconds > 0 ? 100.0 * p.total() / seconds : 0.0);
+  if (sim.settings().threads > 1) {
+    std::printf("grainlog-sim: the threads' shares of the pair pass at the end (they follow each thread's speed):");
+    for (int t = 0; t < sim.pairSplit().parts(); ++t) std::printf(" %.0f%%", 100.0 * sim.pairSplit().share(t));
+    std::printf("\n");
+  }
   std::printf("grainlog-sim: the run log cost the steps %.2f s (%.1f%% of the run); its snapshot thread wrote "
               "for %.2f s beside them (%.1f%%)\n",
               log_seconds, seconds > 0 ? 100.0 * log_seconds / seconds : 0.0, snapshot_seconds,

@@ -78,6 +78,7 @@ bool WorkSplit::moveShares(const std::vector<double>& speed) {
   for (int t = 0; t < n; ++t) next[t] = share(t) + kStep * (target[t] / total_target - share(t));
   for (int t = 0; t < n; ++t) bound_[t + 1] = bound_[t] + next[t];
   bound_[n] = 1.0;
+  ++moves_;
   return true;
 }
 

@@ -66,6 +66,9 @@ class Simulation {
   const NeighborList& neighbors() const { return neighbors_; }
   const SimulationSettings& settings() const { return settings_; }
   const PhaseProfile& profile() const { return profile_; }
+  // Where the threads' shares of the pair pass end now (they follow the
+  // threads' speed): uneven shares say the cores ran at different speeds.
+  const WorkSplit& pairSplit() const { return pair_split_; }
 
   int64_t stepCount() const { return step_; }
   void setStepCount(int64_t step) { step_ = step; }

@@ -44,6 +44,8 @@ class WorkSplit {
   void fix(const std::vector<double>& shares);
 
   double share(int part) const { return bound_[part + 1] - bound_[part]; }
+  // How many times the shares have moved.
+  long moves() const { return moves_; }
 
  private:
   // One part's chunks per second in the window's passes (NaN: not timed).
@@ -57,6 +59,7 @@ class WorkSplit {
   std::vector<double> bound_;  // cumulative shares: 0 = bound_[0] <= ... <= bound_[parts] = 1
   std::vector<PartRates> rates_;
   int pass_ = 0;
+  long moves_ = 0;
   bool fixed_ = false;
 };
 
