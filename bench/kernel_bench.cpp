@@ -9,6 +9,7 @@
 #include <benchmark/benchmark.h>
 #include <omp.h>
 
+#include <atomic>
 #include <cmath>
 #include <cstdlib>
 #include <memory>
@@ -179,6 +180,27 @@ void BM_Barrier(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations() * kBarriers);
 }
 
+// What one cache line costs to move between the two cores: two threads
+// hand a counter back and forth. Time per item is one hand-over (one way).
+void BM_CacheLineHandOver(benchmark::State& state) {
+  constexpr int kHandOvers = 100000;
+  alignas(64) std::atomic<int> baton{0};
+  for (auto _ : state) {
+    baton.store(0);
+#pragma omp parallel num_threads(2)
+    {
+      const int me = omp_get_thread_num();
+      const bool pair = omp_get_num_threads() == 2;  // alone, there is no one to hand to
+      for (int k = me; pair && k < kHandOvers; k += 2) {
+        while (baton.load(std::memory_order_acquire) != k) {
+        }
+        baton.store(k + 1, std::memory_order_release);
+      }
+    }
+  }
+  state.SetItemsProcessed(state.iterations() * kHandOvers);
+}
+
 }  // namespace
 
 BENCHMARK(BM_PairForces)->Args({10000, 1})->Args({10000, 2})->Unit(benchmark::kMicrosecond);
@@ -195,5 +217,6 @@ BENCHMARK(BM_Step)
     ->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_TwoIndependentSteps)->Args({10000, 0})->Args({10000, 1})->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_EmptyParallelRegion)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_CacheLineHandOver)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_Barrier)->Unit(benchmark::kMicrosecond);
 BENCHMARK_MAIN();
