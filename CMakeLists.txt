@@ -54,7 +54,8 @@ if(GRAINLOG_FUZZ)
   return()
 endif()
 
-find_package(OpenMP REQUIRED COMPONENTS CXX)
+find_package(Threads REQUIRED)
+find_package(OpenMP REQUIRED COMPONENTS CXX)  # the kernel benchmarks only
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(HDF5 REQUIRED COMPONENTS C CXX)
 find_package(Boost 1.71 REQUIRED COMPONENTS program_options)

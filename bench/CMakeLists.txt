@@ -1,6 +1,7 @@
 find_package(benchmark REQUIRED)
 add_executable(grainlog_kernel_bench kernel_bench.cpp)
-target_link_libraries(grainlog_kernel_bench PRIVATE grainlog_engine benchmark::benchmark)
+# OpenMP only for the benchmarks that put two simulations side by side.
+target_link_libraries(grainlog_kernel_bench PRIVATE grainlog_engine benchmark::benchmark OpenMP::OpenMP_CXX)
 
 # The run log's slip-event encoding measured on a real log (docs/log.md).
 find_package(ZLIB REQUIRED)

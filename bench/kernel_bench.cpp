@@ -58,9 +58,10 @@ void setCounters(benchmark::State& state, const Simulation& sim) {
 
 void BM_PairForces(benchmark::State& state) {
   auto sim = benchSimulation(state.range(0), static_cast<int>(state.range(1)));
+  ThreadTeam team(sim->settings().threads);  // the pass's own (the simulation's sleeps)
   for (auto _ : state) {
     PairSums sums = computePairForces(sim->law(), sim->grains(), sim->cell().h, {0.0, 0.0}, sim->dt(),
-                                      sim->contacts(), sim->settings().threads);
+                                      sim->contacts(), team);
     benchmark::DoNotOptimize(sums);
   }
   setCounters(state, *sim);
@@ -69,11 +70,12 @@ void BM_PairForces(benchmark::State& state) {
 // The step's force phase: pair forces and each grain's sum in one pass.
 void BM_PairForcesAndScatter(benchmark::State& state) {
   auto sim = benchSimulation(state.range(0), static_cast<int>(state.range(1)));
+  ThreadTeam team(sim->settings().threads);  // the pass's own (the simulation's sleeps)
   WorkSplit even(sim->settings().threads);
   const ScatterPlan plan = planScatter(sim->contacts(), sim->grains().size(), even);
   for (auto _ : state) {
     PairSums sums = computePairForcesAndScatter(sim->law(), sim->grains(), sim->cell().h, {0.0, 0.0}, sim->dt(),
-                                                sim->contacts(), plan, even);
+                                                sim->contacts(), plan, team, even);
     benchmark::DoNotOptimize(sums);
   }
   setCounters(state, *sim);
@@ -82,15 +84,17 @@ void BM_PairForcesAndScatter(benchmark::State& state) {
 
 void BM_KickAndMeasure(benchmark::State& state) {
   auto sim = benchSimulation(state.range(0), static_cast<int>(state.range(1)));
+  ThreadTeam team(sim->settings().threads);  // the pass's own (the simulation's sleeps)
   WorkSplit even(sim->settings().threads);
-  for (auto _ : state) benchmark::DoNotOptimize(kickGrainsAndMeasure(sim->grains(), 0.0, even));
+  for (auto _ : state) benchmark::DoNotOptimize(kickGrainsAndMeasure(sim->grains(), 0.0, team, even));
   setCounters(state, *sim);
 }
 
 void BM_Gather(benchmark::State& state) {
   auto sim = benchSimulation(state.range(0), static_cast<int>(state.range(1)));
+  ThreadTeam team(sim->settings().threads);  // the pass's own (the simulation's sleeps)
   for (auto _ : state) {
-    gatherGrainForces(sim->contacts(), sim->grains(), sim->settings().threads);
+    gatherGrainForces(sim->contacts(), sim->grains(), team);
     benchmark::ClobberMemory();
   }
   setCounters(state, *sim);
@@ -154,9 +158,9 @@ void BM_TwoIndependentSteps(benchmark::State& state) {
       benchmark::Counter::kIsRate);
 }
 
-// What the step's synchronisation costs on two threads: an empty parallel
-// region, and one barrier inside a region (a step has three regions and
-// three barriers).
+// What OpenMP's synchronisation costs on two threads: an empty parallel
+// region, and one barrier inside a region (the step used three of each
+// before it had its own team, ThreadTeam).
 void BM_EmptyParallelRegion(benchmark::State& state) {
   int last = 0;
   for (auto _ : state) {
@@ -177,6 +181,28 @@ void BM_Barrier(benchmark::State& state) {
 #pragma omp barrier
     }
   }
+  state.SetItemsProcessed(state.iterations() * kBarriers);
+}
+
+// The same for the engine's own team (ThreadTeam): a job that does nothing,
+// and one barrier inside a job.
+void BM_TeamEmptyJob(benchmark::State& state) {
+  ThreadTeam team(2);
+  int last = 0;
+  auto part = [&](int member) {
+    if (member == 0) ++last;
+  };
+  for (auto _ : state) team.run(part);
+  benchmark::DoNotOptimize(last);
+}
+
+void BM_TeamBarrier(benchmark::State& state) {
+  constexpr int kBarriers = 1000;
+  ThreadTeam team(2);
+  auto part = [&](int) {
+    for (int k = 0; k < kBarriers; ++k) team.barrier();
+  };
+  for (auto _ : state) team.run(part);
   state.SetItemsProcessed(state.iterations() * kBarriers);
 }
 
@@ -217,6 +243,8 @@ BENCHMARK(BM_Step)
     ->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_TwoIndependentSteps)->Args({10000, 0})->Args({10000, 1})->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_EmptyParallelRegion)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_TeamEmptyJob)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_TeamBarrier)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_CacheLineHandOver)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_Barrier)->Unit(benchmark::kMicrosecond);
 BENCHMARK_MAIN();

@@ -22,10 +22,11 @@ add_library(grainlog_engine
   src/spatial_order.cpp
   src/state_capture.cpp
   src/text_parsing.cpp
+  src/thread_team.cpp
   src/work_split.cpp
 )
 target_include_directories(grainlog_engine PUBLIC include PRIVATE src)
-target_link_libraries(grainlog_engine PUBLIC grainlog_log_format OpenMP::OpenMP_CXX)
+target_link_libraries(grainlog_engine PUBLIC grainlog_log_format Threads::Threads)
 
 add_executable(grainlog-sim
   app/cli.cpp

@@ -108,7 +108,8 @@ TEST(Determinism, AnySharesOfTheWorkGiveTheSameBits) {
     }
     expectIdentical(one, many);
     Grains gathered = many.grains();
-    gatherGrainForces(many.contacts(), gathered, 1);
+    ThreadTeam alone(1);
+    gatherGrainForces(many.contacts(), gathered, alone);
     EXPECT_TRUE(sameBits(many.grains().state.fx, gathered.state.fx)) << threads << " threads";
     EXPECT_TRUE(sameBits(many.grains().state.torque, gathered.state.torque)) << threads << " threads";
   }
@@ -129,7 +130,8 @@ TEST(Determinism, ScatteredForcesAreTheGatheredOnes) {
     }
     ASSERT_GT(sim.pairSums().touching, 3000);
     Grains gathered = sim.grains();
-    gatherGrainForces(sim.contacts(), gathered, 1);
+    ThreadTeam alone(1);
+    gatherGrainForces(sim.contacts(), gathered, alone);
     EXPECT_TRUE(sameBits(sim.grains().state.fx, gathered.state.fx)) << threads << " threads";
     EXPECT_TRUE(sameBits(sim.grains().state.fy, gathered.state.fy)) << threads << " threads";
     EXPECT_TRUE(sameBits(sim.grains().state.torque, gathered.state.torque)) << threads << " threads";

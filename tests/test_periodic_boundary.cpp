@@ -30,7 +30,8 @@ PairResult pairForces(double x0, double y0, const std::array<double, 2>& rate) {
   const ContactLaw law(1000.0, 1000.0, 10.0, 0.5);
   const double m0 = g.props.mass[0], m1 = g.props.mass[1];
   contacts.damping[0] = law.normalDamping(m0 * m1 / (m0 + m1));
-  for (int k = 0; k < 3; ++k) computePairForces(law, g, cell.h, rate, 1e-4, contacts, 1);
+  ThreadTeam alone(1);
+  for (int k = 0; k < 3; ++k) computePairForces(law, g, cell.h, rate, 1e-4, contacts, alone);
   return {contacts.fn[0], contacts.ft[0], contacts.force_x[0], contacts.force_y[0]};
 }
 

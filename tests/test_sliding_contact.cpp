@@ -18,7 +18,8 @@ struct TouchingPair {
     NeighborList(0.1).build(grains, cell, contacts);
   }
   PairSums evaluate(const ContactLaw& law, double dt) {
-    return computePairForces(law, grains, cell.h, {0.0, 0.0}, dt, contacts, 1);
+    ThreadTeam alone(1);
+    return computePairForces(law, grains, cell.h, {0.0, 0.0}, dt, contacts, alone);
   }
   PeriodicCell cell;
   Grains grains;

@@ -72,7 +72,7 @@ po::options_description configOptions(EngineConfig& c, WordKeys& words) {
   d.add_options()("run.protocol", po::value<std::string>(&words.protocol)->default_value(words.protocol),
                   "prepare, biaxial (needs grains.from_file) or prepare+biaxial");
   key(d, "run.max_steps", c.run.max_steps, "hard cap on the run's global step count");
-  key(d, "run.threads", c.run.threads, "OpenMP threads (results are identical for any value)");
+  key(d, "run.threads", c.run.threads, "threads of the step (results are identical for any value)");
   key(d, "output.dir", c.output.dir, "directory for everything the run writes (created)");
   key(d, "output.macro_every", c.output.macro_every, "steps between macro samples (rows of macro.csv and of the log)");
   key(d, "output.snapshot_every_steps", c.output.snapshot_every_steps,

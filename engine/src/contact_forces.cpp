@@ -1,7 +1,5 @@
 #include "grainlog/engine/contact_forces.h"
 
-#include <omp.h>
-
 #include <algorithm>
 #include <cmath>
 
@@ -167,40 +165,41 @@ PairSums scatterOnOneThread(const ContactLaw& law, Grains& grains, const std::ar
   return total;
 }
 
-// One parallel region: each thread zeroes its share of the grains, then
-// evaluates its share of the pairs and scatters to the grains only its
+// One job for the team: each member zeroes its share of the grains, then
+// evaluates its shares of the pairs and scatters to the grains only its
 // pairs reach; after a barrier the shared grains are gathered. Chunk sums
 // are folded in chunk order, as on one thread.
 PairSums scatterOnThreads(const ContactLaw& law, Grains& grains, const std::array<double, 2>& h,
                           const std::array<double, 2>& rate, double tangential_dt, ContactStore& contacts,
-                          const ScatterPlan& plan, WorkSplit& split) {
+                          const ScatterPlan& plan, ThreadTeam& team, WorkSplit& split) {
   const size_t n = contacts.size();
   const size_t chunks = chunkCount(n);
   const int parts = plan.threads;
+  const int members = team.size();
   std::vector<PairSums> partial(chunks);
   GrainState& s = grains.state;
   const double* radius = grains.props.radius.data();
-#pragma omp parallel num_threads(parts)
-  {
-    // A team smaller than asked for (OMP_DYNAMIC, a thread limit) takes
-    // several parts per thread: the parts, not the team, fix the bits.
-    const int team = omp_get_num_threads();
-    for (int t = omp_get_thread_num(); t < parts; t += team)
+  auto member_job = [&](int member) {
+    // A team smaller than the plan takes several shares per member: the
+    // shares, not the team, fix the bits.
+    for (int t = member; t < parts; t += members)
       zeroGrainForces(s, evenBegin(grains.size(), parts, t), evenBegin(grains.size(), parts, t + 1));
-#pragma omp barrier
-    for (int t = omp_get_thread_num(); t < parts; t += team) {
-      const double start = omp_get_wtime();
+    team.barrier();
+    for (int t = member; t < parts; t += members) {
+      const double start = secondsNow();
       for (size_t c = plan.part_begin[t]; c < plan.part_begin[t + 1]; ++c) {
         const auto [begin, end] = chunkBounds(c, n);
         partial[c] = evaluateRange<true>(law, grains, h, rate, tangential_dt, contacts, begin, end, &s,
                                          plan.shared.data());
       }
-      split.record(t, plan.part_begin[t + 1] - plan.part_begin[t], omp_get_wtime() - start);
+      split.record(t, plan.part_begin[t + 1] - plan.part_begin[t], secondsNow() - start);
     }
-#pragma omp barrier
-#pragma omp for schedule(static)
-    for (size_t k = 0; k < plan.shared_grains.size(); ++k) gatherGrain(contacts, radius, s, plan.shared_grains[k]);
-  }
+    team.barrier();
+    const size_t shared = plan.shared_grains.size();
+    for (size_t k = evenBegin(shared, members, member); k < evenBegin(shared, members, member + 1); ++k)
+      gatherGrain(contacts, radius, s, plan.shared_grains[k]);
+  };
+  team.run(member_job);
   PairSums total;
   for (const PairSums& p : partial) total += p;
   return total;
@@ -229,23 +228,24 @@ ScatterPlan planScatter(const ContactStore& c, size_t grain_count, const WorkSpl
 
 PairSums computePairForces(const ContactLaw& law, const Grains& grains, const std::array<double, 2>& h,
                            const std::array<double, 2>& rate, double tangential_dt, ContactStore& contacts,
-                           int threads) {
-  return chunkedReduce<PairSums>(contacts.size(), threads, [&](size_t begin, size_t end) {
+                           ThreadTeam& team) {
+  return chunkedReduce<PairSums>(contacts.size(), team, [&](size_t begin, size_t end) {
     return evaluateRange<false>(law, grains, h, rate, tangential_dt, contacts, begin, end, nullptr, nullptr);
   });
 }
 
 PairSums computePairForcesAndScatter(const ContactLaw& law, Grains& grains, const std::array<double, 2>& h,
                                      const std::array<double, 2>& rate, double tangential_dt,
-                                     ContactStore& contacts, const ScatterPlan& plan, WorkSplit& split) {
-  if (plan.threads <= 1) return scatterOnOneThread(law, grains, h, rate, tangential_dt, contacts);
-  return scatterOnThreads(law, grains, h, rate, tangential_dt, contacts, plan, split);
+                                     ContactStore& contacts, const ScatterPlan& plan, ThreadTeam& team,
+                                     WorkSplit& split) {
+  if (plan.threads <= 1 || team.size() <= 1) return scatterOnOneThread(law, grains, h, rate, tangential_dt, contacts);
+  return scatterOnThreads(law, grains, h, rate, tangential_dt, contacts, plan, team, split);
 }
 
-void gatherGrainForces(const ContactStore& c, Grains& grains, int threads) {
+void gatherGrainForces(const ContactStore& c, Grains& grains, ThreadTeam& team) {
   GrainState& s = grains.state;
   const double* radius = grains.props.radius.data();
-  parallelFor(grains.size(), threads, [&](size_t g) { gatherGrain(c, radius, s, g); });
+  parallelFor(grains.size(), team, [&](size_t g) { gatherGrain(c, radius, s, g); });
 }
 
 }  // namespace grainlog

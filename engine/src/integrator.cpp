@@ -12,8 +12,8 @@ void addKinetic(KineticSums& sums, const GrainState& s, const GrainProperties& p
 }
 
 template <bool kSpins>
-KineticSums kickAndMeasure(Grains& grains, double dt_half, WorkSplit& split) {
-  return chunkedReduce<KineticSums>(grains.size(), split, [&](size_t begin, size_t end) {
+KineticSums kickAndMeasure(Grains& grains, double dt_half, ThreadTeam& team, WorkSplit& split) {
+  return chunkedReduce<KineticSums>(grains.size(), team, split, [&](size_t begin, size_t end) {
     KineticSums sums;
     for (size_t k = begin; k < end; ++k) {
       grain_update::kick<kSpins>(grains.state, grains.props, k, dt_half);
@@ -25,12 +25,13 @@ KineticSums kickAndMeasure(Grains& grains, double dt_half, WorkSplit& split) {
 
 }  // namespace
 
-KineticSums kickGrainsAndMeasure(Grains& grains, double dt_half, WorkSplit& split, bool spins) {
-  return spins ? kickAndMeasure<true>(grains, dt_half, split) : kickAndMeasure<false>(grains, dt_half, split);
+KineticSums kickGrainsAndMeasure(Grains& grains, double dt_half, ThreadTeam& team, WorkSplit& split, bool spins) {
+  return spins ? kickAndMeasure<true>(grains, dt_half, team, split)
+               : kickAndMeasure<false>(grains, dt_half, team, split);
 }
 
-KineticSums measureKinetic(const Grains& grains, int threads) {
-  return chunkedReduce<KineticSums>(grains.size(), threads, [&](size_t begin, size_t end) {
+KineticSums measureKinetic(const Grains& grains, ThreadTeam& team) {
+  return chunkedReduce<KineticSums>(grains.size(), team, [&](size_t begin, size_t end) {
     KineticSums sums;
     for (size_t k = begin; k < end; ++k) addKinetic(sums, grains.state, grains.props, k);
     return sums;

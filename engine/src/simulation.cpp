@@ -11,6 +11,7 @@ Simulation::Simulation(Grains grains, PeriodicCell cell, ContactLaw law, Simulat
       law_(law),
       settings_(settings),
       neighbors_(settings.skin),
+      team_(std::make_unique<ThreadTeam>(settings.threads)),
       kick_drift_split_(settings.threads),
       pair_split_(settings.threads),
       kick_split_(settings.threads) {}
@@ -20,7 +21,7 @@ StepStatus Simulation::initialize(const ContactHistory& history) {
   contacts_.carryHistory(history.key, history.ft, history.flags);
   const std::array<double, 2> rate{cell_.hdot[0] / cell_.h[0], cell_.hdot[1] / cell_.h[1]};
   computeForces(cell_.h, rate, 0.0);
-  kinetic_ = measureKinetic(grains_, settings_.threads);
+  kinetic_ = measureKinetic(grains_, *team_);
   internal_stress_ = pair_sums_.force_branch;
   internal_stress_ += kinetic_.momentum_flux;
   internal_stress_ = internal_stress_.scaled(1.0 / cell_.area());
@@ -98,7 +99,7 @@ CellStepKinematics Simulation::kickAndDrift(double& max_displacement_squared) {
   kickCellFirstHalf(cell_, settings_.dt);
   const CellStepKinematics kinematics = driftCell(cell_, settings_.dt);
   max_displacement_squared = kickDriftAndMeasure(grains_, 0.5 * settings_.dt, kinematics, settings_.dt,
-                                                 kick_drift_split_, law_.frictional(),
+                                                 *team_, kick_drift_split_, law_.frictional(),
                                                  [&](size_t k) { return neighbors_.displacementSquared(grains_, cell_, k); });
   kick_drift_split_.endPass();
   return kinematics;
@@ -118,14 +119,15 @@ StepStatus Simulation::refreshNeighbors(bool force, double max_displacement_squa
 void Simulation::computeForces(const std::array<double, 2>& h, const std::array<double, 2>& rate,
                                double tangential_dt) {
   ScopedPhase timer(profile_, Phase::kPairForces);
-  pair_sums_ = computePairForcesAndScatter(law_, grains_, h, rate, tangential_dt, contacts_, scatter_plan_, pair_split_);
+  pair_sums_ =
+      computePairForcesAndScatter(law_, grains_, h, rate, tangential_dt, contacts_, scatter_plan_, *team_, pair_split_);
   if (pair_split_.endPass()) scatter_plan_ = planScatter(contacts_, grains_.size(), pair_split_);
 }
 
 // The second half kick, with the kinetic sums of the new velocities.
 void Simulation::kickSecondHalf() {
   ScopedPhase timer(profile_, Phase::kKick);
-  kinetic_ = kickGrainsAndMeasure(grains_, 0.5 * settings_.dt, kick_split_, law_.frictional());
+  kinetic_ = kickGrainsAndMeasure(grains_, 0.5 * settings_.dt, *team_, kick_split_, law_.frictional());
   kick_split_.endPass();
 }
 

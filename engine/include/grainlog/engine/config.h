@@ -66,7 +66,7 @@ enum class Protocol { kPrepare, kBiaxial, kPrepareThenBiaxial };
 struct RunConfig {
   Protocol protocol = Protocol::kPrepareThenBiaxial;
   int64_t max_steps = 100000000;  // hard cap on the run's global step count (resuming counts from the start)
-  int threads = 1;                // OpenMP threads; results do not depend on it
+  int threads = 1;                // threads of the step; results do not depend on it
 };
 
 // What the run log keeps. full: snapshots every T and every d eps_p (what

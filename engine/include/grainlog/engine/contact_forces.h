@@ -11,6 +11,7 @@
 #include "grainlog/engine/grains.h"
 #include "grainlog/engine/periodic_cell.h"
 #include "grainlog/engine/stress.h"
+#include "grainlog/engine/thread_team.h"
 #include "grainlog/engine/work_split.h"
 
 namespace grainlog {
@@ -31,7 +32,7 @@ struct PairSums {
 // incremented: dt in a step, 0 when forces are only being primed.
 PairSums computePairForces(const ContactLaw& law, const Grains& grains, const std::array<double, 2>& h,
                            const std::array<double, 2>& rate, double tangential_dt, ContactStore& contacts,
-                           int threads);
+                           ThreadTeam& team);
 
 // How a pass on several threads adds pair forces to grains without races:
 // each thread takes a contiguous share of the pairs (whole reduction
@@ -51,14 +52,16 @@ ScatterPlan planScatter(const ContactStore& contacts, size_t grain_count, const 
 // computePairForces and, in the same pass, every grain's net force and
 // torque, summed in pair order like the gather, so the bits are those of
 // computePairForces + gatherGrainForces on any thread count and any shares.
-// Each share's time is recorded in `split` (the one `plan` was made from);
-// the caller closes the pass.
+// Member m of `team` takes shares m, m + team.size(), ...; each share's
+// time is recorded in `split` (the one `plan` was made from); the caller
+// closes the pass.
 PairSums computePairForcesAndScatter(const ContactLaw& law, Grains& grains, const std::array<double, 2>& h,
                                      const std::array<double, 2>& rate, double tangential_dt,
-                                     ContactStore& contacts, const ScatterPlan& plan, WorkSplit& split);
+                                     ContactStore& contacts, const ScatterPlan& plan, ThreadTeam& team,
+                                     WorkSplit& split);
 
 // Net force and torque of every grain from its pairs' forces, summed in
 // pair order: the reference the scatter must match bit for bit.
-void gatherGrainForces(const ContactStore& contacts, Grains& grains, int threads);
+void gatherGrainForces(const ContactStore& contacts, Grains& grains, ThreadTeam& team);
 
 }  // namespace grainlog

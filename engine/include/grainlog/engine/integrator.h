@@ -72,20 +72,20 @@ struct Largest {
 }  // namespace grain_update
 
 // Kinetic sums of the current velocities.
-KineticSums measureKinetic(const Grains& grains, int threads);
+KineticSums measureKinetic(const Grains& grains, ThreadTeam& team);
 
 // The first half kick and the drift of every grain in one pass over memory
 // (s advances with h_mid of `cell`); returns the largest `measure(k)` taken
 // after grain k's drift (the neighbour list's displacement test).
 // `spins`: whether the scene has torques (grain_update::kick). The grains
-// are shared between threads by `split`, whose pass the caller closes.
+// are shared between the team by `split`, whose pass the caller closes.
 template <typename Measure>
 double kickDriftAndMeasure(Grains& grains, double dt_half, const CellStepKinematics& cell, double dt,
-                           WorkSplit& split, bool spins, Measure measure) {
+                           ThreadTeam& team, WorkSplit& split, bool spins, Measure measure) {
   const double scale_x = dt / cell.h_mid[0], scale_y = dt / cell.h_mid[1];
   auto pass = [&](auto spins_constant) {
     constexpr bool kSpins = decltype(spins_constant)::value;
-    return chunkedReduce<grain_update::Largest>(grains.size(), split, [&](size_t begin, size_t end) {
+    return chunkedReduce<grain_update::Largest>(grains.size(), team, split, [&](size_t begin, size_t end) {
       grain_update::Largest largest;
       for (size_t k = begin; k < end; ++k) {
         grain_update::kick<kSpins>(grains.state, grains.props, k, dt_half);
@@ -99,8 +99,9 @@ double kickDriftAndMeasure(Grains& grains, double dt_half, const CellStepKinemat
 }
 
 // The second half kick, with the kinetic sums of the kicked velocities;
-// spins are kicked only if `spins`. The grains are shared between threads
+// spins are kicked only if `spins`. The grains are shared between the team
 // by `split`, whose pass the caller closes.
-KineticSums kickGrainsAndMeasure(Grains& grains, double dt_half, WorkSplit& split, bool spins = true);
+KineticSums kickGrainsAndMeasure(Grains& grains, double dt_half, ThreadTeam& team, WorkSplit& split,
+                                 bool spins = true);
 
 }  // namespace grainlog

@@ -4,12 +4,12 @@
 // bit-identical on 1 or many threads, and whichever thread sums which chunk.
 #pragma once
 
+#include <chrono>
 #include <cstddef>
 #include <utility>
 #include <vector>
 
-#include <omp.h>
-
+#include "grainlog/engine/thread_team.h"
 #include "grainlog/engine/work_split.h"
 
 namespace grainlog {
@@ -17,7 +17,7 @@ namespace grainlog {
 // Small enough that two threads get an even share of a 2500-grain scene
 // (2048 left one thread with four fifths of its grains).
 inline constexpr size_t kReductionChunk = 256;
-// Loops over fewer items stay serial: a parallel region costs more.
+// Loops over fewer items stay serial: handing out the parts costs more.
 inline constexpr size_t kParallelMinimum = 2048;
 
 inline size_t chunkCount(size_t n) { return (n + kReductionChunk - 1) / kReductionChunk; }
@@ -28,54 +28,64 @@ inline std::pair<size_t, size_t> chunkBounds(size_t c, size_t n) {
   return {begin, begin + kReductionChunk < n ? begin + kReductionChunk : n};
 }
 
+// Seconds since an arbitrary start, for timing a share of a pass.
+inline double secondsNow() {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+
 // body(begin, end) -> Partial for each chunk; partials are then folded in
 // chunk order with Partial::operator+=. Part t of `split` takes a contiguous
 // run of chunks (WorkSplit::begin) and its time is recorded there; the
-// caller closes the pass (WorkSplit::endPass).
+// caller closes the pass (WorkSplit::endPass). Member m of `team` takes
+// parts m, m + team.size(), ...
 //
-// A serial run never enters an OpenMP region: even a one-thread region
-// costs a team set-up, which at a few hundred grains is a third of a step.
+// Short loops stay on the calling thread: handing out the parts costs more.
 template <typename Partial, typename Body>
-Partial chunkedReduce(size_t n, WorkSplit& split, Body body) {
+Partial chunkedReduce(size_t n, ThreadTeam& team, WorkSplit& split, Body body) {
   const size_t chunks = chunkCount(n);
   std::vector<Partial> partial(chunks);
-  auto run_chunk = [&](size_t c) {
-    const auto [begin, end] = chunkBounds(c, n);
-    partial[c] = body(begin, end);
-  };
   const int parts = split.parts();
-  if (parts > 1 && n > kParallelMinimum) {
-#pragma omp parallel num_threads(parts)
-    {
-      // A team smaller than asked for takes several parts per thread.
-      for (int t = omp_get_thread_num(); t < parts; t += omp_get_num_threads()) {
-        const double start = omp_get_wtime();
+  if (parts > 1 && team.size() > 1 && n > kParallelMinimum) {
+    auto member_parts = [&](int member) {
+      for (int t = member; t < parts; t += team.size()) {
+        const double start = secondsNow();
         const size_t first = split.begin(chunks, t), last = split.begin(chunks, t + 1);
-        for (size_t c = first; c < last; ++c) run_chunk(c);
-        split.record(t, last - first, omp_get_wtime() - start);
+        for (size_t c = first; c < last; ++c) {
+          const auto [begin, end] = chunkBounds(c, n);
+          partial[c] = body(begin, end);
+        }
+        split.record(t, last - first, secondsNow() - start);
       }
-    }
+    };
+    team.run(member_parts);
   } else {
-    for (size_t c = 0; c < chunks; ++c) run_chunk(c);
+    for (size_t c = 0; c < chunks; ++c) {
+      const auto [begin, end] = chunkBounds(c, n);
+      partial[c] = body(begin, end);
+    }
   }
   Partial total{};
   for (const Partial& p : partial) total += p;
   return total;
 }
 
-// The same on an even split of `threads` parts, for passes outside the step.
+// The same on even shares, for passes outside the step.
 template <typename Partial, typename Body>
-Partial chunkedReduce(size_t n, int threads, Body body) {
-  WorkSplit even(threads);
-  return chunkedReduce<Partial>(n, even, body);
+Partial chunkedReduce(size_t n, ThreadTeam& team, Body body) {
+  WorkSplit even(team.size());
+  return chunkedReduce<Partial>(n, team, even, body);
 }
 
 // body(i) for i in [0, n), no reduction; order of side effects must not matter.
 template <typename Body>
-void parallelFor(size_t n, int threads, Body body) {
-  if (threads > 1 && n > kParallelMinimum) {
-#pragma omp parallel for schedule(static) num_threads(threads)
-    for (size_t i = 0; i < n; ++i) body(i);
+void parallelFor(size_t n, ThreadTeam& team, Body body) {
+  if (team.size() > 1 && n > kParallelMinimum) {
+    auto member_items = [&](int member) {
+      const size_t begin = n * static_cast<size_t>(member) / team.size();
+      const size_t end = n * static_cast<size_t>(member + 1) / team.size();
+      for (size_t i = begin; i < end; ++i) body(i);
+    };
+    team.run(member_items);
   } else {
     for (size_t i = 0; i < n; ++i) body(i);
   }

@@ -11,6 +11,7 @@
 #pragma once
 
 #include <cstdint>
+#include <memory>
 #include <vector>
 
 #include "grainlog/engine/contact_forces.h"
@@ -23,6 +24,7 @@
 #include "grainlog/engine/phase_profile.h"
 #include "grainlog/engine/step_status.h"
 #include "grainlog/engine/stress.h"
+#include "grainlog/engine/thread_team.h"
 #include "grainlog/engine/work_split.h"
 
 namespace grainlog {
@@ -105,6 +107,9 @@ class Simulation {
   SimulationSettings settings_;
   NeighborList neighbors_;
   ContactStore contacts_;
+  // The threads of the step's passes (held by pointer: its workers know
+  // where it is, so it cannot move with the simulation).
+  std::unique_ptr<ThreadTeam> team_;
   // One split per pass: the passes differ in what bounds them (memory for
   // the grain passes, arithmetic for the pairs), so the cores' speeds do too.
   WorkSplit kick_drift_split_;
