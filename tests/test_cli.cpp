@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <thread>
 
 #include "program_runner.h"
 
@@ -144,6 +145,14 @@ TEST_F(Cli, ScenesBeyondTheEnginesLimitsAreRefusedUpFront) {
   const Result equal = run("--grains.count=60 --grains.size_ratio=1 --run.max_steps=10 --output.dir=" + out("equal"));
   EXPECT_EQ(equal.exit_code, 0) << equal.output;
   EXPECT_NE(equal.output.find("crystallise"), std::string::npos) << equal.output;
+  // So are more threads than cores, with a word on what they cost.
+  const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
+  const Result crowded = run("--grains.count=60 --run.max_steps=10 --run.threads=" + std::to_string(cores + 1) +
+                             " --output.dir=" + out("crowded"));
+  EXPECT_EQ(crowded.exit_code, 0) << crowded.output;
+  EXPECT_NE(crowded.output.find("more than the " + std::to_string(cores) + " cores"), std::string::npos)
+      << crowded.output;
+  EXPECT_EQ(equal.output.find("cores"), std::string::npos) << "one thread needs no note\n" << equal.output;
 }
 
 TEST_F(Cli, ConfigFileValuesAndOverrides) {

@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <fstream>
 #include <memory>
+#include <thread>
 
 #include "grainlog/engine/errors.h"
 #include "grainlog/engine/log_records.h"
@@ -232,6 +233,17 @@ void warnOfMonodisperseDisks(const EngineConfig& config) {
                  config.grains.size_ratio);
 }
 
+// Allowed (the results are the same), but the step's threads meet several
+// times per step, and a thread without a core holds the others up.
+void warnOfMoreThreadsThanCores(const EngineConfig& config) {
+  const unsigned cores = std::thread::hardware_concurrency();
+  if (cores > 0 && config.run.threads > static_cast<int>(cores))
+    std::fprintf(stderr,
+                 "grainlog-sim: note: run.threads = %d is more than the %u cores here; the same results, more "
+                 "slowly than on %u threads\n",
+                 config.run.threads, cores, cores);
+}
+
 }  // namespace
 
 int runEngine(const CommandLine& cl) {
@@ -239,6 +251,7 @@ int runEngine(const CommandLine& cl) {
   const EngineConfig& config = cl.config;
   validate(config);
   warnOfMonodisperseDisks(config);
+  warnOfMoreThreadsThanCores(config);
   Packing packing = initialPacking(config);  // may throw InputError: nothing is written yet
   prepareOutputDirectory(config.output.dir, cl.overwrite);
   const fs::path dir(config.output.dir);
@@ -258,6 +271,7 @@ int runEngine(const CommandLine& cl) {
 int resumeEngine(const CommandLine& cl) {
   const EngineConfig& config = cl.config;
   validate(config);
+  warnOfMoreThreadsThanCores(config);
   const std::string& dir = config.output.dir;
   const log::RunLogReader reader(dir);
   std::vector<log::MacroRecord> series;
