@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # Sets up (packages, Release build) and runs the whole test suite, then
 # builds it again under AddressSanitizer + UndefinedBehaviorSanitizer and
-# runs it there too, then fuzzes the log reader with libFuzzer (clang) for
-# GRAINLOG_FUZZ_SECONDS (30). GRAINLOG_SKIP_SANITIZERS=1 skips both extras.
+# runs it there too, runs the engine's threaded tests under
+# ThreadSanitizer, then fuzzes the log reader with libFuzzer (clang) for
+# GRAINLOG_FUZZ_SECONDS (30). GRAINLOG_SKIP_SANITIZERS=1 skips the extras.
 #   scripts/test.sh
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
@@ -15,6 +16,14 @@ if [ "${GRAINLOG_SKIP_SANITIZERS:-0}" != 1 ]; then
   cmake --build build-sanitize -j "$jobs"
   ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 LSAN_OPTIONS="suppressions=$root/tests/lsan.supp" \
     ctest --test-dir build-sanitize --output-on-failure -j "$jobs"
+
+  # The step's own threads under ThreadSanitizer: the team, and the passes
+  # whose work it shares out (any thread count, any shares, the same bits).
+  cmake -S . -B build-tsan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS=-fsanitize=thread \
+    -DCMAKE_EXE_LINKER_FLAGS=-fsanitize=thread -DGRAINLOG_BUILD_BENCH=OFF
+  cmake --build build-tsan --target grainlog_tests -j "$jobs"
+  TSAN_OPTIONS=halt_on_error=1 build-tsan/tests/grainlog_tests --gtest_brief=1 \
+    --gtest_filter='ThreadTeam.*:WorkSplit.*:Determinism.*:ReducedModels.*'
 
   # Fuzz the stream reader, seeded with the stream of a small real run.
   CC=clang CXX=clang++ cmake -S . -B build-fuzz -DCMAKE_BUILD_TYPE=RelWithDebInfo -DGRAINLOG_FUZZ=ON
