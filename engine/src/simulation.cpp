@@ -92,7 +92,7 @@ std::vector<uint32_t> Simulation::slipOnsets() const {
 
 // The cell's half kick and drift first (they need nothing of the grains'),
 // then one pass over the grains: kick, drift and the displacement since the
-// neighbour list's build. Each pass over the grains is a parallel region
+// neighbour list's build. Each pass over the grains is a job for the threads
 // and a trip through memory; the step makes three.
 CellStepKinematics Simulation::kickAndDrift(double& max_displacement_squared) {
   ScopedPhase timer(profile_, Phase::kKickDrift);
