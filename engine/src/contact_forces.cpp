@@ -121,9 +121,6 @@ PairSums evaluateRange(const ContactLaw& law, const Grains& grains, const std::a
                                                               end, scatter, shared);
 }
 
-// Item t * n / parts of n: where thread t's even share of n items begins.
-size_t evenBegin(size_t n, int parts, int t) { return n * static_cast<size_t>(t) / parts; }
-
 // The share of the plan that holds chunk c.
 int partOfChunk(const ScatterPlan& plan, size_t c) {
   return static_cast<int>(std::upper_bound(plan.part_begin.begin(), plan.part_begin.end(), c) -

@@ -44,6 +44,7 @@ void WorkSplit::record(int part, size_t chunks, double seconds) {
 }
 
 bool WorkSplit::endPass() {
+  if (fixed_ || parts() == 1) return false;  // nothing to move: the window is never read
   if (++pass_ < kWindow) return false;
   std::vector<double> speed(rates_.size());
   bool every_part_timed = true;
@@ -58,7 +59,7 @@ bool WorkSplit::endPass() {
     speed[t] = median(timed);
   }
   clearWindow();
-  return !fixed_ && every_part_timed && parts() > 1 && moveShares(speed);
+  return every_part_timed && moveShares(speed);
 }
 
 bool WorkSplit::moveShares(const std::vector<double>& speed) {

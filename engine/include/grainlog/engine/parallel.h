@@ -28,6 +28,9 @@ inline std::pair<size_t, size_t> chunkBounds(size_t c, size_t n) {
   return {begin, begin + kReductionChunk < n ? begin + kReductionChunk : n};
 }
 
+// Item t * n / parts of n: where part t of an even split of n items begins.
+inline size_t evenBegin(size_t n, int parts, int t) { return n * static_cast<size_t>(t) / static_cast<size_t>(parts); }
+
 // Seconds since an arbitrary start, for timing a share of a pass.
 inline double secondsNow() {
   return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
@@ -81,9 +84,8 @@ template <typename Body>
 void parallelFor(size_t n, ThreadTeam& team, Body body) {
   if (team.size() > 1 && n > kParallelMinimum) {
     auto member_items = [&](int member) {
-      const size_t begin = n * static_cast<size_t>(member) / team.size();
-      const size_t end = n * static_cast<size_t>(member + 1) / team.size();
-      for (size_t i = begin; i < end; ++i) body(i);
+      const size_t end = evenBegin(n, team.size(), member + 1);
+      for (size_t i = evenBegin(n, team.size(), member); i < end; ++i) body(i);
     };
     team.run(member_items);
   } else {
