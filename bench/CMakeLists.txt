@@ -7,3 +7,7 @@ target_link_libraries(grainlog_kernel_bench PRIVATE grainlog_engine benchmark::b
 find_package(ZLIB REQUIRED)
 add_executable(grainlog_log_encoding log_encoding.cpp)
 target_link_libraries(grainlog_log_encoding PRIVATE grainlog_log_format ZLIB::ZLIB)
+
+# Microseconds per step by phase, and each thread's share of the pair pass.
+add_executable(grainlog_step_phases step_phases.cpp)
+target_link_libraries(grainlog_step_phases PRIVATE grainlog_engine)

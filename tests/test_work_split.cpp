@@ -103,3 +103,15 @@ TEST(WorkSplit, FixedSharesStayWhereTheyWerePut) {
   EXPECT_THROW(split.fix({1.0}), std::invalid_argument);
   EXPECT_THROW(split.fix({1.5, -0.5}), std::invalid_argument);
 }
+
+TEST(WorkSplit, RemembersEachPartsLastTime) {
+  WorkSplit split(2);
+  EXPECT_EQ(split.lastSeconds(0), 0.0);
+  split.record(0, 10, 2.0);
+  split.record(1, 10, 3.0);
+  split.endPass();
+  split.record(0, 10, 5.0);
+  split.record(1, 0, 7.0);  // a part without chunks is not timed
+  EXPECT_EQ(split.lastSeconds(0), 5.0);
+  EXPECT_EQ(split.lastSeconds(1), 3.0);
+}

@@ -41,6 +41,7 @@ size_t WorkSplit::begin(size_t chunks, int part) const {
 void WorkSplit::record(int part, size_t chunks, double seconds) {
   if (chunks == 0 || !(seconds > 0.0)) return;
   rates_[part].rate[pass_] = static_cast<double>(chunks) / seconds;
+  rates_[part].last_seconds = seconds;
 }
 
 bool WorkSplit::endPass() {

@@ -46,11 +46,14 @@ class WorkSplit {
   double share(int part) const { return bound_[part + 1] - bound_[part]; }
   // How many times the shares have moved.
   long moves() const { return moves_; }
+  // The seconds part `part` took in the last pass it was timed in (0: never).
+  double lastSeconds(int part) const { return rates_[part].last_seconds; }
 
  private:
   // One part's chunks per second in the window's passes (NaN: not timed).
   struct alignas(64) PartRates {
     std::array<double, kWindow> rate;
+    double last_seconds = 0.0;
   };
 
   void clearWindow();

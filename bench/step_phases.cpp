@@ -1,0 +1,77 @@
+// Where a step's time goes, on one thread and on two, on the same packing:
+//   build/bench/grainlog_step_phases PACKING.h5 [ROUNDS] [STEPS]
+// Each round steps a one-thread and a two-thread simulation STEPS steps
+// (default 3000, after 200 to settle) and prints microseconds per step: the
+// whole step, each phase (PhaseProfile), and on two threads how long each
+// thread's share of the pair pass took, with the shares kept even and
+// with the shares following the threads' speed (the engine's default). On
+// equal cores the even shares finish together; a gap between them is the
+// cores' speeds differing (docs/performance.md).
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "grainlog/engine/config.h"
+#include "grainlog/engine/packing.h"
+#include "grainlog/engine/protocols.h"
+#include "grainlog/engine/simulation.h"
+
+using namespace grainlog;
+
+namespace {
+
+std::unique_ptr<Simulation> simulationOn(const std::string& path, int threads) {
+  EngineConfig config;
+  config.run.threads = threads;
+  Packing p = loadPacking(path);
+  applyCellInertia(config, p.grains, p.cell);
+  auto sim = std::make_unique<Simulation>(p.grains, p.cell, contactLaw(config, config.contact.mu),
+                                          simulationSettings(config, p.grains));
+  sim->initialize(p.history);
+  return sim;
+}
+
+void measure(const std::string& path, int threads, bool even_shares, int steps) {
+  auto sim = simulationOn(path, threads);
+  if (even_shares) sim->fixWorkSplits(std::vector<double>(threads, 1.0 / threads));
+  for (int k = 0; k < 200; ++k) sim->step();
+  const PhaseProfile before = sim->profile();
+  std::vector<double> share_seconds(static_cast<size_t>(threads), 0.0);
+  const auto start = std::chrono::steady_clock::now();
+  for (int k = 0; k < steps; ++k) {
+    sim->step();
+    for (int t = 0; t < threads; ++t) share_seconds[t] += sim->pairSplit().lastSeconds(t);
+  }
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const double us = 1e6 / steps;
+  std::printf("%d thread%s%-13s step %6.1f |", threads, threads == 1 ? " " : "s",
+              threads == 1 ? "" : (even_shares ? ", even" : ", following"), seconds * us);
+  for (int p = 0; p < static_cast<int>(Phase::kCount); ++p)
+    std::printf(" %s %6.1f", phaseName(static_cast<Phase>(p)),
+                (sim->profile().seconds(static_cast<Phase>(p)) - before.seconds(static_cast<Phase>(p))) * us);
+  if (threads > 1) {
+    std::printf(" | pair shares");
+    for (int t = 0; t < threads; ++t) std::printf(" %.1f", share_seconds[t] * us);
+    std::printf(" (at %.0f%%)", 100.0 * sim->pairSplit().share(0));
+  }
+  std::printf("\n");
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (argc < 2) {
+    std::fprintf(stderr, "usage: grainlog_step_phases PACKING.h5 [ROUNDS] [STEPS]\n");
+    return 2;
+  }
+  const int rounds = argc > 2 ? std::atoi(argv[2]) : 3;
+  const int steps = argc > 3 ? std::atoi(argv[3]) : 3000;
+  for (int r = 0; r < rounds; ++r) {
+    measure(argv[1], 1, false, steps);
+    measure(argv[1], 2, true, steps);
+    measure(argv[1], 2, false, steps);
+  }
+}
