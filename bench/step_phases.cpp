@@ -3,7 +3,7 @@
 // Each round steps a one-thread and a two-thread simulation STEPS steps
 // (default 3000, after 200 to settle) and prints microseconds per step: the
 // whole step, each phase (PhaseProfile), and on two threads how long each
-// thread's share of the pair pass took, with the shares kept even and
+// thread's share of each pass (kick_drift, pair, kick) took, with the shares kept even and
 // with the shares following the threads' speed (the engine's default). On
 // equal cores the even shares finish together; a gap between them is the
 // cores' speeds differing (docs/performance.md).
@@ -39,11 +39,14 @@ void measure(const std::string& path, int threads, bool even_shares, int steps) 
   if (even_shares) sim->fixWorkSplits(std::vector<double>(threads, 1.0 / threads));
   for (int k = 0; k < 200; ++k) sim->step();
   const PhaseProfile before = sim->profile();
-  std::vector<double> share_seconds(static_cast<size_t>(threads), 0.0);
+  // Per pass (kick_drift, pair_forces, kick), each thread's share's seconds.
+  std::vector<std::vector<double>> share_seconds(3, std::vector<double>(static_cast<size_t>(threads), 0.0));
+  const WorkSplit* splits[3] = {&sim->kickDriftSplit(), &sim->pairSplit(), &sim->kickSplit()};
   const auto start = std::chrono::steady_clock::now();
   for (int k = 0; k < steps; ++k) {
     sim->step();
-    for (int t = 0; t < threads; ++t) share_seconds[t] += sim->pairSplit().lastSeconds(t);
+    for (int pass = 0; pass < 3; ++pass)
+      for (int t = 0; t < threads; ++t) share_seconds[pass][t] += splits[pass]->lastSeconds(t);
   }
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   const double us = 1e6 / steps;
@@ -53,9 +56,12 @@ void measure(const std::string& path, int threads, bool even_shares, int steps) 
     std::printf(" %s %6.1f", phaseName(static_cast<Phase>(p)),
                 (sim->profile().seconds(static_cast<Phase>(p)) - before.seconds(static_cast<Phase>(p))) * us);
   if (threads > 1) {
-    std::printf(" | pair shares");
-    for (int t = 0; t < threads; ++t) std::printf(" %.1f", share_seconds[t] * us);
-    std::printf(" (at %.0f%%)", 100.0 * sim->pairSplit().share(0));
+    const char* pass_names[3] = {"kick_drift", "pair", "kick"};
+    for (int pass = 0; pass < 3; ++pass) {
+      std::printf(" | %s shares", pass_names[pass]);
+      for (int t = 0; t < threads; ++t) std::printf(" %.1f", share_seconds[pass][t] * us);
+      std::printf(" (at %.0f%%)", 100.0 * splits[pass]->share(0));
+    }
   }
   std::printf("\n");
 }

@@ -71,6 +71,9 @@ class Simulation {
   // Where the threads' shares of the pair pass end now (they follow the
   // threads' speed): uneven shares say the cores ran at different speeds.
   const WorkSplit& pairSplit() const { return pair_split_; }
+  // The same for the two passes over the grains.
+  const WorkSplit& kickDriftSplit() const { return kick_drift_split_; }
+  const WorkSplit& kickSplit() const { return kick_split_; }
 
   int64_t stepCount() const { return step_; }
   void setStepCount(int64_t step) { step_ = step; }
