@@ -72,7 +72,7 @@ void BM_PairForcesAndScatter(benchmark::State& state) {
   auto sim = benchSimulation(state.range(0), static_cast<int>(state.range(1)));
   ThreadTeam team(sim->settings().threads);  // the pass's own (the simulation's sleeps)
   WorkSplit even(sim->settings().threads);
-  const ScatterPlan plan = planScatter(sim->contacts(), sim->grains().size(), even);
+  ScatterPlan plan = planScatter(sim->contacts(), sim->grains().size(), even);
   for (auto _ : state) {
     PairSums sums = computePairForcesAndScatter(sim->law(), sim->grains(), sim->cell().h, {0.0, 0.0}, sim->dt(),
                                                 sim->contacts(), plan, team, even);

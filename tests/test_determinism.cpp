@@ -137,3 +137,44 @@ TEST(Determinism, ScatteredForcesAreTheGatheredOnes) {
     EXPECT_TRUE(sameBits(sim.grains().state.torque, gathered.state.torque)) << threads << " threads";
   }
 }
+
+// A shared grain's pairs leave their forces in slots for the gather. A pair
+// that stops touching between two neighbour rebuilds writes no slot: the
+// gather must not take the force it left while it touched. Here every grain
+// shrinks a little between two passes on one plan, so that many contacts
+// open at once, and the second pass's forces must still be the gathered ones.
+TEST(Determinism, SharedGrainsForgetPairsThatStopTouching) {
+  PeriodicCell cell = scene::strainControlledCell(1, 1, -1.0, -1.0);
+  Simulation sim(scene::randomGas(3000, 0.5, 0.0, 5, cell), cell, ContactLaw(1000.0, 1000.0, 0.5, 0.5),
+                 scene::settingsWith(3e-4, 1));
+  for (int k = 0; k < 900; ++k) ASSERT_TRUE(sim.step().ok());  // a stressed packing
+  Grains grains = sim.grains();
+  ContactStore contacts = sim.contacts();
+  ThreadTeam team(2), alone(1);
+  WorkSplit even(2);
+  even.fix({0.5, 0.5});
+  ScatterPlan plan = planScatter(contacts, grains.size(), even);
+  ASSERT_GT(plan.shared_grains.size(), 10u);
+  auto pass = [&] {
+    computePairForcesAndScatter(sim.law(), grains, sim.cell().h, {0.0, 0.0}, 0.0, contacts, plan, team, even);
+  };
+  auto expectGathered = [&](const char* when) {
+    Grains gathered = grains;
+    gatherGrainForces(contacts, gathered, alone);
+    EXPECT_TRUE(sameBits(grains.state.fx, gathered.state.fx)) << when;
+    EXPECT_TRUE(sameBits(grains.state.fy, gathered.state.fy)) << when;
+    EXPECT_TRUE(sameBits(grains.state.torque, gathered.state.torque)) << when;
+  };
+  pass();
+  expectGathered("all in contact");
+  const std::vector<uint8_t> touching_before = contacts.flags;
+  for (double& r : grains.props.radius) r *= 0.99;
+  pass();
+  expectGathered("after some contacts opened");
+  long opened_at_shared_grains = 0;
+  for (size_t p = 0; p < contacts.size(); ++p) {
+    const bool opened = (touching_before[p] & contact_flag::kTouching) && !(contacts.flags[p] & contact_flag::kTouching);
+    if (opened && (plan.shared[contacts.i[p]] || plan.shared[contacts.j[p]])) ++opened_at_shared_grains;
+  }
+  EXPECT_GT(opened_at_shared_grains, 10) << "too few opened contacts at shared grains to tell (" << plan.shared_grains.size() << " shared grains)";
+}

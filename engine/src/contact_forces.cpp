@@ -18,15 +18,30 @@ PairSums& PairSums::operator+=(const PairSums& o) {
 
 namespace {
 
+// The slot of shared grain g for the pair whose grain entry is `entry`.
+SharedForce& slotOf(const ContactStore& c, ScatterPlan& plan, uint32_t g, uint32_t entry) {
+  uint32_t e = c.grain_offset[g];
+  while (c.grain_entries[e] != entry) ++e;
+  return plan.slots[plan.first_slot[g] + (e - c.grain_offset[g])];
+}
+
+void leaveInSlot(SharedForce& slot, double fx, double fy, double torque, uint32_t pass) {
+  slot.fx = fx;
+  slot.fy = fy;
+  slot.torque = torque;
+  slot.pass = pass;
+}
+
 // One chunk of pairs. kFriction selects the tangential path at compile time:
 // a frictionless scene keeps no tangential history at all. With `scatter`,
-// each touching pair also adds its force and torques to its two grains,
-// except to grains marked in `shared` (kSkipShared: another thread's pairs
-// reach them too; they are gathered after the pass).
+// each touching pair also adds its force and torques to its two grains;
+// with kSkipShared, a grain marked shared in `plan` (another thread's pairs
+// reach it too) gets the pair's share in its slot instead, for the gather.
 template <bool kFriction, bool kSkipShared>
 PairSums evaluateChunk(const ContactLaw& law, const Grains& g, const std::array<double, 2>& h,
                        const std::array<double, 2>& rate, double tangential_dt, ContactStore& c, size_t begin,
-                       size_t end, GrainState* scatter, const uint8_t* shared) {
+                       size_t end, GrainState* scatter, ScatterPlan* plan) {
+  const uint8_t* shared = kSkipShared ? plan->shared.data() : nullptr;
   const GrainState& s = g.state;
   const double* radius = g.props.radius.data();
   PairSums sums;
@@ -96,15 +111,21 @@ PairSums evaluateChunk(const ContactLaw& law, const Grains& g, const std::array<
       // The very operations of gatherGrainForces, in the same (pair) order:
       // the same bits. Non-touching pairs add zeros there, nothing here.
       // Frictionless, ft = 0: the torques would stay the +0 they were zeroed to.
+      const double torque_j = kFriction ? (rj - 0.5 * overlap) * ft : 0.0;
+      const double torque_i = kFriction ? (ri - 0.5 * overlap) * ft : 0.0;
       if (!kSkipShared || !shared[j]) {
         scatter->fx[j] += fx;
         scatter->fy[j] += fy;
-        if constexpr (kFriction) scatter->torque[j] -= (rj - 0.5 * overlap) * ft;
+        if constexpr (kFriction) scatter->torque[j] -= torque_j;
+      } else {
+        leaveInSlot(slotOf(c, *plan, j, 2 * static_cast<uint32_t>(p) + 1), fx, fy, torque_j, plan->pass);
       }
       if (!kSkipShared || !shared[i]) {
         scatter->fx[i] -= fx;
         scatter->fy[i] -= fy;
-        if constexpr (kFriction) scatter->torque[i] -= (ri - 0.5 * overlap) * ft;
+        if constexpr (kFriction) scatter->torque[i] -= torque_i;
+      } else {
+        leaveInSlot(slotOf(c, *plan, i, 2 * static_cast<uint32_t>(p)), -fx, -fy, torque_i, plan->pass);
       }
     }
   }
@@ -114,11 +135,11 @@ PairSums evaluateChunk(const ContactLaw& law, const Grains& g, const std::array<
 template <bool kSkipShared>
 PairSums evaluateRange(const ContactLaw& law, const Grains& grains, const std::array<double, 2>& h,
                        const std::array<double, 2>& rate, double tangential_dt, ContactStore& contacts, size_t begin,
-                       size_t end, GrainState* scatter, const uint8_t* shared) {
+                       size_t end, GrainState* scatter, ScatterPlan* plan) {
   return law.frictional() ? evaluateChunk<true, kSkipShared>(law, grains, h, rate, tangential_dt, contacts, begin,
-                                                             end, scatter, shared)
+                                                             end, scatter, plan)
                           : evaluateChunk<false, kSkipShared>(law, grains, h, rate, tangential_dt, contacts, begin,
-                                                              end, scatter, shared);
+                                                              end, scatter, plan);
 }
 
 // The share of the plan that holds chunk c.
@@ -151,6 +172,31 @@ void gatherGrain(const ContactStore& c, const double* radius, GrainState& s, siz
   s.torque[g] = torque;
 }
 
+// gatherGrain for a shared grain, from its slots: the same terms in the same
+// order, less the zeros of the pairs not touching now (a sum that starts at
+// +0 never is -0, so adding a zero to it changes no bit).
+void gatherSlots(const ContactStore& c, const ScatterPlan& plan, GrainState& s, uint32_t g) {
+  double fx = 0.0, fy = 0.0, torque = 0.0;
+  const SharedForce* slot = plan.slots.data() + plan.first_slot[g];
+  for (uint32_t e = c.grain_offset[g]; e < c.grain_offset[g + 1]; ++e, ++slot) {
+    if (slot->pass != plan.pass) continue;
+    fx += slot->fx;
+    fy += slot->fy;
+    torque -= slot->torque;
+  }
+  s.fx[g] = fx;
+  s.fy[g] = fy;
+  s.torque[g] = torque;
+}
+
+// A new pass number for the slots; when the count wraps, every slot is
+// marked old first so that none written 2^32 passes ago looks current.
+void startSlotPass(ScatterPlan& plan) {
+  if (++plan.pass != 0) return;
+  for (SharedForce& slot : plan.slots) slot.pass = 0;
+  plan.pass = 1;
+}
+
 PairSums scatterOnOneThread(const ContactLaw& law, Grains& grains, const std::array<double, 2>& h,
                             const std::array<double, 2>& rate, double tangential_dt, ContactStore& contacts) {
   zeroGrainForces(grains.state, 0, grains.size());
@@ -168,14 +214,14 @@ PairSums scatterOnOneThread(const ContactLaw& law, Grains& grains, const std::ar
 // are folded in chunk order, as on one thread.
 PairSums scatterOnThreads(const ContactLaw& law, Grains& grains, const std::array<double, 2>& h,
                           const std::array<double, 2>& rate, double tangential_dt, ContactStore& contacts,
-                          const ScatterPlan& plan, ThreadTeam& team, WorkSplit& split) {
+                          ScatterPlan& plan, ThreadTeam& team, WorkSplit& split) {
+  startSlotPass(plan);
   const size_t n = contacts.size();
   const size_t chunks = chunkCount(n);
   const int parts = plan.threads;
   const int members = team.size();
   std::vector<PairSums> partial(chunks);
   GrainState& s = grains.state;
-  const double* radius = grains.props.radius.data();
   auto member_job = [&](int member) {
     // A team smaller than the plan takes several shares per member: the
     // shares, not the team, fix the bits.
@@ -186,15 +232,14 @@ PairSums scatterOnThreads(const ContactLaw& law, Grains& grains, const std::arra
       const double start = secondsNow();
       for (size_t c = plan.part_begin[t]; c < plan.part_begin[t + 1]; ++c) {
         const auto [begin, end] = chunkBounds(c, n);
-        partial[c] = evaluateRange<true>(law, grains, h, rate, tangential_dt, contacts, begin, end, &s,
-                                         plan.shared.data());
+        partial[c] = evaluateRange<true>(law, grains, h, rate, tangential_dt, contacts, begin, end, &s, &plan);
       }
       split.record(t, plan.part_begin[t + 1] - plan.part_begin[t], secondsNow() - start);
     }
     team.barrier();
     const size_t shared = plan.shared_grains.size();
     for (size_t k = evenBegin(shared, members, member); k < evenBegin(shared, members, member + 1); ++k)
-      gatherGrain(contacts, radius, s, plan.shared_grains[k]);
+      gatherSlots(contacts, plan, s, plan.shared_grains[k]);
   };
   team.run(member_job);
   PairSums total;
@@ -211,6 +256,8 @@ ScatterPlan planScatter(const ContactStore& c, size_t grain_count, const WorkSpl
   const size_t chunks = chunkCount(c.size());
   for (int t = 0; t <= plan.threads; ++t) plan.part_begin.push_back(split.begin(chunks, t));
   plan.shared.assign(grain_count, 0);
+  plan.first_slot.assign(grain_count, 0);
+  size_t slots = 0;
   for (size_t g = 0; g < grain_count; ++g) {
     if (c.grain_offset[g] == c.grain_offset[g + 1]) continue;  // no pairs: zeroed, never touched
     const size_t first = c.grain_entries[c.grain_offset[g]] >> 1;
@@ -218,8 +265,11 @@ ScatterPlan planScatter(const ContactStore& c, size_t grain_count, const WorkSpl
     if (partOfChunk(plan, first / kReductionChunk) != partOfChunk(plan, last / kReductionChunk)) {
       plan.shared[g] = 1;
       plan.shared_grains.push_back(static_cast<uint32_t>(g));
+      plan.first_slot[g] = static_cast<uint32_t>(slots);
+      slots += c.grain_offset[g + 1] - c.grain_offset[g];
     }
   }
+  plan.slots.assign(slots, SharedForce{});
   return plan;
 }
 
@@ -233,7 +283,7 @@ PairSums computePairForces(const ContactLaw& law, const Grains& grains, const st
 
 PairSums computePairForcesAndScatter(const ContactLaw& law, Grains& grains, const std::array<double, 2>& h,
                                      const std::array<double, 2>& rate, double tangential_dt,
-                                     ContactStore& contacts, const ScatterPlan& plan, ThreadTeam& team,
+                                     ContactStore& contacts, ScatterPlan& plan, ThreadTeam& team,
                                      WorkSplit& split) {
   if (plan.threads <= 1 || team.size() <= 1) return scatterOnOneThread(law, grains, h, rate, tangential_dt, contacts);
   return scatterOnThreads(law, grains, h, rate, tangential_dt, contacts, plan, team, split);
