@@ -158,6 +158,34 @@ void BM_TwoIndependentSteps(benchmark::State& state) {
       benchmark::Counter::kIsRate);
 }
 
+// The cores alone: arithmetic that stays in registers, on one thread or on
+// two at once. 64 independent multiply-add chains keep a core's
+// floating-point pipes full, so two threads that were two hardware threads
+// of one core would do the blocks of one; two whole cores do twice them.
+// Whatever a two-thread step (or BM_TwoIndependentSteps) lacks beyond this
+// figure, it lacks in the memory system the cores share with the host.
+double arithmeticBlock(double seed) {
+  double chain[64];
+  for (int k = 0; k < 64; ++k) chain[k] = seed + k;
+  for (int i = 0; i < 250000; ++i)
+    for (double& c : chain) c = c * 0.9999999 + 1e-7;
+  double sum = 0.0;
+  for (double c : chain) sum += c;
+  return sum;
+}
+
+void BM_ArithmeticOnCores(benchmark::State& state) {
+  const int threads = static_cast<int>(state.range(0));
+  for (auto _ : state) {
+    double sums[2] = {0.0, 0.0};
+#pragma omp parallel num_threads(threads)
+    sums[omp_get_thread_num() % 2] = arithmeticBlock(omp_get_thread_num());
+    benchmark::DoNotOptimize(sums);
+  }
+  state.counters["blocks/s"] =
+      benchmark::Counter(static_cast<double>(threads) * static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+}
+
 // What OpenMP's synchronisation costs on two threads: an empty parallel
 // region, and one barrier inside a region (the step used three of each
 // before it had its own team, ThreadTeam).
@@ -242,6 +270,7 @@ BENCHMARK(BM_Step)
     ->Args({10000, 2, 1})
     ->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_TwoIndependentSteps)->Args({10000, 0})->Args({10000, 1})->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_ArithmeticOnCores)->Arg(1)->Arg(2)->UseRealTime()->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_EmptyParallelRegion)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_TeamEmptyJob)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_TeamBarrier)->Unit(benchmark::kMicrosecond);

@@ -9,8 +9,11 @@
 # (BM_TwoIndependentSteps, the ceiling: nothing shared but the machine); and
 # the same two meeting at a barrier after every step (the ceiling for work
 # in lockstep, as a two-thread step's phases are). Prints each one's best
-# and median particle-steps/s and the ratios to one thread. On a shared
-# machine only alternate runs compare.
+# and median particle-steps/s and the ratios to one thread. Alternated with
+# them, arithmetic alone on one core and on two (BM_ArithmeticOnCores):
+# what the two vCPUs give work that never touches memory, so that a ceiling
+# below it is the memory system's. On a shared machine only alternate runs
+# compare.
 set -euo pipefail
 repeats=${1:-7}
 packing=${2:-${GRAINLOG_BENCH_PACKING:-}}
@@ -23,12 +26,14 @@ rate() {  # benchmark name regex -> particle-steps/s
 }
 names=("BM_Step/10000/1/0" "BM_Step/10000/2/0" "BM_Step/10000/2/1"
        "BM_TwoIndependentSteps/10000/0" "BM_TwoIndependentSteps/10000/1")
+arithmetic=("BM_ArithmeticOnCores/1/real_time" "BM_ArithmeticOnCores/2/real_time")
 labels=("one thread" "two threads" "two threads, even shares" "two independent copies" "the same, in lockstep")
 notes=("" "" "" "the ceiling" "a barrier after every step")
 results=$(mktemp)
 trap 'rm -f "$results"' EXIT
 for _ in $(seq "$repeats"); do
   for k in "${!names[@]}"; do echo "$k $(rate "${names[$k]}")" >> "$results"; done
+  for k in "${!arithmetic[@]}"; do echo "a$k $(rate "${arithmetic[$k]}")" >> "$results"; done
 done
 echo "N = 10000, particle-steps/s, best / median of $repeats alternate runs"
 for k in "${!names[@]}"; do
@@ -46,3 +51,9 @@ done | awk -v labels="$(printf '%s\n' "${labels[@]}")" -v notes="$(printf '%s\n'
     printf "two threads reach %.0f%% / %.0f%% of the ceiling (even shares: %.0f%% / %.0f%%)\n",
            100 * best[2] / best[4], 100 * med[2] / med[4], 100 * best[3] / best[4], 100 * med[3] / med[4]
   }'
+for k in 0 1; do
+  awk -v k="a$k" '$1 == k { print $2 }' "$results" | sort -g |
+    awk '{ v[NR] = $1 } END { printf "%.6g %.6g\n", v[NR], v[int((NR + 1) / 2)] }'
+done | awk '{ best[NR] = $1; med[NR] = $2 } END {
+  printf "arithmetic alone on two cores: %.2fx / %.2fx one core (a ceiling below this is the memory system'"'"'s)\n",
+         best[2] / best[1], med[2] / med[1] }'
