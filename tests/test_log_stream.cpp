@@ -9,6 +9,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <random>
 #include <algorithm>
 #include <cstring>
@@ -306,6 +307,40 @@ TEST(LogHeader, RoundTripsAndRefusesANewerMajorVersion) {
   } catch (const FormatError& e) {
     EXPECT_NE(std::string(e.what()).find("newer"), std::string::npos) << e.what();
   }
+}
+
+// Every file of ours is opened through one check (hdf5_io.h, openOurFile):
+// a file that is not HDF5, an HDF5 file of someone else's, and a file of
+// our other kind are each refused with the file and the format named.
+TEST(LogFiles, EachKindOfFileRefusesTheOthersByName) {
+  auto refusal = [](const std::function<void()>& open) {
+    try {
+      open();
+    } catch (const FormatError& e) {
+      return std::string(e.what());
+    }
+    return std::string("(accepted)");
+  };
+  const fs::path text = scratch("notes.txt");
+  std::ofstream(text) << "not a log\n";
+  const fs::path foreign = scratch("foreign.h5");
+  H5Fclose(H5Fcreate(foreign.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT));
+  const fs::path header = scratch("kind_header.h5");
+  RunHeader h;
+  h.radius = {0.5};
+  h.mass = {0.8};
+  writeRunHeader(header.string(), h);
+
+  const std::string not_hdf5 = refusal([&] { readRunHeader(text.string()); });
+  EXPECT_NE(not_hdf5.find("notes.txt"), std::string::npos) << not_hdf5;
+  EXPECT_NE(not_hdf5.find("is this a run log?"), std::string::npos) << not_hdf5;
+  const std::string foreign_header = refusal([&] { readRunHeader(foreign.string()); });
+  EXPECT_NE(foreign_header.find("foreign.h5"), std::string::npos) << foreign_header;
+  EXPECT_NE(foreign_header.find("not a grainlog run-log header"), std::string::npos) << foreign_header;
+  const std::string header_as_state = refusal([&] { isExactStateFile(header.string()); });
+  EXPECT_NE(header_as_state.find("kind_header.h5"), std::string::npos) << header_as_state;
+  EXPECT_NE(header_as_state.find("not a grainlog state file (no format = grainlog-state)"), std::string::npos)
+      << header_as_state;
 }
 
 TEST(LogRecords, ReducedForcePrecisionStaysWithinItsBoundAndSavesBytes) {

@@ -223,6 +223,11 @@ void writeFileAtomically(const std::string& path, const std::function<void(hid_t
   publishFile(temporary, path);
 }
 
+namespace {
+
+// The root attribute format_version (major, minor) of a file of ours;
+// throws FormatError naming both versions if the major is newer than
+// `reader_major`. `what` names the format ("state format").
 std::array<int32_t, 2> checkedFormatVersion(hid_t root, const std::string& path, const std::string& what,
                                             int reader_major) {
   std::array<int32_t, 2> version{};
@@ -232,6 +237,20 @@ std::array<int32_t, 2> checkedFormatVersion(hid_t root, const std::string& path,
                       " is newer than this build reads (" + std::to_string(reader_major) +
                       ".x); use a newer grainlog");
   return version;
+}
+
+}  // namespace
+
+Handle openOurFile(const std::string& path, const OurFormat& kind, std::array<int32_t, 2>* version) {
+  silenceLibraryErrors();
+  if (!looksLikeHdf5(path)) throw FormatError(path + ": " + kind.if_not_hdf5);
+  Handle file = openFile(path);
+  const hid_t root = file.id();
+  if (!hasAttribute(root, "format") || readStringAttribute(root, "format", path) != kind.format)
+    throw FormatError(path + ": an HDF5 file, but not " + kind.name + " (no format = " + kind.format + ")");
+  const std::array<int32_t, 2> found = checkedFormatVersion(root, path, kind.version_label, kind.reader_major);
+  if (version) *version = found;
+  return file;
 }
 
 #define GRAINLOG_INSTANTIATE(T)                                                                               \

@@ -41,14 +41,23 @@ class Handle {
   Closer closer_ = nullptr;
 };
 
-// The root attribute format_version (major, minor) of a file of ours;
-// throws FormatError naming both versions if the major is newer than
-// `reader_major`. `what` names the format ("state format").
-std::array<int32_t, 2> checkedFormatVersion(hid_t root, const std::string& path, const std::string& what,
-                                            int reader_major);
-
 // Silences HDF5's own error printing; our errors say what went wrong.
 void silenceLibraryErrors();
+
+// What marks a file as one of our formats: its root attribute `format`, and
+// a major version this build reads.
+struct OurFormat {
+  std::string format;         // the root attribute's value, "grainlog-state"
+  std::string name;           // in messages: "a grainlog state file"
+  std::string if_not_hdf5;    // the message when the file is no HDF5 file at all
+  std::string version_label;  // in messages: "state format"
+  int reader_major;
+};
+
+// Opens `path` for reading as a file of `kind`; throws FormatError naming
+// the file when it is not one, or is too new. `version`, if given, gets
+// the file's (major, minor).
+Handle openOurFile(const std::string& path, const OurFormat& kind, std::array<int32_t, 2>* version = nullptr);
 
 // --- writing -------------------------------------------------------------
 Handle createFile(const std::string& path);

@@ -62,14 +62,11 @@ void writeRunHeader(const std::string& path, const RunHeader& h) {
 }
 
 RunHeader readRunHeader(const std::string& path) {
-  h5::silenceLibraryErrors();
-  if (!looksLikeHdf5(path)) throw FormatError(path + ": missing or not an HDF5 file (is this a run log?)");
-  h5::Handle file = h5::openFile(path);
-  const hid_t root = file.id();
-  if (!h5::hasAttribute(root, "format") || h5::readStringAttribute(root, "format", path) != kHeaderFormat)
-    throw FormatError(path + ": not a grainlog run-log header");
+  const h5::OurFormat kind{kHeaderFormat, "a grainlog run-log header",
+                           "missing or not an HDF5 file (is this a run log?)", "run-log format", kLogFormatMajor};
   RunHeader h;
-  h.format_version = h5::checkedFormatVersion(root, path, "run-log format", kLogFormatMajor);
+  h5::Handle file = h5::openOurFile(path, kind, &h.format_version);
+  const hid_t root = file.id();
   h.program_version = h5::readStringAttribute(root, "program_version", path);
   h.config_ini = h5::readStringAttribute(root, "config", path);
   if (h5::hasAttribute(root, "config_reference"))  // added in 1.0's development; optional

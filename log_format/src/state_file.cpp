@@ -158,14 +158,7 @@ void readNeighbors(hid_t root, const std::string& path, StateRecord& s) {
 
 // The file, once it is known to be a state file of a version we read.
 h5::Handle openStateFile(const std::string& path) {
-  h5::silenceLibraryErrors();
-  if (!looksLikeHdf5(path)) throw FormatError(path + ": not an HDF5 file");
-  h5::Handle file = h5::openFile(path);
-  const hid_t root = file.id();
-  if (!h5::hasAttribute(root, "format") || h5::readStringAttribute(root, "format", path) != kFormatName)
-    throw FormatError(path + ": an HDF5 file, but not a grainlog state file (no format = grainlog-state)");
-  h5::checkedFormatVersion(root, path, "state format", kStateFormatMajor);
-  return file;
+  return h5::openOurFile(path, {kFormatName, "a grainlog state file", "not an HDF5 file", "state format", kStateFormatMajor});
 }
 
 // The root attribute precision (state format 1.1 on; 1.0 files are exact).
