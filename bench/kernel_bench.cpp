@@ -182,8 +182,8 @@ void BM_ArithmeticOnCores(benchmark::State& state) {
     sums[omp_get_thread_num() % 2] = arithmeticBlock(omp_get_thread_num());
     benchmark::DoNotOptimize(sums);
   }
-  state.counters["blocks/s"] =
-      benchmark::Counter(static_cast<double>(threads) * static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+  state.counters["blocks/s"] = benchmark::Counter(
+      static_cast<double>(threads) * static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
 }
 
 // What OpenMP's synchronisation costs on two threads: an empty parallel

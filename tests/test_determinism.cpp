@@ -173,8 +173,10 @@ TEST(Determinism, SharedGrainsForgetPairsThatStopTouching) {
   expectGathered("after some contacts opened");
   long opened_at_shared_grains = 0;
   for (size_t p = 0; p < contacts.size(); ++p) {
-    const bool opened = (touching_before[p] & contact_flag::kTouching) && !(contacts.flags[p] & contact_flag::kTouching);
+    const bool opened =
+        (touching_before[p] & contact_flag::kTouching) && !(contacts.flags[p] & contact_flag::kTouching);
     if (opened && (plan.shared[contacts.i[p]] || plan.shared[contacts.j[p]])) ++opened_at_shared_grains;
   }
-  EXPECT_GT(opened_at_shared_grains, 10) << "too few opened contacts at shared grains to tell (" << plan.shared_grains.size() << " shared grains)";
+  EXPECT_GT(opened_at_shared_grains, 10)
+      << "too few opened contacts at shared grains to tell (" << plan.shared_grains.size() << " shared grains)";
 }

@@ -158,7 +158,8 @@ void readNeighbors(hid_t root, const std::string& path, StateRecord& s) {
 
 // The file, once it is known to be a state file of a version we read.
 h5::Handle openStateFile(const std::string& path) {
-  return h5::openOurFile(path, {kFormatName, "a grainlog state file", "not an HDF5 file", "state format", kStateFormatMajor});
+  return h5::openOurFile(path,
+                         {kFormatName, "a grainlog state file", "not an HDF5 file", "state format", kStateFormatMajor});
 }
 
 // The root attribute precision (state format 1.1 on; 1.0 files are exact).
