@@ -15,12 +15,11 @@
 #include <memory>
 #include <vector>
 
-#include "grainlog/engine/config.h"
+#include "bench_simulation.h"
 #include "grainlog/engine/contact_forces.h"
 #include "grainlog/engine/integrator.h"
 #include "grainlog/engine/packing.h"
 #include "grainlog/engine/packing_generation.h"
-#include "grainlog/engine/protocols.h"
 #include "grainlog/engine/simulation.h"
 
 using namespace grainlog;
@@ -38,14 +37,7 @@ Packing benchPacking(int64_t n) {
 }
 
 std::unique_ptr<Simulation> benchSimulation(int64_t n, int threads) {
-  EngineConfig config;
-  config.run.threads = threads;
-  Packing p = benchPacking(n);
-  applyCellInertia(config, p.grains, p.cell);
-  auto sim = std::make_unique<Simulation>(p.grains, p.cell, contactLaw(config, config.contact.mu),
-                                          simulationSettings(config, p.grains));
-  sim->initialize(p.history);
-  return sim;
+  return bench::initializedSimulation(benchPacking(n), threads);
 }
 
 void setCounters(benchmark::State& state, const Simulation& sim) {

@@ -14,28 +14,16 @@
 #include <string>
 #include <vector>
 
-#include "grainlog/engine/config.h"
+#include "bench_simulation.h"
 #include "grainlog/engine/packing.h"
-#include "grainlog/engine/protocols.h"
 #include "grainlog/engine/simulation.h"
 
 using namespace grainlog;
 
 namespace {
 
-std::unique_ptr<Simulation> simulationOn(const std::string& path, int threads) {
-  EngineConfig config;
-  config.run.threads = threads;
-  Packing p = loadPacking(path);
-  applyCellInertia(config, p.grains, p.cell);
-  auto sim = std::make_unique<Simulation>(p.grains, p.cell, contactLaw(config, config.contact.mu),
-                                          simulationSettings(config, p.grains));
-  sim->initialize(p.history);
-  return sim;
-}
-
 void measure(const std::string& path, int threads, bool even_shares, int steps) {
-  auto sim = simulationOn(path, threads);
+  auto sim = bench::initializedSimulation(loadPacking(path), threads);
   if (even_shares) sim->fixWorkSplits(std::vector<double>(threads, 1.0 / threads));
   for (int k = 0; k < 200; ++k) sim->step();
   const PhaseProfile before = sim->profile();

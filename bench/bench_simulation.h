@@ -1,0 +1,25 @@
+// The simulation the benchmarks step: a packing with the default
+// configuration (the paper's contact law, cell inertia and time step) on
+// `threads` threads, its forces evaluated.
+#pragma once
+
+#include <memory>
+
+#include "grainlog/engine/config.h"
+#include "grainlog/engine/packing.h"
+#include "grainlog/engine/protocols.h"
+#include "grainlog/engine/simulation.h"
+
+namespace grainlog::bench {
+
+inline std::unique_ptr<Simulation> initializedSimulation(Packing p, int threads) {
+  EngineConfig config;
+  config.run.threads = threads;
+  applyCellInertia(config, p.grains, p.cell);
+  auto sim = std::make_unique<Simulation>(p.grains, p.cell, contactLaw(config, config.contact.mu),
+                                          simulationSettings(config, p.grains));
+  sim->initialize(p.history);
+  return sim;
+}
+
+}  // namespace grainlog::bench
