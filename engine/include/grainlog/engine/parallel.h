@@ -47,25 +47,25 @@ template <typename Partial, typename Body>
 Partial chunkedReduce(size_t n, ThreadTeam& team, WorkSplit& split, Body body) {
   const size_t chunks = chunkCount(n);
   std::vector<Partial> partial(chunks);
+  auto run_chunks = [&](size_t first, size_t last) {
+    for (size_t c = first; c < last; ++c) {
+      const auto [begin, end] = chunkBounds(c, n);
+      partial[c] = body(begin, end);
+    }
+  };
   const int parts = split.parts();
   if (parts > 1 && team.size() > 1 && n > kParallelMinimum) {
     auto member_parts = [&](int member) {
       for (int t = member; t < parts; t += team.size()) {
         const double start = secondsNow();
         const size_t first = split.begin(chunks, t), last = split.begin(chunks, t + 1);
-        for (size_t c = first; c < last; ++c) {
-          const auto [begin, end] = chunkBounds(c, n);
-          partial[c] = body(begin, end);
-        }
+        run_chunks(first, last);
         split.record(t, last - first, secondsNow() - start);
       }
     };
     team.run(member_parts);
   } else {
-    for (size_t c = 0; c < chunks; ++c) {
-      const auto [begin, end] = chunkBounds(c, n);
-      partial[c] = body(begin, end);
-    }
+    run_chunks(0, chunks);
   }
   Partial total{};
   for (const Partial& p : partial) total += p;
