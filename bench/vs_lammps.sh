@@ -9,9 +9,11 @@
 # a stress-controlled cell (sigma_xx = 1, sigma_yy ramped by 1e-6 per step).
 # grainlog-sim runs with its run log at the paper's cadence, as a user runs
 # it; LAMMPS (bench/lammps/biaxial.in) with thermo output at the end only.
-# The two run alternately REPEATS times on THREADS threads (grainlog, OpenMP)
-# or MPI ranks (LAMMPS); the median and the best particle-steps/s of each,
-# and their ratios, are printed. Installs Debian's lammps package if lmp is missing (the project's
+# Each of REPEATS repeats runs both codes on every count of THREADS threads
+# (grainlog) or MPI ranks (LAMMPS), back to back; the median and the best
+# particle-steps/s of each, their ratios, and the ratios paired by repeat
+# (grainlog against LAMMPS, and each code's T threads against its first
+# count) are printed. Installs Debian's lammps package if lmp is missing (the project's
 # setup and tests do not need it). Details: bench/lammps/README.md.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
@@ -55,9 +57,29 @@ tile() {
 }
 
 median() { sort -g | awk '{ v[NR] = $1 } END { print v[int((NR + 1) / 2)] }'; }
+words() { printf '%s\n' "$@"; }
+# paired_ratios "A1 A2 ..." "B1 B2 ...": A_r / B_r, one per line.
+paired_ratios() {
+  paste <(words $1) <(words $2) | awk '{ printf "%.2f\n", $1 / $2 }'
+}
 
-printf '%-6s %-8s %-20s %-20s %-14s %s\n' N threads "grainlog med/best" "LAMMPS med/best" "ratio med/best" \
-  "grainlog ns/particle-step (best)"
+# run_ours N T: particle-steps/s of grainlog-sim's whole run (its summary line).
+run_ours() {
+  "$sim" --run.protocol=biaxial --grains.from_file="$work/packing_$1.h5" --run.max_steps="$steps" \
+    --run.threads="$2" --output.dir="$work/run_$1" --overwrite 2>&1 | grep "particle-steps/s" | head -n 1 |
+    sed -E 's/.*\(([0-9.e+]+) particle-steps\/s.*/\1/'
+}
+
+# run_lammps N T DT SKIN GAMMAN: particle-steps/s of LAMMPS's timed loop.
+run_lammps() {
+  (cd "$work" && mpirun -np "$2" lmp -in "$root/bench/lammps/biaxial.in" -var data "packing_$1.data" \
+    -var steps "$steps" -var dt "$3" -var skin "$4" -var gamman "$5" -log "lammps_$1.log" -screen none > /dev/null)
+  grep -m1 "^Loop time" "$work/lammps_$1.log" |
+    awk -v s="$steps" -v n="$1" '{ printf "%.6g\n", s * n / $4 }'
+}
+
+printf '%-6s %-8s %-20s %-20s %-14s %-14s %s\n' N threads "grainlog med/best" "LAMMPS med/best" "ratio med/best" \
+  "paired ratio" "grainlog ns/particle-step (best)"
 for n in $sizes; do
   case $n in
     2500) nx=1; ny=1 ;; 10000) nx=2; ny=2 ;; 45000) nx=6; ny=3 ;;
@@ -71,25 +93,34 @@ for n in $sizes; do
       if (min_m == "" || $5 < min_m) min_m = $5; if (min_r == "" || $4 < min_r) min_r = $4; sum_m += $5; k++ }
     END { printf "%.17g %.17g %.17g\n", 0.04 * sqrt(min_m / 1000), 0.3 * 2 * min_r, 2 * 0.98 * sqrt(1000 / (sum_m / k / 2)) }' \
     "$work/packing_$n.csv")
-  for t in $thread_counts; do
-    ours=(); theirs=()
-    for r in $(seq "$repeats"); do
-      line=$("$sim" --run.protocol=biaxial --grains.from_file="$work/packing_$n.h5" --run.max_steps="$steps" \
-        --run.threads="$t" --output.dir="$work/run_$n" --overwrite 2>&1 | grep "particle-steps/s" | head -n 1)
-      ours+=("$(echo "$line" | sed -E 's/.*\(([0-9.e+]+) particle-steps\/s.*/\1/')")
-      (cd "$work" && mpirun -np "$t" lmp -in "$root/bench/lammps/biaxial.in" -var data "packing_$n.data" \
-        -var steps "$steps" -var dt "$dt" -var skin "$skin" -var gamman "$gamman" -log "lammps_$n.log" \
-        -screen none > /dev/null)
-      loop=$(grep -m1 "^Loop time" "$work/lammps_$n.log")
-      seconds=$(echo "$loop" | awk '{ print $4 }')
-      theirs+=("$(awk -v s="$steps" -v n="$n" -v t="$seconds" 'BEGIN { printf "%.6g", s * n / t }')")
+  # Each repeat runs every thread count, ours and LAMMPS's, back to back, so
+  # that a repeat's figures come from one window of the host: the ratios
+  # below pair them by repeat (the host's load moves from minute to minute).
+  declare -A ours=() theirs=()
+  for r in $(seq "$repeats"); do
+    for t in $thread_counts; do
+      ours[$t]+="$(run_ours "$n" "$t") "
+      theirs[$t]+="$(run_lammps "$n" "$t" "$dt" "$skin" "$gamman") "
     done
-    a=$(printf '%s\n' "${ours[@]}" | median); b=$(printf '%s\n' "${theirs[@]}" | median)
-    a_best=$(printf '%s\n' "${ours[@]}" | sort -g | tail -n 1); b_best=$(printf '%s\n' "${theirs[@]}" | sort -g | tail -n 1)
-    awk -v n="$n" -v t="$t" -v a="$a" -v b="$b" -v ab="$a_best" -v bb="$b_best" 'BEGIN {
-      printf "%-6s %-8s %-20s %-20s %-14s %.1f\n", n, t, sprintf("%.3g/%.3g", a, ab), sprintf("%.3g/%.3g", b, bb),
-        sprintf("%.2f/%.2f", a / b, ab / bb), 1e9 / ab }'
+  done
+  first=${thread_counts%% *}
+  for t in $thread_counts; do
+    a=$(words ${ours[$t]} | median); b=$(words ${theirs[$t]} | median)
+    a_best=$(words ${ours[$t]} | sort -g | tail -n 1); b_best=$(words ${theirs[$t]} | sort -g | tail -n 1)
+    paired=$(paired_ratios "${ours[$t]}" "${theirs[$t]}" | median)
+    awk -v n="$n" -v t="$t" -v a="$a" -v b="$b" -v ab="$a_best" -v bb="$b_best" -v p="$paired" 'BEGIN {
+      printf "%-6s %-8s %-20s %-20s %-14s %-14.2f %.1f\n", n, t, sprintf("%.3g/%.3g", a, ab), sprintf("%.3g/%.3g", b, bb),
+        sprintf("%.2f/%.2f", a / b, ab / bb), p, 1e9 / ab }'
+  done
+  for t in $thread_counts; do
+    [ "$t" = "$first" ] && continue
+    ours_scaling=$(paired_ratios "${ours[$t]}" "${ours[$first]}" | sort -g | paste -sd ' ')
+    theirs_scaling=$(paired_ratios "${theirs[$t]}" "${theirs[$first]}" | sort -g | paste -sd ' ')
+    printf '%-6s %s against %s, paired by repeat, median (all, ascending): grainlog %s (%s), LAMMPS %s (%s)\n' \
+      "$n" "$t" "$first" "$(paired_ratios "${ours[$t]}" "${ours[$first]}" | median)" "$ours_scaling" \
+      "$(paired_ratios "${theirs[$t]}" "${theirs[$first]}" | median)" "$theirs_scaling"
   done
 done
-echo "(particle-steps/s: median and best of $repeats alternate runs of $steps steps; on a shared machine the best"
-echo " is the least disturbed; LAMMPS log of the last run in $work)"
+echo "(particle-steps/s: median and best of $repeats repeats of $steps steps; each repeat runs every thread count of"
+echo " both codes back to back; paired ratio: the median over repeats of grainlog / LAMMPS within a repeat; on a"
+echo " shared machine the best is the least disturbed; LAMMPS log of the last run in $work)"
