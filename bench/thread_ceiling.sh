@@ -2,7 +2,8 @@
 # How close two threads come to what this machine gives two cores:
 #   bench/thread_ceiling.sh [REPEATS] [PACKING.h5]
 # Alternates five kernel benchmarks REPEATS times (default 7) on the same
-# packing: one simulation on one thread (BM_Step/N/1/0); one on two threads
+# packing, on the first two cores: one simulation on one thread
+# (BM_Step/N/1/0, on each core in turn, averaged); one on two threads
 # with the shares of each pass following the threads' speed (BM_Step/N/2/0,
 # the engine's default) and with even shares (BM_Step/N/2/1); two
 # independent one-thread simulations side by side in one process
@@ -20,22 +21,44 @@ packing=${2:-${GRAINLOG_BENCH_PACKING:-}}
 bench=${GRAINLOG_KERNEL_BENCH:-build/bench/grainlog_kernel_bench}
 [[ -x $bench ]] || { echo "thread_ceiling.sh: $bench not built (cmake --build build)" >&2; exit 2; }
 [[ -n $packing ]] && export GRAINLOG_BENCH_PACKING=$packing
-rate() {  # benchmark name regex -> particle-steps/s
-  "$bench" --benchmark_filter="^$1\$" --benchmark_min_time=0.5 --benchmark_format=csv 2>/dev/null |
-    awk -F, 'NR == 2 { print $NF }'
+rate() {  # benchmark name regex [CPUS] -> particle-steps/s, on cores CPUS (default: the first two)
+  taskset -c "${2:-$pair}" "$bench" --benchmark_filter="^$1\$" --benchmark_min_time=0.5 --benchmark_format=csv \
+    2>/dev/null | awk -F, 'NR == 2 { print $NF }'
+}
+# The two cores, and the one-thread contenders on each in turn: the vCPUs of
+# a shared VM need not run at the same speed (on the project's VM one ran
+# 25-35% slower than the other for hours), and an unpinned one-thread run
+# lands on either. A round's one-thread figure is the mean over the two.
+read -r core_a core_b < <(taskset -pc $$ | sed 's/.*: //' | awk -F, '{
+  for (i = 1; i <= NF; ++i) { n = split($i, r, "-"); if (n == 2) for (c = r[1]; c <= r[2]; ++c) printf "%d ", c; else printf "%d ", r[1] }
+  printf "\n" }')
+[[ -n ${core_b:-} ]] || { echo "thread_ceiling.sh: needs two cores" >&2; exit 2; }
+pair="$core_a,$core_b"
+rate_on_each_core() {  # the mean of rate() on each core alone
+  local a b
+  a=$(rate "$1" "$core_a"); b=$(rate "$1" "$core_b")
+  echo "$a $b" >> "$per_core"
+  awk -v a="$a" -v b="$b" 'BEGIN { printf "%.6g\n", (a + b) / 2 }'
 }
 names=("BM_Step/10000/1/0" "BM_Step/10000/2/0" "BM_Step/10000/2/1"
        "BM_TwoIndependentSteps/10000/0" "BM_TwoIndependentSteps/10000/1")
 arithmetic=("BM_ArithmeticOnCores/1/real_time" "BM_ArithmeticOnCores/2/real_time")
 labels=("one thread" "two threads" "two threads, even shares" "two independent copies" "the same, in lockstep")
 notes=("" "" "" "the ceiling" "a barrier after every step")
-results=$(mktemp)
-trap 'rm -f "$results"' EXIT
+results=$(mktemp); per_core=$(mktemp)
+trap 'rm -f "$results" "$per_core"' EXIT
 for _ in $(seq "$repeats"); do
-  for k in "${!names[@]}"; do echo "$k $(rate "${names[$k]}")" >> "$results"; done
-  for k in "${!arithmetic[@]}"; do echo "a$k $(rate "${arithmetic[$k]}")" >> "$results"; done
+  echo "0 $(rate_on_each_core "${names[0]}")" >> "$results"
+  for k in "${!names[@]}"; do [[ $k -gt 0 ]] && echo "$k $(rate "${names[$k]}")" >> "$results"; done
+  echo "a0 $(rate_on_each_core "${arithmetic[0]}")" >> "$results"
+  echo "a1 $(rate "${arithmetic[1]}")" >> "$results"
 done
-echo "N = 10000, particle-steps/s, best / median of $repeats alternate runs"
+echo "N = 10000, particle-steps/s, best / median of $repeats alternate runs on cores $pair (one thread: the mean"
+echo "of a run on each core)"
+awk 'NR % 2 == 1 { a[++n] = $1; b[n] = $2 } END {
+  printf "one thread on core '"$core_a"' and on core '"$core_b"', by round:"
+  for (k = 1; k <= n; ++k) printf " %.3g/%.3g", a[k], b[k]
+  printf "\n" }' "$per_core"
 for k in "${!names[@]}"; do
   awk -v k="$k" '$1 == k { print $2 }' "$results" | sort -g |
     awk '{ v[NR] = $1 } END { printf "%.6g %.6g\n", v[NR], v[int((NR + 1) / 2)] }'

@@ -10,10 +10,15 @@
 # grainlog-sim runs with its run log at the paper's cadence, as a user runs
 # it; LAMMPS (bench/lammps/biaxial.in) with thermo output at the end only.
 # Each of REPEATS repeats runs both codes on every count of THREADS threads
-# (grainlog) or MPI ranks (LAMMPS), back to back; the median and the best
-# particle-steps/s of each, their ratios, and the ratios paired by repeat
-# (grainlog against LAMMPS, and each code's T threads against its first
-# count) are printed. Installs Debian's lammps package if lmp is missing (the project's
+# (grainlog) or MPI ranks (LAMMPS), back to back, on the first max(THREADS)
+# cores. One thread or rank runs once on each of those cores, pinned, both
+# codes on the same core: the vCPUs of a shared VM need not run at the same
+# speed (on the project's VM one ran 25-35% slower than the other for
+# hours), and an unpinned run lands on either, while mpirun binds one rank
+# to the first core. The one-thread figure of a repeat is the mean over the
+# cores. Printed: the median and the best particle-steps/s of each, their
+# ratios, and the ratios paired by repeat (grainlog against LAMMPS, and each
+# code's T threads against its one-thread figure). Installs Debian's lammps package if lmp is missing (the project's
 # setup and tests do not need it). Details: bench/lammps/README.md.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
@@ -63,22 +68,52 @@ paired_ratios() {
   paste <(words $1) <(words $2) | awk '{ printf "%.2f\n", $1 / $2 }'
 }
 
-# run_ours N T: particle-steps/s of grainlog-sim's whole run (its summary line).
+# The cores the runs use: the first max(THREADS) that this process may use.
+allowed=$(taskset -pc $$ | sed 's/.*: //' | awk -F, '{
+  for (i = 1; i <= NF; ++i) { n = split($i, r, "-"); if (n == 2) for (c = r[1]; c <= r[2]; ++c) print c; else print r[1] } }')
+most=$(words $thread_counts | sort -g | tail -n 1)
+cores=$(words $allowed | head -n "$most" | paste -sd ' ')
+[ "$(words $cores | wc -l)" -ge "$most" ] || { echo "vs_lammps: $most threads need $most cores; this process may use: $allowed" >&2; exit 2; }
+# first_cores T: the first T of them, comma-separated.
+first_cores() { words $cores | head -n "$1" | paste -sd ,; }
+
+# run_ours N T CPUS: particle-steps/s of grainlog-sim's whole run (its summary line) on cores CPUS.
 run_ours() {
-  "$sim" --run.protocol=biaxial --grains.from_file="$work/packing_$1.h5" --run.max_steps="$steps" \
+  taskset -c "$3" "$sim" --run.protocol=biaxial --grains.from_file="$work/packing_$1.h5" --run.max_steps="$steps" \
     --run.threads="$2" --output.dir="$work/run_$1" --overwrite 2>&1 | grep "particle-steps/s" | head -n 1 |
     sed -E 's/.*\(([0-9.e+]+) particle-steps\/s.*/\1/'
 }
 
-# run_lammps N T DT SKIN GAMMAN: particle-steps/s of LAMMPS's timed loop.
+# run_lammps N T CPUS DT SKIN GAMMAN: particle-steps/s of LAMMPS's timed loop; one rank on CPUS, or T
+# ranks bound one per core as mpirun does by default (on cores 0..T-1).
 run_lammps() {
-  (cd "$work" && mpirun -np "$2" lmp -in "$root/bench/lammps/biaxial.in" -var data "packing_$1.data" \
-    -var steps "$steps" -var dt "$3" -var skin "$4" -var gamman "$5" -log "lammps_$1.log" -screen none > /dev/null)
+  local where=(); [ "$2" -eq 1 ] && where=(--cpu-set "$3")
+  (cd "$work" && mpirun -np "$2" "${where[@]}" lmp -in "$root/bench/lammps/biaxial.in" -var data "packing_$1.data" \
+    -var steps "$steps" -var dt "$4" -var skin "$5" -var gamman "$6" -log "lammps_$1.log" -screen none > /dev/null)
   grep -m1 "^Loop time" "$work/lammps_$1.log" |
     awk -v s="$steps" -v n="$1" '{ printf "%.6g\n", s * n / $4 }'
 }
 
-printf '%-6s %-8s %-20s %-20s %-14s %-14s %s\n' N threads "grainlog med/best" "LAMMPS med/best" "ratio med/best" \
+# mean_by_repeat KEY: the mean over the cores of ours or theirs["1@CORE"] (KEY = ours or theirs), one per repeat.
+mean_by_repeat() {
+  local -n rates=$1
+  local c columns=()
+  for c in $cores; do words ${rates[1@$c]} > "$work/rates_$c"; columns+=("$work/rates_$c"); done
+  paste "${columns[@]}" | awk '{ s = 0; for (i = 1; i <= NF; ++i) s += $i; printf "%.6g\n", s / NF }' | paste -sd ' '
+}
+
+# row N LABEL "OURS..." "THEIRS...": one line of the table.
+row() {
+  local a b a_best b_best paired
+  a=$(words $3 | median); b=$(words $4 | median)
+  a_best=$(words $3 | sort -g | tail -n 1); b_best=$(words $4 | sort -g | tail -n 1)
+  paired=$(paired_ratios "$3" "$4" | median)
+  awk -v n="$1" -v t="$2" -v a="$a" -v b="$b" -v ab="$a_best" -v bb="$b_best" -v p="$paired" 'BEGIN {
+    printf "%-6s %-14s %-20s %-20s %-14s %-14.2f %.1f\n", n, t, sprintf("%.3g/%.3g", a, ab), sprintf("%.3g/%.3g", b, bb),
+      sprintf("%.2f/%.2f", a / b, ab / bb), p, 1e9 / ab }'
+}
+
+printf '%-6s %-14s %-20s %-20s %-14s %-14s %s\n' N threads "grainlog med/best" "LAMMPS med/best" "ratio med/best" \
   "paired ratio" "grainlog ns/particle-step (best)"
 for n in $sizes; do
   case $n in
@@ -99,28 +134,37 @@ for n in $sizes; do
   declare -A ours=() theirs=()
   for r in $(seq "$repeats"); do
     for t in $thread_counts; do
-      ours[$t]+="$(run_ours "$n" "$t") "
-      theirs[$t]+="$(run_lammps "$n" "$t" "$dt" "$skin" "$gamman") "
+      if [ "$t" -eq 1 ]; then
+        for c in $cores; do
+          ours[1@$c]+="$(run_ours "$n" 1 "$c") "
+          theirs[1@$c]+="$(run_lammps "$n" 1 "$c" "$dt" "$skin" "$gamman") "
+        done
+      else
+        ours[$t]+="$(run_ours "$n" "$t" "$(first_cores "$t")") "
+        theirs[$t]+="$(run_lammps "$n" "$t" "$(first_cores "$t")" "$dt" "$skin" "$gamman") "
+      fi
     done
   done
-  first=${thread_counts%% *}
   for t in $thread_counts; do
-    a=$(words ${ours[$t]} | median); b=$(words ${theirs[$t]} | median)
-    a_best=$(words ${ours[$t]} | sort -g | tail -n 1); b_best=$(words ${theirs[$t]} | sort -g | tail -n 1)
-    paired=$(paired_ratios "${ours[$t]}" "${theirs[$t]}" | median)
-    awk -v n="$n" -v t="$t" -v a="$a" -v b="$b" -v ab="$a_best" -v bb="$b_best" -v p="$paired" 'BEGIN {
-      printf "%-6s %-8s %-20s %-20s %-14s %-14.2f %.1f\n", n, t, sprintf("%.3g/%.3g", a, ab), sprintf("%.3g/%.3g", b, bb),
-        sprintf("%.2f/%.2f", a / b, ab / bb), p, 1e9 / ab }'
+    if [ "$t" -eq 1 ]; then
+      for c in $cores; do row "$n" "1 on core $c" "${ours[1@$c]}" "${theirs[1@$c]}"; done
+      ours[1]=$(mean_by_repeat ours); theirs[1]=$(mean_by_repeat theirs)
+      row "$n" "1, core mean" "${ours[1]}" "${theirs[1]}"
+    else
+      row "$n" "$t" "${ours[$t]}" "${theirs[$t]}"
+    fi
   done
+  [ -n "${ours[1]:-}" ] || continue
   for t in $thread_counts; do
-    [ "$t" = "$first" ] && continue
-    ours_scaling=$(paired_ratios "${ours[$t]}" "${ours[$first]}" | sort -g | paste -sd ' ')
-    theirs_scaling=$(paired_ratios "${theirs[$t]}" "${theirs[$first]}" | sort -g | paste -sd ' ')
-    printf '%-6s %s against %s, paired by repeat, median (all, ascending): grainlog %s (%s), LAMMPS %s (%s)\n' \
-      "$n" "$t" "$first" "$(paired_ratios "${ours[$t]}" "${ours[$first]}" | median)" "$ours_scaling" \
-      "$(paired_ratios "${theirs[$t]}" "${theirs[$first]}" | median)" "$theirs_scaling"
+    [ "$t" -eq 1 ] && continue
+    ours_scaling=$(paired_ratios "${ours[$t]}" "${ours[1]}" | sort -g | paste -sd ' ')
+    theirs_scaling=$(paired_ratios "${theirs[$t]}" "${theirs[1]}" | sort -g | paste -sd ' ')
+    printf '%-6s %s against 1 (core mean), paired by repeat, median (all, ascending): grainlog %s (%s), LAMMPS %s (%s)\n' \
+      "$n" "$t" "$(paired_ratios "${ours[$t]}" "${ours[1]}" | median)" "$ours_scaling" \
+      "$(paired_ratios "${theirs[$t]}" "${theirs[1]}" | median)" "$theirs_scaling"
   done
 done
-echo "(particle-steps/s: median and best of $repeats repeats of $steps steps; each repeat runs every thread count of"
-echo " both codes back to back; paired ratio: the median over repeats of grainlog / LAMMPS within a repeat; on a"
-echo " shared machine the best is the least disturbed; LAMMPS log of the last run in $work)"
+echo "(particle-steps/s: median and best of $repeats repeats of $steps steps on cores $cores; each repeat runs every"
+echo " thread count of both codes back to back, one thread on each core in turn; core mean: the mean over the cores"
+echo " within a repeat; paired ratio: the median over repeats of grainlog / LAMMPS within a repeat; on a shared"
+echo " machine the best is the least disturbed; LAMMPS log of the last run in $work)"
