@@ -27,11 +27,10 @@ rate() {  # benchmark name regex [CPUS] -> particle-steps/s, on cores CPUS (defa
 }
 # The two cores, and the one-thread contenders on each in turn: the vCPUs of
 # a shared VM need not run at the same speed (on the project's VM one ran
-# 25-35% slower than the other for hours), and an unpinned one-thread run
+# a fifth to a quarter slower than the other for hours), and an unpinned one-thread run
 # lands on either. A round's one-thread figure is the mean over the two.
-read -r core_a core_b < <(taskset -pc $$ | sed 's/.*: //' | awk -F, '{
-  for (i = 1; i <= NF; ++i) { n = split($i, r, "-"); if (n == 2) for (c = r[1]; c <= r[2]; ++c) printf "%d ", c; else printf "%d ", r[1] }
-  printf "\n" }')
+source "$(dirname "$0")/allowed_cores.sh"
+read -r core_a core_b < <(allowed_cores | head -n 2 | paste -sd ' ')
 [[ -n ${core_b:-} ]] || { echo "thread_ceiling.sh: needs two cores" >&2; exit 2; }
 pair="$core_a,$core_b"
 rate_on_each_core() {  # the mean of rate() on each core alone

@@ -13,7 +13,7 @@
 # (grainlog) or MPI ranks (LAMMPS), back to back, on the first max(THREADS)
 # cores. One thread or rank runs once on each of those cores, pinned, both
 # codes on the same core: the vCPUs of a shared VM need not run at the same
-# speed (on the project's VM one ran 25-35% slower than the other for
+# speed (on the project's VM one ran a fifth to a quarter slower than the other for
 # hours), and an unpinned run lands on either, while mpirun binds one rank
 # to the first core. The one-thread figure of a repeat is the mean over the
 # cores. Printed: the median and the best particle-steps/s of each, their
@@ -69,11 +69,13 @@ paired_ratios() {
 }
 
 # The cores the runs use: the first max(THREADS) that this process may use.
-allowed=$(taskset -pc $$ | sed 's/.*: //' | awk -F, '{
-  for (i = 1; i <= NF; ++i) { n = split($i, r, "-"); if (n == 2) for (c = r[1]; c <= r[2]; ++c) print c; else print r[1] } }')
+source "$root/bench/allowed_cores.sh"
 most=$(words $thread_counts | sort -g | tail -n 1)
-cores=$(words $allowed | head -n "$most" | paste -sd ' ')
-[ "$(words $cores | wc -l)" -ge "$most" ] || { echo "vs_lammps: $most threads need $most cores; this process may use: $allowed" >&2; exit 2; }
+cores=$(allowed_cores | head -n "$most" | paste -sd ' ')
+if [ "$(words $cores | wc -l)" -lt "$most" ]; then
+  echo "vs_lammps: $most threads need $most cores; this process may use: $(allowed_cores | paste -sd ' ')" >&2
+  exit 2
+fi
 # first_cores T: the first T of them, comma-separated.
 first_cores() { words $cores | head -n "$1" | paste -sd ,; }
 
@@ -109,8 +111,8 @@ row() {
   a_best=$(words $3 | sort -g | tail -n 1); b_best=$(words $4 | sort -g | tail -n 1)
   paired=$(paired_ratios "$3" "$4" | median)
   awk -v n="$1" -v t="$2" -v a="$a" -v b="$b" -v ab="$a_best" -v bb="$b_best" -v p="$paired" 'BEGIN {
-    printf "%-6s %-14s %-20s %-20s %-14s %-14.2f %.1f\n", n, t, sprintf("%.3g/%.3g", a, ab), sprintf("%.3g/%.3g", b, bb),
-      sprintf("%.2f/%.2f", a / b, ab / bb), p, 1e9 / ab }'
+    printf "%-6s %-14s %-20s %-20s %-14s %-14.2f %.1f\n", n, t, sprintf("%.3g/%.3g", a, ab),
+      sprintf("%.3g/%.3g", b, bb), sprintf("%.2f/%.2f", a / b, ab / bb), p, 1e9 / ab }'
 }
 
 printf '%-6s %-14s %-20s %-20s %-14s %-14s %s\n' N threads "grainlog med/best" "LAMMPS med/best" "ratio med/best" \
@@ -159,9 +161,9 @@ for n in $sizes; do
     [ "$t" -eq 1 ] && continue
     ours_scaling=$(paired_ratios "${ours[$t]}" "${ours[1]}" | sort -g | paste -sd ' ')
     theirs_scaling=$(paired_ratios "${theirs[$t]}" "${theirs[1]}" | sort -g | paste -sd ' ')
-    printf '%-6s %s against 1 (core mean), paired by repeat, median (all, ascending): grainlog %s (%s), LAMMPS %s (%s)\n' \
-      "$n" "$t" "$(paired_ratios "${ours[$t]}" "${ours[1]}" | median)" "$ours_scaling" \
-      "$(paired_ratios "${theirs[$t]}" "${theirs[1]}" | median)" "$theirs_scaling"
+    printf '%-6s %s against 1 (core mean), paired by repeat, median (all, ascending): %s\n' "$n" "$t" \
+      "grainlog $(paired_ratios "${ours[$t]}" "${ours[1]}" | median) ($ours_scaling), LAMMPS $(paired_ratios \
+      "${theirs[$t]}" "${theirs[1]}" | median) ($theirs_scaling)"
   done
 done
 echo "(particle-steps/s: median and best of $repeats repeats of $steps steps on cores $cores; each repeat runs every"
