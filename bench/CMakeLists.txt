@@ -11,3 +11,8 @@ target_link_libraries(grainlog_log_encoding PRIVATE grainlog_log_format ZLIB::ZL
 # Microseconds per step by phase, and each thread's share of the pair pass.
 add_executable(grainlog_step_phases step_phases.cpp)
 target_link_libraries(grainlog_step_phases PRIVATE grainlog_engine)
+
+# Two threads against one thread on each core, stepped in alternate blocks
+# in one process (the fairest two-thread scaling figure on a noisy host).
+add_executable(grainlog_paired_threads paired_threads.cpp)
+target_link_libraries(grainlog_paired_threads PRIVATE grainlog_engine)

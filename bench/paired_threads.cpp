@@ -1,0 +1,116 @@
+// Two threads against one in the same moments of the host:
+//   build/bench/grainlog_paired_threads PACKING.h5 [CYCLES=10] [BLOCK=200]
+// A one-thread and a two-thread simulation of the same packing step in
+// turn, BLOCK steps at a time, in one process, so that the host's
+// minute-to-minute swings fall on both alike (alternating whole processes
+// cannot get closer than seconds). The VM's vCPUs need not run at the same
+// speed (docs/performance.md), so the main thread is pinned to one core for
+// a cycle and to the other for the next: the one thread runs on each core in
+// turn, and the two-thread simulation's caller with it, its worker on the
+// core left free. CYCLES counts pairs of such cycles.
+//
+// Prints the medians of microseconds per step and, paired by pair of
+// cycles, the two threads' rate against the mean of the one thread's on the
+// two cores.
+#include <pthread.h>
+#include <sched.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <string>
+#include <vector>
+
+#include "bench_simulation.h"
+#include "grainlog/engine/packing.h"
+#include "grainlog/engine/simulation.h"
+
+using namespace grainlog;
+
+namespace {
+
+std::vector<int> allowedCores() {
+  cpu_set_t set;
+  CPU_ZERO(&set);
+  std::vector<int> cores;
+  if (sched_getaffinity(0, sizeof(set), &set) != 0) return cores;
+  for (int c = 0; c < CPU_SETSIZE; ++c)
+    if (CPU_ISSET(c, &set)) cores.push_back(c);
+  return cores;
+}
+
+// Pins the calling thread to `cores` (one core, or all of them again).
+void pinTo(const std::vector<int>& cores) {
+  cpu_set_t set;
+  CPU_ZERO(&set);
+  for (int c : cores) CPU_SET(c, &set);
+  pthread_setaffinity_np(pthread_self(), sizeof(set), &set);
+}
+
+double microsecondsPerStep(Simulation& sim, int steps) {
+  const auto start = std::chrono::steady_clock::now();
+  for (int k = 0; k < steps; ++k) sim.step();
+  return std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - start).count() / steps;
+}
+
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  return v[v.size() / 2];
+}
+
+std::string spread(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  char text[80];
+  std::snprintf(text, sizeof text, "all %.2f-%.2f, quartiles %.2f-%.2f", v.front(), v.back(), v[v.size() / 4],
+                v[3 * v.size() / 4]);
+  return text;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (argc < 2) {
+    std::fprintf(stderr, "usage: grainlog_paired_threads PACKING.h5 [CYCLES=10] [BLOCK=200]\n");
+    return 2;
+  }
+  const int cycles = argc > 2 ? std::atoi(argv[2]) : 10;
+  const int block = argc > 3 ? std::atoi(argv[3]) : 200;
+  const std::vector<int> cores = allowedCores();
+  if (cores.size() < 2 || cycles < 1 || block < 1) {
+    std::fprintf(stderr, "grainlog_paired_threads: needs two cores (has %zu), CYCLES >= 1 and BLOCK >= 1\n",
+                 cores.size());
+    return 2;
+  }
+  const int core[2] = {cores[0], cores[1]};
+
+  // Built unpinned: a team's worker keeps the affinity it was started with.
+  const Packing packing = loadPacking(argv[1]);
+  auto one = bench::initializedSimulation(packing, 1);
+  auto two = bench::initializedSimulation(packing, 2);
+  microsecondsPerStep(*one, block);
+  microsecondsPerStep(*two, block);
+
+  std::vector<double> one_on[2], two_threads, scaling;
+  double rates[2][2] = {};  // [core of the main thread][one thread, two threads], steps per microsecond
+  for (int cycle = 0; cycle < 2 * cycles; ++cycle) {
+    const int k = cycle % 2;
+    pinTo({core[k]});
+    // The two-thread block first: its worker, spinning a while before it
+    // sleeps, does so on the other core while the one thread runs here.
+    const double t2 = microsecondsPerStep(*two, block);
+    const double t1 = microsecondsPerStep(*one, block);
+    one_on[k].push_back(t1);
+    two_threads.push_back(t2);
+    rates[k][0] = 1.0 / t1;
+    rates[k][1] = 1.0 / t2;
+    if (k == 1) scaling.push_back((rates[0][1] + rates[1][1]) / (rates[0][0] + rates[1][0]));
+  }
+  pinTo(cores);
+  std::printf("%zu grains, %d pairs of cycles of %d steps each; microseconds per step, medians:\n",
+              one->grains().size(), cycles, block);
+  for (int k = 0; k < 2; ++k) std::printf("  one thread on core %d: %.1f\n", core[k], median(one_on[k]));
+  std::printf("  two threads (shares following their speed): %.1f\n", median(two_threads));
+  std::printf("two threads against one thread (the mean of the two cores), paired: %.2fx (%s)\n", median(scaling),
+              spread(scaling).c_str());
+}
