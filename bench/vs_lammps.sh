@@ -13,13 +13,14 @@
 # (grainlog) or MPI ranks (LAMMPS), back to back, on the first max(THREADS)
 # cores. One thread or rank runs once on each of those cores, pinned, both
 # codes on the same core: the vCPUs of a shared VM need not run at the same
-# speed (on the project's VM one ran a fifth to a quarter slower than the other for
-# hours), and an unpinned run lands on either, while mpirun binds one rank
-# to the first core. The one-thread figure of a repeat is the mean over the
-# cores. Printed: the median and the best particle-steps/s of each, their
-# ratios, and the ratios paired by repeat (grainlog against LAMMPS, and each
-# code's T threads against its one-thread figure). Installs Debian's lammps package if lmp is missing (the project's
-# setup and tests do not need it). Details: bench/lammps/README.md.
+# speed (on the project's VM one ran a fifth to a quarter slower than the
+# other for hours), and an unpinned run lands on either, while mpirun binds
+# one rank to the first core. The one-thread figure of a repeat is the mean
+# over the cores. Printed: the median and the best particle-steps/s of each,
+# their ratios, and the ratios paired by repeat (grainlog against LAMMPS, and
+# each code's T threads against its one-thread figure). Installs Debian's
+# lammps package if lmp is missing (the project's setup and tests do not need
+# it). Details: bench/lammps/README.md.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 steps=${1:-10000}; repeats=${2:-3}; sizes=${3:-"2500 10000 45000"}; thread_counts=${4:-"1 2"}
