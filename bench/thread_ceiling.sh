@@ -26,9 +26,10 @@ rate() {  # benchmark name regex [CPUS] -> particle-steps/s, on cores CPUS (defa
     2>/dev/null | awk -F, 'NR == 2 { print $NF }'
 }
 # The two cores, and the one-thread contenders on each in turn: the vCPUs of
-# a shared VM need not run at the same speed (on the project's VM one ran
-# a fifth to a quarter slower than the other for hours), and an unpinned one-thread run
-# lands on either. A round's one-thread figure is the mean over the two.
+# a shared VM need not run at the same speed (on the project's VM one ran a
+# fifth to a quarter slower than the other for hours), and an unpinned
+# one-thread run lands on either. A round's one-thread figure is the mean
+# over the two.
 source "$(dirname "$0")/allowed_cores.sh"
 read -r core_a core_b < <(allowed_cores | head -n 2 | paste -sd ' ')
 [[ -n ${core_b:-} ]] || { echo "thread_ceiling.sh: needs two cores" >&2; exit 2; }
