@@ -12,9 +12,6 @@
 // Prints the medians of microseconds per step and, paired by pair of
 // cycles, the two threads' rate against the mean of the one thread's on the
 // two cores.
-#include <pthread.h>
-#include <sched.h>
-
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -23,30 +20,15 @@
 #include <vector>
 
 #include "bench_simulation.h"
+#include "cores.h"
 #include "grainlog/engine/packing.h"
 #include "grainlog/engine/simulation.h"
 
 using namespace grainlog;
+using bench::allowedCores;
+using bench::pinTo;
 
 namespace {
-
-std::vector<int> allowedCores() {
-  cpu_set_t set;
-  CPU_ZERO(&set);
-  std::vector<int> cores;
-  if (sched_getaffinity(0, sizeof(set), &set) != 0) return cores;
-  for (int c = 0; c < CPU_SETSIZE; ++c)
-    if (CPU_ISSET(c, &set)) cores.push_back(c);
-  return cores;
-}
-
-// Pins the calling thread to `cores` (one core, or all of them again).
-void pinTo(const std::vector<int>& cores) {
-  cpu_set_t set;
-  CPU_ZERO(&set);
-  for (int c : cores) CPU_SET(c, &set);
-  pthread_setaffinity_np(pthread_self(), sizeof(set), &set);
-}
 
 double microsecondsPerStep(Simulation& sim, int steps) {
   const auto start = std::chrono::steady_clock::now();

@@ -1,7 +1,9 @@
 // Where a step's time goes, on one thread and on two, on the same packing:
 //   build/bench/grainlog_step_phases PACKING.h5 [ROUNDS] [STEPS]
-// Each round steps a one-thread and a two-thread simulation STEPS steps
-// (default 3000, after 200 to settle) and prints microseconds per step: the
+// Each round steps a one-thread simulation on each of the first two cores
+// in turn (pinned: the VM's vCPUs need not run at the same speed) and a
+// two-thread one, STEPS steps each (default 3000, after 200 to settle), and
+// prints microseconds per step: the
 // whole step, each phase (PhaseProfile), and on two threads how long each
 // thread's share of each pass (kick_drift, pair, kick) took, with the shares kept even and
 // with the shares following the threads' speed (the engine's default). On
@@ -15,6 +17,7 @@
 #include <vector>
 
 #include "bench_simulation.h"
+#include "cores.h"
 #include "grainlog/engine/packing.h"
 #include "grainlog/engine/simulation.h"
 
@@ -22,7 +25,8 @@ using namespace grainlog;
 
 namespace {
 
-void measure(const std::string& path, int threads, bool even_shares, int steps) {
+// `where` names the core a pinned one-thread run is on ("" when unpinned).
+void measure(const std::string& path, int threads, bool even_shares, int steps, const std::string& where = "") {
   auto sim = bench::initializedSimulation(loadPacking(path), threads);
   if (even_shares) sim->fixWorkSplits(std::vector<double>(threads, 1.0 / threads));
   for (int k = 0; k < 200; ++k) sim->step();
@@ -38,8 +42,9 @@ void measure(const std::string& path, int threads, bool even_shares, int steps) 
   }
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   const double us = 1e6 / steps;
-  std::printf("%d thread%s%-13s step %6.1f |", threads, threads == 1 ? " " : "s",
-              threads == 1 ? "" : (even_shares ? ", even" : ", following"), seconds * us);
+  const std::string shares = even_shares ? ", even" : ", following";
+  const std::string who = std::to_string(threads) + (threads == 1 ? " thread" + where : " threads" + shares);
+  std::printf("%-22s step %6.1f |", who.c_str(), seconds * us);
   for (int p = 0; p < static_cast<int>(Phase::kCount); ++p)
     std::printf(" %s %6.1f", phaseName(static_cast<Phase>(p)),
                 (sim->profile().seconds(static_cast<Phase>(p)) - before.seconds(static_cast<Phase>(p))) * us);
@@ -63,8 +68,13 @@ int main(int argc, char** argv) {
   }
   const int rounds = argc > 2 ? std::atoi(argv[2]) : 3;
   const int steps = argc > 3 ? std::atoi(argv[3]) : 3000;
+  const std::vector<int> cores = bench::allowedCores();
   for (int r = 0; r < rounds; ++r) {
-    measure(argv[1], 1, false, steps);
+    for (size_t k = 0; k < cores.size() && k < 2; ++k) {
+      bench::pinTo({cores[k]});
+      measure(argv[1], 1, false, steps, " on core " + std::to_string(cores[k]));
+    }
+    bench::pinTo(cores);  // the two-thread simulations start their worker unpinned
     measure(argv[1], 2, true, steps);
     measure(argv[1], 2, false, steps);
   }
