@@ -1,14 +1,14 @@
 // Where a step's time goes, on one thread and on two, on the same packing:
 //   build/bench/grainlog_step_phases PACKING.h5 [ROUNDS] [STEPS]
-// Each round steps a one-thread simulation on each of the first two cores
-// in turn (pinned: the VM's vCPUs need not run at the same speed) and a
+// Each round steps a one-thread simulation on each of the first two cores in
+// turn (pinned: the VM's vCPUs need not run at the same speed) and a
 // two-thread one, STEPS steps each (default 3000, after 200 to settle), and
-// prints microseconds per step: the
-// whole step, each phase (PhaseProfile), and on two threads how long each
-// thread's share of each pass (kick_drift, pair, kick) took, with the shares kept even and
-// with the shares following the threads' speed (the engine's default). On
-// equal cores the even shares finish together; a gap between them is the
-// cores' speeds differing (docs/performance.md).
+// prints microseconds per step: the whole step, each phase (PhaseProfile), and
+// on two threads how long each thread's share of each pass (kick_drift, pair,
+// kick) took, with the shares kept even and with the shares following the
+// threads' speed (the engine's default). On equal cores the even shares finish
+// together; a gap between them is the cores' speeds differing
+// (docs/performance.md).
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
