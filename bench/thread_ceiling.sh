@@ -34,10 +34,10 @@ source "$(dirname "$0")/allowed_cores.sh"
 read -r core_a core_b < <(allowed_cores | head -n 2 | paste -sd ' ')
 [[ -n ${core_b:-} ]] || { echo "thread_ceiling.sh: needs two cores" >&2; exit 2; }
 pair="$core_a,$core_b"
-rate_on_each_core() {  # the mean of rate() on each core alone
+rate_on_each_core() {  # the mean of rate() on each core alone; both kept in $per_core
   local a b
   a=$(rate "$1" "$core_a"); b=$(rate "$1" "$core_b")
-  echo "$a $b" >> "$per_core"
+  echo "$1 $a $b" >> "$per_core"
   awk -v a="$a" -v b="$b" 'BEGIN { printf "%.6g\n", (a + b) / 2 }'
 }
 names=("BM_Step/10000/1/0" "BM_Step/10000/2/0" "BM_Step/10000/2/1"
@@ -49,13 +49,16 @@ results=$(mktemp); per_core=$(mktemp)
 trap 'rm -f "$results" "$per_core"' EXIT
 for _ in $(seq "$repeats"); do
   echo "0 $(rate_on_each_core "${names[0]}")" >> "$results"
-  for k in "${!names[@]}"; do [[ $k -gt 0 ]] && echo "$k $(rate "${names[$k]}")" >> "$results"; done
+  for k in "${!names[@]}"; do
+    (( k == 0 )) && continue
+    echo "$k $(rate "${names[$k]}")" >> "$results"
+  done
   echo "a0 $(rate_on_each_core "${arithmetic[0]}")" >> "$results"
   echo "a1 $(rate "${arithmetic[1]}")" >> "$results"
 done
 echo "N = 10000, particle-steps/s, best / median of $repeats alternate runs on cores $pair (one thread: the mean"
 echo "of a run on each core)"
-awk 'NR % 2 == 1 { a[++n] = $1; b[n] = $2 } END {
+awk -v name="${names[0]}" '$1 == name { a[++n] = $2; b[n] = $3 } END {
   printf "one thread on core '"$core_a"' and on core '"$core_b"', by round:"
   for (k = 1; k <= n; ++k) printf " %.3g/%.3g", a[k], b[k]
   printf "\n" }' "$per_core"

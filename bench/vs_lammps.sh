@@ -160,11 +160,11 @@ for n in $sizes; do
   [ -n "${ours[1]:-}" ] || continue
   for t in $thread_counts; do
     [ "$t" -eq 1 ] && continue
-    ours_scaling=$(paired_ratios "${ours[$t]}" "${ours[1]}" | sort -g | paste -sd ' ')
-    theirs_scaling=$(paired_ratios "${theirs[$t]}" "${theirs[1]}" | sort -g | paste -sd ' ')
+    ours_scaling=$(paired_ratios "${ours[$t]}" "${ours[1]}" | sort -g)
+    theirs_scaling=$(paired_ratios "${theirs[$t]}" "${theirs[1]}" | sort -g)
     printf '%-6s %s against 1 (core mean), paired by repeat, median (all, ascending): %s\n' "$n" "$t" \
-      "grainlog $(paired_ratios "${ours[$t]}" "${ours[1]}" | median) ($ours_scaling), LAMMPS $(paired_ratios \
-      "${theirs[$t]}" "${theirs[1]}" | median) ($theirs_scaling)"
+      "grainlog $(median <<< "$ours_scaling") ($(paste -sd ' ' <<< "$ours_scaling")), LAMMPS \
+$(median <<< "$theirs_scaling") ($(paste -sd ' ' <<< "$theirs_scaling"))"
   done
 done
 echo "(particle-steps/s: median and best of $repeats repeats of $steps steps on cores $cores; each repeat runs every"
