@@ -14,9 +14,9 @@ namespace {
 double totalEnergy(const Simulation& sim) { return sim.kinetic().energy + scene::elasticEnergy(sim); }
 
 // Largest relative energy error over a fixed physical duration.
-double maxEnergyError(double step_factor) {
+double maxEnergyError(double step_factor, uint64_t seed = 42) {
   PeriodicCell cell;
-  Grains g = scene::randomGas(120, 0.5, 0.05, 42, cell);
+  Grains g = scene::randomGas(120, 0.5, 0.05, seed, cell);
   cell = scene::strainControlledCell(cell.h[0], cell.h[1]);
   const double kn = 1000.0;
   const double tr = std::sqrt(g.minMass() / kn);
@@ -41,9 +41,17 @@ TEST(Energy, ConservedWithoutDampingAndFriction) {
   EXPECT_LT(maxEnergyError(0.04), 2e-3);
 }
 
+// One gas's worst error depends on the collisions its trajectory meets, and
+// the trajectories of the two time steps part (the gas is chaotic), so the
+// ratio of one gas spreads from 2 to 10 over seeds. Summed over eight
+// gases it came out at 3.6-4.8 for ten sets of seeds; a first-order
+// integrator would give about 2.
 TEST(Energy, ErrorShrinksLikeDtSquared) {
-  const double coarse = maxEnergyError(0.04);
-  const double fine = maxEnergyError(0.02);
+  double coarse = 0.0, fine = 0.0;
+  for (uint64_t seed = 40; seed < 48; ++seed) {
+    coarse += maxEnergyError(0.04, seed);
+    fine += maxEnergyError(0.02, seed);
+  }
   const double ratio = coarse / fine;
   EXPECT_GT(ratio, 3.0);
   EXPECT_LT(ratio, 5.5);

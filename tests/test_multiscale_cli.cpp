@@ -103,6 +103,14 @@ TEST_F(Multiscale, WritesTheLongTableWithEveryCurveBesideItsNull) {
   const auto& whole = rows[per_field["stress-rate"] / 4 - 1];
   EXPECT_EQ(whole.at("n_boxes"), "1");
 
+  // Each curve's whole cell (the cell's size moves with the state).
+  std::map<std::string, double> whole_cell_L;
+  const auto curve = [](const std::map<std::string, std::string>& row) {
+    return row.at("field") + "/" + row.at("state_step") + "/" + row.at("window_used");
+  };
+  for (const auto& row : rows)
+    if (row.at("n_boxes") == "1") whole_cell_L[curve(row)] = std::stod(row.at("L"));
+
   const std::string crossover = readFile(out("crossover.csv"));
   EXPECT_EQ(firstLine(crossover), "field,state_step,delta,window_used,q,l_star,l_star_err");
   const auto fits = readTable(crossover);
@@ -110,7 +118,8 @@ TEST_F(Multiscale, WritesTheLongTableWithEveryCurveBesideItsNull) {
   for (const auto& f : fits) {
     const double l = std::stod(f.at("l_star"));
     EXPECT_GE(l, 0.9);
-    EXPECT_LE(l, std::stod(whole.at("L")) + 1e-6);
+    ASSERT_EQ(whole_cell_L.count(curve(f)), 1u) << curve(f);
+    EXPECT_LE(l, whole_cell_L.at(curve(f)) + 1e-6) << "within its own curve's scales";
     EXPECT_GE(std::stod(f.at("l_star_err")), 0.0);
   }
 }

@@ -4,9 +4,12 @@
 // it is damaged.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <chrono>
+#include <cstdio>
 #include <filesystem>
 #include <random>
+#include <set>
 
 #include "grainlog/log_format/state_file.h"
 #include "program_runner.h"
@@ -144,11 +147,13 @@ TEST_F(RunLog, Float32StrainSnapshotsRoundOnlyTheStrainSnapshots) {
     return out;
   };
   size_t strain_snapshots = 0, exact_snapshots = 0, bytes64 = 0, bytes32 = 0;
+  std::set<int64_t> exact_steps, float32_steps;
   for (const auto& e : fs::directory_iterator(dir_ / "f64" / "snapshots")) {
     const fs::path name = e.path().filename();
     const grainlog::log::StateRecord a = grainlog::log::readStateFile(e.path().string());
     const grainlog::log::StateRecord b = grainlog::log::readStateFile((dir_ / "f32" / "snapshots" / name).string());
     ASSERT_TRUE(a.exact) << name;
+    (b.exact ? exact_steps : float32_steps).insert(b.step);
     if (b.exact) {
       ++exact_snapshots;
       EXPECT_TRUE(readFile(e.path()) == readFile(dir_ / "f32" / "snapshots" / name)) << name;
@@ -180,8 +185,16 @@ TEST_F(RunLog, Float32StrainSnapshotsRoundOnlyTheStrainSnapshots) {
   // 40% of the bytes at N = 10000, docs/tradeoffs.md).
   EXPECT_LT(bytes32 * 10, bytes64 * 8) << bytes32 << " bytes against " << bytes64;
 
-  // Stopped past the float32 snapshot at step 9530: the resume starts from 9000.
-  ASSERT_EQ(sim(biaxial("f32_split") + float32 + " --run.max_steps=10000").exit_code, 0);
+  // Stopped past a float32 snapshot that follows an exact one, before the
+  // next exact one: the resume must start from the exact one.
+  const auto after_exact = std::find_if(float32_steps.begin(), float32_steps.end(),
+                                        [&](int64_t step) { return step > *exact_steps.begin(); });
+  ASSERT_NE(after_exact, float32_steps.end()) << "no float32 snapshot after an exact one";
+  const int64_t float32_step = *after_exact;
+  const auto next_exact = exact_steps.upper_bound(float32_step);
+  const int64_t stop = next_exact == exact_steps.end() ? float32_step + 1 : (float32_step + *next_exact) / 2;
+  ASSERT_GT(stop, float32_step);
+  ASSERT_EQ(sim(biaxial("f32_split") + float32 + " --run.max_steps=" + std::to_string(stop)).exit_code, 0);
   const Result resumed = sim("--resume " + out("f32_split") + " --run.max_steps=100000000");
   ASSERT_EQ(resumed.exit_code, 0) << resumed.output;
   expectSameLog("f32", "f32_split");
@@ -190,7 +203,10 @@ TEST_F(RunLog, Float32StrainSnapshotsRoundOnlyTheStrainSnapshots) {
   EXPECT_NE(inspect.output.find(", " + std::to_string(strain_snapshots) + " of them float32"), std::string::npos)
       << inspect.output;
   // A damaged snapshot is counted, not fatal, for inspect.
-  fs::resize_file(dir_ / "f32_split" / "snapshots" / "step_000000009530.h5", 1000);
+  char damaged_name[32];
+  std::snprintf(damaged_name, sizeof damaged_name, "step_%012lld.h5", static_cast<long long>(float32_step));
+  ASSERT_TRUE(fs::exists(dir_ / "f32_split" / "snapshots" / damaged_name)) << damaged_name;
+  fs::resize_file(dir_ / "f32_split" / "snapshots" / damaged_name, 1000);
   const Result damaged = reanalyze("inspect " + out("f32_split"));
   EXPECT_EQ(damaged.exit_code, 0) << damaged.output;
   EXPECT_NE(damaged.output.find("1 UNREADABLE"), std::string::npos) << damaged.output;
