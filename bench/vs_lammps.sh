@@ -44,22 +44,29 @@ if [ ! -f "$base/prepared.h5" ]; then
 fi
 "$sim" --convert "$base/prepared.h5" "$work/base.csv" > /dev/null
 
-# tile NX NY OUT.csv: the base packing repeated NX x NY times (a valid periodic packing).
+# tile NX NY OUT.csv: the base packing repeated NX x NY times (a valid periodic packing),
+# its ids in the engine's strip order over the whole tiling (strips about two
+# mean diameters high, each by x: engine/src/packing_generation.cpp), as a
+# packing the engine generated at that size would have them.
 tile() {
   awk -F, -v nx="$1" -v ny="$2" '
     /^# cell/ { split($0, c, " "); hx = c[4]; hy = c[5]; next }
-    /^#/ { comments = comments $0 "\n"; next }
+    /^#/ { printf "-3\t0\t%s\n", $0; next }
     /^id,/ { header = $0; next }
-    { rows[n++] = $0 }
+    { rows[n++] = $0; split($0, f, ","); diameters += 2 * f[4] }
     END {
-      printf "%s# cell = %.17g %.17g\n%s\n", comments, nx * hx, ny * hy, header
+      printf "-2\t0\t# cell = %.17g %.17g\n-1\t0\t%s\n", nx * hx, ny * hy, header
+      strips = int(ny * hy / (2 * diameters / n)); if (strips < 1) strips = 1
       for (a = 0; a < nx; ++a) for (b = 0; b < ny; ++b) for (k = 0; k < n; ++k) {
         split(rows[k], f, ",")
-        printf "%d,%.17g,%.17g", (a * ny + b) * n + f[1], f[2] + a * hx, f[3] + b * hy
+        x = f[2] + a * hx; y = f[3] + b * hy
+        strip = int(y / (ny * hy) * strips); if (strip >= strips) strip = strips - 1; if (strip < 0) strip = 0
+        printf "%d\t%.17g\t%.17g,%.17g", strip, x, x, y
         for (m = 4; m <= length(f); ++m) printf ",%s", f[m]
         printf "\n"
       }
-    }' "$work/base.csv" > "$3"
+    }' "$work/base.csv" | sort -s -t "$(printf '\t')" -k1,1n -k2,2g |
+    awk -F '\t' '$1 < 0 { print $3; next } { printf "%d,%s\n", id++, $3 }' > "$3"
 }
 
 median() { sort -g | awk '{ v[NR] = $1 } END { print v[int((NR + 1) / 2)] }'; }

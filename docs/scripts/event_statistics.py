@@ -2,8 +2,8 @@
 """Statistics of a run's slip onsets behind the stream's encoding (docs/log.md).
 
 Reads the events CSV of `grainlog-reanalyze events LOG` and prints: distinct
-contact pairs and onsets per pair; the median j - i (grain ids follow a
-Hilbert curve); and, within windows of --window steps (the stream's blocks
+contact pairs and onsets per pair; the median j - i (grain ids follow
+strips of the initial gas); and, within windows of --window steps (the stream's blocks
 end every 100 sqrt(N) steps), the fraction of onsets that repeat a pair
 already seen in the window, and the median and 90th percentile of that
 pair's rank among the window's recent pairs (most recent 0).

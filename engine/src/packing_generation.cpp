@@ -110,12 +110,23 @@ PeriodicCell placeRandomGas(Grains& grains, double phi, uint64_t seed) {
       throw InputError(invalidValue("prepare.phi_initial", formatNumber(phi), why.str()));
     }
   }
-  relabelAlongHilbertCurve(grains);
+  relabelAlongStrips(grains);
   return cell;
 }
 
-void relabelAlongHilbertCurve(Grains& grains) {
-  const std::vector<uint32_t> order = hilbertOrder(grains.state.sx, grains.state.sy);
+void relabelAlongStrips(Grains& grains) {
+  // Strips about two mean diameters high in the jammed packing the gas is
+  // compressed to (phi near 0.84): low enough that a grain's contacts lie in
+  // its own strip or the next (small id deltas, a short reach of the
+  // contact loop), high enough that the compression's rearrangements
+  // leave most grains in their strip.
+  constexpr double kJammedFraction = 0.84, kStripDiameters = 2.0;
+  double mean_diameter = 0.0;
+  for (double r : grains.props.radius) mean_diameter += 2.0 * r;
+  mean_diameter /= static_cast<double>(grains.size());
+  const double jammed_side = std::sqrt(grains.solidArea() / kJammedFraction);
+  const int strips = std::max(1, static_cast<int>(jammed_side / (kStripDiameters * mean_diameter)));
+  const std::vector<uint32_t> order = stripOrder(grains.state.sx, grains.state.sy, strips);
   std::vector<double> radius(order.size()), mass(order.size()), sx(order.size()), sy(order.size());
   for (size_t k = 0; k < order.size(); ++k) {
     radius[k] = grains.props.radius[order[k]];

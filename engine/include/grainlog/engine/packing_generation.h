@@ -15,8 +15,8 @@ std::vector<double> polydisperseRadii(int64_t count, double size_ratio, uint64_t
 
 // Places the grains at random without overlap (random sequential addition)
 // in a square cell sized for packing fraction phi, at rest, then relabels
-// them along a Hilbert curve (relabelAlongHilbertCurve). Throws InputError
-// if phi is too dense to place them.
+// them in strips (relabelAlongStrips). Throws InputError if phi is too
+// dense to place them.
 PeriodicCell placeRandomGas(Grains& grains, double phi, uint64_t seed);
 
 // Thermal velocities for a gas: each component uniform with rms `speed`,
@@ -24,9 +24,10 @@ PeriodicCell placeRandomGas(Grains& grains, double phi, uint64_t seed);
 // is drawn too, uniform in [-spin_speed, spin_speed], after its velocity.
 void giveRandomVelocities(Grains& grains, double speed, double spin_speed, uint64_t seed);
 
-// Gives ids (and storage) in the order of a Hilbert curve through the
+// Gives ids (and storage) in strip order (spatial_order.h) through the
 // grains' positions: neighbours get close ids, which keeps the log's id
-// deltas small and the contact loop's memory accesses local. Grains at rest.
-void relabelAlongHilbertCurve(Grains& grains);
+// deltas small and the contact loop's memory accesses local, and the
+// threads' shares of the grains meet along a few strips. Grains at rest.
+void relabelAlongStrips(Grains& grains);
 
 }  // namespace grainlog

@@ -1,7 +1,10 @@
-// Orders points along a Hilbert curve over the unit square: points close
-// on the curve are close in space. Grain ids follow it, so that contacting
-// grains have close ids (small id deltas in the log) and close storage
-// (cache lines shared in the contact loop).
+// Orders points in horizontal strips of the unit square, each strip by x:
+// points close in the order are close in space, and any cut of the order
+// into consecutive ranges is a few straight boundaries whose points are
+// consecutive too. Grain ids (and storage) follow it, so that contacting
+// grains have close ids (small id deltas in the log), the contact loop's
+// memory accesses stay local, and the grains that two threads' shares of
+// the step both touch sit on few cache lines (docs/performance.md).
 #pragma once
 
 #include <cstdint>
@@ -9,10 +12,8 @@
 
 namespace grainlog {
 
-// Position on the Hilbert curve of order 16 of the point (x, y) in [0, 1)^2.
-uint64_t hilbertIndex(double x, double y);
-
-// The indices of the points sorted by hilbertIndex (ties by index).
-std::vector<uint32_t> hilbertOrder(const std::vector<double>& x, const std::vector<double>& y);
+// The indices of the points (x, y in [0, 1)) sorted by strip (y * strips,
+// rounded down), then by x, then by index.
+std::vector<uint32_t> stripOrder(const std::vector<double>& x, const std::vector<double>& y, int strips);
 
 }  // namespace grainlog
