@@ -78,9 +78,10 @@ struct Contender {
     two_threads.push_back(t2);
     rates[k][0] = 1.0 / t1;
     rates[k][1] = 1.0 / t2;
-    if (k == 1) scaling.push_back(rate(1) / rate(0));
+    if (k == 1) scaling.push_back(rate(2) / rate(1));
   }
-  double rate(int threads_minus_one) const { return rates[0][threads_minus_one] + rates[1][threads_minus_one]; }
+  // The sum over the two cores of this pair of cycles' rates on `threads` (1 or 2).
+  double rate(int threads) const { return rates[0][threads - 1] + rates[1][threads - 1]; }
 
   void print(const int core[2]) const {
     std::printf("%s, microseconds per step, medians:\n", name.c_str());
@@ -118,8 +119,8 @@ int main(int argc, char** argv) {
     pinTo({core[k]});
     for (auto& c : contenders) c->cycle(k, block);
     if (k == 1 && contenders.size() == 2) {
-      other_one.push_back(contenders[1]->rate(0) / contenders[0]->rate(0));
-      other_two.push_back(contenders[1]->rate(1) / contenders[0]->rate(1));
+      other_one.push_back(contenders[1]->rate(1) / contenders[0]->rate(1));
+      other_two.push_back(contenders[1]->rate(2) / contenders[0]->rate(2));
     }
   }
   pinTo(cores);
