@@ -125,7 +125,7 @@ void relabelAlongStrips(Grains& grains) {
   for (double r : grains.props.radius) mean_diameter += 2.0 * r;
   mean_diameter /= static_cast<double>(grains.size());
   const double jammed_side = std::sqrt(grains.solidArea() / kJammedFraction);
-  const int strips = std::max(1, static_cast<int>(jammed_side / (kStripDiameters * mean_diameter)));
+  const int strips = static_cast<int>(jammed_side / (kStripDiameters * mean_diameter));  // stripOrder takes at least 1
   const std::vector<uint32_t> order = stripOrder(grains.state.sx, grains.state.sy, strips);
   std::vector<double> radius(order.size()), mass(order.size()), sx(order.size()), sy(order.size());
   for (size_t k = 0; k < order.size(); ++k) {
