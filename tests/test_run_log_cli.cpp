@@ -187,6 +187,7 @@ TEST_F(RunLog, Float32StrainSnapshotsRoundOnlyTheStrainSnapshots) {
 
   // Stopped past a float32 snapshot that follows an exact one, before the
   // next exact one: the resume must start from the exact one.
+  ASSERT_FALSE(exact_steps.empty()) << "no exact snapshot";
   const auto after_exact = std::find_if(float32_steps.begin(), float32_steps.end(),
                                         [&](int64_t step) { return step > *exact_steps.begin(); });
   ASSERT_NE(after_exact, float32_steps.end()) << "no float32 snapshot after an exact one";
