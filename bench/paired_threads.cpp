@@ -112,6 +112,12 @@ int main(int argc, char** argv) {
   std::vector<std::unique_ptr<Contender>> contenders;
   contenders.push_back(std::make_unique<Contender>(argv[1], block));
   if (argc > 4) contenders.push_back(std::make_unique<Contender>(argv[4], block));
+  if (contenders.back()->one->grains().size() != contenders[0]->one->grains().size()) {
+    std::fprintf(stderr,
+                 "grainlog_paired_threads: OTHER_PACKING %s has %zu grains, PACKING %s has %zu: not the same scene\n",
+                 argv[4], contenders.back()->one->grains().size(), argv[1], contenders[0]->one->grains().size());
+    return 2;
+  }
 
   std::vector<double> other_one, other_two;  // the other packing's rates against the first's, paired
   for (int cycle = 0; cycle < 2 * cycles; ++cycle) {
