@@ -29,9 +29,13 @@ target_link_libraries(grainlog_tests PRIVATE grainlog_test_support GTest::gtest_
 target_include_directories(grainlog_tests SYSTEM PRIVATE ${HDF5_C_INCLUDE_DIRS} ${HDF5_INCLUDE_DIRS})
 gtest_discover_tests(grainlog_tests DISCOVERY_TIMEOUT 60)
 
-# The reanalysis library on cases with known answers.
-add_executable(grainlog_reanalysis_tests test_collapse_fit.cpp test_multiscale.cpp test_susceptibility.cpp)
+# The reanalysis library on cases with known answers, and on a real log
+# against naive computations (test_reference_fields.cpp runs grainlog-sim).
+add_executable(grainlog_reanalysis_tests test_collapse_fit.cpp test_multiscale.cpp test_reference_fields.cpp
+                                         test_susceptibility.cpp)
 target_link_libraries(grainlog_reanalysis_tests PRIVATE grainlog_test_support grainlog_reanalysis GTest::gtest_main)
+target_compile_definitions(grainlog_reanalysis_tests PRIVATE GRAINLOG_SIM="$<TARGET_FILE:grainlog-sim>")
+add_dependencies(grainlog_reanalysis_tests grainlog-sim)
 gtest_discover_tests(grainlog_reanalysis_tests DISCOVERY_TIMEOUT 60)
 
 # The command-line program, driven as a user would.

@@ -177,6 +177,100 @@ TEST(StrainField, AffineDisplacementGivesTheSameStrainAtEveryScale) {
   }
 }
 
+namespace {
+
+// Mixed image counters at the window's start, as in any real run: grains
+// crossed the boundary before the window, some of them several times.
+void scatterImages(grainlog::log::StateRecord& s, uint64_t seed) {
+  std::mt19937_64 rng(seed);
+  std::uniform_int_distribution<int32_t> image(-3, 3);
+  for (size_t k = 0; k < s.sx.size(); ++k) {
+    s.image_x[k] = image(rng);
+    s.image_y[k] = image(rng);
+  }
+}
+
+// Every grain moved by `shift` (reduced), crossing the boundary where it
+// must: the image counters count the crossings on top of the start's.
+void translateReduced(grainlog::log::StateRecord& s, Vec2 shift) {
+  for (size_t k = 0; k < s.sx.size(); ++k) {
+    const double x = s.sx[k] + shift[0], y = s.sy[k] + shift[1];
+    s.image_x[k] += static_cast<int32_t>(std::floor(x));
+    s.image_y[k] += static_cast<int32_t>(std::floor(y));
+    s.sx[k] = x - std::floor(x);
+    s.sy[k] = y - std::floor(y);
+  }
+}
+
+size_t trianglesWithMixedImages(const std::vector<gr::MeshTriangle>& mesh, const grainlog::log::StateRecord& s) {
+  size_t mixed = 0;
+  for (const gr::MeshTriangle& t : mesh) {
+    bool same = true;
+    for (int v = 1; v < 3; ++v)
+      same = same && s.image_x[t.grain[v]] == s.image_x[t.grain[0]] && s.image_y[t.grain[v]] == s.image_y[t.grain[0]];
+    mixed += !same;
+  }
+  return mixed;
+}
+
+}  // namespace
+
+TEST(StrainField, AffineFieldWithMixedImageCountersGivesEveryTriangleTheCellsGradient) {
+  const Vec2 cell{30.0, 25.0};
+  grainlog::log::StateRecord a = pointsState(randomReduced(700, 21), cell);
+  scatterImages(a, 22);
+  grainlog::log::StateRecord b = a;
+  b.cell.h = {cell[0] * 1.002, cell[1] * 0.997};
+  translateReduced(b, {0.013, -0.021});  // an affine field plus a drift through the boundary
+  size_t crossed = 0;
+  for (size_t k = 0; k < a.sx.size(); ++k) crossed += a.image_x[k] != b.image_x[k] || a.image_y[k] != b.image_y[k];
+  ASSERT_GT(crossed, 20u) << "grains must cross the boundary during the window";
+  StrainCase c = strainCase(a, b);
+  ASSERT_GT(trianglesWithMixedImages(c.from->mesh(), a), c.from->mesh().size() / 2);
+  const std::vector<gr::ElementStrain> e = gr::elementStrains(c.from->mesh(), c.from->view(), c.to->view());
+  for (size_t k = 0; k < e.size(); ++k) {
+    EXPECT_NEAR(e[k].gradient(0, 0), 0.002, 1e-12) << "triangle " << k;
+    EXPECT_NEAR(e[k].gradient(1, 1), -0.003, 1e-12) << "triangle " << k;
+    EXPECT_NEAR(e[k].gradient(0, 1), 0.0, 1e-12) << "triangle " << k;
+    EXPECT_NEAR(e[k].gradient(1, 0), 0.0, 1e-12) << "triangle " << k;
+  }
+  for (const gr::ScalePoint& p : gr::coarseGrain(c.field, c.ladder, {1.0, 2.0})) {
+    EXPECT_NEAR(p.moment[0], 0.005, 1e-12) << "W " << p.tiling.width;
+    EXPECT_NEAR(p.moment[1], 0.005 * 0.005, 1e-14) << "W " << p.tiling.width;
+  }
+}
+
+TEST(StrainField, AGrainThatStaysPutMovesOnlyWithTheCellWhateverItsImageCounter) {
+  const Vec2 cell{12.0, 10.0};
+  grainlog::log::StateRecord a = pointsState({{0.25, 0.6}, {0.7, 0.1}}, cell);
+  a.image_x = {3, -5};
+  a.image_y = {-2, 7};
+  grainlog::log::StateRecord b = a;
+  const gr::SnapshotView from(a), same_cell(b);
+  for (uint32_t g = 0; g < 2; ++g)
+    for (const std::array<int32_t, 2>& copy : {std::array<int32_t, 2>{0, 0}, std::array<int32_t, 2>{1, -1}}) {
+      const Vec2 u = gr::copyDisplacement(from, same_cell, g, copy);
+      EXPECT_EQ(u[0], 0.0) << "grain " << g << " copy " << copy[0];
+      EXPECT_EQ(u[1], 0.0) << "grain " << g << " copy " << copy[0];
+    }
+  b.cell.h = {cell[0] * 1.01, cell[1] * 0.98};
+  const gr::SnapshotView moved_cell(b);
+  for (uint32_t g = 0; g < 2; ++g)
+    for (const std::array<int32_t, 2>& copy : {std::array<int32_t, 2>{0, 0}, std::array<int32_t, 2>{-1, 2}}) {
+      // The cell's affine motion at the copy's place, h_start (s + copy).
+      const Vec2 u = gr::copyDisplacement(from, moved_cell, g, copy);
+      EXPECT_NEAR(u[0], 0.01 * cell[0] * (a.sx[g] + copy[0]), 1e-12);
+      EXPECT_NEAR(u[1], -0.02 * cell[1] * (a.sy[g] + copy[1]), 1e-12);
+    }
+  // A grain that crossed the boundary during the window moved by its step, not by a cell.
+  b = a;
+  b.sx[0] = 0.999;
+  b.image_x[0] = a.image_x[0] - 1;  // from s = 0.25 leftwards through x = 0
+  const Vec2 u = gr::copyDisplacement(from, gr::SnapshotView(b), 0, {0, 0});
+  EXPECT_NEAR(u[0], (0.999 - 1.0 - 0.25) * cell[0], 1e-12);
+  EXPECT_EQ(u[1], 0.0);
+}
+
 TEST(CoarseGraining, AFieldInOneBoxIsDilutedByTheBoxesMerged) {
   // Items of equal area on a fine grid; only those in one fine box carry a value.
   const Vec2 cell{16.0, 16.0};
@@ -200,6 +294,24 @@ TEST(CoarseGraining, AFieldInOneBoxIsDilutedByTheBoxesMerged) {
     const std::vector<gr::ScalePoint> p = gr::coarseGrain(f, {t}, {1.0});
     EXPECT_NEAR(p[0].moment[0], 1.0 / (merged * n * n), 1e-12);
   }
+}
+
+TEST(CoarseGraining, TheScaleOfABoxIsItsAreaAtTheWindowsStart) {
+  // Items whose areas grow by 21% over the window: box membership, and so
+  // L_k, are those of the start.
+  const Vec2 cell{8.0, 8.0};
+  gr::ItemField f;
+  f.cell = cell;
+  for (int i = 0; i < 8; ++i)
+    for (int j = 0; j < 8; ++j) {
+      f.location.push_back({i + 0.5, j + 0.5});
+      f.area_start.push_back(1.0);
+      f.area_end.push_back(1.21);
+      f.value_start.push_back(gr::Tensor2::Identity());
+      f.value_end.push_back(gr::Tensor2::Identity());
+    }
+  for (const gr::ScalePoint& p : gr::coarseGrain(f, gr::boxLadder(cell, 1.0, 2.0), {1.0}))
+    EXPECT_NEAR(p.L, p.tiling.width, 1e-12) << "boxes of side W hold W^2 of start area";
 }
 
 TEST(CoarseGraining, NullModelPermutesValuesNotAreas) {
@@ -271,6 +383,31 @@ TEST(Crossover, FindsTheKinkOfADecayMeetingAPlateau) {
   const gr::Crossover flat = gr::fitCrossover(L, std::vector<double>(L.size(), 2.0));
   EXPECT_NEAR(flat.l_star, L.front(), 1e-9) << "no decay: the kink sits at the smallest scale";
   EXPECT_FALSE(gr::fitCrossover({1, 2, 3}, {3, 2, 1}).valid);
+}
+
+TEST(Crossover, ACurveThatReachesAnEndOfItsRangeGivesABoundNotAValue) {
+  std::vector<double> L;
+  for (double l = 1.0; l <= 60.0; l *= 1.25) L.push_back(l);
+  const auto curve = [&](double kink) {
+    std::vector<double> x;
+    for (double l : L) x.push_back(std::pow(std::min(l, kink), -0.8));
+    return x;
+  };
+  const gr::Crossover inside = gr::fitCrossover(L, curve(6.0));
+  EXPECT_EQ(inside.bound, gr::CrossoverBound::kValue);
+  EXPECT_STREQ(gr::boundName(inside.bound), "value");
+
+  const gr::Crossover to_the_cell = gr::fitCrossover(L, curve(1e3));  // still decaying at the last rung
+  EXPECT_EQ(to_the_cell.bound, gr::CrossoverBound::kLower);
+  EXPECT_STREQ(gr::boundName(to_the_cell.bound), "lower");
+  EXPECT_DOUBLE_EQ(to_the_cell.bound_scale, L[L.size() - 2]) << "the last rung below the whole cell";
+  EXPECT_GE(to_the_cell.l_star, to_the_cell.bound_scale);
+
+  const gr::Crossover flat = gr::fitCrossover(L, std::vector<double>(L.size(), 2.0));
+  EXPECT_EQ(flat.bound, gr::CrossoverBound::kUpper);
+  EXPECT_STREQ(gr::boundName(flat.bound), "upper");
+  EXPECT_DOUBLE_EQ(flat.bound_scale, L[1]);
+  EXPECT_LT(flat.l_star, flat.bound_scale);
 }
 
 TEST(CriticalPoint, IsWhereTheInertialNumberLeavesTheQuasiStaticRangeForGood) {

@@ -45,6 +45,12 @@ BoxSums sumOverBoxes(const ItemField& field, const BoxTiling& tiling, const std:
 
 bool occupied(const BoxSums& s, size_t box) { return s.area_end[box] > 0.0; }
 
+// L_k^2: the box's area where its membership is fixed, at the window's start
+// (a field with no start term has its areas there already).
+double scaleArea(const ItemField& field, const BoxSums& s, size_t box) {
+  return field.area_start.empty() ? s.area_end[box] : s.area_start[box];
+}
+
 Tensor2 boxTensor(const ItemField& field, const BoxSums& s, size_t box) {
   Tensor2 x = s.value_end[box] / s.area_end[box];
   if (!field.value_start.empty() && s.area_start[box] > 0.0) x -= s.value_start[box] / s.area_start[box];
@@ -91,7 +97,7 @@ std::vector<ScalePoint> coarseGrain(const ItemField& field, const std::vector<Bo
     for (size_t box = 0; box < sums.area_end.size(); ++box) {
       if (!occupied(sums, box)) continue;
       ++p.boxes;
-      p.L += std::sqrt(sums.area_end[box]);
+      p.L += std::sqrt(scaleArea(field, sums, box));
       const double x = shearInvariant(boxTensor(field, sums, box));
       for (size_t k = 0; k < q.size(); ++k) p.moment[k] += std::pow(x, q[k]);
     }

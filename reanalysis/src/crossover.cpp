@@ -30,7 +30,28 @@ KinkFit fitAtKink(const Eigen::VectorXd& log_L, const Eigen::VectorXd& log_x, do
   return fit;
 }
 
+// Whether l* sits at a bound of the curve's range (crossover.h).
+void classifyBound(Crossover& c, const std::vector<double>& L) {
+  const double last_below_cell = L[L.size() - 2], second = L[1];
+  if (c.l_star >= last_below_cell) {
+    c.bound = CrossoverBound::kLower;
+    c.bound_scale = last_below_cell;
+  } else if (c.l_star < second) {
+    c.bound = CrossoverBound::kUpper;
+    c.bound_scale = second;
+  }
+}
+
 }  // namespace
+
+const char* boundName(CrossoverBound bound) {
+  switch (bound) {
+    case CrossoverBound::kLower: return "lower";
+    case CrossoverBound::kUpper: return "upper";
+    case CrossoverBound::kValue: break;
+  }
+  return "value";
+}
 
 Crossover fitCrossover(const std::vector<double>& L, const std::vector<double>& value) {
   Crossover result;
@@ -61,6 +82,7 @@ Crossover fitCrossover(const std::vector<double>& L, const std::vector<double>& 
   result.l_star_err = 0.5 * (at(last) - at(first));
   result.decay_exponent = profile[best].rho;
   result.valid = true;
+  classifyBound(result, L);
   return result;
 }
 

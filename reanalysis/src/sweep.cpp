@@ -116,7 +116,7 @@ void writeCrossoverRows(std::ostream& out, const Curve& c) {
     const Crossover& x = c.crossover[k];
     out << curveName(c) << ',' << c.state_step << ',' << fmt(c.delta) << ',' << fmt(c.window_used) << ','
         << fmt(c.q[k]) << ',' << (x.valid ? fmt(x.l_star) : "nan") << ',' << (x.valid ? fmt(x.l_star_err) : "nan")
-        << '\n';
+        << ',' << (x.valid ? boundName(x.bound) : "nan") << '\n';
   }
 }
 

@@ -2,8 +2,9 @@
 // Girard et al. 2010; SPEC.md "Reanalysis"). The field lives on items,
 // grains or mesh triangles, each with a location in the cell and an area;
 // a box holds the items located in it (where they are at the window's
-// start), its scale is L_k = sqrt(sum of their areas, area_end), and its
-// tensor is a ratio of sums over them:
+// start), its scale is L_k = sqrt(sum of their areas at the window's start,
+// where membership is fixed: area_start, or area_end for a field whose
+// areas are all at the start), and its tensor is a ratio of sums over them:
 //
 //   X_k = ( sum value_end / sum area_end  -  sum value_start / sum area_start ) / duration
 //
@@ -21,7 +22,7 @@ namespace grainlog::reanalysis {
 
 struct ItemField {
   std::vector<Vec2> location;  // in the cell at the window's start (wrapped into it here)
-  std::vector<double> area_start, area_end;
+  std::vector<double> area_start, area_end;   // area_start empty: area_end holds the start's areas
   std::vector<Tensor2> value_start, value_end;  // value_start empty: no start term
   double duration = 1.0;
   Vec2 cell{1, 1};
