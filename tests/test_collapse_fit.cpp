@@ -20,7 +20,7 @@ std::vector<SampleCurve> syntheticCurves(const CollapseFit& truth, const std::ve
   std::vector<SampleCurve> curves;
   for (double L : sizes)
     for (int s = 0; s < logs; ++s) {
-      SampleCurve c{L, controls, {}};
+      SampleCurve c{L, controls, {}, {}};
       for (double x : controls) c.l_star.push_back(collapseModel(truth, L, x) * std::exp(gauss(rng)));
       curves.push_back(c);
     }
@@ -87,13 +87,60 @@ TEST(CollapseFit, OneSizeNeedsAFixedD) {
 }
 
 TEST(CollapseFit, EnsembleMeansAverageEachSizeAndControl) {
-  const std::vector<SampleCurve> curves = {{20.0, {0.1, 0.2}, {2.0, 1.0}},
-                                           {20.0, {0.1, 0.2}, {4.0, 3.0}},
-                                           {40.0, {0.1, 0.2}, {8.0, 0.0}}};  // l* = 0: no crossover, left out
+  const std::vector<SampleCurve> curves = {{20.0, {0.1, 0.2}, {2.0, 1.0}, {}},
+                                           {20.0, {0.1, 0.2}, {4.0, 3.0}, {}},
+                                           {40.0, {0.1, 0.2}, {8.0, 0.0}, {}}};  // l* = 0: no crossover, left out
   const std::vector<CollapsePoint> p = ensembleMeans(curves);
   ASSERT_EQ(p.size(), 3u);
   EXPECT_DOUBLE_EQ(p[0].l_star, 3.0);
   EXPECT_DOUBLE_EQ(p[1].l_star, 2.0);
   EXPECT_DOUBLE_EQ(p[2].size, 40.0);
   EXPECT_DOUBLE_EQ(p[2].l_star, 8.0);
+}
+
+TEST(CollapseFit, BoundsAreFittedAsBoundsNotAsValues) {
+  // Where l* reached the cell, only l* >= that scale is known: here half the
+  // true value at the two smallest Delta, and twice it where the curve was
+  // flat (l* <= the second rung) at the largest.
+  const CollapseFit truth = model(1.3, 0.5, 1.0);
+  std::vector<CollapsePoint> censored, as_values;
+  for (double L : {20.0, 40.0, 90.0})
+    for (double delta : {0.005, 0.01, 0.02, 0.05, 0.1, 0.2, 0.4}) {
+      CollapsePoint p{L, delta, collapseModel(truth, L, delta)};
+      if (delta <= 0.01) {
+        p.l_star *= 0.5;
+        p.bound = CrossoverBound::kLower;
+      } else if (delta == 0.4) {
+        p.l_star *= 2.0;
+        p.bound = CrossoverBound::kUpper;
+      }
+      censored.push_back(p);
+      p.bound = CrossoverBound::kValue;
+      as_values.push_back(p);
+    }
+  const CollapseFit fit = fitCollapse(censored);
+  ASSERT_TRUE(fit.valid);
+  EXPECT_EQ(fit.bounds, 9);
+  EXPECT_NEAR(fit.exponent, 1.3, 1e-4) << "the truth respects every bound, so it fits exactly";
+  EXPECT_NEAR(fit.c, 0.5, 1e-3);
+  EXPECT_NEAR(fit.d, 1.0, 1e-3);
+  EXPECT_LT(fit.rms_log_residual, 1e-6);
+  const CollapseFit biased = fitCollapse(as_values);
+  EXPECT_EQ(biased.bounds, 0);
+  EXPECT_GT(biased.rms_log_residual, 0.05) << "read as values, the bounds cannot be fitted";
+}
+
+TEST(CollapseFit, TheMeanOfValuesAndBoundsOfOneKindIsABoundOfThatKind) {
+  using B = CrossoverBound;
+  const std::vector<SampleCurve> curves = {{20.0, {0.1, 0.2, 0.4}, {2.0, 1.0, 1.0}, {B::kValue, B::kLower, B::kUpper}},
+                                           {20.0, {0.1, 0.2, 0.4}, {4.0, 3.0, 2.0}, {B::kLower, B::kValue, B::kLower}},
+                                           {40.0, {0.1}, {5.0}, {}}};
+  const std::vector<CollapsePoint> p = ensembleMeans(curves);
+  ASSERT_EQ(p.size(), 3u) << "a mean over a lower and an upper bound is left out";
+  EXPECT_DOUBLE_EQ(p[0].l_star, 3.0);
+  EXPECT_EQ(p[0].bound, B::kLower);
+  EXPECT_DOUBLE_EQ(p[1].l_star, 2.0);
+  EXPECT_EQ(p[1].bound, B::kLower);
+  EXPECT_DOUBLE_EQ(p[2].size, 40.0);
+  EXPECT_EQ(p[2].bound, B::kValue) << "no bounds given: values";
 }

@@ -112,7 +112,7 @@ TEST_F(Multiscale, WritesTheLongTableWithEveryCurveBesideItsNull) {
     if (row.at("n_boxes") == "1") whole_cell_L[curve(row)] = std::stod(row.at("L"));
 
   const std::string crossover = readFile(out("crossover.csv"));
-  EXPECT_EQ(firstLine(crossover), "field,state_step,delta,window_used,q,l_star,l_star_err");
+  EXPECT_EQ(firstLine(crossover), "field,state_step,delta,window_used,q,l_star,l_star_err,l_star_bound");
   const auto fits = readTable(crossover);
   EXPECT_EQ(fits.size(), 2u * 2 * 2 * 2) << "states x windows x q x (data, null)";
   for (const auto& f : fits) {
@@ -121,6 +121,11 @@ TEST_F(Multiscale, WritesTheLongTableWithEveryCurveBesideItsNull) {
     ASSERT_EQ(whole_cell_L.count(curve(f)), 1u) << curve(f);
     EXPECT_LE(l, whole_cell_L.at(curve(f)) + 1e-6) << "within its own curve's scales";
     EXPECT_GE(std::stod(f.at("l_star_err")), 0.0);
+    const std::string bound = f.at("l_star_bound");
+    EXPECT_TRUE(bound == "value" || bound == "lower" || bound == "upper") << bound;
+    if (bound == "lower") {
+      EXPECT_GT(l, 0.5 * whole_cell_L.at(curve(f))) << "a lower bound sits near the cell";
+    }
   }
 }
 
@@ -330,11 +335,26 @@ TEST_F(Multiscale, CollapseFitsTheEnsembleAndWritesItsTables) {
     EXPECT_GT(std::stod(p.at("l_star")), 0.0);
     EXPECT_LE(std::stod(p.at("l_star")), std::stod(p.at("L")) * 1.0001) << "l* beyond the cell";
     EXPECT_EQ(p.at("grains"), "200");
+    EXPECT_TRUE(p.at("l_star_bound") == "value" || p.at("l_star_bound") == "lower" || p.at("l_star_bound") == "upper");
   }
   const std::string fits = readFile(dir_ / "collapse" / "collapse_fit.csv");
-  EXPECT_EQ(firstLine(fits), "fit,parameter,value,error,n_logs,n_sizes,resamples");
-  for (const char* row : {"stress_rate,nu,", "stress_rate,d_fixed,1,", "strain,nu,", "strain_window,alpha,", "rho_tau,rho,"})
+  EXPECT_EQ(firstLine(fits), "fit,parameter,value,error,n_logs,n_sizes,resamples,n_bounds");
+  for (const char* row : {"stress_rate,nu,", "stress_rate,d_fixed,", "strain,nu,", "strain_window,alpha,", "rho_tau,rho,"})
     EXPECT_NE(fits.find(row), std::string::npos) << row << "\n" << fits;
+  // One size: d is held at 1 wherever a fit is valid; n_bounds counts the
+  // ensemble means that are bounds (the two logs are one log twice).
+  std::map<std::string, int> bound_means;
+  std::set<std::string> seen;
+  for (const auto& p : points)
+    if (seen.insert(p.at("fit") + "/" + p.at("control")).second) bound_means[p.at("fit")] += p.at("l_star_bound") != "value";
+  for (const auto& f : readTable(fits)) {
+    if (f.at("parameter") == "d_fixed" && f.at("value") != "nan") {
+      EXPECT_EQ(f.at("value"), "1");
+    }
+    if (f.at("fit") != "rho_tau") {
+      EXPECT_EQ(std::stoi(f.at("n_bounds")), bound_means[f.at("fit")]) << f.at("fit");
+    }
+  }
   EXPECT_GT(fs::file_size(dir_ / "collapse" / "collapse.png"), 1000u);
   const Result bad = runProgram(GRAINLOG_REANALYZE, "collapse " + logDir() + " --measure best --out " + out("x"));
   EXPECT_EQ(bad.exit_code, 2) << bad.output;

@@ -30,7 +30,9 @@ const char* const kUsage =
     "  strain (window d eps_p), and l*_gamma = L^d / (xi^alpha L^d + C), xi = (d eps1 - d eps_p)/d eps_p,\n"
     "  at the smallest Delta; rho_tau(q) is the decay exponent of <tau-dot^q>(L) there (--q, default 1,2).\n"
     "  --measure ratio fits l*/l*_null (l* over its null model's, which also grows as the field is\n"
-    "  averaged). Errors: bootstrap over the logs of each size. Writes DIR/collapse_points.csv, DIR/collapse_fit.csv, DIR/collapse.png.";
+    "  averaged). A crossover that reached an end of its curve is a bound and is fitted as one (censored:\n"
+    "  no cost while the model respects it). Errors: bootstrap over the logs of each size.\n"
+    "  Writes DIR/collapse_points.csv, DIR/collapse_fit.csv, DIR/collapse.png.";
 
 constexpr double kPlastic = 1e-5;  // d eps_p
 
@@ -77,6 +79,25 @@ double measureOf(const Curve& data, const Curve& null_curve, const std::string& 
   return l0 > 0.0 ? l / l0 : 0.0;
 }
 
+// What the measure is: l* bounded below makes l*/l*_null bounded below,
+// l*_null bounded below makes it bounded above; bounds of both kinds at once
+// leave nothing known (l* = 0: left out of the fit).
+struct Measure {
+  double value = 0.0;
+  CrossoverBound bound = CrossoverBound::kValue;
+};
+
+Measure boundedMeasure(const Curve& data, const Curve& null_curve, const std::string& measure) {
+  Measure m{measureOf(data, null_curve, measure), data.crossover[0].bound};
+  if (measure == "raw") return m;
+  const CrossoverBound b = data.crossover[0].bound, b0 = null_curve.crossover[0].bound;
+  const bool lower = b == CrossoverBound::kLower || b0 == CrossoverBound::kUpper;
+  const bool upper = b == CrossoverBound::kUpper || b0 == CrossoverBound::kLower;
+  m.bound = lower ? CrossoverBound::kLower : upper ? CrossoverBound::kUpper : CrossoverBound::kValue;
+  if (lower && upper) m.value = 0.0;
+  return m;
+}
+
 // The sweep's curves as one SampleCurve: control(curve) is Delta or xi.
 template <typename Control>
 void addCurve(FitInput& in, const std::string& fit, const std::string& log, size_t grains, const SweepResult& result,
@@ -87,13 +108,14 @@ void addCurve(FitInput& in, const std::string& fit, const std::string& log, size
     const Curve& null_curve = result.curves[k + 1];
     if (data.crossover.empty() || null_curve.crossover.empty() || data.points.empty()) continue;
     sample.size = data.points.back().L;  // the whole cell, Dmax
-    const double value = measureOf(data, null_curve, measure);
+    const Measure m = boundedMeasure(data, null_curve, measure);
     sample.control.push_back(control(data));
-    sample.l_star.push_back(value);
+    sample.l_star.push_back(m.value);
+    sample.bound.push_back(m.bound);
     in.rows << fit << ',' << log << ',' << grains << ',' << showNumber(sample.size) << ','
             << showNumber(sample.control.back()) << ',' << showNumber(data.crossover[0].l_star) << ','
-            << showNumber(null_curve.crossover[0].l_star) << ',' << showNumber(value) << ','
-            << showNumber(data.crossover[0].decay_exponent) << '\n';
+            << showNumber(null_curve.crossover[0].l_star) << ',' << showNumber(m.value) << ','
+            << showNumber(data.crossover[0].decay_exponent) << ',' << boundName(m.bound) << '\n';
   }
   if (!sample.control.empty()) {
     in.curves.push_back(sample);
@@ -106,7 +128,8 @@ std::string fitRows(const std::string& fit, const std::string& exponent_name, co
   std::ostringstream out;
   const auto row = [&](const char* name, double value, double error) {
     out << fit << ',' << name << ',' << (e.fit.valid ? showNumber(value) : "nan") << ','
-        << (e.fit.valid ? showNumber(error) : "nan") << ',' << logs << ',' << sizes << ',' << e.resamples << '\n';
+        << (e.fit.valid ? showNumber(error) : "nan") << ',' << logs << ',' << sizes << ',' << e.resamples << ','
+        << e.fit.bounds << '\n';
   };
   row(exponent_name.c_str(), e.fit.exponent, e.exponent_err);
   row("C", e.fit.c, e.c_err);
@@ -195,10 +218,10 @@ int collapseCommand(const Arguments& args) {
 
   std::filesystem::create_directories(out);
   std::ofstream(std::filesystem::path(out) / "collapse_points.csv")
-      << "fit,log,grains,L,control,l_star,l_star_null,measure,decay_exponent\n"
+      << "fit,log,grains,L,control,l_star,l_star_null,measure,decay_exponent,l_star_bound\n"
       << stress.rows.str() << strain.rows.str() << window.rows.str();
   std::ostringstream fits;
-  fits << "fit,parameter,value,error,n_logs,n_sizes,resamples\n";
+  fits << "fit,parameter,value,error,n_logs,n_sizes,resamples,n_bounds\n";
   const struct {
     const char* name;
     const char* exponent;
@@ -216,7 +239,7 @@ int collapseCommand(const Arguments& args) {
     for (double r : values) mean += r / values.size();
     for (double r : values) var += (r - mean) * (r - mean) / values.size();
     fits << "rho_tau," << (q == 1.0 ? std::string("rho") : "rho_q" + showNumber(q)) << ',' << showNumber(mean) << ','
-         << showNumber(std::sqrt(var / values.size())) << ',' << values.size() << ",,0\n";
+         << showNumber(std::sqrt(var / values.size())) << ',' << values.size() << ",,0,0\n";
   }
   std::ofstream(std::filesystem::path(out) / "collapse_fit.csv") << fits.str();
   runPlotScript("collapse_figure.py", {out, study.measure});

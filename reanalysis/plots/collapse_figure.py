@@ -44,8 +44,11 @@ def main(folder, measure):
                 by_control.setdefault(float(p["control"]), []).append(float(p["measure"]))
             xs = sorted(by_control)
             means = [sum(by_control[x]) / len(by_control[x]) for x in xs]
-            top.loglog([float(p["control"]) for p in mine], [float(p["measure"]) for p in mine], ".", color=colour,
-                       alpha=0.25)
+            # Each log's point; a bound is drawn as a triangle pointing where the value lies.
+            for bound, marker in (("value", "."), ("lower", "^"), ("upper", "v")):
+                these = [p for p in mine if p.get("l_star_bound", "value") == bound]
+                top.loglog([float(p["control"]) for p in these], [float(p["measure"]) for p in these], marker,
+                           color=colour, alpha=0.25)
             top.loglog(xs, means, "o", color=colour, label="N = %d, L = %.0f Dmax (%d logs)" % (grains, size, len({p["log"] for p in mine})))
             if e == e and xs:
                 grid = [xs[0] * (xs[-1] / xs[0]) ** (i / 60) for i in range(61)]

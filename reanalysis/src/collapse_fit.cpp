@@ -2,6 +2,7 @@
 
 #include <unsupported/Eigen/NonLinearOptimization>
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 #include <random>
@@ -27,24 +28,35 @@ struct CollapseResiduals {
   int values() const { return static_cast<int>(points.size()); }
   double d(const Eigen::VectorXd& x) const { return fixed_d > 0.0 ? fixed_d : x[2]; }
 
+  double logModel(const CollapsePoint& p, const Eigen::VectorXd& x) const {
+    const double scaled = std::pow(p.control, x[0]) * std::pow(p.size, d(x));
+    return d(x) * std::log(p.size) - std::log(scaled + x[1]);
+  }
+
+  // log l* - log model; a bound the model respects leaves no residual.
+  static double censored(const CollapsePoint& p, double residual) {
+    if (p.bound == CrossoverBound::kLower) return std::max(0.0, residual);
+    if (p.bound == CrossoverBound::kUpper) return std::min(0.0, residual);
+    return residual;
+  }
+
   int operator()(const Eigen::VectorXd& x, Eigen::VectorXd& r) const {
-    for (size_t i = 0; i < points.size(); ++i) {
-      const CollapsePoint& p = points[i];
-      const double scaled = std::pow(p.control, x[0]) * std::pow(p.size, d(x));
-      r[static_cast<Eigen::Index>(i)] = std::log(p.l_star) - (d(x) * std::log(p.size) - std::log(scaled + x[1]));
-    }
+    for (size_t i = 0; i < points.size(); ++i)
+      r[static_cast<Eigen::Index>(i)] = censored(points[i], std::log(points[i].l_star) - logModel(points[i], x));
     return 0;
   }
 
   int df(const Eigen::VectorXd& x, Eigen::MatrixXd& j) const {
     for (size_t i = 0; i < points.size(); ++i) {
       const CollapsePoint& p = points[i];
+      const auto row = static_cast<Eigen::Index>(i);
+      const bool active = censored(p, std::log(p.l_star) - logModel(p, x)) != 0.0 || p.bound == CrossoverBound::kValue;
       const double scaled = std::pow(p.control, x[0]) * std::pow(p.size, d(x));
       const double denominator = scaled + x[1];
-      const auto row = static_cast<Eigen::Index>(i);
-      j(row, 0) = scaled * std::log(p.control) / denominator;
-      j(row, 1) = 1.0 / denominator;
-      if (fixed_d <= 0.0) j(row, 2) = -std::log(p.size) * x[1] / denominator;
+      const double on = active ? 1.0 : 0.0;
+      j(row, 0) = on * scaled * std::log(p.control) / denominator;
+      j(row, 1) = on / denominator;
+      if (fixed_d <= 0.0) j(row, 2) = -on * std::log(p.size) * x[1] / denominator;
     }
     return 0;
   }
@@ -86,29 +98,47 @@ CollapseFit fitCollapse(const std::vector<CollapsePoint>& points, double fixed_d
   for (const CollapsePoint& p : points)
     if (p.size > 0.0 && p.control > 0.0 && p.l_star > 0.0) usable.push_back(p);
   CollapseFit best;
+  for (const CollapsePoint& p : usable) best.bounds += p.bound != CrossoverBound::kValue;
   const size_t parameters = fixed_d > 0.0 ? 2 : 3;
   if (usable.size() <= parameters) return best;
   for (double e0 : {0.5, 1.0, 1.5, 2.5})
     for (double c0 : {0.1, 1.0, 10.0})
       for (double d0 : {0.5, 1.0, 1.5}) {
         const CollapseFit fit = fitFrom(usable, fixed_d, e0, c0, d0);
-        if (fit.valid && (!best.valid || fit.rms_log_residual < best.rms_log_residual)) best = fit;
+        if (fit.valid && (!best.valid || fit.rms_log_residual < best.rms_log_residual)) {
+          const int bounds = best.bounds;
+          best = fit;
+          best.bounds = bounds;
+        }
         if (fixed_d > 0.0) break;  // d0 unused
       }
   return best;
 }
 
 std::vector<CollapsePoint> ensembleMeans(const std::vector<SampleCurve>& curves) {
-  std::map<std::pair<double, double>, std::pair<double, int>> sums;
+  struct Sum {
+    double l_star = 0.0;
+    int n = 0;
+    bool lower = false, upper = false;
+  };
+  std::map<std::pair<double, double>, Sum> sums;
   for (const SampleCurve& c : curves)
     for (size_t k = 0; k < c.control.size(); ++k) {
       if (!(c.l_star[k] > 0.0)) continue;
-      auto& s = sums[{c.size, c.control[k]}];
-      s.first += c.l_star[k];
-      ++s.second;
+      Sum& s = sums[{c.size, c.control[k]}];
+      s.l_star += c.l_star[k];
+      ++s.n;
+      const CrossoverBound b = k < c.bound.size() ? c.bound[k] : CrossoverBound::kValue;
+      s.lower = s.lower || b == CrossoverBound::kLower;
+      s.upper = s.upper || b == CrossoverBound::kUpper;
     }
   std::vector<CollapsePoint> points;
-  for (const auto& [key, sum] : sums) points.push_back({key.first, key.second, sum.first / sum.second});
+  for (const auto& [key, sum] : sums) {
+    if (sum.lower && sum.upper) continue;
+    const CrossoverBound bound =
+        sum.lower ? CrossoverBound::kLower : sum.upper ? CrossoverBound::kUpper : CrossoverBound::kValue;
+    points.push_back({key.first, key.second, sum.l_star / sum.n, bound});
+  }
   return points;
 }
 

@@ -8,10 +8,17 @@
 // and its error is relative). Several starts; the lowest residual wins.
 // Uncertainties: a bootstrap over samples, resampling the logs of each size
 // with replacement and refitting the ensemble means.
+//
+// A crossover that reached an end of its curve's range is a bound
+// (crossover.h), and is fitted as one (censored least squares): a lower
+// bound costs nothing while the model is above it and its log distance when
+// the model falls below; an upper bound the other way round.
 #pragma once
 
 #include <cstdint>
 #include <vector>
+
+#include "grainlog/reanalysis/crossover.h"
 
 namespace grainlog::reanalysis {
 
@@ -19,6 +26,7 @@ struct CollapsePoint {
   double size = 0.0;     // L, Dmax
   double control = 0.0;  // Delta or xi
   double l_star = 0.0;   // Dmax
+  CrossoverBound bound = CrossoverBound::kValue;
 };
 
 struct CollapseFit {
@@ -27,6 +35,7 @@ struct CollapseFit {
   double d = 0.0;
   double rms_log_residual = 0.0;
   bool valid = false;  // converged, with positive exponent, C and d
+  int bounds = 0;      // of the fitted points, how many were bounds
 };
 
 // The model at one point.
@@ -41,9 +50,12 @@ struct SampleCurve {
   double size = 0.0;
   std::vector<double> control;
   std::vector<double> l_star;
+  std::vector<CrossoverBound> bound;  // per control; empty: all values
 };
 
-// Per (size, control), the mean l* over the logs of that size.
+// Per (size, control), the mean l* over the logs of that size. The mean of
+// values and lower bounds is a lower bound (and so for upper ones); a mean
+// over both kinds of bound says nothing and is left out.
 std::vector<CollapsePoint> ensembleMeans(const std::vector<SampleCurve>& curves);
 
 struct CollapseEstimate {
