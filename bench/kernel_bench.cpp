@@ -86,7 +86,7 @@ void BM_Gather(benchmark::State& state) {
   auto sim = benchSimulation(state.range(0), static_cast<int>(state.range(1)));
   ThreadTeam team(sim->settings().threads);  // the pass's own (the simulation's sleeps)
   for (auto _ : state) {
-    gatherGrainForces(sim->contacts(), sim->grains(), team);
+    gatherGrainForces(sim->law(), sim->contacts(), sim->grains(), team);
     benchmark::ClobberMemory();
   }
   setCounters(state, *sim);

@@ -6,6 +6,8 @@
 #include <cstdio>
 
 #include "builders.h"
+#include "grainlog/engine/errors.h"
+#include "grainlog/engine/observables.h"
 #include "grainlog/engine/packing_generation.h"
 #include "grainlog/engine/protocols.h"
 #include "grainlog/engine/state_capture.h"
@@ -160,4 +162,94 @@ TEST(CellControl, RampAddsExactIncrements) {
   axis.stress_increment = 1e-6;
   axis.ramp_step = 10000000;
   EXPECT_NEAR(axis.targetStress(), 11.0, 1e-12);
+}
+
+TEST(CellControl, AHeavilyDampedCellCreepsTowardsItsTerminalRateWithoutFlickering) {
+  // c dt / 2M = 5: an explicit damping term in a half kick would overshoot
+  // and flip the rate's sign every step. The packing pushes harder than the
+  // target on x by a constant 0.1, so the cell must creep outwards with a
+  // rate that rises monotonically to the terminal F / c.
+  PeriodicCell cell;
+  cell.mass = 1.0;
+  cell.damping = 1e4;
+  cell.h = {10.0, 10.0};
+  cell.axis[0].stress_start = 1.0;
+  cell.axis[1].control = AxisControl::kStrainRate;  // held fixed
+  const double dt = 1e-3;
+  const StressTensor pushing{1.1, 1.0, 0.0};
+  double previous_h = cell.h[0], previous_rate = 0.0;
+  for (int k = 0; k < 400; ++k) {
+    kickCellFirstHalf(cell, dt);
+    driftCell(cell, dt);
+    kickCellSecondHalf(cell, dt, pushing);
+    if (k > 0) {
+      ASSERT_GT(cell.h[0], previous_h) << "step " << k;  // the first drift is at rate 0
+    }
+    ASSERT_GE(cell.hdot[0], previous_rate) << "step " << k;
+    previous_h = cell.h[0];
+    previous_rate = cell.hdot[0];
+  }
+  const double terminal = cell.h[1] * 0.1 / cell.damping;  // F / c, F = (S / h_x) (sigma_int - sigma_ext)
+  EXPECT_NEAR(cell.hdot[0], terminal, 1e-3 * terminal);
+  EXPECT_EQ(cell.h[1], 10.0);
+}
+
+// biaxial.control = strain: the axial side follows exp(-rate t) exactly while
+// sigma3 is held on the other, and tau is the packing's own deviator.
+TEST(CellControl, StrainControlledBiaxialCompressesAtItsRateWithSigma3Held) {
+  EngineConfig config = smallConfig(150);
+  config.biaxial.control = AxisDrive::kStrain;
+  config.biaxial.strain_rate = 2e-4;
+  config.biaxial.stop_eps1 = 1.0;
+  config.output.macro_every = 500;
+  Simulation sim = preparedSimulation(config);
+  configureBiaxial(sim, config);
+  const double hy0 = sim.cell().h[1], t0 = sim.time();
+  NullObserver observer;
+  StepBudget budget{20000};
+  const PhaseOutcome out = runBiaxial(sim, config, phaseReferenceNow(sim, "biaxial"), budget, observer);
+  ASSERT_TRUE(out.status.ok()) << out.status.message;
+  EXPECT_EQ(out.stop_reason, "run.max_steps");
+  const double expected = hy0 * std::exp(-2e-4 * (sim.time() - t0));
+  EXPECT_NEAR(sim.cell().h[1], expected, 1e-12 * expected);
+  const StressTensor& s = sim.internalStress();
+  EXPECT_NEAR(s.xx, 1.0, 0.05) << "sigma3 held on the lateral side";
+  EXPECT_DOUBLE_EQ(deviator(sim), s.yy - sim.cell().axis[0].targetStress()) << "tau from the packing's sigma_yy";
+  EXPECT_GT(observer.last.tau, 0.2) << "compressing y loads the packing along y";
+}
+
+// Both sides strain-driven at rate 0: the cell is held fixed, exactly.
+TEST(CellControl, BothSidesAtStrainRateZeroHoldTheCellFixed) {
+  EngineConfig config = smallConfig(150);
+  config.biaxial.control = AxisDrive::kStrain;
+  config.biaxial.lateral_control = AxisDrive::kStrain;
+  Simulation sim = preparedSimulation(config);
+  configureBiaxial(sim, config);
+  const std::array<double, 2> h0 = sim.cell().h;
+  for (int k = 0; k < 2000; ++k) ASSERT_TRUE(sim.step().ok());
+  EXPECT_EQ(sim.cell().h, h0);
+  EXPECT_EQ(sim.cell().hdot[0], 0.0);
+  EXPECT_EQ(sim.cell().hdot[1], 0.0);
+}
+
+// The cell's inertia is checked with the packing's own masses, and its heavy
+// bound is the preparation's: a biaxial test alone may load through a heavy
+// cell; a cell held fixed has no inertia to check.
+TEST(CellControl, CellInertiaIsCheckedAgainstThePackingsOwnMasses) {
+  EngineConfig config;
+  config.cell.mass_ratio = 5.0;
+  EXPECT_THROW(checkCellInertia(config, 5.0), InputError) << "preparing: too heavy";
+  config.run.protocol = Protocol::kBiaxial;
+  config.grains.from_file = "packing.h5";
+  EXPECT_NO_THROW(checkCellInertia(config, 5.0)) << "a biaxial test alone may load a heavy cell";
+  config.cell.mass_ratio = 1e-7;
+  EXPECT_THROW(checkCellInertia(config, 5.0), InputError) << "an undamped feather-weight cell rings";
+  config.biaxial.control = AxisDrive::kStrain;
+  config.biaxial.lateral_control = AxisDrive::kStrain;
+  EXPECT_NO_THROW(checkCellInertia(config, 5.0)) << "a fixed cell has no dynamics";
+  config.cell.mass_ratio = 5.0;
+  config.run.protocol = Protocol::kPrepareThenBiaxial;
+  config.grains.from_file.clear();
+  config.grains.size_ratio = 3.0;
+  EXPECT_THROW(validate(config), InputError) << "a generated packing is checked by validate()";
 }

@@ -109,7 +109,7 @@ TEST(Determinism, AnySharesOfTheWorkGiveTheSameBits) {
     expectIdentical(one, many);
     Grains gathered = many.grains();
     ThreadTeam alone(1);
-    gatherGrainForces(many.contacts(), gathered, alone);
+    gatherGrainForces(many.law(), many.contacts(), gathered, alone);
     EXPECT_TRUE(sameBits(many.grains().state.fx, gathered.state.fx)) << threads << " threads";
     EXPECT_TRUE(sameBits(many.grains().state.torque, gathered.state.torque)) << threads << " threads";
   }
@@ -131,7 +131,7 @@ TEST(Determinism, ScatteredForcesAreTheGatheredOnes) {
     ASSERT_GT(sim.pairSums().touching, 3000);
     Grains gathered = sim.grains();
     ThreadTeam alone(1);
-    gatherGrainForces(sim.contacts(), gathered, alone);
+    gatherGrainForces(sim.law(), sim.contacts(), gathered, alone);
     EXPECT_TRUE(sameBits(sim.grains().state.fx, gathered.state.fx)) << threads << " threads";
     EXPECT_TRUE(sameBits(sim.grains().state.fy, gathered.state.fy)) << threads << " threads";
     EXPECT_TRUE(sameBits(sim.grains().state.torque, gathered.state.torque)) << threads << " threads";
@@ -160,7 +160,7 @@ TEST(Determinism, SharedGrainsForgetPairsThatStopTouching) {
   };
   auto expectGathered = [&](const char* when) {
     Grains gathered = grains;
-    gatherGrainForces(contacts, gathered, alone);
+    gatherGrainForces(sim.law(), contacts, gathered, alone);
     EXPECT_TRUE(sameBits(grains.state.fx, gathered.state.fx)) << when;
     EXPECT_TRUE(sameBits(grains.state.fy, gathered.state.fy)) << when;
     EXPECT_TRUE(sameBits(grains.state.torque, gathered.state.torque)) << when;

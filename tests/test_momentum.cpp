@@ -59,6 +59,40 @@ TEST(Momentum, EachContactBalancesForceAndTorque) {
   EXPECT_GT(tested, 20);
 }
 
+// contact.lever_arm = radius (Cundall-Strack's, LAMMPS's): each grain's
+// torque is -R f_t, so a contact's moment is l x F + tau_i + tau_j = -delta f_t
+// instead of zero; the radius law trades exact angular momentum for the
+// peers' convention.
+TEST(Momentum, RadiusLeverArmsGiveTorquesRFtAndAMomentOfMinusDeltaFt) {
+  Random random(4);
+  int tested = 0;
+  for (int trial = 0; trial < 50; ++trial) {
+    PeriodicCell cell = scene::strainControlledCell(10.0, 10.0);
+    const double ri = random.uniform(0.2, 0.5), rj = random.uniform(0.2, 0.5);
+    const double angle = random.uniform(0.0, 2.0 * M_PI), overlap = random.uniform(1e-4, 5e-3);
+    const double d = ri + rj - overlap;
+    Grains g = scene::grainsAt({ri, rj}, {{{5.0, 5.0}}, {{5.0 + d * std::cos(angle), 5.0 + d * std::sin(angle)}}}, cell);
+    scene::setVelocity(g, 0, random.uniform(-0.1, 0.1), random.uniform(-0.1, 0.1), random.uniform(-1, 1));
+    scene::setVelocity(g, 1, random.uniform(-0.1, 0.1), random.uniform(-0.1, 0.1), random.uniform(-1, 1));
+    Simulation sim(std::move(g), cell, ContactLaw(1000.0, 1000.0, 0.7, 0.5, ContactLaw::kRadii),
+                   scene::settingsWith(1e-4));
+    ASSERT_TRUE(sim.initialize().ok());
+    for (int k = 0; k < 5; ++k) ASSERT_TRUE(sim.step().ok());
+    if (sim.pairSums().touching == 0 || sim.contacts().fn[0] == 0.0) continue;
+    ++tested;
+    const auto& s = sim.grains().state;
+    const double ft = sim.contacts().ft[0], delta = sim.contacts().overlap[0];
+    ASSERT_NE(ft, 0.0);
+    EXPECT_DOUBLE_EQ(s.torque[0], -ri * ft) << "trial " << trial;
+    EXPECT_DOUBLE_EQ(s.torque[1], -rj * ft) << "trial " << trial;
+    double lx = (s.sx[1] - s.sx[0]) * cell.h[0], ly = (s.sy[1] - s.sy[0]) * cell.h[1];
+    const double moment = lx * s.fy[1] - ly * s.fx[1] + s.torque[0] + s.torque[1];
+    const double scale = std::hypot(s.fx[1], s.fy[1]) * (ri + rj);
+    EXPECT_NEAR(moment, -delta * ft, 1e-12 * scale) << "trial " << trial;
+  }
+  EXPECT_GT(tested, 20);
+}
+
 TEST(Momentum, ObliqueFrictionalCollisionConservesAngularMomentum) {
   PeriodicCell cell = scene::strainControlledCell(20.0, 20.0);
   Grains g = scene::grainsAt({0.5, 0.3}, {{{8.0, 10.0}}, {{9.5, 10.3}}}, cell);

@@ -30,12 +30,13 @@ void key(po::options_description& d, const char* name, T& field, const std::stri
 // The config keys whose values are words: read as text, then parsed into
 // their enums (wordsFrom, applyWords).
 struct WordKeys {
-  std::string protocol, profile, strain_snapshot_precision;
+  std::string protocol, profile, strain_snapshot_precision, lever_arm, axial_control, lateral_control;
 };
 
 WordKeys wordsFrom(const EngineConfig& c) {
   return {protocolName(c.run.protocol), logProfileName(c.output.profile),
-          snapshotPrecisionName(c.output.strain_snapshot_precision)};
+          snapshotPrecisionName(c.output.strain_snapshot_precision), leverArmName(c.contact.lever_arm),
+          axisDriveName(c.biaxial.control), axisDriveName(c.biaxial.lateral_control)};
 }
 
 // The config keys. Every field of EngineConfig appears exactly once here.
@@ -50,6 +51,9 @@ po::options_description configOptions(EngineConfig& c, WordKeys& words) {
   key(d, "contact.stiffness_ratio", c.contact.stiffness_ratio, "kt/kn");
   key(d, "contact.mu", c.contact.mu, "Coulomb friction coefficient of the biaxial test (preparation uses 0)");
   key(d, "contact.damping_ratio", c.contact.damping_ratio, "zeta, normal viscous damping / critical damping");
+  d.add_options()("contact.lever_arm", po::value<std::string>(&words.lever_arm)->default_value(words.lever_arm),
+                  "lever arms of the spin terms (sliding velocity, torque): contact_point (R - delta/2, "
+                  "mid-overlap: angular momentum conserved exactly) or radius (R: Cundall-Strack's and LAMMPS's)");
   key(d, "time.step_factor", c.time.step_factor, "dt = factor * sqrt(m_min/kn) (paper: 1/25)");
   key(d, "cell.mass_ratio", c.cell.mass_ratio, "cell mass per axis / total grain mass");
   key(d, "cell.damping", c.cell.damping, "cell viscous damping as a ratio: c_h = 2 damping sqrt(M kn)");
@@ -64,6 +68,16 @@ po::options_description configOptions(EngineConfig& c, WordKeys& words) {
       "equilibrium: mean |net force| / mean normal force below this");
   key(d, "prepare.check_every", c.prepare.check_every, "steps between equilibrium checks");
   key(d, "prepare.max_steps", c.prepare.max_steps, "error if not in equilibrium after this many steps");
+  d.add_options()("biaxial.control", po::value<std::string>(&words.axial_control)->default_value(words.axial_control),
+                  "axial side (y): stress (sigma1 raised by dsigma1 every step, the paper's) or strain "
+                  "(compressed at biaxial.strain_rate)");
+  key(d, "biaxial.strain_rate", c.biaxial.strain_rate,
+      "d eps1/dt under biaxial.control = strain, compression positive, per unit time (0: side held fixed)");
+  d.add_options()("biaxial.lateral_control",
+                  po::value<std::string>(&words.lateral_control)->default_value(words.lateral_control),
+                  "lateral side (x): stress (sigma3 held) or strain (moved at biaxial.lateral_strain_rate)");
+  key(d, "biaxial.lateral_strain_rate", c.biaxial.lateral_strain_rate,
+      "hdot_x/h_x under biaxial.lateral_control = strain, extension positive (0: side held fixed)");
   key(d, "biaxial.dsigma1", c.biaxial.dsigma1, "sigma1 increment per time step, units of sigma3 (paper: 1e-6)");
   key(d, "biaxial.stop_tau", c.biaxial.stop_tau, "stop when tau/sigma3 = (sigma1 - sigma3)/sigma3 reaches this");
   key(d, "biaxial.stop_eps1", c.biaxial.stop_eps1, "stop when the axial strain eps1 reaches this");
@@ -121,6 +135,18 @@ LogProfile parseLogProfile(const std::string& text) {
   throw InputError(invalidValue("output.profile", text, "must be full or minimal"));
 }
 
+LeverArm parseLeverArm(const std::string& text) {
+  if (text == "contact_point") return LeverArm::kContactPoint;
+  if (text == "radius") return LeverArm::kRadius;
+  throw InputError(invalidValue("contact.lever_arm", text, "must be contact_point or radius"));
+}
+
+AxisDrive parseAxisDrive(const char* name, const std::string& text) {
+  if (text == "stress") return AxisDrive::kStress;
+  if (text == "strain") return AxisDrive::kStrain;
+  throw InputError(invalidValue(name, text, "must be stress or strain"));
+}
+
 Protocol parseProtocol(const std::string& text) {
   if (text == "prepare") return Protocol::kPrepare;
   if (text == "biaxial") return Protocol::kBiaxial;
@@ -132,6 +158,9 @@ void applyWords(const WordKeys& words, EngineConfig& c) {
   c.run.protocol = parseProtocol(words.protocol);
   c.output.profile = parseLogProfile(words.profile);
   c.output.strain_snapshot_precision = parseSnapshotPrecision(words.strain_snapshot_precision);
+  c.contact.lever_arm = parseLeverArm(words.lever_arm);
+  c.biaxial.control = parseAxisDrive("biaxial.control", words.axial_control);
+  c.biaxial.lateral_control = parseAxisDrive("biaxial.lateral_control", words.lateral_control);
 }
 
 std::string anyText(const boost::any& v) {

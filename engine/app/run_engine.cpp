@@ -253,6 +253,7 @@ int runEngine(const CommandLine& cl) {
   warnOfMonodisperseDisks(config);
   warnOfMoreThreadsThanCores(config);
   Packing packing = initialPacking(config);  // may throw InputError: nothing is written yet
+  if (!config.grains.from_file.empty()) checkCellInertia(config, packing.grains.meanMass() / packing.grains.minMass());
   prepareOutputDirectory(config.output.dir, cl.overwrite);
   const fs::path dir(config.output.dir);
   writeText(dir / "run.ini", "# grainlog-sim configuration in effect (" + kProgramVersion + ")\n" + cl.resolved_ini);

@@ -105,20 +105,30 @@ void checkPreparationDissipates(const EngineConfig& c) {
 // (0.07) prepares and loads.
 constexpr double kLightestCell = 0.06, kHeaviestCell = 10.0;  // bounds on P / T
 
-void checkCellInertia(const EngineConfig& c) {
-  const double r = c.grains.size_ratio;
-  const double period_per_t = 2.0 * kPi * std::sqrt((1.0 + r * r) * c.cell.mass_ratio) / (100.0 * c.time.step_factor);
-  require(period_per_t <= kHeaviestCell, "cell.mass_ratio", c.cell.mass_ratio,
+}  // namespace
+
+// P / T = 2 pi sqrt(2 m m_mean / m_min) / (100 factor); the generated
+// packing's m_mean / m_min is (1 + r^2) / 2. The heavy bound is the
+// preparation's (a cell that slow never settles); a biaxial test alone may
+// load through a heavy cell, which lags the load (docs/tradeoffs.md). A cell
+// whose sides are all strain-driven has no dynamics to check.
+void checkCellInertia(const EngineConfig& c, double mean_over_min_mass) {
+  const bool preparing = c.run.protocol != Protocol::kBiaxial;
+  const bool moving = preparing || c.biaxial.control == AxisDrive::kStress ||
+                      c.biaxial.lateral_control == AxisDrive::kStress;
+  if (!moving) return;
+  const double period_per_t =
+      2.0 * kPi * std::sqrt(2.0 * mean_over_min_mass * c.cell.mass_ratio) / (100.0 * c.time.step_factor);
+  require(!preparing || period_per_t <= kHeaviestCell, "cell.mass_ratio", c.cell.mass_ratio,
           "too heavy: one oscillation of the cell would take " + estimate(period_per_t) +
               " elastic times T = 100 sqrt(N) steps (at most " + formatNumber(kHeaviestCell) +
               "); the cell could not follow the load and the preparation would not settle (paper: 0.001)");
   require(period_per_t >= kLightestCell || c.cell.damping > 0.0, "cell.mass_ratio", c.cell.mass_ratio,
           "too light for an undamped cell: it would ring with a period of " + estimate(period_per_t) +
-              " T (at least " + formatNumber(kLightestCell) + ") and the preparation would not settle; raise it "
+              " T (at least " + formatNumber(kLightestCell) + ") and the load would not settle; raise it "
               "or set cell.damping > 0 (paper: 0.001)");
 }
 
-}  // namespace
 
 int64_t snapshotEverySteps(const EngineConfig& config, size_t grain_count) {
   if (config.output.snapshot_every_steps > 0) return config.output.snapshot_every_steps;
@@ -136,6 +146,12 @@ const char* logProfileName(LogProfile profile) { return profile == LogProfile::k
 const char* snapshotPrecisionName(SnapshotPrecision precision) {
   return precision == SnapshotPrecision::kFloat32 ? "float32" : "float64";
 }
+
+const char* leverArmName(LeverArm lever_arm) {
+  return lever_arm == LeverArm::kRadius ? "radius" : "contact_point";
+}
+
+const char* axisDriveName(AxisDrive drive) { return drive == AxisDrive::kStrain ? "strain" : "stress"; }
 
 const char* protocolName(Protocol protocol) {
   switch (protocol) {
@@ -183,6 +199,9 @@ void validate(const EngineConfig& c) {
   require(c.prepare.max_steps >= 1, "prepare.max_steps", c.prepare.max_steps, "must be >= 1");
 
   requireNonNegative("biaxial.dsigma1", c.biaxial.dsigma1);
+  require(std::isfinite(c.biaxial.strain_rate), "biaxial.strain_rate", c.biaxial.strain_rate, "must be finite");
+  require(std::isfinite(c.biaxial.lateral_strain_rate), "biaxial.lateral_strain_rate", c.biaxial.lateral_strain_rate,
+          "must be finite");
   requirePositive("biaxial.stop_tau", c.biaxial.stop_tau);
   requirePositive("biaxial.stop_eps1", c.biaxial.stop_eps1);
   requirePositive("biaxial.stop_inertial_number", c.biaxial.stop_inertial_number);
@@ -205,7 +224,9 @@ void validate(const EngineConfig& c) {
   checkStiffness(c);
   checkCellHoldsTheGrains(c);
   checkPreparationDissipates(c);
-  checkCellInertia(c);
+  // A packing from a file is checked with its own masses once it is read.
+  if (c.grains.from_file.empty())
+    checkCellInertia(c, 0.5 * (1.0 + c.grains.size_ratio * c.grains.size_ratio));
 }
 
 }  // namespace grainlog

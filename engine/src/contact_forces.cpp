@@ -74,12 +74,9 @@ PairSums evaluateChunk(const ContactLaw& law, const Grains& g, const std::array<
     double fn, ft = 0.0;
     uint8_t flags = contact_flag::kTouching;
     if constexpr (kFriction) {
-      // The contact point sits mid-overlap, at lever arms a = R - delta/2
-      // from both centres (a_i + a_j = |l|), so that each contact conserves
-      // angular momentum exactly. t = (-n_y, n_x); spins move i's contact
-      // point by +omega_i a_i t and j's by -omega_j a_j t.
-      const double half_overlap = 0.5 * overlap;
-      const double vt = -vx * ny + vy * nx - (s.spin[i] * (ri - half_overlap) + s.spin[j] * (rj - half_overlap));
+      // Lever arms a = R - s delta (contact_law.h). t = (-n_y, n_x); spins
+      // move i's contact point by +omega_i a_i t and j's by -omega_j a_j t.
+      const double vt = -vx * ny + vy * nx - (s.spin[i] * law.leverArm(ri, overlap) + s.spin[j] * law.leverArm(rj, overlap));
       const ContactForce f = law.evaluate(overlap, vn, vt, c.ft[p], c.damping[p], tangential_dt);
       fn = f.fn;
       ft = f.ft;
@@ -111,8 +108,8 @@ PairSums evaluateChunk(const ContactLaw& law, const Grains& g, const std::array<
       // The very operations of gatherGrainForces, in the same (pair) order:
       // the same bits. Non-touching pairs add zeros there, nothing here.
       // Frictionless, ft = 0: the torques would stay the +0 they were zeroed to.
-      const double torque_j = kFriction ? (rj - 0.5 * overlap) * ft : 0.0;
-      const double torque_i = kFriction ? (ri - 0.5 * overlap) * ft : 0.0;
+      const double torque_j = kFriction ? law.leverArm(rj, overlap) * ft : 0.0;
+      const double torque_i = kFriction ? law.leverArm(ri, overlap) * ft : 0.0;
       if (!kSkipShared || !shared[j]) {
         scatter->fx[j] += fx;
         scatter->fy[j] += fy;
@@ -155,7 +152,7 @@ void zeroGrainForces(GrainState& s, size_t begin, size_t end) {
 }
 
 // Grain g's net force and torque from its pairs' stored forces, in pair order.
-void gatherGrain(const ContactStore& c, const double* radius, GrainState& s, size_t g) {
+void gatherGrain(const ContactLaw& law, const ContactStore& c, const double* radius, GrainState& s, size_t g) {
   double fx = 0.0, fy = 0.0, torque = 0.0;
   for (uint32_t e = c.grain_offset[g]; e < c.grain_offset[g + 1]; ++e) {
     const uint32_t entry = c.grain_entries[e];
@@ -163,9 +160,9 @@ void gatherGrain(const ContactStore& c, const double* radius, GrainState& s, siz
     const double sign = (entry & 1u) ? 1.0 : -1.0;  // the pair's force acts on j, its opposite on i
     fx += sign * c.force_x[p];
     fy += sign * c.force_y[p];
-    // Both grains feel torque -a f_t, a = R - delta/2:
+    // Both grains feel torque -a f_t, a = R - s delta (contact_law.h):
     // (-a_j n) x (f_t t) on j, (a_i n) x (-f_t t) on i.
-    torque -= (radius[g] - 0.5 * c.overlap[p]) * c.ft[p];
+    torque -= law.leverArm(radius[g], c.overlap[p]) * c.ft[p];
   }
   s.fx[g] = fx;
   s.fy[g] = fy;
@@ -289,10 +286,10 @@ PairSums computePairForcesAndScatter(const ContactLaw& law, Grains& grains, cons
   return scatterOnThreads(law, grains, h, rate, tangential_dt, contacts, plan, team, split);
 }
 
-void gatherGrainForces(const ContactStore& c, Grains& grains, ThreadTeam& team) {
+void gatherGrainForces(const ContactLaw& law, const ContactStore& c, Grains& grains, ThreadTeam& team) {
   GrainState& s = grains.state;
   const double* radius = grains.props.radius.data();
-  parallelFor(grains.size(), team, [&](size_t g) { gatherGrain(c, radius, s, g); });
+  parallelFor(grains.size(), team, [&](size_t g) { gatherGrain(law, c, radius, s, g); });
 }
 
 }  // namespace grainlog

@@ -22,6 +22,15 @@ Backbone currentBackbone(const Simulation& sim, int min_contacts) {
   return findBackbone(sim.grains().size(), pi, pj, min_contacts);
 }
 
+double deviator(const Simulation& sim) {
+  const PeriodicCell& cell = sim.cell();
+  const auto axial = [&](int a) {
+    return cell.axis[a].control == AxisControl::kStress ? cell.axis[a].targetStress()
+                                                         : sim.internalStress().component(a);
+  };
+  return axial(1) - axial(0);
+}
+
 MacroSample measureMacro(const Simulation& sim, const PhaseReference& ref, const MacroSample* previous) {
   const PeriodicCell& cell = sim.cell();
   const ContactStore& c = sim.contacts();
@@ -29,7 +38,7 @@ MacroSample measureMacro(const Simulation& sim, const PhaseReference& ref, const
   m.step = sim.stepCount();
   m.time = sim.time();
   m.stress = sim.internalStress().scaled(1.0 / ref.sigma3);
-  m.tau = (cell.axis[1].targetStress() - cell.axis[0].targetStress()) / ref.sigma3;
+  m.tau = deviator(sim) / ref.sigma3;
   m.eps1 = (ref.h_y0 - cell.h[1]) / ref.h_y0;
   m.dS_S0 = (cell.area() - ref.area0) / ref.area0;
   if (previous && m.time > previous->time) {

@@ -13,10 +13,15 @@ void capStrainRate(PeriodicCell& cell, int a) {
 
 }  // namespace
 
+// Both half kicks treat the damping implicitly, hdot' = hdot + dt/2 (F/M -
+// c hdot' / M): an explicit damping term in either half overshoots once
+// c dt / 2M exceeds 1 and makes a heavily damped cell flip its rate every
+// step. Without damping the division is by exactly 1.
 void kickCellFirstHalf(PeriodicCell& cell, double dt) {
+  const double half_damping = 0.5 * dt * cell.damping / cell.mass;
   for (int a = 0; a < 2; ++a) {
     if (cell.axis[a].control != AxisControl::kStress) continue;
-    cell.hdot[a] += 0.5 * dt * cell.hddot[a];
+    cell.hdot[a] = (cell.hdot[a] + 0.5 * dt * cell.hddot[a]) / (1.0 + half_damping);
     capStrainRate(cell, a);
   }
 }
@@ -51,7 +56,7 @@ void kickCellSecondHalf(PeriodicCell& cell, double dt, const StressTensor& inter
     const double half = 0.5 * dt / cell.mass;
     cell.hdot[a] = (cell.hdot[a] + half * drive) / (1.0 + half * cell.damping);
     capStrainRate(cell, a);
-    cell.hddot[a] = (drive - cell.damping * cell.hdot[a]) / cell.mass;
+    cell.hddot[a] = drive / cell.mass;
   }
 }
 

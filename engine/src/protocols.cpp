@@ -58,7 +58,7 @@ PhaseOutcome runPhase(Simulation& sim, const PhaseReference& ref, int64_t macro_
       ProgressState p;
       p.step = sim.stepCount();
       p.phase = ref.phase;
-      p.tau = (cell.axis[1].targetStress() - cell.axis[0].targetStress()) / ref.sigma3;
+      p.tau = deviator(sim) / ref.sigma3;
       p.eps1 = (ref.h_y0 - cell.h[1]) / ref.h_y0;
       p.inertial_number = out.last.inertial_number;
       describe(sim, p);
@@ -81,6 +81,13 @@ void holdStress(AxisLoading& axis, double stress, double increment) {
   axis.ramp_step = 0;
 }
 
+void holdStrainRate(AxisLoading& axis, double rate) {
+  axis.control = AxisControl::kStrainRate;
+  axis.strain_rate = rate;
+  axis.stress_increment = 0.0;
+  axis.ramp_step = 0;
+}
+
 }  // namespace
 
 SimulationSettings simulationSettings(const EngineConfig& config, const Grains& grains) {
@@ -95,7 +102,9 @@ SimulationSettings simulationSettings(const EngineConfig& config, const Grains& 
 
 ContactLaw contactLaw(const EngineConfig& config, double mu) {
   const double kn = config.contact.kappa * kSigma3;
-  return ContactLaw(kn, config.contact.stiffness_ratio * kn, mu, config.contact.damping_ratio);
+  const double lever_shrink =
+      config.contact.lever_arm == LeverArm::kRadius ? ContactLaw::kRadii : ContactLaw::kMidOverlap;
+  return ContactLaw(kn, config.contact.stiffness_ratio * kn, mu, config.contact.damping_ratio, lever_shrink);
 }
 
 void applyCellInertia(const EngineConfig& config, const Grains& grains, PeriodicCell& cell) {
@@ -158,9 +167,16 @@ PhaseReference phaseReferenceNow(const Simulation& sim, const std::string& phase
 
 void configureBiaxial(Simulation& sim, const EngineConfig& config) {
   sim.setContactLaw(contactLaw(config, config.contact.mu));
+  const BiaxialConfig& bc = config.biaxial;
   PeriodicCell& cell = sim.cell();
-  holdStress(cell.axis[0], kSigma3, 0.0);
-  holdStress(cell.axis[1], kSigma3, config.biaxial.dsigma1 * kSigma3);
+  if (bc.lateral_control == AxisDrive::kStress)
+    holdStress(cell.axis[0], kSigma3, 0.0);
+  else
+    holdStrainRate(cell.axis[0], bc.lateral_strain_rate);
+  if (bc.control == AxisDrive::kStress)
+    holdStress(cell.axis[1], kSigma3, bc.dsigma1 * kSigma3);
+  else
+    holdStrainRate(cell.axis[1], -bc.strain_rate);  // eps1 counts compression
   cell.max_strain_rate = PeriodicCell::kNoRateCap;
 }
 
@@ -169,15 +185,17 @@ PhaseOutcome runBiaxial(Simulation& sim, const EngineConfig& config, const Phase
   const BiaxialConfig& bc = config.biaxial;
   StopRule stop = [&](const Simulation& s, const MacroSample& last, bool sampled) -> std::optional<std::string> {
     const PeriodicCell& cell = s.cell();
-    const double tau = (cell.axis[1].targetStress() - cell.axis[0].targetStress()) / kSigma3;
-    if (tau >= bc.stop_tau) return std::string("biaxial.stop_tau");
+    if (deviator(s) / kSigma3 >= bc.stop_tau) return std::string("biaxial.stop_tau");
     if ((reference.h_y0 - cell.h[1]) / reference.h_y0 >= bc.stop_eps1) return std::string("biaxial.stop_eps1");
     if (sampled && last.inertial_number >= bc.stop_inertial_number)
       return std::string("biaxial.stop_inertial_number");
     return std::nullopt;
   };
-  DescribeProgress describe = [&](const Simulation&, ProgressState& p) {
-    p.steps_left = bc.dsigma1 > 0 ? static_cast<int64_t>((bc.stop_tau - p.tau) / bc.dsigma1) : -1;
+  DescribeProgress describe = [&](const Simulation& s, ProgressState& p) {
+    if (bc.control == AxisDrive::kStress)
+      p.steps_left = bc.dsigma1 > 0 ? static_cast<int64_t>((bc.stop_tau - p.tau) / bc.dsigma1) : -1;
+    else
+      p.steps_left = bc.strain_rate > 0 ? static_cast<int64_t>((bc.stop_eps1 - p.eps1) / (bc.strain_rate * s.dt())) : -1;
   };
   return runPhase(sim, reference, config.output.macro_every, budget, observer, stop, describe, resumed_last);
 }

@@ -25,12 +25,13 @@ StepStatus Simulation::initialize(const ContactHistory& history) {
   internal_stress_ = pair_sums_.force_branch;
   internal_stress_ += kinetic_.momentum_flux;
   internal_stress_ = internal_stress_.scaled(1.0 / cell_.area());
-  // Cell acceleration of the initial state, without advancing its ramps.
+  // Cell acceleration of the initial state, without advancing its ramps
+  // (the stress imbalance's part: the half kicks add the damping).
   for (int a = 0; a < 2; ++a) {
     if (cell_.axis[a].control != AxisControl::kStress) continue;
     const double drive = cell_.area() / cell_.h[a] *
                          (internal_stress_.component(a) - cell_.axis[a].targetStress());
-    cell_.hddot[a] = (drive - cell_.damping * cell_.hdot[a]) / cell_.mass;
+    cell_.hddot[a] = drive / cell_.mass;
   }
   return checkHealth();
 }

@@ -20,11 +20,20 @@ struct GrainsConfig {
   std::string from_file;      // start from a packing (ours .h5, LAMMPS data, CSV); empty: generate
 };
 
+// The lever arms of a contact's spin terms (the spins' part of the sliding
+// velocity, and the torques): contact_point puts them at mid-overlap,
+// R - delta/2 from each centre (they add up to |l|, so every contact
+// conserves angular momentum exactly); radius puts them at R, as Cundall and
+// Strack's law and LAMMPS's granular pair styles do. The two differ by
+// delta/2R ~ 1/kappa (docs/model.md).
+enum class LeverArm { kContactPoint, kRadius };
+
 struct ContactConfig {
   double kappa = 1000.0;        // kn / sigma3 (dimensionless stiffness level)
   double stiffness_ratio = 1.0; // kt / kn
   double mu = 1.0;              // Coulomb friction coefficient of the biaxial test
   double damping_ratio = 0.98;  // zeta: normal viscous damping as a fraction of critical
+  LeverArm lever_arm = LeverArm::kContactPoint;
 };
 
 struct TimeConfig {
@@ -54,7 +63,19 @@ struct PrepareConfig {
   int64_t max_steps = 20000000;       // give up (error) after this many prepare steps
 };
 
+// How the biaxial test drives a side of the cell: at a stress (the cell's
+// own equation of motion keeps the packing's stress at the target), or at a
+// prescribed strain rate (h follows exp(rate t) exactly; rate 0 holds it).
+enum class AxisDrive { kStress, kStrain };
+
 struct BiaxialConfig {
+  // The axial side (y): sigma1 ramped by dsigma1 per step (stress, the
+  // paper's loading), or compressed at strain_rate (strain).
+  AxisDrive control = AxisDrive::kStress;
+  double strain_rate = 0.0;            // d eps1 / dt under strain control, compression positive (0: held fixed)
+  // The lateral side (x): sigma3 held (stress), or moved at lateral_strain_rate (strain).
+  AxisDrive lateral_control = AxisDrive::kStress;
+  double lateral_strain_rate = 0.0;    // hdot_x / h_x under strain control, extension positive (0: held fixed)
   double dsigma1 = 1e-6;               // increment of sigma1 per time step, units of sigma3
   double stop_tau = 4.0;               // stop when tau / sigma3 reaches this
   double stop_eps1 = 0.2;              // stop when the axial strain reaches this
@@ -121,7 +142,15 @@ struct EngineConfig {
 // Throws ConfigError naming the first invalid key and its value.
 void validate(const EngineConfig& config);
 
+// cell.mass_ratio against the cell's oscillation period for a packing whose
+// mean grain mass is `mean_over_min_mass` times its lightest (validate()
+// applies it to generated packings; a packing from a file is checked with
+// its own masses once read).
+void checkCellInertia(const EngineConfig& config, double mean_over_min_mass);
+
 const char* protocolName(Protocol protocol);
+const char* leverArmName(LeverArm lever_arm);
+const char* axisDriveName(AxisDrive drive);
 
 // output.snapshot_every_steps with 0 resolved to 100 sqrt(N) (full) or
 // 100 times that (minimal).

@@ -79,6 +79,6 @@ PairSums computePairForcesAndScatter(const ContactLaw& law, Grains& grains, cons
 
 // Net force and torque of every grain from its pairs' forces, summed in
 // pair order: the reference the scatter must match bit for bit.
-void gatherGrainForces(const ContactStore& contacts, Grains& grains, ThreadTeam& team);
+void gatherGrainForces(const ContactLaw& law, const ContactStore& contacts, Grains& grains, ThreadTeam& team);
 
 }  // namespace grainlog

@@ -7,10 +7,11 @@
 //             contact whose trial force exceeds the cone is set on it and is
 //             sliding.
 // V is the velocity of j's contact point relative to i's, n points from i to
-// j, t = (-n_y, n_x); the force on j is f_n n + f_t t. The contact point is
-// taken mid-overlap (lever arms R - delta/2), which makes every contact
-// conserve angular momentum exactly (SPEC.md writes R; the difference is
-// O(delta/R) ~ 1/kappa).
+// j, t = (-n_y, n_x); the force on j is f_n n + f_t t. The spin terms use
+// lever arms a = R - s delta: s = 1/2 puts the contact point mid-overlap,
+// so that every contact conserves angular momentum exactly (the default,
+// contact.lever_arm = contact_point); s = 0 uses the radii, as Cundall and
+// Strack and LAMMPS do (radius). The two differ by O(delta/R) ~ 1/kappa.
 #pragma once
 
 #include <cmath>
@@ -27,12 +28,21 @@ class ContactLaw {
  public:
   ContactLaw() = default;
   ContactLaw(double kn, double kt, double mu, double zeta) : kn_(kn), kt_(kt), mu_(mu), zeta_(zeta) {}
+  // `lever_shrink` s: the lever arms are R - s delta (1/2: mid-overlap, 0: the radii).
+  ContactLaw(double kn, double kt, double mu, double zeta, double lever_shrink)
+      : kn_(kn), kt_(kt), mu_(mu), zeta_(zeta), lever_shrink_(lever_shrink) {}
+
+  static constexpr double kMidOverlap = 0.5;
+  static constexpr double kRadii = 0.0;
 
   double kn() const { return kn_; }
   double kt() const { return kt_; }
   double mu() const { return mu_; }
   double zeta() const { return zeta_; }
   bool frictional() const { return mu_ > 0.0; }
+  double leverShrink() const { return lever_shrink_; }
+  // The lever arm of a disk of radius r at a contact of this overlap.
+  double leverArm(double radius, double overlap) const { return radius - lever_shrink_ * overlap; }
 
   // gamma_n of a pair of reduced mass m_ij.
   double normalDamping(double reduced_mass) const { return 2.0 * zeta_ * std::sqrt(kn_ * reduced_mass); }
@@ -60,6 +70,7 @@ class ContactLaw {
   double kt_ = 1000.0;
   double mu_ = 0.0;
   double zeta_ = 0.0;
+  double lever_shrink_ = kMidOverlap;
 };
 
 }  // namespace grainlog

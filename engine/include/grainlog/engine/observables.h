@@ -39,6 +39,11 @@ struct MacroSample {
 // Rattler analysis of the current contact network.
 Backbone currentBackbone(const Simulation& sim, int min_contacts);
 
+// tau = sigma_yy - sigma_xx of the loading: the imposed stress of a
+// stress-controlled axis (the paper's tau, exact on the ramp), the packing's
+// internal stress of a strain-controlled one.
+double deviator(const Simulation& sim);
+
 // Samples the macro observables; `previous` gives the last sample of this
 // phase for the inertial number (nullptr at the phase's first sample).
 MacroSample measureMacro(const Simulation& sim, const PhaseReference& ref, const MacroSample* previous);

@@ -30,7 +30,7 @@ struct AxisLoading {
 struct PeriodicCell {
   std::array<double, 2> h{1.0, 1.0};
   std::array<double, 2> hdot{0.0, 0.0};
-  std::array<double, 2> hddot{0.0, 0.0};
+  std::array<double, 2> hddot{0.0, 0.0};  // F_a / M, the stress imbalance's part (the kicks add the damping)
   std::array<AxisLoading, 2> axis;
   double mass = 1.0;     // M, per axis
   double damping = 0.0;  // c_h
