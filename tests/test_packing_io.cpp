@@ -12,6 +12,7 @@
 #include "grainlog/engine/packing.h"
 #include "grainlog/engine/state_capture.h"
 #include "grainlog/log_format/state_file.h"
+#include "grainlog/log_format/units.h"
 
 using namespace grainlog;
 namespace fs = std::filesystem;
@@ -163,4 +164,26 @@ TEST_F(PackingIo, RejectsDamagedAndForeignStateFiles) {
   other.id[5] = 99;
   log::writeStateFile(path("ids.h5"), other, "test");
   EXPECT_TRUE(rejected("ids.h5", {"/grains/id"}));
+}
+
+// A packing read from a file keeps its lengths and masses: the files' units
+// text says what they are instead of the generated packings' Dmax = 1.
+TEST_F(PackingIo, UnitsTextNamesThePackingsOwnDmaxAndDensity) {
+  EXPECT_EQ(log::unitsDescription({0.5, 0.25}, {M_PI * 0.25, M_PI * 0.0625}), "sigma3 = 1, Dmax = 1, 2D mass density = 1");
+  const std::string own = log::unitsDescription({1.5, 0.5}, {M_PI * 2.25, M_PI * 0.25});
+  EXPECT_NE(own.find("Dmax = 3;"), std::string::npos) << own;
+  EXPECT_NE(own.find("2D mass density = 1"), std::string::npos) << own;
+  const std::string heavy = log::unitsDescription({0.5}, {2.0});
+  EXPECT_NE(heavy.find("masses as the packing gives them"), std::string::npos) << heavy;
+
+  for (size_t k = 0; k < packing_.grains.size(); ++k) {
+    packing_.grains.props.radius[k] *= 3.0;
+    packing_.grains.props.mass[k] *= 9.0;
+  }
+  packing_.cell.h = {packing_.cell.h[0] * 3.0, packing_.cell.h[1] * 3.0};
+  writePacking(path("big.csv"), packing_, "test");
+  std::ifstream in(path("big.csv"));
+  std::string first;
+  std::getline(in, first);
+  EXPECT_NE(first.find("lengths in the packing's own unit, Dmax = "), std::string::npos) << first;
 }

@@ -54,7 +54,8 @@ po::options_description configOptions(EngineConfig& c, WordKeys& words) {
   d.add_options()("contact.lever_arm", po::value<std::string>(&words.lever_arm)->default_value(words.lever_arm),
                   "lever arms of the spin terms (sliding velocity, torque): contact_point (R - delta/2, "
                   "mid-overlap: angular momentum conserved exactly) or radius (R: Cundall-Strack's and LAMMPS's)");
-  key(d, "time.step_factor", c.time.step_factor, "dt = factor * sqrt(m_min/kn) (paper: 1/25)");
+  key(d, "time.step_factor", c.time.step_factor,
+      "dt = factor * sqrt(m_min/kn), m_min the lightest grain of the packing, generated or read (paper: 1/25)");
   key(d, "cell.mass_ratio", c.cell.mass_ratio, "cell mass per axis / total grain mass");
   key(d, "cell.damping", c.cell.damping, "cell viscous damping as a ratio: c_h = 2 damping sqrt(M kn)");
   key(d, "neighbor.skin", c.neighbor.skin, "Verlet-list skin, in units of Dmin");
@@ -220,7 +221,9 @@ std::string helpText() {
          "Runs a 2D frictional-disk DEM simulation in a stress-controlled periodic cell\n"
          "(preparation and/or biaxial test) and writes its run log (header.h5, stream.glog,\n"
          "snapshots/), macro.csv and packings into output.dir.\n"
-         "Units: sigma3 = 1, Dmax = 1, 2D mass density = 1. Defaults are the paper's values.\n\n"
+         "Units: sigma3 = 1, Dmax = 1, 2D mass density = 1. A packing read from grains.from_file keeps its\n"
+         "own lengths and masses (nothing is rescaled; the files' units attribute gives its Dmax).\n"
+         "Defaults are the paper's values.\n\n"
       << programOptions() << "\n"
       << configOptions(defaults, words);
   return out.str();

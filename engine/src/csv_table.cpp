@@ -10,6 +10,7 @@
 
 #include "grainlog/engine/errors.h"
 #include "grainlog/engine/packing.h"
+#include "grainlog/log_format/units.h"
 #include "packing_table.h"
 #include "text_parsing.h"
 
@@ -90,7 +91,7 @@ void writeCsvTable(const std::string& path, const Packing& p) {
   std::FILE* f = std::fopen(path.c_str(), "w");
   if (!f) throw InputError(path + ": cannot write");
   const Grains& g = p.grains;
-  std::fprintf(f, "# grainlog grain table (units: sigma3 = 1, Dmax = 1, 2D density 1)\n");
+  std::fprintf(f, "# grainlog grain table (units: %s)\n", log::unitsDescription(g.props.radius, g.props.mass).c_str());
   std::fprintf(f, "# cell = %.17g %.17g\n", p.cell.h[0], p.cell.h[1]);
   std::fprintf(f, "id,x,y,radius,mass,vx,vy,spin,image_x,image_y\n");
   for (size_t k = 0; k < g.size(); ++k)

@@ -6,6 +6,7 @@
 
 #include "grainlog/log_format/format_error.h"
 #include "grainlog/log_format/state_file.h"
+#include "grainlog/log_format/units.h"
 #include "hdf5_io.h"
 #include "snapshot_worker.h"
 
@@ -48,7 +49,7 @@ void writeRunHeader(const std::string& path, const RunHeader& h) {
     h5::writeAttribute(root, "stream_format_version", std::array<int32_t, 2>{kStreamFormatMajor, kStreamFormatMinor});
     h5::writeAttribute(root, "state_format_version", std::array<int32_t, 2>{kStateFormatMajor, kStateFormatMinor});
     h5::writeStringAttribute(root, "program_version", h.program_version);
-    h5::writeStringAttribute(root, "units", "sigma3 = 1, Dmax = 1, 2D mass density = 1");
+    h5::writeStringAttribute(root, "units", unitsDescription(h.radius, h.mass));
     h5::writeStringAttribute(root, "config", h.config_ini);
     h5::writeStringAttribute(root, "config_reference", h.config_reference);
     h5::writeAttribute(root, "seed", h.seed);

@@ -4,6 +4,7 @@
 #include <cstring>
 #include <fstream>
 
+#include "grainlog/log_format/units.h"
 #include "hdf5_io.h"
 
 namespace grainlog::log {
@@ -192,7 +193,7 @@ void writeStateFile(const std::string& path, const StateRecord& s, const std::st
     h5::writeAttribute(root, "format_version", std::array<int32_t, 2>{kStateFormatMajor, kStateFormatMinor});
     h5::writeStringAttribute(root, "program_version", program_version);
     h5::writeStringAttribute(root, "phase", s.phase);
-    h5::writeStringAttribute(root, "units", "sigma3 = 1, Dmax = 1, 2D mass density = 1");
+    h5::writeStringAttribute(root, "units", unitsDescription(s.radius, s.mass));
     h5::writeAttribute(root, "step", s.step);
     h5::writeAttribute(root, "phase_start_step", s.phase_start_step);
     h5::writeAttribute(root, "next_snapshot_eps1", s.next_snapshot_eps1);
