@@ -11,6 +11,7 @@ add_executable(grainlog_tests
   test_contact_law.cpp
   test_determinism.cpp
   test_energy.cpp
+  test_lammps_trajectory.cpp
   test_log_stream.cpp
   test_momentum.cpp
   test_neighbor_list.cpp
@@ -26,6 +27,7 @@ add_executable(grainlog_tests
 )
 find_package(ZLIB REQUIRED)
 target_link_libraries(grainlog_tests PRIVATE grainlog_test_support GTest::gtest_main ZLIB::ZLIB ${HDF5_C_LIBRARIES})
+target_compile_definitions(grainlog_tests PRIVATE GRAINLOG_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 target_include_directories(grainlog_tests SYSTEM PRIVATE ${HDF5_C_INCLUDE_DIRS} ${HDF5_INCLUDE_DIRS})
 gtest_discover_tests(grainlog_tests DISCOVERY_TIMEOUT 60)
 

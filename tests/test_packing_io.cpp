@@ -170,8 +170,10 @@ TEST_F(PackingIo, RejectsDamagedAndForeignStateFiles) {
 // text says what they are instead of the generated packings' Dmax = 1.
 TEST_F(PackingIo, UnitsTextNamesThePackingsOwnDmaxAndDensity) {
   EXPECT_EQ(log::unitsDescription({0.5, 0.25}, {M_PI * 0.25, M_PI * 0.0625}), "sigma3 = 1, Dmax = 1, 2D mass density = 1");
+  EXPECT_EQ(log::unitsDescription({0.49, 0.2}, {M_PI * 0.49 * 0.49, M_PI * 0.04}),
+            "sigma3 = 1, Dmax = 1, 2D mass density = 1") << "a generated packing's disks are at most Dmax = 1";
   const std::string own = log::unitsDescription({1.5, 0.5}, {M_PI * 2.25, M_PI * 0.25});
-  EXPECT_NE(own.find("Dmax = 3;"), std::string::npos) << own;
+  EXPECT_NE(own.find("largest diameter 3;"), std::string::npos) << own;
   EXPECT_NE(own.find("2D mass density = 1"), std::string::npos) << own;
   const std::string heavy = log::unitsDescription({0.5}, {2.0});
   EXPECT_NE(heavy.find("masses as the packing gives them"), std::string::npos) << heavy;
@@ -185,5 +187,5 @@ TEST_F(PackingIo, UnitsTextNamesThePackingsOwnDmaxAndDensity) {
   std::ifstream in(path("big.csv"));
   std::string first;
   std::getline(in, first);
-  EXPECT_NE(first.find("lengths in the packing's own unit, Dmax = "), std::string::npos) << first;
+  EXPECT_NE(first.find("lengths in the packing's own unit, largest diameter "), std::string::npos) << first;
 }

@@ -30,13 +30,15 @@ void key(po::options_description& d, const char* name, T& field, const std::stri
 // The config keys whose values are words: read as text, then parsed into
 // their enums (wordsFrom, applyWords).
 struct WordKeys {
-  std::string protocol, profile, strain_snapshot_precision, lever_arm, axial_control, lateral_control;
+  std::string protocol, profile, strain_snapshot_precision, lever_arm, tangential_spring, axial_control,
+      lateral_control;
 };
 
 WordKeys wordsFrom(const EngineConfig& c) {
   return {protocolName(c.run.protocol), logProfileName(c.output.profile),
           snapshotPrecisionName(c.output.strain_snapshot_precision), leverArmName(c.contact.lever_arm),
-          axisDriveName(c.biaxial.control), axisDriveName(c.biaxial.lateral_control)};
+          tangentialSpringName(c.contact.tangential_spring), axisDriveName(c.biaxial.control),
+          axisDriveName(c.biaxial.lateral_control)};
 }
 
 // The config keys. Every field of EngineConfig appears exactly once here.
@@ -54,6 +56,10 @@ po::options_description configOptions(EngineConfig& c, WordKeys& words) {
   d.add_options()("contact.lever_arm", po::value<std::string>(&words.lever_arm)->default_value(words.lever_arm),
                   "lever arms of the spin terms (sliding velocity, torque): contact_point (R - delta/2, "
                   "mid-overlap: angular momentum conserved exactly) or radius (R: Cundall-Strack's and LAMMPS's)");
+  d.add_options()("contact.tangential_spring",
+                  po::value<std::string>(&words.tangential_spring)->default_value(words.tangential_spring),
+                  "how the tangential spring follows a turning contact: rotate (kept whole along the new tangent) or "
+                  "project (its projection on the new tangent, LAMMPS's gran/hooke/history)");
   key(d, "time.step_factor", c.time.step_factor,
       "dt = factor * sqrt(m_min/kn), m_min the lightest grain of the packing, generated or read (paper: 1/25)");
   key(d, "cell.mass_ratio", c.cell.mass_ratio, "cell mass per axis / total grain mass");
@@ -136,6 +142,12 @@ LogProfile parseLogProfile(const std::string& text) {
   throw InputError(invalidValue("output.profile", text, "must be full or minimal"));
 }
 
+TangentialSpring parseTangentialSpring(const std::string& text) {
+  if (text == "rotate") return TangentialSpring::kRotate;
+  if (text == "project") return TangentialSpring::kProject;
+  throw InputError(invalidValue("contact.tangential_spring", text, "must be rotate or project"));
+}
+
 LeverArm parseLeverArm(const std::string& text) {
   if (text == "contact_point") return LeverArm::kContactPoint;
   if (text == "radius") return LeverArm::kRadius;
@@ -160,6 +172,7 @@ void applyWords(const WordKeys& words, EngineConfig& c) {
   c.output.profile = parseLogProfile(words.profile);
   c.output.strain_snapshot_precision = parseSnapshotPrecision(words.strain_snapshot_precision);
   c.contact.lever_arm = parseLeverArm(words.lever_arm);
+  c.contact.tangential_spring = parseTangentialSpring(words.tangential_spring);
   c.biaxial.control = parseAxisDrive("biaxial.control", words.axial_control);
   c.biaxial.lateral_control = parseAxisDrive("biaxial.lateral_control", words.lateral_control);
 }

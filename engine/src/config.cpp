@@ -151,6 +151,10 @@ const char* leverArmName(LeverArm lever_arm) {
   return lever_arm == LeverArm::kRadius ? "radius" : "contact_point";
 }
 
+const char* tangentialSpringName(TangentialSpring spring) {
+  return spring == TangentialSpring::kProject ? "project" : "rotate";
+}
+
 const char* axisDriveName(AxisDrive drive) { return drive == AxisDrive::kStrain ? "strain" : "stress"; }
 
 const char* protocolName(Protocol protocol) {

@@ -37,7 +37,8 @@ void leaveInSlot(SharedForce& slot, double fx, double fy, double torque, uint32_
 // each touching pair also adds its force and torques to its two grains;
 // with kSkipShared, a grain marked shared in `plan` (another thread's pairs
 // reach it too) gets the pair's share in its slot instead, for the gather.
-template <bool kFriction, bool kSkipShared>
+// kProject: contact.tangential_spring = project (contact_law.h).
+template <bool kFriction, bool kProject, bool kSkipShared>
 PairSums evaluateChunk(const ContactLaw& law, const Grains& g, const std::array<double, 2>& h,
                        const std::array<double, 2>& rate, double tangential_dt, ContactStore& c, size_t begin,
                        size_t end, GrainState* scatter, ScatterPlan* plan) {
@@ -77,7 +78,17 @@ PairSums evaluateChunk(const ContactLaw& law, const Grains& g, const std::array<
       // Lever arms a = R - s delta (contact_law.h). t = (-n_y, n_x); spins
       // move i's contact point by +omega_i a_i t and j's by -omega_j a_j t.
       const double vt = -vx * ny + vy * nx - (s.spin[i] * law.leverArm(ri, overlap) + s.spin[j] * law.leverArm(rj, overlap));
-      const ContactForce f = law.evaluate(overlap, vn, vt, c.ft[p], c.damping[p], tangential_dt);
+      double ft_previous = c.ft[p];
+      if constexpr (kProject) {
+        // The spring lay along the previous tangent: keep its projection on
+        // the new one, a factor n_old . n_new, with the previous branch
+        // vector l - dt V (V: the centres' relative velocity of this step).
+        if (tangential_dt > 0.0) {
+          const double ox = lx - tangential_dt * vx, oy = ly - tangential_dt * vy;
+          ft_previous *= (ox * nx + oy * ny) / std::sqrt(ox * ox + oy * oy);
+        }
+      }
+      const ContactForce f = law.evaluate(overlap, vn, vt, ft_previous, c.damping[p], tangential_dt);
       fn = f.fn;
       ft = f.ft;
       if (f.sliding) {
@@ -133,10 +144,14 @@ template <bool kSkipShared>
 PairSums evaluateRange(const ContactLaw& law, const Grains& grains, const std::array<double, 2>& h,
                        const std::array<double, 2>& rate, double tangential_dt, ContactStore& contacts, size_t begin,
                        size_t end, GrainState* scatter, ScatterPlan* plan) {
-  return law.frictional() ? evaluateChunk<true, kSkipShared>(law, grains, h, rate, tangential_dt, contacts, begin,
-                                                             end, scatter, plan)
-                          : evaluateChunk<false, kSkipShared>(law, grains, h, rate, tangential_dt, contacts, begin,
-                                                              end, scatter, plan);
+  if (!law.frictional())
+    return evaluateChunk<false, false, kSkipShared>(law, grains, h, rate, tangential_dt, contacts, begin, end, scatter,
+                                                    plan);
+  if (law.projectsSpring())
+    return evaluateChunk<true, true, kSkipShared>(law, grains, h, rate, tangential_dt, contacts, begin, end, scatter,
+                                                  plan);
+  return evaluateChunk<true, false, kSkipShared>(law, grains, h, rate, tangential_dt, contacts, begin, end, scatter,
+                                                 plan);
 }
 
 // The share of the plan that holds chunk c.

@@ -104,7 +104,8 @@ ContactLaw contactLaw(const EngineConfig& config, double mu) {
   const double kn = config.contact.kappa * kSigma3;
   const double lever_shrink =
       config.contact.lever_arm == LeverArm::kRadius ? ContactLaw::kRadii : ContactLaw::kMidOverlap;
-  return ContactLaw(kn, config.contact.stiffness_ratio * kn, mu, config.contact.damping_ratio, lever_shrink);
+  return ContactLaw(kn, config.contact.stiffness_ratio * kn, mu, config.contact.damping_ratio, lever_shrink,
+                    config.contact.tangential_spring == TangentialSpring::kProject);
 }
 
 void applyCellInertia(const EngineConfig& config, const Grains& grains, PeriodicCell& cell) {

@@ -28,12 +28,18 @@ struct GrainsConfig {
 // delta/2R ~ 1/kappa (docs/model.md).
 enum class LeverArm { kContactPoint, kRadius };
 
+// How a contact's tangential spring follows the contact as it turns: rotate
+// keeps its size (along the new tangent), project keeps its projection on
+// the new tangent, as LAMMPS's gran/hooke/history does (contact_law.h).
+enum class TangentialSpring { kRotate, kProject };
+
 struct ContactConfig {
   double kappa = 1000.0;        // kn / sigma3 (dimensionless stiffness level)
   double stiffness_ratio = 1.0; // kt / kn
   double mu = 1.0;              // Coulomb friction coefficient of the biaxial test
   double damping_ratio = 0.98;  // zeta: normal viscous damping as a fraction of critical
   LeverArm lever_arm = LeverArm::kContactPoint;
+  TangentialSpring tangential_spring = TangentialSpring::kRotate;
 };
 
 struct TimeConfig {
@@ -150,6 +156,7 @@ void checkCellInertia(const EngineConfig& config, double mean_over_min_mass);
 
 const char* protocolName(Protocol protocol);
 const char* leverArmName(LeverArm lever_arm);
+const char* tangentialSpringName(TangentialSpring spring);
 const char* axisDriveName(AxisDrive drive);
 
 // output.snapshot_every_steps with 0 resolved to 100 sqrt(N) (full) or

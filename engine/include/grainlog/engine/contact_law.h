@@ -12,6 +12,10 @@
 // so that every contact conserves angular momentum exactly (the default,
 // contact.lever_arm = contact_point); s = 0 uses the radii, as Cundall and
 // Strack and LAMMPS do (radius). The two differ by O(delta/R) ~ 1/kappa.
+// As the contact turns, its spring f_t turns with it rigidly (rotate: f_t is
+// kept along the new tangent, its size unchanged), or is projected on the
+// new tangent (project, LAMMPS's gran/hooke/history: f_t times n_old . n_new,
+// which shrinks it by the square of the turn).
 #pragma once
 
 #include <cmath>
@@ -29,8 +33,8 @@ class ContactLaw {
   ContactLaw() = default;
   ContactLaw(double kn, double kt, double mu, double zeta) : kn_(kn), kt_(kt), mu_(mu), zeta_(zeta) {}
   // `lever_shrink` s: the lever arms are R - s delta (1/2: mid-overlap, 0: the radii).
-  ContactLaw(double kn, double kt, double mu, double zeta, double lever_shrink)
-      : kn_(kn), kt_(kt), mu_(mu), zeta_(zeta), lever_shrink_(lever_shrink) {}
+  ContactLaw(double kn, double kt, double mu, double zeta, double lever_shrink, bool project_spring = false)
+      : kn_(kn), kt_(kt), mu_(mu), zeta_(zeta), lever_shrink_(lever_shrink), project_spring_(project_spring) {}
 
   static constexpr double kMidOverlap = 0.5;
   static constexpr double kRadii = 0.0;
@@ -41,6 +45,7 @@ class ContactLaw {
   double zeta() const { return zeta_; }
   bool frictional() const { return mu_ > 0.0; }
   double leverShrink() const { return lever_shrink_; }
+  bool projectsSpring() const { return project_spring_; }
   // The lever arm of a disk of radius r at a contact of this overlap.
   double leverArm(double radius, double overlap) const { return radius - lever_shrink_ * overlap; }
 
@@ -71,6 +76,7 @@ class ContactLaw {
   double mu_ = 0.0;
   double zeta_ = 0.0;
   double lever_shrink_ = kMidOverlap;
+  bool project_spring_ = false;
 };
 
 }  // namespace grainlog
