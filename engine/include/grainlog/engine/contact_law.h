@@ -1,5 +1,5 @@
 // The contact law as a small value type with precomputed constants and one
-// pure evaluate function that the force loop inlines (SPEC.md, "Contact").
+// pure evaluate function that the force loop inlines (docs/model.md, "Contact law").
 //
 // Normal:     f_n = k_n delta - gamma_n (V.n), clamped to f_n >= 0 (no cohesion),
 //             gamma_n = 2 zeta sqrt(k_n m_ij) (precomputed per pair).

@@ -1,5 +1,5 @@
 // Rectangular periodic cell h = diag(hx, hy) with its own equation of motion
-// (SPEC.md, "Periodic cell"). Per stress-controlled axis a:
+// (docs/model.md, "Periodic cell"). Per stress-controlled axis a:
 //   M hddot_a = (S / h_a) (sigma_int_aa - sigma_ext_aa) - c_h hdot_a,
 // S = hx hy: the force on a side is the stress times the other side's length.
 // Compression is positive, so a packing pushing harder than the imposed

@@ -1,4 +1,4 @@
-// The loading protocols (SPEC.md, "Protocols"), driving a Simulation:
+// The loading protocols (docs/model.md, "Protocols"), driving a Simulation:
 //   preparation   dilute gas, mu = 0, isotropic sigma3, compressed at a
 //                 bounded rate until mechanical equilibrium;
 //   biaxial test  mu from the config, sigma_xx = sigma3 held, sigma_yy =

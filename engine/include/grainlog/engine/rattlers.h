@@ -1,4 +1,4 @@
-// Rattlers and the backbone coordination number (SPEC.md, "Rattlers").
+// Rattlers and the backbone coordination number (docs/model.md, "Rattlers and coordination").
 // A rattler has fewer than `min_contacts` force-carrying contacts with
 // non-rattlers (2 with friction, 3 without); removal is iterated until no
 // grain qualifies, since removing one can make its neighbours rattlers.

@@ -1,5 +1,5 @@
 // Coarse-graining of a tensor field over square boxes (Marsan et al. 2004,
-// Girard et al. 2010; SPEC.md "Reanalysis"). The field lives on items,
+// Girard et al. 2010; docs/reanalysis.md, "Coarse-graining"). The field lives on items,
 // grains or mesh triangles, each with a location in the cell and an area;
 // a box holds the items located in it (where they are at the window's
 // start), its scale is L_k = sqrt(sum of their areas at the window's start,
@@ -59,8 +59,9 @@ std::vector<double> boxInvariants(const ItemField& field, const BoxTiling& tilin
 
 // The fluctuation field: each item's values less its area times the cell's
 // mean tensor, so that every box tensor becomes X_k - X_cell. Coarse-graining
-// a signed field can make scaling out of cancellation alone (SPEC.md, "Null
-// model"); without the mean rate, what remains is the field's structure.
+// a signed field can make scaling out of cancellation alone
+// (docs/reanalysis.md, "Null model"); without the mean rate, what remains is
+// the field's structure.
 ItemField withoutCellMean(ItemField field);
 
 // A seeded random permutation of n items (Fisher-Yates on mt19937_64 with

@@ -17,7 +17,7 @@ namespace grainlog::reanalysis {
 
 class SnapshotAnalysis {
  public:
-  // `rattler_min_contacts`: 2 with friction, 3 without (SPEC.md, "Rattlers").
+  // `rattler_min_contacts`: 2 with friction, 3 without (docs/model.md, "Rattlers and coordination").
   SnapshotAnalysis(log::StateRecord state, int rattler_min_contacts);
   SnapshotAnalysis(const SnapshotAnalysis&) = delete;
   SnapshotAnalysis& operator=(const SnapshotAnalysis&) = delete;

@@ -7,7 +7,7 @@
 //   non-rattlers): the mesh whose elements carry the strain.
 //
 // CGAL has no periodic regular triangulation, and its periodic Delaunay
-// triangulation needs a square domain (SPEC.md, "Notes on the libraries"),
+// triangulation needs a square domain (docs/reanalysis.md, "Tessellations"),
 // so both are built as ordinary triangulations of the grains plus their
 // periodic images in a band around the cell, and each periodic element is
 // kept once. Both check that their elements tile the cell exactly and widen
