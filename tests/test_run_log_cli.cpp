@@ -366,3 +366,36 @@ TEST_F(RunLog, SlipOnsetsOfASampledStepGoInThatStepsBlock) {
   for (const char* name : {"stream.glog", "macro.csv", "final.h5"})
     EXPECT_TRUE(readFile(dir_ / "every" / name) == readFile(dir_ / "every_split" / name)) << name;
 }
+
+// A run whose stop falls on a snapshot's step, resumed after it finished
+// (or killed while writing final.h5 or result.ini): the resume asks the stop
+// rule at the snapshot's step first, so it stops there too and every file
+// stays what it was.
+TEST_F(RunLog, ResumingAFinishedRunChangesNothing) {
+  ASSERT_EQ(sim(biaxial("first")).exit_code, 0);
+  const std::string result = readFile(dir_ / "first" / "result.ini");
+  const size_t at = result.find("final_step = ");
+  ASSERT_NE(at, std::string::npos) << result;
+  const long final_step = std::stol(result.substr(at + 13));
+  // The same run with a snapshot exactly at its last step.
+  const std::string run = biaxial("run", 200, "--output.snapshot_every_steps=" + std::to_string(final_step) +
+                                                  " --output.snapshot_every_eps1=2e-4");
+  ASSERT_EQ(sim(run).exit_code, 0);
+  char snapshot[32];
+  std::snprintf(snapshot, sizeof snapshot, "step_%012ld.h5", final_step);
+  ASSERT_TRUE(fs::exists(dir_ / "run" / "snapshots" / snapshot)) << "a snapshot at the last step";
+  std::map<std::string, std::string> before;
+  for (const auto& e : fs::recursive_directory_iterator(dir_ / "run"))
+    if (e.is_regular_file() && e.path().filename() != "header.h5") before[e.path().string()] = readFile(e.path());
+  const Result resumed = sim("--resume " + out("run"));
+  ASSERT_EQ(resumed.exit_code, 0) << resumed.output;
+  for (const auto& [path, bytes] : before) EXPECT_TRUE(readFile(path) == bytes) << path << " changed";
+  EXPECT_NE(readFile(dir_ / "run" / "result.ini").find("final_step = " + std::to_string(final_step) + "\n"),
+            std::string::npos);
+
+  // Killed after final.h5 was published but before result.ini: the resume
+  // writes the same result.ini and changes nothing else.
+  fs::remove(dir_ / "run" / "result.ini");
+  ASSERT_EQ(sim("--resume " + out("run")).exit_code, 0);
+  for (const auto& [path, bytes] : before) EXPECT_TRUE(readFile(path) == bytes) << path << " changed";
+}

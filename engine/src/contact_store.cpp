@@ -55,6 +55,14 @@ void ContactStore::carryHistory(const std::vector<uint64_t>& from_key, const std
   }
 }
 
+void ContactStore::carryNormalForces(const std::vector<uint64_t>& from_key, const std::vector<double>& from_fn) {
+  size_t from = 0;
+  for (size_t p = 0; p < key.size() && from_fn.size() == from_key.size(); ++p) {
+    while (from < from_key.size() && from_key[from] < key[p]) ++from;
+    if (from < from_key.size() && from_key[from] == key[p]) fn[p] = from_fn[from];
+  }
+}
+
 ContactHistory ContactStore::history() const {
   ContactHistory h;
   for (size_t p = 0; p < size(); ++p) {

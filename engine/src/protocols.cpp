@@ -26,6 +26,12 @@ PhaseOutcome runPhase(Simulation& sim, const PhaseReference& ref, int64_t macro_
   PhaseOutcome out;
   if (resumed_last) {
     out.last = *resumed_last;  // the phase's start was sampled before the snapshot
+    // A snapshot is taken before the stop rule is asked at its step: the
+    // uninterrupted run may have stopped right there, and so must this one.
+    if (auto reason = stop(sim, out.last, out.last.step == sim.stepCount())) {
+      out.stop_reason = *reason;
+      return out;
+    }
   } else {
     out.last = measureMacro(sim, ref, nullptr);
     observer.onMacroSample(out.last);

@@ -93,6 +93,7 @@ Simulation restoreSimulation(const log::StateRecord& state, const ContactLaw& la
   Simulation sim(std::move(p.grains), p.cell, law, settings);
   sim.setStepCount(state.step);
   status = sim.restore(state.neighbor_sx, state.neighbor_sy, state.neighbor_h, p.history);
+  sim.contacts().carryNormalForces(state.contact_key, state.contact_fn);
   return sim;
 }
 

@@ -58,6 +58,10 @@ struct ContactStore {
   // Sets ft and flags of the listed pairs found in `history` (by key).
   void carryHistory(const std::vector<uint64_t>& from_key, const std::vector<double>& from_ft,
                     const std::vector<uint8_t>& from_flags);
+  // Sets fn of the listed pairs found in `from_key`: a restored state's
+  // normal forces, which its snapshot records for analysis, so that a state
+  // captured before the next step is the snapshot's own.
+  void carryNormalForces(const std::vector<uint64_t>& from_key, const std::vector<double>& from_fn);
   ContactHistory history() const;
 };
 
