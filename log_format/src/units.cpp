@@ -22,9 +22,9 @@ bool unitDensity(const std::vector<double>& radius, const std::vector<double>& m
 std::string unitsDescription(const std::vector<double>& radius, const std::vector<double>& mass) {
   const double dmax = radius.empty() ? 1.0 : 2.0 * *std::max_element(radius.begin(), radius.end());
   const bool density_one = unitDensity(radius, mass);
-  if (dmax == 1.0 && density_one) return "sigma3 = 1, Dmax = 1, 2D mass density = 1";
+  if (dmax <= 1.0 && density_one) return "sigma3 = 1, Dmax = 1, 2D mass density = 1";
   char text[200];
-  std::snprintf(text, sizeof text, "sigma3 = 1; lengths in the packing's own unit, Dmax = %.17g; %s", dmax,
+  std::snprintf(text, sizeof text, "sigma3 = 1; lengths in the packing's own unit, largest diameter %.17g; %s", dmax,
                 density_one ? "2D mass density = 1" : "masses as the packing gives them");
   return text;
 }

@@ -1,7 +1,10 @@
 // The units a log or packing file's numbers are in, as its `units` text.
-// Stresses are always in sigma3 = 1. A generated packing has Dmax = 1 and
-// 2D mass density 1; a packing read from a file keeps its own lengths and
-// masses (nothing is rescaled), and the text says so with its Dmax.
+// Stresses are always in sigma3 = 1. A generated packing's lengths are in
+// units of its size distribution's largest diameter, Dmax = 1 (its disks are
+// all at most that), and its 2D mass density is 1. A packing read from a file
+// keeps its own lengths and masses (nothing is rescaled): when its disks are
+// larger than 1, or its masses not pi R^2, the text says so and gives its
+// largest diameter.
 #pragma once
 
 #include <string>
