@@ -381,7 +381,7 @@ TEST(Crossover, FindsTheKinkOfADecayMeetingAPlateau) {
   EXPECT_LT(std::fabs(c.l_star - 6.0), 3 * c.l_star_err + 0.3);
   EXPECT_NEAR(c.decay_exponent, 0.8, 0.1);
   const gr::Crossover flat = gr::fitCrossover(L, std::vector<double>(L.size(), 2.0));
-  EXPECT_NEAR(flat.l_star, L.front(), 1e-9) << "no decay: the kink sits at the smallest scale";
+  EXPECT_EQ(flat.bound, gr::CrossoverBound::kUpper) << "no decay: at most the second rung";
   EXPECT_FALSE(gr::fitCrossover({1, 2, 3}, {3, 2, 1}).valid);
 }
 
@@ -400,14 +400,13 @@ TEST(Crossover, ACurveThatReachesAnEndOfItsRangeGivesABoundNotAValue) {
   const gr::Crossover to_the_cell = gr::fitCrossover(L, curve(1e3));  // still decaying at the last rung
   EXPECT_EQ(to_the_cell.bound, gr::CrossoverBound::kLower);
   EXPECT_STREQ(gr::boundName(to_the_cell.bound), "lower");
-  EXPECT_DOUBLE_EQ(to_the_cell.bound_scale, L[L.size() - 2]) << "the last rung below the whole cell";
-  EXPECT_GE(to_the_cell.l_star, to_the_cell.bound_scale);
+  EXPECT_DOUBLE_EQ(to_the_cell.l_star, L[L.size() - 2]) << "at least the last rung below the whole cell";
+  EXPECT_EQ(to_the_cell.l_star_err, 0.0);
 
   const gr::Crossover flat = gr::fitCrossover(L, std::vector<double>(L.size(), 2.0));
   EXPECT_EQ(flat.bound, gr::CrossoverBound::kUpper);
   EXPECT_STREQ(gr::boundName(flat.bound), "upper");
-  EXPECT_DOUBLE_EQ(flat.bound_scale, L[1]);
-  EXPECT_LT(flat.l_star, flat.bound_scale);
+  EXPECT_DOUBLE_EQ(flat.l_star, L[1]) << "at most the second rung";
 }
 
 TEST(CriticalPoint, IsWhereTheInertialNumberLeavesTheQuasiStaticRangeForGood) {

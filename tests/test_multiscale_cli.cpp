@@ -124,7 +124,7 @@ TEST_F(Multiscale, WritesTheLongTableWithEveryCurveBesideItsNull) {
     const std::string bound = f.at("l_star_bound");
     EXPECT_TRUE(bound == "value" || bound == "lower" || bound == "upper") << bound;
     if (bound == "lower") {
-      EXPECT_GT(l, 0.5 * whole_cell_L.at(curve(f))) << "a lower bound sits near the cell";
+      EXPECT_GT(l, 0.4 * whole_cell_L.at(curve(f))) << "a lower bound is the last rung below the cell";
     }
   }
 }

@@ -8,7 +8,9 @@ Per log and field: for each Delta, l* (q = 1) of the field and of its null
 model, their ratio, the decay exponent rho of the field (least-squares slope
 of log <x> against log L, the whole cell excluded) and rho' of the
 fluctuation field beside its null's; then l* across the windows at the last
-Delta.
+Delta. A crossover that is only a bound (l_star_bound lower or upper: the
+curve still decays at the last rung below the cell, or is flat from the
+second rung) is marked >= or <=.
 """
 import csv
 import os
@@ -41,9 +43,14 @@ def crossover(path):
     out = {}
     for r in rows(path):
         if r["q"] == "1":
-            out[(r["field"].endswith("-null"), r["state_step"], r["window_used"])] = (float(r["l_star"]),
-                                                                                   float(r["l_star_err"]))
+            out[(r["field"].endswith("-null"), r["state_step"], r["window_used"])] = (
+                float(r["l_star"]), float(r["l_star_err"]), r.get("l_star_bound", "value"))
     return out
+
+
+def shown(l, e, bound):
+    """l* with its error, or the bound it is."""
+    return {"lower": ">= %.1f" % l, "upper": "<= %.1f" % l}.get(bound, "%.1f +- %.1f" % (l, e))
 
 
 def field_tables(name, directory, prefix, symbol):
@@ -59,12 +66,13 @@ def field_tables(name, directory, prefix, symbol):
     for (null, step, window), c in data.items():
         if null:
             continue
-        l, e = lstar[(False, step, c["used"])]
-        ln, en = lstar[(True, step, c["used"])]
+        l, e, b = lstar[(False, step, c["used"])]
+        ln, en, bn = lstar[(True, step, c["used"])]
         f = fluct[(False, step, window)]
         fn = fluct[(True, step, window)]
-        print("| %.3f | %.1f +- %.1f | %.1f +- %.1f | %.2f | %.2f | %.2f | %.2f |" % (
-            c["delta"], l, e, ln, en, l / ln, decay_exponent(c["L"], c["m"]), decay_exponent(f["L"], f["m"]), decay_exponent(fn["L"], fn["m"])))
+        print("| %.3f | %s | %s | %.2f | %.2f | %.2f | %.2f |" % (
+            c["delta"], shown(l, e, b), shown(ln, en, bn), l / ln, decay_exponent(c["L"], c["m"]),
+            decay_exponent(f["L"], f["m"]), decay_exponent(fn["L"], fn["m"])))
     windows = curves("%s/%s_windows.csv" % (directory, prefix))
     wstar = crossover("%s/%s_windows_crossover.csv" % (directory, prefix))
     print("\nwindows at Delta = %.3f:\n" % next(iter(windows.values()))["delta"])
@@ -73,10 +81,10 @@ def field_tables(name, directory, prefix, symbol):
     for (null, step, window), c in windows.items():
         if null:
             continue
-        l, e = wstar[(False, step, c["used"])]
-        ln, en = wstar[(True, step, c["used"])]
-        print("| %s | %s | %.1f +- %.1f | %.1f +- %.1f | %.2f |" % (window, c["used"], l, e, ln, en,
-                                                                   decay_exponent(c["L"], c["m"])))
+        l, e, b = wstar[(False, step, c["used"])]
+        ln, en, bn = wstar[(True, step, c["used"])]
+        print("| %s | %s | %s | %s | %.2f |" % (window, c["used"], shown(l, e, b), shown(ln, en, bn),
+                                                decay_exponent(c["L"], c["m"])))
 
 
 def main():

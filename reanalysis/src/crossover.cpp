@@ -35,11 +35,12 @@ void classifyBound(Crossover& c, const std::vector<double>& L) {
   const double last_below_cell = L[L.size() - 2], second = L[1];
   if (c.l_star >= last_below_cell) {
     c.bound = CrossoverBound::kLower;
-    c.bound_scale = last_below_cell;
+    c.l_star = last_below_cell;
   } else if (c.l_star < second) {
     c.bound = CrossoverBound::kUpper;
-    c.bound_scale = second;
+    c.l_star = second;
   }
+  if (c.bound != CrossoverBound::kValue) c.l_star_err = 0.0;
 }
 
 }  // namespace

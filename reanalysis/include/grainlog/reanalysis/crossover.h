@@ -13,12 +13,12 @@
 // solver is of no help at the kink, where the model is not differentiable in
 // l*; the profile is exact there.
 //
-// Where the curve reaches a bound of its range, l* is a bound, not a value:
+// Where the curve reaches an end of its range, l* is a bound, not a value:
 // a curve that still decays at the last rung below the whole cell (the best
 // kink at or past that rung's L) has a crossover at least that large
-// (`lower`); one that is flat from its second rung on (the best kink below
-// the second rung's L) has one at most that large (`upper`). The fitted l*
-// is still reported; `bound` says how to read it.
+// (`lower`, l* = that rung's L); one that is flat from its second rung on
+// (the best kink below the second rung's L) has one at most that large
+// (`upper`, l* = the second rung's L). A bound has no error (0).
 #pragma once
 
 #include <vector>
@@ -35,8 +35,7 @@ struct Crossover {
   double l_star_err = 0.0;
   double decay_exponent = 0.0;  // rho, the slope of the decay
   bool valid = false;           // needs 4 points with positive values
-  CrossoverBound bound = CrossoverBound::kValue;
-  double bound_scale = 0.0;     // the rung that bounds l*: the last below the cell (lower) or the second (upper)
+  CrossoverBound bound = CrossoverBound::kValue;  // kLower, kUpper: l_star is the bound
 };
 
 // `L` ascending, its last point the whole cell.
