@@ -53,6 +53,15 @@ def shown(l, e, bound):
     return {"lower": ">= %.1f" % l, "upper": "<= %.1f" % l}.get(bound, "%.1f +- %.1f" % (l, e))
 
 
+def ratio(l, b, ln, bn):
+    """l* / l*_null: bounded below when l* is, or l*_null bounded above; both kinds at once say nothing."""
+    lower = b == "lower" or bn == "upper"
+    upper = b == "upper" or bn == "lower"
+    if lower and upper:
+        return "-"
+    return (">= %.2f" if lower else "<= %.2f" if upper else "%.2f") % (l / ln)
+
+
 def field_tables(name, directory, prefix, symbol):
     data = curves("%s/%s_states.csv" % (directory, prefix))
     fluct = curves("%s/%s_fluctuation_states.csv" % (directory, prefix))
@@ -70,8 +79,8 @@ def field_tables(name, directory, prefix, symbol):
         ln, en, bn = lstar[(True, step, c["used"])]
         f = fluct[(False, step, window)]
         fn = fluct[(True, step, window)]
-        print("| %.3f | %s | %s | %.2f | %.2f | %.2f | %.2f |" % (
-            c["delta"], shown(l, e, b), shown(ln, en, bn), l / ln, decay_exponent(c["L"], c["m"]),
+        print("| %.3f | %s | %s | %s | %.2f | %.2f | %.2f |" % (
+            c["delta"], shown(l, e, b), shown(ln, en, bn), ratio(l, b, ln, bn), decay_exponent(c["L"], c["m"]),
             decay_exponent(f["L"], f["m"]), decay_exponent(fn["L"], fn["m"])))
     windows = curves("%s/%s_windows.csv" % (directory, prefix))
     wstar = crossover("%s/%s_windows_crossover.csv" % (directory, prefix))
