@@ -198,6 +198,11 @@ TEST_F(Multiscale, BadInputNamesTheFieldAndTheValue) {
       {"--field strain --states eps1:0.5 --windows 1e-5", "never reaches eps1"},
       {"--field strain --states delta:0.1 --windows 1e-5 --box-ratio 1", "--box-ratio"},
       {"--field strain --states delta:0.1 --windows 1e-5 --smallest-box 1e-9 --tau-c 2", "--smallest-box 1e-09"},
+      {"--field strain --states delta:0.1 --windows 1e-5 --q 1e6 --tau-c 2", "--q '1e6'"},
+      {"--field strain --states delta:0.1 --windows 1e-5 --tau-c 0", "--tau-c 0"},
+      {"--field strain --states delta:0.1 --windows 1e-5 --tau-c -2", "--tau-c -2"},
+      {"--field strain --states step:99999999999999999999 --windows 1e-5", "step '99999999999999999999'"},
+      {"--field strain --states step:1.5 --windows 1e-5", "step '1.5'"},
   };
   for (const auto& [args, message] : cases) {
     const Result r = multiscale(args);
@@ -207,6 +212,10 @@ TEST_F(Multiscale, BadInputNamesTheFieldAndTheValue) {
   const Result missing = runProgram(GRAINLOG_REANALYZE, "multiscale " + out("nothing") +
                                                             " --field strain --states step:0 --windows 1e-5");
   EXPECT_EQ(missing.exit_code, 1) << missing.output;
+  const Result fine_map = runProgram(GRAINLOG_REANALYZE, "map " + logDir() + " --field strain --state delta:0.1 "
+                                                           "--window 1p --W 1e-6 --tau-c 2.4 --out " + out("m.png"));
+  EXPECT_EQ(fine_map.exit_code, 2) << fine_map.output;
+  EXPECT_NE(fine_map.output.find("--W 1e-06"), std::string::npos) << fine_map.output;
   const Result too_long = multiscale("--field stress-rate --states delta:0.1 --windows 1000T --tau-c 2.4");
   EXPECT_EQ(too_long.exit_code, 2) << too_long.output;
   EXPECT_NE(too_long.output.find("1000T"), std::string::npos) << too_long.output;

@@ -11,6 +11,10 @@ namespace grainlog::reanalysis::app {
 
 namespace {
 
+// A map of more boxes than this a side is finer than any grain.
+constexpr double kMostBoxesAcross = 1e5;
+
+
 const char* const kUsage =
     "Usage: grainlog-reanalyze map LOG --field stress-rate|strain --state SPEC --window W --W SIDE --out FILE.png\n"
     "  SPEC: one state (delta:0.1, eps1:0.02, step:1500000); W: one window (as for multiscale);\n"
@@ -55,6 +59,10 @@ int mapCommand(const Arguments& args) {
       null_model ? nullPermutation(request, field, from.step()) : std::vector<uint32_t>{};
   BoxTiling tiling;
   const double dmax = from.largestDiameter();
+  const double across = std::max(field.cell[0], field.cell[1]) / (side * dmax);
+  if (!(across <= kMostBoxesAcross))
+    throw std::invalid_argument("--W " + showNumber(side) + ": " + showNumber(std::round(across)) +
+                                " boxes across the cell (at most " + showNumber(kMostBoxesAcross) + ")");
   tiling.nx = std::max(1, static_cast<int>(std::lround(field.cell[0] / (side * dmax))));
   tiling.width = field.cell[0] / tiling.nx;
   tiling.ny = std::max(1, static_cast<int>(std::lround(field.cell[1] / tiling.width)));

@@ -11,12 +11,16 @@ namespace grainlog::reanalysis::app {
 
 namespace {
 
+constexpr double kLargestMoment = 10.0;
+
 std::vector<double> parseExponents(const std::string& text) {
   const std::string what = "--q '" + text + "'";
   std::vector<double> q;
   for (const std::string& item : splitList(text, "--q")) {
     q.push_back(parseNumber(item, what));
-    if (!(q.back() > 0.0)) throw std::invalid_argument(what + ": '" + item + "' must be positive");
+    // Beyond a few tens, x^q of a rate over or underflows double.
+    if (!(q.back() > 0.0 && q.back() <= kLargestMoment))
+      throw std::invalid_argument(what + ": '" + item + "' must be in (0, " + showNumber(kLargestMoment) + "]");
   }
   return q;
 }
@@ -27,7 +31,8 @@ int rattlerMinContacts(const log::RunHeader& header) { return header.mu > 0.0 ? 
 
 void addMultiscaleOptions(po::options_description& options, MultiscaleOptions& v) {
   options.add_options()("q", po::value<std::string>(&v.q)->default_value(v.q), "moments <x^q>, a list")(
-      "tau-c", po::value<double>(&v.tau_c), "tau_c / sigma3 (default: detected from the macro series)")(
+      "tau-c", po::value<double>()->notifier([&v](double x) { v.tau_c = x; }),
+      "tau_c / sigma3 (default: detected from the macro series)")(
       "quasi-static-I", po::value<double>(&v.quasi_static_inertial_number)->default_value(1e-4),
       "the detector's quasi-static range, I below this")(
       "null-seed", po::value<uint64_t>(&v.null_seed)->default_value(1), "seed of the null model's permutations")(
@@ -72,10 +77,10 @@ void writeTable(const std::string& path, const char* header, const SweepResult& 
 
 MultiscaleSession::MultiscaleSession(const std::string& dir, const MultiscaleOptions& options, bool need_tau_c)
     : reader_(dir), timeline_(reader_), cache_(reader_, rattlerMinContacts(reader_.header())) {
-  if (options.tau_c < 0.0 || !std::isfinite(options.tau_c))
-    throw std::invalid_argument("--tau-c " + showNumber(options.tau_c) + " must be positive");
-  if (options.tau_c > 0.0) {
-    tau_c_ = options.tau_c;
+  if (options.tau_c) {
+    if (!(*options.tau_c > 0.0 && std::isfinite(*options.tau_c)))
+      throw std::invalid_argument("--tau-c " + showNumber(*options.tau_c) + " must be a positive number");
+    tau_c_ = *options.tau_c;
     return;
   }
   try {

@@ -13,7 +13,7 @@ namespace grainlog::reanalysis::app {
 
 struct MultiscaleOptions {
   std::string q = "1,2";
-  double tau_c = 0.0;  // 0: detect
+  std::optional<double> tau_c;  // absent: detected from the macro series
   double quasi_static_inertial_number = 1e-4;
   uint64_t null_seed = 1;
   LadderSettings ladder;

@@ -22,6 +22,9 @@ bool parseMultiple(const std::string& item, char suffix, double unit, const std:
 
 }  // namespace
 
+// Steps are int64 in the log; larger counts would not convert.
+constexpr double kLargestStep = 4611686018427387904.0;  // 2^62
+
 StateList parseStates(const std::string& text) {
   const std::string what = "--states";
   const size_t colon = text.find(':');
@@ -43,6 +46,8 @@ StateList parseStates(const std::string& text) {
       throw std::invalid_argument(what + ": delta '" + item + "' must be in [0, 1)");
     if (states.kind != StateList::Kind::kDelta && v < 0.0)
       throw std::invalid_argument(what + ": '" + item + "' must not be negative");
+    if (states.kind == StateList::Kind::kStep && !(v <= kLargestStep && v == std::floor(v)))
+      throw std::invalid_argument(what + ": step '" + item + "' must be a whole step count up to 2^62");
     states.values.push_back(v);
   }
   return states;
