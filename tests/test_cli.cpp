@@ -48,7 +48,8 @@ TEST_F(Cli, HelpListsEveryRequiredKeyWithDefault) {
        {"grains.count", "grains.size_ratio", "grains.seed", "grains.from_file", "contact.kappa", "contact.mu",
         "contact.damping_ratio", "time.step_factor", "cell.mass_ratio", "cell.damping", "biaxial.dsigma1",
         "biaxial.stop_tau", "biaxial.stop_eps1", "biaxial.stop_inertial_number", "run.protocol", "run.max_steps",
-        "run.threads", "output.dir", "output.macro_every"})
+        "run.threads", "output.dir", "output.macro_every", "contact.lever_arm", "contact.tangential_spring",
+        "biaxial.control", "biaxial.strain_rate", "biaxial.lateral_control", "biaxial.lateral_strain_rate"})
     EXPECT_NE(r.output.find(std::string("--") + key + " arg (="), std::string::npos) << key;
   EXPECT_NE(r.output.find("contact.kappa arg (=1000)"), std::string::npos);
   EXPECT_NE(r.output.find("biaxial.dsigma1 arg (=1e-06)"), std::string::npos);
@@ -78,6 +79,16 @@ TEST_F(Cli, RejectsBadInputWithKeyValueAndExitTwo) {
   write("short.data", "t\n\n2 atoms\n0 9 xlo xhi\n0 9 ylo yhi\n\nAtoms # sphere\n\n1 1 1 2 2 0\n2 1 1 1 5 5 0\n");
   EXPECT_TRUE(badInput("--grains.from_file=" + out("short.data"), "found 6"));
   EXPECT_TRUE(badInput(out("missing.ini"), "cannot open"));
+  EXPECT_TRUE(badInput("--biaxial.dsigma1=0", "biaxial.dsigma1 = 0"));
+  EXPECT_TRUE(badInput("--contact.lever_arm=middle", "contact.lever_arm = middle"));
+  EXPECT_TRUE(badInput("--contact.tangential_spring=twist", "contact.tangential_spring = twist"));
+  EXPECT_TRUE(badInput("--biaxial.control=shear", "biaxial.control = shear"));
+  EXPECT_TRUE(badInput("--biaxial.lateral_control=none", "biaxial.lateral_control = none"));
+  EXPECT_TRUE(badInput("--biaxial.strain_rate=nan", "biaxial.strain_rate"));
+  // A bare command starts nothing: it says how to run.
+  const Result bare = run("");
+  EXPECT_EQ(bare.exit_code, 2) << bare.output;
+  EXPECT_NE(bare.output.find("no config given"), std::string::npos) << bare.output;
 }
 
 TEST_F(Cli, TinyRunWritesItsOutputsAndRefusesToOverwrite) {

@@ -203,6 +203,11 @@ void validate(const EngineConfig& c) {
   require(c.prepare.max_steps >= 1, "prepare.max_steps", c.prepare.max_steps, "must be >= 1");
 
   requireNonNegative("biaxial.dsigma1", c.biaxial.dsigma1);
+  // A stress ramp of zero loads nothing: only run.max_steps would stop the test.
+  require(c.run.protocol == Protocol::kPrepare || c.biaxial.control != AxisDrive::kStress || c.biaxial.dsigma1 > 0.0,
+          "biaxial.dsigma1", c.biaxial.dsigma1,
+          "must be > 0 under biaxial.control = stress (nothing would load the packing; to hold the axial side, "
+          "set biaxial.control = strain with biaxial.strain_rate = 0)");
   require(std::isfinite(c.biaxial.strain_rate), "biaxial.strain_rate", c.biaxial.strain_rate, "must be finite");
   require(std::isfinite(c.biaxial.lateral_strain_rate), "biaxial.lateral_strain_rate", c.biaxial.lateral_strain_rate,
           "must be finite");
