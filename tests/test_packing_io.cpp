@@ -189,3 +189,39 @@ TEST_F(PackingIo, UnitsTextNamesThePackingsOwnDmaxAndDensity) {
   std::getline(in, first);
   EXPECT_NE(first.find("lengths in the packing's own unit, largest diameter "), std::string::npos) << first;
 }
+
+// Impossible or non-finite packings are bad input: refused at load with
+// the grain and the field named, before a run writes anything.
+TEST_F(PackingIo, NonFiniteOrImpossibleStatesAreRefusedAtLoad) {
+  const auto broken = [&](const std::string& name, auto change) {
+    Packing p = packing_;
+    change(p);
+    writePacking(path(name), p, "test");
+  };
+  const double nan = std::nan(""), inf = INFINITY;
+  broken("nan_x.h5", [&](Packing& p) { p.grains.state.sx[3] = nan; });
+  EXPECT_TRUE(rejected("nan_x.h5", {"grain id 3", "x = nan", "not a finite number"}));
+  broken("nan_v.h5", [&](Packing& p) { p.grains.state.uy[4] = nan; });
+  EXPECT_TRUE(rejected("nan_v.h5", {"grain id 4", "vy"}));
+  broken("inf_spin.h5", [&](Packing& p) { p.grains.state.spin[5] = inf; });
+  EXPECT_TRUE(rejected("inf_spin.h5", {"grain id 5", "spin = inf"}));
+  broken("nan_force.h5", [&](Packing& p) { p.grains.state.fx[6] = nan; });
+  EXPECT_TRUE(rejected("nan_force.h5", {"grain id 6", "fx"}));
+  broken("inf_mass.h5", [&](Packing& p) { p.grains.props.mass[7] = inf; });
+  EXPECT_TRUE(rejected("inf_mass.h5", {"grain id 7", "mass = inf"}));
+  broken("outside.h5", [&](Packing& p) { p.grains.state.sy[8] = 1.5; });
+  EXPECT_TRUE(rejected("outside.h5", {"grain id 8", "reduced y = 1.5", "outside the cell"}));
+  broken("twins.h5", [&](Packing& p) {
+    p.grains.state.sx[9] = p.grains.state.sx[2];
+    p.grains.state.sy[9] = p.grains.state.sy[2];
+  });
+  EXPECT_TRUE(rejected("twins.h5", {"grain id 2", "grain id 9", "same position"}));
+  broken("huge.h5", [&](Packing& p) { p.grains.props.radius[1] = p.cell.h[0]; });
+  EXPECT_TRUE(rejected("huge.h5", {"grain id 1", "does not fit the cell"}));
+  broken("dust.h5", [&](Packing& p) { p.grains.props.radius[0] = 1e-300; });
+  EXPECT_TRUE(rejected("dust.h5", {"grain id 0", "radius = 1e-300", "below 1e-6 of the largest"}));
+  writeFile("image.data", "title\n\n2 atoms\n1 atom types\n0 10 xlo xhi\n0 10 ylo yhi\n-0.5 0.5 zlo zhi\n\n"
+                          "Atoms # sphere\n\n1 1 1.0 1.5 2 2 0 99999999999 0 0\n2 1 0.5 3.0 5 5 0 0 0 0\n");
+  EXPECT_TRUE(rejected("image.data", {"ix = 99999999999", "out of range"}));
+  EXPECT_NO_THROW(loadPacking((writePacking(path("fine.h5"), packing_, "test"), path("fine.h5"))));
+}

@@ -78,8 +78,8 @@ Packing readCsvTable(const std::string& path) {
     r.vx = value("vx", 0.0);
     r.vy = value("vy", 0.0);
     r.spin = value("spin", 0.0);
-    if (column.count("image_x")) r.image_x = static_cast<int>(text::parseInteger(fields[column["image_x"]], "image_x", where));
-    if (column.count("image_y")) r.image_y = static_cast<int>(text::parseInteger(fields[column["image_y"]], "image_y", where));
+    if (column.count("image_x")) r.image_x = text::parseImageCounter(fields[column["image_x"]], "image_x", where);
+    if (column.count("image_y")) r.image_y = text::parseImageCounter(fields[column["image_y"]], "image_y", where);
     rows.push_back(r);
   }
   if (!cell_seen) throw InputError(path + ": missing the '# cell = HX HY' line giving the periodic cell");

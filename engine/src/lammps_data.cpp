@@ -70,8 +70,8 @@ GrainRow parseAtom(const std::string& content, const std::string& where, const s
   r.radius = 0.5 * diameter;
   r.mass = kSphereVolumeFactor * r.radius * r.radius * r.radius * density;
   if (w.size() == 10) {
-    r.image_x = static_cast<int>(text::parseInteger(w[7], "ix", where));
-    r.image_y = static_cast<int>(text::parseInteger(w[8], "iy", where));
+    r.image_x = text::parseImageCounter(w[7], "ix", where);
+    r.image_y = text::parseImageCounter(w[8], "iy", where);
   }
   return r;
 }

@@ -52,6 +52,14 @@ long long parseInteger(const std::string& field_text, const std::string& field, 
   return v;
 }
 
+int parseImageCounter(const std::string& field_text, const std::string& field, const std::string& where) {
+  const long long v = parseInteger(field_text, field, where);
+  constexpr long long kLimit = 1LL << 30;
+  if (v <= -kLimit || v >= kLimit)
+    throw InputError(where + ": " + field + " = " + field_text + " is out of range (|image| < 2^30)");
+  return static_cast<int>(v);
+}
+
 std::string location(const std::string& path, size_t line) { return path + ":" + std::to_string(line); }
 
 bool endsWith(const std::string& s, const std::string& suffix) {

@@ -13,6 +13,9 @@ std::vector<std::string> splitComma(const std::string& s);
 // "FILE:LINE: FIELD = 'TEXT' is not a number".
 double parseNumber(const std::string& field_text, const std::string& field, const std::string& where);
 long long parseInteger(const std::string& field_text, const std::string& field, const std::string& where);
+// An image counter: an integer that fits the state's int32 with room for
+// the run's own crossings (|n| < 2^30).
+int parseImageCounter(const std::string& field_text, const std::string& field, const std::string& where);
 std::string location(const std::string& path, size_t line);
 bool endsWith(const std::string& s, const std::string& suffix);
 
