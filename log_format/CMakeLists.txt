@@ -13,6 +13,7 @@ add_library(grainlog_log_format
   src/run_log.cpp
   src/snapshot_worker.cpp
   src/state_file.cpp
+  src/text_file.cpp
   src/units.cpp
 )
 target_include_directories(grainlog_log_format PUBLIC include PRIVATE src)

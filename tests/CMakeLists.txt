@@ -21,6 +21,7 @@ add_executable(grainlog_tests
   test_reduced_models.cpp
   test_sliding_contact.cpp
   test_spatial_order.cpp
+  test_text_file.cpp
   test_thread_team.cpp
   test_two_disk_collision.cpp
   test_work_split.cpp

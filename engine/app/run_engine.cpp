@@ -14,6 +14,7 @@
 #include "grainlog/engine/protocols.h"
 #include "grainlog/engine/state_capture.h"
 #include "grainlog/log_format/state_file.h"
+#include "grainlog/log_format/text_file.h"
 #include "program_version.h"
 #include "run_recorder.h"
 
@@ -52,11 +53,7 @@ void prepareOutputDirectory(const std::string& dir, bool overwrite) {
     for (const char* name : kRunFiles) fs::remove_all(fs::path(dir) / name);
 }
 
-void writeText(const fs::path& path, const std::string& text) {
-  std::ofstream out(path);
-  out << text;
-  if (!out) throw std::runtime_error(path.string() + ": write failed");
-}
+void writeText(const fs::path& path, const std::string& text) { log::writeTextFile(path.string(), text); }
 
 void saveState(const fs::path& path, const Simulation& sim, const PhaseReference& ref) {
   log::writeStateFile(path.string(), captureState(sim, ref), kProgramVersion);
