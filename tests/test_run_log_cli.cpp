@@ -399,3 +399,26 @@ TEST_F(RunLog, ResumingAFinishedRunChangesNothing) {
   ASSERT_EQ(sim("--resume " + out("run")).exit_code, 0);
   for (const auto& [path, bytes] : before) EXPECT_TRUE(readFile(path) == bytes) << path << " changed";
 }
+
+// A disk that fills while a snapshot is written: the run stops with exit 1
+// and the cause named (HDF5 must not crash on the way out), and once there
+// is room the log resumes to what the uninterrupted run writes. The full
+// disk is a tiny tmpfs (root only; skipped with a message otherwise).
+TEST_F(RunLog, AFullDiskStopsTheRunCleanlyAndItResumesIdentically) {
+  const fs::path small = dir_ / "small";
+  fs::create_directories(small);
+  if (::geteuid() != 0 || std::system(("mount -t tmpfs -o size=300k tmpfs " + small.string() + " 2> /dev/null").c_str()))
+    GTEST_SKIP() << "a full disk needs a tmpfs mount, which needs root: skipped";
+  const std::string run = biaxial("small/run");
+  const Result full = sim(run);
+  const std::string copied = "cp -r " + (small / "run").string() + " " + out("resumed");
+  std::system(copied.c_str());
+  std::system(("umount " + small.string()).c_str());
+  EXPECT_EQ(full.exit_code, 1) << full.output;
+  EXPECT_NE(full.output.find("No space left on device"), std::string::npos) << full.output;
+  ASSERT_TRUE(fs::exists(dir_ / "resumed" / "header.h5"));
+  const Result resumed = sim("--resume " + out("resumed"));
+  ASSERT_EQ(resumed.exit_code, 0) << resumed.output;
+  ASSERT_EQ(sim(biaxial("reference")).exit_code, 0);
+  expectSameLog("reference", "resumed");
+}

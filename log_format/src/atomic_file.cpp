@@ -37,4 +37,24 @@ void publishFile(const std::string& temporary, const std::string& path) {
   syncPath(parentDirectory(path), O_RDONLY | O_DIRECTORY);
 }
 
+void publishBytes(const std::string& path, const char* data, size_t size) {
+  const std::string temporary = temporaryPathFor(path);
+  std::FILE* f = std::fopen(temporary.c_str(), "wb");
+  if (!f) throw FormatError(path + ": cannot write: " + std::strerror(errno));
+  const bool written = std::fwrite(data, 1, size, f) == size && std::fflush(f) == 0;
+  const int write_errno = errno;
+  const bool closed = std::fclose(f) == 0;
+  if (!written || !closed) {
+    const int cause = written ? errno : write_errno;
+    std::remove(temporary.c_str());
+    throw FormatError(path + ": write failed: " + std::strerror(cause));
+  }
+  try {
+    publishFile(temporary, path);
+  } catch (...) {
+    std::remove(temporary.c_str());
+    throw;
+  }
+}
+
 }  // namespace grainlog::log

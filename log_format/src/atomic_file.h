@@ -13,4 +13,9 @@ std::string temporaryPathFor(const std::string& path);
 // exists, never a partial one. Throws FormatError on failure.
 void publishFile(const std::string& temporary, const std::string& path);
 
+// Writes `size` bytes to a temporary beside `path`, every write checked,
+// then publishFile. On any failure (a full disk) throws FormatError naming
+// `path` and the cause, and leaves no temporary behind.
+void publishBytes(const std::string& path, const char* data, size_t size);
+
 }  // namespace grainlog::log

@@ -1,6 +1,8 @@
 #include "hdf5_io.h"
 
+#include <cerrno>
 #include <cstdio>
+#include <cstring>
 
 #include "atomic_file.h"
 
@@ -65,7 +67,15 @@ Handle simpleSpace(size_t rows, size_t cols) {
 
 }  // namespace
 
-void silenceLibraryErrors() { H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr); }
+void silenceLibraryErrors() {
+  // Before the library starts (this is the first call of every path into
+  // it): no termination handler at exit. A file whose flush failed (a full
+  // disk) cannot be closed, and HDF5 1.10's exit handler crashes closing
+  // it; every file that can be closed is closed by its Handle.
+  static const bool no_exit_handler = H5dont_atexit() >= 0;
+  (void)no_exit_handler;
+  H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
+}
 
 Handle createFile(const std::string& path) {
   Handle fcpl = untimedCreationList(H5P_FILE_CREATE);
@@ -215,7 +225,8 @@ void writeFileAtomically(const std::string& path, const std::function<void(hid_t
   try {
     Handle file = createFile(temporary);
     fill(file.id());
-    if (H5Fflush(file.id(), H5F_SCOPE_GLOBAL) < 0) throw FormatError(temporary + ": flush failed");
+    if (H5Fflush(file.id(), H5F_SCOPE_GLOBAL) < 0)
+      throw FormatError(temporary + ": flush failed (" + std::strerror(errno) + ")");
   } catch (...) {
     std::remove(temporary.c_str());
     throw;
