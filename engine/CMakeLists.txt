@@ -30,6 +30,7 @@ target_link_libraries(grainlog_engine PUBLIC grainlog_log_format Threads::Thread
 
 add_executable(grainlog-sim
   app/cli.cpp
+  app/interruption.cpp
   app/macro_csv.cpp
   app/main.cpp
   app/progress_line.cpp

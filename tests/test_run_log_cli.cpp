@@ -422,3 +422,24 @@ TEST_F(RunLog, AFullDiskStopsTheRunCleanlyAndItResumesIdentically) {
   ASSERT_EQ(sim(biaxial("reference")).exit_code, 0);
   expectSameLog("reference", "resumed");
 }
+
+// Ctrl-C or a scheduler's SIGTERM ends the run with the signal's status,
+// after a line saying the log is resumable and how; the resume then writes
+// what the uninterrupted run does.
+TEST_F(RunLog, AnInterruptedRunSaysItIsResumableAndIs) {
+  const std::string run = biaxial("run");
+  const std::string command = "( " + std::string(GRAINLOG_SIM) + " " + run + " > " + out("run.txt") +
+                              " 2>&1 & pid=$!; while [ -z \"$(ls " + out("run/snapshots") +
+                              " 2> /dev/null)\" ]; do sleep 0.01; done; kill -TERM $pid; wait $pid; echo $? > " +
+                              out("rc.txt") + " )";
+  std::system(command.c_str());
+  const std::string rc = readFile(dir_ / "rc.txt");
+  if (fs::exists(dir_ / "run" / "result.ini")) GTEST_SKIP() << "the run finished before the signal landed";
+  EXPECT_EQ(rc, "143\n");
+  const std::string said = readFile(dir_ / "run.txt");
+  EXPECT_NE(said.find("is resumable"), std::string::npos) << said;
+  EXPECT_NE(said.find("grainlog-sim --resume " + out("run")), std::string::npos) << said;
+  ASSERT_EQ(sim("--resume " + out("run")).exit_code, 0);
+  ASSERT_EQ(sim(biaxial("reference")).exit_code, 0);
+  expectSameLog("reference", "run");
+}

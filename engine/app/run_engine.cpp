@@ -15,6 +15,7 @@
 #include "grainlog/engine/state_capture.h"
 #include "grainlog/log_format/state_file.h"
 #include "grainlog/log_format/text_file.h"
+#include "interruption.h"
 #include "program_version.h"
 #include "run_recorder.h"
 
@@ -252,6 +253,7 @@ int runEngine(const CommandLine& cl) {
   Packing packing = initialPacking(config);  // may throw InputError: nothing is written yet
   if (!config.grains.from_file.empty()) checkCellInertia(config, packing.grains.meanMass() / packing.grains.minMass());
   prepareOutputDirectory(config.output.dir, cl.overwrite);
+  announceResumeOnInterrupt(config.output.dir);
   const fs::path dir(config.output.dir);
   writeText(dir / "run.ini", "# grainlog-sim configuration in effect (" + kProgramVersion + ")\n" + cl.resolved_ini);
 
@@ -272,6 +274,7 @@ int resumeEngine(const CommandLine& cl) {
   warnOfMoreThreadsThanCores(config);
   const std::string& dir = config.output.dir;
   const log::RunLogReader reader(dir);
+  announceResumeOnInterrupt(dir);
   std::vector<log::MacroRecord> series;
   const log::StreamEnd end = reader.scan([&](const log::BlockInfo&, const log::IntervalRecord& block) {
     series.insert(series.end(), block.macro.begin(), block.macro.end());
