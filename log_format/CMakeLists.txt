@@ -15,6 +15,7 @@ add_library(grainlog_log_format
   src/state_file.cpp
   src/text_file.cpp
   src/units.cpp
+  src/writer_lock.cpp
 )
 target_include_directories(grainlog_log_format PUBLIC include PRIVATE src)
 target_include_directories(grainlog_log_format SYSTEM PRIVATE ${HDF5_C_INCLUDE_DIRS} ${HDF5_INCLUDE_DIRS})

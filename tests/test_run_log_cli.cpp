@@ -443,3 +443,55 @@ TEST_F(RunLog, AnInterruptedRunSaysItIsResumableAndIs) {
   ASSERT_EQ(sim(biaxial("reference")).exit_code, 0);
   expectSameLog("reference", "run");
 }
+
+// One writer per run directory: a second start, a --resume or an
+// --overwrite while a run is being written is refused with the writer's
+// pid, and the live run's log comes out as if nothing had happened.
+TEST_F(RunLog, ASecondWriterIsRefusedWhileARunIsWritten) {
+  const std::string run = biaxial("live");
+  const std::string command = "( " + std::string(GRAINLOG_SIM) + " " + run + " > " + out("live.txt") +
+                              " 2>&1 & pid=$!; while [ -z \"$(ls " + out("live/snapshots") +
+                              " 2> /dev/null)\" ]; do sleep 0.01; done; " + GRAINLOG_SIM + " --resume " +
+                              out("live") + " > " + out("resume.txt") + " 2>&1; echo $? > " + out("resume_rc.txt") +
+                              "; " + GRAINLOG_SIM + " " + run + " --overwrite > " + out("overwrite.txt") +
+                              " 2>&1; echo $? > " + out("overwrite_rc.txt") + "; " + GRAINLOG_REANALYZE + " inspect " +
+                              out("live") + " > " + out("inspect.txt") + " 2>&1; " + GRAINLOG_REANALYZE + " chi4 " +
+                              out("live") + " --out " + out("chi4") + " > " + out("chi4.txt") + " 2>&1; echo $? > " +
+                              out("chi4_rc.txt") + "; wait $pid )";
+  std::system(command.c_str());
+  for (const char* attempt : {"resume", "overwrite"}) {
+    const std::string rc = readFile(dir_ / (std::string(attempt) + "_rc.txt"));
+    const std::string said = readFile(dir_ / (std::string(attempt) + ".txt"));
+    if (rc == "0\n" && said.find("being written") == std::string::npos) {
+      GTEST_SKIP() << "the live run finished before the " << attempt << " started";
+    }
+    EXPECT_EQ(rc, "2\n") << attempt << ": " << said;
+    EXPECT_NE(said.find("being written by another process (pid "), std::string::npos) << attempt << ": " << said;
+  }
+  // Readers see the writer: inspect says so, the ensemble commands refuse.
+  if (readFile(dir_ / "chi4_rc.txt") != "0\n") {
+    EXPECT_NE(readFile(dir_ / "inspect.txt").find("the run is being written (pid "), std::string::npos)
+        << readFile(dir_ / "inspect.txt");
+    EXPECT_EQ(readFile(dir_ / "chi4_rc.txt"), "2\n") << readFile(dir_ / "chi4.txt");
+    EXPECT_NE(readFile(dir_ / "chi4.txt").find("still being written"), std::string::npos) << readFile(dir_ / "chi4.txt");
+  }
+  ASSERT_EQ(sim(biaxial("reference")).exit_code, 0);
+  expectSameLog("reference", "live");
+}
+
+// Many simultaneous starts on fresh directories, two writers each: one
+// runs, the other is refused, never both.
+TEST_F(RunLog, SimultaneousStartsOnOneDirectoryLetOneWriterThrough) {
+  std::string command = "(";
+  for (int k = 0; k < 8; ++k)
+    for (int w = 0; w < 2; ++w)
+      command += " " + std::string(GRAINLOG_SIM) + " " + biaxial("race" + std::to_string(k)) + " > " + out("race" + std::to_string(k) + "_" + std::to_string(w) + ".txt") +
+                 " 2>&1; echo $? > " + out("race" + std::to_string(k) + "_" + std::to_string(w) + ".rc") + " &";
+  command += " wait )";
+  std::system(command.c_str());
+  for (int k = 0; k < 8; ++k) {
+    const std::string a = readFile(dir_ / ("race" + std::to_string(k) + "_0.rc"));
+    const std::string b = readFile(dir_ / ("race" + std::to_string(k) + "_1.rc"));
+    EXPECT_TRUE((a == "0\n" && b == "2\n") || (a == "2\n" && b == "0\n")) << "pair " << k << ": " << a << b;
+  }
+}

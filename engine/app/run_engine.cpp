@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <fstream>
 #include <memory>
+#include <optional>
 #include <thread>
 
 #include "grainlog/engine/errors.h"
@@ -15,6 +16,7 @@
 #include "grainlog/engine/state_capture.h"
 #include "grainlog/log_format/state_file.h"
 #include "grainlog/log_format/text_file.h"
+#include "grainlog/log_format/writer_lock.h"
 #include "interruption.h"
 #include "program_version.h"
 #include "run_recorder.h"
@@ -38,20 +40,32 @@ Packing initialPacking(const EngineConfig& config) {
   return p;
 }
 
-// Refuses to touch an earlier run unless --overwrite; then creates the directory.
-void prepareOutputDirectory(const std::string& dir, bool overwrite) {
+// The run directory's single-writer lock, or InputError naming the
+// process that holds it (`what` says how the directory was named).
+log::WriterLock lockRunDirectory(const std::string& dir, const std::string& what) {
+  long holder = 0;
+  std::optional<log::WriterLock> lock = log::WriterLock::acquire(dir, &holder);
+  if (!lock)
+    throw InputError(what + ": the run there is being written by another process (pid " + std::to_string(holder) +
+                     "); wait for it to end, or choose another directory");
+  return std::move(*lock);
+}
+
+// Creates the directory and takes its lock, then refuses to touch an
+// earlier run unless --overwrite (which removes it under the lock).
+log::WriterLock prepareOutputDirectory(const std::string& dir, bool overwrite) {
   if (fs::exists(dir) && !fs::is_directory(dir))
     throw InputError(invalidValue("output.dir", dir, "exists and is not a directory"));
-  if (fs::is_directory(dir)) {
-    for (const char* name : kRunFiles)
-      if (fs::exists(fs::path(dir) / name) && !overwrite)
-        throw InputError(invalidValue("output.dir", dir,
-                                      std::string("already holds a run (") + name +
-                                          "); pass --overwrite to replace it, or choose another directory"));
-  }
   fs::create_directories(dir);
+  log::WriterLock lock = lockRunDirectory(dir, "output.dir = " + dir);
+  for (const char* name : kRunFiles)
+    if (fs::exists(fs::path(dir) / name) && !overwrite)
+      throw InputError(invalidValue("output.dir", dir,
+                                    std::string("already holds a run (") + name +
+                                        "); pass --overwrite to replace it, or choose another directory"));
   if (overwrite)
     for (const char* name : kRunFiles) fs::remove_all(fs::path(dir) / name);
+  return lock;
 }
 
 void writeText(const fs::path& path, const std::string& text) { log::writeTextFile(path.string(), text); }
@@ -252,7 +266,7 @@ int runEngine(const CommandLine& cl) {
   warnOfMoreThreadsThanCores(config);
   Packing packing = initialPacking(config);  // may throw InputError: nothing is written yet
   if (!config.grains.from_file.empty()) checkCellInertia(config, packing.grains.meanMass() / packing.grains.minMass());
-  prepareOutputDirectory(config.output.dir, cl.overwrite);
+  const log::WriterLock lock = prepareOutputDirectory(config.output.dir, cl.overwrite);
   announceResumeOnInterrupt(config.output.dir);
   const fs::path dir(config.output.dir);
   writeText(dir / "run.ini", "# grainlog-sim configuration in effect (" + kProgramVersion + ")\n" + cl.resolved_ini);
@@ -273,6 +287,8 @@ int resumeEngine(const CommandLine& cl) {
   validate(config);
   warnOfMoreThreadsThanCores(config);
   const std::string& dir = config.output.dir;
+  if (!fs::is_directory(dir)) throw InputError("--resume " + dir + ": no such directory");
+  const log::WriterLock lock = lockRunDirectory(dir, "--resume " + dir);
   const log::RunLogReader reader(dir);
   announceResumeOnInterrupt(dir);
   std::vector<log::MacroRecord> series;

@@ -11,6 +11,7 @@
 #include <sstream>
 
 #include "arguments.h"
+#include "multiscale_setup.h"
 #include "grainlog/log_format/run_log.h"
 #include "grainlog/reanalysis/crossover.h"
 #include "grainlog/reanalysis/run_timeline.h"
@@ -63,6 +64,7 @@ struct Samples {
 };
 
 void addLog(const std::string& dir, const std::vector<WindowRequest>& windows, const Chi4Options& o, Samples& samples) {
+  requireFinishedRun(dir);
   const log::RunLogReader reader(dir);
   const RunTimeline timeline(reader);
   const std::vector<log::MacroRecord>& macro = timeline.macro();

@@ -177,6 +177,7 @@ int collapseCommand(const Arguments& args) {
   for (const std::string& dir : logs) {
     std::optional<MultiscaleSession> session;
     try {
+      requireFinishedRun(dir);
       session.emplace(dir, common, true);
     } catch (const std::exception& e) {
       std::fprintf(stderr, "grainlog-reanalyze collapse: %s: skipped (%s)\n", dir.c_str(), e.what());

@@ -80,7 +80,10 @@ int compareCommand(const Arguments& args) {
   parseStates("delta:" + deltas);  // refuse a bad list before any work
 
   std::vector<std::map<std::string, std::string>> configs;
-  for (const std::string& dir : logs) configs.push_back(configKeys(log::RunLogReader(dir).header().config_ini));
+  for (const std::string& dir : logs) {
+    requireFinishedRun(dir);
+    configs.push_back(configKeys(log::RunLogReader(dir).header().config_ini));
+  }
   const std::vector<std::string> names = labels(logs, configs);
 
   std::filesystem::create_directories(out);

@@ -11,6 +11,7 @@
 #include "arguments.h"
 #include "grainlog/log_format/format_error.h"
 #include "grainlog/log_format/run_log.h"
+#include "grainlog/log_format/writer_lock.h"
 #include "grainlog/log_format/state_file.h"
 #include "stream_report.h"
 
@@ -125,6 +126,7 @@ void printReport(const std::string& dir, const log::RunLogReader& reader, const 
                                                                  : "DAMAGED";
   std::printf("stream         %s", state);
   if (s.end.kind != log::StreamEnd::kClean) std::printf(" at byte %llu", static_cast<unsigned long long>(s.end.offset));
+  if (const long writer = log::runWriter(dir)) std::printf(" so far: the run is being written (pid %ld)", writer);
   std::printf("\n\nsizes (bytes)\n");
   const uint64_t header = sizeOf(reader.headerPath()), stream = sizeOf(reader.streamPath());
   const uint64_t snapshot_bytes = sizeOf(fs::path(dir) / "snapshots"), csv = sizeOf(fs::path(dir) / "macro.csv");

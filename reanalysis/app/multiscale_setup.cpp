@@ -1,5 +1,7 @@
 #include "multiscale_setup.h"
 
+#include "grainlog/log_format/writer_lock.h"
+
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -28,6 +30,12 @@ std::vector<double> parseExponents(const std::string& text) {
 int rattlerMinContacts(const log::RunHeader& header) { return header.mu > 0.0 ? 2 : 3; }
 
 }  // namespace
+
+void requireFinishedRun(const std::string& dir) {
+  if (const long writer = log::runWriter(dir))
+    throw std::invalid_argument(dir + ": the run is still being written (pid " + std::to_string(writer) +
+                                "); analyse it when it has ended");
+}
 
 void addMultiscaleOptions(po::options_description& options, MultiscaleOptions& v) {
   options.add_options()("q", po::value<std::string>(&v.q)->default_value(v.q), "moments <x^q>, a list")(

@@ -21,6 +21,11 @@ struct MultiscaleOptions {
 };
 
 void addMultiscaleOptions(po::options_description& options, MultiscaleOptions& values);
+
+// The ensemble commands (collapse, chi4, compare) need finished runs: a log
+// still being written would enter with part of its test. Throws
+// invalid_argument naming the log and its writer's pid.
+void requireFinishedRun(const std::string& dir);
 SweepRequest sweepRequest(const MultiscaleOptions& options, FieldKind field, const std::string& states);
 
 // One of the sweep's tables (header, then `rows` of every curve) to `path`,
