@@ -495,3 +495,22 @@ TEST_F(RunLog, SimultaneousStartsOnOneDirectoryLetOneWriterThrough) {
     EXPECT_TRUE((a == "0\n" && b == "2\n") || (a == "2\n" && b == "0\n")) << "pair " << k << ": " << a << b;
   }
 }
+
+// Blocks whose steps go back behind the previous ones (what two writers on
+// one log leave) are damage: readers stop there and name the offset, and a
+// resume refuses to cut the log.
+TEST_F(RunLog, BlocksWhoseStepsGoBackwardsAreDamageAtTheirOffset) {
+  ASSERT_EQ(sim(biaxial("run")).exit_code, 0);
+  const fs::path stream = dir_ / "run" / "stream.glog";
+  const std::string bytes = readFile(stream);
+  std::ofstream(stream, std::ios::binary | std::ios::app) << bytes;  // every block again, from step 0
+  const Result inspected = reanalyze("inspect " + out("run"));
+  EXPECT_NE(inspected.output.find("DAMAGED at byte " + std::to_string(bytes.size())), std::string::npos)
+      << inspected.output;
+  const Result events = reanalyze("events " + out("run") + " > " + out("events.csv"));
+  EXPECT_EQ(events.exit_code, 1) << events.output;
+  EXPECT_NE(events.output.find("go back behind the previous block"), std::string::npos) << events.output;
+  const Result resumed = sim("--resume " + out("run"));
+  EXPECT_NE(resumed.exit_code, 0);
+  EXPECT_NE(resumed.output.find("not resuming"), std::string::npos) << resumed.output;
+}

@@ -102,6 +102,8 @@ class RunLogReader {
 
   // Calls on_block(const BlockInfo&, const IntervalRecord&) for each block
   // in order, up to the first unreadable byte; returns how the stream ended.
+  // A block whose steps go back behind the previous one's (two writers on
+  // one log) ends the stream as damaged, at that block's offset.
   template <typename OnBlock>
   StreamEnd scan(OnBlock on_block) const;
 
@@ -146,9 +148,23 @@ StreamEnd RunLogReader::scan(OnBlock on_block) const {
   BlockReader reader(streamPath());
   BlockInfo info;
   std::vector<uint8_t> payload;
+  BlockInfo previous;
+  bool first_block = true;
   while (reader.next(info, payload)) {
     const std::string where = streamPath() + " block at byte " + std::to_string(info.offset);
-    if (info.type == RecordType::kInterval) on_block(info, decodeInterval(payload, info.first_step, info.last_step, where));
+    if (info.type != RecordType::kInterval) continue;
+    if (!first_block && (info.first_step < previous.first_step || info.last_step < previous.last_step)) {
+      StreamEnd backwards;
+      backwards.kind = StreamEnd::kCorrupt;
+      backwards.offset = info.offset;
+      backwards.message = where + ": steps " + std::to_string(info.first_step) + ".." + std::to_string(info.last_step) +
+                          " go back behind the previous block's " + std::to_string(previous.first_step) + ".." +
+                          std::to_string(previous.last_step) + " (two writers on one log?)";
+      return backwards;
+    }
+    on_block(info, decodeInterval(payload, info.first_step, info.last_step, where));
+    previous = info;
+    first_block = false;
   }
   return reader.end();
 }
