@@ -221,6 +221,18 @@ TEST_F(Multiscale, BadInputNamesTheFieldAndTheValue) {
   EXPECT_NE(too_long.output.find("1000T"), std::string::npos) << too_long.output;
 }
 
+// A window that ends after the log is reported and skipped; the others are
+// written and the command succeeds, as figures does.
+TEST_F(Multiscale, AWindowPastTheLogsEndIsSkippedNotAFailure) {
+  const Result r = multiscale("--field stress-rate --states delta:0.01 --windows 1T,30T --q 1 --tau-c 2.4 --out " +
+                              out("late.csv"));
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("skipped stress-rate window 30T"), std::string::npos) << r.output;
+  const auto rows = readTable(readFile(out("late.csv")));
+  ASSERT_FALSE(rows.empty());
+  for (const auto& row : rows) EXPECT_EQ(row.at("window_requested"), "1T");
+}
+
 TEST_F(Multiscale, FluctuationFieldVanishesOverTheWholeCell) {
   const Result r = multiscale("--field stress-rate --states delta:0.2 --windows 1T --q 1 --tau-c 2.4 --fluctuations "
                               "--out " + out("f.csv"));

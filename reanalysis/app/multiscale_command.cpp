@@ -45,7 +45,9 @@ int multiscaleCommand(const Arguments& args) {
   if (result.curves.empty()) throw std::invalid_argument("no window of --windows " + windows + " fits in the log");
   writeTable(out, kCurveCsvHeader, result, writeCurveRows);
   if (!crossover.empty()) writeTable(crossover, kCrossoverCsvHeader, result, writeCrossoverRows);
-  return result.skipped.empty() ? kExitOk : kExitFailure;
+  // A window that ends after the log is reported and skipped, not a failure
+  // (figures does the same): exit 0 whenever some curve was written.
+  return kExitOk;
 }
 
 }  // namespace grainlog::reanalysis::app
