@@ -138,12 +138,41 @@ TEST_F(Campaign, SlurmScriptRunsOneTaskPerRun) {
   EXPECT_NE(beyond.output.find("--task"), std::string::npos) << beyond.output;
 }
 
+// Keys the engine refuses fail the campaign up front, named with their
+// group, before any run starts.
+TEST_F(Campaign, EngineKeysAreCheckedByTheEngineBeforeAnythingRuns) {
+  for (const char* bad : {"contact.mu = -1\n", "contact.colour = red\n", "biaxial.control = sideways\n"}) {
+    writeCampaign("c.ini", bad, 1);
+    const Result r = campaign(out("c.ini"));
+    EXPECT_EQ(r.exit_code, 2) << bad << r.output;
+    EXPECT_NE(r.output.find("[group.a]"), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find(std::string(bad).substr(0, std::string(bad).find(' '))), std::string::npos) << r.output;
+    EXPECT_FALSE(fs::exists(dir_ / "out/a/seed_0007")) << "nothing ran";
+  }
+  const std::pair<const char*, const char*> campaign_keys[] = {
+      {"samples = 1000000000", "at most 1000000 runs"}, {"samples = 1e9", "not an integer"}};
+  for (const auto& [line, message] : campaign_keys) {
+    write("s.ini", "[campaign]\nname = s\nbase = base.ini\noutput = " + out("out") +
+                       "\n[group.a]\ngrains = 100\ndsigma1 = 1e-4\n" + line + "\n");
+    const Result r = campaign(out("s.ini"));
+    EXPECT_EQ(r.exit_code, 2) << r.output;
+    EXPECT_NE(r.output.find(message), std::string::npos) << r.output;
+  }
+  write("f.ini", "[campaign]\nname = f\nbase = base.ini\noutput = " + out("out") +
+                     "\nfirst_seed = 9223372036854775807\n[group.a]\ngrains = 100\ndsigma1 = 1e-4\nsamples = 2\n");
+  EXPECT_EQ(campaign(out("f.ini")).exit_code, 2);
+  writeCampaign("c.ini", "", 1);
+  const Result negative = campaign(out("c.ini") + " --task -1");
+  EXPECT_EQ(negative.exit_code, 2) << negative.output;
+  EXPECT_NE(negative.output.find("--task"), std::string::npos) << negative.output;
+}
+
 TEST_F(Campaign, AFailedRunIsReportedSkippedAndRetriedOnlyWhenAsked) {
-  writeCampaign("c.ini", "contact.mu = -1\n", 1);
+  writeCampaign("c.ini", "prepare.max_steps = 10\n", 1);  // valid keys, but no equilibrium in 10 steps
   const Result first = campaign(out("c.ini"));
   EXPECT_EQ(first.exit_code, 1) << first.output;
   EXPECT_NE(first.output.find("failed"), std::string::npos) << first.output;
-  EXPECT_NE(readFile(dir_ / "out/a/seed_0007.out").find("contact.mu"), std::string::npos)
+  EXPECT_NE(readFile(dir_ / "out/a/seed_0007.out").find("prepare.max_steps"), std::string::npos)
       << "the engine's own message is kept beside the run";
   const Result second = campaign(out("c.ini"));
   EXPECT_EQ(second.exit_code, 1);

@@ -2,6 +2,7 @@
 // on a local process pool or as a Slurm job array.
 #include <unistd.h>
 
+#include <algorithm>
 #include <boost/program_options.hpp>
 #include <chrono>
 #include <cstdio>
@@ -15,6 +16,7 @@
 #include "grainlog/campaign/run_task.h"
 #include "grainlog/campaign/slurm_script.h"
 #include "grainlog/engine/errors.h"
+#include "grainlog/log_format/text_file.h"
 
 namespace fs = std::filesystem;
 namespace po = boost::program_options;
@@ -82,23 +84,19 @@ Options parseOptions(int argc, char** argv) {
   o.status = vm.count("status") > 0;
   o.slurm = vm.count("slurm") > 0;
   o.retry_failed = vm.count("retry-failed") > 0;
-  if (vm.count("task")) o.task = vm["task"].as<long long>();
+  if (vm.count("task")) {
+    o.task = vm["task"].as<long long>();
+    if (o.task < 0) throw InputError(invalidValue("--task", std::to_string(o.task), "a run number, 0 or more"));
+  }
   if (vm.count("output")) o.output = vm["output"].as<std::string>();
   o.engine = vm.count("sim") ? fs::path(vm["sim"].as<std::string>()) : defaultEngine();
   if (o.status + o.slurm + (o.task >= 0) > 1) throw InputError("give at most one of --status, --slurm, --task");
   return o;
 }
 
-// Written to a temporary name and renamed: a reader never sees half a file.
-void publish(const fs::path& path, const std::string& text) {
-  const fs::path temporary = path.string() + ".tmp";
-  {
-    std::ofstream out(temporary, std::ios::binary);
-    out << text;
-    if (!out.flush()) throw std::runtime_error("cannot write " + temporary.string());
-  }
-  fs::rename(temporary, path);
-}
+// Written to a temporary of this process's own and renamed (many array
+// tasks publish the same files at once): a reader never sees half a file.
+void publish(const fs::path& path, const std::string& text) { log::writeTextFile(path.string(), text); }
 
 std::string statusCsv(const std::vector<PlannedRun>& runs) {
   std::string csv = "run,group,seed,state,dir\n";
@@ -127,6 +125,20 @@ int writeSlurm(const CampaignSpec& spec, const Options& o, const std::vector<Pla
   std::printf("grainlog-campaign: wrote %s (%zu array tasks); submit it with: sbatch %s\n", script.c_str(),
               runs.size(), script.c_str());
   return kExitOk;
+}
+
+// Each group's engine keys, checked by the engine itself on the group's
+// first run before anything runs: a bad key fails the campaign up front,
+// named with its group, instead of every run of it at start.
+void checkGroups(const CampaignSpec& spec, const Options& o, const std::vector<PlannedRun>& runs) {
+  const fs::path scratch = spec.output / ("check.tmp-" + std::to_string(::getpid()));
+  for (const RunGroup& group : spec.groups) {
+    const auto first = std::find_if(runs.begin(), runs.end(), [&](const PlannedRun& r) { return r.group == &group; });
+    if (first == runs.end()) continue;
+    const std::string refusal = engineRefusal(o.engine, spec, *first, scratch);
+    fs::remove(scratch);
+    if (!refusal.empty()) throw InputError("[group." + group.name + "]: " + refusal);
+  }
 }
 
 int runOne(const CampaignSpec& spec, const Options& o, const std::vector<PlannedRun>& runs) {
@@ -191,6 +203,7 @@ int main(int argc, char** argv) {
     if (o.status) return printStatus(runs);
     fs::create_directories(spec.output);
     publish(spec.output / "manifest.csv", manifestCsv(runs));
+    if (fs::is_regular_file(o.engine)) checkGroups(spec, o, runs);
     if (o.slurm) return writeSlurm(spec, o, runs);
     if (o.task >= 0) return runOne(spec, o, runs);
     return runAll(spec, o, runs);

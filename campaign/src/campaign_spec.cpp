@@ -44,6 +44,11 @@ double parsePositive(const std::string& key, const std::string& text) {
   return value;
 }
 
+// Bounds that keep a typo from planning more runs than memory holds, or
+// seeds past int64.
+constexpr int64_t kMostSamples = 1000000;
+constexpr int64_t kLargestFirstSeed = int64_t{1} << 62;
+
 // "group.NAME.key" -> (NAME, key); key may hold a dot (an engine section.key).
 void addGroupEntry(std::vector<RunGroup>& groups, const std::string& full_key, const std::string& value) {
   const size_t dot = full_key.find('.', 6);
@@ -61,6 +66,8 @@ void addGroupEntry(std::vector<RunGroup>& groups, const std::string& full_key, c
     group->dsigma1 = parsePositive(full_key, value);
   } else if (key == "samples") {
     group->samples = parseCount(full_key, value, 1);
+    if (group->samples > kMostSamples)
+      throw InputError(invalidValue(full_key, value, "at most " + std::to_string(kMostSamples) + " runs a group"));
   } else if (key.find('.') != std::string::npos) {
     if (key == "grains.count" || key == "grains.seed" || key == "biaxial.dsigma1" || key == "output.dir" ||
         key == "run.threads")
@@ -111,6 +118,8 @@ CampaignSpec parseCampaign(std::istream& in, const std::filesystem::path& campai
       spec.output = value;
     } else if (o.string_key == "campaign.first_seed") {
       spec.first_seed = parseCount(o.string_key, value, 0);
+      if (spec.first_seed > kLargestFirstSeed)
+        throw InputError(invalidValue(o.string_key, value, "at most 2^62 (seeds count up from it)"));
     } else if (o.string_key == "campaign.threads_per_run") {
       spec.threads_per_run = static_cast<int>(parseCount(o.string_key, value, 1));
     } else {

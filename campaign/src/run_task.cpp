@@ -78,6 +78,19 @@ int runEngine(const fs::path& engine, const std::vector<std::string>& args, cons
 
 }  // namespace
 
+std::string engineRefusal(const fs::path& engine, const CampaignSpec& spec, const PlannedRun& run,
+                          const fs::path& scratch) {
+  std::vector<std::string> args = freshRunArguments(spec, run);
+  args.push_back("--check");
+  fs::remove(scratch);
+  if (runEngine(engine, args, scratch) == 0) return "";
+  std::ifstream in(scratch);
+  std::string line, message;
+  while (std::getline(in, line))
+    if (line.rfind("# grainlog-campaign", 0) != 0) message += (message.empty() ? "" : " ") + line;
+  return message.empty() ? "the engine refused them" : message;
+}
+
 const char* runStateName(RunState s) {
   switch (s) {
     case RunState::kNew: return "new";
@@ -118,7 +131,9 @@ TaskOutcome runTask(const CampaignSpec& spec, const PlannedRun& run, const TaskO
 
   const fs::path console = beside(run, ".out");
   int status = -1;
-  if (fs::exists(run.dir / "header.h5")) {
+  // A run that failed is started over when retried (its config may have
+  // been mended); a run that was killed continues from its log.
+  if (state == RunState::kStarted) {
     status = runEngine(options.engine, resumeArguments(spec, run), console);
     if (status == kEngineBadInput)  // nothing to resume from: start over
       status = runEngine(options.engine, freshRunArguments(spec, run), console);

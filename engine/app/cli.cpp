@@ -120,6 +120,7 @@ po::options_description configOptions(EngineConfig& c, WordKeys& words) {
 po::options_description programOptions() {
   po::options_description d("Options");
   d.add_options()("help,h", "print this help and exit")(
+      "check", "check the config (and read grains.from_file), then exit without writing anything")(
       "overwrite", "replace the outputs of an earlier run in output.dir")(
       "convert", po::value<std::vector<std::string>>()->multitoken(),
       "IN OUT: convert a packing between formats (.h5, .data/.lmp, .csv) and exit")(
@@ -273,6 +274,7 @@ CommandLine parseCommandLine(int argc, const char* const* argv) {
   }
   cl.help = vm.count("help") > 0;
   cl.overwrite = vm.count("overwrite") > 0;
+  cl.check = vm.count("check") > 0;
   if (vm.count("convert")) {
     const auto files = vm["convert"].as<std::vector<std::string>>();
     if (files.size() != 2) throw InputError("--convert needs two files: IN OUT");

@@ -12,6 +12,7 @@ struct CommandLine {
   EngineConfig config;
   bool help = false;
   bool overwrite = false;
+  bool check = false;  // --check: validate, write nothing
   std::string config_file;
   std::string convert_from, convert_to;  // --convert IN OUT
   std::string resume_dir;                // --resume LOG

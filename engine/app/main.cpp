@@ -24,6 +24,7 @@ int main(int argc, char** argv) {
       return app::kExitOk;
     }
     if (!cl.convert_from.empty()) return app::convertPacking(cl);
+    if (cl.check) return app::checkRun(cl);
     return app::runEngine(cl);
   } catch (const InputError& e) {
     std::fprintf(stderr, "grainlog-sim: invalid input: %s\n", e.what());

@@ -282,6 +282,16 @@ int runEngine(const CommandLine& cl) {
   return runPhases(config, sim, recorder, entry);
 }
 
+int checkRun(const CommandLine& cl) {
+  validate(cl.config);
+  if (!cl.config.grains.from_file.empty()) {
+    const Packing packing = loadPacking(cl.config.grains.from_file);
+    checkCellInertia(cl.config, packing.grains.meanMass() / packing.grains.minMass());
+  }
+  std::printf("grainlog-sim: the config is valid\n");
+  return kExitOk;
+}
+
 int resumeEngine(const CommandLine& cl) {
   const EngineConfig& config = cl.config;
   validate(config);

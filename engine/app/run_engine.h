@@ -15,5 +15,7 @@ inline constexpr int kExitRunError = 3;    // the numerics failed; what was writ
 int runEngine(const CommandLine& command_line);
 int resumeEngine(const CommandLine& command_line);
 int convertPacking(const CommandLine& command_line);
+// --check: everything a run checks before it writes, and nothing else.
+int checkRun(const CommandLine& command_line);
 
 }  // namespace grainlog::app

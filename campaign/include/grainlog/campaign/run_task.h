@@ -6,8 +6,9 @@
 // appended), SEED.lock (held while the run is being worked on, by this
 // process and the engine it starts, so that two campaigns never write one
 // log) and SEED.failed (the exit status of a run that failed; such runs are
-// skipped until retried). An engine killed by a signal is an interruption,
-// not a failure: its run is resumed next time.
+// skipped until retried, and a retried one starts over). An engine killed
+// by a signal is an interruption, not a failure: its run is resumed next
+// time.
 #pragma once
 
 #include <filesystem>
@@ -21,6 +22,12 @@ namespace grainlog::campaign {
 enum class RunState { kNew, kStarted, kDone, kFailed };
 
 const char* runStateName(RunState s);
+
+// Asks the engine to check the arguments of `run` (--check: it validates
+// and writes nothing); returns "" when it accepts them, else its message.
+// `scratch` receives the engine's output.
+std::string engineRefusal(const std::filesystem::path& engine, const CampaignSpec& spec, const PlannedRun& run,
+                          const std::filesystem::path& scratch);
 RunState inspectRun(const PlannedRun& run);
 
 enum class TaskOutcome { kSkippedDone, kSkippedFailed, kBusy, kCompleted, kInterrupted, kFailed };
