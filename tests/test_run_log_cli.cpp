@@ -514,3 +514,15 @@ TEST_F(RunLog, BlocksWhoseStepsGoBackwardsAreDamageAtTheirOffset) {
   EXPECT_NE(resumed.exit_code, 0);
   EXPECT_NE(resumed.output.find("not resuming"), std::string::npos) << resumed.output;
 }
+
+// Killed after header.h5 but before stream.glog: a resume says to start
+// again, with the status that tells a campaign to do so (2, as for a log
+// with no snapshot yet).
+TEST_F(RunLog, ALogKilledWhileStartingAsksToBeStartedAgain) {
+  ASSERT_EQ(sim(biaxial("run")).exit_code, 0);
+  for (const char* name : {"stream.glog", "snapshots", "final.h5", "result.ini", "macro.csv"})
+    fs::remove_all(dir_ / "run" / name);
+  const Result r = sim("--resume " + out("run"));
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("start the run again with --overwrite"), std::string::npos) << r.output;
+}

@@ -299,6 +299,10 @@ int resumeEngine(const CommandLine& cl) {
   const std::string& dir = config.output.dir;
   if (!fs::is_directory(dir)) throw InputError("--resume " + dir + ": no such directory");
   const log::WriterLock lock = lockRunDirectory(dir, "--resume " + dir);
+  // Killed between writing header.h5 and stream.glog: nothing to resume.
+  if (fs::exists(fs::path(dir) / "header.h5") && !fs::exists(fs::path(dir) / "stream.glog"))
+    throw InputError("--resume " + dir + ": the log has no stream yet (the run was stopped while starting); start "
+                     "the run again with --overwrite");
   const log::RunLogReader reader(dir);
   announceResumeOnInterrupt(dir);
   std::vector<log::MacroRecord> series;
