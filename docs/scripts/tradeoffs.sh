@@ -33,19 +33,22 @@ variant() {
       --biaxial.stop_inertial_number=0.02 --output.macro_every=200 --output.dir="$dir" --overwrite "$@" \
       > "$dir.log" 2>&1 || true
   fi
-  local rate bytes lstar strain lstar_gamma dgamma window
+  local rate bytes lstar strain lstar_gamma dgamma window stress bound bound_gamma
   rate=$(sed -nE 's/.*\(([0-9.e+]+) particle-steps\/s.*/\1/p' "$dir.log" | head -n 1)
   bytes=$(du -sb "$dir" 2> /dev/null | cut -f1 || true)
-  lstar=$("$reanalyze" multiscale "$dir" --field stress-rate --states delta:0.05 --windows 1T --q 1 \
-            --out /dev/null --crossover - 2> /dev/null | awk -F, 'NR > 1 && $1 == "stress-rate" { print $6 }' | head -n 1 || true)
+  stress=$("$reanalyze" multiscale "$dir" --field stress-rate --states delta:0.05 --windows 1T --q 1 \
+             --out /dev/null --crossover - 2> /dev/null || true)
+  lstar=$(awk -F, 'NR > 1 && $1 == "stress-rate" { print $6 }' <<< "$stress" | head -n 1)
+  bound=$(awk -F, 'NR > 1 && $1 == "stress-rate" { print $8 }' <<< "$stress" | head -n 1)
   # The strain field over d eps_p: its crossover, and the finest boxes' mean
   # shear strain (the first curve row) per unit of the window's d eps1.
   strain=$("$reanalyze" multiscale "$dir" --field strain --states delta:0.05 --windows 1p --q 1 \
              --out "$dir.strain.csv" --crossover - 2> /dev/null || true)
   lstar_gamma=$(awk -F, 'NR > 1 && $1 == "strain" { print $6 }' <<< "$strain" | head -n 1)
+  bound_gamma=$(awk -F, 'NR > 1 && $1 == "strain" { print $8 }' <<< "$strain" | head -n 1)
   dgamma=$(awk -F, 'NR == 2 && $1 == "strain" { printf "%.4g", $14 / $7 }' "$dir.strain.csv" 2> /dev/null || true)
   window=$(awk -F, 'NR == 2 && $1 == "strain" { printf "%.3g", $7 }' "$dir.strain.csv" 2> /dev/null || true)
-  echo "$name,$knob,$value,${rate:-nan},$bytes,${lstar:-nan},${lstar_gamma:-nan},${dgamma:-nan},${window:-nan},$dir" \
+  echo "$name,$knob,$value,${rate:-nan},$bytes,${lstar:-nan},${lstar_gamma:-nan},${dgamma:-nan},${window:-nan},$dir,${bound:-nan},${bound_gamma:-nan}" \
     >> "$out/runs.csv"
 }
 
@@ -56,13 +59,17 @@ energy() {
   echo "$1,$2,${line:-nan,nan}" >> "$out/energy.csv"
 }
 
-echo "knob,value,energy_error,energy_drift" > "$out/energy.csv"
-for f in 0.1 0.04 0.02 0.01; do
-  energy time.step_factor "$f" "$(awk -v f="$f" 'BEGIN { printf "%d", 2e6 * 0.04 / f }')" "$f" 0.3
-done
-for s in 0.1 0.3 1.0; do energy neighbor.skin "$s" 2000000 0.04 "$s"; done
+# The energy errors are kept once measured (all 7 rows): a rerun of the
+# script redoes only the reanalysis of the finished variants.
+if [ "$(wc -l < "$out/energy.csv" 2> /dev/null || echo 0)" -ne 8 ]; then
+  echo "knob,value,energy_error,energy_drift" > "$out/energy.csv"
+  for f in 0.1 0.04 0.02 0.01; do
+    energy time.step_factor "$f" "$(awk -v f="$f" 'BEGIN { printf "%d", 2e6 * 0.04 / f }')" "$f" 0.3
+  done
+  for s in 0.1 0.3 1.0; do energy neighbor.skin "$s" 2000000 0.04 "$s"; done
+fi
 
-echo "name,knob,value,particle_steps_per_s,log_bytes,l_star_delta_0.05,l_star_gamma_delta_0.05,dgamma_per_deps_p,strain_window_used,dir" \
+echo "name,knob,value,particle_steps_per_s,log_bytes,l_star_delta_0.05,l_star_gamma_delta_0.05,dgamma_per_deps_p,strain_window_used,dir,l_star_bound,l_star_gamma_bound" \
   > "$out/runs.csv"
 # dsigma1 is per step: a smaller step would load faster in physical time.
 # The step-factor variants keep the paper's physical rate, dsigma1 f / 0.04.

@@ -53,6 +53,13 @@ def energy_column(knob, value, energies, run_dir, ref_dir):
     return "n/a (acts on the cell)"
 
 
+def crossover(row, value_key, bound_key):
+    """l* as printed: a bound (the curve still decays at the last rung below the cell) as >= x."""
+    value = number(row[value_key])
+    bound = row.get(bound_key) or "value"
+    return {"lower": ">= %.3g" % value, "upper": "<= %.3g" % value}.get(bound, "%.3g" % value)
+
+
 def number(text):
     try:
         return float(text)
@@ -86,10 +93,11 @@ def main(path, energy_path):
             limit = 0.9 * min(tau_c, ref_tau_c)
             dev = eps1_deviation(r["dir"], ref["dir"], limit) if limit == limit else float("nan")
             steps = read_result(r["dir"]).get("final_step", "nan")
-            print("| %s | %.3g | %s | %.1f | %.3f | %.2e | %.1e | %.3g | %.2g | %.3g | %.3g | %s |" % (
+            print("| %s | %.3g | %s | %.1f | %.3f | %.2e | %.1e | %s | %.2g | %s | %.3g | %s |" % (
                 r["value"], number(r["particle_steps_per_s"]), steps, int(r["log_bytes"]) / 1e6, tau_c,
-                s.get("max_I_below_0.9tau_c") or float("nan"), dev, number(r["l_star_delta_0.05"]),
-                number(r["strain_window_used"]), number(r["l_star_gamma_delta_0.05"]), number(r["dgamma_per_deps_p"]),
+                s.get("max_I_below_0.9tau_c") or float("nan"), dev,
+                crossover(r, "l_star_delta_0.05", "l_star_bound"), number(r["strain_window_used"]),
+                crossover(r, "l_star_gamma_delta_0.05", "l_star_gamma_bound"), number(r["dgamma_per_deps_p"]),
                 energy_column(knob, r["value"], energies, r["dir"], ref["dir"])))
 
 
