@@ -56,3 +56,9 @@ target_link_libraries(grainlog_campaign_tests PRIVATE grainlog_test_support GTes
 target_compile_definitions(grainlog_campaign_tests PRIVATE GRAINLOG_CAMPAIGN="$<TARGET_FILE:grainlog-campaign>")
 add_dependencies(grainlog_campaign_tests grainlog-campaign grainlog-sim)
 gtest_discover_tests(grainlog_campaign_tests DISCOVERY_TIMEOUT 60)
+
+# The Python reader (python/grainlog) against the programs on a real log,
+# with Debian's python3 and its numpy and h5py (scripts/setup.sh installs them).
+add_test(NAME Python.ReaderMatchesThePrograms COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/python/tests/test_grainlog.py -v)
+set_tests_properties(Python.ReaderMatchesThePrograms PROPERTIES
+                     ENVIRONMENT "GRAINLOG_SIM=$<TARGET_FILE:grainlog-sim>;GRAINLOG_REANALYZE=$<TARGET_FILE:grainlog-reanalyze>")

@@ -1,0 +1,124 @@
+"""The Python reader against the C++ tools on a real log, value for value.
+
+    GRAINLOG_SIM=... GRAINLOG_REANALYZE=... /usr/bin/python3 -m unittest python/tests/test_grainlog.py
+
+A short biaxial test of 150 grains is simulated once; then the events and
+the macro series read here must equal `grainlog-reanalyze events` and
+`macro` (forces to float32's last bit: the CSV's 9 digits round-trip
+float32), a step range must be the full read's slice, a snapshot must equal
+`export --format csv`, and damage must be refused with its byte offset.
+"""
+import io
+import os
+import shutil
+import subprocess
+import sys
+import tempfile
+import unittest
+
+import numpy as np
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
+import grainlog  # noqa: E402
+
+SIM = os.environ.get("GRAINLOG_SIM", "build/engine/grainlog-sim")
+REANALYZE = os.environ.get("GRAINLOG_REANALYZE", "build/reanalysis/grainlog-reanalyze")
+
+
+def run(*args):
+    done = subprocess.run(list(args), capture_output=True, text=True)
+    if done.returncode != 0:
+        raise AssertionError("%s failed (%d): %s" % (" ".join(args), done.returncode, done.stderr))
+    return done.stdout
+
+
+def table(text):
+    return np.genfromtxt(io.StringIO(text), delimiter=",", names=True, dtype=None, encoding=None)
+
+
+class RealLog(unittest.TestCase):
+    @classmethod
+    def setUpClass(cls):
+        cls.dir = tempfile.mkdtemp(prefix="grainlog_python_")
+        common = ["--grains.count=150", "--prepare.phi_initial=0.6", "--prepare.inertial_number=0.1",
+                  "--output.macro_every=200"]
+        run(SIM, *common, "--run.protocol=prepare", "--output.dir=" + os.path.join(cls.dir, "packing"))
+        cls.log_dir = os.path.join(cls.dir, "run")
+        run(SIM, *common, "--run.protocol=biaxial", "--grains.from_file=" + os.path.join(cls.dir, "packing",
+            "prepared.h5"), "--biaxial.dsigma1=2e-5", "--biaxial.stop_tau=2.2", "--output.dir=" + cls.log_dir)
+        cls.log = grainlog.open(cls.log_dir)
+
+    @classmethod
+    def tearDownClass(cls):
+        shutil.rmtree(cls.dir)
+
+    def test_events_are_the_cpp_tools_value_for_value(self):
+        ev = self.log.events()
+        ref = table(run(REANALYZE, "events", self.log_dir))
+        self.assertGreater(len(ref), 100)
+        self.assertEqual(len(ev["step"]), len(ref))
+        for column in ("step", "i", "j"):
+            np.testing.assert_array_equal(ev[column], ref[column], err_msg=column)
+        for column in ("fn", "ft"):
+            np.testing.assert_array_equal(ev[column], ref[column].astype(np.float32), err_msg=column)
+        self.assertEqual(self.log.stream_end[0], "complete")
+
+    def test_a_step_range_is_the_full_reads_slice(self):
+        ev = self.log.events()
+        lo, hi = int(np.percentile(ev["step"], 30)), int(np.percentile(ev["step"], 60))
+        part = self.log.events(from_step=lo, to_step=hi)
+        keep = (ev["step"] >= lo) & (ev["step"] <= hi)
+        self.assertGreater(keep.sum(), 10)
+        for column in ev:
+            np.testing.assert_array_equal(part[column], ev[column][keep], err_msg=column)
+
+    def test_the_macro_series_is_the_cpp_tools(self):
+        macro = self.log.macro()
+        ref = table(run(REANALYZE, "macro", self.log_dir))
+        self.assertEqual(len(macro), len(ref))
+        for column in ref.dtype.names:
+            if column == "phase":
+                self.assertEqual(list(macro[column]), list(ref[column]))
+            elif column in ("step", "contacts"):
+                np.testing.assert_array_equal(macro[column], ref[column], err_msg=column)
+            else:
+                # The CSV prints 10 significant digits, 6 for some columns.
+                np.testing.assert_allclose(macro[column], ref[column], rtol=5e-6, atol=1e-300, err_msg=column)
+        self.assertEqual(self.log.config["biaxial.dsigma1"], "2e-05")
+        self.assertEqual(self.log.outcome["stop_reason"], "biaxial.stop_tau")
+
+    def test_a_snapshot_is_the_exported_one(self):
+        snapshot = self.log.snapshots[len(self.log.snapshots) // 2]
+        state = snapshot.read()
+        out = os.path.join(self.dir, "export")
+        run(REANALYZE, "export", self.log_dir, "--snapshots", "%d:%d" % (snapshot.step, snapshot.step),
+            "--format", "csv", "--out", out)
+        grains = table(open(os.path.join(out, "grains_%012d.csv" % snapshot.step)).read())
+        np.testing.assert_array_equal(state["id"], grains["id"])
+        np.testing.assert_allclose(state["position"][:, 0], grains["x"], rtol=1e-15)
+        np.testing.assert_allclose(state["unwrapped"][:, 1], grains["y_unwrapped"], rtol=1e-15)
+        np.testing.assert_allclose(state["velocity"][:, 0], grains["vx"], rtol=1e-14, atol=1e-300)
+        np.testing.assert_allclose(state["fluctuating_velocity"][:, 1], grains["uy"], rtol=1e-15, atol=1e-300)
+        np.testing.assert_allclose(state["spin"], grains["spin"], rtol=1e-15, atol=1e-300)
+        self.assertEqual(state["step"], snapshot.step)
+        self.assertTrue((state["contacts"]["i"] < state["contacts"]["j"]).all())
+
+    def test_damage_is_refused_with_its_byte_offset_and_an_incomplete_end_is_not(self):
+        damaged = os.path.join(self.dir, "damaged")
+        shutil.copytree(self.log_dir, damaged)
+        stream = os.path.join(damaged, "stream.glog")
+        data = bytearray(open(stream, "rb").read())
+        data[60] ^= 0xFF  # inside the first block's payload (its header is 48 bytes)
+        open(stream, "wb").write(bytes(data))
+        with self.assertRaisesRegex(grainlog.FormatError, "block at byte 0: damaged payload"):
+            grainlog.open(damaged).events()
+        data[60] ^= 0xFF
+        open(stream, "wb").write(bytes(data[:-7]))  # a log being written
+        cut = grainlog.open(damaged)
+        ev = cut.events()
+        self.assertEqual(cut.stream_end[0], "truncated")
+        self.assertLess(len(ev["step"]), len(self.log.events()["step"]))
+
+
+if __name__ == "__main__":
+    unittest.main()
