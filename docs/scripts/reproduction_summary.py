@@ -91,8 +91,8 @@ def main(campaign, out):
             elif fit == "rho_tau":
                 value = "%s +- %s (%s logs)" % (r["value"], r["error"], r["n_logs"])
             else:
-                value = "%s +- %s (%s logs, %s sizes, %s resamples)" % (
-                    r["value"], r["error"], r["n_logs"], r["n_sizes"], r["resamples"])
+                value = "%s +- %s (%s logs, %s sizes, %s resamples, %s of the points bounds)" % (
+                    r["value"], r["error"], r["n_logs"], r["n_sizes"], r["resamples"], r.get("n_bounds", "0"))
             print("| %s, fitting %s | %s | %s | `grainlog-reanalyze collapse LOGS%s` |" % (
                 name, measure, paper[(fit, parameter)], value, "" if measure == "l*" else " --measure ratio"))
             if fit == "rho_tau":
