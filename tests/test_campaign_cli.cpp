@@ -224,3 +224,20 @@ TEST_F(Campaign, BadCampaignFilesNameTheKeyAndTheValue) {
 }
 
 }  // namespace
+
+// Many array tasks start at once and each publishes the manifest: every
+// one of them must succeed (each writes through a temporary of its own).
+TEST_F(Campaign, ManyProcessesPublishTheManifestAtOnce) {
+  writeCampaign("c.ini", "", 3);
+  std::string command = "(";
+  for (int k = 0; k < 24; ++k)
+    command += " " + std::string(GRAINLOG_CAMPAIGN) + " " + out("c.ini") + " --slurm > " + out(std::to_string(k) + ".txt") +
+               " 2>&1; echo $? > " + out(std::to_string(k) + ".rc") + " &";
+  command += " wait )";
+  std::system(command.c_str());
+  for (int k = 0; k < 24; ++k)
+    EXPECT_EQ(readFile(dir_ / (std::to_string(k) + ".rc")), "0\n") << readFile(dir_ / (std::to_string(k) + ".txt"));
+  for (const auto& e : fs::directory_iterator(dir_ / "out"))
+    EXPECT_EQ(e.path().filename().string().find(".tmp"), std::string::npos) << "left behind: " << e.path();
+  EXPECT_NE(readFile(dir_ / "out/manifest.csv").find("2,a,150,2e-05,9,"), std::string::npos);
+}
