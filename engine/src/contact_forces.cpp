@@ -77,7 +77,8 @@ PairSums evaluateChunk(const ContactLaw& law, const Grains& g, const std::array<
     if constexpr (kFriction) {
       // Lever arms a = R - s delta (contact_law.h). t = (-n_y, n_x); spins
       // move i's contact point by +omega_i a_i t and j's by -omega_j a_j t.
-      const double vt = -vx * ny + vy * nx - (s.spin[i] * law.leverArm(ri, overlap) + s.spin[j] * law.leverArm(rj, overlap));
+      const double vt =
+          -vx * ny + vy * nx - (s.spin[i] * law.leverArm(ri, overlap) + s.spin[j] * law.leverArm(rj, overlap));
       double ft_previous = c.ft[p];
       if constexpr (kProject) {
         // The spring lay along the previous tangent: keep its projection on

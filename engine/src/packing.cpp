@@ -58,7 +58,8 @@ void checkPacking(const std::string& path, const Packing& p) {
       throw InputError(path + ": " + grainText(p, k) + ": mass = " + formatNumber(g.mass[k]) + " must be > 0");
     if (!(2.0 * g.radius[k] < std::min(p.cell.h[0], p.cell.h[1])))
       throw InputError(path + ": " + grainText(p, k) + ": diameter " + formatNumber(2.0 * g.radius[k]) +
-                       " does not fit the cell (" + formatNumber(p.cell.h[0]) + " x " + formatNumber(p.cell.h[1]) + ")");
+                       " does not fit the cell (" + formatNumber(p.cell.h[0]) + " x " + formatNumber(p.cell.h[1]) +
+                       ")");
     for (const auto& [field, value] : {std::pair<const char*, double>{"x", s.sx[k]}, {"y", s.sy[k]}}) {
       requireFinite(path, p, k, field, value);
       if (!(value >= 0.0 && value < 1.0))

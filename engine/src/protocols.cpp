@@ -202,7 +202,8 @@ PhaseOutcome runBiaxial(Simulation& sim, const EngineConfig& config, const Phase
     if (bc.control == AxisDrive::kStress)
       p.steps_left = bc.dsigma1 > 0 ? static_cast<int64_t>((bc.stop_tau - p.tau) / bc.dsigma1) : -1;
     else
-      p.steps_left = bc.strain_rate > 0 ? static_cast<int64_t>((bc.stop_eps1 - p.eps1) / (bc.strain_rate * s.dt())) : -1;
+      p.steps_left =
+          bc.strain_rate > 0 ? static_cast<int64_t>((bc.stop_eps1 - p.eps1) / (bc.strain_rate * s.dt())) : -1;
   };
   return runPhase(sim, reference, config.output.macro_every, budget, observer, stop, describe, resumed_last);
 }

@@ -60,7 +60,8 @@ SweepResult runSweep(const RunTimeline& timeline, SnapshotCache& cache, const Sw
 inline constexpr const char* kCurveCsvHeader =
     "field,state_step,delta,tau,eps1,window_requested,window_used,step_from,step_to,W,L,n_boxes,q,moment,"
     "moment_normalized";
-inline constexpr const char* kCrossoverCsvHeader = "field,state_step,delta,window_used,q,l_star,l_star_err,l_star_bound";
+inline constexpr const char* kCrossoverCsvHeader =
+    "field,state_step,delta,window_used,q,l_star,l_star_err,l_star_bound";
 void writeCurveRows(std::ostream& out, const Curve& curve);
 void writeCrossoverRows(std::ostream& out, const Curve& curve);
 
