@@ -428,10 +428,12 @@ TEST_F(RunLog, AFullDiskStopsTheRunCleanlyAndItResumesIdentically) {
 // what the uninterrupted run does.
 TEST_F(RunLog, AnInterruptedRunSaysItIsResumableAndIs) {
   const std::string run = biaxial("run");
+  // Signalled once two snapshots are published: the first one's records
+  // have then reached the stream, so there is a point to resume from.
   const std::string command = "( " + std::string(GRAINLOG_SIM) + " " + run + " > " + out("run.txt") +
-                              " 2>&1 & pid=$!; while [ -z \"$(ls " + out("run/snapshots") +
-                              " 2> /dev/null)\" ]; do sleep 0.01; done; kill -TERM $pid; wait $pid; echo $? > " +
-                              out("rc.txt") + " )";
+                              " 2>&1 & pid=$!; while [ \"$(ls " + out("run/snapshots") +
+                              " 2> /dev/null | grep -c '^step_[0-9]*\\.h5$')\" -lt 2 ]; do sleep 0.01; done; "
+                              "kill -TERM $pid; wait $pid; echo $? > " + out("rc.txt") + " )";
   std::system(command.c_str());
   const std::string rc = readFile(dir_ / "rc.txt");
   if (fs::exists(dir_ / "run" / "result.ini")) GTEST_SKIP() << "the run finished before the signal landed";

@@ -27,7 +27,8 @@ extern "C" void onInterrupt(int signal_number) {
 
 void announceResumeOnInterrupt(const std::string& dir) {
   const std::string text = "\ngrainlog-sim: interrupted; the run log in " + dir +
-                           " is resumable from its last snapshot: grainlog-sim --resume " + dir + "\n";
+                           " is resumable from its last snapshot: grainlog-sim --resume " + dir +
+                           " (a log stopped before its first snapshot asks to be started again)\n";
   message_length = std::min(text.size(), sizeof message);
   std::memcpy(message, text.data(), message_length);
   struct sigaction action {};
