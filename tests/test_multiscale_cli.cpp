@@ -301,6 +301,10 @@ TEST_F(Multiscale, Chi4TableAndFigureFromTheEventStream) {
   }
   EXPECT_LT(previous["all"], 1.0) << "no contact slid in the largest window";
   EXPECT_NE(readFile(dir_ / "chi4" / "chi4_summary.csv").find("major,"), std::string::npos);
+  for (const auto& row : readTable(readFile(dir_ / "chi4" / "chi4_summary.csv"))) {
+    const std::string bound = row.at("d_eps_p_bound");
+    EXPECT_TRUE(bound == "value" || bound == "lower" || bound == "upper" || bound == "nan") << bound;
+  }
   EXPECT_GT(fs::file_size(dir_ / "chi4" / "fig6_chi4.png"), 1000u);
 
   // The alternative rule for contacts that open: never more contacts kept.

@@ -106,8 +106,11 @@ def main(campaign, out):
                 ("never_slid_by_tau_c", "never slid, eps1_init to tau_c", "0.55", "0.35"),
                 ("slid_by_d_eps_p", "slid by d eps_p", "0.03", "0.04")):
             for network, paper_value in (("major", paper_major), ("minor", paper_minor)):
+                value = by[network][key]
+                if key == "d_eps_p" and by[network].get("d_eps_p_bound") == "lower":
+                    value = ">= " + value  # chi4 still grows at the last window below the largest
                 print("| %s, %s | %s | %s (%s samples) | `grainlog-reanalyze chi4 LOGS` |" % (
-                    label, network, paper_value, by[network][key], by[network]["n_samples"]))
+                    label, network, paper_value, value, by[network]["n_samples"]))
     compare = os.path.join(out, "compare", "compare_summary.csv")
     if os.path.exists(compare):
         for r in rows(compare):

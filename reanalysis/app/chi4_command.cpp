@@ -160,7 +160,7 @@ void writeChi4(const Samples& samples, const std::vector<WindowRequest>& windows
   table << "network,d_eps1,Q_mean,Q_var,chi4,n_samples,nc_mean\n";
   std::ostringstream summary;
   summary << "network,beta,d_eps_p,d_eps_p_err,never_slid_in_largest_window,never_slid_by_tau_c,slid_by_d_eps_p,"
-             "n_samples\n";
+             "n_samples,d_eps_p_bound\n";
   std::vector<double> d;
   for (const WindowRequest& w : windows) d.push_back(w.size);
   for (Network n : kNetworks) {
@@ -180,7 +180,7 @@ void writeChi4(const Samples& samples, const std::vector<WindowRequest>& windows
             << ',' << showNumber(moments.back().q_mean) << ','
             << showNumber(overlapMoments(samples.q_to_tau_c.at(n), samples.nc.at(n).back()).q_mean) << ','
             << (fit.valid ? showNumber(1.0 - interpolateQ(d, moments, fit.l_star)) : "nan") << ','
-            << moments.back().samples << '\n';
+            << moments.back().samples << ',' << (fit.valid ? boundName(fit.bound) : "nan") << '\n';
   }
   table.close();
   std::ofstream(out / "chi4_summary.csv") << summary.str();
