@@ -26,7 +26,10 @@ class WriterLock {
   int fd_ = -1;
 };
 
-// The id of the process writing the run in `dir`, or 0 when none is.
+// The id of the process writing the run in `dir`, or 0 when none is. For
+// readers only: fcntl locks belong to the process, and closing any
+// descriptor of the lock file (as this does) would drop a lock that the
+// calling process holds itself.
 long runWriter(const std::string& dir);
 
 }  // namespace grainlog::log
