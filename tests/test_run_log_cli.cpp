@@ -48,6 +48,19 @@ class RunLog : public grainlog::testing::ScratchDirectory {
            snapshots + " --output.dir=" + out(run_dir);
   }
 
+  // Starts grainlog-sim `args` writing the log `name` (its output in
+  // NAME.txt), waits until the log has `published` snapshots, then runs the
+  // shell commands `meanwhile` (the writer's pid is $pid) and waits for the
+  // writer to end.
+  void whileWriting(const std::string& args, const std::string& name, int published,
+                    const std::string& meanwhile) const {
+    const std::string command = "( " + std::string(GRAINLOG_SIM) + " " + args + " > " + out(name + ".txt") +
+                                " 2>&1 & pid=$!; while [ \"$(ls " + out(name + "/snapshots") +
+                                " 2> /dev/null | grep -c '^step_[0-9]*\\.h5$')\" -lt " + std::to_string(published) +
+                                " ]; do sleep 0.01; done; " + meanwhile + "; wait $pid )";
+    std::system(command.c_str());
+  }
+
   // Every file a resumed run must reproduce (header.h5 holds the command
   // line's run.max_steps and output.dir, so it may differ).
   void expectSameLog(const std::string& a, const std::string& b) const {
@@ -427,14 +440,9 @@ TEST_F(RunLog, AFullDiskStopsTheRunCleanlyAndItResumesIdentically) {
 // after a line saying the log is resumable and how; the resume then writes
 // what the uninterrupted run does.
 TEST_F(RunLog, AnInterruptedRunSaysItIsResumableAndIs) {
-  const std::string run = biaxial("run");
   // Signalled once two snapshots are published: the first one's records
   // have then reached the stream, so there is a point to resume from.
-  const std::string command = "( " + std::string(GRAINLOG_SIM) + " " + run + " > " + out("run.txt") +
-                              " 2>&1 & pid=$!; while [ \"$(ls " + out("run/snapshots") +
-                              " 2> /dev/null | grep -c '^step_[0-9]*\\.h5$')\" -lt 2 ]; do sleep 0.01; done; "
-                              "kill -TERM $pid; wait $pid; echo $? > " + out("rc.txt") + " )";
-  std::system(command.c_str());
+  whileWriting(biaxial("run"), "run", 2, "kill -TERM $pid; wait $pid; echo $? > " + out("rc.txt"));
   const std::string rc = readFile(dir_ / "rc.txt");
   if (fs::exists(dir_ / "run" / "result.ini")) GTEST_SKIP() << "the run finished before the signal landed";
   EXPECT_EQ(rc, "143\n");
@@ -451,16 +459,13 @@ TEST_F(RunLog, AnInterruptedRunSaysItIsResumableAndIs) {
 // pid, and the live run's log comes out as if nothing had happened.
 TEST_F(RunLog, ASecondWriterIsRefusedWhileARunIsWritten) {
   const std::string run = biaxial("live");
-  const std::string command = "( " + std::string(GRAINLOG_SIM) + " " + run + " > " + out("live.txt") +
-                              " 2>&1 & pid=$!; while [ -z \"$(ls " + out("live/snapshots") +
-                              " 2> /dev/null)\" ]; do sleep 0.01; done; " + GRAINLOG_SIM + " --resume " +
-                              out("live") + " > " + out("resume.txt") + " 2>&1; echo $? > " + out("resume_rc.txt") +
-                              "; " + GRAINLOG_SIM + " " + run + " --overwrite > " + out("overwrite.txt") +
-                              " 2>&1; echo $? > " + out("overwrite_rc.txt") + "; " + GRAINLOG_REANALYZE + " inspect " +
-                              out("live") + " > " + out("inspect.txt") + " 2>&1; " + GRAINLOG_REANALYZE + " chi4 " +
-                              out("live") + " --out " + out("chi4") + " > " + out("chi4.txt") + " 2>&1; echo $? > " +
-                              out("chi4_rc.txt") + "; wait $pid )";
-  std::system(command.c_str());
+  whileWriting(run, "live", 1,
+               std::string(GRAINLOG_SIM) + " --resume " + out("live") + " > " + out("resume.txt") +
+                   " 2>&1; echo $? > " + out("resume_rc.txt") + "; " + GRAINLOG_SIM + " " + run + " --overwrite > " +
+                   out("overwrite.txt") + " 2>&1; echo $? > " + out("overwrite_rc.txt") + "; " + GRAINLOG_REANALYZE +
+                   " inspect " + out("live") + " > " + out("inspect.txt") + " 2>&1; " + GRAINLOG_REANALYZE +
+                   " chi4 " + out("live") + " --out " + out("chi4") + " > " + out("chi4.txt") + " 2>&1; echo $? > " +
+                   out("chi4_rc.txt"));
   for (const char* attempt : {"resume", "overwrite"}) {
     const std::string rc = readFile(dir_ / (std::string(attempt) + "_rc.txt"));
     const std::string said = readFile(dir_ / (std::string(attempt) + ".txt"));
