@@ -1,7 +1,7 @@
 # campaign: ensembles of engine runs (sizes x loading rates x seeds) from one
 # INI file, on a local process pool or a Slurm job array. It runs the
 # engine's program, grainlog-sim, and reads nothing of its logs but whether
-# a run finished.
+# a run finished; grainlog-reanalyze summarizes the finished ones.
 add_library(grainlog_campaign
   src/campaign_spec.cpp
   src/process_pool.cpp
@@ -13,6 +13,7 @@ target_include_directories(grainlog_campaign PUBLIC include)
 target_link_libraries(grainlog_campaign PUBLIC grainlog_engine PRIVATE Boost::program_options)
 
 add_executable(grainlog-campaign app/main.cpp)
-target_compile_definitions(grainlog-campaign PRIVATE GRAINLOG_SIM_PATH="$<TARGET_FILE:grainlog-sim>")
-add_dependencies(grainlog-campaign grainlog-sim)
+target_compile_definitions(grainlog-campaign PRIVATE GRAINLOG_SIM_PATH="$<TARGET_FILE:grainlog-sim>"
+                                                     GRAINLOG_REANALYZE_PATH="$<TARGET_FILE:grainlog-reanalyze>")
+add_dependencies(grainlog-campaign grainlog-sim grainlog-reanalyze)
 target_link_libraries(grainlog-campaign PRIVATE grainlog_campaign Boost::program_options)

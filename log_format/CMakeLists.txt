@@ -10,6 +10,7 @@ add_library(grainlog_log_format
   src/hdf5_io.cpp
   src/macro_csv.cpp
   src/records.cpp
+  src/run_summary.cpp
   src/run_log.cpp
   src/snapshot_worker.cpp
   src/state_file.cpp

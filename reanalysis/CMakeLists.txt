@@ -35,15 +35,22 @@ add_executable(grainlog-reanalyze
   app/chi4_command.cpp
   app/collapse_command.cpp
   app/compare_command.cpp
+  app/crossover_reduction.cpp
   app/export_command.cpp
   app/inspect.cpp
+  app/log_reduction.cpp
   app/main.cpp
   app/multiscale_command.cpp
   app/multiscale_setup.cpp
+  app/overlap_reduction.cpp
   app/map_command.cpp
   app/figures_command.cpp
   app/plot_script.cpp
+  app/summarize_command.cpp
   app/tables.cpp
 )
 target_link_libraries(grainlog-reanalyze PRIVATE grainlog_reanalysis Boost::program_options)
 target_compile_definitions(grainlog-reanalyze PRIVATE GRAINLOG_PLOTS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/plots")
+# Summaries record the version that made them.
+target_include_directories(grainlog-reanalyze PRIVATE ${GRAINLOG_GENERATED_DIR})
+add_dependencies(grainlog-reanalyze grainlog_version)

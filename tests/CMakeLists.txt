@@ -18,6 +18,7 @@ add_executable(grainlog_tests
   test_packing_io.cpp
   test_periodic_boundary.cpp
   test_rattlers.cpp
+  test_run_summary.cpp
   test_reduced_models.cpp
   test_sliding_contact.cpp
   test_spatial_order.cpp
@@ -53,8 +54,9 @@ gtest_discover_tests(grainlog_cli_tests DISCOVERY_TIMEOUT 60)
 # The campaign runner, driven as a user would (it runs grainlog-sim).
 add_executable(grainlog_campaign_tests test_campaign_cli.cpp)
 target_link_libraries(grainlog_campaign_tests PRIVATE grainlog_test_support GTest::gtest_main)
-target_compile_definitions(grainlog_campaign_tests PRIVATE GRAINLOG_CAMPAIGN="$<TARGET_FILE:grainlog-campaign>")
-add_dependencies(grainlog_campaign_tests grainlog-campaign grainlog-sim)
+target_compile_definitions(grainlog_campaign_tests PRIVATE GRAINLOG_CAMPAIGN="$<TARGET_FILE:grainlog-campaign>"
+                                                           GRAINLOG_REANALYZE="$<TARGET_FILE:grainlog-reanalyze>")
+add_dependencies(grainlog_campaign_tests grainlog-campaign grainlog-sim grainlog-reanalyze)
 gtest_discover_tests(grainlog_campaign_tests DISCOVERY_TIMEOUT 60)
 
 # The Python reader (python/grainlog) against the programs on a real log,

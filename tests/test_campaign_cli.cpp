@@ -138,6 +138,49 @@ TEST_F(Campaign, SlurmScriptRunsOneTaskPerRun) {
   EXPECT_NE(beyond.output.find("--task"), std::string::npos) << beyond.output;
 }
 
+// With campaign.summaries each finished run is summarized where it ran;
+// drop_snapshots then deletes its snapshots; a done run whose summary is
+// missing is summarized the next time, and not run again.
+TEST_F(Campaign, FinishedRunsAreSummarizedAndTheirSnapshotsDropped) {
+  writeCampaign("c.ini", "", 2);
+  std::string text = readFile(dir_ / "c.ini");
+  text.replace(text.find("first_seed"), 0, "summaries = " + out("results") + "\ndrop_snapshots = true\n");
+  write("c.ini", text);
+  const Result r = campaign(out("c.ini") + " --jobs 2");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  for (const char* seed : {"seed_0007", "seed_0008"}) {
+    const fs::path summary = dir_ / "results/a" / (std::string(seed) + ".h5");
+    ASSERT_TRUE(fs::exists(summary)) << summary;
+    EXPECT_LT(fs::file_size(summary), 200000u);
+    EXPECT_TRUE(fs::is_empty(dir_ / "out/a" / seed / "snapshots")) << "snapshots kept";
+    EXPECT_TRUE(fs::exists(dir_ / "out/a" / seed / "stream.glog"));
+  }
+  EXPECT_NE(readFile(dir_ / "out/status.csv").find(",done," + out("out/a/seed_0007") + ",yes"), std::string::npos)
+      << readFile(dir_ / "out/status.csv");
+  // The summary stands in for the dropped snapshots.
+  const Result macro = runProgram(GRAINLOG_REANALYZE, "compare " + out("results/a/seed_0007.h5") + " " +
+                                                          out("results/a/seed_0008.h5") + " --out " + out("cmp"));
+  EXPECT_EQ(macro.exit_code, 0) << macro.output;
+  EXPECT_NE(readFile(dir_ / "cmp/compare_summary.csv").find("seed_0008"), std::string::npos);
+
+  const auto finished = fs::last_write_time(dir_ / "out/a/seed_0007/result.ini");
+  fs::remove(dir_ / "results/a/seed_0007.h5");
+  const Result status = campaign(out("c.ini") + " --status");
+  EXPECT_NE(status.output.find("seed_0007,no"), std::string::npos) << status.output;
+  const Result again = campaign(out("c.ini"));
+  ASSERT_EQ(again.exit_code, 0) << again.output;
+  EXPECT_NE(again.output.find("1 done before, 1 to do"), std::string::npos) << again.output;
+  EXPECT_TRUE(fs::exists(dir_ / "results/a/seed_0007.h5"));
+  EXPECT_EQ(fs::last_write_time(dir_ / "out/a/seed_0007/result.ini"), finished) << "the run was run again";
+
+  std::string bad = text;
+  bad.replace(bad.find("drop_snapshots = true"), 21, "drop_snapshots = yes");
+  write("bad.ini", bad);
+  const Result refused = campaign(out("bad.ini"));
+  EXPECT_EQ(refused.exit_code, 2);
+  EXPECT_NE(refused.output.find("campaign.drop_snapshots = yes"), std::string::npos) << refused.output;
+}
+
 // Keys the engine refuses fail the campaign up front, named with their
 // group, before any run starts.
 TEST_F(Campaign, EngineKeysAreCheckedByTheEngineBeforeAnythingRuns) {

@@ -410,3 +410,69 @@ TEST_F(Multiscale, CompareLabelsLogsByTheirDifferingKeys) {
   EXPECT_GT(fs::file_size(dir_ / "compare" / "compare.png"), 1000u);
   EXPECT_NE(runProgram(GRAINLOG_REANALYZE, "compare " + logDir() + " --deltas 0.3,x --out " + out("bad")).exit_code, 0);
 }
+
+// A run summary stands in for its log: collapse, chi4 and compare give the
+// same tables, byte for byte, from the summary as from the log (also for a
+// subset of the summary's Deltas), and refuse a summary made with settings
+// that cannot serve theirs, naming both.
+TEST_F(Multiscale, SummariesGiveTheSameTablesAsTheirLogs) {
+  const std::string settings = " --deltas 0.3,0.1,0.05,0.02 --strain-windows 2p,4p --chi4-windows 1e-6,1e-5,1e-4,4e-4"
+                               " --init-spacing 2e-4 --tau-c 2.4";
+  const std::string summary = out("run.summary.h5");
+  const Result made = runProgram(GRAINLOG_REANALYZE, "summarize " + logDir() + " --out " + summary + settings);
+  ASSERT_EQ(made.exit_code, 0) << made.output;
+  EXPECT_LT(fs::file_size(summary), 200000u) << "a summary is kilobytes";
+  const struct {
+    std::string name, args;
+    std::vector<std::string> tables;
+  } commands[] = {
+      {"collapse", " --deltas 0.3,0.1,0.05,0.02 --strain-windows 2p,4p --tau-c 2.4 --bootstrap 10",
+       {"collapse_points.csv", "collapse_fit.csv"}},
+      {"collapse_subset", " --deltas 0.3,0.02 --strain-windows 4p --tau-c 2.4 --bootstrap 10",
+       {"collapse_points.csv", "collapse_fit.csv"}},
+      {"chi4", " --windows 1e-6,1e-5,1e-4,4e-4 --init-spacing 2e-4", {"chi4.csv", "chi4_summary.csv"}},
+      {"compare", " --deltas 0.3,0.05 --tau-c 2.4",
+       {"compare_macro.csv", "compare_summary.csv", "compare_multiscale.csv"}},
+  };
+  for (const auto& c : commands) {
+    const std::string command = c.name.substr(0, c.name.find('_'));
+    const Result from_logs = runProgram(GRAINLOG_REANALYZE, command + " " + logDir() + " " + logDir() + c.args +
+                                                                " --out " + out(c.name + "_logs"));
+    ASSERT_EQ(from_logs.exit_code, 0) << c.name << ": " << from_logs.output;
+    const Result from_summaries = runProgram(GRAINLOG_REANALYZE, command + " " + summary + " " + logDir() + c.args +
+                                                                     " --out " + out(c.name + "_summaries"));
+    ASSERT_EQ(from_summaries.exit_code, 0) << c.name << ": " << from_summaries.output;
+    for (const std::string& table : c.tables) {
+      const std::string a = readFile(dir_ / (c.name + "_logs") / table);
+      EXPECT_GT(a.size(), 60u) << c.name << "/" << table;
+      EXPECT_EQ(a, readFile(dir_ / (c.name + "_summaries") / table)) << c.name << "/" << table;
+    }
+  }
+  // Settings a summary cannot serve: refused, naming the key and both values.
+  const struct {
+    const char* args;
+    const char* says;
+  } refused[] = {
+      {"chi4 SUMMARY --windows 1e-6,1e-5 --init-spacing 2e-4", "chi4-windows = 1e-6,1e-5,1e-4,4e-4"},
+      {"chi4 SUMMARY --windows 1e-6,1e-5,1e-4,4e-4", "init-spacing = 0.0002"},
+      {"collapse SUMMARY --deltas 0.3,0.02,0.2 --strain-windows 2p --tau-c 2.4", "lacks 0.2"},
+      {"collapse SUMMARY --deltas 0.3,0.02 --strain-windows 2p,8p --tau-c 2.4", "lacks 8e-05"},
+      {"collapse SUMMARY --deltas 0.3,0.1 --strain-windows 2p --tau-c 2.4", "smallest"},
+      {"compare SUMMARY --deltas 0.3 --tau-c 2.4 --box-ratio 1.5", "box-ratio"},
+      {"compare SUMMARY --deltas 0.3", "tau-c = 2.4"},
+  };
+  for (const auto& r : refused) {
+    std::string args = r.args;
+    args.replace(args.find("SUMMARY"), 7, summary);
+    const Result bad = runProgram(GRAINLOG_REANALYZE, args + " --out " + out("refused"));
+    EXPECT_EQ(bad.exit_code, 2) << args << "\n" << bad.output;
+    EXPECT_NE(bad.output.find(r.says), std::string::npos) << args << "\n" << bad.output;
+    EXPECT_NE(bad.output.find(summary), std::string::npos) << args << "\n" << bad.output;
+  }
+  const Result not_one = runProgram(GRAINLOG_REANALYZE, "chi4 " + (log_dir_ / "run" / "header.h5").string() +
+                                                            " --out " + out("refused"));
+  EXPECT_EQ(not_one.exit_code, 1) << not_one.output;
+  EXPECT_NE(not_one.output.find("not a grainlog run summary"), std::string::npos) << not_one.output;
+  const Result onto_dir = runProgram(GRAINLOG_REANALYZE, "summarize " + logDir() + " --out " + dir_.string());
+  EXPECT_EQ(onto_dir.exit_code, 2) << onto_dir.output;
+}

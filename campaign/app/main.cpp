@@ -40,8 +40,10 @@ const char* const kUsage =
 
 struct Options {
   fs::path campaign_file;
-  fs::path output;  // overrides campaign.output
+  fs::path output;     // overrides campaign.output
+  fs::path summaries;  // overrides campaign.summaries
   fs::path engine;
+  fs::path reanalyzer;
   int jobs = 1;
   bool status = false, slurm = false, retry_failed = false;
   long long task = -1;
@@ -52,6 +54,11 @@ fs::path defaultEngine() {
   return GRAINLOG_SIM_PATH;
 }
 
+fs::path defaultReanalyzer() {
+  if (const char* env = std::getenv("GRAINLOG_REANALYZE")) return env;
+  return GRAINLOG_REANALYZE_PATH;
+}
+
 Options parseOptions(int argc, char** argv) {
   po::options_description visible("Options");
   visible.add_options()("help,h", "print this help and exit")(
@@ -60,7 +67,10 @@ Options parseOptions(int argc, char** argv) {
       "slurm", "write the Slurm job-array script OUTPUT/campaign.sbatch and exit")(
       "task", po::value<long long>(), "run number K of the manifest only, then exit (what each array task runs)")(
       "output", po::value<std::string>(), "campaign folder (default: the file's campaign.output)")(
-      "sim", po::value<std::string>(), "the grainlog-sim program (default: $GRAINLOG_SIM or the built one)");
+      "sim", po::value<std::string>(), "the grainlog-sim program (default: $GRAINLOG_SIM or the built one)")(
+      "summaries", po::value<std::string>(), "folder of the run summaries (default: the file's campaign.summaries)")(
+      "reanalyze", po::value<std::string>(),
+      "the grainlog-reanalyze program that summarizes (default: $GRAINLOG_REANALYZE or the built one)");
   po::options_description all;
   all.add(visible).add_options()("campaign", po::value<std::string>());
   po::positional_options_description positional;
@@ -89,6 +99,8 @@ Options parseOptions(int argc, char** argv) {
     if (o.task < 0) throw InputError(invalidValue("--task", std::to_string(o.task), "a run number, 0 or more"));
   }
   if (vm.count("output")) o.output = vm["output"].as<std::string>();
+  if (vm.count("summaries")) o.summaries = vm["summaries"].as<std::string>();
+  o.reanalyzer = vm.count("reanalyze") ? fs::path(vm["reanalyze"].as<std::string>()) : defaultReanalyzer();
   o.engine = vm.count("sim") ? fs::path(vm["sim"].as<std::string>()) : defaultEngine();
   if (o.status + o.slurm + (o.task >= 0) > 1) throw InputError("give at most one of --status, --slurm, --task");
   return o;
@@ -98,16 +110,20 @@ Options parseOptions(int argc, char** argv) {
 // tasks publish the same files at once): a reader never sees half a file.
 void publish(const fs::path& path, const std::string& text) { log::writeTextFile(path.string(), text); }
 
-std::string statusCsv(const std::vector<PlannedRun>& runs) {
-  std::string csv = "run,group,seed,state,dir\n";
-  for (const PlannedRun& r : runs)
+// summary: yes, no, or empty when the campaign keeps none.
+std::string statusCsv(const CampaignSpec& spec, const std::vector<PlannedRun>& runs) {
+  std::string csv = "run,group,seed,state,dir,summary\n";
+  for (const PlannedRun& r : runs) {
+    const fs::path summary = summaryPath(spec, r);
     csv += std::to_string(r.index) + "," + r.group->name + "," + std::to_string(r.seed) + "," +
-           runStateName(inspectRun(r)) + "," + r.dir.string() + "\n";
+           runStateName(inspectRun(r)) + "," + r.dir.string() + "," +
+           (summary.empty() ? "" : fs::exists(summary) ? "yes" : "no") + "\n";
+  }
   return csv;
 }
 
-int printStatus(const std::vector<PlannedRun>& runs) {
-  const std::string csv = statusCsv(runs);
+int printStatus(const CampaignSpec& spec, const std::vector<PlannedRun>& runs) {
+  const std::string csv = statusCsv(spec, runs);
   std::fputs(csv.c_str(), stdout);
   return kExitOk;
 }
@@ -117,7 +133,9 @@ int writeSlurm(const CampaignSpec& spec, const Options& o, const std::vector<Pla
   s.campaign_program = fs::canonical("/proc/self/exe");
   s.campaign_file = fs::canonical(o.campaign_file);
   s.engine = fs::absolute(o.engine);
+  s.reanalyzer = fs::absolute(o.reanalyzer);
   s.output = fs::absolute(spec.output);
+  if (!spec.summaries.empty()) s.summaries = fs::absolute(spec.summaries);
   s.run_count = runs.size();
   fs::create_directories(spec.output / "slurm");
   const fs::path script = spec.output / "campaign.sbatch";
@@ -146,16 +164,19 @@ int runOne(const CampaignSpec& spec, const Options& o, const std::vector<Planned
     throw InputError(invalidValue("--task", std::to_string(o.task),
                                   "the campaign has runs 0 to " + std::to_string(runs.size() - 1)));
   const PlannedRun& run = runs[static_cast<size_t>(o.task)];
-  const TaskOutcome outcome = runTask(spec, run, {o.engine, o.retry_failed});
+  const TaskOutcome outcome = runTask(spec, run, {o.engine, o.reanalyzer, o.retry_failed});
   std::printf("grainlog-campaign: run %zu (%s): %s\n", run.index, run.dir.c_str(), taskOutcomeName(outcome));
-  return outcome == TaskOutcome::kFailed || outcome == TaskOutcome::kInterrupted ? kExitFailure : kExitOk;
+  return outcome == TaskOutcome::kFailed || outcome == TaskOutcome::kInterrupted ||
+                 outcome == TaskOutcome::kSummaryFailed
+             ? kExitFailure
+             : kExitOk;
 }
 
 int runAll(const CampaignSpec& spec, const Options& o, const std::vector<PlannedRun>& runs) {
   std::vector<size_t> todo;
   size_t done_before = 0;
   for (const PlannedRun& r : runs) {
-    if (inspectRun(r) == RunState::kDone) ++done_before;
+    if (runComplete(spec, r)) ++done_before;
     else todo.push_back(r.index);
   }
   std::printf("grainlog-campaign: %s: %zu runs, %zu done before, %zu to do, %d at a time\n", spec.name.c_str(),
@@ -165,13 +186,13 @@ int runAll(const CampaignSpec& spec, const Options& o, const std::vector<Planned
   size_t finished = 0, failed = 0, busy = 0;
   runInProcessPool(
       todo, o.jobs,
-      [&](size_t k) { return static_cast<int>(runTask(spec, runs[k], {o.engine, o.retry_failed})); },
+      [&](size_t k) { return static_cast<int>(runTask(spec, runs[k], {o.engine, o.reanalyzer, o.retry_failed})); },
       [&](size_t k, int code) {
         const auto outcome = static_cast<TaskOutcome>(code);
-        const bool known = code >= 0 && code <= static_cast<int>(TaskOutcome::kFailed);
+        const bool known = code >= 0 && code <= static_cast<int>(TaskOutcome::kSummaryFailed);
         ++finished;
         if (!known || outcome == TaskOutcome::kFailed || outcome == TaskOutcome::kSkippedFailed ||
-            outcome == TaskOutcome::kInterrupted)
+            outcome == TaskOutcome::kInterrupted || outcome == TaskOutcome::kSummaryFailed)
           ++failed;
         if (known && outcome == TaskOutcome::kBusy) ++busy;
         const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -183,7 +204,7 @@ int runAll(const CampaignSpec& spec, const Options& o, const std::vector<Planned
                       todo.size(), failed + busy, seconds, seconds / finished * (todo.size() - finished));
         std::fflush(stdout);
       });
-  publish(spec.output / "status.csv", statusCsv(runs));
+  publish(spec.output / "status.csv", statusCsv(spec, runs));
   std::printf("grainlog-campaign: %zu of %zu runs done; %zu not done (see %s)\n",
               runs.size() - failed - busy - (todo.size() - finished), runs.size(), failed + busy,
               (spec.output / "status.csv").c_str());
@@ -197,10 +218,13 @@ int main(int argc, char** argv) {
     const Options o = parseOptions(argc, argv);
     CampaignSpec spec = readCampaign(o.campaign_file);
     if (!o.output.empty()) spec.output = o.output;
+    if (!o.summaries.empty()) spec.summaries = o.summaries;
     if (!o.status && !o.slurm && !fs::is_regular_file(o.engine))  // a cluster path need not exist here
       throw InputError(invalidValue("--sim", o.engine.string(), "no such program"));
     const std::vector<PlannedRun> runs = planRuns(spec);
-    if (o.status) return printStatus(runs);
+    if (o.status) return printStatus(spec, runs);
+    if (!o.slurm && !spec.summaries.empty() && !fs::is_regular_file(o.reanalyzer))
+      throw InputError(invalidValue("--reanalyze", o.reanalyzer.string(), "no such program (campaign.summaries needs it)"));
     fs::create_directories(spec.output);
     publish(spec.output / "manifest.csv", manifestCsv(runs));
     if (fs::is_regular_file(o.engine)) checkGroups(spec, o, runs);

@@ -86,7 +86,8 @@ CampaignSpec parseCampaign(std::istream& in, const std::filesystem::path& campai
   po::options_description known;
   known.add_options()("campaign.name", po::value<std::string>())("campaign.base", po::value<std::string>())(
       "campaign.output", po::value<std::string>())("campaign.first_seed", po::value<std::string>())(
-      "campaign.threads_per_run", po::value<std::string>());
+      "campaign.threads_per_run", po::value<std::string>())("campaign.summaries", po::value<std::string>())(
+      "campaign.drop_snapshots", po::value<std::string>());
   po::parsed_options parsed(&known);
   try {
     parsed = po::parse_config_file(in, known, true);
@@ -116,6 +117,12 @@ CampaignSpec parseCampaign(std::istream& in, const std::filesystem::path& campai
       spec.base_config = campaign_dir / value;
     } else if (o.string_key == "campaign.output") {
       spec.output = value;
+    } else if (o.string_key == "campaign.summaries") {
+      if (value.empty()) throw InputError(invalidValue(o.string_key, value, "a folder"));
+      spec.summaries = value;
+    } else if (o.string_key == "campaign.drop_snapshots") {
+      if (value != "true" && value != "false") throw InputError(invalidValue(o.string_key, value, "true or false"));
+      spec.drop_snapshots = value == "true";
     } else if (o.string_key == "campaign.first_seed") {
       spec.first_seed = parseCount(o.string_key, value, 0);
       if (spec.first_seed > kLargestFirstSeed)
@@ -132,6 +139,8 @@ CampaignSpec parseCampaign(std::istream& in, const std::filesystem::path& campai
   if (!std::filesystem::is_regular_file(spec.base_config))
     throw InputError(invalidValue("campaign.base", spec.base_config.string(), "no such file"));
   if (spec.output.empty()) throw InputError(invalidValue("campaign.output", "", "required"));
+  if (spec.drop_snapshots && spec.summaries.empty())
+    throw InputError(invalidValue("campaign.drop_snapshots", "true", "needs campaign.summaries (what replaces them)"));
   if (spec.groups.empty()) throw InputError("campaign file: no [group.NAME] section: nothing to run");
   for (const RunGroup& g : spec.groups) {
     const std::string prefix = "group." + g.name + ".";

@@ -46,8 +46,9 @@ class RunLock {
   bool held_ = false;
 };
 
-// Runs the engine with `args`, its output appended to `console`; returns
-// its exit status (128 + signal if it was killed).
+// Runs `engine` (grainlog-sim or grainlog-reanalyze) with `args`, its
+// output appended to `console`; returns its exit status (128 + signal if it
+// was killed).
 int runEngine(const fs::path& engine, const std::vector<std::string>& args, const fs::path& console) {
   std::vector<std::string> argv_text = {engine.string()};
   argv_text.insert(argv_text.end(), args.begin(), args.end());
@@ -76,7 +77,28 @@ int runEngine(const fs::path& engine, const std::vector<std::string>& args, cons
   return WEXITSTATUS(status);
 }
 
+// The summary of a done run, then (if asked) its snapshots dropped.
+TaskOutcome summarize(const CampaignSpec& spec, const PlannedRun& run, const TaskOptions& options) {
+  const fs::path summary = summaryPath(spec, run);
+  fs::create_directories(summary.parent_path());
+  const int status = runEngine(options.reanalyzer, {"summarize", run.dir.string(), "--out", summary.string()},
+                               beside(run, ".out"));
+  if (status != 0 || !fs::exists(summary)) return TaskOutcome::kSummaryFailed;
+  if (spec.drop_snapshots)
+    for (const fs::directory_entry& e : fs::directory_iterator(run.dir / "snapshots")) fs::remove(e.path());
+  return TaskOutcome::kCompleted;
+}
+
 }  // namespace
+
+fs::path summaryPath(const CampaignSpec& spec, const PlannedRun& run) {
+  if (spec.summaries.empty()) return {};
+  return spec.summaries / run.group->name / (run.dir.filename().string() + ".h5");
+}
+
+bool runComplete(const CampaignSpec& spec, const PlannedRun& run) {
+  return inspectRun(run) == RunState::kDone && (spec.summaries.empty() || fs::exists(summaryPath(spec, run)));
+}
 
 std::string engineRefusal(const fs::path& engine, const CampaignSpec& spec, const PlannedRun& run,
                           const fs::path& scratch) {
@@ -109,6 +131,7 @@ const char* taskOutcomeName(TaskOutcome o) {
     case TaskOutcome::kCompleted: return "completed";
     case TaskOutcome::kInterrupted: return "interrupted (resumed next time)";
     case TaskOutcome::kFailed: return "failed";
+    case TaskOutcome::kSummaryFailed: return "done, but its summary failed (see SEED.out; tried again next time)";
   }
   return "?";
 }
@@ -125,7 +148,8 @@ TaskOutcome runTask(const CampaignSpec& spec, const PlannedRun& run, const TaskO
   const RunLock lock(beside(run, ".lock"));
   if (!lock.held()) return TaskOutcome::kBusy;
   const RunState state = inspectRun(run);  // under the lock: no one else changes it now
-  if (state == RunState::kDone) return TaskOutcome::kSkippedDone;
+  if (state == RunState::kDone)
+    return runComplete(spec, run) ? TaskOutcome::kSkippedDone : summarize(spec, run, options);
   if (state == RunState::kFailed && !options.retry_failed) return TaskOutcome::kSkippedFailed;
   fs::remove(beside(run, ".failed"));
 
@@ -140,7 +164,8 @@ TaskOutcome runTask(const CampaignSpec& spec, const PlannedRun& run, const TaskO
   } else {
     status = runEngine(options.engine, freshRunArguments(spec, run), console);
   }
-  if (status == 0 && fs::exists(run.dir / "result.ini")) return TaskOutcome::kCompleted;
+  if (status == 0 && fs::exists(run.dir / "result.ini"))
+    return spec.summaries.empty() ? TaskOutcome::kCompleted : summarize(spec, run, options);
   if (status >= 128) return TaskOutcome::kInterrupted;  // killed, not failed: resumed next time
   std::ofstream(beside(run, ".failed")) << "exit status " << status << "\n";
   return TaskOutcome::kFailed;

@@ -27,7 +27,11 @@ std::string slurmScript(const CampaignSpec& spec, const SlurmSettings& s) {
   text += "#SBATCH --output=" + output + "/slurm/task_%a.out\n";
   for (const auto& [key, value] : spec.slurm) text += "#SBATCH --" + key + "=" + value + "\n";
   text += "exec " + quoted(s.campaign_program.string()) + " " + quoted(s.campaign_file.string()) + " --output " +
-          quoted(output) + " --sim " + quoted(s.engine.string()) + " --task \"$SLURM_ARRAY_TASK_ID\"\n";
+          quoted(output) + " --sim " + quoted(s.engine.string()) +
+          (s.summaries.empty() ? std::string()
+                               : " --reanalyze " + quoted(s.reanalyzer.string()) + " --summaries " +
+                                     quoted(s.summaries.string())) +
+          " --task \"$SLURM_ARRAY_TASK_ID\"\n";
   return text;
 }
 

@@ -11,7 +11,7 @@
 #include <sstream>
 
 #include "arguments.h"
-#include "multiscale_setup.h"
+#include "log_reduction.h"
 #include "grainlog/log_format/run_log.h"
 #include "grainlog/reanalysis/crossover.h"
 #include "grainlog/reanalysis/run_timeline.h"
@@ -25,7 +25,7 @@ namespace grainlog::reanalysis::app {
 namespace {
 
 const char* const kUsage =
-    "Usage: grainlog-reanalyze chi4 LOG... --out DIR [--windows LIST] [--init-spacing D] [--opened not-slid|slid]\n"
+    "Usage: grainlog-reanalyze chi4 LOG|SUMMARY... --out DIR [--windows LIST] [--init-spacing D] [--opened not-slid|slid]\n"
     "  From snapshots at eps1_init in the quasi-static region (tau < tau_c, the whole window before it),\n"
     "  spaced by at least D in eps1 (default: the largest window), the contacts not sliding there;\n"
     "  Q(d eps1) = fraction with no slip onset in the window, over all (log, eps1_init) samples:\n"
@@ -35,27 +35,16 @@ const char* const kUsage =
     "  Writes DIR/chi4.csv, DIR/chi4_summary.csv (beta and d eps_p from a power law turning into a\n"
     "  plateau, the fractions never slid in the largest window and from eps1_init to tau_c, and slid\n"
     "  by d eps_p) and DIR/fig6_chi4.png. Logs of different grain counts are never pooled: each size\n"
-    "  goes to DIR/grains_N.";
-
-const char* const kDefaultWindows = "0.01p,0.02p,0.05p,0.1p,0.2p,0.5p,1p,2p,5p,10p,20p";
+    "  goes to DIR/grains_N. Each input is a run log or its summary (grainlog-reanalyze summarize),\n"
+    "  which serves the windows, --init-spacing and --opened it was made with.";
 
 struct Chi4Options {
-  std::vector<std::string> logs;
-  std::string out, windows = kDefaultWindows, opened = "not-slid";
-  double init_spacing = 0.0;
+  std::vector<std::string> inputs;
+  std::string out;
+  SummarySettings settings;
 };
 
-// The first step at which eps1 reaches `target` (linear between macro rows).
-int64_t stepAtEps1(const std::vector<log::MacroRecord>& macro, double target) {
-  const auto after = std::find_if(macro.begin(), macro.end(), [&](const log::MacroRecord& m) { return m.eps1 >= target; });
-  if (after == macro.end()) return -1;
-  if (after == macro.begin()) return after->step;
-  const log::MacroRecord& a = *(after - 1);
-  const double fraction = (target - a.eps1) / (after->eps1 - a.eps1);
-  return a.step + static_cast<int64_t>(std::floor(fraction * static_cast<double>(after->step - a.step)));
-}
-
-// Q of every sample of one log: q[network][window] gets one value per
+// Q of every sample of an ensemble: q[network][window] gets one value per
 // initial snapshot; q_to_tau_c[network], from eps1_init to tau_c.
 struct Samples {
   std::map<Network, std::vector<std::vector<double>>> q, nc;
@@ -63,84 +52,23 @@ struct Samples {
   size_t inits = 0;
 };
 
-void addLog(const std::string& dir, const std::vector<WindowRequest>& windows, const Chi4Options& o, Samples& samples) {
-  requireFinishedRun(dir);
-  const log::RunLogReader reader(dir);
-  const RunTimeline timeline(reader);
-  const std::vector<log::MacroRecord>& macro = timeline.macro();
-  double tau_c = 0.0;
-  try {
-    tau_c = detectCriticalTau(macro);
-  } catch (const std::runtime_error& e) {
-    if (!macro.empty() && macro.back().inertial_number < 1e-4) {
-      tau_c = macro.back().tau;  // stopped in the quasi-static region: all of it is usable
-    } else {
-      std::fprintf(stderr, "grainlog-reanalyze chi4: %s: skipped (%s)\n", dir.c_str(), e.what());
-      return;
-    }
-  }
-  const auto critical = std::find_if(macro.begin(), macro.end(), [&](const log::MacroRecord& m) { return m.tau >= tau_c; });
-  const double eps1_c = critical == macro.end() ? macro.back().eps1 : critical->eps1;
-  const int64_t step_c = critical == macro.end() ? macro.back().step : critical->step;
-  const double largest = windows.back().size;
-  const double spacing = o.init_spacing > 0.0 ? o.init_spacing : largest;
-
-  // Initial snapshots: every window inside the quasi-static region.
-  std::vector<size_t> inits;
-  double last_init = -1.0;
-  for (size_t k = 0; k < timeline.snapshots().size(); ++k) {
-    const double eps1 = timeline.eps1At(timeline.snapshots()[k].step);
-    if (eps1 + largest > eps1_c) break;
-    if (last_init >= 0.0 && eps1 < last_init + spacing) continue;
-    if (timeline.snapshots()[k].step <= timeline.biaxialStartStep()) continue;
-    inits.push_back(k);
-    last_init = eps1;
-  }
-  if (inits.empty()) {
-    std::fprintf(stderr, "grainlog-reanalyze chi4: %s: no snapshot leaves room for the largest window (%s) before "
-                 "tau_c; skipped\n", dir.c_str(), windows.back().text.c_str());
-    return;
-  }
-  std::vector<Onset> onsets;
-  const int64_t first_step = timeline.snapshots()[inits.front()].step;
-  reader.scan([&](const log::BlockInfo&, const log::IntervalRecord& block) {
-    for (const log::SlipEvent& e : block.events)
-      if (e.step > first_step) onsets.push_back({e.step, (static_cast<uint64_t>(e.i) << 32) | e.j});
-  });
-  std::stable_sort(onsets.begin(), onsets.end(), [](const Onset& a, const Onset& b) { return a.step < b.step; });
-
-  for (size_t k : inits) {
-    const log::StateRecord snapshot = reader.readSnapshot(timeline.snapshots()[k]);
-    const StuckContacts stuck = stuckContacts(snapshot);
-    std::vector<int64_t> first = firstOnsets(stuck, onsets);
-    const double eps1_init = timeline.eps1At(snapshot.step);
-    std::vector<int64_t> ends;
-    for (const WindowRequest& w : windows) ends.push_back(stepAtEps1(macro, eps1_init + w.size));
-    if (o.opened == "slid") {
-      size_t last_used = k;
-      for (int64_t end : ends) {
-        size_t s = last_used;
-        while (s + 1 < timeline.snapshots().size() && timeline.snapshots()[s + 1].step <= end) ++s;
-        if (s != last_used) markOpenedAsSlid(stuck, reader.readSnapshot(timeline.snapshots()[s]), first);
-        last_used = s;
-      }
-    }
-    for (Network n : kNetworks) {
+void addRun(const log::RunSummary& run, size_t windows, Samples& samples) {
+  for (const log::OverlapSample& o : run.overlaps) {
+    for (int k = 0; k < log::kOverlapNetworks; ++k) {
+      const Network n = kNetworks[k];
       auto& q = samples.q[n];
       auto& nc = samples.nc[n];
-      q.resize(windows.size());
-      nc.resize(windows.size());
-      const double count = static_cast<double>(stuck.count(n));
-      for (size_t w = 0; w < windows.size(); ++w) {
-        q[w].push_back(selfOverlap(stuck, first, ends[w], n));
-        nc[w].push_back(count);
+      q.resize(windows);
+      nc.resize(windows);
+      const size_t count = static_cast<size_t>(o.contacts[k]);
+      for (size_t w = 0; w < windows; ++w) {
+        q[w].push_back(overlapFromCounts(count, static_cast<size_t>(o.slid[k * windows + w])));
+        nc[w].push_back(static_cast<double>(count));
       }
-      samples.q_to_tau_c[n].push_back(selfOverlap(stuck, first, step_c, n));
+      samples.q_to_tau_c[n].push_back(overlapFromCounts(count, static_cast<size_t>(o.slid_by_tau_c[k])));
     }
     ++samples.inits;
   }
-  std::fprintf(stderr, "grainlog-reanalyze chi4: %s: %zu initial snapshots (tau_c = %s)\n", dir.c_str(), inits.size(),
-               showNumber(tau_c).c_str());
 }
 
 // Q at window size d by log-linear interpolation between the windows.
@@ -194,41 +122,39 @@ void writeChi4(const Samples& samples, const std::vector<WindowRequest>& windows
 int chi4Command(const Arguments& args) {
   po::options_description options("chi4 options");
   Chi4Options o;
-  options.add_options()("logs", po::value<std::vector<std::string>>(&o.logs)->required()->multitoken(), "run logs")(
-      "out", po::value<std::string>(&o.out)->required(), "output folder")(
-      "windows", po::value<std::string>(&o.windows)->default_value(kDefaultWindows),
+  SummarySettings& settings = o.settings;
+  options.add_options()("logs", po::value<std::vector<std::string>>(&o.inputs)->required()->multitoken(),
+                        "run logs or their summaries")("out", po::value<std::string>(&o.out)->required(), "output folder")(
+      "windows", po::value<std::string>(&settings.chi4_windows)->default_value(settings.chi4_windows),
       "d eps1 list (1e-6 or multiples of d eps_p = 1e-5 like 2p), ascending")(
-      "init-spacing", po::value<double>(&o.init_spacing), "eps1 between initial snapshots (default: the largest window)")(
-      "opened", po::value<std::string>(&o.opened)->default_value("not-slid"),
+      "init-spacing", po::value<double>(&settings.init_spacing), "eps1 between initial snapshots (default: the largest window)")(
+      "opened", po::value<std::string>(&settings.opened)->default_value(settings.opened),
       "a contact that opens in the window: not-slid (w = 1) or slid (w = 0)");
   po::positional_options_description positional;
   positional.add("logs", -1);
   po::variables_map vm;
   if (!parseArguments(args, kUsage, options, positional, vm)) return kExitOk;
-  if (o.opened != "not-slid" && o.opened != "slid")
-    throw std::invalid_argument("--opened '" + o.opened + "': not-slid or slid");
-  if (vm.count("init-spacing") && !(o.init_spacing > 0.0))
-    throw std::invalid_argument("--init-spacing " + showNumber(o.init_spacing) + " must be positive");
-  const std::vector<WindowRequest> windows = parseStrainWindows(o.windows);
-  for (size_t w = 1; w < windows.size(); ++w)
-    if (!(windows[w].size > windows[w - 1].size))
-      throw std::invalid_argument("--windows '" + o.windows + "': give the windows in ascending order");
+  if (vm.count("init-spacing") && !(settings.init_spacing > 0.0))
+    throw std::invalid_argument("--init-spacing " + showNumber(settings.init_spacing) + " must be positive");
+  checkSummarySettings(settings);
+  const std::vector<WindowRequest> windows = parseStrainWindows(settings.chi4_windows);
 
   // Samples of different sizes are never pooled: var Q would then hold the
   // spread of Nc between sizes. One size writes to DIR; several, to
   // DIR/grains_N each.
-  std::map<size_t, std::vector<std::string>> by_size;
-  for (const std::string& dir : o.logs) by_size[log::RunLogReader(dir).header().radius.size()].push_back(dir);
-  for (const auto& [grains, logs] : by_size) {
+  std::map<size_t, std::vector<log::RunSummary>> by_size;
+  for (log::RunSummary& run : loadSummaries(o.inputs, settings, kOverlapSection))
+    by_size[static_cast<size_t>(run.grains)].push_back(std::move(run));
+  for (const auto& [grains, runs] : by_size) {
     Samples samples;
-    for (const std::string& dir : logs) addLog(dir, windows, o, samples);
+    for (const log::RunSummary& run : runs) addRun(run, windows.size(), samples);
     if (samples.inits == 0)
       throw std::invalid_argument("no log of " + std::to_string(grains) +
                                   " grains gave an initial snapshot in its quasi-static region");
     const std::filesystem::path out =
         by_size.size() == 1 ? std::filesystem::path(o.out) : std::filesystem::path(o.out) / ("grains_" + std::to_string(grains));
     writeChi4(samples, windows, out);
-    std::printf("grainlog-reanalyze chi4: %zu samples from %zu logs of %zu grains -> %s\n", samples.inits, logs.size(),
+    std::printf("grainlog-reanalyze chi4: %zu samples from %zu logs of %zu grains -> %s\n", samples.inits, runs.size(),
                 grains, out.string().c_str());
   }
   return kExitOk;

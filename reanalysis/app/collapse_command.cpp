@@ -16,7 +16,7 @@
 
 #include "arguments.h"
 #include "grainlog/reanalysis/collapse_fit.h"
-#include "multiscale_setup.h"
+#include "log_reduction.h"
 #include "plot_script.h"
 
 namespace grainlog::reanalysis::app {
@@ -24,7 +24,7 @@ namespace grainlog::reanalysis::app {
 namespace {
 
 const char* const kUsage =
-    "Usage: grainlog-reanalyze collapse LOG... --out DIR [--deltas LIST] [--strain-windows LIST] [--measure raw|ratio]\n"
+    "Usage: grainlog-reanalyze collapse LOG|SUMMARY... --out DIR [--deltas LIST] [--strain-windows LIST] [--measure raw|ratio]\n"
     "                                  [--bootstrap B] [--seed S]\n"
     "  Fits l* = L^d / (Delta^nu L^d + C) over the logs' sizes for the stress rate (window T) and the\n"
     "  strain (window d eps_p), and l*_gamma = L^d / (xi^alpha L^d + C), xi = (d eps1 - d eps_p)/d eps_p,\n"
@@ -32,13 +32,13 @@ const char* const kUsage =
     "  --measure ratio fits l*/l*_null (l* over its null model's, which also grows as the field is\n"
     "  averaged). A crossover that reached an end of its curve is a bound and is fitted as one (censored:\n"
     "  no cost while the model respects it). Errors: bootstrap over the logs of each size.\n"
+    "  Each input is a run log or its summary (grainlog-reanalyze summarize); a summary serves the\n"
+    "  multi-scale options it was made with, and any Delta or strain window it holds.\n"
     "  Writes DIR/collapse_points.csv, DIR/collapse_fit.csv, DIR/collapse.png.";
 
 constexpr double kPlastic = 1e-5;  // d eps_p
 
 struct Study {
-  std::string deltas = "0.42,0.3,0.2,0.1,0.05,0.02,0.01,0.005";
-  std::string strain_windows = "2p,4p,8p,16p,32p";
   std::string measure = "raw";
   int bootstrap = 200;
   uint64_t seed = 1;
@@ -72,11 +72,9 @@ double nearestRequested(const std::vector<double>& requested, double served) {
   return best;
 }
 
-double measureOf(const Curve& data, const Curve& null_curve, const std::string& measure) {
-  const double l = data.crossover.empty() ? 0.0 : data.crossover[0].l_star;
-  if (measure == "raw") return l;
-  const double l0 = null_curve.crossover.empty() ? 0.0 : null_curve.crossover[0].l_star;
-  return l0 > 0.0 ? l / l0 : 0.0;
+double measureOf(const log::CrossoverSample& c, const std::string& measure) {
+  if (measure == "raw") return c.l_star;
+  return c.l_star_null > 0.0 ? c.l_star / c.l_star_null : 0.0;
 }
 
 // What the measure is: l* bounded below makes l*/l*_null bounded below,
@@ -87,10 +85,10 @@ struct Measure {
   CrossoverBound bound = CrossoverBound::kValue;
 };
 
-Measure boundedMeasure(const Curve& data, const Curve& null_curve, const std::string& measure) {
-  Measure m{measureOf(data, null_curve, measure), data.crossover[0].bound};
+Measure boundedMeasure(const log::CrossoverSample& c, const std::string& measure) {
+  Measure m{measureOf(c, measure), static_cast<CrossoverBound>(c.bound)};
   if (measure == "raw") return m;
-  const CrossoverBound b = data.crossover[0].bound, b0 = null_curve.crossover[0].bound;
+  const auto b = static_cast<CrossoverBound>(c.bound), b0 = static_cast<CrossoverBound>(c.bound_null);
   const bool lower = b == CrossoverBound::kLower || b0 == CrossoverBound::kUpper;
   const bool upper = b == CrossoverBound::kUpper || b0 == CrossoverBound::kLower;
   m.bound = lower ? CrossoverBound::kLower : upper ? CrossoverBound::kUpper : CrossoverBound::kValue;
@@ -98,28 +96,34 @@ Measure boundedMeasure(const Curve& data, const Curve& null_curve, const std::st
   return m;
 }
 
-// The sweep's curves as one SampleCurve: control(curve) is Delta or xi.
-template <typename Control>
-void addCurve(FitInput& in, const std::string& fit, const std::string& log, size_t grains, const SweepResult& result,
-              const std::string& measure, Control control) {
+bool contains(const std::vector<double>& list, double value) {
+  return std::find(list.begin(), list.end(), value) != list.end();
+}
+
+// One log's samples of one study as a SampleCurve, over the requested
+// states and strain windows only (a summary may hold more). The control is
+// the requested Delta nearest to the one served, or xi.
+void addCurve(FitInput& in, const char* fit, const log::RunSummary& run, log::CrossoverStudy study,
+              const std::vector<double>& deltas, const std::vector<double>& xis, const std::string& measure) {
+  const bool windows = study == log::CrossoverStudy::kStrainWindow;
+  const double smallest = *std::min_element(deltas.begin(), deltas.end());
   SampleCurve sample;
-  for (size_t k = 0; k + 1 < result.curves.size(); k += 2) {
-    const Curve& data = result.curves[k];
-    const Curve& null_curve = result.curves[k + 1];
-    if (data.crossover.empty() || null_curve.crossover.empty() || data.points.empty()) continue;
-    sample.size = data.points.back().L;  // the whole cell, Dmax
-    const Measure m = boundedMeasure(data, null_curve, measure);
-    sample.control.push_back(control(data));
+  for (const log::CrossoverSample& c : run.crossovers) {
+    if (c.study != study) continue;
+    if (windows ? !(c.state == smallest && contains(xis, c.xi)) : !contains(deltas, c.state)) continue;
+    const double control = windows ? c.xi : nearestRequested(deltas, c.delta);
+    sample.size = c.size;
+    const Measure m = boundedMeasure(c, measure);
+    sample.control.push_back(control);
     sample.l_star.push_back(m.value);
     sample.bound.push_back(m.bound);
-    in.rows << fit << ',' << log << ',' << grains << ',' << showNumber(sample.size) << ','
-            << showNumber(sample.control.back()) << ',' << showNumber(data.crossover[0].l_star) << ','
-            << showNumber(null_curve.crossover[0].l_star) << ',' << showNumber(m.value) << ','
-            << showNumber(data.crossover[0].decay_exponent) << ',' << boundName(m.bound) << '\n';
+    in.rows << fit << ',' << run.source << ',' << run.grains << ',' << showNumber(sample.size) << ','
+            << showNumber(control) << ',' << showNumber(c.l_star) << ',' << showNumber(c.l_star_null) << ','
+            << showNumber(m.value) << ',' << showNumber(c.decay_exponent) << ',' << boundName(m.bound) << '\n';
   }
   if (!sample.control.empty()) {
     in.curves.push_back(sample);
-    in.grains.push_back(grains);
+    in.grains.push_back(static_cast<size_t>(run.grains));
   }
 }
 
@@ -144,19 +148,19 @@ size_t distinctSizes(const FitInput& in) { return std::set<size_t>(in.grains.beg
 
 int collapseCommand(const Arguments& args) {
   po::options_description options("collapse options");
-  std::vector<std::string> logs;
+  std::vector<std::string> inputs;
   std::string out;
   Study study;
-  MultiscaleOptions common;
-  options.add_options()("logs", po::value<std::vector<std::string>>(&logs)->required()->multitoken(), "run logs")(
-      "out", po::value<std::string>(&out)->required(), "output folder")(
-      "deltas", po::value<std::string>(&study.deltas)->default_value(study.deltas), "states, as Delta values")(
-      "strain-windows", po::value<std::string>(&study.strain_windows)->default_value(study.strain_windows),
+  SummarySettings settings;
+  options.add_options()("logs", po::value<std::vector<std::string>>(&inputs)->required()->multitoken(),
+                        "run logs or their summaries")("out", po::value<std::string>(&out)->required(), "output folder")(
+      "deltas", po::value<std::string>(&settings.deltas)->default_value(settings.deltas), "states, as Delta values")(
+      "strain-windows", po::value<std::string>(&settings.strain_windows)->default_value(settings.strain_windows),
       "strain windows above d eps_p for eq. 3 (at the smallest Delta)")(
       "measure", po::value<std::string>(&study.measure)->default_value(study.measure), "raw (l*) or ratio (l*/l*_null)")(
       "bootstrap", po::value<int>(&study.bootstrap)->default_value(study.bootstrap), "bootstrap resamples")(
       "seed", po::value<uint64_t>(&study.seed)->default_value(study.seed), "bootstrap seed");
-  addMultiscaleOptions(options, common);
+  addMultiscaleOptions(options, settings.common);
   po::positional_options_description positional;
   positional.add("logs", -1);
   po::variables_map vm;
@@ -165,55 +169,31 @@ int collapseCommand(const Arguments& args) {
     throw std::invalid_argument("--measure '" + study.measure + "': raw or ratio");
   if (study.bootstrap < 0 || study.bootstrap > 100000)
     throw std::invalid_argument("--bootstrap " + std::to_string(study.bootstrap) + ": 0 to 100000");
-  const std::vector<double> delta_values = parseStates("delta:" + study.deltas).values;
+  const std::vector<double> delta_values = parseStates("delta:" + settings.deltas).values;
   const double smallest_delta = *std::min_element(delta_values.begin(), delta_values.end());
-  const std::string smallest = "delta:" + showNumber(smallest_delta);
-  for (const WindowRequest& w : parseStrainWindows(study.strain_windows))
+  std::vector<double> xi_values;
+  for (const WindowRequest& w : parseStrainWindows(settings.strain_windows)) {
     if (!(w.size > kPlastic)) throw std::invalid_argument("--strain-windows: " + w.text + " is not above d eps_p = 1e-5");
+    xi_values.push_back((w.size - kPlastic) / kPlastic);
+  }
+  checkSummarySettings(settings);
 
   FitInput stress, strain, window;
   std::map<double, std::vector<double>> rho_by_q;  // decay exponent of <tau-dot^q>(L) at the smallest Delta, per log
   size_t used = 0;
-  for (const std::string& dir : logs) {
-    std::optional<MultiscaleSession> session;
-    try {
-      requireFinishedRun(dir);
-      session.emplace(dir, common, true);
-    } catch (const std::exception& e) {
-      std::fprintf(stderr, "grainlog-reanalyze collapse: %s: skipped (%s)\n", dir.c_str(), e.what());
+  for (const log::RunSummary& run : loadSummaries(inputs, settings, kCrossoverSection | kStrainWindowUse)) {
+    if (!run.crossovers_done) {
+      std::fprintf(stderr, "grainlog-reanalyze collapse: %s: skipped (%s)\n", run.source.c_str(),
+                   run.crossovers_skipped.c_str());
       continue;
     }
-    const size_t grains = session->timeline().snapshots().empty()
-                              ? 0 : session->cache().at(session->timeline().snapshots().front()).state().radius.size();
-    const auto by_delta = [&](const Curve& c) { return nearestRequested(delta_values, c.delta); };
-    SweepRequest request = sweepRequest(common, FieldKind::kStressRate, "delta:" + study.deltas);
-    // q = 1 first: l* is read off it; the other moments give rho(q).
-    request.q.erase(std::remove(request.q.begin(), request.q.end(), 1.0), request.q.end());
-    request.q.insert(request.q.begin(), 1.0);
-    request.windows = session->parseWindows(FieldKind::kStressRate, "1T");
-    const SweepResult stress_result = runSweep(session->timeline(), session->cache(), request, session->tauC());
-    addCurve(stress, "stress_rate", dir, grains, stress_result, study.measure, by_delta);
-    request.field = FieldKind::kStrain;
-    request.q = {1.0};
-    request.windows = session->parseWindows(FieldKind::kStrain, "1p");
-    addCurve(strain, "strain", dir, grains, runSweep(session->timeline(), session->cache(), request, session->tauC()),
-             study.measure, by_delta);
-    SweepRequest windows = sweepRequest(common, FieldKind::kStrain, smallest);
-    windows.q = {1.0};
-    windows.windows = session->parseWindows(FieldKind::kStrain, study.strain_windows);
-    addCurve(window, "strain_window", dir, grains,
-             runSweep(session->timeline(), session->cache(), windows, session->tauC()), study.measure,
-             [](const Curve& c) { return (parseStrainWindows(c.window_requested).front().size - kPlastic) / kPlastic; });
-    // rho_tau(q): the decay of <tau-dot^q>(L) at the smallest Delta.
-    for (size_t k = 0; k + 1 < stress_result.curves.size(); k += 2) {
-      const Curve& c = stress_result.curves[k];
-      if (nearestRequested(delta_values, c.delta) != smallest_delta) continue;
-      for (size_t q = 0; q < c.crossover.size() && q < c.q.size(); ++q)
-        if (c.crossover[q].valid) rho_by_q[c.q[q]].push_back(c.crossover[q].decay_exponent);
-    }
+    addCurve(stress, "stress_rate", run, log::CrossoverStudy::kStressRate, delta_values, xi_values, study.measure);
+    addCurve(strain, "strain", run, log::CrossoverStudy::kStrain, delta_values, xi_values, study.measure);
+    addCurve(window, "strain_window", run, log::CrossoverStudy::kStrainWindow, delta_values, xi_values, study.measure);
+    for (const log::DecaySample& d : run.decays)
+      if (contains(delta_values, d.state) && nearestRequested(delta_values, d.delta) == smallest_delta)
+        rho_by_q[d.q].push_back(d.exponent);
     ++used;
-    std::fprintf(stderr, "grainlog-reanalyze collapse: %s: N = %zu, tau_c = %s\n", dir.c_str(), grains,
-                 showNumber(session->tauC().value_or(0)).c_str());
   }
   if (used == 0) throw std::invalid_argument("no log could be analysed");
 

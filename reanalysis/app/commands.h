@@ -25,5 +25,6 @@ int figuresCommand(const Arguments& args);
 int chi4Command(const Arguments& args);
 int collapseCommand(const Arguments& args);
 int compareCommand(const Arguments& args);
+int summarizeCommand(const Arguments& args);
 
 }  // namespace grainlog::reanalysis::app

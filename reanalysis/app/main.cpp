@@ -22,7 +22,9 @@ const char* const kUsage =
     "  figures LOG --out DIR              the paper's Figures 3, 4 and 5 (tables and PNGs)\n"
     "  chi4 LOG... --out DIR [--windows LIST]   self-overlap Q and chi4 of the contacts (Figure 6)\n"
     "  collapse LOG... --out DIR          nu, C, d, alpha, rho_tau with bootstrap errors over the logs\n"
-    "  compare LOG... --out DIR           macro and l* curves of several logs, labelled by what differs\n";
+    "  compare LOG... --out DIR           macro and l* curves of several logs, labelled by what differs\n"
+    "  summarize LOG --out FILE           what chi4, collapse and compare need from a log, in one small file\n"
+    "                                     (those three take such files in place of logs)\n";
 
 }  // namespace
 
@@ -32,7 +34,7 @@ int main(int argc, char** argv) {
       {"inspect", inspectCommand}, {"macro", macroCommand}, {"events", eventsCommand}, {"export", exportCommand},
       {"multiscale", multiscaleCommand}, {"map", mapCommand}, {"figures", figuresCommand},
       {"chi4", chi4Command}, {"collapse", collapseCommand},
-      {"compare", compareCommand}};
+      {"compare", compareCommand}, {"summarize", summarizeCommand}};
   if (argc < 2 || std::strcmp(argv[1], "--help") == 0 || std::strcmp(argv[1], "-h") == 0) {
     std::fputs(kUsage, argc < 2 ? stderr : stdout);
     return argc < 2 ? kExitBadInput : kExitOk;

@@ -4,11 +4,14 @@
 #include <stdexcept>
 #include <string>
 
+#include "grainlog/log_format/contact_vocabulary.h"
+
 namespace grainlog::reanalysis {
 
 namespace {
 
-constexpr uint8_t kTouching = 1, kSliding = 2;  // the engine's contact flags (log_format/FORMAT.md)
+using contact_flag::kSliding;
+using contact_flag::kTouching;
 
 bool inNetwork(const StuckContacts& c, size_t k, Network n) {
   return n == Network::kAll || (n == Network::kMajor) == (c.major[k] != 0);
@@ -75,14 +78,18 @@ void markOpenedAsSlid(const StuckContacts& contacts, const log::StateRecord& lat
   }
 }
 
+size_t slidCount(const StuckContacts& contacts, const std::vector<int64_t>& first, int64_t step_end, Network n) {
+  size_t slid = 0;
+  for (size_t k = 0; k < first.size(); ++k) slid += inNetwork(contacts, k, n) && first[k] <= step_end;
+  return slid;
+}
+
+double overlapFromCounts(size_t contacts, size_t slid) {
+  return contacts ? static_cast<double>(contacts - slid) / static_cast<double>(contacts) : 1.0;
+}
+
 double selfOverlap(const StuckContacts& contacts, const std::vector<int64_t>& first, int64_t step_end, Network n) {
-  size_t kept = 0, total = 0;
-  for (size_t k = 0; k < first.size(); ++k) {
-    if (!inNetwork(contacts, k, n)) continue;
-    ++total;
-    kept += first[k] > step_end;
-  }
-  return total ? static_cast<double>(kept) / static_cast<double>(total) : 1.0;
+  return overlapFromCounts(contacts.count(n), slidCount(contacts, first, step_end, n));
 }
 
 OverlapMoments overlapMoments(const std::vector<double>& q, const std::vector<double>& nc) {

@@ -85,6 +85,7 @@ SweepResult runSweep(const RunTimeline& timeline, SnapshotCache& cache, const Sw
       const std::vector<BoxTiling> ladder = ladderFor(from, request.ladder);
 
       Curve data = describeWindow(timeline, request, from, to, window, tau_c);
+      data.state_requested = value;
       Curve null = data;
       null.null_model = true;
       data.points = coarseGrain(field, ladder, request.q);

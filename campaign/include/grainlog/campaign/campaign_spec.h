@@ -7,6 +7,9 @@
 //   output = runs/campaign_small ; relative to the working directory
 //   first_seed = 1
 //   threads_per_run = 1
+//   summaries = results/small    ; optional: a run summary per finished run,
+//                                ; SUMMARIES/GROUP/seed_SEED.h5 (grainlog-reanalyze summarize)
+//   drop_snapshots = false       ; true: delete a run's snapshots once summarized
 //
 //   [group.n1000]                ; one folder of runs per group
 //   grains = 1000                ; grains.count
@@ -43,6 +46,8 @@ struct CampaignSpec {
   std::filesystem::path output;
   int64_t first_seed = 1;
   int threads_per_run = 1;
+  std::filesystem::path summaries;  // empty: no summaries
+  bool drop_snapshots = false;
   std::vector<RunGroup> groups;  // in file order
   std::vector<std::pair<std::string, std::string>> slurm;  // sbatch option, value
 };

@@ -9,6 +9,12 @@
 // skipped until retried, and a retried one starts over). An engine killed
 // by a signal is an interruption, not a failure: its run is resumed next
 // time.
+//
+// With campaign.summaries, a finished run is reduced where it ran to its
+// summary, SUMMARIES/GROUP/seed_SEED.h5, by grainlog-reanalyze summarize
+// (its output appended to SEED.out), and with campaign.drop_snapshots its
+// snapshots are deleted once the summary is written. A done run without
+// its summary is summarized when the campaign next runs.
 #pragma once
 
 #include <filesystem>
@@ -30,12 +36,18 @@ std::string engineRefusal(const std::filesystem::path& engine, const CampaignSpe
                           const std::filesystem::path& scratch);
 RunState inspectRun(const PlannedRun& run);
 
-enum class TaskOutcome { kSkippedDone, kSkippedFailed, kBusy, kCompleted, kInterrupted, kFailed };
+// Where the run's summary goes; empty when the campaign keeps none.
+std::filesystem::path summaryPath(const CampaignSpec& spec, const PlannedRun& run);
+// Done, and summarized if the campaign keeps summaries.
+bool runComplete(const CampaignSpec& spec, const PlannedRun& run);
+
+enum class TaskOutcome { kSkippedDone, kSkippedFailed, kBusy, kCompleted, kInterrupted, kFailed, kSummaryFailed };
 
 const char* taskOutcomeName(TaskOutcome o);
 
 struct TaskOptions {
-  std::filesystem::path engine;  // grainlog-sim
+  std::filesystem::path engine;      // grainlog-sim
+  std::filesystem::path reanalyzer;  // grainlog-reanalyze
   bool retry_failed = false;
 };
 

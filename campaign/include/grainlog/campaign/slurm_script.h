@@ -15,7 +15,9 @@ struct SlurmSettings {
   std::filesystem::path campaign_program;  // absolute
   std::filesystem::path campaign_file;     // absolute
   std::filesystem::path engine;            // absolute
+  std::filesystem::path reanalyzer;        // absolute
   std::filesystem::path output;            // absolute
+  std::filesystem::path summaries;         // absolute; empty: none
   size_t run_count = 0;
 };
 

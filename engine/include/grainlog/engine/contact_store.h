@@ -11,19 +11,9 @@
 #include <cstdint>
 #include <vector>
 
+#include "grainlog/log_format/contact_vocabulary.h"
+
 namespace grainlog {
-
-inline uint64_t contactKey(uint32_t id_a, uint32_t id_b) {
-  const uint64_t lo = id_a < id_b ? id_a : id_b;
-  const uint64_t hi = id_a < id_b ? id_b : id_a;
-  return (lo << 32) | hi;
-}
-
-namespace contact_flag {
-inline constexpr uint8_t kTouching = 1;   // overlap > 0 this step
-inline constexpr uint8_t kSliding = 2;    // on the Coulomb cone this step
-inline constexpr uint8_t kSlipOnset = 4;  // sliding now, not sliding (or new) the step before
-}  // namespace contact_flag
 
 // Tangential history of contacts by key, as saved in a packing or state.
 struct ContactHistory {

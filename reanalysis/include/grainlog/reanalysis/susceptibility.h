@@ -54,6 +54,12 @@ std::vector<int64_t> firstOnsets(const StuckContacts& contacts, const std::vecto
 // (a snapshot at `step`) no longer holds as touching: the kCountAsSlid rule.
 void markOpenedAsSlid(const StuckContacts& contacts, const log::StateRecord& later, std::vector<int64_t>& first);
 
+// How many of a network's stuck contacts have their first onset at or
+// before step_end.
+size_t slidCount(const StuckContacts& contacts, const std::vector<int64_t>& first, int64_t step_end, Network n);
+// Q from the counts: (contacts - slid) / contacts, 1 for no contacts.
+double overlapFromCounts(size_t contacts, size_t slid);
+
 // Q of one sample for one network: the fraction of its stuck contacts whose
 // first onset is after step_end.
 double selfOverlap(const StuckContacts& contacts, const std::vector<int64_t>& first, int64_t step_end, Network n);

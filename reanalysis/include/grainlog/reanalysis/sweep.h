@@ -32,6 +32,7 @@ struct Curve {
   bool null_model = false;
   bool fluctuations = false;
   int64_t state_step = 0;
+  double state_requested = 0.0;               // the request's value (Delta, eps1 or step) this curve serves
   double delta = 0.0, tau = 0.0, eps1 = 0.0;  // of the state (delta NaN without tau_c)
   std::string window_requested;
   double window_used = 0.0;  // steps (stress rate) or d eps1 (strain)

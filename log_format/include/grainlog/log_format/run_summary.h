@@ -1,0 +1,86 @@
+// One run log reduced to what the ensemble analyses (grainlog-reanalyze
+// collapse, chi4 and compare) need from it: a few hundred kilobytes where
+// the log is gigabytes, so that an ensemble is reduced where each log was
+// written and aggregated elsewhere. One HDF5 file, written atomically;
+// layout in log_format/FORMAT.md ("Run summary"). The numbers are the
+// reanalysis's; this file only keeps them.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <limits>
+#include <string>
+#include <vector>
+
+#include "grainlog/log_format/records.h"
+
+namespace grainlog::log {
+
+inline constexpr int kSummaryFormatMajor = 1;
+inline constexpr int kSummaryFormatMinor = 0;
+
+// The three l* studies of the collapse.
+enum class CrossoverStudy : int32_t { kStressRate = 0, kStrain = 1, kStrainWindow = 2 };
+
+// One point of an l* curve, beside its null model's.
+struct CrossoverSample {
+  CrossoverStudy study = CrossoverStudy::kStressRate;
+  double state = 0.0;    // the Delta requested
+  double delta = 0.0;    // the Delta of the snapshot that served it
+  double xi = 0.0;       // strain window: (d eps1 - d eps_p) / d eps_p; else 0
+  double size = 0.0;     // L of the whole cell, Dmax
+  double l_star = 0.0, l_star_null = 0.0, decay_exponent = 0.0;
+  int32_t bound = 0, bound_null = 0;  // reanalysis::CrossoverBound of each
+};
+
+// The decay exponent of <tau-dot^q>(L) on one stress-rate curve (window T);
+// valid fits only.
+struct DecaySample {
+  double state = 0.0;  // the Delta requested
+  double delta = 0.0;  // the Delta of the snapshot that served it
+  double q = 0.0;
+  double exponent = 0.0;
+};
+
+// The contact networks of chi4, in this order: all, major, minor.
+inline constexpr int kOverlapNetworks = 3;
+
+// chi4's raw counts at one initial snapshot: per network, its stuck
+// contacts and how many of them slid within each window (and up to
+// tau_c), so that pooling summaries is as exact as pooling logs.
+struct OverlapSample {
+  int64_t step = 0;
+  std::array<int64_t, kOverlapNetworks> contacts{};
+  std::vector<int64_t> slid;  // [network * windows + window]
+  std::array<int64_t, kOverlapNetworks> slid_by_tau_c{};
+};
+
+struct RunSummary {
+  std::array<int32_t, 2> format_version{kSummaryFormatMajor, kSummaryFormatMinor};  // as read
+  std::string program_version;      // of the program that summarized
+  std::string log_program_version;  // of the engine that wrote the log
+  std::string source;               // the log's directory, as given
+  std::string config_ini;           // the run's config, every key
+  std::string options;              // the analysis settings, "key = value" lines
+  int64_t grains = 0;
+  // The critical point: tau_c, or NaN with the reason in critical_point.
+  double tau_c = std::numeric_limits<double>::quiet_NaN();
+  std::string critical_point = "yes";
+  double median_inertial_number_before_tau_c = std::numeric_limits<double>::quiet_NaN();
+  std::vector<MacroRecord> macro;  // the log's macro series
+  bool crossovers_done = false;    // false: the collapse could not use the log (see crossovers_skipped)
+  std::string crossovers_skipped;
+  std::vector<CrossoverSample> crossovers;
+  std::vector<DecaySample> decays;
+  double overlap_tau_c = std::numeric_limits<double>::quiet_NaN();  // the tau_c that chi4 counted to
+  std::string overlaps_skipped;  // why chi4 found no initial snapshot (empty when it found some)
+  std::vector<OverlapSample> overlaps;
+};
+
+void writeRunSummary(const std::string& path, const RunSummary& summary);
+// Throws FormatError naming the file and what is wrong.
+RunSummary readRunSummary(const std::string& path);
+// A regular file that begins like HDF5 (a log is a directory).
+bool looksLikeRunSummary(const std::string& path);
+
+}  // namespace grainlog::log

@@ -1,0 +1,174 @@
+// A log's summary as a whole: its macro section here, the others in
+// crossover_reduction.cpp and overlap_reduction.cpp; and which summaries
+// serve which settings.
+#include "log_reduction.h"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <sstream>
+
+#include "grainlog/log_format/run_log.h"
+#include "grainlog_version.h"  // generated at build time: cmake/git_version.cmake
+
+namespace grainlog::reanalysis::app {
+
+namespace {
+
+using Keys = std::map<std::string, std::string>;
+
+// The macro series, the critical point (--tau-c, or detected) and the
+// median inertial number before it.
+void summarizeMacro(const log::RunLogReader& reader, const MultiscaleOptions& common, log::RunSummary& s) {
+  const RunTimeline timeline(reader);
+  s.macro = timeline.macro();
+  if (common.tau_c) {
+    s.tau_c = *common.tau_c;
+    s.critical_point = "given (--tau-c)";
+  } else {
+    try {
+      s.tau_c = detectCriticalTau(s.macro, common.quasi_static_inertial_number);
+    } catch (const std::runtime_error& e) {
+      s.critical_point = e.what();
+      std::replace(s.critical_point.begin(), s.critical_point.end(), ',', ';');
+    }
+  }
+  std::vector<double> before;
+  for (const log::MacroRecord& m : s.macro)
+    if (std::isnan(s.tau_c) || m.tau < s.tau_c) before.push_back(m.inertial_number);
+  std::sort(before.begin(), before.end());
+  if (!before.empty()) s.median_inertial_number_before_tau_c = before[before.size() / 2];
+}
+
+Keys settingKeys(const std::string& text) {
+  std::istringstream in(text);
+  po::options_description none;
+  Keys keys;
+  for (const po::option& o : po::parse_config_file(in, none, true).options)
+    keys[o.string_key] = o.value.empty() ? "" : o.value.front();
+  return keys;
+}
+
+const char* const kCommonKeys[] = {"q", "tau-c", "quasi-static-I", "null-seed", "smallest-box", "box-ratio",
+                                   "fluctuations"};
+const char* const kOverlapKeys[] = {"chi4-windows", "opened", "init-spacing"};
+
+void requireSame(const std::string& file, const Keys& made, const Keys& asked, const std::string& key) {
+  const std::string m = made.count(key) ? made.at(key) : "?", a = asked.at(key);
+  if (m != a)
+    throw std::invalid_argument(file + ": summarized with " + key + " = " + m + ", but this analysis asks " + key +
+                                " = " + a + "; summarize the log again with these settings, or give the log");
+}
+
+// Every item of the list `asked` (by its value) is in `made`.
+template <typename Parse>
+void requireSubset(const std::string& file, const Keys& made, const Keys& asked, const std::string& key, Parse parse) {
+  const std::vector<double> have = parse(made.count(key) ? made.at(key) : "");
+  for (double v : parse(asked.at(key)))
+    if (std::find(have.begin(), have.end(), v) == have.end())
+      throw std::invalid_argument(file + ": summarized with " + key + " = " + made.at(key) + ", which lacks " +
+                                  showNumber(v) + " of this analysis's " + asked.at(key) +
+                                  "; summarize the log again with these settings, or give the log");
+}
+
+std::vector<double> deltaValues(const std::string& text) {
+  return text.empty() ? std::vector<double>{} : parseStates("delta:" + text).values;
+}
+std::vector<double> windowSizes(const std::string& text) {
+  std::vector<double> sizes;
+  if (!text.empty())
+    for (const WindowRequest& w : parseStrainWindows(text)) sizes.push_back(w.size);
+  return sizes;
+}
+
+void checkServes(const std::string& file, const log::RunSummary& s, const SummarySettings& requested, int sections) {
+  const Keys made = settingKeys(s.options), asked = settingKeys(settingsText(requested));
+  if (sections & (kMacroSection | kCrossoverSection))
+    for (const char* key : kCommonKeys) requireSame(file, made, asked, key);
+  if (sections & kCrossoverSection) {
+    requireSubset(file, made, asked, "deltas", deltaValues);
+  }
+  if (sections & kStrainWindowUse) {
+    requireSubset(file, made, asked, "strain-windows", windowSizes);
+    const std::vector<double> have = deltaValues(made.count("deltas") ? made.at("deltas") : "");
+    const std::vector<double> want = deltaValues(asked.at("deltas"));
+    if (have.empty() || *std::min_element(have.begin(), have.end()) != *std::min_element(want.begin(), want.end()))
+      throw std::invalid_argument(file + ": its strain windows are at the smallest of deltas = " +
+                                  (made.count("deltas") ? made.at("deltas") : "?") + ", this analysis's at the smallest of " +
+                                  asked.at("deltas") + "; summarize the log again with these settings, or give the log");
+  }
+  if (sections & kOverlapSection)
+    for (const char* key : kOverlapKeys) requireSame(file, made, asked, key);
+}
+
+}  // namespace
+
+void addSummaryOptions(po::options_description& options, SummarySettings& v) {
+  options.add_options()("deltas", po::value<std::string>(&v.deltas)->default_value(v.deltas), "the collapse's states, as Delta values")(
+      "strain-windows", po::value<std::string>(&v.strain_windows)->default_value(v.strain_windows),
+      "strain windows above d eps_p for eq. 3 (at the smallest Delta)")(
+      "chi4-windows", po::value<std::string>(&v.chi4_windows)->default_value(v.chi4_windows),
+      "chi4's d eps1 list, ascending")(
+      "init-spacing", po::value<double>(&v.init_spacing), "chi4: eps1 between initial snapshots (default: the largest window)")(
+      "opened", po::value<std::string>(&v.opened)->default_value(v.opened),
+      "chi4: a contact that opens in the window: not-slid (w = 1) or slid (w = 0)");
+  addMultiscaleOptions(options, v.common);
+}
+
+void checkSummarySettings(const SummarySettings& v) {
+  parseStates("delta:" + v.deltas);
+  parseStrainWindows(v.strain_windows);
+  const std::vector<WindowRequest> windows = parseStrainWindows(v.chi4_windows);
+  for (size_t w = 1; w < windows.size(); ++w)
+    if (!(windows[w].size > windows[w - 1].size))
+      throw std::invalid_argument("--windows '" + v.chi4_windows + "': give the windows in ascending order");
+  if (v.opened != "not-slid" && v.opened != "slid")
+    throw std::invalid_argument("--opened '" + v.opened + "': not-slid or slid");
+  if (!(v.init_spacing >= 0.0) || !std::isfinite(v.init_spacing))
+    throw std::invalid_argument("--init-spacing " + showNumber(v.init_spacing) + " must be positive");
+  sweepRequest(v.common, FieldKind::kStressRate, "delta:" + v.deltas);  // the common options' checks
+}
+
+std::string settingsText(const SummarySettings& v) {
+  std::ostringstream out;
+  out << "q = " << v.common.q << "\ntau-c = " << (v.common.tau_c ? showNumber(*v.common.tau_c) : "detected")
+      << "\nquasi-static-I = " << showNumber(v.common.quasi_static_inertial_number)
+      << "\nnull-seed = " << v.common.null_seed << "\nsmallest-box = " << showNumber(v.common.ladder.smallest_box)
+      << "\nbox-ratio = " << showNumber(v.common.ladder.ratio) << "\nfluctuations = " << v.common.fluctuations
+      << "\ndeltas = " << v.deltas << "\nstrain-windows = " << v.strain_windows
+      << "\nchi4-windows = " << v.chi4_windows << "\nopened = " << v.opened
+      << "\ninit-spacing = " << (v.init_spacing > 0.0 ? showNumber(v.init_spacing) : "largest window") << '\n';
+  return out.str();
+}
+
+log::RunSummary summarizeLog(const std::string& dir, const SummarySettings& settings, int sections) {
+  requireFinishedRun(dir);
+  const log::RunLogReader reader(dir);
+  log::RunSummary s;
+  s.program_version = std::string("grainlog ") + GRAINLOG_VERSION;
+  s.log_program_version = reader.header().program_version;
+  s.source = dir;
+  s.config_ini = reader.header().config_ini;
+  s.options = settingsText(settings);
+  s.grains = static_cast<int64_t>(reader.header().radius.size());
+  summarizeMacro(reader, settings.common, s);
+  if (sections & kCrossoverSection) summarizeCrossovers(dir, settings, s);
+  if (sections & kOverlapSection) summarizeOverlaps(dir, settings, s);
+  return s;
+}
+
+std::vector<log::RunSummary> loadSummaries(const std::vector<std::string>& inputs, const SummarySettings& requested,
+                                           int sections) {
+  std::vector<log::RunSummary> out;
+  for (const std::string& input : inputs) {
+    if (!log::looksLikeRunSummary(input)) {
+      out.push_back(summarizeLog(input, requested, sections));
+      continue;
+    }
+    out.push_back(log::readRunSummary(input));
+    checkServes(input, out.back(), requested, sections);
+  }
+  return out;
+}
+
+}  // namespace grainlog::reanalysis::app

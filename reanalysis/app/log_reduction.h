@@ -1,0 +1,57 @@
+// The per-log half of the ensemble commands (collapse, chi4, compare):
+// what each takes from one log, as the sections of a run summary
+// (grainlog/log_format/run_summary.h). `summarize` writes all of them to a
+// file; the ensemble commands take each input either as a log, reduced
+// here in memory, or as such a file, so their tables cannot tell which
+// they were given.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "grainlog/log_format/run_summary.h"
+#include "multiscale_setup.h"
+
+namespace grainlog::reanalysis::app {
+
+// The analysis settings a summary is made with; an ensemble command can
+// use a summary only where its own settings are served by these.
+struct SummarySettings {
+  MultiscaleOptions common;
+  std::string deltas = "0.42,0.3,0.2,0.1,0.05,0.02,0.01,0.005";  // the collapse's states
+  std::string strain_windows = "2p,4p,8p,16p,32p";                // eq. 3's windows
+  std::string chi4_windows = "0.01p,0.02p,0.05p,0.1p,0.2p,0.5p,1p,2p,5p,10p,20p";
+  std::string opened = "not-slid";  // chi4: a contact that opens without sliding
+  double init_spacing = 0.0;        // chi4: eps1 between initial snapshots (0: the largest window)
+};
+
+// Adds the settings' options (and the multi-scale ones) to `options`.
+void addSummaryOptions(po::options_description& options, SummarySettings& settings);
+// Refuses bad values, naming the option and the value.
+void checkSummarySettings(const SummarySettings& settings);
+// "key = value" lines, as a summary records them.
+std::string settingsText(const SummarySettings& settings);
+
+// What each command needs of a run.
+// kStrainWindowUse: the command uses the strain-window samples, made at the
+// smallest Delta (a summary then serves only that smallest Delta).
+enum SummarySection : int { kMacroSection = 1, kCrossoverSection = 2, kOverlapSection = 4, kStrainWindowUse = 8 };
+
+// Reduces the log in `dir` to the sections asked for.
+log::RunSummary summarizeLog(const std::string& dir, const SummarySettings& settings, int sections);
+
+// The summaries of `inputs`, each a log directory (reduced here) or a
+// summary file; `requested` says which settings the command uses:
+// a summary made with other common options or chi4 windows, or lacking a
+// requested Delta or strain window, is refused naming both values.
+// Logs that cannot be used are reported by the reduction and keep an empty
+// section with the reason.
+std::vector<log::RunSummary> loadSummaries(const std::vector<std::string>& inputs, const SummarySettings& requested,
+                                           int sections);
+
+// The collapse's l* samples and the decay exponents (collapse, compare).
+void summarizeCrossovers(const std::string& dir, const SummarySettings& settings, log::RunSummary& summary);
+// chi4's counts at each initial snapshot.
+void summarizeOverlaps(const std::string& dir, const SummarySettings& settings, log::RunSummary& summary);
+
+}  // namespace grainlog::reanalysis::app

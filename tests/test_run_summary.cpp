@@ -1,0 +1,162 @@
+// The run summary file: every field comes back as written, bit for bit;
+// files that are not summaries, or are newer than this build, are refused
+// by name.
+#include <gtest/gtest.h>
+#include <hdf5.h>
+
+#include <cmath>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+
+#include "grainlog/log_format/format_error.h"
+#include "grainlog/log_format/run_summary.h"
+#include "program_runner.h"
+
+namespace {
+
+using grainlog::log::CrossoverStudy;
+using grainlog::log::FormatError;
+using grainlog::log::RunSummary;
+
+RunSummary sampleSummary() {
+  RunSummary s;
+  s.program_version = "grainlog test";
+  s.log_program_version = "grainlog engine";
+  s.source = "runs/n2500/seed_0001";
+  s.config_ini = "[grains]\ncount = 2500\n";
+  s.options = "q = 1,2\ndeltas = 0.42,0.1\n";
+  s.grains = 2500;
+  s.tau_c = 2.0 / 3.0;
+  s.median_inertial_number_before_tau_c = 1.25e-6;
+  for (int k = 0; k < 5; ++k) {
+    grainlog::log::MacroRecord m;
+    m.step = 1000 * k + 7;
+    m.time = 0.1 * k;
+    m.tau = std::sqrt(2.0) * k;
+    m.eps1 = 1e-4 * k / 3.0;
+    m.contacts = 4000 + k;
+    m.kinetic_energy = 1e-9 / (k + 1);
+    m.phase = k < 2 ? "prepare" : "biaxial";
+    s.macro.push_back(m);
+  }
+  s.crossovers_done = true;
+  s.crossovers.push_back({CrossoverStudy::kStressRate, 0.42, 0.4187, 0.0, 52.3, 3.1, 11.5, 1.7, 0, 1});
+  s.crossovers.push_back({CrossoverStudy::kStrainWindow, 0.005, 0.0051, 3.0, 52.3, 9.9, 14.0, 0.8, 2, 0});
+  s.decays.push_back({0.005, 0.0051, 2.0, 1.95});
+  s.overlap_tau_c = 2.1;
+  for (int k = 0; k < 3; ++k) {
+    grainlog::log::OverlapSample o;
+    o.step = 5000 + k;
+    o.contacts = {300 + k, 120, 180 + k};
+    o.slid = {1, 2, 3, 4, 5, 6};  // 3 networks x 2 windows
+    o.slid_by_tau_c = {9, 4, 5};
+    s.overlaps.push_back(o);
+  }
+  return s;
+}
+
+class RunSummaryFile : public grainlog::testing::ScratchDirectory {};
+
+TEST_F(RunSummaryFile, EveryFieldComesBackAsWritten) {
+  const RunSummary s = sampleSummary();
+  const std::string path = out("s.h5");
+  grainlog::log::writeRunSummary(path, s);
+  ASSERT_TRUE(grainlog::log::looksLikeRunSummary(path));
+  EXPECT_FALSE(grainlog::log::looksLikeRunSummary(dir_.string())) << "a directory is a log, not a summary";
+  const RunSummary r = grainlog::log::readRunSummary(path);
+  EXPECT_EQ(r.format_version[0], grainlog::log::kSummaryFormatMajor);
+  EXPECT_EQ(r.program_version, s.program_version);
+  EXPECT_EQ(r.log_program_version, s.log_program_version);
+  EXPECT_EQ(r.source, s.source);
+  EXPECT_EQ(r.config_ini, s.config_ini);
+  EXPECT_EQ(r.options, s.options);
+  EXPECT_EQ(r.grains, s.grains);
+  EXPECT_EQ(r.tau_c, s.tau_c);
+  EXPECT_EQ(r.critical_point, "yes");
+  EXPECT_EQ(r.median_inertial_number_before_tau_c, s.median_inertial_number_before_tau_c);
+  ASSERT_EQ(r.macro.size(), s.macro.size());
+  for (size_t k = 0; k < s.macro.size(); ++k) {
+    EXPECT_EQ(r.macro[k].step, s.macro[k].step);
+    EXPECT_EQ(r.macro[k].time, s.macro[k].time);
+    EXPECT_EQ(r.macro[k].tau, s.macro[k].tau);
+    EXPECT_EQ(r.macro[k].eps1, s.macro[k].eps1);
+    EXPECT_EQ(r.macro[k].contacts, s.macro[k].contacts);
+    EXPECT_EQ(r.macro[k].kinetic_energy, s.macro[k].kinetic_energy);
+    EXPECT_EQ(r.macro[k].phase, s.macro[k].phase);
+  }
+  EXPECT_TRUE(r.crossovers_done);
+  ASSERT_EQ(r.crossovers.size(), 2u);
+  for (size_t k = 0; k < 2; ++k) {
+    const auto &a = r.crossovers[k], &b = s.crossovers[k];
+    EXPECT_EQ(a.study, b.study);
+    EXPECT_EQ(a.state, b.state);
+    EXPECT_EQ(a.delta, b.delta);
+    EXPECT_EQ(a.xi, b.xi);
+    EXPECT_EQ(a.size, b.size);
+    EXPECT_EQ(a.l_star, b.l_star);
+    EXPECT_EQ(a.l_star_null, b.l_star_null);
+    EXPECT_EQ(a.decay_exponent, b.decay_exponent);
+    EXPECT_EQ(a.bound, b.bound);
+    EXPECT_EQ(a.bound_null, b.bound_null);
+  }
+  ASSERT_EQ(r.decays.size(), 1u);
+  EXPECT_EQ(r.decays[0].state, 0.005);
+  EXPECT_EQ(r.decays[0].delta, 0.0051);
+  EXPECT_EQ(r.decays[0].q, 2.0);
+  EXPECT_EQ(r.decays[0].exponent, 1.95);
+  EXPECT_EQ(r.overlap_tau_c, 2.1);
+  ASSERT_EQ(r.overlaps.size(), 3u);
+  for (size_t k = 0; k < 3; ++k) {
+    EXPECT_EQ(r.overlaps[k].step, s.overlaps[k].step);
+    EXPECT_EQ(r.overlaps[k].contacts, s.overlaps[k].contacts);
+    EXPECT_EQ(r.overlaps[k].slid, s.overlaps[k].slid);
+    EXPECT_EQ(r.overlaps[k].slid_by_tau_c, s.overlaps[k].slid_by_tau_c);
+  }
+}
+
+// A log that no analysis could use keeps its reasons and empty sections.
+TEST_F(RunSummaryFile, EmptySectionsKeepTheirReasons) {
+  RunSummary s;
+  s.tau_c = std::nan("");
+  s.critical_point = "tau never left the quasi-static range";
+  s.crossovers_skipped = "no tau_c";
+  s.overlaps_skipped = "no snapshot leaves room";
+  grainlog::log::writeRunSummary(out("e.h5"), s);
+  const RunSummary r = grainlog::log::readRunSummary(out("e.h5"));
+  EXPECT_TRUE(std::isnan(r.tau_c));
+  EXPECT_EQ(r.critical_point, s.critical_point);
+  EXPECT_FALSE(r.crossovers_done);
+  EXPECT_EQ(r.crossovers_skipped, s.crossovers_skipped);
+  EXPECT_EQ(r.overlaps_skipped, s.overlaps_skipped);
+  EXPECT_TRUE(r.macro.empty() && r.crossovers.empty() && r.overlaps.empty());
+}
+
+TEST_F(RunSummaryFile, OtherFilesAreRefusedByName) {
+  std::ofstream(out("text.h5")) << "not hdf5";
+  try {
+    grainlog::log::readRunSummary(out("text.h5"));
+    FAIL() << "read a text file as a summary";
+  } catch (const FormatError& e) {
+    EXPECT_NE(std::string(e.what()).find("text.h5"), std::string::npos) << e.what();
+  }
+  // A summary from a newer major version.
+  grainlog::log::writeRunSummary(out("new.h5"), sampleSummary());
+  {
+    const hid_t file = H5Fopen(out("new.h5").c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
+    ASSERT_GE(file, 0);
+    const hid_t attr = H5Aopen(file, "format_version", H5P_DEFAULT);
+    const int32_t version[2] = {grainlog::log::kSummaryFormatMajor + 1, 0};
+    H5Awrite(attr, H5T_NATIVE_INT32, version);
+    H5Aclose(attr);
+    H5Fclose(file);
+  }
+  try {
+    grainlog::log::readRunSummary(out("new.h5"));
+    FAIL() << "read a newer summary";
+  } catch (const FormatError& e) {
+    EXPECT_NE(std::string(e.what()).find("newer than this build reads"), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace
