@@ -25,6 +25,7 @@ RunSummary sampleSummary() {
   s.log_program_version = "grainlog engine";
   s.source = "runs/n2500/seed_0001";
   s.config_ini = "[grains]\ncount = 2500\n";
+  s.result_ini = "[result]\nfinal_step = 3007000\n";
   s.options = "q = 1,2\ndeltas = 0.42,0.1\n";
   s.grains = 2500;
   s.tau_c = 2.0 / 3.0;
@@ -70,6 +71,7 @@ TEST_F(RunSummaryFile, EveryFieldComesBackAsWritten) {
   EXPECT_EQ(r.log_program_version, s.log_program_version);
   EXPECT_EQ(r.source, s.source);
   EXPECT_EQ(r.config_ini, s.config_ini);
+  EXPECT_EQ(r.result_ini, s.result_ini);
   EXPECT_EQ(r.options, s.options);
   EXPECT_EQ(r.grains, s.grains);
   EXPECT_EQ(r.tau_c, s.tau_c);

@@ -1,34 +1,42 @@
 #!/usr/bin/env bash
-# Every number of docs/reproduction.md from a campaign's logs:
-#   docs/scripts/reproduction.sh [CAMPAIGN_DIR=runs/campaign_small] [OUT=CAMPAIGN_DIR/reproduction]
-# Expects the groups of examples/campaign_small.ini (n1000, n2500 at 1e-6,
-# n1000_fast at 5e-6); uses the runs that are done. Runs collapse (l* and
-# l*/l*_null), chi4 and compare, then prints the table (markdown) with
-# docs/scripts/reproduction_summary.py, and copies the figures into
+# Every number of docs/reproduction.md from the run summaries in results/:
+#   docs/scripts/reproduction.sh [RESULTS=results] [OUT=runs/reproduction]
+# (GRAINLOG_BUILD: the build folder, default build/)
+# Reads RESULTS/small (examples/campaign_small.ini: n1000, n2500 and
+# n1000_fast) and RESULTS/n10000 (examples/campaign_n10000.ini: n10000 and
+# n10000_fast), whatever runs they hold; no log is needed. Runs collapse
+# over the three sizes (l* and l*/l*_null), chi4 per size and compare at
+# both rates, prints the tables (markdown) with
+# docs/scripts/reproduction_summary.py and copies the figures into
 # docs/figures/reproduction/.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/../.." && pwd)
-campaign=${1:-runs/campaign_small}
-out=${2:-$campaign/reproduction}
-reanalyze="$root/build/reanalysis/grainlog-reanalyze"
+results=${1:-results}
+out=${2:-runs/reproduction}
+reanalyze="${GRAINLOG_BUILD:-$root/build}/reanalysis/grainlog-reanalyze"
 mkdir -p "$out"
 
-done_runs() { for d in "$campaign/$1"/seed_*/; do if [ -f "$d/result.ini" ]; then echo "${d%/}"; fi; done; }
-slow=$( (done_runs n1000; done_runs n2500) | tr '\n' ' ')
-[ -n "$slow" ] || { echo "reproduction: no finished run in $campaign/n1000 or n2500" >&2; exit 2; }
+summaries() { for g in "$@"; do ls "$results"/$g/seed_*.h5 2> /dev/null || true; done | tr '\n' ' '; }
+slow=$(summaries small/n1000 small/n2500 n10000/n10000)
+[ -n "$slow" ] || { echo "reproduction: no summary in $results/small or $results/n10000" >&2; exit 2; }
 
 "$reanalyze" collapse $slow --out "$out/collapse" > "$out/collapse.txt" 2> "$out/collapse.log"
 "$reanalyze" collapse $slow --measure ratio --out "$out/collapse_ratio" > "$out/collapse_ratio.txt" 2>> "$out/collapse.log"
-# chi4 = <Nc> var Q over the samples of one size (pooling sizes would add
-# their difference in Nc to the variance): the largest size done.
-chi4_logs=$(done_runs n2500 | tr '\n' ' '); [ -n "$chi4_logs" ] || chi4_logs=$(done_runs n1000 | tr '\n' ' ')
-"$reanalyze" chi4 $chi4_logs --out "$out/chi4" > "$out/chi4.txt" 2> "$out/chi4.log"
-fast=$(done_runs n1000_fast | head -n 2 | tr '\n' ' ')
-"$reanalyze" compare $(done_runs n1000 | head -n 2) $fast --no-multiscale --out "$out/compare" > "$out/compare.txt" 2>&1
+# chi4 = <Nc> var Q over the samples of one size: each size apart (grains_N).
+"$reanalyze" chi4 $slow --out "$out/chi4" > "$out/chi4.txt" 2> "$out/chi4.log"
+"$reanalyze" compare $(summaries small/n1000 | cut -d' ' -f1-2) $(summaries small/n1000_fast | cut -d' ' -f1-2) \
+  --no-multiscale --out "$out/compare" > "$out/compare.txt" 2>&1
+large_fast=$(summaries n10000/n10000_fast)
+if [ -n "$large_fast" ]; then
+  "$reanalyze" compare $(summaries n10000/n10000) $large_fast --no-multiscale --out "$out/compare_10000" \
+    > "$out/compare_10000.txt" 2>&1
+fi
 
-/usr/bin/python3 "$root/docs/scripts/reproduction_summary.py" "$campaign" "$out" | tee "$out/table.md"
+/usr/bin/python3 "$root/docs/scripts/reproduction_summary.py" "$results" "$out" | tee "$out/table.md"
 mkdir -p "$root/docs/figures/reproduction"
 cp "$out/collapse/collapse.png" "$root/docs/figures/reproduction/collapse.png"
 cp "$out/collapse_ratio/collapse.png" "$root/docs/figures/reproduction/collapse_ratio.png"
-cp "$out/chi4/fig6_chi4.png" "$root/docs/figures/reproduction/fig6_chi4.png"
+largest=$(ls -d "$out"/chi4/grains_* 2> /dev/null | sort -t_ -k2 -n | tail -1)
+cp "${largest:-$out/chi4}/fig6_chi4.png" "$root/docs/figures/reproduction/fig6_chi4.png"
 cp "$out/compare/compare.png" "$root/docs/figures/reproduction/compare_rates.png"
+[ -z "$large_fast" ] || cp "$out/compare_10000/compare.png" "$root/docs/figures/reproduction/compare_rates_10000.png"

@@ -1,10 +1,12 @@
 #!/usr/bin/python3
 """The table of docs/reproduction.md: the paper's numbers beside ours over
-a campaign (mean +- standard error over samples), and the measured cost of
-a run with the extrapolation to the paper's campaign.
+the run summaries in RESULTS (mean +- standard error over samples), and
+the measured cost of a run with the extrapolation to the paper's campaign,
+with logs and with summaries.
 
-  /usr/bin/python3 docs/scripts/reproduction_summary.py CAMPAIGN_DIR OUT_DIR
-(OUT_DIR as written by docs/scripts/reproduction.sh)"""
+  /usr/bin/python3 docs/scripts/reproduction_summary.py RESULTS OUT_DIR
+(OUT_DIR as written by docs/scripts/reproduction.sh; RESULTS/run_costs.csv
+from docs/scripts/run_costs.py)"""
 import csv
 import glob
 import math
@@ -40,28 +42,19 @@ def fmt(m, e, n, digits=3):
     return "%.*g +- %.2g (n = %d)" % (digits, m, e, n)
 
 
-def finished(campaign, group):
-    return sorted(d for d in glob.glob(os.path.join(campaign, group, "seed_*")) if os.path.exists(os.path.join(d, "result.ini")))
+SIZES = (("n1000", "small/n1000"), ("n2500", "small/n2500"), ("n10000", "n10000/n10000"))
 
 
-def run_cost(run_dir):
-    """(steps, grains, seconds, bytes) of a finished run from its console and folder."""
-    text = open(run_dir + ".out").read()
-    found = re.findall(r"(\d+) steps of (\d+) grains in ([0-9.]+) s", text)
-    steps = sum(int(f[0]) for f in found)
-    seconds = sum(float(f[2]) for f in found)
-    size = 0
-    for base, _, files in os.walk(run_dir):
-        size += sum(os.path.getsize(os.path.join(base, f)) for f in files)
-    return steps, int(found[-1][1]), seconds, size
+def summaries(results, group):
+    return sorted(glob.glob(os.path.join(results, group, "seed_*.h5")))
 
 
-def main(campaign, out):
+def main(results, out):
     print("| quantity | paper | ours | command |")
     print("|---|---|---|---|")
     macro_cmd = "`reanalysis/plots/macro_table.py RUNS`"
-    for group in ("n1000", "n2500"):
-        runs = finished(campaign, group)
+    for group, folder in SIZES:
+        runs = summaries(results, folder)
         if not runs:
             continue
         s = [summary(r) for r in runs]
@@ -97,8 +90,12 @@ def main(campaign, out):
                 name, measure, paper[(fit, parameter)], value, "" if measure == "l*" else " --measure ratio"))
             if fit == "rho_tau":
                 break
-    chi4 = os.path.join(out, "chi4", "chi4_summary.csv")
-    if os.path.exists(chi4):
+    chi4_tables = sorted(glob.glob(os.path.join(out, "chi4", "grains_*", "chi4_summary.csv")),
+                         key=lambda p: int(p.split("grains_")[1].split(os.sep)[0]))
+    if not chi4_tables and os.path.exists(os.path.join(out, "chi4", "chi4_summary.csv")):
+        chi4_tables = [os.path.join(out, "chi4", "chi4_summary.csv")]
+    for chi4 in chi4_tables:
+        size = chi4.split("grains_")[1].split(os.sep)[0] if "grains_" in chi4 else "?"
         by = {r["network"]: r for r in rows(chi4)}
         for key, label, paper_major, paper_minor in (
                 ("beta", "beta (chi4 ~ d eps1^beta)", "1.8", "1.8"),
@@ -109,37 +106,61 @@ def main(campaign, out):
                 value = by[network][key]
                 if key == "d_eps_p" and by[network].get("d_eps_p_bound") == "lower":
                     value = ">= " + value  # chi4 still grows at the last window below the largest
-                print("| %s, %s | %s | %s (%s samples) | `grainlog-reanalyze chi4 LOGS` |" % (
-                    label, network, paper_value, value, by[network]["n_samples"]))
-    compare = os.path.join(out, "compare", "compare_summary.csv")
-    if os.path.exists(compare):
+                print("| %s, %s, N = %s | %s | %s (%s samples) | `grainlog-reanalyze chi4 SUMMARIES` |" % (
+                    label, network, size, paper_value, value, by[network]["n_samples"]))
+    for compare in (os.path.join(out, "compare", "compare_summary.csv"),
+                    os.path.join(out, "compare_10000", "compare_summary.csv")):
+        if not os.path.exists(compare):
+            continue
         for r in rows(compare):
-            print("| critical point, %s | %s | %s | `grainlog-reanalyze compare LOGS` |" % (
-                r["label"], "none at 5e-6" if "5e-06" in r["label"] else "yes at 1e-6",
+            print("| critical point, N = %s, %s | %s | %s | `grainlog-reanalyze compare SUMMARIES` |" % (
+                r["grains"], r["label"], "none at 5e-6" if "5e-06" in r["label"] else "yes at 1e-6",
                 ("tau_c = " + r["tau_c"]) if r["tau_c"] else r["critical_point"]))
     print()
-    print("| group | runs done | steps per run | wall s per run (1 core) | ns per particle-step | GB per run |")
-    print("|---|---|---|---|---|---|")
+    costs(results)
+
+
+def costs(results):
+    """The measured cost per group, and the paper's campaign with logs and with summaries."""
+    path = os.path.join(results, "run_costs.csv")
+    if not os.path.exists(path):
+        return
+    by_group = {}
+    for r in rows(path):
+        by_group.setdefault((r["campaign"], r["group"]), []).append(r)
+    summary_bytes = {}
+    for grains_folder in glob.glob(os.path.join(results, "*", "*", "seed_*.h5")):
+        group = os.path.basename(os.path.dirname(grains_folder))
+        summary_bytes.setdefault(group, []).append(os.path.getsize(grains_folder))
+    print("| campaign, group | runs | steps per run | wall s per run (1 core) | ns per particle-step | log GB per run | summary kB per run |")
+    print("|---|---|---|---|---|---|---|")
     cost = {}
-    for group in sorted(os.listdir(campaign)):
-        runs = finished(campaign, group) if os.path.isdir(os.path.join(campaign, group)) else []
-        if not runs:
-            continue
-        c = [run_cost(r) for r in runs]
-        steps, grains = sum(x[0] for x in c) / len(c), c[0][1]
-        seconds, size = sum(x[2] for x in c) / len(c), sum(x[3] for x in c) / len(c)
-        cost[group] = (grains, steps, seconds, size)
-        print("| %s | %d | %.3g | %.0f | %.1f | %.2f |" % (group, len(runs), steps, seconds, seconds / (steps * grains) * 1e9, size / 1e9))
-    if cost:
-        ns = sum(v[2] for v in cost.values()) / sum(v[1] * v[0] for v in cost.values()) * 1e9
-        bytes_per_grain_step = sum(v[3] for v in cost.values()) / sum(v[1] * v[0] for v in cost.values())
-        steps = max(v[1] for k, v in cost.items() if "fast" not in k)
-        paper = [(320, 2500), (80, 10000), (20, 45000)]
-        particle_steps = sum(n * g * steps for n, g in paper)
-        print()
-        print("Paper campaign (320 x 2500, 80 x 10000, 20 x 45000 at 1e-6; %.3g steps each as measured here):" % steps)
-        print("%.2g particle-steps, %.0f core-hours at %.1f ns per particle-step, %.1f TB of logs at the default cadence" % (
-            particle_steps, particle_steps * ns * 1e-9 / 3600, ns, particle_steps * bytes_per_grain_step / 1e12))
+    for (campaign, group), runs in sorted(by_group.items()):
+        grains = int(runs[0]["grains"])
+        steps = sum(float(r["steps"]) for r in runs) / len(runs)
+        seconds = sum(float(r["seconds"]) for r in runs) / len(runs)
+        size = sum(float(r["log_bytes"]) for r in runs) / len(runs)
+        kb = summary_bytes.get(group, [])
+        cost[(campaign, group)] = (grains, steps, seconds, size, sum(kb) / len(kb) if kb else float("nan"))
+        print("| %s, %s | %d | %.3g | %.0f | %.1f | %.2f | %s |" % (
+            campaign, group, len(runs), steps, seconds, seconds / (steps * grains) * 1e9, size / 1e9,
+            "%.0f" % (sum(kb) / len(kb) / 1e3) if kb else "-"))
+    slow = {k: v for k, v in cost.items() if "fast" not in k[1] and k[0] in ("small", "n10000")}
+    if not slow:
+        return
+    ns = sum(v[2] for v in slow.values()) / sum(v[1] * v[0] for v in slow.values()) * 1e9
+    log_bytes = sum(v[3] for v in slow.values()) / sum(v[1] * v[0] for v in slow.values())
+    summary_kb = [v[4] for v in slow.values() if v[4] == v[4]]  # about one size for any N: the macro series
+    steps = max(v[1] for v in slow.values())
+    paper = [(320, 2500), (80, 10000), (20, 45000)]
+    particle_steps = sum(n * g * steps for n, g in paper)
+    print()
+    print("Paper campaign (320 x 2500, 80 x 10000, 20 x 45000 at 1e-6; %.3g steps each as measured here):" % steps)
+    runs = sum(n for n, _ in paper)
+    print("%.2g particle-steps, %.0f core-hours at %.1f ns per particle-step; %.1f TB of full logs at the default "
+          "cadence, or %.0f MB of summaries (%d runs, at most %.0f kB each) once each log is summarized where it ran" % (
+              particle_steps, particle_steps * ns * 1e-9 / 3600, ns, particle_steps * log_bytes / 1e12,
+              runs * max(summary_kb) / 1e6, runs, max(summary_kb) / 1e3))
 
 
 if __name__ == "__main__":

@@ -189,6 +189,7 @@ void writeRunSummary(const std::string& path, const RunSummary& s) {
     h5::writeStringAttribute(root, "log_program_version", s.log_program_version);
     h5::writeStringAttribute(root, "source", s.source);
     h5::writeStringAttribute(root, "config", s.config_ini);
+    h5::writeStringAttribute(root, "result", s.result_ini);
     h5::writeStringAttribute(root, "options", s.options);
     h5::writeAttribute(root, "grains", s.grains);
     h5::writeAttribute(root, "tau_c", s.tau_c);
@@ -210,6 +211,7 @@ RunSummary readRunSummary(const std::string& path) {
   s.log_program_version = h5::readStringAttribute(root, "log_program_version", path);
   s.source = h5::readStringAttribute(root, "source", path);
   s.config_ini = h5::readStringAttribute(root, "config", path);
+  s.result_ini = h5::readStringAttribute(root, "result", path);
   s.options = h5::readStringAttribute(root, "options", path);
   s.grains = h5::readAttribute<int64_t>(root, "grains", path);
   s.tau_c = h5::readAttribute<double>(root, "tau_c", path);

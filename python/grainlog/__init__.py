@@ -7,6 +7,8 @@
     ev = log.events(from_step=1_000_000, to_step=1_100_000)   # dict of arrays: step, i, j, fn, ft
     snap = log.snapshots[-1].read()          # positions, velocities, spins, contacts, cell
     log.outcome                              # result.ini, or None while running
+    s = grainlog.open_summary("results/small/n2500/seed_0001.h5")   # a run summary (summarize)
+    s.macro, s.outcome, s.crossovers, s.overlaps
 
 The stream (stream.glog, log_format/FORMAT.md) is decoded here from its
 specification: every block's header and payload checksums are verified, a
@@ -23,7 +25,7 @@ import zlib
 
 import numpy as np
 
-__all__ = ["open", "RunLog", "Snapshot", "FormatError"]
+__all__ = ["open", "open_summary", "RunLog", "RunSummary", "Snapshot", "FormatError"]
 
 BLOCK_HEADER = struct.Struct("<4sHHHHIIIqqII")  # 48 bytes (FORMAT.md, stream.glog)
 MAGIC = b"GLBK"
@@ -298,7 +300,57 @@ class RunLog:
         return table
 
 
+class RunSummary:
+    """A run summary (grainlog-reanalyze summarize; log_format/FORMAT.md, "Run summary"): the macro
+    series, the outcome, the l* samples and chi4's counts of one run, read whole (a few hundred kB)."""
+
+    STUDIES = ("stress_rate", "strain", "strain_window")
+
+    def __init__(self, path):
+        import h5py
+        self.path = path
+        with h5py.File(path, "r") as f:
+            if _text(f.attrs.get("format", b"")) != "grainlog-summary":
+                raise FormatError("%s: not a grainlog run summary" % path)
+            if int(f.attrs["format_version"][0]) > READABLE_MAJOR:
+                raise FormatError("%s: summary format %d is newer than this reader" % (path, f.attrs["format_version"][0]))
+            self.attrs = {k: (_text(v) if isinstance(v, (bytes, str)) else v) for k, v in f.attrs.items()}
+            values, phase = f["macro/values"][...], f["macro/phase"][...]
+            phases = _text(f["macro"].attrs["phases"]).split(",")
+            columns = _text(f["macro"].attrs["columns"]).split(",")
+            self.macro = np.zeros(len(values), dtype=MACRO_DTYPE)
+            for k, name in enumerate(columns):
+                self.macro[name] = values[:, k]
+            self.macro["phase"] = [phases[p] for p in phase]
+            c = f["crossovers"]
+            v = c["values"][...]
+            self.crossovers = {"study": np.array([self.STUDIES[k] for k in c["study"][...]])}
+            for k, name in enumerate(_text(c.attrs["columns"]).split(",")):
+                self.crossovers[name] = v[:, k]
+            self.crossovers["bound"], self.crossovers["bound_null"] = c["bound"][:, 0], c["bound"][:, 1]
+            o = f["overlaps"]
+            self.overlaps = {name: o[name][...] for name in ("step", "contacts", "slid", "slid_by_tau_c")}
+        parser = configparser.ConfigParser(interpolation=None)
+        parser.read_string(self.attrs["config"])
+        self.config = {"%s.%s" % (section, k): v for section in parser.sections() for k, v in parser[section].items()}
+        self.source, self.grains, self.tau_c = self.attrs["source"], int(self.attrs["grains"]), float(self.attrs["tau_c"])
+
+    @property
+    def outcome(self):
+        """The run's result.ini as a dict, or None if it had none."""
+        if not self.attrs.get("result"):
+            return None
+        parser = configparser.ConfigParser(interpolation=None)
+        parser.read_string(self.attrs["result"])
+        return dict(parser["result"])
+
+
 builtins_open = open
+
+
+def open_summary(path):
+    """Opens a run summary file (grainlog-reanalyze summarize)."""
+    return RunSummary(path)
 
 
 def open(directory):  # noqa: A001 (grainlog.open, like h5py.File)

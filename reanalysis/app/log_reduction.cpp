@@ -5,6 +5,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <fstream>
+#include <iterator>
 #include <map>
 #include <sstream>
 
@@ -149,6 +151,8 @@ log::RunSummary summarizeLog(const std::string& dir, const SummarySettings& sett
   s.log_program_version = reader.header().program_version;
   s.source = dir;
   s.config_ini = reader.header().config_ini;
+  std::ifstream result(dir + "/result.ini");
+  s.result_ini.assign(std::istreambuf_iterator<char>(result), std::istreambuf_iterator<char>());
   s.options = settingsText(settings);
   s.grains = static_cast<int64_t>(reader.header().radius.size());
   summarizeMacro(reader, settings.common, s);

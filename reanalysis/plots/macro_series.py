@@ -5,6 +5,7 @@ Debian python (/usr/bin/python3).
 """
 import csv
 import os
+import sys
 
 import numpy as np
 
@@ -65,12 +66,23 @@ def inertial_over(b, samples, mean_mass):
     return rate * np.sqrt(mean_mass), b["tau"][samples:]
 
 
-def summary(run_dir):
-    """The paper's macroscopic numbers for one run (see docs/validation.md)."""
-    m = read_macro(os.path.join(run_dir, "macro.csv"))
+def read_summary_file(path):
+    """(macro columns of the biaxial test, result.ini dict) of a run summary (grainlog-reanalyze summarize)."""
+    sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "python"))
+    import grainlog
+    s = grainlog.open_summary(path)
+    return {name: s.macro[name] for name in s.macro.dtype.names}, s.outcome or {}
+
+
+def summary(run):
+    """The paper's macroscopic numbers for one run (see docs/validation.md): `run` is a run's
+    folder or its summary file."""
+    if os.path.isfile(run):
+        m, res = read_summary_file(run)
+    else:
+        m, res = read_macro(os.path.join(run, "macro.csv")), read_result(run)
     b = biaxial_part(m)
-    res = read_result(run_dir)
-    s = {"run": run_dir}
+    s = {"run": run}
     s["phi_i"] = float(res.get("prepared_phi", b["phi"][0]))
     s["z_star_i"] = float(res.get("prepared_z_star", "nan"))
     s["x0_i"] = float(res.get("prepared_rattler_fraction", "nan"))

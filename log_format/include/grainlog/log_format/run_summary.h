@@ -61,6 +61,7 @@ struct RunSummary {
   std::string log_program_version;  // of the engine that wrote the log
   std::string source;               // the log's directory, as given
   std::string config_ini;           // the run's config, every key
+  std::string result_ini;           // the run's outcome (result.ini; empty if it has none)
   std::string options;              // the analysis settings, "key = value" lines
   int64_t grains = 0;
   // The critical point: tau_c, or NaN with the reason in critical_point.
