@@ -9,7 +9,9 @@ set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 cd "$root"
 jobs=$(nproc 2>/dev/null || echo 2)
-GRAINLOG_EXTRA_PACKAGES="clang libclang-rt-dev ${GRAINLOG_EXTRA_PACKAGES:-}" scripts/setup.sh
+# clang for the fuzzer; MDAnalysis and VTK: the clients the exports are tested with.
+GRAINLOG_EXTRA_PACKAGES="clang libclang-rt-dev python3-mdanalysis python3-vtk9 ${GRAINLOG_EXTRA_PACKAGES:-}" \
+  scripts/setup.sh
 ctest --test-dir build --output-on-failure -j "$jobs"
 if [ "${GRAINLOG_SKIP_SANITIZERS:-0}" != 1 ]; then
   cmake -S . -B build-sanitize -DCMAKE_BUILD_TYPE=RelWithDebInfo -DGRAINLOG_SANITIZE=ON -DGRAINLOG_BUILD_BENCH=OFF

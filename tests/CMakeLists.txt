@@ -64,3 +64,9 @@ gtest_discover_tests(grainlog_campaign_tests DISCOVERY_TIMEOUT 60)
 add_test(NAME Python.ReaderMatchesThePrograms COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/python/tests/test_grainlog.py -v)
 set_tests_properties(Python.ReaderMatchesThePrograms PROPERTIES
                      ENVIRONMENT "GRAINLOG_SIM=$<TARGET_FILE:grainlog-sim>;GRAINLOG_REANALYZE=$<TARGET_FILE:grainlog-reanalyze>")
+# The exports opened by their clients (MDAnalysis, VTK; scripts/test.sh
+# installs them; a missing one is skipped with a message).
+add_test(NAME Python.ClientsOpenTheExports COMMAND /usr/bin/python3 -W ignore::DeprecationWarning
+                                                   ${CMAKE_SOURCE_DIR}/python/tests/test_clients.py -v)
+set_tests_properties(Python.ClientsOpenTheExports PROPERTIES
+                     ENVIRONMENT "GRAINLOG_SIM=$<TARGET_FILE:grainlog-sim>;GRAINLOG_REANALYZE=$<TARGET_FILE:grainlog-reanalyze>")

@@ -326,8 +326,10 @@ TEST_F(RunLog, ReanalyzeReadsEveryPart) {
   }
 
   EXPECT_EQ(reanalyze("export " + out("run") + " --snapshots 0:6000 --format vtk --out " + out("vtk")).exit_code, 0);
-  const std::string pvd = readFile(dir_ / "vtk" / "series.pvd");
-  EXPECT_NE(pvd.find("part=\"1\""), std::string::npos);
+  // Two series, so that a glyph of the grains never meets the contacts.
+  EXPECT_NE(readFile(dir_ / "vtk" / "grains.pvd").find("grains_000000003000.vtu"), std::string::npos);
+  EXPECT_EQ(readFile(dir_ / "vtk" / "grains.pvd").find("contacts_"), std::string::npos);
+  EXPECT_NE(readFile(dir_ / "vtk" / "contacts.pvd").find("contacts_000000003000.vtu"), std::string::npos);
   EXPECT_TRUE(fs::exists(dir_ / "vtk" / "grains_000000003000.vtu"));
   EXPECT_NE(readFile(dir_ / "vtk" / "contacts_000000003000.vtu").find("normal_force"), std::string::npos);
   EXPECT_EQ(reanalyze("export " + out("run") + " --snapshots all --format lammps-dump --out " + out("dump")).exit_code,

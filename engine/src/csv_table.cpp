@@ -1,8 +1,12 @@
 // CSV grain tables:
 //   # cell = HX HY              (required; the cell is [0, HX) x [0, HY))
-//   x,y,radius[,id,mass,vx,vy,spin,image_x,image_y]   (header; any order)
+//   x,y,radius[,id,mass,vx,vy,ux,uy,spin,image_x,image_y]   (header; any order)
 //   one row per grain
 // Without a mass column grains are disks of density 1 (m = pi R^2).
+// Velocities, as in every file the toolkit writes: vx, vy the total
+// velocity, ux, uy the fluctuating one (total less the cell's affine
+// velocity). A table is read into a cell at rest, where the two are one:
+// ux, uy when the table has them, else vx, vy.
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -75,8 +79,9 @@ Packing readCsvTable(const std::string& path) {
     if (!(r.radius > 0.0)) throw InputError(where + ": radius = " + fields[column["radius"]] + " must be > 0");
     r.mass = value("mass", M_PI * r.radius * r.radius);
     if (!(r.mass > 0.0)) throw InputError(where + ": mass must be > 0");
-    r.vx = value("vx", 0.0);
-    r.vy = value("vy", 0.0);
+    const bool fluctuating = column.count("ux") && column.count("uy");
+    r.vx = value(fluctuating ? "ux" : "vx", 0.0);
+    r.vy = value(fluctuating ? "uy" : "vy", 0.0);
     r.spin = value("spin", 0.0);
     if (column.count("image_x")) r.image_x = text::parseImageCounter(fields[column["image_x"]], "image_x", where);
     if (column.count("image_y")) r.image_y = text::parseImageCounter(fields[column["image_y"]], "image_y", where);
@@ -93,11 +98,14 @@ void writeCsvTable(const std::string& path, const Packing& p) {
   const Grains& g = p.grains;
   std::fprintf(f, "# grainlog grain table (units: %s)\n", log::unitsDescription(g.props.radius, g.props.mass).c_str());
   std::fprintf(f, "# cell = %.17g %.17g\n", p.cell.h[0], p.cell.h[1]);
-  std::fprintf(f, "id,x,y,radius,mass,vx,vy,spin,image_x,image_y\n");
-  for (size_t k = 0; k < g.size(); ++k)
-    std::fprintf(f, "%u,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%d,%d\n", g.props.id[k], g.state.sx[k] * p.cell.h[0],
-                 g.state.sy[k] * p.cell.h[1], g.props.radius[k], g.props.mass[k], g.state.ux[k], g.state.uy[k],
-                 g.state.spin[k], g.state.image_x[k], g.state.image_y[k]);
+  std::fprintf(f, "# ids 0-based; vx vy: total velocity; ux uy: fluctuating (total less the cell affine velocity)\n");
+  std::fprintf(f, "id,x,y,radius,mass,vx,vy,ux,uy,spin,image_x,image_y\n");
+  for (size_t k = 0; k < g.size(); ++k) {
+    const std::array<double, 2> v = totalVelocity(p, k);
+    std::fprintf(f, "%u,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%d,%d\n", g.props.id[k],
+                 g.state.sx[k] * p.cell.h[0], g.state.sy[k] * p.cell.h[1], g.props.radius[k], g.props.mass[k], v[0],
+                 v[1], g.state.ux[k], g.state.uy[k], g.state.spin[k], g.state.image_x[k], g.state.image_y[k]);
+  }
   const bool ok = std::fflush(f) == 0;
   if (std::fclose(f) != 0 || !ok) throw InputError(path + ": write failed");
 }

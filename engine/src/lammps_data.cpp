@@ -153,7 +153,7 @@ void writeLammpsData(const std::string& path, const Packing& p) {
   std::FILE* f = std::fopen(path.c_str(), "w");
   if (!f) throw InputError(path + ": cannot write");
   const Grains& g = p.grains;
-  std::fprintf(f, "LAMMPS data file from grainlog: 2D disks, atom_style sphere, density = m / ((4/3) pi R^3)\n\n");
+  std::fprintf(f, "LAMMPS data file from grainlog: 2D disks, atom_style sphere, density = m / ((4/3) pi R^3), ids = grainlog id + 1\n\n");
   std::fprintf(f, "%zu atoms\n1 atom types\n\n", g.size());
   std::fprintf(f, "0 %.17g xlo xhi\n0 %.17g ylo yhi\n-0.5 0.5 zlo zhi\n\nAtoms # sphere\n\n", p.cell.h[0], p.cell.h[1]);
   for (size_t k = 0; k < g.size(); ++k) {
@@ -162,9 +162,11 @@ void writeLammpsData(const std::string& path, const Packing& p) {
     std::fprintf(f, "%u 1 %.17g %.17g %.17g %.17g 0 %d %d 0\n", g.props.id[k] + 1, 2.0 * r, density,
                  g.state.sx[k] * p.cell.h[0], g.state.sy[k] * p.cell.h[1], g.state.image_x[k], g.state.image_y[k]);
   }
-  std::fprintf(f, "\nVelocities\n\n");
-  for (size_t k = 0; k < g.size(); ++k)
-    std::fprintf(f, "%u %.17g %.17g 0 0 0 %.17g\n", g.props.id[k] + 1, g.state.ux[k], g.state.uy[k], g.state.spin[k]);
+  std::fprintf(f, "\nVelocities # total (affine + fluctuating), as LAMMPS means it\n\n");
+  for (size_t k = 0; k < g.size(); ++k) {
+    const std::array<double, 2> v = totalVelocity(p, k);
+    std::fprintf(f, "%u %.17g %.17g 0 0 0 %.17g\n", g.props.id[k] + 1, v[0], v[1], g.state.spin[k]);
+  }
   const bool ok = std::fflush(f) == 0;
   if (std::fclose(f) != 0 || !ok) throw InputError(path + ": write failed");
 }

@@ -1,10 +1,12 @@
 // `export`: snapshots of a step range to VTK, H5MD, LAMMPS dump or CSV.
 #include <cstdio>
+#include <cstdlib>
 #include <limits>
 
 #include "arguments.h"
 #include "grainlog/log_format/run_log.h"
 #include "grainlog/reanalysis/snapshot_export.h"
+#include "grainlog_version.h"  // generated at build time: cmake/git_version.cmake
 
 namespace grainlog::reanalysis::app {
 namespace {
@@ -44,10 +46,16 @@ StepRange parseRange(const std::string& text) {
 int exportCommand(const Arguments& args) {
   po::options_description options("export options");
   std::string dir, range_text, format_text, out;
+  const char* user = std::getenv("USER");
+  ExportProvenance provenance;
+  provenance.author = user && *user ? user : "unknown";
+  provenance.creator_version = GRAINLOG_VERSION;
   options.add_options()("log", po::value<std::string>(&dir)->required(), "the run log")(
       "snapshots", po::value<std::string>(&range_text)->required(), "steps A:B (inclusive; A: or :B or all)")(
       "format", po::value<std::string>(&format_text)->required(), "vtk, h5md, lammps-dump or csv")(
-      "out", po::value<std::string>(&out), "output directory (default LOG/export-FORMAT)");
+      "out", po::value<std::string>(&out), "output directory (default LOG/export-FORMAT)")(
+      "author", po::value<std::string>(&provenance.author)->default_value(provenance.author),
+      "the H5MD file's author (default: $USER)");
   po::positional_options_description positional;
   positional.add("log", 1);
   po::variables_map vm;
@@ -66,7 +74,7 @@ int exportCommand(const Arguments& args) {
   if (chosen.empty())
     throw std::invalid_argument("--snapshots " + range_text + ": the log has no snapshot in that range (it has " +
                                 std::to_string(reader.snapshots().size()) + ")");
-  std::unique_ptr<SnapshotExporter> exporter = makeExporter(format, out);
+  std::unique_ptr<SnapshotExporter> exporter = makeExporter(format, out, provenance);
   for (const log::SnapshotEntry& s : chosen) {
     const log::StateRecord state = reader.readSnapshot(s);
     exporter->add(SnapshotView(state), static_cast<double>(state.step) * reader.header().dt);

@@ -1,14 +1,26 @@
 // MDAnalysis and VMD: one H5MD 1.1 file, trajectory.h5md, with the group
-// /particles/all holding a periodic 2D box with time-dependent edges and
-// the time-dependent position, image, velocity and force of every grain
-// (each an H5MD element: step, time, value), plus the fixed id and radius.
+// /particles/all holding the box with time-dependent edges and the
+// time-dependent position, image, velocity (total: affine plus
+// fluctuating) and force of every grain (each an H5MD element: step, time,
+// value), plus the fixed id, radius and mass.
+//
+// The box is 3D, as MDAnalysis requires, and its edges the 3 x 3 matrix of
+// box vectors (H5MD's general form, the one MDAnalysis reads): x and y
+// periodic with the cell's sides, z not periodic ("none") with the largest
+// diameter as its side;
+// every z coordinate, velocity and force is 0. The units are the model's
+// reduced ones (docs/model.md), named in /parameters attribute `units`:
+// H5MD `unit` attributes would have to be SI names for MDAnalysis, which
+// opens the file with convert_units=False.
 #include <hdf5.h>
 
+#include <algorithm>
 #include <array>
 #include <filesystem>
 #include <stdexcept>
 #include <vector>
 
+#include "grainlog/log_format/units.h"
 #include "grainlog/reanalysis/snapshot_export.h"
 
 namespace grainlog::reanalysis {
@@ -113,7 +125,8 @@ class Element {
 
 class H5mdExporter : public SnapshotExporter {
  public:
-  explicit H5mdExporter(const std::string& dir) : path_(dir + "/trajectory.h5md") {
+  H5mdExporter(const std::string& dir, ExportProvenance provenance)
+      : path_(dir + "/trajectory.h5md"), provenance_(std::move(provenance)) {
     std::filesystem::create_directories(dir);
     file_ = checked(H5Fcreate(path_.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT), path_);
   }
@@ -124,21 +137,22 @@ class H5mdExporter : public SnapshotExporter {
     const size_t n = v.grainCount();
     if (!position_) start(v);
     if (n != grains_) throw std::runtime_error("H5MD export: snapshots with different grain counts");
-    std::vector<double> r(2 * n), vel(2 * n), f(2 * n);
-    std::vector<int32_t> image(2 * n);
+    std::vector<double> r(3 * n, 0.0), vel(3 * n, 0.0), f(3 * n, 0.0);
+    std::vector<int32_t> image(3 * n, 0);
     for (size_t k = 0; k < n; ++k) {
       const Vec2 p = v.position(k), u = v.velocity(k);
-      r[2 * k] = p[0];
-      r[2 * k + 1] = p[1];
-      vel[2 * k] = u[0];
-      vel[2 * k + 1] = u[1];
-      f[2 * k] = s.fx[k];
-      f[2 * k + 1] = s.fy[k];
-      image[2 * k] = s.image_x[k];
-      image[2 * k + 1] = s.image_y[k];
+      r[3 * k] = p[0];
+      r[3 * k + 1] = p[1];
+      vel[3 * k] = u[0];
+      vel[3 * k + 1] = u[1];
+      f[3 * k] = s.fx[k];
+      f[3 * k + 1] = s.fy[k];
+      image[3 * k] = s.image_x[k];
+      image[3 * k + 1] = s.image_y[k];
     }
     const Vec2 h = v.cellSize();
-    edges_->append(s.step, time, h.data());
+    const double edges[9] = {h[0], 0.0, 0.0, 0.0, h[1], 0.0, 0.0, 0.0, thickness_};
+    edges_->append(s.step, time, edges);
     position_->append(s.step, time, r.data());
     image_->append(s.step, time, image.data());
     velocity_->append(s.step, time, vel.data());
@@ -161,17 +175,25 @@ class H5mdExporter : public SnapshotExporter {
     check(H5Awrite(vattr, H5T_NATIVE_INT32, version.data()), "version");
     H5Aclose(vattr);
     H5Sclose(vspace);
-    for (const char* who : {"author", "creator"}) {
-      const hid_t g = checked(H5Gcreate2(h5md, who, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), who);
-      stringAttribute(g, "name", std::string(who) == "author" ? "grainlog user" : "grainlog-reanalyze");
-      if (std::string(who) == "creator") stringAttribute(g, "version", "1");
-      H5Gclose(g);
-    }
+    const hid_t author = checked(H5Gcreate2(h5md, "author", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), "author");
+    stringAttribute(author, "name", provenance_.author);
+    H5Gclose(author);
+    const hid_t creator = checked(H5Gcreate2(h5md, "creator", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), "creator");
+    stringAttribute(creator, "name", "grainlog-reanalyze");
+    stringAttribute(creator, "version", provenance_.creator_version);
+    H5Gclose(creator);
     H5Gclose(h5md);
+    const log::StateRecord& state = v.state();
+    const hid_t parameters = checked(H5Gcreate2(file_, "parameters", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), "parameters");
+    stringAttribute(parameters, "units",
+                    log::unitsDescription(state.radius, state.mass) +
+                        "; time unit Dmax sqrt(rho / sigma3); velocity: total (affine plus fluctuating); z: none (2D)");
+    H5Gclose(parameters);
+    thickness_ = 2.0 * *std::max_element(state.radius.begin(), state.radius.end());
     particles_ = checked(H5Gcreate2(file_, "particles", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), "particles");
     all_ = checked(H5Gcreate2(particles_, "all", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), "all");
     box_ = checked(H5Gcreate2(all_, "box", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), "box");
-    const int32_t dimension = 2;
+    const int32_t dimension = 3;
     const hid_t scalar = checked(H5Screate(H5S_SCALAR), "space");
     const hid_t dattr = checked(H5Acreate2(box_, "dimension", H5T_NATIVE_INT32, scalar, H5P_DEFAULT, H5P_DEFAULT), "d");
     check(H5Awrite(dattr, H5T_NATIVE_INT32, &dimension), "dimension");
@@ -179,23 +201,23 @@ class H5mdExporter : public SnapshotExporter {
     H5Sclose(scalar);
     const hid_t stype = checked(H5Tcopy(H5T_C_S1), "type");
     H5Tset_size(stype, 9);
-    const hid_t bspace = checked(H5Screate_simple(1, &two, nullptr), "space");
+    const hsize_t three = 3;
+    const hid_t bspace = checked(H5Screate_simple(1, &three, nullptr), "space");
     const hid_t battr = checked(H5Acreate2(box_, "boundary", stype, bspace, H5P_DEFAULT, H5P_DEFAULT), "boundary");
-    const char boundary[2][9] = {"periodic", "periodic"};
+    const char boundary[3][9] = {"periodic", "periodic", "none"};
     check(H5Awrite(battr, stype, boundary), "boundary");
     H5Aclose(battr);
     H5Sclose(bspace);
     H5Tclose(stype);
     const hsize_t n = grains_;
-    edges_ = std::make_unique<Element>(box_, "edges", H5T_NATIVE_DOUBLE, std::vector<hsize_t>{2});
-    position_ = std::make_unique<Element>(all_, "position", H5T_NATIVE_DOUBLE, std::vector<hsize_t>{n, 2});
-    image_ = std::make_unique<Element>(all_, "image", H5T_NATIVE_INT32, std::vector<hsize_t>{n, 2});
-    velocity_ = std::make_unique<Element>(all_, "velocity", H5T_NATIVE_DOUBLE, std::vector<hsize_t>{n, 2});
-    force_ = std::make_unique<Element>(all_, "force", H5T_NATIVE_DOUBLE, std::vector<hsize_t>{n, 2});
-    const log::StateRecord& s = v.state();
-    fixedArray(all_, "id", H5T_NATIVE_UINT32, s.id.data(), {n});
-    fixedArray(all_, "radius", H5T_NATIVE_DOUBLE, s.radius.data(), {n});
-    fixedArray(all_, "mass", H5T_NATIVE_DOUBLE, s.mass.data(), {n});
+    edges_ = std::make_unique<Element>(box_, "edges", H5T_NATIVE_DOUBLE, std::vector<hsize_t>{3, 3});
+    position_ = std::make_unique<Element>(all_, "position", H5T_NATIVE_DOUBLE, std::vector<hsize_t>{n, 3});
+    image_ = std::make_unique<Element>(all_, "image", H5T_NATIVE_INT32, std::vector<hsize_t>{n, 3});
+    velocity_ = std::make_unique<Element>(all_, "velocity", H5T_NATIVE_DOUBLE, std::vector<hsize_t>{n, 3});
+    force_ = std::make_unique<Element>(all_, "force", H5T_NATIVE_DOUBLE, std::vector<hsize_t>{n, 3});
+    fixedArray(all_, "id", H5T_NATIVE_UINT32, state.id.data(), {n});
+    fixedArray(all_, "radius", H5T_NATIVE_DOUBLE, state.radius.data(), {n});
+    fixedArray(all_, "mass", H5T_NATIVE_DOUBLE, state.mass.data(), {n});
   }
 
   void close() {
@@ -216,15 +238,17 @@ class H5mdExporter : public SnapshotExporter {
   }
 
   std::string path_;
+  ExportProvenance provenance_;
   hid_t file_ = -1, particles_ = -1, all_ = -1, box_ = -1;
   size_t grains_ = 0;
+  double thickness_ = 1.0;  // the box's z side: the largest diameter
   std::unique_ptr<Element> edges_, position_, image_, velocity_, force_;
 };
 
 }  // namespace
 
-std::unique_ptr<SnapshotExporter> makeH5mdExporter(const std::string& out_dir) {
-  return std::make_unique<H5mdExporter>(out_dir);
+std::unique_ptr<SnapshotExporter> makeH5mdExporter(const std::string& out_dir, const ExportProvenance& provenance) {
+  return std::make_unique<H5mdExporter>(out_dir, provenance);
 }
 
 }  // namespace grainlog::reanalysis

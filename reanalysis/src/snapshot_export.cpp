@@ -12,10 +12,11 @@ ExportFormat parseExportFormat(const std::string& name) {
   throw std::invalid_argument("--format " + name + ": must be vtk, h5md, lammps-dump or csv");
 }
 
-std::unique_ptr<SnapshotExporter> makeExporter(ExportFormat format, const std::string& out_dir) {
+std::unique_ptr<SnapshotExporter> makeExporter(ExportFormat format, const std::string& out_dir,
+                                               const ExportProvenance& provenance) {
   switch (format) {
     case ExportFormat::kVtk: return makeVtkExporter(out_dir);
-    case ExportFormat::kH5md: return makeH5mdExporter(out_dir);
+    case ExportFormat::kH5md: return makeH5mdExporter(out_dir, provenance);
     case ExportFormat::kLammpsDump: return makeLammpsDumpExporter(out_dir);
     case ExportFormat::kCsv: return makeCsvExporter(out_dir);
   }

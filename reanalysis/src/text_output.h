@@ -27,6 +27,9 @@ class TextFile {
   void write(const std::string& text) {
     if (std::fputs(text.c_str(), file_) < 0) fail();
   }
+  void writeBytes(const void* data, size_t bytes) {
+    if (bytes > 0 && std::fwrite(data, 1, bytes, file_) != bytes) fail();
+  }
   void close() {
     const int rc = std::fclose(file_);
     file_ = nullptr;

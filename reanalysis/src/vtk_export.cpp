@@ -1,85 +1,170 @@
-// ParaView: per snapshot, grains_STEP.vtu (points with radius, velocity,
-// spin, id; show them with the Glyph filter scaled by radius) and
-// contacts_STEP.vtu (one line per contact, from a grain to its partner's
-// nearest image, with fn, ft and the sliding flag); series.pvd lists both
-// as parts of each time step. ASCII XML, so any VTK reader takes it.
+// ParaView and VTK: two series, grains.pvd and contacts.pvd, with per
+// snapshot grains_STEP.vtu (a vertex per grain with radius, diameter,
+// velocity, fluctuating velocity, spin and id; show them with a Sphere
+// glyph scaled by `diameter`) and contacts_STEP.vtu (one line per contact,
+// from a grain to its partner's nearest image, with normal_force,
+// tangential_force and sliding). Binary XML: every array in one raw
+// appended block after the header (VTK's "appended" format, UInt64 sizes).
+#include <cstring>
 #include <filesystem>
+#include <map>
+#include <vector>
 
 #include "grainlog/reanalysis/snapshot_export.h"
 #include "text_output.h"
 
+#if __BYTE_ORDER__ != __ORDER_LITTLE_ENDIAN__
+#error "the VTK files declare byte_order=LittleEndian and are written from memory as it is"
+#endif
+
 namespace grainlog::reanalysis {
 namespace {
+
+template <typename T>
+const char* vtkType();
+template <>
+const char* vtkType<double>() { return "Float64"; }
+template <>
+const char* vtkType<uint32_t>() { return "UInt32"; }
+template <>
+const char* vtkType<int64_t>() { return "Int64"; }
+template <>
+const char* vtkType<uint8_t>() { return "UInt8"; }
+
+// An UnstructuredGrid piece: arrays are declared in the XML with their
+// offset into the appended block, which follows as (size, bytes) pairs.
+class VtuWriter {
+ public:
+  template <typename T>
+  void add(const std::string& section, const std::string& name, int components, const std::vector<T>& values) {
+    char entry[256];
+    std::snprintf(entry, sizeof entry,
+                  "<DataArray type=\"%s\" Name=\"%s\" NumberOfComponents=\"%d\" format=\"appended\" offset=\"%zu\"/>\n",
+                  vtkType<T>(), name.c_str(), components, appended_.size());
+    sections_[section] += entry;
+    const uint64_t bytes = values.size() * sizeof(T);
+    const char* size = reinterpret_cast<const char*>(&bytes);
+    appended_.insert(appended_.end(), size, size + sizeof bytes);
+    const char* data = reinterpret_cast<const char*>(values.data());
+    appended_.insert(appended_.end(), data, data + bytes);
+  }
+
+  void write(const std::string& path, size_t points, size_t cells, const std::string& point_attributes,
+             const std::string& cell_attributes) const {
+    TextFile f(path);
+    f.print("<?xml version=\"1.0\"?>\n<VTKFile type=\"UnstructuredGrid\" version=\"1.0\" byte_order=\"LittleEndian\" "
+            "header_type=\"UInt64\">\n<UnstructuredGrid>\n<Piece NumberOfPoints=\"%zu\" NumberOfCells=\"%zu\">\n",
+            points, cells);
+    f.write("<Points>\n" + section("points") + "</Points>\n");
+    f.write("<PointData " + point_attributes + ">\n" + section("point_data") + "</PointData>\n");
+    f.write("<CellData " + cell_attributes + ">\n" + section("cell_data") + "</CellData>\n");
+    f.write("<Cells>\n" + section("cells") + "</Cells>\n");
+    f.write("</Piece>\n</UnstructuredGrid>\n<AppendedData encoding=\"raw\">\n_");
+    f.writeBytes(appended_.data(), appended_.size());
+    f.write("\n</AppendedData>\n</VTKFile>\n");
+    f.close();
+  }
+
+ private:
+  std::string section(const std::string& name) const {
+    const auto it = sections_.find(name);
+    return it == sections_.end() ? std::string() : it->second;
+  }
+  std::map<std::string, std::string> sections_;
+  std::vector<char> appended_;
+};
+
+// x, y, 0 per point.
+std::vector<double> flat(const std::vector<Vec2>& points) {
+  std::vector<double> xyz;
+  for (const Vec2& p : points) xyz.insert(xyz.end(), {p[0], p[1], 0.0});
+  return xyz;
+}
 
 void writeGrains(const SnapshotView& v, const std::string& path) {
   const size_t n = v.grainCount();
   const log::StateRecord& s = v.state();
-  TextFile f(path);
-  f.print("<?xml version=\"1.0\"?>\n<VTKFile type=\"UnstructuredGrid\" version=\"0.1\" byte_order=\"LittleEndian\">\n"
-          "<UnstructuredGrid>\n<Piece NumberOfPoints=\"%zu\" NumberOfCells=\"%zu\">\n<Points>\n"
-          "<DataArray type=\"Float64\" NumberOfComponents=\"3\" format=\"ascii\">\n",
-          n, n);
+  std::vector<Vec2> position, velocity, fluctuating;
+  std::vector<double> diameter;
+  std::vector<int64_t> connectivity, offsets;
   for (size_t k = 0; k < n; ++k) {
-    const Vec2 r = v.position(k);
-    f.print("%.17g %.17g 0\n", r[0], r[1]);
+    position.push_back(v.position(k));
+    velocity.push_back(v.velocity(k));
+    fluctuating.push_back({s.ux[k], s.uy[k]});
+    diameter.push_back(2.0 * s.radius[k]);
+    connectivity.push_back(static_cast<int64_t>(k));
+    offsets.push_back(static_cast<int64_t>(k + 1));
   }
-  f.write("</DataArray>\n</Points>\n<PointData Scalars=\"radius\" Vectors=\"velocity\">\n");
-  f.write("<DataArray type=\"Float64\" Name=\"radius\" format=\"ascii\">\n");
-  for (size_t k = 0; k < n; ++k) f.print("%.17g\n", s.radius[k]);
-  f.write("</DataArray>\n<DataArray type=\"Float64\" Name=\"velocity\" NumberOfComponents=\"3\" format=\"ascii\">\n");
-  for (size_t k = 0; k < n; ++k) {
-    const Vec2 u = v.velocity(k);
-    f.print("%.17g %.17g 0\n", u[0], u[1]);
-  }
-  f.write("</DataArray>\n<DataArray type=\"Float64\" Name=\"fluctuating_velocity\" NumberOfComponents=\"3\" "
-          "format=\"ascii\">\n");
-  for (size_t k = 0; k < n; ++k) f.print("%.17g %.17g 0\n", s.ux[k], s.uy[k]);
-  f.write("</DataArray>\n<DataArray type=\"Float64\" Name=\"spin\" format=\"ascii\">\n");
-  for (size_t k = 0; k < n; ++k) f.print("%.17g\n", s.spin[k]);
-  f.write("</DataArray>\n<DataArray type=\"UInt32\" Name=\"id\" format=\"ascii\">\n");
-  for (size_t k = 0; k < n; ++k) f.print("%u\n", s.id[k]);
-  f.write("</DataArray>\n</PointData>\n<Cells>\n<DataArray type=\"Int64\" Name=\"connectivity\" format=\"ascii\">\n");
-  for (size_t k = 0; k < n; ++k) f.print("%zu\n", k);
-  f.write("</DataArray>\n<DataArray type=\"Int64\" Name=\"offsets\" format=\"ascii\">\n");
-  for (size_t k = 0; k < n; ++k) f.print("%zu\n", k + 1);
-  f.write("</DataArray>\n<DataArray type=\"UInt8\" Name=\"types\" format=\"ascii\">\n");
-  for (size_t k = 0; k < n; ++k) f.write("1\n");  // VTK_VERTEX
-  f.write("</DataArray>\n</Cells>\n</Piece>\n</UnstructuredGrid>\n</VTKFile>\n");
-  f.close();
+  VtuWriter w;
+  w.add("points", "Points", 3, flat(position));
+  w.add("point_data", "radius", 1, s.radius);
+  w.add("point_data", "diameter", 1, diameter);
+  w.add("point_data", "velocity", 3, flat(velocity));
+  w.add("point_data", "fluctuating_velocity", 3, flat(fluctuating));
+  w.add("point_data", "spin", 1, s.spin);
+  w.add("point_data", "id", 1, s.id);
+  w.add("cells", "connectivity", 1, connectivity);
+  w.add("cells", "offsets", 1, offsets);
+  w.add("cells", "types", 1, std::vector<uint8_t>(n, 1));  // VTK_VERTEX
+  w.write(path, n, n, "Scalars=\"diameter\" Vectors=\"velocity\"", "");
 }
 
 void writeContacts(const SnapshotView& v, const std::string& path) {
   const auto& contacts = v.contacts();
   const size_t m = contacts.size();
-  TextFile f(path);
-  f.print("<?xml version=\"1.0\"?>\n<VTKFile type=\"UnstructuredGrid\" version=\"0.1\" byte_order=\"LittleEndian\">\n"
-          "<UnstructuredGrid>\n<Piece NumberOfPoints=\"%zu\" NumberOfCells=\"%zu\">\n<Points>\n"
-          "<DataArray type=\"Float64\" NumberOfComponents=\"3\" format=\"ascii\">\n",
-          2 * m, m);
-  for (const ContactView& c : contacts) {
+  std::vector<Vec2> ends;
+  std::vector<double> fn, ft;
+  std::vector<uint8_t> sliding;
+  std::vector<int64_t> connectivity, offsets;
+  for (size_t p = 0; p < m; ++p) {
+    const ContactView& c = contacts[p];
     const Vec2 a = v.position(c.a);
-    f.print("%.17g %.17g 0\n%.17g %.17g 0\n", a[0], a[1], a[0] + c.branch[0], a[1] + c.branch[1]);
+    ends.push_back(a);
+    ends.push_back({a[0] + c.branch[0], a[1] + c.branch[1]});
+    fn.push_back(c.fn);
+    ft.push_back(c.ft);
+    sliding.push_back(c.sliding ? 1 : 0);
+    connectivity.insert(connectivity.end(), {static_cast<int64_t>(2 * p), static_cast<int64_t>(2 * p + 1)});
+    offsets.push_back(static_cast<int64_t>(2 * p + 2));
   }
-  f.write("</DataArray>\n</Points>\n<CellData Scalars=\"normal_force\">\n");
-  f.write("<DataArray type=\"Float64\" Name=\"normal_force\" format=\"ascii\">\n");
-  for (const ContactView& c : contacts) f.print("%.17g\n", c.fn);
-  f.write("</DataArray>\n<DataArray type=\"Float64\" Name=\"tangential_force\" format=\"ascii\">\n");
-  for (const ContactView& c : contacts) f.print("%.17g\n", c.ft);
-  f.write("</DataArray>\n<DataArray type=\"UInt8\" Name=\"sliding\" format=\"ascii\">\n");
-  for (const ContactView& c : contacts) f.print("%d\n", c.sliding ? 1 : 0);
-  f.write("</DataArray>\n</CellData>\n<Cells>\n<DataArray type=\"Int64\" Name=\"connectivity\" format=\"ascii\">\n");
-  for (size_t p = 0; p < m; ++p) f.print("%zu %zu\n", 2 * p, 2 * p + 1);
-  f.write("</DataArray>\n<DataArray type=\"Int64\" Name=\"offsets\" format=\"ascii\">\n");
-  for (size_t p = 0; p < m; ++p) f.print("%zu\n", 2 * p + 2);
-  f.write("</DataArray>\n<DataArray type=\"UInt8\" Name=\"types\" format=\"ascii\">\n");
-  for (size_t p = 0; p < m; ++p) f.write("3\n");  // VTK_LINE
-  f.write("</DataArray>\n</Cells>\n</Piece>\n</UnstructuredGrid>\n</VTKFile>\n");
-  f.close();
+  VtuWriter w;
+  w.add("points", "Points", 3, flat(ends));
+  w.add("cell_data", "normal_force", 1, fn);
+  w.add("cell_data", "tangential_force", 1, ft);
+  w.add("cell_data", "sliding", 1, sliding);
+  w.add("cells", "connectivity", 1, connectivity);
+  w.add("cells", "offsets", 1, offsets);
+  w.add("cells", "types", 1, std::vector<uint8_t>(m, 3));  // VTK_LINE
+  w.write(path, 2 * m, m, "", "Scalars=\"normal_force\"");
 }
+
+// One .pvd collection: the time steps of one kind of file.
+class Series {
+ public:
+  explicit Series(std::string path) : path_(std::move(path)) {}
+  void add(double time, const std::string& file) {
+    char entry[512];
+    std::snprintf(entry, sizeof entry, "<DataSet timestep=\"%.17g\" part=\"0\" file=\"%s\"/>\n", time, file.c_str());
+    entries_ += entry;
+  }
+  std::string write() const {
+    TextFile pvd(path_);
+    pvd.write("<?xml version=\"1.0\"?>\n<VTKFile type=\"Collection\" version=\"0.1\">\n<Collection>\n" + entries_ +
+              "</Collection>\n</VTKFile>\n");
+    pvd.close();
+    return path_;
+  }
+
+ private:
+  std::string path_, entries_;
+};
 
 class VtkExporter : public SnapshotExporter {
  public:
-  explicit VtkExporter(const std::string& dir) : dir_(dir) { std::filesystem::create_directories(dir); }
+  explicit VtkExporter(const std::string& dir)
+      : dir_(dir), grains_(dir + "/grains.pvd"), contacts_(dir + "/contacts.pvd") {
+    std::filesystem::create_directories(dir);
+  }
 
   void add(const SnapshotView& v, double time) override {
     const int64_t step = v.state().step;
@@ -88,27 +173,19 @@ class VtkExporter : public SnapshotExporter {
     writeContacts(v, dir_ + "/" + contacts);
     files_.push_back(dir_ + "/" + grains);
     files_.push_back(dir_ + "/" + contacts);
-    char entry[512];
-    std::snprintf(entry, sizeof entry,
-                  "<DataSet timestep=\"%.17g\" part=\"0\" file=\"%s\"/>\n<DataSet timestep=\"%.17g\" part=\"1\" "
-                  "file=\"%s\"/>\n",
-                  time, grains.c_str(), time, contacts.c_str());
-    series_ += entry;
+    grains_.add(time, grains);
+    contacts_.add(time, contacts);
   }
 
   std::vector<std::string> finish() override {
-    TextFile pvd(dir_ + "/series.pvd");
-    pvd.write("<?xml version=\"1.0\"?>\n<VTKFile type=\"Collection\" version=\"0.1\">\n<Collection>\n");
-    pvd.write(series_);
-    pvd.write("</Collection>\n</VTKFile>\n");
-    pvd.close();
-    files_.push_back(pvd.path());
+    files_.push_back(grains_.write());
+    files_.push_back(contacts_.write());
     return files_;
   }
 
  private:
   std::string dir_;
-  std::string series_;
+  Series grains_, contacts_;
   std::vector<std::string> files_;
 };
 

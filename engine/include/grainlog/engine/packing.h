@@ -10,6 +10,7 @@
 // LAMMPS gives spheres I = (2/5) m R^2; ours are disks, I = m R^2 / 2.
 #pragma once
 
+#include <array>
 #include <string>
 
 #include "grainlog/engine/contact_store.h"
@@ -23,6 +24,13 @@ struct Packing {
   PeriodicCell cell;       // h and hdot; loading comes from the protocol
   ContactHistory history;  // tangential history (own state files only)
 };
+
+// Grain k's total velocity: the cell's affine velocity hdot s plus the
+// fluctuating u. What every exported file calls vx, vy.
+inline std::array<double, 2> totalVelocity(const Packing& p, size_t k) {
+  return {p.cell.hdot[0] * p.grains.state.sx[k] + p.grains.state.ux[k],
+          p.cell.hdot[1] * p.grains.state.sy[k] + p.grains.state.uy[k]};
+}
 
 enum class PackingFormat { kState, kLammpsData, kCsv };
 

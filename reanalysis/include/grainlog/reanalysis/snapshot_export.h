@@ -26,10 +26,17 @@ class SnapshotExporter {
   virtual std::vector<std::string> finish() = 0;
 };
 
-std::unique_ptr<SnapshotExporter> makeExporter(ExportFormat format, const std::string& out_dir);
+// Who and what made an export (H5MD records both).
+struct ExportProvenance {
+  std::string author = "unknown";
+  std::string creator_version = "unknown";
+};
+
+std::unique_ptr<SnapshotExporter> makeExporter(ExportFormat format, const std::string& out_dir,
+                                               const ExportProvenance& provenance = {});
 
 std::unique_ptr<SnapshotExporter> makeVtkExporter(const std::string& out_dir);
-std::unique_ptr<SnapshotExporter> makeH5mdExporter(const std::string& out_dir);
+std::unique_ptr<SnapshotExporter> makeH5mdExporter(const std::string& out_dir, const ExportProvenance& provenance);
 std::unique_ptr<SnapshotExporter> makeLammpsDumpExporter(const std::string& out_dir);
 std::unique_ptr<SnapshotExporter> makeCsvExporter(const std::string& out_dir);
 
