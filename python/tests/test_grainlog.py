@@ -103,6 +103,17 @@ class RealLog(unittest.TestCase):
         self.assertEqual(state["step"], snapshot.step)
         self.assertTrue((state["contacts"]["i"] < state["contacts"]["j"]).all())
 
+    def test_the_docs_worked_example_runs_as_written(self):
+        root = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..")
+        text = open(os.path.join(root, "docs", "python.md")).read()
+        example = text.split("## Figure 2")[1].split("```python\n")[1].split("```")[0]
+        example = example.replace('"runs/campaign_small/n2500/seed_0001"', repr(self.log_dir))
+        example = example.replace('sys.path.insert(0, "python")', "sys.path.insert(0, %r)" % os.path.join(root, "python"))
+        done = subprocess.run([sys.executable, "-c", example], cwd=self.dir, capture_output=True, text=True)
+        self.assertEqual(done.returncode, 0, done.stderr)
+        self.assertIn("slip onsets; tau_c =", done.stdout)
+        self.assertGreater(os.path.getsize(os.path.join(self.dir, "figure2_python.png")), 10000)
+
     def test_damage_is_refused_with_its_byte_offset_and_an_incomplete_end_is_not(self):
         damaged = os.path.join(self.dir, "damaged")
         shutil.copytree(self.log_dir, damaged)
