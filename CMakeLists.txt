@@ -49,6 +49,7 @@ if(GRAINLOG_FUZZ)
                       -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
   find_package(HDF5 REQUIRED COMPONENTS C)
+  add_subdirectory(vocabulary)
   add_subdirectory(log_format)
   add_subdirectory(tests/fuzz)
   return()
@@ -69,6 +70,7 @@ add_custom_target(grainlog_version ALL
   BYPRODUCTS ${GRAINLOG_GENERATED_DIR}/grainlog_version.h
   COMMENT "Recording the git revision")
 
+add_subdirectory(vocabulary)
 add_subdirectory(log_format)
 add_subdirectory(engine)
 add_subdirectory(reanalysis)

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # The race against LAMMPS on the same scene, side by side in one run:
 #   bench/vs_lammps.sh [STEPS=10000] [REPEATS=3] [SIZES="2500 10000 45000"] [THREADS="1 2"]
+#   (LAMMPS_DECKS="nph:off berendsen:off berendsen:on": barostat:newton of each LAMMPS deck)
 # For each size: one packing for both codes (a prepared 2500-grain packing,
 # tiled 1x1, 2x2 or 6x3 times; written as a grainlog state and as a LAMMPS
 # data file with the same masses), the paper's contact law and parameters
@@ -8,7 +9,11 @@
 # dt = sqrt(m_min/kn)/25, the same skin (0.3 Dmin), the same number of steps,
 # a stress-controlled cell (sigma_xx = 1, sigma_yy ramped by 1e-6 per step).
 # grainlog-sim runs with its run log at the paper's cadence, as a user runs
-# it; LAMMPS (bench/lammps/biaxial.in) with thermo output at the end only.
+# it; LAMMPS (bench/lammps/biaxial.in) with thermo output at the end only,
+# in every deck of LAMMPS_DECKS (the barostat: fix nph/sphere, or fix
+# nve/sphere with the cheaper fix press/berendsen; newton off or on). The
+# LAMMPS column is, repeat by repeat, its fastest deck; each deck's own
+# figures follow the table.
 # Each of REPEATS repeats runs both codes on every count of THREADS threads
 # (grainlog) or MPI ranks (LAMMPS), back to back, on the first max(THREADS)
 # cores. One thread or rank runs once on each of those cores, pinned, both
@@ -94,14 +99,29 @@ run_ours() {
     sed -E 's/.*\(([0-9.e+]+) particle-steps\/s.*/\1/'
 }
 
-# run_lammps N T CPUS DT SKIN GAMMAN: particle-steps/s of LAMMPS's timed loop; one rank on CPUS, or T
-# ranks bound one per core as mpirun does by default (on cores 0..T-1).
-run_lammps() {
+decks=${LAMMPS_DECKS:-"nph:off berendsen:off berendsen:on"}
+
+# run_deck N T CPUS DT SKIN GAMMAN BAROSTAT NEWTON: particle-steps/s of LAMMPS's timed loop; one rank on
+# CPUS, or T ranks bound one per core as mpirun does by default (on cores 0..T-1).
+run_deck() {
   local where=(); [ "$2" -eq 1 ] && where=(--cpu-set "$3")
   (cd "$work" && mpirun -np "$2" "${where[@]}" lmp -in "$root/bench/lammps/biaxial.in" -var data "packing_$1.data" \
-    -var steps "$steps" -var dt "$4" -var skin "$5" -var gamman "$6" -log "lammps_$1.log" -screen none > /dev/null)
+    -var steps "$steps" -var dt "$4" -var skin "$5" -var gamman "$6" -var barostat "$7" -var newton "$8" \
+    -log "lammps_$1.log" -screen none > /dev/null)
   grep -m1 "^Loop time" "$work/lammps_$1.log" |
     awk -v s="$steps" -v n="$1" '{ printf "%.6g\n", s * n / $4 }'
+}
+
+# run_lammps N T CPUS DT SKIN GAMMAN: every deck once, back to back; prints the fastest deck's
+# particle-steps/s and appends each deck's to $work/decks_N_T.
+run_lammps() {
+  local deck rate best=0
+  for deck in $decks; do
+    rate=$(run_deck "$@" "${deck%%:*}" "${deck##*:}")
+    echo "$deck $rate" >> "$work/decks_$1_$2"
+    best=$(awk -v a="$best" -v b="$rate" 'BEGIN { print (b > a ? b : a) }')
+  done
+  echo "$best"
 }
 
 # mean_by_repeat KEY: the mean over the cores of ours or theirs["1@CORE"] (KEY = ours or theirs), one per repeat.
@@ -142,6 +162,7 @@ for n in $sizes; do
   # that a repeat's figures come from one window of the host: the ratios
   # below pair them by repeat (the host's load moves from minute to minute).
   declare -A ours=() theirs=()
+  rm -f "$work"/decks_"$n"_*
   for r in $(seq "$repeats"); do
     for t in $thread_counts; do
       if [ "$t" -eq 1 ]; then
@@ -164,6 +185,13 @@ for n in $sizes; do
       row "$n" "$t" "${ours[$t]}" "${theirs[$t]}"
     fi
   done
+  for t in $thread_counts; do
+    for deck in $decks; do
+      rates=$(awk -v d="$deck" '$1 == d { print $2 }' "$work/decks_${n}_$t")
+      printf '%-6s LAMMPS deck %-14s %s ranks: median %.3g, best %.3g particle-steps/s\n' "$n" "$deck" "$t" \
+        "$(median <<< "$rates")" "$(sort -g <<< "$rates" | tail -n 1)"
+    done
+  done
   [ -n "${ours[1]:-}" ] || continue
   for t in $thread_counts; do
     [ "$t" -eq 1 ] && continue
@@ -177,4 +205,5 @@ done
 echo "(particle-steps/s: median and best of $repeats repeats of $steps steps on cores $cores; each repeat runs every"
 echo " thread count of both codes back to back, one thread on each core in turn; core mean: the mean over the cores"
 echo " within a repeat; paired ratio: the median over repeats of grainlog / LAMMPS within a repeat; on a shared"
-echo " machine the best is the least disturbed; LAMMPS log of the last run in $work)"
+echo " machine the best is the least disturbed; LAMMPS: the fastest of the decks $decks in each repeat;"
+echo " LAMMPS log of the last run in $work)"

@@ -17,7 +17,6 @@ add_library(grainlog_engine
   src/packing_table.cpp
   src/periodic_cell.cpp
   src/protocols.cpp
-  src/rattlers.cpp
   src/simulation.cpp
   src/spatial_order.cpp
   src/state_capture.cpp

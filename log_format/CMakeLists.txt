@@ -15,10 +15,9 @@ add_library(grainlog_log_format
   src/snapshot_worker.cpp
   src/state_file.cpp
   src/text_file.cpp
-  src/units.cpp
   src/writer_lock.cpp
 )
 target_include_directories(grainlog_log_format PUBLIC include PRIVATE src)
 target_include_directories(grainlog_log_format SYSTEM PRIVATE ${HDF5_C_INCLUDE_DIRS} ${HDF5_INCLUDE_DIRS})
-target_link_libraries(grainlog_log_format PRIVATE ${HDF5_C_LIBRARIES} ZLIB::ZLIB Threads::Threads)
+target_link_libraries(grainlog_log_format PUBLIC grainlog_vocabulary PRIVATE ${HDF5_C_LIBRARIES} ZLIB::ZLIB Threads::Threads)
 target_compile_definitions(grainlog_log_format PRIVATE ${HDF5_C_DEFINITIONS})

@@ -1,5 +1,5 @@
-# reanalysis: reads run logs through log_format and never runs the engine
-# (it shares only the engine's rattler rule, so both count rattlers alike).
+# reanalysis: reads run logs through log_format and never runs or links the
+# engine (the rattler rule both use is in vocabulary/).
 # The library rebuilds fields from snapshots, coarse-grains them and exports
 # them; the program grainlog-reanalyze is its command line; plots/ holds the
 # matplotlib scripts. CGAL is confined to src/tessellation.cpp.
@@ -27,7 +27,7 @@ add_library(grainlog_reanalysis
 )
 target_include_directories(grainlog_reanalysis PUBLIC include PRIVATE src)
 target_include_directories(grainlog_reanalysis SYSTEM PRIVATE ${HDF5_C_INCLUDE_DIRS} ${HDF5_INCLUDE_DIRS})
-target_link_libraries(grainlog_reanalysis PUBLIC grainlog_log_format Eigen3::Eigen PRIVATE grainlog_engine CGAL::CGAL
+target_link_libraries(grainlog_reanalysis PUBLIC grainlog_log_format Eigen3::Eigen PRIVATE CGAL::CGAL
                                                                                            ${HDF5_C_LIBRARIES})
 target_compile_definitions(grainlog_reanalysis PRIVATE ${HDF5_C_DEFINITIONS})
 

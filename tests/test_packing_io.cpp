@@ -12,7 +12,7 @@
 #include "grainlog/engine/packing.h"
 #include "grainlog/engine/state_capture.h"
 #include "grainlog/log_format/state_file.h"
-#include "grainlog/log_format/units.h"
+#include "grainlog/vocabulary/units.h"
 
 using namespace grainlog;
 namespace fs = std::filesystem;

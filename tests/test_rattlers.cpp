@@ -1,7 +1,7 @@
 // Rattler removal and the backbone coordination number on hand-made networks.
 #include <gtest/gtest.h>
 
-#include "grainlog/engine/rattlers.h"
+#include "grainlog/vocabulary/rattlers.h"
 
 using grainlog::Backbone;
 using grainlog::findBackbone;

@@ -40,6 +40,7 @@ RunSummary sampleSummary() {
     m.kinetic_energy = 1e-9 / (k + 1);
     m.phase = k < 2 ? "prepare" : "biaxial";
     s.macro.push_back(m);
+    s.slip_events.push_back(3 * k + 1);
   }
   s.crossovers_done = true;
   s.crossovers.push_back({CrossoverStudy::kStressRate, 0.42, 0.4187, 0.0, 52.3, 3.1, 11.5, 1.7, 0, 1});
@@ -87,6 +88,7 @@ TEST_F(RunSummaryFile, EveryFieldComesBackAsWritten) {
     EXPECT_EQ(r.macro[k].kinetic_energy, s.macro[k].kinetic_energy);
     EXPECT_EQ(r.macro[k].phase, s.macro[k].phase);
   }
+  EXPECT_EQ(r.slip_events, s.slip_events);
   EXPECT_TRUE(r.crossovers_done);
   ASSERT_EQ(r.crossovers.size(), 2u);
   for (size_t k = 0; k < 2; ++k) {

@@ -14,7 +14,7 @@
 
 #include "grainlog/engine/errors.h"
 #include "grainlog/engine/packing.h"
-#include "grainlog/log_format/units.h"
+#include "grainlog/vocabulary/units.h"
 #include "packing_table.h"
 #include "text_parsing.h"
 

@@ -46,7 +46,7 @@ MacroSample measureMacro(const Simulation& sim, const PhaseReference& ref, const
     m.inertial_number = std::fabs(rate) * std::sqrt(sim.grains().meanMass() / ref.sigma3);
   }
   m.phi = sim.grains().solidArea() / cell.area();
-  const Backbone backbone = currentBackbone(sim, sim.law().frictional() ? 2 : 3);
+  const Backbone backbone = currentBackbone(sim, rattlerMinContacts(sim.law().frictional()));
   m.z_star = backbone.z_star;
   m.rattler_fraction = backbone.rattler_fraction;
   long carrying = 0, sliding = 0;

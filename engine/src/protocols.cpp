@@ -138,7 +138,7 @@ PhaseOutcome runPreparation(Simulation& sim, const EngineConfig& config, const P
   StopRule stop = [&](const Simulation& s, const MacroSample&, bool) -> std::optional<std::string> {
     const int64_t done = s.stepCount() - start;
     if (done == 0 || done % pc.check_every != 0) return std::nullopt;
-    e = measureEquilibrium(s, 3, kSigma3);
+    e = measureEquilibrium(s, rattlerMinContacts(s.law().frictional()), kSigma3);
     if (e.stress_error < pc.stress_tolerance && e.velocity_rms < pc.velocity_tolerance &&
         e.unbalanced_force < pc.force_tolerance && e.cell_rate < pc.velocity_tolerance)
       return std::string("equilibrium");

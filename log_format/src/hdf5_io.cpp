@@ -84,8 +84,11 @@ Handle createFile(const std::string& path) {
   Handle fapl(H5Pcreate(H5P_FILE_ACCESS), H5Pclose);
   if (!fapl.valid() || H5Pset_libver_bounds(fapl.id(), H5F_LIBVER_V110, H5F_LIBVER_LATEST) < 0)
     throw FormatError(path + ": cannot set the HDF5 format version");
+  errno = 0;
   Handle file(H5Fcreate(path.c_str(), H5F_ACC_TRUNC, fcpl.id(), fapl.id()), H5Fclose);
-  if (!file.valid()) throw FormatError(path + ": cannot create the file");
+  // HDF5 leaves the failed system call's errno (a full disk: ENOSPC).
+  if (!file.valid())
+    throw FormatError(path + ": cannot create the file" + (errno ? std::string(" (") + std::strerror(errno) + ")" : ""));
   return file;
 }
 

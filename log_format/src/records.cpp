@@ -8,6 +8,7 @@
 
 #include "compressed_section.h"
 #include "grainlog/log_format/byte_codec.h"
+#include "grainlog/vocabulary/contacts.h"
 #include "grainlog/log_format/format_error.h"
 
 namespace grainlog::log {
@@ -79,8 +80,6 @@ class RecentPairs {
   std::vector<RecentPair> list_;
 };
 
-uint64_t pairKey(uint32_t i, uint32_t j) { return (static_cast<uint64_t>(i) << 32) | j; }
-
 }  // namespace
 
 std::vector<uint8_t> encodeSlipEvents(const std::vector<SlipEvent>& events, int64_t first_step, double mu,
@@ -111,7 +110,7 @@ std::vector<uint8_t> encodeSlipEvents(const std::vector<SlipEvent>& events, int6
       explicit_ft.push_back(roundForce(e.ft, force_mantissa_bits));
     }
     const uint32_t fn_bits = bitsOf(roundForce(e.fn, force_mantissa_bits));
-    const uint64_t key = pairKey(e.i, e.j);
+    const uint64_t key = contactKey(e.i, e.j);  // i < j: (i << 32) | j
     const int rank = recent.find(key);
     if (rank >= 0) {
       w.putVarint((static_cast<uint64_t>(rank + 1) << 2) | flags);
@@ -168,7 +167,7 @@ std::vector<SlipEvent> decodeSlipEvents(const std::vector<uint8_t>& payload, int
         if (i < 0 || i > UINT32_MAX || gap == 0 || static_cast<uint64_t>(i) + gap > UINT32_MAX)
           throw FormatError(where + ": slip event grain id out of range");
         previous_new_i = i;
-        key = pairKey(static_cast<uint32_t>(i), static_cast<uint32_t>(i + static_cast<int64_t>(gap)));
+        key = contactKey(static_cast<uint32_t>(i), static_cast<uint32_t>(i + static_cast<int64_t>(gap)));
       }
       rank_of[k] = static_cast<int>(rank_plus_one) - 1;
       keys[k] = key;
@@ -183,8 +182,8 @@ std::vector<SlipEvent> decodeSlipEvents(const std::vector<uint8_t>& payload, int
   uint32_t previous_fn = 0;
   for (size_t k = 0; k < n; ++k) {
     SlipEvent& e = events[k];
-    e.i = static_cast<uint32_t>(keys[k] >> 32);
-    e.j = static_cast<uint32_t>(keys[k] & 0xffffffffu);
+    e.i = contactKeyLow(keys[k]);
+    e.j = contactKeyHigh(keys[k]);
     const int rank = rank_of[k];
     const uint32_t fn_bits = fn_code[k] ^ (rank >= 0 ? recent.at(rank).fn_bits : previous_fn);
     recent.touch(rank, keys[k], fn_bits);

@@ -6,7 +6,7 @@
 
 #include "grainlog/log_format/format_error.h"
 #include "grainlog/log_format/state_file.h"
-#include "grainlog/log_format/units.h"
+#include "grainlog/vocabulary/units.h"
 #include "hdf5_io.h"
 #include "snapshot_worker.h"
 

@@ -63,7 +63,7 @@ std::vector<std::string> split(const std::string& text) {
   return out;
 }
 
-void writeMacro(hid_t root, const std::vector<MacroRecord>& macro) {
+void writeMacro(hid_t root, const std::vector<MacroRecord>& macro, const std::vector<int64_t>& slip_events) {
   h5::Handle g = h5::createGroup(root, "macro");
   std::vector<std::string> phases;
   std::vector<int32_t> phase;
@@ -78,9 +78,11 @@ void writeMacro(hid_t root, const std::vector<MacroRecord>& macro) {
   h5::writeStringAttribute(g.id(), "phases", joined(phases));
   h5::writeArray(g.id(), "values", macroTable(macro).data(), macro.size(), kMacroColumns);
   h5::writeArray(g.id(), "phase", phase);
+  if (slip_events.size() != macro.size()) throw FormatError("run summary: slip event counts and macro rows differ");
+  h5::writeArray(g.id(), "slip_events", slip_events);
 }
 
-std::vector<MacroRecord> readMacro(hid_t root, const std::string& path) {
+std::vector<MacroRecord> readMacro(hid_t root, const std::string& path, std::vector<int64_t>& slip_events) {
   h5::Handle g = h5::openGroup(root, "macro", path);
   const std::vector<std::string> phases = split(h5::readStringAttribute(g.id(), "phases", path));
   const std::vector<double> values = h5::readArray<double>(g.id(), "values", path, -1, kMacroColumns);
@@ -93,6 +95,7 @@ std::vector<MacroRecord> readMacro(hid_t root, const std::string& path) {
     macro.push_back(macroRow(&values[k * kMacroColumns]));
     macro.back().phase = phases[phase[k]];
   }
+  slip_events = h5::readArray<int64_t>(g.id(), "slip_events", path, static_cast<long>(rows));
   return macro;
 }
 
@@ -195,7 +198,7 @@ void writeRunSummary(const std::string& path, const RunSummary& s) {
     h5::writeAttribute(root, "tau_c", s.tau_c);
     h5::writeStringAttribute(root, "critical_point", s.critical_point);
     h5::writeAttribute(root, "median_inertial_number_before_tau_c", s.median_inertial_number_before_tau_c);
-    writeMacro(root, s.macro);
+    writeMacro(root, s.macro, s.slip_events);
     writeCrossovers(root, s);
     writeOverlaps(root, s);
   });
@@ -217,7 +220,7 @@ RunSummary readRunSummary(const std::string& path) {
   s.tau_c = h5::readAttribute<double>(root, "tau_c", path);
   s.critical_point = h5::readStringAttribute(root, "critical_point", path);
   s.median_inertial_number_before_tau_c = h5::readAttribute<double>(root, "median_inertial_number_before_tau_c", path);
-  s.macro = readMacro(root, path);
+  s.macro = readMacro(root, path, s.slip_events);
   readCrossovers(root, path, s);
   readOverlaps(root, path, s);
   return s;

@@ -4,7 +4,7 @@
 #include <cstring>
 #include <fstream>
 
-#include "grainlog/log_format/units.h"
+#include "grainlog/vocabulary/units.h"
 #include "hdf5_io.h"
 
 namespace grainlog::log {

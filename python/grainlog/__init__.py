@@ -322,6 +322,7 @@ class RunSummary:
             for k, name in enumerate(columns):
                 self.macro[name] = values[:, k]
             self.macro["phase"] = [phases[p] for p in phase]
+            self.slip_events = f["macro/slip_events"][...]  # per macro row, the onsets since the row before
             c = f["crossovers"]
             v = c["values"][...]
             self.crossovers = {"study": np.array([self.STUDIES[k] for k in c["study"][...]])}

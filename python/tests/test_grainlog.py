@@ -103,6 +103,21 @@ class RealLog(unittest.TestCase):
         self.assertEqual(state["step"], snapshot.step)
         self.assertTrue((state["contacts"]["i"] < state["contacts"]["j"]).all())
 
+    def test_a_summary_holds_the_logs_biaxial_macro_series_and_its_slip_events_per_row(self):
+        path = os.path.join(self.dir, "run.summary.h5")
+        run(REANALYZE, "summarize", self.log_dir, "--out", path)
+        s = grainlog.open_summary(path)
+        m = self.log.macro()
+        b = m[m["phase"] == "biaxial"]
+        for name in b.dtype.names:
+            np.testing.assert_array_equal(s.macro[name], b[name], err_msg=name)
+        self.assertEqual(s.outcome, self.log.outcome)
+        steps = self.log.events()["step"]
+        rows = np.searchsorted(b["step"], steps, side="left")  # the first row at or after each onset
+        expected = np.bincount(rows[rows < len(b)], minlength=len(b))
+        np.testing.assert_array_equal(s.slip_events, expected)
+        self.assertGreater(s.slip_events.sum(), 100)
+
     def test_the_docs_worked_example_runs_as_written(self):
         root = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..")
         text = open(os.path.join(root, "docs", "python.md")).read()

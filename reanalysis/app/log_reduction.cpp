@@ -19,11 +19,27 @@ namespace {
 
 using Keys = std::map<std::string, std::string>;
 
+// Per macro row, the slip onsets after the previous row up to this one
+// (the first row: those up to it since the biaxial test began).
+std::vector<int64_t> slipEventsPerRow(const log::RunLogReader& reader, const std::vector<log::MacroRecord>& macro) {
+  std::vector<int64_t> counts(macro.size(), 0);
+  if (macro.empty()) return counts;
+  reader.scan([&](const log::BlockInfo&, const log::IntervalRecord& block) {
+    for (const log::SlipEvent& e : block.events) {
+      const auto row = std::lower_bound(macro.begin(), macro.end(), e.step,
+                                        [](const log::MacroRecord& m, int64_t step) { return m.step < step; });
+      if (row != macro.end()) ++counts[static_cast<size_t>(row - macro.begin())];
+    }
+  });
+  return counts;
+}
+
 // The macro series, the critical point (--tau-c, or detected) and the
 // median inertial number before it.
 void summarizeMacro(const log::RunLogReader& reader, const MultiscaleOptions& common, log::RunSummary& s) {
   const RunTimeline timeline(reader);
   s.macro = timeline.macro();
+  s.slip_events = slipEventsPerRow(reader, s.macro);
   if (common.tau_c) {
     s.tau_c = *common.tau_c;
     s.critical_point = "given (--tau-c)";

@@ -1,6 +1,7 @@
 #include "multiscale_setup.h"
 
 #include "grainlog/log_format/writer_lock.h"
+#include "grainlog/vocabulary/rattlers.h"
 
 #include <cmath>
 #include <cstdio>
@@ -26,8 +27,6 @@ std::vector<double> parseExponents(const std::string& text) {
   }
   return q;
 }
-
-int rattlerMinContacts(const log::RunHeader& header) { return header.mu > 0.0 ? 2 : 3; }
 
 }  // namespace
 
@@ -84,7 +83,7 @@ void writeTable(const std::string& path, const char* header, const SweepResult& 
 }
 
 MultiscaleSession::MultiscaleSession(const std::string& dir, const MultiscaleOptions& options, bool need_tau_c)
-    : reader_(dir), timeline_(reader_), cache_(reader_, rattlerMinContacts(reader_.header())) {
+    : reader_(dir), timeline_(reader_), cache_(reader_, rattlerMinContacts(reader_.header().mu > 0.0)) {
   if (options.tau_c) {
     if (!(*options.tau_c > 0.0 && std::isfinite(*options.tau_c)))
       throw std::invalid_argument("--tau-c " + showNumber(*options.tau_c) + " must be a positive number");

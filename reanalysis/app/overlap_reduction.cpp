@@ -6,7 +6,7 @@
 #include <cmath>
 #include <cstdio>
 
-#include "grainlog/log_format/contact_vocabulary.h"
+#include "grainlog/vocabulary/contacts.h"
 #include "grainlog/log_format/run_log.h"
 #include "grainlog/reanalysis/crossover.h"
 #include "grainlog/reanalysis/susceptibility.h"

@@ -1,9 +1,15 @@
 #!/usr/bin/python3
 """Prints the paper's macroscopic numbers for runs, side by side with it.
 
-  /usr/bin/python3 reanalysis/plots/macro_table.py RUN_DIR [RUN_DIR ...] [--markdown]
+  /usr/bin/python3 reanalysis/plots/macro_table.py RUN [RUN ...] [--markdown] [--mean]
+
+A RUN is a run's folder or its summary file (grainlog-reanalyze summarize).
+With --mean, one column per group of runs (the folder holding them, e.g.
+results/small/n2500): the mean +- standard error over its runs (for yes/no
+rows, the fraction of runs with yes).
 """
 import argparse
+import math
 import os
 import sys
 
@@ -36,13 +42,37 @@ def fmt(fmt_string, value):
     return fmt_string.format(value)
 
 
+def mean_column(stats, key, f):
+    values = [s.get(key) for s in stats]
+    values = [v for v in values if v is not None]
+    if not values:
+        return "n/a"
+    if isinstance(values[0], bool):
+        return "%d of %d" % (sum(values), len(values))
+    m = sum(values) / len(values)
+    if len(values) < 2:
+        return fmt(f, m) + " (n = 1)"
+    se = math.sqrt(sum((v - m) ** 2 for v in values) / (len(values) - 1) / len(values))
+    return "%s +- %s (n = %d)" % (fmt(f, m), fmt(f, se), len(values))
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__)
     parser.add_argument("runs", nargs="+")
     parser.add_argument("--markdown", action="store_true", help="print a markdown table")
+    parser.add_argument("--mean", action="store_true", help="one column per folder of runs: mean +- standard error")
     args = parser.parse_args()
     stats = [summary(r) for r in args.runs]
     names = [os.path.basename(os.path.normpath(r)) for r in args.runs]
+    if args.mean:
+        groups = {}
+        for r, s in zip(args.runs, stats):
+            groups.setdefault(os.path.basename(os.path.dirname(os.path.normpath(r))), []).append(s)
+        print("| quantity | paper | " + " | ".join(groups) + " |")
+        print("|---|---|" + "---|" * len(groups))
+        for key, text, paper, f in ROWS:
+            print(f"| {text} | {paper} | " + " | ".join(mean_column(g, key, f) for g in groups.values()) + " |")
+        return
     if args.markdown:
         print("| quantity | paper | " + " | ".join(names) + " |")
         print("|---|---|" + "---|" * len(names))

@@ -20,7 +20,7 @@
 #include <stdexcept>
 #include <vector>
 
-#include "grainlog/log_format/units.h"
+#include "grainlog/vocabulary/units.h"
 #include "grainlog/reanalysis/snapshot_export.h"
 
 namespace grainlog::reanalysis {

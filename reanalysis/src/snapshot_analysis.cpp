@@ -2,7 +2,7 @@
 
 #include <algorithm>
 
-#include "grainlog/engine/rattlers.h"
+#include "grainlog/vocabulary/rattlers.h"
 
 namespace grainlog::reanalysis {
 

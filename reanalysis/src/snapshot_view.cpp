@@ -4,6 +4,7 @@
 #include <unordered_map>
 
 #include "grainlog/log_format/format_error.h"
+#include "grainlog/vocabulary/contacts.h"
 
 namespace grainlog::reanalysis {
 
@@ -28,7 +29,7 @@ SnapshotView::SnapshotView(const log::StateRecord& state) : state_(state) {
     }
     c.fn = p < state.contact_fn.size() ? state.contact_fn[p] : 0.0;
     c.ft = state.contact_ft[p];
-    c.sliding = (state.contact_flags[p] & 2) != 0;
+    c.sliding = (state.contact_flags[p] & contact_flag::kSliding) != 0;
     contacts_.push_back(c);
   }
 }

@@ -4,7 +4,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "grainlog/log_format/contact_vocabulary.h"
+#include "grainlog/vocabulary/contacts.h"
 
 namespace grainlog::reanalysis {
 

@@ -11,7 +11,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "grainlog/log_format/contact_vocabulary.h"
+#include "grainlog/vocabulary/contacts.h"
 
 namespace grainlog {
 

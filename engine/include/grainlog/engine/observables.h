@@ -5,7 +5,7 @@
 #include <cstdint>
 #include <string>
 
-#include "grainlog/engine/rattlers.h"
+#include "grainlog/vocabulary/rattlers.h"
 #include "grainlog/engine/simulation.h"
 
 namespace grainlog {

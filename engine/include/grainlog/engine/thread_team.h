@@ -2,7 +2,7 @@
 // its part of a pass and returns when all are done; barrier() meets them
 // inside a pass.
 //
-// Why not OpenMP's parallel regions: on this project's VM (kernel page-table
+// Why not OpenMP's parallel regions: on the 2-core development machine (kernel page-table
 // isolation on, so every system call is dear) a libgomp region costs 3.3 us
 // and a barrier 1.6 us, because the last thread to arrive always makes a
 // futex system call to wake the others. A step has three regions and three

@@ -7,7 +7,7 @@
 // So the shares are free to move, and they move to where the threads finish
 // together. An even split is only right when the cores run at the same
 // speed; on a virtual machine one core can run 10-30% slower than the other
-// for seconds at a time (measured on this project's VM, docs/performance.md),
+// for seconds at a time (measured on the 2-core development machine, docs/performance.md),
 // and the fast thread would wait for the slow one at every barrier.
 #pragma once
 

@@ -1,4 +1,4 @@
-#include "grainlog/log_format/units.h"
+#include "grainlog/vocabulary/units.h"
 
 #include <algorithm>
 #include <cmath>

@@ -1,7 +1,5 @@
-// The words that the engine, the log and the reanalysis share about
-// contacts and grains: how a pair is keyed, what a contact's flags mean,
-// and which grains are rattlers (docs/model.md, "Rattlers and
-// coordination"). One home, so that every side reads them alike.
+// How the engine, the log and the reanalysis name a contact: its key and
+// the meaning of its flags. One home, so that every side reads them alike.
 #pragma once
 
 #include <cstdint>
@@ -24,10 +22,5 @@ inline constexpr uint8_t kTouching = 1;   // overlap > 0 this step
 inline constexpr uint8_t kSliding = 2;    // on the Coulomb cone this step
 inline constexpr uint8_t kSlipOnset = 4;  // sliding now, not sliding (or new) the step before
 }  // namespace contact_flag
-
-// A grain is a rattler when it has fewer force-carrying contacts with
-// non-rattlers than this: 2 with friction (a frictional disk is held by
-// two), 3 without.
-inline int rattlerMinContacts(double mu) { return mu > 0.0 ? 2 : 3; }
 
 }  // namespace grainlog

@@ -1,4 +1,4 @@
-#include "grainlog/engine/rattlers.h"
+#include "grainlog/vocabulary/rattlers.h"
 
 namespace grainlog {
 
