@@ -43,17 +43,16 @@ std::unique_ptr<Simulation> benchSimulation(int64_t n, int threads) {
 void setCounters(benchmark::State& state, const Simulation& sim) {
   state.counters["grains"] = static_cast<double>(sim.grains().size());
   state.counters["pairs"] = static_cast<double>(sim.contacts().size());
-  state.counters["particle_steps/s"] = benchmark::Counter(static_cast<double>(sim.grains().size()) *
-                                                              static_cast<double>(state.iterations()),
-                                                          benchmark::Counter::kIsRate);
+  state.counters["particle_steps/s"] = benchmark::Counter(
+      static_cast<double>(sim.grains().size()) * static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
 }
 
 void BM_PairForces(benchmark::State& state) {
   auto sim = benchSimulation(state.range(0), static_cast<int>(state.range(1)));
   ThreadTeam team(sim->settings().threads);  // the pass's own (the simulation's sleeps)
   for (auto _ : state) {
-    PairSums sums = computePairForces(sim->law(), sim->grains(), sim->cell().h, {0.0, 0.0}, sim->dt(),
-                                      sim->contacts(), team);
+    PairSums sums =
+        computePairForces(sim->law(), sim->grains(), sim->cell().h, {0.0, 0.0}, sim->dt(), sim->contacts(), team);
     benchmark::DoNotOptimize(sums);
   }
   setCounters(state, *sim);
@@ -238,8 +237,7 @@ void BM_CacheLineHandOver(benchmark::State& state) {
       const int me = omp_get_thread_num();
       const bool pair = omp_get_num_threads() == 2;  // alone, there is no one to hand to
       for (int k = me; pair && k < kHandOvers; k += 2) {
-        while (baton.load(std::memory_order_acquire) != k) {
-        }
+        while (baton.load(std::memory_order_acquire) != k) {}
         baton.store(k + 1, std::memory_order_release);
       }
     }

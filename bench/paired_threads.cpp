@@ -87,8 +87,8 @@ struct Contender {
     std::printf("%s, microseconds per step, medians:\n", name.c_str());
     for (int k = 0; k < 2; ++k) std::printf("  one thread on core %d: %.1f\n", core[k], median(one_on[k]));
     std::printf("  two threads (shares following their speed): %.1f\n", median(two_threads));
-    std::printf("  two threads against one thread (the mean of the two cores), paired: %.2fx (%s)\n",
-                median(scaling), spread(scaling).c_str());
+    std::printf("  two threads against one thread (the mean of the two cores), paired: %.2fx (%s)\n", median(scaling),
+                spread(scaling).c_str());
   }
 };
 
@@ -130,13 +130,11 @@ int main(int argc, char** argv) {
     }
   }
   pinTo(cores);
-  std::printf("%zu grains, %d pairs of cycles of %d steps each\n", contenders[0]->one->grains().size(), cycles,
-              block);
+  std::printf("%zu grains, %d pairs of cycles of %d steps each\n", contenders[0]->one->grains().size(), cycles, block);
   for (const auto& c : contenders) c->print(core);
   if (contenders.size() == 2) {
     std::printf("the second packing's rate against the first's, paired:\n");
-    std::printf("  one thread (the mean of the two cores): %.3fx (%s)\n", median(other_one),
-                spread(other_one).c_str());
+    std::printf("  one thread (the mean of the two cores): %.3fx (%s)\n", median(other_one), spread(other_one).c_str());
     std::printf("  two threads: %.3fx (%s)\n", median(other_two), spread(other_two).c_str());
   }
 }

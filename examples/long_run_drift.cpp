@@ -103,9 +103,10 @@ int main(int argc, char** argv) {
   mean_first_tenth /= samples_tenth;
   mean_last_tenth /= samples_tenth;
   const double drift = std::fabs(mean_last_tenth - mean_first_tenth);
-  std::printf("  energy: largest relative error %.3g (first tenth of the run: %.3g); mean error %.3g in the first "
-              "tenth, %.3g in the last: drift %.3g\n",
-              worst, worst_first_tenth, mean_first_tenth, mean_last_tenth, drift);
+  std::printf(
+      "  energy: largest relative error %.3g (first tenth of the run: %.3g); mean error %.3g in the first "
+      "tenth, %.3g in the last: drift %.3g\n",
+      worst, worst_first_tenth, mean_first_tenth, mean_last_tenth, drift);
   std::printf("  momentum: largest |P| / sum m|u| = %.3g\n", worst_momentum);
   std::printf("  sigma1 after 1e7 increments of 1e-6: off by %.3g\n", ramp_error);
   // Bounded: the error stays in the band of tests/test_energy.cpp (2e-3 at

@@ -48,8 +48,7 @@ class Campaign : public grainlog::testing::ScratchDirectory {
     std::vector<std::string> names;
     for (const auto& e : fs::directory_iterator(a / "snapshots")) names.push_back(e.path().filename());
     EXPECT_GT(names.size(), 3u);
-    for (const std::string& n : names)
-      EXPECT_TRUE(readFile(a / "snapshots" / n) == readFile(b / "snapshots" / n)) << n;
+    for (const std::string& n : names) EXPECT_TRUE(readFile(a / "snapshots" / n) == readFile(b / "snapshots" / n)) << n;
   }
 };
 
@@ -62,10 +61,10 @@ TEST_F(Campaign, KilledAndRestartedItSkipsTheDoneAndResumesTheKilled) {
   // One run at a time; the whole process group is killed once run 0 is done
   // and run 1 has a snapshot.
   const fs::path run0 = dir_ / "out/a/seed_0007", run1 = dir_ / "out/a/seed_0008";
-  const std::string kill = "cd " + dir_.string() + " && ( setsid " + GRAINLOG_CAMPAIGN + " c.ini --jobs 1 > killed.txt 2>&1 & pid=$!; " +
-                           "while [ ! -f " + (run0 / "result.ini").string() + " ] || [ -z \"$(ls " +
-                           (run1 / "snapshots").string() + " 2> /dev/null)\" ]; do sleep 0.02; done; " +
-                           "kill -9 -$pid; wait $pid ) > /dev/null 2>&1";
+  const std::string kill = "cd " + dir_.string() + " && ( setsid " + GRAINLOG_CAMPAIGN +
+                           " c.ini --jobs 1 > killed.txt 2>&1 & pid=$!; " + "while [ ! -f " +
+                           (run0 / "result.ini").string() + " ] || [ -z \"$(ls " + (run1 / "snapshots").string() +
+                           " 2> /dev/null)\" ]; do sleep 0.02; done; " + "kill -9 -$pid; wait $pid ) > /dev/null 2>&1";
   std::system(kill.c_str());
   ASSERT_TRUE(fs::exists(run0 / "result.ini"));
   if (fs::exists(run1 / "result.ini")) GTEST_SKIP() << "run 1 finished before the kill landed";
@@ -99,9 +98,14 @@ TEST_F(Campaign, ManifestListsEveryRunInOrder) {
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_EQ(readFile(dir_ / "out/manifest.csv"),
             "run,group,grains,dsigma1,seed,dir\n"
-            "0,small,1000,1e-06,1," + out("out") + "/small/seed_0001\n"
-            "1,small,1000,1e-06,2," + out("out") + "/small/seed_0002\n"
-            "2,fast,2500,5e-06,1," + out("out") + "/fast/seed_0001\n");
+            "0,small,1000,1e-06,1," +
+                out("out") +
+                "/small/seed_0001\n"
+                "1,small,1000,1e-06,2," +
+                out("out") +
+                "/small/seed_0002\n"
+                "2,fast,2500,5e-06,1," +
+                out("out") + "/fast/seed_0001\n");
 }
 
 TEST_F(Campaign, SlurmScriptRunsOneTaskPerRun) {
@@ -113,19 +117,25 @@ TEST_F(Campaign, SlurmScriptRunsOneTaskPerRun) {
   const std::string script = readFile(dir_ / "out/campaign.sbatch");
   const std::string program = fs::canonical(GRAINLOG_CAMPAIGN).string();
   const std::string output = out("out");
-  EXPECT_EQ(script, "#!/bin/bash\n"
-                    "# Campaign 'tiny': 3 runs, one Slurm array task each.\n"
-                    "# Submit: sbatch '" + output + "/campaign.sbatch'\n"
-                    "# Resubmitting skips finished runs and resumes killed ones from their logs.\n"
-                    "#SBATCH --job-name=grainlog-tiny\n"
-                    "#SBATCH --array=0-2\n"
-                    "#SBATCH --ntasks=1\n"
-                    "#SBATCH --cpus-per-task=1\n"
-                    "#SBATCH --output=" + output + "/slurm/task_%a.out\n"
-                    "#SBATCH --time=02:00:00\n"
-                    "#SBATCH --partition=short\n"
-                    "exec '" + program + "' '" + fs::canonical(dir_ / "c.ini").string() + "' --output '" + output +
-                    "' --sim '/opt/grainlog/bin/grainlog-sim' --task \"$SLURM_ARRAY_TASK_ID\"\n");
+  EXPECT_EQ(script,
+            "#!/bin/bash\n"
+            "# Campaign 'tiny': 3 runs, one Slurm array task each.\n"
+            "# Submit: sbatch '" +
+                output +
+                "/campaign.sbatch'\n"
+                "# Resubmitting skips finished runs and resumes killed ones from their logs.\n"
+                "#SBATCH --job-name=grainlog-tiny\n"
+                "#SBATCH --array=0-2\n"
+                "#SBATCH --ntasks=1\n"
+                "#SBATCH --cpus-per-task=1\n"
+                "#SBATCH --output=" +
+                output +
+                "/slurm/task_%a.out\n"
+                "#SBATCH --time=02:00:00\n"
+                "#SBATCH --partition=short\n"
+                "exec '" +
+                program + "' '" + fs::canonical(dir_ / "c.ini").string() + "' --output '" + output +
+                "' --sim '/opt/grainlog/bin/grainlog-sim' --task \"$SLURM_ARRAY_TASK_ID\"\n");
   EXPECT_TRUE(fs::is_directory(dir_ / "out/slurm")) << "sbatch does not create the --output folder";
   // What one array task runs: one run, skipped the second time.
   const Result task = campaign(out("c.ini") + " --task 2");
@@ -192,8 +202,8 @@ TEST_F(Campaign, EngineKeysAreCheckedByTheEngineBeforeAnythingRuns) {
     EXPECT_NE(r.output.find(std::string(bad).substr(0, std::string(bad).find(' '))), std::string::npos) << r.output;
     EXPECT_FALSE(fs::exists(dir_ / "out/a/seed_0007")) << "nothing ran";
   }
-  const std::pair<const char*, const char*> campaign_keys[] = {
-      {"samples = 1000000000", "at most 1000000 runs"}, {"samples = 1e9", "not an integer"}};
+  const std::pair<const char*, const char*> campaign_keys[] = {{"samples = 1000000000", "at most 1000000 runs"},
+                                                               {"samples = 1e9", "not an integer"}};
   for (const auto& [line, message] : campaign_keys) {
     write("s.ini", "[campaign]\nname = s\nbase = base.ini\noutput = " + out("out") +
                        "\n[group.a]\ngrains = 100\ndsigma1 = 1e-4\n" + line + "\n");
@@ -232,8 +242,8 @@ TEST_F(Campaign, ARunBeingWorkedOnElsewhereIsLeftAlone) {
   writeCampaign("c.ini", "", 1);
   fs::create_directories(dir_ / "out/a");
   // flock(1) holds the run's lock as another campaign's task would.
-  const Result r = runProgram("flock", out("out/a/seed_0007.lock") + " " + GRAINLOG_CAMPAIGN + " " + out("c.ini") +
-                                           " --task 0");
+  const Result r =
+      runProgram("flock", out("out/a/seed_0007.lock") + " " + GRAINLOG_CAMPAIGN + " " + out("c.ini") + " --task 0");
   EXPECT_EQ(r.exit_code, 0) << r.output;
   EXPECT_NE(r.output.find("being run by another process"), std::string::npos) << r.output;
   EXPECT_FALSE(fs::exists(dir_ / "out/a/seed_0007/header.h5"));
@@ -250,7 +260,8 @@ TEST_F(Campaign, BadCampaignFilesNameTheKeyAndTheValue) {
       {head + "[group.a]\ngrains = 100\ndsigma1 = 1e-6\nsamples = 2\noutput.dir = x\n", "group.a.output.dir"},
       {head + "[group.a b]\ngrains = 100\ndsigma1 = 1e-6\nsamples = 2\n", "group.a b"},
       {head, "no [group.NAME]"},
-      {"[campaign]\nname = t\nbase = missing.ini\noutput = o\n[group.a]\ngrains = 100\ndsigma1 = 1e-6\nsamples = 1\n", "missing.ini"},
+      {"[campaign]\nname = t\nbase = missing.ini\noutput = o\n[group.a]\ngrains = 100\ndsigma1 = 1e-6\nsamples = 1\n",
+       "missing.ini"},
       {head + "[group.a]\ngrains = 100\ndsigma1 = 1e-6\nsamples = 2\n[slurm]\nnodes = 4\n", "slurm.nodes"},
       {head + "[campaign]\nname = u\n", "campaign.name"},
   };
@@ -274,8 +285,8 @@ TEST_F(Campaign, ManyProcessesPublishTheManifestAtOnce) {
   writeCampaign("c.ini", "", 3);
   std::string command = "(";
   for (int k = 0; k < 24; ++k)
-    command += " " + std::string(GRAINLOG_CAMPAIGN) + " " + out("c.ini") + " --slurm > " + out(std::to_string(k) + ".txt") +
-               " 2>&1; echo $? > " + out(std::to_string(k) + ".rc") + " &";
+    command += " " + std::string(GRAINLOG_CAMPAIGN) + " " + out("c.ini") + " --slurm > " +
+               out(std::to_string(k) + ".txt") + " 2>&1; echo $? > " + out(std::to_string(k) + ".rc") + " &";
   command += " wait )";
   std::system(command.c_str());
   for (int k = 0; k < 24; ++k)

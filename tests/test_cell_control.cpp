@@ -86,8 +86,8 @@ TEST(CellControl, FrictionalPackingFollowsAnisotropicTarget) {
   for (int k = 0; k < 150000; ++k) {
     ASSERT_TRUE(sim.step().ok());
     if (k > 100000)
-      worst_late = std::max({worst_late, std::fabs(sim.internalStress().xx - 1.0),
-                             std::fabs(sim.internalStress().yy - 1.3)});
+      worst_late =
+          std::max({worst_late, std::fabs(sim.internalStress().xx - 1.0), std::fabs(sim.internalStress().yy - 1.3)});
   }
   EXPECT_LT(worst_late, 1e-4);
   EXPECT_LT(sim.cell().h[1], sim.cell().h[0] * 1.2) << "sanity: the cell did not run away";

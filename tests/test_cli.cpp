@@ -25,7 +25,8 @@ class Cli : public grainlog::testing::ScratchDirectory {
   // A tiny prepare+biaxial run that finishes in about a second.
   std::string tiny(const std::string& run_dir) const {
     return "--grains.count=60 --biaxial.dsigma1=1e-4 --biaxial.stop_tau=0.3 --output.macro_every=500 "
-           "--output.dir=" + out(run_dir);
+           "--output.dir=" +
+           out(run_dir);
   }
 
   // Success when `args` exit with 2, a message containing `fragment`, and nothing written.
@@ -44,12 +45,31 @@ class Cli : public grainlog::testing::ScratchDirectory {
 TEST_F(Cli, HelpListsEveryRequiredKeyWithDefault) {
   const Result r = run("--help");
   EXPECT_EQ(r.exit_code, 0);
-  for (const char* key :
-       {"grains.count", "grains.size_ratio", "grains.seed", "grains.from_file", "contact.kappa", "contact.mu",
-        "contact.damping_ratio", "time.step_factor", "cell.mass_ratio", "cell.damping", "biaxial.dsigma1",
-        "biaxial.stop_tau", "biaxial.stop_eps1", "biaxial.stop_inertial_number", "run.protocol", "run.max_steps",
-        "run.threads", "output.dir", "output.macro_every", "contact.lever_arm", "contact.tangential_spring",
-        "biaxial.control", "biaxial.strain_rate", "biaxial.lateral_control", "biaxial.lateral_strain_rate"})
+  for (const char* key : {"grains.count",
+                          "grains.size_ratio",
+                          "grains.seed",
+                          "grains.from_file",
+                          "contact.kappa",
+                          "contact.mu",
+                          "contact.damping_ratio",
+                          "time.step_factor",
+                          "cell.mass_ratio",
+                          "cell.damping",
+                          "biaxial.dsigma1",
+                          "biaxial.stop_tau",
+                          "biaxial.stop_eps1",
+                          "biaxial.stop_inertial_number",
+                          "run.protocol",
+                          "run.max_steps",
+                          "run.threads",
+                          "output.dir",
+                          "output.macro_every",
+                          "contact.lever_arm",
+                          "contact.tangential_spring",
+                          "biaxial.control",
+                          "biaxial.strain_rate",
+                          "biaxial.lateral_control",
+                          "biaxial.lateral_strain_rate"})
     EXPECT_NE(r.output.find(std::string("--") + key + " arg (="), std::string::npos) << key;
   EXPECT_NE(r.output.find("contact.kappa arg (=1000)"), std::string::npos);
   EXPECT_NE(r.output.find("biaxial.dsigma1 arg (=1e-06)"), std::string::npos);
@@ -127,8 +147,9 @@ TEST_F(Cli, NumericalBlowUpStopsWithClearErrorAndKeepsOutputs) {
       grains += std::to_string(0.5 + i) + "," + std::to_string(0.5 + j) + ",0.49," + std::to_string(vx) + "\n";
     }
   write("collision.csv", grains);
-  const Result r = run("--run.protocol=biaxial --grains.from_file=" + out("collision.csv") +
-                       " --biaxial.stop_inertial_number=1e6 --biaxial.stop_eps1=100 --output.macro_every=5 --output.dir=" + out("soft"));
+  const Result r = run(
+      "--run.protocol=biaxial --grains.from_file=" + out("collision.csv") +
+      " --biaxial.stop_inertial_number=1e6 --biaxial.stop_eps1=100 --output.macro_every=5 --output.dir=" + out("soft"));
   EXPECT_EQ(r.exit_code, 3) << r.output;
   EXPECT_NE(r.output.find("numerics.max_overlap = 0.2"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("raise contact.kappa"), std::string::npos) << r.output;
@@ -195,8 +216,8 @@ TEST_F(Cli, PackingConversionRoundTripsThroughLammpsAndCsv) {
   ASSERT_EQ(run("--convert " + out("p.data") + " " + out("p.csv")).exit_code, 0);
   EXPECT_NE(read(dir_ / "p.data").find("60 atoms"), std::string::npos);
   // A biaxial test from the imported packing runs.
-  const Result r = run("--run.protocol=biaxial --grains.from_file=" + out("p.csv") +
-                       " --biaxial.dsigma1=1e-4 --biaxial.stop_tau=0.2 --output.macro_every=500 --output.dir=" +
-                       out("from_csv"));
+  const Result r =
+      run("--run.protocol=biaxial --grains.from_file=" + out("p.csv") +
+          " --biaxial.dsigma1=1e-4 --biaxial.stop_tau=0.2 --output.macro_every=500 --output.dir=" + out("from_csv"));
   EXPECT_EQ(r.exit_code, 0) << r.output;
 }

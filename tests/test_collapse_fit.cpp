@@ -13,8 +13,7 @@ namespace {
 
 // `logs` samples per size of l* = L^d / (x^e L^d + C) times log-normal noise.
 std::vector<SampleCurve> syntheticCurves(const CollapseFit& truth, const std::vector<double>& sizes,
-                                         const std::vector<double>& controls, int logs, double noise,
-                                         uint64_t seed) {
+                                         const std::vector<double>& controls, int logs, double noise, uint64_t seed) {
   std::mt19937_64 rng(seed);
   std::normal_distribution<double> gauss(0.0, noise);
   std::vector<SampleCurve> curves;
@@ -53,8 +52,8 @@ TEST(CollapseFit, RecoversTheFiniteSizeExponentsWithoutNoise) {
 
 TEST(CollapseFit, RecoversExponentsFromNoisyEnsemblesWithBootstrapErrors) {
   const CollapseFit truth = model(1.3, 0.5, 1.0);  // the paper's nu, C, d
-  const std::vector<SampleCurve> curves = syntheticCurves(truth, {20.0, 40.0, 90.0},
-                                                          {0.005, 0.01, 0.02, 0.05, 0.1, 0.2, 0.4}, 16, 0.15, 3);
+  const std::vector<SampleCurve> curves =
+      syntheticCurves(truth, {20.0, 40.0, 90.0}, {0.005, 0.01, 0.02, 0.05, 0.1, 0.2, 0.4}, 16, 0.15, 3);
   const CollapseEstimate e = estimateCollapse(curves, 100, 7);
   ASSERT_TRUE(e.fit.valid);
   EXPECT_GT(e.resamples, 90);
@@ -77,7 +76,8 @@ TEST(CollapseFit, RecoversTheStrainWindowExponent) {
 TEST(CollapseFit, OneSizeNeedsAFixedD) {
   const CollapseFit truth = model(1.3, 0.5, 1.0);  // the paper's nu, C, d
   std::vector<CollapsePoint> points;
-  for (double delta : {0.005, 0.01, 0.02, 0.05, 0.1, 0.2, 0.4}) points.push_back({40.0, delta, collapseModel(truth, 40.0, delta)});
+  for (double delta : {0.005, 0.01, 0.02, 0.05, 0.1, 0.2, 0.4})
+    points.push_back({40.0, delta, collapseModel(truth, 40.0, delta)});
   const CollapseFit fit = fitCollapse(points, 1.0);
   ASSERT_TRUE(fit.valid);
   EXPECT_DOUBLE_EQ(fit.d, 1.0);

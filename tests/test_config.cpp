@@ -26,9 +26,7 @@ namespace {
 
 }  // namespace
 
-TEST(Config, DefaultsAreValid) {
-  EXPECT_NO_THROW(validate(EngineConfig{}));
-}
+TEST(Config, DefaultsAreValid) { EXPECT_NO_THROW(validate(EngineConfig{})); }
 
 TEST(Config, RejectsEachInvalidValueByName) {
   EXPECT_TRUE(rejected([](EngineConfig& c) { c.grains.count = 1; }, "grains.count", "1"));
@@ -67,11 +65,18 @@ TEST(Config, TheLimitsLeaveRoomForWhatRunsStably) {
       [](EngineConfig& c) { c.grains.size_ratio = 1; },
       [](EngineConfig& c) { c.grains.size_ratio = 10; },
       [](EngineConfig& c) { c.cell.mass_ratio = 1; },
-      [](EngineConfig& c) { c.cell.mass_ratio = 1e-6; c.cell.damping = 0.5; },
+      [](EngineConfig& c) {
+        c.cell.mass_ratio = 1e-6;
+        c.cell.damping = 0.5;
+      },
       [](EngineConfig& c) { c.biaxial.dsigma1 = 1e-9; },
       [](EngineConfig& c) { c.biaxial.dsigma1 = 1e-3; },
       [](EngineConfig& c) { c.prepare.phi_initial = 0.001; },
-      [](EngineConfig& c) { c.run.protocol = Protocol::kBiaxial; c.grains.from_file = "p.h5"; c.contact.damping_ratio = 0; },
+      [](EngineConfig& c) {
+        c.run.protocol = Protocol::kBiaxial;
+        c.grains.from_file = "p.h5";
+        c.contact.damping_ratio = 0;
+      },
   };
   for (size_t k = 0; k < accepted.size(); ++k) {
     EngineConfig c;

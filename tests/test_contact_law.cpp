@@ -36,7 +36,7 @@ TEST(ContactLaw, TangentialSpringIsIncrementalAndOpposesSlip) {
 
 TEST(ContactLaw, CoulombCapSetsForceOnConeAndFlagsSliding) {
   const ContactLaw law(1000.0, 1000.0, 0.4, 0.0);
-  const double fn = 1000.0 * 2e-3;  // 2
+  const double fn = 1000.0 * 2e-3;                                // 2
   const auto f = law.evaluate(2e-3, 0.0, -10.0, 0.7, 0.0, 1e-3);  // trial 0.7 + 10 = 10.7 > 0.8
   EXPECT_TRUE(f.sliding);
   EXPECT_DOUBLE_EQ(f.ft, 0.4 * fn);

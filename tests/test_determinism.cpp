@@ -7,8 +7,8 @@
 #include <vector>
 
 #include "builders.h"
-#include "same_bits.h"
 #include "grainlog/engine/contact_forces.h"
+#include "same_bits.h"
 
 using namespace grainlog;
 using grainlog::testing::sameBits;
@@ -23,7 +23,8 @@ Simulation denseGas(int threads) {
   cell.axis[0].stress_start = 1.0;
   cell.axis[1].stress_start = 1.0;
   cell.axis[1].stress_increment = 1e-4;
-  return Simulation(std::move(g), cell, ContactLaw(1000.0, 1000.0, 1.0, 0.98), scene::settingsWith(3e-4, threads, 0.25));
+  return Simulation(std::move(g), cell, ContactLaw(1000.0, 1000.0, 1.0, 0.98),
+                    scene::settingsWith(3e-4, threads, 0.25));
 }
 
 void expectIdentical(const Simulation& a, const Simulation& b) {
@@ -177,6 +178,6 @@ TEST(Determinism, SharedGrainsForgetPairsThatStopTouching) {
         (touching_before[p] & contact_flag::kTouching) && !(contacts.flags[p] & contact_flag::kTouching);
     if (opened && (plan.shared[contacts.i[p]] || plan.shared[contacts.j[p]])) ++opened_at_shared_grains;
   }
-  EXPECT_GT(opened_at_shared_grains, 10)
-      << "too few opened contacts at shared grains to tell (" << plan.shared_grains.size() << " shared grains)";
+  EXPECT_GT(opened_at_shared_grains, 10) << "too few opened contacts at shared grains to tell ("
+                                         << plan.shared_grains.size() << " shared grains)";
 }

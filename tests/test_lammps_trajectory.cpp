@@ -116,8 +116,16 @@ std::array<double, 10> engineRow(const Simulation& sim, const std::map<uint32_t,
   const size_t k = index.at(static_cast<uint32_t>(id - 1));
   const GrainState& s = sim.grains().state;
   const std::array<double, 2> h = sim.cell().h;
-  return {s.sx[k] * h[0], s.sy[k] * h[1], static_cast<double>(s.image_x[k]), static_cast<double>(s.image_y[k]),
-          s.ux[k], s.uy[k], s.spin[k], s.fx[k], s.fy[k], s.torque[k]};
+  return {s.sx[k] * h[0],
+          s.sy[k] * h[1],
+          static_cast<double>(s.image_x[k]),
+          static_cast<double>(s.image_y[k]),
+          s.ux[k],
+          s.uy[k],
+          s.spin[k],
+          s.fx[k],
+          s.fy[k],
+          s.torque[k]};
 }
 
 // The engine's state as a dump frame.
@@ -196,8 +204,8 @@ class LammpsTrajectory : public ::testing::Test {
     for (size_t k = 0; k < packing.grains.size(); ++k) index_[packing.grains.props.id[k]] = k;
     SimulationSettings settings = simulationSettings(config, packing.grains);
     for (int k = 0; k < dt_ulps; ++k) settings.dt = std::nextafter(settings.dt, 1.0);
-    auto sim = std::make_unique<Simulation>(packing.grains, packing.cell, contactLaw(config, config.contact.mu),
-                                            settings);
+    auto sim =
+        std::make_unique<Simulation>(packing.grains, packing.cell, contactLaw(config, config.contact.mu), settings);
     configureBiaxial(*sim, config);
     EXPECT_TRUE(sim->initialize(packing.history).ok());
     dmax_ = 2.0 * sim->grains().maxRadius();
@@ -250,13 +258,11 @@ TEST_F(LammpsTrajectory, TheWholeRunStaysWithinRoundOffDrift) {
     stepTo(step);
     stepTo(*nudged, step);
     const Frame& reference = frameAt(lammps, step);
-    const Distance lammps_drift = distance(reference, sim_->cell().h, dmax_, [&](int id) {
-      return frameAt(newton_on, step).atoms.at(id);
-    });
+    const Distance lammps_drift =
+        distance(reference, sim_->cell().h, dmax_, [&](int id) { return frameAt(newton_on, step).atoms.at(id); });
     const Frame ours = engineFrame(*sim_, index_);
-    const Distance engine_drift = distance(ours, sim_->cell().h, dmax_, [&](int id) {
-      return engineRow(*nudged, index_, id);
-    });
+    const Distance engine_drift =
+        distance(ours, sim_->cell().h, dmax_, [&](int id) { return engineRow(*nudged, index_, id); });
     const Distance d = fromLammps(reference);
     const auto bound = [](double a, double b) { return std::max(1e-9, 30.0 * std::max(a, b)); };
     EXPECT_LT(d.position, bound(lammps_drift.position, engine_drift.position)) << "step " << step;
@@ -268,13 +274,13 @@ TEST_F(LammpsTrajectory, TheWholeRunStaysWithinRoundOffDrift) {
     for (int k = 0; k < 3; ++k)
       EXPECT_NEAR(mine[k], theirs[k], bound(lammps_drift.force, engine_drift.force) * std::fabs(theirs[0]))
           << "virial " << k << " at step " << step;
-    std::printf("step %lld: engine vs LAMMPS          position %.2g velocity %.2g spin %.2g force %.2g torque %.2g\n"
-                "  LAMMPS newton on vs off         position %.2g velocity %.2g spin %.2g force %.2g torque %.2g\n"
-                "  engine, dt one ulp apart        position %.2g velocity %.2g spin %.2g force %.2g torque %.2g\n",
-                static_cast<long long>(step), d.position, d.velocity, d.spin, d.force, d.torque, lammps_drift.position,
-                lammps_drift.velocity, lammps_drift.spin, lammps_drift.force, lammps_drift.torque,
-                engine_drift.position, engine_drift.velocity, engine_drift.spin, engine_drift.force,
-                engine_drift.torque);
+    std::printf(
+        "step %lld: engine vs LAMMPS          position %.2g velocity %.2g spin %.2g force %.2g torque %.2g\n"
+        "  LAMMPS newton on vs off         position %.2g velocity %.2g spin %.2g force %.2g torque %.2g\n"
+        "  engine, dt one ulp apart        position %.2g velocity %.2g spin %.2g force %.2g torque %.2g\n",
+        static_cast<long long>(step), d.position, d.velocity, d.spin, d.force, d.torque, lammps_drift.position,
+        lammps_drift.velocity, lammps_drift.spin, lammps_drift.force, lammps_drift.torque, engine_drift.position,
+        engine_drift.velocity, engine_drift.spin, engine_drift.force, engine_drift.torque);
   }
 }
 
@@ -300,9 +306,8 @@ TEST_F(LammpsTrajectory, ARigidlyRotatedSpringDriftsFarFromLammps) {
   const std::vector<Frame> lammps = readDump(kReference + "trajectory.dump");
   const Frame& reference = frameAt(lammps, 3000);
   const Distance projected = fromLammps(reference);
-  const Distance rotated = distance(reference, rotating->cell().h, dmax_, [&](int id) {
-    return engineRow(*rotating, index_, id);
-  });
+  const Distance rotated =
+      distance(reference, rotating->cell().h, dmax_, [&](int id) { return engineRow(*rotating, index_, id); });
   EXPECT_GT(rotated.velocity, 30.0 * projected.velocity);
   EXPECT_GT(rotated.spin, 30.0 * projected.spin);
 }

@@ -7,12 +7,12 @@
 #include <unistd.h>
 #include <zlib.h>
 
+#include <algorithm>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <functional>
 #include <random>
-#include <algorithm>
-#include <cstring>
 #include <tuple>
 
 #include "builders.h"
@@ -126,7 +126,8 @@ std::vector<std::vector<SlipEvent>> readEventBlocks(const fs::path& path, Stream
   BlockInfo info;
   std::vector<uint8_t> payload;
   while (reader.next(info, payload))
-    if (info.type == RecordType::kInterval) blocks.push_back(decodeInterval(payload, info.first_step, info.last_step, "test").events);
+    if (info.type == RecordType::kInterval)
+      blocks.push_back(decodeInterval(payload, info.first_step, info.last_step, "test").events);
   end = reader.end();
   return blocks;
 }
@@ -150,9 +151,9 @@ TEST(LogRecords, SlipEventsRoundTripExactlyOnAndOffTheCone) {
     const std::vector<SlipEvent> back = decodeSlipEvents(bytes, 1000, "test");
     ASSERT_EQ(back.size(), events.size());
     for (size_t k = 0; k < events.size(); ++k)
-      ASSERT_TRUE(sameEvent(back[k], events[k])) << "mu " << mu << " event " << k << ": " << back[k].step << " "
-                                                 << events[k].step << " " << back[k].j << " " << events[k].j << " "
-                                                 << back[k].ft << " " << events[k].ft;
+      ASSERT_TRUE(sameEvent(back[k], events[k]))
+          << "mu " << mu << " event " << k << ": " << back[k].step << " " << events[k].step << " " << back[k].j << " "
+          << events[k].j << " " << back[k].ft << " " << events[k].ft;
   }
 }
 

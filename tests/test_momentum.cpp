@@ -45,12 +45,13 @@ int checkLoadedPairs(uint64_t seed, const ContactLaw& law, Check check) {
     const double ri = random.uniform(0.2, 0.5), rj = random.uniform(0.2, 0.5);
     const double angle = random.uniform(0.0, 2.0 * M_PI), overlap = random.uniform(1e-4, 5e-3);
     const double d = ri + rj - overlap;
-    Grains g = scene::grainsAt({ri, rj}, {{{5.0, 5.0}}, {{5.0 + d * std::cos(angle), 5.0 + d * std::sin(angle)}}}, cell);
+    Grains g =
+        scene::grainsAt({ri, rj}, {{{5.0, 5.0}}, {{5.0 + d * std::cos(angle), 5.0 + d * std::sin(angle)}}}, cell);
     scene::setVelocity(g, 0, random.uniform(-0.1, 0.1), random.uniform(-0.1, 0.1), random.uniform(-1, 1));
     scene::setVelocity(g, 1, random.uniform(-0.1, 0.1), random.uniform(-0.1, 0.1), random.uniform(-1, 1));
     Simulation sim(std::move(g), cell, law, scene::settingsWith(1e-4));
     EXPECT_TRUE(sim.initialize().ok());
-    for (int k = 0; k < 5; ++k) EXPECT_TRUE(sim.step().ok());  // build some tangential history
+    for (int k = 0; k < 5; ++k) EXPECT_TRUE(sim.step().ok());                   // build some tangential history
     if (sim.pairSums().touching == 0 || sim.contacts().fn[0] == 0.0) continue;  // separated, or unloaded by the dashpot
     ++tested;
     const auto& s = sim.grains().state;
@@ -64,15 +65,16 @@ int checkLoadedPairs(uint64_t seed, const ContactLaw& law, Check check) {
 TEST(Momentum, EachContactBalancesForceAndTorque) {
   const int tested = checkLoadedPairs(3, ContactLaw(1000.0, 1000.0, 0.7, 0.5),
                                       [](const Simulation& sim, double ri, double rj, double lx, double ly) {
-    const auto& s = sim.grains().state;
-    EXPECT_EQ(s.fx[0], -s.fx[1]);
-    EXPECT_EQ(s.fy[0], -s.fy[1]);
-    // Angular momentum: r_i x F_i + tau_i + r_j x F_j + tau_j = l x F_j + tau_i + tau_j = 0.
-    const double moment = lx * s.fy[1] - ly * s.fx[1] + s.torque[0] + s.torque[1];
-    const double scale = std::hypot(s.fx[1], s.fy[1]) * (ri + rj);
-    EXPECT_NEAR(moment, 0.0, 1e-12 * scale);
-    EXPECT_NE(sim.contacts().ft[0], 0.0);
-  });
+                                        const auto& s = sim.grains().state;
+                                        EXPECT_EQ(s.fx[0], -s.fx[1]);
+                                        EXPECT_EQ(s.fy[0], -s.fy[1]);
+                                        // Angular momentum: r_i x F_i + tau_i + r_j x F_j + tau_j = l x F_j + tau_i +
+                                        // tau_j = 0.
+                                        const double moment = lx * s.fy[1] - ly * s.fx[1] + s.torque[0] + s.torque[1];
+                                        const double scale = std::hypot(s.fx[1], s.fy[1]) * (ri + rj);
+                                        EXPECT_NEAR(moment, 0.0, 1e-12 * scale);
+                                        EXPECT_NE(sim.contacts().ft[0], 0.0);
+                                      });
   EXPECT_GT(tested, 20);
 }
 
@@ -83,15 +85,15 @@ TEST(Momentum, EachContactBalancesForceAndTorque) {
 TEST(Momentum, RadiusLeverArmsGiveTorquesRFtAndAMomentOfMinusDeltaFt) {
   const int tested = checkLoadedPairs(4, ContactLaw(1000.0, 1000.0, 0.7, 0.5, ContactLaw::kRadii),
                                       [](const Simulation& sim, double ri, double rj, double lx, double ly) {
-    const auto& s = sim.grains().state;
-    const double ft = sim.contacts().ft[0], delta = sim.contacts().overlap[0];
-    ASSERT_NE(ft, 0.0);
-    EXPECT_DOUBLE_EQ(s.torque[0], -ri * ft);
-    EXPECT_DOUBLE_EQ(s.torque[1], -rj * ft);
-    const double moment = lx * s.fy[1] - ly * s.fx[1] + s.torque[0] + s.torque[1];
-    const double scale = std::hypot(s.fx[1], s.fy[1]) * (ri + rj);
-    EXPECT_NEAR(moment, -delta * ft, 1e-12 * scale);
-  });
+                                        const auto& s = sim.grains().state;
+                                        const double ft = sim.contacts().ft[0], delta = sim.contacts().overlap[0];
+                                        ASSERT_NE(ft, 0.0);
+                                        EXPECT_DOUBLE_EQ(s.torque[0], -ri * ft);
+                                        EXPECT_DOUBLE_EQ(s.torque[1], -rj * ft);
+                                        const double moment = lx * s.fy[1] - ly * s.fx[1] + s.torque[0] + s.torque[1];
+                                        const double scale = std::hypot(s.fx[1], s.fy[1]) * (ri + rj);
+                                        EXPECT_NEAR(moment, -delta * ft, 1e-12 * scale);
+                                      });
   EXPECT_GT(tested, 20);
 }
 

@@ -52,13 +52,15 @@ class Multiscale : public grainlog::testing::ScratchDirectory {
   static void SetUpTestSuite() {
     log_dir_ = fs::temp_directory_path() / ("grainlog_multiscale_" + std::to_string(::getpid()));
     fs::remove_all(log_dir_);
-    const std::string sim = std::string(GRAINLOG_SIM) + " --grains.count=200 --prepare.phi_initial=0.6 "
+    const std::string sim = std::string(GRAINLOG_SIM) +
+                            " --grains.count=200 --prepare.phi_initial=0.6 "
                             "--prepare.inertial_number=0.1 --output.macro_every=200 ";
     const std::string prepare = sim + "--run.protocol=prepare --output.dir=" + (log_dir_ / "packing").string();
-    const std::string biaxial = sim + "--run.protocol=biaxial --grains.from_file=" +
-                                (log_dir_ / "packing" / "prepared.h5").string() +
-                                " --biaxial.dsigma1=2e-5 --biaxial.stop_tau=2.5 --output.snapshot_every_eps1=2e-4"
-                                " --output.dir=" + (log_dir_ / "run").string();
+    const std::string biaxial =
+        sim + "--run.protocol=biaxial --grains.from_file=" + (log_dir_ / "packing" / "prepared.h5").string() +
+        " --biaxial.dsigma1=2e-5 --biaxial.stop_tau=2.5 --output.snapshot_every_eps1=2e-4"
+        " --output.dir=" +
+        (log_dir_ / "run").string();
     ASSERT_EQ(std::system((prepare + " > /dev/null 2>&1").c_str()), 0);
     ASSERT_EQ(std::system((biaxial + " > /dev/null 2>&1").c_str()), 0);
   }
@@ -130,8 +132,8 @@ TEST_F(Multiscale, WritesTheLongTableWithEveryCurveBesideItsNull) {
 }
 
 TEST_F(Multiscale, WholeCellStrainIsTheCellsStrainOverTheWindowUsed) {
-  const Result r = multiscale("--field strain --states delta:0.2 --windows 1p,4e-4 --q 1 --tau-c 2.4 --out " +
-                              out("strain.csv"));
+  const Result r =
+      multiscale("--field strain --states delta:0.2 --windows 1p,4e-4 --q 1 --tau-c 2.4 --out " + out("strain.csv"));
   ASSERT_EQ(r.exit_code, 0) << r.output;
   const grainlog::log::RunLogReader reader(logDir());
   std::map<int64_t, grainlog::log::SnapshotEntry> by_step;
@@ -154,8 +156,8 @@ TEST_F(Multiscale, AWindowBetweenSnapshotsUsesTheNearestBracketingOne) {
   // Step snapshots every 1414 steps (plus strain ones): ask for windows that
   // fall between them.
   const grainlog::log::RunLogReader reader(logDir());
-  const Result r = multiscale("--field stress-rate --states step:50000 --windows 300,1000,2000 --q 1 --out " +
-                              out("w.csv"));
+  const Result r =
+      multiscale("--field stress-rate --states step:50000 --windows 300,1000,2000 --q 1 --out " + out("w.csv"));
   ASSERT_EQ(r.exit_code, 0) << r.output;
   std::vector<int64_t> steps;
   for (const auto& s : reader.snapshots()) steps.push_back(s.step);
@@ -209,11 +211,13 @@ TEST_F(Multiscale, BadInputNamesTheFieldAndTheValue) {
     EXPECT_EQ(r.exit_code, 2) << args << "\n" << r.output;
     EXPECT_NE(r.output.find(message), std::string::npos) << args << "\n" << r.output;
   }
-  const Result missing = runProgram(GRAINLOG_REANALYZE, "multiscale " + out("nothing") +
-                                                            " --field strain --states step:0 --windows 1e-5");
+  const Result missing =
+      runProgram(GRAINLOG_REANALYZE, "multiscale " + out("nothing") + " --field strain --states step:0 --windows 1e-5");
   EXPECT_EQ(missing.exit_code, 1) << missing.output;
-  const Result fine_map = runProgram(GRAINLOG_REANALYZE, "map " + logDir() + " --field strain --state delta:0.1 "
-                                                           "--window 1p --W 1e-6 --tau-c 2.4 --out " + out("m.png"));
+  const Result fine_map = runProgram(GRAINLOG_REANALYZE, "map " + logDir() +
+                                                             " --field strain --state delta:0.1 "
+                                                             "--window 1p --W 1e-6 --tau-c 2.4 --out " +
+                                                             out("m.png"));
   EXPECT_EQ(fine_map.exit_code, 2) << fine_map.output;
   EXPECT_NE(fine_map.output.find("--W 1e-06"), std::string::npos) << fine_map.output;
   const Result too_long = multiscale("--field stress-rate --states delta:0.1 --windows 1000T --tau-c 2.4");
@@ -224,8 +228,8 @@ TEST_F(Multiscale, BadInputNamesTheFieldAndTheValue) {
 // A window that ends after the log is reported and skipped; the others are
 // written and the command succeeds, as figures does.
 TEST_F(Multiscale, AWindowPastTheLogsEndIsSkippedNotAFailure) {
-  const Result r = multiscale("--field stress-rate --states delta:0.01 --windows 1T,30T --q 1 --tau-c 2.4 --out " +
-                              out("late.csv"));
+  const Result r =
+      multiscale("--field stress-rate --states delta:0.01 --windows 1T,30T --q 1 --tau-c 2.4 --out " + out("late.csv"));
   EXPECT_EQ(r.exit_code, 0) << r.output;
   EXPECT_NE(r.output.find("skipped stress-rate window 30T"), std::string::npos) << r.output;
   const auto rows = readTable(readFile(out("late.csv")));
@@ -234,14 +238,18 @@ TEST_F(Multiscale, AWindowPastTheLogsEndIsSkippedNotAFailure) {
 }
 
 TEST_F(Multiscale, FluctuationFieldVanishesOverTheWholeCell) {
-  const Result r = multiscale("--field stress-rate --states delta:0.2 --windows 1T --q 1 --tau-c 2.4 --fluctuations "
-                              "--out " + out("f.csv"));
+  const Result r = multiscale(
+      "--field stress-rate --states delta:0.2 --windows 1T --q 1 --tau-c 2.4 --fluctuations "
+      "--out " +
+      out("f.csv"));
   ASSERT_EQ(r.exit_code, 0) << r.output;
   int rows = 0;
   for (const auto& row : readTable(readFile(out("f.csv")))) {
     EXPECT_EQ(row.at("field").rfind("stress-rate-fluctuation", 0), 0u) << row.at("field");
-    if (row.at("n_boxes") == "1") EXPECT_EQ(row.at("moment"), "0");
-    else EXPECT_GT(std::stod(row.at("moment")), 0.0);
+    if (row.at("n_boxes") == "1")
+      EXPECT_EQ(row.at("moment"), "0");
+    else
+      EXPECT_GT(std::stod(row.at("moment")), 0.0);
     ++rows;
   }
   EXPECT_GT(rows, 6);
@@ -249,16 +257,18 @@ TEST_F(Multiscale, FluctuationFieldVanishesOverTheWholeCell) {
 
 TEST_F(Multiscale, MapAndFiguresDrawFromTheLog) {
   const Result map = runProgram(GRAINLOG_REANALYZE, "map " + logDir() +
-                                                         " --field strain --state delta:0.2 --window 2e-4 --W 2"
-                                                         " --tau-c 2.4 --out " + out("map.png"));
+                                                        " --field strain --state delta:0.2 --window 2e-4 --W 2"
+                                                        " --tau-c 2.4 --out " +
+                                                        out("map.png"));
   ASSERT_EQ(map.exit_code, 0) << map.output;
   EXPECT_GT(fs::file_size(out("map.png")), 1000u);
   const std::string table = readFile(out("map.png.csv"));
   EXPECT_NE(table.find("ix,iy,x0,y0,width,height,value"), std::string::npos);
 
-  const Result figures = runProgram(GRAINLOG_REANALYZE, "figures " + logDir() + " --tau-c 2.4 --deltas 0.3,0.1"
-                                                             " --stress-windows 1T,2T --strain-windows 1p,4p --out " +
-                                                             out("figures"));
+  const Result figures = runProgram(GRAINLOG_REANALYZE, "figures " + logDir() +
+                                                            " --tau-c 2.4 --deltas 0.3,0.1"
+                                                            " --stress-windows 1T,2T --strain-windows 1p,4p --out " +
+                                                            out("figures"));
   ASSERT_EQ(figures.exit_code, 0) << figures.output;
   for (const char* name : {"fig3_tessellation.png", "fig4_stress_rate.png", "fig5_strain.png",
                            "fig4_stress_rate_states.csv", "fig5_strain_windows_crossover.csv", "fig3_voronoi.csv"})
@@ -269,8 +279,9 @@ TEST_F(Multiscale, MapAndFiguresDrawFromTheLog) {
   EXPECT_EQ(steps.size(), 2u);
 
   const Result bad = runProgram(GRAINLOG_REANALYZE, "map " + logDir() +
-                                                         " --field strain --state delta:0.2,0.1 --window 2e-4 --W 2"
-                                                         " --tau-c 2.4 --out " + out("x.png"));
+                                                        " --field strain --state delta:0.2,0.1 --window 2e-4 --W 2"
+                                                        " --tau-c 2.4 --out " +
+                                                        out("x.png"));
   EXPECT_EQ(bad.exit_code, 2);
   EXPECT_NE(bad.output.find("give one state"), std::string::npos) << bad.output;
 }
@@ -278,9 +289,9 @@ TEST_F(Multiscale, MapAndFiguresDrawFromTheLog) {
 // chi4 reads the slip onsets and the initial snapshots: Q starts near 1 and
 // never grows with the window, chi4 >= 0, all three networks, the figure.
 TEST_F(Multiscale, Chi4TableAndFigureFromTheEventStream) {
-  const Result r = runProgram(GRAINLOG_REANALYZE, "chi4 " + logDir() + " " + logDir() +
-                                                      " --windows 1e-6,1e-5,1e-4,4e-4 --init-spacing 2e-4 --out " +
-                                                      out("chi4"));
+  const Result r =
+      runProgram(GRAINLOG_REANALYZE, "chi4 " + logDir() + " " + logDir() +
+                                         " --windows 1e-6,1e-5,1e-4,4e-4 --init-spacing 2e-4 --out " + out("chi4"));
   ASSERT_EQ(r.exit_code, 0) << r.output;
   const std::string table = readFile(dir_ / "chi4" / "chi4.csv");
   EXPECT_EQ(firstLine(table), "network,d_eps1,Q_mean,Q_var,chi4,n_samples,nc_mean");
@@ -310,7 +321,8 @@ TEST_F(Multiscale, Chi4TableAndFigureFromTheEventStream) {
   // The alternative rule for contacts that open: never more contacts kept.
   const Result slid = runProgram(GRAINLOG_REANALYZE, "chi4 " + logDir() +
                                                          " --windows 1e-6,1e-5,1e-4,4e-4 --init-spacing 2e-4 "
-                                                         "--opened slid --out " + out("chi4_slid"));
+                                                         "--opened slid --out " +
+                                                         out("chi4_slid"));
   ASSERT_EQ(slid.exit_code, 0) << slid.output;
   const auto slid_rows = readTable(readFile(dir_ / "chi4_slid" / "chi4.csv"));
   ASSERT_EQ(slid_rows.size(), rows.size());
@@ -318,7 +330,8 @@ TEST_F(Multiscale, Chi4TableAndFigureFromTheEventStream) {
     EXPECT_LE(std::stod(slid_rows[k].at("Q_mean")), std::stod(rows[k].at("Q_mean")) + 1e-12);
 
   for (const char* bad : {"--opened maybe", "--windows 1e-5,1e-6", "--windows 0", "--init-spacing -1"}) {
-    const Result b = runProgram(GRAINLOG_REANALYZE, "chi4 " + logDir() + " --out " + out("bad") + " " + std::string(bad));
+    const Result b =
+        runProgram(GRAINLOG_REANALYZE, "chi4 " + logDir() + " --out " + out("bad") + " " + std::string(bad));
     EXPECT_EQ(b.exit_code, 2) << bad << "\n" << b.output;
   }
 }
@@ -326,14 +339,21 @@ TEST_F(Multiscale, Chi4TableAndFigureFromTheEventStream) {
 // Logs of two sizes are never pooled: each size gets its own folder, with
 // what the size alone gives.
 TEST_F(Multiscale, Chi4KeepsEachSizeApart) {
-  const std::string sim = std::string(GRAINLOG_SIM) + " --grains.count=100 --prepare.phi_initial=0.6 "
+  const std::string sim = std::string(GRAINLOG_SIM) +
+                          " --grains.count=100 --prepare.phi_initial=0.6 "
                           "--prepare.inertial_number=0.1 --output.macro_every=200 ";
-  ASSERT_EQ(std::system((sim + "--run.protocol=prepare --output.dir=" + out("small_packing") + " > /dev/null 2>&1").c_str()), 0);
+  ASSERT_EQ(
+      std::system((sim + "--run.protocol=prepare --output.dir=" + out("small_packing") + " > /dev/null 2>&1").c_str()),
+      0);
   ASSERT_EQ(std::system((sim + "--run.protocol=biaxial --grains.from_file=" + out("small_packing") +
                          "/prepared.h5 --biaxial.dsigma1=2e-5 --biaxial.stop_tau=2.5 --output.snapshot_every_eps1=2e-4"
-                         " --output.dir=" + out("small") + " > /dev/null 2>&1").c_str()), 0);
+                         " --output.dir=" +
+                         out("small") + " > /dev/null 2>&1")
+                            .c_str()),
+            0);
   const std::string windows = " --windows 1e-5,1e-4,4e-4 --init-spacing 2e-4 ";
-  const Result both = runProgram(GRAINLOG_REANALYZE, "chi4 " + logDir() + " " + out("small") + windows + "--out " + out("sizes"));
+  const Result both =
+      runProgram(GRAINLOG_REANALYZE, "chi4 " + logDir() + " " + out("small") + windows + "--out " + out("sizes"));
   ASSERT_EQ(both.exit_code, 0) << both.output;
   EXPECT_FALSE(fs::exists(dir_ / "sizes" / "chi4.csv")) << "two sizes pooled into one table";
   const Result alone = runProgram(GRAINLOG_REANALYZE, "chi4 " + logDir() + windows + "--out " + out("alone"));
@@ -352,7 +372,8 @@ TEST_F(Multiscale, Chi4KeepsEachSizeApart) {
 TEST_F(Multiscale, CollapseFitsTheEnsembleAndWritesItsTables) {
   const Result r = runProgram(GRAINLOG_REANALYZE, "collapse " + logDir() + " " + logDir() +
                                                       " --deltas 0.3,0.1,0.05,0.02 --strain-windows 2p,4p "
-                                                      "--tau-c 2.4 --bootstrap 10 --out " + out("collapse"));
+                                                      "--tau-c 2.4 --bootstrap 10 --out " +
+                                                      out("collapse"));
   ASSERT_EQ(r.exit_code, 0) << r.output;
   const auto points = readTable(readFile(dir_ / "collapse" / "collapse_points.csv"));
   ASSERT_EQ(points.size(), 2u * (4 + 4 + 2)) << "two logs x (4 stress + 4 strain + 2 window) curves";
@@ -364,14 +385,16 @@ TEST_F(Multiscale, CollapseFitsTheEnsembleAndWritesItsTables) {
   }
   const std::string fits = readFile(dir_ / "collapse" / "collapse_fit.csv");
   EXPECT_EQ(firstLine(fits), "fit,parameter,value,error,n_logs,n_sizes,resamples,n_bounds");
-  for (const char* row : {"stress_rate,nu,", "stress_rate,d_fixed,", "strain,nu,", "strain_window,alpha,", "rho_tau,rho,"})
+  for (const char* row :
+       {"stress_rate,nu,", "stress_rate,d_fixed,", "strain,nu,", "strain_window,alpha,", "rho_tau,rho,"})
     EXPECT_NE(fits.find(row), std::string::npos) << row << "\n" << fits;
   // One size: d is held at 1 wherever a fit is valid; n_bounds counts the
   // ensemble means that are bounds (the two logs are one log twice).
   std::map<std::string, int> bound_means;
   std::set<std::string> seen;
   for (const auto& p : points)
-    if (seen.insert(p.at("fit") + "/" + p.at("control")).second) bound_means[p.at("fit")] += p.at("l_star_bound") != "value";
+    if (seen.insert(p.at("fit") + "/" + p.at("control")).second)
+      bound_means[p.at("fit")] += p.at("l_star_bound") != "value";
   for (const auto& f : readTable(fits)) {
     if (f.at("parameter") == "d_fixed" && f.at("value") != "nan") {
       EXPECT_EQ(f.at("value"), "1");
@@ -384,21 +407,25 @@ TEST_F(Multiscale, CollapseFitsTheEnsembleAndWritesItsTables) {
   const Result bad = runProgram(GRAINLOG_REANALYZE, "collapse " + logDir() + " --measure best --out " + out("x"));
   EXPECT_EQ(bad.exit_code, 2) << bad.output;
   EXPECT_NE(bad.output.find("--measure"), std::string::npos);
-  const Result below = runProgram(GRAINLOG_REANALYZE, "collapse " + logDir() + " --strain-windows 1p --out " + out("x"));
+  const Result below =
+      runProgram(GRAINLOG_REANALYZE, "collapse " + logDir() + " --strain-windows 1p --out " + out("x"));
   EXPECT_EQ(below.exit_code, 2) << below.output;
 }
 
 // compare labels logs by what differs in their configs and says which one
 // has a critical point.
 TEST_F(Multiscale, CompareLabelsLogsByTheirDifferingKeys) {
-  const std::string faster = std::string(GRAINLOG_SIM) + " --grains.count=200 --prepare.phi_initial=0.6 "
+  const std::string faster = std::string(GRAINLOG_SIM) +
+                             " --grains.count=200 --prepare.phi_initial=0.6 "
                              "--prepare.inertial_number=0.1 --output.macro_every=200 --run.protocol=biaxial "
-                             "--grains.from_file=" + (log_dir_ / "packing" / "prepared.h5").string() +
+                             "--grains.from_file=" +
+                             (log_dir_ / "packing" / "prepared.h5").string() +
                              " --biaxial.dsigma1=1e-4 --biaxial.stop_tau=2.5 --output.snapshot_every_eps1=2e-4"
-                             " --output.dir=" + out("faster") + " > /dev/null 2>&1";
+                             " --output.dir=" +
+                             out("faster") + " > /dev/null 2>&1";
   ASSERT_EQ(std::system(faster.c_str()), 0);
-  const Result r = runProgram(GRAINLOG_REANALYZE, "compare " + logDir() + " " + out("faster") +
-                                                      " --deltas 0.3,0.1 --out " + out("compare"));
+  const Result r = runProgram(
+      GRAINLOG_REANALYZE, "compare " + logDir() + " " + out("faster") + " --deltas 0.3,0.1 --out " + out("compare"));
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_NE(r.output.find("biaxial.dsigma1=2e-05"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("biaxial.dsigma1=0.0001"), std::string::npos) << r.output;
@@ -416,8 +443,9 @@ TEST_F(Multiscale, CompareLabelsLogsByTheirDifferingKeys) {
 // subset of the summary's Deltas), and refuse a summary made with settings
 // that cannot serve theirs, naming both.
 TEST_F(Multiscale, SummariesGiveTheSameTablesAsTheirLogs) {
-  const std::string settings = " --deltas 0.3,0.1,0.05,0.02 --strain-windows 2p,4p --chi4-windows 1e-6,1e-5,1e-4,4e-4"
-                               " --init-spacing 2e-4 --tau-c 2.4";
+  const std::string settings =
+      " --deltas 0.3,0.1,0.05,0.02 --strain-windows 2p,4p --chi4-windows 1e-6,1e-5,1e-4,4e-4"
+      " --init-spacing 2e-4 --tau-c 2.4";
   const std::string summary = out("run.summary.h5");
   const Result made = runProgram(GRAINLOG_REANALYZE, "summarize " + logDir() + " --out " + summary + settings);
   ASSERT_EQ(made.exit_code, 0) << made.output;
@@ -426,21 +454,24 @@ TEST_F(Multiscale, SummariesGiveTheSameTablesAsTheirLogs) {
     std::string name, args;
     std::vector<std::string> tables;
   } commands[] = {
-      {"collapse", " --deltas 0.3,0.1,0.05,0.02 --strain-windows 2p,4p --tau-c 2.4 --bootstrap 10",
+      {"collapse",
+       " --deltas 0.3,0.1,0.05,0.02 --strain-windows 2p,4p --tau-c 2.4 --bootstrap 10",
        {"collapse_points.csv", "collapse_fit.csv"}},
-      {"collapse_subset", " --deltas 0.3,0.02 --strain-windows 4p --tau-c 2.4 --bootstrap 10",
+      {"collapse_subset",
+       " --deltas 0.3,0.02 --strain-windows 4p --tau-c 2.4 --bootstrap 10",
        {"collapse_points.csv", "collapse_fit.csv"}},
       {"chi4", " --windows 1e-6,1e-5,1e-4,4e-4 --init-spacing 2e-4", {"chi4.csv", "chi4_summary.csv"}},
-      {"compare", " --deltas 0.3,0.05 --tau-c 2.4",
+      {"compare",
+       " --deltas 0.3,0.05 --tau-c 2.4",
        {"compare_macro.csv", "compare_summary.csv", "compare_multiscale.csv"}},
   };
   for (const auto& c : commands) {
     const std::string command = c.name.substr(0, c.name.find('_'));
-    const Result from_logs = runProgram(GRAINLOG_REANALYZE, command + " " + logDir() + " " + logDir() + c.args +
-                                                                " --out " + out(c.name + "_logs"));
+    const Result from_logs = runProgram(
+        GRAINLOG_REANALYZE, command + " " + logDir() + " " + logDir() + c.args + " --out " + out(c.name + "_logs"));
     ASSERT_EQ(from_logs.exit_code, 0) << c.name << ": " << from_logs.output;
-    const Result from_summaries = runProgram(GRAINLOG_REANALYZE, command + " " + summary + " " + logDir() + c.args +
-                                                                     " --out " + out(c.name + "_summaries"));
+    const Result from_summaries = runProgram(
+        GRAINLOG_REANALYZE, command + " " + summary + " " + logDir() + c.args + " --out " + out(c.name + "_summaries"));
     ASSERT_EQ(from_summaries.exit_code, 0) << c.name << ": " << from_summaries.output;
     for (const std::string& table : c.tables) {
       const std::string a = readFile(dir_ / (c.name + "_logs") / table);
@@ -469,8 +500,8 @@ TEST_F(Multiscale, SummariesGiveTheSameTablesAsTheirLogs) {
     EXPECT_NE(bad.output.find(r.says), std::string::npos) << args << "\n" << bad.output;
     EXPECT_NE(bad.output.find(summary), std::string::npos) << args << "\n" << bad.output;
   }
-  const Result not_one = runProgram(GRAINLOG_REANALYZE, "chi4 " + (log_dir_ / "run" / "header.h5").string() +
-                                                            " --out " + out("refused"));
+  const Result not_one =
+      runProgram(GRAINLOG_REANALYZE, "chi4 " + (log_dir_ / "run" / "header.h5").string() + " --out " + out("refused"));
   EXPECT_EQ(not_one.exit_code, 1) << not_one.output;
   EXPECT_NE(not_one.output.find("not a grainlog run summary"), std::string::npos) << not_one.output;
   const Result onto_dir = runProgram(GRAINLOG_REANALYZE, "summarize " + logDir() + " --out " + dir_.string());

@@ -122,7 +122,8 @@ TEST_F(PackingIo, CsvMinimalTableGetsDiskMasses) {
 }
 
 TEST_F(PackingIo, RejectsBrokenLammpsFiles) {
-  const std::string head = "title\n\n2 atoms\n1 atom types\n0 10 xlo xhi\n0 10 ylo yhi\n-0.5 0.5 zlo zhi\n\nAtoms # sphere\n\n";
+  const std::string head =
+      "title\n\n2 atoms\n1 atom types\n0 10 xlo xhi\n0 10 ylo yhi\n-0.5 0.5 zlo zhi\n\nAtoms # sphere\n\n";
   writeFile("dup.data", head + "1 1 1 1 2 2 0\n1 1 1 1 5 5 0\n");
   EXPECT_TRUE(rejected("dup.data", {"dup.data:12", "id 1 already used on line 11"}));
   writeFile("short.data", head + "1 1 1 1 2 2\n2 1 1 1 5 5 0\n");
@@ -169,9 +170,11 @@ TEST_F(PackingIo, RejectsDamagedAndForeignStateFiles) {
 // A packing read from a file keeps its lengths and masses: the files' units
 // text says what they are instead of the generated packings' Dmax = 1.
 TEST_F(PackingIo, UnitsTextNamesThePackingsOwnDmaxAndDensity) {
-  EXPECT_EQ(log::unitsDescription({0.5, 0.25}, {M_PI * 0.25, M_PI * 0.0625}), "sigma3 = 1, Dmax = 1, 2D mass density = 1");
+  EXPECT_EQ(log::unitsDescription({0.5, 0.25}, {M_PI * 0.25, M_PI * 0.0625}),
+            "sigma3 = 1, Dmax = 1, 2D mass density = 1");
   EXPECT_EQ(log::unitsDescription({0.49, 0.2}, {M_PI * 0.49 * 0.49, M_PI * 0.04}),
-            "sigma3 = 1, Dmax = 1, 2D mass density = 1") << "a generated packing's disks are at most Dmax = 1";
+            "sigma3 = 1, Dmax = 1, 2D mass density = 1")
+      << "a generated packing's disks are at most Dmax = 1";
   const std::string own = log::unitsDescription({1.5, 0.5}, {M_PI * 2.25, M_PI * 0.25});
   EXPECT_NE(own.find("largest diameter 3;"), std::string::npos) << own;
   EXPECT_NE(own.find("2D mass density = 1"), std::string::npos) << own;
@@ -220,8 +223,9 @@ TEST_F(PackingIo, NonFiniteOrImpossibleStatesAreRefusedAtLoad) {
   EXPECT_TRUE(rejected("huge.h5", {"grain id 1", "does not fit the cell"}));
   broken("dust.h5", [&](Packing& p) { p.grains.props.radius[0] = 1e-300; });
   EXPECT_TRUE(rejected("dust.h5", {"grain id 0", "radius = 1e-300", "below 1e-6 of the largest"}));
-  writeFile("image.data", "title\n\n2 atoms\n1 atom types\n0 10 xlo xhi\n0 10 ylo yhi\n-0.5 0.5 zlo zhi\n\n"
-                          "Atoms # sphere\n\n1 1 1.0 1.5 2 2 0 99999999999 0 0\n2 1 0.5 3.0 5 5 0 0 0 0\n");
+  writeFile("image.data",
+            "title\n\n2 atoms\n1 atom types\n0 10 xlo xhi\n0 10 ylo yhi\n-0.5 0.5 zlo zhi\n\n"
+            "Atoms # sphere\n\n1 1 1.0 1.5 2 2 0 99999999999 0 0\n2 1 0.5 3.0 5 5 0 0 0 0\n");
   EXPECT_TRUE(rejected("image.data", {"ix = 99999999999", "out of range"}));
   EXPECT_NO_THROW(loadPacking((writePacking(path("fine.h5"), packing_, "test"), path("fine.h5"))));
 }

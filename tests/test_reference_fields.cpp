@@ -61,8 +61,7 @@ NaiveTriangle naiveTriangle(const gr::MeshTriangle& t, const grainlog::log::Stat
       const double edge = nearestImage(raw, a.cell.h[d]);
       const double cells = std::nearbyint((edge - raw) / a.cell.h[d]);  // the copy the edge reaches
       edges(d, v - 1) = edge;
-      edge_displacements(d, v - 1) =
-          displacement[v][d] - displacement[0][d] + cells * (b.cell.h[d] - a.cell.h[d]);
+      edge_displacements(d, v - 1) = displacement[v][d] - displacement[0][d] + cells * (b.cell.h[d] - a.cell.h[d]);
       centroid[d] += edge / 3.0;
     }
   }
@@ -168,13 +167,15 @@ class ReferenceFields : public ::testing::Test {
   static void SetUpTestSuite() {
     dir_ = fs::temp_directory_path() / ("grainlog_reference_" + std::to_string(::getpid()));
     fs::remove_all(dir_);
-    const std::string sim = std::string(GRAINLOG_SIM) + " --grains.count=200 --prepare.phi_initial=0.6 "
+    const std::string sim = std::string(GRAINLOG_SIM) +
+                            " --grains.count=200 --prepare.phi_initial=0.6 "
                             "--prepare.inertial_number=0.1 --output.macro_every=200 ";
     const std::string prepare = sim + "--run.protocol=prepare --output.dir=" + (dir_ / "packing").string();
-    const std::string biaxial = sim + "--run.protocol=biaxial --grains.from_file=" +
-                                (dir_ / "packing" / "prepared.h5").string() +
-                                " --biaxial.dsigma1=2e-5 --biaxial.stop_tau=1.5 --output.snapshot_every_eps1=2e-4"
-                                " --output.dir=" + (dir_ / "run").string();
+    const std::string biaxial =
+        sim + "--run.protocol=biaxial --grains.from_file=" + (dir_ / "packing" / "prepared.h5").string() +
+        " --biaxial.dsigma1=2e-5 --biaxial.stop_tau=1.5 --output.snapshot_every_eps1=2e-4"
+        " --output.dir=" +
+        (dir_ / "run").string();
     ASSERT_EQ(std::system((prepare + " > /dev/null 2>&1").c_str()), 0);
     ASSERT_EQ(std::system((biaxial + " > /dev/null 2>&1").c_str()), 0);
   }

@@ -26,8 +26,8 @@ class RunLog : public grainlog::testing::ScratchDirectory {
   static void SetUpTestSuite() {
     packing_dir_ = fs::temp_directory_path() / ("grainlog_runlog_packing_" + std::to_string(::getpid()));
     fs::remove_all(packing_dir_);
-    const std::string command = std::string(GRAINLOG_SIM) + " " + kPrepare + " --run.protocol=prepare --output.dir=" +
-                                packing_dir_.string() + " > /dev/null 2>&1";
+    const std::string command = std::string(GRAINLOG_SIM) + " " + kPrepare +
+                                " --run.protocol=prepare --output.dir=" + packing_dir_.string() + " > /dev/null 2>&1";
     ASSERT_EQ(std::system(command.c_str()), 0);
   }
   static void TearDownTestSuite() { fs::remove_all(packing_dir_); }
@@ -41,8 +41,9 @@ class RunLog : public grainlog::testing::ScratchDirectory {
   // The biaxial test of the prepared packing to tau = 2 (20000 steps),
   // snapshots every 3000 steps and every 2e-4 of strain.
   std::string biaxial(const std::string& run_dir, int macro_every = 200,
-                      const std::string& snapshots = "--output.snapshot_every_steps=3000 "
-                                                     "--output.snapshot_every_eps1=2e-4") const {
+                      const std::string& snapshots =
+                          "--output.snapshot_every_steps=3000 "
+                          "--output.snapshot_every_eps1=2e-4") const {
     return std::string("--run.protocol=biaxial --grains.from_file=") + (packing_dir_ / "prepared.h5").string() +
            " --biaxial.dsigma1=1e-4 --biaxial.stop_tau=2 --output.macro_every=" + std::to_string(macro_every) + " " +
            snapshots + " --output.dir=" + out(run_dir);
@@ -80,7 +81,9 @@ class RunLog : public grainlog::testing::ScratchDirectory {
       EXPECT_TRUE(readFile(dir_ / a / "snapshots" / name) == readFile(dir_ / b / "snapshots" / name)) << name;
   }
 
-  static size_t countLines(const std::string& text) { return static_cast<size_t>(std::count(text.begin(), text.end(), '\n')); }
+  static size_t countLines(const std::string& text) {
+    return static_cast<size_t>(std::count(text.begin(), text.end(), '\n'));
+  }
 
   static fs::path packing_dir_;
 };
@@ -137,7 +140,8 @@ TEST_F(RunLog, MinimalProfileKeepsTheStreamAndDropsTheSnapshots) {
   // An explicit step cadence wins over the profile's 100 T; strain snapshots stay off.
   ASSERT_EQ(sim(biaxial("min_whole", 200, "--output.snapshot_every_steps=3000") + minimal).exit_code, 0);
   ASSERT_EQ(sim(biaxial("min_split", 200, "--output.snapshot_every_steps=3000") + minimal + " --run.max_steps=9321")
-                .exit_code, 0);
+                .exit_code,
+            0);
   ASSERT_EQ(sim("--resume " + out("min_split") + " --run.max_steps=100000000").exit_code, 0);
   expectSameLog("min_whole", "min_split");
   EXPECT_LT(snapshots("min_whole").first, snapshots("full").first) << "no strain snapshots";
@@ -338,8 +342,8 @@ TEST_F(RunLog, ReanalyzeReadsEveryPart) {
   size_t frames = 0;
   for (size_t at = dump.find("ITEM: TIMESTEP"); at != std::string::npos; at = dump.find("ITEM: TIMESTEP", at + 1))
     ++frames;
-  EXPECT_EQ(frames, static_cast<size_t>(std::distance(fs::directory_iterator(dir_ / "run" / "snapshots"),
-                                                      fs::directory_iterator{})));
+  EXPECT_EQ(frames, static_cast<size_t>(
+                        std::distance(fs::directory_iterator(dir_ / "run" / "snapshots"), fs::directory_iterator{})));
   EXPECT_EQ(reanalyze("export " + out("run") + " --snapshots 3000:3000 --format csv --out " + out("csv")).exit_code, 0);
   EXPECT_EQ(countLines(readFile(dir_ / "csv" / "grains_000000003000.csv")), 101u);
   EXPECT_EQ(reanalyze("export " + out("run") + " --snapshots :9000 --format h5md --out " + out("h5md")).exit_code, 0);
@@ -393,8 +397,8 @@ TEST_F(RunLog, ResumingAFinishedRunChangesNothing) {
   ASSERT_NE(at, std::string::npos) << result;
   const long final_step = std::stol(result.substr(at + 13));
   // The same run with a snapshot exactly at its last step.
-  const std::string run = biaxial("run", 200, "--output.snapshot_every_steps=" + std::to_string(final_step) +
-                                                  " --output.snapshot_every_eps1=2e-4");
+  const std::string run = biaxial(
+      "run", 200, "--output.snapshot_every_steps=" + std::to_string(final_step) + " --output.snapshot_every_eps1=2e-4");
   ASSERT_EQ(sim(run).exit_code, 0);
   char snapshot[32];
   std::snprintf(snapshot, sizeof snapshot, "step_%012ld.h5", final_step);
@@ -422,7 +426,8 @@ TEST_F(RunLog, ResumingAFinishedRunChangesNothing) {
 TEST_F(RunLog, AFullDiskStopsTheRunCleanlyAndItResumesIdentically) {
   const fs::path small = dir_ / "small";
   fs::create_directories(small);
-  if (::geteuid() != 0 || std::system(("mount -t tmpfs -o size=300k tmpfs " + small.string() + " 2> /dev/null").c_str()))
+  if (::geteuid() != 0 ||
+      std::system(("mount -t tmpfs -o size=300k tmpfs " + small.string() + " 2> /dev/null").c_str()))
     GTEST_SKIP() << "a full disk needs a tmpfs mount, which needs root: skipped";
   const std::string run = biaxial("small/run");
   const Result full = sim(run);
@@ -465,8 +470,8 @@ TEST_F(RunLog, ASecondWriterIsRefusedWhileARunIsWritten) {
                std::string(GRAINLOG_SIM) + " --resume " + out("live") + " > " + out("resume.txt") +
                    " 2>&1; echo $? > " + out("resume_rc.txt") + "; " + GRAINLOG_SIM + " " + run + " --overwrite > " +
                    out("overwrite.txt") + " 2>&1; echo $? > " + out("overwrite_rc.txt") + "; " + GRAINLOG_REANALYZE +
-                   " inspect " + out("live") + " > " + out("inspect.txt") + " 2>&1; " + GRAINLOG_REANALYZE +
-                   " chi4 " + out("live") + " --out " + out("chi4") + " > " + out("chi4.txt") + " 2>&1; echo $? > " +
+                   " inspect " + out("live") + " > " + out("inspect.txt") + " 2>&1; " + GRAINLOG_REANALYZE + " chi4 " +
+                   out("live") + " --out " + out("chi4") + " > " + out("chi4.txt") + " 2>&1; echo $? > " +
                    out("chi4_rc.txt"));
   for (const char* attempt : {"resume", "overwrite"}) {
     const std::string rc = readFile(dir_ / (std::string(attempt) + "_rc.txt"));
@@ -482,7 +487,8 @@ TEST_F(RunLog, ASecondWriterIsRefusedWhileARunIsWritten) {
     EXPECT_NE(readFile(dir_ / "inspect.txt").find("the run is being written (pid "), std::string::npos)
         << readFile(dir_ / "inspect.txt");
     EXPECT_EQ(readFile(dir_ / "chi4_rc.txt"), "2\n") << readFile(dir_ / "chi4.txt");
-    EXPECT_NE(readFile(dir_ / "chi4.txt").find("still being written"), std::string::npos) << readFile(dir_ / "chi4.txt");
+    EXPECT_NE(readFile(dir_ / "chi4.txt").find("still being written"), std::string::npos)
+        << readFile(dir_ / "chi4.txt");
   }
   ASSERT_EQ(sim(biaxial("reference")).exit_code, 0);
   expectSameLog("reference", "live");
@@ -494,8 +500,9 @@ TEST_F(RunLog, SimultaneousStartsOnOneDirectoryLetOneWriterThrough) {
   std::string command = "(";
   for (int k = 0; k < 8; ++k)
     for (int w = 0; w < 2; ++w)
-      command += " " + std::string(GRAINLOG_SIM) + " " + biaxial("race" + std::to_string(k)) + " > " + out("race" + std::to_string(k) + "_" + std::to_string(w) + ".txt") +
-                 " 2>&1; echo $? > " + out("race" + std::to_string(k) + "_" + std::to_string(w) + ".rc") + " &";
+      command += " " + std::string(GRAINLOG_SIM) + " " + biaxial("race" + std::to_string(k)) + " > " +
+                 out("race" + std::to_string(k) + "_" + std::to_string(w) + ".txt") + " 2>&1; echo $? > " +
+                 out("race" + std::to_string(k) + "_" + std::to_string(w) + ".rc") + " &";
   command += " wait )";
   std::system(command.c_str());
   for (int k = 0; k < 8; ++k) {

@@ -62,7 +62,7 @@ TEST(Susceptibility, AnOpenedContactCountsAsSlidOnlyWhenAsked) {
   const StuckContacts c = stuckContacts(snapshotWith(100, 3));
   std::vector<int64_t> first = firstOnsets(c, {});
   log::StateRecord later = snapshotWith(200, 3);
-  later.contact_flags[1] = 0;                      // key 2 opened
+  later.contact_flags[1] = 0;                          // key 2 opened
   later.contact_key.erase(later.contact_key.begin());  // key 1 left the list altogether
   later.contact_flags.erase(later.contact_flags.begin());
   later.contact_fn.erase(later.contact_fn.begin());

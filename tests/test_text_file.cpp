@@ -36,8 +36,7 @@ class FullDisk : public ::testing::Test {
   void fill() const {
     std::ofstream filler(mount_ / "filler", std::ios::binary);
     const std::string block(4096, 'x');
-    while (filler.write(block.data(), block.size())) {
-    }
+    while (filler.write(block.data(), block.size())) {}
   }
   fs::path mount_;
   bool mounted_ = false;

@@ -61,8 +61,8 @@ fs::path defaultReanalyzer() {
 
 Options parseOptions(int argc, char** argv) {
   po::options_description visible("Options");
-  visible.add_options()("help,h", "print this help and exit")(
-      "jobs", po::value<int>()->default_value(1), "runs at a time on this machine")(
+  visible.add_options()("help,h", "print this help and exit")("jobs", po::value<int>()->default_value(1),
+                                                              "runs at a time on this machine")(
       "retry-failed", "run again the runs that failed before")("status", "print the state of each run and exit")(
       "slurm", "write the Slurm job-array script OUTPUT/campaign.sbatch and exit")(
       "task", po::value<long long>(), "run number K of the manifest only, then exit (what each array task runs)")(
@@ -117,7 +117,10 @@ std::string statusCsv(const CampaignSpec& spec, const std::vector<PlannedRun>& r
     const fs::path summary = summaryPath(spec, r);
     csv += std::to_string(r.index) + "," + r.group->name + "," + std::to_string(r.seed) + "," +
            runStateName(inspectRun(r)) + "," + r.dir.string() + "," +
-           (summary.empty() ? "" : fs::exists(summary) ? "yes" : "no") + "\n";
+           (summary.empty()       ? ""
+            : fs::exists(summary) ? "yes"
+                                  : "no") +
+           "\n";
   }
   return csv;
 }
@@ -140,8 +143,8 @@ int writeSlurm(const CampaignSpec& spec, const Options& o, const std::vector<Pla
   fs::create_directories(spec.output / "slurm");
   const fs::path script = spec.output / "campaign.sbatch";
   publish(script, slurmScript(spec, s));
-  std::printf("grainlog-campaign: wrote %s (%zu array tasks); submit it with: sbatch %s\n", script.c_str(),
-              runs.size(), script.c_str());
+  std::printf("grainlog-campaign: wrote %s (%zu array tasks); submit it with: sbatch %s\n", script.c_str(), runs.size(),
+              script.c_str());
   return kExitOk;
 }
 
@@ -176,8 +179,10 @@ int runAll(const CampaignSpec& spec, const Options& o, const std::vector<Planned
   std::vector<size_t> todo;
   size_t done_before = 0;
   for (const PlannedRun& r : runs) {
-    if (runComplete(spec, r)) ++done_before;
-    else todo.push_back(r.index);
+    if (runComplete(spec, r))
+      ++done_before;
+    else
+      todo.push_back(r.index);
   }
   std::printf("grainlog-campaign: %s: %zu runs, %zu done before, %zu to do, %d at a time\n", spec.name.c_str(),
               runs.size(), done_before, todo.size(), o.jobs);
@@ -186,7 +191,9 @@ int runAll(const CampaignSpec& spec, const Options& o, const std::vector<Planned
   size_t finished = 0, failed = 0, busy = 0;
   runInProcessPool(
       todo, o.jobs,
-      [&](size_t k) { return static_cast<int>(runTask(spec, runs[k], {o.engine, o.reanalyzer, o.retry_failed})); },
+      [&](size_t k) {
+        return static_cast<int>(runTask(spec, runs[k], {o.engine, o.reanalyzer, o.retry_failed}));
+      },
       [&](size_t k, int code) {
         const auto outcome = static_cast<TaskOutcome>(code);
         const bool known = code >= 0 && code <= static_cast<int>(TaskOutcome::kSummaryFailed);
@@ -200,8 +207,8 @@ int runAll(const CampaignSpec& spec, const Options& o, const std::vector<Planned
         std::printf("grainlog-campaign: run %zu (%s): %s\n", k, runs[k].dir.c_str(),
                     known ? taskOutcomeName(outcome) : "the task crashed");
         if (terminal && finished < todo.size())
-          std::printf("grainlog-campaign: %zu/%zu finished, %zu not done, %.0f s, ETA %.0f s", finished,
-                      todo.size(), failed + busy, seconds, seconds / finished * (todo.size() - finished));
+          std::printf("grainlog-campaign: %zu/%zu finished, %zu not done, %.0f s, ETA %.0f s", finished, todo.size(),
+                      failed + busy, seconds, seconds / finished * (todo.size() - finished));
         std::fflush(stdout);
       });
   publish(spec.output / "status.csv", statusCsv(spec, runs));
@@ -224,7 +231,8 @@ int main(int argc, char** argv) {
     const std::vector<PlannedRun> runs = planRuns(spec);
     if (o.status) return printStatus(spec, runs);
     if (!o.slurm && !spec.summaries.empty() && !fs::is_regular_file(o.reanalyzer))
-      throw InputError(invalidValue("--reanalyze", o.reanalyzer.string(), "no such program (campaign.summaries needs it)"));
+      throw InputError(
+          invalidValue("--reanalyze", o.reanalyzer.string(), "no such program (campaign.summaries needs it)"));
     fs::create_directories(spec.output);
     publish(spec.output / "manifest.csv", manifestCsv(runs));
     if (fs::is_regular_file(o.engine)) checkGroups(spec, o, runs);

@@ -71,12 +71,14 @@ void addGroupEntry(std::vector<RunGroup>& groups, const std::string& full_key, c
   } else if (key.find('.') != std::string::npos) {
     if (key == "grains.count" || key == "grains.seed" || key == "biaxial.dsigma1" || key == "output.dir" ||
         key == "run.threads")
-      throw InputError(invalidValue(full_key, value, "the campaign sets this key itself (use grains, dsigma1, "
-                                                     "samples, [campaign] first_seed and threads_per_run)"));
+      throw InputError(invalidValue(full_key, value,
+                                    "the campaign sets this key itself (use grains, dsigma1, "
+                                    "samples, [campaign] first_seed and threads_per_run)"));
     group->overrides.emplace_back(key, value);
   } else {
-    throw InputError(invalidValue(full_key, value, "unknown group key (grains, dsigma1, samples, or an engine "
-                                                   "key as section.key)"));
+    throw InputError(invalidValue(full_key, value,
+                                  "unknown group key (grains, dsigma1, samples, or an engine "
+                                  "key as section.key)"));
   }
 }
 
@@ -130,8 +132,7 @@ CampaignSpec parseCampaign(std::istream& in, const std::filesystem::path& campai
     } else if (o.string_key == "campaign.threads_per_run") {
       spec.threads_per_run = static_cast<int>(parseCount(o.string_key, value, 1));
     } else {
-      throw InputError(
-          invalidValue(o.string_key, value, "unknown key (sections: [campaign], [group.NAME], [slurm])"));
+      throw InputError(invalidValue(o.string_key, value, "unknown key (sections: [campaign], [group.NAME], [slurm])"));
     }
   }
   if (spec.name.empty()) throw InputError(invalidValue("campaign.name", "", "required"));

@@ -81,8 +81,8 @@ int runEngine(const fs::path& engine, const std::vector<std::string>& args, cons
 TaskOutcome summarize(const CampaignSpec& spec, const PlannedRun& run, const TaskOptions& options) {
   const fs::path summary = summaryPath(spec, run);
   fs::create_directories(summary.parent_path());
-  const int status = runEngine(options.reanalyzer, {"summarize", run.dir.string(), "--out", summary.string()},
-                               beside(run, ".out"));
+  const int status =
+      runEngine(options.reanalyzer, {"summarize", run.dir.string(), "--out", summary.string()}, beside(run, ".out"));
   if (status != 0 || !fs::exists(summary)) return TaskOutcome::kSummaryFailed;
   if (spec.drop_snapshots)
     for (const fs::directory_entry& e : fs::directory_iterator(run.dir / "snapshots")) fs::remove(e.path());

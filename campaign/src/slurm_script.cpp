@@ -16,8 +16,7 @@ std::string quoted(const std::string& s) {
 std::string slurmScript(const CampaignSpec& spec, const SlurmSettings& s) {
   const std::string output = s.output.string();
   std::string text = "#!/bin/bash\n";
-  text += "# Campaign '" + spec.name + "': " + std::to_string(s.run_count) +
-          " runs, one Slurm array task each.\n";
+  text += "# Campaign '" + spec.name + "': " + std::to_string(s.run_count) + " runs, one Slurm array task each.\n";
   text += "# Submit: sbatch " + quoted((s.output / "campaign.sbatch").string()) + "\n";
   text += "# Resubmitting skips finished runs and resumes killed ones from their logs.\n";
   text += "#SBATCH --job-name=grainlog-" + spec.name + "\n";
@@ -28,9 +27,9 @@ std::string slurmScript(const CampaignSpec& spec, const SlurmSettings& s) {
   for (const auto& [key, value] : spec.slurm) text += "#SBATCH --" + key + "=" + value + "\n";
   text += "exec " + quoted(s.campaign_program.string()) + " " + quoted(s.campaign_file.string()) + " --output " +
           quoted(output) + " --sim " + quoted(s.engine.string()) +
-          (s.summaries.empty() ? std::string()
-                               : " --reanalyze " + quoted(s.reanalyzer.string()) + " --summaries " +
-                                     quoted(s.summaries.string())) +
+          (s.summaries.empty()
+               ? std::string()
+               : " --reanalyze " + quoted(s.reanalyzer.string()) + " --summaries " + quoted(s.summaries.string())) +
           " --task \"$SLURM_ARRAY_TASK_ID\"\n";
   return text;
 }

@@ -35,9 +35,12 @@ struct WordKeys {
 };
 
 WordKeys wordsFrom(const EngineConfig& c) {
-  return {protocolName(c.run.protocol), logProfileName(c.output.profile),
-          snapshotPrecisionName(c.output.strain_snapshot_precision), leverArmName(c.contact.lever_arm),
-          tangentialSpringName(c.contact.tangential_spring), axisDriveName(c.biaxial.control),
+  return {protocolName(c.run.protocol),
+          logProfileName(c.output.profile),
+          snapshotPrecisionName(c.output.strain_snapshot_precision),
+          leverArmName(c.contact.lever_arm),
+          tangentialSpringName(c.contact.tangential_spring),
+          axisDriveName(c.biaxial.control),
           axisDriveName(c.biaxial.lateral_control)};
 }
 
@@ -107,11 +110,11 @@ po::options_description configOptions(EngineConfig& c, WordKeys& words) {
   d.add_options()("output.profile", po::value<std::string>(&words.profile)->default_value(words.profile),
                   "full: snapshots every T and d eps_p (multi-scale analysis); minimal: slip onsets, macro series "
                   "and a snapshot every 100 T (resume, chi4), no strain snapshots");
-  d.add_options()("output.strain_snapshot_precision",
-                  po::value<std::string>(&words.strain_snapshot_precision)
-                      ->default_value(words.strain_snapshot_precision),
-                  "float64, or float32: the strain snapshots keep positions, velocities and forces as float32 "
-                  "(a third to a half less log); step snapshots, the resume points, stay float64");
+  d.add_options()(
+      "output.strain_snapshot_precision",
+      po::value<std::string>(&words.strain_snapshot_precision)->default_value(words.strain_snapshot_precision),
+      "float64, or float32: the strain snapshots keep positions, velocities and forces as float32 "
+      "(a third to a half less log); step snapshots, the resume points, stay float64");
   key(d, "numerics.max_overlap", c.numerics.max_overlap,
       "stop with an error if an overlap exceeds this fraction of the smaller radius");
   return d;

@@ -12,9 +12,10 @@ int main(int argc, char** argv) {
   if (argc < 2) {
     // A bare command would start the default 10000-grain run of several
     // hours in ./out: say how to run instead.
-    std::fputs("grainlog-sim: no config given; for example grainlog-sim examples/quick.ini, or grainlog-sim "
-               "--grains.count=N [--section.key=value ...]; grainlog-sim --help lists every key\n",
-               stderr);
+    std::fputs(
+        "grainlog-sim: no config given; for example grainlog-sim examples/quick.ini, or grainlog-sim "
+        "--grains.count=N [--section.key=value ...]; grainlog-sim --help lists every key\n",
+        stderr);
     return app::kExitBadInput;
   }
   try {

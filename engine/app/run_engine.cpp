@@ -27,15 +27,14 @@ namespace grainlog::app {
 namespace {
 
 // Files a run writes; an output.dir holding any of them is an earlier run.
-const char* const kRunFiles[] = {"macro.csv", "run.ini",     "result.ini", "prepared.h5",
-                                 "final.h5",  "header.h5",   "stream.glog", "snapshots"};
+const char* const kRunFiles[] = {"macro.csv", "run.ini",   "result.ini",  "prepared.h5",
+                                 "final.h5",  "header.h5", "stream.glog", "snapshots"};
 
 Packing initialPacking(const EngineConfig& config) {
   if (!config.grains.from_file.empty()) return loadPacking(config.grains.from_file);
   Packing p;
-  p.grains = Grains(polydisperseRadii(config.grains.count, config.grains.size_ratio,
-                                      static_cast<uint64_t>(config.grains.seed)),
-                    1.0);
+  p.grains = Grains(
+      polydisperseRadii(config.grains.count, config.grains.size_ratio, static_cast<uint64_t>(config.grains.seed)), 1.0);
   p.cell = placeRandomGas(p.grains, config.prepare.phi_initial, static_cast<uint64_t>(config.grains.seed));
   return p;
 }
@@ -116,10 +115,11 @@ void printSummary(const Simulation& sim, int64_t steps, double seconds, const st
     for (int t = 0; t < sim.pairSplit().parts(); ++t) std::printf(" %.0f%%", 100.0 * sim.pairSplit().share(t));
     std::printf("\n");
   }
-  std::printf("grainlog-sim: the run log cost the steps %.2f s (%.1f%% of the run); its snapshot thread wrote "
-              "for %.2f s beside them (%.1f%%)\n",
-              log_seconds, seconds > 0 ? 100.0 * log_seconds / seconds : 0.0, snapshot_seconds,
-              seconds > 0 ? 100.0 * snapshot_seconds / seconds : 0.0);
+  std::printf(
+      "grainlog-sim: the run log cost the steps %.2f s (%.1f%% of the run); its snapshot thread wrote "
+      "for %.2f s beside them (%.1f%%)\n",
+      log_seconds, seconds > 0 ? 100.0 * log_seconds / seconds : 0.0, snapshot_seconds,
+      seconds > 0 ? 100.0 * snapshot_seconds / seconds : 0.0);
 }
 
 int failRun(const StepStatus& status, const std::string& dir) {
@@ -301,7 +301,8 @@ int resumeEngine(const CommandLine& cl) {
   const log::WriterLock lock = lockRunDirectory(dir, "--resume " + dir);
   // Killed between writing header.h5 and stream.glog: nothing to resume.
   if (fs::exists(fs::path(dir) / "header.h5") && !fs::exists(fs::path(dir) / "stream.glog"))
-    throw InputError("--resume " + dir + ": the log has no stream yet (the run was stopped while starting); start "
+    throw InputError("--resume " + dir +
+                     ": the log has no stream yet (the run was stopped while starting); start "
                      "the run again with --overwrite");
   const log::RunLogReader reader(dir);
   announceResumeOnInterrupt(dir);
@@ -327,11 +328,12 @@ int resumeEngine(const CommandLine& cl) {
     point = log::resumePoint(reader.streamPath(), snapshot.step, drop);
   }
   if (!point.covered)
-    throw InputError("--resume " + dir + ": the log has no snapshot to resume from yet; start the run again with "
+    throw InputError("--resume " + dir +
+                     ": the log has no snapshot to resume from yet; start the run again with "
                      "--overwrite");
   if (snapshot.phase != "prepare" && snapshot.phase != "biaxial")
-    throw log::FormatError(dir + ": snapshot at step " + std::to_string(snapshot.step) + ": phase '" +
-                           snapshot.phase + "' cannot be resumed");
+    throw log::FormatError(dir + ": snapshot at step " + std::to_string(snapshot.step) + ": phase '" + snapshot.phase +
+                           "' cannot be resumed");
   if (snapshot.step >= config.run.max_steps)
     throw InputError(invalidValue("run.max_steps", std::to_string(config.run.max_steps),
                                   "the log's last snapshot is at step " + std::to_string(snapshot.step) +
@@ -347,8 +349,7 @@ int resumeEngine(const CommandLine& cl) {
     if (row.step <= snapshot.step && !drop(row)) kept.push_back(row);
   for (const log::MacroRecord& row : kept) {
     if (row.phase == snapshot.phase) entry.last_sample = macroSample(row);
-    if (row.phase == "prepare" && entry.in_biaxial)
-      entry.prepared = {true, row.phi, row.z_star, row.rattler_fraction};
+    if (row.phase == "prepare" && entry.in_biaxial) entry.prepared = {true, row.phi, row.z_star, row.rattler_fraction};
   }
   if (kept.empty() || entry.last_sample.phase != snapshot.phase)
     throw log::FormatError(dir + ": the log holds no macro sample of the snapshot's phase before step " +
@@ -356,8 +357,8 @@ int resumeEngine(const CommandLine& cl) {
 
   StepStatus status;
   const SimulationSettings settings = simulationSettings(config, packingFromState(snapshot).grains);
-  Simulation sim = restoreSimulation(snapshot, contactLaw(config, entry.in_biaxial ? config.contact.mu : 0.0),
-                                     settings, status);
+  Simulation sim =
+      restoreSimulation(snapshot, contactLaw(config, entry.in_biaxial ? config.contact.mu : 0.0), settings, status);
   if (!status.ok()) return failRun(status, dir);
   entry.restored_cell = sim.cell();
 

@@ -7,9 +7,9 @@ namespace grainlog::app {
 
 // Exit codes of grainlog-sim.
 inline constexpr int kExitOk = 0;
-inline constexpr int kExitFailure = 1;     // I/O failure
-inline constexpr int kExitBadInput = 2;    // invalid config or input file; nothing written
-inline constexpr int kExitRunError = 3;    // the numerics failed; what was written is kept
+inline constexpr int kExitFailure = 1;   // I/O failure
+inline constexpr int kExitBadInput = 2;  // invalid config or input file; nothing written
+inline constexpr int kExitRunError = 3;  // the numerics failed; what was written is kept
 
 // A new run, or (--resume) the continuation of a logged one.
 int runEngine(const CommandLine& command_line);

@@ -14,8 +14,8 @@
 namespace grainlog::app {
 
 struct SnapshotCadence {
-  int64_t every_steps = 1;   // on the global step count
-  double every_eps1 = 0.0;   // of axial strain in the biaxial test; 0: off
+  int64_t every_steps = 1;  // on the global step count
+  double every_eps1 = 0.0;  // of axial strain in the biaxial test; 0: off
   // The strain cadence pauses while the last sample's I is at or above
   // this (dense flow: a strain window there lasts a few steps).
   double max_inertial_number = 1e-3;

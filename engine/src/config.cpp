@@ -64,8 +64,9 @@ void checkStiffness(const EngineConfig& c) {
   const double largest_stress = 1.0 + (c.run.protocol == Protocol::kPrepare ? 0.0 : c.biaxial.stop_tau);
   const double needed = kPeakOverlapPerMean * 2.0 * largest_stress / c.numerics.max_overlap;
   require(c.contact.kappa > needed, "contact.kappa", c.contact.kappa,
-          "too soft for numerics.max_overlap = " + formatNumber(c.numerics.max_overlap) + " up to sigma = " +
-              formatNumber(largest_stress) + " sigma3 (1 + biaxial.stop_tau): overlaps reach about 2 sigma/kappa "
+          "too soft for numerics.max_overlap = " + formatNumber(c.numerics.max_overlap) +
+              " up to sigma = " + formatNumber(largest_stress) +
+              " sigma3 (1 + biaxial.stop_tau): overlaps reach about 2 sigma/kappa "
               "of a radius on average and five times that in the strongest contacts; kappa must exceed " +
               estimate(needed) + " (paper: 1000)");
 }
@@ -82,9 +83,10 @@ void checkCellHoldsTheGrains(const EngineConfig& c) {
   const double side = std::sqrt(static_cast<double>(c.grains.count) * mean_area / 0.84);
   const double reach = 1.0 + c.neighbor.skin / r;
   require(side > kCellMargin * 2.0 * reach, "grains.count", c.grains.count,
-          "too few grains: the packed cell would be about " + estimate(side) + " Dmax wide; the periodic "
-              "neighbour list needs more than twice the interaction reach Dmax + skin = " + estimate(reach) +
-              ", with a margin of " + estimate(kCellMargin) + " for the cell's anisotropy");
+          "too few grains: the packed cell would be about " + estimate(side) +
+              " Dmax wide; the periodic "
+              "neighbour list needs more than twice the interaction reach Dmax + skin = " +
+              estimate(reach) + ", with a margin of " + estimate(kCellMargin) + " for the cell's anisotropy");
 }
 
 // Without viscous damping nothing takes the gas's energy away: the
@@ -114,8 +116,8 @@ constexpr double kLightestCell = 0.06, kHeaviestCell = 10.0;  // bounds on P / T
 // whose sides are all strain-driven has no dynamics to check.
 void checkCellInertia(const EngineConfig& c, double mean_over_min_mass) {
   const bool preparing = c.run.protocol != Protocol::kBiaxial;
-  const bool moving = preparing || c.biaxial.control == AxisDrive::kStress ||
-                      c.biaxial.lateral_control == AxisDrive::kStress;
+  const bool moving =
+      preparing || c.biaxial.control == AxisDrive::kStress || c.biaxial.lateral_control == AxisDrive::kStress;
   if (!moving) return;
   const double period_per_t =
       2.0 * kPi * std::sqrt(2.0 * mean_over_min_mass * c.cell.mass_ratio) / (100.0 * c.time.step_factor);
@@ -124,11 +126,11 @@ void checkCellInertia(const EngineConfig& c, double mean_over_min_mass) {
               " elastic times T = 100 sqrt(N) steps (at most " + formatNumber(kHeaviestCell) +
               "); the cell could not follow the load and the preparation would not settle (paper: 0.001)");
   require(period_per_t >= kLightestCell || c.cell.damping > 0.0, "cell.mass_ratio", c.cell.mass_ratio,
-          "too light for an undamped cell: it would ring with a period of " + estimate(period_per_t) +
-              " T (at least " + formatNumber(kLightestCell) + ") and the load would not settle; raise it "
+          "too light for an undamped cell: it would ring with a period of " + estimate(period_per_t) + " T (at least " +
+              formatNumber(kLightestCell) +
+              ") and the load would not settle; raise it "
               "or set cell.damping > 0 (paper: 0.001)");
 }
-
 
 int64_t snapshotEverySteps(const EngineConfig& config, size_t grain_count) {
   if (config.output.snapshot_every_steps > 0) return config.output.snapshot_every_steps;
@@ -147,9 +149,7 @@ const char* snapshotPrecisionName(SnapshotPrecision precision) {
   return precision == SnapshotPrecision::kFloat32 ? "float32" : "float64";
 }
 
-const char* leverArmName(LeverArm lever_arm) {
-  return lever_arm == LeverArm::kRadius ? "radius" : "contact_point";
-}
+const char* leverArmName(LeverArm lever_arm) { return lever_arm == LeverArm::kRadius ? "radius" : "contact_point"; }
 
 const char* tangentialSpringName(TangentialSpring spring) {
   return spring == TangentialSpring::kProject ? "project" : "rotate";
@@ -170,8 +170,8 @@ void validate(const EngineConfig& c) {
   require(c.grains.count >= 2, "grains.count", c.grains.count, "needs at least 2 grains");
   require(c.grains.count <= (int64_t{1} << 31), "grains.count", c.grains.count, "grain ids are 32-bit");
   require(c.grains.seed >= 0, "grains.seed", c.grains.seed, "must be >= 0");
-  require(std::isfinite(c.grains.size_ratio) && c.grains.size_ratio >= 1.0, "grains.size_ratio",
-          c.grains.size_ratio, "Dmax / Dmin must be >= 1 (Dmax smaller than Dmin)");
+  require(std::isfinite(c.grains.size_ratio) && c.grains.size_ratio >= 1.0, "grains.size_ratio", c.grains.size_ratio,
+          "Dmax / Dmin must be >= 1 (Dmax smaller than Dmin)");
 
   requirePositive("contact.kappa", c.contact.kappa);
   requirePositive("contact.stiffness_ratio", c.contact.stiffness_ratio);
@@ -184,8 +184,9 @@ void validate(const EngineConfig& c) {
   // Explicit damping is stable while gamma dt / m_ij < 2 for the lightest pair:
   // 2 zeta sqrt(2) factor < 2.
   require(c.contact.damping_ratio * std::sqrt(2.0) * c.time.step_factor < 1.0, "contact.damping_ratio",
-          c.contact.damping_ratio, "too large for time.step_factor = " + formatNumber(c.time.step_factor) +
-                                       ": the explicit viscous term would be unstable (zeta * sqrt(2) * factor < 1)");
+          c.contact.damping_ratio,
+          "too large for time.step_factor = " + formatNumber(c.time.step_factor) +
+              ": the explicit viscous term would be unstable (zeta * sqrt(2) * factor < 1)");
 
   requirePositive("cell.mass_ratio", c.cell.mass_ratio);
   requireNonNegative("cell.damping", c.cell.damping);
@@ -217,8 +218,8 @@ void validate(const EngineConfig& c) {
 
   require(c.run.max_steps >= 0, "run.max_steps", c.run.max_steps, "must be >= 0");
   require(c.run.threads >= 1 && c.run.threads <= 1024, "run.threads", c.run.threads, "must be in [1, 1024]");
-  require(c.run.protocol != Protocol::kBiaxial || !c.grains.from_file.empty(), "run.protocol",
-          std::string("biaxial"), "a biaxial test alone needs a prepared packing: set grains.from_file");
+  require(c.run.protocol != Protocol::kBiaxial || !c.grains.from_file.empty(), "run.protocol", std::string("biaxial"),
+          "a biaxial test alone needs a prepared packing: set grains.from_file");
   require(!c.output.dir.empty(), "output.dir", std::string("\"\""), "must name a directory");
   require(c.output.macro_every >= 1, "output.macro_every", c.output.macro_every, "must be >= 1");
   require(c.output.snapshot_every_steps >= 0, "output.snapshot_every_steps", c.output.snapshot_every_steps,
@@ -234,8 +235,7 @@ void validate(const EngineConfig& c) {
   checkCellHoldsTheGrains(c);
   checkPreparationDissipates(c);
   // A packing from a file is checked with its own masses once it is read.
-  if (c.grains.from_file.empty())
-    checkCellInertia(c, 0.5 * (1.0 + c.grains.size_ratio * c.grains.size_ratio));
+  if (c.grains.from_file.empty()) checkCellInertia(c, 0.5 * (1.0 + c.grains.size_ratio * c.grains.size_ratio));
 }
 
 }  // namespace grainlog

@@ -158,7 +158,8 @@ PairSums evaluateRange(const ContactLaw& law, const Grains& grains, const std::a
 // The share of the plan that holds chunk c.
 int partOfChunk(const ScatterPlan& plan, size_t c) {
   return static_cast<int>(std::upper_bound(plan.part_begin.begin(), plan.part_begin.end(), c) -
-                          plan.part_begin.begin()) - 1;
+                          plan.part_begin.begin()) -
+         1;
 }
 
 void zeroGrainForces(GrainState& s, size_t begin, size_t end) {
@@ -295,9 +296,8 @@ PairSums computePairForces(const ContactLaw& law, const Grains& grains, const st
 }
 
 PairSums computePairForcesAndScatter(const ContactLaw& law, Grains& grains, const std::array<double, 2>& h,
-                                     const std::array<double, 2>& rate, double tangential_dt,
-                                     ContactStore& contacts, ScatterPlan& plan, ThreadTeam& team,
-                                     WorkSplit& split) {
+                                     const std::array<double, 2>& rate, double tangential_dt, ContactStore& contacts,
+                                     ScatterPlan& plan, ThreadTeam& team, WorkSplit& split) {
   if (plan.threads <= 1 || team.size() <= 1) return scatterOnOneThread(law, grains, h, rate, tangential_dt, contacts);
   return scatterOnThreads(law, grains, h, rate, tangential_dt, contacts, plan, team, split);
 }

@@ -53,8 +53,9 @@ void parseHeaderLine(const std::string& content, const std::string& where, long 
 GrainRow parseAtom(const std::string& content, const std::string& where, const std::string& line_text) {
   const auto w = text::splitWhitespace(content);
   if (w.size() != 7 && w.size() != 10)
-    throw InputError(where + ": an Atoms line of atom_style sphere needs 'id type diameter density x y z "
-                             "[ix iy iz]' (7 or 10 fields), found " +
+    throw InputError(where +
+                     ": an Atoms line of atom_style sphere needs 'id type diameter density x y z "
+                     "[ix iy iz]' (7 or 10 fields), found " +
                      std::to_string(w.size()) + ": '" + line_text + "'");
   GrainRow r;
   r.external_id = text::parseInteger(w[0], "atom id", where);
@@ -126,8 +127,8 @@ Packing readLammpsData(const std::string& path) {
         throw InputError(where + ": a Velocities line needs 'id vx vy vz wx wy wz', found " + std::to_string(w.size()) +
                          " fields");
       velocities[text::parseInteger(w[0], "atom id", where)] = {text::parseNumber(w[1], "vx", where),
-                                                                 text::parseNumber(w[2], "vy", where),
-                                                                 text::parseNumber(w[6], "wz", where), number};
+                                                                text::parseNumber(w[2], "vy", where),
+                                                                text::parseNumber(w[6], "wz", where), number};
     }
   }
   if (atoms < 0) throw InputError(path + ": missing the 'N atoms' header line (is this a LAMMPS data file?)");
@@ -153,7 +154,9 @@ void writeLammpsData(const std::string& path, const Packing& p) {
   std::FILE* f = std::fopen(path.c_str(), "w");
   if (!f) throw InputError(path + ": cannot write");
   const Grains& g = p.grains;
-  std::fprintf(f, "LAMMPS data file from grainlog: 2D disks, atom_style sphere, density = m / ((4/3) pi R^3), ids = grainlog id + 1\n\n");
+  std::fprintf(f,
+               "LAMMPS data file from grainlog: 2D disks, atom_style sphere, density = m / ((4/3) pi R^3), ids = "
+               "grainlog id + 1\n\n");
   std::fprintf(f, "%zu atoms\n1 atom types\n\n", g.size());
   std::fprintf(f, "0 %.17g xlo xhi\n0 %.17g ylo yhi\n-0.5 0.5 zlo zhi\n\nAtoms # sphere\n\n", p.cell.h[0], p.cell.h[1]);
   for (size_t k = 0; k < g.size(); ++k) {

@@ -26,7 +26,7 @@ double deviator(const Simulation& sim) {
   const PeriodicCell& cell = sim.cell();
   const auto axial = [&](int a) {
     return cell.axis[a].control == AxisControl::kStress ? cell.axis[a].targetStress()
-                                                         : sim.internalStress().component(a);
+                                                        : sim.internalStress().component(a);
   };
   return axial(1) - axial(0);
 }
@@ -68,8 +68,8 @@ EquilibriumMeasures measureEquilibrium(const Simulation& sim, int min_contacts, 
   const ContactStore& c = sim.contacts();
   EquilibriumMeasures e;
   for (int a = 0; a < 2; ++a) {
-    e.stress_error = std::max(
-        e.stress_error, std::fabs(sim.internalStress().component(a) - cell.axis[a].targetStress()) / sigma3);
+    e.stress_error =
+        std::max(e.stress_error, std::fabs(sim.internalStress().component(a) - cell.axis[a].targetStress()) / sigma3);
     e.cell_rate = std::max(e.cell_rate, std::fabs(cell.hdot[a] / cell.h[a]));
   }
   const double mbar = g.meanMass();

@@ -66,8 +66,11 @@ void checkPacking(const std::string& path, const Packing& p) {
         throw InputError(path + ": " + grainText(p, k) + ": reduced " + field + " = " + formatNumber(value) +
                          " lies outside the cell [0, 1)");
     }
-    for (const auto& [field, value] : {std::pair<const char*, double>{"vx", s.ux[k]}, {"vy", s.uy[k]},
-                                       {"spin", s.spin[k]}, {"fx", s.fx[k]}, {"fy", s.fy[k]},
+    for (const auto& [field, value] : {std::pair<const char*, double>{"vx", s.ux[k]},
+                                       {"vy", s.uy[k]},
+                                       {"spin", s.spin[k]},
+                                       {"fx", s.fx[k]},
+                                       {"fy", s.fy[k]},
                                        {"torque", s.torque[k]}})
       requireFinite(path, p, k, field, value);
   }

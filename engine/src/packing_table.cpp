@@ -22,9 +22,11 @@ void reduce(double x, double lo, double h, double& s, int32_t& image) {
 
 Packing packingFromRows(std::vector<GrainRow> rows, double xlo, double ylo, double hx, double hy,
                         const std::string& path) {
-  if (rows.size() < 2) throw InputError(path + ": a packing needs at least 2 grains, found " + std::to_string(rows.size()));
+  if (rows.size() < 2)
+    throw InputError(path + ": a packing needs at least 2 grains, found " + std::to_string(rows.size()));
   if (!(hx > 0.0) || !(hy > 0.0))
-    throw InputError(path + ": the cell size must be positive (got " + formatNumber(hx) + " x " + formatNumber(hy) + ")");
+    throw InputError(path + ": the cell size must be positive (got " + formatNumber(hx) + " x " + formatNumber(hy) +
+                     ")");
   std::stable_sort(rows.begin(), rows.end(),
                    [](const GrainRow& a, const GrainRow& b) { return a.external_id < b.external_id; });
   for (size_t k = 1; k < rows.size(); ++k)

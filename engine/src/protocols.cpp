@@ -129,8 +129,8 @@ void configurePreparation(Simulation& sim, const EngineConfig& config) {
   cell.max_strain_rate = config.prepare.inertial_number / std::sqrt(sim.grains().meanMass() / kSigma3);
 }
 
-PhaseOutcome runPreparation(Simulation& sim, const EngineConfig& config, const PhaseReference& ref,
-                            StepBudget& budget, RunObserver& observer, const MacroSample* resumed_last) {
+PhaseOutcome runPreparation(Simulation& sim, const EngineConfig& config, const PhaseReference& ref, StepBudget& budget,
+                            RunObserver& observer, const MacroSample* resumed_last) {
   const PrepareConfig& pc = config.prepare;
   const int64_t start = ref.start_step;
   bool gave_up = false;
@@ -160,8 +160,8 @@ PhaseOutcome runPreparation(Simulation& sim, const EngineConfig& config, const P
   if (gave_up) {
     std::ostringstream msg;
     msg << "the preparation did not reach equilibrium in prepare.max_steps = " << pc.max_steps
-        << " steps (stress error " << e.stress_error << ", rms velocity " << e.velocity_rms
-        << ", unbalanced force " << e.unbalanced_force << ", cell rate " << e.cell_rate
+        << " steps (stress error " << e.stress_error << ", rms velocity " << e.velocity_rms << ", unbalanced force "
+        << e.unbalanced_force << ", cell rate " << e.cell_rate
         << "); raise prepare.max_steps or loosen the prepare tolerances";
     out.status = StepStatus{StepError::kNoEquilibrium, msg.str()};
   }
@@ -194,8 +194,7 @@ PhaseOutcome runBiaxial(Simulation& sim, const EngineConfig& config, const Phase
     const PeriodicCell& cell = s.cell();
     if (deviator(s) / kSigma3 >= bc.stop_tau) return std::string("biaxial.stop_tau");
     if ((reference.h_y0 - cell.h[1]) / reference.h_y0 >= bc.stop_eps1) return std::string("biaxial.stop_eps1");
-    if (sampled && last.inertial_number >= bc.stop_inertial_number)
-      return std::string("biaxial.stop_inertial_number");
+    if (sampled && last.inertial_number >= bc.stop_inertial_number) return std::string("biaxial.stop_inertial_number");
     return std::nullopt;
   };
   DescribeProgress describe = [&](const Simulation& s, ProgressState& p) {

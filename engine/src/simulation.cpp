@@ -29,8 +29,7 @@ StepStatus Simulation::initialize(const ContactHistory& history) {
   // (the stress imbalance's part: the half kicks add the damping).
   for (int a = 0; a < 2; ++a) {
     if (cell_.axis[a].control != AxisControl::kStress) continue;
-    const double drive = cell_.area() / cell_.h[a] *
-                         (internal_stress_.component(a) - cell_.axis[a].targetStress());
+    const double drive = cell_.area() / cell_.h[a] * (internal_stress_.component(a) - cell_.axis[a].targetStress());
     cell_.hddot[a] = drive / cell_.mass;
   }
   return checkHealth();
@@ -99,9 +98,9 @@ CellStepKinematics Simulation::kickAndDrift(double& max_displacement_squared) {
   ScopedPhase timer(profile_, Phase::kKickDrift);
   kickCellFirstHalf(cell_, settings_.dt);
   const CellStepKinematics kinematics = driftCell(cell_, settings_.dt);
-  max_displacement_squared = kickDriftAndMeasure(grains_, 0.5 * settings_.dt, kinematics, settings_.dt,
-                                                 *team_, kick_drift_split_, law_.frictional(),
-                                                 [&](size_t k) { return neighbors_.displacementSquared(grains_, cell_, k); });
+  max_displacement_squared = kickDriftAndMeasure(
+      grains_, 0.5 * settings_.dt, kinematics, settings_.dt, *team_, kick_drift_split_, law_.frictional(),
+      [&](size_t k) { return neighbors_.displacementSquared(grains_, cell_, k); });
   kick_drift_split_.endPass();
   return kinematics;
 }

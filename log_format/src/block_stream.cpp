@@ -17,9 +17,7 @@ constexpr uint32_t kMagic = 0x4b424c47;  // "GLBK" little-endian
 constexpr uint16_t kEncodingRaw = 0, kEncodingZlib = 1;
 constexpr uint32_t kMaxPayload = 1u << 30;
 
-uint32_t crc(const uint8_t* data, size_t n) {
-  return static_cast<uint32_t>(crc32_z(crc32_z(0L, Z_NULL, 0), data, n));
-}
+uint32_t crc(const uint8_t* data, size_t n) { return static_cast<uint32_t>(crc32_z(crc32_z(0L, Z_NULL, 0), data, n)); }
 
 std::string ioError(const std::string& path, const char* what) {
   return path + ": " + what + ": " + std::strerror(errno);
@@ -98,7 +96,8 @@ bool BlockReader::next(BlockInfo& info, std::vector<uint8_t>& payload) {
   uint8_t header[kBlockHeaderBytes];
   const size_t got = std::fread(header, 1, kBlockHeaderBytes, file_);
   if (got == 0) return stop(StreamEnd::kClean, offset_, "end of stream");
-  if (got < kBlockHeaderBytes) return stop(StreamEnd::kTruncated, offset_, "incomplete block header (interrupted write)");
+  if (got < kBlockHeaderBytes)
+    return stop(StreamEnd::kTruncated, offset_, "incomplete block header (interrupted write)");
   ByteReader h(header, kBlockHeaderBytes, path_);
   const uint32_t magic = h.getU32();
   const uint16_t major = h.getU16();

@@ -45,9 +45,7 @@ struct Types<uint8_t> {
   static hid_t file() { return H5T_STD_U8LE; }
 };
 
-[[noreturn]] void fail(const std::string& file, const std::string& what) {
-  throw FormatError(file + ": " + what);
-}
+[[noreturn]] void fail(const std::string& file, const std::string& what) { throw FormatError(file + ": " + what); }
 
 void check(herr_t status, const std::string& what) {
   if (status < 0) throw FormatError("HDF5 write failed: " + what);
@@ -88,7 +86,8 @@ Handle createFile(const std::string& path) {
   Handle file(H5Fcreate(path.c_str(), H5F_ACC_TRUNC, fcpl.id(), fapl.id()), H5Fclose);
   // HDF5 leaves the failed system call's errno (a full disk: ENOSPC).
   if (!file.valid())
-    throw FormatError(path + ": cannot create the file" + (errno ? std::string(" (") + std::strerror(errno) + ")" : ""));
+    throw FormatError(path + ": cannot create the file" +
+                      (errno ? std::string(" (") + std::strerror(errno) + ")" : ""));
   return file;
 }
 
@@ -248,8 +247,7 @@ std::array<int32_t, 2> checkedFormatVersion(hid_t root, const std::string& path,
   readAttribute(root, "format_version", path, version);
   if (version[0] > reader_major)
     throw FormatError(path + ": " + what + " " + std::to_string(version[0]) + "." + std::to_string(version[1]) +
-                      " is newer than this build reads (" + std::to_string(reader_major) +
-                      ".x); use a newer grainlog");
+                      " is newer than this build reads (" + std::to_string(reader_major) + ".x); use a newer grainlog");
   return version;
 }
 
@@ -267,10 +265,10 @@ Handle openOurFile(const std::string& path, const OurFormat& kind, std::array<in
   return file;
 }
 
-#define GRAINLOG_INSTANTIATE(T)                                                                               \
-  template void writeArray<T>(hid_t, const std::string&, const T*, size_t, size_t, Storage);                  \
-  template void writeAttribute<T>(hid_t, const std::string&, const T*, size_t);                               \
-  template std::vector<T> readArray<T>(hid_t, const std::string&, const std::string&, long, size_t);          \
+#define GRAINLOG_INSTANTIATE(T)                                                                      \
+  template void writeArray<T>(hid_t, const std::string&, const T*, size_t, size_t, Storage);         \
+  template void writeAttribute<T>(hid_t, const std::string&, const T*, size_t);                      \
+  template std::vector<T> readArray<T>(hid_t, const std::string&, const std::string&, long, size_t); \
   template void readAttribute<T>(hid_t, const std::string&, const std::string&, T*, size_t);
 GRAINLOG_INSTANTIATE(double)
 GRAINLOG_INSTANTIATE(uint64_t)

@@ -110,8 +110,7 @@ Handle openGroup(hid_t parent, const std::string& name, const std::string& file)
 
 // Reads a dataset of `rows` x `cols` elements; rows = -1 accepts any.
 template <typename T>
-std::vector<T> readArray(hid_t parent, const std::string& name, const std::string& file, long rows,
-                         size_t cols = 1);
+std::vector<T> readArray(hid_t parent, const std::string& name, const std::string& file, long rows, size_t cols = 1);
 template <typename T>
 void readAttribute(hid_t object, const std::string& name, const std::string& file, T* data, size_t count);
 template <typename T>

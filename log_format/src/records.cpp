@@ -8,8 +8,8 @@
 
 #include "compressed_section.h"
 #include "grainlog/log_format/byte_codec.h"
-#include "grainlog/vocabulary/contacts.h"
 #include "grainlog/log_format/format_error.h"
+#include "grainlog/vocabulary/contacts.h"
 
 namespace grainlog::log {
 namespace {
@@ -203,8 +203,19 @@ constexpr int kMacroDoubles = 13;
 // Pointers to a record's float64 columns (const for a const record).
 template <typename Record>
 std::array<decltype(&std::declval<Record&>().time), kMacroDoubles> doubleColumns(Record& m) {
-  return {&m.time, &m.sigma_xx, &m.sigma_yy, &m.sigma_xy, &m.tau, &m.eps1, &m.dS_S0, &m.inertial_number,
-          &m.phi, &m.z_star, &m.rattler_fraction, &m.sliding_fraction, &m.kinetic_energy};
+  return {&m.time,
+          &m.sigma_xx,
+          &m.sigma_yy,
+          &m.sigma_xy,
+          &m.tau,
+          &m.eps1,
+          &m.dS_S0,
+          &m.inertial_number,
+          &m.phi,
+          &m.z_star,
+          &m.rattler_fraction,
+          &m.sliding_fraction,
+          &m.kinetic_energy};
 }
 
 }  // namespace

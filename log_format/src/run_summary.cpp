@@ -20,9 +20,20 @@ std::vector<double> macroTable(const std::vector<MacroRecord>& macro) {
   std::vector<double> t;
   t.reserve(macro.size() * kMacroColumns);
   for (const MacroRecord& m : macro) {
-    const double row[kMacroColumns] = {static_cast<double>(m.step), m.time, m.sigma_xx, m.sigma_yy, m.sigma_xy,
-                                       m.tau, m.eps1, m.dS_S0, m.inertial_number, m.phi, m.z_star,
-                                       m.rattler_fraction, m.sliding_fraction, static_cast<double>(m.contacts),
+    const double row[kMacroColumns] = {static_cast<double>(m.step),
+                                       m.time,
+                                       m.sigma_xx,
+                                       m.sigma_yy,
+                                       m.sigma_xy,
+                                       m.tau,
+                                       m.eps1,
+                                       m.dS_S0,
+                                       m.inertial_number,
+                                       m.phi,
+                                       m.z_star,
+                                       m.rattler_fraction,
+                                       m.sliding_fraction,
+                                       static_cast<double>(m.contacts),
                                        m.kinetic_energy};
     t.insert(t.end(), row, row + kMacroColumns);
   }

@@ -121,8 +121,7 @@ void writeContacts(hid_t root, const StateRecord& s) {
   h5::writeArray(c.id(), "key", s.contact_key);
   h5::writeFloatArray(c.id(), "tangential_force", s.contact_ft, h5::Storage::kRaw, widthOf(s));
   h5::writeArray(c.id(), "flags", s.contact_flags);
-  if (!s.contact_fn.empty())
-    h5::writeFloatArray(c.id(), "normal_force", s.contact_fn, h5::Storage::kRaw, widthOf(s));
+  if (!s.contact_fn.empty()) h5::writeFloatArray(c.id(), "normal_force", s.contact_fn, h5::Storage::kRaw, widthOf(s));
 }
 
 void readContacts(hid_t root, const std::string& path, StateRecord& s) {

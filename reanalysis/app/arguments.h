@@ -20,11 +20,13 @@ inline bool parseArguments(const Arguments& args, const std::string& usage, po::
   try {
     po::store(po::command_line_parser(args).options(options).positional(positional).run(), vm);
     if (vm.count("help")) {
-      std::printf("%s\n%s", usage.c_str(), [&] {
-        std::ostringstream out;
-        out << options;
-        return out.str();
-      }().c_str());
+      std::printf("%s\n%s", usage.c_str(),
+                  [&] {
+                    std::ostringstream out;
+                    out << options;
+                    return out.str();
+                  }()
+                      .c_str());
       return false;
     }
     po::notify(vm);

@@ -11,13 +11,13 @@
 #include <sstream>
 
 #include "arguments.h"
-#include "log_reduction.h"
 #include "grainlog/log_format/run_log.h"
 #include "grainlog/reanalysis/crossover.h"
 #include "grainlog/reanalysis/run_timeline.h"
 #include "grainlog/reanalysis/susceptibility.h"
 #include "grainlog/reanalysis/text_values.h"
 #include "grainlog/reanalysis/window_selection.h"
+#include "log_reduction.h"
 #include "plot_script.h"
 
 namespace grainlog::reanalysis::app {
@@ -25,7 +25,8 @@ namespace grainlog::reanalysis::app {
 namespace {
 
 const char* const kUsage =
-    "Usage: grainlog-reanalyze chi4 LOG|SUMMARY... --out DIR [--windows LIST] [--init-spacing D] [--opened not-slid|slid]\n"
+    "Usage: grainlog-reanalyze chi4 LOG|SUMMARY... --out DIR [--windows LIST] [--init-spacing D] [--opened "
+    "not-slid|slid]\n"
     "  From snapshots at eps1_init in the quasi-static region (tau < tau_c, the whole window before it),\n"
     "  spaced by at least D in eps1 (default: the largest window), the contacts not sliding there;\n"
     "  Q(d eps1) = fraction with no slip onset in the window, over all (log, eps1_init) samples:\n"
@@ -112,8 +113,8 @@ void writeChi4(const Samples& samples, const std::vector<WindowRequest>& windows
   }
   table.close();
   std::ofstream(out / "chi4_summary.csv") << summary.str();
-  runPlotScript("chi4_figure.py", {(out / "chi4.csv").string(), (out / "chi4_summary.csv").string(),
-                                   (out / "fig6_chi4.png").string()});
+  runPlotScript("chi4_figure.py",
+                {(out / "chi4.csv").string(), (out / "chi4_summary.csv").string(), (out / "fig6_chi4.png").string()});
   std::fputs(summary.str().c_str(), stdout);
 }
 
@@ -124,10 +125,12 @@ int chi4Command(const Arguments& args) {
   Chi4Options o;
   SummarySettings& settings = o.settings;
   options.add_options()("logs", po::value<std::vector<std::string>>(&o.inputs)->required()->multitoken(),
-                        "run logs or their summaries")("out", po::value<std::string>(&o.out)->required(), "output folder")(
+                        "run logs or their summaries")("out", po::value<std::string>(&o.out)->required(),
+                                                       "output folder")(
       "windows", po::value<std::string>(&settings.chi4_windows)->default_value(settings.chi4_windows),
       "d eps1 list (1e-6 or multiples of d eps_p = 1e-5 like 2p), ascending")(
-      "init-spacing", po::value<double>(&settings.init_spacing), "eps1 between initial snapshots (default: the largest window)")(
+      "init-spacing", po::value<double>(&settings.init_spacing),
+      "eps1 between initial snapshots (default: the largest window)")(
       "opened", po::value<std::string>(&settings.opened)->default_value(settings.opened),
       "a contact that opens in the window: not-slid (w = 1) or slid (w = 0)");
   po::positional_options_description positional;
@@ -151,8 +154,9 @@ int chi4Command(const Arguments& args) {
     if (samples.inits == 0)
       throw std::invalid_argument("no log of " + std::to_string(grains) +
                                   " grains gave an initial snapshot in its quasi-static region");
-    const std::filesystem::path out =
-        by_size.size() == 1 ? std::filesystem::path(o.out) : std::filesystem::path(o.out) / ("grains_" + std::to_string(grains));
+    const std::filesystem::path out = by_size.size() == 1
+                                          ? std::filesystem::path(o.out)
+                                          : std::filesystem::path(o.out) / ("grains_" + std::to_string(grains));
     writeChi4(samples, windows, out);
     std::printf("grainlog-reanalyze chi4: %zu samples from %zu logs of %zu grains -> %s\n", samples.inits, runs.size(),
                 grains, out.string().c_str());

@@ -24,7 +24,8 @@ namespace grainlog::reanalysis::app {
 namespace {
 
 const char* const kUsage =
-    "Usage: grainlog-reanalyze collapse LOG|SUMMARY... --out DIR [--deltas LIST] [--strain-windows LIST] [--measure raw|ratio]\n"
+    "Usage: grainlog-reanalyze collapse LOG|SUMMARY... --out DIR [--deltas LIST] [--strain-windows LIST] [--measure "
+    "raw|ratio]\n"
     "                                  [--bootstrap B] [--seed S]\n"
     "  Fits l* = L^d / (Delta^nu L^d + C) over the logs' sizes for the stress rate (window T) and the\n"
     "  strain (window d eps_p), and l*_gamma = L^d / (xi^alpha L^d + C), xi = (d eps1 - d eps_p)/d eps_p,\n"
@@ -60,8 +61,7 @@ void poolSizesByGrainCount(FitInput& in) {
     sum[in.grains[k]].first += in.curves[k].size;
     sum[in.grains[k]].second += 1;
   }
-  for (size_t k = 0; k < in.curves.size(); ++k)
-    in.curves[k].size = sum[in.grains[k]].first / sum[in.grains[k]].second;
+  for (size_t k = 0; k < in.curves.size(); ++k) in.curves[k].size = sum[in.grains[k]].first / sum[in.grains[k]].second;
 }
 
 // The requested value nearest (in log) to the one a snapshot served.
@@ -127,8 +127,8 @@ void addCurve(FitInput& in, const char* fit, const log::RunSummary& run, log::Cr
   }
 }
 
-std::string fitRows(const std::string& fit, const std::string& exponent_name, const CollapseEstimate& e,
-                    size_t logs, size_t sizes, double fixed_d) {
+std::string fitRows(const std::string& fit, const std::string& exponent_name, const CollapseEstimate& e, size_t logs,
+                    size_t sizes, double fixed_d) {
   std::ostringstream out;
   const auto row = [&](const char* name, double value, double error) {
     out << fit << ',' << name << ',' << (e.fit.valid ? showNumber(value) : "nan") << ','
@@ -153,12 +153,14 @@ int collapseCommand(const Arguments& args) {
   Study study;
   SummarySettings settings;
   options.add_options()("logs", po::value<std::vector<std::string>>(&inputs)->required()->multitoken(),
-                        "run logs or their summaries")("out", po::value<std::string>(&out)->required(), "output folder")(
+                        "run logs or their summaries")("out", po::value<std::string>(&out)->required(),
+                                                       "output folder")(
       "deltas", po::value<std::string>(&settings.deltas)->default_value(settings.deltas), "states, as Delta values")(
       "strain-windows", po::value<std::string>(&settings.strain_windows)->default_value(settings.strain_windows),
       "strain windows above d eps_p for eq. 3 (at the smallest Delta)")(
-      "measure", po::value<std::string>(&study.measure)->default_value(study.measure), "raw (l*) or ratio (l*/l*_null)")(
-      "bootstrap", po::value<int>(&study.bootstrap)->default_value(study.bootstrap), "bootstrap resamples")(
+      "measure", po::value<std::string>(&study.measure)->default_value(study.measure),
+      "raw (l*) or ratio (l*/l*_null)")("bootstrap", po::value<int>(&study.bootstrap)->default_value(study.bootstrap),
+                                        "bootstrap resamples")(
       "seed", po::value<uint64_t>(&study.seed)->default_value(study.seed), "bootstrap seed");
   addMultiscaleOptions(options, settings.common);
   po::positional_options_description positional;
@@ -173,7 +175,8 @@ int collapseCommand(const Arguments& args) {
   const double smallest_delta = *std::min_element(delta_values.begin(), delta_values.end());
   std::vector<double> xi_values;
   for (const WindowRequest& w : parseStrainWindows(settings.strain_windows)) {
-    if (!(w.size > kPlastic)) throw std::invalid_argument("--strain-windows: " + w.text + " is not above d eps_p = 1e-5");
+    if (!(w.size > kPlastic))
+      throw std::invalid_argument("--strain-windows: " + w.text + " is not above d eps_p = 1e-5");
     xi_values.push_back((w.size - kPlastic) / kPlastic);
   }
   checkSummarySettings(settings);

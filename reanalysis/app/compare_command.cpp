@@ -71,15 +71,18 @@ int compareCommand(const Arguments& args) {
   SummarySettings settings;
   settings.deltas = "0.42,0.2,0.1,0.05,0.02,0.005";
   options.add_options()("logs", po::value<std::vector<std::string>>(&inputs)->required()->multitoken(),
-                        "run logs or their summaries")("out", po::value<std::string>(&out)->required(), "output folder")(
-      "deltas", po::value<std::string>(&settings.deltas)->default_value(settings.deltas), "states of the l*_tau curves")(
-      "no-multiscale", po::bool_switch(&no_multiscale), "macro curves and critical points only");
+                        "run logs or their summaries")("out", po::value<std::string>(&out)->required(),
+                                                       "output folder")(
+      "deltas", po::value<std::string>(&settings.deltas)->default_value(settings.deltas),
+      "states of the l*_tau curves")("no-multiscale", po::bool_switch(&no_multiscale),
+                                     "macro curves and critical points only");
   addMultiscaleOptions(options, settings.common);
   po::positional_options_description positional;
   positional.add("logs", -1);
   po::variables_map vm;
   if (!parseArguments(args, kUsage, options, positional, vm)) return kExitOk;
-  const std::vector<double> deltas = parseStates("delta:" + settings.deltas).values;  // refuse a bad list before any work
+  const std::vector<double> deltas =
+      parseStates("delta:" + settings.deltas).values;  // refuse a bad list before any work
   checkSummarySettings(settings);
   // The curves are the collapse's stress-rate samples, at the critical
   // point that compare reports (--tau-c, or detected).
@@ -111,11 +114,14 @@ int compareCommand(const Arguments& args) {
     const bool critical = !std::isnan(run.tau_c);
     summary << label << ',' << dir << ',' << run.grains << ',' << (critical ? showNumber(run.tau_c) : "") << ','
             << quotedCsv(run.critical_point) << ','
-            << (std::isnan(run.median_inertial_number_before_tau_c) ? "" : showNumber(run.median_inertial_number_before_tau_c))
+            << (std::isnan(run.median_inertial_number_before_tau_c)
+                    ? ""
+                    : showNumber(run.median_inertial_number_before_tau_c))
             << '\n';
     if (no_multiscale || !critical) continue;
     for (const log::CrossoverSample& c : run.crossovers)
-      if (c.study == log::CrossoverStudy::kStressRate && std::find(deltas.begin(), deltas.end(), c.state) != deltas.end())
+      if (c.study == log::CrossoverStudy::kStressRate &&
+          std::find(deltas.begin(), deltas.end(), c.state) != deltas.end())
         curves << label << ',' << dir << ',' << showNumber(c.delta) << ',' << showNumber(c.l_star) << ','
                << showNumber(c.l_star_null) << '\n';
   }

@@ -40,8 +40,7 @@ void addDecays(log::RunSummary& s, const SweepResult& result) {
   for (size_t k = 0; k + 1 < result.curves.size(); k += 2) {
     const Curve& c = result.curves[k];
     for (size_t q = 0; q < c.crossover.size() && q < c.q.size(); ++q)
-      if (c.crossover[q].valid)
-        s.decays.push_back({c.state_requested, c.delta, c.q[q], c.crossover[q].decay_exponent});
+      if (c.crossover[q].valid) s.decays.push_back({c.state_requested, c.delta, c.q[q], c.crossover[q].decay_exponent});
   }
 }
 
@@ -71,7 +70,8 @@ void summarizeCrossovers(const std::string& dir, const SummarySettings& settings
   request.field = FieldKind::kStrain;
   request.q = {1.0};
   request.windows = session->parseWindows(FieldKind::kStrain, "1p");
-  addSamples(s, log::CrossoverStudy::kStrain, runSweep(session->timeline(), session->cache(), request, session->tauC()));
+  addSamples(s, log::CrossoverStudy::kStrain,
+             runSweep(session->timeline(), session->cache(), request, session->tauC()));
 
   SweepRequest windows = sweepRequest(settings.common, FieldKind::kStrain, smallest);
   windows.q = {1.0};

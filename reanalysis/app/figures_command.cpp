@@ -49,7 +49,8 @@ void writeTessellationExcerpt(const std::string& dir, SnapshotAnalysis& snapshot
     disks << g << ',' << p[g][0] / dmax << ',' << p[g][1] / dmax << ',' << snapshot.state().radius[g] / dmax << ','
           << (backbone[g] ? 0 : 1) << '\n';
     for (size_t v = 0; v < diagram.polygon[g].size(); ++v)
-      cells << g << ',' << v << ',' << diagram.polygon[g][v][0] / dmax << ',' << diagram.polygon[g][v][1] / dmax << '\n';
+      cells << g << ',' << v << ',' << diagram.polygon[g][v][0] / dmax << ',' << diagram.polygon[g][v][1] / dmax
+            << '\n';
   }
   const Vec2 h = snapshot.view().cellSize();
   for (const MeshTriangle& t : snapshot.mesh()) {
@@ -104,7 +105,8 @@ int figuresCommand(const Arguments& args) {
   const StateList last = parseStates(last_state);
   const size_t state = stateSnapshot(session.timeline(), last.kind, last.values[0], session.tauC().value_or(0));
   writeTessellationExcerpt(out, session.cache().at(session.timeline().snapshots()[state]), region);
-  for (const std::string& s : tables.skipped) std::fprintf(stderr, "grainlog-reanalyze figures: skipped %s\n", s.c_str());
+  for (const std::string& s : tables.skipped)
+    std::fprintf(stderr, "grainlog-reanalyze figures: skipped %s\n", s.c_str());
   runPlotScript("multiscale_figures.py", {out});
   return kExitOk;
 }

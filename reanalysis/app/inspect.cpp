@@ -11,8 +11,8 @@
 #include "arguments.h"
 #include "grainlog/log_format/format_error.h"
 #include "grainlog/log_format/run_log.h"
-#include "grainlog/log_format/writer_lock.h"
 #include "grainlog/log_format/state_file.h"
+#include "grainlog/log_format/writer_lock.h"
 #include "stream_report.h"
 
 namespace fs = std::filesystem;
@@ -96,8 +96,8 @@ void printReport(const std::string& dir, const log::RunLogReader& reader, const 
   std::printf("log            %s\n", dir.c_str());
   std::printf("format         run log %d.%d, written by %s\n", h.format_version[0], h.format_version[1],
               h.program_version.c_str());
-  std::printf("grains         %zu   seed %lld   dt %.10g   mu %.6g\n", h.radius.size(),
-              static_cast<long long>(h.seed), h.dt, h.mu);
+  std::printf("grains         %zu   seed %lld   dt %.10g   mu %.6g\n", h.radius.size(), static_cast<long long>(h.seed),
+              h.dt, h.mu);
   std::printf("steps          %s (macro series)\n", rangeText(s.steps, "%.0f").c_str());
   std::printf("  prepare      %s\n", rangeText(s.phase_steps[0], "%.0f").c_str());
   std::printf("  biaxial      %s\n", rangeText(s.phase_steps[1], "%.0f").c_str());

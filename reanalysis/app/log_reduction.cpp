@@ -67,8 +67,8 @@ Keys settingKeys(const std::string& text) {
   return keys;
 }
 
-const char* const kCommonKeys[] = {"q", "tau-c", "quasi-static-I", "null-seed", "smallest-box", "box-ratio",
-                                   "fluctuations"};
+const char* const kCommonKeys[] = {"q",         "tau-c",       "quasi-static-I", "null-seed", "smallest-box",
+                                   "box-ratio", "fluctuations"};
 const char* const kOverlapKeys[] = {"chi4-windows", "opened", "init-spacing"};
 
 void requireSame(const std::string& file, const Keys& made, const Keys& asked, const std::string& key) {
@@ -112,8 +112,9 @@ void checkServes(const std::string& file, const log::RunSummary& s, const Summar
     const std::vector<double> want = deltaValues(asked.at("deltas"));
     if (have.empty() || *std::min_element(have.begin(), have.end()) != *std::min_element(want.begin(), want.end()))
       throw std::invalid_argument(file + ": its strain windows are at the smallest of deltas = " +
-                                  (made.count("deltas") ? made.at("deltas") : "?") + ", this analysis's at the smallest of " +
-                                  asked.at("deltas") + "; summarize the log again with these settings, or give the log");
+                                  (made.count("deltas") ? made.at("deltas") : "?") +
+                                  ", this analysis's at the smallest of " + asked.at("deltas") +
+                                  "; summarize the log again with these settings, or give the log");
   }
   if (sections & kOverlapSection)
     for (const char* key : kOverlapKeys) requireSame(file, made, asked, key);
@@ -122,12 +123,13 @@ void checkServes(const std::string& file, const log::RunSummary& s, const Summar
 }  // namespace
 
 void addSummaryOptions(po::options_description& options, SummarySettings& v) {
-  options.add_options()("deltas", po::value<std::string>(&v.deltas)->default_value(v.deltas), "the collapse's states, as Delta values")(
+  options.add_options()("deltas", po::value<std::string>(&v.deltas)->default_value(v.deltas),
+                        "the collapse's states, as Delta values")(
       "strain-windows", po::value<std::string>(&v.strain_windows)->default_value(v.strain_windows),
       "strain windows above d eps_p for eq. 3 (at the smallest Delta)")(
       "chi4-windows", po::value<std::string>(&v.chi4_windows)->default_value(v.chi4_windows),
-      "chi4's d eps1 list, ascending")(
-      "init-spacing", po::value<double>(&v.init_spacing), "chi4: eps1 between initial snapshots (default: the largest window)")(
+      "chi4's d eps1 list, ascending")("init-spacing", po::value<double>(&v.init_spacing),
+                                       "chi4: eps1 between initial snapshots (default: the largest window)")(
       "opened", po::value<std::string>(&v.opened)->default_value(v.opened),
       "chi4: a contact that opens in the window: not-slid (w = 1) or slid (w = 0)");
   addMultiscaleOptions(options, v.common);
@@ -153,8 +155,8 @@ std::string settingsText(const SummarySettings& v) {
       << "\nquasi-static-I = " << showNumber(v.common.quasi_static_inertial_number)
       << "\nnull-seed = " << v.common.null_seed << "\nsmallest-box = " << showNumber(v.common.ladder.smallest_box)
       << "\nbox-ratio = " << showNumber(v.common.ladder.ratio) << "\nfluctuations = " << v.common.fluctuations
-      << "\ndeltas = " << v.deltas << "\nstrain-windows = " << v.strain_windows
-      << "\nchi4-windows = " << v.chi4_windows << "\nopened = " << v.opened
+      << "\ndeltas = " << v.deltas << "\nstrain-windows = " << v.strain_windows << "\nchi4-windows = " << v.chi4_windows
+      << "\nopened = " << v.opened
       << "\ninit-spacing = " << (v.init_spacing > 0.0 ? showNumber(v.init_spacing) : "largest window") << '\n';
   return out.str();
 }

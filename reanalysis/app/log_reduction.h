@@ -19,7 +19,7 @@ namespace grainlog::reanalysis::app {
 struct SummarySettings {
   MultiscaleOptions common;
   std::string deltas = "0.42,0.3,0.2,0.1,0.05,0.02,0.01,0.005";  // the collapse's states
-  std::string strain_windows = "2p,4p,8p,16p,32p";                // eq. 3's windows
+  std::string strain_windows = "2p,4p,8p,16p,32p";               // eq. 3's windows
   std::string chi4_windows = "0.01p,0.02p,0.05p,0.1p,0.2p,0.5p,1p,2p,5p,10p,20p";
   std::string opened = "not-slid";  // chi4: a contact that opens without sliding
   double init_spacing = 0.0;        // chi4: eps1 between initial snapshots (0: the largest window)

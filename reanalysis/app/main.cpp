@@ -31,10 +31,12 @@ const char* const kUsage =
 int main(int argc, char** argv) {
   using namespace grainlog::reanalysis::app;
   const std::map<std::string, int (*)(const Arguments&)> commands = {
-      {"inspect", inspectCommand}, {"macro", macroCommand}, {"events", eventsCommand}, {"export", exportCommand},
-      {"multiscale", multiscaleCommand}, {"map", mapCommand}, {"figures", figuresCommand},
-      {"chi4", chi4Command}, {"collapse", collapseCommand},
-      {"compare", compareCommand}, {"summarize", summarizeCommand}};
+      {"inspect", inspectCommand},       {"macro", macroCommand},
+      {"events", eventsCommand},         {"export", exportCommand},
+      {"multiscale", multiscaleCommand}, {"map", mapCommand},
+      {"figures", figuresCommand},       {"chi4", chi4Command},
+      {"collapse", collapseCommand},     {"compare", compareCommand},
+      {"summarize", summarizeCommand}};
   if (argc < 2 || std::strcmp(argv[1], "--help") == 0 || std::strcmp(argv[1], "-h") == 0) {
     std::fputs(kUsage, argc < 2 ? stderr : stdout);
     return argc < 2 ? kExitBadInput : kExitOk;

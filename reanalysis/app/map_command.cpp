@@ -14,7 +14,6 @@ namespace {
 // A map of more boxes than this a side is finer than any grain.
 constexpr double kMostBoxesAcross = 1e5;
 
-
 const char* const kUsage =
     "Usage: grainlog-reanalyze map LOG --field stress-rate|strain --state SPEC --window W --W SIDE --out FILE.png\n"
     "  SPEC: one state (delta:0.1, eps1:0.02, step:1500000); W: one window (as for multiscale);\n"
@@ -31,10 +30,10 @@ int mapCommand(const Arguments& args) {
   options.add_options()("log", po::value<std::string>(&dir)->required(), "the run log")(
       "field", po::value<std::string>(&field_text)->required(), "stress-rate or strain")(
       "state", po::value<std::string>(&state)->required(), "one state")(
-      "window", po::value<std::string>(&window)->required(), "one window")(
-      "W", po::value<double>(&side)->required(), "box side, in Dmax")(
-      "out", po::value<std::string>(&out)->required(), "PNG to write")(
-      "null", po::bool_switch(&null_model), "draw the null model (values permuted) instead");
+      "window", po::value<std::string>(&window)->required(), "one window")("W", po::value<double>(&side)->required(),
+                                                                           "box side, in Dmax")(
+      "out", po::value<std::string>(&out)->required(), "PNG to write")("null", po::bool_switch(&null_model),
+                                                                       "draw the null model (values permuted) instead");
   addMultiscaleOptions(options, common);
   po::positional_options_description positional;
   positional.add("log", 1);
@@ -49,7 +48,8 @@ int mapCommand(const Arguments& args) {
   if (windows.size() != 1) throw std::invalid_argument("--window '" + window + "': give one window");
 
   const RunTimeline& timeline = session.timeline();
-  const size_t start = stateSnapshot(timeline, request.states.kind, request.states.values[0], session.tauC().value_or(0));
+  const size_t start =
+      stateSnapshot(timeline, request.states.kind, request.states.values[0], session.tauC().value_or(0));
   const std::optional<size_t> end = windowEndSnapshot(timeline, start, windows[0]);
   if (!end) throw std::invalid_argument("--window " + window + ": the log ends before it does");
   SnapshotAnalysis& from = session.cache().at(timeline.snapshots()[start]);
@@ -69,14 +69,16 @@ int mapCommand(const Arguments& args) {
   const std::vector<double> x = boxInvariants(field, tiling, null_model ? &permutation : nullptr);
 
   std::ostringstream table;
-  table << "# " << fieldName(request.field) << (request.fluctuations ? "-fluctuation" : "") << (null_model ? "-null" : "")
-        << " steps " << from.step() << ".." << to.step() << ", W = " << tiling.width / dmax << " Dmax\n";
+  table << "# " << fieldName(request.field) << (request.fluctuations ? "-fluctuation" : "")
+        << (null_model ? "-null" : "") << " steps " << from.step() << ".." << to.step()
+        << ", W = " << tiling.width / dmax << " Dmax\n";
   table << "ix,iy,x0,y0,width,height,value\n";
   const double height = field.cell[1] / tiling.ny;
   for (int iy = 0; iy < tiling.ny; ++iy)
     for (int ix = 0; ix < tiling.nx; ++ix)
       table << ix << ',' << iy << ',' << ix * tiling.width / dmax << ',' << iy * height / dmax << ','
-            << tiling.width / dmax << ',' << height / dmax << ',' << x[static_cast<size_t>(iy) * tiling.nx + ix] << '\n';
+            << tiling.width / dmax << ',' << height / dmax << ',' << x[static_cast<size_t>(iy) * tiling.nx + ix]
+            << '\n';
   const std::string csv = out + ".csv";
   std::ofstream(csv, std::ios::trunc) << table.str();
   runPlotScript("field_map.py", {csv, out});

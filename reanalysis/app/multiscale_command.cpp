@@ -41,7 +41,8 @@ int multiscaleCommand(const Arguments& args) {
   MultiscaleSession session(dir, common, request.states.kind == StateList::Kind::kDelta);
   request.windows = session.parseWindows(request.field, windows);
   const SweepResult result = runSweep(session.timeline(), session.cache(), request, session.tauC());
-  for (const std::string& s : result.skipped) std::fprintf(stderr, "grainlog-reanalyze multiscale: skipped %s\n", s.c_str());
+  for (const std::string& s : result.skipped)
+    std::fprintf(stderr, "grainlog-reanalyze multiscale: skipped %s\n", s.c_str());
   if (result.curves.empty()) throw std::invalid_argument("no window of --windows " + windows + " fits in the log");
   writeTable(out, kCurveCsvHeader, result, writeCurveRows);
   if (!crossover.empty()) writeTable(crossover, kCrossoverCsvHeader, result, writeCrossoverRows);

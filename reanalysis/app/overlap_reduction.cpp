@@ -6,10 +6,10 @@
 #include <cmath>
 #include <cstdio>
 
-#include "grainlog/vocabulary/contacts.h"
 #include "grainlog/log_format/run_log.h"
 #include "grainlog/reanalysis/crossover.h"
 #include "grainlog/reanalysis/susceptibility.h"
+#include "grainlog/vocabulary/contacts.h"
 #include "log_reduction.h"
 
 namespace grainlog::reanalysis::app {
@@ -18,7 +18,8 @@ namespace {
 
 // The first step at which eps1 reaches `target` (linear between macro rows).
 int64_t stepAtEps1(const std::vector<log::MacroRecord>& macro, double target) {
-  const auto after = std::find_if(macro.begin(), macro.end(), [&](const log::MacroRecord& m) { return m.eps1 >= target; });
+  const auto after =
+      std::find_if(macro.begin(), macro.end(), [&](const log::MacroRecord& m) { return m.eps1 >= target; });
   if (after == macro.end()) return -1;
   if (after == macro.begin()) return after->step;
   const log::MacroRecord& a = *(after - 1);
@@ -79,7 +80,8 @@ void summarizeOverlaps(const std::string& dir, const SummarySettings& settings, 
     return;
   }
   s.overlap_tau_c = tau_c;
-  const auto critical = std::find_if(macro.begin(), macro.end(), [&](const log::MacroRecord& m) { return m.tau >= tau_c; });
+  const auto critical =
+      std::find_if(macro.begin(), macro.end(), [&](const log::MacroRecord& m) { return m.tau >= tau_c; });
   const double eps1_c = critical == macro.end() ? macro.back().eps1 : critical->eps1;
   const int64_t step_c = critical == macro.end() ? macro.back().step : critical->step;
   const double largest = windows.back().size;

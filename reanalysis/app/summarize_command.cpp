@@ -39,12 +39,12 @@ int summarizeCommand(const Arguments& args) {
     throw std::invalid_argument("--out " + out + " is a directory; name the summary file to write");
   const log::RunSummary summary = summarizeLog(dir, settings, kMacroSection | kCrossoverSection | kOverlapSection);
   log::writeRunSummary(out, summary);
-  std::printf("grainlog-reanalyze summarize: %s -> %s: %zu macro rows, %zu l* samples%s, %zu chi4 samples%s, %ju bytes\n",
-              dir.c_str(), out.c_str(), summary.macro.size(), summary.crossovers.size(),
-              summary.crossovers_done ? "" : (" (none: " + summary.crossovers_skipped + ")").c_str(),
-              summary.overlaps.size(),
-              summary.overlaps_skipped.empty() ? "" : (" (none: " + summary.overlaps_skipped + ")").c_str(),
-              static_cast<uintmax_t>(std::filesystem::file_size(out)));
+  std::printf(
+      "grainlog-reanalyze summarize: %s -> %s: %zu macro rows, %zu l* samples%s, %zu chi4 samples%s, %ju bytes\n",
+      dir.c_str(), out.c_str(), summary.macro.size(), summary.crossovers.size(),
+      summary.crossovers_done ? "" : (" (none: " + summary.crossovers_skipped + ")").c_str(), summary.overlaps.size(),
+      summary.overlaps_skipped.empty() ? "" : (" (none: " + summary.overlaps_skipped + ")").c_str(),
+      static_cast<uintmax_t>(std::filesystem::file_size(out)));
   return kExitOk;
 }
 

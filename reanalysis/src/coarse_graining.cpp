@@ -16,7 +16,9 @@ struct BoxSums {
   std::vector<double> area_start, area_end;
   std::vector<Tensor2> value_start, value_end;
   explicit BoxSums(size_t boxes)
-      : area_start(boxes, 0.0), area_end(boxes, 0.0), value_start(boxes, Tensor2::Zero()),
+      : area_start(boxes, 0.0),
+        area_end(boxes, 0.0),
+        value_start(boxes, Tensor2::Zero()),
         value_end(boxes, Tensor2::Zero()) {}
 };
 
@@ -61,8 +63,8 @@ Tensor2 boxTensor(const ItemField& field, const BoxSums& s, size_t box) {
 
 std::vector<BoxTiling> boxLadder(Vec2 cell, double smallest, double ratio) {
   if (!(smallest > 0.0) || !(ratio > 1.0))
-    throw std::invalid_argument("box ladder: smallest box " + showNumber(smallest) + " and ratio " +
-                                showNumber(ratio) + " (need > 0 and > 1)");
+    throw std::invalid_argument("box ladder: smallest box " + showNumber(smallest) + " and ratio " + showNumber(ratio) +
+                                " (need > 0 and > 1)");
   const double widest_count = std::floor(cell[0] / smallest);
   if (!(widest_count < 1e5))
     throw std::invalid_argument("box ladder: " + showNumber(widest_count) + " boxes across the cell (smallest box " +

@@ -135,8 +135,9 @@ std::vector<CollapsePoint> ensembleMeans(const std::vector<SampleCurve>& curves)
   std::vector<CollapsePoint> points;
   for (const auto& [key, sum] : sums) {
     if (sum.lower && sum.upper) continue;
-    const CrossoverBound bound =
-        sum.lower ? CrossoverBound::kLower : sum.upper ? CrossoverBound::kUpper : CrossoverBound::kValue;
+    const CrossoverBound bound = sum.lower   ? CrossoverBound::kLower
+                                 : sum.upper ? CrossoverBound::kUpper
+                                             : CrossoverBound::kValue;
     points.push_back({key.first, key.second, sum.l_star / sum.n, bound});
   }
   return points;

@@ -20,8 +20,8 @@
 #include <stdexcept>
 #include <vector>
 
-#include "grainlog/vocabulary/units.h"
 #include "grainlog/reanalysis/snapshot_export.h"
+#include "grainlog/vocabulary/units.h"
 
 namespace grainlog::reanalysis {
 namespace {
@@ -184,7 +184,8 @@ class H5mdExporter : public SnapshotExporter {
     H5Gclose(creator);
     H5Gclose(h5md);
     const log::StateRecord& state = v.state();
-    const hid_t parameters = checked(H5Gcreate2(file_, "parameters", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), "parameters");
+    const hid_t parameters =
+        checked(H5Gcreate2(file_, "parameters", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), "parameters");
     stringAttribute(parameters, "units",
                     log::unitsDescription(state.radius, state.mass) +
                         "; time unit Dmax sqrt(rho / sigma3); velocity: total (affine plus fluctuating); z: none (2D)");

@@ -17,9 +17,10 @@ class LammpsDumpExporter : public SnapshotExporter {
   void add(const SnapshotView& v, double) override {
     const log::StateRecord& s = v.state();
     const Vec2 h = v.cellSize();
-    file_.print("ITEM: TIMESTEP\n%lld\nITEM: NUMBER OF ATOMS\n%zu\nITEM: BOX BOUNDS pp pp pp\n0 %.17g\n0 %.17g\n"
-                "-0.5 0.5\nITEM: ATOMS id type radius x y z vx vy vz ix iy omegaz fx fy\n",
-                static_cast<long long>(s.step), v.grainCount(), h[0], h[1]);
+    file_.print(
+        "ITEM: TIMESTEP\n%lld\nITEM: NUMBER OF ATOMS\n%zu\nITEM: BOX BOUNDS pp pp pp\n0 %.17g\n0 %.17g\n"
+        "-0.5 0.5\nITEM: ATOMS id type radius x y z vx vy vz ix iy omegaz fx fy\n",
+        static_cast<long long>(s.step), v.grainCount(), h[0], h[1]);
     for (size_t k = 0; k < v.grainCount(); ++k) {
       const Vec2 r = v.position(k), u = v.velocity(k);
       file_.print("%u 1 %.17g %.17g %.17g 0 %.17g %.17g 0 %d %d %.17g %.17g %.17g\n", s.id[k] + 1, s.radius[k], r[0],

@@ -9,7 +9,6 @@ namespace grainlog::reanalysis {
 
 namespace {
 
-
 Curve describeWindow(const RunTimeline& timeline, const SweepRequest& request, SnapshotAnalysis& from,
                      SnapshotAnalysis& to, const WindowRequest& window, std::optional<double> tau_c) {
   Curve c;
@@ -101,9 +100,9 @@ SweepResult runSweep(const RunTimeline& timeline, SnapshotCache& cache, const Sw
 }
 
 void writeCurveRows(std::ostream& out, const Curve& c) {
-  const std::string prefix = curveName(c) + "," + std::to_string(c.state_step) + "," + fmt(c.delta) + "," +
-                             fmt(c.tau) + "," + fmt(c.eps1) + "," + c.window_requested + "," + fmt(c.window_used) +
-                             "," + std::to_string(c.step_from) + "," + std::to_string(c.step_to) + ",";
+  const std::string prefix = curveName(c) + "," + std::to_string(c.state_step) + "," + fmt(c.delta) + "," + fmt(c.tau) +
+                             "," + fmt(c.eps1) + "," + c.window_requested + "," + fmt(c.window_used) + "," +
+                             std::to_string(c.step_from) + "," + std::to_string(c.step_to) + ",";
   for (const ScalePoint& p : c.points)
     for (size_t k = 0; k < c.q.size(); ++k) {
       const double micro = c.points.front().moment[k];
@@ -115,9 +114,9 @@ void writeCurveRows(std::ostream& out, const Curve& c) {
 void writeCrossoverRows(std::ostream& out, const Curve& c) {
   for (size_t k = 0; k < c.q.size(); ++k) {
     const Crossover& x = c.crossover[k];
-    out << curveName(c) << ',' << c.state_step << ',' << fmt(c.delta) << ',' << fmt(c.window_used) << ','
-        << fmt(c.q[k]) << ',' << (x.valid ? fmt(x.l_star) : "nan") << ',' << (x.valid ? fmt(x.l_star_err) : "nan")
-        << ',' << (x.valid ? boundName(x.bound) : "nan") << '\n';
+    out << curveName(c) << ',' << c.state_step << ',' << fmt(c.delta) << ',' << fmt(c.window_used) << ',' << fmt(c.q[k])
+        << ',' << (x.valid ? fmt(x.l_star) : "nan") << ',' << (x.valid ? fmt(x.l_star_err) : "nan") << ','
+        << (x.valid ? boundName(x.bound) : "nan") << '\n';
   }
 }
 

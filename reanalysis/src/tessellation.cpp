@@ -36,7 +36,8 @@ std::vector<ImageOf> imagesInBand(const std::vector<Vec2>& position, const std::
       for (int32_t my = -1; my <= 1; ++my) {
         if (mx == 0 && my == 0) continue;
         const double x = position[g][0] + mx * cell[0], y = position[g][1] + my * cell[1];
-        if (x >= -margin && x < cell[0] + margin && y >= -margin && y < cell[1] + margin) copies.push_back({g, {mx, my}});
+        if (x >= -margin && x < cell[0] + margin && y >= -margin && y < cell[1] + margin)
+          copies.push_back({g, {mx, my}});
       }
   return copies;
 }
@@ -55,7 +56,9 @@ double polygonArea(const std::vector<Vec2>& p) {
   return 0.5 * twice;
 }
 
-bool tilesCell(double area_sum, Vec2 cell) { return std::fabs(area_sum - cell[0] * cell[1]) <= 1e-9 * cell[0] * cell[1]; }
+bool tilesCell(double area_sum, Vec2 cell) {
+  return std::fabs(area_sum - cell[0] * cell[1]) <= 1e-9 * cell[0] * cell[1];
+}
 
 // Runs `attempt(margin)` with a band doubled until it tiles the cell; a
 // band as wide as the cell is the last try (images reach one cell only).
@@ -72,14 +75,13 @@ Result widenUntilTiled(double margin, Vec2 cell, const char* what, Attempt attem
 
 // ---- power diagram ----
 
-using RegularVertex = CGAL::Triangulation_vertex_base_with_info_2<uint32_t, Kernel,
-                                                                  CGAL::Regular_triangulation_vertex_base_2<Kernel>>;
+using RegularVertex =
+    CGAL::Triangulation_vertex_base_with_info_2<uint32_t, Kernel, CGAL::Regular_triangulation_vertex_base_2<Kernel>>;
 using RegularFace = CGAL::Regular_triangulation_face_base_2<Kernel>;
-using Regular =
-    CGAL::Regular_triangulation_2<Kernel, CGAL::Triangulation_data_structure_2<RegularVertex, RegularFace>>;
+using Regular = CGAL::Regular_triangulation_2<Kernel, CGAL::Triangulation_data_structure_2<RegularVertex, RegularFace>>;
 
-bool powerDiagramInBand(const std::vector<Vec2>& position, const std::vector<double>& radius, Vec2 cell,
-                        double margin, bool keep_polygons, PowerDiagram& out) {
+bool powerDiagramInBand(const std::vector<Vec2>& position, const std::vector<double>& radius, Vec2 cell, double margin,
+                        bool keep_polygons, PowerDiagram& out) {
   std::vector<uint32_t> all(position.size());
   for (uint32_t g = 0; g < all.size(); ++g) all[g] = g;
   const std::vector<ImageOf> copies = imagesInBand(position, all, cell, margin);
@@ -173,9 +175,10 @@ std::vector<MeshTriangle> periodicDelaunay(const std::vector<Vec2>& position, co
     if (include[g]) grains.push_back(g);
   if (grains.size() < 3) throw std::invalid_argument("periodicDelaunay: fewer than 3 points");
   const double spacing = std::sqrt(cell[0] * cell[1] / static_cast<double>(grains.size()));
-  return widenUntilTiled<std::vector<MeshTriangle>>(
-      4.0 * spacing, cell, "periodic Delaunay triangulation",
-      [&](double margin, std::vector<MeshTriangle>& out) { return delaunayInBand(position, grains, cell, margin, out); });
+  return widenUntilTiled<std::vector<MeshTriangle>>(4.0 * spacing, cell, "periodic Delaunay triangulation",
+                                                    [&](double margin, std::vector<MeshTriangle>& out) {
+                                                      return delaunayInBand(position, grains, cell, margin, out);
+                                                    });
 }
 
 }  // namespace grainlog::reanalysis

@@ -23,13 +23,21 @@ namespace {
 template <typename T>
 const char* vtkType();
 template <>
-const char* vtkType<double>() { return "Float64"; }
+const char* vtkType<double>() {
+  return "Float64";
+}
 template <>
-const char* vtkType<uint32_t>() { return "UInt32"; }
+const char* vtkType<uint32_t>() {
+  return "UInt32";
+}
 template <>
-const char* vtkType<int64_t>() { return "Int64"; }
+const char* vtkType<int64_t>() {
+  return "Int64";
+}
 template <>
-const char* vtkType<uint8_t>() { return "UInt8"; }
+const char* vtkType<uint8_t>() {
+  return "UInt8";
+}
 
 // An UnstructuredGrid piece: arrays are declared in the XML with their
 // offset into the appended block, which follows as (size, bytes) pairs.
@@ -52,9 +60,10 @@ class VtuWriter {
   void write(const std::string& path, size_t points, size_t cells, const std::string& point_attributes,
              const std::string& cell_attributes) const {
     TextFile f(path);
-    f.print("<?xml version=\"1.0\"?>\n<VTKFile type=\"UnstructuredGrid\" version=\"1.0\" byte_order=\"LittleEndian\" "
-            "header_type=\"UInt64\">\n<UnstructuredGrid>\n<Piece NumberOfPoints=\"%zu\" NumberOfCells=\"%zu\">\n",
-            points, cells);
+    f.print(
+        "<?xml version=\"1.0\"?>\n<VTKFile type=\"UnstructuredGrid\" version=\"1.0\" byte_order=\"LittleEndian\" "
+        "header_type=\"UInt64\">\n<UnstructuredGrid>\n<Piece NumberOfPoints=\"%zu\" NumberOfCells=\"%zu\">\n",
+        points, cells);
     f.write("<Points>\n" + section("points") + "</Points>\n");
     f.write("<PointData " + point_attributes + ">\n" + section("point_data") + "</PointData>\n");
     f.write("<CellData " + cell_attributes + ">\n" + section("cell_data") + "</CellData>\n");

@@ -77,7 +77,9 @@ std::vector<WindowRequest> parseStrainWindows(const std::string& text) {
   return windows;
 }
 
-double stepsPerElasticTime(size_t grain_count) { return std::round(100.0 * std::sqrt(static_cast<double>(grain_count))); }
+double stepsPerElasticTime(size_t grain_count) {
+  return std::round(100.0 * std::sqrt(static_cast<double>(grain_count)));
+}
 
 size_t stateSnapshot(const RunTimeline& timeline, StateList::Kind kind, double value, double tau_c) {
   const std::vector<log::MacroRecord>& macro = timeline.macro();
@@ -87,9 +89,8 @@ size_t stateSnapshot(const RunTimeline& timeline, StateList::Kind kind, double v
     const bool by_delta = kind == StateList::Kind::kDelta;
     const double target = by_delta ? tau_c * (1.0 - value) : value;
     name = (by_delta ? "delta " : "eps1 ") + showNumber(value);
-    const auto reached = std::find_if(macro.begin(), macro.end(), [&](const log::MacroRecord& m) {
-      return (by_delta ? m.tau : m.eps1) >= target;
-    });
+    const auto reached = std::find_if(macro.begin(), macro.end(),
+                                      [&](const log::MacroRecord& m) { return (by_delta ? m.tau : m.eps1) >= target; });
     if (reached == macro.end())
       throw std::invalid_argument("--states: the biaxial test never reaches " + name + " (" +
                                   (by_delta ? "tau " : "eps1 ") + showNumber(target) + ")");
@@ -98,8 +99,7 @@ size_t stateSnapshot(const RunTimeline& timeline, StateList::Kind kind, double v
   const std::vector<log::SnapshotEntry>& snapshots = timeline.snapshots();
   const auto after = std::upper_bound(snapshots.begin(), snapshots.end(), step,
                                       [](int64_t s, const log::SnapshotEntry& e) { return s < e.step; });
-  if (after == snapshots.begin())
-    throw std::invalid_argument("--states: no biaxial snapshot at or before " + name);
+  if (after == snapshots.begin()) throw std::invalid_argument("--states: no biaxial snapshot at or before " + name);
   return static_cast<size_t>(after - snapshots.begin()) - 1;
 }
 

@@ -21,8 +21,7 @@ template <typename Decode>
 void tryDecode(Decode decode) {
   try {
     decode();
-  } catch (const FormatError&) {
-  }
+  } catch (const FormatError&) {}
 }
 
 }  // namespace
@@ -42,8 +41,8 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     BlockReader reader(path);
     BlockInfo info;
     std::vector<uint8_t> payload;
-    while (reader.next(info, payload)) tryDecode([&] { (void)decodeInterval(payload, info.first_step, info.last_step, "fuzz"); });
-  } catch (const FormatError&) {
-  }
+    while (reader.next(info, payload))
+      tryDecode([&] { (void)decodeInterval(payload, info.first_step, info.last_step, "fuzz"); });
+  } catch (const FormatError&) {}
   return 0;
 }

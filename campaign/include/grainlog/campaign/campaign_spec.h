@@ -48,7 +48,7 @@ struct CampaignSpec {
   int threads_per_run = 1;
   std::filesystem::path summaries;  // empty: no summaries
   bool drop_snapshots = false;
-  std::vector<RunGroup> groups;  // in file order
+  std::vector<RunGroup> groups;                            // in file order
   std::vector<std::pair<std::string, std::string>> slurm;  // sbatch option, value
 };
 

@@ -14,10 +14,10 @@ namespace grainlog {
 inline constexpr double kInfinity = std::numeric_limits<double>::infinity();
 
 struct GrainsConfig {
-  int64_t count = 10000;      // number of disks N
-  double size_ratio = 3.0;    // Dmax / Dmin; areas uniform in [Amin, ratio^2 Amin]
-  int64_t seed = 1;           // seed of the size draw and of the random gas (>= 0)
-  std::string from_file;      // start from a packing (ours .h5, LAMMPS data, CSV); empty: generate
+  int64_t count = 10000;    // number of disks N
+  double size_ratio = 3.0;  // Dmax / Dmin; areas uniform in [Amin, ratio^2 Amin]
+  int64_t seed = 1;         // seed of the size draw and of the random gas (>= 0)
+  std::string from_file;    // start from a packing (ours .h5, LAMMPS data, CSV); empty: generate
 };
 
 // The lever arms of a contact's spin terms (the spins' part of the sliding
@@ -34,10 +34,10 @@ enum class LeverArm { kContactPoint, kRadius };
 enum class TangentialSpring { kRotate, kProject };
 
 struct ContactConfig {
-  double kappa = 1000.0;        // kn / sigma3 (dimensionless stiffness level)
-  double stiffness_ratio = 1.0; // kt / kn
-  double mu = 1.0;              // Coulomb friction coefficient of the biaxial test
-  double damping_ratio = 0.98;  // zeta: normal viscous damping as a fraction of critical
+  double kappa = 1000.0;         // kn / sigma3 (dimensionless stiffness level)
+  double stiffness_ratio = 1.0;  // kt / kn
+  double mu = 1.0;               // Coulomb friction coefficient of the biaxial test
+  double damping_ratio = 0.98;   // zeta: normal viscous damping as a fraction of critical
   LeverArm lever_arm = LeverArm::kContactPoint;
   TangentialSpring tangential_spring = TangentialSpring::kRotate;
 };
@@ -60,13 +60,13 @@ struct NeighborConfig {
 };
 
 struct PrepareConfig {
-  double phi_initial = 0.4;           // packing fraction of the random dilute gas
-  double inertial_number = 1e-2;      // cap on |hdot/h| sqrt(mbar/sigma3) while compressing
-  double stress_tolerance = 1e-4;     // |sigma_aa - sigma3| / sigma3, each axis
-  double velocity_tolerance = 1e-5;   // rms fluctuating velocity / sqrt(sigma3/rho)
-  double force_tolerance = 1e-3;      // mean |net force| / mean normal force (non-rattlers)
-  int64_t check_every = 200;          // steps between equilibrium checks
-  int64_t max_steps = 20000000;       // give up (error) after this many prepare steps
+  double phi_initial = 0.4;          // packing fraction of the random dilute gas
+  double inertial_number = 1e-2;     // cap on |hdot/h| sqrt(mbar/sigma3) while compressing
+  double stress_tolerance = 1e-4;    // |sigma_aa - sigma3| / sigma3, each axis
+  double velocity_tolerance = 1e-5;  // rms fluctuating velocity / sqrt(sigma3/rho)
+  double force_tolerance = 1e-3;     // mean |net force| / mean normal force (non-rattlers)
+  int64_t check_every = 200;         // steps between equilibrium checks
+  int64_t max_steps = 20000000;      // give up (error) after this many prepare steps
 };
 
 // How the biaxial test drives a side of the cell: at a stress (the cell's
@@ -78,7 +78,7 @@ struct BiaxialConfig {
   // The axial side (y): sigma1 ramped by dsigma1 per step (stress, the
   // paper's loading), or compressed at strain_rate (strain).
   AxisDrive control = AxisDrive::kStress;
-  double strain_rate = 0.0;            // d eps1 / dt under strain control, compression positive (0: held fixed)
+  double strain_rate = 0.0;  // d eps1 / dt under strain control, compression positive (0: held fixed)
   // The lateral side (x): sigma3 held (stress), or moved at lateral_strain_rate (strain).
   AxisDrive lateral_control = AxisDrive::kStress;
   double lateral_strain_rate = 0.0;    // hdot_x / h_x under strain control, extension positive (0: held fixed)
@@ -110,8 +110,8 @@ enum class LogProfile { kFull, kMinimal };
 enum class SnapshotPrecision { kFloat64, kFloat32 };
 
 struct OutputConfig {
-  std::string dir = "out";     // everything a run writes goes there
-  int64_t macro_every = 200;   // steps between macro samples (rows of macro.csv and of the log)
+  std::string dir = "out";    // everything a run writes goes there
+  int64_t macro_every = 200;  // steps between macro samples (rows of macro.csv and of the log)
   // Snapshot cadences of the run log. Steps: 0 means 100 sqrt(N), the
   // paper's stress-rate window T in steps, so that every window T..16T has
   // snapshots at both ends. Strain: every this much axial strain in the

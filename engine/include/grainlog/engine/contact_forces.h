@@ -55,7 +55,7 @@ struct alignas(32) SharedForce {
 // reads a few contiguous lines instead of four pair arrays at scattered
 // places, half of them just written by the other core (docs/performance.md).
 struct ScatterPlan {
-  int threads = 1;  // 1: the serial pass, nothing shared
+  int threads = 1;                      // 1: the serial pass, nothing shared
   std::vector<size_t> part_begin;       // share t is chunks [part_begin[t], part_begin[t + 1])
   std::vector<uint8_t> shared;          // per grain
   std::vector<uint32_t> shared_grains;  // ascending
@@ -73,9 +73,8 @@ ScatterPlan planScatter(const ContactStore& contacts, size_t grain_count, const 
 // time is recorded in `split` (the one `plan` was made from); the caller
 // closes the pass. The pass writes the plan's slots.
 PairSums computePairForcesAndScatter(const ContactLaw& law, Grains& grains, const std::array<double, 2>& h,
-                                     const std::array<double, 2>& rate, double tangential_dt,
-                                     ContactStore& contacts, ScatterPlan& plan, ThreadTeam& team,
-                                     WorkSplit& split);
+                                     const std::array<double, 2>& rate, double tangential_dt, ContactStore& contacts,
+                                     ScatterPlan& plan, ThreadTeam& team, WorkSplit& split);
 
 // Net force and torque of every grain from its pairs' forces, summed in
 // pair order: the reference the scatter must match bit for bit.

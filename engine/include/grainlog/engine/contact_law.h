@@ -53,8 +53,7 @@ class ContactLaw {
   double normalDamping(double reduced_mass) const { return 2.0 * zeta_ * std::sqrt(kn_ * reduced_mass); }
 
   // overlap > 0; vn = V.n, vt = V.t (contact-point velocity, spin included).
-  ContactForce evaluate(double overlap, double vn, double vt, double ft_previous, double gamma_n,
-                        double dt) const {
+  ContactForce evaluate(double overlap, double vn, double vt, double ft_previous, double gamma_n, double dt) const {
     double fn = kn_ * overlap - gamma_n * vn;
     fn = fn > 0.0 ? fn : 0.0;
     double ft = ft_previous - kt_ * vt * dt;

@@ -80,20 +80,22 @@ KineticSums measureKinetic(const Grains& grains, ThreadTeam& team);
 // `spins`: whether the scene has torques (grain_update::kick). The grains
 // are shared between the team by `split`, whose pass the caller closes.
 template <typename Measure>
-double kickDriftAndMeasure(Grains& grains, double dt_half, const CellStepKinematics& cell, double dt,
-                           ThreadTeam& team, WorkSplit& split, bool spins, Measure measure) {
+double kickDriftAndMeasure(Grains& grains, double dt_half, const CellStepKinematics& cell, double dt, ThreadTeam& team,
+                           WorkSplit& split, bool spins, Measure measure) {
   const double scale_x = dt / cell.h_mid[0], scale_y = dt / cell.h_mid[1];
   auto pass = [&](auto spins_constant) {
     constexpr bool kSpins = decltype(spins_constant)::value;
-    return chunkedReduce<grain_update::Largest>(grains.size(), team, split, [&](size_t begin, size_t end) {
-      grain_update::Largest largest;
-      for (size_t k = begin; k < end; ++k) {
-        grain_update::kick<kSpins>(grains.state, grains.props, k, dt_half);
-        grain_update::drift(grains.state, k, scale_x, scale_y);
-        largest.value = std::max(largest.value, measure(k));
-      }
-      return largest;
-    }).value;
+    return chunkedReduce<grain_update::Largest>(grains.size(), team, split,
+                                                [&](size_t begin, size_t end) {
+                                                  grain_update::Largest largest;
+                                                  for (size_t k = begin; k < end; ++k) {
+                                                    grain_update::kick<kSpins>(grains.state, grains.props, k, dt_half);
+                                                    grain_update::drift(grains.state, k, scale_x, scale_y);
+                                                    largest.value = std::max(largest.value, measure(k));
+                                                  }
+                                                  return largest;
+                                                })
+        .value;
   };
   return spins ? pass(std::true_type{}) : pass(std::false_type{});
 }
@@ -101,7 +103,6 @@ double kickDriftAndMeasure(Grains& grains, double dt_half, const CellStepKinemat
 // The second half kick, with the kinetic sums of the kicked velocities;
 // spins are kicked only if `spins`. The grains are shared between the team
 // by `split`, whose pass the caller closes.
-KineticSums kickGrainsAndMeasure(Grains& grains, double dt_half, ThreadTeam& team, WorkSplit& split,
-                                 bool spins = true);
+KineticSums kickGrainsAndMeasure(Grains& grains, double dt_half, ThreadTeam& team, WorkSplit& split, bool spins = true);
 
 }  // namespace grainlog

@@ -5,8 +5,8 @@
 #include <cstdint>
 #include <string>
 
-#include "grainlog/vocabulary/rattlers.h"
 #include "grainlog/engine/simulation.h"
+#include "grainlog/vocabulary/rattlers.h"
 
 namespace grainlog {
 
@@ -49,10 +49,10 @@ double deviator(const Simulation& sim);
 MacroSample measureMacro(const Simulation& sim, const PhaseReference& ref, const MacroSample* previous);
 
 struct EquilibriumMeasures {
-  double stress_error = 0.0;     // max_a |sigma_aa - sigma_ext_aa| / sigma3
-  double velocity_rms = 0.0;     // rms fluctuating velocity of backbone grains / sqrt(sigma3 / rho)
-  double unbalanced_force = 0.0; // mean |F| over backbone grains / mean f_n
-  double cell_rate = 0.0;        // max_a |hdot_a / h_a| sqrt(mbar / sigma3)
+  double stress_error = 0.0;      // max_a |sigma_aa - sigma_ext_aa| / sigma3
+  double velocity_rms = 0.0;      // rms fluctuating velocity of backbone grains / sqrt(sigma3 / rho)
+  double unbalanced_force = 0.0;  // mean |F| over backbone grains / mean f_n
+  double cell_rate = 0.0;         // max_a |hdot_a / h_a| sqrt(mbar / sigma3)
 };
 
 EquilibriumMeasures measureEquilibrium(const Simulation& sim, int min_contacts, double sigma3);

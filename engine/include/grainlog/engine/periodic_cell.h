@@ -44,9 +44,9 @@ struct PeriodicCell {
 
 // What the grains need from the cell during one step.
 struct CellStepKinematics {
-  std::array<double, 2> h_mid;   // (h_n + h_{n+1}) / 2, maps grain velocities to reduced ones
-  std::array<double, 2> h_new;   // h_{n+1}, maps reduced separations to branch vectors
-  std::array<double, 2> rate;    // hdot h^-1 over the step: affine velocity gradient
+  std::array<double, 2> h_mid;  // (h_n + h_{n+1}) / 2, maps grain velocities to reduced ones
+  std::array<double, 2> h_new;  // h_{n+1}, maps reduced separations to branch vectors
+  std::array<double, 2> rate;   // hdot h^-1 over the step: affine velocity gradient
 };
 
 // Velocity-Verlet pieces of the cell's motion, interleaved with the grains'.

@@ -30,10 +30,10 @@
 namespace grainlog {
 
 struct SimulationSettings {
-  double dt = 1e-4;               // time step
-  double skin = 0.1;              // Verlet skin (length)
-  int threads = 1;                // results are identical for any value
-  double max_overlap_ratio = 0.2; // error when an overlap exceeds this fraction of the smaller radius
+  double dt = 1e-4;                // time step
+  double skin = 0.1;               // Verlet skin (length)
+  int threads = 1;                 // results are identical for any value
+  double max_overlap_ratio = 0.2;  // error when an overlap exceeds this fraction of the smaller radius
 };
 
 class Simulation {

@@ -58,8 +58,10 @@ class ByteWriter {
 
 class ByteReader {
  public:
-  ByteReader(const uint8_t* data, size_t size, std::string what) : p_(data), end_(data + size), what_(std::move(what)) {}
-  explicit ByteReader(const std::vector<uint8_t>& v, std::string what) : ByteReader(v.data(), v.size(), std::move(what)) {}
+  ByteReader(const uint8_t* data, size_t size, std::string what)
+      : p_(data), end_(data + size), what_(std::move(what)) {}
+  explicit ByteReader(const std::vector<uint8_t>& v, std::string what)
+      : ByteReader(v.data(), v.size(), std::move(what)) {}
 
   uint8_t getU8() { return static_cast<uint8_t>(getFixed(1)); }
   uint16_t getU16() { return static_cast<uint16_t>(getFixed(2)); }

@@ -29,15 +29,15 @@ inline constexpr int kLogFormatMajor = 1;
 inline constexpr int kLogFormatMinor = 0;
 
 struct RunHeader {
-  std::string config_ini;       // every config key = value
-  std::string config_reference; // every key's default, unit and meaning (the engine's --help)
-  std::string program_version;  // writer
+  std::string config_ini;        // every config key = value
+  std::string config_reference;  // every key's default, unit and meaning (the engine's --help)
+  std::string program_version;   // writer
   std::array<int32_t, 2> format_version{kLogFormatMajor, kLogFormatMinor};  // as read from the file
   int64_t seed = 0;
   double dt = 0.0;
-  double mu = 0.0;              // friction of the biaxial test (slip events' cone)
+  double mu = 0.0;                         // friction of the biaxial test (slip events' cone)
   int event_force_bits = kExactForceBits;  // mantissa bits kept of slip events' forces
-  std::vector<double> radius, mass;  // by grain id
+  std::vector<double> radius, mass;        // by grain id
 };
 
 class SnapshotWorker;
@@ -106,7 +106,6 @@ class RunLogReader {
   // one log) ends the stream as damaged, at that block's offset.
   template <typename OnBlock>
   StreamEnd scan(OnBlock on_block) const;
-
 
   std::string streamPath() const { return dir_ + "/stream.glog"; }
   std::string headerPath() const { return dir_ + "/header.h5"; }

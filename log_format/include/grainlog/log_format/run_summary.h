@@ -25,10 +25,10 @@ enum class CrossoverStudy : int32_t { kStressRate = 0, kStrain = 1, kStrainWindo
 // One point of an l* curve, beside its null model's.
 struct CrossoverSample {
   CrossoverStudy study = CrossoverStudy::kStressRate;
-  double state = 0.0;    // the Delta requested
-  double delta = 0.0;    // the Delta of the snapshot that served it
-  double xi = 0.0;       // strain window: (d eps1 - d eps_p) / d eps_p; else 0
-  double size = 0.0;     // L of the whole cell, Dmax
+  double state = 0.0;  // the Delta requested
+  double delta = 0.0;  // the Delta of the snapshot that served it
+  double xi = 0.0;     // strain window: (d eps1 - d eps_p) / d eps_p; else 0
+  double size = 0.0;   // L of the whole cell, Dmax
   double l_star = 0.0, l_star_null = 0.0, decay_exponent = 0.0;
   int32_t bound = 0, bound_null = 0;  // reanalysis::CrossoverBound of each
 };
@@ -57,20 +57,20 @@ struct OverlapSample {
 
 struct RunSummary {
   std::array<int32_t, 2> format_version{kSummaryFormatMajor, kSummaryFormatMinor};  // as read
-  std::string program_version;      // of the program that summarized
-  std::string log_program_version;  // of the engine that wrote the log
-  std::string source;               // the log's directory, as given
-  std::string config_ini;           // the run's config, every key
-  std::string result_ini;           // the run's outcome (result.ini; empty if it has none)
-  std::string options;              // the analysis settings, "key = value" lines
+  std::string program_version;                                                      // of the program that summarized
+  std::string log_program_version;                                                  // of the engine that wrote the log
+  std::string source;                                                               // the log's directory, as given
+  std::string config_ini;                                                           // the run's config, every key
+  std::string result_ini;  // the run's outcome (result.ini; empty if it has none)
+  std::string options;     // the analysis settings, "key = value" lines
   int64_t grains = 0;
   // The critical point: tau_c, or NaN with the reason in critical_point.
   double tau_c = std::numeric_limits<double>::quiet_NaN();
   std::string critical_point = "yes";
   double median_inertial_number_before_tau_c = std::numeric_limits<double>::quiet_NaN();
-  std::vector<MacroRecord> macro;  // the log's macro series of the biaxial test
+  std::vector<MacroRecord> macro;    // the log's macro series of the biaxial test
   std::vector<int64_t> slip_events;  // per macro row: slip onsets after the previous row, up to this one
-  bool crossovers_done = false;    // false: the collapse could not use the log (see crossovers_skipped)
+  bool crossovers_done = false;      // false: the collapse could not use the log (see crossovers_skipped)
   std::string crossovers_skipped;
   std::vector<CrossoverSample> crossovers;
   std::vector<DecaySample> decays;

@@ -27,16 +27,16 @@ struct CellRecord {
 struct StateRecord {
   int64_t step = 0;
   double dt = 0.0;
-  std::string phase;                 // "prepare", "biaxial" or "packing"
-  int64_t phase_start_step = 0;      // the step the phase began at
-  double reference_h_y0 = 0.0;       // where the phase's strains count from
+  std::string phase;             // "prepare", "biaxial" or "packing"
+  int64_t phase_start_step = 0;  // the step the phase began at
+  double reference_h_y0 = 0.0;   // where the phase's strains count from
   double reference_area0 = 0.0;
-  double next_snapshot_eps1 = 0.0;   // the strain-cadence snapshot trigger
+  double next_snapshot_eps1 = 0.0;  // the strain-cadence snapshot trigger
   CellRecord cell;
 
   std::vector<uint32_t> id;
   std::vector<double> radius, mass;
-  std::vector<double> sx, sy;        // reduced positions in [0, 1)
+  std::vector<double> sx, sy;  // reduced positions in [0, 1)
   std::vector<int32_t> image_x, image_y;
   std::vector<double> ux, uy, spin;  // fluctuating velocity, spin
   std::vector<double> fx, fy, torque;

@@ -21,8 +21,8 @@
 namespace grainlog::reanalysis {
 
 struct ItemField {
-  std::vector<Vec2> location;  // in the cell at the window's start (wrapped into it here)
-  std::vector<double> area_start, area_end;   // area_start empty: area_end holds the start's areas
+  std::vector<Vec2> location;                   // in the cell at the window's start (wrapped into it here)
+  std::vector<double> area_start, area_end;     // area_start empty: area_end holds the start's areas
   std::vector<Tensor2> value_start, value_end;  // value_start empty: no start term
   double duration = 1.0;
   Vec2 cell{1, 1};
@@ -41,9 +41,9 @@ std::vector<BoxTiling> boxLadder(Vec2 cell, double smallest, double ratio);
 
 struct ScalePoint {
   BoxTiling tiling;
-  double L = 0.0;             // mean over the occupied boxes of L_k
-  long boxes = 0;             // boxes holding at least one item
-  std::vector<double> moment; // mean over those boxes of x^q, one per q
+  double L = 0.0;              // mean over the occupied boxes of L_k
+  long boxes = 0;              // boxes holding at least one item
+  std::vector<double> moment;  // mean over those boxes of x^q, one per q
 };
 
 // The boxes' shear invariants x_k = shearInvariant(X_k) at one tiling; the

@@ -59,9 +59,9 @@ struct SampleCurve {
 std::vector<CollapsePoint> ensembleMeans(const std::vector<SampleCurve>& curves);
 
 struct CollapseEstimate {
-  CollapseFit fit;  // on all samples
+  CollapseFit fit;                                      // on all samples
   double exponent_err = 0.0, c_err = 0.0, d_err = 0.0;  // bootstrap standard deviations
-  int resamples = 0;  // that gave a valid fit
+  int resamples = 0;                                    // that gave a valid fit
 };
 
 CollapseEstimate estimateCollapse(const std::vector<SampleCurve>& curves, int resamples, uint64_t seed,

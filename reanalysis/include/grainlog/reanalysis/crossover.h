@@ -33,8 +33,8 @@ const char* boundName(CrossoverBound bound);
 struct Crossover {
   double l_star = 0.0;
   double l_star_err = 0.0;
-  double decay_exponent = 0.0;  // rho, the slope of the decay
-  bool valid = false;           // needs 4 points with positive values
+  double decay_exponent = 0.0;                    // rho, the slope of the decay
+  bool valid = false;                             // needs 4 points with positive values
   CrossoverBound bound = CrossoverBound::kValue;  // kLower, kUpper: l_star is the bound
 };
 

@@ -23,9 +23,9 @@
 namespace grainlog::reanalysis {
 
 struct ElementStrain {
-  double area = 0.0;         // at the window's start
-  Vec2 centroid{0, 0};       // at the window's start, in the cell
-  Tensor2 gradient;          // d u_i / d x_j over the window
+  double area = 0.0;    // at the window's start
+  Vec2 centroid{0, 0};  // at the window's start, in the cell
+  Tensor2 gradient;     // d u_i / d x_j over the window
 };
 
 // The displacement over the window of grain `grain`'s copy `copy` cells away

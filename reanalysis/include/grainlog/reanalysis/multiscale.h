@@ -13,7 +13,7 @@
 namespace grainlog::reanalysis {
 
 enum class FieldKind { kStressRate, kStrain };
-const char* fieldName(FieldKind field);  // "stress-rate", "strain"
+const char* fieldName(FieldKind field);         // "stress-rate", "strain"
 FieldKind parseField(const std::string& text);  // throws std::invalid_argument naming the value
 
 // Stress rate over the window: grains at their start positions, Voronoi

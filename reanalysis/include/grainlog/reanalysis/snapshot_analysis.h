@@ -31,8 +31,8 @@ class SnapshotAnalysis {
   const std::vector<Vec2>& positions() const { return positions_; }
   const PowerDiagram& voronoi();
   const std::vector<Tensor2>& stressMoments();
-  const std::vector<uint8_t>& backbone();       // 1 for the non-rattlers (force-carrying contacts)
-  const std::vector<MeshTriangle>& mesh();      // Delaunay of the backbone's centres
+  const std::vector<uint8_t>& backbone();   // 1 for the non-rattlers (force-carrying contacts)
+  const std::vector<MeshTriangle>& mesh();  // Delaunay of the backbone's centres
 
  private:
   log::StateRecord state_;

@@ -16,7 +16,7 @@ using Vec2 = std::array<double, 2>;
 struct ContactView {
   uint32_t a = 0, b = 0;  // storage indices of the grains (ids: key)
   uint32_t id_a = 0, id_b = 0;
-  Vec2 branch{0, 0};      // from a's centre to b's nearest image
+  Vec2 branch{0, 0};  // from a's centre to b's nearest image
   double fn = 0, ft = 0;
   bool sliding = false;
 };

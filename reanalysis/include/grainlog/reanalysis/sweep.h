@@ -23,7 +23,7 @@ struct SweepRequest {
   std::vector<WindowRequest> windows;
   std::vector<double> q{1.0, 2.0};
   LadderSettings ladder;
-  uint64_t null_seed = 1;  // the null of the curve from step s is seeded null_seed + s
+  uint64_t null_seed = 1;     // the null of the curve from step s is seeded null_seed + s
   bool fluctuations = false;  // the field less the cell's mean (withoutCellMean)
 };
 
@@ -37,15 +37,15 @@ struct Curve {
   std::string window_requested;
   double window_used = 0.0;  // steps (stress rate) or d eps1 (strain)
   int64_t step_from = 0, step_to = 0;
-  double dmax = 1.0;                     // the unit of W, L and l*
+  double dmax = 1.0;  // the unit of W, L and l*
   std::vector<double> q;
-  std::vector<ScalePoint> points;        // smallest boxes first
-  std::vector<Crossover> crossover;      // one per q, in units of dmax
+  std::vector<ScalePoint> points;    // smallest boxes first
+  std::vector<Crossover> crossover;  // one per q, in units of dmax
 };
 
 struct SweepResult {
-  std::vector<Curve> curves;          // data, then its null, per (state, window)
-  std::vector<std::string> skipped;   // windows the log cannot serve, and why
+  std::vector<Curve> curves;         // data, then its null, per (state, window)
+  std::vector<std::string> skipped;  // windows the log cannot serve, and why
 };
 
 // One window's field as the sweep analyses it (less the cell's mean when

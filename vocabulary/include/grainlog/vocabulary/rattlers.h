@@ -24,7 +24,7 @@ struct Backbone {
 };
 
 // `pair_i`, `pair_j` list the force-carrying contacts (one entry per contact).
-Backbone findBackbone(size_t grain_count, const std::vector<uint32_t>& pair_i,
-                      const std::vector<uint32_t>& pair_j, int min_contacts);
+Backbone findBackbone(size_t grain_count, const std::vector<uint32_t>& pair_i, const std::vector<uint32_t>& pair_j,
+                      int min_contacts);
 
 }  // namespace grainlog
