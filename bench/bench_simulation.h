@@ -5,10 +5,10 @@
 
 #include <memory>
 
-#include "grainlog/engine/config.h"
-#include "grainlog/engine/packing.h"
-#include "grainlog/engine/protocols.h"
-#include "grainlog/engine/simulation.h"
+#include "grainlog/engine/packings/packing.h"
+#include "grainlog/engine/physics/simulation.h"
+#include "grainlog/engine/protocols/config.h"
+#include "grainlog/engine/protocols/protocols.h"
 
 namespace grainlog::bench {
 

@@ -16,11 +16,11 @@
 #include <vector>
 
 #include "bench_simulation.h"
-#include "grainlog/engine/contact_forces.h"
-#include "grainlog/engine/integrator.h"
-#include "grainlog/engine/packing.h"
-#include "grainlog/engine/packing_generation.h"
-#include "grainlog/engine/simulation.h"
+#include "grainlog/engine/packings/packing.h"
+#include "grainlog/engine/packings/packing_generation.h"
+#include "grainlog/engine/physics/contact_forces.h"
+#include "grainlog/engine/physics/integrator.h"
+#include "grainlog/engine/physics/simulation.h"
 
 using namespace grainlog;
 

@@ -18,8 +18,8 @@
 
 #include "bench_simulation.h"
 #include "cores.h"
-#include "grainlog/engine/packing.h"
-#include "grainlog/engine/simulation.h"
+#include "grainlog/engine/packings/packing.h"
+#include "grainlog/engine/physics/simulation.h"
 
 using namespace grainlog;
 

@@ -1,28 +1,34 @@
 # engine: the time-stepping simulation. Knows nothing of analysis; its only
 # product is the run (macro series, packings; the run log in log_format).
+# Its layers, one folder each (under include/grainlog/engine and src):
+#   physics     grains, contacts and their law, the cell, neighbour list, step
+#   runtime     the threads: the team, work splits, phase timers
+#   protocols   the config, preparation and biaxial test, observables
+#   packings    packings in and out: generation, state files, LAMMPS, CSV
+#   log_bridge  what the run log records of a simulation
 add_library(grainlog_engine
-  src/config.cpp
-  src/contact_forces.cpp
-  src/contact_store.cpp
-  src/csv_table.cpp
-  src/errors.cpp
-  src/grains.cpp
-  src/integrator.cpp
-  src/log_records.cpp
-  src/lammps_data.cpp
-  src/neighbor_list.cpp
-  src/observables.cpp
-  src/packing.cpp
-  src/packing_generation.cpp
-  src/packing_table.cpp
-  src/periodic_cell.cpp
-  src/protocols.cpp
-  src/simulation.cpp
-  src/spatial_order.cpp
-  src/state_capture.cpp
-  src/text_parsing.cpp
-  src/thread_team.cpp
-  src/work_split.cpp
+  src/log_bridge/log_records.cpp
+  src/log_bridge/state_capture.cpp
+  src/packings/csv_table.cpp
+  src/packings/lammps_data.cpp
+  src/packings/packing.cpp
+  src/packings/packing_generation.cpp
+  src/packings/packing_table.cpp
+  src/packings/spatial_order.cpp
+  src/packings/text_parsing.cpp
+  src/physics/contact_forces.cpp
+  src/physics/contact_store.cpp
+  src/physics/grains.cpp
+  src/physics/integrator.cpp
+  src/physics/neighbor_list.cpp
+  src/physics/periodic_cell.cpp
+  src/physics/simulation.cpp
+  src/protocols/config.cpp
+  src/protocols/errors.cpp
+  src/protocols/observables.cpp
+  src/protocols/protocols.cpp
+  src/runtime/thread_team.cpp
+  src/runtime/work_split.cpp
 )
 target_include_directories(grainlog_engine PUBLIC include PRIVATE src)
 target_link_libraries(grainlog_engine PUBLIC grainlog_log_format Threads::Threads)

@@ -14,8 +14,8 @@
 #include <cstdlib>
 #include <string>
 
-#include "grainlog/engine/packing_generation.h"
-#include "grainlog/engine/simulation.h"
+#include "grainlog/engine/packings/packing_generation.h"
+#include "grainlog/engine/physics/simulation.h"
 
 using namespace grainlog;
 

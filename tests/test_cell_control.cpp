@@ -6,11 +6,11 @@
 #include <cstdio>
 
 #include "builders.h"
-#include "grainlog/engine/errors.h"
-#include "grainlog/engine/observables.h"
-#include "grainlog/engine/packing_generation.h"
-#include "grainlog/engine/protocols.h"
-#include "grainlog/engine/state_capture.h"
+#include "grainlog/engine/log_bridge/state_capture.h"
+#include "grainlog/engine/packings/packing_generation.h"
+#include "grainlog/engine/protocols/errors.h"
+#include "grainlog/engine/protocols/observables.h"
+#include "grainlog/engine/protocols/protocols.h"
 
 using namespace grainlog;
 

@@ -3,8 +3,8 @@
 
 #include <functional>
 
-#include "grainlog/engine/config.h"
-#include "grainlog/engine/errors.h"
+#include "grainlog/engine/protocols/config.h"
+#include "grainlog/engine/protocols/errors.h"
 
 using namespace grainlog;
 

@@ -3,7 +3,7 @@
 
 #include <cmath>
 
-#include "grainlog/engine/contact_law.h"
+#include "grainlog/engine/physics/contact_law.h"
 
 using grainlog::ContactLaw;
 

@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "builders.h"
-#include "grainlog/engine/contact_forces.h"
+#include "grainlog/engine/physics/contact_forces.h"
 #include "same_bits.h"
 
 using namespace grainlog;

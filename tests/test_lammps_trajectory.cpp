@@ -28,8 +28,8 @@
 #include <string>
 #include <vector>
 
-#include "grainlog/engine/packing.h"
-#include "grainlog/engine/protocols.h"
+#include "grainlog/engine/packings/packing.h"
+#include "grainlog/engine/protocols/protocols.h"
 
 using namespace grainlog;
 

@@ -16,8 +16,8 @@
 #include <tuple>
 
 #include "builders.h"
-#include "grainlog/engine/protocols.h"
-#include "grainlog/engine/state_capture.h"
+#include "grainlog/engine/log_bridge/state_capture.h"
+#include "grainlog/engine/protocols/protocols.h"
 #include "grainlog/log_format/block_stream.h"
 #include "grainlog/log_format/format_error.h"
 #include "grainlog/log_format/records.h"

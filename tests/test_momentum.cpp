@@ -4,7 +4,7 @@
 #include <cmath>
 
 #include "builders.h"
-#include "grainlog/engine/random.h"
+#include "grainlog/engine/physics/random.h"
 
 using namespace grainlog;
 

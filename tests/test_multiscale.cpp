@@ -9,7 +9,7 @@
 #include <random>
 
 #include "builders.h"
-#include "grainlog/engine/state_capture.h"
+#include "grainlog/engine/log_bridge/state_capture.h"
 #include "grainlog/reanalysis/coarse_graining.h"
 #include "grainlog/reanalysis/crossover.h"
 #include "grainlog/reanalysis/element_strain.h"

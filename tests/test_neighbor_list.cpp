@@ -6,7 +6,7 @@
 #include <cmath>
 
 #include "builders.h"
-#include "grainlog/engine/neighbor_list.h"
+#include "grainlog/engine/physics/neighbor_list.h"
 
 using namespace grainlog;
 

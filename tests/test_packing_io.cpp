@@ -8,9 +8,9 @@
 #include <fstream>
 
 #include "builders.h"
-#include "grainlog/engine/errors.h"
-#include "grainlog/engine/packing.h"
-#include "grainlog/engine/state_capture.h"
+#include "grainlog/engine/log_bridge/state_capture.h"
+#include "grainlog/engine/packings/packing.h"
+#include "grainlog/engine/protocols/errors.h"
 #include "grainlog/log_format/state_file.h"
 #include "grainlog/vocabulary/units.h"
 

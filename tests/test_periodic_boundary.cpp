@@ -6,8 +6,8 @@
 #include <cmath>
 
 #include "builders.h"
-#include "grainlog/engine/contact_forces.h"
-#include "grainlog/engine/neighbor_list.h"
+#include "grainlog/engine/physics/contact_forces.h"
+#include "grainlog/engine/physics/neighbor_list.h"
 
 using namespace grainlog;
 

@@ -3,8 +3,8 @@
 #include <gtest/gtest.h>
 
 #include "builders.h"
-#include "grainlog/engine/contact_forces.h"
-#include "grainlog/engine/neighbor_list.h"
+#include "grainlog/engine/physics/contact_forces.h"
+#include "grainlog/engine/physics/neighbor_list.h"
 
 using namespace grainlog;
 

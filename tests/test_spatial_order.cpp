@@ -8,8 +8,8 @@
 #include <cmath>
 #include <random>
 
-#include "grainlog/engine/packing_generation.h"
-#include "grainlog/engine/spatial_order.h"
+#include "grainlog/engine/packings/packing_generation.h"
+#include "grainlog/engine/packings/spatial_order.h"
 
 using namespace grainlog;
 

@@ -2,7 +2,7 @@
 // own thread, with the parts' writes seen afterwards; a barrier separates a
 // job's phases; a team that went to sleep wakes; more members than cores
 // still finish.
-#include "grainlog/engine/thread_team.h"
+#include "grainlog/engine/runtime/thread_team.h"
 
 #include <gtest/gtest.h>
 

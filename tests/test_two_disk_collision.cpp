@@ -13,7 +13,7 @@
 #include <cmath>
 
 #include "builders.h"
-#include "grainlog/engine/simulation.h"
+#include "grainlog/engine/physics/simulation.h"
 
 using namespace grainlog;
 

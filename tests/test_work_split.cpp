@@ -1,6 +1,6 @@
 // The threads' shares of a pass: they cover every chunk once, move toward
 // the faster thread, and ignore what the host's noise does to one pass.
-#include "grainlog/engine/work_split.h"
+#include "grainlog/engine/runtime/work_split.h"
 
 #include <gtest/gtest.h>
 

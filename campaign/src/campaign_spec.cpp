@@ -8,7 +8,7 @@
 #include <fstream>
 #include <map>
 
-#include "grainlog/engine/errors.h"
+#include "grainlog/engine/protocols/errors.h"
 
 namespace grainlog::campaign {
 

@@ -2,7 +2,7 @@
 
 #include <cstdio>
 
-#include "grainlog/engine/errors.h"
+#include "grainlog/engine/protocols/errors.h"
 
 namespace grainlog::campaign {
 

@@ -4,7 +4,7 @@
 
 #include <string>
 
-#include "grainlog/engine/config.h"
+#include "grainlog/engine/protocols/config.h"
 
 namespace grainlog::app {
 

@@ -3,8 +3,8 @@
 #include <cerrno>
 #include <cstring>
 
-#include "grainlog/engine/errors.h"
-#include "grainlog/engine/log_records.h"
+#include "grainlog/engine/log_bridge/log_records.h"
+#include "grainlog/engine/protocols/errors.h"
 #include "grainlog/log_format/macro_csv.h"
 
 namespace grainlog::app {

@@ -5,7 +5,7 @@
 #include <cstdio>
 #include <string>
 
-#include "grainlog/engine/observables.h"
+#include "grainlog/engine/protocols/observables.h"
 
 namespace grainlog::app {
 

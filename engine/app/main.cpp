@@ -3,7 +3,7 @@
 #include <exception>
 
 #include "cli.h"
-#include "grainlog/engine/errors.h"
+#include "grainlog/engine/protocols/errors.h"
 #include "grainlog/log_format/state_file.h"
 #include "run_engine.h"
 

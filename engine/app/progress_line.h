@@ -6,7 +6,7 @@
 #include <chrono>
 #include <cstdint>
 
-#include "grainlog/engine/protocols.h"
+#include "grainlog/engine/protocols/protocols.h"
 
 namespace grainlog::app {
 

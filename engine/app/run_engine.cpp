@@ -8,12 +8,12 @@
 #include <optional>
 #include <thread>
 
-#include "grainlog/engine/errors.h"
-#include "grainlog/engine/log_records.h"
-#include "grainlog/engine/packing.h"
-#include "grainlog/engine/packing_generation.h"
-#include "grainlog/engine/protocols.h"
-#include "grainlog/engine/state_capture.h"
+#include "grainlog/engine/log_bridge/log_records.h"
+#include "grainlog/engine/log_bridge/state_capture.h"
+#include "grainlog/engine/packings/packing.h"
+#include "grainlog/engine/packings/packing_generation.h"
+#include "grainlog/engine/protocols/errors.h"
+#include "grainlog/engine/protocols/protocols.h"
 #include "grainlog/log_format/state_file.h"
 #include "grainlog/log_format/text_file.h"
 #include "grainlog/log_format/writer_lock.h"

@@ -3,8 +3,8 @@
 #include <chrono>
 #include <cmath>
 
-#include "grainlog/engine/log_records.h"
-#include "grainlog/engine/state_capture.h"
+#include "grainlog/engine/log_bridge/log_records.h"
+#include "grainlog/engine/log_bridge/state_capture.h"
 #include "program_version.h"
 
 namespace grainlog::app {

@@ -6,7 +6,7 @@
 #include <memory>
 #include <string>
 
-#include "grainlog/engine/protocols.h"
+#include "grainlog/engine/protocols/protocols.h"
 #include "grainlog/log_format/run_log.h"
 #include "macro_csv.h"
 #include "progress_line.h"

@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-#include "grainlog/engine/packing_generation.h"
+#include "grainlog/engine/packings/packing_generation.h"
 
 namespace grainlog::scene {
 

@@ -4,10 +4,10 @@
 #include <array>
 #include <vector>
 
-#include "grainlog/engine/contact_law.h"
-#include "grainlog/engine/grains.h"
-#include "grainlog/engine/periodic_cell.h"
-#include "grainlog/engine/simulation.h"
+#include "grainlog/engine/physics/contact_law.h"
+#include "grainlog/engine/physics/grains.h"
+#include "grainlog/engine/physics/periodic_cell.h"
+#include "grainlog/engine/physics/simulation.h"
 
 namespace grainlog::scene {
 

@@ -1,0 +1,24 @@
+// Conversion between a running Simulation and log_format's StateRecord.
+#pragma once
+
+#include <string>
+
+#include "grainlog/engine/packings/packing.h"
+#include "grainlog/engine/physics/simulation.h"
+#include "grainlog/engine/protocols/observables.h"
+#include "grainlog/log_format/state_record.h"
+
+namespace grainlog {
+
+// The full state, for a bit-identical restart. `next_snapshot_eps1` is the
+// log writer's strain-cadence trigger, kept with the state.
+log::StateRecord captureState(const Simulation& sim, const PhaseReference& reference, double next_snapshot_eps1 = 0);
+
+// A Simulation continuing exactly from a captured state.
+Simulation restoreSimulation(const log::StateRecord& state, const ContactLaw& law, const SimulationSettings& settings,
+                             StepStatus& status);
+log::StateRecord stateFromPacking(const Packing& packing);
+Packing packingFromState(const log::StateRecord& state);
+Packing packingFromSimulation(const Simulation& sim);
+
+}  // namespace grainlog

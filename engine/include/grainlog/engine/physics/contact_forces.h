@@ -1,0 +1,83 @@
+// The force phase of a step: evaluate every listed pair (in parallel, each
+// pair independently) and sum each grain's net force in a fixed (pair)
+// order. Deterministic whatever the thread count.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "grainlog/engine/physics/contact_law.h"
+#include "grainlog/engine/physics/contact_store.h"
+#include "grainlog/engine/physics/grains.h"
+#include "grainlog/engine/physics/periodic_cell.h"
+#include "grainlog/engine/physics/stress.h"
+#include "grainlog/engine/runtime/thread_team.h"
+#include "grainlog/engine/runtime/work_split.h"
+
+namespace grainlog {
+
+struct PairSums {
+  StressTensor force_branch;     // sum over contacts of f (x) l (not yet divided by the area)
+  double max_overlap_ratio = 0;  // largest overlap / smaller radius
+  long touching = 0;
+  long sliding = 0;
+  long slip_onsets = 0;
+
+  PairSums& operator+=(const PairSums& o);
+};
+
+// Evaluates the contact law for every pair at the current positions, with
+// the step's affine velocity gradient; writes fn, ft, flags and the force on
+// j. `tangential_dt` is the time over which the tangential spring is
+// incremented: dt in a step, 0 when forces are only being primed.
+PairSums computePairForces(const ContactLaw& law, const Grains& grains, const std::array<double, 2>& h,
+                           const std::array<double, 2>& rate, double tangential_dt, ContactStore& contacts,
+                           ThreadTeam& team);
+
+// One pair's force and torque on a shared grain, left by the thread that
+// evaluated the pair for the gather. `pass` says which pass wrote it: a slot
+// of an older pass belongs to a pair that is not touching now.
+struct alignas(32) SharedForce {
+  double fx = 0.0, fy = 0.0;
+  double torque = 0.0;  // subtracted from the grain's torque, as the scatter does
+  uint32_t pass = 0;
+};
+
+// How a pass on several threads adds pair forces to grains without races:
+// each thread takes a contiguous share of the pairs (whole reduction
+// chunks, where `split` puts them); a grain whose pairs all lie in one share
+// is scattered to by that thread alone, a "shared" grain (pairs in two
+// shares: few, since the pairs are in the grains' spatial order) is
+// gathered after the pass. Depends on the pair list and the shares only, so
+// it is planned per rebuild and whenever the shares move.
+//
+// Each shared grain has one slot per pair, in its pair order, so its gather
+// reads a few contiguous lines instead of four pair arrays at scattered
+// places, half of them just written by the other core (docs/performance.md).
+struct ScatterPlan {
+  int threads = 1;                      // 1: the serial pass, nothing shared
+  std::vector<size_t> part_begin;       // share t is chunks [part_begin[t], part_begin[t + 1])
+  std::vector<uint8_t> shared;          // per grain
+  std::vector<uint32_t> shared_grains;  // ascending
+  std::vector<uint32_t> first_slot;     // per grain: where a shared grain's slots begin
+  // Written by the passes made with this plan.
+  std::vector<SharedForce> slots;
+  uint32_t pass = 0;
+};
+ScatterPlan planScatter(const ContactStore& contacts, size_t grain_count, const WorkSplit& split);
+
+// computePairForces and, in the same pass, every grain's net force and
+// torque, summed in pair order like the gather, so the bits are those of
+// computePairForces + gatherGrainForces on any thread count and any shares.
+// Member m of `team` takes shares m, m + team.size(), ...; each share's
+// time is recorded in `split` (the one `plan` was made from); the caller
+// closes the pass. The pass writes the plan's slots.
+PairSums computePairForcesAndScatter(const ContactLaw& law, Grains& grains, const std::array<double, 2>& h,
+                                     const std::array<double, 2>& rate, double tangential_dt, ContactStore& contacts,
+                                     ScatterPlan& plan, ThreadTeam& team, WorkSplit& split);
+
+// Net force and torque of every grain from its pairs' forces, summed in
+// pair order: the reference the scatter must match bit for bit.
+void gatherGrainForces(const ContactLaw& law, const ContactStore& contacts, Grains& grains, ThreadTeam& team);
+
+}  // namespace grainlog

@@ -1,0 +1,108 @@
+// Velocity-Verlet pieces for the grains: m du/dt = F, I domega/dt = Gamma
+// (the cell's homogeneous motion does not push grains; only contacts do),
+// ds/dt = h^-1 u for reduced positions.
+#pragma once
+
+#include <algorithm>
+#include <type_traits>
+
+#include "grainlog/engine/physics/grains.h"
+#include "grainlog/engine/physics/periodic_cell.h"
+#include "grainlog/engine/physics/stress.h"
+#include "grainlog/engine/runtime/parallel.h"
+
+namespace grainlog {
+
+struct KineticSums {
+  StressTensor momentum_flux;  // sum of m u (x) u
+  double energy = 0.0;         // sum of m u^2 / 2 + I omega^2 / 2
+
+  KineticSums& operator+=(const KineticSums& o) {
+    momentum_flux += o.momentum_flux;
+    energy += o.energy;
+    return *this;
+  }
+};
+
+// One grain at a time, for the step's fused pass (kickDriftAndMeasure).
+namespace grain_update {
+
+// u += dt_half F / m, and with kSpins omega += dt_half Gamma / I. A scene
+// without tangential forces has no torques: its spins never change, and
+// they are not touched (kicking them by a zero torque would only turn a
+// spin of -0 into +0).
+template <bool kSpins>
+inline void kick(GrainState& s, const GrainProperties& p, size_t k, double dt_half) {
+  s.ux[k] += dt_half * s.fx[k] * p.inv_mass[k];
+  s.uy[k] += dt_half * s.fy[k] * p.inv_mass[k];
+  if constexpr (kSpins) s.spin[k] += dt_half * s.torque[k] * p.inv_inertia[k];
+}
+
+// Keeps s in [0, 1); s + image is continuous.
+inline void wrap(double& s, int32_t& image) {
+  if (s >= 1.0) {
+    s -= 1.0;
+    ++image;
+  } else if (s < 0.0) {
+    s += 1.0;
+    --image;
+    if (s >= 1.0) {  // s was a tiny negative number and rounded to 1
+      s = 0.0;
+      ++image;
+    }
+  }
+}
+
+// s += u dt / h_mid (scale = dt / h_mid per axis), wrapped.
+inline void drift(GrainState& s, size_t k, double scale_x, double scale_y) {
+  s.sx[k] += scale_x * s.ux[k];
+  s.sy[k] += scale_y * s.uy[k];
+  wrap(s.sx[k], s.image_x[k]);
+  wrap(s.sy[k], s.image_y[k]);
+}
+
+struct Largest {
+  double value = 0.0;
+  Largest& operator+=(const Largest& o) {
+    value = std::max(value, o.value);
+    return *this;
+  }
+};
+
+}  // namespace grain_update
+
+// Kinetic sums of the current velocities.
+KineticSums measureKinetic(const Grains& grains, ThreadTeam& team);
+
+// The first half kick and the drift of every grain in one pass over memory
+// (s advances with h_mid of `cell`); returns the largest `measure(k)` taken
+// after grain k's drift (the neighbour list's displacement test).
+// `spins`: whether the scene has torques (grain_update::kick). The grains
+// are shared between the team by `split`, whose pass the caller closes.
+template <typename Measure>
+double kickDriftAndMeasure(Grains& grains, double dt_half, const CellStepKinematics& cell, double dt, ThreadTeam& team,
+                           WorkSplit& split, bool spins, Measure measure) {
+  const double scale_x = dt / cell.h_mid[0], scale_y = dt / cell.h_mid[1];
+  auto pass = [&](auto spins_constant) {
+    constexpr bool kSpins = decltype(spins_constant)::value;
+    return chunkedReduce<grain_update::Largest>(grains.size(), team, split,
+                                                [&](size_t begin, size_t end) {
+                                                  grain_update::Largest largest;
+                                                  for (size_t k = begin; k < end; ++k) {
+                                                    grain_update::kick<kSpins>(grains.state, grains.props, k, dt_half);
+                                                    grain_update::drift(grains.state, k, scale_x, scale_y);
+                                                    largest.value = std::max(largest.value, measure(k));
+                                                  }
+                                                  return largest;
+                                                })
+        .value;
+  };
+  return spins ? pass(std::true_type{}) : pass(std::false_type{});
+}
+
+// The second half kick, with the kinetic sums of the kicked velocities;
+// spins are kicked only if `spins`. The grains are shared between the team
+// by `split`, whose pass the caller closes.
+KineticSums kickGrainsAndMeasure(Grains& grains, double dt_half, ThreadTeam& team, WorkSplit& split, bool spins = true);
+
+}  // namespace grainlog

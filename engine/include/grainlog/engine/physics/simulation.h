@@ -1,0 +1,129 @@
+// One DEM system: grains, their contacts and the periodic cell, advanced by
+// velocity Verlet. The step is a short list of named phases:
+//   kick (first half)  grains and cell: u, omega, hdot += dt/2 * acceleration
+//   drift              cell h, then reduced positions s += dt h_mid^-1 u
+//   neighbours         rebuild the Verlet list when a contact could be missed
+//   pair forces        contact law on every listed pair (slip onsets flagged here)
+//   gather             net force and torque per grain, in a fixed order
+//   cell (second half) grains' second kick, internal stress, cell acceleration
+// Damping and tangential increments use the half-step velocities, as is usual
+// in DEM. Protocols (engine/protocols.h) drive it; it knows nothing of them.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+#include "grainlog/engine/physics/contact_forces.h"
+#include "grainlog/engine/physics/contact_law.h"
+#include "grainlog/engine/physics/contact_store.h"
+#include "grainlog/engine/physics/grains.h"
+#include "grainlog/engine/physics/integrator.h"
+#include "grainlog/engine/physics/neighbor_list.h"
+#include "grainlog/engine/physics/periodic_cell.h"
+#include "grainlog/engine/physics/step_status.h"
+#include "grainlog/engine/physics/stress.h"
+#include "grainlog/engine/runtime/phase_profile.h"
+#include "grainlog/engine/runtime/thread_team.h"
+#include "grainlog/engine/runtime/work_split.h"
+
+namespace grainlog {
+
+struct SimulationSettings {
+  double dt = 1e-4;                // time step
+  double skin = 0.1;               // Verlet skin (length)
+  int threads = 1;                 // results are identical for any value
+  double max_overlap_ratio = 0.2;  // error when an overlap exceeds this fraction of the smaller radius
+};
+
+class Simulation {
+ public:
+  Simulation(Grains grains, PeriodicCell cell, ContactLaw law, SimulationSettings settings);
+
+  // Lists neighbours, applies saved contact history (if any) and evaluates
+  // forces of the initial state without advancing tangential springs; must
+  // precede the first step.
+  StepStatus initialize(const ContactHistory& history = {});
+  StepStatus step();
+
+  // Instead of initialize(), for a restart: the neighbour list is rebuilt
+  // from its saved reference (positions and cell of its last build), then
+  // the saved history applied; forces, torques and the cell's acceleration
+  // are those of the saved state. The next step is then the step the saved
+  // run would have taken, bit for bit.
+  StepStatus restore(const std::vector<double>& reference_x, const std::vector<double>& reference_y,
+                     const std::array<double, 2>& reference_h, const ContactHistory& history);
+
+  // Switches the contact law (the preparation is frictionless, the test is
+  // not); contacts keep their state.
+  void setContactLaw(const ContactLaw& law);
+
+  const Grains& grains() const { return grains_; }
+  Grains& grains() { return grains_; }
+  const PeriodicCell& cell() const { return cell_; }
+  PeriodicCell& cell() { return cell_; }
+  const ContactStore& contacts() const { return contacts_; }
+  ContactStore& contacts() { return contacts_; }
+  const ContactLaw& law() const { return law_; }
+  const NeighborList& neighbors() const { return neighbors_; }
+  const SimulationSettings& settings() const { return settings_; }
+  const PhaseProfile& profile() const { return profile_; }
+  // Where the threads' shares of the pair pass end now (they follow the
+  // threads' speed): uneven shares say the cores ran at different speeds.
+  const WorkSplit& pairSplit() const { return pair_split_; }
+  // The same for the two passes over the grains.
+  const WorkSplit& kickDriftSplit() const { return kick_drift_split_; }
+  const WorkSplit& kickSplit() const { return kick_split_; }
+
+  int64_t stepCount() const { return step_; }
+  void setStepCount(int64_t step) { step_ = step; }
+  double time() const { return static_cast<double>(step_) * settings_.dt; }
+  double dt() const { return settings_.dt; }
+
+  // Of the last evaluated state (after initialize() or step()).
+  const StressTensor& internalStress() const { return internal_stress_; }
+  const PairSums& pairSums() const { return pair_sums_; }
+  const KineticSums& kinetic() const { return kinetic_; }
+
+  // Pairs that began to slide in the last step, in key order.
+  std::vector<uint32_t> slipOnsets() const;
+
+  // Every pass's shares of the work fixed at these fractions, one per
+  // thread, instead of following the threads' measured speed (WorkSplit):
+  // for tests and benchmarks. Results are the same either way.
+  void fixWorkSplits(const std::vector<double>& shares);
+
+ private:
+  // The step's phases (ARCHITECTURE.md, "The step").
+  CellStepKinematics kickAndDrift(double& max_displacement_squared);
+  StepStatus refreshNeighbors(bool force, double max_displacement_squared = 0.0);
+  void computeForces(const std::array<double, 2>& h, const std::array<double, 2>& rate, double tangential_dt);
+  void kickSecondHalf();
+  void updateCell();
+  StepStatus checkHealth() const;
+  void adoptNewPairs();
+  void assignPairDamping();
+
+  Grains grains_;
+  PeriodicCell cell_;
+  ContactLaw law_;
+  SimulationSettings settings_;
+  NeighborList neighbors_;
+  ContactStore contacts_;
+  // The threads of the step's passes (held by pointer: its workers know
+  // where it is, so it cannot move with the simulation).
+  std::unique_ptr<ThreadTeam> team_;
+  // One split per pass: the passes differ in what bounds them (memory for
+  // the grain passes, arithmetic for the pairs), so the cores' speeds do too.
+  WorkSplit kick_drift_split_;
+  WorkSplit pair_split_;
+  WorkSplit kick_split_;
+  ScatterPlan scatter_plan_;
+  PhaseProfile profile_;
+  int64_t step_ = 0;
+  StressTensor internal_stress_;
+  PairSums pair_sums_;
+  KineticSums kinetic_;
+};
+
+}  // namespace grainlog

@@ -1,0 +1,60 @@
+// Macro observables of a running system (one row of macro.csv) and the
+// preparation's equilibrium measures. Stresses are in units of sigma3 = 1.
+#pragma once
+
+#include <cstdint>
+#include <string>
+
+#include "grainlog/engine/physics/simulation.h"
+#include "grainlog/vocabulary/rattlers.h"
+
+namespace grainlog {
+
+// Where strains count from: the start of the current phase.
+struct PhaseReference {
+  std::string phase;       // "prepare" or "biaxial"
+  double h_y0 = 1.0;       // axial period at the start
+  double area0 = 1.0;      // cell area at the start
+  double sigma3 = 1.0;     // the confining stress
+  int64_t start_step = 0;  // the step the phase began at
+};
+
+struct MacroSample {
+  int64_t step = 0;
+  double time = 0.0;
+  StressTensor stress;           // internal stress (contacts + kinetic)
+  double tau = 0.0;              // prescribed deviator sigma1_ext - sigma3_ext
+  double eps1 = 0.0;             // (h_y0 - h_y) / h_y0
+  double dS_S0 = 0.0;            // (S - S0) / S0
+  double inertial_number = 0.0;  // |d eps1 / dt| sqrt(mbar / sigma3) over the last macro interval
+  double phi = 0.0;
+  double z_star = 0.0;
+  double rattler_fraction = 0.0;
+  double sliding_fraction = 0.0;  // sliding / force-carrying contacts
+  long contacts = 0;              // force-carrying contacts
+  double kinetic_energy = 0.0;    // fluctuating, translational + rotational
+  std::string phase;
+};
+
+// Rattler analysis of the current contact network.
+Backbone currentBackbone(const Simulation& sim, int min_contacts);
+
+// tau = sigma_yy - sigma_xx of the loading: the imposed stress of a
+// stress-controlled axis (the paper's tau, exact on the ramp), the packing's
+// internal stress of a strain-controlled one.
+double deviator(const Simulation& sim);
+
+// Samples the macro observables; `previous` gives the last sample of this
+// phase for the inertial number (nullptr at the phase's first sample).
+MacroSample measureMacro(const Simulation& sim, const PhaseReference& ref, const MacroSample* previous);
+
+struct EquilibriumMeasures {
+  double stress_error = 0.0;      // max_a |sigma_aa - sigma_ext_aa| / sigma3
+  double velocity_rms = 0.0;      // rms fluctuating velocity of backbone grains / sqrt(sigma3 / rho)
+  double unbalanced_force = 0.0;  // mean |F| over backbone grains / mean f_n
+  double cell_rate = 0.0;         // max_a |hdot_a / h_a| sqrt(mbar / sigma3)
+};
+
+EquilibriumMeasures measureEquilibrium(const Simulation& sim, int min_contacts, double sigma3);
+
+}  // namespace grainlog

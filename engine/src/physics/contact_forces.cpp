@@ -1,0 +1,311 @@
+#include "grainlog/engine/physics/contact_forces.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "grainlog/engine/runtime/parallel.h"
+
+namespace grainlog {
+
+PairSums& PairSums::operator+=(const PairSums& o) {
+  force_branch += o.force_branch;
+  max_overlap_ratio = std::max(max_overlap_ratio, o.max_overlap_ratio);
+  touching += o.touching;
+  sliding += o.sliding;
+  slip_onsets += o.slip_onsets;
+  return *this;
+}
+
+namespace {
+
+// The slot of shared grain g for the pair whose grain entry is `entry`.
+SharedForce& slotOf(const ContactStore& c, ScatterPlan& plan, uint32_t g, uint32_t entry) {
+  uint32_t e = c.grain_offset[g];
+  while (c.grain_entries[e] != entry) ++e;
+  return plan.slots[plan.first_slot[g] + (e - c.grain_offset[g])];
+}
+
+void leaveInSlot(SharedForce& slot, double fx, double fy, double torque, uint32_t pass) {
+  slot.fx = fx;
+  slot.fy = fy;
+  slot.torque = torque;
+  slot.pass = pass;
+}
+
+// One chunk of pairs. kFriction selects the tangential path at compile time:
+// a frictionless scene keeps no tangential history at all. With `scatter`,
+// each touching pair also adds its force and torques to its two grains;
+// with kSkipShared, a grain marked shared in `plan` (another thread's pairs
+// reach it too) gets the pair's share in its slot instead, for the gather.
+// kProject: contact.tangential_spring = project (contact_law.h).
+template <bool kFriction, bool kProject, bool kSkipShared>
+PairSums evaluateChunk(const ContactLaw& law, const Grains& g, const std::array<double, 2>& h,
+                       const std::array<double, 2>& rate, double tangential_dt, ContactStore& c, size_t begin,
+                       size_t end, GrainState* scatter, ScatterPlan* plan) {
+  const uint8_t* shared = kSkipShared ? plan->shared.data() : nullptr;
+  const GrainState& s = g.state;
+  const double* radius = g.props.radius.data();
+  PairSums sums;
+  for (size_t p = begin; p < end; ++p) {
+    const uint32_t i = c.i[p], j = c.j[p];
+    double dsx = s.sx[j] - s.sx[i];
+    double dsy = s.sy[j] - s.sy[i];
+    dsx -= std::rint(dsx);
+    dsy -= std::rint(dsy);
+    const double lx = h[0] * dsx, ly = h[1] * dsy;  // branch vector, i to j (nearest image)
+    const double dist2 = lx * lx + ly * ly;
+    const double ri = radius[i], rj = radius[j];
+    const double contact_distance = ri + rj;
+    if (dist2 >= contact_distance * contact_distance) {
+      c.flags[p] = 0;  // not touching: the contact, if any, has ended
+      c.ft[p] = 0.0;
+      c.fn[p] = 0.0;
+      c.overlap[p] = 0.0;
+      c.force_x[p] = 0.0;
+      c.force_y[p] = 0.0;
+      continue;
+    }
+    const double dist = std::sqrt(dist2);
+    const double nx = lx / dist, ny = ly / dist;
+    const double overlap = contact_distance - dist;
+    // Relative velocity of the contact points: fluctuating + affine (hdot h^-1 l).
+    const double vx = s.ux[j] - s.ux[i] + rate[0] * lx;
+    const double vy = s.uy[j] - s.uy[i] + rate[1] * ly;
+    const double vn = vx * nx + vy * ny;
+    double fn, ft = 0.0;
+    uint8_t flags = contact_flag::kTouching;
+    if constexpr (kFriction) {
+      // Lever arms a = R - s delta (contact_law.h). t = (-n_y, n_x); spins
+      // move i's contact point by +omega_i a_i t and j's by -omega_j a_j t.
+      const double vt =
+          -vx * ny + vy * nx - (s.spin[i] * law.leverArm(ri, overlap) + s.spin[j] * law.leverArm(rj, overlap));
+      double ft_previous = c.ft[p];
+      if constexpr (kProject) {
+        // The spring lay along the previous tangent: keep its projection on
+        // the new one, a factor n_old . n_new, with the previous branch
+        // vector l - dt V (V: the centres' relative velocity of this step).
+        if (tangential_dt > 0.0) {
+          const double ox = lx - tangential_dt * vx, oy = ly - tangential_dt * vy;
+          ft_previous *= (ox * nx + oy * ny) / std::sqrt(ox * ox + oy * oy);
+        }
+      }
+      const ContactForce f = law.evaluate(overlap, vn, vt, ft_previous, c.damping[p], tangential_dt);
+      fn = f.fn;
+      ft = f.ft;
+      if (f.sliding) {
+        flags |= contact_flag::kSliding;
+        ++sums.sliding;
+        if (!(c.flags[p] & contact_flag::kSliding)) {
+          flags |= contact_flag::kSlipOnset;
+          ++sums.slip_onsets;
+        }
+      }
+    } else {
+      fn = law.evaluateNormal(overlap, vn, c.damping[p]);
+    }
+    const double fx = fn * nx - ft * ny;
+    const double fy = fn * ny + ft * nx;
+    c.fn[p] = fn;
+    c.ft[p] = ft;
+    c.overlap[p] = overlap;
+    c.flags[p] = flags;
+    c.force_x[p] = fx;
+    c.force_y[p] = fy;
+    ++sums.touching;
+    sums.force_branch.xx += fx * lx;
+    sums.force_branch.yy += fy * ly;
+    sums.force_branch.xy += 0.5 * (fx * ly + fy * lx);
+    sums.max_overlap_ratio = std::max(sums.max_overlap_ratio, overlap / std::min(ri, rj));
+    if (scatter) {
+      // The very operations of gatherGrainForces, in the same (pair) order:
+      // the same bits. Non-touching pairs add zeros there, nothing here.
+      // Frictionless, ft = 0: the torques would stay the +0 they were zeroed to.
+      const double torque_j = kFriction ? law.leverArm(rj, overlap) * ft : 0.0;
+      const double torque_i = kFriction ? law.leverArm(ri, overlap) * ft : 0.0;
+      if (!kSkipShared || !shared[j]) {
+        scatter->fx[j] += fx;
+        scatter->fy[j] += fy;
+        if constexpr (kFriction) scatter->torque[j] -= torque_j;
+      } else {
+        leaveInSlot(slotOf(c, *plan, j, 2 * static_cast<uint32_t>(p) + 1), fx, fy, torque_j, plan->pass);
+      }
+      if (!kSkipShared || !shared[i]) {
+        scatter->fx[i] -= fx;
+        scatter->fy[i] -= fy;
+        if constexpr (kFriction) scatter->torque[i] -= torque_i;
+      } else {
+        leaveInSlot(slotOf(c, *plan, i, 2 * static_cast<uint32_t>(p)), -fx, -fy, torque_i, plan->pass);
+      }
+    }
+  }
+  return sums;
+}
+
+template <bool kSkipShared>
+PairSums evaluateRange(const ContactLaw& law, const Grains& grains, const std::array<double, 2>& h,
+                       const std::array<double, 2>& rate, double tangential_dt, ContactStore& contacts, size_t begin,
+                       size_t end, GrainState* scatter, ScatterPlan* plan) {
+  if (!law.frictional())
+    return evaluateChunk<false, false, kSkipShared>(law, grains, h, rate, tangential_dt, contacts, begin, end, scatter,
+                                                    plan);
+  if (law.projectsSpring())
+    return evaluateChunk<true, true, kSkipShared>(law, grains, h, rate, tangential_dt, contacts, begin, end, scatter,
+                                                  plan);
+  return evaluateChunk<true, false, kSkipShared>(law, grains, h, rate, tangential_dt, contacts, begin, end, scatter,
+                                                 plan);
+}
+
+// The share of the plan that holds chunk c.
+int partOfChunk(const ScatterPlan& plan, size_t c) {
+  return static_cast<int>(std::upper_bound(plan.part_begin.begin(), plan.part_begin.end(), c) -
+                          plan.part_begin.begin()) -
+         1;
+}
+
+void zeroGrainForces(GrainState& s, size_t begin, size_t end) {
+  std::fill(s.fx.begin() + begin, s.fx.begin() + end, 0.0);
+  std::fill(s.fy.begin() + begin, s.fy.begin() + end, 0.0);
+  std::fill(s.torque.begin() + begin, s.torque.begin() + end, 0.0);
+}
+
+// Grain g's net force and torque from its pairs' stored forces, in pair order.
+void gatherGrain(const ContactLaw& law, const ContactStore& c, const double* radius, GrainState& s, size_t g) {
+  double fx = 0.0, fy = 0.0, torque = 0.0;
+  for (uint32_t e = c.grain_offset[g]; e < c.grain_offset[g + 1]; ++e) {
+    const uint32_t entry = c.grain_entries[e];
+    const uint32_t p = entry >> 1;
+    const double sign = (entry & 1u) ? 1.0 : -1.0;  // the pair's force acts on j, its opposite on i
+    fx += sign * c.force_x[p];
+    fy += sign * c.force_y[p];
+    // Both grains feel torque -a f_t, a = R - s delta (contact_law.h):
+    // (-a_j n) x (f_t t) on j, (a_i n) x (-f_t t) on i.
+    torque -= law.leverArm(radius[g], c.overlap[p]) * c.ft[p];
+  }
+  s.fx[g] = fx;
+  s.fy[g] = fy;
+  s.torque[g] = torque;
+}
+
+// gatherGrain for a shared grain, from its slots: the same terms in the same
+// order, less the zeros of the pairs not touching now (a sum that starts at
+// +0 never is -0, so adding a zero to it changes no bit).
+void gatherSlots(const ContactStore& c, const ScatterPlan& plan, GrainState& s, uint32_t g) {
+  double fx = 0.0, fy = 0.0, torque = 0.0;
+  const SharedForce* slot = plan.slots.data() + plan.first_slot[g];
+  for (uint32_t e = c.grain_offset[g]; e < c.grain_offset[g + 1]; ++e, ++slot) {
+    if (slot->pass != plan.pass) continue;
+    fx += slot->fx;
+    fy += slot->fy;
+    torque -= slot->torque;
+  }
+  s.fx[g] = fx;
+  s.fy[g] = fy;
+  s.torque[g] = torque;
+}
+
+// A new pass number for the slots; when the count wraps, every slot is
+// marked old first so that none written 2^32 passes ago looks current.
+void startSlotPass(ScatterPlan& plan) {
+  if (++plan.pass != 0) return;
+  for (SharedForce& slot : plan.slots) slot.pass = 0;
+  plan.pass = 1;
+}
+
+PairSums scatterOnOneThread(const ContactLaw& law, Grains& grains, const std::array<double, 2>& h,
+                            const std::array<double, 2>& rate, double tangential_dt, ContactStore& contacts) {
+  zeroGrainForces(grains.state, 0, grains.size());
+  PairSums total;
+  for (size_t c = 0, chunks = chunkCount(contacts.size()); c < chunks; ++c) {
+    const auto [begin, end] = chunkBounds(c, contacts.size());
+    total += evaluateRange<false>(law, grains, h, rate, tangential_dt, contacts, begin, end, &grains.state, nullptr);
+  }
+  return total;
+}
+
+// One job for the team: each member zeroes its share of the grains, then
+// evaluates its shares of the pairs and scatters to the grains only its
+// pairs reach; after a barrier the shared grains are gathered. Chunk sums
+// are folded in chunk order, as on one thread.
+PairSums scatterOnThreads(const ContactLaw& law, Grains& grains, const std::array<double, 2>& h,
+                          const std::array<double, 2>& rate, double tangential_dt, ContactStore& contacts,
+                          ScatterPlan& plan, ThreadTeam& team, WorkSplit& split) {
+  startSlotPass(plan);
+  const size_t n = contacts.size();
+  const size_t chunks = chunkCount(n);
+  const int parts = plan.threads;
+  const int members = team.size();
+  std::vector<PairSums> partial(chunks);
+  GrainState& s = grains.state;
+  auto member_job = [&](int member) {
+    // A team smaller than the plan takes several shares per member: the
+    // shares, not the team, fix the bits.
+    for (int t = member; t < parts; t += members)
+      zeroGrainForces(s, evenBegin(grains.size(), parts, t), evenBegin(grains.size(), parts, t + 1));
+    team.barrier();
+    for (int t = member; t < parts; t += members) {
+      const double start = secondsNow();
+      for (size_t c = plan.part_begin[t]; c < plan.part_begin[t + 1]; ++c) {
+        const auto [begin, end] = chunkBounds(c, n);
+        partial[c] = evaluateRange<true>(law, grains, h, rate, tangential_dt, contacts, begin, end, &s, &plan);
+      }
+      split.record(t, plan.part_begin[t + 1] - plan.part_begin[t], secondsNow() - start);
+    }
+    team.barrier();
+    const size_t shared = plan.shared_grains.size();
+    for (size_t k = evenBegin(shared, members, member); k < evenBegin(shared, members, member + 1); ++k)
+      gatherSlots(contacts, plan, s, plan.shared_grains[k]);
+  };
+  team.run(member_job);
+  PairSums total;
+  for (const PairSums& p : partial) total += p;
+  return total;
+}
+
+}  // namespace
+
+ScatterPlan planScatter(const ContactStore& c, size_t grain_count, const WorkSplit& split) {
+  ScatterPlan plan;
+  if (split.parts() <= 1 || c.size() <= kParallelMinimum) return plan;
+  plan.threads = split.parts();
+  const size_t chunks = chunkCount(c.size());
+  for (int t = 0; t <= plan.threads; ++t) plan.part_begin.push_back(split.begin(chunks, t));
+  plan.shared.assign(grain_count, 0);
+  plan.first_slot.assign(grain_count, 0);
+  size_t slots = 0;
+  for (size_t g = 0; g < grain_count; ++g) {
+    if (c.grain_offset[g] == c.grain_offset[g + 1]) continue;  // no pairs: zeroed, never touched
+    const size_t first = c.grain_entries[c.grain_offset[g]] >> 1;
+    const size_t last = c.grain_entries[c.grain_offset[g + 1] - 1] >> 1;
+    if (partOfChunk(plan, first / kReductionChunk) != partOfChunk(plan, last / kReductionChunk)) {
+      plan.shared[g] = 1;
+      plan.shared_grains.push_back(static_cast<uint32_t>(g));
+      plan.first_slot[g] = static_cast<uint32_t>(slots);
+      slots += c.grain_offset[g + 1] - c.grain_offset[g];
+    }
+  }
+  plan.slots.assign(slots, SharedForce{});
+  return plan;
+}
+
+PairSums computePairForces(const ContactLaw& law, const Grains& grains, const std::array<double, 2>& h,
+                           const std::array<double, 2>& rate, double tangential_dt, ContactStore& contacts,
+                           ThreadTeam& team) {
+  return chunkedReduce<PairSums>(contacts.size(), team, [&](size_t begin, size_t end) {
+    return evaluateRange<false>(law, grains, h, rate, tangential_dt, contacts, begin, end, nullptr, nullptr);
+  });
+}
+
+PairSums computePairForcesAndScatter(const ContactLaw& law, Grains& grains, const std::array<double, 2>& h,
+                                     const std::array<double, 2>& rate, double tangential_dt, ContactStore& contacts,
+                                     ScatterPlan& plan, ThreadTeam& team, WorkSplit& split) {
+  if (plan.threads <= 1 || team.size() <= 1) return scatterOnOneThread(law, grains, h, rate, tangential_dt, contacts);
+  return scatterOnThreads(law, grains, h, rate, tangential_dt, contacts, plan, team, split);
+}
+
+void gatherGrainForces(const ContactLaw& law, const ContactStore& c, Grains& grains, ThreadTeam& team) {
+  GrainState& s = grains.state;
+  const double* radius = grains.props.radius.data();
+  parallelFor(grains.size(), team, [&](size_t g) { gatherGrain(law, c, radius, s, g); });
+}
+
+}  // namespace grainlog

@@ -1,0 +1,210 @@
+#include "grainlog/engine/protocols/protocols.h"
+
+#include <cmath>
+#include <cstdio>
+#include <functional>
+#include <optional>
+#include <sstream>
+
+namespace grainlog {
+namespace {
+
+constexpr int64_t kProgressEvery = 1024;
+
+// Returns the reason to stop, if any. `sampled` tells whether `last` was
+// taken at this step.
+using StopRule = std::function<std::optional<std::string>(const Simulation&, const MacroSample& last, bool sampled)>;
+// Fills what only the phase knows: steps left (estimate) and a detail text.
+using DescribeProgress = std::function<void(const Simulation&, ProgressState&)>;
+
+// The loop both protocols share: step, sample every macro_every steps (on
+// the global step count, so a resumed run samples the same steps), report
+// progress, and stop on the phase's rule, the step budget or an error.
+PhaseOutcome runPhase(Simulation& sim, const PhaseReference& ref, int64_t macro_every, StepBudget& budget,
+                      RunObserver& observer, const StopRule& stop, const DescribeProgress& describe,
+                      const MacroSample* resumed_last) {
+  PhaseOutcome out;
+  if (resumed_last) {
+    out.last = *resumed_last;  // the phase's start was sampled before the snapshot
+    // A snapshot is taken before the stop rule is asked at its step: the
+    // uninterrupted run may have stopped right there, and so must this one.
+    if (auto reason = stop(sim, out.last, out.last.step == sim.stepCount())) {
+      out.stop_reason = *reason;
+      return out;
+    }
+  } else {
+    out.last = measureMacro(sim, ref, nullptr);
+    observer.onMacroSample(out.last);
+    observer.onState(sim, ref, true);
+    if (auto reason = stop(sim, out.last, true)) {
+      out.stop_reason = *reason;
+      return out;
+    }
+  }
+  while (true) {
+    if (budget.remaining <= 0) {
+      out.stop_reason = "run.max_steps";
+      break;
+    }
+    out.status = sim.step();
+    --budget.remaining;
+    if (!out.status.ok()) return out;
+    const bool sampled = sim.stepCount() % macro_every == 0;
+    if (sampled) {
+      out.last = measureMacro(sim, ref, &out.last);
+      observer.onMacroSample(out.last);
+    }
+    observer.onState(sim, ref, false);
+    if (auto reason = stop(sim, out.last, sampled)) {
+      out.stop_reason = *reason;
+      break;
+    }
+    if (sim.stepCount() % kProgressEvery == 0) {
+      const PeriodicCell& cell = sim.cell();
+      ProgressState p;
+      p.step = sim.stepCount();
+      p.phase = ref.phase;
+      p.tau = deviator(sim) / ref.sigma3;
+      p.eps1 = (ref.h_y0 - cell.h[1]) / ref.h_y0;
+      p.inertial_number = out.last.inertial_number;
+      describe(sim, p);
+      if (p.steps_left >= 0) p.steps_left = std::min(p.steps_left, budget.remaining);
+      observer.onProgress(p);
+    }
+  }
+  // The phase's final state is always in the series.
+  if (out.last.step != sim.stepCount()) {
+    out.last = measureMacro(sim, ref, &out.last);
+    observer.onMacroSample(out.last);
+  }
+  return out;
+}
+
+void holdStress(AxisLoading& axis, double stress, double increment) {
+  axis.control = AxisControl::kStress;
+  axis.stress_start = stress;
+  axis.stress_increment = increment;
+  axis.ramp_step = 0;
+}
+
+void holdStrainRate(AxisLoading& axis, double rate) {
+  axis.control = AxisControl::kStrainRate;
+  axis.strain_rate = rate;
+  axis.stress_increment = 0.0;
+  axis.ramp_step = 0;
+}
+
+}  // namespace
+
+SimulationSettings simulationSettings(const EngineConfig& config, const Grains& grains) {
+  SimulationSettings s;
+  const double kn = config.contact.kappa * kSigma3;
+  s.dt = config.time.step_factor * std::sqrt(grains.minMass() / kn);
+  s.skin = config.neighbor.skin * 2.0 * grains.minRadius();
+  s.threads = config.run.threads;
+  s.max_overlap_ratio = config.numerics.max_overlap;
+  return s;
+}
+
+ContactLaw contactLaw(const EngineConfig& config, double mu) {
+  const double kn = config.contact.kappa * kSigma3;
+  const double lever_shrink =
+      config.contact.lever_arm == LeverArm::kRadius ? ContactLaw::kRadii : ContactLaw::kMidOverlap;
+  return ContactLaw(kn, config.contact.stiffness_ratio * kn, mu, config.contact.damping_ratio, lever_shrink,
+                    config.contact.tangential_spring == TangentialSpring::kProject);
+}
+
+void applyCellInertia(const EngineConfig& config, const Grains& grains, PeriodicCell& cell) {
+  const double kn = config.contact.kappa * kSigma3;
+  cell.mass = config.cell.mass_ratio * grains.totalMass();
+  cell.damping = 2.0 * config.cell.damping * std::sqrt(cell.mass * kn);
+}
+
+void configurePreparation(Simulation& sim, const EngineConfig& config) {
+  sim.setContactLaw(contactLaw(config, 0.0));
+  PeriodicCell& cell = sim.cell();
+  holdStress(cell.axis[0], kSigma3, 0.0);
+  holdStress(cell.axis[1], kSigma3, 0.0);
+  // I = rate sqrt(mbar / sigma3) bounds the compression rate of the gas.
+  cell.max_strain_rate = config.prepare.inertial_number / std::sqrt(sim.grains().meanMass() / kSigma3);
+}
+
+PhaseOutcome runPreparation(Simulation& sim, const EngineConfig& config, const PhaseReference& ref, StepBudget& budget,
+                            RunObserver& observer, const MacroSample* resumed_last) {
+  const PrepareConfig& pc = config.prepare;
+  const int64_t start = ref.start_step;
+  bool gave_up = false;
+  EquilibriumMeasures e;
+  StopRule stop = [&](const Simulation& s, const MacroSample&, bool) -> std::optional<std::string> {
+    const int64_t done = s.stepCount() - start;
+    if (done == 0 || done % pc.check_every != 0) return std::nullopt;
+    e = measureEquilibrium(s, rattlerMinContacts(s.law().frictional()), kSigma3);
+    if (e.stress_error < pc.stress_tolerance && e.velocity_rms < pc.velocity_tolerance &&
+        e.unbalanced_force < pc.force_tolerance && e.cell_rate < pc.velocity_tolerance)
+      return std::string("equilibrium");
+    if (done >= pc.max_steps) {
+      gave_up = true;
+      return std::string("prepare.max_steps");
+    }
+    return std::nullopt;
+  };
+  // Each measure over its tolerance: all below 1 means equilibrium.
+  DescribeProgress describe = [&](const Simulation&, ProgressState& p) {
+    char text[160];
+    std::snprintf(text, sizeof text, "/tolerance: stress %.2g vel %.2g force %.2g cell %.2g",
+                  e.stress_error / pc.stress_tolerance, e.velocity_rms / pc.velocity_tolerance,
+                  e.unbalanced_force / pc.force_tolerance, e.cell_rate / pc.velocity_tolerance);
+    p.detail = text;
+  };
+  PhaseOutcome out = runPhase(sim, ref, config.output.macro_every, budget, observer, stop, describe, resumed_last);
+  if (gave_up) {
+    std::ostringstream msg;
+    msg << "the preparation did not reach equilibrium in prepare.max_steps = " << pc.max_steps
+        << " steps (stress error " << e.stress_error << ", rms velocity " << e.velocity_rms << ", unbalanced force "
+        << e.unbalanced_force << ", cell rate " << e.cell_rate
+        << "); raise prepare.max_steps or loosen the prepare tolerances";
+    out.status = StepStatus{StepError::kNoEquilibrium, msg.str()};
+  }
+  return out;
+}
+
+PhaseReference phaseReferenceNow(const Simulation& sim, const std::string& phase) {
+  return PhaseReference{phase, sim.cell().h[1], sim.cell().area(), kSigma3, sim.stepCount()};
+}
+
+void configureBiaxial(Simulation& sim, const EngineConfig& config) {
+  sim.setContactLaw(contactLaw(config, config.contact.mu));
+  const BiaxialConfig& bc = config.biaxial;
+  PeriodicCell& cell = sim.cell();
+  if (bc.lateral_control == AxisDrive::kStress)
+    holdStress(cell.axis[0], kSigma3, 0.0);
+  else
+    holdStrainRate(cell.axis[0], bc.lateral_strain_rate);
+  if (bc.control == AxisDrive::kStress)
+    holdStress(cell.axis[1], kSigma3, bc.dsigma1 * kSigma3);
+  else
+    holdStrainRate(cell.axis[1], -bc.strain_rate);  // eps1 counts compression
+  cell.max_strain_rate = PeriodicCell::kNoRateCap;
+}
+
+PhaseOutcome runBiaxial(Simulation& sim, const EngineConfig& config, const PhaseReference& reference,
+                        StepBudget& budget, RunObserver& observer, const MacroSample* resumed_last) {
+  const BiaxialConfig& bc = config.biaxial;
+  StopRule stop = [&](const Simulation& s, const MacroSample& last, bool sampled) -> std::optional<std::string> {
+    const PeriodicCell& cell = s.cell();
+    if (deviator(s) / kSigma3 >= bc.stop_tau) return std::string("biaxial.stop_tau");
+    if ((reference.h_y0 - cell.h[1]) / reference.h_y0 >= bc.stop_eps1) return std::string("biaxial.stop_eps1");
+    if (sampled && last.inertial_number >= bc.stop_inertial_number) return std::string("biaxial.stop_inertial_number");
+    return std::nullopt;
+  };
+  DescribeProgress describe = [&](const Simulation& s, ProgressState& p) {
+    if (bc.control == AxisDrive::kStress)
+      p.steps_left = bc.dsigma1 > 0 ? static_cast<int64_t>((bc.stop_tau - p.tau) / bc.dsigma1) : -1;
+    else
+      p.steps_left =
+          bc.strain_rate > 0 ? static_cast<int64_t>((bc.stop_eps1 - p.eps1) / (bc.strain_rate * s.dt())) : -1;
+  };
+  return runPhase(sim, reference, config.output.macro_every, budget, observer, stop, describe, resumed_last);
+}
+
+}  // namespace grainlog
