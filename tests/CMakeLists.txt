@@ -71,7 +71,7 @@ add_test(NAME Python.ClientsOpenTheExports COMMAND /usr/bin/python3 -W ignore::D
 set_tests_properties(Python.ClientsOpenTheExports PROPERTIES
                      ENVIRONMENT "GRAINLOG_SIM=$<TARGET_FILE:grainlog-sim>;GRAINLOG_REANALYZE=$<TARGET_FILE:grainlog-reanalyze>")
 
-# The documents and comments speak of the software as it is (no rounds,
-# issue numbers, build hashes or sessions: tests/docs_check/history_words.txt).
+# The documents and comments speak of the software as it is, not of how it
+# was made (the patterns: tests/docs_check/history_words.txt).
 add_test(NAME Docs.SpeakOfTheSoftwareAsItIs
          COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tests/docs_check/check_history_words.py ${CMAKE_SOURCE_DIR})

@@ -49,8 +49,27 @@ def comment(path, line):
     return line[at:] if at >= 0 else ""
 
 
+# Phrases the patterns must catch, and prose they must leave alone: the
+# check's own test, run before the documents are read.
+CAUGHT = ("a third round of tuning", "as in issue 6's campaigns", "since stop 15", "with build 3002aef",
+          "the build of commit 4c0f23f", "an earlier build gave", "scratch experiments, builds not kept",
+          "on this project's VM", "this session", "see SPEC.md", "collapse is not done here")
+LEFT_ALONE = ("round-off after one step", "a value rounded to nearest", "measured 2026-12-17 on one core",
+              "the MultiscaleSession of a log", "0xffffffff", "round(hy / W) boxes along y")
+
+
+def selfTest(checks):
+    for phrase in CAUGHT:
+        if not any(p.search(phrase) for p in checks):
+            raise SystemExit("history_words.txt misses: %r" % phrase)
+    for phrase in LEFT_ALONE:
+        if any(p.search(phrase) for p in checks):
+            raise SystemExit("history_words.txt flags plain prose: %r" % phrase)
+
+
 def main(root):
     checks = patterns()
+    selfTest(checks)
     found = []
     seen = set()
     for path in list(files(root, DOCUMENTS, (".md",))) + list(files(root, CODE, CODE_SUFFIXES)):
