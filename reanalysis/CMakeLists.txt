@@ -8,12 +8,16 @@ add_library(grainlog_reanalysis
   src/coarse_graining.cpp
   src/collapse_fit.cpp
   src/crossover.cpp
+  src/crossover_reduction.cpp
   src/csv_export.cpp
   src/element_strain.cpp
   src/grain_stress.cpp
   src/h5md_export.cpp
   src/lammps_dump_export.cpp
+  src/log_reduction.cpp
   src/multiscale.cpp
+  src/multiscale_session.cpp
+  src/overlap_reduction.cpp
   src/run_timeline.cpp
   src/snapshot_analysis.cpp
   src/snapshot_export.cpp
@@ -27,7 +31,7 @@ add_library(grainlog_reanalysis
 )
 target_include_directories(grainlog_reanalysis PUBLIC include PRIVATE src)
 target_include_directories(grainlog_reanalysis SYSTEM PRIVATE ${HDF5_C_INCLUDE_DIRS} ${HDF5_INCLUDE_DIRS})
-target_link_libraries(grainlog_reanalysis PUBLIC grainlog_log_format Eigen3::Eigen PRIVATE CGAL::CGAL
+target_link_libraries(grainlog_reanalysis PUBLIC grainlog_log_format Eigen3::Eigen PRIVATE CGAL::CGAL Boost::program_options
                                                                                            ${HDF5_C_LIBRARIES})
 target_compile_definitions(grainlog_reanalysis PRIVATE ${HDF5_C_DEFINITIONS})
 
@@ -35,14 +39,11 @@ add_executable(grainlog-reanalyze
   app/chi4_command.cpp
   app/collapse_command.cpp
   app/compare_command.cpp
-  app/crossover_reduction.cpp
   app/export_command.cpp
   app/inspect.cpp
-  app/log_reduction.cpp
   app/main.cpp
   app/multiscale_command.cpp
   app/multiscale_setup.cpp
-  app/overlap_reduction.cpp
   app/map_command.cpp
   app/figures_command.cpp
   app/plot_script.cpp

@@ -17,7 +17,7 @@
 #include "grainlog/reanalysis/susceptibility.h"
 #include "grainlog/reanalysis/text_values.h"
 #include "grainlog/reanalysis/window_selection.h"
-#include "log_reduction.h"
+#include "multiscale_setup.h"
 #include "plot_script.h"
 
 namespace grainlog::reanalysis::app {

@@ -16,7 +16,7 @@
 
 #include "arguments.h"
 #include "grainlog/reanalysis/collapse_fit.h"
-#include "log_reduction.h"
+#include "multiscale_setup.h"
 #include "plot_script.h"
 
 namespace grainlog::reanalysis::app {

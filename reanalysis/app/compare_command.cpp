@@ -13,7 +13,7 @@
 
 #include "arguments.h"
 #include "grainlog/log_format/run_log.h"
-#include "log_reduction.h"
+#include "multiscale_setup.h"
 #include "plot_script.h"
 
 namespace grainlog::reanalysis::app {

@@ -4,7 +4,8 @@
 #include <filesystem>
 
 #include "arguments.h"
-#include "log_reduction.h"
+#include "grainlog_version.h"  // generated at build time: cmake/git_version.cmake
+#include "multiscale_setup.h"
 
 namespace grainlog::reanalysis::app {
 
@@ -37,7 +38,8 @@ int summarizeCommand(const Arguments& args) {
   checkSummarySettings(settings);
   if (std::filesystem::is_directory(out))
     throw std::invalid_argument("--out " + out + " is a directory; name the summary file to write");
-  const log::RunSummary summary = summarizeLog(dir, settings, kMacroSection | kCrossoverSection | kOverlapSection);
+  log::RunSummary summary = summarizeLog(dir, settings, kMacroSection | kCrossoverSection | kOverlapSection);
+  summary.program_version = std::string("grainlog ") + GRAINLOG_VERSION;
   log::writeRunSummary(out, summary);
   std::printf(
       "grainlog-reanalyze summarize: %s -> %s: %zu macro rows, %zu l* samples%s, %zu chi4 samples%s, %ju bytes\n",

@@ -8,11 +8,11 @@
 
 #include "grainlog/log_format/run_log.h"
 #include "grainlog/reanalysis/crossover.h"
+#include "grainlog/reanalysis/log_reduction.h"
 #include "grainlog/reanalysis/susceptibility.h"
 #include "grainlog/vocabulary/contacts.h"
-#include "log_reduction.h"
 
-namespace grainlog::reanalysis::app {
+namespace grainlog::reanalysis {
 
 namespace {
 
@@ -127,4 +127,4 @@ void summarizeOverlaps(const std::string& dir, const SummarySettings& settings, 
                showNumber(tau_c).c_str());
 }
 
-}  // namespace grainlog::reanalysis::app
+}  // namespace grainlog::reanalysis

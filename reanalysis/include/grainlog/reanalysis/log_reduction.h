@@ -10,9 +10,9 @@
 #include <vector>
 
 #include "grainlog/log_format/run_summary.h"
-#include "multiscale_setup.h"
+#include "grainlog/reanalysis/multiscale_session.h"
 
-namespace grainlog::reanalysis::app {
+namespace grainlog::reanalysis {
 
 // The analysis settings a summary is made with; an ensemble command can
 // use a summary only where its own settings are served by these.
@@ -25,8 +25,6 @@ struct SummarySettings {
   double init_spacing = 0.0;        // chi4: eps1 between initial snapshots (0: the largest window)
 };
 
-// Adds the settings' options (and the multi-scale ones) to `options`.
-void addSummaryOptions(po::options_description& options, SummarySettings& settings);
 // Refuses bad values, naming the option and the value.
 void checkSummarySettings(const SummarySettings& settings);
 // "key = value" lines, as a summary records them.
@@ -37,7 +35,8 @@ std::string settingsText(const SummarySettings& settings);
 // smallest Delta (a summary then serves only that smallest Delta).
 enum SummarySection : int { kMacroSection = 1, kCrossoverSection = 2, kOverlapSection = 4, kStrainWindowUse = 8 };
 
-// Reduces the log in `dir` to the sections asked for.
+// Reduces the log in `dir` to the sections asked for (program_version is
+// left to the caller: the program that writes the summary).
 log::RunSummary summarizeLog(const std::string& dir, const SummarySettings& settings, int sections);
 
 // The summaries of `inputs`, each a log directory (reduced here) or a
@@ -54,4 +53,4 @@ void summarizeCrossovers(const std::string& dir, const SummarySettings& settings
 // chi4's counts at each initial snapshot.
 void summarizeOverlaps(const std::string& dir, const SummarySettings& settings, log::RunSummary& summary);
 
-}  // namespace grainlog::reanalysis::app
+}  // namespace grainlog::reanalysis

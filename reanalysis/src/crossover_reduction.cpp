@@ -6,9 +6,9 @@
 #include <cstdio>
 #include <optional>
 
-#include "log_reduction.h"
+#include "grainlog/reanalysis/log_reduction.h"
 
-namespace grainlog::reanalysis::app {
+namespace grainlog::reanalysis {
 
 namespace {
 
@@ -83,4 +83,4 @@ void summarizeCrossovers(const std::string& dir, const SummarySettings& settings
                static_cast<long long>(s.grains), showNumber(session->tauC().value_or(0)).c_str());
 }
 
-}  // namespace grainlog::reanalysis::app
+}  // namespace grainlog::reanalysis

@@ -1,7 +1,7 @@
 // A log's summary as a whole: its macro section here, the others in
 // crossover_reduction.cpp and overlap_reduction.cpp; and which summaries
 // serve which settings.
-#include "log_reduction.h"
+#include "grainlog/reanalysis/log_reduction.h"
 
 #include <algorithm>
 #include <cmath>
@@ -10,13 +10,16 @@
 #include <map>
 #include <sstream>
 
-#include "grainlog/log_format/run_log.h"
-#include "grainlog_version.h"  // generated at build time: cmake/git_version.cmake
+#include <boost/program_options/parsers.hpp>
 
-namespace grainlog::reanalysis::app {
+#include "grainlog/log_format/run_log.h"
+#include "grainlog/reanalysis/text_values.h"
+
+namespace grainlog::reanalysis {
 
 namespace {
 
+namespace po = boost::program_options;
 using Keys = std::map<std::string, std::string>;
 
 // Per macro row, the slip onsets after the previous row up to this one
@@ -122,19 +125,6 @@ void checkServes(const std::string& file, const log::RunSummary& s, const Summar
 
 }  // namespace
 
-void addSummaryOptions(po::options_description& options, SummarySettings& v) {
-  options.add_options()("deltas", po::value<std::string>(&v.deltas)->default_value(v.deltas),
-                        "the collapse's states, as Delta values")(
-      "strain-windows", po::value<std::string>(&v.strain_windows)->default_value(v.strain_windows),
-      "strain windows above d eps_p for eq. 3 (at the smallest Delta)")(
-      "chi4-windows", po::value<std::string>(&v.chi4_windows)->default_value(v.chi4_windows),
-      "chi4's d eps1 list, ascending")("init-spacing", po::value<double>(&v.init_spacing),
-                                       "chi4: eps1 between initial snapshots (default: the largest window)")(
-      "opened", po::value<std::string>(&v.opened)->default_value(v.opened),
-      "chi4: a contact that opens in the window: not-slid (w = 1) or slid (w = 0)");
-  addMultiscaleOptions(options, v.common);
-}
-
 void checkSummarySettings(const SummarySettings& v) {
   parseStates("delta:" + v.deltas);
   parseStrainWindows(v.strain_windows);
@@ -165,7 +155,6 @@ log::RunSummary summarizeLog(const std::string& dir, const SummarySettings& sett
   requireFinishedRun(dir);
   const log::RunLogReader reader(dir);
   log::RunSummary s;
-  s.program_version = std::string("grainlog ") + GRAINLOG_VERSION;
   s.log_program_version = reader.header().program_version;
   s.source = dir;
   s.config_ini = reader.header().config_ini;
@@ -193,4 +182,4 @@ std::vector<log::RunSummary> loadSummaries(const std::vector<std::string>& input
   return out;
 }
 
-}  // namespace grainlog::reanalysis::app
+}  // namespace grainlog::reanalysis

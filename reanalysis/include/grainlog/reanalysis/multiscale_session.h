@@ -1,0 +1,47 @@
+// An open log as the multi-scale analyses use it: its timeline, critical
+// point and snapshot cache, and the options they share (moments, the null
+// model's seed, the box ladder, tau_c).
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "grainlog/log_format/run_log.h"
+#include "grainlog/reanalysis/sweep.h"
+
+namespace grainlog::reanalysis {
+
+struct MultiscaleOptions {
+  std::string q = "1,2";
+  std::optional<double> tau_c;  // absent: detected from the macro series
+  double quasi_static_inertial_number = 1e-4;
+  uint64_t null_seed = 1;
+  LadderSettings ladder;
+  bool fluctuations = false;
+};
+
+// The ensemble analyses (collapse, chi4, compare, summarize) need finished
+// runs: a log still being written would enter with part of its test.
+// Throws invalid_argument naming the log and its writer's pid.
+void requireFinishedRun(const std::string& dir);
+// Throws invalid_argument naming the option and the value.
+SweepRequest sweepRequest(const MultiscaleOptions& options, FieldKind field, const std::string& states);
+
+class MultiscaleSession {
+ public:
+  // `need_tau_c`: fail when tau_c is neither given nor detected.
+  MultiscaleSession(const std::string& dir, const MultiscaleOptions& options, bool need_tau_c);
+  const RunTimeline& timeline() const { return timeline_; }
+  SnapshotCache& cache() { return cache_; }
+  std::optional<double> tauC() const { return tau_c_; }
+  std::vector<WindowRequest> parseWindows(FieldKind field, const std::string& text) const;
+
+ private:
+  log::RunLogReader reader_;
+  RunTimeline timeline_;
+  SnapshotCache cache_;
+  std::optional<double> tau_c_;
+};
+
+}  // namespace grainlog::reanalysis

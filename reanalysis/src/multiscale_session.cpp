@@ -1,0 +1,76 @@
+#include "grainlog/reanalysis/multiscale_session.h"
+
+#include <cmath>
+#include <cstdio>
+#include <stdexcept>
+
+#include "grainlog/log_format/writer_lock.h"
+#include "grainlog/reanalysis/text_values.h"
+#include "grainlog/vocabulary/rattlers.h"
+
+namespace grainlog::reanalysis {
+
+namespace {
+
+constexpr double kLargestMoment = 10.0;
+
+std::vector<double> parseExponents(const std::string& text) {
+  const std::string what = "--q '" + text + "'";
+  std::vector<double> q;
+  for (const std::string& item : splitList(text, "--q")) {
+    q.push_back(parseNumber(item, what));
+    // Beyond a few tens, x^q of a rate over or underflows double.
+    if (!(q.back() > 0.0 && q.back() <= kLargestMoment))
+      throw std::invalid_argument(what + ": '" + item + "' must be in (0, " + showNumber(kLargestMoment) + "]");
+  }
+  return q;
+}
+
+}  // namespace
+
+void requireFinishedRun(const std::string& dir) {
+  if (const long writer = log::runWriter(dir))
+    throw std::invalid_argument(dir + ": the run is still being written (pid " + std::to_string(writer) +
+                                "); analyse it when it has ended");
+}
+
+SweepRequest sweepRequest(const MultiscaleOptions& options, FieldKind field, const std::string& states) {
+  SweepRequest r;
+  r.field = field;
+  r.states = parseStates(states);
+  r.q = parseExponents(options.q);
+  r.null_seed = options.null_seed;
+  r.fluctuations = options.fluctuations;
+  // Boxes much smaller than a grain hold no grain centre: the micro-scale is
+  // about one mesh element (the paper's smallest L is 1.1 Dmax).
+  if (!(options.ladder.smallest_box >= 0.25))
+    throw std::invalid_argument("--smallest-box " + showNumber(options.ladder.smallest_box) +
+                                " must be at least 0.25 (Dmax)");
+  if (!(options.ladder.ratio > 1.0))
+    throw std::invalid_argument("--box-ratio " + showNumber(options.ladder.ratio) + " must be above 1");
+  r.ladder = options.ladder;
+  return r;
+}
+
+MultiscaleSession::MultiscaleSession(const std::string& dir, const MultiscaleOptions& options, bool need_tau_c)
+    : reader_(dir), timeline_(reader_), cache_(reader_, rattlerMinContacts(reader_.header().mu > 0.0)) {
+  if (options.tau_c) {
+    if (!(*options.tau_c > 0.0 && std::isfinite(*options.tau_c)))
+      throw std::invalid_argument("--tau-c " + showNumber(*options.tau_c) + " must be a positive number");
+    tau_c_ = *options.tau_c;
+    return;
+  }
+  try {
+    tau_c_ = detectCriticalTau(timeline_.macro(), options.quasi_static_inertial_number);
+  } catch (const std::runtime_error& e) {
+    if (need_tau_c) throw std::invalid_argument(e.what());
+    std::fprintf(stderr, "grainlog-reanalyze: %s; the delta column is nan\n", e.what());
+  }
+}
+
+std::vector<WindowRequest> MultiscaleSession::parseWindows(FieldKind field, const std::string& text) const {
+  if (field == FieldKind::kStrain) return parseStrainWindows(text);
+  return parseStressRateWindows(text, stepsPerElasticTime(reader_.header().radius.size()));
+}
+
+}  // namespace grainlog::reanalysis
