@@ -143,6 +143,16 @@ TEST_F(Campaign, SlurmScriptRunsOneTaskPerRun) {
   EXPECT_NE(task.output.find("seed_0009): completed"), std::string::npos) << task.output;
   EXPECT_FALSE(fs::exists(dir_ / "out/a/seed_0007")) << "--task ran another run";
   EXPECT_NE(campaign(out("c.ini") + " --task 2").output.find("already done"), std::string::npos);
+  // With summaries, each array task summarizes its run where it ran.
+  write("s.ini", text + "[slurm]\ntime = 02:00:00\n");
+  std::string with_summaries = readFile(dir_ / "s.ini");
+  with_summaries.replace(with_summaries.find("first_seed"), 0, "summaries = " + out("results") + "\n");
+  write("s.ini", with_summaries);
+  const Result s = campaign(out("s.ini") + " --slurm --sim /opt/grainlog/bin/grainlog-sim --reanalyze /opt/r");
+  ASSERT_EQ(s.exit_code, 0) << s.output;
+  EXPECT_NE(readFile(dir_ / "out/campaign.sbatch").find(" --reanalyze '/opt/r' --summaries '" + out("results") + "'"),
+            std::string::npos)
+      << readFile(dir_ / "out/campaign.sbatch");
   const Result beyond = campaign(out("c.ini") + " --task 3");
   EXPECT_EQ(beyond.exit_code, 2);
   EXPECT_NE(beyond.output.find("--task"), std::string::npos) << beyond.output;
