@@ -26,7 +26,9 @@ namespace {
 
 }  // namespace
 
-TEST(Config, DefaultsAreValid) { EXPECT_NO_THROW(validate(EngineConfig{})); }
+TEST(Config, DefaultsAreValid) {
+  EXPECT_NO_THROW(validate(EngineConfig{}));
+}
 
 TEST(Config, RejectsEachInvalidValueByName) {
   EXPECT_TRUE(rejected([](EngineConfig& c) { c.grains.count = 1; }, "grains.count", "1"));

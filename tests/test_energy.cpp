@@ -11,7 +11,9 @@ using namespace grainlog;
 
 namespace {
 
-double totalEnergy(const Simulation& sim) { return sim.kinetic().energy + scene::elasticEnergy(sim); }
+double totalEnergy(const Simulation& sim) {
+  return sim.kinetic().energy + scene::elasticEnergy(sim);
+}
 
 // Largest relative energy error over a fixed physical duration.
 double maxEnergyError(double step_factor, uint64_t seed = 42) {
@@ -37,7 +39,9 @@ double maxEnergyError(double step_factor, uint64_t seed = 42) {
 
 }  // namespace
 
-TEST(Energy, ConservedWithoutDampingAndFriction) { EXPECT_LT(maxEnergyError(0.04), 2e-3); }
+TEST(Energy, ConservedWithoutDampingAndFriction) {
+  EXPECT_LT(maxEnergyError(0.04), 2e-3);
+}
 
 // One gas's worst error depends on the collisions its trajectory meets, and
 // the trajectories of the two time steps part (the gas is chaotic), so the

@@ -21,7 +21,9 @@ using gr::Vec2;
 
 namespace {
 
-double sum(const std::vector<double>& v) { return std::accumulate(v.begin(), v.end(), 0.0); }
+double sum(const std::vector<double>& v) {
+  return std::accumulate(v.begin(), v.end(), 0.0);
+}
 
 // A snapshot record of grains at reduced positions, with no contacts.
 grainlog::log::StateRecord pointsState(const std::vector<Vec2>& reduced, Vec2 cell, double radius = 0.5) {

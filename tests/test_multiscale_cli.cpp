@@ -43,7 +43,9 @@ std::vector<std::map<std::string, std::string>> readTable(const std::string& tex
   return rows;
 }
 
-std::string firstLine(const std::string& text) { return text.substr(0, text.find('\n')); }
+std::string firstLine(const std::string& text) {
+  return text.substr(0, text.find('\n'));
+}
 
 class Multiscale : public grainlog::testing::ScratchDirectory {
  protected:

@@ -33,9 +33,13 @@ using gr::Vec2;
 
 namespace {
 
-double nearestImage(double d, double side) { return d - side * std::nearbyint(d / side); }
+double nearestImage(double d, double side) {
+  return d - side * std::nearbyint(d / side);
+}
 
-Vec2 wrapped(const grainlog::log::StateRecord& s, size_t k) { return {s.sx[k] * s.cell.h[0], s.sy[k] * s.cell.h[1]}; }
+Vec2 wrapped(const grainlog::log::StateRecord& s, size_t k) {
+  return {s.sx[k] * s.cell.h[0], s.sy[k] * s.cell.h[1]};
+}
 
 // One triangle, the naive way.
 struct NaiveTriangle {

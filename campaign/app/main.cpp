@@ -108,7 +108,9 @@ Options parseOptions(int argc, char** argv) {
 
 // Written to a temporary of this process's own and renamed (many array
 // tasks publish the same files at once): a reader never sees half a file.
-void publish(const fs::path& path, const std::string& text) { log::writeTextFile(path.string(), text); }
+void publish(const fs::path& path, const std::string& text) {
+  log::writeTextFile(path.string(), text);
+}
 
 // summary: yes, no, or empty when the campaign keeps none.
 std::string statusCsv(const CampaignSpec& spec, const std::vector<PlannedRun>& runs) {

@@ -17,7 +17,9 @@ namespace {
 // A task's exit code when it threw: outside any code a task returns.
 constexpr int kTaskThrew = 255;
 
-int exitCodeOf(int status) { return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status); }
+int exitCodeOf(int status) {
+  return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+}
 
 }  // namespace
 

@@ -15,7 +15,9 @@ std::string seedFolder(int64_t seed) {
 }
 
 // The shortest text that reads back as the very same double.
-std::string exact(double x) { return formatNumber(x); }
+std::string exact(double x) {
+  return formatNumber(x);
+}
 
 }  // namespace
 

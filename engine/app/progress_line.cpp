@@ -6,7 +6,9 @@
 
 namespace grainlog::app {
 
-bool stderrIsTerminal() { return ::isatty(STDERR_FILENO) == 1; }
+bool stderrIsTerminal() {
+  return ::isatty(STDERR_FILENO) == 1;
+}
 
 ProgressLine::ProgressLine(bool enabled) : enabled_(enabled) {
   last_draw_ = rate_since_ = std::chrono::steady_clock::now();

@@ -67,7 +67,9 @@ log::WriterLock prepareOutputDirectory(const std::string& dir, bool overwrite) {
   return lock;
 }
 
-void writeText(const fs::path& path, const std::string& text) { log::writeTextFile(path.string(), text); }
+void writeText(const fs::path& path, const std::string& text) {
+  log::writeTextFile(path.string(), text);
+}
 
 void saveState(const fs::path& path, const Simulation& sim, const PhaseReference& ref) {
   log::writeStateFile(path.string(), captureState(sim, ref), kProgramVersion);

@@ -28,7 +28,9 @@ std::string parentDirectory(const std::string& path) {
 
 }  // namespace
 
-std::string temporaryPathFor(const std::string& path) { return path + ".tmp-" + std::to_string(::getpid()); }
+std::string temporaryPathFor(const std::string& path) {
+  return path + ".tmp-" + std::to_string(::getpid());
+}
 
 void publishFile(const std::string& temporary, const std::string& path) {
   syncPath(temporary, O_RDONLY);

@@ -17,7 +17,9 @@ constexpr uint32_t kMagic = 0x4b424c47;  // "GLBK" little-endian
 constexpr uint16_t kEncodingRaw = 0, kEncodingZlib = 1;
 constexpr uint32_t kMaxPayload = 1u << 30;
 
-uint32_t crc(const uint8_t* data, size_t n) { return static_cast<uint32_t>(crc32_z(crc32_z(0L, Z_NULL, 0), data, n)); }
+uint32_t crc(const uint8_t* data, size_t n) {
+  return static_cast<uint32_t>(crc32_z(crc32_z(0L, Z_NULL, 0), data, n));
+}
 
 std::string ioError(const std::string& path, const char* what) {
   return path + ": " + what + ": " + std::strerror(errno);

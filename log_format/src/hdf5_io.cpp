@@ -45,7 +45,9 @@ struct Types<uint8_t> {
   static hid_t file() { return H5T_STD_U8LE; }
 };
 
-[[noreturn]] void fail(const std::string& file, const std::string& what) { throw FormatError(file + ": " + what); }
+[[noreturn]] void fail(const std::string& file, const std::string& what) {
+  throw FormatError(file + ": " + what);
+}
 
 void check(herr_t status, const std::string& what) {
   if (status < 0) throw FormatError("HDF5 write failed: " + what);
@@ -194,7 +196,9 @@ std::vector<T> readArray(hid_t parent, const std::string& name, const std::strin
   return out;
 }
 
-bool hasAttribute(hid_t object, const std::string& name) { return H5Aexists(object, name.c_str()) > 0; }
+bool hasAttribute(hid_t object, const std::string& name) {
+  return H5Aexists(object, name.c_str()) > 0;
+}
 
 template <typename T>
 void readAttribute(hid_t object, const std::string& name, const std::string& file, T* data, size_t count) {

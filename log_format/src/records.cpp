@@ -25,8 +25,12 @@ To bitCast(const From& from) {
   return to;
 }
 
-uint32_t bitsOf(float v) { return bitCast<uint32_t>(v); }
-float floatOf(uint32_t b) { return bitCast<float>(b); }
+uint32_t bitsOf(float v) {
+  return bitCast<uint32_t>(v);
+}
+float floatOf(uint32_t b) {
+  return bitCast<float>(b);
+}
 
 // A running sum of decoded deltas; a damaged or hostile payload must not
 // overflow it (undefined behaviour), it is refused.

@@ -17,8 +17,12 @@ namespace {
 
 constexpr const char* kHeaderFormat = "grainlog-run-log";
 
-std::string streamPathOf(const std::string& dir) { return dir + "/stream.glog"; }
-std::string headerPathOf(const std::string& dir) { return dir + "/header.h5"; }
+std::string streamPathOf(const std::string& dir) {
+  return dir + "/stream.glog";
+}
+std::string headerPathOf(const std::string& dir) {
+  return dir + "/header.h5";
+}
 
 // The step of a snapshot's file name: step_NNNNNNNNNNNN.h5 exactly;
 // temporaries (.tmp-PID) are not snapshots yet.
@@ -40,7 +44,9 @@ std::string snapshotPath(const std::string& dir, int64_t step) {
   return dir + name;
 }
 
-bool isRunLog(const std::string& dir) { return fs::exists(headerPathOf(dir)); }
+bool isRunLog(const std::string& dir) {
+  return fs::exists(headerPathOf(dir));
+}
 
 void writeRunHeader(const std::string& path, const RunHeader& h) {
   h5::writeFileAtomically(path, [&](hid_t root) {
@@ -151,7 +157,9 @@ void RunLogWriter::addSlipEvents(const std::vector<SlipEvent>& events) {
   pending_events_.insert(pending_events_.end(), events.begin(), events.end());
 }
 
-void RunLogWriter::addMacro(const MacroRecord& row) { pending_macro_.push_back(row); }
+void RunLogWriter::addMacro(const MacroRecord& row) {
+  pending_macro_.push_back(row);
+}
 
 void RunLogWriter::flush(int64_t through_step) {
   if (!pending_events_.empty() || !pending_macro_.empty()) {
@@ -174,9 +182,13 @@ void RunLogWriter::writeSnapshot(StateRecord state, const std::string& program_v
   snapshots_->submit(std::move(state), path, program_version);
 }
 
-void RunLogWriter::drainSnapshots() { snapshots_->drain(); }
+void RunLogWriter::drainSnapshots() {
+  snapshots_->drain();
+}
 
-double RunLogWriter::snapshotSeconds() const { return snapshots_->busySeconds(); }
+double RunLogWriter::snapshotSeconds() const {
+  return snapshots_->busySeconds();
+}
 
 RunLogReader::RunLogReader(const std::string& dir) : dir_(dir) {
   header_ = readRunHeader(headerPathOf(dir));
@@ -191,6 +203,8 @@ RunLogReader::RunLogReader(const std::string& dir) : dir_(dir) {
             [](const SnapshotEntry& a, const SnapshotEntry& b) { return a.step < b.step; });
 }
 
-StateRecord RunLogReader::readSnapshot(const SnapshotEntry& entry) const { return readStateFile(entry.path); }
+StateRecord RunLogReader::readSnapshot(const SnapshotEntry& entry) const {
+  return readStateFile(entry.path);
+}
 
 }  // namespace grainlog::log

@@ -79,7 +79,9 @@ void readCell(hid_t root, const std::string& path, StateRecord& s) {
 
 // A reduced-precision record keeps its changing float arrays as float32;
 // radii and masses, the packing's definition, stay exact.
-h5::FloatWidth widthOf(const StateRecord& s) { return s.exact ? h5::FloatWidth::k64 : h5::FloatWidth::k32; }
+h5::FloatWidth widthOf(const StateRecord& s) {
+  return s.exact ? h5::FloatWidth::k64 : h5::FloatWidth::k32;
+}
 
 void writeGrains(hid_t root, const StateRecord& s) {
   h5::Handle g = h5::createGroup(root, "grains");

@@ -4,6 +4,8 @@
 
 namespace grainlog::log {
 
-void writeTextFile(const std::string& path, const std::string& text) { publishBytes(path, text.data(), text.size()); }
+void writeTextFile(const std::string& path, const std::string& text) {
+  publishBytes(path, text.data(), text.size());
+}
 
 }  // namespace grainlog::log

@@ -11,7 +11,9 @@
 namespace grainlog::log {
 namespace {
 
-std::string lockPath(const std::string& dir) { return dir + "/writer.lock"; }
+std::string lockPath(const std::string& dir) {
+  return dir + "/writer.lock";
+}
 
 struct flock wholeFile(short type) {
   struct flock l {};
@@ -37,7 +39,9 @@ std::optional<WriterLock> WriterLock::acquire(const std::string& dir, long* hold
   return std::nullopt;
 }
 
-WriterLock::WriterLock(WriterLock&& other) noexcept : fd_(other.fd_) { other.fd_ = -1; }
+WriterLock::WriterLock(WriterLock&& other) noexcept : fd_(other.fd_) {
+  other.fd_ = -1;
+}
 
 WriterLock::~WriterLock() {
   if (fd_ >= 0) ::close(fd_);  // closing the descriptor releases the lock

@@ -142,7 +142,9 @@ std::string fitRows(const std::string& fit, const std::string& exponent_name, co
   return out.str();
 }
 
-size_t distinctSizes(const FitInput& in) { return std::set<size_t>(in.grains.begin(), in.grains.end()).size(); }
+size_t distinctSizes(const FitInput& in) {
+  return std::set<size_t>(in.grains.begin(), in.grains.end()).size();
+}
 
 }  // namespace
 

@@ -59,7 +59,9 @@ std::vector<std::string> labels(const std::vector<std::string>& dirs,
   return out;
 }
 
-std::string quotedCsv(const std::string& s) { return "\"" + s + "\""; }
+std::string quotedCsv(const std::string& s) {
+  return "\"" + s + "\"";
+}
 
 }  // namespace
 

@@ -87,7 +87,9 @@ std::string rangeText(const Range& r, const char* format) {
   return text;
 }
 
-double per(uint64_t bytes, double count) { return count > 0 ? static_cast<double>(bytes) / count : 0.0; }
+double per(uint64_t bytes, double count) {
+  return count > 0 ? static_cast<double>(bytes) / count : 0.0;
+}
 
 void printReport(const std::string& dir, const log::RunLogReader& reader, const LogSummary& s) {
   const log::RunHeader& h = reader.header();

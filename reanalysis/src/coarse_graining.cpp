@@ -45,7 +45,9 @@ BoxSums sumOverBoxes(const ItemField& field, const BoxTiling& tiling, const std:
   return sums;
 }
 
-bool occupied(const BoxSums& s, size_t box) { return s.area_end[box] > 0.0; }
+bool occupied(const BoxSums& s, size_t box) {
+  return s.area_end[box] > 0.0;
+}
 
 // L_k^2: the box's area where its membership is fixed, at the window's start
 // (a field with no start term has its areas there already).

@@ -6,7 +6,9 @@
 
 namespace grainlog::reanalysis {
 
-const char* fieldName(FieldKind field) { return field == FieldKind::kStressRate ? "stress-rate" : "strain"; }
+const char* fieldName(FieldKind field) {
+  return field == FieldKind::kStressRate ? "stress-rate" : "strain";
+}
 
 FieldKind parseField(const std::string& text) {
   if (text == "stress-rate") return FieldKind::kStressRate;

@@ -30,8 +30,12 @@ double RunTimeline::interpolate(int64_t step, double log::MacroRecord::*column) 
   return a.*column + w * (b.*column - a.*column);
 }
 
-double RunTimeline::tauAt(int64_t step) const { return interpolate(step, &log::MacroRecord::tau); }
-double RunTimeline::eps1At(int64_t step) const { return interpolate(step, &log::MacroRecord::eps1); }
+double RunTimeline::tauAt(int64_t step) const {
+  return interpolate(step, &log::MacroRecord::tau);
+}
+double RunTimeline::eps1At(int64_t step) const {
+  return interpolate(step, &log::MacroRecord::eps1);
+}
 
 double detectCriticalTau(const std::vector<log::MacroRecord>& macro, double quasi_static_inertial_number) {
   long last_quasi_static = -1;

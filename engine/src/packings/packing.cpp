@@ -25,7 +25,9 @@ bool looksLikeLammpsData(const std::string& path) {
   return false;
 }
 
-std::string grainText(const Packing& p, size_t k) { return "grain id " + std::to_string(p.grains.props.id[k]); }
+std::string grainText(const Packing& p, size_t k) {
+  return "grain id " + std::to_string(p.grains.props.id[k]);
+}
 
 void requireFinite(const std::string& path, const Packing& p, size_t k, const char* field, double value) {
   if (!std::isfinite(value))

@@ -60,7 +60,9 @@ int parseImageCounter(const std::string& field_text, const std::string& field, c
   return static_cast<int>(v);
 }
 
-std::string location(const std::string& path, size_t line) { return path + ":" + std::to_string(line); }
+std::string location(const std::string& path, size_t line) {
+  return path + ":" + std::to_string(line);
+}
 
 bool endsWith(const std::string& s, const std::string& suffix) {
   return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;

@@ -32,13 +32,21 @@ Grains::Grains(const std::vector<double>& radii, const std::vector<double>& mass
   state.image_y.assign(n, 0);
 }
 
-double Grains::totalMass() const { return std::accumulate(props.mass.begin(), props.mass.end(), 0.0); }
+double Grains::totalMass() const {
+  return std::accumulate(props.mass.begin(), props.mass.end(), 0.0);
+}
 
-double Grains::minMass() const { return *std::min_element(props.mass.begin(), props.mass.end()); }
+double Grains::minMass() const {
+  return *std::min_element(props.mass.begin(), props.mass.end());
+}
 
-double Grains::maxRadius() const { return *std::max_element(props.radius.begin(), props.radius.end()); }
+double Grains::maxRadius() const {
+  return *std::max_element(props.radius.begin(), props.radius.end());
+}
 
-double Grains::minRadius() const { return *std::min_element(props.radius.begin(), props.radius.end()); }
+double Grains::minRadius() const {
+  return *std::min_element(props.radius.begin(), props.radius.end());
+}
 
 double Grains::solidArea() const {
   double area = 0.0;

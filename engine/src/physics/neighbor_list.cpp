@@ -8,7 +8,9 @@ namespace grainlog {
 namespace {
 
 // Nearest-image reduced separation along one axis.
-inline double nearestImage(double ds) { return ds - std::rint(ds); }
+inline double nearestImage(double ds) {
+  return ds - std::rint(ds);
+}
 
 inline bool withinReach(const Grains& g, const PeriodicCell& cell, size_t a, size_t b, double skin) {
   const double lx = cell.h[0] * nearestImage(g.state.sx[b] - g.state.sx[a]);

@@ -143,19 +143,25 @@ double snapshotEveryEps1(const EngineConfig& config) {
   return config.output.profile == LogProfile::kMinimal ? 0.0 : config.output.snapshot_every_eps1;
 }
 
-const char* logProfileName(LogProfile profile) { return profile == LogProfile::kMinimal ? "minimal" : "full"; }
+const char* logProfileName(LogProfile profile) {
+  return profile == LogProfile::kMinimal ? "minimal" : "full";
+}
 
 const char* snapshotPrecisionName(SnapshotPrecision precision) {
   return precision == SnapshotPrecision::kFloat32 ? "float32" : "float64";
 }
 
-const char* leverArmName(LeverArm lever_arm) { return lever_arm == LeverArm::kRadius ? "radius" : "contact_point"; }
+const char* leverArmName(LeverArm lever_arm) {
+  return lever_arm == LeverArm::kRadius ? "radius" : "contact_point";
+}
 
 const char* tangentialSpringName(TangentialSpring spring) {
   return spring == TangentialSpring::kProject ? "project" : "rotate";
 }
 
-const char* axisDriveName(AxisDrive drive) { return drive == AxisDrive::kStrain ? "strain" : "stress"; }
+const char* axisDriveName(AxisDrive drive) {
+  return drive == AxisDrive::kStrain ? "strain" : "stress";
+}
 
 const char* protocolName(Protocol protocol) {
   switch (protocol) {

@@ -13,8 +13,12 @@ inline uint64_t contactKey(uint32_t id_a, uint32_t id_b) {
   const uint64_t hi = id_a < id_b ? id_b : id_a;
   return (lo << 32) | hi;
 }
-inline uint32_t contactKeyLow(uint64_t key) { return static_cast<uint32_t>(key >> 32); }
-inline uint32_t contactKeyHigh(uint64_t key) { return static_cast<uint32_t>(key & 0xffffffffu); }
+inline uint32_t contactKeyLow(uint64_t key) {
+  return static_cast<uint32_t>(key >> 32);
+}
+inline uint32_t contactKeyHigh(uint64_t key) {
+  return static_cast<uint32_t>(key & 0xffffffffu);
+}
 
 // Bits of a contact's flags, in snapshots and in the engine's store.
 namespace contact_flag {

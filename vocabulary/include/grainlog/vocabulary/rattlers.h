@@ -13,7 +13,9 @@ namespace grainlog {
 // A grain is a rattler when it has fewer force-carrying contacts with
 // non-rattlers than this: 2 with friction (a frictional disk is held by
 // two), 3 without.
-inline int rattlerMinContacts(bool frictional) { return frictional ? 2 : 3; }
+inline int rattlerMinContacts(bool frictional) {
+  return frictional ? 2 : 3;
+}
 
 struct Backbone {
   std::vector<uint8_t> rattler;  // per grain index

@@ -20,7 +20,9 @@ inline constexpr size_t kReductionChunk = 256;
 // Loops over fewer items stay serial: handing out the parts costs more.
 inline constexpr size_t kParallelMinimum = 2048;
 
-inline size_t chunkCount(size_t n) { return (n + kReductionChunk - 1) / kReductionChunk; }
+inline size_t chunkCount(size_t n) {
+  return (n + kReductionChunk - 1) / kReductionChunk;
+}
 
 // Items [begin, end) of chunk c of n items.
 inline std::pair<size_t, size_t> chunkBounds(size_t c, size_t n) {
@@ -29,7 +31,9 @@ inline std::pair<size_t, size_t> chunkBounds(size_t c, size_t n) {
 }
 
 // Item t * n / parts of n: where part t of an even split of n items begins.
-inline size_t evenBegin(size_t n, int parts, int t) { return n * static_cast<size_t>(t) / static_cast<size_t>(parts); }
+inline size_t evenBegin(size_t n, int parts, int t) {
+  return n * static_cast<size_t>(t) / static_cast<size_t>(parts);
+}
 
 // Seconds since an arbitrary start, for timing a share of a pass.
 inline double secondsNow() {
