@@ -19,17 +19,10 @@ import unittest
 import numpy as np
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import grainlog  # noqa: E402
 
-SIM = os.environ.get("GRAINLOG_SIM", "build/engine/grainlog-sim")
-REANALYZE = os.environ.get("GRAINLOG_REANALYZE", "build/reanalysis/grainlog-reanalyze")
-
-
-def run(*args):
-    done = subprocess.run(list(args), capture_output=True, text=True)
-    if done.returncode != 0:
-        raise AssertionError("%s failed (%d): %s" % (" ".join(args), done.returncode, done.stderr))
-    return done.stdout
+from programs import REANALYZE, SIM, run, short_biaxial_log  # noqa: E402
 
 
 def table(text):
@@ -40,12 +33,7 @@ class RealLog(unittest.TestCase):
     @classmethod
     def setUpClass(cls):
         cls.dir = tempfile.mkdtemp(prefix="grainlog_python_")
-        common = ["--grains.count=150", "--prepare.phi_initial=0.6", "--prepare.inertial_number=0.1",
-                  "--output.macro_every=200"]
-        run(SIM, *common, "--run.protocol=prepare", "--output.dir=" + os.path.join(cls.dir, "packing"))
-        cls.log_dir = os.path.join(cls.dir, "run")
-        run(SIM, *common, "--run.protocol=biaxial", "--grains.from_file=" + os.path.join(cls.dir, "packing",
-            "prepared.h5"), "--biaxial.dsigma1=2e-5", "--biaxial.stop_tau=2.2", "--output.dir=" + cls.log_dir)
+        cls.log_dir = short_biaxial_log(cls.dir, 2e-5)
         cls.log = grainlog.open(cls.log_dir)
 
     @classmethod

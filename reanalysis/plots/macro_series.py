@@ -66,9 +66,13 @@ def inertial_over(b, samples, mean_mass):
     return rate * np.sqrt(mean_mass), b["tau"][samples:]
 
 
+PYTHON_PACKAGE = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "python")
+
+
 def read_summary_file(path):
     """(macro columns of the biaxial test, result.ini dict) of a run summary (grainlog-reanalyze summarize)."""
-    sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "python"))
+    if PYTHON_PACKAGE not in sys.path:
+        sys.path.insert(0, PYTHON_PACKAGE)
     import grainlog
     s = grainlog.open_summary(path)
     return {name: s.macro[name] for name in s.macro.dtype.names}, s.outcome or {}

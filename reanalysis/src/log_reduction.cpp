@@ -42,7 +42,6 @@ std::vector<int64_t> slipEventsPerRow(const log::RunLogReader& reader, const std
 void summarizeMacro(const log::RunLogReader& reader, const MultiscaleOptions& common, log::RunSummary& s) {
   const RunTimeline timeline(reader);
   s.macro = timeline.macro();
-  s.slip_events = slipEventsPerRow(reader, s.macro);
   if (common.tau_c) {
     s.tau_c = *common.tau_c;
     s.critical_point = "given (--tau-c)";
@@ -163,6 +162,7 @@ log::RunSummary summarizeLog(const std::string& dir, const SummarySettings& sett
   s.options = settingsText(settings);
   s.grains = static_cast<int64_t>(reader.header().radius.size());
   summarizeMacro(reader, settings.common, s);
+  if (sections & kSlipEventSection) s.slip_events = slipEventsPerRow(reader, s.macro);
   if (sections & kCrossoverSection) summarizeCrossovers(dir, settings, s);
   if (sections & kOverlapSection) summarizeOverlaps(dir, settings, s);
   return s;

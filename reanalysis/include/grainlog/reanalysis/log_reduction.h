@@ -33,7 +33,15 @@ std::string settingsText(const SummarySettings& settings);
 // What each command needs of a run.
 // kStrainWindowUse: the command uses the strain-window samples, made at the
 // smallest Delta (a summary then serves only that smallest Delta).
-enum SummarySection : int { kMacroSection = 1, kCrossoverSection = 2, kOverlapSection = 4, kStrainWindowUse = 8 };
+// kSlipEventSection: the slip onsets per macro row (a scan of the whole
+// stream; what a summary file keeps, and no ensemble command reads).
+enum SummarySection : int {
+  kMacroSection = 1,
+  kCrossoverSection = 2,
+  kOverlapSection = 4,
+  kStrainWindowUse = 8,
+  kSlipEventSection = 16
+};
 
 // Reduces the log in `dir` to the sections asked for (program_version is
 // left to the caller: the program that writes the summary).
