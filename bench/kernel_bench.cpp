@@ -50,9 +50,10 @@ void setCounters(benchmark::State& state, const Simulation& sim) {
 void BM_PairForces(benchmark::State& state) {
   auto sim = benchSimulation(state.range(0), static_cast<int>(state.range(1)));
   ThreadTeam team(sim->settings().threads);  // the pass's own (the simulation's sleeps)
+  ParallelPass pass(team, true);
   for (auto _ : state) {
     PairSums sums =
-        computePairForces(sim->law(), sim->grains(), sim->cell().h, {0.0, 0.0}, sim->dt(), sim->contacts(), team);
+        computePairForces(sim->law(), sim->grains(), sim->cell().h, {0.0, 0.0}, sim->dt(), sim->contacts(), pass);
     benchmark::DoNotOptimize(sums);
   }
   setCounters(state, *sim);
@@ -62,11 +63,11 @@ void BM_PairForces(benchmark::State& state) {
 void BM_PairForcesAndScatter(benchmark::State& state) {
   auto sim = benchSimulation(state.range(0), static_cast<int>(state.range(1)));
   ThreadTeam team(sim->settings().threads);  // the pass's own (the simulation's sleeps)
-  WorkSplit even(sim->settings().threads);
+  ParallelPass even(team, true);
   ScatterPlan plan = planScatter(sim->contacts(), sim->grains().size(), even);
   for (auto _ : state) {
     PairSums sums = computePairForcesAndScatter(sim->law(), sim->grains(), sim->cell().h, {0.0, 0.0}, sim->dt(),
-                                                sim->contacts(), plan, team, even);
+                                                sim->contacts(), plan, even);
     benchmark::DoNotOptimize(sums);
   }
   setCounters(state, *sim);
@@ -76,16 +77,17 @@ void BM_PairForcesAndScatter(benchmark::State& state) {
 void BM_KickAndMeasure(benchmark::State& state) {
   auto sim = benchSimulation(state.range(0), static_cast<int>(state.range(1)));
   ThreadTeam team(sim->settings().threads);  // the pass's own (the simulation's sleeps)
-  WorkSplit even(sim->settings().threads);
-  for (auto _ : state) benchmark::DoNotOptimize(kickGrainsAndMeasure(sim->grains(), 0.0, team, even));
+  ParallelPass even(team, true);
+  for (auto _ : state) benchmark::DoNotOptimize(kickGrainsAndMeasure(sim->grains(), 0.0, even));
   setCounters(state, *sim);
 }
 
 void BM_Gather(benchmark::State& state) {
   auto sim = benchSimulation(state.range(0), static_cast<int>(state.range(1)));
   ThreadTeam team(sim->settings().threads);  // the pass's own (the simulation's sleeps)
+  ParallelPass even(team, true);
   for (auto _ : state) {
-    gatherGrainForces(sim->law(), sim->contacts(), sim->grains(), team);
+    gatherGrainForces(sim->law(), sim->contacts(), sim->grains(), even);
     benchmark::ClobberMemory();
   }
   setCounters(state, *sim);
@@ -103,18 +105,19 @@ void BM_NeighborBuild(benchmark::State& state) {
 }
 
 // A whole step. state.range(2) = 1 fixes every pass's split even, as the
-// engine had it before the shares followed the threads' speed (WorkSplit).
+// engine can also run them (the shares otherwise follow the threads' speed).
 void BM_Step(benchmark::State& state) {
   const int threads = static_cast<int>(state.range(1));
   auto sim = benchSimulation(state.range(0), threads);
   sim->cell().axis[0].control = AxisControl::kStrainRate;  // hold the cell: the squeezed gas would expand
   sim->cell().axis[1].control = AxisControl::kStrainRate;
-  if (state.range(2) != 0) sim->fixWorkSplits(std::vector<double>(threads, 1.0 / threads));
+  if (state.range(2) != 0) sim->runtime().fixShares(std::vector<double>(threads, 1.0 / threads));
   for (auto _ : state) benchmark::DoNotOptimize(sim->step());
   setCounters(state, *sim);
-  state.counters["pair_share_0"] = sim->pairSplit().share(0);  // thread 0's share of the pairs at the end
+  const WorkSplit& pair_shares = sim->runtime().pairs().split();
+  state.counters["pair_share_0"] = pair_shares.share(0);  // thread 0's share of the pairs at the end
   state.counters["pair_moves_per_1000_steps"] =
-      1000.0 * static_cast<double>(sim->pairSplit().moves()) / static_cast<double>(sim->stepCount());
+      1000.0 * static_cast<double>(pair_shares.moves()) / static_cast<double>(sim->stepCount());
 }
 
 // The ceiling for two threads on this machine: two independent one-thread
@@ -178,8 +181,8 @@ void BM_ArithmeticOnCores(benchmark::State& state) {
 }
 
 // What OpenMP's synchronisation costs on two threads: an empty parallel
-// region, and one barrier inside a region (the step used three of each
-// before it had its own team, ThreadTeam).
+// region, and one barrier inside a region (a step on OpenMP would have
+// three of each; it has its own team instead, ThreadTeam).
 void BM_EmptyParallelRegion(benchmark::State& state) {
   int last = 0;
   for (auto _ : state) {

@@ -28,12 +28,13 @@ namespace {
 // `where` names the core a pinned one-thread run is on ("" when unpinned).
 void measure(const std::string& path, int threads, bool even_shares, int steps, const std::string& where = "") {
   auto sim = bench::initializedSimulation(loadPacking(path), threads);
-  if (even_shares) sim->fixWorkSplits(std::vector<double>(threads, 1.0 / threads));
+  if (even_shares) sim->runtime().fixShares(std::vector<double>(threads, 1.0 / threads));
   for (int k = 0; k < 200; ++k) sim->step();
   const PhaseProfile before = sim->profile();
   // Per pass (kick_drift, pair_forces, kick), each thread's share's seconds.
   std::vector<std::vector<double>> share_seconds(3, std::vector<double>(static_cast<size_t>(threads), 0.0));
-  const WorkSplit* splits[3] = {&sim->kickDriftSplit(), &sim->pairSplit(), &sim->kickSplit()};
+  const StepRuntime& runtime = sim->runtime();
+  const WorkSplit* splits[3] = {&runtime.kickDrift().split(), &runtime.pairs().split(), &runtime.kick().split()};
   const auto start = std::chrono::steady_clock::now();
   for (int k = 0; k < steps; ++k) {
     sim->step();

@@ -2,7 +2,7 @@
 # product is the run (macro series, packings; the run log in log_format).
 # Its layers, one folder each (under include/grainlog/engine and src):
 #   physics     grains, contacts and their law, the cell, neighbour list, step
-#   runtime     the threads: the team, work splits, phase timers
+#   runtime     the threads: the team, parallel passes and their shares, phase timers
 #   protocols   the config, preparation and biaxial test, observables
 #   packings    packings in and out: generation, state files, LAMMPS, CSV
 #   log_bridge  what the run log records of a simulation
@@ -27,6 +27,8 @@ add_library(grainlog_engine
   src/protocols/errors.cpp
   src/protocols/observables.cpp
   src/protocols/protocols.cpp
+  src/runtime/parallel_pass.cpp
+  src/runtime/step_runtime.cpp
   src/runtime/thread_team.cpp
   src/runtime/work_split.cpp
 )

@@ -16,6 +16,7 @@ add_executable(grainlog_tests
   test_momentum.cpp
   test_neighbor_list.cpp
   test_packing_io.cpp
+  test_parallel_pass.cpp
   test_periodic_boundary.cpp
   test_rattlers.cpp
   test_run_summary.cpp

@@ -74,7 +74,7 @@ TEST(Determinism, OneAndFourThreadsAgreeBitForBit) {
 }
 
 // The threads' shares of each pass follow their measured speed
-// (WorkSplit), so they differ from run to run; the results must not. Here
+// (ParallelPass), so they differ from run to run; the results must not. Here
 // they are put far from even and then moved mid-run (the pair pass plans
 // its scatter again), while a gas is squeezed into a stressed packing (a
 // dilute gas has too few touching pairs at a share's edge to tell): every
@@ -102,7 +102,7 @@ TEST(Determinism, AnySharesOfTheWorkGiveTheSameBits) {
     const int threads = static_cast<int>(sequence.front().size());
     Simulation many = squeezedGas(threads);
     for (int k = 0; k < kSteps; ++k) {
-      if (k % (kSteps / 2) == 0) many.fixWorkSplits(sequence[k / (kSteps / 2)]);
+      if (k % (kSteps / 2) == 0) many.runtime().fixShares(sequence[k / (kSteps / 2)]);
       ASSERT_TRUE(many.step().ok());
       ASSERT_EQ(std::memcmp(&reference[k], &many.internalStress(), sizeof(StressTensor)), 0)
           << threads << " threads, step " << k;
@@ -110,7 +110,8 @@ TEST(Determinism, AnySharesOfTheWorkGiveTheSameBits) {
     expectIdentical(one, many);
     Grains gathered = many.grains();
     ThreadTeam alone(1);
-    gatherGrainForces(many.law(), many.contacts(), gathered, alone);
+    ParallelPass serial(alone);
+    gatherGrainForces(many.law(), many.contacts(), gathered, serial);
     EXPECT_TRUE(sameBits(many.grains().state.fx, gathered.state.fx)) << threads << " threads";
     EXPECT_TRUE(sameBits(many.grains().state.torque, gathered.state.torque)) << threads << " threads";
   }
@@ -132,7 +133,8 @@ TEST(Determinism, ScatteredForcesAreTheGatheredOnes) {
     ASSERT_GT(sim.pairSums().touching, 3000);
     Grains gathered = sim.grains();
     ThreadTeam alone(1);
-    gatherGrainForces(sim.law(), sim.contacts(), gathered, alone);
+    ParallelPass serial(alone);
+    gatherGrainForces(sim.law(), sim.contacts(), gathered, serial);
     EXPECT_TRUE(sameBits(sim.grains().state.fx, gathered.state.fx)) << threads << " threads";
     EXPECT_TRUE(sameBits(sim.grains().state.fy, gathered.state.fy)) << threads << " threads";
     EXPECT_TRUE(sameBits(sim.grains().state.torque, gathered.state.torque)) << threads << " threads";
@@ -152,16 +154,15 @@ TEST(Determinism, SharedGrainsForgetPairsThatStopTouching) {
   Grains grains = sim.grains();
   ContactStore contacts = sim.contacts();
   ThreadTeam team(2), alone(1);
-  WorkSplit even(2);
-  even.fix({0.5, 0.5});
+  ParallelPass even(team, true), serial(alone);
   ScatterPlan plan = planScatter(contacts, grains.size(), even);
   ASSERT_GT(plan.shared_grains.size(), 10u);
   auto pass = [&] {
-    computePairForcesAndScatter(sim.law(), grains, sim.cell().h, {0.0, 0.0}, 0.0, contacts, plan, team, even);
+    computePairForcesAndScatter(sim.law(), grains, sim.cell().h, {0.0, 0.0}, 0.0, contacts, plan, even);
   };
   auto expectGathered = [&](const char* when) {
     Grains gathered = grains;
-    gatherGrainForces(sim.law(), contacts, gathered, alone);
+    gatherGrainForces(sim.law(), contacts, gathered, serial);
     EXPECT_TRUE(sameBits(grains.state.fx, gathered.state.fx)) << when;
     EXPECT_TRUE(sameBits(grains.state.fy, gathered.state.fy)) << when;
     EXPECT_TRUE(sameBits(grains.state.torque, gathered.state.torque)) << when;

@@ -31,7 +31,8 @@ PairResult pairForces(double x0, double y0, const std::array<double, 2>& rate) {
   const double m0 = g.props.mass[0], m1 = g.props.mass[1];
   contacts.damping[0] = law.normalDamping(m0 * m1 / (m0 + m1));
   ThreadTeam alone(1);
-  for (int k = 0; k < 3; ++k) computePairForces(law, g, cell.h, rate, 1e-4, contacts, alone);
+  ParallelPass serial(alone);
+  for (int k = 0; k < 3; ++k) computePairForces(law, g, cell.h, rate, 1e-4, contacts, serial);
   return {contacts.fn[0], contacts.ft[0], contacts.force_x[0], contacts.force_y[0]};
 }
 

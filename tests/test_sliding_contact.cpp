@@ -19,7 +19,8 @@ struct TouchingPair {
   }
   PairSums evaluate(const ContactLaw& law, double dt) {
     ThreadTeam alone(1);
-    return computePairForces(law, grains, cell.h, {0.0, 0.0}, dt, contacts, alone);
+    ParallelPass serial(alone);
+    return computePairForces(law, grains, cell.h, {0.0, 0.0}, dt, contacts, serial);
   }
   PeriodicCell cell;
   Grains grains;

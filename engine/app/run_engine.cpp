@@ -114,7 +114,8 @@ void printSummary(const Simulation& sim, int64_t steps, double seconds, const st
               seconds > 0 ? 100.0 * p.total() / seconds : 0.0);
   if (sim.settings().threads > 1) {
     std::printf("grainlog-sim: the threads' shares of the pair pass at the end (they follow each thread's speed):");
-    for (int t = 0; t < sim.pairSplit().parts(); ++t) std::printf(" %.0f%%", 100.0 * sim.pairSplit().share(t));
+    const WorkSplit& shares = sim.runtime().pairs().split();
+    for (int t = 0; t < shares.parts(); ++t) std::printf(" %.0f%%", 100.0 * shares.share(t));
     std::printf("\n");
   }
   std::printf(

@@ -3,8 +3,6 @@
 #include <algorithm>
 #include <cmath>
 
-#include "grainlog/engine/runtime/parallel.h"
-
 namespace grainlog {
 
 PairSums& PairSums::operator+=(const PairSums& o) {
@@ -228,12 +226,12 @@ PairSums scatterOnOneThread(const ContactLaw& law, Grains& grains, const std::ar
 // are folded in chunk order, as on one thread.
 PairSums scatterOnThreads(const ContactLaw& law, Grains& grains, const std::array<double, 2>& h,
                           const std::array<double, 2>& rate, double tangential_dt, ContactStore& contacts,
-                          ScatterPlan& plan, ThreadTeam& team, WorkSplit& split) {
+                          ScatterPlan& plan, ParallelPass& pass) {
   startSlotPass(plan);
   const size_t n = contacts.size();
   const size_t chunks = chunkCount(n);
   const int parts = plan.threads;
-  const int members = team.size();
+  const int members = pass.members();
   std::vector<PairSums> partial(chunks);
   GrainState& s = grains.state;
   auto member_job = [&](int member) {
@@ -241,21 +239,21 @@ PairSums scatterOnThreads(const ContactLaw& law, Grains& grains, const std::arra
     // shares, not the team, fix the bits.
     for (int t = member; t < parts; t += members)
       zeroGrainForces(s, evenBegin(grains.size(), parts, t), evenBegin(grains.size(), parts, t + 1));
-    team.barrier();
+    pass.barrier();
     for (int t = member; t < parts; t += members) {
       const double start = secondsNow();
       for (size_t c = plan.part_begin[t]; c < plan.part_begin[t + 1]; ++c) {
         const auto [begin, end] = chunkBounds(c, n);
         partial[c] = evaluateRange<true>(law, grains, h, rate, tangential_dt, contacts, begin, end, &s, &plan);
       }
-      split.record(t, plan.part_begin[t + 1] - plan.part_begin[t], secondsNow() - start);
+      pass.record(t, plan.part_begin[t + 1] - plan.part_begin[t], secondsNow() - start);
     }
-    team.barrier();
+    pass.barrier();
     const size_t shared = plan.shared_grains.size();
     for (size_t k = evenBegin(shared, members, member); k < evenBegin(shared, members, member + 1); ++k)
       gatherSlots(contacts, plan, s, plan.shared_grains[k]);
   };
-  team.run(member_job);
+  pass.run(member_job);
   PairSums total;
   for (const PairSums& p : partial) total += p;
   return total;
@@ -263,12 +261,13 @@ PairSums scatterOnThreads(const ContactLaw& law, Grains& grains, const std::arra
 
 }  // namespace
 
-ScatterPlan planScatter(const ContactStore& c, size_t grain_count, const WorkSplit& split) {
+ScatterPlan planScatter(const ContactStore& c, size_t grain_count, const ParallelPass& pass) {
   ScatterPlan plan;
-  if (split.parts() <= 1 || c.size() <= kParallelMinimum) return plan;
-  plan.threads = split.parts();
+  plan.shares_version = pass.sharesVersion();
+  if (pass.parts() <= 1 || c.size() <= kParallelMinimum) return plan;
+  plan.threads = pass.parts();
   const size_t chunks = chunkCount(c.size());
-  for (int t = 0; t <= plan.threads; ++t) plan.part_begin.push_back(split.begin(chunks, t));
+  for (int t = 0; t <= plan.threads; ++t) plan.part_begin.push_back(pass.partBegin(chunks, t));
   plan.shared.assign(grain_count, 0);
   plan.first_slot.assign(grain_count, 0);
   size_t slots = 0;
@@ -289,23 +288,27 @@ ScatterPlan planScatter(const ContactStore& c, size_t grain_count, const WorkSpl
 
 PairSums computePairForces(const ContactLaw& law, const Grains& grains, const std::array<double, 2>& h,
                            const std::array<double, 2>& rate, double tangential_dt, ContactStore& contacts,
-                           ThreadTeam& team) {
-  return chunkedReduce<PairSums>(contacts.size(), team, [&](size_t begin, size_t end) {
+                           ParallelPass& pass) {
+  return pass.reduce<PairSums>(contacts.size(), [&](size_t begin, size_t end) {
     return evaluateRange<false>(law, grains, h, rate, tangential_dt, contacts, begin, end, nullptr, nullptr);
   });
 }
 
 PairSums computePairForcesAndScatter(const ContactLaw& law, Grains& grains, const std::array<double, 2>& h,
                                      const std::array<double, 2>& rate, double tangential_dt, ContactStore& contacts,
-                                     ScatterPlan& plan, ThreadTeam& team, WorkSplit& split) {
-  if (plan.threads <= 1 || team.size() <= 1) return scatterOnOneThread(law, grains, h, rate, tangential_dt, contacts);
-  return scatterOnThreads(law, grains, h, rate, tangential_dt, contacts, plan, team, split);
+                                     ScatterPlan& plan, ParallelPass& pass) {
+  if (plan.shares_version != pass.sharesVersion()) plan = planScatter(contacts, grains.size(), pass);
+  const PairSums sums = plan.threads <= 1 || pass.members() <= 1
+                            ? scatterOnOneThread(law, grains, h, rate, tangential_dt, contacts)
+                            : scatterOnThreads(law, grains, h, rate, tangential_dt, contacts, plan, pass);
+  pass.close();
+  return sums;
 }
 
-void gatherGrainForces(const ContactLaw& law, const ContactStore& c, Grains& grains, ThreadTeam& team) {
+void gatherGrainForces(const ContactLaw& law, const ContactStore& c, Grains& grains, ParallelPass& pass) {
   GrainState& s = grains.state;
   const double* radius = grains.props.radius.data();
-  parallelFor(grains.size(), team, [&](size_t g) { gatherGrain(law, c, radius, s, g); });
+  pass.forEach(grains.size(), [&](size_t g) { gatherGrain(law, c, radius, s, g); });
 }
 
 }  // namespace grainlog

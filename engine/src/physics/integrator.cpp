@@ -12,8 +12,8 @@ void addKinetic(KineticSums& sums, const GrainState& s, const GrainProperties& p
 }
 
 template <bool kSpins>
-KineticSums kickAndMeasure(Grains& grains, double dt_half, ThreadTeam& team, WorkSplit& split) {
-  return chunkedReduce<KineticSums>(grains.size(), team, split, [&](size_t begin, size_t end) {
+KineticSums kickAndMeasure(Grains& grains, double dt_half, ParallelPass& pass) {
+  return pass.reduce<KineticSums>(grains.size(), [&](size_t begin, size_t end) {
     KineticSums sums;
     for (size_t k = begin; k < end; ++k) {
       grain_update::kick<kSpins>(grains.state, grains.props, k, dt_half);
@@ -25,13 +25,12 @@ KineticSums kickAndMeasure(Grains& grains, double dt_half, ThreadTeam& team, Wor
 
 }  // namespace
 
-KineticSums kickGrainsAndMeasure(Grains& grains, double dt_half, ThreadTeam& team, WorkSplit& split, bool spins) {
-  return spins ? kickAndMeasure<true>(grains, dt_half, team, split)
-               : kickAndMeasure<false>(grains, dt_half, team, split);
+KineticSums kickGrainsAndMeasure(Grains& grains, double dt_half, ParallelPass& pass, bool spins) {
+  return spins ? kickAndMeasure<true>(grains, dt_half, pass) : kickAndMeasure<false>(grains, dt_half, pass);
 }
 
-KineticSums measureKinetic(const Grains& grains, ThreadTeam& team) {
-  return chunkedReduce<KineticSums>(grains.size(), team, [&](size_t begin, size_t end) {
+KineticSums measureKinetic(const Grains& grains, ParallelPass& pass) {
+  return pass.reduce<KineticSums>(grains.size(), [&](size_t begin, size_t end) {
     KineticSums sums;
     for (size_t k = begin; k < end; ++k) addKinetic(sums, grains.state, grains.props, k);
     return sums;

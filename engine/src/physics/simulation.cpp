@@ -11,17 +11,14 @@ Simulation::Simulation(Grains grains, PeriodicCell cell, ContactLaw law, Simulat
       law_(law),
       settings_(settings),
       neighbors_(settings.skin),
-      team_(std::make_unique<ThreadTeam>(settings.threads)),
-      kick_drift_split_(settings.threads),
-      pair_split_(settings.threads),
-      kick_split_(settings.threads) {}
+      runtime_(settings.threads) {}
 
 StepStatus Simulation::initialize(const ContactHistory& history) {
   if (StepStatus status = refreshNeighbors(true); !status.ok()) return status;
   contacts_.carryHistory(history.key, history.ft, history.flags);
   const std::array<double, 2> rate{cell_.hdot[0] / cell_.h[0], cell_.hdot[1] / cell_.h[1]};
   computeForces(cell_.h, rate, 0.0);
-  kinetic_ = measureKinetic(grains_, *team_);
+  kinetic_ = measureKinetic(grains_, runtime_.outsideStep());
   internal_stress_ = pair_sums_.force_branch;
   internal_stress_ += kinetic_.momentum_flux;
   internal_stress_ = internal_stress_.scaled(1.0 / cell_.area());
@@ -74,13 +71,6 @@ void Simulation::setContactLaw(const ContactLaw& law) {
   }
 }
 
-void Simulation::fixWorkSplits(const std::vector<double>& shares) {
-  kick_drift_split_.fix(shares);
-  pair_split_.fix(shares);
-  kick_split_.fix(shares);
-  scatter_plan_ = planScatter(contacts_, grains_.size(), pair_split_);
-}
-
 std::vector<uint32_t> Simulation::slipOnsets() const {
   std::vector<uint32_t> onsets;
   if (pair_sums_.slip_onsets == 0) return onsets;
@@ -99,9 +89,8 @@ CellStepKinematics Simulation::kickAndDrift(double& max_displacement_squared) {
   kickCellFirstHalf(cell_, settings_.dt);
   const CellStepKinematics kinematics = driftCell(cell_, settings_.dt);
   max_displacement_squared = kickDriftAndMeasure(
-      grains_, 0.5 * settings_.dt, kinematics, settings_.dt, *team_, kick_drift_split_, law_.frictional(),
+      grains_, 0.5 * settings_.dt, kinematics, settings_.dt, runtime_.kickDrift(), law_.frictional(),
       [&](size_t k) { return neighbors_.displacementSquared(grains_, cell_, k); });
-  kick_drift_split_.endPass();
   return kinematics;
 }
 
@@ -120,15 +109,13 @@ void Simulation::computeForces(const std::array<double, 2>& h, const std::array<
                                double tangential_dt) {
   ScopedPhase timer(profile_, Phase::kPairForces);
   pair_sums_ =
-      computePairForcesAndScatter(law_, grains_, h, rate, tangential_dt, contacts_, scatter_plan_, *team_, pair_split_);
-  if (pair_split_.endPass()) scatter_plan_ = planScatter(contacts_, grains_.size(), pair_split_);
+      computePairForcesAndScatter(law_, grains_, h, rate, tangential_dt, contacts_, scatter_plan_, runtime_.pairs());
 }
 
 // The second half kick, with the kinetic sums of the new velocities.
 void Simulation::kickSecondHalf() {
   ScopedPhase timer(profile_, Phase::kKick);
-  kinetic_ = kickGrainsAndMeasure(grains_, 0.5 * settings_.dt, *team_, kick_split_, law_.frictional());
-  kick_split_.endPass();
+  kinetic_ = kickGrainsAndMeasure(grains_, 0.5 * settings_.dt, runtime_.kick(), law_.frictional());
 }
 
 void Simulation::updateCell() {
@@ -161,7 +148,7 @@ StepStatus Simulation::checkHealth() const {
 // What depends on the pair list alone: damping and the threads' scatter plan.
 void Simulation::adoptNewPairs() {
   assignPairDamping();
-  scatter_plan_ = planScatter(contacts_, grains_.size(), pair_split_);
+  scatter_plan_ = planScatter(contacts_, grains_.size(), runtime_.pairs());
 }
 
 void Simulation::assignPairDamping() {

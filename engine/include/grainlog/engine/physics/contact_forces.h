@@ -11,8 +11,7 @@
 #include "grainlog/engine/physics/grains.h"
 #include "grainlog/engine/physics/periodic_cell.h"
 #include "grainlog/engine/physics/stress.h"
-#include "grainlog/engine/runtime/thread_team.h"
-#include "grainlog/engine/runtime/work_split.h"
+#include "grainlog/engine/runtime/parallel_pass.h"
 
 namespace grainlog {
 
@@ -32,7 +31,7 @@ struct PairSums {
 // incremented: dt in a step, 0 when forces are only being primed.
 PairSums computePairForces(const ContactLaw& law, const Grains& grains, const std::array<double, 2>& h,
                            const std::array<double, 2>& rate, double tangential_dt, ContactStore& contacts,
-                           ThreadTeam& team);
+                           ParallelPass& pass);
 
 // One pair's force and torque on a shared grain, left by the thread that
 // evaluated the pair for the gather. `pass` says which pass wrote it: a slot
@@ -45,17 +44,18 @@ struct alignas(32) SharedForce {
 
 // How a pass on several threads adds pair forces to grains without races:
 // each thread takes a contiguous share of the pairs (whole reduction
-// chunks, where `split` puts them); a grain whose pairs all lie in one share
+// chunks, where the pass's shares put them); a grain whose pairs all lie in one share
 // is scattered to by that thread alone, a "shared" grain (pairs in two
 // shares: few, since the pairs are in the grains' spatial order) is
-// gathered after the pass. Depends on the pair list and the shares only, so
-// it is planned per rebuild and whenever the shares move.
+// gathered after the pass. Depends on the pair list and the shares only:
+// it is planned per rebuild, and again by the pass when the shares moved.
 //
 // Each shared grain has one slot per pair, in its pair order, so its gather
 // reads a few contiguous lines instead of four pair arrays at scattered
 // places, half of them just written by the other core (docs/performance.md).
 struct ScatterPlan {
   int threads = 1;                      // 1: the serial pass, nothing shared
+  uint64_t shares_version = 0;          // ParallelPass::sharesVersion() of the shares planned for
   std::vector<size_t> part_begin;       // share t is chunks [part_begin[t], part_begin[t + 1])
   std::vector<uint8_t> shared;          // per grain
   std::vector<uint32_t> shared_grains;  // ascending
@@ -64,20 +64,19 @@ struct ScatterPlan {
   std::vector<SharedForce> slots;
   uint32_t pass = 0;
 };
-ScatterPlan planScatter(const ContactStore& contacts, size_t grain_count, const WorkSplit& split);
+ScatterPlan planScatter(const ContactStore& contacts, size_t grain_count, const ParallelPass& pass);
 
 // computePairForces and, in the same pass, every grain's net force and
 // torque, summed in pair order like the gather, so the bits are those of
 // computePairForces + gatherGrainForces on any thread count and any shares.
-// Member m of `team` takes shares m, m + team.size(), ...; each share's
-// time is recorded in `split` (the one `plan` was made from); the caller
-// closes the pass. The pass writes the plan's slots.
+// `plan` must be of the current pairs; it is planned again here when the
+// pass's shares have moved since. The pass writes the plan's slots.
 PairSums computePairForcesAndScatter(const ContactLaw& law, Grains& grains, const std::array<double, 2>& h,
                                      const std::array<double, 2>& rate, double tangential_dt, ContactStore& contacts,
-                                     ScatterPlan& plan, ThreadTeam& team, WorkSplit& split);
+                                     ScatterPlan& plan, ParallelPass& pass);
 
 // Net force and torque of every grain from its pairs' forces, summed in
 // pair order: the reference the scatter must match bit for bit.
-void gatherGrainForces(const ContactLaw& law, const ContactStore& contacts, Grains& grains, ThreadTeam& team);
+void gatherGrainForces(const ContactLaw& law, const ContactStore& contacts, Grains& grains, ParallelPass& pass);
 
 }  // namespace grainlog

@@ -9,7 +9,7 @@
 #include "grainlog/engine/physics/grains.h"
 #include "grainlog/engine/physics/periodic_cell.h"
 #include "grainlog/engine/physics/stress.h"
-#include "grainlog/engine/runtime/parallel.h"
+#include "grainlog/engine/runtime/parallel_pass.h"
 
 namespace grainlog {
 
@@ -72,37 +72,36 @@ struct Largest {
 }  // namespace grain_update
 
 // Kinetic sums of the current velocities.
-KineticSums measureKinetic(const Grains& grains, ThreadTeam& team);
+KineticSums measureKinetic(const Grains& grains, ParallelPass& pass);
 
 // The first half kick and the drift of every grain in one pass over memory
 // (s advances with h_mid of `cell`); returns the largest `measure(k)` taken
 // after grain k's drift (the neighbour list's displacement test).
-// `spins`: whether the scene has torques (grain_update::kick). The grains
-// are shared between the team by `split`, whose pass the caller closes.
+// `spins`: whether the scene has torques (grain_update::kick).
 template <typename Measure>
-double kickDriftAndMeasure(Grains& grains, double dt_half, const CellStepKinematics& cell, double dt, ThreadTeam& team,
-                           WorkSplit& split, bool spins, Measure measure) {
+double kickDriftAndMeasure(Grains& grains, double dt_half, const CellStepKinematics& cell, double dt,
+                           ParallelPass& pass, bool spins, Measure measure) {
   const double scale_x = dt / cell.h_mid[0], scale_y = dt / cell.h_mid[1];
-  auto pass = [&](auto spins_constant) {
+  auto run = [&](auto spins_constant) {
     constexpr bool kSpins = decltype(spins_constant)::value;
-    return chunkedReduce<grain_update::Largest>(grains.size(), team, split,
-                                                [&](size_t begin, size_t end) {
-                                                  grain_update::Largest largest;
-                                                  for (size_t k = begin; k < end; ++k) {
-                                                    grain_update::kick<kSpins>(grains.state, grains.props, k, dt_half);
-                                                    grain_update::drift(grains.state, k, scale_x, scale_y);
-                                                    largest.value = std::max(largest.value, measure(k));
-                                                  }
-                                                  return largest;
-                                                })
+    return pass
+        .reduce<grain_update::Largest>(grains.size(),
+                                       [&](size_t begin, size_t end) {
+                                         grain_update::Largest largest;
+                                         for (size_t k = begin; k < end; ++k) {
+                                           grain_update::kick<kSpins>(grains.state, grains.props, k, dt_half);
+                                           grain_update::drift(grains.state, k, scale_x, scale_y);
+                                           largest.value = std::max(largest.value, measure(k));
+                                         }
+                                         return largest;
+                                       })
         .value;
   };
-  return spins ? pass(std::true_type{}) : pass(std::false_type{});
+  return spins ? run(std::true_type{}) : run(std::false_type{});
 }
 
 // The second half kick, with the kinetic sums of the kicked velocities;
-// spins are kicked only if `spins`. The grains are shared between the team
-// by `split`, whose pass the caller closes.
-KineticSums kickGrainsAndMeasure(Grains& grains, double dt_half, ThreadTeam& team, WorkSplit& split, bool spins = true);
+// spins are kicked only if `spins`.
+KineticSums kickGrainsAndMeasure(Grains& grains, double dt_half, ParallelPass& pass, bool spins = true);
 
 }  // namespace grainlog

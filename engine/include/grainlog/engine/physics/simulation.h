@@ -1,17 +1,20 @@
 // One DEM system: grains, their contacts and the periodic cell, advanced by
-// velocity Verlet. The step is a short list of named phases:
-//   kick (first half)  grains and cell: u, omega, hdot += dt/2 * acceleration
-//   drift              cell h, then reduced positions s += dt h_mid^-1 u
-//   neighbours         rebuild the Verlet list when a contact could be missed
-//   pair forces        contact law on every listed pair (slip onsets flagged here)
-//   gather             net force and torque per grain, in a fixed order
-//   cell (second half) grains' second kick, internal stress, cell acceleration
+// velocity Verlet. The step is a short list of named phases (Phase, the
+// names of its profile):
+//   kick_drift   cell: half kick and drift; grains: u, omega += dt/2 *
+//                acceleration, s += dt h_mid^-1 u, displacement since the
+//                neighbour list's build
+//   neighbors    rebuild the Verlet list when a contact could be missed
+//   pair_forces  contact law on every listed pair (slip onsets flagged
+//                here), each grain's net force and torque summed in pair order
+//   kick         grains' second half kick and kinetic sums
+//   cell         internal stress, the cell's second half kick
 // Damping and tangential increments use the half-step velocities, as is usual
-// in DEM. Protocols (engine/protocols.h) drive it; it knows nothing of them.
+// in DEM. Protocols (protocols/protocols.h) drive it; it knows nothing of
+// them, and of the threads it knows only its StepRuntime's passes.
 #pragma once
 
 #include <cstdint>
-#include <memory>
 #include <vector>
 
 #include "grainlog/engine/physics/contact_forces.h"
@@ -24,8 +27,7 @@
 #include "grainlog/engine/physics/step_status.h"
 #include "grainlog/engine/physics/stress.h"
 #include "grainlog/engine/runtime/phase_profile.h"
-#include "grainlog/engine/runtime/thread_team.h"
-#include "grainlog/engine/runtime/work_split.h"
+#include "grainlog/engine/runtime/step_runtime.h"
 
 namespace grainlog {
 
@@ -68,12 +70,11 @@ class Simulation {
   const NeighborList& neighbors() const { return neighbors_; }
   const SimulationSettings& settings() const { return settings_; }
   const PhaseProfile& profile() const { return profile_; }
-  // Where the threads' shares of the pair pass end now (they follow the
-  // threads' speed): uneven shares say the cores ran at different speeds.
-  const WorkSplit& pairSplit() const { return pair_split_; }
-  // The same for the two passes over the grains.
-  const WorkSplit& kickDriftSplit() const { return kick_drift_split_; }
-  const WorkSplit& kickSplit() const { return kick_split_; }
+  // The threads and their shares of each pass (which follow the threads'
+  // speed: uneven shares say the cores ran at different speeds). Results
+  // are the same bits whatever the shares; tests and benchmarks fix them.
+  const StepRuntime& runtime() const { return runtime_; }
+  StepRuntime& runtime() { return runtime_; }
 
   int64_t stepCount() const { return step_; }
   void setStepCount(int64_t step) { step_ = step; }
@@ -87,11 +88,6 @@ class Simulation {
 
   // Pairs that began to slide in the last step, in key order.
   std::vector<uint32_t> slipOnsets() const;
-
-  // Every pass's shares of the work fixed at these fractions, one per
-  // thread, instead of following the threads' measured speed (WorkSplit):
-  // for tests and benchmarks. Results are the same either way.
-  void fixWorkSplits(const std::vector<double>& shares);
 
  private:
   // The step's phases (ARCHITECTURE.md, "The step").
@@ -110,14 +106,7 @@ class Simulation {
   SimulationSettings settings_;
   NeighborList neighbors_;
   ContactStore contacts_;
-  // The threads of the step's passes (held by pointer: its workers know
-  // where it is, so it cannot move with the simulation).
-  std::unique_ptr<ThreadTeam> team_;
-  // One split per pass: the passes differ in what bounds them (memory for
-  // the grain passes, arithmetic for the pairs), so the cores' speeds do too.
-  WorkSplit kick_drift_split_;
-  WorkSplit pair_split_;
-  WorkSplit kick_split_;
+  StepRuntime runtime_;
   ScatterPlan scatter_plan_;
   PhaseProfile profile_;
   int64_t step_ = 0;

@@ -2,7 +2,7 @@
 // threads, and how the shares follow the threads' measured speed.
 //
 // Results never depend on where the shares end: every chunk is summed on
-// its own and the chunk sums are folded in chunk order (parallel.h), and the
+// its own and the chunk sums are folded in chunk order (ParallelPass), and the
 // pair pass plans its scatter for the shares it is given (contact_forces.h).
 // So the shares are free to move, and they move to where the threads finish
 // together. An even split is only right when the cores run at the same
