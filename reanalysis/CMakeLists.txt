@@ -5,8 +5,10 @@
 # matplotlib scripts. CGAL is confined to src/tessellation.cpp.
 find_package(CGAL REQUIRED)
 add_library(grainlog_reanalysis
+  src/chi4_ensemble.cpp
   src/coarse_graining.cpp
   src/collapse_fit.cpp
+  src/collapse_study.cpp
   src/crossover.cpp
   src/crossover_reduction.cpp
   src/csv_export.cpp

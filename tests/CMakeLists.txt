@@ -36,7 +36,7 @@ gtest_discover_tests(grainlog_tests DISCOVERY_TIMEOUT 60)
 
 # The reanalysis library on cases with known answers, and on a real log
 # against naive computations (test_reference_fields.cpp runs grainlog-sim).
-add_executable(grainlog_reanalysis_tests test_collapse_fit.cpp test_multiscale.cpp test_reference_fields.cpp
+add_executable(grainlog_reanalysis_tests test_chi4_ensemble.cpp test_collapse_fit.cpp test_collapse_study.cpp test_multiscale.cpp test_reference_fields.cpp
                                          test_susceptibility.cpp)
 target_link_libraries(grainlog_reanalysis_tests PRIVATE grainlog_test_support grainlog_reanalysis GTest::gtest_main)
 target_compile_definitions(grainlog_reanalysis_tests PRIVATE GRAINLOG_SIM="$<TARGET_FILE:grainlog-sim>")

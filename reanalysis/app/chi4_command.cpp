@@ -2,19 +2,15 @@
 // contact network over an ensemble of logs (paper, Figure 6). Reads the
 // slip-onset streams and the snapshots at eps1_init only (and, with
 // --opened slid, the last snapshot before each window's end).
-#include <algorithm>
-#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <map>
-#include <sstream>
 
 #include "arguments.h"
 #include "grainlog/log_format/run_log.h"
-#include "grainlog/reanalysis/crossover.h"
+#include "grainlog/reanalysis/chi4_ensemble.h"
 #include "grainlog/reanalysis/run_timeline.h"
-#include "grainlog/reanalysis/susceptibility.h"
 #include "grainlog/reanalysis/text_values.h"
 #include "grainlog/reanalysis/window_selection.h"
 #include "multiscale_setup.h"
@@ -45,77 +41,15 @@ struct Chi4Options {
   SummarySettings settings;
 };
 
-// Q of every sample of an ensemble: q[network][window] gets one value per
-// initial snapshot; q_to_tau_c[network], from eps1_init to tau_c.
-struct Samples {
-  std::map<Network, std::vector<std::vector<double>>> q, nc;
-  std::map<Network, std::vector<double>> q_to_tau_c;
-  size_t inits = 0;
-};
-
-void addRun(const log::RunSummary& run, size_t windows, Samples& samples) {
-  for (const log::OverlapSample& o : run.overlaps) {
-    for (int k = 0; k < log::kOverlapNetworks; ++k) {
-      const Network n = kNetworks[k];
-      auto& q = samples.q[n];
-      auto& nc = samples.nc[n];
-      q.resize(windows);
-      nc.resize(windows);
-      const size_t count = static_cast<size_t>(o.contacts[k]);
-      for (size_t w = 0; w < windows; ++w) {
-        q[w].push_back(overlapFromCounts(count, static_cast<size_t>(o.slid[k * windows + w])));
-        nc[w].push_back(static_cast<double>(count));
-      }
-      samples.q_to_tau_c[n].push_back(overlapFromCounts(count, static_cast<size_t>(o.slid_by_tau_c[k])));
-    }
-    ++samples.inits;
-  }
-}
-
-// Q at window size d by log-linear interpolation between the windows.
-double interpolateQ(const std::vector<double>& d, const std::vector<OverlapMoments>& m, double at) {
-  for (size_t w = 1; w < d.size(); ++w)
-    if (d[w] >= at) {
-      const double f = (std::log(at) - std::log(d[w - 1])) / (std::log(d[w]) - std::log(d[w - 1]));
-      return m[w - 1].q_mean + f * (m[w].q_mean - m[w - 1].q_mean);
-    }
-  return m.back().q_mean;
-}
-
 // chi4.csv, chi4_summary.csv and Figure 6 of one ensemble in `out`.
-void writeChi4(const Samples& samples, const std::vector<WindowRequest>& windows, const std::filesystem::path& out) {
+void writeChi4(const Chi4Ensemble& ensemble, const std::filesystem::path& out) {
   std::filesystem::create_directories(out);
-  std::ofstream table(out / "chi4.csv");
-  table << "network,d_eps1,Q_mean,Q_var,chi4,n_samples,nc_mean\n";
-  std::ostringstream summary;
-  summary << "network,beta,d_eps_p,d_eps_p_err,never_slid_in_largest_window,never_slid_by_tau_c,slid_by_d_eps_p,"
-             "n_samples,d_eps_p_bound\n";
-  std::vector<double> d;
-  for (const WindowRequest& w : windows) d.push_back(w.size);
-  for (Network n : kNetworks) {
-    std::vector<OverlapMoments> moments;
-    std::vector<double> chi4;
-    for (size_t w = 0; w < windows.size(); ++w) {
-      moments.push_back(overlapMoments(samples.q.at(n)[w], samples.nc.at(n)[w]));
-      const OverlapMoments& m = moments.back();
-      chi4.push_back(m.chi4);
-      table << networkName(n) << ',' << showNumber(d[w]) << ',' << showNumber(m.q_mean) << ',' << showNumber(m.q_var)
-            << ',' << showNumber(m.chi4) << ',' << m.samples << ',' << showNumber(m.nc_mean) << '\n';
-    }
-    // chi4 ~ d^beta up to d eps_p, then flat: the kink model of the crossover fit.
-    const Crossover fit = fitCrossover(d, chi4);
-    summary << networkName(n) << ',' << (fit.valid ? showNumber(-fit.decay_exponent) : "nan") << ','
-            << (fit.valid ? showNumber(fit.l_star) : "nan") << ',' << (fit.valid ? showNumber(fit.l_star_err) : "nan")
-            << ',' << showNumber(moments.back().q_mean) << ','
-            << showNumber(overlapMoments(samples.q_to_tau_c.at(n), samples.nc.at(n).back()).q_mean) << ','
-            << (fit.valid ? showNumber(1.0 - interpolateQ(d, moments, fit.l_star)) : "nan") << ','
-            << moments.back().samples << ',' << (fit.valid ? boundName(fit.bound) : "nan") << '\n';
-  }
-  table.close();
-  std::ofstream(out / "chi4_summary.csv") << summary.str();
+  std::ofstream(out / "chi4.csv") << ensemble.table();
+  const std::string summary = ensemble.summaryTable();
+  std::ofstream(out / "chi4_summary.csv") << summary;
   runPlotScript("chi4_figure.py",
                 {(out / "chi4.csv").string(), (out / "chi4_summary.csv").string(), (out / "fig6_chi4.png").string()});
-  std::fputs(summary.str().c_str(), stdout);
+  std::fputs(summary.c_str(), stdout);
 }
 
 }  // namespace
@@ -148,18 +82,20 @@ int chi4Command(const Arguments& args) {
   std::map<size_t, std::vector<log::RunSummary>> by_size;
   for (log::RunSummary& run : loadSummaries(o.inputs, settings, kOverlapSection))
     by_size[static_cast<size_t>(run.grains)].push_back(std::move(run));
+  std::vector<double> window_sizes;
+  for (const WindowRequest& w : windows) window_sizes.push_back(w.size);
   for (const auto& [grains, runs] : by_size) {
-    Samples samples;
-    for (const log::RunSummary& run : runs) addRun(run, windows.size(), samples);
-    if (samples.inits == 0)
+    Chi4Ensemble ensemble(window_sizes);
+    for (const log::RunSummary& run : runs) ensemble.add(run);
+    if (ensemble.samples() == 0)
       throw std::invalid_argument("no log of " + std::to_string(grains) +
                                   " grains gave an initial snapshot in its quasi-static region");
     const std::filesystem::path out = by_size.size() == 1
                                           ? std::filesystem::path(o.out)
                                           : std::filesystem::path(o.out) / ("grains_" + std::to_string(grains));
-    writeChi4(samples, windows, out);
-    std::printf("grainlog-reanalyze chi4: %zu samples from %zu logs of %zu grains -> %s\n", samples.inits, runs.size(),
-                grains, out.string().c_str());
+    writeChi4(ensemble, out);
+    std::printf("grainlog-reanalyze chi4: %zu samples from %zu logs of %zu grains -> %s\n", ensemble.samples(),
+                runs.size(), grains, out.string().c_str());
   }
   return kExitOk;
 }

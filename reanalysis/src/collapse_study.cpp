@@ -1,0 +1,159 @@
+#include "grainlog/reanalysis/collapse_study.h"
+
+#include <algorithm>
+#include <cmath>
+#include <set>
+#include <stdexcept>
+
+#include "grainlog/reanalysis/text_values.h"
+
+namespace grainlog::reanalysis {
+
+namespace {
+
+// Samples of one N have cells of slightly different sides; the collapse
+// takes them as one size, their mean L.
+template <typename Input>
+void poolSizesByGrainCount(Input& in) {
+  std::map<size_t, std::pair<double, int>> sum;
+  for (size_t k = 0; k < in.curves.size(); ++k) {
+    sum[in.grains[k]].first += in.curves[k].size;
+    sum[in.grains[k]].second += 1;
+  }
+  for (size_t k = 0; k < in.curves.size(); ++k) in.curves[k].size = sum[in.grains[k]].first / sum[in.grains[k]].second;
+}
+
+// The requested value nearest (in log) to the one a snapshot served.
+double nearestRequested(const std::vector<double>& requested, double served) {
+  double best = requested.front();
+  for (double r : requested)
+    if (std::fabs(std::log(r / served)) < std::fabs(std::log(best / served))) best = r;
+  return best;
+}
+
+double measureOf(const log::CrossoverSample& c, const std::string& measure) {
+  if (measure == "raw") return c.l_star;
+  return c.l_star_null > 0.0 ? c.l_star / c.l_star_null : 0.0;
+}
+
+// What the measure is: l* bounded below makes l*/l*_null bounded below,
+// l*_null bounded below makes it bounded above; bounds of both kinds at once
+// leave nothing known (l* = 0: left out of the fit).
+struct Measure {
+  double value = 0.0;
+  CrossoverBound bound = CrossoverBound::kValue;
+};
+
+Measure boundedMeasure(const log::CrossoverSample& c, const std::string& measure) {
+  Measure m{measureOf(c, measure), static_cast<CrossoverBound>(c.bound)};
+  if (measure == "raw") return m;
+  const auto b = static_cast<CrossoverBound>(c.bound), b0 = static_cast<CrossoverBound>(c.bound_null);
+  const bool lower = b == CrossoverBound::kLower || b0 == CrossoverBound::kUpper;
+  const bool upper = b == CrossoverBound::kUpper || b0 == CrossoverBound::kLower;
+  m.bound = lower ? CrossoverBound::kLower : upper ? CrossoverBound::kUpper : CrossoverBound::kValue;
+  if (lower && upper) m.value = 0.0;
+  return m;
+}
+
+bool contains(const std::vector<double>& list, double value) {
+  return std::find(list.begin(), list.end(), value) != list.end();
+}
+
+std::string fitRows(const std::string& fit, const std::string& exponent_name, const CollapseEstimate& e, size_t logs,
+                    size_t sizes, double fixed_d) {
+  std::ostringstream out;
+  const auto row = [&](const char* name, double value, double error) {
+    out << fit << ',' << name << ',' << (e.fit.valid ? showNumber(value) : "nan") << ','
+        << (e.fit.valid ? showNumber(error) : "nan") << ',' << logs << ',' << sizes << ',' << e.resamples << ','
+        << e.fit.bounds << '\n';
+  };
+  row(exponent_name.c_str(), e.fit.exponent, e.exponent_err);
+  row("C", e.fit.c, e.c_err);
+  row(fixed_d > 0.0 ? "d_fixed" : "d", e.fit.d, e.d_err);
+  row("rms_log_residual", e.fit.rms_log_residual, 0.0);
+  return out.str();
+}
+
+template <typename Input>
+size_t distinctSizes(const Input& in) {
+  return std::set<size_t>(in.grains.begin(), in.grains.end()).size();
+}
+
+}  // namespace
+
+CollapseStudy::CollapseStudy(CollapseRequest request) : request_(std::move(request)) {
+  if (request_.deltas.empty()) throw std::invalid_argument("a collapse needs at least one Delta");
+  if (request_.measure != "raw" && request_.measure != "ratio")
+    throw std::invalid_argument("measure '" + request_.measure + "': raw or ratio");
+  smallest_delta_ = *std::min_element(request_.deltas.begin(), request_.deltas.end());
+}
+
+void CollapseStudy::add(const log::RunSummary& run) {
+  addCurve(stress_, "stress_rate", run, log::CrossoverStudy::kStressRate);
+  addCurve(strain_, "strain", run, log::CrossoverStudy::kStrain);
+  addCurve(window_, "strain_window", run, log::CrossoverStudy::kStrainWindow);
+  for (const log::DecaySample& d : run.decays)
+    if (contains(request_.deltas, d.state) && nearestRequested(request_.deltas, d.delta) == smallest_delta_)
+      rho_by_q_[d.q].push_back(d.exponent);
+  ++logs_;
+}
+
+// One log's samples of one study as a SampleCurve, over the requested
+// states and strain windows only (a summary may hold more). The control is
+// the requested Delta nearest to the one served, or xi.
+void CollapseStudy::addCurve(FitInput& in, const char* fit, const log::RunSummary& run, log::CrossoverStudy study) {
+  const std::vector<double>& deltas = request_.deltas;
+  const std::vector<double>& xis = request_.xis;
+  const bool windows = study == log::CrossoverStudy::kStrainWindow;
+  const double smallest = smallest_delta_;
+  SampleCurve sample;
+  for (const log::CrossoverSample& c : run.crossovers) {
+    if (c.study != study) continue;
+    if (windows ? !(c.state == smallest && contains(xis, c.xi)) : !contains(deltas, c.state)) continue;
+    const double control = windows ? c.xi : nearestRequested(deltas, c.delta);
+    sample.size = c.size;
+    const Measure m = boundedMeasure(c, request_.measure);
+    sample.control.push_back(control);
+    sample.l_star.push_back(m.value);
+    sample.bound.push_back(m.bound);
+    in.rows << fit << ',' << run.source << ',' << run.grains << ',' << showNumber(sample.size) << ','
+            << showNumber(control) << ',' << showNumber(c.l_star) << ',' << showNumber(c.l_star_null) << ','
+            << showNumber(m.value) << ',' << showNumber(c.decay_exponent) << ',' << boundName(m.bound) << '\n';
+  }
+  if (!sample.control.empty()) {
+    in.curves.push_back(sample);
+    in.grains.push_back(static_cast<size_t>(run.grains));
+  }
+}
+
+std::string CollapseStudy::pointsTable() const {
+  return "fit,log,grains,L,control,l_star,l_star_null,measure,decay_exponent,l_star_bound\n" + stress_.rows.str() +
+         strain_.rows.str() + window_.rows.str();
+}
+
+std::string CollapseStudy::fitTable(int bootstrap, uint64_t seed) {
+  std::ostringstream fits;
+  fits << "fit,parameter,value,error,n_logs,n_sizes,resamples,n_bounds\n";
+  const struct {
+    const char* name;
+    const char* exponent;
+    FitInput* input;
+  } studies[] = {{"stress_rate", "nu", &stress_}, {"strain", "nu", &strain_}, {"strain_window", "alpha", &window_}};
+  for (const auto& s : studies) {
+    poolSizesByGrainCount(*s.input);
+    const size_t sizes = distinctSizes(*s.input);
+    const double fixed_d = sizes < 2 ? 1.0 : 0.0;  // one size cannot tell d: the paper's d = 1
+    const CollapseEstimate e = estimateCollapse(s.input->curves, bootstrap, seed, fixed_d);
+    fits << fitRows(s.name, s.exponent, e, s.input->curves.size(), sizes, fixed_d);
+  }
+  for (const auto& [q, values] : rho_by_q_) {
+    double mean = 0.0, var = 0.0;
+    for (double r : values) mean += r / values.size();
+    for (double r : values) var += (r - mean) * (r - mean) / values.size();
+    fits << "rho_tau," << (q == 1.0 ? std::string("rho") : "rho_q" + showNumber(q)) << ',' << showNumber(mean) << ','
+         << showNumber(std::sqrt(var / values.size())) << ',' << values.size() << ",,0,0\n";
+  }
+  return fits.str();
+}
+
+}  // namespace grainlog::reanalysis
