@@ -2,15 +2,16 @@
 # Sets up (packages, Release build) and runs the whole test suite, then
 # builds it again under AddressSanitizer + UndefinedBehaviorSanitizer and
 # runs it there too, runs the engine's threaded tests under
-# ThreadSanitizer, then fuzzes the log reader with libFuzzer (clang) for
+# ThreadSanitizer, checks the naming rules (.clang-tidy), then fuzzes the log reader with libFuzzer (clang) for
 # GRAINLOG_FUZZ_SECONDS (30). GRAINLOG_SKIP_SANITIZERS=1 skips the extras.
 #   scripts/test.sh
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 cd "$root"
 jobs=$(nproc 2>/dev/null || echo 2)
-# clang for the fuzzer; MDAnalysis and VTK: the clients the exports are tested with.
-GRAINLOG_EXTRA_PACKAGES="clang libclang-rt-dev python3-mdanalysis python3-vtk9 ${GRAINLOG_EXTRA_PACKAGES:-}" \
+# clang for the fuzzer, clang-tidy for the naming rules; MDAnalysis and VTK: the
+# clients the exports are tested with.
+GRAINLOG_EXTRA_PACKAGES="clang libclang-rt-dev clang-tidy python3-mdanalysis python3-vtk9 ${GRAINLOG_EXTRA_PACKAGES:-}" \
   scripts/setup.sh
 ctest --test-dir build --output-on-failure -j "$jobs"
 if [ "${GRAINLOG_SKIP_SANITIZERS:-0}" != 1 ]; then
@@ -25,7 +26,9 @@ if [ "${GRAINLOG_SKIP_SANITIZERS:-0}" != 1 ]; then
     -DCMAKE_EXE_LINKER_FLAGS=-fsanitize=thread -DGRAINLOG_BUILD_BENCH=OFF
   cmake --build build-tsan --target grainlog_tests -j "$jobs"
   TSAN_OPTIONS=halt_on_error=1 build-tsan/tests/grainlog_tests --gtest_brief=1 \
-    --gtest_filter='ThreadTeam.*:WorkSplit.*:Determinism.*:ReducedModels.*'
+    --gtest_filter='ThreadTeam.*:WorkSplit.*:ParallelPass.*:Determinism.*:ReducedModels.*'
+
+  scripts/check_naming.sh build
 
   # Fuzz the stream reader, seeded with the stream of a small real run.
   CC=clang CXX=clang++ cmake -S . -B build-fuzz -DCMAKE_BUILD_TYPE=RelWithDebInfo -DGRAINLOG_FUZZ=ON
