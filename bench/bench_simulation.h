@@ -12,9 +12,11 @@
 
 namespace grainlog::bench {
 
-inline std::unique_ptr<Simulation> initializedSimulation(Packing p, int threads) {
+inline std::unique_ptr<Simulation> initializedSimulation(
+    Packing p, int threads, ArithmeticPrecision precision = ArithmeticPrecision::kDouble) {
   EngineConfig config;
   config.run.threads = threads;
+  config.numerics.precision = precision;
   applyCellInertia(config, p.grains, p.cell);
   auto sim = std::make_unique<Simulation>(p.grains, p.cell, contactLaw(config, config.contact.mu),
                                           simulationSettings(config, p.grains));

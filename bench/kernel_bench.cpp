@@ -60,14 +60,16 @@ void BM_PairForces(benchmark::State& state) {
 }
 
 // The step's force phase: pair forces and each grain's sum in one pass.
+// state.range(2): the arithmetic (0 double, 1 mixed).
 void BM_PairForcesAndScatter(benchmark::State& state) {
   auto sim = benchSimulation(state.range(0), static_cast<int>(state.range(1)));
   ThreadTeam team(sim->settings().threads);  // the pass's own (the simulation's sleeps)
   ParallelPass even(team, true);
   ScatterPlan plan = planScatter(sim->contacts(), sim->grains().size(), even);
+  const Precision precision = state.range(2) != 0 ? Precision::kMixed : Precision::kDouble;
   for (auto _ : state) {
     PairSums sums = computePairForcesAndScatter(sim->law(), sim->grains(), sim->cell().h, {0.0, 0.0}, sim->dt(),
-                                                sim->contacts(), plan, even);
+                                                sim->contacts(), plan, even, precision);
     benchmark::DoNotOptimize(sums);
   }
   setCounters(state, *sim);
@@ -118,6 +120,17 @@ void BM_Step(benchmark::State& state) {
   state.counters["pair_share_0"] = pair_shares.share(0);  // thread 0's share of the pairs at the end
   state.counters["pair_moves_per_1000_steps"] =
       1000.0 * static_cast<double>(pair_shares.moves()) / static_cast<double>(sim->stepCount());
+}
+
+// A whole step on one thread in each arithmetic (state.range(1): 0 double,
+// 1 mixed), the cell held as in BM_Step.
+void BM_StepPrecision(benchmark::State& state) {
+  const auto precision = state.range(1) != 0 ? ArithmeticPrecision::kMixed : ArithmeticPrecision::kDouble;
+  auto sim = bench::initializedSimulation(benchPacking(state.range(0)), 1, precision);
+  sim->cell().axis[0].control = AxisControl::kStrainRate;
+  sim->cell().axis[1].control = AxisControl::kStrainRate;
+  for (auto _ : state) benchmark::DoNotOptimize(sim->step());
+  setCounters(state, *sim);
 }
 
 // The ceiling for two threads on this machine: two independent one-thread
@@ -251,7 +264,11 @@ void BM_CacheLineHandOver(benchmark::State& state) {
 }  // namespace
 
 BENCHMARK(BM_PairForces)->Args({10000, 1})->Args({10000, 2})->Unit(benchmark::kMicrosecond);
-BENCHMARK(BM_PairForcesAndScatter)->Args({10000, 1})->Args({10000, 2})->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_PairForcesAndScatter)
+    ->Args({10000, 1, 0})
+    ->Args({10000, 1, 1})
+    ->Args({10000, 2, 0})
+    ->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_KickAndMeasure)->Args({10000, 1})->Args({10000, 2})->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_Gather)->Args({10000, 1})->Args({10000, 2})->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_NeighborBuild)->Args({10000, 1})->Unit(benchmark::kMicrosecond);
@@ -262,6 +279,7 @@ BENCHMARK(BM_Step)
     ->Args({10000, 2, 0})
     ->Args({10000, 2, 1})
     ->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_StepPrecision)->Args({10000, 0})->Args({10000, 1})->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_TwoIndependentSteps)->Args({10000, 0})->Args({10000, 1})->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_ArithmeticOnCores)->Arg(1)->Arg(2)->UseRealTime()->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_EmptyParallelRegion)->Unit(benchmark::kMicrosecond);

@@ -14,6 +14,7 @@ add_executable(grainlog_tests
   test_lammps_trajectory.cpp
   test_log_stream.cpp
   test_momentum.cpp
+  test_mixed_precision.cpp
   test_neighbor_list.cpp
   test_packing_io.cpp
   test_parallel_pass.cpp

@@ -102,6 +102,7 @@ TEST_F(Cli, RejectsBadInputWithKeyValueAndExitTwo) {
   EXPECT_TRUE(badInput("--biaxial.dsigma1=0", "biaxial.dsigma1 = 0"));
   EXPECT_TRUE(badInput("--contact.lever_arm=middle", "contact.lever_arm = middle"));
   EXPECT_TRUE(badInput("--contact.tangential_spring=twist", "contact.tangential_spring = twist"));
+  EXPECT_TRUE(badInput("--numerics.precision=single", "numerics.precision = single"));
   EXPECT_TRUE(badInput("--biaxial.control=shear", "biaxial.control = shear"));
   EXPECT_TRUE(badInput("--biaxial.lateral_control=none", "biaxial.lateral_control = none"));
   EXPECT_TRUE(badInput("--biaxial.strain_rate=nan", "biaxial.strain_rate"));

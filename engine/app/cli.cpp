@@ -31,7 +31,7 @@ void key(po::options_description& d, const char* name, T& field, const std::stri
 // their enums (wordsFrom, applyWords).
 struct WordKeys {
   std::string protocol, profile, strain_snapshot_precision, lever_arm, tangential_spring, axial_control,
-      lateral_control;
+      lateral_control, precision;
 };
 
 WordKeys wordsFrom(const EngineConfig& c) {
@@ -41,7 +41,8 @@ WordKeys wordsFrom(const EngineConfig& c) {
           leverArmName(c.contact.lever_arm),
           tangentialSpringName(c.contact.tangential_spring),
           axisDriveName(c.biaxial.control),
-          axisDriveName(c.biaxial.lateral_control)};
+          axisDriveName(c.biaxial.lateral_control),
+          arithmeticPrecisionName(c.numerics.precision)};
 }
 
 // The config keys. Every field of EngineConfig appears exactly once here.
@@ -117,6 +118,9 @@ po::options_description configOptions(EngineConfig& c, WordKeys& words) {
       "(a third to a half less log); step snapshots, the resume points, stay float64");
   key(d, "numerics.max_overlap", c.numerics.max_overlap,
       "stop with an error if an overlap exceeds this fraction of the smaller radius");
+  d.add_options()("numerics.precision", po::value<std::string>(&words.precision)->default_value(words.precision),
+                  "the pair kernel's arithmetic: double, or mixed (each contact's geometry and force in float; "
+                  "positions, springs, torques and sums in double; its price in docs/tradeoffs.md)");
   return d;
 }
 
@@ -158,6 +162,12 @@ LeverArm parseLeverArm(const std::string& text) {
   throw InputError(invalidValue("contact.lever_arm", text, "must be contact_point or radius"));
 }
 
+ArithmeticPrecision parsePrecision(const std::string& text) {
+  if (text == "double") return ArithmeticPrecision::kDouble;
+  if (text == "mixed") return ArithmeticPrecision::kMixed;
+  throw InputError(invalidValue("numerics.precision", text, "must be double or mixed"));
+}
+
 AxisDrive parseAxisDrive(const char* name, const std::string& text) {
   if (text == "stress") return AxisDrive::kStress;
   if (text == "strain") return AxisDrive::kStrain;
@@ -179,6 +189,7 @@ void applyWords(const WordKeys& words, EngineConfig& c) {
   c.contact.tangential_spring = parseTangentialSpring(words.tangential_spring);
   c.biaxial.control = parseAxisDrive("biaxial.control", words.axial_control);
   c.biaxial.lateral_control = parseAxisDrive("biaxial.lateral_control", words.lateral_control);
+  c.numerics.precision = parsePrecision(words.precision);
 }
 
 std::string anyText(const boost::any& v) {

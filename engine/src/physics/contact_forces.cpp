@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <type_traits>
 
 namespace grainlog {
 
@@ -36,13 +37,21 @@ void leaveInSlot(SharedForce& slot, double fx, double fy, double torque, uint32_
 // with kSkipShared, a grain marked shared in `plan` (another thread's pairs
 // reach it too) gets the pair's share in its slot instead, for the gather.
 // kProject: contact.tangential_spring = project (contact_law.h).
-template <bool kFriction, bool kProject, bool kSkipShared>
+//
+// Real is the arithmetic of the contact itself (Precision). Whatever Real,
+// the branch vector comes from double positions, the overlap from a double
+// gap (for float: (a^2 - d^2) / (a + d), so that a small overlap between
+// two large radii keeps its digits), and the spring, the torques and every
+// sum stay double. With Real = double each expression is the plain one.
+template <typename Real, bool kFriction, bool kProject, bool kSkipShared>
 PairSums evaluateChunk(const ContactLaw& law, const Grains& g, const std::array<double, 2>& h,
                        const std::array<double, 2>& rate, double tangential_dt, ContactStore& c, size_t begin,
                        size_t end, GrainState* scatter, ScatterPlan* plan) {
+  constexpr bool kMixed = !std::is_same_v<Real, double>;
   const uint8_t* shared = kSkipShared ? plan->shared.data() : nullptr;
   const GrainState& s = g.state;
   const double* radius = g.props.radius.data();
+  const Real dt = static_cast<Real>(tangential_dt);
   PairSums sums;
   for (size_t p = begin; p < end; ++p) {
     const uint32_t i = c.i[p], j = c.j[p];
@@ -63,31 +72,39 @@ PairSums evaluateChunk(const ContactLaw& law, const Grains& g, const std::array<
       c.force_y[p] = 0.0;
       continue;
     }
-    const double dist = std::sqrt(dist2);
-    const double nx = lx / dist, ny = ly / dist;
-    const double overlap = contact_distance - dist;
+    const Real dist = std::sqrt(static_cast<Real>(dist2));
+    const Real nx = static_cast<Real>(lx) / dist, ny = static_cast<Real>(ly) / dist;
+    Real overlap_real;
+    if constexpr (kMixed)
+      overlap_real = static_cast<Real>(contact_distance * contact_distance - dist2) /
+                     (static_cast<Real>(contact_distance) + dist);
+    else
+      overlap_real = contact_distance - dist;
+    const double overlap = static_cast<double>(overlap_real);
     // Relative velocity of the contact points: fluctuating + affine (hdot h^-1 l).
-    const double vx = s.ux[j] - s.ux[i] + rate[0] * lx;
-    const double vy = s.uy[j] - s.uy[i] + rate[1] * ly;
-    const double vn = vx * nx + vy * ny;
+    const Real vx = static_cast<Real>(s.ux[j] - s.ux[i] + rate[0] * lx);
+    const Real vy = static_cast<Real>(s.uy[j] - s.uy[i] + rate[1] * ly);
+    const Real vn = vx * nx + vy * ny;
+    const Real damping = static_cast<Real>(c.damping[p]);
     double fn, ft = 0.0;
     uint8_t flags = contact_flag::kTouching;
     if constexpr (kFriction) {
       // Lever arms a = R - s delta (contact_law.h). t = (-n_y, n_x); spins
       // move i's contact point by +omega_i a_i t and j's by -omega_j a_j t.
-      const double vt =
-          -vx * ny + vy * nx - (s.spin[i] * law.leverArm(ri, overlap) + s.spin[j] * law.leverArm(rj, overlap));
+      const Real vt = -vx * ny + vy * nx -
+                      (static_cast<Real>(s.spin[i]) * law.leverArm(static_cast<Real>(ri), overlap_real) +
+                       static_cast<Real>(s.spin[j]) * law.leverArm(static_cast<Real>(rj), overlap_real));
       double ft_previous = c.ft[p];
       if constexpr (kProject) {
         // The spring lay along the previous tangent: keep its projection on
         // the new one, a factor n_old . n_new, with the previous branch
         // vector l - dt V (V: the centres' relative velocity of this step).
         if (tangential_dt > 0.0) {
-          const double ox = lx - tangential_dt * vx, oy = ly - tangential_dt * vy;
-          ft_previous *= (ox * nx + oy * ny) / std::sqrt(ox * ox + oy * oy);
+          const Real ox = static_cast<Real>(lx) - dt * vx, oy = static_cast<Real>(ly) - dt * vy;
+          ft_previous *= static_cast<double>((ox * nx + oy * ny) / std::sqrt(ox * ox + oy * oy));
         }
       }
-      const ContactForce f = law.evaluate(overlap, vn, vt, ft_previous, c.damping[p], tangential_dt);
+      const ContactForce f = law.evaluateIn<Real>(overlap_real, vn, vt, ft_previous, damping, dt);
       fn = f.fn;
       ft = f.ft;
       if (f.sliding) {
@@ -99,10 +116,10 @@ PairSums evaluateChunk(const ContactLaw& law, const Grains& g, const std::array<
         }
       }
     } else {
-      fn = law.evaluateNormal(overlap, vn, c.damping[p]);
+      fn = static_cast<double>(law.evaluateNormal<Real>(overlap_real, vn, damping));
     }
-    const double fx = fn * nx - ft * ny;
-    const double fy = fn * ny + ft * nx;
+    const double fx = static_cast<double>(static_cast<Real>(fn) * nx - static_cast<Real>(ft) * ny);
+    const double fy = static_cast<double>(static_cast<Real>(fn) * ny + static_cast<Real>(ft) * nx);
     c.fn[p] = fn;
     c.ft[p] = ft;
     c.overlap[p] = overlap;
@@ -139,18 +156,27 @@ PairSums evaluateChunk(const ContactLaw& law, const Grains& g, const std::array<
   return sums;
 }
 
+template <typename Real, bool kSkipShared>
+PairSums evaluateIn(const ContactLaw& law, const Grains& grains, const std::array<double, 2>& h,
+                    const std::array<double, 2>& rate, double tangential_dt, ContactStore& contacts, size_t begin,
+                    size_t end, GrainState* scatter, ScatterPlan* plan) {
+  if (!law.frictional())
+    return evaluateChunk<Real, false, false, kSkipShared>(law, grains, h, rate, tangential_dt, contacts, begin, end,
+                                                          scatter, plan);
+  if (law.projectsSpring())
+    return evaluateChunk<Real, true, true, kSkipShared>(law, grains, h, rate, tangential_dt, contacts, begin, end,
+                                                        scatter, plan);
+  return evaluateChunk<Real, true, false, kSkipShared>(law, grains, h, rate, tangential_dt, contacts, begin, end,
+                                                       scatter, plan);
+}
+
 template <bool kSkipShared>
-PairSums evaluateRange(const ContactLaw& law, const Grains& grains, const std::array<double, 2>& h,
+PairSums evaluateRange(Precision precision, const ContactLaw& law, const Grains& grains, const std::array<double, 2>& h,
                        const std::array<double, 2>& rate, double tangential_dt, ContactStore& contacts, size_t begin,
                        size_t end, GrainState* scatter, ScatterPlan* plan) {
-  if (!law.frictional())
-    return evaluateChunk<false, false, kSkipShared>(law, grains, h, rate, tangential_dt, contacts, begin, end, scatter,
-                                                    plan);
-  if (law.projectsSpring())
-    return evaluateChunk<true, true, kSkipShared>(law, grains, h, rate, tangential_dt, contacts, begin, end, scatter,
-                                                  plan);
-  return evaluateChunk<true, false, kSkipShared>(law, grains, h, rate, tangential_dt, contacts, begin, end, scatter,
-                                                 plan);
+  if (precision == Precision::kMixed)
+    return evaluateIn<float, kSkipShared>(law, grains, h, rate, tangential_dt, contacts, begin, end, scatter, plan);
+  return evaluateIn<double, kSkipShared>(law, grains, h, rate, tangential_dt, contacts, begin, end, scatter, plan);
 }
 
 // The share of the plan that holds chunk c.
@@ -210,12 +236,14 @@ void startSlotPass(ScatterPlan& plan) {
 }
 
 PairSums scatterOnOneThread(const ContactLaw& law, Grains& grains, const std::array<double, 2>& h,
-                            const std::array<double, 2>& rate, double tangential_dt, ContactStore& contacts) {
+                            const std::array<double, 2>& rate, double tangential_dt, ContactStore& contacts,
+                            Precision precision) {
   zeroGrainForces(grains.state, 0, grains.size());
   PairSums total;
   for (size_t c = 0, chunks = chunkCount(contacts.size()); c < chunks; ++c) {
     const auto [begin, end] = chunkBounds(c, contacts.size());
-    total += evaluateRange<false>(law, grains, h, rate, tangential_dt, contacts, begin, end, &grains.state, nullptr);
+    total += evaluateRange<false>(precision, law, grains, h, rate, tangential_dt, contacts, begin, end, &grains.state,
+                                  nullptr);
   }
   return total;
 }
@@ -226,7 +254,7 @@ PairSums scatterOnOneThread(const ContactLaw& law, Grains& grains, const std::ar
 // are folded in chunk order, as on one thread.
 PairSums scatterOnThreads(const ContactLaw& law, Grains& grains, const std::array<double, 2>& h,
                           const std::array<double, 2>& rate, double tangential_dt, ContactStore& contacts,
-                          ScatterPlan& plan, ParallelPass& pass) {
+                          ScatterPlan& plan, ParallelPass& pass, Precision precision) {
   startSlotPass(plan);
   const size_t n = contacts.size();
   const size_t chunks = chunkCount(n);
@@ -244,7 +272,7 @@ PairSums scatterOnThreads(const ContactLaw& law, Grains& grains, const std::arra
       const double start = secondsNow();
       for (size_t c = plan.part_begin[t]; c < plan.part_begin[t + 1]; ++c) {
         const auto [begin, end] = chunkBounds(c, n);
-        partial[c] = evaluateRange<true>(law, grains, h, rate, tangential_dt, contacts, begin, end, &s, &plan);
+        partial[c] = evaluateRange<true>(precision, law, grains, h, rate, tangential_dt, contacts, begin, end, &s, &plan);
       }
       pass.record(t, plan.part_begin[t + 1] - plan.part_begin[t], secondsNow() - start);
     }
@@ -288,19 +316,19 @@ ScatterPlan planScatter(const ContactStore& c, size_t grain_count, const Paralle
 
 PairSums computePairForces(const ContactLaw& law, const Grains& grains, const std::array<double, 2>& h,
                            const std::array<double, 2>& rate, double tangential_dt, ContactStore& contacts,
-                           ParallelPass& pass) {
+                           ParallelPass& pass, Precision precision) {
   return pass.reduce<PairSums>(contacts.size(), [&](size_t begin, size_t end) {
-    return evaluateRange<false>(law, grains, h, rate, tangential_dt, contacts, begin, end, nullptr, nullptr);
+    return evaluateRange<false>(precision, law, grains, h, rate, tangential_dt, contacts, begin, end, nullptr, nullptr);
   });
 }
 
 PairSums computePairForcesAndScatter(const ContactLaw& law, Grains& grains, const std::array<double, 2>& h,
                                      const std::array<double, 2>& rate, double tangential_dt, ContactStore& contacts,
-                                     ScatterPlan& plan, ParallelPass& pass) {
+                                     ScatterPlan& plan, ParallelPass& pass, Precision precision) {
   if (plan.shares_version != pass.sharesVersion()) plan = planScatter(contacts, grains.size(), pass);
   const PairSums sums = plan.threads <= 1 || pass.members() <= 1
-                            ? scatterOnOneThread(law, grains, h, rate, tangential_dt, contacts)
-                            : scatterOnThreads(law, grains, h, rate, tangential_dt, contacts, plan, pass);
+                            ? scatterOnOneThread(law, grains, h, rate, tangential_dt, contacts, precision)
+                            : scatterOnThreads(law, grains, h, rate, tangential_dt, contacts, plan, pass, precision);
   pass.close();
   return sums;
 }

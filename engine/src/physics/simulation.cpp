@@ -109,7 +109,8 @@ void Simulation::computeForces(const std::array<double, 2>& h, const std::array<
                                double tangential_dt) {
   ScopedPhase timer(profile_, Phase::kPairForces);
   pair_sums_ =
-      computePairForcesAndScatter(law_, grains_, h, rate, tangential_dt, contacts_, scatter_plan_, runtime_.pairs());
+      computePairForcesAndScatter(law_, grains_, h, rate, tangential_dt, contacts_, scatter_plan_, runtime_.pairs(),
+                                               settings_.precision);
 }
 
 // The second half kick, with the kinetic sums of the new velocities.

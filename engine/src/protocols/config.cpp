@@ -159,6 +159,10 @@ const char* tangentialSpringName(TangentialSpring spring) {
   return spring == TangentialSpring::kProject ? "project" : "rotate";
 }
 
+const char* arithmeticPrecisionName(ArithmeticPrecision precision) {
+  return precision == ArithmeticPrecision::kMixed ? "mixed" : "double";
+}
+
 const char* axisDriveName(AxisDrive drive) {
   return drive == AxisDrive::kStrain ? "strain" : "stress";
 }

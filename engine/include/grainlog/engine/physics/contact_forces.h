@@ -25,13 +25,19 @@ struct PairSums {
   PairSums& operator+=(const PairSums& o);
 };
 
+// The arithmetic of the pair kernel (numerics.precision): double, or mixed
+// (each contact's geometry and force in float; positions, the tangential
+// spring, torques and every sum in double). Both are the same bits on any
+// thread count; docs/tradeoffs.md has what mixed costs in accuracy.
+enum class Precision { kDouble, kMixed };
+
 // Evaluates the contact law for every pair at the current positions, with
 // the step's affine velocity gradient; writes fn, ft, flags and the force on
 // j. `tangential_dt` is the time over which the tangential spring is
 // incremented: dt in a step, 0 when forces are only being primed.
 PairSums computePairForces(const ContactLaw& law, const Grains& grains, const std::array<double, 2>& h,
                            const std::array<double, 2>& rate, double tangential_dt, ContactStore& contacts,
-                           ParallelPass& pass);
+                           ParallelPass& pass, Precision precision = Precision::kDouble);
 
 // One pair's force and torque on a shared grain, left by the thread that
 // evaluated the pair for the gather. `pass` says which pass wrote it: a slot
@@ -73,7 +79,8 @@ ScatterPlan planScatter(const ContactStore& contacts, size_t grain_count, const 
 // pass's shares have moved since. The pass writes the plan's slots.
 PairSums computePairForcesAndScatter(const ContactLaw& law, Grains& grains, const std::array<double, 2>& h,
                                      const std::array<double, 2>& rate, double tangential_dt, ContactStore& contacts,
-                                     ScatterPlan& plan, ParallelPass& pass);
+                                     ScatterPlan& plan, ParallelPass& pass,
+                                     Precision precision = Precision::kDouble);
 
 // Net force and torque of every grain from its pairs' forces, summed in
 // pair order: the reference the scatter must match bit for bit.

@@ -47,26 +47,36 @@ class ContactLaw {
   double leverShrink() const { return lever_shrink_; }
   bool projectsSpring() const { return project_spring_; }
   // The lever arm of a disk of radius r at a contact of this overlap.
-  double leverArm(double radius, double overlap) const { return radius - lever_shrink_ * overlap; }
+  template <typename Real>
+  Real leverArm(Real radius, Real overlap) const {
+    return radius - static_cast<Real>(lever_shrink_) * overlap;
+  }
 
   // gamma_n of a pair of reduced mass m_ij.
   double normalDamping(double reduced_mass) const { return 2.0 * zeta_ * std::sqrt(kn_ * reduced_mass); }
 
   // overlap > 0; vn = V.n, vt = V.t (contact-point velocity, spin included).
   ContactForce evaluate(double overlap, double vn, double vt, double ft_previous, double gamma_n, double dt) const {
-    double fn = kn_ * overlap - gamma_n * vn;
-    fn = fn > 0.0 ? fn : 0.0;
-    double ft = ft_previous - kt_ * vt * dt;
-    const double limit = mu_ * fn;
+    return evaluateIn<double>(overlap, vn, vt, ft_previous, gamma_n, dt);
+  }
+  // The same with the arithmetic in Real (float: numerics.precision =
+  // mixed); the spring f_t, a sum over the contact's life, stays double.
+  template <typename Real>
+  ContactForce evaluateIn(Real overlap, Real vn, Real vt, double ft_previous, Real gamma_n, Real dt) const {
+    Real fn = static_cast<Real>(kn_) * overlap - gamma_n * vn;
+    fn = fn > Real(0) ? fn : Real(0);
+    double ft = ft_previous - static_cast<double>(static_cast<Real>(kt_) * vt * dt);
+    const double limit = mu_ * static_cast<double>(fn);
     const bool sliding = std::fabs(ft) > limit;
     if (sliding) ft = std::copysign(limit, ft);
-    return {fn, ft, sliding};
+    return {static_cast<double>(fn), ft, sliding};
   }
 
   // Frictionless scenes keep no tangential history: only the normal part.
-  double evaluateNormal(double overlap, double vn, double gamma_n) const {
-    const double fn = kn_ * overlap - gamma_n * vn;
-    return fn > 0.0 ? fn : 0.0;
+  template <typename Real = double>
+  Real evaluateNormal(Real overlap, Real vn, Real gamma_n) const {
+    const Real fn = static_cast<Real>(kn_) * overlap - gamma_n * vn;
+    return fn > Real(0) ? fn : Real(0);
   }
 
  private:

@@ -128,8 +128,13 @@ struct OutputConfig {
   SnapshotPrecision strain_snapshot_precision = SnapshotPrecision::kFloat64;
 };
 
+// The pair kernel's arithmetic: double, or mixed (each contact's geometry
+// and force in float; positions, springs, torques and sums in double).
+enum class ArithmeticPrecision { kDouble, kMixed };
+
 struct NumericsConfig {
   double max_overlap = 0.2;  // stop with an error if an overlap exceeds this fraction of the smaller radius
+  ArithmeticPrecision precision = ArithmeticPrecision::kDouble;
 };
 
 struct EngineConfig {
@@ -158,6 +163,7 @@ const char* protocolName(Protocol protocol);
 const char* leverArmName(LeverArm lever_arm);
 const char* tangentialSpringName(TangentialSpring spring);
 const char* axisDriveName(AxisDrive drive);
+const char* arithmeticPrecisionName(ArithmeticPrecision precision);
 
 // output.snapshot_every_steps with 0 resolved to 100 sqrt(N) (full) or
 // 100 times that (minimal).
