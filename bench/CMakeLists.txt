@@ -16,3 +16,7 @@ target_link_libraries(grainlog_step_phases PRIVATE grainlog_engine)
 # in one process (the fairest two-thread scaling figure on a noisy host).
 add_executable(grainlog_paired_threads paired_threads.cpp)
 target_link_libraries(grainlog_paired_threads PRIVATE grainlog_engine)
+
+# What numerics.precision = mixed costs in accuracy (docs/tradeoffs.md).
+add_executable(grainlog_precision_error precision_error.cpp)
+target_link_libraries(grainlog_precision_error PRIVATE grainlog_engine)

@@ -16,16 +16,11 @@
 
 #include "grainlog/engine/packings/packing_generation.h"
 #include "grainlog/engine/physics/simulation.h"
+#include "grainlog/engine/protocols/observables.h"
 
 using namespace grainlog;
 
 namespace {
-
-double elasticEnergy(const Simulation& sim) {
-  double e = 0.0;
-  for (double d : sim.contacts().overlap) e += 0.5 * sim.law().kn() * d * d;
-  return e;
-}
 
 Simulation undampedGas(size_t n, double phi, uint64_t seed, double step_factor, double skin_dmin) {
   Grains g(polydisperseRadii(static_cast<int64_t>(n), 3.0, seed), 1.0);

@@ -6,13 +6,14 @@
 #include <cmath>
 
 #include "builders.h"
+#include "grainlog/engine/protocols/observables.h"
 
 using namespace grainlog;
 
 namespace {
 
 double totalEnergy(const Simulation& sim) {
-  return sim.kinetic().energy + scene::elasticEnergy(sim);
+  return sim.kinetic().energy + elasticEnergy(sim);
 }
 
 // Largest relative energy error over a fixed physical duration.

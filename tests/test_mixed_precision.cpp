@@ -10,6 +10,7 @@
 #include <cstring>
 
 #include "builders.h"
+#include "grainlog/engine/protocols/observables.h"
 #include "grainlog/engine/physics/contact_forces.h"
 #include "same_bits.h"
 
@@ -99,7 +100,7 @@ TEST(MixedPrecision, AnUndampedGasKeepsItsEnergyAsInDouble) {
     settings.precision = precision;
     Simulation sim(std::move(g), cell, ContactLaw(kn, kn, 0.0, 0.0), settings);
     EXPECT_TRUE(sim.initialize().ok());
-    auto energy = [&] { return sim.kinetic().energy + scene::elasticEnergy(sim); };
+    auto energy = [&] { return sim.kinetic().energy + elasticEnergy(sim); };
     const double e0 = energy();
     double worst = 0.0;
     long collisions = 0;

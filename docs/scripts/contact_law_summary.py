@@ -6,55 +6,38 @@ the same seeds in every group, so differences are also paired by seed).
 
   /usr/bin/python3 docs/scripts/contact_law_summary.py [RESULTS=results/contact_law]"""
 import glob
-import math
 import os
 import sys
 
 import numpy as np
 
-sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "python"))
-import grainlog  # noqa: E402
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from group_comparison import EPS1_FIXED, grainlog, mean_err, stress_controlled  # noqa: E402
 
 GROUPS = (("contact_point", "lever arm at the contact point, spring rotated; stress control"),
           ("radius", "lever arm at the radius, spring projected (LAMMPS); stress control"),
           ("strain_control", "contact point, rotated; strain control at d eps1/dt = 5e-6"))
-EPS1_FIXED = 0.003  # slip onsets counted up to here: quasi-static in every group
 PLATEAU = (0.005, 0.008)  # strain control: the plateau of tau
 
 
 def quantities(path):
     s = grainlog.open_summary(path)
-    m, ev = s.macro, s.slip_events
-    strain = s.config.get("biaxial.control", "stress") == "strain"
-    q = {"seed": int(s.config["grains.seed"])}
-    if strain:
-        q["tau_c"] = float(m["tau"].max())
-        plateau = (m["eps1"] >= PLATEAU[0]) & (m["eps1"] <= PLATEAU[1])
-        q["tau_plateau"] = float(m["tau"][plateau].mean()) if plateau.any() else float("nan")
-        before = np.ones(len(m), dtype=bool)
-    else:
-        q["tau_c"] = s.tau_c
+    if s.config.get("biaxial.control", "stress") != "strain":
+        q = stress_controlled(s)
         q["tau_plateau"] = float("nan")
-        before = m["tau"] < s.tau_c
+        return q
+    m, ev = s.macro, s.slip_events
+    q = {"seed": int(s.config["grains.seed"]), "tau_c": float(m["tau"].max())}
+    plateau = (m["eps1"] >= PLATEAU[0]) & (m["eps1"] <= PLATEAU[1])
+    q["tau_plateau"] = float(m["tau"][plateau].mean()) if plateau.any() else float("nan")
     q["mu_macro"] = q["tau_c"] / (q["tau_c"] + 2.0)
-    q["median_I"] = float(np.median(m["inertial_number"][1:][before[1:]]))
+    q["median_I"] = float(np.median(m["inertial_number"][1:]))
     loading = (m["tau"] > 1.0) & (m["tau"] < 1.8)
     q["sliding"] = float(m["sliding_fraction"][loading].mean())
     q["onsets_to_eps1"] = int(ev[m["eps1"] <= EPS1_FIXED].sum())
-    q["onsets_to_tau_c"] = int(ev[before].sum()) if not strain else float("nan")
-    q["eps1_at_tau_c"] = float(m["eps1"][np.argmax(m["tau"])]) if strain else float(m["eps1"][before][-1])
+    q["onsets_to_tau_c"] = float("nan")
+    q["eps1_at_tau_c"] = float(m["eps1"][np.argmax(m["tau"])])
     return q
-
-
-def mean_err(values):
-    v = [x for x in values if x == x]
-    if not v:
-        return "-"
-    m = sum(v) / len(v)
-    if len(v) < 2:
-        return "%.4g (n = 1)" % m
-    e = math.sqrt(sum((x - m) ** 2 for x in v) / (len(v) - 1) / len(v))
-    return "%.4g +- %.2g" % (m, e)
 
 
 def main(results):

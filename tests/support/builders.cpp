@@ -57,11 +57,5 @@ Grains randomGas(size_t n, double phi, double speed, uint64_t seed, PeriodicCell
   return g;
 }
 
-double elasticEnergy(const Simulation& sim) {
-  const ContactStore& c = sim.contacts();
-  double e = 0.0;
-  for (size_t p = 0; p < c.size(); ++p) e += 0.5 * sim.law().kn() * c.overlap[p] * c.overlap[p];
-  return e;
-}
 
 }  // namespace grainlog::scene

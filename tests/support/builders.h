@@ -29,7 +29,5 @@ SimulationSettings settingsWith(double dt, int threads = 1, double skin = 0.1);
 // velocities of rms `speed` (zero total momentum).
 Grains randomGas(size_t n, double phi, double speed, uint64_t seed, PeriodicCell& cell);
 
-// Sum of k_n delta^2 / 2 over touching pairs.
-double elasticEnergy(const Simulation& sim);
 
 }  // namespace grainlog::scene

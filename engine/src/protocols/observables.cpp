@@ -31,6 +31,12 @@ double deviator(const Simulation& sim) {
   return axial(1) - axial(0);
 }
 
+double elasticEnergy(const Simulation& sim) {
+  double e = 0.0;
+  for (double d : sim.contacts().overlap) e += 0.5 * sim.law().kn() * d * d;
+  return e;
+}
+
 MacroSample measureMacro(const Simulation& sim, const PhaseReference& ref, const MacroSample* previous) {
   const PeriodicCell& cell = sim.cell();
   const ContactStore& c = sim.contacts();

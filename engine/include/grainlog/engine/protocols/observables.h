@@ -44,6 +44,9 @@ Backbone currentBackbone(const Simulation& sim, int min_contacts);
 // internal stress of a strain-controlled one.
 double deviator(const Simulation& sim);
 
+// The normal springs' energy: k_n delta^2 / 2 summed over the touching pairs.
+double elasticEnergy(const Simulation& sim);
+
 // Samples the macro observables; `previous` gives the last sample of this
 // phase for the inertial number (nullptr at the phase's first sample).
 MacroSample measureMacro(const Simulation& sim, const PhaseReference& ref, const MacroSample* previous);
