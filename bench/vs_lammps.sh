@@ -9,7 +9,7 @@
 # dt = sqrt(m_min/kn)/25, the same skin (0.3 Dmin), the same number of steps,
 # a stress-controlled cell (sigma_xx = 1, sigma_yy ramped by 1e-6 per step).
 # grainlog-sim runs with its run log at the paper's cadence, as a user runs
-# it; LAMMPS (bench/lammps/biaxial.in) with thermo output at the end only,
+# it (and its step loop alone, from the same run, is a row of its own); LAMMPS (bench/lammps/biaxial.in) with thermo output at the end only,
 # in every deck of LAMMPS_DECKS (the barostat: fix nph/sphere, or fix
 # nve/sphere with the cheaper fix press/berendsen; newton off or on). The
 # LAMMPS column is, repeat by repeat, its fastest deck; each deck's own
@@ -92,11 +92,15 @@ fi
 # first_cores T: the first T of them, comma-separated.
 first_cores() { words $cores | head -n "$1" | paste -sd ,; }
 
-# run_ours N T CPUS: particle-steps/s of grainlog-sim's whole run (its summary line) on cores CPUS.
+# run_ours N T CPUS: particle-steps/s of grainlog-sim's whole run (its summary line) on cores CPUS,
+# then of its step loop alone (the whole run's rate over the phases' share of the run, from the same line).
 run_ours() {
-  taskset -c "$3" "$sim" --run.protocol=biaxial --grains.from_file="$work/packing_$1.h5" --run.max_steps="$steps" \
-    --run.threads="$2" --output.dir="$work/run_$1" --overwrite 2>&1 | grep "particle-steps/s" | head -n 1 |
-    sed -E 's/.*\(([0-9.e+]+) particle-steps\/s.*/\1/'
+  local out whole share
+  out=$(taskset -c "$3" "$sim" --run.protocol=biaxial --grains.from_file="$work/packing_$1.h5" \
+    --run.max_steps="$steps" --run.threads="$2" --output.dir="$work/run_$1" --overwrite 2>&1)
+  whole=$(grep "particle-steps/s" <<< "$out" | head -n 1 | sed -E 's/.*\(([0-9.e+]+) particle-steps\/s.*/\1/')
+  share=$(grep -o "the phases are [0-9.]*% of the run" <<< "$out" | grep -o "[0-9.]*%" | tr -d %)
+  awk -v w="$whole" -v s="$share" 'BEGIN { printf "%s %.6g\n", w, w / (s / 100) }'
 }
 
 decks=${LAMMPS_DECKS:-"nph:off berendsen:off berendsen:on"}
@@ -124,7 +128,7 @@ run_lammps() {
   echo "$best"
 }
 
-# mean_by_repeat KEY: the mean over the cores of ours or theirs["1@CORE"] (KEY = ours or theirs), one per repeat.
+# mean_by_repeat KEY: the mean over the cores of ours, loops or theirs["1@CORE"] (KEY: the array's name), one per repeat.
 mean_by_repeat() {
   local -n rates=$1
   local c columns=()
@@ -161,17 +165,19 @@ for n in $sizes; do
   # Each repeat runs every thread count, ours and LAMMPS's, back to back, so
   # that a repeat's figures come from one window of the host: the ratios
   # below pair them by repeat (the host's load moves from minute to minute).
-  declare -A ours=() theirs=()
+  declare -A ours=() loops=() theirs=()
   rm -f "$work"/decks_"$n"_*
   for r in $(seq "$repeats"); do
     for t in $thread_counts; do
       if [ "$t" -eq 1 ]; then
         for c in $cores; do
-          ours[1@$c]+="$(run_ours "$n" 1 "$c") "
+          read -r whole loop < <(run_ours "$n" 1 "$c")
+          ours[1@$c]+="$whole "; loops[1@$c]+="$loop "
           theirs[1@$c]+="$(run_lammps "$n" 1 "$c" "$dt" "$skin" "$gamman") "
         done
       else
-        ours[$t]+="$(run_ours "$n" "$t" "$(first_cores "$t")") "
+        read -r whole loop < <(run_ours "$n" "$t" "$(first_cores "$t")")
+        ours[$t]+="$whole "; loops[$t]+="$loop "
         theirs[$t]+="$(run_lammps "$n" "$t" "$(first_cores "$t")" "$dt" "$skin" "$gamman") "
       fi
     done
@@ -179,11 +185,14 @@ for n in $sizes; do
   for t in $thread_counts; do
     if [ "$t" -eq 1 ]; then
       for c in $cores; do row "$n" "1 on core $c" "${ours[1@$c]}" "${theirs[1@$c]}"; done
-      ours[1]=$(mean_by_repeat ours); theirs[1]=$(mean_by_repeat theirs)
+      ours[1]=$(mean_by_repeat ours); loops[1]=$(mean_by_repeat loops); theirs[1]=$(mean_by_repeat theirs)
       row "$n" "1, core mean" "${ours[1]}" "${theirs[1]}"
     else
       row "$n" "$t" "${ours[$t]}" "${theirs[$t]}"
     fi
+  done
+  for t in $thread_counts; do
+    row "$n" "$t, step loop" "${loops[$t]}" "${theirs[$t]}"
   done
   for t in $thread_counts; do
     for deck in $decks; do
@@ -204,6 +213,6 @@ $(median <<< "$theirs_scaling") ($(paste -sd ' ' <<< "$theirs_scaling"))"
 done
 echo "(particle-steps/s: median and best of $repeats repeats of $steps steps on cores $cores; each repeat runs every"
 echo " thread count of both codes back to back, one thread on each core in turn; core mean: the mean over the cores"
-echo " within a repeat; paired ratio: the median over repeats of grainlog / LAMMPS within a repeat; on a shared"
+echo " within a repeat; step loop: grainlog's steps alone, its log and start excluded; paired ratio: the median over repeats of grainlog / LAMMPS within a repeat; on a shared"
 echo " machine the best is the least disturbed; LAMMPS: the fastest of the decks $decks in each repeat;"
 echo " LAMMPS log of the last run in $work)"
