@@ -1,7 +1,9 @@
 #!/usr/bin/python3
 """What each finished run of a campaign cost: steps, wall seconds on one
 core and log bytes, from the engine's console (SEED.out) and the run's
-folder. Appends to (or creates) a CSV; rows already there are kept.
+folder. Appends to (or creates) a CSV; rows already there are kept. A resumed
+run whose console lacks part of its steps is left out (and dropped from
+the CSV).
 
   /usr/bin/python3 docs/scripts/run_costs.py results/run_costs.csv CAMPAIGN_DIR..."""
 import csv
@@ -11,16 +13,25 @@ import re
 import sys
 
 FIELDS = ["campaign", "group", "seed", "grains", "steps", "seconds", "log_bytes"]
+PARTIAL = "partial"  # a finished run whose console lacks some of its steps
 
 
 def run_cost(run_dir):
-    """(steps, grains, seconds, bytes) of a finished run, or None."""
+    """(steps, grains, seconds, bytes) of a finished run, None if it is not
+    finished, PARTIAL if its cost is not known."""
     console = run_dir + ".out"
     if not os.path.exists(os.path.join(run_dir, "result.ini")) or not os.path.exists(console):
         return None
     found = re.findall(r"(\d+) steps of (\d+) grains in ([0-9.]+) s", open(console).read())
     if not found:
         return None
+    # A run killed and resumed keeps only the parts its console saw whole;
+    # if those do not add up to the run, its cost is not known.
+    final = re.search(r"^final_step = (\d+)", open(os.path.join(run_dir, "result.ini")).read(), re.M)
+    if final and sum(int(f[0]) for f in found) < int(final.group(1)):
+        print("run_costs: %s: its console holds %d of its %s steps; left out" %
+              (run_dir, sum(int(f[0]) for f in found), final.group(1)), file=sys.stderr)
+        return PARTIAL
     size = 0
     for base, _, files in os.walk(os.path.realpath(run_dir)):
         size += sum(os.path.getsize(os.path.join(base, f)) for f in files)
@@ -37,10 +48,12 @@ def main(table, campaigns):
         for run in sorted(glob.glob(os.path.join(campaign, "*", "seed_*"))):
             if run.endswith((".out", ".lock", ".failed")):
                 continue
-            cost = run_cost(run)
-            if cost is None:
-                continue
             group, seed = os.path.basename(os.path.dirname(run)), str(int(run.rsplit("_", 1)[1]))
+            cost = run_cost(run)
+            if cost == PARTIAL:
+                rows.pop((name, group, seed), None)
+            if cost is None or cost == PARTIAL:
+                continue
             rows[(name, group, seed)] = dict(zip(FIELDS, [name, group, seed, cost[1], cost[0], "%.1f" % cost[2], cost[3]]))
     with open(table, "w", newline="") as f:
         w = csv.DictWriter(f, FIELDS)
