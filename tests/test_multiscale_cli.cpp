@@ -320,18 +320,39 @@ TEST_F(Multiscale, Chi4TableAndFigureFromTheEventStream) {
   }
   EXPECT_GT(fs::file_size(dir_ / "chi4" / "fig6_chi4.png"), 1000u);
 
+  // chi4 of the same log with other readings of the count, into DIR/NAME.
+  auto variant = [&](const std::string& args, const char* name) {
+    const Result r =
+        runProgram(GRAINLOG_REANALYZE, "chi4 " + logDir() + " --windows 1e-6,1e-5,1e-4,4e-4 --init-spacing 2e-4 " +
+                                           args + " --out " + out(name));
+    EXPECT_EQ(r.exit_code, 0) << args << "\n" << r.output;
+    return r.exit_code == 0;
+  };
   // The alternative rule for contacts that open: never more contacts kept.
-  const Result slid = runProgram(GRAINLOG_REANALYZE, "chi4 " + logDir() +
-                                                         " --windows 1e-6,1e-5,1e-4,4e-4 --init-spacing 2e-4 "
-                                                         "--opened slid --out " +
-                                                         out("chi4_slid"));
-  ASSERT_EQ(slid.exit_code, 0) << slid.output;
+  ASSERT_TRUE(variant("--opened slid", "chi4_slid"));
   const auto slid_rows = readTable(readFile(dir_ / "chi4_slid" / "chi4.csv"));
   ASSERT_EQ(slid_rows.size(), rows.size());
   for (size_t k = 0; k < rows.size(); ++k)
     EXPECT_LE(std::stod(slid_rows[k].at("Q_mean")), std::stod(rows[k].at("Q_mean")) + 1e-12);
 
-  for (const char* bad : {"--opened maybe", "--windows 1e-5,1e-6", "--windows 0", "--init-spacing -1"}) {
+  // The count carried to the end of the run never finds fewer slid
+  // contacts than the count to tau_c; a split by |f| keeps every contact.
+  ASSERT_TRUE(variant("--count-to end", "chi4_to_end"));
+  ASSERT_TRUE(variant("--networks force", "chi4_by_size"));
+  const auto summary_rows = readTable(readFile(dir_ / "chi4" / "chi4_summary.csv"));
+  const auto to_end_rows = readTable(readFile(dir_ / "chi4_to_end" / "chi4_summary.csv"));
+  ASSERT_EQ(to_end_rows.size(), summary_rows.size());
+  for (size_t k = 0; k < summary_rows.size(); ++k)
+    EXPECT_LE(std::stod(to_end_rows[k].at("never_slid_by_tau_c")),
+              std::stod(summary_rows[k].at("never_slid_by_tau_c")) + 1e-12)
+        << summary_rows[k].at("network");
+  const auto by_size_rows = readTable(readFile(dir_ / "chi4_by_size" / "chi4.csv"));
+  ASSERT_EQ(by_size_rows.size(), rows.size());
+  EXPECT_EQ(by_size_rows[0].at("network"), "all");
+  EXPECT_EQ(by_size_rows[0].at("nc_mean"), rows[0].at("nc_mean"));  // the whole network is the same contacts
+
+  for (const char* bad : {"--opened maybe", "--windows 1e-5,1e-6", "--windows 0", "--init-spacing -1",
+                          "--count-to later", "--networks size"}) {
     const Result b =
         runProgram(GRAINLOG_REANALYZE, "chi4 " + logDir() + " --out " + out("bad") + " " + std::string(bad));
     EXPECT_EQ(b.exit_code, 2) << bad << "\n" << b.output;
@@ -488,6 +509,8 @@ TEST_F(Multiscale, SummariesGiveTheSameTablesAsTheirLogs) {
   } refused[] = {
       {"chi4 SUMMARY --windows 1e-6,1e-5 --init-spacing 2e-4", "chi4-windows = 1e-6,1e-5,1e-4,4e-4"},
       {"chi4 SUMMARY --windows 1e-6,1e-5,1e-4,4e-4", "init-spacing = 0.0002"},
+      {"chi4 SUMMARY --windows 1e-6,1e-5,1e-4,4e-4 --init-spacing 2e-4 --count-to end", "count-to = tau_c"},
+      {"chi4 SUMMARY --windows 1e-6,1e-5,1e-4,4e-4 --init-spacing 2e-4 --networks force", "networks = fn"},
       {"collapse SUMMARY --deltas 0.3,0.02,0.2 --strain-windows 2p --tau-c 2.4", "lacks 0.2"},
       {"collapse SUMMARY --deltas 0.3,0.02 --strain-windows 2p,8p --tau-c 2.4", "lacks 8e-05"},
       {"collapse SUMMARY --deltas 0.3,0.1 --strain-windows 2p --tau-c 2.4", "smallest"},

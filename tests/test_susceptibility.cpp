@@ -44,6 +44,20 @@ TEST(Susceptibility, StuckContactsLeaveOutTheSlidingAndSplitByTheMeanForce) {
   EXPECT_THROW(stuckContacts(s), std::invalid_argument);
 }
 
+// By |f| instead of fn: a contact with a small fn and a large ft can be
+// major by |f| and minor by fn.
+TEST(Susceptibility, TheNetworksSplitByTheForceSizeWhenAsked) {
+  log::StateRecord s = snapshotWith(100, 4);  // fn = 1, 3, 1, 3
+  s.contact_ft = {2.9, 0.0, 0.0, 0.0};        // |f| = 3.06, 3, 1, 3: mean 2.52
+  const StuckContacts by_fn = stuckContacts(s);
+  const StuckContacts by_size = stuckContacts(s, NetworkSplit::kForceSize);
+  EXPECT_EQ(by_fn.major, (std::vector<uint8_t>{0, 1, 0, 1}));    // mean fn 2
+  EXPECT_EQ(by_size.major, (std::vector<uint8_t>{1, 1, 0, 1}));  // mean |f| 2.52
+  s.contact_ft.clear();
+  EXPECT_NO_THROW(stuckContacts(s));
+  EXPECT_THROW(stuckContacts(s, NetworkSplit::kForceSize), std::invalid_argument);
+}
+
 TEST(Susceptibility, QCountsContactsWithoutAnOnsetInTheWindow) {
   const StuckContacts c = stuckContacts(snapshotWith(100, 4));
   // Onsets: before the window (ignored), twice on key 2, on a contact that

@@ -23,6 +23,7 @@ namespace {
 const char* const kUsage =
     "Usage: grainlog-reanalyze chi4 LOG|SUMMARY... --out DIR [--windows LIST] [--init-spacing D] [--opened "
     "not-slid|slid]\n"
+    "                               [--count-to tau_c|end] [--networks fn|force]\n"
     "  From snapshots at eps1_init in the quasi-static region (tau < tau_c, the whole window before it),\n"
     "  spaced by at least D in eps1 (default: the largest window), the contacts not sliding there;\n"
     "  Q(d eps1) = fraction with no slip onset in the window, over all (log, eps1_init) samples:\n"
@@ -33,7 +34,9 @@ const char* const kUsage =
     "  plateau, the fractions never slid in the largest window and from eps1_init to tau_c, and slid\n"
     "  by d eps_p) and DIR/fig6_chi4.png. Logs of different grain counts are never pooled: each size\n"
     "  goes to DIR/grains_N. Each input is a run log or its summary (grainlog-reanalyze summarize),\n"
-    "  which serves the windows, --init-spacing and --opened it was made with.";
+    "  which serves the windows, --init-spacing, --opened, --count-to and --networks it was made with.\n"
+    "  --count-to end counts the never-slid fraction to the end of the run instead of tau_c (the\n"
+    "  column keeps its name); --networks force splits the networks by |f| = sqrt(fn^2 + ft^2).";
 
 struct Chi4Options {
   std::vector<std::string> inputs;
@@ -66,7 +69,11 @@ int chi4Command(const Arguments& args) {
       "init-spacing", po::value<double>(&settings.init_spacing),
       "eps1 between initial snapshots (default: the largest window)")(
       "opened", po::value<std::string>(&settings.opened)->default_value(settings.opened),
-      "a contact that opens in the window: not-slid (w = 1) or slid (w = 0)");
+      "a contact that opens in the window: not-slid (w = 1) or slid (w = 0)")(
+      "count-to", po::value<std::string>(&settings.count_to)->default_value(settings.count_to),
+      "the never-slid count from eps1_init ends at tau_c, or at the end of the run (end)")(
+      "networks", po::value<std::string>(&settings.networks)->default_value(settings.networks),
+      "the major network: fn above the mean (fn, the paper's) or |f| above the mean (force)");
   po::positional_options_description positional;
   positional.add("logs", -1);
   po::variables_map vm;

@@ -30,7 +30,11 @@ void addSummaryOptions(po::options_description& options, SummarySettings& v) {
       "chi4's d eps1 list, ascending")("init-spacing", po::value<double>(&v.init_spacing),
                                        "chi4: eps1 between initial snapshots (default: the largest window)")(
       "opened", po::value<std::string>(&v.opened)->default_value(v.opened),
-      "chi4: a contact that opens in the window: not-slid (w = 1) or slid (w = 0)");
+      "chi4: a contact that opens in the window: not-slid (w = 1) or slid (w = 0)")(
+      "count-to", po::value<std::string>(&v.count_to)->default_value(v.count_to),
+      "chi4: the never-slid count from eps1_init ends at tau_c or at the end of the run (end)")(
+      "networks", po::value<std::string>(&v.networks)->default_value(v.networks),
+      "chi4: the major network has fn above the mean (fn) or |f| above the mean (force)");
   addMultiscaleOptions(options, v.common);
 }
 

@@ -38,7 +38,8 @@ int summarizeCommand(const Arguments& args) {
   checkSummarySettings(settings);
   if (std::filesystem::is_directory(out))
     throw std::invalid_argument("--out " + out + " is a directory; name the summary file to write");
-  log::RunSummary summary = summarizeLog(dir, settings, kMacroSection | kSlipEventSection | kCrossoverSection | kOverlapSection);
+  log::RunSummary summary =
+      summarizeLog(dir, settings, kMacroSection | kSlipEventSection | kCrossoverSection | kOverlapSection);
   summary.program_version = std::string("grainlog ") + GRAINLOG_VERSION;
   log::writeRunSummary(out, summary);
   std::printf(

@@ -71,10 +71,18 @@ Keys settingKeys(const std::string& text) {
 
 const char* const kCommonKeys[] = {"q",         "tau-c",       "quasi-static-I", "null-seed", "smallest-box",
                                    "box-ratio", "fluctuations"};
-const char* const kOverlapKeys[] = {"chi4-windows", "opened", "init-spacing"};
+const char* const kOverlapKeys[] = {"chi4-windows", "opened", "init-spacing", "count-to", "networks"};
+
+// A summary made before a setting existed was made with its default.
+std::string madeWith(const Keys& made, const std::string& key) {
+  if (made.count(key)) return made.at(key);
+  if (key == "count-to") return "tau_c";
+  if (key == "networks") return "fn";
+  return "?";
+}
 
 void requireSame(const std::string& file, const Keys& made, const Keys& asked, const std::string& key) {
-  const std::string m = made.count(key) ? made.at(key) : "?", a = asked.at(key);
+  const std::string m = madeWith(made, key), a = asked.at(key);
   if (m != a)
     throw std::invalid_argument(file + ": summarized with " + key + " = " + m + ", but this analysis asks " + key +
                                 " = " + a + "; summarize the log again with these settings, or give the log");
@@ -133,6 +141,10 @@ void checkSummarySettings(const SummarySettings& v) {
       throw std::invalid_argument("--windows '" + v.chi4_windows + "': give the windows in ascending order");
   if (v.opened != "not-slid" && v.opened != "slid")
     throw std::invalid_argument("--opened '" + v.opened + "': not-slid or slid");
+  if (v.count_to != "tau_c" && v.count_to != "end")
+    throw std::invalid_argument("--count-to '" + v.count_to + "': tau_c or end");
+  if (v.networks != "fn" && v.networks != "force")
+    throw std::invalid_argument("--networks '" + v.networks + "': fn or force");
   if (!(v.init_spacing >= 0.0) || !std::isfinite(v.init_spacing))
     throw std::invalid_argument("--init-spacing " + showNumber(v.init_spacing) + " must be positive");
   sweepRequest(v.common, FieldKind::kStressRate, "delta:" + v.deltas);  // the common options' checks
@@ -146,7 +158,8 @@ std::string settingsText(const SummarySettings& v) {
       << "\nbox-ratio = " << showNumber(v.common.ladder.ratio) << "\nfluctuations = " << v.common.fluctuations
       << "\ndeltas = " << v.deltas << "\nstrain-windows = " << v.strain_windows << "\nchi4-windows = " << v.chi4_windows
       << "\nopened = " << v.opened
-      << "\ninit-spacing = " << (v.init_spacing > 0.0 ? showNumber(v.init_spacing) : "largest window") << '\n';
+      << "\ninit-spacing = " << (v.init_spacing > 0.0 ? showNumber(v.init_spacing) : "largest window")
+      << "\ncount-to = " << v.count_to << "\nnetworks = " << v.networks << '\n';
   return out.str();
 }
 

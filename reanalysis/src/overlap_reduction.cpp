@@ -84,6 +84,9 @@ void summarizeOverlaps(const std::string& dir, const SummarySettings& settings, 
       std::find_if(macro.begin(), macro.end(), [&](const log::MacroRecord& m) { return m.tau >= tau_c; });
   const double eps1_c = critical == macro.end() ? macro.back().eps1 : critical->eps1;
   const int64_t step_c = critical == macro.end() ? macro.back().step : critical->step;
+  // Where the never-slid count ends: tau_c (the paper's), or the run's end.
+  const int64_t count_end = settings.count_to == "end" ? macro.back().step : step_c;
+  const NetworkSplit split = settings.networks == "force" ? NetworkSplit::kForceSize : NetworkSplit::kNormalForce;
   const double largest = windows.back().size;
   const std::vector<size_t> inits =
       initialSnapshots(timeline, eps1_c, largest, settings.init_spacing > 0.0 ? settings.init_spacing : largest);
@@ -95,7 +98,7 @@ void summarizeOverlaps(const std::string& dir, const SummarySettings& settings, 
   const std::vector<Onset> onsets = onsetsAfter(reader, timeline.snapshots()[inits.front()].step);
   for (size_t k : inits) {
     const log::StateRecord snapshot = reader.readSnapshot(timeline.snapshots()[k]);
-    const StuckContacts stuck = stuckContacts(snapshot);
+    const StuckContacts stuck = stuckContacts(snapshot, split);
     std::vector<int64_t> first = firstOnsets(stuck, onsets);
     const double eps1_init = timeline.eps1At(snapshot.step);
     std::vector<int64_t> ends;
@@ -119,7 +122,7 @@ void summarizeOverlaps(const std::string& dir, const SummarySettings& settings, 
         sample.slid[n * windows.size() + w] = static_cast<int64_t>(slidCount(stuck, first, ends[w], kNetworks[n]));
     for (int n = 0; n < log::kOverlapNetworks; ++n) {
       sample.contacts[n] = static_cast<int64_t>(stuck.count(kNetworks[n]));
-      sample.slid_by_tau_c[n] = static_cast<int64_t>(slidCount(stuck, first, step_c, kNetworks[n]));
+      sample.slid_by_tau_c[n] = static_cast<int64_t>(slidCount(stuck, first, count_end, kNetworks[n]));
     }
     s.overlaps.push_back(std::move(sample));
   }

@@ -1,6 +1,7 @@
 #include "grainlog/reanalysis/susceptibility.h"
 
 #include <algorithm>
+#include <cmath>
 #include <stdexcept>
 #include <string>
 
@@ -34,15 +35,21 @@ size_t StuckContacts::count(Network n) const {
   return c;
 }
 
-StuckContacts stuckContacts(const log::StateRecord& s) {
+StuckContacts stuckContacts(const log::StateRecord& s, NetworkSplit split) {
   if (s.contact_fn.size() != s.contact_key.size())
     throw std::invalid_argument("the snapshot at step " + std::to_string(s.step) +
                                 " holds no normal forces: the major and minor networks cannot be told apart");
+  if (split == NetworkSplit::kForceSize && s.contact_ft.size() != s.contact_key.size())
+    throw std::invalid_argument("the snapshot at step " + std::to_string(s.step) +
+                                " holds no tangential forces: the networks cannot be split by |f|");
+  const auto force = [&](size_t k) {
+    return split == NetworkSplit::kNormalForce ? s.contact_fn[k] : std::hypot(s.contact_fn[k], s.contact_ft[k]);
+  };
   double sum = 0.0;
   size_t touching = 0;
   for (size_t k = 0; k < s.contact_key.size(); ++k)
     if (s.contact_flags[k] & kTouching) {
-      sum += s.contact_fn[k];
+      sum += force(k);
       ++touching;
     }
   const double mean = touching ? sum / static_cast<double>(touching) : 0.0;
@@ -51,7 +58,7 @@ StuckContacts stuckContacts(const log::StateRecord& s) {
   for (size_t k = 0; k < s.contact_key.size(); ++k)
     if ((s.contact_flags[k] & kTouching) && !(s.contact_flags[k] & kSliding)) {
       c.key.push_back(s.contact_key[k]);
-      c.major.push_back(s.contact_fn[k] > mean);
+      c.major.push_back(force(k) > mean);
     }
   return c;
 }

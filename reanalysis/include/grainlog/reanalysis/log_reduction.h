@@ -23,6 +23,8 @@ struct SummarySettings {
   std::string chi4_windows = "0.01p,0.02p,0.05p,0.1p,0.2p,0.5p,1p,2p,5p,10p,20p";
   std::string opened = "not-slid";  // chi4: a contact that opens without sliding
   double init_spacing = 0.0;        // chi4: eps1 between initial snapshots (0: the largest window)
+  std::string count_to = "tau_c";   // chi4: the never-slid count ends at tau_c, or at the end of the run ("end")
+  std::string networks = "fn";      // chi4: the major network by fn, or by |f| ("force")
 };
 
 // Refuses bad values, naming the option and the value.

@@ -39,10 +39,14 @@ struct Onset {
 struct StuckContacts {
   int64_t step = 0;
   std::vector<uint64_t> key;
-  std::vector<uint8_t> major;  // fn above the mean of the touching contacts
+  std::vector<uint8_t> major;  // the split's force above its mean over the touching contacts
   size_t count(Network n) const;
 };
-StuckContacts stuckContacts(const log::StateRecord& snapshot);
+// How the major network is told from the minor: by the normal force fn
+// (the paper's) or by the force's size |f| = sqrt(fn^2 + ft^2), each
+// against its mean over the snapshot's touching contacts.
+enum class NetworkSplit { kNormalForce, kForceSize };
+StuckContacts stuckContacts(const log::StateRecord& snapshot, NetworkSplit split = NetworkSplit::kNormalForce);
 
 inline constexpr int64_t kNeverSlid = std::numeric_limits<int64_t>::max();
 
