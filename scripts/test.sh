@@ -2,8 +2,9 @@
 # Sets up (packages, Release build) and runs the whole test suite, then
 # builds it again under AddressSanitizer + UndefinedBehaviorSanitizer and
 # runs it there too, runs the engine's threaded tests under
-# ThreadSanitizer, checks the naming rules (.clang-tidy), then fuzzes the log reader with libFuzzer (clang) for
-# GRAINLOG_FUZZ_SECONDS (30). GRAINLOG_SKIP_SANITIZERS=1 skips the extras.
+# ThreadSanitizer, checks the naming rules (.clang-tidy) and that a plain
+# x86-64 build writes the same log as the AVX2 one, then fuzzes the log
+# reader with libFuzzer (clang) for GRAINLOG_FUZZ_SECONDS (30). GRAINLOG_SKIP_SANITIZERS=1 skips the extras.
 #   scripts/test.sh
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
@@ -29,6 +30,20 @@ if [ "${GRAINLOG_SKIP_SANITIZERS:-0}" != 1 ]; then
     --gtest_filter='ThreadTeam.*:WorkSplit.*:ParallelPass.*:Determinism.*:ReducedModels.*'
 
   scripts/check_naming.sh build
+
+  # The same bits without AVX2: grainlog-sim built for plain x86-64 writes
+  # the stream of the x86-64-v3 build, in both arithmetics, through the
+  # preparation and into the frictional biaxial test.
+  cmake -S . -B build-x86-64 -DGRAINLOG_X86_64_V3=OFF -DGRAINLOG_BUILD_TESTS=OFF -DGRAINLOG_BUILD_BENCH=OFF
+  cmake --build build-x86-64 --target grainlog-sim -j "$jobs"
+  for precision in double mixed; do
+    for b in build build-x86-64; do
+      "$b/engine/grainlog-sim" examples/quick.ini --run.max_steps=360000 --numerics.precision="$precision" \
+        --output.dir="$b/isa_check_$precision" --overwrite > /dev/null
+    done
+    cmp build/isa_check_$precision/stream.glog build-x86-64/isa_check_$precision/stream.glog
+    echo "isa check: $precision, the x86-64 and the x86-64-v3 build write the same stream"
+  done
 
   # Fuzz the stream reader, seeded with the stream of a small real run.
   CC=clang CXX=clang++ cmake -S . -B build-fuzz -DCMAKE_BUILD_TYPE=RelWithDebInfo -DGRAINLOG_FUZZ=ON
