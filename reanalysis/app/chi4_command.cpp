@@ -65,15 +65,8 @@ int chi4Command(const Arguments& args) {
                         "run logs or their summaries")("out", po::value<std::string>(&o.out)->required(),
                                                        "output folder")(
       "windows", po::value<std::string>(&settings.chi4_windows)->default_value(settings.chi4_windows),
-      "d eps1 list (1e-6 or multiples of d eps_p = 1e-5 like 2p), ascending")(
-      "init-spacing", po::value<double>(&settings.init_spacing),
-      "eps1 between initial snapshots (default: the largest window)")(
-      "opened", po::value<std::string>(&settings.opened)->default_value(settings.opened),
-      "a contact that opens in the window: not-slid (w = 1) or slid (w = 0)")(
-      "count-to", po::value<std::string>(&settings.count_to)->default_value(settings.count_to),
-      "the never-slid count from eps1_init ends at tau_c, or at the end of the run (end)")(
-      "networks", po::value<std::string>(&settings.networks)->default_value(settings.networks),
-      "the major network: fn above the mean (fn, the paper's) or |f| above the mean (force)");
+      "d eps1 list (1e-6 or multiples of d eps_p = 1e-5 like 2p), ascending");
+  addChi4CountOptions(options, settings);
   po::positional_options_description positional;
   positional.add("logs", -1);
   po::variables_map vm;

@@ -27,15 +27,20 @@ void addSummaryOptions(po::options_description& options, SummarySettings& v) {
       "strain-windows", po::value<std::string>(&v.strain_windows)->default_value(v.strain_windows),
       "strain windows above d eps_p for eq. 3 (at the smallest Delta)")(
       "chi4-windows", po::value<std::string>(&v.chi4_windows)->default_value(v.chi4_windows),
-      "chi4's d eps1 list, ascending")("init-spacing", po::value<double>(&v.init_spacing),
-                                       "chi4: eps1 between initial snapshots (default: the largest window)")(
+      "chi4's d eps1 list, ascending");
+  addChi4CountOptions(options, v);
+  addMultiscaleOptions(options, v.common);
+}
+
+void addChi4CountOptions(po::options_description& options, SummarySettings& v) {
+  options.add_options()("init-spacing", po::value<double>(&v.init_spacing),
+                        "chi4: eps1 between initial snapshots (default: the largest window)")(
       "opened", po::value<std::string>(&v.opened)->default_value(v.opened),
       "chi4: a contact that opens in the window: not-slid (w = 1) or slid (w = 0)")(
       "count-to", po::value<std::string>(&v.count_to)->default_value(v.count_to),
-      "chi4: the never-slid count from eps1_init ends at tau_c or at the end of the run (end)")(
+      "chi4: the never-slid count from eps1_init ends at tau_c, or at the end of the run (end)")(
       "networks", po::value<std::string>(&v.networks)->default_value(v.networks),
-      "chi4: the major network has fn above the mean (fn) or |f| above the mean (force)");
-  addMultiscaleOptions(options, v.common);
+      "chi4: the major network has fn above the mean (fn, the paper's) or |f| above the mean (force)");
 }
 
 void writeTable(const std::string& path, const char* header, const SweepResult& result,

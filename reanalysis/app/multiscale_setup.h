@@ -13,6 +13,9 @@ namespace grainlog::reanalysis::app {
 void addMultiscaleOptions(po::options_description& options, MultiscaleOptions& values);
 // The summary settings' options (and the multi-scale ones).
 void addSummaryOptions(po::options_description& options, SummarySettings& settings);
+// How chi4 counts (--init-spacing, --opened, --count-to, --networks): the
+// chi4 command's options, and the summary's.
+void addChi4CountOptions(po::options_description& options, SummarySettings& settings);
 
 // One of the sweep's tables (header, then `rows` of every curve) to `path`,
 // or to stdout for "-" or "".
