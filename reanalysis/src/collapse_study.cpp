@@ -13,14 +13,13 @@ namespace {
 
 // Samples of one N have cells of slightly different sides; the collapse
 // takes them as one size, their mean L.
-template <typename Input>
-void poolSizesByGrainCount(Input& in) {
+void poolSizesByGrainCount(std::vector<SampleCurve>& curves, const std::vector<size_t>& grains) {
   std::map<size_t, std::pair<double, int>> sum;
-  for (size_t k = 0; k < in.curves.size(); ++k) {
-    sum[in.grains[k]].first += in.curves[k].size;
-    sum[in.grains[k]].second += 1;
+  for (size_t k = 0; k < curves.size(); ++k) {
+    sum[grains[k]].first += curves[k].size;
+    sum[grains[k]].second += 1;
   }
-  for (size_t k = 0; k < in.curves.size(); ++k) in.curves[k].size = sum[in.grains[k]].first / sum[in.grains[k]].second;
+  for (size_t k = 0; k < curves.size(); ++k) curves[k].size = sum[grains[k]].first / sum[grains[k]].second;
 }
 
 // The requested value nearest (in log) to the one a snapshot served.
@@ -74,9 +73,8 @@ std::string fitRows(const std::string& fit, const std::string& exponent_name, co
   return out.str();
 }
 
-template <typename Input>
-size_t distinctSizes(const Input& in) {
-  return std::set<size_t>(in.grains.begin(), in.grains.end()).size();
+size_t distinctSizes(const std::vector<size_t>& grains) {
+  return std::set<size_t>(grains.begin(), grains.end()).size();
 }
 
 }  // namespace
@@ -84,7 +82,7 @@ size_t distinctSizes(const Input& in) {
 CollapseStudy::CollapseStudy(CollapseRequest request) : request_(std::move(request)) {
   if (request_.deltas.empty()) throw std::invalid_argument("a collapse needs at least one Delta");
   if (request_.measure != "raw" && request_.measure != "ratio")
-    throw std::invalid_argument("measure '" + request_.measure + "': raw or ratio");
+    throw std::invalid_argument("--measure '" + request_.measure + "': raw or ratio");
   smallest_delta_ = *std::min_element(request_.deltas.begin(), request_.deltas.end());
 }
 
@@ -140,8 +138,8 @@ std::string CollapseStudy::fitTable(int bootstrap, uint64_t seed) {
     FitInput* input;
   } studies[] = {{"stress_rate", "nu", &stress_}, {"strain", "nu", &strain_}, {"strain_window", "alpha", &window_}};
   for (const auto& s : studies) {
-    poolSizesByGrainCount(*s.input);
-    const size_t sizes = distinctSizes(*s.input);
+    poolSizesByGrainCount(s.input->curves, s.input->grains);
+    const size_t sizes = distinctSizes(s.input->grains);
     const double fixed_d = sizes < 2 ? 1.0 : 0.0;  // one size cannot tell d: the paper's d = 1
     const CollapseEstimate e = estimateCollapse(s.input->curves, bootstrap, seed, fixed_d);
     fits << fitRows(s.name, s.exponent, e, s.input->curves.size(), sizes, fixed_d);
