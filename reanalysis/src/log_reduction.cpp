@@ -73,12 +73,14 @@ const char* const kCommonKeys[] = {"q",         "tau-c",       "quasi-static-I",
                                    "box-ratio", "fluctuations"};
 const char* const kOverlapKeys[] = {"chi4-windows", "opened", "init-spacing", "count-to", "networks"};
 
-// A summary made before a setting existed was made with its default.
+// Settings that summaries made before them lack: those were made with the default.
+const char* const kLaterKeys[] = {"count-to", "networks"};
+
 std::string madeWith(const Keys& made, const std::string& key) {
   if (made.count(key)) return made.at(key);
-  if (key == "count-to") return "tau_c";
-  if (key == "networks") return "fn";
-  return "?";
+  if (std::find(std::begin(kLaterKeys), std::end(kLaterKeys), key) == std::end(kLaterKeys)) return "?";
+  const SummarySettings defaults;
+  return settingKeys(settingsText(defaults)).at(key);
 }
 
 void requireSame(const std::string& file, const Keys& made, const Keys& asked, const std::string& key) {
