@@ -13,10 +13,10 @@
 namespace grainlog::bench {
 
 inline std::unique_ptr<Simulation> initializedSimulation(
-    Packing p, int threads, ArithmeticPrecision precision = ArithmeticPrecision::kDouble) {
+    Packing p, int threads, NumericsConfig numerics = {}) {
   EngineConfig config;
   config.run.threads = threads;
-  config.numerics.precision = precision;
+  config.numerics = numerics;
   applyCellInertia(config, p.grains, p.cell);
   auto sim = std::make_unique<Simulation>(p.grains, p.cell, contactLaw(config, config.contact.mu),
                                           simulationSettings(config, p.grains));

@@ -47,6 +47,15 @@ void setCounters(benchmark::State& state, const Simulation& sim) {
       static_cast<double>(sim.grains().size()) * static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
 }
 
+// The pair kernel and arithmetic of a benchmark's last argument: 0 double
+// on the vector kernel, 1 double on the scalar kernel, 2 mixed (scalar).
+NumericsConfig numericsOf(int64_t choice) {
+  NumericsConfig numerics;
+  numerics.pair_kernel = choice == 0 ? PairWalk::kVector : PairWalk::kScalar;
+  numerics.precision = choice == 2 ? ArithmeticPrecision::kMixed : ArithmeticPrecision::kDouble;
+  return numerics;
+}
+
 void BM_PairForces(benchmark::State& state) {
   auto sim = benchSimulation(state.range(0), static_cast<int>(state.range(1)));
   ThreadTeam team(sim->settings().threads);  // the pass's own (the simulation's sleeps)
@@ -66,10 +75,12 @@ void BM_PairForcesAndScatter(benchmark::State& state) {
   ThreadTeam team(sim->settings().threads);  // the pass's own (the simulation's sleeps)
   ParallelPass even(team, true);
   ScatterPlan plan = planScatter(sim->contacts(), sim->grains().size(), even);
-  const Precision precision = state.range(2) != 0 ? Precision::kMixed : Precision::kDouble;
+  const NumericsConfig numerics = numericsOf(state.range(2));
+  const Precision precision = numerics.precision == ArithmeticPrecision::kMixed ? Precision::kMixed : Precision::kDouble;
+  const PairKernel kernel = numerics.pair_kernel == PairWalk::kScalar ? PairKernel::kScalar : PairKernel::kVector;
   for (auto _ : state) {
     PairSums sums = computePairForcesAndScatter(sim->law(), sim->grains(), sim->cell().h, {0.0, 0.0}, sim->dt(),
-                                                sim->contacts(), plan, even, precision);
+                                                sim->contacts(), plan, even, precision, kernel);
     benchmark::DoNotOptimize(sums);
   }
   setCounters(state, *sim);
@@ -122,11 +133,10 @@ void BM_Step(benchmark::State& state) {
       1000.0 * static_cast<double>(pair_shares.moves()) / static_cast<double>(sim->stepCount());
 }
 
-// A whole step on one thread in each arithmetic (state.range(1): 0 double,
-// 1 mixed), the cell held as in BM_Step.
-void BM_StepPrecision(benchmark::State& state) {
-  const auto precision = state.range(1) != 0 ? ArithmeticPrecision::kMixed : ArithmeticPrecision::kDouble;
-  auto sim = bench::initializedSimulation(benchPacking(state.range(0)), 1, precision);
+// A whole step on one thread with each kernel and arithmetic
+// (state.range(1), numericsOf), the cell held as in BM_Step.
+void BM_StepKernel(benchmark::State& state) {
+  auto sim = bench::initializedSimulation(benchPacking(state.range(0)), 1, numericsOf(state.range(1)));
   sim->cell().axis[0].control = AxisControl::kStrainRate;
   sim->cell().axis[1].control = AxisControl::kStrainRate;
   for (auto _ : state) benchmark::DoNotOptimize(sim->step());
@@ -267,6 +277,7 @@ BENCHMARK(BM_PairForces)->Args({10000, 1})->Args({10000, 2})->Unit(benchmark::kM
 BENCHMARK(BM_PairForcesAndScatter)
     ->Args({10000, 1, 0})
     ->Args({10000, 1, 1})
+    ->Args({10000, 1, 2})
     ->Args({10000, 2, 0})
     ->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_KickAndMeasure)->Args({10000, 1})->Args({10000, 2})->Unit(benchmark::kMicrosecond);
@@ -279,7 +290,7 @@ BENCHMARK(BM_Step)
     ->Args({10000, 2, 0})
     ->Args({10000, 2, 1})
     ->Unit(benchmark::kMicrosecond);
-BENCHMARK(BM_StepPrecision)->Args({10000, 0})->Args({10000, 1})->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_StepKernel)->Args({10000, 0})->Args({10000, 1})->Args({10000, 2})->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_TwoIndependentSteps)->Args({10000, 0})->Args({10000, 1})->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_ArithmeticOnCores)->Arg(1)->Arg(2)->UseRealTime()->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_EmptyParallelRegion)->Unit(benchmark::kMicrosecond);

@@ -23,6 +23,7 @@ add_library(grainlog_engine
   src/physics/neighbor_list.cpp
   src/physics/periodic_cell.cpp
   src/physics/simulation.cpp
+  src/physics/vector_pairs.cpp
   src/protocols/config.cpp
   src/protocols/errors.cpp
   src/protocols/observables.cpp

@@ -2,8 +2,9 @@
 # Sets up (packages, Release build) and runs the whole test suite, then
 # builds it again under AddressSanitizer + UndefinedBehaviorSanitizer and
 # runs it there too, runs the engine's threaded tests under
-# ThreadSanitizer, checks the naming rules (.clang-tidy) and that a plain
-# x86-64 build writes the same log as the AVX2 one, then fuzzes the log
+# ThreadSanitizer, checks the naming rules (.clang-tidy) and that builds for
+# plain x86-64 (and x86-64-v4 on AVX-512) and the scalar pair kernel write
+# the same log as the AVX2 build, then fuzzes the log
 # reader with libFuzzer (clang) for GRAINLOG_FUZZ_SECONDS (30). GRAINLOG_SKIP_SANITIZERS=1 skips the extras.
 #   scripts/test.sh
 set -euo pipefail
@@ -31,18 +32,33 @@ if [ "${GRAINLOG_SKIP_SANITIZERS:-0}" != 1 ]; then
 
   scripts/check_naming.sh build
 
-  # The same bits without AVX2: grainlog-sim built for plain x86-64 writes
-  # the stream of the x86-64-v3 build, in both arithmetics, through the
-  # preparation and into the frictional biaxial test.
+  # The same bits on any instruction set and either pair kernel: grainlog-sim
+  # built for plain x86-64 (SSE2, the vector kernel two lanes wide) and, on a
+  # machine with AVX-512, for x86-64-v4 writes the stream of the x86-64-v3
+  # build (AVX2), and so does the scalar pair kernel, in both arithmetics,
+  # through the preparation and into the frictional biaxial test.
+  isa_builds="build-x86-64"
   cmake -S . -B build-x86-64 -DGRAINLOG_X86_64_V3=OFF -DGRAINLOG_BUILD_TESTS=OFF -DGRAINLOG_BUILD_BENCH=OFF
   cmake --build build-x86-64 --target grainlog-sim -j "$jobs"
+  if grep -qw avx512f /proc/cpuinfo; then
+    isa_builds="$isa_builds build-x86-64-v4"
+    cmake -S . -B build-x86-64-v4 -DGRAINLOG_X86_64_V3=OFF -DCMAKE_CXX_FLAGS=-march=x86-64-v4 \
+      -DGRAINLOG_BUILD_TESTS=OFF -DGRAINLOG_BUILD_BENCH=OFF
+    cmake --build build-x86-64-v4 --target grainlog-sim -j "$jobs"
+  fi
+  isa_run() {  # BUILD PRECISION KERNEL
+    "$1/engine/grainlog-sim" examples/quick.ini --run.max_steps=360000 --numerics.precision="$2" \
+      --numerics.pair_kernel="$3" --output.dir="$1/isa_check_$2_$3" --overwrite > /dev/null
+  }
   for precision in double mixed; do
-    for b in build build-x86-64; do
-      "$b/engine/grainlog-sim" examples/quick.ini --run.max_steps=360000 --numerics.precision="$precision" \
-        --output.dir="$b/isa_check_$precision" --overwrite > /dev/null
+    isa_run build "$precision" vector
+    isa_run build "$precision" scalar
+    cmp "build/isa_check_${precision}_vector/stream.glog" "build/isa_check_${precision}_scalar/stream.glog"
+    for b in $isa_builds; do
+      isa_run "$b" "$precision" vector
+      cmp "build/isa_check_${precision}_vector/stream.glog" "$b/isa_check_${precision}_vector/stream.glog"
     done
-    cmp build/isa_check_$precision/stream.glog build-x86-64/isa_check_$precision/stream.glog
-    echo "isa check: $precision, the x86-64 and the x86-64-v3 build write the same stream"
+    echo "isa check: $precision, the scalar kernel and the builds $isa_builds write the x86-64-v3 build's stream"
   done
 
   # Fuzz the stream reader, seeded with the stream of a small real run.

@@ -27,6 +27,7 @@ add_executable(grainlog_tests
   test_text_file.cpp
   test_thread_team.cpp
   test_two_disk_collision.cpp
+  test_vector_pairs.cpp
   test_work_split.cpp
 )
 find_package(ZLIB REQUIRED)

@@ -31,7 +31,7 @@ void key(po::options_description& d, const char* name, T& field, const std::stri
 // their enums (wordsFrom, applyWords).
 struct WordKeys {
   std::string protocol, profile, strain_snapshot_precision, lever_arm, tangential_spring, axial_control,
-      lateral_control, precision;
+      lateral_control, precision, pair_kernel;
 };
 
 WordKeys wordsFrom(const EngineConfig& c) {
@@ -42,7 +42,8 @@ WordKeys wordsFrom(const EngineConfig& c) {
           tangentialSpringName(c.contact.tangential_spring),
           axisDriveName(c.biaxial.control),
           axisDriveName(c.biaxial.lateral_control),
-          arithmeticPrecisionName(c.numerics.precision)};
+          arithmeticPrecisionName(c.numerics.precision),
+          pairWalkName(c.numerics.pair_kernel)};
 }
 
 // The config keys. Every field of EngineConfig appears exactly once here.
@@ -121,6 +122,10 @@ po::options_description configOptions(EngineConfig& c, WordKeys& words) {
   d.add_options()("numerics.precision", po::value<std::string>(&words.precision)->default_value(words.precision),
                   "the pair kernel's arithmetic: double, or mixed (each contact's geometry and force in float; "
                   "positions, springs, torques and sums in double; its price in docs/tradeoffs.md)");
+  d.add_options()("numerics.pair_kernel",
+                  po::value<std::string>(&words.pair_kernel)->default_value(words.pair_kernel),
+                  "vector: the pair pass evaluates a vector register's width of pairs at a time; scalar: one "
+                  "at a time. The same bits (mixed precision and frictionless scenes always run scalar)");
   return d;
 }
 
@@ -168,6 +173,12 @@ ArithmeticPrecision parsePrecision(const std::string& text) {
   throw InputError(invalidValue("numerics.precision", text, "must be double or mixed"));
 }
 
+PairWalk parsePairWalk(const std::string& text) {
+  if (text == "vector") return PairWalk::kVector;
+  if (text == "scalar") return PairWalk::kScalar;
+  throw InputError(invalidValue("numerics.pair_kernel", text, "must be vector or scalar"));
+}
+
 AxisDrive parseAxisDrive(const char* name, const std::string& text) {
   if (text == "stress") return AxisDrive::kStress;
   if (text == "strain") return AxisDrive::kStrain;
@@ -190,6 +201,7 @@ void applyWords(const WordKeys& words, EngineConfig& c) {
   c.biaxial.control = parseAxisDrive("biaxial.control", words.axial_control);
   c.biaxial.lateral_control = parseAxisDrive("biaxial.lateral_control", words.lateral_control);
   c.numerics.precision = parsePrecision(words.precision);
+  c.numerics.pair_kernel = parsePairWalk(words.pair_kernel);
 }
 
 std::string anyText(const boost::any& v) {

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <type_traits>
 
+#include "vector_pairs.h"
+
 namespace grainlog {
 
 PairSums& PairSums::operator+=(const PairSums& o) {
@@ -31,6 +33,30 @@ void leaveInSlot(SharedForce& slot, double fx, double fy, double torque, uint32_
   slot.pass = pass;
 }
 
+// Adds touching pair p's force and torques to its two grains: the very
+// operations of gatherGrainForces, in the same (pair) order, so the same
+// bits (non-touching pairs add zeros there, nothing here). With kSkipShared,
+// a grain marked shared in `plan` gets the pair's share in its slot instead.
+template <bool kFriction, bool kSkipShared>
+void scatterPair(const ContactStore& c, size_t p, double fx, double fy, double torque_i, double torque_j,
+                 GrainState& scatter, ScatterPlan* plan) {
+  const uint32_t i = c.i[p], j = c.j[p];
+  if (!kSkipShared || !plan->shared[j]) {
+    scatter.fx[j] += fx;
+    scatter.fy[j] += fy;
+    if constexpr (kFriction) scatter.torque[j] -= torque_j;
+  } else {
+    leaveInSlot(slotOf(c, *plan, j, 2 * static_cast<uint32_t>(p) + 1), fx, fy, torque_j, plan->pass);
+  }
+  if (!kSkipShared || !plan->shared[i]) {
+    scatter.fx[i] -= fx;
+    scatter.fy[i] -= fy;
+    if constexpr (kFriction) scatter.torque[i] -= torque_i;
+  } else {
+    leaveInSlot(slotOf(c, *plan, i, 2 * static_cast<uint32_t>(p)), -fx, -fy, torque_i, plan->pass);
+  }
+}
+
 // One chunk of pairs. kFriction selects the tangential path at compile time:
 // a frictionless scene keeps no tangential history at all. With `scatter`,
 // each touching pair also adds its force and torques to its two grains;
@@ -48,7 +74,6 @@ PairSums evaluateChunk(const ContactLaw& law, const Grains& g, const std::array<
                        const std::array<double, 2>& rate, double tangential_dt, ContactStore& c, size_t begin,
                        size_t end, GrainState* scatter, ScatterPlan* plan) {
   constexpr bool kMixed = !std::is_same_v<Real, double>;
-  const uint8_t* shared = kSkipShared ? plan->shared.data() : nullptr;
   const GrainState& s = g.state;
   const double* radius = g.props.radius.data();
   const Real dt = static_cast<Real>(tangential_dt);
@@ -132,25 +157,10 @@ PairSums evaluateChunk(const ContactLaw& law, const Grains& g, const std::array<
     sums.force_branch.xy += 0.5 * (fx * ly + fy * lx);
     sums.max_overlap_ratio = std::max(sums.max_overlap_ratio, overlap / std::min(ri, rj));
     if (scatter) {
-      // The very operations of gatherGrainForces, in the same (pair) order:
-      // the same bits. Non-touching pairs add zeros there, nothing here.
       // Frictionless, ft = 0: the torques would stay the +0 they were zeroed to.
       const double torque_j = kFriction ? law.leverArm(rj, overlap) * ft : 0.0;
       const double torque_i = kFriction ? law.leverArm(ri, overlap) * ft : 0.0;
-      if (!kSkipShared || !shared[j]) {
-        scatter->fx[j] += fx;
-        scatter->fy[j] += fy;
-        if constexpr (kFriction) scatter->torque[j] -= torque_j;
-      } else {
-        leaveInSlot(slotOf(c, *plan, j, 2 * static_cast<uint32_t>(p) + 1), fx, fy, torque_j, plan->pass);
-      }
-      if (!kSkipShared || !shared[i]) {
-        scatter->fx[i] -= fx;
-        scatter->fy[i] -= fy;
-        if constexpr (kFriction) scatter->torque[i] -= torque_i;
-      } else {
-        leaveInSlot(slotOf(c, *plan, i, 2 * static_cast<uint32_t>(p)), -fx, -fy, torque_i, plan->pass);
-      }
+      scatterPair<kFriction, kSkipShared>(c, p, fx, fy, torque_i, torque_j, *scatter, plan);
     }
   }
   return sums;
@@ -170,10 +180,67 @@ PairSums evaluateIn(const ContactLaw& law, const Grains& grains, const std::arra
                                                        scatter, plan);
 }
 
+// Whether the pass evaluates its pairs on the vector kernel: asked for, and
+// one there is (double precision, a frictional law).
+bool onVectors(PairKernel kernel, Precision precision, const ContactLaw& law) {
+  return kernel == PairKernel::kVector && precision == Precision::kDouble && vectorKernelCovers(law);
+}
+
+// One chunk on the vector kernel (vector_pairs.h), then its touching pairs'
+// sums and scatter, in pair order as in evaluateChunk: the same bits.
+template <bool kSkipShared>
+PairSums evaluateChunkOnVectors(const ContactLaw& law, const std::array<double, 2>& h,
+                                const std::array<double, 2>& rate, double tangential_dt, ContactStore& c,
+                                size_t begin, size_t end, GrainState* scatter, ScatterPlan& plan) {
+  ChunkScatter chunk;
+  evaluateChunkVector(law, plan.records, h, rate, tangential_dt, c, begin, end, chunk);
+  PairSums sums;
+  sums.touching = static_cast<long>(chunk.touching_count);
+  sums.sliding = chunk.sliding;
+  sums.slip_onsets = chunk.slip_onsets;
+  sums.max_overlap_ratio = chunk.max_overlap_ratio;
+  for (size_t k = 0; k < chunk.touching_count; ++k) {
+    const size_t q = chunk.touching[k];
+    sums.force_branch.xx += chunk.branch_xx[q];
+    sums.force_branch.yy += chunk.branch_yy[q];
+    sums.force_branch.xy += chunk.branch_xy[q];
+  }
+  if (!scatter) return sums;
+  if constexpr (kSkipShared) {
+    for (size_t k = 0; k < chunk.touching_count; ++k) {
+      const size_t q = chunk.touching[k], p = begin + q;
+      scatterPair<true, true>(c, p, c.force_x[p], c.force_y[p], chunk.torque_i[q], chunk.torque_j[q], *scatter, &plan);
+    }
+  } else {
+    // scatterPair<true, false> with the arrays' addresses in registers.
+    const uint32_t* pair_i = c.i.data() + begin;
+    const uint32_t* pair_j = c.j.data() + begin;
+    const double* force_x = c.force_x.data() + begin;
+    const double* force_y = c.force_y.data() + begin;
+    double* grain_fx = scatter->fx.data();
+    double* grain_fy = scatter->fy.data();
+    double* grain_torque = scatter->torque.data();
+    for (size_t k = 0; k < chunk.touching_count; ++k) {
+      const size_t q = chunk.touching[k];
+      const uint32_t i = pair_i[q], j = pair_j[q];
+      const double fx = force_x[q], fy = force_y[q];
+      grain_fx[j] += fx;
+      grain_fy[j] += fy;
+      grain_torque[j] -= chunk.torque_j[q];
+      grain_fx[i] -= fx;
+      grain_fy[i] -= fy;
+      grain_torque[i] -= chunk.torque_i[q];
+    }
+  }
+  return sums;
+}
+
 template <bool kSkipShared>
 PairSums evaluateRange(Precision precision, const ContactLaw& law, const Grains& grains, const std::array<double, 2>& h,
                        const std::array<double, 2>& rate, double tangential_dt, ContactStore& contacts, size_t begin,
-                       size_t end, GrainState* scatter, ScatterPlan* plan) {
+                       size_t end, GrainState* scatter, ScatterPlan* plan, bool on_vectors = false) {
+  if (on_vectors)
+    return evaluateChunkOnVectors<kSkipShared>(law, h, rate, tangential_dt, contacts, begin, end, scatter, *plan);
   if (precision == Precision::kMixed)
     return evaluateIn<float, kSkipShared>(law, grains, h, rate, tangential_dt, contacts, begin, end, scatter, plan);
   return evaluateIn<double, kSkipShared>(law, grains, h, rate, tangential_dt, contacts, begin, end, scatter, plan);
@@ -237,13 +304,14 @@ void startSlotPass(ScatterPlan& plan) {
 
 PairSums scatterOnOneThread(const ContactLaw& law, Grains& grains, const std::array<double, 2>& h,
                             const std::array<double, 2>& rate, double tangential_dt, ContactStore& contacts,
-                            Precision precision) {
+                            ScatterPlan& plan, Precision precision, bool on_vectors) {
   zeroGrainForces(grains.state, 0, grains.size());
+  if (on_vectors) packGrainRecords(grains, 0, grains.size(), plan.records);
   PairSums total;
   for (size_t c = 0, chunks = chunkCount(contacts.size()); c < chunks; ++c) {
     const auto [begin, end] = chunkBounds(c, contacts.size());
     total += evaluateRange<false>(precision, law, grains, h, rate, tangential_dt, contacts, begin, end, &grains.state,
-                                  nullptr);
+                                  &plan, on_vectors);
   }
   return total;
 }
@@ -254,7 +322,7 @@ PairSums scatterOnOneThread(const ContactLaw& law, Grains& grains, const std::ar
 // are folded in chunk order, as on one thread.
 PairSums scatterOnThreads(const ContactLaw& law, Grains& grains, const std::array<double, 2>& h,
                           const std::array<double, 2>& rate, double tangential_dt, ContactStore& contacts,
-                          ScatterPlan& plan, ParallelPass& pass, Precision precision) {
+                          ScatterPlan& plan, ParallelPass& pass, Precision precision, bool on_vectors) {
   startSlotPass(plan);
   const size_t n = contacts.size();
   const size_t chunks = chunkCount(n);
@@ -265,14 +333,18 @@ PairSums scatterOnThreads(const ContactLaw& law, Grains& grains, const std::arra
   auto member_job = [&](int member) {
     // A team smaller than the plan takes several shares per member: the
     // shares, not the team, fix the bits.
-    for (int t = member; t < parts; t += members)
-      zeroGrainForces(s, evenBegin(grains.size(), parts, t), evenBegin(grains.size(), parts, t + 1));
+    for (int t = member; t < parts; t += members) {
+      const size_t first = evenBegin(grains.size(), parts, t), last = evenBegin(grains.size(), parts, t + 1);
+      zeroGrainForces(s, first, last);
+      if (on_vectors) packGrainRecords(grains, first, last, plan.records);
+    }
     pass.barrier();
     for (int t = member; t < parts; t += members) {
       const double start = secondsNow();
       for (size_t c = plan.part_begin[t]; c < plan.part_begin[t + 1]; ++c) {
         const auto [begin, end] = chunkBounds(c, n);
-        partial[c] = evaluateRange<true>(precision, law, grains, h, rate, tangential_dt, contacts, begin, end, &s, &plan);
+        partial[c] = evaluateRange<true>(precision, law, grains, h, rate, tangential_dt, contacts, begin, end, &s, &plan,
+                                         on_vectors);
       }
       pass.record(t, plan.part_begin[t + 1] - plan.part_begin[t], secondsNow() - start);
     }
@@ -324,11 +396,15 @@ PairSums computePairForces(const ContactLaw& law, const Grains& grains, const st
 
 PairSums computePairForcesAndScatter(const ContactLaw& law, Grains& grains, const std::array<double, 2>& h,
                                      const std::array<double, 2>& rate, double tangential_dt, ContactStore& contacts,
-                                     ScatterPlan& plan, ParallelPass& pass, Precision precision) {
+                                     ScatterPlan& plan, ParallelPass& pass, Precision precision,
+                                     PairKernel kernel) {
   if (plan.shares_version != pass.sharesVersion()) plan = planScatter(contacts, grains.size(), pass);
-  const PairSums sums = plan.threads <= 1 || pass.members() <= 1
-                            ? scatterOnOneThread(law, grains, h, rate, tangential_dt, contacts, precision)
-                            : scatterOnThreads(law, grains, h, rate, tangential_dt, contacts, plan, pass, precision);
+  const bool on_vectors = onVectors(kernel, precision, law);
+  if (on_vectors) plan.records.resize(grains.size());
+  const PairSums sums =
+      plan.threads <= 1 || pass.members() <= 1
+          ? scatterOnOneThread(law, grains, h, rate, tangential_dt, contacts, plan, precision, on_vectors)
+          : scatterOnThreads(law, grains, h, rate, tangential_dt, contacts, plan, pass, precision, on_vectors);
   pass.close();
   return sums;
 }

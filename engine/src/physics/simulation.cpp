@@ -110,7 +110,7 @@ void Simulation::computeForces(const std::array<double, 2>& h, const std::array<
   ScopedPhase timer(profile_, Phase::kPairForces);
   pair_sums_ =
       computePairForcesAndScatter(law_, grains_, h, rate, tangential_dt, contacts_, scatter_plan_, runtime_.pairs(),
-                                               settings_.precision);
+                                               settings_.precision, settings_.pair_kernel);
 }
 
 // The second half kick, with the kinetic sums of the new velocities.

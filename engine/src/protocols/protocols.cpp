@@ -104,6 +104,7 @@ SimulationSettings simulationSettings(const EngineConfig& config, const Grains& 
   s.threads = config.run.threads;
   s.max_overlap_ratio = config.numerics.max_overlap;
   s.precision = config.numerics.precision == ArithmeticPrecision::kMixed ? Precision::kMixed : Precision::kDouble;
+  s.pair_kernel = config.numerics.pair_kernel == PairWalk::kScalar ? PairKernel::kScalar : PairKernel::kVector;
   return s;
 }
 

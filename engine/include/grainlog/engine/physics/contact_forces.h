@@ -8,6 +8,7 @@
 
 #include "grainlog/engine/physics/contact_law.h"
 #include "grainlog/engine/physics/contact_store.h"
+#include "grainlog/engine/physics/grain_records.h"
 #include "grainlog/engine/physics/grains.h"
 #include "grainlog/engine/physics/periodic_cell.h"
 #include "grainlog/engine/physics/stress.h"
@@ -30,6 +31,14 @@ struct PairSums {
 // spring, torques and every sum in double). Both are the same bits on any
 // thread count; docs/tradeoffs.md has what mixed costs in accuracy.
 enum class Precision { kDouble, kMixed };
+
+// How the pair pass walks the pairs (numerics.pair_kernel): a vector
+// register's width at a time (engine/src/physics/vector_pairs.h), or one
+// at a time. Each lane does the scalar kernel's operations in its order, so
+// the bits are the same; the scalar kernel is the reference the tests hold
+// the vector one to, and the only one for mixed precision and for
+// frictionless laws.
+enum class PairKernel { kVector, kScalar };
 
 // Evaluates the contact law for every pair at the current positions, with
 // the step's affine velocity gradient; writes fn, ft, flags and the force on
@@ -69,6 +78,7 @@ struct ScatterPlan {
   // Written by the passes made with this plan.
   std::vector<SharedForce> slots;
   uint32_t pass = 0;
+  std::vector<GrainRecord> records;  // the grains as the pair kernel reads them
 };
 ScatterPlan planScatter(const ContactStore& contacts, size_t grain_count, const ParallelPass& pass);
 
@@ -80,7 +90,8 @@ ScatterPlan planScatter(const ContactStore& contacts, size_t grain_count, const 
 PairSums computePairForcesAndScatter(const ContactLaw& law, Grains& grains, const std::array<double, 2>& h,
                                      const std::array<double, 2>& rate, double tangential_dt, ContactStore& contacts,
                                      ScatterPlan& plan, ParallelPass& pass,
-                                     Precision precision = Precision::kDouble);
+                                     Precision precision = Precision::kDouble,
+                                     PairKernel kernel = PairKernel::kVector);
 
 // Net force and torque of every grain from its pairs' forces, summed in
 // pair order: the reference the scatter must match bit for bit.

@@ -132,9 +132,14 @@ struct OutputConfig {
 // and force in float; positions, springs, torques and sums in double).
 enum class ArithmeticPrecision { kDouble, kMixed };
 
+// How the pair pass walks its pairs: a vector register's width at a time,
+// or one at a time (the reference; the same bits).
+enum class PairWalk { kVector, kScalar };
+
 struct NumericsConfig {
   double max_overlap = 0.2;  // stop with an error if an overlap exceeds this fraction of the smaller radius
   ArithmeticPrecision precision = ArithmeticPrecision::kDouble;
+  PairWalk pair_kernel = PairWalk::kVector;
 };
 
 struct EngineConfig {
@@ -164,6 +169,7 @@ const char* leverArmName(LeverArm lever_arm);
 const char* tangentialSpringName(TangentialSpring spring);
 const char* axisDriveName(AxisDrive drive);
 const char* arithmeticPrecisionName(ArithmeticPrecision precision);
+const char* pairWalkName(PairWalk walk);
 
 // output.snapshot_every_steps with 0 resolved to 100 sqrt(N) (full) or
 // 100 times that (minimal).

@@ -1,0 +1,287 @@
+#include "vector_pairs.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <experimental/simd>
+#if defined(__AVX2__)
+#include <immintrin.h>
+#endif
+
+#include "grainlog/vocabulary/contacts.h"
+
+namespace grainlog {
+namespace {
+
+namespace stdx = std::experimental;
+#if defined(__AVX2__)
+// Four lanes, in AVX2's registers also where AVX-512 has wider ones: the
+// transposes below are written for them.
+using Lanes = stdx::simd<double, stdx::simd_abi::deduce_t<double, 4>>;
+#else
+using Lanes = stdx::native_simd<double>;
+#endif
+using LaneMask = Lanes::mask_type;
+constexpr size_t kWidth = Lanes::size();
+
+// The inputs of one block of kWidth pairs, where the kernel reads them.
+struct BlockInput {
+  const uint32_t* i;
+  const uint32_t* j;
+  const double* damping;
+  const double* ft;
+  const uint8_t* flags;
+
+  BlockInput at(size_t p) const { return {i + p, j + p, damping + p, ft + p, flags + p}; }
+};
+
+// Where one block's results go.
+struct BlockOutput {
+  double* fn;
+  double* ft;
+  double* overlap;
+  double* force_x;
+  double* force_y;
+  uint8_t* flags;
+
+  BlockOutput at(size_t p) const { return {fn + p, ft + p, overlap + p, force_x + p, force_y + p, flags + p}; }
+};
+
+// The six values of the grains index[0..kWidth) as lanes.
+struct GrainLanes {
+  Lanes sx, sy, ux, uy, spin, radius;
+};
+
+#if defined(__AVX2__)
+// Four records, each two loads, transposed in registers (the grain data of
+// a block are 8 cache lines, not 24 scattered ones).
+GrainLanes loadGrains(const GrainRecord* records, const uint32_t* index) {
+  const double* r0 = &records[index[0]].sx;
+  const double* r1 = &records[index[1]].sx;
+  const double* r2 = &records[index[2]].sx;
+  const double* r3 = &records[index[3]].sx;
+  const __m256d a0 = _mm256_load_pd(r0), a1 = _mm256_load_pd(r1);  // sx sy ux uy
+  const __m256d a2 = _mm256_load_pd(r2), a3 = _mm256_load_pd(r3);
+  const __m256d lo01 = _mm256_unpacklo_pd(a0, a1), hi01 = _mm256_unpackhi_pd(a0, a1);  // sx0 sx1 ux0 ux1 | sy.. uy..
+  const __m256d lo23 = _mm256_unpacklo_pd(a2, a3), hi23 = _mm256_unpackhi_pd(a2, a3);
+  // spin, radius of records 0 and 2, of 1 and 3.
+  const __m256d b02 = _mm256_insertf128_pd(_mm256_castpd128_pd256(_mm_load_pd(r0 + 4)), _mm_load_pd(r2 + 4), 1);
+  const __m256d b13 = _mm256_insertf128_pd(_mm256_castpd128_pd256(_mm_load_pd(r1 + 4)), _mm_load_pd(r3 + 4), 1);
+  return {Lanes(_mm256_permute2f128_pd(lo01, lo23, 0x20)), Lanes(_mm256_permute2f128_pd(hi01, hi23, 0x20)),
+          Lanes(_mm256_permute2f128_pd(lo01, lo23, 0x31)), Lanes(_mm256_permute2f128_pd(hi01, hi23, 0x31)),
+          Lanes(_mm256_unpacklo_pd(b02, b13)), Lanes(_mm256_unpackhi_pd(b02, b13))};
+}
+
+// Bit k set where lane k of `mask` is.
+unsigned laneBits(const LaneMask& mask) {
+  Lanes sign = 0.0;
+  where(mask, sign) = -1.0;
+  return static_cast<unsigned>(_mm256_movemask_pd(static_cast<__m256d>(sign)));
+}
+#else
+GrainLanes loadGrains(const GrainRecord* records, const uint32_t* index) {
+  auto field = [&](double GrainRecord::*f) { return Lanes([&](auto k) { return records[index[k]].*f; }); };
+  return {field(&GrainRecord::sx), field(&GrainRecord::sy), field(&GrainRecord::ux),
+          field(&GrainRecord::uy), field(&GrainRecord::spin), field(&GrainRecord::radius)};
+}
+
+unsigned laneBits(const LaneMask& mask) {
+  unsigned bits = 0;
+  for (size_t k = 0; k < kWidth; ++k) bits |= (mask[k] ? 1u : 0u) << k;
+  return bits;
+}
+#endif
+
+static_assert(kWidth <= 8, "one byte of flags per lane in a 64-bit word");
+
+// The lane bits as bytes: bit k of b becomes byte k (0 or 1).
+constexpr std::array<uint64_t, (1u << kWidth)> kBitsToBytes = [] {
+  std::array<uint64_t, (1u << kWidth)> table{};
+  for (unsigned b = 0; b < table.size(); ++b)
+    for (unsigned k = 0; k < kWidth; ++k)
+      if (b >> k & 1u) table[b] |= uint64_t{1} << (8 * k);
+  return table;
+}();
+
+// Bit k set where byte k of the block's flags has kSliding.
+unsigned slidingBits(const uint8_t* flags) {
+  uint64_t bytes = 0;
+  std::memcpy(&bytes, flags, kWidth);
+  const uint64_t ones = (bytes >> 1) & 0x0101010101010101u;  // kSliding is bit 1
+  return static_cast<unsigned>((ones * 0x0102040810204080u) >> 56);  // byte k -> bit k, in the top byte
+}
+
+// Lane k of each touching lane's offset in the chunk, packed to the front.
+constexpr auto kTouchingLanes = [] {
+  std::array<std::array<uint8_t, kWidth>, (1u << kWidth)> table{};
+  for (unsigned b = 0; b < table.size(); ++b) {
+    unsigned n = 0;
+    for (unsigned k = 0; k < kWidth; ++k)
+      if (b >> k & 1u) table[b][n++] = static_cast<uint8_t>(k);
+  }
+  return table;
+}();
+
+Lanes load(const double* from) { return Lanes(from, stdx::element_aligned); }
+void store(const Lanes& v, double* to) { v.copy_to(to, stdx::element_aligned); }
+
+// One block, lane by lane the scalar kernel's double path (contact_forces.cpp).
+// Returns each lane's overlap over its smaller radius.
+template <bool kProject>
+[[gnu::always_inline]] inline Lanes evaluateBlock(const ContactLaw& law, const GrainRecord* records, const std::array<double, 2>& h,
+                    const std::array<double, 2>& rate, double tangential_dt, const BlockInput& in,
+                    const BlockOutput& out, size_t offset, unsigned valid, ChunkScatter& scatter) {
+  const GrainLanes gi = loadGrains(records, in.i), gj = loadGrains(records, in.j);
+  Lanes dsx = gj.sx - gi.sx, dsy = gj.sy - gi.sy;
+  dsx -= stdx::rint(dsx);
+  dsy -= stdx::rint(dsy);
+  const Lanes lx = h[0] * dsx, ly = h[1] * dsy;
+  const Lanes dist2 = lx * lx + ly * ly;
+  const Lanes contact_distance = gi.radius + gj.radius;
+  const unsigned touching = laneBits(dist2 < contact_distance * contact_distance) & valid;
+
+  Lanes fn = 0.0, ft = 0.0, overlap = 0.0, fx = 0.0, fy = 0.0;
+  unsigned sliding = 0;
+  if (touching) {
+    const Lanes dist = stdx::sqrt(dist2);
+    const Lanes nx = lx / dist, ny = ly / dist;
+    const Lanes gap_overlap = contact_distance - dist;
+    const Lanes vx = (gj.ux - gi.ux) + rate[0] * lx;
+    const Lanes vy = (gj.uy - gi.uy) + rate[1] * ly;
+    const Lanes vn = vx * nx + vy * ny;
+    const Lanes shrink = law.leverShrink();
+    const Lanes vt = (-vx * ny + vy * nx) -
+                     (gi.spin * (gi.radius - shrink * gap_overlap) + gj.spin * (gj.radius - shrink * gap_overlap));
+    Lanes ft_previous = load(in.ft);
+    const Lanes dt = tangential_dt;
+    if constexpr (kProject) {
+      if (tangential_dt > 0.0) {
+        const Lanes ox = lx - dt * vx, oy = ly - dt * vy;
+        ft_previous *= (ox * nx + oy * ny) / stdx::sqrt(ox * ox + oy * oy);
+      }
+    }
+    // ContactLaw::evaluateIn<double>, lane by lane.
+    Lanes fn_trial = law.kn() * gap_overlap - load(in.damping) * vn;
+    where(!(fn_trial > 0.0), fn_trial) = 0.0;
+    Lanes ft_trial = ft_previous - (law.kt() * vt) * dt;
+    const Lanes limit = law.mu() * fn_trial;
+    const LaneMask on_cone = stdx::abs(ft_trial) > limit;
+    where(on_cone, ft_trial) = stdx::copysign(limit, ft_trial);
+
+    const LaneMask touching_lanes = dist2 < contact_distance * contact_distance;
+    where(touching_lanes, fn) = fn_trial;
+    where(touching_lanes, ft) = ft_trial;
+    where(touching_lanes, overlap) = gap_overlap;
+    where(touching_lanes, fx) = fn_trial * nx - ft_trial * ny;
+    where(touching_lanes, fy) = fn_trial * ny + ft_trial * nx;
+    sliding = laneBits(on_cone) & touching;
+  }
+  store(fn, out.fn);
+  store(ft, out.ft);
+  store(overlap, out.overlap);
+  store(fx, out.force_x);
+  store(fy, out.force_y);
+  store((gj.radius - law.leverShrink() * overlap) * ft, scatter.torque_j.data() + offset);
+  store((gi.radius - law.leverShrink() * overlap) * ft, scatter.torque_i.data() + offset);
+  store(fx * lx, scatter.branch_xx.data() + offset);
+  store(fy * ly, scatter.branch_yy.data() + offset);
+  store(0.5 * (fx * ly + fy * lx), scatter.branch_xy.data() + offset);
+
+  const unsigned onsets = sliding & ~slidingBits(in.flags);
+  const uint64_t flags = kBitsToBytes[touching] * contact_flag::kTouching |
+                         kBitsToBytes[sliding] * contact_flag::kSliding |
+                         kBitsToBytes[onsets] * contact_flag::kSlipOnset;
+  std::memcpy(out.flags, &flags, kWidth);
+  scatter.sliding += __builtin_popcount(sliding);
+  scatter.slip_onsets += __builtin_popcount(onsets);
+  for (size_t k = 0; k < kWidth; ++k)
+    scatter.touching[scatter.touching_count + k] = static_cast<uint16_t>(offset + kTouchingLanes[touching][k]);
+  scatter.touching_count += static_cast<size_t>(__builtin_popcount(touching));
+
+  Lanes smaller = gi.radius;
+  where(gj.radius < gi.radius, smaller) = gj.radius;
+  return overlap / smaller;
+}
+
+constexpr unsigned kAllLanes = (1u << kWidth) - 1;
+
+// The chunk's last block when it is partial: its missing lanes repeat the
+// first pair and are masked, its results pass through buffers of full width.
+struct PartialBlock {
+  uint32_t i[kWidth], j[kWidth];
+  double damping[kWidth], ft_in[kWidth];
+  uint8_t flags_in[kWidth];
+  double fn[kWidth], ft[kWidth], overlap[kWidth], fx[kWidth], fy[kWidth];
+  uint8_t flags[kWidth];
+
+  PartialBlock(const ContactStore& c, size_t p, size_t valid) {
+    for (size_t k = 0; k < kWidth; ++k) {
+      const size_t q = p + (k < valid ? k : 0);
+      i[k] = c.i[q];
+      j[k] = c.j[q];
+      damping[k] = c.damping[q];
+      ft_in[k] = c.ft[q];
+      flags_in[k] = c.flags[q];
+    }
+  }
+  BlockInput input() const { return {i, j, damping, ft_in, flags_in}; }
+  BlockOutput output() { return {fn, ft, overlap, fx, fy, flags}; }
+  void copyTo(ContactStore& c, size_t p, size_t valid) const {
+    std::copy_n(fn, valid, c.fn.data() + p);
+    std::copy_n(ft, valid, c.ft.data() + p);
+    std::copy_n(overlap, valid, c.overlap.data() + p);
+    std::copy_n(fx, valid, c.force_x.data() + p);
+    std::copy_n(fy, valid, c.force_y.data() + p);
+    std::copy_n(flags, valid, c.flags.data() + p);
+  }
+};
+
+template <bool kProject>
+void evaluateChunkIn(const ContactLaw& law, const GrainRecord* records, const std::array<double, 2>& h,
+                     const std::array<double, 2>& rate, double tangential_dt, ContactStore& c, size_t begin,
+                     size_t end, ChunkScatter& scatter) {
+  scatter.touching_count = 0;
+  scatter.sliding = scatter.slip_onsets = 0;
+  Lanes max_ratio = 0.0;
+  auto keep_larger = [&max_ratio](const Lanes& ratio) {
+    where(max_ratio < ratio, max_ratio) = ratio;  // std::max, lane by lane: exact, in any order
+  };
+  // The arrays' addresses in locals: the flags' byte stores could alias the
+  // vectors' own pointers, which the compiler would otherwise reload.
+  const BlockInput in{c.i.data(), c.j.data(), c.damping.data(), c.ft.data(), c.flags.data()};
+  const BlockOutput out{c.fn.data(), c.ft.data(), c.overlap.data(), c.force_x.data(), c.force_y.data(), c.flags.data()};
+  size_t p = begin;
+  for (; p + kWidth <= end; p += kWidth)  // the flags are input and output: read before written
+    keep_larger(evaluateBlock<kProject>(law, records, h, rate, tangential_dt, in.at(p), out.at(p), p - begin,
+                                        kAllLanes, scatter));
+  if (p < end) {
+    PartialBlock partial(c, p, end - p);
+    keep_larger(evaluateBlock<kProject>(law, records, h, rate, tangential_dt, partial.input(), partial.output(),
+                                        p - begin, (1u << (end - p)) - 1, scatter));
+    partial.copyTo(c, p, end - p);
+  }
+  scatter.max_overlap_ratio = 0.0;
+  for (size_t k = 0; k < kWidth; ++k)
+    scatter.max_overlap_ratio = std::max(scatter.max_overlap_ratio, static_cast<double>(max_ratio[k]));
+}
+
+}  // namespace
+
+void packGrainRecords(const Grains& grains, size_t begin, size_t end, std::vector<GrainRecord>& records) {
+  const GrainState& s = grains.state;
+  for (size_t g = begin; g < end; ++g)
+    records[g] = {s.sx[g], s.sy[g], s.ux[g], s.uy[g], s.spin[g], grains.props.radius[g], {0.0, 0.0}};
+}
+
+bool vectorKernelCovers(const ContactLaw& law) { return law.frictional(); }
+
+void evaluateChunkVector(const ContactLaw& law, const std::vector<GrainRecord>& records,
+                         const std::array<double, 2>& h, const std::array<double, 2>& rate, double tangential_dt,
+                         ContactStore& contacts, size_t begin, size_t end, ChunkScatter& out) {
+  if (law.projectsSpring())
+    evaluateChunkIn<true>(law, records.data(), h, rate, tangential_dt, contacts, begin, end, out);
+  else
+    evaluateChunkIn<false>(law, records.data(), h, rate, tangential_dt, contacts, begin, end, out);
+}
+
+}  // namespace grainlog

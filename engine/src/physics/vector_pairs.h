@@ -1,0 +1,51 @@
+// The pair kernel on the vector units: a reduction chunk's pairs evaluated
+// a register's width at a time (std::experimental::simd: 4 doubles with
+// AVX2, 2 with SSE2), each lane the very IEEE operations of the scalar
+// kernel in contact_forces.cpp, so that the bits do not depend on the width.
+//
+// The scalar kernel reads six values of each of a pair's grains from six
+// arrays: twelve scattered cache lines per pair, which is what made gathers
+// cost more than they saved. Here each grain's six values are one record,
+// one cache line, packed once per pass.
+//
+// The kernel writes the pairs' results to the store and leaves for the
+// scatter, which stays scalar and in pair order (the sums' bits depend on
+// their order), the touching pairs of the chunk with their torques and
+// force-branch terms.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <vector>
+
+#include "grainlog/engine/physics/contact_law.h"
+#include "grainlog/engine/physics/contact_store.h"
+#include "grainlog/engine/physics/grain_records.h"
+#include "grainlog/engine/runtime/reduction_chunks.h"
+
+namespace grainlog {
+
+// A chunk's results that the scatter needs beyond the store's arrays, for
+// its touching pairs in pair order: touching[k] is the pair's offset in
+// the chunk.
+struct ChunkScatter {
+  size_t touching_count = 0;
+  std::array<uint16_t, kReductionChunk + 8> touching;  // room for a block's lanes past the last
+  std::array<double, kReductionChunk> torque_i, torque_j;  // a_i f_t, a_j f_t
+  std::array<double, kReductionChunk> branch_xx, branch_yy, branch_xy;  // f (x) l terms
+  long sliding = 0;
+  long slip_onsets = 0;
+  double max_overlap_ratio = 0.0;
+};
+
+// Whether the vector kernel evaluates this law (frictional; either spring
+// rule, either lever arm). Frictionless scenes use the scalar kernel.
+bool vectorKernelCovers(const ContactLaw& law);
+
+// Evaluates pairs [begin, end) of one chunk (end - begin <= kReductionChunk),
+// writing fn, ft, overlap, flags and the force on j to `contacts`.
+void evaluateChunkVector(const ContactLaw& law, const std::vector<GrainRecord>& records,
+                         const std::array<double, 2>& h, const std::array<double, 2>& rate, double tangential_dt,
+                         ContactStore& contacts, size_t begin, size_t end, ChunkScatter& out);
+
+}  // namespace grainlog
