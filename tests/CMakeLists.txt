@@ -11,6 +11,7 @@ add_executable(grainlog_tests
   test_contact_law.cpp
   test_determinism.cpp
   test_energy.cpp
+  test_grain_passes.cpp
   test_lammps_trajectory.cpp
   test_log_stream.cpp
   test_momentum.cpp

@@ -465,14 +465,17 @@ TEST_F(RunLog, AnInterruptedRunSaysItIsResumableAndIs) {
 // --overwrite while a run is being written is refused with the writer's
 // pid, and the live run's log comes out as if nothing had happened.
 TEST_F(RunLog, ASecondWriterIsRefusedWhileARunIsWritten) {
-  const std::string run = biaxial("live");
+  // Loaded five times slower than biaxial()'s runs, so that the run is
+  // still being written while the second writers and the readers try.
+  auto slowly = [](std::string args) { return args.replace(args.find("dsigma1=1e-4"), 12, "dsigma1=2e-5"); };
+  const std::string run = slowly(biaxial("live"));
   whileWriting(run, "live", 1,
                std::string(GRAINLOG_SIM) + " --resume " + out("live") + " > " + out("resume.txt") +
                    " 2>&1; echo $? > " + out("resume_rc.txt") + "; " + GRAINLOG_SIM + " " + run + " --overwrite > " +
                    out("overwrite.txt") + " 2>&1; echo $? > " + out("overwrite_rc.txt") + "; " + GRAINLOG_REANALYZE +
                    " inspect " + out("live") + " > " + out("inspect.txt") + " 2>&1; " + GRAINLOG_REANALYZE + " chi4 " +
                    out("live") + " --out " + out("chi4") + " > " + out("chi4.txt") + " 2>&1; echo $? > " +
-                   out("chi4_rc.txt"));
+                   out("chi4_rc.txt") + "; kill -0 $pid 2> /dev/null && echo live > " + out("alive_after_chi4.txt"));
   for (const char* attempt : {"resume", "overwrite"}) {
     const std::string rc = readFile(dir_ / (std::string(attempt) + "_rc.txt"));
     const std::string said = readFile(dir_ / (std::string(attempt) + ".txt"));
@@ -482,15 +485,17 @@ TEST_F(RunLog, ASecondWriterIsRefusedWhileARunIsWritten) {
     EXPECT_EQ(rc, "2\n") << attempt << ": " << said;
     EXPECT_NE(said.find("being written by another process (pid "), std::string::npos) << attempt << ": " << said;
   }
-  // Readers see the writer: inspect says so, the ensemble commands refuse.
-  if (readFile(dir_ / "chi4_rc.txt") != "0\n") {
+  // Readers see the writer: inspect says so, the ensemble commands refuse
+  // (checked when the writer was still running after chi4, and so through
+  // inspect and chi4; a finished run is read as any other).
+  if (readFile(dir_ / "alive_after_chi4.txt") == "live\n") {
     EXPECT_NE(readFile(dir_ / "inspect.txt").find("the run is being written (pid "), std::string::npos)
         << readFile(dir_ / "inspect.txt");
     EXPECT_EQ(readFile(dir_ / "chi4_rc.txt"), "2\n") << readFile(dir_ / "chi4.txt");
     EXPECT_NE(readFile(dir_ / "chi4.txt").find("still being written"), std::string::npos)
         << readFile(dir_ / "chi4.txt");
   }
-  ASSERT_EQ(sim(biaxial("reference")).exit_code, 0);
+  ASSERT_EQ(sim(slowly(biaxial("reference"))).exit_code, 0);
   expectSameLog("reference", "live");
 }
 

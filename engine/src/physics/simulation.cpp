@@ -88,9 +88,8 @@ CellStepKinematics Simulation::kickAndDrift(double& max_displacement_squared) {
   ScopedPhase timer(profile_, Phase::kKickDrift);
   kickCellFirstHalf(cell_, settings_.dt);
   const CellStepKinematics kinematics = driftCell(cell_, settings_.dt);
-  max_displacement_squared = kickDriftAndMeasure(
-      grains_, 0.5 * settings_.dt, kinematics, settings_.dt, runtime_.kickDrift(), law_.frictional(),
-      [&](size_t k) { return neighbors_.displacementSquared(grains_, cell_, k); });
+  max_displacement_squared = kickDriftAndMeasure(grains_, 0.5 * settings_.dt, kinematics, settings_.dt,
+                                                 runtime_.kickDrift(), law_.frictional(), neighbors_.buildPositions(cell_));
   return kinematics;
 }
 

@@ -4,6 +4,8 @@
 #pragma once
 
 #include <algorithm>
+#include <array>
+#include <cmath>
 #include <type_traits>
 
 #include "grainlog/engine/physics/grains.h"
@@ -74,31 +76,35 @@ struct Largest {
 // Kinetic sums of the current velocities.
 KineticSums measureKinetic(const Grains& grains, ParallelPass& pass);
 
+// Where the grains were when the neighbour list was built, for the drift
+// pass's displacement test (NeighborList::displacementSquared): reduced
+// positions of grains [0, count), count = 0 before the first build, and
+// the cell's current h.
+struct BuildPositions {
+  const double* sx = nullptr;
+  const double* sy = nullptr;
+  size_t count = 0;
+  std::array<double, 2> h{};
+
+  // The squared distance grain k has moved since the build (0 if not built).
+  double displacementSquared(const GrainState& s, size_t k) const {
+    if (k >= count) return 0.0;
+    double dsx = s.sx[k] - sx[k], dsy = s.sy[k] - sy[k];
+    dsx -= std::rint(dsx);  // nearest image
+    dsy -= std::rint(dsy);
+    const double dx = h[0] * dsx, dy = h[1] * dsy;
+    return dx * dx + dy * dy;
+  }
+};
+
 // The first half kick and the drift of every grain in one pass over memory
-// (s advances with h_mid of `cell`); returns the largest `measure(k)` taken
-// after grain k's drift (the neighbour list's displacement test).
-// `spins`: whether the scene has torques (grain_update::kick).
-template <typename Measure>
+// (s advances with h_mid of `cell`); returns the largest squared
+// displacement since the neighbour list's build, taken after each grain's
+// drift. `spins`: whether the scene has torques (grain_update::kick). A
+// vector register's width of grains at a time, each lane the operations of
+// grain_update::kick and drift: the same bits as one grain at a time.
 double kickDriftAndMeasure(Grains& grains, double dt_half, const CellStepKinematics& cell, double dt,
-                           ParallelPass& pass, bool spins, Measure measure) {
-  const double scale_x = dt / cell.h_mid[0], scale_y = dt / cell.h_mid[1];
-  auto run = [&](auto spins_constant) {
-    constexpr bool kSpins = decltype(spins_constant)::value;
-    return pass
-        .reduce<grain_update::Largest>(grains.size(),
-                                       [&](size_t begin, size_t end) {
-                                         grain_update::Largest largest;
-                                         for (size_t k = begin; k < end; ++k) {
-                                           grain_update::kick<kSpins>(grains.state, grains.props, k, dt_half);
-                                           grain_update::drift(grains.state, k, scale_x, scale_y);
-                                           largest.value = std::max(largest.value, measure(k));
-                                         }
-                                         return largest;
-                                       })
-        .value;
-  };
-  return spins ? run(std::true_type{}) : run(std::false_type{});
-}
+                           ParallelPass& pass, bool spins, const BuildPositions& built);
 
 // The second half kick, with the kinetic sums of the kicked velocities;
 // spins are kicked only if `spins`.

@@ -15,6 +15,7 @@
 
 #include "grainlog/engine/physics/contact_store.h"
 #include "grainlog/engine/physics/grains.h"
+#include "grainlog/engine/physics/integrator.h"
 #include "grainlog/engine/physics/periodic_cell.h"
 
 namespace grainlog {
@@ -32,12 +33,10 @@ class NeighborList {
   // which the step measures in its drift pass (displacementSquared).
   bool needsRebuild(double max_displacement_squared, const PeriodicCell& cell) const;
   double displacementSquared(const Grains& g, const PeriodicCell& cell, size_t k) const {
-    if (k >= sx_build_.size()) return 0.0;  // never built: needsRebuild says so
-    double dsx = g.state.sx[k] - sx_build_[k], dsy = g.state.sy[k] - sy_build_[k];
-    dsx -= std::rint(dsx);  // nearest image
-    dsy -= std::rint(dsy);
-    const double dx = cell.h[0] * dsx, dy = cell.h[1] * dsy;
-    return dx * dx + dy * dy;
+    return buildPositions(cell).displacementSquared(g.state, k);  // 0 if never built: needsRebuild says so
+  }
+  BuildPositions buildPositions(const PeriodicCell& cell) const {
+    return {sx_build_.data(), sy_build_.data(), sx_build_.size(), cell.h};
   }
 
   // The cell must exceed twice the listing range on each axis, so that the
