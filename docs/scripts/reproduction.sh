@@ -7,7 +7,8 @@
 # n10000_fast), whatever runs they hold; no log is needed. Runs collapse
 # over the three sizes (l* and l*/l*_null), chi4 per size and compare at
 # both rates, prints the tables (markdown) with
-# docs/scripts/reproduction_summary.py and copies the figures into
+# docs/scripts/reproduction_summary.py (and the rate table of N = 10000 with
+# docs/scripts/rate_table.py) and copies the figures into
 # docs/figures/reproduction/.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/../.." && pwd)
@@ -33,6 +34,11 @@ if [ -n "$large_fast" ]; then
 fi
 
 /usr/bin/python3 "$root/docs/scripts/reproduction_summary.py" "$results" "$out" | tee "$out/table.md"
+if [ -n "$large_fast" ]; then
+  echo; echo "Loading rate, N = 10000:"; echo
+  /usr/bin/python3 "$root/docs/scripts/rate_table.py" "$results/n10000/n10000" "$results/n10000/n10000_fast" |
+    tee "$out/rate_table.md"
+fi
 mkdir -p "$root/docs/figures/reproduction"
 cp "$out/collapse/collapse.png" "$root/docs/figures/reproduction/collapse.png"
 cp "$out/collapse_ratio/collapse.png" "$root/docs/figures/reproduction/collapse_ratio.png"

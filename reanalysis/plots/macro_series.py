@@ -116,4 +116,8 @@ def summary(run):
     s["dS_S0_at_tau_c"] = float(ds[at_c])
     s["eps1_at_tau_c"] = float(b["eps1"][at_c])
     s["contracts_then_dilates"] = bool(ds[k_min] < 0 and ds[-1] > ds[k_min] and k_min > 0)
+    s["contracted_at_tau_c"] = bool(ds[at_c] < 0)
+    if "sliding_fraction" in b:
+        loading = (b["tau"] > 1.0) & (b["tau"] < 1.8)
+        s["sliding_fraction_loading"] = float(np.mean(b["sliding_fraction"][loading]))
     return s

@@ -31,6 +31,8 @@ ROWS = [
     ("min_dS_S0", "peak contraction dS/S0", "< 0", "{:.2e}"),
     ("dS_S0_at_tau_c", "dS/S0 at tau_c", "< 0", "{:.2e}"),
     ("contracts_then_dilates", "contraction then dilation", "yes", "{}"),
+    ("contracted_at_tau_c", "still contracted at tau_c (dS/S0 < 0)", "yes", "{}"),
+    ("sliding_fraction_loading", "sliding fraction of the contacts, tau in 1..1.8", "-", "{:.3f}"),
     ("max_dev_sigma_xx", "max abs(sigma_xx - sigma3), tau < 0.9 tau_c", "-", "{:.2e}"),
     ("max_dev_sigma_yy", "max abs(sigma_yy - sigma1), tau < 0.9 tau_c", "-", "{:.2e}"),
 ]
