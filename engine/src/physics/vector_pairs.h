@@ -3,10 +3,10 @@
 // AVX2, 2 with SSE2), each lane the very IEEE operations of the scalar
 // kernel in contact_forces.cpp, so that the bits do not depend on the width.
 //
-// The scalar kernel reads six values of each of a pair's grains from six
-// arrays: twelve scattered cache lines per pair, which is what made gathers
-// cost more than they saved. Here each grain's six values are one record,
-// one cache line, packed once per pass.
+// A pair needs six values of each of its grains; from the grains' six
+// arrays that is twelve scattered cache lines, which cost a vector kernel
+// more than its arithmetic saves. Here each grain's six values are one
+// record, one cache line, packed once per pass (grain_records.h).
 //
 // The kernel writes the pairs' results to the store and leaves for the
 // scatter, which stays scalar and in pair order (the sums' bits depend on
