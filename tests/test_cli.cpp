@@ -103,6 +103,7 @@ TEST_F(Cli, RejectsBadInputWithKeyValueAndExitTwo) {
   EXPECT_TRUE(badInput("--contact.lever_arm=middle", "contact.lever_arm = middle"));
   EXPECT_TRUE(badInput("--contact.tangential_spring=twist", "contact.tangential_spring = twist"));
   EXPECT_TRUE(badInput("--numerics.precision=single", "numerics.precision = single"));
+  EXPECT_TRUE(badInput("--numerics.pair_kernel=simd", "numerics.pair_kernel = simd"));
   EXPECT_TRUE(badInput("--biaxial.control=shear", "biaxial.control = shear"));
   EXPECT_TRUE(badInput("--biaxial.lateral_control=none", "biaxial.lateral_control = none"));
   EXPECT_TRUE(badInput("--biaxial.strain_rate=nan", "biaxial.strain_rate"));
