@@ -28,7 +28,7 @@ if [ "${GRAINLOG_SKIP_SANITIZERS:-0}" != 1 ]; then
     -DCMAKE_EXE_LINKER_FLAGS=-fsanitize=thread -DGRAINLOG_BUILD_BENCH=OFF
   cmake --build build-tsan --target grainlog_tests -j "$jobs"
   TSAN_OPTIONS=halt_on_error=1 build-tsan/tests/grainlog_tests --gtest_brief=1 \
-    --gtest_filter='ThreadTeam.*:WorkSplit.*:ParallelPass.*:Determinism.*:ReducedModels.*'
+    --gtest_filter='ThreadTeam.*:WorkSplit.*:ParallelPass.*:Determinism.*:ReducedModels.*:VectorPairs.*'
 
   scripts/check_naming.sh build
 
