@@ -199,11 +199,14 @@ PairSums evaluateChunkOnVectors(const ContactLaw& law, const std::array<double, 
   sums.sliding = chunk.sliding;
   sums.slip_onsets = chunk.slip_onsets;
   sums.max_overlap_ratio = chunk.max_overlap_ratio;
-  for (size_t k = 0; k < chunk.touching_count; ++k) {
-    const size_t q = chunk.touching[k];
-    sums.force_branch.xx += chunk.branch_xx[q];
-    sums.force_branch.yy += chunk.branch_yy[q];
-    sums.force_branch.xy += chunk.branch_xy[q];
+  StressTensor& branch = sums.force_branch;
+  if (!scatter || kSkipShared) {
+    for (size_t k = 0; k < chunk.touching_count; ++k) {
+      const size_t q = chunk.touching[k];
+      branch.xx += chunk.branch_xx[q];
+      branch.yy += chunk.branch_yy[q];
+      branch.xy += chunk.branch_xy[q];
+    }
   }
   if (!scatter) return sums;
   if constexpr (kSkipShared) {
@@ -212,7 +215,8 @@ PairSums evaluateChunkOnVectors(const ContactLaw& law, const std::array<double, 
       scatterPair<true, true>(c, p, c.force_x[p], c.force_y[p], chunk.torque_i[q], chunk.torque_j[q], *scatter, &plan);
     }
   } else {
-    // scatterPair<true, false> with the arrays' addresses in registers.
+    // scatterPair<true, false> with the arrays' addresses in registers, and
+    // the force-branch sums in the same loop.
     const uint32_t* pair_i = c.i.data() + begin;
     const uint32_t* pair_j = c.j.data() + begin;
     const double* force_x = c.force_x.data() + begin;
@@ -220,8 +224,12 @@ PairSums evaluateChunkOnVectors(const ContactLaw& law, const std::array<double, 
     double* grain_fx = scatter->fx.data();
     double* grain_fy = scatter->fy.data();
     double* grain_torque = scatter->torque.data();
+    double xx = 0.0, yy = 0.0, xy = 0.0;
     for (size_t k = 0; k < chunk.touching_count; ++k) {
       const size_t q = chunk.touching[k];
+      xx += chunk.branch_xx[q];
+      yy += chunk.branch_yy[q];
+      xy += chunk.branch_xy[q];
       const uint32_t i = pair_i[q], j = pair_j[q];
       const double fx = force_x[q], fy = force_y[q];
       grain_fx[j] += fx;
@@ -231,6 +239,7 @@ PairSums evaluateChunkOnVectors(const ContactLaw& law, const std::array<double, 
       grain_fy[i] -= fy;
       grain_torque[i] -= chunk.torque_i[q];
     }
+    branch = {xx, yy, xy};
   }
   return sums;
 }

@@ -111,26 +111,45 @@ unsigned slidingBits(const uint8_t* flags) {
   return static_cast<unsigned>((ones * 0x0102040810204080u) >> 56);  // byte k -> bit k, in the top byte
 }
 
-// Lane k of each touching lane's offset in the chunk, packed to the front.
-constexpr auto kTouchingLanes = [] {
-  std::array<std::array<uint8_t, kWidth>, (1u << kWidth)> table{};
+static_assert(kWidth <= 4, "a block's touching lanes as 16-bit offsets in a 64-bit word");
+
+// The lanes set in b, packed to the front as 16-bit fields of one word:
+// adding the block's offset to every field gives the touching pairs'
+// offsets in the chunk, stored with one write.
+constexpr std::array<uint64_t, (1u << kWidth)> kTouchingLanes = [] {
+  std::array<uint64_t, (1u << kWidth)> table{};
   for (unsigned b = 0; b < table.size(); ++b) {
     unsigned n = 0;
     for (unsigned k = 0; k < kWidth; ++k)
-      if (b >> k & 1u) table[b][n++] = static_cast<uint8_t>(k);
+      if (b >> k & 1u) table[b] |= uint64_t{k} << (16 * n++);
   }
   return table;
+}();
+constexpr uint64_t kEveryField = [] {
+  uint64_t ones = 0;
+  for (unsigned k = 0; k < kWidth; ++k) ones |= uint64_t{1} << (16 * k);
+  return ones;
 }();
 
 Lanes load(const double* from) { return Lanes(from, stdx::element_aligned); }
 void store(const Lanes& v, double* to) { v.copy_to(to, stdx::element_aligned); }
+
+// The chunk's counts so far, in locals of the chunk's loop: kept in memory
+// (ChunkScatter), every byte store of the flags would make the compiler
+// reload them.
+struct Tally {
+  size_t touching = 0;
+  long sliding = 0;
+  long slip_onsets = 0;
+};
 
 // One block, lane by lane the scalar kernel's double path (contact_forces.cpp).
 // Returns each lane's overlap over its smaller radius.
 template <bool kProject>
 [[gnu::always_inline]] inline Lanes evaluateBlock(const ContactLaw& law, const GrainRecord* records, const std::array<double, 2>& h,
                     const std::array<double, 2>& rate, double tangential_dt, const BlockInput& in,
-                    const BlockOutput& out, size_t offset, unsigned valid, ChunkScatter& scatter) {
+                    const BlockOutput& out, size_t offset, unsigned valid, ChunkScatter& scatter,
+                    Tally& tally) {
   const GrainLanes gi = loadGrains(records, in.i), gj = loadGrains(records, in.j);
   Lanes dsx = gj.sx - gi.sx, dsy = gj.sy - gi.sy;
   dsx -= stdx::rint(dsx);
@@ -192,11 +211,11 @@ template <bool kProject>
                          kBitsToBytes[sliding] * contact_flag::kSliding |
                          kBitsToBytes[onsets] * contact_flag::kSlipOnset;
   std::memcpy(out.flags, &flags, kWidth);
-  scatter.sliding += __builtin_popcount(sliding);
-  scatter.slip_onsets += __builtin_popcount(onsets);
-  for (size_t k = 0; k < kWidth; ++k)
-    scatter.touching[scatter.touching_count + k] = static_cast<uint16_t>(offset + kTouchingLanes[touching][k]);
-  scatter.touching_count += static_cast<size_t>(__builtin_popcount(touching));
+  tally.sliding += __builtin_popcount(sliding);
+  tally.slip_onsets += __builtin_popcount(onsets);
+  const uint64_t offsets = kTouchingLanes[touching] + offset * kEveryField;
+  std::memcpy(&scatter.touching[tally.touching], &offsets, kWidth * sizeof(uint16_t));
+  tally.touching += static_cast<size_t>(__builtin_popcount(touching));
 
   Lanes smaller = gi.radius;
   where(gj.radius < gi.radius, smaller) = gj.radius;
@@ -237,29 +256,34 @@ struct PartialBlock {
 };
 
 template <bool kProject>
-void evaluateChunkIn(const ContactLaw& law, const GrainRecord* records, const std::array<double, 2>& h,
-                     const std::array<double, 2>& rate, double tangential_dt, ContactStore& c, size_t begin,
-                     size_t end, ChunkScatter& scatter) {
-  scatter.touching_count = 0;
-  scatter.sliding = scatter.slip_onsets = 0;
+void evaluateChunkIn(const ContactLaw& shared_law, const GrainRecord* records,
+                     const std::array<double, 2>& shared_h, const std::array<double, 2>& shared_rate,
+                     double tangential_dt, ContactStore& c, size_t begin, size_t end, ChunkScatter& scatter) {
+  // Locals, like the arrays' addresses and the counts: the flags' byte
+  // stores could alias anything in memory, which the compiler would
+  // otherwise load again for every block.
+  const ContactLaw law = shared_law;
+  const std::array<double, 2> h = shared_h, rate = shared_rate;
+  const BlockInput in{c.i.data(), c.j.data(), c.damping.data(), c.ft.data(), c.flags.data()};
+  const BlockOutput out{c.fn.data(), c.ft.data(), c.overlap.data(), c.force_x.data(), c.force_y.data(), c.flags.data()};
+  Tally tally;
   Lanes max_ratio = 0.0;
   auto keep_larger = [&max_ratio](const Lanes& ratio) {
     where(max_ratio < ratio, max_ratio) = ratio;  // std::max, lane by lane: exact, in any order
   };
-  // The arrays' addresses in locals: the flags' byte stores could alias the
-  // vectors' own pointers, which the compiler would otherwise reload.
-  const BlockInput in{c.i.data(), c.j.data(), c.damping.data(), c.ft.data(), c.flags.data()};
-  const BlockOutput out{c.fn.data(), c.ft.data(), c.overlap.data(), c.force_x.data(), c.force_y.data(), c.flags.data()};
   size_t p = begin;
   for (; p + kWidth <= end; p += kWidth)  // the flags are input and output: read before written
     keep_larger(evaluateBlock<kProject>(law, records, h, rate, tangential_dt, in.at(p), out.at(p), p - begin,
-                                        kAllLanes, scatter));
+                                        kAllLanes, scatter, tally));
   if (p < end) {
     PartialBlock partial(c, p, end - p);
     keep_larger(evaluateBlock<kProject>(law, records, h, rate, tangential_dt, partial.input(), partial.output(),
-                                        p - begin, (1u << (end - p)) - 1, scatter));
+                                        p - begin, (1u << (end - p)) - 1, scatter, tally));
     partial.copyTo(c, p, end - p);
   }
+  scatter.touching_count = tally.touching;
+  scatter.sliding = tally.sliding;
+  scatter.slip_onsets = tally.slip_onsets;
   scatter.max_overlap_ratio = 0.0;
   for (size_t k = 0; k < kWidth; ++k)
     scatter.max_overlap_ratio = std::max(scatter.max_overlap_ratio, static_cast<double>(max_ratio[k]));
