@@ -12,8 +12,7 @@
 
 namespace grainlog::bench {
 
-inline std::unique_ptr<Simulation> initializedSimulation(
-    Packing p, int threads, NumericsConfig numerics = {}) {
+inline std::unique_ptr<Simulation> initializedSimulation(Packing p, int threads, NumericsConfig numerics = {}) {
   EngineConfig config;
   config.run.threads = threads;
   config.numerics = numerics;

@@ -76,7 +76,8 @@ void BM_PairForcesAndScatter(benchmark::State& state) {
   ParallelPass even(team, true);
   ScatterPlan plan = planScatter(sim->contacts(), sim->grains().size(), even);
   const NumericsConfig numerics = numericsOf(state.range(2));
-  const Precision precision = numerics.precision == ArithmeticPrecision::kMixed ? Precision::kMixed : Precision::kDouble;
+  const Precision precision =
+      numerics.precision == ArithmeticPrecision::kMixed ? Precision::kMixed : Precision::kDouble;
   const PairKernel kernel = numerics.pair_kernel == PairWalk::kScalar ? PairKernel::kScalar : PairKernel::kVector;
   for (auto _ : state) {
     PairSums sums = computePairForcesAndScatter(sim->law(), sim->grains(), sim->cell().h, {0.0, 0.0}, sim->dt(),

@@ -28,7 +28,9 @@ const LawCase kLaws[] = {{"contact point, rotate", ContactLaw::kMidOverlap, fals
                          {"radius, project", ContactLaw::kRadii, true},
                          {"radius, rotate", ContactLaw::kRadii, false}};
 
-ContactLaw lawOf(const LawCase& c) { return ContactLaw(1000.0, 800.0, 0.4, 0.5, c.lever_shrink, c.project); }
+ContactLaw lawOf(const LawCase& c) {
+  return ContactLaw(1000.0, 800.0, 0.4, 0.5, c.lever_shrink, c.project);
+}
 
 // A gas squeezed into a stressed packing, so that contacts touch, slide,
 // start to slide and open, with spins, and pairs reach across the boundary.

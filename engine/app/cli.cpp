@@ -122,8 +122,7 @@ po::options_description configOptions(EngineConfig& c, WordKeys& words) {
   d.add_options()("numerics.precision", po::value<std::string>(&words.precision)->default_value(words.precision),
                   "the pair kernel's arithmetic: double, or mixed (each contact's geometry and force in float; "
                   "positions, springs, torques and sums in double; its price in docs/tradeoffs.md)");
-  d.add_options()("numerics.pair_kernel",
-                  po::value<std::string>(&words.pair_kernel)->default_value(words.pair_kernel),
+  d.add_options()("numerics.pair_kernel", po::value<std::string>(&words.pair_kernel)->default_value(words.pair_kernel),
                   "vector: the pair pass evaluates a vector register's width of pairs at a time; scalar: one "
                   "at a time. The same bits (mixed precision and frictionless scenes always run scalar)");
   return d;

@@ -190,8 +190,8 @@ bool onVectors(PairKernel kernel, Precision precision, const ContactLaw& law) {
 // sums and scatter, in pair order as in evaluateChunk: the same bits.
 template <bool kSkipShared>
 PairSums evaluateChunkOnVectors(const ContactLaw& law, const std::array<double, 2>& h,
-                                const std::array<double, 2>& rate, double tangential_dt, ContactStore& c,
-                                size_t begin, size_t end, GrainState* scatter, ScatterPlan& plan) {
+                                const std::array<double, 2>& rate, double tangential_dt, ContactStore& c, size_t begin,
+                                size_t end, GrainState* scatter, ScatterPlan& plan) {
   ChunkScatter chunk;
   evaluateChunkVector(law, plan.records, h, rate, tangential_dt, c, begin, end, chunk);
   PairSums sums;
@@ -352,8 +352,8 @@ PairSums scatterOnThreads(const ContactLaw& law, Grains& grains, const std::arra
       const double start = secondsNow();
       for (size_t c = plan.part_begin[t]; c < plan.part_begin[t + 1]; ++c) {
         const auto [begin, end] = chunkBounds(c, n);
-        partial[c] = evaluateRange<true>(precision, law, grains, h, rate, tangential_dt, contacts, begin, end, &s, &plan,
-                                         on_vectors);
+        partial[c] = evaluateRange<true>(precision, law, grains, h, rate, tangential_dt, contacts, begin, end, &s,
+                                         &plan, on_vectors);
       }
       pass.record(t, plan.part_begin[t + 1] - plan.part_begin[t], secondsNow() - start);
     }
@@ -405,8 +405,7 @@ PairSums computePairForces(const ContactLaw& law, const Grains& grains, const st
 
 PairSums computePairForcesAndScatter(const ContactLaw& law, Grains& grains, const std::array<double, 2>& h,
                                      const std::array<double, 2>& rate, double tangential_dt, ContactStore& contacts,
-                                     ScatterPlan& plan, ParallelPass& pass, Precision precision,
-                                     PairKernel kernel) {
+                                     ScatterPlan& plan, ParallelPass& pass, Precision precision, PairKernel kernel) {
   if (plan.shares_version != pass.sharesVersion()) plan = planScatter(contacts, grains.size(), pass);
   const bool on_vectors = onVectors(kernel, precision, law);
   if (on_vectors) plan.records.resize(grains.size());

@@ -9,8 +9,12 @@ namespace stdx = std::experimental;
 using Lanes = stdx::native_simd<double>;
 constexpr size_t kWidth = Lanes::size();
 
-Lanes load(const double* from) { return Lanes(from, stdx::element_aligned); }
-void store(const Lanes& v, double* to) { v.copy_to(to, stdx::element_aligned); }
+Lanes load(const double* from) {
+  return Lanes(from, stdx::element_aligned);
+}
+void store(const Lanes& v, double* to) {
+  v.copy_to(to, stdx::element_aligned);
+}
 
 // grain_update::kick and drift of grains [k, k + kWidth), lane by lane.
 template <bool kSpins>

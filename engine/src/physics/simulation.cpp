@@ -88,8 +88,9 @@ CellStepKinematics Simulation::kickAndDrift(double& max_displacement_squared) {
   ScopedPhase timer(profile_, Phase::kKickDrift);
   kickCellFirstHalf(cell_, settings_.dt);
   const CellStepKinematics kinematics = driftCell(cell_, settings_.dt);
-  max_displacement_squared = kickDriftAndMeasure(grains_, 0.5 * settings_.dt, kinematics, settings_.dt,
-                                                 runtime_.kickDrift(), law_.frictional(), neighbors_.buildPositions(cell_));
+  max_displacement_squared =
+      kickDriftAndMeasure(grains_, 0.5 * settings_.dt, kinematics, settings_.dt, runtime_.kickDrift(),
+                          law_.frictional(), neighbors_.buildPositions(cell_));
   return kinematics;
 }
 
@@ -107,9 +108,8 @@ StepStatus Simulation::refreshNeighbors(bool force, double max_displacement_squa
 void Simulation::computeForces(const std::array<double, 2>& h, const std::array<double, 2>& rate,
                                double tangential_dt) {
   ScopedPhase timer(profile_, Phase::kPairForces);
-  pair_sums_ =
-      computePairForcesAndScatter(law_, grains_, h, rate, tangential_dt, contacts_, scatter_plan_, runtime_.pairs(),
-                                               settings_.precision, settings_.pair_kernel);
+  pair_sums_ = computePairForcesAndScatter(law_, grains_, h, rate, tangential_dt, contacts_, scatter_plan_,
+                                           runtime_.pairs(), settings_.precision, settings_.pair_kernel);
 }
 
 // The second half kick, with the kinetic sums of the new velocities.

@@ -67,9 +67,12 @@ GrainLanes loadGrains(const GrainRecord* records, const uint32_t* index) {
   // spin, radius of records 0 and 2, of 1 and 3.
   const __m256d b02 = _mm256_insertf128_pd(_mm256_castpd128_pd256(_mm_load_pd(r0 + 4)), _mm_load_pd(r2 + 4), 1);
   const __m256d b13 = _mm256_insertf128_pd(_mm256_castpd128_pd256(_mm_load_pd(r1 + 4)), _mm_load_pd(r3 + 4), 1);
-  return {Lanes(_mm256_permute2f128_pd(lo01, lo23, 0x20)), Lanes(_mm256_permute2f128_pd(hi01, hi23, 0x20)),
-          Lanes(_mm256_permute2f128_pd(lo01, lo23, 0x31)), Lanes(_mm256_permute2f128_pd(hi01, hi23, 0x31)),
-          Lanes(_mm256_unpacklo_pd(b02, b13)), Lanes(_mm256_unpackhi_pd(b02, b13))};
+  return {Lanes(_mm256_permute2f128_pd(lo01, lo23, 0x20)),
+          Lanes(_mm256_permute2f128_pd(hi01, hi23, 0x20)),
+          Lanes(_mm256_permute2f128_pd(lo01, lo23, 0x31)),
+          Lanes(_mm256_permute2f128_pd(hi01, hi23, 0x31)),
+          Lanes(_mm256_unpacklo_pd(b02, b13)),
+          Lanes(_mm256_unpackhi_pd(b02, b13))};
 }
 
 // Bit k set where lane k of `mask` is.
@@ -81,7 +84,7 @@ unsigned laneBits(const LaneMask& mask) {
 #else
 GrainLanes loadGrains(const GrainRecord* records, const uint32_t* index) {
   auto field = [&](double GrainRecord::*f) { return Lanes([&](auto k) { return records[index[k]].*f; }); };
-  return {field(&GrainRecord::sx), field(&GrainRecord::sy), field(&GrainRecord::ux),
+  return {field(&GrainRecord::sx), field(&GrainRecord::sy),   field(&GrainRecord::ux),
           field(&GrainRecord::uy), field(&GrainRecord::spin), field(&GrainRecord::radius)};
 }
 
@@ -107,7 +110,7 @@ constexpr std::array<uint64_t, (1u << kWidth)> kBitsToBytes = [] {
 unsigned slidingBits(const uint8_t* flags) {
   uint64_t bytes = 0;
   std::memcpy(&bytes, flags, kWidth);
-  const uint64_t ones = (bytes >> 1) & 0x0101010101010101u;  // kSliding is bit 1
+  const uint64_t ones = (bytes >> 1) & 0x0101010101010101u;          // kSliding is bit 1
   return static_cast<unsigned>((ones * 0x0102040810204080u) >> 56);  // byte k -> bit k, in the top byte
 }
 
@@ -131,8 +134,12 @@ constexpr uint64_t kEveryField = [] {
   return ones;
 }();
 
-Lanes load(const double* from) { return Lanes(from, stdx::element_aligned); }
-void store(const Lanes& v, double* to) { v.copy_to(to, stdx::element_aligned); }
+Lanes load(const double* from) {
+  return Lanes(from, stdx::element_aligned);
+}
+void store(const Lanes& v, double* to) {
+  v.copy_to(to, stdx::element_aligned);
+}
 
 // The chunk's counts so far, in locals of the chunk's loop: kept in memory
 // (ChunkScatter), every byte store of the flags would make the compiler
@@ -146,10 +153,10 @@ struct Tally {
 // One block, lane by lane the scalar kernel's double path (contact_forces.cpp).
 // Returns each lane's overlap over its smaller radius.
 template <bool kProject>
-[[gnu::always_inline]] inline Lanes evaluateBlock(const ContactLaw& law, const GrainRecord* records, const std::array<double, 2>& h,
-                    const std::array<double, 2>& rate, double tangential_dt, const BlockInput& in,
-                    const BlockOutput& out, size_t offset, unsigned valid, ChunkScatter& scatter,
-                    Tally& tally) {
+[[gnu::always_inline]] inline Lanes evaluateBlock(const ContactLaw& law, const GrainRecord* records,
+                                                  const std::array<double, 2>& h, const std::array<double, 2>& rate,
+                                                  double tangential_dt, const BlockInput& in, const BlockOutput& out,
+                                                  size_t offset, unsigned valid, ChunkScatter& scatter, Tally& tally) {
   const GrainLanes gi = loadGrains(records, in.i), gj = loadGrains(records, in.j);
   Lanes dsx = gj.sx - gi.sx, dsy = gj.sy - gi.sy;
   dsx -= stdx::rint(dsx);
@@ -256,9 +263,9 @@ struct PartialBlock {
 };
 
 template <bool kProject>
-void evaluateChunkIn(const ContactLaw& shared_law, const GrainRecord* records,
-                     const std::array<double, 2>& shared_h, const std::array<double, 2>& shared_rate,
-                     double tangential_dt, ContactStore& c, size_t begin, size_t end, ChunkScatter& scatter) {
+void evaluateChunkIn(const ContactLaw& shared_law, const GrainRecord* records, const std::array<double, 2>& shared_h,
+                     const std::array<double, 2>& shared_rate, double tangential_dt, ContactStore& c, size_t begin,
+                     size_t end, ChunkScatter& scatter) {
   // Locals, like the arrays' addresses and the counts: the flags' byte
   // stores could alias anything in memory, which the compiler would
   // otherwise load again for every block.
@@ -273,8 +280,8 @@ void evaluateChunkIn(const ContactLaw& shared_law, const GrainRecord* records,
   };
   size_t p = begin;
   for (; p + kWidth <= end; p += kWidth)  // the flags are input and output: read before written
-    keep_larger(evaluateBlock<kProject>(law, records, h, rate, tangential_dt, in.at(p), out.at(p), p - begin,
-                                        kAllLanes, scatter, tally));
+    keep_larger(evaluateBlock<kProject>(law, records, h, rate, tangential_dt, in.at(p), out.at(p), p - begin, kAllLanes,
+                                        scatter, tally));
   if (p < end) {
     PartialBlock partial(c, p, end - p);
     keep_larger(evaluateBlock<kProject>(law, records, h, rate, tangential_dt, partial.input(), partial.output(),
@@ -326,11 +333,13 @@ void packGrainRecords(const Grains& grains, size_t begin, size_t end, std::vecto
   }
 }
 
-bool vectorKernelCovers(const ContactLaw& law) { return law.frictional(); }
+bool vectorKernelCovers(const ContactLaw& law) {
+  return law.frictional();
+}
 
-void evaluateChunkVector(const ContactLaw& law, const std::vector<GrainRecord>& records,
-                         const std::array<double, 2>& h, const std::array<double, 2>& rate, double tangential_dt,
-                         ContactStore& contacts, size_t begin, size_t end, ChunkScatter& out) {
+void evaluateChunkVector(const ContactLaw& law, const std::vector<GrainRecord>& records, const std::array<double, 2>& h,
+                         const std::array<double, 2>& rate, double tangential_dt, ContactStore& contacts, size_t begin,
+                         size_t end, ChunkScatter& out) {
   if (law.projectsSpring())
     evaluateChunkIn<true>(law, records.data(), h, rate, tangential_dt, contacts, begin, end, out);
   else

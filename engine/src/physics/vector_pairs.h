@@ -30,8 +30,8 @@ namespace grainlog {
 // the chunk.
 struct ChunkScatter {
   size_t touching_count = 0;
-  std::array<uint16_t, kReductionChunk + 8> touching;  // room for a block's lanes past the last
-  std::array<double, kReductionChunk> torque_i, torque_j;  // a_i f_t, a_j f_t
+  std::array<uint16_t, kReductionChunk + 8> touching;                   // room for a block's lanes past the last
+  std::array<double, kReductionChunk> torque_i, torque_j;               // a_i f_t, a_j f_t
   std::array<double, kReductionChunk> branch_xx, branch_yy, branch_xy;  // f (x) l terms
   long sliding = 0;
   long slip_onsets = 0;
@@ -44,8 +44,8 @@ bool vectorKernelCovers(const ContactLaw& law);
 
 // Evaluates pairs [begin, end) of one chunk (end - begin <= kReductionChunk),
 // writing fn, ft, overlap, flags and the force on j to `contacts`.
-void evaluateChunkVector(const ContactLaw& law, const std::vector<GrainRecord>& records,
-                         const std::array<double, 2>& h, const std::array<double, 2>& rate, double tangential_dt,
-                         ContactStore& contacts, size_t begin, size_t end, ChunkScatter& out);
+void evaluateChunkVector(const ContactLaw& law, const std::vector<GrainRecord>& records, const std::array<double, 2>& h,
+                         const std::array<double, 2>& rate, double tangential_dt, ContactStore& contacts, size_t begin,
+                         size_t end, ChunkScatter& out);
 
 }  // namespace grainlog

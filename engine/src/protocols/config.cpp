@@ -163,7 +163,9 @@ const char* arithmeticPrecisionName(ArithmeticPrecision precision) {
   return precision == ArithmeticPrecision::kMixed ? "mixed" : "double";
 }
 
-const char* pairWalkName(PairWalk walk) { return walk == PairWalk::kScalar ? "scalar" : "vector"; }
+const char* pairWalkName(PairWalk walk) {
+  return walk == PairWalk::kScalar ? "scalar" : "vector";
+}
 
 const char* axisDriveName(AxisDrive drive) {
   return drive == AxisDrive::kStrain ? "strain" : "stress";

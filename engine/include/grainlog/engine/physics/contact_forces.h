@@ -89,8 +89,7 @@ ScatterPlan planScatter(const ContactStore& contacts, size_t grain_count, const 
 // pass's shares have moved since. The pass writes the plan's slots.
 PairSums computePairForcesAndScatter(const ContactLaw& law, Grains& grains, const std::array<double, 2>& h,
                                      const std::array<double, 2>& rate, double tangential_dt, ContactStore& contacts,
-                                     ScatterPlan& plan, ParallelPass& pass,
-                                     Precision precision = Precision::kDouble,
+                                     ScatterPlan& plan, ParallelPass& pass, Precision precision = Precision::kDouble,
                                      PairKernel kernel = PairKernel::kVector);
 
 // Net force and torque of every grain from its pairs' forces, summed in

@@ -36,7 +36,7 @@ struct SimulationSettings {
   double skin = 0.1;               // Verlet skin (length)
   int threads = 1;                 // results are identical for any value
   double max_overlap_ratio = 0.2;  // error when an overlap exceeds this fraction of the smaller radius
-  Precision precision = Precision::kDouble;     // the pair kernel's arithmetic
+  Precision precision = Precision::kDouble;      // the pair kernel's arithmetic
   PairKernel pair_kernel = PairKernel::kVector;  // and how it walks the pairs
 };
 
