@@ -71,17 +71,15 @@ void BM_PairForces(benchmark::State& state) {
 // The step's force phase: pair forces and each grain's sum in one pass.
 // state.range(2): the arithmetic (0 double, 1 mixed).
 void BM_PairForcesAndScatter(benchmark::State& state) {
-  auto sim = benchSimulation(state.range(0), static_cast<int>(state.range(1)));
+  auto sim = bench::initializedSimulation(benchPacking(state.range(0)), static_cast<int>(state.range(1)),
+                                          numericsOf(state.range(2)));
   ThreadTeam team(sim->settings().threads);  // the pass's own (the simulation's sleeps)
   ParallelPass even(team, true);
   ScatterPlan plan = planScatter(sim->contacts(), sim->grains().size(), even);
-  const NumericsConfig numerics = numericsOf(state.range(2));
-  const Precision precision =
-      numerics.precision == ArithmeticPrecision::kMixed ? Precision::kMixed : Precision::kDouble;
-  const PairKernel kernel = numerics.pair_kernel == PairWalk::kScalar ? PairKernel::kScalar : PairKernel::kVector;
+  const SimulationSettings& settings = sim->settings();
   for (auto _ : state) {
     PairSums sums = computePairForcesAndScatter(sim->law(), sim->grains(), sim->cell().h, {0.0, 0.0}, sim->dt(),
-                                                sim->contacts(), plan, even, precision, kernel);
+                                                sim->contacts(), plan, even, settings.precision, settings.pair_kernel);
     benchmark::DoNotOptimize(sums);
   }
   setCounters(state, *sim);

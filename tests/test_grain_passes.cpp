@@ -22,9 +22,6 @@ namespace {
 Grains movingGrains(PeriodicCell& cell) {
   Grains g = scene::randomGas(103, 0.3, 0.5, 7, cell);
   GrainState& s = g.state;
-  s.fx.resize(g.size());
-  s.fy.resize(g.size());
-  s.torque.resize(g.size());
   for (size_t k = 0; k < g.size(); ++k) {
     s.fx[k] = 0.3 * std::sin(1.7 * k);
     s.fy[k] = -0.2 * std::cos(0.9 * k);

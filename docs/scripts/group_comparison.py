@@ -32,13 +32,17 @@ def stress_controlled(s):
             "onsets_to_tau_c": int(ev[before].sum())}
 
 
+def mean_and_error(values):
+    """(mean, standard error) of two or more values."""
+    m = sum(values) / len(values)
+    return m, math.sqrt(sum((x - m) ** 2 for x in values) / (len(values) - 1) / len(values))
+
+
 def mean_err(values):
     """'mean +- standard error' over the values that are not NaN."""
     v = [x for x in values if x == x]
     if not v:
         return "-"
-    m = sum(v) / len(v)
     if len(v) < 2:
-        return "%.4g (n = 1)" % m
-    e = math.sqrt(sum((x - m) ** 2 for x in v) / (len(v) - 1) / len(v))
-    return "%.4g +- %.2g" % (m, e)
+        return "%.4g (n = 1)" % v[0]
+    return "%.4g +- %.2g" % mean_and_error(v)

@@ -11,7 +11,7 @@ import os
 import sys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from group_comparison import grainlog, mean_err, stress_controlled  # noqa: E402
+from group_comparison import grainlog, mean_and_error, mean_err, stress_controlled  # noqa: E402
 
 
 def group(folder):
@@ -19,11 +19,6 @@ def group(folder):
     rows = [stress_controlled(grainlog.open_summary(p)) for p in runs]
     rate = grainlog.open_summary(runs[0]).config["biaxial.dsigma1"] if runs else "-"
     return rate, rows
-
-
-def mean_and_error(values):
-    m = sum(values) / len(values)
-    return m, math.sqrt(sum((x - m) ** 2 for x in values) / (len(values) - 1) / len(values))
 
 
 def main(slow_folder, fast_folder):

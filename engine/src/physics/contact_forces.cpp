@@ -199,24 +199,23 @@ PairSums evaluateChunkOnVectors(const ContactLaw& law, const std::array<double, 
   sums.sliding = chunk.sliding;
   sums.slip_onsets = chunk.slip_onsets;
   sums.max_overlap_ratio = chunk.max_overlap_ratio;
-  StressTensor& branch = sums.force_branch;
-  if (!scatter || kSkipShared) {
-    for (size_t k = 0; k < chunk.touching_count; ++k) {
-      const size_t q = chunk.touching[k];
-      branch.xx += chunk.branch_xx[q];
-      branch.yy += chunk.branch_yy[q];
-      branch.xy += chunk.branch_xy[q];
-    }
-  }
-  if (!scatter) return sums;
-  if constexpr (kSkipShared) {
+  // The force-branch sums in pair order, in whichever loop walks the touching pairs.
+  double xx = 0.0, yy = 0.0, xy = 0.0;
+  auto add_branch = [&](size_t q) {
+    xx += chunk.branch_xx[q];
+    yy += chunk.branch_yy[q];
+    xy += chunk.branch_xy[q];
+  };
+  if (!scatter) {
+    for (size_t k = 0; k < chunk.touching_count; ++k) add_branch(chunk.touching[k]);
+  } else if constexpr (kSkipShared) {
     for (size_t k = 0; k < chunk.touching_count; ++k) {
       const size_t q = chunk.touching[k], p = begin + q;
+      add_branch(q);
       scatterPair<true, true>(c, p, c.force_x[p], c.force_y[p], chunk.torque_i[q], chunk.torque_j[q], *scatter, &plan);
     }
   } else {
-    // scatterPair<true, false> with the arrays' addresses in registers, and
-    // the force-branch sums in the same loop.
+    // scatterPair<true, false> with the arrays' addresses in registers.
     const uint32_t* pair_i = c.i.data() + begin;
     const uint32_t* pair_j = c.j.data() + begin;
     const double* force_x = c.force_x.data() + begin;
@@ -224,12 +223,9 @@ PairSums evaluateChunkOnVectors(const ContactLaw& law, const std::array<double, 
     double* grain_fx = scatter->fx.data();
     double* grain_fy = scatter->fy.data();
     double* grain_torque = scatter->torque.data();
-    double xx = 0.0, yy = 0.0, xy = 0.0;
     for (size_t k = 0; k < chunk.touching_count; ++k) {
       const size_t q = chunk.touching[k];
-      xx += chunk.branch_xx[q];
-      yy += chunk.branch_yy[q];
-      xy += chunk.branch_xy[q];
+      add_branch(q);
       const uint32_t i = pair_i[q], j = pair_j[q];
       const double fx = force_x[q], fy = force_y[q];
       grain_fx[j] += fx;
@@ -239,8 +235,8 @@ PairSums evaluateChunkOnVectors(const ContactLaw& law, const std::array<double, 
       grain_fy[i] -= fy;
       grain_torque[i] -= chunk.torque_i[q];
     }
-    branch = {xx, yy, xy};
   }
+  sums.force_branch = {xx, yy, xy};
   return sums;
 }
 

@@ -16,16 +16,32 @@ void store(const Lanes& v, double* to) {
   v.copy_to(to, stdx::element_aligned);
 }
 
-// grain_update::kick and drift of grains [k, k + kWidth), lane by lane.
+// The velocities and spins of a block of grains after their kick.
+struct KickedLanes {
+  Lanes ux, uy, spin;
+};
+
+// grain_update::kick of grains [k, k + kWidth), lane by lane.
 template <bool kSpins>
-void kickAndDriftBlock(GrainState& s, const GrainProperties& p, size_t k, double dt_half, double scale_x,
-                       double scale_y) {
+[[gnu::always_inline]] inline KickedLanes kickBlock(GrainState& s, const GrainProperties& p, size_t k, double dt_half) {
   const Lanes ux = load(&s.ux[k]) + dt_half * load(&s.fx[k]) * load(&p.inv_mass[k]);
   const Lanes uy = load(&s.uy[k]) + dt_half * load(&s.fy[k]) * load(&p.inv_mass[k]);
   store(ux, &s.ux[k]);
   store(uy, &s.uy[k]);
-  if constexpr (kSpins) store(load(&s.spin[k]) + dt_half * load(&s.torque[k]) * load(&p.inv_inertia[k]), &s.spin[k]);
-  const Lanes sx = load(&s.sx[k]) + scale_x * ux, sy = load(&s.sy[k]) + scale_y * uy;
+  Lanes spin = load(&s.spin[k]);
+  if constexpr (kSpins) {
+    spin += dt_half * load(&s.torque[k]) * load(&p.inv_inertia[k]);
+    store(spin, &s.spin[k]);
+  }
+  return {ux, uy, spin};
+}
+
+// grain_update::kick and drift of grains [k, k + kWidth), lane by lane.
+template <bool kSpins>
+void kickAndDriftBlock(GrainState& s, const GrainProperties& p, size_t k, double dt_half, double scale_x,
+                       double scale_y) {
+  const KickedLanes u = kickBlock<kSpins>(s, p, k, dt_half);
+  const Lanes sx = load(&s.sx[k]) + scale_x * u.ux, sy = load(&s.sy[k]) + scale_y * u.uy;
   store(sx, &s.sx[k]);
   store(sy, &s.sy[k]);
   // A grain leaves the cell a few times per thousand steps: wrapping, with
@@ -84,15 +100,7 @@ void addKinetic(KineticSums& sums, const GrainState& s, const GrainProperties& p
 // addKinetic, lane by lane; the terms are summed in grain order after.
 template <bool kSpins>
 void kickBlockAndAddKinetic(GrainState& s, const GrainProperties& p, size_t k, double dt_half, KineticSums& sums) {
-  const Lanes ux = load(&s.ux[k]) + dt_half * load(&s.fx[k]) * load(&p.inv_mass[k]);
-  const Lanes uy = load(&s.uy[k]) + dt_half * load(&s.fy[k]) * load(&p.inv_mass[k]);
-  store(ux, &s.ux[k]);
-  store(uy, &s.uy[k]);
-  Lanes w = load(&s.spin[k]);
-  if constexpr (kSpins) {
-    w += dt_half * load(&s.torque[k]) * load(&p.inv_inertia[k]);
-    store(w, &s.spin[k]);
-  }
+  const auto [ux, uy, w] = kickBlock<kSpins>(s, p, k, dt_half);
   const Lanes m = load(&p.mass[k]);
   const Lanes xx = m * ux * ux, yy = m * uy * uy, xy = m * ux * uy;
   const Lanes energy = 0.5 * (m * (ux * ux + uy * uy) + w * w / load(&p.inv_inertia[k]));
