@@ -24,17 +24,35 @@ if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
   add_compile_options(-fno-tree-slp-vectorize)
 endif()
 
-# x86-64-v3 (AVX2) where the build machine has it: the loops over grains and
-# pairs use the wider registers. The results are the same bits (IEEE
-# operations, no contraction, no reassociation); the programs then need an
-# AVX2 machine (-DGRAINLOG_X86_64_V3=OFF builds for any x86-64).
+# x86-64-v4 (AVX-512) or x86-64-v3 (AVX2), the widest the build machine
+# has: the pair kernel takes eight or four pairs at a time, the loops over
+# grains the register's width. The results are the same bits on every
+# width (IEEE operations, no contraction, no reassociation); the programs
+# then need a machine with that instruction set (-DGRAINLOG_X86_64_V4=OFF
+# stops at AVX2, -DGRAINLOG_X86_64_V3=OFF builds for any x86-64).
 option(GRAINLOG_X86_64_V3 "Compile for x86-64-v3 when the build machine supports it" ON)
+option(GRAINLOG_X86_64_V4 "Compile for x86-64-v4 when the build machine supports it (needs GRAINLOG_X86_64_V3)" ON)
 if(GRAINLOG_X86_64_V3 AND CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64" AND NOT GRAINLOG_FUZZ)
   include(CheckCXXSourceRuns)
+  if(GRAINLOG_X86_64_V4)
+    set(CMAKE_REQUIRED_FLAGS "-march=x86-64-v4")
+    check_cxx_source_runs(
+      "int main() { return __builtin_cpu_supports(\"avx512f\") && __builtin_cpu_supports(\"avx512dq\") &&
+                           __builtin_cpu_supports(\"avx512vl\") && __builtin_cpu_supports(\"avx512bw\") ? 0 : 1; }"
+      GRAINLOG_HOST_HAS_X86_64_V4)
+  endif()
   set(CMAKE_REQUIRED_FLAGS "-march=x86-64-v3")
   check_cxx_source_runs("int main() { return __builtin_cpu_supports(\"avx2\") ? 0 : 1; }" GRAINLOG_HOST_HAS_X86_64_V3)
   unset(CMAKE_REQUIRED_FLAGS)
-  if(GRAINLOG_HOST_HAS_X86_64_V3)
+  if(GRAINLOG_X86_64_V4 AND GRAINLOG_HOST_HAS_X86_64_V4)
+    add_compile_options(-march=x86-64-v4)
+    # GCC 12's AVX-512 intrinsics start from _mm512_undefined_pd(), which it
+    # reports as used uninitialized wherever Eigen's packets or
+    # std::experimental::simd inline them (GCC bug 105593).
+    if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+      add_compile_options(-Wno-maybe-uninitialized -Wno-uninitialized)
+    endif()
+  elseif(GRAINLOG_HOST_HAS_X86_64_V3)
     add_compile_options(-march=x86-64-v3)
   endif()
 endif()

@@ -19,6 +19,7 @@ add_library(grainlog_engine
   src/physics/contact_forces.cpp
   src/physics/contact_store.cpp
   src/physics/grains.cpp
+  src/physics/grain_records.cpp
   src/physics/integrator.cpp
   src/physics/neighbor_list.cpp
   src/physics/periodic_cell.cpp

@@ -3,8 +3,8 @@
 # builds it again under AddressSanitizer + UndefinedBehaviorSanitizer and
 # runs it there too, runs the engine's threaded tests under
 # ThreadSanitizer, checks the naming rules (.clang-tidy) and that builds for
-# plain x86-64 (and x86-64-v4 on AVX-512) and the scalar pair kernel write
-# the same log as the AVX2 build, then fuzzes the log
+# plain x86-64 (and x86-64-v3 on AVX-512) and the scalar pair kernel write
+# the same log as the main build, then fuzzes the log
 # reader with libFuzzer (clang) for GRAINLOG_FUZZ_SECONDS (30). GRAINLOG_SKIP_SANITIZERS=1 skips the extras.
 #   scripts/test.sh
 set -euo pipefail
@@ -34,17 +34,17 @@ if [ "${GRAINLOG_SKIP_SANITIZERS:-0}" != 1 ]; then
 
   # The same bits on any instruction set and either pair kernel: grainlog-sim
   # built for plain x86-64 (SSE2, the vector kernel two lanes wide) and, on a
-  # machine with AVX-512, for x86-64-v4 writes the stream of the x86-64-v3
-  # build (AVX2), and so does the scalar pair kernel, in both arithmetics,
-  # through the preparation and into the frictional biaxial test.
+  # machine with AVX-512 (where the main build is x86-64-v4, eight lanes),
+  # for x86-64-v3 (AVX2, four lanes) writes the main build's stream, and so
+  # does the scalar pair kernel, in both arithmetics, through the
+  # preparation and into the frictional biaxial test.
   isa_builds="build-x86-64"
   cmake -S . -B build-x86-64 -DGRAINLOG_X86_64_V3=OFF -DGRAINLOG_BUILD_TESTS=OFF -DGRAINLOG_BUILD_BENCH=OFF
   cmake --build build-x86-64 --target grainlog-sim -j "$jobs"
   if grep -qw avx512f /proc/cpuinfo; then
-    isa_builds="$isa_builds build-x86-64-v4"
-    cmake -S . -B build-x86-64-v4 -DGRAINLOG_X86_64_V3=OFF -DCMAKE_CXX_FLAGS=-march=x86-64-v4 \
-      -DGRAINLOG_BUILD_TESTS=OFF -DGRAINLOG_BUILD_BENCH=OFF
-    cmake --build build-x86-64-v4 --target grainlog-sim -j "$jobs"
+    isa_builds="$isa_builds build-x86-64-v3"
+    cmake -S . -B build-x86-64-v3 -DGRAINLOG_X86_64_V4=OFF -DGRAINLOG_BUILD_TESTS=OFF -DGRAINLOG_BUILD_BENCH=OFF
+    cmake --build build-x86-64-v3 --target grainlog-sim -j "$jobs"
   fi
   isa_run() {  # BUILD PRECISION KERNEL
     "$1/engine/grainlog-sim" examples/quick.ini --run.max_steps=360000 --numerics.precision="$2" \
@@ -58,7 +58,7 @@ if [ "${GRAINLOG_SKIP_SANITIZERS:-0}" != 1 ]; then
       isa_run "$b" "$precision" vector
       cmp "build/isa_check_${precision}_vector/stream.glog" "$b/isa_check_${precision}_vector/stream.glog"
     done
-    echo "isa check: $precision, the scalar kernel and the builds $isa_builds write the x86-64-v3 build's stream"
+    echo "isa check: $precision, the scalar kernel and the builds $isa_builds write the main build's stream"
   done
 
   # Fuzz the stream reader, seeded with the stream of a small real run.

@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cstddef>
 #include <cstring>
 
 #include "builders.h"
@@ -77,6 +78,35 @@ TEST(GrainPasses, KickDriftAndMeasureIsOneGrainAtATime) {
       EXPECT_GE(wrapped, 6) << "the grains meant to cross the boundary did not";
     }
   }
+}
+
+// The records the drift writes for the pair pass are its grains' values
+// after the drift and the wraps, as packing them afterwards gives.
+TEST(GrainPasses, TheDriftWritesTheRecordsOfTheDriftedGrains) {
+  PeriodicCell cell;
+  Grains fused = movingGrains(cell);
+  const CellStepKinematics kinematics{{cell.h[0] * 1.001, cell.h[1] * 0.999}, cell.h, {0.0, 0.0}};
+  const double dt = 0.05;
+  ThreadTeam alone(1);
+  ParallelPass serial(alone);
+  const BuildPositions built{fused.state.sx.data(), fused.state.sy.data(), 0, cell.h};
+  Grains plain = fused;
+  std::vector<GrainRecord> written(fused.size()), packed(fused.size());
+  kickDriftAndMeasure(fused, 0.5 * dt, kinematics, dt, serial, true, built, &written);
+  kickDriftAndMeasure(plain, 0.5 * dt, kinematics, dt, serial, true, built);
+  expectSameGrains(fused.state, plain.state);
+  packGrainRecords(plain, 0, plain.size(), packed);
+  int wrapped = 0;
+  for (size_t k = 0; k < fused.size(); ++k) {
+    SCOPED_TRACE(k);
+    const GrainRecord& w = written[k];
+    const GrainRecord& p = packed[k];
+    EXPECT_EQ(std::memcmp(&w, &p, offsetof(GrainRecord, unused)), 0);
+    EXPECT_EQ(w.sx, plain.state.sx[k]);
+    EXPECT_EQ(w.radius, plain.props.radius[k]);
+    wrapped += plain.state.image_x[k] != 0 || plain.state.image_y[k] != 0;
+  }
+  EXPECT_GE(wrapped, 6) << "no record of a wrapped grain was checked";
 }
 
 TEST(GrainPasses, SecondKickAndKineticSumsAreOneGrainAtATime) {

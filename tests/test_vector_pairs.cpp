@@ -118,6 +118,8 @@ TEST(VectorPairs, ARunIsTheScalarRunBitForBit) {
       onsets += scalar.pairSums().slip_onsets;
     }
     EXPECT_GT(onsets, 100);
+    // The records come from the drift; after a rebuild of the pairs, from the pass.
+    EXPECT_GT(vector.neighbors().buildCount(), 2) << "no rebuild in the run: the records after one go untested";
     EXPECT_TRUE(sameBits(vector.grains().state.sx, scalar.grains().state.sx));
     EXPECT_TRUE(sameBits(vector.grains().state.uy, scalar.grains().state.uy));
     EXPECT_TRUE(sameBits(vector.grains().state.spin, scalar.grains().state.spin));

@@ -180,12 +180,6 @@ PairSums evaluateIn(const ContactLaw& law, const Grains& grains, const std::arra
                                                        scatter, plan);
 }
 
-// Whether the pass evaluates its pairs on the vector kernel: asked for, and
-// one there is (double precision, a frictional law).
-bool onVectors(PairKernel kernel, Precision precision, const ContactLaw& law) {
-  return kernel == PairKernel::kVector && precision == Precision::kDouble && vectorKernelCovers(law);
-}
-
 // One chunk on the vector kernel (vector_pairs.h), then its touching pairs'
 // sums and scatter, in pair order as in evaluateChunk: the same bits.
 template <bool kSkipShared>
@@ -311,7 +305,7 @@ PairSums scatterOnOneThread(const ContactLaw& law, Grains& grains, const std::ar
                             const std::array<double, 2>& rate, double tangential_dt, ContactStore& contacts,
                             ScatterPlan& plan, Precision precision, bool on_vectors) {
   zeroGrainForces(grains.state, 0, grains.size());
-  if (on_vectors) packGrainRecords(grains, 0, grains.size(), plan.records);
+  if (on_vectors && !plan.records_current) packGrainRecords(grains, 0, grains.size(), plan.records);
   PairSums total;
   for (size_t c = 0, chunks = chunkCount(contacts.size()); c < chunks; ++c) {
     const auto [begin, end] = chunkBounds(c, contacts.size());
@@ -341,7 +335,7 @@ PairSums scatterOnThreads(const ContactLaw& law, Grains& grains, const std::arra
     for (int t = member; t < parts; t += members) {
       const size_t first = evenBegin(grains.size(), parts, t), last = evenBegin(grains.size(), parts, t + 1);
       zeroGrainForces(s, first, last);
-      if (on_vectors) packGrainRecords(grains, first, last, plan.records);
+      if (on_vectors && !plan.records_current) packGrainRecords(grains, first, last, plan.records);
     }
     pass.barrier();
     for (int t = member; t < parts; t += members) {
@@ -365,6 +359,10 @@ PairSums scatterOnThreads(const ContactLaw& law, Grains& grains, const std::arra
 }
 
 }  // namespace
+
+bool usesVectorKernel(PairKernel kernel, Precision precision, const ContactLaw& law) {
+  return kernel == PairKernel::kVector && precision == Precision::kDouble && vectorKernelCovers(law);
+}
 
 ScatterPlan planScatter(const ContactStore& c, size_t grain_count, const ParallelPass& pass) {
   ScatterPlan plan;
@@ -403,12 +401,13 @@ PairSums computePairForcesAndScatter(const ContactLaw& law, Grains& grains, cons
                                      const std::array<double, 2>& rate, double tangential_dt, ContactStore& contacts,
                                      ScatterPlan& plan, ParallelPass& pass, Precision precision, PairKernel kernel) {
   if (plan.shares_version != pass.sharesVersion()) plan = planScatter(contacts, grains.size(), pass);
-  const bool on_vectors = onVectors(kernel, precision, law);
+  const bool on_vectors = usesVectorKernel(kernel, precision, law);
   if (on_vectors) plan.records.resize(grains.size());
   const PairSums sums =
       plan.threads <= 1 || pass.members() <= 1
           ? scatterOnOneThread(law, grains, h, rate, tangential_dt, contacts, plan, precision, on_vectors)
           : scatterOnThreads(law, grains, h, rate, tangential_dt, contacts, plan, pass, precision, on_vectors);
+  plan.records_current = false;
   pass.close();
   return sums;
 }

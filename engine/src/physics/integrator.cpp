@@ -133,15 +133,18 @@ KineticSums kickGrainsAndMeasure(Grains& grains, double dt_half, ParallelPass& p
 }
 
 double kickDriftAndMeasure(Grains& grains, double dt_half, const CellStepKinematics& cell, double dt,
-                           ParallelPass& pass, bool spins, const BuildPositions& built) {
+                           ParallelPass& pass, bool spins, const BuildPositions& built,
+                           std::vector<GrainRecord>* records) {
   const double scale_x = dt / cell.h_mid[0], scale_y = dt / cell.h_mid[1];
   auto run = [&](auto spins_constant) {
     constexpr bool kSpins = decltype(spins_constant)::value;
     return pass
         .reduce<grain_update::Largest>(grains.size(),
                                        [&](size_t begin, size_t end) {
-                                         return grain_update::Largest{kickDriftAndMeasureRange<kSpins>(
-                                             grains, dt_half, scale_x, scale_y, built, begin, end)};
+                                         const double largest = kickDriftAndMeasureRange<kSpins>(
+                                             grains, dt_half, scale_x, scale_y, built, begin, end);
+                                         if (records) packGrainRecords(grains, begin, end, *records);
+                                         return grain_update::Largest{largest};
                                        })
         .value;
   };

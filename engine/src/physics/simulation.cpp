@@ -81,16 +81,23 @@ std::vector<uint32_t> Simulation::slipOnsets() const {
 }
 
 // The cell's half kick and drift first (they need nothing of the grains'),
-// then one pass over the grains: kick, drift and the displacement since the
-// neighbour list's build. Each pass over the grains is a job for the threads
-// and a trip through memory; the step makes three.
+// then one pass over the grains: kick, drift, the displacement since the
+// neighbour list's build and, for the vector pair kernel, the grains'
+// records. Each pass over the grains is a job for the threads and a trip
+// through memory; the step makes three.
 CellStepKinematics Simulation::kickAndDrift(double& max_displacement_squared) {
   ScopedPhase timer(profile_, Phase::kKickDrift);
   kickCellFirstHalf(cell_, settings_.dt);
   const CellStepKinematics kinematics = driftCell(cell_, settings_.dt);
+  std::vector<GrainRecord>* records = nullptr;
+  if (usesVectorKernel(settings_.pair_kernel, settings_.precision, law_)) {
+    scatter_plan_.records.resize(grains_.size());
+    records = &scatter_plan_.records;
+  }
   max_displacement_squared =
       kickDriftAndMeasure(grains_, 0.5 * settings_.dt, kinematics, settings_.dt, runtime_.kickDrift(),
-                          law_.frictional(), neighbors_.buildPositions(cell_));
+                          law_.frictional(), neighbors_.buildPositions(cell_), records);
+  scatter_plan_.records_current = records != nullptr;  // a rebuild of the pairs plans anew, without them
   return kinematics;
 }
 

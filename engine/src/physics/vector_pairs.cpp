@@ -14,9 +14,13 @@ namespace grainlog {
 namespace {
 
 namespace stdx = std::experimental;
-#if defined(__AVX2__)
-// Four lanes, in AVX2's registers also where AVX-512 has wider ones: the
-// transposes below are written for them.
+// Eight lanes with AVX-512, four with AVX2: the record transposes below
+// are written for each.
+#if defined(__AVX512F__) && defined(__AVX512DQ__)
+#define GRAINLOG_EIGHT_LANES 1
+using Lanes = stdx::simd<double, stdx::simd_abi::deduce_t<double, 8>>;
+#elif defined(__AVX2__)
+#define GRAINLOG_FOUR_LANES 1
 using Lanes = stdx::simd<double, stdx::simd_abi::deduce_t<double, 4>>;
 #else
 using Lanes = stdx::native_simd<double>;
@@ -52,9 +56,46 @@ struct GrainLanes {
   Lanes sx, sy, ux, uy, spin, radius;
 };
 
-#if defined(__AVX2__)
-// Four records, each two loads, transposed in registers (the grain data of
-// a block are 8 cache lines, not 24 scattered ones).
+#if defined(GRAINLOG_EIGHT_LANES)
+// Eight records, one load each (one cache line a grain, not six),
+// transposed in three rounds of shuffles.
+[[gnu::always_inline]] inline GrainLanes loadGrains(const GrainRecord* records, const uint32_t* index) {
+  __m512d lo[4], hi[4];  // records 2m, 2m+1: sx sx | ux ux | spin spin | - -, and sy sy | uy uy | radius radius | - -
+  for (int m = 0; m < 4; ++m) {
+    const __m512d a = _mm512_load_pd(&records[index[2 * m]].sx), b = _mm512_load_pd(&records[index[2 * m + 1]].sx);
+    lo[m] = _mm512_unpacklo_pd(a, b);
+    hi[m] = _mm512_unpackhi_pd(a, b);
+  }
+  // Records 4q..4q+3: position-velocity pairs 01 | 01 | 23 | 23 of the
+  // 128-bit lanes, and the spin-radius pairs 01 | 01 | 23 | 23.
+  auto quads = [](const __m512d* pairs, __m512d& first, __m512d& second) {
+    first = _mm512_shuffle_f64x2(pairs[0], pairs[1], 0x44);   // lanes 0 1 of each
+    second = _mm512_shuffle_f64x2(pairs[0], pairs[1], 0xAA);  // lane 2 of each, twice
+  };
+  __m512d lo_xu[2], lo_w[2], hi_xu[2], hi_w[2];
+  for (int q = 0; q < 2; ++q) {
+    quads(lo + 2 * q, lo_xu[q], lo_w[q]);
+    quads(hi + 2 * q, hi_xu[q], hi_w[q]);
+  }
+  constexpr int kEven = 0x88, kOdd = 0xDD;  // lanes 0 2 of each, lanes 1 3 of each
+  const __m512d sx = _mm512_shuffle_f64x2(lo_xu[0], lo_xu[1], kEven),
+                sy = _mm512_shuffle_f64x2(hi_xu[0], hi_xu[1], kEven);
+  const __m512d ux = _mm512_shuffle_f64x2(lo_xu[0], lo_xu[1], kOdd),
+                uy = _mm512_shuffle_f64x2(hi_xu[0], hi_xu[1], kOdd);
+  const __m512d spin = _mm512_shuffle_f64x2(lo_w[0], lo_w[1], kEven),
+                radius = _mm512_shuffle_f64x2(hi_w[0], hi_w[1], kEven);
+  return {Lanes(sx), Lanes(sy), Lanes(ux), Lanes(uy), Lanes(spin), Lanes(radius)};
+}
+
+// Bit k set where lane k of `mask` is.
+[[gnu::always_inline]] inline unsigned laneBits(const LaneMask& mask) {
+  Lanes sign = 0.0;
+  where(mask, sign) = -1.0;
+  return static_cast<unsigned>(_mm512_movepi64_mask(_mm512_castpd_si512(static_cast<__m512d>(sign))));
+}
+#elif defined(GRAINLOG_FOUR_LANES)
+// Four records, each two loads (one cache line a grain, not six),
+// transposed in registers.
 GrainLanes loadGrains(const GrainRecord* records, const uint32_t* index) {
   const double* r0 = &records[index[0]].sx;
   const double* r1 = &records[index[1]].sx;
@@ -114,25 +155,24 @@ unsigned slidingBits(const uint8_t* flags) {
   return static_cast<unsigned>((ones * 0x0102040810204080u) >> 56);  // byte k -> bit k, in the top byte
 }
 
-static_assert(kWidth <= 4, "a block's touching lanes as 16-bit offsets in a 64-bit word");
-
-// The lanes set in b, packed to the front as 16-bit fields of one word:
-// adding the block's offset to every field gives the touching pairs'
-// offsets in the chunk, stored with one write.
-constexpr std::array<uint64_t, (1u << kWidth)> kTouchingLanes = [] {
-  std::array<uint64_t, (1u << kWidth)> table{};
+// The lanes set in b, packed to the front as 16-bit fields of one or two
+// words: adding the block's offset to every field gives the touching
+// pairs' offsets in the chunk, stored with one write a word.
+constexpr size_t kTouchingWords = (kWidth + 3) / 4;
+using TouchingWords = std::array<uint64_t, kTouchingWords>;
+constexpr std::array<TouchingWords, (1u << kWidth)> kTouchingLanes = [] {
+  std::array<TouchingWords, (1u << kWidth)> table{};
   for (unsigned b = 0; b < table.size(); ++b) {
     unsigned n = 0;
     for (unsigned k = 0; k < kWidth; ++k)
-      if (b >> k & 1u) table[b] |= uint64_t{k} << (16 * n++);
+      if (b >> k & 1u) {
+        table[b][n / 4] |= uint64_t{k} << (16 * (n % 4));
+        ++n;
+      }
   }
   return table;
 }();
-constexpr uint64_t kEveryField = [] {
-  uint64_t ones = 0;
-  for (unsigned k = 0; k < kWidth; ++k) ones |= uint64_t{1} << (16 * k);
-  return ones;
-}();
+constexpr uint64_t kEveryField = 0x0001000100010001u;
 
 Lanes load(const double* from) {
   return Lanes(from, stdx::element_aligned);
@@ -220,8 +260,10 @@ template <bool kProject>
   std::memcpy(out.flags, &flags, kWidth);
   tally.sliding += __builtin_popcount(sliding);
   tally.slip_onsets += __builtin_popcount(onsets);
-  const uint64_t offsets = kTouchingLanes[touching] + offset * kEveryField;
-  std::memcpy(&scatter.touching[tally.touching], &offsets, kWidth * sizeof(uint16_t));
+  for (size_t w = 0; w < kTouchingWords; ++w) {
+    const uint64_t offsets = kTouchingLanes[touching][w] + offset * kEveryField;
+    std::memcpy(&scatter.touching[tally.touching + 4 * w], &offsets, sizeof(offsets));
+  }
   tally.touching += static_cast<size_t>(__builtin_popcount(touching));
 
   Lanes smaller = gi.radius;
@@ -297,41 +339,6 @@ void evaluateChunkIn(const ContactLaw& shared_law, const GrainRecord* records, c
 }
 
 }  // namespace
-
-void packGrainRecords(const Grains& grains, size_t begin, size_t end, std::vector<GrainRecord>& records) {
-  const GrainState& s = grains.state;
-  const double* radius = grains.props.radius.data();
-  size_t g = begin;
-#if defined(__AVX2__)
-  // Four grains at a time: their six arrays' values transposed into records.
-  for (; g + 4 <= end; g += 4) {
-    const __m256d sx = _mm256_loadu_pd(&s.sx[g]), sy = _mm256_loadu_pd(&s.sy[g]);
-    const __m256d ux = _mm256_loadu_pd(&s.ux[g]), uy = _mm256_loadu_pd(&s.uy[g]);
-    const __m256d spin = _mm256_loadu_pd(&s.spin[g]), r = _mm256_loadu_pd(radius + g);
-    const __m256d xy02 = _mm256_unpacklo_pd(sx, sy), xy13 = _mm256_unpackhi_pd(sx, sy);  // sx0 sy0 sx2 sy2
-    const __m256d u02 = _mm256_unpacklo_pd(ux, uy), u13 = _mm256_unpackhi_pd(ux, uy);
-    const __m256d wr02 = _mm256_unpacklo_pd(spin, r), wr13 = _mm256_unpackhi_pd(spin, r);  // spin0 r0 spin2 r2
-    GrainRecord* to = &records[g];
-    _mm256_store_pd(&to[0].sx, _mm256_permute2f128_pd(xy02, u02, 0x20));
-    _mm256_store_pd(&to[1].sx, _mm256_permute2f128_pd(xy13, u13, 0x20));
-    _mm256_store_pd(&to[2].sx, _mm256_permute2f128_pd(xy02, u02, 0x31));
-    _mm256_store_pd(&to[3].sx, _mm256_permute2f128_pd(xy13, u13, 0x31));
-    _mm_store_pd(&to[0].spin, _mm256_castpd256_pd128(wr02));
-    _mm_store_pd(&to[1].spin, _mm256_castpd256_pd128(wr13));
-    _mm_store_pd(&to[2].spin, _mm256_extractf128_pd(wr02, 1));
-    _mm_store_pd(&to[3].spin, _mm256_extractf128_pd(wr13, 1));
-  }
-#endif
-  for (; g < end; ++g) {
-    GrainRecord& to = records[g];
-    to.sx = s.sx[g];
-    to.sy = s.sy[g];
-    to.ux = s.ux[g];
-    to.uy = s.uy[g];
-    to.spin = s.spin[g];
-    to.radius = radius[g];
-  }
-}
 
 bool vectorKernelCovers(const ContactLaw& law) {
   return law.frictional();

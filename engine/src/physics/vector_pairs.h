@@ -1,7 +1,8 @@
 // The pair kernel on the vector units: a reduction chunk's pairs evaluated
-// a register's width at a time (std::experimental::simd: 4 doubles with
-// AVX2, 2 with SSE2), each lane the very IEEE operations of the scalar
-// kernel in contact_forces.cpp, so that the bits do not depend on the width.
+// a register's width at a time (std::experimental::simd: 8 doubles with
+// AVX-512, 4 with AVX2, 2 with SSE2), each lane the very IEEE operations of
+// the scalar kernel in contact_forces.cpp, so that the bits do not depend
+// on the width.
 //
 // A pair needs six values of each of its grains; from the grains' six
 // arrays that is twelve scattered cache lines, which cost a vector kernel

@@ -40,6 +40,11 @@ enum class Precision { kDouble, kMixed };
 // frictionless laws.
 enum class PairKernel { kVector, kScalar };
 
+// Whether a pass evaluates its pairs on the vector kernel, reading the
+// plan's records: asked for, and one there is (double precision, a
+// frictional law).
+bool usesVectorKernel(PairKernel kernel, Precision precision, const ContactLaw& law);
+
 // Evaluates the contact law for every pair at the current positions, with
 // the step's affine velocity gradient; writes fn, ft, flags and the force on
 // j. `tangential_dt` is the time over which the tangential spring is
@@ -78,7 +83,10 @@ struct ScatterPlan {
   // Written by the passes made with this plan.
   std::vector<SharedForce> slots;
   uint32_t pass = 0;
-  std::vector<GrainRecord> records;  // the grains as the pair kernel reads them
+  // The grains as the vector pair kernel reads them; the pass packs them
+  // unless the step's drift did (records_current), and clears the flag.
+  std::vector<GrainRecord> records;
+  bool records_current = false;
 };
 ScatterPlan planScatter(const ContactStore& contacts, size_t grain_count, const ParallelPass& pass);
 

@@ -7,7 +7,9 @@
 #include <array>
 #include <cmath>
 #include <type_traits>
+#include <vector>
 
+#include "grainlog/engine/physics/grain_records.h"
 #include "grainlog/engine/physics/grains.h"
 #include "grainlog/engine/physics/periodic_cell.h"
 #include "grainlog/engine/physics/stress.h"
@@ -102,9 +104,12 @@ struct BuildPositions {
 // displacement since the neighbour list's build, taken after each grain's
 // drift. `spins`: whether the scene has torques (grain_update::kick). A
 // vector register's width of grains at a time, each lane the operations of
-// grain_update::kick and drift: the same bits as one grain at a time.
+// grain_update::kick and drift: the same bits as one grain at a time. With
+// `records` (one per grain), each grain's record for the pair pass is
+// written while its values are in the cache (grain_records.h).
 double kickDriftAndMeasure(Grains& grains, double dt_half, const CellStepKinematics& cell, double dt,
-                           ParallelPass& pass, bool spins, const BuildPositions& built);
+                           ParallelPass& pass, bool spins, const BuildPositions& built,
+                           std::vector<GrainRecord>* records = nullptr);
 
 // The second half kick, with the kinetic sums of the kicked velocities;
 // spins are kicked only if `spins`.
