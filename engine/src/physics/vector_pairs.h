@@ -7,7 +7,8 @@
 // A pair needs six values of each of its grains; from the grains' six
 // arrays that is twelve scattered cache lines, which cost a vector kernel
 // more than its arithmetic saves. Here each grain's six values are one
-// record, one cache line, packed once per pass (grain_records.h).
+// record, one cache line, written once per step by the drift pass, or by
+// the pair pass where the drift did not (grain_records.h).
 //
 // The kernel writes the pairs' results to the store and leaves for the
 // scatter, which stays scalar and in pair order (the sums' bits depend on
