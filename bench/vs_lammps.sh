@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # The race against LAMMPS on the same scene, side by side in one run:
 #   bench/vs_lammps.sh [STEPS=10000] [REPEATS=3] [SIZES="2500 10000 45000"] [THREADS="1 2"]
-#   (LAMMPS_DECKS="nph:off berendsen:off berendsen:on": barostat:newton of each LAMMPS deck)
+#   (LAMMPS_DECKS="nph:off berendsen:off berendsen:on berendsen:on:granular berendsen:on:hooke:10":
+#    barostat:newton[:pair[:every]] of each LAMMPS deck, pair hooke and every 1 where left out)
 # For each size: one packing for both codes (a prepared 2500-grain packing,
 # tiled 1x1, 2x2 or 6x3 times; written as a grainlog state and as a LAMMPS
 # data file with the same masses), the paper's contact law and parameters
@@ -11,7 +12,9 @@
 # grainlog-sim runs with its run log at the paper's cadence, as a user runs
 # it (and its step loop alone, from the same run, is a row of its own); LAMMPS (bench/lammps/biaxial.in) with thermo output at the end only,
 # in every deck of LAMMPS_DECKS (the barostat: fix nph/sphere, or fix
-# nve/sphere with the cheaper fix press/berendsen; newton off or on). The
+# nve/sphere with the cheaper fix press/berendsen; newton off or on; the
+# law as pair_style gran/hooke/history or the same law in pair_style
+# granular; the rebuild test every step or every 10, neigh_modify every). The
 # LAMMPS column is, repeat by repeat, its fastest deck; each deck's own
 # figures follow the table.
 # Each of REPEATS repeats runs both codes on every count of THREADS threads
@@ -103,14 +106,17 @@ run_ours() {
   awk -v w="$whole" -v s="$share" 'BEGIN { printf "%s %.6g\n", w, w / (s / 100) }'
 }
 
-decks=${LAMMPS_DECKS:-"nph:off berendsen:off berendsen:on"}
+decks=${LAMMPS_DECKS:-"nph:off berendsen:off berendsen:on berendsen:on:granular berendsen:on:hooke:10"}
 
-# run_deck N T CPUS DT SKIN GAMMAN BAROSTAT NEWTON: particle-steps/s of LAMMPS's timed loop; one rank on
+# run_deck N T CPUS DT SKIN GAMMAN DECK: particle-steps/s of LAMMPS's timed loop; one rank on
 # CPUS, or T ranks bound one per core as mpirun does by default (on cores 0..T-1).
 run_deck() {
   local where=(); [ "$2" -eq 1 ] && where=(--cpu-set "$3")
+  local barostat newton pair every
+  IFS=: read -r barostat newton pair every <<< "$7"
   (cd "$work" && mpirun -np "$2" "${where[@]}" lmp -in "$root/bench/lammps/biaxial.in" -var data "packing_$1.data" \
-    -var steps "$steps" -var dt "$4" -var skin "$5" -var gamman "$6" -var barostat "$7" -var newton "$8" \
+    -var steps "$steps" -var dt "$4" -var skin "$5" -var gamman "$6" -var barostat "$barostat" \
+    -var newton "$newton" -var pair "${pair:-hooke}" -var every "${every:-1}" \
     -log "lammps_$1.log" -screen none > /dev/null)
   grep -m1 "^Loop time" "$work/lammps_$1.log" |
     awk -v s="$steps" -v n="$1" '{ printf "%.6g\n", s * n / $4 }'
@@ -121,7 +127,7 @@ run_deck() {
 run_lammps() {
   local deck rate best=0
   for deck in $decks; do
-    rate=$(run_deck "$@" "${deck%%:*}" "${deck##*:}")
+    rate=$(run_deck "$@" "$deck")
     echo "$deck $rate" >> "$work/decks_$1_$2"
     best=$(awk -v a="$best" -v b="$rate" 'BEGIN { print (b > a ? b : a) }')
   done
@@ -197,7 +203,7 @@ for n in $sizes; do
   for t in $thread_counts; do
     for deck in $decks; do
       rates=$(awk -v d="$deck" '$1 == d { print $2 }' "$work/decks_${n}_$t")
-      printf '%-6s LAMMPS deck %-14s %s ranks: median %.3g, best %.3g particle-steps/s\n' "$n" "$deck" "$t" \
+      printf '%-6s LAMMPS deck %-24s %s ranks: median %.3g, best %.3g particle-steps/s\n' "$n" "$deck" "$t" \
         "$(median <<< "$rates")" "$(sort -g <<< "$rates" | tail -n 1)"
     done
   done
