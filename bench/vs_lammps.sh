@@ -2,7 +2,7 @@
 # The race against LAMMPS on the same scene, side by side in one run:
 #   bench/vs_lammps.sh [STEPS=10000] [REPEATS=3] [SIZES="2500 10000 45000"] [THREADS="1 2"]
 #   (LAMMPS_DECKS="nph:off berendsen:off berendsen:on berendsen:on:granular berendsen:on:hooke:10":
-#    barostat:newton[:pair[:every]] of each LAMMPS deck, pair hooke and every 1 where left out)
+#    barostat:newton[:pair[:every]] of each LAMMPS deck, biaxial.in's pair hooke and every 1 where left out)
 # For each size: one packing for both codes (a prepared 2500-grain packing,
 # tiled 1x1, 2x2 or 6x3 times; written as a grainlog state and as a LAMMPS
 # data file with the same masses), the paper's contact law and parameters
@@ -114,10 +114,12 @@ run_deck() {
   local where=(); [ "$2" -eq 1 ] && where=(--cpu-set "$3")
   local barostat newton pair every
   IFS=: read -r barostat newton pair every <<< "$7"
+  local chosen=()  # pair and every where the deck names them; biaxial.in holds their defaults
+  [ -n "$pair" ] && chosen+=(-var pair "$pair")
+  [ -n "$every" ] && chosen+=(-var every "$every")
   (cd "$work" && mpirun -np "$2" "${where[@]}" lmp -in "$root/bench/lammps/biaxial.in" -var data "packing_$1.data" \
     -var steps "$steps" -var dt "$4" -var skin "$5" -var gamman "$6" -var barostat "$barostat" \
-    -var newton "$newton" -var pair "${pair:-hooke}" -var every "${every:-1}" \
-    -log "lammps_$1.log" -screen none > /dev/null)
+    -var newton "$newton" "${chosen[@]}" -log "lammps_$1.log" -screen none > /dev/null)
   grep -m1 "^Loop time" "$work/lammps_$1.log" |
     awk -v s="$steps" -v n="$1" '{ printf "%.6g\n", s * n / $4 }'
 }
