@@ -79,3 +79,8 @@ set_tests_properties(Python.ClientsOpenTheExports PROPERTIES
 # was made (the patterns: tests/docs_check/history_words.txt).
 add_test(NAME Docs.SpeakOfTheSoftwareAsItIs
          COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tests/docs_check/check_history_words.py ${CMAKE_SOURCE_DIR})
+
+# How docs/reproduction.md states a number beside the paper's
+# (docs/scripts/report_rules.py): unconstrained fits, distances in
+# standard errors, readings that follow them.
+add_test(NAME Docs.ReportRules COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/docs/scripts/test_report_rules.py -v)

@@ -6,6 +6,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <regex>
 #include <sstream>
 #include <thread>
 
@@ -126,6 +127,12 @@ TEST_F(Cli, TinyRunWritesItsOutputsAndRefusesToOverwrite) {
   EXPECT_NE(macro.find(",biaxial\n"), std::string::npos);
   EXPECT_NE(read(dir_ / "run" / "result.ini").find("stop_reason = biaxial.stop_tau"), std::string::npos);
   EXPECT_NE(read(dir_ / "run" / "run.ini").find("count = 60"), std::string::npos);
+  // What the run needed of the machine, for docs/scripts/run_costs.py.
+  const std::regex footprint("peak memory ([0-9]+) MB; the run's folder holds ([0-9]+) bytes");
+  std::smatch m;
+  ASSERT_TRUE(std::regex_search(first.output, m, footprint)) << first.output;
+  EXPECT_GT(std::stod(m[1]), 0.0);
+  EXPECT_GT(std::stod(m[2]), 0.0) << "the folder holds at least macro.csv and the snapshots";
 
   const Result again = run(tiny("run") + " --grains.seed=2");
   EXPECT_EQ(again.exit_code, 2);

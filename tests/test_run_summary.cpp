@@ -53,6 +53,7 @@ RunSummary sampleSummary() {
     o.contacts = {300 + k, 120, 180 + k};
     o.slid = {1, 2, 3, 4, 5, 6};  // 3 networks x 2 windows
     o.slid_by_tau_c = {9, 4, 5};
+    o.slid_to_end = {{40 + k, 11, 29}};
     s.overlaps.push_back(o);
   }
   return s;
@@ -116,7 +117,19 @@ TEST_F(RunSummaryFile, EveryFieldComesBackAsWritten) {
     EXPECT_EQ(r.overlaps[k].contacts, s.overlaps[k].contacts);
     EXPECT_EQ(r.overlaps[k].slid, s.overlaps[k].slid);
     EXPECT_EQ(r.overlaps[k].slid_by_tau_c, s.overlaps[k].slid_by_tau_c);
+    EXPECT_EQ(r.overlaps[k].slid_to_end, s.overlaps[k].slid_to_end);
   }
+}
+
+// A summary of format 1.0 (counted to tau_c only) is still read, and says
+// it has no count to the end of the run rather than inventing one.
+TEST(RunSummaryFormat, TheFirstFormatIsReadWithoutTheCountToTheEnd) {
+  const std::string path = std::string(GRAINLOG_SOURCE_DIR) + "/results/small/n1000/seed_0001.h5";
+  const RunSummary r = grainlog::log::readRunSummary(path);
+  ASSERT_EQ(r.format_version[0], 1);
+  ASSERT_EQ(r.format_version[1], 0) << "the fixture must stay a format 1.0 file";
+  ASSERT_FALSE(r.overlaps.empty());
+  for (const grainlog::log::OverlapSample& o : r.overlaps) EXPECT_FALSE(o.slid_to_end.has_value());
 }
 
 // A log that no analysis could use keeps its reasons and empty sections.

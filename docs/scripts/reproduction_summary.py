@@ -1,8 +1,10 @@
 #!/usr/bin/python3
-"""The table of docs/reproduction.md: the paper's numbers beside ours over
-the run summaries in RESULTS (mean +- standard error over samples), and
-the measured cost of a run with the extrapolation to the paper's campaign,
-with logs and with summaries.
+"""The tables of docs/reproduction.md: the paper's numbers beside ours over
+the run summaries in RESULTS, each row with its distance to the paper's
+value in standard errors and the reading that distance gives
+(report_rules.py), the bounds of the collapse per size and Delta, l*_tau
+at both loading rates, and the measured cost of a run with the
+extrapolation to the paper's campaign.
 
   /usr/bin/python3 docs/scripts/reproduction_summary.py RESULTS OUT_DIR
 (OUT_DIR as written by docs/scripts/reproduction.sh; RESULTS/run_costs.csv
@@ -11,11 +13,18 @@ import csv
 import glob
 import math
 import os
-import re
 import sys
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "reanalysis", "plots"))
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from macro_series import summary  # noqa: E402
+import report_rules as rules  # noqa: E402
+
+SIZES = (("1000", "small/n1000"), ("2500", "small/n2500"), ("10000", "n10000/n10000"), ("45000", "n45000/n45000"))
+FAST = (("1000", "small/n1000_fast"), ("10000", "n10000/n10000_fast"), ("45000", "n45000/n45000_fast"))
+COLLAPSE_CMD = "`grainlog-reanalyze collapse SUMMARIES%s`"
+CHI4_CMD = "`grainlog-reanalyze chi4 SUMMARIES`"
+MACRO_CMD = "`reanalysis/plots/macro_table.py RUNS`"
 
 
 def rows(path):
@@ -23,99 +32,228 @@ def rows(path):
         return list(csv.DictReader(f))
 
 
-def mean_err(values):
-    values = [v for v in values if v == v]
-    if not values:
-        return float("nan"), float("nan"), 0
-    m = sum(values) / len(values)
-    if len(values) < 2:
-        return m, float("nan"), 1
-    var = sum((v - m) ** 2 for v in values) / (len(values) - 1)
-    return m, math.sqrt(var / len(values)), len(values)
-
-
-def fmt(m, e, n, digits=3):
-    if m != m:
-        return "n/a"
-    if e != e:
-        return "%.*g (n = %d)" % (digits, m, n)
-    return "%.*g +- %.2g (n = %d)" % (digits, m, e, n)
-
-
-SIZES = (("n1000", "small/n1000"), ("n2500", "small/n2500"), ("n10000", "n10000/n10000"))
+def number(text):
+    try:
+        return float(text)
+    except (TypeError, ValueError):
+        return float("nan")
 
 
 def summaries(results, group):
     return sorted(glob.glob(os.path.join(results, group, "seed_*.h5")))
 
 
-def main(results, out):
-    print("| quantity | paper | ours | command |")
-    print("|---|---|---|---|")
-    macro_cmd = "`reanalysis/plots/macro_table.py RUNS`"
-    for group, folder in SIZES:
+class Table:
+    """The numbers table: quantity | paper | ours | distance | reading | command."""
+
+    def __init__(self):
+        print("| quantity | paper | ours | distance (s.e.) | reading | command |")
+        print("|---|---|---|---|---|---|")
+
+    def row(self, quantity, paper, value, error, ours_text, command, fit_points=None):
+        z = None if fit_points and rules.unconstrained(value, error) else rules.distance(value, error, paper)
+        print("| %s | %s | %s | %s | %s | %s |" % (quantity, paper, ours_text, "-" if z is None else rules.sig3(z),
+                                                  rules.reading(value, error, paper, fit_points), command))
+
+
+def macro_rows(table, results):
+    for size, folder in SIZES:
         runs = summaries(results, folder)
         if not runs:
             continue
         s = [summary(r) for r in runs]
         for key, paper, label in (("phi_i", "~0.85", "phi_i"), ("z_star_i", "~4", "z*_i"),
                                   ("tau_c", "~2", "tau_c/sigma3"), ("mu_macro", "~0.5", "mu_macro")):
-            print("| %s, N = %s | %s | %s | %s |" % (label, group[1:], paper, fmt(*mean_err([float(x[key]) for x in s]), digits=4), macro_cmd))
-    fits = {}
-    for measure, folder in (("l*", "collapse"), ("l*/l*_null", "collapse_ratio")):
-        path = os.path.join(out, folder, "collapse_fit.csv")
+            m, e, n = rules.mean_and_error([float(x[key]) if x.get(key) is not None else None for x in s])
+            table.row("%s, N = %s" % (label, size), paper, m, e, "%s (n = %d)" % (rules.value_with_error(m, e), n),
+                      MACRO_CMD)
+
+
+FITS = ((("stress_rate", "nu"), "nu_tau", "1.3 +- 0.1"), (("strain", "nu"), "nu_gamma", "1.3 +- 0.1"),
+        (("stress_rate", "C"), "C (stress)", "0.5"), (("stress_rate", "d"), "d (stress)", "1"),
+        (("strain", "C"), "C (strain)", "0.5"), (("strain", "d"), "d (strain)", "1"),
+        (("strain_window", "alpha"), "alpha_gamma", "0.4"))
+
+
+def fit_points(folder):
+    """Per fit, (points, bounds): the ensemble means it fitted (one per size
+    and Delta or xi) and how many of them are bounds, from the fit table."""
+    points = {}
+    path = os.path.join(folder, "collapse_points.csv")
+    if os.path.exists(path):
+        for r in rows(path):
+            points.setdefault(r["fit"], set()).add((r["grains"], r["control"]))
+    return {fit: len(p) for fit, p in points.items()}
+
+
+def sizes_of(folder):
+    path = os.path.join(folder, "collapse_points.csv")
+    return sorted({int(r["grains"]) for r in rows(path)}) if os.path.exists(path) else []
+
+
+def collapse_rows(table, out, name, label):
+    for measure, suffix in (("l*", ""), ("l*/l*_null", "_ratio")):
+        folder = os.path.join(out, name + suffix)
+        path = os.path.join(folder, "collapse_fit.csv")
         if not os.path.exists(path):
             continue
-        for r in rows(path):
-            fits[(measure, r["fit"], r["parameter"])] = r
-    paper = {("stress_rate", "nu"): "1.3 +- 0.1", ("strain", "nu"): "1.3 +- 0.1", ("stress_rate", "C"): "0.5",
-             ("stress_rate", "d"): "1", ("strain", "d"): "1", ("strain_window", "alpha"): "0.4", ("rho_tau", "rho"): "0.38",
-             ("rho_tau", "rho_q2"): "- (multifractal: 2 rho(1) if monofractal)"}
-    names = {("stress_rate", "nu"): "nu_tau", ("strain", "nu"): "nu_gamma", ("stress_rate", "C"): "C (stress)",
-             ("stress_rate", "d"): "d (stress)", ("strain", "d"): "d (strain)", ("strain_window", "alpha"): "alpha_gamma",
-             ("rho_tau", "rho"): "rho_tau", ("rho_tau", "rho_q2"): "rho_tau(q = 2)"}
-    for (fit, parameter), name in names.items():
-        for measure, folder in (("l*", "collapse"), ("l*/l*_null", "collapse_ratio")):
-            r = fits.get((measure, fit, parameter))
+        fits = {(r["fit"], r["parameter"]): r for r in rows(path)}
+        points = fit_points(folder)
+        sizes = ", ".join(str(s) for s in sizes_of(folder))
+        for key, quantity, paper in FITS:
+            r = fits.get(key)
             if r is None:
                 continue
-            if r["value"] == "nan":
-                value = "n/a (no valid fit)"
-            elif fit == "rho_tau":
-                value = "%s +- %s (%s logs)" % (r["value"], r["error"], r["n_logs"])
-            else:
-                value = "%s +- %s (%s logs, %s sizes, %s resamples, %s of the points bounds)" % (
-                    r["value"], r["error"], r["n_logs"], r["n_sizes"], r["resamples"], r.get("n_bounds", "0"))
-            print("| %s, fitting %s | %s | %s | `grainlog-reanalyze collapse LOGS%s` |" % (
-                name, measure, paper[(fit, parameter)], value, "" if measure == "l*" else " --measure ratio"))
-            if fit == "rho_tau":
-                break
-    chi4_tables = sorted(glob.glob(os.path.join(out, "chi4", "grains_*", "chi4_summary.csv")),
-                         key=lambda p: int(p.split("grains_")[1].split(os.sep)[0]))
-    if not chi4_tables and os.path.exists(os.path.join(out, "chi4", "chi4_summary.csv")):
-        chi4_tables = [os.path.join(out, "chi4", "chi4_summary.csv")]
-    for chi4 in chi4_tables:
-        size = chi4.split("grains_")[1].split(os.sep)[0] if "grains_" in chi4 else "?"
-        by = {r["network"]: r for r in rows(chi4)}
-        for key, label, paper_major, paper_minor in (
-                ("beta", "beta (chi4 ~ d eps1^beta)", "1.8", "1.8"),
-                ("d_eps_p", "d eps_p (chi4 saturates)", "1e-5", "1e-5"),
-                ("never_slid_by_tau_c", "never slid, eps1_init to tau_c", "0.55", "0.35"),
-                ("slid_by_d_eps_p", "slid by d eps_p", "0.03", "0.04")):
-            for network, paper_value in (("major", paper_major), ("minor", paper_minor)):
-                value = by[network][key]
-                if key == "d_eps_p" and by[network].get("d_eps_p_bound") == "lower":
-                    value = ">= " + value  # chi4 still grows at the last window below the largest
-                print("| %s, %s, N = %s | %s | %s (%s samples) | `grainlog-reanalyze chi4 SUMMARIES` |" % (
-                    label, network, size, paper_value, value, by[network]["n_samples"]))
-    for compare in (os.path.join(out, "compare", "compare_summary.csv"),
-                    os.path.join(out, "compare_10000", "compare_summary.csv")):
-        if not os.path.exists(compare):
+            value, error = number(r["value"]), number(r["error"])
+            n_points, n_bounds = points.get(key[0], 0), int(r.get("n_bounds") or 0)
+            text = rules.fit_text(value, error, n_points, n_bounds) + " (%s logs, %s resamples)" % (
+                r["n_logs"], r["resamples"])
+            table.row("%s, fitting %s, %s (N = %s)" % (quantity, measure, label, sizes), paper, value, error, text,
+                      COLLAPSE_CMD % ("" if measure == "l*" else " --measure ratio"), (n_points, n_bounds))
+        if measure == "l*":
+            for parameter, quantity, paper in (("rho", "rho_tau", "0.38"), ("rho_q2", "rho_tau(q = 2)", "-")):
+                r = fits.get(("rho_tau", parameter))
+                if r is None:
+                    continue
+                value, error = number(r["value"]), number(r["error"])
+                table.row("%s, %s (N = %s)" % (quantity, label, sizes), paper, value, error,
+                          "%s (%s logs)" % (rules.value_with_error(value, error), r["n_logs"]), COLLAPSE_CMD % "")
+
+
+def chi4_tables(out):
+    tables = sorted(glob.glob(os.path.join(out, "chi4", "grains_*", "chi4_summary.csv")),
+                    key=lambda p: int(p.split("grains_")[1].split(os.sep)[0]))
+    if not tables and os.path.exists(os.path.join(out, "chi4", "chi4_summary.csv")):
+        tables = [os.path.join(out, "chi4", "chi4_summary.csv")]
+    return tables
+
+
+CHI4_READINGS = (
+    # column, whether it has an error column, label, paper (major, minor)
+    ("beta", True, "beta (chi4 ~ d eps1^beta)", "1.8", "1.8"),
+    ("d_eps_p", True, "d eps_p (chi4 saturates)", "1e-5", "1e-5"),
+    ("never_slid_to_end", True, "never slid, eps1_init to the end of the test", "0.55", "0.35"),
+    ("never_slid_by_tau_c", True, "never slid, eps1_init to tau_c", "0.55", "0.35"),
+    ("slid_by_d_eps_p", False, "slid by d eps_p", "0.03", "0.04"))
+
+
+def chi4_rows(table, out):
+    for path in chi4_tables(out):
+        size = path.split("grains_")[1].split(os.sep)[0] if "grains_" in path else "?"
+        by = {r["network"]: r for r in rows(path)}
+        for method, suffix in (("by Delta (the paper's)", "_by_delta"), ("pooled", "")):
+            for key, has_error, label, paper_major, paper_minor in CHI4_READINGS:
+                for network, paper in (("major", paper_major), ("minor", paper_minor)):
+                    r = by[network]
+                    value = number(r.get(key + suffix))
+                    error = number(r.get(key + suffix + "_err")) if has_error else float("nan")
+                    bound = r.get("d_eps_p" + suffix + "_bound") if key == "d_eps_p" else None
+                    if key == "d_eps_p" and bound == "lower":
+                        # chi4 still grows at the last window below the largest: a bound, no distance.
+                        text, error = ">= %s (a bound)" % rules.sig3(value), float("nan")
+                    else:
+                        text = rules.value_with_error(value, error)
+                    logs = r.get("n_logs_to_end") if key == "never_slid_to_end" else r.get("n_logs")
+                    text += " (%s logs)" % logs
+                    table.row("%s, %s, %s, N = %s" % (label, network, method, size), paper, value, error, text,
+                              CHI4_CMD)
+
+
+def critical_point_rows(table, out):
+    for name in ("compare", "compare_10000", "compare_45000"):
+        path = os.path.join(out, name, "compare_summary.csv")
+        if not os.path.exists(path):
             continue
-        for r in rows(compare):
-            print("| critical point, N = %s, %s | %s | %s | `grainlog-reanalyze compare SUMMARIES` |" % (
-                r["grains"], r["label"], "none at 5e-6" if "5e-06" in r["label"] else "yes at 1e-6",
-                ("tau_c = " + r["tau_c"]) if r["tau_c"] else r["critical_point"]))
+        by_rate = {}
+        for r in rows(path):
+            rate = "5e-6" if "5e-06" in r["label"] else "1e-6"
+            by_rate.setdefault((r["grains"], rate), []).append(r["critical_point"] == "yes")
+        for (grains, rate), found in sorted(by_rate.items()):
+            expected = rate == "1e-6"  # the paper: a critical point at 1e-6, none at 5e-6
+            n, k = len(found), sum(found)
+            if expected and k < n:
+                reading = "differs: %d of %d samples have none" % (n - k, n)
+            elif not expected and k > 0:
+                reading = "differs: %d of %d samples have one" % (k, n)
+            else:
+                reading = "as the paper's"
+            print("| critical point, N = %s, dsigma1 = %s | %s | %d of %d samples | - | %s | %s |" % (
+                grains, rate, "yes" if expected else "none", k, n, reading, "`grainlog-reanalyze compare SUMMARIES`"))
+
+
+def bounds_table(out):
+    """Per fit, size and Delta: how many logs' l* are bounds."""
+    for name, label in (("collapse_all", "1e-6"), ("collapse_fast", "5e-6")):
+        path = os.path.join(out, name, "collapse_points.csv")
+        if not os.path.exists(path):
+            continue
+        counts = {}
+        for r in rows(path):
+            if r["fit"] not in ("stress_rate", "strain"):
+                continue
+            k = counts.setdefault((r["fit"], int(r["grains"]), float(r["control"])), [0, 0])
+            k[0] += r["l_star_bound"] != "value"
+            k[1] += 1
+        deltas = sorted({d for _, _, d in counts}, reverse=True)
+        print("\nBounds among each size's l* at dsigma1 = %s (logs whose crossover reached an end of its curve, "
+              "of the logs):\n" % label)
+        print("| field | N | " + " | ".join("Delta = %g" % d for d in deltas) + " |")
+        print("|---|---|" + "---|" * len(deltas))
+        for fit in ("stress_rate", "strain"):
+            for grains in sorted({g for f, g, _ in counts if f == fit}):
+                cells = ["%d of %d" % tuple(counts[(fit, grains, d)]) if (fit, grains, d) in counts else "-"
+                         for d in deltas]
+                print("| %s | %d | %s |" % (fit, grains, " | ".join(cells)))
+
+
+def ensemble_l_star(path, fit="stress_rate"):
+    """{(grains, Delta): (mean l*, standard error, logs, bounds)} of a collapse_points.csv."""
+    values = {}
+    for r in rows(path):
+        if r["fit"] == fit:
+            values.setdefault((int(r["grains"]), float(r["control"])), []).append(
+                (float(r["l_star"]), r["l_star_bound"] != "value"))
+    out = {}
+    for key, v in values.items():
+        m, e, n = rules.mean_and_error([x for x, _ in v])
+        out[key] = (m, e, n, sum(b for _, b in v))
+    return out
+
+
+def rate_l_star_table(out):
+    """l*_tau(Delta) at 5e-6 beside 1e-6, for the sizes both rates have."""
+    slow_path = os.path.join(out, "collapse_all", "collapse_points.csv")
+    fast_path = os.path.join(out, "collapse_fast", "collapse_points.csv")
+    if not (os.path.exists(slow_path) and os.path.exists(fast_path)):
+        return
+    slow, fast = ensemble_l_star(slow_path), ensemble_l_star(fast_path)
+    sizes = sorted({g for g, _ in fast} & {g for g, _ in slow})
+    deltas = sorted({d for _, d in slow}, reverse=True)
+    print("\nl*_tau (window T, Dmax; ensemble mean +- s.e., bounds of the logs) at both loading rates:\n")
+    print("| N | Delta | dsigma1 = 1e-6 | dsigma1 = 5e-6 | 5e-6 minus 1e-6 (s.e.) |")
+    print("|---|---|---|---|---|")
+    for grains in sizes:
+        for d in deltas:
+            a, b = slow.get((grains, d)), fast.get((grains, d))
+            if not a or not b:
+                continue
+            diff = b[0] - a[0]
+            err = math.hypot(a[1], b[1]) if a[1] == a[1] and b[1] == b[1] else float("nan")
+            print("| %d | %g | %s (%d logs, %d bounds) | %s (%d logs, %d bounds) | %s (%s) |" % (
+                grains, d, rules.value_with_error(a[0], a[1]), a[2], a[3], rules.value_with_error(b[0], b[1]), b[2],
+                b[3], rules.signed(diff), rules.sig3(diff / err) if err == err and err > 0 else "-"))
+
+
+def main(results, out):
+    table = Table()
+    macro_rows(table, results)
+    collapse_rows(table, out, "collapse", "the paper's sizes")
+    collapse_rows(table, out, "collapse_all", "with N = 1000")
+    collapse_rows(table, out, "collapse_fast", "dsigma1 = 5e-6")
+    chi4_rows(table, out)
+    critical_point_rows(table, out)
+    bounds_table(out)
+    rate_l_star_table(out)
     print()
     costs(results)
 
@@ -132,8 +270,10 @@ def costs(results):
     for grains_folder in glob.glob(os.path.join(results, "*", "*", "seed_*.h5")):
         group = os.path.basename(os.path.dirname(grains_folder))
         summary_bytes.setdefault(group, []).append(os.path.getsize(grains_folder))
-    print("| campaign, group | runs | steps per run | wall s per run (1 core) | ns per particle-step | log GB per run | summary kB per run |")
-    print("|---|---|---|---|---|---|---|")
+    has_memory = any(r.get("max_rss_kb") for runs in by_group.values() for r in runs)
+    print("| campaign, group | runs | steps per run | wall s per run (1 core) | ns per particle-step | log GB per run | "
+          "summary kB per run |" + (" peak memory MB per run |" if has_memory else ""))
+    print("|---|---|---|---|---|---|---|" + ("---|" if has_memory else ""))
     cost = {}
     for (campaign, group), runs in sorted(by_group.items()):
         grains = int(runs[0]["grains"])
@@ -141,11 +281,13 @@ def costs(results):
         seconds = sum(float(r["seconds"]) for r in runs) / len(runs)
         size = sum(float(r["log_bytes"]) for r in runs) / len(runs)
         kb = summary_bytes.get(group, [])
+        rss = [float(r["max_rss_kb"]) for r in runs if r.get("max_rss_kb")]
         cost[(campaign, group)] = (grains, steps, seconds, size, sum(kb) / len(kb) if kb else float("nan"))
-        print("| %s, %s | %d | %.3g | %.0f | %.1f | %.2f | %s |" % (
+        print("| %s, %s | %d | %.3g | %.0f | %.1f | %.2f | %s |%s" % (
             campaign, group, len(runs), steps, seconds, seconds / (steps * grains) * 1e9, size / 1e9,
-            "%.0f" % (sum(kb) / len(kb) / 1e3) if kb else "-"))
-    slow = {k: v for k, v in cost.items() if "fast" not in k[1] and k[0] in ("small", "n10000")}
+            "%.0f" % (sum(kb) / len(kb) / 1e3) if kb else "-",
+            (" %.0f |" % (max(rss) / 1e3) if rss else " - |") if has_memory else ""))
+    slow = {k: v for k, v in cost.items() if "fast" not in k[1] and k[0] in ("small", "n10000", "n45000")}
     if not slow:
         return
     ns = sum(v[2] for v in slow.values()) / sum(v[1] * v[0] for v in slow.values()) * 1e9

@@ -1,7 +1,8 @@
 #!/usr/bin/python3
 """What each finished run of a campaign cost: steps, wall seconds on one
-core and log bytes, from the engine's console (SEED.out) and the run's
-folder. Appends to (or creates) a CSV; rows already there are kept. A resumed
+core, log bytes and peak memory, from the engine's console (SEED.out) and
+the run's folder (the console's size of the folder at the run's end where
+it gives one: a campaign with drop_snapshots drops them afterwards). Appends to (or creates) a CSV; rows already there are kept. A resumed
 run whose console lacks part of its steps is left out (and dropped from
 the CSV).
 
@@ -12,17 +13,18 @@ import os
 import re
 import sys
 
-FIELDS = ["campaign", "group", "seed", "grains", "steps", "seconds", "log_bytes"]
+FIELDS = ["campaign", "group", "seed", "grains", "steps", "seconds", "log_bytes", "max_rss_kb"]
 PARTIAL = "partial"  # a finished run whose console lacks some of its steps
 
 
 def run_cost(run_dir):
-    """(steps, grains, seconds, bytes) of a finished run, None if it is not
-    finished, PARTIAL if its cost is not known."""
+    """(steps, grains, seconds, bytes, peak kB or "") of a finished run, None
+    if it is not finished, PARTIAL if its cost is not known."""
     console = run_dir + ".out"
     if not os.path.exists(os.path.join(run_dir, "result.ini")) or not os.path.exists(console):
         return None
-    found = re.findall(r"(\d+) steps of (\d+) grains in ([0-9.]+) s", open(console).read())
+    text = open(console).read()
+    found = re.findall(r"(\d+) steps of (\d+) grains in ([0-9.]+) s", text)
     if not found:
         return None
     # A run killed and resumed keeps only the parts its console saw whole;
@@ -32,10 +34,15 @@ def run_cost(run_dir):
         print("run_costs: %s: its console holds %d of its %s steps; left out" %
               (run_dir, sum(int(f[0]) for f in found), final.group(1)), file=sys.stderr)
         return PARTIAL
-    size = 0
-    for base, _, files in os.walk(os.path.realpath(run_dir)):
-        size += sum(os.path.getsize(os.path.join(base, f)) for f in files)
-    return sum(int(f[0]) for f in found), int(found[-1][1]), sum(float(f[2]) for f in found), size
+    footprint = re.findall(r"peak memory ([0-9.]+) MB; the run's folder holds ([0-9]+) bytes", text)
+    if footprint:
+        size = int(footprint[-1][1])
+        peak_kb = "%.0f" % (max(float(f[0]) for f in footprint) * 1024)
+    else:
+        size, peak_kb = 0, ""
+        for base, _, files in os.walk(os.path.realpath(run_dir)):
+            size += sum(os.path.getsize(os.path.join(base, f)) for f in files)
+    return sum(int(f[0]) for f in found), int(found[-1][1]), sum(float(f[2]) for f in found), size, peak_kb
 
 
 def main(table, campaigns):
@@ -54,9 +61,10 @@ def main(table, campaigns):
                 rows.pop((name, group, seed), None)
             if cost is None or cost == PARTIAL:
                 continue
-            rows[(name, group, seed)] = dict(zip(FIELDS, [name, group, seed, cost[1], cost[0], "%.1f" % cost[2], cost[3]]))
+            rows[(name, group, seed)] = dict(zip(FIELDS, [name, group, seed, cost[1], cost[0], "%.1f" % cost[2], cost[3],
+                                                          cost[4]]))
     with open(table, "w", newline="") as f:
-        w = csv.DictWriter(f, FIELDS)
+        w = csv.DictWriter(f, FIELDS, restval="")
         w.writeheader()
         for key in sorted(rows, key=lambda k: (k[0], k[1], int(k[2]))):
             w.writerow(rows[key])

@@ -1,5 +1,7 @@
 #include "run_engine.h"
 
+#include <sys/resource.h>
+
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
@@ -125,6 +127,19 @@ void printSummary(const Simulation& sim, int64_t steps, double seconds, const st
       seconds > 0 ? 100.0 * snapshot_seconds / seconds : 0.0);
 }
 
+// What a run needs of the machine: its peak resident memory and the disk
+// its folder holds at the end (before a campaign drops the snapshots).
+void printFootprint(const fs::path& dir) {
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);  // ru_maxrss: kilobytes on Linux
+  uintmax_t bytes = 0;
+  std::error_code ec;
+  for (fs::recursive_directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec))
+    if (it->is_regular_file(ec)) bytes += it->file_size(ec);
+  std::printf("grainlog-sim: peak memory %.0f MB; the run's folder holds %ju bytes\n",
+              static_cast<double>(usage.ru_maxrss) / 1024.0, bytes);
+}
+
 int failRun(const StepStatus& status, const std::string& dir) {
   std::fprintf(stderr, "grainlog-sim: run stopped: %s\ngrainlog-sim: outputs so far are kept in %s\n",
                status.message.c_str(), dir.c_str());
@@ -201,6 +216,7 @@ int runPhases(const EngineConfig& config, Simulation& sim, RunRecorder& recorder
   writeText(dir / "result.ini", resultIni(outcome.stop_reason, sim, prepared, outcome.last));
   printSummary(sim, sim.stepCount() - start_step, seconds, outcome.stop_reason, recorder.secondsWritingLog(),
                recorder.secondsWritingSnapshots());
+  printFootprint(dir);
   return kExitOk;
 }
 

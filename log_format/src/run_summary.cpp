@@ -156,9 +156,11 @@ void writeOverlaps(hid_t root, const RunSummary& s) {
   h5::writeStringAttribute(g.id(), "skipped", s.overlaps_skipped);
   const size_t n = s.overlaps.size();
   const size_t slid_cols = n == 0 ? 0 : s.overlaps.front().slid.size();
-  std::vector<int64_t> step, contacts, slid, slid_by_tau_c;
+  std::vector<int64_t> step, contacts, slid, slid_by_tau_c, slid_to_end;
   for (const OverlapSample& o : s.overlaps) {
     if (o.slid.size() != slid_cols) throw FormatError("run summary: overlap samples of different window counts");
+    if (!o.slid_to_end) throw FormatError("run summary: an overlap sample without its count to the run's end");
+    slid_to_end.insert(slid_to_end.end(), o.slid_to_end->begin(), o.slid_to_end->end());
     step.push_back(o.step);
     contacts.insert(contacts.end(), o.contacts.begin(), o.contacts.end());
     slid.insert(slid.end(), o.slid.begin(), o.slid.end());
@@ -169,6 +171,7 @@ void writeOverlaps(hid_t root, const RunSummary& s) {
   h5::writeArray(g.id(), "contacts", contacts.data(), n, kOverlapNetworks);
   h5::writeArray(g.id(), "slid", slid.data(), n, slid_cols);
   h5::writeArray(g.id(), "slid_by_tau_c", slid_by_tau_c.data(), n, kOverlapNetworks);
+  h5::writeArray(g.id(), "slid_to_end", slid_to_end.data(), n, kOverlapNetworks);
 }
 
 void readOverlaps(hid_t root, const std::string& path, RunSummary& s) {
@@ -183,11 +186,18 @@ void readOverlaps(hid_t root, const std::string& path, RunSummary& s) {
   const auto contacts = h5::readArray<int64_t>(g.id(), "contacts", path, n, kOverlapNetworks);
   const auto slid = h5::readArray<int64_t>(g.id(), "slid", path, n, static_cast<size_t>(slid_cols));
   const auto by_tau_c = h5::readArray<int64_t>(g.id(), "slid_by_tau_c", path, n, kOverlapNetworks);
+  const bool has_end = s.format_version[1] >= 1;  // format 1.0 counted to tau_c only
+  const auto to_end =
+      has_end ? h5::readArray<int64_t>(g.id(), "slid_to_end", path, n, kOverlapNetworks) : std::vector<int64_t>{};
   for (long k = 0; k < n; ++k) {
     OverlapSample o;
     o.step = step[k];
     std::copy_n(&contacts[kOverlapNetworks * k], kOverlapNetworks, o.contacts.begin());
     std::copy_n(&by_tau_c[kOverlapNetworks * k], kOverlapNetworks, o.slid_by_tau_c.begin());
+    if (has_end) {
+      o.slid_to_end.emplace();
+      std::copy_n(&to_end[kOverlapNetworks * k], kOverlapNetworks, o.slid_to_end->begin());
+    }
     o.slid.assign(slid.begin() + slid_cols * k, slid.begin() + slid_cols * (k + 1));
     s.overlaps.push_back(std::move(o));
   }

@@ -330,7 +330,9 @@ class RunSummary:
                 self.crossovers[name] = v[:, k]
             self.crossovers["bound"], self.crossovers["bound_null"] = c["bound"][:, 0], c["bound"][:, 1]
             o = f["overlaps"]
-            self.overlaps = {name: o[name][...] for name in ("step", "contacts", "slid", "slid_by_tau_c")}
+            # slid_to_end: format 1.1 on; older summaries counted to tau_c only.
+            self.overlaps = {name: o[name][...] for name in ("step", "contacts", "slid", "slid_by_tau_c", "slid_to_end")
+                             if name in o}
         parser = configparser.ConfigParser(interpolation=None)
         parser.read_string(self.attrs["config"])
         self.config = {"%s.%s" % (section, k): v for section in parser.sections() for k, v in parser[section].items()}

@@ -23,16 +23,20 @@ namespace {
 const char* const kUsage =
     "Usage: grainlog-reanalyze chi4 LOG|SUMMARY... --out DIR [--windows LIST] [--init-spacing D] [--opened "
     "not-slid|slid]\n"
-    "                               [--count-to tau_c|end] [--networks fn|force]\n"
+    "                               [--count-to tau_c|end] [--networks fn|force] [--deltas LIST]\n"
     "  From snapshots at eps1_init in the quasi-static region (tau < tau_c, the whole window before it),\n"
     "  spaced by at least D in eps1 (default: the largest window), the contacts not sliding there;\n"
     "  Q(d eps1) = fraction with no slip onset in the window, over all (log, eps1_init) samples:\n"
-    "  <Q>, chi4 = <Nc> var(Q), for all contacts and the major (fn > mean) and minor networks.\n"
+    "  <Q>, chi4 = <Nc> var(Q), for all contacts and the major (fn > mean) and minor networks, two ways:\n"
+    "  by Delta (the paper's: at each initial state Delta of --deltas, each log's snapshot nearest to it\n"
+    "  within a factor 1.25, var Q from sample to sample, then averaged over the Deltas served by two\n"
+    "  logs or more) and pooled over every (log, eps1_init) sample.\n"
     "  A contact that opens in the window without sliding keeps w = 1 (not slid); --opened slid counts\n"
     "  it as slid (w = 0), judged from the last snapshot before the window's end.\n"
-    "  Writes DIR/chi4.csv, DIR/chi4_summary.csv (beta and d eps_p from a power law turning into a\n"
-    "  plateau, the fractions never slid in the largest window and from eps1_init to tau_c, and slid\n"
-    "  by d eps_p) and DIR/fig6_chi4.png. Logs of different grain counts are never pooled: each size\n"
+    "  Writes DIR/chi4.csv (pooled), DIR/chi4_by_delta.csv, DIR/chi4_summary.csv (for both: beta and\n"
+    "  d eps_p from a power law turning into a plateau, the fractions never slid from eps1_init to tau_c\n"
+    "  and to the end of the run, and slid by d eps_p, with bootstrap errors over the logs) and\n"
+    "  DIR/fig6_chi4.png. Logs of different grain counts are never pooled: each size\n"
     "  goes to DIR/grains_N. Each input is a run log or its summary (grainlog-reanalyze summarize),\n"
     "  which serves the windows, --init-spacing, --opened, --count-to and --networks it was made with.\n"
     "  --count-to end counts the never-slid fraction to the end of the run instead of tau_c (the\n"
@@ -48,10 +52,11 @@ struct Chi4Options {
 void writeChi4(const Chi4Ensemble& ensemble, const std::filesystem::path& out) {
   std::filesystem::create_directories(out);
   std::ofstream(out / "chi4.csv") << ensemble.table();
+  std::ofstream(out / "chi4_by_delta.csv") << ensemble.byDeltaTable();
   const std::string summary = ensemble.summaryTable();
   std::ofstream(out / "chi4_summary.csv") << summary;
-  runPlotScript("chi4_figure.py",
-                {(out / "chi4.csv").string(), (out / "chi4_summary.csv").string(), (out / "fig6_chi4.png").string()});
+  runPlotScript("chi4_figure.py", {(out / "chi4.csv").string(), (out / "chi4_by_delta.csv").string(),
+                                   (out / "chi4_summary.csv").string(), (out / "fig6_chi4.png").string()});
   std::fputs(summary.c_str(), stdout);
 }
 
@@ -65,7 +70,9 @@ int chi4Command(const Arguments& args) {
                         "run logs or their summaries")("out", po::value<std::string>(&o.out)->required(),
                                                        "output folder")(
       "windows", po::value<std::string>(&settings.chi4_windows)->default_value(settings.chi4_windows),
-      "d eps1 list (1e-6 or multiples of d eps_p = 1e-5 like 2p), ascending");
+      "d eps1 list (1e-6 or multiples of d eps_p = 1e-5 like 2p), ascending")(
+      "deltas", po::value<std::string>(&settings.deltas)->default_value(settings.deltas),
+      "initial states of the by-Delta chi4, as Delta values");
   addChi4CountOptions(options, settings);
   po::positional_options_description positional;
   positional.add("logs", -1);
@@ -75,6 +82,7 @@ int chi4Command(const Arguments& args) {
     throw std::invalid_argument("--init-spacing " + showNumber(settings.init_spacing) + " must be positive");
   checkSummarySettings(settings);
   const std::vector<WindowRequest> windows = parseStrainWindows(settings.chi4_windows);
+  const std::vector<double> deltas = parseStates("delta:" + settings.deltas).values;
 
   // Samples of different sizes are never pooled: var Q would then hold the
   // spread of Nc between sizes. One size writes to DIR; several, to
@@ -85,7 +93,7 @@ int chi4Command(const Arguments& args) {
   std::vector<double> window_sizes;
   for (const WindowRequest& w : windows) window_sizes.push_back(w.size);
   for (const auto& [grains, runs] : by_size) {
-    Chi4Ensemble ensemble(window_sizes);
+    Chi4Ensemble ensemble(window_sizes, deltas);
     for (const log::RunSummary& run : runs) ensemble.add(run);
     if (ensemble.samples() == 0)
       throw std::invalid_argument("no log of " + std::to_string(grains) +

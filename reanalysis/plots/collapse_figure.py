@@ -19,6 +19,14 @@ def rows(path):
         return list(csv.DictReader(f))
 
 
+def finite_power(base, exponent):
+    """Whether base ** exponent is a finite double."""
+    try:
+        return math.isfinite(base ** exponent)
+    except OverflowError:
+        return False
+
+
 def main(folder, measure):
     points = rows(os.path.join(folder, "collapse_points.csv"))
     fits = {}
@@ -35,6 +43,8 @@ def main(folder, measure):
         e = fit.get(exponent, (float("nan"), 0))[0]
         c = fit.get("C", (float("nan"), 0))[0]
         d = fit.get("d", fit.get("d_fixed", (float("nan"), 0)))[0]
+        # A degenerate fit (d / nu of hundreds) makes L^(d/nu) overflow a double.
+        drawable = e == e and all(finite_power(float(p["L"]), d / e) and finite_power(float(p["L"]), d) for p in sel)
         for k, grains in enumerate(groups):
             colour = plt.cm.viridis(k / max(1, len(groups) - 1))
             mine = [p for p in sel if int(p["grains"]) == grains]
@@ -50,11 +60,14 @@ def main(folder, measure):
                 top.loglog([float(p["control"]) for p in these], [float(p["measure"]) for p in these], marker,
                            color=colour, alpha=0.25)
             top.loglog(xs, means, "o", color=colour, label="N = %d, L = %.0f Dmax (%d logs)" % (grains, size, len({p["log"] for p in mine})))
-            if e == e and xs:
+            if drawable and xs:
                 grid = [xs[0] * (xs[-1] / xs[0]) ** (i / 60) for i in range(61)]
                 top.loglog(grid, [size ** d / (x ** e * size ** d + c) for x in grid], "-", color=colour, linewidth=0.8)
                 bottom.loglog([x * size ** (d / e) for x in xs], [m / size ** d for m in means], "o", color=colour)
-        if e == e:
+        if e == e and not drawable:
+            bottom.text(0.5, 0.5, "fit not drawable: L^d/%s overflows (d = %.3g)" % (exponent, d), ha="center",
+                        transform=bottom.transAxes)
+        elif e == e:
             ys = [p for p in sel]
             if ys:
                 lo = min(float(p["control"]) * float(p["L"]) ** (d / e) for p in ys)

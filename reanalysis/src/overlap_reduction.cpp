@@ -120,9 +120,11 @@ void summarizeOverlaps(const std::string& dir, const SummarySettings& settings, 
     for (int n = 0; n < log::kOverlapNetworks; ++n)
       for (size_t w = 0; w < windows.size(); ++w)
         sample.slid[n * windows.size() + w] = static_cast<int64_t>(slidCount(stuck, first, ends[w], kNetworks[n]));
+    sample.slid_to_end.emplace();
     for (int n = 0; n < log::kOverlapNetworks; ++n) {
       sample.contacts[n] = static_cast<int64_t>(stuck.count(kNetworks[n]));
       sample.slid_by_tau_c[n] = static_cast<int64_t>(slidCount(stuck, first, count_end, kNetworks[n]));
+      (*sample.slid_to_end)[n] = static_cast<int64_t>(slidCount(stuck, first, macro.back().step, kNetworks[n]));
     }
     s.overlaps.push_back(std::move(sample));
   }

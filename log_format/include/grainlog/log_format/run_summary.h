@@ -9,6 +9,7 @@
 #include <array>
 #include <cstdint>
 #include <limits>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -17,7 +18,7 @@
 namespace grainlog::log {
 
 inline constexpr int kSummaryFormatMajor = 1;
-inline constexpr int kSummaryFormatMinor = 0;
+inline constexpr int kSummaryFormatMinor = 1;  // 1.1: /overlaps/slid_to_end
 
 // The three l* studies of the collapse.
 enum class CrossoverStudy : int32_t { kStressRate = 0, kStrain = 1, kStrainWindow = 2 };
@@ -46,13 +47,16 @@ struct DecaySample {
 inline constexpr int kOverlapNetworks = 3;
 
 // chi4's raw counts at one initial snapshot: per network, its stuck
-// contacts and how many of them slid within each window (and up to
-// tau_c), so that pooling summaries is as exact as pooling logs.
+// contacts and how many of them slid within each window, up to tau_c and
+// up to the end of the run, so that pooling summaries is as exact as
+// pooling logs.
 struct OverlapSample {
   int64_t step = 0;
   std::array<int64_t, kOverlapNetworks> contacts{};
-  std::vector<int64_t> slid;  // [network * windows + window]
-  std::array<int64_t, kOverlapNetworks> slid_by_tau_c{};
+  std::vector<int64_t> slid;                              // [network * windows + window]
+  std::array<int64_t, kOverlapNetworks> slid_by_tau_c{};  // up to tau_c (or the end, with count-to = end)
+  // Up to the run's last step; summaries of format 1.0 lack it.
+  std::optional<std::array<int64_t, kOverlapNetworks>> slid_to_end;
 };
 
 struct RunSummary {

@@ -1,0 +1,107 @@
+"""How docs/reproduction.md states a number beside the paper's: three
+significant digits; a fit whose error exceeds its value is
+"unconstrained (n points, m bounds)"; every row has its distance to the
+paper's value in standard errors, and its reading follows that distance
+("differs by X" beyond three standard errors, never "agrees").
+
+Pure functions, tested by docs/scripts/test_report_rules.py."""
+import math
+import re
+
+DIFFERS_BEYOND = 3.0  # standard errors
+
+
+def sig3(x):
+    """x with three significant digits ('n/a' for NaN or None)."""
+    if x is None or x != x:
+        return "n/a"
+    if x == 0:
+        return "0"
+    return "%.3g" % x
+
+
+def value_with_error(value, error):
+    """'value +- error', both to three significant digits."""
+    if error is None or error != error:
+        return sig3(value)
+    return "%s +- %s" % (sig3(value), sig3(error))
+
+
+def unconstrained(value, error):
+    """A fit whose error exceeds its value says nothing about it."""
+    return error is not None and error == error and (abs(error) > abs(value) or math.isinf(error))
+
+
+def fit_text(value, error, n_points, n_bounds):
+    """A fitted parameter as the report prints it."""
+    if value is None or value != value:
+        return "no valid fit (%d points, %d bounds)" % (n_points, n_bounds)
+    if unconstrained(value, error):
+        return "unconstrained (%d points, %d bounds)" % (n_points, n_bounds)
+    return "%s (%d points, %d bounds)" % (value_with_error(value, error), n_points, n_bounds)
+
+
+_PAPER = re.compile(r"^\s*[~≈]?\s*([-+0-9.eE]+)\s*(?:\+-\s*([0-9.eE]+))?\s*$")
+
+
+def paper_number(text):
+    """(value, error) of a paper value written '2', '~2', '1e-5' or
+    '1.3 +- 0.1' (error None where the paper gives none); None where the
+    text is no number (a '-', or words)."""
+    m = _PAPER.match(text)
+    if not m:
+        return None
+    try:
+        value = float(m.group(1))
+    except ValueError:
+        return None
+    return value, (float(m.group(2)) if m.group(2) else None)
+
+
+def distance(ours, error, paper_text):
+    """(ours - paper) over the combined standard error (ours and the
+    paper's, where it gives one); None where either side has no number or
+    ours no error."""
+    paper = paper_number(paper_text)
+    if paper is None or ours is None or ours != ours or error is None or error != error:
+        return None
+    value, paper_error = paper
+    combined = math.hypot(error, paper_error or 0.0)
+    if combined == 0.0:
+        return math.inf if ours != value else 0.0
+    return (ours - value) / combined
+
+
+def reading(ours, error, paper_text, fit_points=None):
+    """The reading column: 'differs by X (z s.e.)', 'within 3 s.e. (z s.e.)',
+    'unconstrained' or why no distance can be given. `fit_points` =
+    (n, bounds) for a fitted parameter."""
+    if ours is None or ours != ours:
+        return "no value"
+    if fit_points is not None and unconstrained(ours, error):
+        return "unconstrained (%d points, %d bounds)" % fit_points
+    paper = paper_number(paper_text)
+    if paper is None:
+        return "no paper value to compare"
+    if error is None or error != error:
+        return "no error bar: differs by %s, unweighed" % signed(ours - paper[0])
+    z = distance(ours, error, paper_text)
+    if abs(z) > DIFFERS_BEYOND:
+        return "differs by %s (%s s.e.)" % (signed(ours - paper[0]), sig3(z))
+    return "within %g s.e. (%s s.e.)" % (DIFFERS_BEYOND, sig3(z))
+
+
+def signed(x):
+    return ("+" if x >= 0 else "") + sig3(x)
+
+
+def mean_and_error(values):
+    """(mean, standard error, n) over the values that are not NaN or None
+    (error NaN for one value)."""
+    v = [x for x in values if x is not None and x == x]
+    if not v:
+        return float("nan"), float("nan"), 0
+    m = sum(v) / len(v)
+    if len(v) < 2:
+        return m, float("nan"), 1
+    return m, math.sqrt(sum((x - m) ** 2 for x in v) / (len(v) - 1) / len(v)), len(v)

@@ -1,0 +1,76 @@
+#!/usr/bin/python3
+"""The report's rules (report_rules.py): unconstrained fits, distances in
+standard errors, and readings that follow them."""
+import math
+import os
+import sys
+import unittest
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import report_rules as rules  # noqa: E402
+
+
+class ThreeSignificantDigits(unittest.TestCase):
+    def test_numbers_keep_three_digits(self):
+        self.assertEqual(rules.sig3(1.59557), "1.6")
+        self.assertEqual(rules.sig3(2.2518), "2.25")
+        self.assertEqual(rules.sig3(0.000271667), "0.000272")
+        self.assertEqual(rules.value_with_error(1.59557, 0.144583), "1.6 +- 0.145")
+        self.assertEqual(rules.sig3(float("nan")), "n/a")
+
+
+class UnconstrainedFits(unittest.TestCase):
+    def test_an_error_above_the_value_is_unconstrained(self):
+        # The stress-rate C and d of the collapse as they came out.
+        self.assertEqual(rules.fit_text(170.616, 1.23123e11, 24, 20), "unconstrained (24 points, 20 bounds)")
+        self.assertEqual(rules.fit_text(2.53744, 3.27128, 24, 20), "unconstrained (24 points, 20 bounds)")
+        self.assertEqual(rules.fit_text(-2.0, 2.5, 5, 0), "unconstrained (5 points, 0 bounds)")
+
+    def test_an_error_below_the_value_keeps_the_number(self):
+        self.assertEqual(rules.fit_text(1.59557, 0.144583, 24, 20), "1.6 +- 0.145 (24 points, 20 bounds)")
+
+    def test_a_failed_fit_says_so(self):
+        self.assertEqual(rules.fit_text(float("nan"), float("nan"), 10, 3), "no valid fit (10 points, 3 bounds)")
+
+    def test_the_reading_of_an_unconstrained_fit_gives_no_distance(self):
+        self.assertEqual(rules.reading(170.6, 1.2e11, "0.5", fit_points=(24, 20)),
+                         "unconstrained (24 points, 20 bounds)")
+
+
+class DistancesInStandardErrors(unittest.TestCase):
+    def test_paper_values_are_parsed(self):
+        self.assertEqual(rules.paper_number("~2"), (2.0, None))
+        self.assertEqual(rules.paper_number("1.3 +- 0.1"), (1.3, 0.1))
+        self.assertEqual(rules.paper_number("1e-5"), (1e-5, None))
+        self.assertIsNone(rules.paper_number("-"))
+        self.assertIsNone(rules.paper_number("none at 5e-6"))
+
+    def test_the_distance_combines_both_errors(self):
+        self.assertAlmostEqual(rules.distance(2.252, 0.029, "~2"), 0.252 / 0.029)
+        self.assertAlmostEqual(rules.distance(1.6, 0.14, "1.3 +- 0.1"), 0.3 / math.hypot(0.14, 0.1))
+        self.assertIsNone(rules.distance(1.6, float("nan"), "1.3"))
+        self.assertIsNone(rules.distance(1.6, 0.1, "-"))
+
+    def test_beyond_three_standard_errors_the_row_differs(self):
+        # tau_c at N = 10000: 8.7 standard errors above "about 2".
+        self.assertEqual(rules.reading(2.252, 0.029, "~2"), "differs by +0.252 (8.69 s.e.)")
+        self.assertEqual(rules.reading(0.5295, 0.0032, "~0.5"), "differs by +0.0295 (9.22 s.e.)")
+
+    def test_within_three_standard_errors_the_row_never_says_agrees(self):
+        text = rules.reading(1.33, 0.11, "1.3 +- 0.1")
+        self.assertEqual(text, "within 3 s.e. (0.202 s.e.)")
+        self.assertNotIn("agree", text)
+
+    def test_a_row_without_an_error_bar_says_so(self):
+        self.assertEqual(rules.reading(0.93, float("nan"), "0.55"), "no error bar: differs by +0.38, unweighed")
+        self.assertEqual(rules.reading(0.93, 0.01, "-"), "no paper value to compare")
+
+    def test_mean_and_error_skips_missing_values(self):
+        m, e, n = rules.mean_and_error([1.0, float("nan"), 3.0, None])
+        self.assertEqual((m, n), (2.0, 2))
+        self.assertAlmostEqual(e, 1.0)
+        self.assertEqual(rules.mean_and_error([4.0])[2], 1)
+
+
+if __name__ == "__main__":
+    unittest.main()
