@@ -1,5 +1,7 @@
 cmake_minimum_required(VERSION 3.18)
-project(grainlog VERSION 0.1.0 LANGUAGES C CXX)
+# One version for the programs and the Python package: python/grainlog/VERSION.
+file(STRINGS "${CMAKE_CURRENT_SOURCE_DIR}/python/grainlog/VERSION" GRAINLOG_VERSION_TEXT LIMIT_COUNT 1)
+project(grainlog VERSION ${GRAINLOG_VERSION_TEXT} LANGUAGES C CXX)
 
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)  # for clang-tidy (scripts/check_naming.sh)

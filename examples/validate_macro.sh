@@ -14,5 +14,5 @@ for s in $(seq "$samples"); do runs+=("runs/paper_${n}_s$s"); done
 printf '%s\n' $(seq "$samples") | xargs -P "$jobs" -I{} \
   build/engine/grainlog-sim "examples/paper_$n.ini" --grains.seed={} --output.dir="runs/paper_${n}_s{}" --overwrite
 mkdir -p docs/figures
-/usr/bin/python3 reanalysis/plots/plot_macro.py "${runs[@]}" --out "docs/figures/figure2_N$n.png"
-/usr/bin/python3 reanalysis/plots/macro_table.py "${runs[@]}" --markdown
+PYTHONPATH=python /usr/bin/python3 -m grainlog.plots.plot_macro "${runs[@]}" --out "docs/figures/figure2_N$n.png"
+PYTHONPATH=python /usr/bin/python3 -m grainlog.plots.macro_table "${runs[@]}" --markdown

@@ -1,8 +1,9 @@
 # reanalysis: reads run logs through log_format and never runs or links the
 # engine (the rattler rule both use is in vocabulary/).
 # The library rebuilds fields from snapshots, coarse-grains them and exports
-# them; the program grainlog-reanalyze is its command line; plots/ holds the
-# matplotlib scripts. CGAL is confined to src/tessellation.cpp.
+# them; the program grainlog-reanalyze is its command line and draws its
+# figures with the Python package's grainlog.plots (python/). CGAL is
+# confined to src/tessellation.cpp.
 find_package(CGAL REQUIRED)
 add_library(grainlog_reanalysis
   src/chi4_ensemble.cpp
@@ -53,7 +54,7 @@ add_executable(grainlog-reanalyze
   app/tables.cpp
 )
 target_link_libraries(grainlog-reanalyze PRIVATE grainlog_reanalysis Boost::program_options)
-target_compile_definitions(grainlog-reanalyze PRIVATE GRAINLOG_PLOTS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/plots")
+target_compile_definitions(grainlog-reanalyze PRIVATE GRAINLOG_PYTHON_DIR="${CMAKE_SOURCE_DIR}/python")
 # Summaries record the version that made them.
 target_include_directories(grainlog-reanalyze PRIVATE ${GRAINLOG_GENERATED_DIR})
 add_dependencies(grainlog-reanalyze grainlog_version)

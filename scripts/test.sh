@@ -11,9 +11,10 @@ set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 cd "$root"
 jobs=$(nproc 2>/dev/null || echo 2)
-# clang for the fuzzer, clang-tidy for the naming rules; MDAnalysis and VTK: the
-# clients the exports are tested with.
-GRAINLOG_EXTRA_PACKAGES="clang libclang-rt-dev clang-tidy python3-mdanalysis python3-vtk9 ${GRAINLOG_EXTRA_PACKAGES:-}" \
+# clang for the fuzzer, clang-tidy for the naming rules; pytest, pandas and
+# the clients the exports are tested with (MDAnalysis, VTK) for the Python
+# package's suite.
+GRAINLOG_EXTRA_PACKAGES="clang libclang-rt-dev clang-tidy python3-pytest python3-pandas python3-mdanalysis python3-vtk9 ${GRAINLOG_EXTRA_PACKAGES:-}" \
   scripts/setup.sh
 ctest --test-dir build --output-on-failure -j "$jobs"
 if [ "${GRAINLOG_SKIP_SANITIZERS:-0}" != 1 ]; then

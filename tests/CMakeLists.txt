@@ -63,17 +63,20 @@ target_compile_definitions(grainlog_campaign_tests PRIVATE GRAINLOG_CAMPAIGN="$<
 add_dependencies(grainlog_campaign_tests grainlog-campaign grainlog-sim grainlog-reanalyze)
 gtest_discover_tests(grainlog_campaign_tests DISCOVERY_TIMEOUT 60)
 
-# The Python reader (python/grainlog) against the programs on a real log,
-# with Debian's python3 and its numpy and h5py (scripts/setup.sh installs them).
-add_test(NAME Python.ReaderMatchesThePrograms COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/python/tests/test_grainlog.py -v)
-set_tests_properties(Python.ReaderMatchesThePrograms PROPERTIES
-                     ENVIRONMENT "GRAINLOG_SIM=$<TARGET_FILE:grainlog-sim>;GRAINLOG_REANALYZE=$<TARGET_FILE:grainlog-reanalyze>")
-# The exports opened by their clients (MDAnalysis, VTK; scripts/test.sh
-# installs them; a missing one is skipped with a message).
-add_test(NAME Python.ClientsOpenTheExports COMMAND /usr/bin/python3 -W ignore::DeprecationWarning
-                                                   ${CMAKE_SOURCE_DIR}/python/tests/test_clients.py -v)
-set_tests_properties(Python.ClientsOpenTheExports PROPERTIES
-                     ENVIRONMENT "GRAINLOG_SIM=$<TARGET_FILE:grainlog-sim>;GRAINLOG_REANALYZE=$<TARGET_FILE:grainlog-reanalyze>")
+# The Python package (python/grainlog) against the programs on real logs,
+# with Debian's python3, numpy, h5py, pandas, pytest and the clients
+# (MDAnalysis, VTK: scripts/test.sh installs them): from the source tree,
+# run in the build folder, and from a copy installed by pip into a fresh
+# virtual environment.
+set(GRAINLOG_PROGRAMS_ENV "GRAINLOG_SIM=$<TARGET_FILE:grainlog-sim>;GRAINLOG_REANALYZE=$<TARGET_FILE:grainlog-reanalyze>")
+add_test(NAME Python.Package COMMAND /usr/bin/python3 -W ignore::DeprecationWarning -m pytest -q -p no:cacheprovider
+                                     --basetemp=${CMAKE_BINARY_DIR}/python_tests_tmp
+                                     ${CMAKE_SOURCE_DIR}/python/tests
+         WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
+set_tests_properties(Python.Package PROPERTIES ENVIRONMENT "${GRAINLOG_PROGRAMS_ENV};PYTHONPATH=${CMAKE_SOURCE_DIR}/python")
+add_test(NAME Python.InstalledPackage COMMAND ${CMAKE_SOURCE_DIR}/python/tests/installed_copy.sh
+                                              ${CMAKE_BINARY_DIR}/python_installed)
+set_tests_properties(Python.InstalledPackage PROPERTIES ENVIRONMENT "${GRAINLOG_PROGRAMS_ENV}")
 
 # The documents and comments speak of the software as it is, not of how it
 # was made (the patterns: tests/docs_check/history_words.txt).

@@ -338,7 +338,7 @@ TEST_F(RunLog, ReanalyzeReadsEveryPart) {
   EXPECT_NE(readFile(dir_ / "vtk" / "contacts_000000003000.vtu").find("normal_force"), std::string::npos);
   EXPECT_EQ(reanalyze("export " + out("run") + " --snapshots all --format lammps-dump --out " + out("dump")).exit_code,
             0);
-  const std::string dump = readFile(dir_ / "dump" / "dump.lammpstrj");
+  const std::string dump = readFile(dir_ / "dump" / "dump.lammpsdump");
   size_t frames = 0;
   for (size_t at = dump.find("ITEM: TIMESTEP"); at != std::string::npos; at = dump.find("ITEM: TIMESTEP", at + 1))
     ++frames;

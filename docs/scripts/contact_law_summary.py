@@ -4,15 +4,14 @@ and the cell's control change, over the run summaries of
 examples/campaign_contact_law.ini (mean +- standard error over samples;
 the same seeds in every group, so differences are also paired by seed).
 
-  /usr/bin/python3 docs/scripts/contact_law_summary.py [RESULTS=results/contact_law]"""
+  PYTHONPATH=python /usr/bin/python3 docs/scripts/contact_law_summary.py [RESULTS=results/contact_law]"""
 import glob
 import os
 import sys
 
 import numpy as np
 
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from group_comparison import EPS1_FIXED, grainlog, mean_err, stress_controlled  # noqa: E402
+from group_comparison import EPS1_FIXED, grainlog, mean_err, stress_controlled
 
 GROUPS = (("contact_point", "lever arm at the contact point, spring rotated; stress control"),
           ("radius", "lever arm at the radius, spring projected (LAMMPS); stress control"),

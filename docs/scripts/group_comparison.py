@@ -8,8 +8,7 @@ import sys
 
 import numpy as np
 
-sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "python"))
-import grainlog  # noqa: E402
+import grainlog
 
 EPS1_FIXED = 0.003  # slip onsets counted up to here: quasi-static in every sample
 LOADING = (1.0, 1.8)  # the tau range of the sliding fraction's mean

@@ -7,6 +7,7 @@
 #   docs/scripts/log_report.sh runs/paper_2500_s1 [more logs...]
 set -euo pipefail
 root=$(cd "$(dirname "$0")/../.." && pwd)
+export PYTHONPATH="$root/python${PYTHONPATH:+:$PYTHONPATH}"  # the package, installed or not
 for log in "$@"; do
   echo "== $log"
   "$root/build/reanalysis/grainlog-reanalyze" inspect "$log" | sed -n '2,24p'

@@ -4,19 +4,18 @@ are a contact's return to sliding soon after its previous onset (within
 WITHIN steps), up to eps1 = EPS1 -- the flicker of contacts on the Coulomb
 cone -- for runs given as log directories.
 
-  /usr/bin/python3 docs/scripts/onset_repeats.py [--within STEPS] [--eps1 E] LOG..."""
+  PYTHONPATH=python /usr/bin/python3 docs/scripts/onset_repeats.py [--within STEPS] [--eps1 E] LOG..."""
 import argparse
 import os
 import sys
 
 import numpy as np
 
-sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "python"))
-import grainlog  # noqa: E402
+import grainlog
 
 
 def repeats(directory, within, eps1):
-    log = grainlog.open(directory)
+    log = grainlog.open_log(directory)
     m = log.macro()
     biaxial = m[m["phase"] == "biaxial"]
     start, end = int(biaxial["step"][0]), int(biaxial["step"][biaxial["eps1"] <= eps1][-1])

@@ -4,13 +4,12 @@ changes in the answers, over the run summaries of
 examples/campaign_precision.ini (mean +- standard error over samples, and
 mixed - double paired by seed).
 
-  /usr/bin/python3 docs/scripts/precision_summary.py [RESULTS=results/precision]"""
+  PYTHONPATH=python /usr/bin/python3 docs/scripts/precision_summary.py [RESULTS=results/precision]"""
 import glob
 import os
 import sys
 
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from group_comparison import EPS1_FIXED, grainlog, mean_err, stress_controlled  # noqa: E402
+from group_comparison import EPS1_FIXED, grainlog, mean_err, stress_controlled
 
 GROUPS = ("double", "mixed")
 

@@ -4,14 +4,13 @@ number before it at each loading rate, over the run summaries of the
 groups given (mean +- standard error over samples), and the difference of
 the two rates' tau_c with its error.
 
-  /usr/bin/python3 docs/scripts/rate_table.py SLOW_GROUP_DIR FAST_GROUP_DIR"""
+  PYTHONPATH=python /usr/bin/python3 docs/scripts/rate_table.py SLOW_GROUP_DIR FAST_GROUP_DIR"""
 import glob
 import math
 import os
 import sys
 
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from group_comparison import grainlog, mean_and_error, mean_err, stress_controlled  # noqa: E402
+from group_comparison import grainlog, mean_and_error, mean_err, stress_controlled
 
 
 def group(folder):

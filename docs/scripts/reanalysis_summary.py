@@ -2,7 +2,7 @@
 """Markdown tables of the multi-scale validation (docs/reanalysis.md) from
 the tables that `grainlog-reanalyze figures LOG --out DIR` writes.
 
-  /usr/bin/python3 docs/scripts/reanalysis_summary.py NAME=DIR [NAME=DIR ...]
+  PYTHONPATH=python /usr/bin/python3 docs/scripts/reanalysis_summary.py NAME=DIR [NAME=DIR ...]
 
 Per log and field: for each Delta, l* (q = 1) of the field and of its null
 model, their ratio, the decay exponent rho of the field (least-squares slope
@@ -17,8 +17,7 @@ import os
 import sys
 from collections import OrderedDict
 
-sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "reanalysis", "plots"))
-from multiscale_figures import decay_exponent  # noqa: E402  (the figures' fit of rho and rho')
+from grainlog.plots.multiscale_figures import decay_exponent  (the figures' fit of rho and rho')
 
 
 def rows(path):

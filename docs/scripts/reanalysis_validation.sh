@@ -6,6 +6,7 @@
 # writes runs/reanalysis/NAME/ (tables and PNGs) and prints the tables.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/../.." && pwd)
+export PYTHONPATH="$root/python${PYTHONPATH:+:$PYTHONPATH}"  # the package, installed or not
 summary=()
 for arg in "$@"; do
   name=${arg%%=*}

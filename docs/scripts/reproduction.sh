@@ -13,6 +13,7 @@
 # docs/figures/reproduction/.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/../.." && pwd)
+export PYTHONPATH="$root/python${PYTHONPATH:+:$PYTHONPATH}"  # the package, installed or not
 results=${1:-results}
 out=${2:-runs/reproduction}
 reanalyze="${GRAINLOG_BUILD:-$root/build}/reanalysis/grainlog-reanalyze"

@@ -6,7 +6,7 @@ value in standard errors and the reading that distance gives
 at both loading rates, and the measured cost of a run with the
 extrapolation to the paper's campaign.
 
-  /usr/bin/python3 docs/scripts/reproduction_summary.py RESULTS OUT_DIR
+  PYTHONPATH=python /usr/bin/python3 docs/scripts/reproduction_summary.py RESULTS OUT_DIR
 (OUT_DIR as written by docs/scripts/reproduction.sh; RESULTS/run_costs.csv
 from docs/scripts/run_costs.py)"""
 import csv
@@ -15,16 +15,14 @@ import math
 import os
 import sys
 
-sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "reanalysis", "plots"))
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from macro_series import summary  # noqa: E402
-import report_rules as rules  # noqa: E402
+from grainlog.plots.macro_series import summary
+import report_rules as rules
 
 SIZES = (("1000", "small/n1000"), ("2500", "small/n2500"), ("10000", "n10000/n10000"), ("45000", "n45000/n45000"))
 FAST = (("1000", "small/n1000_fast"), ("10000", "n10000/n10000_fast"), ("45000", "n45000/n45000_fast"))
 COLLAPSE_CMD = "`grainlog-reanalyze collapse SUMMARIES%s`"
 CHI4_CMD = "`grainlog-reanalyze chi4 SUMMARIES`"
-MACRO_CMD = "`reanalysis/plots/macro_table.py RUNS`"
+MACRO_CMD = "`python3 -m grainlog.plots.macro_table RUNS`"
 
 
 def rows(path):

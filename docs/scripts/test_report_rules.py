@@ -6,8 +6,7 @@ import os
 import sys
 import unittest
 
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-import report_rules as rules  # noqa: E402
+import report_rules as rules
 
 
 class ThreeSignificantDigits(unittest.TestCase):

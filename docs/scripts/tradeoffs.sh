@@ -15,6 +15,7 @@
 # cost figures are comparable only on an otherwise idle machine.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/../.." && pwd)
+export PYTHONPATH="$root/python${PYTHONPATH:+:$PYTHONPATH}"  # the package, installed or not
 n=${1:-400}; dsigma1=${2:-1e-5}; out=${3:-runs/tradeoffs}
 sim="$root/build/engine/grainlog-sim"; reanalyze="$root/build/reanalysis/grainlog-reanalyze"
 mkdir -p "$out"

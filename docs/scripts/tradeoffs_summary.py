@@ -6,15 +6,14 @@ of the knob, l*_tau and l*_gamma at Delta = 0.05 with the strain window used,
 <d gamma>/d eps_p, and the
 energy error with zeta = 0 where the knob enters the equations of motion).
 
-  /usr/bin/python3 docs/scripts/tradeoffs_summary.py runs.csv energy.csv"""
+  PYTHONPATH=python /usr/bin/python3 docs/scripts/tradeoffs_summary.py runs.csv energy.csv"""
 import csv
 import os
 import sys
 
 import numpy as np
 
-sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "reanalysis", "plots"))
-from macro_series import biaxial_part, read_macro, read_result, summary  # noqa: E402
+from grainlog.plots.macro_series import biaxial_part, read_macro, read_result, summary
 
 # The finest (reference) value of each knob.
 REFERENCE = {"time.step_factor": "0.01", "neighbor.skin": "1.0", "cell.mass_ratio": "1e-3",

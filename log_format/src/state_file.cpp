@@ -93,13 +93,19 @@ void writeGrains(hid_t root, const StateRecord& s) {
   h5::writeArray(g.id(), "mass", s.mass, h5::Storage::kRaw);
   h5::writeFloatArray(g.id(), "reduced_position", interleave(s.sx, s.sy).data(), n, 2, h5::Storage::kRaw, width);
   h5::writeArray(g.id(), "image", interleave(s.image_x, s.image_y).data(), n, 2);
-  h5::writeFloatArray(g.id(), "velocity", interleave(s.ux, s.uy).data(), n, 2, h5::Storage::kRaw, width);
+  h5::writeFloatArray(g.id(), "fluctuating_velocity", interleave(s.ux, s.uy).data(), n, 2, h5::Storage::kRaw, width);
   h5::writeFloatArray(g.id(), "spin", s.spin, h5::Storage::kRaw, width);
   h5::writeFloatArray(g.id(), "force", interleave(s.fx, s.fy).data(), n, 2, h5::Storage::kDeflate, width);
   h5::writeFloatArray(g.id(), "torque", s.torque, h5::Storage::kDeflate, width);
 }
 
-void readGrains(hid_t root, const std::string& path, StateRecord& s) {
+// The fluctuating velocity's dataset: `fluctuating_velocity` from state
+// format 2.0 on, `velocity` in 1.x (the name every export gives the total one).
+const char* fluctuatingVelocityName(const std::array<int32_t, 2>& version) {
+  return version[0] >= 2 ? "fluctuating_velocity" : "velocity";
+}
+
+void readGrains(hid_t root, const std::string& path, const std::array<int32_t, 2>& version, StateRecord& s) {
   h5::Handle g = h5::openGroup(root, "grains", path);
   s.id = h5::readArray<uint32_t>(g.id(), "id", path, -1);
   const long n = static_cast<long>(s.id.size());
@@ -107,7 +113,7 @@ void readGrains(hid_t root, const std::string& path, StateRecord& s) {
   s.mass = h5::readArray<double>(g.id(), "mass", path, n);
   split(h5::readArray<double>(g.id(), "reduced_position", path, n, 2), s.sx, s.sy);
   split(h5::readArray<int32_t>(g.id(), "image", path, n, 2), s.image_x, s.image_y);
-  split(h5::readArray<double>(g.id(), "velocity", path, n, 2), s.ux, s.uy);
+  split(h5::readArray<double>(g.id(), fluctuatingVelocityName(version), path, n, 2), s.ux, s.uy);
   s.spin = h5::readArray<double>(g.id(), "spin", path, n);
   split(h5::readArray<double>(g.id(), "force", path, n, 2), s.fx, s.fy);
   s.torque = h5::readArray<double>(g.id(), "torque", path, n);
@@ -159,9 +165,9 @@ void readNeighbors(hid_t root, const std::string& path, StateRecord& s) {
 }
 
 // The file, once it is known to be a state file of a version we read.
-h5::Handle openStateFile(const std::string& path) {
-  return h5::openOurFile(path,
-                         {kFormatName, "a grainlog state file", "not an HDF5 file", "state format", kStateFormatMajor});
+h5::Handle openStateFile(const std::string& path, std::array<int32_t, 2>* version = nullptr) {
+  return h5::openOurFile(
+      path, {kFormatName, "a grainlog state file", "not an HDF5 file", "state format", kStateFormatMajor}, version);
 }
 
 // The root attribute precision (state format 1.1 on; 1.0 files are exact).
@@ -208,7 +214,8 @@ void writeStateFile(const std::string& path, const StateRecord& s, const std::st
 }
 
 StateRecord readStateFile(const std::string& path) {
-  h5::Handle file = openStateFile(path);
+  std::array<int32_t, 2> version{};
+  h5::Handle file = openStateFile(path, &version);
   const hid_t root = file.id();
   StateRecord s;
   s.phase = h5::readStringAttribute(root, "phase", path);
@@ -218,7 +225,7 @@ StateRecord readStateFile(const std::string& path) {
   s.dt = h5::readAttribute<double>(root, "dt", path);
   s.exact = exactPrecision(root, path);
   readCell(root, path, s);
-  readGrains(root, path, s);
+  readGrains(root, path, version, s);
   readContacts(root, path, s);
   readNeighbors(root, path, s);
   return s;

@@ -55,7 +55,7 @@ void writeChi4(const Chi4Ensemble& ensemble, const std::filesystem::path& out) {
   std::ofstream(out / "chi4_by_delta.csv") << ensemble.byDeltaTable();
   const std::string summary = ensemble.summaryTable();
   std::ofstream(out / "chi4_summary.csv") << summary;
-  runPlotScript("chi4_figure.py", {(out / "chi4.csv").string(), (out / "chi4_by_delta.csv").string(),
+  runPlotScript("chi4_figure", {(out / "chi4.csv").string(), (out / "chi4_by_delta.csv").string(),
                                    (out / "chi4_summary.csv").string(), (out / "fig6_chi4.png").string()});
   std::fputs(summary.c_str(), stdout);
 }

@@ -85,7 +85,7 @@ int collapseCommand(const Arguments& args) {
   std::ofstream(std::filesystem::path(out) / "collapse_points.csv") << collapse.pointsTable();
   const std::string fits = collapse.fitTable(study.bootstrap, study.seed);
   std::ofstream(std::filesystem::path(out) / "collapse_fit.csv") << fits;
-  runPlotScript("collapse_figure.py", {out, study.measure});
+  runPlotScript("collapse_figure", {out, study.measure});
   std::printf("grainlog-reanalyze collapse: %zu logs (measure %s) -> %s\n%s", collapse.logs(), study.measure.c_str(),
               out.c_str(), fits.c_str());
   return kExitOk;

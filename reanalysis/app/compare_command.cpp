@@ -130,7 +130,7 @@ int compareCommand(const Arguments& args) {
   macro.close();
   summary.close();
   curves.close();
-  runPlotScript("compare_figure.py", {out});
+  runPlotScript("compare_figure", {out});
   std::printf("grainlog-reanalyze compare: %zu logs -> %s\n", runs.size(), out.c_str());
   for (size_t k = 0; k < runs.size(); ++k) std::printf("  %s: %s\n", runs[k].source.c_str(), names[k].c_str());
   return kExitOk;

@@ -107,7 +107,7 @@ int figuresCommand(const Arguments& args) {
   writeTessellationExcerpt(out, session.cache().at(session.timeline().snapshots()[state]), region);
   for (const std::string& s : tables.skipped)
     std::fprintf(stderr, "grainlog-reanalyze figures: skipped %s\n", s.c_str());
-  runPlotScript("multiscale_figures.py", {out});
+  runPlotScript("multiscale_figures", {out});
   return kExitOk;
 }
 

@@ -81,7 +81,7 @@ int mapCommand(const Arguments& args) {
             << '\n';
   const std::string csv = out + ".csv";
   std::ofstream(csv, std::ios::trunc) << table.str();
-  runPlotScript("field_map.py", {csv, out});
+  runPlotScript("field_map", {csv, out});
   return kExitOk;
 }
 

@@ -18,14 +18,16 @@ std::string quoted(const std::string& s) {
 
 }  // namespace
 
-void runPlotScript(const std::string& script, const std::vector<std::string>& args) {
+void runPlotScript(const std::string& module, const std::vector<std::string>& args) {
   const char* python = std::getenv("GRAINLOG_PYTHON");
-  std::string command = quoted(python && *python ? python : "/usr/bin/python3") + " " +
-                        quoted(std::string(GRAINLOG_PLOTS_DIR) + "/" + script);
+  // The source tree's package first, so that the figures match these
+  // programs; an installed grainlog serves where that tree is gone.
+  std::string command = "PYTHONPATH=" + quoted(GRAINLOG_PYTHON_DIR) + "${PYTHONPATH:+:$PYTHONPATH} " +
+                        quoted(python && *python ? python : "/usr/bin/python3") + " -m grainlog.plots." + module;
   for (const std::string& a : args) command += " " + quoted(a);
   const int status = std::system(command.c_str());
   if (status != 0)
-    throw std::runtime_error("plot script " + script + " failed (exit " +
+    throw std::runtime_error("plot module grainlog.plots." + module + " failed (exit " +
                              std::to_string(WIFEXITED(status) ? WEXITSTATUS(status) : -1) +
                              "); its tables are kept: " + command);
 }

@@ -1,5 +1,7 @@
-// Runs one of reanalysis/plots/ with Debian's matplotlib (/usr/bin/python3,
-// or $GRAINLOG_PYTHON): the C++ side writes CSV tables, the script draws.
+// Runs one of the figure modules of the Python package (python/grainlog/
+// plots/, as `python3 -m grainlog.plots.MODULE`) with Debian's matplotlib
+// (/usr/bin/python3, or $GRAINLOG_PYTHON): the C++ side writes CSV tables,
+// the module draws.
 #pragma once
 
 #include <string>
@@ -7,7 +9,7 @@
 
 namespace grainlog::reanalysis::app {
 
-// Throws std::runtime_error naming the script when it fails.
-void runPlotScript(const std::string& script, const std::vector<std::string>& args);
+// Throws std::runtime_error naming the module when it fails.
+void runPlotScript(const std::string& module, const std::vector<std::string>& args);
 
 }  // namespace grainlog::reanalysis::app

@@ -1,8 +1,9 @@
 // MDAnalysis and VMD: one H5MD 1.1 file, trajectory.h5md, with the group
-// /particles/all holding the box with time-dependent edges and the
-// time-dependent position, image, velocity (total: affine plus
-// fluctuating) and force of every grain (each an H5MD element: step, time,
-// value), plus the fixed id, radius and mass.
+// /particles/trajectory (the name MDAnalysis looks for when it counts the
+// atoms of a file opened alone, `Universe(path)`) holding the box with
+// time-dependent edges and the time-dependent position, image, velocity
+// (total: affine plus fluctuating) and force of every grain (each an H5MD
+// element: step, time, value), plus the fixed id, radius and mass.
 //
 // The box is 3D, as MDAnalysis requires, and its edges the 3 x 3 matrix of
 // box vectors (H5MD's general form, the one MDAnalysis reads): x and y
@@ -192,7 +193,7 @@ class H5mdExporter : public SnapshotExporter {
     H5Gclose(parameters);
     thickness_ = 2.0 * *std::max_element(state.radius.begin(), state.radius.end());
     particles_ = checked(H5Gcreate2(file_, "particles", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), "particles");
-    all_ = checked(H5Gcreate2(particles_, "all", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), "all");
+    all_ = checked(H5Gcreate2(particles_, "trajectory", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), "trajectory");
     box_ = checked(H5Gcreate2(all_, "box", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), "box");
     const int32_t dimension = 3;
     const hid_t scalar = checked(H5Screate(H5S_SCALAR), "space");

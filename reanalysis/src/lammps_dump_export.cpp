@@ -1,6 +1,8 @@
-// OVITO (and VMD): one LAMMPS text dump, dump.lammpstrj, a frame per
-// snapshot. Ids are 1-based as in LAMMPS (grain id + 1); positions are
-// wrapped, ix iy the image counters; z is 0 in a thin slab.
+// OVITO, VMD and MDAnalysis: one LAMMPS text dump, dump.lammpsdump (the
+// extension MDAnalysis reads as a LAMMPS dump without a format argument), a
+// frame per snapshot. Ids are 1-based as in LAMMPS (grain id + 1);
+// positions are wrapped, ix iy the image counters; z is 0 in a thin slab,
+// vz and fz 0; mass is the grain's (2D: pi R^2).
 #include <filesystem>
 
 #include "grainlog/reanalysis/snapshot_export.h"
@@ -12,19 +14,19 @@ namespace {
 class LammpsDumpExporter : public SnapshotExporter {
  public:
   explicit LammpsDumpExporter(const std::string& dir)
-      : file_((std::filesystem::create_directories(dir), dir + "/dump.lammpstrj")) {}
+      : file_((std::filesystem::create_directories(dir), dir + "/dump.lammpsdump")) {}
 
   void add(const SnapshotView& v, double) override {
     const log::StateRecord& s = v.state();
     const Vec2 h = v.cellSize();
     file_.print(
         "ITEM: TIMESTEP\n%lld\nITEM: NUMBER OF ATOMS\n%zu\nITEM: BOX BOUNDS pp pp pp\n0 %.17g\n0 %.17g\n"
-        "-0.5 0.5\nITEM: ATOMS id type radius x y z vx vy vz ix iy omegaz fx fy\n",
+        "-0.5 0.5\nITEM: ATOMS id type mass radius x y z vx vy vz ix iy omegaz fx fy fz\n",
         static_cast<long long>(s.step), v.grainCount(), h[0], h[1]);
     for (size_t k = 0; k < v.grainCount(); ++k) {
       const Vec2 r = v.position(k), u = v.velocity(k);
-      file_.print("%u 1 %.17g %.17g %.17g 0 %.17g %.17g 0 %d %d %.17g %.17g %.17g\n", s.id[k] + 1, s.radius[k], r[0],
-                  r[1], u[0], u[1], s.image_x[k], s.image_y[k], s.spin[k], s.fx[k], s.fy[k]);
+      file_.print("%u 1 %.17g %.17g %.17g %.17g 0 %.17g %.17g 0 %d %d %.17g %.17g %.17g 0\n", s.id[k] + 1, s.mass[k],
+                  s.radius[k], r[0], r[1], u[0], u[1], s.image_x[k], s.image_y[k], s.spin[k], s.fx[k], s.fy[k]);
     }
   }
 

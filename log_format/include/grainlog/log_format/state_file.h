@@ -11,8 +11,8 @@
 
 namespace grainlog::log {
 
-inline constexpr int kStateFormatMajor = 1;
-inline constexpr int kStateFormatMinor = 1;  // 1.1: the precision attribute
+inline constexpr int kStateFormatMajor = 2;  // 2.0: /grains/fluctuating_velocity (1.x: velocity)
+inline constexpr int kStateFormatMinor = 0;
 
 // program_version: the writer's version, recorded in the file.
 void writeStateFile(const std::string& path, const StateRecord& state, const std::string& program_version);

@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 """Prints the paper's macroscopic numbers for runs, side by side with it.
 
-  /usr/bin/python3 reanalysis/plots/macro_table.py RUN [RUN ...] [--markdown] [--mean]
+  python3 -m grainlog.plots.macro_table RUN [RUN ...] [--markdown] [--mean]
 
 A RUN is a run's folder or its summary file (grainlog-reanalyze summarize).
 With --mean, one column per group of runs (the folder holding them, e.g.
@@ -13,8 +13,7 @@ import math
 import os
 import sys
 
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from macro_series import summary  # noqa: E402
+from .macro_series import summary
 
 ROWS = [
     ("phi_i", "packing fraction after preparation", "~0.85", "{:.4f}"),

@@ -2,7 +2,7 @@
 """Draws the paper's Figures 3, 4 and 5 from the tables of
 `grainlog-reanalyze figures LOG --out DIR` (which runs this script itself).
 
-  /usr/bin/python3 reanalysis/plots/multiscale_figures.py DIR
+  python3 -m grainlog.plots.multiscale_figures DIR
 
 fig4_stress_rate.png and fig5_strain.png, six panels each:
  (a) <x>(L) normalised by the micro-scale value, for decreasing Delta at the

@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 """Redraws the paper's Figure 2 from one or more runs' macro.csv.
 
-  /usr/bin/python3 reanalysis/plots/plot_macro.py RUN_DIR [RUN_DIR ...] --out FIG.png
+  python3 -m grainlog.plots.plot_macro RUN_DIR [RUN_DIR ...] --out FIG.png
 
 (a) the inertial number I against tau/sigma3, with the quasi-static bound
 1e-4 and the detected tau_c; (b) eps1 and the surface change dS/S0 against
@@ -16,8 +16,7 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from macro_series import QUASI_STATIC_LIMIT, biaxial_part, critical_tau, read_macro  # noqa: E402
+from .macro_series import QUASI_STATIC_LIMIT, biaxial_part, critical_tau, read_macro
 
 
 def main():

@@ -2,7 +2,7 @@
 """Draws a coarse-grained field like the side panels of the paper's
 Figures 4 and 5 (arbitrary colour scale), from grainlog-reanalyze map's table.
 
-  /usr/bin/python3 reanalysis/plots/field_map.py TABLE.csv OUT.png
+  python3 -m grainlog.plots.field_map TABLE.csv OUT.png
 """
 import sys
 

@@ -1,11 +1,9 @@
 """Reading macro.csv files and the quantities the paper reads off them.
 
-Shared by the plotting and summary scripts. Plain numpy; run with the
-Debian python (/usr/bin/python3).
+Shared by the plotting and summary scripts. Plain numpy.
 """
 import csv
 import os
-import sys
 
 import numpy as np
 
@@ -66,16 +64,12 @@ def inertial_over(b, samples, mean_mass):
     return rate * np.sqrt(mean_mass), b["tau"][samples:]
 
 
-PYTHON_PACKAGE = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "python")
-
-
 def read_summary_file(path):
     """(macro columns of the biaxial test, result.ini dict) of a run summary (grainlog-reanalyze summarize)."""
-    if PYTHON_PACKAGE not in sys.path:
-        sys.path.insert(0, PYTHON_PACKAGE)
-    import grainlog
-    s = grainlog.open_summary(path)
-    return {name: s.macro[name] for name in s.macro.dtype.names}, s.outcome or {}
+    from ..summary import RunSummary
+    s = RunSummary(path)
+    outcome = {k: str(v) for k, v in (s.outcome or {}).items()}  # as result.ini's text, like read_result
+    return {name: s.macro[name] for name in s.macro.dtype.names}, outcome
 
 
 def summary(run):

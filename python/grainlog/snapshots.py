@@ -1,0 +1,179 @@
+"""A log's full states (snapshots/step_N.h5, log_format/FORMAT.md "State
+file"): the list of them, looked up by index, step or axial strain, and one
+read into arrays by grain id."""
+import bisect
+import glob
+import os
+from typing import Any, Callable, Dict, Iterator, List, Optional, Union
+
+import numpy as np
+
+from .errors import FormatError
+from .values import scalar
+
+STATE_FORMAT = "grainlog-state"
+READABLE_MAJOR = 2  # 2.0: /grains/fluctuating_velocity; 1.x: /grains/velocity
+
+
+def _text(value: Any) -> str:
+    return value.decode() if isinstance(value, bytes) else str(value)
+
+
+class Snapshot:
+    """One full state of a log; ``read()`` loads it.
+
+    Attributes
+    ----------
+    path : str
+    step : int
+        The global step of the state.
+    """
+
+    def __init__(self, path: str):
+        self.path = path
+        self.step = int(os.path.basename(path)[5:-3])
+
+    def __repr__(self) -> str:
+        return "Snapshot(step=%d)" % self.step
+
+    def read(self, dims: int = 2) -> Dict[str, Any]:
+        """The state as arrays by grain id (0-based).
+
+        Parameters
+        ----------
+        dims : 2 or 3
+            3 gives positions, velocities and forces as N x 3 arrays (z = 0),
+            as 3D tools (freud, OVITO, MDAnalysis) expect.
+
+        Returns
+        -------
+        dict with
+            step (int), time (float, step * dt, model time units), dt, phase (str);
+            id, radius, mass (Dmax, 2D mass density 1);
+            position (in the cell, [0, L)), unwrapped, image;
+            velocity (total: the cell's affine part plus the fluctuating one),
+            fluctuating_velocity (what the engine integrates), spin;
+            force (N x dims, sigma3 Dmax) and torque (sigma3 Dmax^2): the net
+            contact force and torque on each grain, None in files without them;
+            cell (h, the side lengths), cell_rate (hdot);
+            box: ``{"Lx", "Ly", "xy", "is2D"}``, so that
+            ``freud.box.Box(**state["box"])`` is the cell (centre positions
+            on it with ``position - cell / 2``);
+            contacts: i, j (i < j, int64), fn, ft, touching, sliding;
+            exact: False for a float32 strain snapshot (analysis only).
+        """
+        if dims not in (2, 3):
+            raise ValueError("dims must be 2 or 3, not %r" % (dims,))
+        import h5py
+        try:
+            with h5py.File(self.path, "r") as f:
+                if _text(f.attrs.get("format", b"")) != STATE_FORMAT:
+                    raise FormatError("%s: not a grainlog state file" % self.path, self.path)
+                major = int(f.attrs["format_version"][0])
+                if major > READABLE_MAJOR:
+                    raise FormatError("%s: state format %d is newer than this reader" % (self.path, major), self.path)
+                return self._arrays(f, dims)
+        except (OSError, KeyError) as e:
+            raise FormatError("%s: unreadable snapshot (%s)" % (self.path, e), self.path) from None
+
+    def _arrays(self, f: Any, dims: int) -> Dict[str, Any]:
+        g, c = f["grains"], f["contacts"]
+        cell = f["cell"].attrs
+        h, hdot = np.asarray(cell["h"], dtype=float), np.asarray(cell["hdot"], dtype=float)
+        s = g["reduced_position"][...].astype(float)
+        image = g["image"][...].astype(np.int64)
+        u = g["fluctuating_velocity" if int(f.attrs["format_version"][0]) >= 2 else "velocity"][...].astype(float)
+        key = c["key"][...].astype(np.uint64)
+        flags = c["flags"][...]
+        force = g["force"][...].astype(float) if "force" in g else None
+        step, dt = int(scalar(f.attrs["step"])), float(scalar(f.attrs["dt"]))
+
+        def lift(a: Optional[np.ndarray]) -> Optional[np.ndarray]:
+            if a is None or dims == 2:
+                return a
+            return np.column_stack([a, np.zeros(len(a))])
+
+        return {
+            "step": step, "time": step * dt, "dt": dt, "phase": _text(f.attrs["phase"]),
+            "id": g["id"][...].astype(np.int64), "radius": g["radius"][...], "mass": g["mass"][...],
+            "cell": h, "cell_rate": hdot,
+            "box": {"Lx": float(h[0]), "Ly": float(h[1]), "xy": 0.0, "is2D": True},
+            "position": lift(s * h), "unwrapped": lift((s + image) * h), "image": image,
+            "velocity": lift(hdot * s + u), "fluctuating_velocity": lift(u),
+            "spin": g["spin"][...].astype(float),
+            "force": lift(force),
+            "torque": g["torque"][...].astype(float) if "torque" in g else None,
+            "contacts": {"i": (key >> np.uint64(32)).astype(np.int64),
+                         "j": (key & np.uint64(0xFFFFFFFF)).astype(np.int64),
+                         "fn": c["normal_force"][...].astype(float) if "normal_force" in c else None,
+                         "ft": c["tangential_force"][...].astype(float),
+                         "touching": (flags & 1) != 0, "sliding": (flags & 2) != 0},
+            "exact": _text(f.attrs["precision"]) == "float64",
+        }
+
+
+class SnapshotList:
+    """The snapshots of a log, in step order: ``len``, iteration, indexing
+    and slicing as a list, lookup by step (``at_step``) and by axial strain
+    (``nearest_eps1``), and ``refresh()`` to see the snapshots a live run
+    has published since."""
+
+    def __init__(self, directory: str, eps1_of_step: Optional[Callable[[np.ndarray], np.ndarray]] = None):
+        self.directory = directory
+        self._eps1_of_step = eps1_of_step
+        self._items: List[Snapshot] = []
+        self.refresh()
+
+    def refresh(self) -> "SnapshotList":
+        """Re-reads the folder (a published snapshot is complete: the engine
+        renames it into place)."""
+        paths = glob.glob(os.path.join(self.directory, "snapshots", "step_*.h5"))
+        self._items = sorted((Snapshot(p) for p in paths if os.path.basename(p)[5:-3].isdigit()),
+                             key=lambda s: s.step)
+        return self
+
+    def __len__(self) -> int:
+        return len(self._items)
+
+    def __iter__(self) -> Iterator[Snapshot]:
+        return iter(self._items)
+
+    def __getitem__(self, k: Union[int, slice]) -> Union[Snapshot, List[Snapshot]]:
+        return self._items[k]
+
+    def __repr__(self) -> str:
+        if not self._items:
+            return "SnapshotList([])"
+        return "SnapshotList(%d snapshots, steps %d..%d)" % (len(self), self._items[0].step, self._items[-1].step)
+
+    @property
+    def steps(self) -> np.ndarray:
+        """The snapshots' steps, ascending (int64)."""
+        return np.array([s.step for s in self._items], dtype=np.int64)
+
+    def at_step(self, step: int) -> Snapshot:
+        """The snapshot taken at exactly `step` (KeyError if there is none)."""
+        k = bisect.bisect_left(self._items, step, key=lambda s: s.step) if self._items else 0
+        if k < len(self._items) and self._items[k].step == step:
+            return self._items[k]
+        raise KeyError("%s: no snapshot at step %d" % (self.directory, step))
+
+    def nearest_step(self, step: int) -> Snapshot:
+        """The snapshot nearest to `step`."""
+        if not self._items:
+            raise KeyError("%s: no snapshot" % self.directory)
+        steps = self.steps
+        return self._items[int(np.argmin(np.abs(steps - step)))]
+
+    def nearest_eps1(self, eps1: float) -> Snapshot:
+        """The biaxial test's snapshot whose axial strain (from the macro
+        series, linear between rows) is nearest to `eps1`."""
+        if self._eps1_of_step is None:
+            raise ValueError("these snapshots have no macro series to look eps1 up in")
+        steps = self.steps
+        strains = self._eps1_of_step(steps)
+        valid = np.isfinite(strains)
+        if not valid.any():
+            raise KeyError("%s: no snapshot in the biaxial test" % self.directory)
+        candidates = np.nonzero(valid)[0]
+        return self._items[int(candidates[np.argmin(np.abs(strains[valid] - eps1))])]
