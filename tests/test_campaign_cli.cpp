@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "program_runner.h"
+#include "published_files.h"
 
 namespace fs = std::filesystem;
 using grainlog::testing::readFile;
@@ -59,15 +60,20 @@ TEST_F(Campaign, KilledAndRestartedItSkipsTheDoneAndResumesTheKilled) {
   ASSERT_EQ(reference.exit_code, 0) << reference.output;
 
   // One run at a time; the whole process group is killed once run 0 is done
-  // and run 1 has a snapshot.
+  // and run 1 has published its first snapshot (events, seen by inotify;
+  // every wait bounded).
   const fs::path run0 = dir_ / "out/a/seed_0007", run1 = dir_ / "out/a/seed_0008";
-  const std::string kill = "cd " + dir_.string() + " && ( setsid " + GRAINLOG_CAMPAIGN +
-                           " c.ini --jobs 1 > killed.txt 2>&1 & pid=$!; " + "while [ ! -f " +
-                           (run0 / "result.ini").string() + " ] || [ -z \"$(ls " + (run1 / "snapshots").string() +
-                           " 2> /dev/null)\" ]; do sleep 0.02; done; " + "kill -9 -$pid; wait $pid ) > /dev/null 2>&1";
-  std::system(kill.c_str());
+  const pid_t pid = grainlog::testing::startInOwnGroup("cd " + dir_.string() + " && exec " + GRAINLOG_CAMPAIGN +
+                                                       " c.ini --jobs 1 > killed.txt 2>&1");
+  ASSERT_GT(pid, 0);
+  bool ended = false;
+  auto campaign_ended = [&] { return ended = ended || grainlog::testing::childEnded(pid); };
+  const bool there = grainlog::testing::waitForPublishedSnapshots(run1, 1, 600.0, campaign_ended);
+  ::kill(-pid, SIGKILL);
+  if (!ended) ::waitpid(pid, nullptr, 0);
+  ASSERT_TRUE(there) << "run 1 published no snapshot";
   ASSERT_TRUE(fs::exists(run0 / "result.ini"));
-  if (fs::exists(run1 / "result.ini")) GTEST_SKIP() << "run 1 finished before the kill landed";
+  ASSERT_FALSE(fs::exists(run1 / "result.ini")) << "the kill came after run 1's end";
   ASSERT_TRUE(fs::exists(run1 / "header.h5"));
   const auto run0_time = fs::last_write_time(run0 / "result.ini");
 

@@ -91,6 +91,15 @@ TEST_F(Cli, RejectsBadInputWithKeyValueAndExitTwo) {
   EXPECT_TRUE(badInput("--prepare.phi_initial=0.95", "prepare.phi_initial = 0.95"));
   EXPECT_TRUE(badInput("--run.protocol=shear", "run.protocol = shear"));
   EXPECT_TRUE(badInput("--output.profile=tiny", "output.profile = tiny"));
+  // A run that could never be resumed: its config is kept as INI text.
+  for (const char* control : {"\n", "\t"}) {
+    const std::string odd = out("a") + control + "b";
+    const Result r = run("'--output.dir=" + odd + "'");
+    EXPECT_EQ(r.exit_code, 2) << r.output;
+    EXPECT_NE(r.output.find("output.dir"), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("control character"), std::string::npos) << r.output;
+    EXPECT_FALSE(fs::exists(odd));
+  }
   EXPECT_TRUE(badInput("--output.strain_snapshot_precision=float16", "output.strain_snapshot_precision = float16"));
   EXPECT_TRUE(badInput("--grains.from_file=" + out("nothing.h5"), "no such file"));
   write("bad.csv", "# cell = 4 4\nx,y,radius\n1,1,zero\n");

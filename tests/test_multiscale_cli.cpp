@@ -65,6 +65,11 @@ class Multiscale : public grainlog::testing::ScratchDirectory {
         (log_dir_ / "run").string();
     ASSERT_EQ(std::system((prepare + " > /dev/null 2>&1").c_str()), 0);
     ASSERT_EQ(std::system((biaxial + " > /dev/null 2>&1").c_str()), 0);
+    // A second member for the ensemble commands, which refuse one run twice:
+    // another seed (from the same packing, the same loading).
+    const std::string second = biaxial.substr(0, biaxial.rfind(" --output.dir=")) +
+                               " --grains.seed=2 --output.dir=" + (log_dir_ / "run2").string();
+    ASSERT_EQ(std::system((second + " > /dev/null 2>&1").c_str()), 0);
   }
   static void TearDownTestSuite() { fs::remove_all(log_dir_); }
 
@@ -72,6 +77,7 @@ class Multiscale : public grainlog::testing::ScratchDirectory {
     return runProgram(GRAINLOG_REANALYZE, "multiscale " + (log_dir_ / "run").string() + " " + args);
   }
   static std::string logDir() { return (log_dir_ / "run").string(); }
+  static std::string secondLogDir() { return (log_dir_ / "run2").string(); }
 
   static fs::path log_dir_;
 };
@@ -292,7 +298,7 @@ TEST_F(Multiscale, MapAndFiguresDrawFromTheLog) {
 // never grows with the window, chi4 >= 0, all three networks, the figure.
 TEST_F(Multiscale, Chi4TableAndFigureFromTheEventStream) {
   const Result r =
-      runProgram(GRAINLOG_REANALYZE, "chi4 " + logDir() + " " + logDir() +
+      runProgram(GRAINLOG_REANALYZE, "chi4 " + logDir() + " " + secondLogDir() +
                                          " --windows 1e-6,1e-5,1e-4,4e-4 --init-spacing 2e-4 --out " + out("chi4"));
   ASSERT_EQ(r.exit_code, 0) << r.output;
   const std::string table = readFile(dir_ / "chi4" / "chi4.csv");
@@ -393,7 +399,7 @@ TEST_F(Multiscale, Chi4KeepsEachSizeApart) {
 
 // collapse on one size: d is held at 1, the rest fitted; tables and plot.
 TEST_F(Multiscale, CollapseFitsTheEnsembleAndWritesItsTables) {
-  const Result r = runProgram(GRAINLOG_REANALYZE, "collapse " + logDir() + " " + logDir() +
+  const Result r = runProgram(GRAINLOG_REANALYZE, "collapse " + logDir() + " " + secondLogDir() +
                                                       " --deltas 0.3,0.1,0.05,0.02 --strain-windows 2p,4p "
                                                       "--tau-c 2.4 --bootstrap 10 --out " +
                                                       out("collapse"));
@@ -490,11 +496,11 @@ TEST_F(Multiscale, SummariesGiveTheSameTablesAsTheirLogs) {
   };
   for (const auto& c : commands) {
     const std::string command = c.name.substr(0, c.name.find('_'));
-    const Result from_logs = runProgram(
-        GRAINLOG_REANALYZE, command + " " + logDir() + " " + logDir() + c.args + " --out " + out(c.name + "_logs"));
+    const Result from_logs = runProgram(GRAINLOG_REANALYZE, command + " " + logDir() + " " + secondLogDir() + c.args +
+                                                                " --out " + out(c.name + "_logs"));
     ASSERT_EQ(from_logs.exit_code, 0) << c.name << ": " << from_logs.output;
-    const Result from_summaries = runProgram(
-        GRAINLOG_REANALYZE, command + " " + summary + " " + logDir() + c.args + " --out " + out(c.name + "_summaries"));
+    const Result from_summaries = runProgram(GRAINLOG_REANALYZE, command + " " + summary + " " + secondLogDir() +
+                                                                     c.args + " --out " + out(c.name + "_summaries"));
     ASSERT_EQ(from_summaries.exit_code, 0) << c.name << ": " << from_summaries.output;
     for (const std::string& table : c.tables) {
       const std::string a = readFile(dir_ / (c.name + "_logs") / table);

@@ -227,5 +227,12 @@ TEST_F(PackingIo, NonFiniteOrImpossibleStatesAreRefusedAtLoad) {
             "title\n\n2 atoms\n1 atom types\n0 10 xlo xhi\n0 10 ylo yhi\n-0.5 0.5 zlo zhi\n\n"
             "Atoms # sphere\n\n1 1 1.0 1.5 2 2 0 99999999999 0 0\n2 1 0.5 3.0 5 5 0 0 0 0\n");
   EXPECT_TRUE(rejected("image.data", {"ix = 99999999999", "out of range"}));
+  // A position so far out that its wraps overflow the image counter.
+  const std::string head =
+      "title\n\n2 atoms\n1 atom types\n0 10 xlo xhi\n0 10 ylo yhi\n-0.5 0.5 zlo zhi\n\nAtoms # sphere\n\n";
+  writeFile("far.data", head + "1 1 1 1 1e12 2 0\n2 1 1 1 5 5 0\n");
+  EXPECT_TRUE(rejected("far.data", {"far.data:11", "x = 1e+12", "image counter would be out of range"}));
+  writeFile("farther.data", head + "1 1 1 1 2 1e308 0\n2 1 1 1 5 5 0\n");
+  EXPECT_TRUE(rejected("farther.data", {"farther.data:11", "y = 1e+308", "out of range"}));
   EXPECT_NO_THROW(loadPacking((writePacking(path("fine.h5"), packing_, "test"), path("fine.h5"))));
 }

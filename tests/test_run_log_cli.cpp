@@ -13,6 +13,7 @@
 
 #include "grainlog/log_format/state_file.h"
 #include "program_runner.h"
+#include "published_files.h"
 
 namespace fs = std::filesystem;
 using grainlog::testing::readFile;
@@ -230,32 +231,41 @@ TEST_F(RunLog, Float32StrainSnapshotsRoundOnlyTheStrainSnapshots) {
   EXPECT_NE(damaged.output.find("1 UNREADABLE"), std::string::npos) << damaged.output;
 }
 
-TEST_F(RunLog, KilledAtRandomMomentsStaysReadableAndResumesBitIdentically) {
-  const auto start = std::chrono::steady_clock::now();
+// Killed at fixed moments, each an event of the run (the k-th snapshot it
+// publishes, seen by inotify and followed at once by SIGKILL), and at the
+// moment between header.h5 and stream.glog: the log stays readable and
+// resumes to the uninterrupted run's bytes.
+TEST_F(RunLog, KilledAtChosenMomentsStaysReadableAndResumesBitIdentically) {
   ASSERT_EQ(sim(biaxial("whole")).exit_code, 0);
-  const double duration = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  std::mt19937 rng(::testing::UnitTest::GetInstance()->random_seed());
-  std::uniform_real_distribution<double> moment(0.05 * duration, 0.9 * duration);
-  int interrupted = 0;
-  for (int trial = 0; trial < 4; ++trial) {
-    const std::string run = "killed" + std::to_string(trial);
-    const double seconds = moment(rng);
-    const std::string kill = "( " + std::string(GRAINLOG_SIM) + " " + biaxial(run) + " & pid=$!; sleep " +
-                             std::to_string(seconds) + "; kill -9 $pid; wait $pid ) > /dev/null 2>&1";
-    std::system(kill.c_str());
-    SCOPED_TRACE("killed after " + std::to_string(seconds) + " s");
-    if (!fs::exists(dir_ / run / "header.h5")) continue;  // killed before it began
-    if (!fs::exists(dir_ / run / "result.ini")) ++interrupted;
+  const size_t snapshots = grainlog::testing::publishedSnapshots(dir_ / "whole");
+  ASSERT_GE(snapshots, 6u);
+  for (const size_t k : {size_t{1}, snapshots / 3, 2 * snapshots / 3}) {
+    const std::string run = "killed_at_" + std::to_string(k);
+    SCOPED_TRACE("killed at its snapshot " + std::to_string(k) + " of " + std::to_string(snapshots));
+    const pid_t pid = grainlog::testing::startInOwnGroup("exec " + std::string(GRAINLOG_SIM) + " " + biaxial(run) +
+                                                         " > /dev/null 2>&1");
+    ASSERT_GT(pid, 0);
+    bool ended = false;
+    const bool there = grainlog::testing::waitForPublishedSnapshots(
+        dir_ / run, k, 600.0, [&] { return ended = ended || grainlog::testing::childEnded(pid); });
+    ::kill(-pid, SIGKILL);
+    if (!ended) ::waitpid(pid, nullptr, 0);
+    ASSERT_TRUE(there) << "the run published no snapshot " << k;
+    ASSERT_FALSE(fs::exists(dir_ / run / "result.ini")) << "the kill came after the run's end";
     const Result inspect = reanalyze("inspect " + out(run));
     EXPECT_EQ(inspect.exit_code, 0) << inspect.output;
     const Result macro = reanalyze("macro " + out(run));
     EXPECT_EQ(macro.exit_code, 0) << macro.output;
     const Result resumed = sim("--resume " + out(run));
-    if (resumed.exit_code == 2 && resumed.output.find("no snapshot to resume from yet") != std::string::npos) continue;
     ASSERT_EQ(resumed.exit_code, 0) << resumed.output;
     expectSameLog("whole", run);
   }
-  EXPECT_GT(interrupted, 0) << "no kill landed inside a run";
+  // Stopped after publishing header.h5 and before creating stream.glog.
+  fs::create_directories(dir_ / "header_only");
+  fs::copy_file(dir_ / "whole" / "header.h5", dir_ / "header_only" / "header.h5");
+  const Result resumed = sim("--resume " + out("header_only"));
+  EXPECT_EQ(resumed.exit_code, 2) << resumed.output;
+  EXPECT_NE(resumed.output.find("--overwrite"), std::string::npos) << resumed.output;
 }
 
 TEST_F(RunLog, ResumeRefusesChangesAndDamage) {

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
 
 #include "grainlog/log_format/format_error.h"
 #include "grainlog/log_format/state_file.h"
@@ -190,6 +191,33 @@ double RunLogWriter::snapshotSeconds() const {
   return snapshots_->busySeconds();
 }
 
+namespace {
+
+// final_step of a run's result.ini (written by grainlog-sim when the run
+// ends), or none when there is no such file.
+std::optional<int64_t> finalStepOf(const fs::path& result_ini) {
+  std::ifstream in(result_ini);
+  if (!in) return std::nullopt;
+  std::string line;
+  while (std::getline(in, line)) {
+    const size_t eq = line.find('=');
+    if (eq == std::string::npos) continue;
+    std::string key = line.substr(0, eq);
+    key.erase(key.find_last_not_of(" \t") + 1);
+    if (key != "final_step") continue;
+    try {
+      size_t used = 0;
+      const std::string value = line.substr(eq + 1);
+      const long long step = std::stoll(value, &used);
+      if (value.find_first_not_of(" \t\r", used) == std::string::npos && step >= 0) return step;
+    } catch (const std::exception&) {}
+    throw FormatError(result_ini.string() + ": final_step is not a step count: '" + line + "'");
+  }
+  throw FormatError(result_ini.string() + ": no final_step (a result.ini that grainlog-sim did not write?)");
+}
+
+}  // namespace
+
 RunLogReader::RunLogReader(const std::string& dir) : dir_(dir) {
   header_ = readRunHeader(headerPathOf(dir));
   const fs::path snapshots = fs::path(dir) / "snapshots";
@@ -201,6 +229,19 @@ RunLogReader::RunLogReader(const std::string& dir) : dir_(dir) {
   }
   std::sort(snapshots_.begin(), snapshots_.end(),
             [](const SnapshotEntry& a, const SnapshotEntry& b) { return a.step < b.step; });
+  final_step_ = finalStepOf(fs::path(dir) / "result.ini");
+}
+
+std::optional<std::string> RunLogReader::damage(const StreamEnd& end, int64_t last_step) const {
+  if (end.kind == StreamEnd::kCorrupt || end.kind == StreamEnd::kNewerVersion)
+    return end.message.empty() ? streamPath() + ": damaged at byte " + std::to_string(end.offset) : end.message;
+  if (final_step_ && last_step < *final_step_)
+    return streamPath() + ": the stream stops at byte " + std::to_string(end.offset) +
+           (last_step < 0 ? " before its first block" : ", after step " + std::to_string(last_step)) +
+           ", short of the finished run's final step " + std::to_string(*final_step_) +
+           (end.kind == StreamEnd::kTruncated ? " (cut inside a block)" : " (cut at a block boundary)") +
+           "; the log is damaged";
+  return std::nullopt;
 }
 
 StateRecord RunLogReader::readSnapshot(const SnapshotEntry& entry) const {

@@ -56,7 +56,7 @@ void writeChi4(const Chi4Ensemble& ensemble, const std::filesystem::path& out) {
   const std::string summary = ensemble.summaryTable();
   std::ofstream(out / "chi4_summary.csv") << summary;
   runPlotScript("chi4_figure", {(out / "chi4.csv").string(), (out / "chi4_by_delta.csv").string(),
-                                   (out / "chi4_summary.csv").string(), (out / "fig6_chi4.png").string()});
+                                (out / "chi4_summary.csv").string(), (out / "fig6_chi4.png").string()});
   std::fputs(summary.c_str(), stdout);
 }
 
@@ -74,6 +74,10 @@ int chi4Command(const Arguments& args) {
       "deltas", po::value<std::string>(&settings.deltas)->default_value(settings.deltas),
       "initial states of the by-Delta chi4, as Delta values");
   addChi4CountOptions(options, settings);
+  std::string allow_mixed;
+  addAllowMixedOption(options, allow_mixed);
+  options.add_options()("allow-unfinished", po::bool_switch(&settings.common.allow_unfinished),
+                        "pool runs without an outcome (killed or failed: no result.ini), or their summaries");
   po::positional_options_description positional;
   positional.add("logs", -1);
   po::variables_map vm;
@@ -88,7 +92,7 @@ int chi4Command(const Arguments& args) {
   // spread of Nc between sizes. One size writes to DIR; several, to
   // DIR/grains_N each.
   std::map<size_t, std::vector<log::RunSummary>> by_size;
-  for (log::RunSummary& run : loadSummaries(o.inputs, settings, kOverlapSection))
+  for (log::RunSummary& run : loadSummaries(o.inputs, settings, kOverlapSection, ensembleRules(allow_mixed)))
     by_size[static_cast<size_t>(run.grains)].push_back(std::move(run));
   std::vector<double> window_sizes;
   for (const WindowRequest& w : windows) window_sizes.push_back(w.size);

@@ -54,6 +54,8 @@ int collapseCommand(const Arguments& args) {
                                         "bootstrap resamples")(
       "seed", po::value<uint64_t>(&study.seed)->default_value(study.seed), "bootstrap seed");
   addMultiscaleOptions(options, settings.common);
+  std::string allow_mixed;
+  addAllowMixedOption(options, allow_mixed);
   po::positional_options_description positional;
   positional.add("logs", -1);
   po::variables_map vm;
@@ -71,7 +73,8 @@ int collapseCommand(const Arguments& args) {
   checkSummarySettings(settings);
 
   CollapseStudy collapse(request);
-  for (const log::RunSummary& run : loadSummaries(inputs, settings, kCrossoverSection | kStrainWindowUse)) {
+  for (const log::RunSummary& run :
+       loadSummaries(inputs, settings, kCrossoverSection | kStrainWindowUse, ensembleRules(allow_mixed))) {
     if (!run.crossovers_done) {
       std::fprintf(stderr, "grainlog-reanalyze collapse: %s: skipped (%s)\n", run.source.c_str(),
                    run.crossovers_skipped.c_str());

@@ -89,7 +89,8 @@ int compareCommand(const Arguments& args) {
   // The curves are the collapse's stress-rate samples, at the critical
   // point that compare reports (--tau-c, or detected).
   const std::vector<log::RunSummary> runs =
-      loadSummaries(inputs, settings, no_multiscale ? kMacroSection : kMacroSection | kCrossoverSection);
+      loadSummaries(inputs, settings, no_multiscale ? kMacroSection : kMacroSection | kCrossoverSection,
+                    EnsembleRules{false, {}});  // its members differ on purpose
 
   std::vector<std::string> sources;
   std::vector<std::map<std::string, std::string>> configs;

@@ -1,6 +1,7 @@
 // `export`: snapshots of a step range to VTK, H5MD, LAMMPS dump or CSV.
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 #include <limits>
 
 #include "arguments.h"
@@ -68,6 +69,9 @@ int exportCommand(const Arguments& args) {
   const StepRange range = parseRange(range_text);
   const log::RunLogReader reader(dir);
   if (out.empty()) out = dir + "/export-" + format_text;
+  // Frames of an earlier export would mix with these in the client's series.
+  if (std::filesystem::is_directory(out) && !std::filesystem::is_empty(out))
+    throw std::invalid_argument("--out " + out + " is not empty (an earlier export?): name a new or empty folder");
   std::vector<log::SnapshotEntry> chosen;
   for (const log::SnapshotEntry& s : reader.snapshots())
     if (s.step >= range.first && s.step <= range.last) chosen.push_back(s);

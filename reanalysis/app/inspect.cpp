@@ -37,12 +37,14 @@ struct LogSummary {
   Range steps, event_steps, eps1, tau;
   Range phase_steps[2];  // prepare, biaxial
   log::StreamEnd end;
+  int64_t last_block_step = -1;
 };
 
 LogSummary summarize(const log::RunLogReader& reader) {
   LogSummary s;
   s.end = reader.scan([&](const log::BlockInfo& info, const log::IntervalRecord& block) {
     ++s.blocks;
+    s.last_block_step = info.last_step;
     const double stored = static_cast<double>(log::kBlockHeaderBytes + info.stored_bytes);
     const double raw = static_cast<double>(block.event_bytes + block.macro_bytes);
     const double event_share = block.macro.empty() ? 1.0 : block.events.empty() ? 0.0 : block.event_bytes / raw;
@@ -123,11 +125,17 @@ void printReport(const std::string& dir, const log::RunLogReader& reader, const 
   if (reduced > 0) std::printf(", %zu of them float32", reduced);
   if (unreadable > 0) std::printf(", %zu UNREADABLE", unreadable);
   std::printf("\n");
-  const char* state = s.end.kind == log::StreamEnd::kClean       ? "complete"
+  // A finished run's stream must reach its final step (RunLogReader::damage).
+  const bool short_of_final = reader.finalStep() && s.last_block_step < *reader.finalStep();
+  const bool damaged = s.end.kind == log::StreamEnd::kCorrupt || s.end.kind == log::StreamEnd::kNewerVersion;
+  const char* state = damaged                                    ? "DAMAGED"
+                      : short_of_final                           ? "DAMAGED: short of the run's final step"
+                      : s.end.kind == log::StreamEnd::kClean     ? "complete"
                       : s.end.kind == log::StreamEnd::kTruncated ? "ends in an incomplete block"
                                                                  : "DAMAGED";
   std::printf("stream         %s", state);
-  if (s.end.kind != log::StreamEnd::kClean) std::printf(" at byte %llu", static_cast<unsigned long long>(s.end.offset));
+  if (s.end.kind != log::StreamEnd::kClean || short_of_final)
+    std::printf(" at byte %llu", static_cast<unsigned long long>(s.end.offset));
   if (const long writer = log::runWriter(dir)) std::printf(" so far: the run is being written (pid %ld)", writer);
   std::printf("\n\nsizes (bytes)\n");
   const uint64_t header = sizeOf(reader.headerPath()), stream = sizeOf(reader.streamPath());
@@ -150,9 +158,10 @@ void printReport(const std::string& dir, const log::RunLogReader& reader, const 
 }
 
 // Prints a line whenever the log grows, until the run has ended (the engine
-// writes result.ini last) or nothing changed for idle_timeout seconds (a
-// killed writer never finishes).
-void follow(const std::string& dir, double interval, double idle_timeout) {
+// writes result.ini last), its writer is gone without an outcome (killed or
+// failed: no process holds the run's lock), or nothing changed for
+// idle_timeout seconds. True when the run ended with its outcome.
+bool follow(const std::string& dir, double interval, double idle_timeout) {
   using Clock = std::chrono::steady_clock;
   auto last_change = Clock::now();
   auto idle = [&] { return std::chrono::duration<double>(Clock::now() - last_change).count() > idle_timeout; };
@@ -164,7 +173,7 @@ void follow(const std::string& dir, double interval, double idle_timeout) {
   while (!fs::exists(fs::path(dir) / "result.ini")) {
     const log::RunLogReader reader(dir);
     const LogSummary s = summarize(reader);
-    if (s.end.kind == log::StreamEnd::kCorrupt) return;
+    if (s.end.kind == log::StreamEnd::kCorrupt) return false;
     if (!s.steps.empty() && s.steps.high != last_step) {
       last_step = s.steps.high;
       last_change = Clock::now();
@@ -173,12 +182,20 @@ void follow(const std::string& dir, double interval, double idle_timeout) {
                   reader.snapshots().size());
       std::fflush(stdout);
     }
+    if (!log::runWriter(dir) && !fs::exists(fs::path(dir) / "result.ini")) {
+      std::printf(
+          "(no process writes the run and it has no outcome: it was killed or failed; "
+          "grainlog-sim --resume %s continues it)\n",
+          dir.c_str());
+      return false;
+    }
     if (idle()) {
-      std::printf("(no change for %.0f s: the writer has stopped or was killed)\n", idle_timeout);
-      return;
+      std::printf("(no change for %.0f s: the writer has stopped)\n", idle_timeout);
+      return false;
     }
     std::this_thread::sleep_for(std::chrono::duration<double>(interval));
   }
+  return true;
 }
 
 }  // namespace
@@ -201,11 +218,12 @@ int inspectCommand(const Arguments& args) {
   if (!(interval > 0)) throw std::invalid_argument("--interval " + std::to_string(interval) + ": must be > 0");
   if (!(idle_timeout > 0))
     throw std::invalid_argument("--idle-timeout " + std::to_string(idle_timeout) + ": must be > 0");
-  if (vm.count("follow")) follow(dir, interval, idle_timeout);
+  const bool ended = !vm.count("follow") || follow(dir, interval, idle_timeout);
   const log::RunLogReader reader(dir);
   const LogSummary s = summarize(reader);
   printReport(dir, reader, s);
-  return s.end.kind == log::StreamEnd::kTruncated ? kExitOk : reportStreamEnd(s.end, "inspect");
+  const int status = reportStreamEnd(reader, s.end, s.last_block_step, "inspect");
+  return status != kExitOk ? status : ended ? kExitOk : kExitFailure;  // --follow: the run did not finish
 }
 
 }  // namespace grainlog::reanalysis::app

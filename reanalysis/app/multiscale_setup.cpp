@@ -5,6 +5,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "grainlog/reanalysis/text_values.h"
+
 namespace grainlog::reanalysis::app {
 
 void addMultiscaleOptions(po::options_description& options, MultiscaleOptions& v) {
@@ -18,7 +20,9 @@ void addMultiscaleOptions(po::options_description& options, MultiscaleOptions& v
       "smallest box side, in Dmax")("box-ratio", po::value<double>(&v.ladder.ratio)->default_value(v.ladder.ratio),
                                     "ratio of successive box sides (> 1)")(
       "fluctuations", po::bool_switch(&v.fluctuations),
-      "analyse the field less the cell's mean (fields named *-fluctuation)");
+      "analyse the field less the cell's mean (fields named *-fluctuation)")(
+      "allow-unfinished", po::bool_switch(&v.allow_unfinished),
+      "analyse a run without an outcome (killed or failed: no result.ini), or a summary of one");
 }
 
 void addSummaryOptions(po::options_description& options, SummarySettings& v) {
@@ -30,6 +34,17 @@ void addSummaryOptions(po::options_description& options, SummarySettings& v) {
       "chi4's d eps1 list, ascending");
   addChi4CountOptions(options, v);
   addMultiscaleOptions(options, v.common);
+}
+
+void addAllowMixedOption(po::options_description& options, std::string& keys) {
+  options.add_options()("allow-mixed", po::value<std::string>(&keys),
+                        "pool members whose configs differ in these keys (a list such as biaxial.dsigma1,contact.mu)");
+}
+
+EnsembleRules ensembleRules(const std::string& allow_mixed) {
+  EnsembleRules rules;
+  if (!allow_mixed.empty()) rules.allow_mixed = splitList(allow_mixed, "--allow-mixed");
+  return rules;
 }
 
 void addChi4CountOptions(po::options_description& options, SummarySettings& v) {

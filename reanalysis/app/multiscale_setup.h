@@ -16,6 +16,10 @@ void addSummaryOptions(po::options_description& options, SummarySettings& settin
 // How chi4 counts (--init-spacing, --opened, --count-to, --networks): the
 // chi4 command's options, and the summary's.
 void addChi4CountOptions(po::options_description& options, SummarySettings& settings);
+// --allow-mixed KEY,...: config keys in which an ensemble's members may
+// still differ (EnsembleRules); its text, split after parsing.
+void addAllowMixedOption(po::options_description& options, std::string& keys);
+EnsembleRules ensembleRules(const std::string& allow_mixed);
 
 // One of the sweep's tables (header, then `rows` of every curve) to `path`,
 // or to stdout for "-" or "".

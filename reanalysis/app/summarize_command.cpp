@@ -4,6 +4,7 @@
 #include <filesystem>
 
 #include "arguments.h"
+#include "grainlog/log_format/run_summary.h"
 #include "grainlog_version.h"  // generated at build time: cmake/git_version.cmake
 #include "multiscale_setup.h"
 
@@ -19,6 +20,19 @@ const char* const kUsage =
     "  run's config, the analysis options and both programs' versions. Those commands take the file\n"
     "  in place of the log and give the same tables, for the options it was made with (a subset of\n"
     "  its --deltas and --strain-windows will do).";
+
+}  // namespace
+
+namespace {
+
+bool isReplaceableSummary(const std::string& path) {
+  try {
+    log::readRunSummary(path);
+    return true;
+  } catch (const std::exception&) {
+    return false;
+  }
+}
 
 }  // namespace
 
@@ -38,6 +52,10 @@ int summarizeCommand(const Arguments& args) {
   checkSummarySettings(settings);
   if (std::filesystem::is_directory(out))
     throw std::invalid_argument("--out " + out + " is a directory; name the summary file to write");
+  // Replacing a summary is fine; replacing anything else (a log's
+  // header.h5, a state file) would destroy it.
+  if (std::filesystem::exists(out) && !isReplaceableSummary(out))
+    throw std::invalid_argument("--out " + out + " exists and is not a run summary; it is left alone");
   log::RunSummary summary =
       summarizeLog(dir, settings, kMacroSection | kSlipEventSection | kCrossoverSection | kOverlapSection);
   summary.program_version = std::string("grainlog ") + GRAINLOG_VERSION;

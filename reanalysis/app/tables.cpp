@@ -20,10 +20,12 @@ int macroCommand(const Arguments& args) {
   const log::RunLogReader reader(dir);
   std::fputs(log::kMacroCsvHeader, stdout);
   std::fputc('\n', stdout);
-  const log::StreamEnd end = reader.scan([](const log::BlockInfo&, const log::IntervalRecord& block) {
+  int64_t last_step = -1;
+  const log::StreamEnd end = reader.scan([&](const log::BlockInfo& info, const log::IntervalRecord& block) {
     for (const log::MacroRecord& m : block.macro) std::fputs(log::macroCsvRow(m).c_str(), stdout);
+    last_step = info.last_step;
   });
-  return reportStreamEnd(end, "macro");
+  return reportStreamEnd(reader, end, last_step, "macro");
 }
 
 int eventsCommand(const Arguments& args) {
@@ -43,13 +45,15 @@ int eventsCommand(const Arguments& args) {
     throw std::invalid_argument("--from-step " + std::to_string(from) + " is after --to-step " + std::to_string(to));
   const log::RunLogReader reader(dir);
   std::puts("step,i,j,fn,ft");
+  int64_t last_step = -1;
   const log::StreamEnd end = reader.scan([&](const log::BlockInfo& info, const log::IntervalRecord& block) {
+    last_step = info.last_step;
     if (info.last_step < from || info.first_step > to) return;
     for (const log::SlipEvent& e : block.events)
       if (e.step >= from && e.step <= to)
         std::printf("%lld,%u,%u,%.9g,%.9g\n", static_cast<long long>(e.step), e.i, e.j, e.fn, e.ft);
   });
-  return reportStreamEnd(end, "events");
+  return reportStreamEnd(reader, end, last_step, "events");
 }
 
 }  // namespace grainlog::reanalysis::app

@@ -143,30 +143,41 @@ Chi4Reading Chi4Ensemble::reading(const std::vector<OverlapMoments>& curve, doub
   return r;
 }
 
-Chi4Reading Chi4Ensemble::pooled(const std::vector<const LogSamples*>& logs, Network n) const {
-  const int k = static_cast<int>(n);
+std::vector<OverlapMoments> Chi4Ensemble::curveOf(const SampleSet& samples, int k) const {
   std::vector<OverlapMoments> curve;
-  std::vector<double> to_tau_c, to_end;
   for (size_t w = 0; w < windows_.size(); ++w) {
     std::vector<double> q, nc;
-    for (const LogSamples* log : logs)
-      for (const OverlapSampleQ& s : *log) {
-        q.push_back(s.q[k][w]);
-        nc.push_back(s.nc[k]);
-        if (w == 0) {
-          to_tau_c.push_back(s.q_to_tau_c[k]);
-          to_end.push_back(s.q_to_end[k]);
-        }
-      }
+    for (const OverlapSampleQ* s : samples) {
+      q.push_back(s->q[k][w]);
+      nc.push_back(s->nc[k]);
+    }
     curve.push_back(overlapMoments(q, nc));
   }
+  return curve;
+}
+
+Chi4Ensemble::SampleSet Chi4Ensemble::everySample(const std::vector<const LogSamples*>& logs) {
+  SampleSet all;
+  for (const LogSamples* log : logs)
+    for (const OverlapSampleQ& s : *log) all.push_back(&s);
+  return all;
+}
+
+Chi4Reading Chi4Ensemble::pooled(const std::vector<const LogSamples*>& logs, Network n) const {
+  const int k = static_cast<int>(n);
+  const SampleSet all = everySample(logs);
+  std::vector<double> to_tau_c, to_end;
+  for (const OverlapSampleQ* s : all) {
+    to_tau_c.push_back(s->q_to_tau_c[k]);
+    to_end.push_back(s->q_to_end[k]);
+  }
+  const std::vector<OverlapMoments> curve = curveOf(all, k);
   return reading(curve, curve.back().q_mean, mean(to_tau_c), mean(to_end));
 }
 
-std::vector<std::vector<const OverlapSampleQ*>> Chi4Ensemble::servingSamples(
-    const std::vector<const LogSamples*>& logs) const {
+std::vector<Chi4Ensemble::SampleSet> Chi4Ensemble::servingSamples(const std::vector<const LogSamples*>& logs) const {
   const double tolerance = std::log(kDeltaTolerance);
-  std::vector<std::vector<const OverlapSampleQ*>> serving(deltas_.size());
+  std::vector<SampleSet> serving(deltas_.size());
   for (size_t d = 0; d < deltas_.size(); ++d)
     for (const LogSamples* log : logs) {
       const OverlapSampleQ* nearest = nullptr;
@@ -179,72 +190,73 @@ std::vector<std::vector<const OverlapSampleQ*>> Chi4Ensemble::servingSamples(
           nearest = &s;
         }
       }
-      serving[d].push_back(nearest);
+      if (nearest) serving[d].push_back(nearest);
     }
   return serving;
 }
 
-Chi4Reading Chi4Ensemble::byDelta(const std::vector<const LogSamples*>& logs, Network n) const {
-  const int k = static_cast<int>(n);
-  const std::vector<std::vector<const OverlapSampleQ*>> serving = servingSamples(logs);
-  std::vector<OverlapMoments> curve(windows_.size());
+Chi4Ensemble::DeltaAverage Chi4Ensemble::averageOverDeltas(const std::vector<SampleSet>& serving, int k) const {
+  DeltaAverage average;
+  average.curve.resize(windows_.size());
   std::vector<double> to_tau_c, to_end;
-  size_t used = 0;
-  for (const std::vector<const OverlapSampleQ*>& at : serving) {
-    std::vector<const OverlapSampleQ*> present;
-    for (const OverlapSampleQ* s : at)
-      if (s) present.push_back(s);
-    if (present.size() < 2) continue;  // no sample-to-sample fluctuation at this Delta
-    ++used;
+  for (const SampleSet& at : serving) {
+    if (at.size() < 2) continue;  // no sample-to-sample fluctuation at this Delta
+    ++average.deltas;
     std::vector<double> tau_c_q, end_q;
-    for (const OverlapSampleQ* s : present) {
+    for (const OverlapSampleQ* s : at) {
       tau_c_q.push_back(s->q_to_tau_c[k]);
       end_q.push_back(s->q_to_end[k]);
     }
     to_tau_c.push_back(mean(tau_c_q));
     to_end.push_back(mean(end_q));
+    const std::vector<OverlapMoments> curve = curveOf(at, k);
     for (size_t w = 0; w < windows_.size(); ++w) {
-      std::vector<double> q, nc;
-      for (const OverlapSampleQ* s : present) {
-        q.push_back(s->q[k][w]);
-        nc.push_back(s->nc[k]);
-      }
-      const OverlapMoments m = overlapMoments(q, nc);
-      curve[w].q_mean += m.q_mean;
-      curve[w].q_var += m.q_var;
-      curve[w].chi4 += m.chi4;
-      curve[w].nc_mean += m.nc_mean;
-      curve[w].samples += m.samples;
+      average.curve[w].q_mean += curve[w].q_mean;
+      average.curve[w].q_var += curve[w].q_var;
+      average.curve[w].chi4 += curve[w].chi4;
+      average.curve[w].nc_mean += curve[w].nc_mean;
+      average.curve[w].samples += curve[w].samples;
     }
   }
-  if (used == 0) return {};
-  for (OverlapMoments& m : curve) {
-    m.q_mean /= static_cast<double>(used);
-    m.q_var /= static_cast<double>(used);
-    m.chi4 /= static_cast<double>(used);
-    m.nc_mean /= static_cast<double>(used);
+  if (average.deltas == 0) return average;
+  const double used = static_cast<double>(average.deltas);
+  for (OverlapMoments& m : average.curve) {
+    m.q_mean /= used;
+    m.q_var /= used;
+    m.chi4 /= used;
+    m.nc_mean /= used;
   }
-  return reading(curve, curve.back().q_mean, mean(to_tau_c), mean(to_end));
+  average.q_to_tau_c = mean(to_tau_c);
+  average.q_to_end = mean(to_end);
+  return average;
 }
+
+Chi4Reading Chi4Ensemble::byDelta(const std::vector<const LogSamples*>& logs, Network n) const {
+  const DeltaAverage average = averageOverDeltas(servingSamples(logs), static_cast<int>(n));
+  if (average.deltas == 0) return {};
+  return reading(average.curve, average.curve.back().q_mean, average.q_to_tau_c, average.q_to_end);
+}
+
+namespace {
+
+// One row's moments: "Q_mean,Q_var,chi4,n_samples,nc_mean" (NaN without samples).
+std::string momentCells(const OverlapMoments& m, bool any) {
+  std::ostringstream cells;
+  cells << (any ? showNumber(m.q_mean) : "nan") << ',' << (any ? showNumber(m.q_var) : "nan") << ','
+        << (any ? showNumber(m.chi4) : "nan") << ',' << m.samples << ',' << (any ? showNumber(m.nc_mean) : "nan");
+  return cells.str();
+}
+
+}  // namespace
 
 std::string Chi4Ensemble::table() const {
   std::ostringstream table;
   table << "network,d_eps1,Q_mean,Q_var,chi4,n_samples,nc_mean\n";
-  const std::vector<const LogSamples*> logs = allLogs();
+  const SampleSet all = everySample(allLogs());
   for (Network n : kNetworks) {
-    const int k = static_cast<int>(n);
-    for (size_t w = 0; w < windows_.size(); ++w) {
-      std::vector<double> q, nc;
-      for (const LogSamples* log : logs)
-        for (const OverlapSampleQ& s : *log) {
-          q.push_back(s.q[k][w]);
-          nc.push_back(s.nc[k]);
-        }
-      const OverlapMoments m = overlapMoments(q, nc);
-      table << networkName(n) << ',' << showNumber(windows_[w]) << ',' << showNumber(m.q_mean) << ','
-            << showNumber(m.q_var) << ',' << showNumber(m.chi4) << ',' << m.samples << ',' << showNumber(m.nc_mean)
-            << '\n';
-    }
+    const std::vector<OverlapMoments> curve = curveOf(all, static_cast<int>(n));
+    for (size_t w = 0; w < windows_.size(); ++w)
+      table << networkName(n) << ',' << showNumber(windows_[w]) << ',' << momentCells(curve[w], true) << '\n';
   }
   return table.str();
 }
@@ -252,44 +264,19 @@ std::string Chi4Ensemble::table() const {
 std::string Chi4Ensemble::byDeltaTable() const {
   std::ostringstream table;
   table << "network,delta,d_eps1,Q_mean,Q_var,chi4,n_samples,nc_mean\n";
-  const std::vector<const LogSamples*> logs = allLogs();
-  const std::vector<std::vector<const OverlapSampleQ*>> serving = servingSamples(logs);
+  const std::vector<SampleSet> serving = servingSamples(allLogs());
   for (Network n : kNetworks) {
     const int k = static_cast<int>(n);
-    std::vector<OverlapMoments> sum(windows_.size());
-    size_t used = 0;
     for (size_t d = 0; d < deltas_.size(); ++d) {
-      std::vector<const OverlapSampleQ*> present;
-      for (const OverlapSampleQ* s : serving[d])
-        if (s) present.push_back(s);
-      if (present.size() >= 2) ++used;
-      for (size_t w = 0; w < windows_.size(); ++w) {
-        std::vector<double> q, nc;
-        for (const OverlapSampleQ* s : present) {
-          q.push_back(s->q[k][w]);
-          nc.push_back(s->nc[k]);
-        }
-        const OverlapMoments m = overlapMoments(q, nc);
-        if (present.size() >= 2) {
-          sum[w].q_mean += m.q_mean;
-          sum[w].q_var += m.q_var;
-          sum[w].chi4 += m.chi4;
-          sum[w].nc_mean += m.nc_mean;
-          sum[w].samples += m.samples;
-        }
+      const std::vector<OverlapMoments> curve = curveOf(serving[d], k);
+      for (size_t w = 0; w < windows_.size(); ++w)
         table << networkName(n) << ',' << showNumber(deltas_[d]) << ',' << showNumber(windows_[w]) << ','
-              << (m.samples ? showNumber(m.q_mean) : "nan") << ',' << (m.samples ? showNumber(m.q_var) : "nan") << ','
-              << (m.samples ? showNumber(m.chi4) : "nan") << ',' << m.samples << ','
-              << (m.samples ? showNumber(m.nc_mean) : "nan") << '\n';
-      }
+              << momentCells(curve[w], !serving[d].empty()) << '\n';
     }
-    for (size_t w = 0; w < windows_.size(); ++w) {
-      const double u = static_cast<double>(used);
+    const DeltaAverage average = averageOverDeltas(serving, k);
+    for (size_t w = 0; w < windows_.size(); ++w)
       table << networkName(n) << ",mean," << showNumber(windows_[w]) << ','
-            << (used ? showNumber(sum[w].q_mean / u) : "nan") << ',' << (used ? showNumber(sum[w].q_var / u) : "nan")
-            << ',' << (used ? showNumber(sum[w].chi4 / u) : "nan") << ',' << sum[w].samples << ','
-            << (used ? showNumber(sum[w].nc_mean / u) : "nan") << '\n';
-    }
+            << momentCells(average.curve[w], average.deltas > 0) << '\n';
   }
   return table.str();
 }

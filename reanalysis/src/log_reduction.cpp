@@ -5,6 +5,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <iterator>
 #include <map>
@@ -27,7 +29,7 @@ using Keys = std::map<std::string, std::string>;
 std::vector<int64_t> slipEventsPerRow(const log::RunLogReader& reader, const std::vector<log::MacroRecord>& macro) {
   std::vector<int64_t> counts(macro.size(), 0);
   if (macro.empty()) return counts;
-  reader.scan([&](const log::BlockInfo&, const log::IntervalRecord& block) {
+  reader.scanSound([&](const log::BlockInfo&, const log::IntervalRecord& block) {
     for (const log::SlipEvent& e : block.events) {
       const auto row = std::lower_bound(macro.begin(), macro.end(), e.step,
                                         [](const log::MacroRecord& m, int64_t step) { return m.step < step; });
@@ -166,7 +168,7 @@ std::string settingsText(const SummarySettings& v) {
 }
 
 log::RunSummary summarizeLog(const std::string& dir, const SummarySettings& settings, int sections) {
-  requireFinishedRun(dir);
+  requireFinishedRun(dir, settings.common.allow_unfinished);
   const log::RunLogReader reader(dir);
   log::RunSummary s;
   s.log_program_version = reader.header().program_version;
@@ -183,17 +185,88 @@ log::RunSummary summarizeLog(const std::string& dir, const SummarySettings& sett
   return s;
 }
 
+namespace {
+
+bool outputOnlyKey(const std::string& key) {
+  return key.rfind("output.", 0) == 0 || key == "run.threads" || key == "run.max_steps";
+}
+// Keys in which the members of one ensemble differ: the sample.
+bool sampleKey(const std::string& key) {
+  return key == "grains.seed" || key == "grains.count" || key == "grains.from_file";
+}
+
+// The members' configs may differ in their samples only (and the keys
+// allowed). A key that one config lacks (an engine older than the key,
+// whose behaviour was the key's default) is not compared, and said so.
+void requireSameExperiment(const std::vector<std::string>& inputs, const std::vector<log::RunSummary>& runs,
+                           const EnsembleRules& rules) {
+  if (runs.empty()) return;
+  const Keys first = settingKeys(runs.front().config_ini);
+  std::map<std::string, size_t> unmatched_sets;  // keys one side lacks -> members
+  for (size_t k = 1; k < runs.size(); ++k) {
+    const Keys other = settingKeys(runs[k].config_ini);
+    std::string listed, unmatched;
+    for (const auto& [key, value] : first) {
+      if (outputOnlyKey(key) || sampleKey(key)) continue;
+      if (!other.count(key)) {
+        unmatched += (unmatched.empty() ? "" : ", ") + key;
+        continue;
+      }
+      if (other.at(key) == value ||
+          std::find(rules.allow_mixed.begin(), rules.allow_mixed.end(), key) != rules.allow_mixed.end())
+        continue;
+      listed += (listed.empty() ? "" : ", ") + key + " = " + value + " and " + other.at(key);
+    }
+    for (const auto& [key, value] : other)
+      if (!first.count(key) && !outputOnlyKey(key) && !sampleKey(key))
+        unmatched += (unmatched.empty() ? "" : ", ") + key;
+    if (!listed.empty())
+      throw std::invalid_argument(inputs.front() + " and " + inputs[k] + " are different experiments (" + listed +
+                                  "); pool them only if you mean to, with --allow-mixed KEY,...");
+    if (!unmatched.empty()) ++unmatched_sets[unmatched];
+  }
+  for (const auto& [keys, members] : unmatched_sets)
+    std::fprintf(stderr,
+                 "grainlog-reanalyze: note: %zu members and %s differ in which keys their configs have (%s: "
+                 "engines of different ages), not compared\n",
+                 members, inputs.front().c_str(), keys.c_str());
+}
+
+}  // namespace
+
+std::string runIdentity(const std::string& config_ini) {
+  std::string identity;
+  for (const auto& [key, value] : settingKeys(config_ini))
+    if (!outputOnlyKey(key)) identity += key + " = " + value + "\n";
+  return identity;
+}
+
 std::vector<log::RunSummary> loadSummaries(const std::vector<std::string>& inputs, const SummarySettings& requested,
-                                           int sections) {
+                                           int sections, const EnsembleRules& rules) {
   std::vector<log::RunSummary> out;
+  std::map<std::string, std::string> seen;  // run identity -> the input that gave it
   for (const std::string& input : inputs) {
+    if (std::filesystem::path(input).filename().string().find(".tmp-") != std::string::npos)
+      throw std::invalid_argument(input + ": the temporary of an interrupted write, not a summary; remove it");
+    if (!std::filesystem::exists(input)) throw std::invalid_argument(input + ": no such file or directory");
+    if (std::filesystem::is_regular_file(input) && !log::looksLikeRunSummary(input))
+      throw log::FormatError(input + ": not an HDF5 file: neither a run summary nor a run log (a run's folder)");
     if (!log::looksLikeRunSummary(input)) {
       out.push_back(summarizeLog(input, requested, sections));
-      continue;
+    } else {
+      out.push_back(log::readRunSummary(input));
+      checkServes(input, out.back(), requested, sections);
+      if (out.back().result_ini.empty() && !requested.common.allow_unfinished)
+        throw std::invalid_argument(input +
+                                    ": the summary of an unfinished run (its log had no result.ini); give "
+                                    "--allow-unfinished to pool what it holds");
     }
-    out.push_back(log::readRunSummary(input));
-    checkServes(input, out.back(), requested, sections);
+    const auto [at, fresh] = seen.emplace(runIdentity(out.back().config_ini), input);
+    if (!fresh)
+      throw std::invalid_argument(input + " and " + at->second +
+                                  " are the same run (the same config but for its output): it would count twice");
   }
+  if (rules.same_experiment) requireSameExperiment(inputs, out, rules);
   return out;
 }
 

@@ -2,8 +2,10 @@
 
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <stdexcept>
 
+#include "grainlog/log_format/run_log.h"
 #include "grainlog/log_format/writer_lock.h"
 #include "grainlog/reanalysis/text_values.h"
 #include "grainlog/vocabulary/rattlers.h"
@@ -28,10 +30,20 @@ std::vector<double> parseExponents(const std::string& text) {
 
 }  // namespace
 
-void requireFinishedRun(const std::string& dir) {
-  if (const long writer = log::runWriter(dir))
-    throw std::invalid_argument(dir + ": the run is still being written (pid " + std::to_string(writer) +
-                                "); analyse it when it has ended");
+void requireFinishedRun(const std::string& dir, bool allow_unfinished) {
+  if (!log::isRunLog(dir)) return;  // not a log at all: the reader says so, naming what is missing
+  const long writer = log::runWriter(dir);
+  const bool finished = !writer && std::filesystem::exists(std::filesystem::path(dir) / "result.ini");
+  if (finished) return;
+  const std::string what = writer ? "the run is still being written (pid " + std::to_string(writer) + ")"
+                                  : "the run has no outcome (no result.ini): it was killed or failed";
+  if (!allow_unfinished)
+    throw std::invalid_argument(
+        dir + ": " + what + ", so its log holds part of its test; " +
+        (writer ? "analyse it when it has ended" : "resume it (grainlog-sim --resume " + dir + ")") +
+        ", or give --allow-unfinished to analyse what it holds");
+  std::fprintf(stderr, "grainlog-reanalyze: %s: %s; analysing what it holds (--allow-unfinished)\n", dir.c_str(),
+               what.c_str());
 }
 
 SweepRequest sweepRequest(const MultiscaleOptions& options, FieldKind field, const std::string& states) {
@@ -53,7 +65,9 @@ SweepRequest sweepRequest(const MultiscaleOptions& options, FieldKind field, con
 }
 
 MultiscaleSession::MultiscaleSession(const std::string& dir, const MultiscaleOptions& options, bool need_tau_c)
-    : reader_(dir), timeline_(reader_), cache_(reader_, rattlerMinContacts(reader_.header().mu > 0.0)) {
+    : reader_((requireFinishedRun(dir, options.allow_unfinished), dir)),
+      timeline_(reader_),
+      cache_(reader_, rattlerMinContacts(reader_.header().mu > 0.0)) {
   if (options.tau_c) {
     if (!(*options.tau_c > 0.0 && std::isfinite(*options.tau_c)))
       throw std::invalid_argument("--tau-c " + showNumber(*options.tau_c) + " must be a positive number");

@@ -56,7 +56,7 @@ std::vector<size_t> initialSnapshots(const RunTimeline& timeline, double eps1_c,
 
 std::vector<Onset> onsetsAfter(const log::RunLogReader& reader, int64_t first_step) {
   std::vector<Onset> onsets;
-  reader.scan([&](const log::BlockInfo&, const log::IntervalRecord& block) {
+  reader.scanSound([&](const log::BlockInfo&, const log::IntervalRecord& block) {
     for (const log::SlipEvent& e : block.events)
       if (e.step > first_step) onsets.push_back({e.step, contactKey(e.i, e.j)});
   });
@@ -68,7 +68,7 @@ std::vector<Onset> onsetsAfter(const log::RunLogReader& reader, int64_t first_st
 
 void summarizeOverlaps(const std::string& dir, const SummarySettings& settings, log::RunSummary& s) {
   const std::vector<WindowRequest> windows = parseStrainWindows(settings.chi4_windows);
-  requireFinishedRun(dir);
+  requireFinishedRun(dir, settings.common.allow_unfinished);
   const log::RunLogReader reader(dir);
   const RunTimeline timeline(reader);
   const std::vector<log::MacroRecord>& macro = timeline.macro();

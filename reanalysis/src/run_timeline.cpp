@@ -8,7 +8,7 @@
 namespace grainlog::reanalysis {
 
 RunTimeline::RunTimeline(const log::RunLogReader& reader) {
-  reader.scan([&](const log::BlockInfo&, const log::IntervalRecord& block) {
+  reader.scanSound([&](const log::BlockInfo&, const log::IntervalRecord& block) {
     for (const log::MacroRecord& m : block.macro)
       if (m.phase == "biaxial") macro_.push_back(m);
   });

@@ -9,10 +9,17 @@
 namespace grainlog {
 namespace {
 
-// Reduced coordinate in [0, 1) and the number of periods wrapped.
-void reduce(double x, double lo, double h, double& s, int32_t& image) {
+// Reduced coordinate in [0, 1) and the number of periods wrapped, added to
+// the row's image counter; a position so far out of the cell that the
+// counter would leave the range the state keeps (|image| < 2^30, as
+// text::parseImageCounter) is refused, naming the row.
+void reduce(double x, double lo, double h, double& s, int32_t& image, const std::string& where, const char* axis) {
+  constexpr double kLimit = 1073741824.0;  // 2^30
   const double u = (x - lo) / h;
   const double wraps = std::floor(u);
+  if (!(std::fabs(wraps + image) < kLimit))
+    throw InputError(where + ": " + axis + " = " + formatNumber(x) + " lies " + formatNumber(wraps) +
+                     " cell periods away: its image counter would be out of range (|image| < 2^30)");
   s = u - wraps;
   if (s >= 1.0) s = 0.0;
   image += static_cast<int32_t>(wraps);
@@ -45,8 +52,9 @@ Packing packingFromRows(std::vector<GrainRow> rows, double xlo, double ylo, doub
   for (size_t k = 0; k < rows.size(); ++k) {
     g.image_x[k] = rows[k].image_x;
     g.image_y[k] = rows[k].image_y;
-    reduce(rows[k].x, xlo, hx, g.sx[k], g.image_x[k]);
-    reduce(rows[k].y, ylo, hy, g.sy[k], g.image_y[k]);
+    const std::string where = text::location(path, rows[k].line);
+    reduce(rows[k].x, xlo, hx, g.sx[k], g.image_x[k], where, "x");
+    reduce(rows[k].y, ylo, hy, g.sy[k], g.image_y[k], where, "y");
     g.ux[k] = rows[k].vx;
     g.uy[k] = rows[k].vy;
     g.spin[k] = rows[k].spin;

@@ -235,6 +235,12 @@ void validate(const EngineConfig& c) {
   require(c.run.protocol != Protocol::kBiaxial || !c.grains.from_file.empty(), "run.protocol", std::string("biaxial"),
           "a biaxial test alone needs a prepared packing: set grains.from_file");
   require(!c.output.dir.empty(), "output.dir", std::string("\"\""), "must name a directory");
+  // The config is kept as INI text (run.ini, the header): a control
+  // character would not read back, and the run could never be resumed.
+  require(std::none_of(c.output.dir.begin(), c.output.dir.end(),
+                       [](char ch) { return static_cast<unsigned char>(ch) < 0x20; }),
+          "output.dir", std::string("(a name with a control character)"),
+          "must not hold a newline, tab or other control character (the config is kept as INI text)");
   require(c.output.macro_every >= 1, "output.macro_every", c.output.macro_every, "must be >= 1");
   require(c.output.snapshot_every_steps >= 0, "output.snapshot_every_steps", c.output.snapshot_every_steps,
           "must be >= 0 (0: 100 sqrt(N))");

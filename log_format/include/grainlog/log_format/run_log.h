@@ -16,10 +16,12 @@
 #include <cstdint>
 #include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "grainlog/log_format/block_stream.h"
+#include "grainlog/log_format/format_error.h"
 #include "grainlog/log_format/records.h"
 #include "grainlog/log_format/state_record.h"
 
@@ -97,6 +99,9 @@ class RunLogReader {
   explicit RunLogReader(const std::string& dir);
 
   const RunHeader& header() const { return header_; }
+  // The last step of a finished run (its result.ini's final_step); none
+  // for a run still being written, killed, or failed.
+  std::optional<int64_t> finalStep() const { return final_step_; }
   const std::vector<SnapshotEntry>& snapshots() const { return snapshots_; }
   StateRecord readSnapshot(const SnapshotEntry& entry) const;
 
@@ -106,6 +111,18 @@ class RunLogReader {
   // one log) ends the stream as damaged, at that block's offset.
   template <typename OnBlock>
   StreamEnd scan(OnBlock on_block) const;
+  // scan() for an analysis, which must not take a damaged stream's sound
+  // prefix for the whole run: throws FormatError naming the file and the
+  // byte offset on a damaged block, on a newer format, and on a finished
+  // run whose stream stops short of its final step (cut mid-block or at a
+  // block boundary, or a block length past the end of the file). Only a run
+  // without an outcome may end early.
+  template <typename OnBlock>
+  void scanSound(OnBlock on_block) const;
+  // What is wrong with a stream that ended as `end` after its last sound
+  // block's `last_step` (-1: none): the damage scanSound throws for, or
+  // none for a sound stream (or an unfinished run's incomplete last block).
+  std::optional<std::string> damage(const StreamEnd& end, int64_t last_step) const;
 
   std::string streamPath() const { return dir_ + "/stream.glog"; }
   std::string headerPath() const { return dir_ + "/header.h5"; }
@@ -114,6 +131,7 @@ class RunLogReader {
   std::string dir_;
   RunHeader header_;
   std::vector<SnapshotEntry> snapshots_;
+  std::optional<int64_t> final_step_;
 };
 
 // True when `dir` holds a run log (a header).
@@ -166,6 +184,16 @@ StreamEnd RunLogReader::scan(OnBlock on_block) const {
     first_block = false;
   }
   return reader.end();
+}
+
+template <typename OnBlock>
+void RunLogReader::scanSound(OnBlock on_block) const {
+  int64_t last_step = -1;
+  const StreamEnd end = scan([&](const BlockInfo& info, const IntervalRecord& block) {
+    last_step = info.last_step;
+    on_block(info, block);
+  });
+  if (const std::optional<std::string> wrong = damage(end, last_step)) throw FormatError(*wrong);
 }
 
 }  // namespace grainlog::log

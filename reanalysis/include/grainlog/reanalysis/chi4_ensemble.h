@@ -76,10 +76,21 @@ class Chi4Ensemble {
 
  private:
   using LogSamples = std::vector<OverlapSampleQ>;
+  using SampleSet = std::vector<const OverlapSampleQ*>;
+  // The curves averaged over the Deltas that two samples or more serve.
+  struct DeltaAverage {
+    std::vector<OverlapMoments> curve;
+    size_t deltas = 0;
+    double q_to_tau_c = Chi4Reading::kNone, q_to_end = Chi4Reading::kNone;
+  };
   Chi4Reading pooled(const std::vector<const LogSamples*>& logs, Network n) const;
   Chi4Reading byDelta(const std::vector<const LogSamples*>& logs, Network n) const;
-  // Per Delta_k, the sample each log gives (nullptr where it gives none).
-  std::vector<std::vector<const OverlapSampleQ*>> servingSamples(const std::vector<const LogSamples*>& logs) const;
+  // Per Delta_k, the sample of each log that serves it.
+  std::vector<SampleSet> servingSamples(const std::vector<const LogSamples*>& logs) const;
+  DeltaAverage averageOverDeltas(const std::vector<SampleSet>& serving, int network) const;
+  // <Q>, var Q, chi4 of the set per window.
+  std::vector<OverlapMoments> curveOf(const SampleSet& samples, int network) const;
+  static SampleSet everySample(const std::vector<const LogSamples*>& logs);
   Chi4Reading reading(const std::vector<OverlapMoments>& curve, double largest_q, double by_tau_c, double to_end) const;
   std::vector<const LogSamples*> allLogs() const;
   // Logs whose summaries hold the count to the end of the run (format 1.1).

@@ -49,14 +49,34 @@ enum SummarySection : int {
 // left to the caller: the program that writes the summary).
 log::RunSummary summarizeLog(const std::string& dir, const SummarySettings& settings, int sections);
 
+// What an ensemble may pool. Its members are one sample each: the same run
+// given twice (a log and its own summary, a summary and its copy, an
+// interrupted write's temporary) would count twice, and members whose
+// configs differ in more than the sample (seed, size, packing file) and
+// the output (output.*, run.threads, run.max_steps) are different
+// experiments.
+struct EnsembleRules {
+  bool same_experiment = true;           // false for compare, whose members differ on purpose
+  std::vector<std::string> allow_mixed;  // config keys that may still differ (--allow-mixed)
+};
+
+// The identity of a run: its config less the keys that change only the
+// output (output.*, run.threads, run.max_steps). Two runs of one identity
+// wrote the same sample, bit for bit.
+std::string runIdentity(const std::string& config_ini);
+
 // The summaries of `inputs`, each a log directory (reduced here) or a
 // summary file; `requested` says which settings the command uses:
 // a summary made with other common options or chi4 windows, or lacking a
-// requested Delta or strain window, is refused naming both values.
+// requested Delta or strain window, is refused naming both values; so is
+// a summary of an unfinished run (unless requested.common.allow_unfinished),
+// a file named as a temporary (".tmp-"), the same run twice (naming both
+// inputs), and, under `rules.same_experiment`, members whose configs
+// differ in a key outside `rules.allow_mixed` (naming the key and values).
 // Logs that cannot be used are reported by the reduction and keep an empty
 // section with the reason.
 std::vector<log::RunSummary> loadSummaries(const std::vector<std::string>& inputs, const SummarySettings& requested,
-                                           int sections);
+                                           int sections, const EnsembleRules& rules = {});
 
 // The collapse's l* samples and the decay exponents (collapse, compare).
 void summarizeCrossovers(const std::string& dir, const SummarySettings& settings, log::RunSummary& summary);

@@ -19,12 +19,17 @@ struct MultiscaleOptions {
   uint64_t null_seed = 1;
   LadderSettings ladder;
   bool fluctuations = false;
+  // Analyse a run that has no outcome (result.ini): killed, failed or still
+  // starting. Off by default: such a log holds part of its test only.
+  bool allow_unfinished = false;
 };
 
-// The ensemble analyses (collapse, chi4, compare, summarize) need finished
-// runs: a log still being written would enter with part of its test.
-// Throws invalid_argument naming the log and its writer's pid.
-void requireFinishedRun(const std::string& dir);
+// Every analysis needs a finished run: a log still being written, or one
+// without an outcome (killed, failed), would enter with part of its test.
+// Throws invalid_argument naming the log (and its writer's pid); a run
+// without an outcome passes with `allow_unfinished`, saying on stderr what
+// it holds.
+void requireFinishedRun(const std::string& dir, bool allow_unfinished);
 // Throws invalid_argument naming the option and the value.
 SweepRequest sweepRequest(const MultiscaleOptions& options, FieldKind field, const std::string& states);
 

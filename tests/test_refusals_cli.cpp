@@ -1,0 +1,213 @@
+// No silent wrong answers: the analysis commands refuse a damaged or short
+// stream with the file and byte offset (exit 1), and a run without an
+// outcome unless given --allow-unfinished, the same run twice, an
+// interrupted write's temporary and members of different experiments
+// (exit 2, bad input), each with a message that names what is wrong. On two short biaxial tests of 150
+// grains that differ by their seed, and a third at another dsigma1.
+#include <gtest/gtest.h>
+
+#include <cstdint>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <vector>
+
+#include "grainlog/log_format/block_stream.h"
+#include "program_runner.h"
+
+namespace fs = std::filesystem;
+using grainlog::testing::readFile;
+using grainlog::testing::Result;
+
+namespace {
+
+class Refusals : public grainlog::testing::ScratchDirectory {
+ protected:
+  static void SetUpTestSuite() {
+    base_ = fs::temp_directory_path() / ("grainlog_refusals_" + std::to_string(::getpid()));
+    fs::remove_all(base_);
+    const std::string sim = std::string(GRAINLOG_SIM) +
+                            " --grains.count=150 --prepare.phi_initial=0.6 --prepare.inertial_number=0.1"
+                            " --output.macro_every=200 --biaxial.stop_tau=2.2 ";
+    for (const auto& [name, args] :
+         std::vector<std::pair<std::string, std::string>>{{"a", "--grains.seed=1 --biaxial.dsigma1=2e-5"},
+                                                          {"b", "--grains.seed=2 --biaxial.dsigma1=2e-5"},
+                                                          {"fast", "--grains.seed=3 --biaxial.dsigma1=4e-5"}}) {
+      const std::string command = sim + args + " --output.dir=" + (base_ / name).string() + " > /dev/null 2>&1";
+      ASSERT_EQ(std::system(command.c_str()), 0) << command;
+    }
+  }
+  static void TearDownTestSuite() { fs::remove_all(base_); }
+
+  static std::string log(const std::string& name) { return (base_ / name).string(); }
+  Result reanalyze(const std::string& args) const { return runProgram(GRAINLOG_REANALYZE, args); }
+  // A copy of one of the suite's logs in this test's folder.
+  std::string copyOf(const std::string& name) const {
+    const fs::path to = dir_ / name;
+    fs::copy(base_ / name, to, fs::copy_options::recursive);
+    return to.string();
+  }
+  // The byte offsets of the stream's blocks.
+  static std::vector<uint64_t> blockOffsets(const std::string& dir) {
+    grainlog::log::BlockReader reader(dir + "/stream.glog");
+    grainlog::log::BlockInfo info;
+    std::vector<uint8_t> payload;
+    std::vector<uint64_t> offsets;
+    while (reader.next(info, payload)) offsets.push_back(info.offset);
+    return offsets;
+  }
+
+  static fs::path base_;
+};
+
+fs::path Refusals::base_;
+
+// Every analysis command, on one log (or summary) `input`.
+std::vector<std::string> analyses(const std::string& input, const std::string& out) {
+  return {"summarize " + input + " --out " + out + "/s.h5",
+          "chi4 " + input + " --out " + out + "/chi4",
+          "collapse " + input + " --out " + out + "/collapse",
+          "compare " + input + " --no-multiscale --out " + out + "/compare",
+          "multiscale " + input + " --field stress-rate --states delta:0.2 --windows 1T --out " + out + "/m.csv",
+          "figures " + input + " --out " + out + "/figures"};
+}
+
+}  // namespace
+
+TEST_F(Refusals, ADamagedStreamIsRefusedByEveryAnalysisWithItsOffset) {
+  const std::string damaged = copyOf("a");
+  const std::vector<uint64_t> offsets = blockOffsets(damaged);
+  ASSERT_GE(offsets.size(), 3u);
+  const uint64_t target = offsets[offsets.size() * 6 / 10];
+  {
+    std::fstream f(damaged + "/stream.glog", std::ios::in | std::ios::out | std::ios::binary);
+    f.seekg(static_cast<std::streamoff>(target + grainlog::log::kBlockHeaderBytes + 3));
+    char byte = 0;
+    f.read(&byte, 1);
+    byte = static_cast<char>(byte ^ 0x5A);
+    f.seekp(static_cast<std::streamoff>(target + grainlog::log::kBlockHeaderBytes + 3));
+    f.write(&byte, 1);
+  }
+  for (const std::string& command : analyses(damaged, dir_.string())) {
+    const Result r = reanalyze(command);
+    EXPECT_EQ(r.exit_code, 1) << command << "\n" << r.output;
+    EXPECT_NE(r.output.find("stream.glog at byte " + std::to_string(target)), std::string::npos) << command << r.output;
+  }
+  EXPECT_FALSE(fs::exists(dir_ / "s.h5")) << "no summary of a damaged log";
+}
+
+TEST_F(Refusals, AFinishedRunsStreamThatStopsShortIsDamage) {
+  const std::string cut = copyOf("a");
+  const std::vector<uint64_t> offsets = blockOffsets(cut);
+  fs::resize_file(cut + "/stream.glog", offsets.back());  // exactly at a block boundary
+  for (const std::string& command :
+       {"summarize " + cut + " --out " + out("s.h5"), "events " + cut, "macro " + cut, "inspect " + cut}) {
+    const Result r = reanalyze(command);
+    EXPECT_EQ(r.exit_code, 1) << command << "\n" << r.output;
+    EXPECT_NE(r.output.find("short of the finished run's final step"), std::string::npos) << command << r.output;
+  }
+  EXPECT_NE(reanalyze("inspect " + cut).output.find("DAMAGED: short of the run's final step"), std::string::npos);
+}
+
+TEST_F(Refusals, AnUnfinishedRunNeedsAllowUnfinished) {
+  const std::string killed = copyOf("a");
+  fs::remove(killed + "/result.ini");
+  const Result refused = reanalyze("summarize " + killed + " --out " + out("s.h5"));
+  EXPECT_EQ(refused.exit_code, 2) << refused.output;
+  EXPECT_NE(refused.output.find("no outcome"), std::string::npos) << refused.output;
+  EXPECT_NE(refused.output.find("--allow-unfinished"), std::string::npos) << refused.output;
+  for (const std::string& command : analyses(killed, dir_.string())) {
+    const Result r = reanalyze(command);
+    EXPECT_EQ(r.exit_code, 2) << command << "\n" << r.output;
+    EXPECT_NE(r.output.find("no outcome"), std::string::npos) << command << r.output;
+  }
+  const Result allowed = reanalyze("summarize " + killed + " --allow-unfinished --out " + out("s.h5"));
+  ASSERT_EQ(allowed.exit_code, 0) << allowed.output;
+  EXPECT_NE(allowed.output.find("unfinished"), std::string::npos) << allowed.output;
+  // Its summary, pooled: refused again unless allowed again.
+  const Result pooled = reanalyze("chi4 " + out("s.h5") + " " + log("b") + " --out " + out("chi4"));
+  EXPECT_EQ(pooled.exit_code, 2) << pooled.output;
+  EXPECT_NE(pooled.output.find("the summary of an unfinished run"), std::string::npos) << pooled.output;
+  EXPECT_EQ(reanalyze("chi4 " + out("s.h5") + " " + log("b") + " --allow-unfinished --out " + out("chi4")).exit_code,
+            0);
+}
+
+TEST_F(Refusals, TheSameRunTwiceIsRefused) {
+  ASSERT_EQ(reanalyze("summarize " + log("a") + " --out " + out("a.h5")).exit_code, 0);
+  fs::copy_file(out("a.h5"), out("copy.h5"));
+  for (const std::string& twice :
+       {log("a") + " " + log("a"), log("a") + " " + out("a.h5"), out("a.h5") + " " + log("b") + " " + out("copy.h5")}) {
+    for (const std::string& command :
+         {"chi4 " + twice + " --out " + out("chi4"), "collapse " + twice + " --out " + out("collapse")}) {
+      const Result r = reanalyze(command);
+      EXPECT_EQ(r.exit_code, 2) << command << "\n" << r.output;
+      EXPECT_NE(r.output.find("are the same run"), std::string::npos) << command << r.output;
+    }
+  }
+  // A log copied elsewhere (its output.dir differs) is still the same run.
+  const std::string moved = copyOf("a");
+  EXPECT_EQ(reanalyze("chi4 " + log("a") + " " + moved + " --out " + out("chi4")).exit_code, 2);
+  EXPECT_EQ(reanalyze("chi4 " + log("a") + " " + log("b") + " --out " + out("chi4")).exit_code, 0);
+}
+
+TEST_F(Refusals, AnInterruptedWritesTemporaryIsNoSummary) {
+  ASSERT_EQ(reanalyze("summarize " + log("a") + " --out " + out("a.h5")).exit_code, 0);
+  fs::copy_file(out("a.h5"), out("b.h5.tmp-4242"));  // a complete file, as a kill at the rename leaves it
+  const Result r = reanalyze("chi4 " + out("a.h5") + " " + out("b.h5.tmp-4242") + " --out " + out("chi4"));
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("b.h5.tmp-4242: the temporary of an interrupted write"), std::string::npos) << r.output;
+}
+
+TEST_F(Refusals, DifferentExperimentsArePooledOnlyWhenAsked) {
+  for (const std::string& command : {"chi4 " + log("a") + " " + log("fast") + " --out " + out("chi4"),
+                                     "collapse " + log("a") + " " + log("fast") + " --out " + out("collapse")}) {
+    const Result r = reanalyze(command);
+    EXPECT_EQ(r.exit_code, 2) << command << "\n" << r.output;
+    EXPECT_NE(r.output.find("different experiments (biaxial.dsigma1 = 2e-05 and 4e-05)"), std::string::npos)
+        << command << r.output;
+    EXPECT_NE(r.output.find("--allow-mixed"), std::string::npos) << r.output;
+  }
+  EXPECT_EQ(reanalyze("chi4 " + log("a") + " " + log("fast") + " --allow-mixed biaxial.dsigma1 --out " + out("chi4"))
+                .exit_code,
+            0);
+  // compare is for different experiments.
+  EXPECT_EQ(reanalyze("compare " + log("a") + " " + log("fast") + " --no-multiscale --out " + out("compare")).exit_code,
+            0);
+}
+
+TEST_F(Refusals, AFileThatIsNeitherSummaryNorLogIsNamedAsSuch) {
+  write("notes.h5", "these are notes, not HDF5\n");
+  const Result r = reanalyze("chi4 " + out("notes.h5") + " --out " + out("chi4"));
+  EXPECT_EQ(r.exit_code, 1) << r.output;
+  EXPECT_NE(r.output.find("notes.h5: not an HDF5 file: neither a run summary nor a run log"), std::string::npos)
+      << r.output;
+  EXPECT_EQ(r.output.find("header.h5"), std::string::npos) << "no talk of a header the file never had\n" << r.output;
+}
+
+TEST_F(Refusals, NoCommandReplacesALogsOwnFiles) {
+  const std::string run = copyOf("a");
+  const std::string header = readFile(run + "/header.h5");
+  const Result r = reanalyze("summarize " + run + " --out " + run + "/header.h5");
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("exists and is not a run summary"), std::string::npos) << r.output;
+  EXPECT_EQ(readFile(run + "/header.h5"), header) << "the log's header is untouched";
+  // A summary is replaced by a new one.
+  ASSERT_EQ(reanalyze("summarize " + run + " --out " + out("s.h5")).exit_code, 0);
+  EXPECT_EQ(reanalyze("summarize " + run + " --out " + out("s.h5")).exit_code, 0);
+}
+
+TEST_F(Refusals, AnExportNeverMixesWithAnEarlierOne) {
+  ASSERT_EQ(reanalyze("export " + log("a") + " --snapshots all --format csv --out " + out("csv")).exit_code, 0);
+  const Result again = reanalyze("export " + log("a") + " --snapshots :0 --format csv --out " + out("csv"));
+  EXPECT_EQ(again.exit_code, 2) << again.output;
+  EXPECT_NE(again.output.find("is not empty"), std::string::npos) << again.output;
+}
+
+TEST_F(Refusals, FollowingAKilledRunEndsAtOnceAndSaysSo) {
+  const std::string killed = copyOf("a");
+  fs::remove(killed + "/result.ini");  // no outcome, and no process holds its lock
+  const Result r = reanalyze("inspect " + killed + " --follow --interval 0.01 --idle-timeout 600");
+  EXPECT_EQ(r.exit_code, 1) << r.output;
+  EXPECT_NE(r.output.find("it was killed or failed"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("grainlog-sim --resume"), std::string::npos) << r.output;
+}
