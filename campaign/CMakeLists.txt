@@ -4,6 +4,7 @@
 # a run finished; grainlog-reanalyze summarizes the finished ones.
 add_library(grainlog_campaign
   src/campaign_spec.cpp
+  src/config_drift.cpp
   src/process_pool.cpp
   src/run_plan.cpp
   src/run_task.cpp

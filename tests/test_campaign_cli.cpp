@@ -199,6 +199,17 @@ TEST_F(Campaign, FinishedRunsAreSummarizedAndTheirSnapshotsDropped) {
   EXPECT_TRUE(fs::exists(dir_ / "results/a/seed_0007.h5"));
   EXPECT_EQ(fs::last_write_time(dir_ / "out/a/seed_0007/result.ini"), finished) << "the run was run again";
 
+  // Killed after the summary was published, while its snapshots were being
+  // dropped: --status says so, and the next pass finishes the drop.
+  write("out/a/seed_0008/snapshots/step_000000003000.h5", "a snapshot left behind");
+  const Result halfway = campaign(out("c.ini") + " --status");
+  EXPECT_NE(halfway.output.find(",8,summarized but snapshots not dropped,"), std::string::npos) << halfway.output;
+  const Result finish = campaign(out("c.ini"));
+  ASSERT_EQ(finish.exit_code, 0) << finish.output;
+  EXPECT_NE(finish.output.find("1 done before, 1 to do"), std::string::npos) << finish.output;
+  EXPECT_TRUE(fs::is_empty(dir_ / "out/a/seed_0008/snapshots"));
+  EXPECT_NE(campaign(out("c.ini") + " --status").output.find(",8,done,"), std::string::npos);
+
   std::string bad = text;
   bad.replace(bad.find("drop_snapshots = true"), 21, "drop_snapshots = yes");
   write("bad.ini", bad);
@@ -310,4 +321,32 @@ TEST_F(Campaign, ManyProcessesPublishTheManifestAtOnce) {
   for (const auto& e : fs::directory_iterator(dir_ / "out"))
     EXPECT_EQ(e.path().filename().string().find(".tmp"), std::string::npos) << "left behind: " << e.path();
   EXPECT_NE(readFile(dir_ / "out/manifest.csv").find("2,a,150,2e-05,9,"), std::string::npos);
+}
+
+// A group's rate changed after its runs were made: the campaign stops,
+// naming the run, the key and both values, and --status says which runs;
+// --replan restart starts them over with the file's config.
+TEST_F(Campaign, AChangedPlanIsRefusedUntilReplanned) {
+  writeCampaign("c.ini", "", 1);
+  ASSERT_EQ(campaign(out("c.ini")).exit_code, 0);
+  std::string text = readFile(dir_ / "c.ini");
+  text.replace(text.find("dsigma1 = 2e-5"), 14, "dsigma1 = 4e-5");
+  write("c.ini", text);
+  const Result refused = campaign(out("c.ini"));
+  EXPECT_EQ(refused.exit_code, 2) << refused.output;
+  EXPECT_NE(refused.output.find("run 0 (" + out("out/a/seed_0007") +
+                                "): biaxial.dsigma1 = 2e-05 in the log, 4e-05 in the campaign file"),
+            std::string::npos)
+      << refused.output;
+  EXPECT_NE(refused.output.find("--replan restart"), std::string::npos) << refused.output;
+  EXPECT_NE(readFile(dir_ / "out/a/seed_0007/result.ini").find("stop_reason"), std::string::npos)
+      << "a refused campaign leaves the runs alone";
+  EXPECT_NE(campaign(out("c.ini") + " --status").output.find("made with another config than the file's"),
+            std::string::npos);
+  EXPECT_EQ(campaign(out("c.ini") + " --task 0").exit_code, 2) << "an array task checks its run too";
+  const Result replanned = campaign(out("c.ini") + " --replan restart");
+  ASSERT_EQ(replanned.exit_code, 0) << replanned.output;
+  EXPECT_NE(replanned.output.find("started over (--replan restart)"), std::string::npos) << replanned.output;
+  EXPECT_NE(readFile(dir_ / "out/a/seed_0007/run.ini").find("dsigma1 = 4e-05"), std::string::npos);
+  EXPECT_EQ(campaign(out("c.ini")).exit_code, 0) << "the plan and the logs agree again";
 }

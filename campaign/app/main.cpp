@@ -11,6 +11,7 @@
 #include <iostream>
 
 #include "grainlog/campaign/campaign_spec.h"
+#include "grainlog/campaign/config_drift.h"
 #include "grainlog/campaign/process_pool.h"
 #include "grainlog/campaign/run_plan.h"
 #include "grainlog/campaign/run_task.h"
@@ -46,6 +47,7 @@ struct Options {
   fs::path reanalyzer;
   int jobs = 1;
   bool status = false, slurm = false, retry_failed = false;
+  bool replan = false;  // --replan restart
   long long task = -1;
 };
 
@@ -64,6 +66,9 @@ Options parseOptions(int argc, char** argv) {
   visible.add_options()("help,h", "print this help and exit")("jobs", po::value<int>()->default_value(1),
                                                               "runs at a time on this machine")(
       "retry-failed", "run again the runs that failed before")("status", "print the state of each run and exit")(
+      "replan", po::value<std::string>(),
+      "restart: start over the runs whose logs were made with another config than the file now plans (their logs "
+      "and summaries are deleted); without it such runs stop the campaign, named with the keys")(
       "slurm", "write the Slurm job-array script OUTPUT/campaign.sbatch and exit")(
       "task", po::value<long long>(), "run number K of the manifest only, then exit (what each array task runs)")(
       "output", po::value<std::string>(), "campaign folder (default: the file's campaign.output)")(
@@ -98,6 +103,11 @@ Options parseOptions(int argc, char** argv) {
     o.task = vm["task"].as<long long>();
     if (o.task < 0) throw InputError(invalidValue("--task", std::to_string(o.task), "a run number, 0 or more"));
   }
+  if (vm.count("replan")) {
+    if (vm["replan"].as<std::string>() != "restart")
+      throw InputError(invalidValue("--replan", vm["replan"].as<std::string>(), "restart"));
+    o.replan = true;
+  }
   if (vm.count("output")) o.output = vm["output"].as<std::string>();
   if (vm.count("summaries")) o.summaries = vm["summaries"].as<std::string>();
   o.reanalyzer = vm.count("reanalyze") ? fs::path(vm["reanalyze"].as<std::string>()) : defaultReanalyzer();
@@ -117,8 +127,9 @@ std::string statusCsv(const CampaignSpec& spec, const std::vector<PlannedRun>& r
   std::string csv = "run,group,seed,state,dir,summary\n";
   for (const PlannedRun& r : runs) {
     const fs::path summary = summaryPath(spec, r);
-    csv += std::to_string(r.index) + "," + r.group->name + "," + std::to_string(r.seed) + "," +
-           runStateName(inspectRun(r)) + "," + r.dir.string() + "," +
+    const bool drifted = !configDrift(spec, r).empty();
+    csv += std::to_string(r.index) + "," + r.group->name + "," + std::to_string(r.seed) + "," + runProgress(spec, r) +
+           (drifted ? " but made with another config than the file's" : "") + "," + r.dir.string() + "," +
            (summary.empty()       ? ""
             : fs::exists(summary) ? "yes"
                                   : "no") +
@@ -164,11 +175,34 @@ void checkGroups(const CampaignSpec& spec, const Options& o, const std::vector<P
   }
 }
 
+// Runs whose logs were made with another config than the file plans now:
+// refused, naming each run and key, or (--replan restart) started over.
+void checkPlans(const CampaignSpec& spec, const Options& o, const std::vector<const PlannedRun*>& runs) {
+  std::string refused;
+  for (const PlannedRun* r : runs) {
+    const std::vector<ConfigDrift> drift = configDrift(spec, *r);
+    if (drift.empty()) continue;
+    if (!o.replan) {
+      refused += "\n  run " + std::to_string(r->index) + " (" + r->dir.string() + "): " + describeDrift(drift);
+      continue;
+    }
+    std::printf("grainlog-campaign: run %zu (%s): %s; started over (--replan restart)\n", r->index, r->dir.c_str(),
+                describeDrift(drift).c_str());
+    fs::remove_all(r->dir);
+    if (!summaryPath(spec, *r).empty()) fs::remove(summaryPath(spec, *r));
+    fs::remove(r->dir.parent_path() / (r->dir.filename().string() + ".failed"));
+  }
+  if (!refused.empty())
+    throw InputError("runs whose logs were made with another config than the campaign file now plans:" + refused +
+                     "\nrestore the file, or give --replan restart to start those runs over");
+}
+
 int runOne(const CampaignSpec& spec, const Options& o, const std::vector<PlannedRun>& runs) {
   if (o.task >= static_cast<long long>(runs.size()))
     throw InputError(invalidValue("--task", std::to_string(o.task),
                                   "the campaign has runs 0 to " + std::to_string(runs.size() - 1)));
   const PlannedRun& run = runs[static_cast<size_t>(o.task)];
+  checkPlans(spec, o, {&run});
   const TaskOutcome outcome = runTask(spec, run, {o.engine, o.reanalyzer, o.retry_failed});
   std::printf("grainlog-campaign: run %zu (%s): %s\n", run.index, run.dir.c_str(), taskOutcomeName(outcome));
   return outcome == TaskOutcome::kFailed || outcome == TaskOutcome::kInterrupted ||
@@ -178,6 +212,9 @@ int runOne(const CampaignSpec& spec, const Options& o, const std::vector<Planned
 }
 
 int runAll(const CampaignSpec& spec, const Options& o, const std::vector<PlannedRun>& runs) {
+  std::vector<const PlannedRun*> every;
+  for (const PlannedRun& r : runs) every.push_back(&r);
+  checkPlans(spec, o, every);
   std::vector<size_t> todo;
   size_t done_before = 0;
   for (const PlannedRun& r : runs) {

@@ -77,6 +77,13 @@ int runEngine(const fs::path& engine, const std::vector<std::string>& args, cons
   return WEXITSTATUS(status);
 }
 
+// Deletes a summarized run's snapshots (drop_snapshots); a kill half-way
+// leaves the rest, which the next pass deletes (snapshotsToDrop).
+void dropSnapshots(const PlannedRun& run) {
+  std::error_code ec;
+  for (const fs::directory_entry& e : fs::directory_iterator(run.dir / "snapshots", ec)) fs::remove(e.path());
+}
+
 // The summary of a done run, then (if asked) its snapshots dropped.
 TaskOutcome summarize(const CampaignSpec& spec, const PlannedRun& run, const TaskOptions& options) {
   const fs::path summary = summaryPath(spec, run);
@@ -84,8 +91,7 @@ TaskOutcome summarize(const CampaignSpec& spec, const PlannedRun& run, const Tas
   const int status =
       runEngine(options.reanalyzer, {"summarize", run.dir.string(), "--out", summary.string()}, beside(run, ".out"));
   if (status != 0 || !fs::exists(summary)) return TaskOutcome::kSummaryFailed;
-  if (spec.drop_snapshots)
-    for (const fs::directory_entry& e : fs::directory_iterator(run.dir / "snapshots")) fs::remove(e.path());
+  if (spec.drop_snapshots) dropSnapshots(run);
   return TaskOutcome::kCompleted;
 }
 
@@ -96,8 +102,22 @@ fs::path summaryPath(const CampaignSpec& spec, const PlannedRun& run) {
   return spec.summaries / run.group->name / (run.dir.filename().string() + ".h5");
 }
 
+bool snapshotsToDrop(const CampaignSpec& spec, const PlannedRun& run) {
+  std::error_code ec;
+  return spec.drop_snapshots && fs::is_directory(run.dir / "snapshots", ec) && !fs::is_empty(run.dir / "snapshots", ec);
+}
+
 bool runComplete(const CampaignSpec& spec, const PlannedRun& run) {
-  return inspectRun(run) == RunState::kDone && (spec.summaries.empty() || fs::exists(summaryPath(spec, run)));
+  return inspectRun(run) == RunState::kDone && (spec.summaries.empty() || fs::exists(summaryPath(spec, run))) &&
+         !snapshotsToDrop(spec, run);
+}
+
+std::string runProgress(const CampaignSpec& spec, const PlannedRun& run) {
+  const RunState state = inspectRun(run);
+  if (state != RunState::kDone) return runStateName(state);
+  if (!spec.summaries.empty() && !fs::exists(summaryPath(spec, run))) return "done but not summarized";
+  if (snapshotsToDrop(spec, run)) return "summarized but snapshots not dropped";
+  return "done";
 }
 
 std::string engineRefusal(const fs::path& engine, const CampaignSpec& spec, const PlannedRun& run,
@@ -148,8 +168,12 @@ TaskOutcome runTask(const CampaignSpec& spec, const PlannedRun& run, const TaskO
   const RunLock lock(beside(run, ".lock"));
   if (!lock.held()) return TaskOutcome::kBusy;
   const RunState state = inspectRun(run);  // under the lock: no one else changes it now
-  if (state == RunState::kDone)
-    return runComplete(spec, run) ? TaskOutcome::kSkippedDone : summarize(spec, run, options);
+  if (state == RunState::kDone) {
+    if (runComplete(spec, run)) return TaskOutcome::kSkippedDone;
+    if (!spec.summaries.empty() && !fs::exists(summaryPath(spec, run))) return summarize(spec, run, options);
+    dropSnapshots(run);  // summarized, but killed while dropping its snapshots
+    return TaskOutcome::kCompleted;
+  }
   if (state == RunState::kFailed && !options.retry_failed) return TaskOutcome::kSkippedFailed;
   fs::remove(beside(run, ".failed"));
 

@@ -14,7 +14,8 @@
 // summary, SUMMARIES/GROUP/seed_SEED.h5, by grainlog-reanalyze summarize
 // (its output appended to SEED.out), and with campaign.drop_snapshots its
 // snapshots are deleted once the summary is written. A done run without
-// its summary is summarized when the campaign next runs.
+// its summary is summarized when the campaign next runs, and one killed
+// while its snapshots were being deleted has the rest deleted.
 #pragma once
 
 #include <filesystem>
@@ -38,8 +39,16 @@ RunState inspectRun(const PlannedRun& run);
 
 // Where the run's summary goes; empty when the campaign keeps none.
 std::filesystem::path summaryPath(const CampaignSpec& spec, const PlannedRun& run);
-// Done, and summarized if the campaign keeps summaries.
+// A summarized run of a drop_snapshots campaign that still has snapshots
+// (killed while dropping them).
+bool snapshotsToDrop(const CampaignSpec& spec, const PlannedRun& run);
+// Done, summarized if the campaign keeps summaries, and its snapshots
+// dropped if it drops them.
 bool runComplete(const CampaignSpec& spec, const PlannedRun& run);
+// The state --status reports: new, started, failed, done, or what a done
+// run still lacks ("done but not summarized", "summarized but snapshots
+// not dropped").
+std::string runProgress(const CampaignSpec& spec, const PlannedRun& run);
 
 enum class TaskOutcome { kSkippedDone, kSkippedFailed, kBusy, kCompleted, kInterrupted, kFailed, kSummaryFailed };
 

@@ -1,0 +1,70 @@
+#include "grainlog/campaign/config_drift.h"
+
+#include <boost/program_options/parsers.hpp>
+#include <cstdlib>
+#include <fstream>
+#include <map>
+
+#include "grainlog/engine/protocols/errors.h"
+
+namespace grainlog::campaign {
+
+namespace fs = std::filesystem;
+namespace po = boost::program_options;
+
+namespace {
+
+using Keys = std::map<std::string, std::string>;
+
+// "section.key" -> value of an INI file, every key kept.
+Keys iniKeys(const fs::path& path) {
+  std::ifstream in(path);
+  if (!in) throw InputError(path.string() + ": cannot read it");
+  Keys keys;
+  const po::options_description none;
+  for (const po::option& o : po::parse_config_file(in, none, true).options)
+    keys[o.string_key] = o.value.empty() ? "" : o.value.front();
+  return keys;
+}
+
+bool sameValue(const std::string& a, const std::string& b) {
+  if (a == b) return true;
+  char *end_a = nullptr, *end_b = nullptr;
+  const double x = std::strtod(a.c_str(), &end_a), y = std::strtod(b.c_str(), &end_b);
+  return end_a != a.c_str() && *end_a == '\0' && end_b != b.c_str() && *end_b == '\0' && x == y;
+}
+
+bool changesNoResult(const std::string& key) {
+  return key.rfind("output.", 0) == 0 || key == "run.threads";
+}
+
+}  // namespace
+
+std::vector<ConfigDrift> configDrift(const CampaignSpec& spec, const PlannedRun& run) {
+  const fs::path logged_ini = run.dir / "run.ini";
+  if (!fs::exists(logged_ini)) return {};
+  Keys planned = iniKeys(spec.base_config);
+  planned["grains.count"] = std::to_string(run.group->grains);
+  planned["grains.seed"] = std::to_string(run.seed);
+  planned["biaxial.dsigma1"] = formatNumber(run.group->dsigma1);
+  for (const EngineOverride& o : run.group->overrides) planned[o.first] = o.second;
+  const Keys logged = iniKeys(logged_ini);
+  std::vector<ConfigDrift> drift;
+  for (const auto& [key, value] : planned) {
+    if (changesNoResult(key)) continue;
+    const auto it = logged.find(key);
+    const std::string was = it == logged.end() ? "(absent)" : it->second;
+    if (!sameValue(was, value)) drift.push_back({key, value, was});
+  }
+  return drift;
+}
+
+std::string describeDrift(const std::vector<ConfigDrift>& drift) {
+  std::string text;
+  for (const ConfigDrift& d : drift)
+    text +=
+        (text.empty() ? "" : "; ") + d.key + " = " + d.logged + " in the log, " + d.planned + " in the campaign file";
+  return text;
+}
+
+}  // namespace grainlog::campaign
