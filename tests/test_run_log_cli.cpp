@@ -268,6 +268,23 @@ TEST_F(RunLog, KilledAtChosenMomentsStaysReadableAndResumesBitIdentically) {
   EXPECT_NE(resumed.output.find("--overwrite"), std::string::npos) << resumed.output;
 }
 
+// A header copied in from another run (other grains) is refused, the log
+// left as it was.
+TEST_F(RunLog, ResumeRefusesAnotherRunsHeader) {
+  ASSERT_EQ(sim(biaxial("run") + " --run.max_steps=12000").exit_code, 0);
+  ASSERT_EQ(sim("--grains.count=60 --prepare.phi_initial=0.6 --prepare.inertial_number=0.1 --run.protocol=prepare "
+                "--output.dir=" +
+                out("other"))
+                .exit_code,
+            0);
+  fs::copy_file(dir_ / "other" / "header.h5", dir_ / "run" / "header.h5", fs::copy_options::overwrite_existing);
+  const std::string stream = readFile(dir_ / "run" / "stream.glog");
+  const Result r = sim("--resume " + out("run") + " --run.max_steps=30000");
+  EXPECT_NE(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("the header is another run's"), std::string::npos) << r.output;
+  EXPECT_EQ(readFile(dir_ / "run" / "stream.glog"), stream) << "a refused resume must not touch the log";
+}
+
 TEST_F(RunLog, ResumeRefusesChangesAndDamage) {
   ASSERT_EQ(sim(biaxial("run") + " --run.max_steps=12000").exit_code, 0);
   Result r = sim("--resume " + out("run") + " --contact.mu=0.5");

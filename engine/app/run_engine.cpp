@@ -353,6 +353,14 @@ int resumeEngine(const CommandLine& cl) {
   if (snapshot.phase != "prepare" && snapshot.phase != "biaxial")
     throw log::FormatError(dir + ": snapshot at step " + std::to_string(snapshot.step) + ": phase '" + snapshot.phase +
                            "' cannot be resumed");
+  // The header, the stream and the snapshots must be one run's: the grains
+  // a header lists (their radii and masses, drawn from the run's seed) are
+  // the snapshot's, bit for bit, or the header is another run's.
+  if (snapshot.radius != reader.header().radius || snapshot.mass != reader.header().mass)
+    throw log::FormatError(reader.headerPath() + ": its " + std::to_string(reader.header().radius.size()) +
+                           " grains are not those of " + log::snapshotPath(dir, snapshot.step) + " (" +
+                           std::to_string(snapshot.radius.size()) +
+                           " grains): the header is another run's; not resuming");
   if (snapshot.step >= config.run.max_steps)
     throw InputError(invalidValue("run.max_steps", std::to_string(config.run.max_steps),
                                   "the log's last snapshot is at step " + std::to_string(snapshot.step) +
