@@ -48,10 +48,10 @@ class Table:
         print("| quantity | paper | ours | distance (s.e.) | reading | command |")
         print("|---|---|---|---|---|---|")
 
-    def row(self, quantity, paper, value, error, ours_text, command, fit_points=None):
+    def row(self, quantity, paper, value, error, ours_text, command, fit_points=None, reading=None):
         z = None if fit_points and rules.unconstrained(value, error) else rules.distance(value, error, paper)
         print("| %s | %s | %s | %s | %s | %s |" % (quantity, paper, ours_text, "-" if z is None else rules.sig3(z),
-                                                  rules.reading(value, error, paper, fit_points), command))
+                                                  reading or rules.reading(value, error, paper, fit_points), command))
 
 
 def macro_rows(table, results):
@@ -146,15 +146,18 @@ def chi4_rows(table, out):
                     value = number(r.get(key + suffix))
                     error = number(r.get(key + suffix + "_err")) if has_error else float("nan")
                     bound = r.get("d_eps_p" + suffix + "_bound") if key == "d_eps_p" else None
+                    reading = None
                     if key == "d_eps_p" and bound == "lower":
                         # chi4 still grows at the last window below the largest: a bound, no distance.
                         text, error = ">= %s (a bound)" % rules.sig3(value), float("nan")
+                        reading = "differs: a lower bound %s times the paper's value" % rules.sig3(
+                            value / rules.paper_number(paper)[0])
                     else:
                         text = rules.value_with_error(value, error)
                     logs = r.get("n_logs_to_end") if key == "never_slid_to_end" else r.get("n_logs")
                     text += " (%s logs)" % logs
                     table.row("%s, %s, %s, N = %s" % (label, network, method, size), paper, value, error, text,
-                              CHI4_CMD)
+                              CHI4_CMD, reading=reading)
 
 
 def critical_point_rows(table, out):
