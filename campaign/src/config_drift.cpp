@@ -38,6 +38,13 @@ bool changesNoResult(const std::string& key) {
   return key.rfind("output.", 0) == 0 || key == "run.threads";
 }
 
+// A packing file may be named relative to the base config's folder in the
+// plan and as the engine resolved it in run.ini: the same file by name.
+bool sameSetting(const std::string& key, const std::string& logged, const std::string& planned) {
+  if (key == "grains.from_file") return fs::path(logged).filename() == fs::path(planned).filename();
+  return sameValue(logged, planned);
+}
+
 }  // namespace
 
 std::vector<ConfigDrift> configDrift(const CampaignSpec& spec, const PlannedRun& run) {
@@ -54,7 +61,7 @@ std::vector<ConfigDrift> configDrift(const CampaignSpec& spec, const PlannedRun&
     if (changesNoResult(key)) continue;
     const auto it = logged.find(key);
     const std::string was = it == logged.end() ? "(absent)" : it->second;
-    if (!sameValue(was, value)) drift.push_back({key, value, was});
+    if (!sameSetting(key, was, value)) drift.push_back({key, value, was});
   }
   return drift;
 }

@@ -65,7 +65,7 @@ SweepRequest sweepRequest(const MultiscaleOptions& options, FieldKind field, con
 }
 
 MultiscaleSession::MultiscaleSession(const std::string& dir, const MultiscaleOptions& options, bool need_tau_c)
-    : reader_((requireFinishedRun(dir, options.allow_unfinished), dir)),
+    : reader_((requireFinishedRun(dir, options.allow_unfinished), dir)),  // refused before any read
       timeline_(reader_),
       cache_(reader_, rattlerMinContacts(reader_.header().mu > 0.0)) {
   if (options.tau_c) {

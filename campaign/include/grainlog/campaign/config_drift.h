@@ -19,8 +19,8 @@ struct ConfigDrift {
 // The keys in which `run`'s run.ini (every key in effect when its log was
 // made) differs from what the campaign plans for it: the base config, then
 // the group's size, seed, rate and keys; output.* and run.threads, which
-// change no result, aside. Numbers compare by value. Empty for a run not
-// yet started.
+// change no result, aside. Numbers compare by value, a packing file by
+// its name. Empty for a run not yet started.
 std::vector<ConfigDrift> configDrift(const CampaignSpec& spec, const PlannedRun& run);
 
 // "KEY = logged in the log, planned in the campaign file; ..."
