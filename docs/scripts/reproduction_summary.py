@@ -9,13 +9,14 @@ extrapolation to the paper's campaign.
   PYTHONPATH=python /usr/bin/python3 docs/scripts/reproduction_summary.py RESULTS OUT_DIR
 (OUT_DIR as written by docs/scripts/reproduction.sh; RESULTS/run_costs.csv
 from docs/scripts/run_costs.py)"""
-import csv
 import glob
 import math
 import os
 import sys
 
 from grainlog.plots.macro_series import summary
+from grainlog.tables import number
+from grainlog.tables import read_rows as rows
 import report_rules as rules
 
 SIZES = (("1000", "small/n1000"), ("2500", "small/n2500"), ("10000", "n10000/n10000"), ("45000", "n45000/n45000"))
@@ -23,18 +24,6 @@ FAST = (("1000", "small/n1000_fast"), ("10000", "n10000/n10000_fast"), ("45000",
 COLLAPSE_CMD = "`grainlog-reanalyze collapse SUMMARIES%s`"
 CHI4_CMD = "`grainlog-reanalyze chi4 SUMMARIES`"
 MACRO_CMD = "`python3 -m grainlog.plots.macro_table RUNS`"
-
-
-def rows(path):
-    with open(path) as f:
-        return list(csv.DictReader(f))
-
-
-def number(text):
-    try:
-        return float(text)
-    except (TypeError, ValueError):
-        return float("nan")
 
 
 def summaries(results, group):

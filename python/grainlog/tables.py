@@ -2,12 +2,27 @@
 multi-scale curves (``multiscale --out``), crossover scales (``--crossover``),
 the collapse's points and fits, chi4's tables, as pandas DataFrames (or
 numpy structured arrays where pandas is not installed)."""
+import csv
 import os
-from typing import Any
+from typing import Any, Dict, List
 
 import numpy as np
 
 from .errors import FormatError, NoSuchRunError
+
+
+def read_rows(path: str) -> List[Dict[str, str]]:
+    """A CSV table's rows as dicts of text, by column name (no pandas needed)."""
+    with open(path, newline="") as f:
+        return list(csv.DictReader(f))
+
+
+def number(text: Any) -> float:
+    """A table cell as a float; NaN for an empty or non-numeric cell."""
+    try:
+        return float(text)
+    except (TypeError, ValueError):
+        return float("nan")
 
 
 def read_table(path: str, as_dataframe: bool = True) -> Any:

@@ -4,7 +4,6 @@ sample-to-sample fluctuations at each Delta, averaged over the Deltas (the
 paper's; solid), beside the variance pooled over every initial snapshot
 (faint).
 Usage: chi4_figure.py chi4.csv chi4_by_delta.csv chi4_summary.csv out.png"""
-import csv
 import sys
 
 import matplotlib
@@ -12,17 +11,8 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt
 
-
-def rows(path):
-    with open(path) as f:
-        return list(csv.DictReader(f))
-
-
-def number(text):
-    try:
-        return float(text)
-    except (TypeError, ValueError):
-        return float("nan")
+from ..tables import number
+from ..tables import read_rows as rows
 
 
 def main(table_path, by_delta_path, summary_path, out_path):
