@@ -1,14 +1,12 @@
 // The run log as users meet it: grainlog-sim writes it, --resume continues
-// it bit for bit (after a clean stop or a kill -9 at a random moment), and
+// it bit for bit (after a clean stop or a kill -9 at a chosen published snapshot), and
 // grainlog-reanalyze reads it (inspect, macro, events, export), also when
 // it is damaged.
 #include <gtest/gtest.h>
 
 #include <algorithm>
-#include <chrono>
 #include <cstdio>
 #include <filesystem>
-#include <random>
 #include <set>
 
 #include "grainlog/log_format/state_file.h"
