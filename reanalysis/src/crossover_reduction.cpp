@@ -49,8 +49,7 @@ void addDecays(log::RunSummary& s, const SweepResult& result) {
 void summarizeCrossovers(const std::string& dir, const SummarySettings& settings, log::RunSummary& s) {
   std::optional<MultiscaleSession> session;
   try {
-    requireFinishedRun(dir, settings.common.allow_unfinished);
-    session.emplace(dir, settings.common, true);
+    session.emplace(dir, settings.common, true);  // refuses an unfinished run itself
   } catch (const std::exception& e) {
     s.crossovers_skipped = e.what();
     return;
