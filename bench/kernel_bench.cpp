@@ -62,7 +62,7 @@ void BM_PairForces(benchmark::State& state) {
   ParallelPass pass(team, true);
   for (auto _ : state) {
     PairSums sums =
-        computePairForces(sim->law(), sim->grains(), sim->cell().h, {0.0, 0.0}, sim->dt(), sim->contacts(), pass);
+        computePairForces({sim->law(), sim->cell().h, {0.0, 0.0}, sim->dt()}, sim->grains(), sim->contacts(), pass);
     benchmark::DoNotOptimize(sums);
   }
   setCounters(state, *sim);
@@ -77,9 +77,11 @@ void BM_PairForcesAndScatter(benchmark::State& state) {
   ParallelPass even(team, true);
   ScatterPlan plan = planScatter(sim->contacts(), sim->grains().size(), even);
   const SimulationSettings& settings = sim->settings();
+  const PairPassContext context{sim->law(), sim->cell().h,      {0.0, 0.0},
+                                sim->dt(),  settings.precision, settings.pair_kernel};
+  GrainRecordSet records;  // current for no step: every pass packs them (in a step, the drift writes them)
   for (auto _ : state) {
-    PairSums sums = computePairForcesAndScatter(sim->law(), sim->grains(), sim->cell().h, {0.0, 0.0}, sim->dt(),
-                                                sim->contacts(), plan, even, settings.precision, settings.pair_kernel);
+    PairSums sums = computePairForcesAndScatter(context, sim->grains(), sim->contacts(), plan, records, even);
     benchmark::DoNotOptimize(sums);
   }
   setCounters(state, *sim);

@@ -157,9 +157,9 @@ TEST(Determinism, SharedGrainsForgetPairsThatStopTouching) {
   ParallelPass even(team, true), serial(alone);
   ScatterPlan plan = planScatter(contacts, grains.size(), even);
   ASSERT_GT(plan.shared_grains.size(), 10u);
-  auto pass = [&] {
-    computePairForcesAndScatter(sim.law(), grains, sim.cell().h, {0.0, 0.0}, 0.0, contacts, plan, even);
-  };
+  GrainRecordSet records;
+  const PairPassContext context{sim.law(), sim.cell().h, {0.0, 0.0}, 0.0};
+  auto pass = [&] { computePairForcesAndScatter(context, grains, contacts, plan, records, even); };
   auto expectGathered = [&](const char* when) {
     Grains gathered = grains;
     gatherGrainForces(sim.law(), contacts, gathered, serial);

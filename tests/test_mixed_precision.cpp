@@ -10,8 +10,8 @@
 #include <cstring>
 
 #include "builders.h"
-#include "grainlog/engine/protocols/observables.h"
 #include "grainlog/engine/physics/contact_forces.h"
+#include "grainlog/engine/protocols/observables.h"
 #include "same_bits.h"
 
 using namespace grainlog;
@@ -37,10 +37,11 @@ TEST(MixedPrecision, ContactForcesAgreeWithDoubleToFloatPrecision) {
   ParallelPass serial(alone);
   ContactStore in_double = sim.contacts(), in_mixed = sim.contacts();
   const std::array<double, 2> rate{0.01, -0.01};
-  const PairSums d =
-      computePairForces(sim.law(), sim.grains(), sim.cell().h, rate, sim.dt(), in_double, serial, Precision::kDouble);
-  const PairSums m =
-      computePairForces(sim.law(), sim.grains(), sim.cell().h, rate, sim.dt(), in_mixed, serial, Precision::kMixed);
+  const PairPassContext in_doubles{sim.law(), sim.cell().h, rate, sim.dt(), Precision::kDouble};
+  PairPassContext in_floats = in_doubles;
+  in_floats.precision = Precision::kMixed;
+  const PairSums d = computePairForces(in_doubles, sim.grains(), in_double, serial);
+  const PairSums m = computePairForces(in_floats, sim.grains(), in_mixed, serial);
   ASSERT_GT(d.touching, 3000);
   EXPECT_EQ(d.touching, m.touching);
   double largest_force = 0.0;

@@ -32,7 +32,7 @@ PairResult pairForces(double x0, double y0, const std::array<double, 2>& rate) {
   contacts.damping[0] = law.normalDamping(m0 * m1 / (m0 + m1));
   ThreadTeam alone(1);
   ParallelPass serial(alone);
-  for (int k = 0; k < 3; ++k) computePairForces(law, g, cell.h, rate, 1e-4, contacts, serial);
+  for (int k = 0; k < 3; ++k) computePairForces({law, cell.h, rate, 1e-4}, g, contacts, serial);
   return {contacts.fn[0], contacts.ft[0], contacts.force_x[0], contacts.force_y[0]};
 }
 

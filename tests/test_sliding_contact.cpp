@@ -20,7 +20,7 @@ struct TouchingPair {
   PairSums evaluate(const ContactLaw& law, double dt) {
     ThreadTeam alone(1);
     ParallelPass serial(alone);
-    return computePairForces(law, grains, cell.h, {0.0, 0.0}, dt, contacts, serial);
+    return computePairForces({law, cell.h, {0.0, 0.0}, dt}, grains, contacts, serial);
   }
   PeriodicCell cell;
   Grains grains;

@@ -73,12 +73,17 @@ void expectOnePassAlike(const Simulation& sim, const std::array<double, 2>& rate
   ContactStore vector_pairs = sim.contacts(), scalar_pairs = sim.contacts();
   ScatterPlan vector_plan = planScatter(vector_pairs, by_vector.size(), serial);
   ScatterPlan scalar_plan = vector_plan;
-  const PairSums v = computePairForcesAndScatter(sim.law(), by_vector, sim.cell().h, rate, tangential_dt, vector_pairs,
-                                                 vector_plan, serial, Precision::kDouble, PairKernel::kVector);
-  const PairSums s = computePairForcesAndScatter(sim.law(), by_scalar, sim.cell().h, rate, tangential_dt, scalar_pairs,
-                                                 scalar_plan, serial, Precision::kDouble, PairKernel::kScalar);
-  EXPECT_FALSE(vector_plan.records.empty()) << "the vector kernel did not run";
-  EXPECT_TRUE(scalar_plan.records.empty()) << "the scalar pass packed records";
+  GrainRecordSet vector_records, scalar_records;
+  const PairPassContext on_vectors{sim.law(),     sim.cell().h,       rate,
+                                   tangential_dt, Precision::kDouble, PairKernel::kVector};
+  PairPassContext on_scalars = on_vectors;
+  on_scalars.kernel = PairKernel::kScalar;
+  const PairSums v =
+      computePairForcesAndScatter(on_vectors, by_vector, vector_pairs, vector_plan, vector_records, serial);
+  const PairSums s =
+      computePairForcesAndScatter(on_scalars, by_scalar, scalar_pairs, scalar_plan, scalar_records, serial);
+  EXPECT_FALSE(vector_records.records.empty()) << "the vector kernel did not run";
+  EXPECT_TRUE(scalar_records.records.empty()) << "the scalar pass packed records";
   expectSamePairs(vector_pairs, scalar_pairs);
   expectSameGrainForces(by_vector.state, by_scalar.state);
   expectSameSums(v, s);

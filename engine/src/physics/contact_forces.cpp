@@ -2,8 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
-#include <type_traits>
 
+#include "pair_geometry.h"
 #include "vector_pairs.h"
 
 namespace grainlog {
@@ -57,38 +57,30 @@ void scatterPair(const ContactStore& c, size_t p, double fx, double fy, double t
   }
 }
 
-// One chunk of pairs. kFriction selects the tangential path at compile time:
-// a frictionless scene keeps no tangential history at all. With `scatter`,
-// each touching pair also adds its force and torques to its two grains;
-// with kSkipShared, a grain marked shared in `plan` (another thread's pairs
-// reach it too) gets the pair's share in its slot instead, for the gather.
-// kProject: contact.tangential_spring = project (contact_law.h).
-//
-// Real is the arithmetic of the contact itself (Precision). Whatever Real,
-// the branch vector comes from double positions, the overlap from a double
-// gap (for float: (a^2 - d^2) / (a + d), so that a small overlap between
-// two large radii keeps its digits), and the spring, the torques and every
-// sum stay double. With Real = double each expression is the plain one.
+// One chunk of pairs, one pair at a time (the reference walker; the body of
+// a pair is pair_geometry.h's). kFriction selects the tangential path at
+// compile time: a frictionless scene keeps no tangential history at all.
+// With `scatter`, each touching pair also adds its force and torques to its
+// two grains; with kSkipShared, a grain marked shared in `plan` (another
+// thread's pairs reach it too) gets the pair's share in its slot instead,
+// for the gather. kProject: contact.tangential_spring = project. Real is
+// the arithmetic of the contact itself (Precision); positions, the spring,
+// the torques and every sum stay double.
 template <typename Real, bool kFriction, bool kProject, bool kSkipShared>
-PairSums evaluateChunk(const ContactLaw& law, const Grains& g, const std::array<double, 2>& h,
-                       const std::array<double, 2>& rate, double tangential_dt, ContactStore& c, size_t begin,
-                       size_t end, GrainState* scatter, ScatterPlan* plan) {
-  constexpr bool kMixed = !std::is_same_v<Real, double>;
+PairSums evaluateChunk(const PairPassContext& pass, const Grains& g, ContactStore& c, size_t begin, size_t end,
+                       GrainState* scatter, ScatterPlan* plan) {
+  const ContactLaw& law = pass.law;
   const GrainState& s = g.state;
   const double* radius = g.props.radius.data();
-  const Real dt = static_cast<Real>(tangential_dt);
+  auto values = [&](uint32_t k) {
+    return GrainValues<double>{s.sx[k], s.sy[k], s.ux[k], s.uy[k], kFriction ? s.spin[k] : 0.0, radius[k]};
+  };
   PairSums sums;
   for (size_t p = begin; p < end; ++p) {
     const uint32_t i = c.i[p], j = c.j[p];
-    double dsx = s.sx[j] - s.sx[i];
-    double dsy = s.sy[j] - s.sy[i];
-    dsx -= std::rint(dsx);
-    dsy -= std::rint(dsy);
-    const double lx = h[0] * dsx, ly = h[1] * dsy;  // branch vector, i to j (nearest image)
-    const double dist2 = lx * lx + ly * ly;
-    const double ri = radius[i], rj = radius[j];
-    const double contact_distance = ri + rj;
-    if (dist2 >= contact_distance * contact_distance) {
+    const GrainValues<double> gi = values(i), gj = values(j);
+    const PairBranch<double> b = pairBranch(gi, gj, pass.h);
+    if (b.dist2 >= b.contact_distance * b.contact_distance) {
       c.flags[p] = 0;  // not touching: the contact, if any, has ended
       c.ft[p] = 0.0;
       c.fn[p] = 0.0;
@@ -97,97 +89,57 @@ PairSums evaluateChunk(const ContactLaw& law, const Grains& g, const std::array<
       c.force_y[p] = 0.0;
       continue;
     }
-    const Real dist = std::sqrt(static_cast<Real>(dist2));
-    const Real nx = static_cast<Real>(lx) / dist, ny = static_cast<Real>(ly) / dist;
-    Real overlap_real;
-    if constexpr (kMixed)
-      overlap_real = static_cast<Real>(contact_distance * contact_distance - dist2) /
-                     (static_cast<Real>(contact_distance) + dist);
-    else
-      overlap_real = contact_distance - dist;
-    const double overlap = static_cast<double>(overlap_real);
-    // Relative velocity of the contact points: fluctuating + affine (hdot h^-1 l).
-    const Real vx = static_cast<Real>(s.ux[j] - s.ux[i] + rate[0] * lx);
-    const Real vy = static_cast<Real>(s.uy[j] - s.uy[i] + rate[1] * ly);
-    const Real vn = vx * nx + vy * ny;
-    const Real damping = static_cast<Real>(c.damping[p]);
-    double fn, ft = 0.0;
+    const PairEvaluation<Real, double> e = evaluateTouchingPair<Real, double, kFriction, kProject>(
+        law, gi, gj, b, pass.rate, c.ft[p], static_cast<Real>(c.damping[p]), pass.tangential_dt);
+    const double overlap = static_cast<double>(e.overlap);
     uint8_t flags = contact_flag::kTouching;
-    if constexpr (kFriction) {
-      // Lever arms a = R - s delta (contact_law.h). t = (-n_y, n_x); spins
-      // move i's contact point by +omega_i a_i t and j's by -omega_j a_j t.
-      const Real vt = -vx * ny + vy * nx -
-                      (static_cast<Real>(s.spin[i]) * law.leverArm(static_cast<Real>(ri), overlap_real) +
-                       static_cast<Real>(s.spin[j]) * law.leverArm(static_cast<Real>(rj), overlap_real));
-      double ft_previous = c.ft[p];
-      if constexpr (kProject) {
-        // The spring lay along the previous tangent: keep its projection on
-        // the new one, a factor n_old . n_new, with the previous branch
-        // vector l - dt V (V: the centres' relative velocity of this step).
-        if (tangential_dt > 0.0) {
-          const Real ox = static_cast<Real>(lx) - dt * vx, oy = static_cast<Real>(ly) - dt * vy;
-          ft_previous *= static_cast<double>((ox * nx + oy * ny) / std::sqrt(ox * ox + oy * oy));
-        }
+    if (e.force.sliding) {
+      flags |= contact_flag::kSliding;
+      ++sums.sliding;
+      if (!(c.flags[p] & contact_flag::kSliding)) {
+        flags |= contact_flag::kSlipOnset;
+        ++sums.slip_onsets;
       }
-      const ContactForce f = law.evaluateIn<Real>(overlap_real, vn, vt, ft_previous, damping, dt);
-      fn = f.fn;
-      ft = f.ft;
-      if (f.sliding) {
-        flags |= contact_flag::kSliding;
-        ++sums.sliding;
-        if (!(c.flags[p] & contact_flag::kSliding)) {
-          flags |= contact_flag::kSlipOnset;
-          ++sums.slip_onsets;
-        }
-      }
-    } else {
-      fn = static_cast<double>(law.evaluateNormal<Real>(overlap_real, vn, damping));
     }
-    const double fx = static_cast<double>(static_cast<Real>(fn) * nx - static_cast<Real>(ft) * ny);
-    const double fy = static_cast<double>(static_cast<Real>(fn) * ny + static_cast<Real>(ft) * nx);
-    c.fn[p] = fn;
+    const double ft = e.force.ft;
+    c.fn[p] = e.force.fn;
     c.ft[p] = ft;
     c.overlap[p] = overlap;
     c.flags[p] = flags;
-    c.force_x[p] = fx;
-    c.force_y[p] = fy;
+    c.force_x[p] = e.fx;
+    c.force_y[p] = e.fy;
     ++sums.touching;
-    sums.force_branch.xx += fx * lx;
-    sums.force_branch.yy += fy * ly;
-    sums.force_branch.xy += 0.5 * (fx * ly + fy * lx);
-    sums.max_overlap_ratio = std::max(sums.max_overlap_ratio, overlap / std::min(ri, rj));
+    sums.force_branch.xx += e.fx * b.lx;
+    sums.force_branch.yy += e.fy * b.ly;
+    sums.force_branch.xy += 0.5 * (e.fx * b.ly + e.fy * b.lx);
+    sums.max_overlap_ratio = std::max(sums.max_overlap_ratio, overlap / std::min(gi.radius, gj.radius));
     if (scatter) {
       // Frictionless, ft = 0: the torques would stay the +0 they were zeroed to.
-      const double torque_j = kFriction ? law.leverArm(rj, overlap) * ft : 0.0;
-      const double torque_i = kFriction ? law.leverArm(ri, overlap) * ft : 0.0;
-      scatterPair<kFriction, kSkipShared>(c, p, fx, fy, torque_i, torque_j, *scatter, plan);
+      const double torque_j = kFriction ? law.leverArm(gj.radius, overlap) * ft : 0.0;
+      const double torque_i = kFriction ? law.leverArm(gi.radius, overlap) * ft : 0.0;
+      scatterPair<kFriction, kSkipShared>(c, p, e.fx, e.fy, torque_i, torque_j, *scatter, plan);
     }
   }
   return sums;
 }
 
 template <typename Real, bool kSkipShared>
-PairSums evaluateIn(const ContactLaw& law, const Grains& grains, const std::array<double, 2>& h,
-                    const std::array<double, 2>& rate, double tangential_dt, ContactStore& contacts, size_t begin,
-                    size_t end, GrainState* scatter, ScatterPlan* plan) {
-  if (!law.frictional())
-    return evaluateChunk<Real, false, false, kSkipShared>(law, grains, h, rate, tangential_dt, contacts, begin, end,
-                                                          scatter, plan);
-  if (law.projectsSpring())
-    return evaluateChunk<Real, true, true, kSkipShared>(law, grains, h, rate, tangential_dt, contacts, begin, end,
-                                                        scatter, plan);
-  return evaluateChunk<Real, true, false, kSkipShared>(law, grains, h, rate, tangential_dt, contacts, begin, end,
-                                                       scatter, plan);
+PairSums evaluateIn(const PairPassContext& pass, const Grains& grains, ContactStore& contacts, size_t begin, size_t end,
+                    GrainState* scatter, ScatterPlan* plan) {
+  if (!pass.law.frictional())
+    return evaluateChunk<Real, false, false, kSkipShared>(pass, grains, contacts, begin, end, scatter, plan);
+  if (pass.law.projectsSpring())
+    return evaluateChunk<Real, true, true, kSkipShared>(pass, grains, contacts, begin, end, scatter, plan);
+  return evaluateChunk<Real, true, false, kSkipShared>(pass, grains, contacts, begin, end, scatter, plan);
 }
 
 // One chunk on the vector kernel (vector_pairs.h), then its touching pairs'
 // sums and scatter, in pair order as in evaluateChunk: the same bits.
 template <bool kSkipShared>
-PairSums evaluateChunkOnVectors(const ContactLaw& law, const std::array<double, 2>& h,
-                                const std::array<double, 2>& rate, double tangential_dt, ContactStore& c, size_t begin,
-                                size_t end, GrainState* scatter, ScatterPlan& plan) {
+PairSums evaluateChunkOnVectors(const PairPassContext& pass, const std::vector<GrainRecord>& records, ContactStore& c,
+                                size_t begin, size_t end, GrainState* scatter, ScatterPlan* plan) {
   ChunkScatter chunk;
-  evaluateChunkVector(law, plan.records, h, rate, tangential_dt, c, begin, end, chunk);
+  evaluateChunkVector(pass, records, c, begin, end, chunk);
   PairSums sums;
   sums.touching = static_cast<long>(chunk.touching_count);
   sums.sliding = chunk.sliding;
@@ -206,7 +158,7 @@ PairSums evaluateChunkOnVectors(const ContactLaw& law, const std::array<double, 
     for (size_t k = 0; k < chunk.touching_count; ++k) {
       const size_t q = chunk.touching[k], p = begin + q;
       add_branch(q);
-      scatterPair<true, true>(c, p, c.force_x[p], c.force_y[p], chunk.torque_i[q], chunk.torque_j[q], *scatter, &plan);
+      scatterPair<true, true>(c, p, c.force_x[p], c.force_y[p], chunk.torque_i[q], chunk.torque_j[q], *scatter, plan);
     }
   } else {
     // scatterPair<true, false> with the arrays' addresses in registers.
@@ -234,15 +186,15 @@ PairSums evaluateChunkOnVectors(const ContactLaw& law, const std::array<double, 
   return sums;
 }
 
+// Pairs [begin, end) of one chunk on the pass's kernel: the vector one
+// where `records` are given, else the scalar one in the pass's precision.
 template <bool kSkipShared>
-PairSums evaluateRange(Precision precision, const ContactLaw& law, const Grains& grains, const std::array<double, 2>& h,
-                       const std::array<double, 2>& rate, double tangential_dt, ContactStore& contacts, size_t begin,
-                       size_t end, GrainState* scatter, ScatterPlan* plan, bool on_vectors = false) {
-  if (on_vectors)
-    return evaluateChunkOnVectors<kSkipShared>(law, h, rate, tangential_dt, contacts, begin, end, scatter, *plan);
-  if (precision == Precision::kMixed)
-    return evaluateIn<float, kSkipShared>(law, grains, h, rate, tangential_dt, contacts, begin, end, scatter, plan);
-  return evaluateIn<double, kSkipShared>(law, grains, h, rate, tangential_dt, contacts, begin, end, scatter, plan);
+PairSums evaluateRange(const PairPassContext& pass, const Grains& grains, const std::vector<GrainRecord>* records,
+                       ContactStore& contacts, size_t begin, size_t end, GrainState* scatter, ScatterPlan* plan) {
+  if (records) return evaluateChunkOnVectors<kSkipShared>(pass, *records, contacts, begin, end, scatter, plan);
+  if (pass.precision == Precision::kMixed)
+    return evaluateIn<float, kSkipShared>(pass, grains, contacts, begin, end, scatter, plan);
+  return evaluateIn<double, kSkipShared>(pass, grains, contacts, begin, end, scatter, plan);
 }
 
 // The share of the plan that holds chunk c.
@@ -301,16 +253,22 @@ void startSlotPass(ScatterPlan& plan) {
   plan.pass = 1;
 }
 
-PairSums scatterOnOneThread(const ContactLaw& law, Grains& grains, const std::array<double, 2>& h,
-                            const std::array<double, 2>& rate, double tangential_dt, ContactStore& contacts,
-                            ScatterPlan& plan, Precision precision, bool on_vectors) {
+// The vector kernel's records of the grains [begin, end), packed unless the
+// step's drift wrote them.
+void packRecordsUnlessCurrent(const PairPassContext& pass, const Grains& grains, GrainRecordSet* records, size_t begin,
+                              size_t end) {
+  if (records && !records->currentFor(pass.step)) packGrainRecords(grains, begin, end, records->records);
+}
+
+PairSums scatterOnOneThread(const PairPassContext& pass, Grains& grains, ContactStore& contacts, ScatterPlan& plan,
+                            GrainRecordSet* records) {
   zeroGrainForces(grains.state, 0, grains.size());
-  if (on_vectors && !plan.records_current) packGrainRecords(grains, 0, grains.size(), plan.records);
+  packRecordsUnlessCurrent(pass, grains, records, 0, grains.size());
+  const std::vector<GrainRecord>* lanes_from = records ? &records->records : nullptr;
   PairSums total;
   for (size_t c = 0, chunks = chunkCount(contacts.size()); c < chunks; ++c) {
     const auto [begin, end] = chunkBounds(c, contacts.size());
-    total += evaluateRange<false>(precision, law, grains, h, rate, tangential_dt, contacts, begin, end, &grains.state,
-                                  &plan, on_vectors);
+    total += evaluateRange<false>(pass, grains, lanes_from, contacts, begin, end, &grains.state, &plan);
   }
   return total;
 }
@@ -319,10 +277,10 @@ PairSums scatterOnOneThread(const ContactLaw& law, Grains& grains, const std::ar
 // evaluates its shares of the pairs and scatters to the grains only its
 // pairs reach; after a barrier the shared grains are gathered. Chunk sums
 // are folded in chunk order, as on one thread.
-PairSums scatterOnThreads(const ContactLaw& law, Grains& grains, const std::array<double, 2>& h,
-                          const std::array<double, 2>& rate, double tangential_dt, ContactStore& contacts,
-                          ScatterPlan& plan, ParallelPass& pass, Precision precision, bool on_vectors) {
+PairSums scatterOnThreads(const PairPassContext& context, Grains& grains, ContactStore& contacts, ScatterPlan& plan,
+                          GrainRecordSet* records, ParallelPass& pass) {
   startSlotPass(plan);
+  const std::vector<GrainRecord>* lanes_from = records ? &records->records : nullptr;
   const size_t n = contacts.size();
   const size_t chunks = chunkCount(n);
   const int parts = plan.threads;
@@ -335,15 +293,14 @@ PairSums scatterOnThreads(const ContactLaw& law, Grains& grains, const std::arra
     for (int t = member; t < parts; t += members) {
       const size_t first = evenBegin(grains.size(), parts, t), last = evenBegin(grains.size(), parts, t + 1);
       zeroGrainForces(s, first, last);
-      if (on_vectors && !plan.records_current) packGrainRecords(grains, first, last, plan.records);
+      packRecordsUnlessCurrent(context, grains, records, first, last);
     }
     pass.barrier();
     for (int t = member; t < parts; t += members) {
       const double start = secondsNow();
       for (size_t c = plan.part_begin[t]; c < plan.part_begin[t + 1]; ++c) {
         const auto [begin, end] = chunkBounds(c, n);
-        partial[c] = evaluateRange<true>(precision, law, grains, h, rate, tangential_dt, contacts, begin, end, &s,
-                                         &plan, on_vectors);
+        partial[c] = evaluateRange<true>(context, grains, lanes_from, contacts, begin, end, &s, &plan);
       }
       pass.record(t, plan.part_begin[t + 1] - plan.part_begin[t], secondsNow() - start);
     }
@@ -362,6 +319,10 @@ PairSums scatterOnThreads(const ContactLaw& law, Grains& grains, const std::arra
 
 bool usesVectorKernel(PairKernel kernel, Precision precision, const ContactLaw& law) {
   return kernel == PairKernel::kVector && precision == Precision::kDouble && vectorKernelCovers(law);
+}
+
+bool PairPassContext::onVectors() const {
+  return usesVectorKernel(kernel, precision, law);
 }
 
 ScatterPlan planScatter(const ContactStore& c, size_t grain_count, const ParallelPass& pass) {
@@ -389,25 +350,21 @@ ScatterPlan planScatter(const ContactStore& c, size_t grain_count, const Paralle
   return plan;
 }
 
-PairSums computePairForces(const ContactLaw& law, const Grains& grains, const std::array<double, 2>& h,
-                           const std::array<double, 2>& rate, double tangential_dt, ContactStore& contacts,
-                           ParallelPass& pass, Precision precision) {
+PairSums computePairForces(const PairPassContext& context, const Grains& grains, ContactStore& contacts,
+                           ParallelPass& pass) {
   return pass.reduce<PairSums>(contacts.size(), [&](size_t begin, size_t end) {
-    return evaluateRange<false>(precision, law, grains, h, rate, tangential_dt, contacts, begin, end, nullptr, nullptr);
+    return evaluateRange<false>(context, grains, nullptr, contacts, begin, end, nullptr, nullptr);
   });
 }
 
-PairSums computePairForcesAndScatter(const ContactLaw& law, Grains& grains, const std::array<double, 2>& h,
-                                     const std::array<double, 2>& rate, double tangential_dt, ContactStore& contacts,
-                                     ScatterPlan& plan, ParallelPass& pass, Precision precision, PairKernel kernel) {
+PairSums computePairForcesAndScatter(const PairPassContext& context, Grains& grains, ContactStore& contacts,
+                                     ScatterPlan& plan, GrainRecordSet& grain_records, ParallelPass& pass) {
   if (plan.shares_version != pass.sharesVersion()) plan = planScatter(contacts, grains.size(), pass);
-  const bool on_vectors = usesVectorKernel(kernel, precision, law);
-  if (on_vectors) plan.records.resize(grains.size());
-  const PairSums sums =
-      plan.threads <= 1 || pass.members() <= 1
-          ? scatterOnOneThread(law, grains, h, rate, tangential_dt, contacts, plan, precision, on_vectors)
-          : scatterOnThreads(law, grains, h, rate, tangential_dt, contacts, plan, pass, precision, on_vectors);
-  plan.records_current = false;
+  GrainRecordSet* records = context.onVectors() ? &grain_records : nullptr;
+  if (records) records->reserveFor(grains.size());
+  const PairSums sums = plan.threads <= 1 || pass.members() <= 1
+                            ? scatterOnOneThread(context, grains, contacts, plan, records)
+                            : scatterOnThreads(context, grains, contacts, plan, records, pass);
   pass.close();
   return sums;
 }

@@ -14,6 +14,7 @@ Simulation::Simulation(Grains grains, PeriodicCell cell, ContactLaw law, Simulat
       runtime_(settings.threads) {}
 
 StepStatus Simulation::initialize(const ContactHistory& history) {
+  grain_records_.written_at_step = GrainRecordSet::kNever;  // the grains may have moved since any drift
   if (StepStatus status = refreshNeighbors(true); !status.ok()) return status;
   contacts_.carryHistory(history.key, history.ft, history.flags);
   const std::array<double, 2> rate{cell_.hdot[0] / cell_.h[0], cell_.hdot[1] / cell_.h[1]};
@@ -91,13 +92,13 @@ CellStepKinematics Simulation::kickAndDrift(double& max_displacement_squared) {
   const CellStepKinematics kinematics = driftCell(cell_, settings_.dt);
   std::vector<GrainRecord>* records = nullptr;
   if (usesVectorKernel(settings_.pair_kernel, settings_.precision, law_)) {
-    scatter_plan_.records.resize(grains_.size());
-    records = &scatter_plan_.records;
+    grain_records_.reserveFor(grains_.size());
+    records = &grain_records_.records;
   }
   max_displacement_squared =
       kickDriftAndMeasure(grains_, 0.5 * settings_.dt, kinematics, settings_.dt, runtime_.kickDrift(),
                           law_.frictional(), neighbors_.buildPositions(cell_), records);
-  scatter_plan_.records_current = records != nullptr;  // a rebuild of the pairs plans anew, without them
+  if (records) grain_records_.written_at_step = step_;
   return kinematics;
 }
 
@@ -115,8 +116,9 @@ StepStatus Simulation::refreshNeighbors(bool force, double max_displacement_squa
 void Simulation::computeForces(const std::array<double, 2>& h, const std::array<double, 2>& rate,
                                double tangential_dt) {
   ScopedPhase timer(profile_, Phase::kPairForces);
-  pair_sums_ = computePairForcesAndScatter(law_, grains_, h, rate, tangential_dt, contacts_, scatter_plan_,
-                                           runtime_.pairs(), settings_.precision, settings_.pair_kernel);
+  const PairPassContext context{law_, h, rate, tangential_dt, settings_.precision, settings_.pair_kernel, step_};
+  pair_sums_ =
+      computePairForcesAndScatter(context, grains_, contacts_, scatter_plan_, grain_records_, runtime_.pairs());
 }
 
 // The second half kick, with the kinetic sums of the new velocities.

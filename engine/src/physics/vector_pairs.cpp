@@ -9,6 +9,7 @@
 #endif
 
 #include "grainlog/vocabulary/contacts.h"
+#include "pair_geometry.h"
 
 namespace grainlog {
 namespace {
@@ -27,6 +28,28 @@ using Lanes = stdx::native_simd<double>;
 #endif
 using LaneMask = Lanes::mask_type;
 constexpr size_t kWidth = Lanes::size();
+
+}  // namespace
+
+// The lane type for the law's body (number_ops.h): each operation lane by
+// lane, the scalar one's IEEE operation.
+template <>
+struct NumberOps<Lanes> {
+  using Mask = LaneMask;
+  GRAINLOG_PAIR_INLINE static Lanes select(const LaneMask& mask, const Lanes& a, const Lanes& b) {
+    Lanes chosen = b;
+    where(mask, chosen) = a;
+    return chosen;
+  }
+  GRAINLOG_PAIR_INLINE static Lanes sqrt(const Lanes& x) { return stdx::sqrt(x); }
+  GRAINLOG_PAIR_INLINE static Lanes rint(const Lanes& x) { return stdx::rint(x); }
+  GRAINLOG_PAIR_INLINE static Lanes abs(const Lanes& x) { return stdx::abs(x); }
+  GRAINLOG_PAIR_INLINE static Lanes copysign(const Lanes& magnitude, const Lanes& sign) {
+    return stdx::copysign(magnitude, sign);
+  }
+};
+
+namespace {
 
 // The inputs of one block of kWidth pairs, where the kernel reads them.
 struct BlockInput {
@@ -52,9 +75,7 @@ struct BlockOutput {
 };
 
 // The six values of the grains index[0..kWidth) as lanes.
-struct GrainLanes {
-  Lanes sx, sy, ux, uy, spin, radius;
-};
+using GrainLanes = GrainValues<Lanes>;
 
 #if defined(GRAINLOG_EIGHT_LANES)
 // Eight records, one load each (one cache line a grain, not six),
@@ -190,68 +211,40 @@ struct Tally {
   long slip_onsets = 0;
 };
 
-// One block, lane by lane the scalar kernel's double path (contact_forces.cpp).
-// Returns each lane's overlap over its smaller radius.
+// One block: the pair body of pair_geometry.h on lanes, the pairs not
+// touching masked. Returns each lane's overlap over its smaller radius.
 template <bool kProject>
 [[gnu::always_inline]] inline Lanes evaluateBlock(const ContactLaw& law, const GrainRecord* records,
                                                   const std::array<double, 2>& h, const std::array<double, 2>& rate,
                                                   double tangential_dt, const BlockInput& in, const BlockOutput& out,
                                                   size_t offset, unsigned valid, ChunkScatter& scatter, Tally& tally) {
   const GrainLanes gi = loadGrains(records, in.i), gj = loadGrains(records, in.j);
-  Lanes dsx = gj.sx - gi.sx, dsy = gj.sy - gi.sy;
-  dsx -= stdx::rint(dsx);
-  dsy -= stdx::rint(dsy);
-  const Lanes lx = h[0] * dsx, ly = h[1] * dsy;
-  const Lanes dist2 = lx * lx + ly * ly;
-  const Lanes contact_distance = gi.radius + gj.radius;
-  const unsigned touching = laneBits(dist2 < contact_distance * contact_distance) & valid;
+  const PairBranch<Lanes> b = pairBranch(gi, gj, h);
+  const unsigned touching = laneBits(b.dist2 < b.contact_distance * b.contact_distance) & valid;
 
   Lanes fn = 0.0, ft = 0.0, overlap = 0.0, fx = 0.0, fy = 0.0;
   unsigned sliding = 0;
   if (touching) {
-    const Lanes dist = stdx::sqrt(dist2);
-    const Lanes nx = lx / dist, ny = ly / dist;
-    const Lanes gap_overlap = contact_distance - dist;
-    const Lanes vx = (gj.ux - gi.ux) + rate[0] * lx;
-    const Lanes vy = (gj.uy - gi.uy) + rate[1] * ly;
-    const Lanes vn = vx * nx + vy * ny;
-    const Lanes shrink = law.leverShrink();
-    const Lanes vt = (-vx * ny + vy * nx) -
-                     (gi.spin * (gi.radius - shrink * gap_overlap) + gj.spin * (gj.radius - shrink * gap_overlap));
-    Lanes ft_previous = load(in.ft);
-    const Lanes dt = tangential_dt;
-    if constexpr (kProject) {
-      if (tangential_dt > 0.0) {
-        const Lanes ox = lx - dt * vx, oy = ly - dt * vy;
-        ft_previous *= (ox * nx + oy * ny) / stdx::sqrt(ox * ox + oy * oy);
-      }
-    }
-    // ContactLaw::evaluateIn<double>, lane by lane.
-    Lanes fn_trial = law.kn() * gap_overlap - load(in.damping) * vn;
-    where(!(fn_trial > 0.0), fn_trial) = 0.0;
-    Lanes ft_trial = ft_previous - (law.kt() * vt) * dt;
-    const Lanes limit = law.mu() * fn_trial;
-    const LaneMask on_cone = stdx::abs(ft_trial) > limit;
-    where(on_cone, ft_trial) = stdx::copysign(limit, ft_trial);
-
-    const LaneMask touching_lanes = dist2 < contact_distance * contact_distance;
-    where(touching_lanes, fn) = fn_trial;
-    where(touching_lanes, ft) = ft_trial;
-    where(touching_lanes, overlap) = gap_overlap;
-    where(touching_lanes, fx) = fn_trial * nx - ft_trial * ny;
-    where(touching_lanes, fy) = fn_trial * ny + ft_trial * nx;
-    sliding = laneBits(on_cone) & touching;
+    const PairEvaluation<Lanes, Lanes> e = evaluateTouchingPair<Lanes, Lanes, true, kProject>(
+        law, gi, gj, b, rate, load(in.ft), load(in.damping), tangential_dt);
+    const LaneMask touching_lanes = b.dist2 < b.contact_distance * b.contact_distance;
+    where(touching_lanes, fn) = e.force.fn;
+    where(touching_lanes, ft) = e.force.ft;
+    where(touching_lanes, overlap) = e.overlap;
+    where(touching_lanes, fx) = e.fx;
+    where(touching_lanes, fy) = e.fy;
+    sliding = laneBits(e.force.sliding) & touching;
   }
   store(fn, out.fn);
   store(ft, out.ft);
   store(overlap, out.overlap);
   store(fx, out.force_x);
   store(fy, out.force_y);
-  store((gj.radius - law.leverShrink() * overlap) * ft, scatter.torque_j.data() + offset);
-  store((gi.radius - law.leverShrink() * overlap) * ft, scatter.torque_i.data() + offset);
-  store(fx * lx, scatter.branch_xx.data() + offset);
-  store(fy * ly, scatter.branch_yy.data() + offset);
-  store(0.5 * (fx * ly + fy * lx), scatter.branch_xy.data() + offset);
+  store(law.leverArm(gj.radius, overlap) * ft, scatter.torque_j.data() + offset);
+  store(law.leverArm(gi.radius, overlap) * ft, scatter.torque_i.data() + offset);
+  store(fx * b.lx, scatter.branch_xx.data() + offset);
+  store(fy * b.ly, scatter.branch_yy.data() + offset);
+  store(0.5 * (fx * b.ly + fy * b.lx), scatter.branch_xy.data() + offset);
 
   const unsigned onsets = sliding & ~slidingBits(in.flags);
   const uint64_t flags = kBitsToBytes[touching] * contact_flag::kTouching |
@@ -344,13 +337,12 @@ bool vectorKernelCovers(const ContactLaw& law) {
   return law.frictional();
 }
 
-void evaluateChunkVector(const ContactLaw& law, const std::vector<GrainRecord>& records, const std::array<double, 2>& h,
-                         const std::array<double, 2>& rate, double tangential_dt, ContactStore& contacts, size_t begin,
-                         size_t end, ChunkScatter& out) {
-  if (law.projectsSpring())
-    evaluateChunkIn<true>(law, records.data(), h, rate, tangential_dt, contacts, begin, end, out);
+void evaluateChunkVector(const PairPassContext& pass, const std::vector<GrainRecord>& records, ContactStore& contacts,
+                         size_t begin, size_t end, ChunkScatter& out) {
+  if (pass.law.projectsSpring())
+    evaluateChunkIn<true>(pass.law, records.data(), pass.h, pass.rate, pass.tangential_dt, contacts, begin, end, out);
   else
-    evaluateChunkIn<false>(law, records.data(), h, rate, tangential_dt, contacts, begin, end, out);
+    evaluateChunkIn<false>(pass.law, records.data(), pass.h, pass.rate, pass.tangential_dt, contacts, begin, end, out);
 }
 
 }  // namespace grainlog

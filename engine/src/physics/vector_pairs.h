@@ -20,6 +20,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "grainlog/engine/physics/contact_forces.h"
 #include "grainlog/engine/physics/contact_law.h"
 #include "grainlog/engine/physics/contact_store.h"
 #include "grainlog/engine/physics/grain_records.h"
@@ -46,8 +47,7 @@ bool vectorKernelCovers(const ContactLaw& law);
 
 // Evaluates pairs [begin, end) of one chunk (end - begin <= kReductionChunk),
 // writing fn, ft, overlap, flags and the force on j to `contacts`.
-void evaluateChunkVector(const ContactLaw& law, const std::vector<GrainRecord>& records, const std::array<double, 2>& h,
-                         const std::array<double, 2>& rate, double tangential_dt, ContactStore& contacts, size_t begin,
-                         size_t end, ChunkScatter& out);
+void evaluateChunkVector(const PairPassContext& pass, const std::vector<GrainRecord>& records, ContactStore& contacts,
+                         size_t begin, size_t end, ChunkScatter& out);
 
 }  // namespace grainlog

@@ -41,17 +41,32 @@ enum class Precision { kDouble, kMixed };
 enum class PairKernel { kVector, kScalar };
 
 // Whether a pass evaluates its pairs on the vector kernel, reading the
-// plan's records: asked for, and one there is (double precision, a
+// grains' records: asked for, and one there is (double precision, a
 // frictional law).
 bool usesVectorKernel(PairKernel kernel, Precision precision, const ContactLaw& law);
 
+// What a pair pass evaluates with, built once per pass by its caller: the
+// law, the cell's sides h and affine rate hdot / h, the time over which the
+// tangential springs are incremented (dt in a step, 0 when forces are only
+// being primed), the kernel and its arithmetic, and the step the pass
+// belongs to (the records its drift wrote are current for it).
+struct PairPassContext {
+  ContactLaw law;
+  std::array<double, 2> h{};
+  std::array<double, 2> rate{};
+  double tangential_dt = 0.0;
+  Precision precision = Precision::kDouble;
+  PairKernel kernel = PairKernel::kVector;
+  int64_t step = 0;
+
+  bool onVectors() const;
+};
+
 // Evaluates the contact law for every pair at the current positions, with
-// the step's affine velocity gradient; writes fn, ft, flags and the force on
-// j. `tangential_dt` is the time over which the tangential spring is
-// incremented: dt in a step, 0 when forces are only being primed.
-PairSums computePairForces(const ContactLaw& law, const Grains& grains, const std::array<double, 2>& h,
-                           const std::array<double, 2>& rate, double tangential_dt, ContactStore& contacts,
-                           ParallelPass& pass, Precision precision = Precision::kDouble);
+// the pass's affine velocity gradient, on the scalar kernel; writes fn, ft,
+// flags and the force on j.
+PairSums computePairForces(const PairPassContext& context, const Grains& grains, ContactStore& contacts,
+                           ParallelPass& pass);
 
 // One pair's force and torque on a shared grain, left by the thread that
 // evaluated the pair for the gather. `pass` says which pass wrote it: a slot
@@ -73,6 +88,8 @@ struct alignas(32) SharedForce {
 // Each shared grain has one slot per pair, in its pair order, so its gather
 // reads a few contiguous lines instead of four pair arrays at scattered
 // places, half of them just written by the other core (docs/performance.md).
+// The shares themselves are the pass's (ParallelPass::partBegin); the plan
+// keeps the chunk bounds they gave when it was made.
 struct ScatterPlan {
   int threads = 1;                      // 1: the serial pass, nothing shared
   uint64_t shares_version = 0;          // ParallelPass::sharesVersion() of the shares planned for
@@ -83,22 +100,18 @@ struct ScatterPlan {
   // Written by the passes made with this plan.
   std::vector<SharedForce> slots;
   uint32_t pass = 0;
-  // The grains as the vector pair kernel reads them; the pass packs them
-  // unless the step's drift did (records_current), and clears the flag.
-  std::vector<GrainRecord> records;
-  bool records_current = false;
 };
 ScatterPlan planScatter(const ContactStore& contacts, size_t grain_count, const ParallelPass& pass);
 
 // computePairForces and, in the same pass, every grain's net force and
 // torque, summed in pair order like the gather, so the bits are those of
-// computePairForces + gatherGrainForces on any thread count and any shares.
-// `plan` must be of the current pairs; it is planned again here when the
-// pass's shares have moved since. The pass writes the plan's slots.
-PairSums computePairForcesAndScatter(const ContactLaw& law, Grains& grains, const std::array<double, 2>& h,
-                                     const std::array<double, 2>& rate, double tangential_dt, ContactStore& contacts,
-                                     ScatterPlan& plan, ParallelPass& pass, Precision precision = Precision::kDouble,
-                                     PairKernel kernel = PairKernel::kVector);
+// computePairForces + gatherGrainForces on any thread count and any shares,
+// on the context's kernel. `plan` must be of the current pairs; it is
+// planned again here when the pass's shares have moved since. The pass
+// writes the plan's slots. The vector kernel reads `records`, packing them
+// first unless they are current for the context's step.
+PairSums computePairForcesAndScatter(const PairPassContext& context, Grains& grains, ContactStore& contacts,
+                                     ScatterPlan& plan, GrainRecordSet& records, ParallelPass& pass);
 
 // Net force and torque of every grain from its pairs' forces, summed in
 // pair order: the reference the scatter must match bit for bit.

@@ -3,6 +3,8 @@
 // a pair costs two lines instead of twelve (engine/src/physics/vector_pairs.h).
 #pragma once
 
+#include <cstddef>
+#include <cstdint>
 #include <vector>
 
 #include "grainlog/engine/physics/grains.h"
@@ -16,6 +18,29 @@ struct alignas(64) GrainRecord {
   double spin;
   double radius;
   double unused[2];
+};
+
+static_assert(sizeof(GrainRecord) == 64 && alignof(GrainRecord) == 64, "a record is one cache line");
+// The vector kernel's loads read sx sy ux uy as one 256-bit word and spin
+// radius as the 128-bit word after it (vector_pairs.cpp, grain_records.cpp).
+static_assert(offsetof(GrainRecord, sy) == 8 && offsetof(GrainRecord, ux) == 16 && offsetof(GrainRecord, uy) == 24 &&
+                  offsetof(GrainRecord, spin) == 32 && offsetof(GrainRecord, radius) == 40,
+              "the record's fields in the order of the kernel's loads");
+
+// Every grain's record and the step whose drift wrote them: a pair pass of
+// that step reads them as they are, any other packs them first.
+struct GrainRecordSet {
+  static constexpr int64_t kNever = -1;
+  std::vector<GrainRecord> records;
+  int64_t written_at_step = kNever;
+
+  bool currentFor(int64_t step) const { return written_at_step == step; }
+  // One record per grain; a resize makes them current for no step.
+  void reserveFor(size_t grain_count) {
+    if (records.size() == grain_count) return;
+    records.resize(grain_count);
+    written_at_step = kNever;
+  }
 };
 
 // records[g] = grain g's current values for g in [begin, end); `records`

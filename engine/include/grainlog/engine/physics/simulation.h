@@ -20,6 +20,7 @@
 #include "grainlog/engine/physics/contact_forces.h"
 #include "grainlog/engine/physics/contact_law.h"
 #include "grainlog/engine/physics/contact_store.h"
+#include "grainlog/engine/physics/grain_records.h"
 #include "grainlog/engine/physics/grains.h"
 #include "grainlog/engine/physics/integrator.h"
 #include "grainlog/engine/physics/neighbor_list.h"
@@ -32,10 +33,10 @@
 namespace grainlog {
 
 struct SimulationSettings {
-  double dt = 1e-4;                // time step
-  double skin = 0.1;               // Verlet skin (length)
-  int threads = 1;                 // results are identical for any value
-  double max_overlap_ratio = 0.2;  // error when an overlap exceeds this fraction of the smaller radius
+  double dt = 1e-4;                              // time step
+  double skin = 0.1;                             // Verlet skin (length)
+  int threads = 1;                               // results are identical for any value
+  double max_overlap_ratio = 0.2;                // error when an overlap exceeds this fraction of the smaller radius
   Precision precision = Precision::kDouble;      // the pair kernel's arithmetic
   PairKernel pair_kernel = PairKernel::kVector;  // and how it walks the pairs
 };
@@ -110,6 +111,7 @@ class Simulation {
   ContactStore contacts_;
   StepRuntime runtime_;
   ScatterPlan scatter_plan_;
+  GrainRecordSet grain_records_;  // the vector kernel's copy of the grains, written by the drift
   PhaseProfile profile_;
   int64_t step_ = 0;
   StressTensor internal_stress_;
