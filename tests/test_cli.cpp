@@ -67,6 +67,12 @@ TEST_F(Cli, HelpListsEveryRequiredKeyWithDefault) {
                           "output.macro_every",
                           "contact.lever_arm",
                           "contact.tangential_spring",
+                          "contact.damping_form",
+                          "contact.damping_per_mass",
+                          "contact.normal_force",
+                          "cell.control",
+                          "cell.berendsen_time",
+                          "cell.bulk_modulus",
                           "biaxial.control",
                           "biaxial.strain_rate",
                           "biaxial.lateral_control",
@@ -112,6 +118,9 @@ TEST_F(Cli, RejectsBadInputWithKeyValueAndExitTwo) {
   EXPECT_TRUE(badInput("--biaxial.dsigma1=0", "biaxial.dsigma1 = 0"));
   EXPECT_TRUE(badInput("--contact.lever_arm=middle", "contact.lever_arm = middle"));
   EXPECT_TRUE(badInput("--contact.tangential_spring=twist", "contact.tangential_spring = twist"));
+  EXPECT_TRUE(badInput("--contact.damping_form=viscous", "contact.damping_form = viscous"));
+  EXPECT_TRUE(badInput("--contact.normal_force=pulling", "contact.normal_force = pulling"));
+  EXPECT_TRUE(badInput("--cell.control=nose_hoover", "cell.control = nose_hoover"));
   EXPECT_TRUE(badInput("--numerics.precision=single", "numerics.precision = single"));
   EXPECT_TRUE(badInput("--numerics.pair_kernel=simd", "numerics.pair_kernel = simd"));
   EXPECT_TRUE(badInput("--biaxial.control=shear", "biaxial.control = shear"));

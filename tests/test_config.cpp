@@ -54,6 +54,52 @@ TEST(Config, RejectsEachInvalidValueByName) {
   EXPECT_TRUE(rejected([](EngineConfig& c) { c.run.protocol = Protocol::kBiaxial; }, "run.protocol", "biaxial"));
 }
 
+TEST(Config, LammpsFormsAreCheckedWhereTheyApply) {
+  // LAMMPS's damping rate: >= 0, > 0 to prepare, and stable for the step.
+  auto per_mass = [](double rate) {
+    return [rate](EngineConfig& c) {
+      c.contact.damping_form = DampingForm::kPerMass;
+      c.contact.damping_per_mass = rate;
+    };
+  };
+  EXPECT_TRUE(rejected(per_mass(-1.0), "contact.damping_per_mass", "-1"));
+  EXPECT_TRUE(rejected(per_mass(0.0), "contact.damping_per_mass", "0"));
+  EXPECT_TRUE(rejected(per_mass(1e5), "contact.damping_per_mass", "100000"));
+  EngineConfig lammps;
+  per_mass(132.7)(lammps);
+  lammps.contact.damping_ratio = 0.0;  // unused by per_mass
+  EXPECT_NO_THROW(validate(lammps));
+  // The Berendsen cell rescales stress-controlled sides only.
+  auto berendsen = [](EngineConfig& c) { c.cell.control = CellDynamics::kBerendsen; };
+  EXPECT_TRUE(rejected(
+      [&](EngineConfig& c) {
+        berendsen(c);
+        c.biaxial.control = AxisDrive::kStrain;
+      },
+      "cell.control", "berendsen"));
+  EXPECT_TRUE(rejected(
+      [&](EngineConfig& c) {
+        berendsen(c);
+        c.biaxial.lateral_control = AxisDrive::kStrain;
+      },
+      "cell.control", "berendsen"));
+  EXPECT_TRUE(rejected(
+      [&](EngineConfig& c) {
+        berendsen(c);
+        c.cell.berendsen_time = 0.0;
+      },
+      "cell.berendsen_time", "0"));
+  EXPECT_TRUE(rejected(
+      [&](EngineConfig& c) {
+        berendsen(c);
+        c.cell.bulk_modulus = -200.0;
+      },
+      "cell.bulk_modulus", "-200"));
+  EngineConfig cell;
+  berendsen(cell);
+  EXPECT_NO_THROW(validate(cell));
+}
+
 TEST(Config, TheLimitsLeaveRoomForWhatRunsStably) {
   // Measured to run (tests, docs/tradeoffs.md): these must stay accepted.
   const std::vector<std::function<void(EngineConfig&)>> accepted = {

@@ -30,86 +30,14 @@
 
 #include "grainlog/engine/packings/packing.h"
 #include "grainlog/engine/protocols/protocols.h"
+#include "lammps_dump.h"
 
 using namespace grainlog;
+using namespace lammps_dump;
 
 namespace {
 
 const std::string kReference = std::string(GRAINLOG_SOURCE_DIR) + "/tests/lammps_reference/";
-
-// One dump frame, by LAMMPS id: x y ix iy vx vy omegaz fx fy tqz.
-struct Frame {
-  int64_t step = 0;
-  std::map<int, std::array<double, 10>> atoms;
-};
-
-std::vector<Frame> readDump(const std::string& path) {
-  std::ifstream in(path);
-  EXPECT_TRUE(in) << path;
-  std::vector<Frame> frames;
-  std::string line;
-  while (std::getline(in, line)) {
-    if (line == "ITEM: TIMESTEP") {
-      frames.emplace_back();
-      std::getline(in, line);
-      frames.back().step = std::stoll(line);
-    } else if (line.rfind("ITEM: ATOMS id x y ix iy vx vy omegaz fx fy tqz", 0) == 0) {
-      while (in.peek() != 'I' && std::getline(in, line)) {
-        std::istringstream row(line);
-        int id;
-        std::array<double, 10> v;
-        row >> id;
-        for (double& x : v) row >> x;
-        frames.back().atoms[id] = v;
-      }
-    }
-  }
-  return frames;
-}
-
-const Frame& frameAt(const std::vector<Frame>& frames, int64_t step) {
-  for (const Frame& f : frames)
-    if (f.step == step) return f;
-  ADD_FAILURE() << "no frame at step " << step;
-  return frames.front();
-}
-
-// Largest difference of each quantity, over the rms of the reference's
-// (positions: over the largest diameter).
-struct Distance {
-  double position = 0, velocity = 0, spin = 0, force = 0, torque = 0;
-};
-
-double rms(const std::vector<double>& v) {
-  double s = 0;
-  for (double x : v) s += x * x;
-  return std::sqrt(s / static_cast<double>(v.size()));
-}
-
-template <typename Value>
-Distance distance(const Frame& reference, std::array<double, 2> cell, double dmax, Value value) {
-  Distance d;
-  std::vector<double> v, w, f, t;
-  for (const auto& [id, a] : reference.atoms) {
-    v.insert(v.end(), {a[4], a[5]});
-    w.push_back(a[6]);
-    f.insert(f.end(), {a[7], a[8]});
-    t.push_back(a[9]);
-  }
-  const double rv = rms(v), rw = rms(w), rf = rms(f), rt = rms(t);
-  for (const auto& [id, a] : reference.atoms) {
-    const std::array<double, 10> b = value(id);
-    for (int k = 0; k < 2; ++k) {
-      const double xa = a[k] + a[2 + k] * cell[k], xb = b[k] + b[2 + k] * cell[k];
-      d.position = std::max(d.position, std::fabs(xa - xb) / dmax);
-      d.velocity = std::max(d.velocity, std::fabs(a[4 + k] - b[4 + k]) / rv);
-      d.force = std::max(d.force, std::fabs(a[7 + k] - b[7 + k]) / rf);
-    }
-    d.spin = std::max(d.spin, std::fabs(a[6] - b[6]) / rw);
-    d.torque = std::max(d.torque, std::fabs(a[9] - b[9]) / rt);
-  }
-  return d;
-}
 
 // The engine's state in the dump's columns, for LAMMPS id `id` (our id id - 1).
 std::array<double, 10> engineRow(const Simulation& sim, const std::map<uint32_t, size_t>& index, int id) {
@@ -166,13 +94,6 @@ std::map<int64_t, std::array<double, 3>> readVirials(const std::string& path) {
   return rows;
 }
 
-double readNumber(const std::string& path) {
-  std::ifstream in(path);
-  double x = 0;
-  EXPECT_TRUE(in >> x) << path;
-  return x;
-}
-
 // LAMMPS's law in the engine's terms: kn = kt = 1000 (kappa with sigma3 = 1),
 // mu = 1, no damping, lever arms at the radii, the spring projected, the
 // cell held on both sides.
@@ -194,11 +115,13 @@ EngineConfig lammpsLaw() {
 class LammpsTrajectory : public ::testing::Test {
  protected:
   void SetUp() override { sim_ = engineRun(0); }
+  // The law of the reference this fixture compares with.
+  virtual EngineConfig referenceLaw() const { return lammpsLaw(); }
 
   // The run from the reference's start; `dt_ulps` moves dt by that many
   // units in the last place (a seed of round-off, as LAMMPS's own dt is).
-  std::unique_ptr<Simulation> engineRun(int dt_ulps) {
-    const EngineConfig config = lammpsLaw();
+  std::unique_ptr<Simulation> engineRun(int dt_ulps) { return engineRun(dt_ulps, referenceLaw()); }
+  std::unique_ptr<Simulation> engineRun(int dt_ulps, const EngineConfig& config) {
     Packing packing = loadPacking(config.grains.from_file);
     index_.clear();
     for (size_t k = 0; k < packing.grains.size(); ++k) index_[packing.grains.props.id[k]] = k;
@@ -257,14 +180,14 @@ TEST_F(LammpsTrajectory, TheWholeRunStaysWithinRoundOffDrift) {
   for (int64_t step : {1000, 2000, 3000}) {
     stepTo(step);
     stepTo(*nudged, step);
-    const Frame& reference = frameAt(lammps, step);
+    const Frame reference = frameAt(lammps, step);
     const Distance lammps_drift =
         distance(reference, sim_->cell().h, dmax_, [&](int id) { return frameAt(newton_on, step).atoms.at(id); });
     const Frame ours = engineFrame(*sim_, index_);
     const Distance engine_drift =
         distance(ours, sim_->cell().h, dmax_, [&](int id) { return engineRow(*nudged, index_, id); });
     const Distance d = fromLammps(reference);
-    const auto bound = [](double a, double b) { return std::max(1e-9, 30.0 * std::max(a, b)); };
+    const auto bound = [](double a, double b) { return roundOffBound(a, b); };
     EXPECT_LT(d.position, bound(lammps_drift.position, engine_drift.position)) << "step " << step;
     EXPECT_LT(d.velocity, bound(lammps_drift.velocity, engine_drift.velocity)) << "step " << step;
     EXPECT_LT(d.spin, bound(lammps_drift.spin, engine_drift.spin)) << "step " << step;
@@ -304,10 +227,85 @@ TEST_F(LammpsTrajectory, ARigidlyRotatedSpringDriftsFarFromLammps) {
   stepTo(3000);
   stepTo(*rotating, 3000);
   const std::vector<Frame> lammps = readDump(kReference + "trajectory.dump");
-  const Frame& reference = frameAt(lammps, 3000);
+  const Frame reference = frameAt(lammps, 3000);
   const Distance projected = fromLammps(reference);
   const Distance rotated =
       distance(reference, rotating->cell().h, dmax_, [&](int id) { return engineRow(*rotating, index_, id); });
   EXPECT_GT(rotated.velocity, 30.0 * projected.velocity);
   EXPECT_GT(rotated.spin, 30.0 * projected.spin);
 }
+
+// The damped law: LAMMPS's one damping rate for every pair (gamman = 100,
+// m_ij gamman per pair: contact.damping_form = per_mass) from the same
+// start, with its signed normal force (the dashpot may pull) and with its
+// limit_damping (clamped). Each reference is followed to round-off by the
+// engine's run of the same form, and not by the other form's. The damping
+// is one more formula the two codes round differently, and its seed is
+// larger: at step 3000 the engine is 36 (signed) and 9 (clamped) times the
+// larger drift from LAMMPS, so the bound here is 100 times it, where the
+// other form lands 1e6 times farther.
+constexpr double kDampedSeeds = 100.0;
+EngineConfig dampedLaw(NormalForceSign sign) {
+  EngineConfig c = lammpsLaw();
+  c.contact.damping_form = DampingForm::kPerMass;
+  c.contact.damping_per_mass = 100.0;
+  c.contact.normal_force = sign;
+  return c;
+}
+
+class LammpsDampedTrajectory : public LammpsTrajectory, public ::testing::WithParamInterface<NormalForceSign> {
+ protected:
+  EngineConfig referenceLaw() const override { return dampedLaw(GetParam()); }
+  std::string folder() const {
+    return kReference + (GetParam() == NormalForceSign::kSigned ? "damped_signed/" : "damped_clamped/");
+  }
+};
+
+TEST_P(LammpsDampedTrajectory, OneStepAgreesToRoundOff) {
+  stepTo(1);
+  const Distance d = fromLammps(frameAt(readDump(folder() + "step1.dump"), 1));
+  EXPECT_LT(d.position, 1e-14);
+  EXPECT_LT(d.velocity, 1e-11);
+  EXPECT_LT(d.spin, 1e-11);
+  EXPECT_LT(d.force, 1e-8);
+  EXPECT_LT(d.torque, 1e-9);
+}
+
+TEST_P(LammpsDampedTrajectory, TheWholeRunStaysWithinRoundOffDrift) {
+  const int64_t step = 3000;
+  const Frame reference = frameAt(readDump(folder() + "trajectory.dump"), step);
+  const Frame newton_on = frameAt(readDump(folder() + "trajectory_newton_on.dump"), step);
+  std::unique_ptr<Simulation> nudged = engineRun(1);
+  stepTo(step);
+  stepTo(*nudged, step);
+  const Distance lammps_drift =
+      distance(reference, sim_->cell().h, dmax_, [&](int id) { return newton_on.atoms.at(id); });
+  const Distance engine_drift = distance(engineFrame(*sim_, index_), sim_->cell().h, dmax_,
+                                         [&](int id) { return engineRow(*nudged, index_, id); });
+  const Distance d = fromLammps(reference);
+  EXPECT_LT(d.position, roundOffBound(lammps_drift.position, engine_drift.position, kDampedSeeds));
+  EXPECT_LT(d.velocity, roundOffBound(lammps_drift.velocity, engine_drift.velocity, kDampedSeeds));
+  EXPECT_LT(d.spin, roundOffBound(lammps_drift.spin, engine_drift.spin, kDampedSeeds));
+  EXPECT_LT(d.force, roundOffBound(lammps_drift.force, engine_drift.force, kDampedSeeds));
+  EXPECT_LT(d.torque, roundOffBound(lammps_drift.torque, engine_drift.torque, kDampedSeeds));
+  std::printf("step %lld: engine vs LAMMPS velocity %.2g spin %.2g (LAMMPS newton on vs off %.2g %.2g)\n",
+              static_cast<long long>(step), d.velocity, d.spin, lammps_drift.velocity, lammps_drift.spin);
+}
+
+TEST_P(LammpsDampedTrajectory, TheOtherFormOfTheNormalForceIsFarFromThisReference) {
+  const int64_t step = 3000;
+  const NormalForceSign other =
+      GetParam() == NormalForceSign::kSigned ? NormalForceSign::kClamped : NormalForceSign::kSigned;
+  std::unique_ptr<Simulation> wrong = engineRun(0, dampedLaw(other));
+  stepTo(step);
+  stepTo(*wrong, step);
+  const Frame reference = frameAt(readDump(folder() + "trajectory.dump"), step);
+  const Distance right = fromLammps(reference);
+  const Distance far =
+      distance(reference, wrong->cell().h, dmax_, [&](int id) { return engineRow(*wrong, index_, id); });
+  EXPECT_GT(far.velocity, 30.0 * right.velocity);
+}
+
+INSTANTIATE_TEST_SUITE_P(LammpsForms, LammpsDampedTrajectory,
+                         ::testing::Values(NormalForceSign::kSigned, NormalForceSign::kClamped),
+                         [](const auto& info) { return std::string(normalForceName(info.param)); });

@@ -30,8 +30,8 @@ void key(po::options_description& d, const char* name, T& field, const std::stri
 // The config keys whose values are words: read as text, then parsed into
 // their enums (wordsFrom, applyWords).
 struct WordKeys {
-  std::string protocol, profile, strain_snapshot_precision, lever_arm, tangential_spring, axial_control,
-      lateral_control, precision, pair_kernel;
+  std::string protocol, profile, strain_snapshot_precision, lever_arm, tangential_spring, damping_form, normal_force,
+      cell_control, axial_control, lateral_control, precision, pair_kernel;
 };
 
 WordKeys wordsFrom(const EngineConfig& c) {
@@ -40,6 +40,9 @@ WordKeys wordsFrom(const EngineConfig& c) {
           snapshotPrecisionName(c.output.strain_snapshot_precision),
           leverArmName(c.contact.lever_arm),
           tangentialSpringName(c.contact.tangential_spring),
+          dampingFormName(c.contact.damping_form),
+          normalForceName(c.contact.normal_force),
+          cellControlName(c.cell.control),
           axisDriveName(c.biaxial.control),
           axisDriveName(c.biaxial.lateral_control),
           arithmeticPrecisionName(c.numerics.precision),
@@ -65,10 +68,28 @@ po::options_description configOptions(EngineConfig& c, WordKeys& words) {
                   po::value<std::string>(&words.tangential_spring)->default_value(words.tangential_spring),
                   "how the tangential spring follows a turning contact: rotate (kept whole along the new tangent) or "
                   "project (its projection on the new tangent, LAMMPS's gran/hooke/history)");
+  d.add_options()("contact.damping_form",
+                  po::value<std::string>(&words.damping_form)->default_value(words.damping_form),
+                  "normal damping of a pair: ratio (gamma_n = 2 zeta sqrt(kn m_ij), zeta = contact.damping_ratio) or "
+                  "per_mass (gamma_n = m_ij contact.damping_per_mass, LAMMPS's gran/hooke/history)");
+  key(d, "contact.damping_per_mass", c.contact.damping_per_mass,
+      "LAMMPS's gamma_n, a rate (1/time), used by contact.damping_form = per_mass");
+  d.add_options()("contact.normal_force",
+                  po::value<std::string>(&words.normal_force)->default_value(words.normal_force),
+                  "clamped (the damped normal force is never negative; LAMMPS's limit_damping) or signed (the "
+                  "dashpot may pull while overlapping disks separate, friction capped at mu |f_n|: LAMMPS's default)");
   key(d, "time.step_factor", c.time.step_factor,
       "dt = factor * sqrt(m_min/kn), m_min the lightest grain of the packing, generated or read (paper: 1/25)");
   key(d, "cell.mass_ratio", c.cell.mass_ratio, "cell mass per axis / total grain mass");
   key(d, "cell.damping", c.cell.damping, "cell viscous damping as a ratio: c_h = 2 damping sqrt(M kn)");
+  d.add_options()("cell.control", po::value<std::string>(&words.cell_control)->default_value(words.cell_control),
+                  "the biaxial test's stress-controlled sides: inertial (the cell's equation of motion) or "
+                  "berendsen (rescaled at each step's end, LAMMPS's fix press/berendsen with dilate all; stress "
+                  "control on both sides only)");
+  key(d, "cell.berendsen_time", c.cell.berendsen_time,
+      "Berendsen's coupling time tau_p (LAMMPS's Pdamp, time units), for cell.control = berendsen");
+  key(d, "cell.bulk_modulus", c.cell.bulk_modulus,
+      "Berendsen's bulk modulus K (LAMMPS's modulus, units of sigma3), for cell.control = berendsen");
   key(d, "neighbor.skin", c.neighbor.skin, "Verlet-list skin, in units of Dmin");
   key(d, "prepare.phi_initial", c.prepare.phi_initial, "packing fraction of the initial random gas");
   key(d, "prepare.inertial_number", c.prepare.inertial_number,
@@ -160,6 +181,24 @@ TangentialSpring parseTangentialSpring(const std::string& text) {
   throw InputError(invalidValue("contact.tangential_spring", text, "must be rotate or project"));
 }
 
+DampingForm parseDampingForm(const std::string& text) {
+  if (text == "ratio") return DampingForm::kRatio;
+  if (text == "per_mass") return DampingForm::kPerMass;
+  throw InputError(invalidValue("contact.damping_form", text, "must be ratio or per_mass"));
+}
+
+NormalForceSign parseNormalForce(const std::string& text) {
+  if (text == "clamped") return NormalForceSign::kClamped;
+  if (text == "signed") return NormalForceSign::kSigned;
+  throw InputError(invalidValue("contact.normal_force", text, "must be clamped or signed"));
+}
+
+CellDynamics parseCellControl(const std::string& text) {
+  if (text == "inertial") return CellDynamics::kInertial;
+  if (text == "berendsen") return CellDynamics::kBerendsen;
+  throw InputError(invalidValue("cell.control", text, "must be inertial or berendsen"));
+}
+
 LeverArm parseLeverArm(const std::string& text) {
   if (text == "contact_point") return LeverArm::kContactPoint;
   if (text == "radius") return LeverArm::kRadius;
@@ -197,6 +236,9 @@ void applyWords(const WordKeys& words, EngineConfig& c) {
   c.output.strain_snapshot_precision = parseSnapshotPrecision(words.strain_snapshot_precision);
   c.contact.lever_arm = parseLeverArm(words.lever_arm);
   c.contact.tangential_spring = parseTangentialSpring(words.tangential_spring);
+  c.contact.damping_form = parseDampingForm(words.damping_form);
+  c.contact.normal_force = parseNormalForce(words.normal_force);
+  c.cell.control = parseCellControl(words.cell_control);
   c.biaxial.control = parseAxisDrive("biaxial.control", words.axial_control);
   c.biaxial.lateral_control = parseAxisDrive("biaxial.lateral_control", words.lateral_control);
   c.numerics.precision = parsePrecision(words.precision);

@@ -60,4 +60,19 @@ void kickCellSecondHalf(PeriodicCell& cell, double dt, const StressTensor& inter
   }
 }
 
+// LAMMPS's FixPressBerendsen::end_of_step: the target of this step's end,
+// the dilation with pow(., 1/3) (in two dimensions too), the side scaled.
+void rescaleCellBerendsen(PeriodicCell& cell, double dt, const StressTensor& internal_stress) {
+  for (int a = 0; a < 2; ++a) {
+    AxisLoading& axis = cell.axis[a];
+    ++axis.ramp_step;
+    if (axis.control != AxisControl::kStress) continue;
+    const double imbalance = (axis.targetStress() - internal_stress.component(a)) / cell.berendsen.bulk_modulus;
+    const double dilation = std::pow(1.0 - dt / cell.berendsen.time * imbalance, 1.0 / 3.0);
+    cell.h[a] *= dilation;
+    cell.hdot[a] = 0.0;
+    cell.hddot[a] = 0.0;
+  }
+}
+
 }  // namespace grainlog

@@ -25,7 +25,7 @@ StepStatus Simulation::initialize(const ContactHistory& history) {
   internal_stress_ = internal_stress_.scaled(1.0 / cell_.area());
   // Cell acceleration of the initial state, without advancing its ramps
   // (the stress imbalance's part: the half kicks add the damping).
-  for (int a = 0; a < 2; ++a) {
+  for (int a = 0; a < 2 && hasInertia(cell_); ++a) {
     if (cell_.axis[a].control != AxisControl::kStress) continue;
     const double drive = cell_.area() / cell_.h[a] * (internal_stress_.component(a) - cell_.axis[a].targetStress());
     cell_.hddot[a] = drive / cell_.mass;
@@ -132,7 +132,10 @@ void Simulation::updateCell() {
   internal_stress_ = pair_sums_.force_branch;
   internal_stress_ += kinetic_.momentum_flux;
   internal_stress_ = internal_stress_.scaled(1.0 / cell_.area());
-  kickCellSecondHalf(cell_, settings_.dt, internal_stress_);
+  if (hasInertia(cell_))
+    kickCellSecondHalf(cell_, settings_.dt, internal_stress_);
+  else
+    rescaleCellBerendsen(cell_, settings_.dt, internal_stress_);
 }
 
 StepStatus Simulation::checkHealth() const {

@@ -92,10 +92,23 @@ void checkCellHoldsTheGrains(const EngineConfig& c) {
 // Without viscous damping nothing takes the gas's energy away: the
 // preparation would never come to rest.
 void checkPreparationDissipates(const EngineConfig& c) {
-  require(c.run.protocol == Protocol::kBiaxial || c.contact.damping_ratio > 0.0, "contact.damping_ratio",
-          c.contact.damping_ratio,
+  const bool per_mass = c.contact.damping_form == DampingForm::kPerMass;
+  const char* key = per_mass ? "contact.damping_per_mass" : "contact.damping_ratio";
+  const double level = per_mass ? c.contact.damping_per_mass : c.contact.damping_ratio;
+  require(c.run.protocol == Protocol::kBiaxial || level > 0.0, key, level,
           "must be > 0 to prepare a packing: without damping the gas never comes to rest (a biaxial test alone, "
           "from grains.from_file, may run undamped)");
+}
+
+// LAMMPS's Berendsen cell rescales stress-controlled sides only.
+void checkBerendsenCell(const EngineConfig& c) {
+  if (c.cell.control != CellDynamics::kBerendsen) return;
+  requirePositive("cell.berendsen_time", c.cell.berendsen_time);
+  requirePositive("cell.bulk_modulus", c.cell.bulk_modulus);
+  require(c.biaxial.control == AxisDrive::kStress && c.biaxial.lateral_control == AxisDrive::kStress, "cell.control",
+          std::string("berendsen"),
+          "rescales stress-controlled sides only: set biaxial.control = stress and biaxial.lateral_control = stress, "
+          "or cell.control = inertial");
 }
 
 // The cell's oscillation, in elastic times T = 100 sqrt(N) steps: with the
@@ -117,7 +130,8 @@ constexpr double kLightestCell = 0.06, kHeaviestCell = 10.0;  // bounds on P / T
 void checkCellInertia(const EngineConfig& c, double mean_over_min_mass) {
   const bool preparing = c.run.protocol != Protocol::kBiaxial;
   const bool moving =
-      preparing || c.biaxial.control == AxisDrive::kStress || c.biaxial.lateral_control == AxisDrive::kStress;
+      preparing || (c.cell.control == CellDynamics::kInertial &&
+                    (c.biaxial.control == AxisDrive::kStress || c.biaxial.lateral_control == AxisDrive::kStress));
   if (!moving) return;
   const double period_per_t =
       2.0 * kPi * std::sqrt(2.0 * mean_over_min_mass * c.cell.mass_ratio) / (100.0 * c.time.step_factor);
@@ -167,6 +181,18 @@ const char* pairWalkName(PairWalk walk) {
   return walk == PairWalk::kScalar ? "scalar" : "vector";
 }
 
+const char* dampingFormName(DampingForm form) {
+  return form == DampingForm::kPerMass ? "per_mass" : "ratio";
+}
+
+const char* normalForceName(NormalForceSign sign) {
+  return sign == NormalForceSign::kSigned ? "signed" : "clamped";
+}
+
+const char* cellControlName(CellDynamics dynamics) {
+  return dynamics == CellDynamics::kBerendsen ? "berendsen" : "inertial";
+}
+
 const char* axisDriveName(AxisDrive drive) {
   return drive == AxisDrive::kStrain ? "strain" : "stress";
 }
@@ -202,6 +228,17 @@ void validate(const EngineConfig& c) {
           "too large for time.step_factor = " + formatNumber(c.time.step_factor) +
               ": the explicit viscous term would be unstable (zeta * sqrt(2) * factor < 1)");
 
+  requireNonNegative("contact.damping_per_mass", c.contact.damping_per_mass);
+  // gamma_n / m_ij = damping_per_mass: the explicit term is stable while
+  // damping_per_mass dt < 2 (checked for a generated packing, whose
+  // lightest disk has Dmin = 1 / size_ratio; a packing from a file is
+  // checked when its dt is known).
+  if (c.contact.damping_form == DampingForm::kPerMass && c.grains.from_file.empty()) {
+    const double m_min = kPi / (4.0 * c.grains.size_ratio * c.grains.size_ratio);
+    const double dt = c.time.step_factor * std::sqrt(m_min / c.contact.kappa);
+    require(c.contact.damping_per_mass * dt < 1.0, "contact.damping_per_mass", c.contact.damping_per_mass,
+            "too large for dt = " + estimate(dt) + ": the explicit viscous term would be unstable (rate * dt < 1)");
+  }
   requirePositive("cell.mass_ratio", c.cell.mass_ratio);
   requireNonNegative("cell.damping", c.cell.damping);
   requirePositive("neighbor.skin", c.neighbor.skin);
@@ -254,6 +291,7 @@ void validate(const EngineConfig& c) {
   checkStiffness(c);
   checkCellHoldsTheGrains(c);
   checkPreparationDissipates(c);
+  checkBerendsenCell(c);
   // A packing from a file is checked with its own masses once it is read.
   if (c.grains.from_file.empty()) checkCellInertia(c, 0.5 * (1.0 + c.grains.size_ratio * c.grains.size_ratio));
 }

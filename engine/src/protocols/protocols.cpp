@@ -112,8 +112,13 @@ ContactLaw contactLaw(const EngineConfig& config, double mu) {
   const double kn = config.contact.kappa * kSigma3;
   const double lever_shrink =
       config.contact.lever_arm == LeverArm::kRadius ? ContactLaw::kRadii : ContactLaw::kMidOverlap;
-  return ContactLaw(kn, config.contact.stiffness_ratio * kn, mu, config.contact.damping_ratio, lever_shrink,
-                    config.contact.tangential_spring == TangentialSpring::kProject);
+  const ContactLaw law =
+      ContactLaw(kn, config.contact.stiffness_ratio * kn, mu, config.contact.damping_ratio, lever_shrink,
+                 config.contact.tangential_spring == TangentialSpring::kProject)
+          .withNormalForce(config.contact.normal_force);
+  if (config.contact.damping_form == DampingForm::kPerMass)
+    return law.withPerMassDamping(config.contact.damping_per_mass);
+  return law;
 }
 
 void applyCellInertia(const EngineConfig& config, const Grains& grains, PeriodicCell& cell) {
@@ -125,6 +130,7 @@ void applyCellInertia(const EngineConfig& config, const Grains& grains, Periodic
 void configurePreparation(Simulation& sim, const EngineConfig& config) {
   sim.setContactLaw(contactLaw(config, 0.0));
   PeriodicCell& cell = sim.cell();
+  cell.dynamics = CellDynamics::kInertial;
   holdStress(cell.axis[0], kSigma3, 0.0);
   holdStress(cell.axis[1], kSigma3, 0.0);
   // I = rate sqrt(mbar / sigma3) bounds the compression rate of the gas.
@@ -187,6 +193,13 @@ void configureBiaxial(Simulation& sim, const EngineConfig& config) {
   else
     holdStrainRate(cell.axis[1], -bc.strain_rate);  // eps1 counts compression
   cell.max_strain_rate = PeriodicCell::kNoRateCap;
+  cell.dynamics = config.cell.control;
+  cell.berendsen = {config.cell.berendsen_time, config.cell.bulk_modulus};
+  if (!hasInertia(cell)) {
+    // A side without inertia has no rate of its own: the affine field is off.
+    cell.hdot = {0.0, 0.0};
+    cell.hddot = {0.0, 0.0};
+  }
 }
 
 PhaseOutcome runBiaxial(Simulation& sim, const EngineConfig& config, const PhaseReference& reference,

@@ -5,6 +5,14 @@
 // Compression is positive, so a packing pushing harder than the imposed
 // stress makes the cell grow. A strain-rate-controlled axis follows
 // h_a(t) = h_a(0) exp(rate t) exactly (rate 0 holds it fixed).
+//
+// Or (CellDynamics::kBerendsen, LAMMPS's fix press/berendsen) the stress-
+// controlled sides have no inertia: at the end of each step, with the
+// stress of the step's new configuration, each is scaled by
+//   d_a = [1 - (dt / tau_p) (sigma_ext_aa - sigma_int_aa) / K]^(1/3),
+// the grains with it (their reduced positions kept: LAMMPS's dilate all),
+// their velocities untouched; hdot stays 0, so no affine velocity enters
+// the contacts.
 #pragma once
 
 #include <array>
@@ -15,6 +23,15 @@
 namespace grainlog {
 
 enum class AxisControl : int32_t { kStress = 0, kStrainRate = 1 };
+
+enum class CellDynamics : int32_t { kInertial = 0, kBerendsen = 1 };
+
+// Berendsen's coupling: tau_p (LAMMPS's Pdamp, time units) and K (its
+// modulus, units of sigma3).
+struct BerendsenCoupling {
+  double time = 1.0;
+  double bulk_modulus = 200.0;
+};
 
 struct AxisLoading {
   AxisControl control = AxisControl::kStress;
@@ -34,6 +51,8 @@ struct PeriodicCell {
   std::array<AxisLoading, 2> axis;
   double mass = 1.0;     // M, per axis
   double damping = 0.0;  // c_h
+  CellDynamics dynamics = CellDynamics::kInertial;
+  BerendsenCoupling berendsen;  // used by CellDynamics::kBerendsen
   // Cap on |hdot_a / h_a| (the preparation compresses at a bounded rate).
   double max_strain_rate = kNoRateCap;
 
@@ -55,5 +74,12 @@ CellStepKinematics driftCell(PeriodicCell& cell, double dt);
 // Advances the loading ramps by one step, then completes hdot with the
 // internal stress of the new configuration (damping treated implicitly).
 void kickCellSecondHalf(PeriodicCell& cell, double dt, const StressTensor& internal_stress);
+// CellDynamics::kBerendsen's end of step, in place of kickCellSecondHalf:
+// advances the loading ramps, then scales each stress-controlled side.
+void rescaleCellBerendsen(PeriodicCell& cell, double dt, const StressTensor& internal_stress);
+// Whether the cell's stress-controlled sides follow an equation of motion.
+inline bool hasInertia(const PeriodicCell& cell) {
+  return cell.dynamics == CellDynamics::kInertial;
+}
 
 }  // namespace grainlog

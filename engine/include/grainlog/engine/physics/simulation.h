@@ -8,7 +8,8 @@
 //   pair_forces  contact law on every listed pair (slip onsets flagged
 //                here), each grain's net force and torque summed in pair order
 //   kick         grains' second half kick and kinetic sums
-//   cell         internal stress, the cell's second half kick
+//   cell         internal stress, the cell's second half kick (or, for a
+//                Berendsen cell, its rescaling)
 // Damping and tangential increments use the half-step velocities, as is usual
 // in DEM. Protocols (protocols/protocols.h) drive it; it knows nothing of
 // them, and of the threads it knows only its StepRuntime's passes.

@@ -9,6 +9,9 @@
 #include <limits>
 #include <string>
 
+#include "grainlog/engine/physics/contact_law.h"
+#include "grainlog/engine/physics/periodic_cell.h"
+
 namespace grainlog {
 
 inline constexpr double kInfinity = std::numeric_limits<double>::infinity();
@@ -40,6 +43,12 @@ struct ContactConfig {
   double damping_ratio = 0.98;   // zeta: normal viscous damping as a fraction of critical
   LeverArm lever_arm = LeverArm::kContactPoint;
   TangentialSpring tangential_spring = TangentialSpring::kRotate;
+  // gamma_n = 2 zeta sqrt(kn m_ij) (ratio, with damping_ratio) or m_ij
+  // damping_per_mass (per_mass: LAMMPS's gran/hooke/history gamma_n, 1/time).
+  DampingForm damping_form = DampingForm::kRatio;
+  double damping_per_mass = 0.0;
+  // clamped: f_n >= 0; signed: the dashpot may pull (LAMMPS without limit_damping).
+  NormalForceSign normal_force = NormalForceSign::kClamped;
 };
 
 struct TimeConfig {
@@ -53,6 +62,14 @@ struct CellConfig {
   double mass_ratio = 1e-3;
   // Viscous cell damping c_h as a damping ratio: c_h = 2 damping sqrt(M kn).
   double damping = 0.0;
+  // The biaxial test's stress-controlled sides: the cell's equation of
+  // motion (inertial, with mass_ratio and damping) or Berendsen's rescaling
+  // (berendsen, LAMMPS's fix press/berendsen, with berendsen_time = its
+  // Pdamp and bulk_modulus = its modulus). The preparation's cell is
+  // inertial either way.
+  CellDynamics control = CellDynamics::kInertial;
+  double berendsen_time = 1.0;
+  double bulk_modulus = 200.0;
 };
 
 struct NeighborConfig {
@@ -170,6 +187,9 @@ const char* tangentialSpringName(TangentialSpring spring);
 const char* axisDriveName(AxisDrive drive);
 const char* arithmeticPrecisionName(ArithmeticPrecision precision);
 const char* pairWalkName(PairWalk walk);
+const char* dampingFormName(DampingForm form);
+const char* normalForceName(NormalForceSign sign);
+const char* cellControlName(CellDynamics dynamics);
 
 // output.snapshot_every_steps with 0 resolved to 100 sqrt(N) (full) or
 // 100 times that (minimal).
