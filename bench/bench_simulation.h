@@ -1,5 +1,5 @@
 // The simulation the benchmarks step: a packing with the default
-// configuration (the paper's contact law, cell inertia and time step) on
+// configuration (or a given one) (the paper's contact law, cell inertia and time step) on
 // `threads` threads, its forces evaluated.
 #pragma once
 
@@ -12,15 +12,20 @@
 
 namespace grainlog::bench {
 
-inline std::unique_ptr<Simulation> initializedSimulation(Packing p, int threads, NumericsConfig numerics = {}) {
-  EngineConfig config;
-  config.run.threads = threads;
-  config.numerics = numerics;
+// The packing under `config`'s law, cell and numerics.
+inline std::unique_ptr<Simulation> initializedSimulation(Packing p, const EngineConfig& config) {
   applyCellInertia(config, p.grains, p.cell);
   auto sim = std::make_unique<Simulation>(p.grains, p.cell, contactLaw(config, config.contact.mu),
                                           simulationSettings(config, p.grains));
   sim->initialize(p.history);
   return sim;
+}
+
+inline std::unique_ptr<Simulation> initializedSimulation(Packing p, int threads, NumericsConfig numerics = {}) {
+  EngineConfig config;
+  config.run.threads = threads;
+  config.numerics = numerics;
+  return initializedSimulation(std::move(p), config);
 }
 
 }  // namespace grainlog::bench

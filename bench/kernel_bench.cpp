@@ -144,6 +144,39 @@ void BM_StepKernel(benchmark::State& state) {
   setCounters(state, *sim);
 }
 
+// A whole biaxial step on one thread (both sides at a stress, sigma1
+// ramped) on a packing at rest at sigma3 (the anchors' 2500 disks that
+// LAMMPS prepared, tests/lammps_reference), so that every option steps the
+// same state, with each of the law's and the cell's options (state.range(0)):
+// 0 the defaults, 1 contact.damping_form = per_mass, 2 contact.normal_force
+// = signed, 3 cell.control = berendsen, 4 all of LAMMPS's scene
+// (examples/lammps_biaxial.ini: those three, lever arms at the radii, the
+// projected spring).
+void BM_StepScene(benchmark::State& state) {
+  EngineConfig config;
+  const int64_t scene = state.range(0);
+  if (scene == 1 || scene == 4) {
+    config.contact.damping_form = DampingForm::kPerMass;
+    config.contact.damping_per_mass = 132.7;
+  }
+  if (scene == 2 || scene == 4) config.contact.normal_force = NormalForceSign::kSigned;
+  if (scene == 3 || scene == 4) config.cell.control = CellDynamics::kBerendsen;
+  if (scene == 4) {
+    config.contact.lever_arm = LeverArm::kRadius;
+    config.contact.tangential_spring = TangentialSpring::kProject;
+  }
+  config.run.protocol = Protocol::kBiaxial;
+  config.grains.from_file = GRAINLOG_SOURCE_DIR "/tests/lammps_reference/berendsen_2500/packing.data";
+  config.cell.berendsen_time = 0.373787489589594;  // 1000 dt, as examples/lammps_biaxial.ini
+  auto sim = bench::initializedSimulation(loadPacking(config.grains.from_file), config);
+  configureBiaxial(*sim, config);
+  const long builds = sim->neighbors().buildCount();
+  for (auto _ : state) benchmark::DoNotOptimize(sim->step());
+  setCounters(state, *sim);
+  state.counters["rebuilds_per_1000_steps"] =
+      1000.0 * static_cast<double>(sim->neighbors().buildCount() - builds) / static_cast<double>(state.iterations());
+}
+
 // The ceiling for two threads on this machine: two independent one-thread
 // simulations stepping side by side in one process, sharing nothing but the
 // caches and memory the machine gives two cores. particle_steps/s counts
@@ -292,6 +325,7 @@ BENCHMARK(BM_Step)
     ->Args({10000, 2, 1})
     ->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_StepKernel)->Args({10000, 0})->Args({10000, 1})->Args({10000, 2})->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_StepScene)->DenseRange(0, 4)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_TwoIndependentSteps)->Args({10000, 0})->Args({10000, 1})->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_ArithmeticOnCores)->Arg(1)->Arg(2)->UseRealTime()->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_EmptyParallelRegion)->Unit(benchmark::kMicrosecond);
