@@ -14,6 +14,7 @@ endif()
 option(GRAINLOG_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(GRAINLOG_BUILD_BENCH "Build the Google Benchmark programs" ON)
 option(GRAINLOG_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(GRAINLOG_VALIDATE "Check the engine's whole structures every step (vocabulary/assertions.h)" OFF)
 option(GRAINLOG_FUZZ "Build only log_format and its libFuzzer target (needs clang)" OFF)
 
 # Results must not depend on the machine's FMA support: no contraction of a*b+c.

@@ -3,6 +3,8 @@
 // `threads` threads, its forces evaluated.
 #pragma once
 
+#include <cstdio>
+#include <cstdlib>
 #include <memory>
 
 #include "grainlog/engine/packings/packing.h"
@@ -12,12 +14,19 @@
 
 namespace grainlog::bench {
 
+// A benchmark times sound steps only: a failed one ends it, saying why.
+inline void requireOk(const StepStatus& status) {
+  if (status.ok()) return;
+  std::fprintf(stderr, "benchmark: the simulation failed: %s\n", status.message.c_str());
+  std::exit(1);
+}
+
 // The packing under `config`'s law, cell and numerics.
 inline std::unique_ptr<Simulation> initializedSimulation(Packing p, const EngineConfig& config) {
   applyCellInertia(config, p.grains, p.cell);
   auto sim = std::make_unique<Simulation>(p.grains, p.cell, contactLaw(config, config.contact.mu),
                                           simulationSettings(config, p.grains));
-  sim->initialize(p.history);
+  requireOk(sim->initialize(p.history));
   return sim;
 }
 

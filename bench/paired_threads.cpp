@@ -36,7 +36,7 @@ namespace {
 
 double microsecondsPerStep(Simulation& sim, int steps) {
   const auto start = std::chrono::steady_clock::now();
-  for (int k = 0; k < steps; ++k) sim.step();
+  for (int k = 0; k < steps; ++k) bench::requireOk(sim.step());
   return std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - start).count() / steps;
 }
 

@@ -14,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "bench_simulation.h"
 #include "grainlog/engine/packings/packing.h"
 #include "grainlog/engine/packings/packing_generation.h"
 #include "grainlog/engine/physics/simulation.h"
@@ -35,12 +36,12 @@ void energyOfAnUndampedGas(long steps, Precision precision) {
   settings.skin = 0.3 * 2.0 * g.minRadius();
   settings.precision = precision;
   Simulation sim(std::move(g), cell, ContactLaw(kn, kn, 0.0, 0.0), settings);
-  sim.initialize();
+  bench::requireOk(sim.initialize());
   const double e0 = sim.kinetic().energy + elasticEnergy(sim);
   double worst = 0.0, first = 0.0, last = 0.0;
   const long tenth = steps / 10;
   for (long k = 0; k < steps; ++k) {
-    sim.step();
+    bench::requireOk(sim.step());
     const double e = (sim.kinetic().energy + elasticEnergy(sim)) / e0 - 1.0;
     worst = std::max(worst, std::fabs(e));
     if (k < tenth) first += e / tenth;
@@ -60,7 +61,7 @@ Simulation loadedPacking(const Packing& p, Precision precision) {
     cell.axis[a].strain_rate = p.cell.hdot[a] / p.cell.h[a];
   }
   Simulation sim(p.grains, cell, contactLaw(config, config.contact.mu), settings);
-  sim.initialize(p.history);
+  bench::requireOk(sim.initialize(p.history));
   return sim;
 }
 
@@ -89,9 +90,9 @@ void divergenceFrom(const std::string& snapshot, long steps) {
   std::printf("%10s %22s %22s  (RMS distance from the double run, Dmin)\n", "step", "mixed", "double, one ulp");
   long next = 1;
   for (long k = 1; k <= steps; ++k) {
-    in_double.step();
-    in_mixed.step();
-    one_ulp.step();
+    bench::requireOk(in_double.step());
+    bench::requireOk(in_mixed.step());
+    bench::requireOk(one_ulp.step());
     if (k == next) {
       std::printf("%10ld %22.3e %22.3e\n", k, rmsDistance(in_double, in_mixed), rmsDistance(in_double, one_ulp));
       next *= 10;

@@ -29,7 +29,7 @@ namespace {
 void measure(const std::string& path, int threads, bool even_shares, int steps, const std::string& where = "") {
   auto sim = bench::initializedSimulation(loadPacking(path), threads);
   if (even_shares) sim->runtime().fixShares(std::vector<double>(threads, 1.0 / threads));
-  for (int k = 0; k < 200; ++k) sim->step();
+  for (int k = 0; k < 200; ++k) bench::requireOk(sim->step());
   const PhaseProfile before = sim->profile();
   // Per pass (kick_drift, pair_forces, kick), each thread's share's seconds.
   std::vector<std::vector<double>> share_seconds(3, std::vector<double>(static_cast<size_t>(threads), 0.0));
@@ -37,7 +37,7 @@ void measure(const std::string& path, int threads, bool even_shares, int steps, 
   const WorkSplit* splits[3] = {&runtime.kickDrift().split(), &runtime.pairs().split(), &runtime.kick().split()};
   const auto start = std::chrono::steady_clock::now();
   for (int k = 0; k < steps; ++k) {
-    sim->step();
+    bench::requireOk(sim->step());
     for (int pass = 0; pass < 3; ++pass)
       for (int t = 0; t < threads; ++t) share_seconds[pass][t] += splits[pass]->lastSeconds(t);
   }

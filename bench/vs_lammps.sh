@@ -54,7 +54,7 @@ fi
 
 # tile NX NY OUT.csv: the base packing repeated NX x NY times (a valid periodic packing),
 # its ids in the engine's strip order over the whole tiling (strips about two
-# mean diameters high, each by x: engine/src/packings/packing_generation.cpp), as a
+# mean diameters high, each by x: engine/packings/src/packing_generation.cpp), as a
 # packing the engine generated at that size would have them.
 tile() {
   awk -F, -v nx="$1" -v ny="$2" '

@@ -11,7 +11,7 @@ add_library(grainlog_campaign
   src/slurm_script.cpp
 )
 target_include_directories(grainlog_campaign PUBLIC include)
-target_link_libraries(grainlog_campaign PUBLIC grainlog_engine PRIVATE Boost::program_options)
+target_link_libraries(grainlog_campaign PUBLIC grainlog_log_format grainlog_vocabulary PRIVATE Boost::program_options)
 
 add_executable(grainlog-campaign app/main.cpp)
 target_compile_definitions(grainlog-campaign PRIVATE GRAINLOG_SIM_PATH="$<TARGET_FILE:grainlog-sim>"

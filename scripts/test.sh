@@ -18,7 +18,8 @@ GRAINLOG_EXTRA_PACKAGES="clang libclang-rt-dev clang-tidy python3-pytest python3
   scripts/setup.sh
 ctest --test-dir build --output-on-failure -j "$jobs"
 if [ "${GRAINLOG_SKIP_SANITIZERS:-0}" != 1 ]; then
-  cmake -S . -B build-sanitize -DCMAKE_BUILD_TYPE=RelWithDebInfo -DGRAINLOG_SANITIZE=ON -DGRAINLOG_BUILD_BENCH=OFF
+  cmake -S . -B build-sanitize -DCMAKE_BUILD_TYPE=RelWithDebInfo -DGRAINLOG_SANITIZE=ON -DGRAINLOG_VALIDATE=ON \
+    -DGRAINLOG_BUILD_BENCH=OFF
   cmake --build build-sanitize -j "$jobs"
   ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 LSAN_OPTIONS="suppressions=$root/tests/lsan.supp" \
     ctest --test-dir build-sanitize --output-on-failure -j "$jobs"

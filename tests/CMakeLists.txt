@@ -29,6 +29,7 @@ add_executable(grainlog_tests
   test_text_file.cpp
   test_thread_team.cpp
   test_two_disk_collision.cpp
+  test_validation.cpp
   test_vector_pairs.cpp
   test_work_split.cpp
 )
@@ -92,3 +93,22 @@ add_test(NAME Docs.ReportRules COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/docs
 # The README and docs/performance.md within their size bars.
 add_test(NAME Docs.WithinTheirSizes
          COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tests/docs_check/check_document_sizes.py ${CMAKE_SOURCE_DIR})
+
+# The engine's layers, enforced by the build: a source of a lower layer that
+# includes a higher one's header does not compile (each library sees only
+# the headers of the layers it links), and ARCHITECTURE.md's arrows are the
+# CMake graph's.
+foreach(wrong IN ITEMS physics:protocols packings:log_bridge runtime:physics)
+  string(REPLACE ":" ";" pair "${wrong}")
+  list(GET pair 0 lower)
+  list(GET pair 1 higher)
+  set(target layering_${lower}_includes_${higher})
+  add_library(${target} OBJECT EXCLUDE_FROM_ALL layering/${lower}_includes_${higher}.cpp)
+  target_link_libraries(${target} PRIVATE grainlog_${lower})
+  add_test(NAME Layers.${lower}_cannot_include_${higher}
+           COMMAND ${CMAKE_COMMAND} --build ${CMAKE_BINARY_DIR} --target ${target})
+  set_tests_properties(Layers.${lower}_cannot_include_${higher} PROPERTIES
+                       PASS_REGULAR_EXPRESSION "grainlog/engine/${higher}/[a-z_]+\\.h: No such file")
+endforeach()
+add_test(NAME Layers.ArchitectureNamesTheBuildsArrows
+         COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tests/docs_check/check_layer_graph.py ${CMAKE_SOURCE_DIR})

@@ -8,7 +8,7 @@
 #include "builders.h"
 #include "grainlog/engine/log_bridge/state_capture.h"
 #include "grainlog/engine/packings/packing_generation.h"
-#include "grainlog/engine/protocols/errors.h"
+#include "grainlog/vocabulary/input_error.h"
 #include "grainlog/engine/protocols/observables.h"
 #include "grainlog/engine/protocols/protocols.h"
 

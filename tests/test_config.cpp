@@ -4,7 +4,7 @@
 #include <functional>
 
 #include "grainlog/engine/protocols/config.h"
-#include "grainlog/engine/protocols/errors.h"
+#include "grainlog/vocabulary/input_error.h"
 
 using namespace grainlog;
 

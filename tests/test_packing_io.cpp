@@ -6,11 +6,12 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <thread>
 
 #include "builders.h"
 #include "grainlog/engine/log_bridge/state_capture.h"
 #include "grainlog/engine/packings/packing.h"
-#include "grainlog/engine/protocols/errors.h"
+#include "grainlog/vocabulary/input_error.h"
 #include "grainlog/log_format/state_file.h"
 #include "grainlog/vocabulary/units.h"
 
@@ -165,6 +166,28 @@ TEST_F(PackingIo, RejectsDamagedAndForeignStateFiles) {
   other.id[5] = 99;
   log::writeStateFile(path("ids.h5"), other, "test");
   EXPECT_TRUE(rejected("ids.h5", {"/grains/id"}));
+}
+
+// HDF5's serial build is not thread-safe; every call into it holds one
+// lock (log_format/hdf5_lock.h), so that two threads may read and write
+// state files at once, as a run's snapshot worker and an analysis do.
+TEST_F(PackingIo, StateFilesAreReadAndWrittenOnTwoThreadsAtOnce) {
+  writePacking(path("shared.h5"), packing_, "test");
+  const log::StateRecord reference = log::readStateFile(path("shared.h5"));
+  std::vector<int> wrong(2, 0);
+  auto work = [&](int t) {
+    for (int k = 0; k < 20; ++k) {
+      log::writeStateFile(path("own_" + std::to_string(t) + ".h5"), reference, "test");
+      const log::StateRecord back = log::readStateFile(path("shared.h5"));
+      if (back.sx != reference.sx || back.radius != reference.radius) ++wrong[t];
+    }
+  };
+  std::thread other(work, 1);
+  work(0);
+  other.join();
+  EXPECT_EQ(wrong[0] + wrong[1], 0);
+  EXPECT_EQ(log::readStateFile(path("own_0.h5")).sx, reference.sx);
+  EXPECT_EQ(log::readStateFile(path("own_1.h5")).sx, reference.sx);
 }
 
 // A packing read from a file keeps its lengths and masses: the files' units

@@ -16,7 +16,7 @@
 #include "grainlog/campaign/run_plan.h"
 #include "grainlog/campaign/run_task.h"
 #include "grainlog/campaign/slurm_script.h"
-#include "grainlog/engine/protocols/errors.h"
+#include "grainlog/vocabulary/input_error.h"
 #include "grainlog/log_format/text_file.h"
 
 namespace fs = std::filesystem;

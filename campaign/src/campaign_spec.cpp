@@ -8,7 +8,7 @@
 #include <fstream>
 #include <map>
 
-#include "grainlog/engine/protocols/errors.h"
+#include "grainlog/vocabulary/input_error.h"
 
 namespace grainlog::campaign {
 

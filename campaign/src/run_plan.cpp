@@ -2,7 +2,7 @@
 
 #include <cstdio>
 
-#include "grainlog/engine/protocols/errors.h"
+#include "grainlog/vocabulary/input_error.h"
 
 namespace grainlog::campaign {
 

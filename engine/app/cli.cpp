@@ -4,7 +4,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "grainlog/engine/protocols/errors.h"
+#include "grainlog/vocabulary/input_error.h"
 #include "grainlog/log_format/format_error.h"
 #include "grainlog/log_format/run_log.h"
 

@@ -4,7 +4,7 @@
 #include <cstring>
 
 #include "grainlog/engine/log_bridge/log_records.h"
-#include "grainlog/engine/protocols/errors.h"
+#include "grainlog/vocabulary/input_error.h"
 #include "grainlog/log_format/macro_csv.h"
 
 namespace grainlog::app {

@@ -3,7 +3,7 @@
 #include <exception>
 
 #include "cli.h"
-#include "grainlog/engine/protocols/errors.h"
+#include "grainlog/vocabulary/input_error.h"
 #include "grainlog/log_format/state_file.h"
 #include "run_engine.h"
 

@@ -14,7 +14,7 @@
 #include "grainlog/engine/log_bridge/state_capture.h"
 #include "grainlog/engine/packings/packing.h"
 #include "grainlog/engine/packings/packing_generation.h"
-#include "grainlog/engine/protocols/errors.h"
+#include "grainlog/vocabulary/input_error.h"
 #include "grainlog/engine/protocols/protocols.h"
 #include "grainlog/log_format/state_file.h"
 #include "grainlog/log_format/text_file.h"
@@ -191,7 +191,7 @@ int runPhases(const EngineConfig& config, Simulation& sim, RunRecorder& recorder
     recorder.endPhase();
     if (!outcome.status.ok()) return failRun(outcome.status, config.output.dir);
     if (outcome.stop_reason == "equilibrium") {
-      recorder.drainSnapshots();  // HDF5 is used by one thread at a time
+      recorder.drainSnapshots();  // the preparation's snapshots are on disk before its packing
       saveState(dir / "prepared.h5", sim, ref);
       prepared = {true, outcome.last.phi, outcome.last.z_star, outcome.last.rattler_fraction};
     }

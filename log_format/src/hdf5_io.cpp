@@ -6,7 +6,17 @@
 
 #include "atomic_file.h"
 
+#include "grainlog/log_format/hdf5_lock.h"
 #include "grainlog/log_format/state_file.h"
+
+namespace grainlog::log {
+
+std::unique_lock<std::recursive_mutex> lockHdf5() {
+  static std::recursive_mutex library;
+  return std::unique_lock<std::recursive_mutex>(library);
+}
+
+}  // namespace grainlog::log
 
 namespace grainlog::log::h5 {
 namespace {

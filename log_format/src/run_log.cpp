@@ -1,4 +1,5 @@
 #include "grainlog/log_format/run_log.h"
+#include "grainlog/log_format/hdf5_lock.h"
 
 #include <algorithm>
 #include <cstdio>
@@ -50,6 +51,7 @@ bool isRunLog(const std::string& dir) {
 }
 
 void writeRunHeader(const std::string& path, const RunHeader& h) {
+  const auto hdf5 = lockHdf5();
   h5::writeFileAtomically(path, [&](hid_t root) {
     h5::writeStringAttribute(root, "format", kHeaderFormat);
     h5::writeAttribute(root, "format_version", std::array<int32_t, 2>{kLogFormatMajor, kLogFormatMinor});
@@ -70,6 +72,7 @@ void writeRunHeader(const std::string& path, const RunHeader& h) {
 }
 
 RunHeader readRunHeader(const std::string& path) {
+  const auto hdf5 = lockHdf5();
   const h5::OurFormat kind{kHeaderFormat, "a grainlog run-log header",
                            "missing or not an HDF5 file (is this a run log?)", "run-log format", kLogFormatMajor};
   RunHeader h;

@@ -1,4 +1,5 @@
 #include "grainlog/log_format/run_summary.h"
+#include "grainlog/log_format/hdf5_lock.h"
 
 #include <algorithm>
 #include <filesystem>
@@ -206,6 +207,7 @@ void readOverlaps(hid_t root, const std::string& path, RunSummary& s) {
 }  // namespace
 
 void writeRunSummary(const std::string& path, const RunSummary& s) {
+  const auto hdf5 = lockHdf5();
   h5::writeFileAtomically(path, [&](hid_t root) {
     h5::writeStringAttribute(root, "format", kFormatName);
     h5::writeAttribute(root, "format_version", std::array<int32_t, 2>{kSummaryFormatMajor, kSummaryFormatMinor});
@@ -226,6 +228,7 @@ void writeRunSummary(const std::string& path, const RunSummary& s) {
 }
 
 RunSummary readRunSummary(const std::string& path) {
+  const auto hdf5 = lockHdf5();
   const h5::OurFormat kind{kFormatName, "a grainlog run summary", "not an HDF5 file (is this a run summary?)",
                            "summary format", kSummaryFormatMajor};
   RunSummary s;
@@ -248,6 +251,7 @@ RunSummary readRunSummary(const std::string& path) {
 }
 
 bool looksLikeRunSummary(const std::string& path) {
+  const auto hdf5 = lockHdf5();
   return std::filesystem::is_regular_file(path) && looksLikeHdf5(path);
 }
 

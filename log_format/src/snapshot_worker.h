@@ -2,8 +2,8 @@
 // wait for HDF5, zlib and fsync. Snapshots are written in the order given;
 // before each, the stream is forced to disk (the snapshot must never refer
 // to stream data that power loss could take away). At most two wait: a
-// third submit blocks. HDF5 is not thread-safe: while the worker may run,
-// no other thread calls HDF5; drain() first.
+// third submit blocks. HDF5 is not thread-safe: the worker's writes, like
+// every other call into it, hold lockHdf5() (hdf5_lock.h).
 #pragma once
 
 #include <condition_variable>

@@ -1,4 +1,5 @@
 #include "grainlog/log_format/state_file.h"
+#include "grainlog/log_format/hdf5_lock.h"
 
 #include <cstdio>
 #include <cstring>
@@ -182,11 +183,13 @@ bool exactPrecision(hid_t root, const std::string& path) {
 }  // namespace
 
 bool isExactStateFile(const std::string& path) {
+  const auto hdf5 = lockHdf5();
   h5::Handle file = openStateFile(path);
   return exactPrecision(file.id(), path);
 }
 
 bool looksLikeHdf5(const std::string& path) {
+  const auto hdf5 = lockHdf5();
   static constexpr unsigned char kSignature[8] = {0x89, 'H', 'D', 'F', '\r', '\n', 0x1a, '\n'};
   std::ifstream in(path, std::ios::binary);
   unsigned char head[8] = {};
@@ -195,6 +198,7 @@ bool looksLikeHdf5(const std::string& path) {
 }
 
 void writeStateFile(const std::string& path, const StateRecord& s, const std::string& program_version) {
+  const auto hdf5 = lockHdf5();
   h5::writeFileAtomically(path, [&](hid_t root) {
     h5::writeStringAttribute(root, "format", kFormatName);
     h5::writeAttribute(root, "format_version", std::array<int32_t, 2>{kStateFormatMajor, kStateFormatMinor});
@@ -214,6 +218,7 @@ void writeStateFile(const std::string& path, const StateRecord& s, const std::st
 }
 
 StateRecord readStateFile(const std::string& path) {
+  const auto hdf5 = lockHdf5();
   std::array<int32_t, 2> version{};
   h5::Handle file = openStateFile(path, &version);
   const hid_t root = file.id();

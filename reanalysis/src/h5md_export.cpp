@@ -21,6 +21,7 @@
 #include <stdexcept>
 #include <vector>
 
+#include "grainlog/log_format/hdf5_lock.h"
 #include "grainlog/reanalysis/snapshot_export.h"
 #include "grainlog/vocabulary/units.h"
 
@@ -129,11 +130,13 @@ class H5mdExporter : public SnapshotExporter {
   H5mdExporter(const std::string& dir, ExportProvenance provenance)
       : path_(dir + "/trajectory.h5md"), provenance_(std::move(provenance)) {
     std::filesystem::create_directories(dir);
+    const auto hdf5 = log::lockHdf5();
     file_ = checked(H5Fcreate(path_.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT), path_);
   }
   ~H5mdExporter() override { close(); }
 
   void add(const SnapshotView& v, double time) override {
+    const auto hdf5 = log::lockHdf5();
     const log::StateRecord& s = v.state();
     const size_t n = v.grainCount();
     if (!position_) start(v);
@@ -223,6 +226,7 @@ class H5mdExporter : public SnapshotExporter {
   }
 
   void close() {
+    const auto hdf5 = log::lockHdf5();
     edges_.reset();
     position_.reset();
     image_.reset();

@@ -1,0 +1,120 @@
+// The force phase of a step: evaluate every listed pair (in parallel, each
+// pair independently) and sum each grain's net force in a fixed (pair)
+// order. Deterministic whatever the thread count.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "grainlog/engine/physics/contact_law.h"
+#include "grainlog/engine/physics/contact_store.h"
+#include "grainlog/engine/physics/grain_records.h"
+#include "grainlog/engine/physics/grains.h"
+#include "grainlog/engine/physics/periodic_cell.h"
+#include "grainlog/engine/physics/stress.h"
+#include "grainlog/engine/runtime/parallel_pass.h"
+
+namespace grainlog {
+
+struct PairSums {
+  StressTensor force_branch;     // sum over contacts of f (x) l (not yet divided by the area)
+  double max_overlap_ratio = 0;  // largest overlap / smaller radius
+  long touching = 0;
+  long sliding = 0;
+  long slip_onsets = 0;
+
+  PairSums& operator+=(const PairSums& o);
+};
+
+// The arithmetic of the pair kernel (numerics.precision): double, or mixed
+// (each contact's geometry and force in float; positions, the tangential
+// spring, torques and every sum in double). Both are the same bits on any
+// thread count; docs/tradeoffs.md has what mixed costs in accuracy.
+enum class Precision { kDouble, kMixed };
+
+// How the pair pass walks the pairs (numerics.pair_kernel): a vector
+// register's width at a time (engine/physics/src/vector_pairs.h), or one
+// at a time. Each lane does the scalar kernel's operations in its order, so
+// the bits are the same; the scalar kernel is the reference the tests hold
+// the vector one to, and the only one for mixed precision and for
+// frictionless laws.
+enum class PairKernel { kVector, kScalar };
+
+// Whether a pass evaluates its pairs on the vector kernel, reading the
+// grains' records: asked for, and one there is (double precision, a
+// frictional law).
+bool usesVectorKernel(PairKernel kernel, Precision precision, const ContactLaw& law);
+
+// What a pair pass evaluates with, built once per pass by its caller: the
+// law, the cell's sides h and affine rate hdot / h, the time over which the
+// tangential springs are incremented (dt in a step, 0 when forces are only
+// being primed), the kernel and its arithmetic, and the step the pass
+// belongs to (the records its drift wrote are current for it).
+struct PairPassContext {
+  ContactLaw law;
+  std::array<double, 2> h{};
+  std::array<double, 2> rate{};
+  double tangential_dt = 0.0;
+  Precision precision = Precision::kDouble;
+  PairKernel kernel = PairKernel::kVector;
+  int64_t step = 0;
+
+  bool onVectors() const;
+};
+
+// Evaluates the contact law for every pair at the current positions, with
+// the pass's affine velocity gradient, on the scalar kernel; writes fn, ft,
+// flags and the force on j.
+PairSums computePairForces(const PairPassContext& context, const Grains& grains, ContactStore& contacts,
+                           ParallelPass& pass);
+
+// One pair's force and torque on a shared grain, left by the thread that
+// evaluated the pair for the gather. `pass` says which pass wrote it: a slot
+// of an older pass belongs to a pair that is not touching now.
+struct alignas(32) SharedForce {
+  double fx = 0.0, fy = 0.0;
+  double torque = 0.0;  // subtracted from the grain's torque, as the scatter does
+  uint32_t pass = 0;
+};
+
+// How a pass on several threads adds pair forces to grains without races:
+// each thread takes a contiguous share of the pairs (whole reduction
+// chunks, where the pass's shares put them); a grain whose pairs all lie in one share
+// is scattered to by that thread alone, a "shared" grain (pairs in two
+// shares: few, since the pairs are in the grains' spatial order) is
+// gathered after the pass. Depends on the pair list and the shares only:
+// it is planned per rebuild, and again by the pass when the shares moved.
+//
+// Each shared grain has one slot per pair, in its pair order, so its gather
+// reads a few contiguous lines instead of four pair arrays at scattered
+// places, half of them just written by the other core (docs/performance.md).
+// The shares themselves are the pass's (ParallelPass::partBegin); the plan
+// keeps the chunk bounds they gave when it was made.
+struct ScatterPlan {
+  int threads = 1;                      // 1: the serial pass, nothing shared
+  uint64_t shares_version = 0;          // ParallelPass::sharesVersion() of the shares planned for
+  std::vector<size_t> part_begin;       // share t is chunks [part_begin[t], part_begin[t + 1])
+  std::vector<uint8_t> shared;          // per grain
+  std::vector<uint32_t> shared_grains;  // ascending
+  std::vector<uint32_t> first_slot;     // per grain: where a shared grain's slots begin
+  // Written by the passes made with this plan.
+  std::vector<SharedForce> slots;
+  uint32_t pass = 0;
+};
+ScatterPlan planScatter(const ContactStore& contacts, size_t grain_count, const ParallelPass& pass);
+
+// computePairForces and, in the same pass, every grain's net force and
+// torque, summed in pair order like the gather, so the bits are those of
+// computePairForces + gatherGrainForces on any thread count and any shares,
+// on the context's kernel. `plan` must be of the current pairs; it is
+// planned again here when the pass's shares have moved since. The pass
+// writes the plan's slots. The vector kernel reads `records`, packing them
+// first unless they are current for the context's step.
+PairSums computePairForcesAndScatter(const PairPassContext& context, Grains& grains, ContactStore& contacts,
+                                     ScatterPlan& plan, GrainRecordSet& records, ParallelPass& pass);
+
+// Net force and torque of every grain from its pairs' forces, summed in
+// pair order: the reference the scatter must match bit for bit.
+void gatherGrainForces(const ContactLaw& law, const ContactStore& contacts, Grains& grains, ParallelPass& pass);
+
+}  // namespace grainlog

@@ -1,0 +1,299 @@
+#include "grainlog/engine/protocols/config.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <string>
+#include <type_traits>
+
+#include "grainlog/vocabulary/input_error.h"
+
+namespace grainlog {
+namespace {
+
+// Largest step factor at which a contact between the two lightest grains
+// still spans more than 10 steps: its duration is pi sqrt(m_min / (2 kn)),
+// i.e. 2.22 / factor steps.
+constexpr double kMaxStepFactor = 0.2;
+
+template <typename T>
+std::string text(const T& value) {
+  if constexpr (std::is_floating_point_v<T>)
+    return formatNumber(value);
+  else if constexpr (std::is_integral_v<T>)
+    return std::to_string(value);
+  else
+    return std::string(value);
+}
+
+template <typename T>
+void require(bool ok, const char* key, T value, const std::string& why) {
+  if (!ok) throw InputError(invalidValue(key, text(value), why));
+}
+
+void requirePositive(const char* key, double value) {
+  require(std::isfinite(value) && value > 0.0, key, value, "must be a finite number > 0");
+}
+
+void requireNonNegative(const char* key, double value) {
+  require(std::isfinite(value) && value >= 0.0, key, value, "must be a finite number >= 0");
+}
+
+constexpr double kPi = 3.14159265358979323846;
+
+// The limits below are estimates of what a scene does before it runs, so
+// that a run that cannot work is refused up front rather than failing after
+// hours. They use the generated packing's statistics (areas uniform in
+// [Amin, r^2 Amin], Dmax = 1) and sigma3 = 1.
+
+// Under a stress sigma a contact carries a force of order sigma D: an
+// overlap of about 2 sigma/kappa of a radius on average, and five times
+// that on the strongest chains and in the preparation's dynamic compression
+// (kappa = 51 and 100 still overshot 0.2 at tau = 4 in a 64-grain test).
+// The largest stress is sigma3 + biaxial.stop_tau.
+constexpr double kPeakOverlapPerMean = 5.0;
+
+// Estimates are shown to two digits.
+std::string estimate(double x) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.2g", x);
+  return text;
+}
+
+void checkStiffness(const EngineConfig& c) {
+  const double largest_stress = 1.0 + (c.run.protocol == Protocol::kPrepare ? 0.0 : c.biaxial.stop_tau);
+  const double needed = kPeakOverlapPerMean * 2.0 * largest_stress / c.numerics.max_overlap;
+  require(c.contact.kappa > needed, "contact.kappa", c.contact.kappa,
+          "too soft for numerics.max_overlap = " + formatNumber(c.numerics.max_overlap) +
+              " up to sigma = " + formatNumber(largest_stress) +
+              " sigma3 (1 + biaxial.stop_tau): overlaps reach about 2 sigma/kappa "
+              "of a radius on average and five times that in the strongest contacts; kappa must exceed " +
+              estimate(needed) + " (paper: 1000)");
+}
+
+// The cell of a generated packing after preparation (phi ~ 0.84) must
+// exceed twice the interaction reach Dmax + skin, as the neighbour list
+// requires; small cells come out anisotropic (N = 12 had h_x 15% below the
+// estimate), hence the margin.
+constexpr double kCellMargin = 1.25;
+void checkCellHoldsTheGrains(const EngineConfig& c) {
+  if (!c.grains.from_file.empty()) return;  // the file's cell is checked when it is read
+  const double r = c.grains.size_ratio;
+  const double mean_area = 0.5 * (kPi / 4.0) * (1.0 + 1.0 / (r * r));
+  const double side = std::sqrt(static_cast<double>(c.grains.count) * mean_area / 0.84);
+  const double reach = 1.0 + c.neighbor.skin / r;
+  require(side > kCellMargin * 2.0 * reach, "grains.count", c.grains.count,
+          "too few grains: the packed cell would be about " + estimate(side) +
+              " Dmax wide; the periodic "
+              "neighbour list needs more than twice the interaction reach Dmax + skin = " +
+              estimate(reach) + ", with a margin of " + estimate(kCellMargin) + " for the cell's anisotropy");
+}
+
+// Without viscous damping nothing takes the gas's energy away: the
+// preparation would never come to rest.
+void checkPreparationDissipates(const EngineConfig& c) {
+  const bool per_mass = c.contact.damping_form == DampingForm::kPerMass;
+  const char* key = per_mass ? "contact.damping_per_mass" : "contact.damping_ratio";
+  const double level = per_mass ? c.contact.damping_per_mass : c.contact.damping_ratio;
+  require(c.run.protocol == Protocol::kBiaxial || level > 0.0, key, level,
+          "must be > 0 to prepare a packing: without damping the gas never comes to rest (a biaxial test alone, "
+          "from grains.from_file, may run undamped)");
+}
+
+// LAMMPS's Berendsen cell rescales stress-controlled sides only.
+void checkBerendsenCell(const EngineConfig& c) {
+  if (c.cell.control != CellDynamics::kBerendsen) return;
+  requirePositive("cell.berendsen_time", c.cell.berendsen_time);
+  requirePositive("cell.bulk_modulus", c.cell.bulk_modulus);
+  require(c.biaxial.control == AxisDrive::kStress && c.biaxial.lateral_control == AxisDrive::kStress, "cell.control",
+          std::string("berendsen"),
+          "rescales stress-controlled sides only: set biaxial.control = stress and biaxial.lateral_control = stress, "
+          "or cell.control = inertial");
+}
+
+// The cell's oscillation, in elastic times T = 100 sqrt(N) steps: with the
+// packing's stiffness ~ kn / 2 per axis, its period is
+// P = 2 pi sqrt((1 + r^2) m N) / factor steps, so P / T depends on the mass
+// ratio m, r and the step factor only. Measured (N = 64, cell.damping = 0,
+// 2e6 steps): with r = 3, m = 1e-3 (P/T = 0.16) and 1 (5.0) prepare and
+// load, m = 1e-4 (0.05) and 10 (16) never settle; with r = 1, m = 1e-3
+// (0.07) prepares and loads.
+constexpr double kLightestCell = 0.06, kHeaviestCell = 10.0;  // bounds on P / T
+
+}  // namespace
+
+// P / T = 2 pi sqrt(2 m m_mean / m_min) / (100 factor); the generated
+// packing's m_mean / m_min is (1 + r^2) / 2. The heavy bound is the
+// preparation's (a cell that slow never settles); a biaxial test alone may
+// load through a heavy cell, which lags the load (docs/tradeoffs.md). A cell
+// whose sides are all strain-driven has no dynamics to check.
+void checkCellInertia(const EngineConfig& c, double mean_over_min_mass) {
+  const bool preparing = c.run.protocol != Protocol::kBiaxial;
+  const bool moving =
+      preparing || (c.cell.control == CellDynamics::kInertial &&
+                    (c.biaxial.control == AxisDrive::kStress || c.biaxial.lateral_control == AxisDrive::kStress));
+  if (!moving) return;
+  const double period_per_t =
+      2.0 * kPi * std::sqrt(2.0 * mean_over_min_mass * c.cell.mass_ratio) / (100.0 * c.time.step_factor);
+  require(!preparing || period_per_t <= kHeaviestCell, "cell.mass_ratio", c.cell.mass_ratio,
+          "too heavy: one oscillation of the cell would take " + estimate(period_per_t) +
+              " elastic times T = 100 sqrt(N) steps (at most " + formatNumber(kHeaviestCell) +
+              "); the cell could not follow the load and the preparation would not settle (paper: 0.001)");
+  require(period_per_t >= kLightestCell || c.cell.damping > 0.0, "cell.mass_ratio", c.cell.mass_ratio,
+          "too light for an undamped cell: it would ring with a period of " + estimate(period_per_t) + " T (at least " +
+              formatNumber(kLightestCell) +
+              ") and the load would not settle; raise it "
+              "or set cell.damping > 0 (paper: 0.001)");
+}
+
+int64_t snapshotEverySteps(const EngineConfig& config, size_t grain_count) {
+  if (config.output.snapshot_every_steps > 0) return config.output.snapshot_every_steps;
+  const double elastic_time = 100.0 * std::sqrt(static_cast<double>(grain_count));
+  const double factor = config.output.profile == LogProfile::kMinimal ? 100.0 : 1.0;
+  return std::max<int64_t>(1, std::llround(factor * elastic_time));
+}
+
+double snapshotEveryEps1(const EngineConfig& config) {
+  return config.output.profile == LogProfile::kMinimal ? 0.0 : config.output.snapshot_every_eps1;
+}
+
+const char* logProfileName(LogProfile profile) {
+  return profile == LogProfile::kMinimal ? "minimal" : "full";
+}
+
+const char* snapshotPrecisionName(SnapshotPrecision precision) {
+  return precision == SnapshotPrecision::kFloat32 ? "float32" : "float64";
+}
+
+const char* leverArmName(LeverArm lever_arm) {
+  return lever_arm == LeverArm::kRadius ? "radius" : "contact_point";
+}
+
+const char* tangentialSpringName(TangentialSpring spring) {
+  return spring == TangentialSpring::kProject ? "project" : "rotate";
+}
+
+const char* arithmeticPrecisionName(ArithmeticPrecision precision) {
+  return precision == ArithmeticPrecision::kMixed ? "mixed" : "double";
+}
+
+const char* pairWalkName(PairWalk walk) {
+  return walk == PairWalk::kScalar ? "scalar" : "vector";
+}
+
+const char* dampingFormName(DampingForm form) {
+  return form == DampingForm::kPerMass ? "per_mass" : "ratio";
+}
+
+const char* normalForceName(NormalForceSign sign) {
+  return sign == NormalForceSign::kSigned ? "signed" : "clamped";
+}
+
+const char* cellControlName(CellDynamics dynamics) {
+  return dynamics == CellDynamics::kBerendsen ? "berendsen" : "inertial";
+}
+
+const char* axisDriveName(AxisDrive drive) {
+  return drive == AxisDrive::kStrain ? "strain" : "stress";
+}
+
+const char* protocolName(Protocol protocol) {
+  switch (protocol) {
+    case Protocol::kPrepare: return "prepare";
+    case Protocol::kBiaxial: return "biaxial";
+    case Protocol::kPrepareThenBiaxial: return "prepare+biaxial";
+  }
+  return "?";
+}
+
+void validate(const EngineConfig& c) {
+  require(c.grains.count >= 2, "grains.count", c.grains.count, "needs at least 2 grains");
+  require(c.grains.count <= (int64_t{1} << 31), "grains.count", c.grains.count, "grain ids are 32-bit");
+  require(c.grains.seed >= 0, "grains.seed", c.grains.seed, "must be >= 0");
+  require(std::isfinite(c.grains.size_ratio) && c.grains.size_ratio >= 1.0, "grains.size_ratio", c.grains.size_ratio,
+          "Dmax / Dmin must be >= 1 (Dmax smaller than Dmin)");
+
+  requirePositive("contact.kappa", c.contact.kappa);
+  requirePositive("contact.stiffness_ratio", c.contact.stiffness_ratio);
+  requireNonNegative("contact.mu", c.contact.mu);
+  requireNonNegative("contact.damping_ratio", c.contact.damping_ratio);
+
+  requirePositive("time.step_factor", c.time.step_factor);
+  require(c.time.step_factor <= kMaxStepFactor, "time.step_factor", c.time.step_factor,
+          "too large: a contact would last fewer than 11 steps and go unresolved (at most 0.2; paper: 0.04)");
+  // Explicit damping is stable while gamma dt / m_ij < 2 for the lightest pair:
+  // 2 zeta sqrt(2) factor < 2.
+  require(c.contact.damping_ratio * std::sqrt(2.0) * c.time.step_factor < 1.0, "contact.damping_ratio",
+          c.contact.damping_ratio,
+          "too large for time.step_factor = " + formatNumber(c.time.step_factor) +
+              ": the explicit viscous term would be unstable (zeta * sqrt(2) * factor < 1)");
+
+  requireNonNegative("contact.damping_per_mass", c.contact.damping_per_mass);
+  // gamma_n / m_ij = damping_per_mass: the explicit term is stable while
+  // damping_per_mass dt < 2 (checked for a generated packing, whose
+  // lightest disk has Dmin = 1 / size_ratio; a packing from a file is
+  // checked when its dt is known).
+  if (c.contact.damping_form == DampingForm::kPerMass && c.grains.from_file.empty()) {
+    const double m_min = kPi / (4.0 * c.grains.size_ratio * c.grains.size_ratio);
+    const double dt = c.time.step_factor * std::sqrt(m_min / c.contact.kappa);
+    require(c.contact.damping_per_mass * dt < 1.0, "contact.damping_per_mass", c.contact.damping_per_mass,
+            "too large for dt = " + estimate(dt) + ": the explicit viscous term would be unstable (rate * dt < 1)");
+  }
+  requirePositive("cell.mass_ratio", c.cell.mass_ratio);
+  requireNonNegative("cell.damping", c.cell.damping);
+  requirePositive("neighbor.skin", c.neighbor.skin);
+  require(c.neighbor.skin <= 10.0, "neighbor.skin", c.neighbor.skin, "more than 10 Dmin is never useful");
+
+  require(std::isfinite(c.prepare.phi_initial) && c.prepare.phi_initial > 0.0 && c.prepare.phi_initial <= 0.6,
+          "prepare.phi_initial", c.prepare.phi_initial,
+          "must be in (0, 0.6]: a random gas of disks cannot be placed denser");
+  requirePositive("prepare.inertial_number", c.prepare.inertial_number);
+  requirePositive("prepare.stress_tolerance", c.prepare.stress_tolerance);
+  requirePositive("prepare.velocity_tolerance", c.prepare.velocity_tolerance);
+  requirePositive("prepare.force_tolerance", c.prepare.force_tolerance);
+  require(c.prepare.check_every >= 1, "prepare.check_every", c.prepare.check_every, "must be >= 1");
+  require(c.prepare.max_steps >= 1, "prepare.max_steps", c.prepare.max_steps, "must be >= 1");
+
+  requireNonNegative("biaxial.dsigma1", c.biaxial.dsigma1);
+  // A stress ramp of zero loads nothing: only run.max_steps would stop the test.
+  require(c.run.protocol == Protocol::kPrepare || c.biaxial.control != AxisDrive::kStress || c.biaxial.dsigma1 > 0.0,
+          "biaxial.dsigma1", c.biaxial.dsigma1,
+          "must be > 0 under biaxial.control = stress (nothing would load the packing; to hold the axial side, "
+          "set biaxial.control = strain with biaxial.strain_rate = 0)");
+  require(std::isfinite(c.biaxial.strain_rate), "biaxial.strain_rate", c.biaxial.strain_rate, "must be finite");
+  require(std::isfinite(c.biaxial.lateral_strain_rate), "biaxial.lateral_strain_rate", c.biaxial.lateral_strain_rate,
+          "must be finite");
+  requirePositive("biaxial.stop_tau", c.biaxial.stop_tau);
+  requirePositive("biaxial.stop_eps1", c.biaxial.stop_eps1);
+  requirePositive("biaxial.stop_inertial_number", c.biaxial.stop_inertial_number);
+
+  require(c.run.max_steps >= 0, "run.max_steps", c.run.max_steps, "must be >= 0");
+  require(c.run.threads >= 1 && c.run.threads <= 1024, "run.threads", c.run.threads, "must be in [1, 1024]");
+  require(c.run.protocol != Protocol::kBiaxial || !c.grains.from_file.empty(), "run.protocol", std::string("biaxial"),
+          "a biaxial test alone needs a prepared packing: set grains.from_file");
+  require(!c.output.dir.empty(), "output.dir", std::string("\"\""), "must name a directory");
+  // The config is kept as INI text (run.ini, the header): a control
+  // character would not read back, and the run could never be resumed.
+  require(std::none_of(c.output.dir.begin(), c.output.dir.end(),
+                       [](char ch) { return static_cast<unsigned char>(ch) < 0x20; }),
+          "output.dir", std::string("(a name with a control character)"),
+          "must not hold a newline, tab or other control character (the config is kept as INI text)");
+  require(c.output.macro_every >= 1, "output.macro_every", c.output.macro_every, "must be >= 1");
+  require(c.output.snapshot_every_steps >= 0, "output.snapshot_every_steps", c.output.snapshot_every_steps,
+          "must be >= 0 (0: 100 sqrt(N))");
+  requireNonNegative("output.snapshot_every_eps1", c.output.snapshot_every_eps1);
+  requirePositive("output.snapshot_max_inertial_number", c.output.snapshot_max_inertial_number);
+  require(c.output.event_force_bits >= 0 && c.output.event_force_bits <= 23, "output.event_force_bits",
+          c.output.event_force_bits, "must be 0..23 (23: float32 exactly)");
+  require(std::isfinite(c.numerics.max_overlap) && c.numerics.max_overlap > 0.0 && c.numerics.max_overlap <= 1.0,
+          "numerics.max_overlap", c.numerics.max_overlap, "must be in (0, 1]");
+
+  checkStiffness(c);
+  checkCellHoldsTheGrains(c);
+  checkPreparationDissipates(c);
+  checkBerendsenCell(c);
+  // A packing from a file is checked with its own masses once it is read.
+  if (c.grains.from_file.empty()) checkCellInertia(c, 0.5 * (1.0 + c.grains.size_ratio * c.grains.size_ratio));
+}
+
+}  // namespace grainlog
