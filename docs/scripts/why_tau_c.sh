@@ -1,0 +1,45 @@
+#!/usr/bin/env bash
+# The paired runs of docs/reproduction.md's "Why tau_c differs": on packings
+# LAMMPS prepared (tests/lammps_reference/prepare.in, N = 2500, one seed
+# each), LAMMPS's Berendsen biaxial deck (tests/lammps_reference/berendsen.in)
+# and grainlog-sim with examples/lammps_biaxial.ini, both at dsigma1 = 1e-6
+# per step into dense flow. Resumable: a seed whose outputs exist is skipped.
+#   docs/scripts/why_tau_c.sh WORK SEED... [BUILD_DIR=build via $BUILD]
+# Writes WORK/seed_S/{packing.data, dt.txt, lammps.thermo (step, pxx, pyy,
+# lx, ly, ke every 1000 steps), grainlog/ (the run log, minimal profile, a
+# macro sample every 1000 steps)}; docs/scripts/why_tau_c_table.py WORK
+# prints the table. Needs Debian's lammps (lmp).
+set -euo pipefail
+root=$(cd "$(dirname "$0")/../.." && pwd)
+build=${BUILD:-$root/build}
+work=${1:?usage: why_tau_c.sh WORK SEED...}
+shift
+mkdir -p "$work"
+work=$(cd "$work" && pwd)
+steps=2600000  # tau up to 2.6: past every tau_c measured so far
+for seed in "$@"; do
+  dir="$work/seed_$seed"
+  mkdir -p "$dir"
+  cd "$dir"
+  if [ ! -s packing.data ]; then
+    lmp -in "$root/tests/lammps_reference/prepare.in" -var n 2500 -var seed "$seed" -var out packing.tmp \
+      -log prepare.log > /dev/null
+    mv packing.tmp packing.data
+  fi
+  if [ ! -s lammps.thermo ]; then
+    # Deep in dense flow LAMMPS may stop on its own (lost atoms): the rows
+    # up to there are the run.
+    lmp -in "$root/tests/lammps_reference/berendsen.in" -var packing packing.data -var steps "$steps" \
+      -var gamman 132.7 -var newton on -var every 1000 -log lammps.log > /dev/null || true
+    awk '/^ *Step +c_loading_press/ { header = 1; next } header && /^ *[0-9]+ / && !seen[$1]++ { print } /^Loop time/ { header = 0 }' \
+      lammps.log > lammps.thermo.tmp
+    mv lammps.thermo.tmp lammps.thermo
+  fi
+  if [ ! -s grainlog/result.ini ]; then
+    # Pdamp = 1000 dt of this packing, with the 15 digits LAMMPS passes.
+    pdamp=$(python3 -c "print('%.15g' % (1000 * float(open('dt.txt').read())))")
+    "$build/engine/grainlog-sim" "$root/examples/lammps_biaxial.ini" --grains.from_file="$dir/packing.data" \
+      --cell.berendsen_time="$pdamp" --output.macro_every=1000 --output.profile=minimal \
+      --output.dir="$dir/grainlog" --overwrite > grainlog.out 2>&1
+  fi
+done
