@@ -189,11 +189,40 @@ TEST_F(Refusals, NoCommandReplacesALogsOwnFiles) {
   const std::string header = readFile(run + "/header.h5");
   const Result r = reanalyze("summarize " + run + " --out " + run + "/header.h5");
   EXPECT_EQ(r.exit_code, 2) << r.output;
-  EXPECT_NE(r.output.find("exists and is not a run summary"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("lies in the run log"), std::string::npos) << r.output;
   EXPECT_EQ(readFile(run + "/header.h5"), header) << "the log's header is untouched";
+  // A file that is not a summary is never replaced, outside a log too.
+  write("notes.h5", "my notes");
+  const Result notes = reanalyze("summarize " + run + " --out " + out("notes.h5"));
+  EXPECT_EQ(notes.exit_code, 2) << notes.output;
+  EXPECT_NE(notes.output.find("exists and is not a run summary"), std::string::npos) << notes.output;
   // A summary is replaced by a new one.
   ASSERT_EQ(reanalyze("summarize " + run + " --out " + out("s.h5")).exit_code, 0);
   EXPECT_EQ(reanalyze("summarize " + run + " --out " + out("s.h5")).exit_code, 0);
+}
+
+// A run directory is the engine's: no command writes into it, wherever in
+// it --out points, and export's default lies beside the log.
+TEST_F(Refusals, NoCommandWritesIntoARunLog) {
+  const std::string run = copyOf("a");
+  for (const std::string& command :
+       {"summarize " + run + " --out " + run + "/snapshots/s.h5", "chi4 " + run + " --out " + run + "/chi4",
+        "collapse " + run + " --out " + run + "/collapse", "compare " + run + " --out " + run + "/compare",
+        "figures " + run + " --out " + run + "/figures",
+        "multiscale " + run + " --field strain --states step:0 --windows 1e-5 --out " + run + "/curves.csv",
+        "export " + run + " --snapshots all --format csv --out " + run + "/csv"}) {
+    const Result r = reanalyze(command);
+    EXPECT_EQ(r.exit_code, 2) << command << "\n" << r.output;
+    EXPECT_NE(r.output.find("lies in the run log"), std::string::npos) << command << "\n" << r.output;
+  }
+  // Spelt through .., a path beside the log is beside it.
+  EXPECT_EQ(reanalyze("chi4 " + run + " --out " + run + "/../chi4_beside").output.find("lies in the run log"),
+            std::string::npos);
+  EXPECT_FALSE(std::filesystem::exists(run + "/chi4"));
+  EXPECT_FALSE(std::filesystem::exists(run + "/csv"));
+  const Result exported = reanalyze("export " + run + " --snapshots all --format csv");
+  ASSERT_EQ(exported.exit_code, 0) << exported.output;
+  EXPECT_TRUE(std::filesystem::is_directory(run + "-export-csv")) << exported.output;
 }
 
 TEST_F(Refusals, AnExportNeverMixesWithAnEarlierOne) {

@@ -82,6 +82,7 @@ int chi4Command(const Arguments& args) {
   positional.add("logs", -1);
   po::variables_map vm;
   if (!parseArguments(args, kUsage, options, positional, vm)) return kExitOk;
+  refuseOutputInRunLog(o.out);
   if (vm.count("init-spacing") && !(settings.init_spacing > 0.0))
     throw std::invalid_argument("--init-spacing " + showNumber(settings.init_spacing) + " must be positive");
   checkSummarySettings(settings);

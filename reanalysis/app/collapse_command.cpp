@@ -60,6 +60,7 @@ int collapseCommand(const Arguments& args) {
   positional.add("logs", -1);
   po::variables_map vm;
   if (!parseArguments(args, kUsage, options, positional, vm)) return kExitOk;
+  refuseOutputInRunLog(out);
   if (study.bootstrap < 0 || study.bootstrap > 100000)
     throw std::invalid_argument("--bootstrap " + std::to_string(study.bootstrap) + ": 0 to 100000");
   CollapseRequest request;

@@ -83,6 +83,7 @@ int compareCommand(const Arguments& args) {
   positional.add("logs", -1);
   po::variables_map vm;
   if (!parseArguments(args, kUsage, options, positional, vm)) return kExitOk;
+  refuseOutputInRunLog(out);
   const std::vector<double> deltas =
       parseStates("delta:" + settings.deltas).values;  // refuse a bad list before any work
   checkSummarySettings(settings);

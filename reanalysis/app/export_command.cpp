@@ -54,7 +54,8 @@ int exportCommand(const Arguments& args) {
   options.add_options()("log", po::value<std::string>(&dir)->required(), "the run log")(
       "snapshots", po::value<std::string>(&range_text)->required(), "steps A:B (inclusive; A: or :B or all)")(
       "format", po::value<std::string>(&format_text)->required(), "vtk, h5md, lammps-dump or csv")(
-      "out", po::value<std::string>(&out), "output directory (default LOG/export-FORMAT)")(
+      "out", po::value<std::string>(&out),
+      "output directory, not inside the log (default: LOG-export-FORMAT beside it)")(
       "author", po::value<std::string>(&provenance.author)->default_value(provenance.author),
       "the H5MD file's author (default: $USER)");
   po::positional_options_description positional;
@@ -68,7 +69,13 @@ int exportCommand(const Arguments& args) {
   const ExportFormat format = parseExportFormat(format_text);
   const StepRange range = parseRange(range_text);
   const log::RunLogReader reader(dir);
-  if (out.empty()) out = dir + "/export-" + format_text;
+  if (out.empty()) {
+    const std::filesystem::path log_dir = std::filesystem::path(dir).lexically_normal();
+    const std::string name = (log_dir.has_filename() ? log_dir : log_dir.parent_path()).filename().string();
+    out = ((log_dir.has_filename() ? log_dir : log_dir.parent_path()).parent_path() / (name + "-export-" + format_text))
+              .string();
+  }
+  refuseOutputInRunLog(out);
   // Frames of an earlier export would mix with these in the client's series.
   if (std::filesystem::is_directory(out) && !std::filesystem::is_empty(out))
     throw std::invalid_argument("--out " + out + " is not empty (an earlier export?): name a new or empty folder");

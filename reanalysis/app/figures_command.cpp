@@ -83,6 +83,7 @@ int figuresCommand(const Arguments& args) {
   positional.add("log", 1);
   po::variables_map vm;
   if (!parseArguments(args, kUsage, options, positional, vm)) return kExitOk;
+  refuseOutputInRunLog(out);
   if (!(region > 0.0)) throw std::invalid_argument("--region " + showNumber(region) + " must be positive");
 
   MultiscaleSession session(dir, common, true);

@@ -39,6 +39,7 @@ int mapCommand(const Arguments& args) {
   positional.add("log", 1);
   po::variables_map vm;
   if (!parseArguments(args, kUsage, options, positional, vm)) return kExitOk;
+  refuseOutputInRunLog(out);
   if (!(side > 0.0)) throw std::invalid_argument("--W " + showNumber(side) + " must be positive");
 
   SweepRequest request = sweepRequest(common, parseField(field_text), state);

@@ -36,6 +36,7 @@ int multiscaleCommand(const Arguments& args) {
   positional.add("log", 1);
   po::variables_map vm;
   if (!parseArguments(args, kUsage, options, positional, vm)) return kExitOk;
+  refuseOutputInRunLog(out);
 
   SweepRequest request = sweepRequest(common, parseField(field), states);
   MultiscaleSession session(dir, common, request.states.kind == StateList::Kind::kDelta);
