@@ -1,8 +1,8 @@
 // examples/lammps_biaxial.ini as a user runs it, from the repository root,
 // against LAMMPS's own run of its deck (tests/lammps_reference/berendsen.in
 // on the anchors' 2500-disk packing that LAMMPS prepared, 5000 steps of
-// loading; the suite never runs LAMMPS): the barostat's pressures and the
-// box every 500 steps, and the kinetic energy at the end, within round-off's
+// loading; the suite never runs LAMMPS): the barostat's pressures, the box
+// and the translational kinetic energy every 500 steps, within round-off's
 // growth (LAMMPS's own with newton on against off, tests/support/lammps_dump.h).
 #include <gtest/gtest.h>
 
@@ -46,7 +46,9 @@ TEST_F(LammpsExample, FollowsLammpsBerendsenRunOnItsPacking) {
   // the row before gives (thermo divides by the rescaled area).
   const grainlog::testing::Result r =
       runProgram("cd " + kSource + " && " GRAINLOG_SIM,
-                 "examples/lammps_biaxial.ini --run.max_steps=5000 --output.macro_every=1 --output.dir=" + run);
+                 "examples/lammps_biaxial.ini --run.max_steps=5000 --output.macro_every=1 "
+                 "--output.snapshot_every_steps=500 --output.dir=" +
+                     run);
   ASSERT_EQ(r.exit_code, 0) << r.output;
   const std::vector<log::MacroRecord> rows = macroRows(run);
   ASSERT_EQ(rows.size(), 5001u);
@@ -71,14 +73,22 @@ TEST_F(LammpsExample, FollowsLammpsBerendsenRunOnItsPacking) {
     ++compared;
   }
   EXPECT_EQ(compared, 11);  // step 1, then every 500 steps
-  // The translational kinetic energy per disk of the final state.
-  const Packing end = loadPacking(run + "/final.h5");
-  double ke = 0.0;
-  for (size_t k = 0; k < end.grains.size(); ++k)
-    ke += 0.5 * end.grains.props.mass[k] *
-          (end.grains.state.ux[k] * end.grains.state.ux[k] + end.grains.state.uy[k] * end.grains.state.uy[k]);
-  ke /= static_cast<double>(end.grains.size());
-  const double lammps_ke = lammps.at(5000)[4];
-  EXPECT_LT(relative(lammps_ke, ke),
-            lammps_dump::roundOffBound(relative(lammps_ke, newton_on.at(5000)[4]), 0.0, 100.0));
+  // The translational kinetic energy per disk, from the snapshots.
+  const log::RunLogReader reader(run);
+  int kinetic_compared = 0;
+  for (const log::SnapshotEntry& entry : reader.snapshots()) {
+    if (entry.step == 0 || !lammps.count(entry.step)) continue;
+    const log::StateRecord state = reader.readSnapshot(entry);
+    double ke = 0.0;
+    for (size_t k = 0; k < state.mass.size(); ++k)
+      ke += 0.5 * state.mass[k] * (state.ux[k] * state.ux[k] + state.uy[k] * state.uy[k]);
+    ke /= static_cast<double>(state.mass.size());
+    const double theirs = lammps.at(entry.step)[4];
+    // A packing at rest: its seed is larger (tests/test_lammps_berendsen.cpp).
+    EXPECT_LT(relative(theirs, ke),
+              lammps_dump::roundOffBound(relative(theirs, newton_on.at(entry.step)[4]), 0.0, 100.0))
+        << "kinetic energy at step " << entry.step;
+    ++kinetic_compared;
+  }
+  EXPECT_EQ(kinetic_compared, 10);
 }

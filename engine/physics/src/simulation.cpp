@@ -65,9 +65,14 @@ StepStatus Simulation::step() {
   return checkHealth();
 }
 
-void Simulation::validateStructures() const {
-  for (const std::string& problem : {grainProblem(grains_), contactStoreProblem(contacts_, grains_),
-                                     scatterPlanProblem(scatter_plan_, contacts_, grains_.size())})
+// Every step the pair structures; the grains' ids (which no step changes)
+// whenever the pairs are replaced.
+void Simulation::validateStructures() {
+  const bool rebuilt = neighbors_.buildCount() != validated_builds_;
+  validated_builds_ = neighbors_.buildCount();
+  for (const std::string& problem :
+       {rebuilt ? grainProblem(grains_) : std::string(), contactStoreProblem(contacts_, grains_),
+        scatterPlanProblem(scatter_plan_, contacts_, grains_.size())})
     GRAINLOG_ASSERT(problem.empty(), problem.c_str());
 }
 

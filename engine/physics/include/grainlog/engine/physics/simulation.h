@@ -102,7 +102,7 @@ class Simulation {
   void updateCell();
   StepStatus checkHealth() const;
   // The whole-structure checks of validation.h (kValidate builds only).
-  void validateStructures() const;
+  void validateStructures();
   void adoptNewPairs();
   void assignPairDamping();
 
@@ -115,6 +115,7 @@ class Simulation {
   StepRuntime runtime_;
   ScatterPlan scatter_plan_;
   GrainRecordSet grain_records_;  // the vector kernel's copy of the grains, written by the drift
+  long validated_builds_ = -1;    // the neighbour builds validateStructures() has seen
   PhaseProfile profile_;
   int64_t step_ = 0;
   StressTensor internal_stress_;
