@@ -308,4 +308,4 @@ TEST_P(LammpsDampedTrajectory, TheOtherFormOfTheNormalForceIsFarFromThisReferenc
 
 INSTANTIATE_TEST_SUITE_P(LammpsForms, LammpsDampedTrajectory,
                          ::testing::Values(NormalForceSign::kSigned, NormalForceSign::kClamped),
-                         [](const auto& info) { return std::string(normalForceName(info.param)); });
+                         [](const auto& info) { return std::string(nameOf(kNormalForceWords, info.param)); });

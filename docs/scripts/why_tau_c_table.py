@@ -67,18 +67,21 @@ def grainlog_series(seed_dir, m_mean):
 
 
 def measures(s):
-    tau_c = critical_tau(s)
-    out = {"tau_c": tau_c, "first_tau_above": None, "max_i_below_09": None, "eps1_at_tau_c": None,
+    """tau_c by the I rule, with where it is (eps1, mu there); the first tau
+    with I above 1e-4; the largest I before tau first reaches 0.9 tau_c."""
+    out = {"tau_c": critical_tau(s), "first_tau_above": None, "max_i_below_09": None, "eps1_at_tau_c": None,
            "mu_at_tau_c": None}
-    above = np.nonzero(s["inertial_number"][1:] > QUASI_STATIC)[0]
+    inertial, tau = s["inertial_number"][1:], s["tau"][1:]  # the first row has no interval
+    above = np.nonzero(inertial > QUASI_STATIC)[0]
     if len(above):
-        out["first_tau_above"] = float(s["tau"][1:][above[0]])
-    if tau_c is not None:
-        early = s["tau"][1:] < 0.9 * tau_c
-        out["max_i_below_09"] = float(np.max(s["inertial_number"][1:][early])) if early.any() else None
-        at = int(np.argmin(np.abs(s["tau"] - tau_c)))
-        out["eps1_at_tau_c"] = float(s["eps1"][at])
-        out["mu_at_tau_c"] = float(s["mu"][at])
+        out["first_tau_above"] = float(tau[above[0]])
+    if out["tau_c"] is not None:
+        critical = np.nonzero(inertial < QUASI_STATIC)[0][-1] + 1  # the sample critical_tau takes
+        out["eps1_at_tau_c"] = float(s["eps1"][1:][critical])
+        out["mu_at_tau_c"] = float(s["mu"][1:][critical])
+        reached = np.nonzero(tau >= 0.9 * out["tau_c"])[0]
+        before = inertial[: reached[0]] if len(reached) else inertial
+        out["max_i_below_09"] = float(np.max(before)) if len(before) else None
     return out
 
 
@@ -87,8 +90,8 @@ def mean_se(values):
     if len(v) == 0:
         return "-"
     if len(v) == 1:
-        return "%.3f (n = 1)" % v[0]
-    return "%.3f +- %.3f (n = %d)" % (v.mean(), v.std(ddof=1) / math.sqrt(len(v)), len(v))
+        return "%.4g (n = 1)" % v[0]
+    return "%.4g +- %.2g (n = %d)" % (v.mean(), v.std(ddof=1) / math.sqrt(len(v)), len(v))
 
 
 def main():

@@ -4,9 +4,9 @@
 #include <fstream>
 #include <sstream>
 
-#include "grainlog/vocabulary/input_error.h"
 #include "grainlog/log_format/format_error.h"
 #include "grainlog/log_format/run_log.h"
+#include "grainlog/vocabulary/input_error.h"
 
 namespace po = boost::program_options;
 
@@ -35,18 +35,18 @@ struct WordKeys {
 };
 
 WordKeys wordsFrom(const EngineConfig& c) {
-  return {protocolName(c.run.protocol),
-          logProfileName(c.output.profile),
-          snapshotPrecisionName(c.output.strain_snapshot_precision),
-          leverArmName(c.contact.lever_arm),
-          tangentialSpringName(c.contact.tangential_spring),
-          dampingFormName(c.contact.damping_form),
-          normalForceName(c.contact.normal_force),
-          cellControlName(c.cell.control),
-          axisDriveName(c.biaxial.control),
-          axisDriveName(c.biaxial.lateral_control),
-          arithmeticPrecisionName(c.numerics.precision),
-          pairWalkName(c.numerics.pair_kernel)};
+  return {nameOf(kProtocolWords, c.run.protocol),
+          nameOf(kLogProfileWords, c.output.profile),
+          nameOf(kSnapshotPrecisionWords, c.output.strain_snapshot_precision),
+          nameOf(kLeverArmWords, c.contact.lever_arm),
+          nameOf(kTangentialSpringWords, c.contact.tangential_spring),
+          nameOf(kDampingFormWords, c.contact.damping_form),
+          nameOf(kNormalForceWords, c.contact.normal_force),
+          nameOf(kCellControlWords, c.cell.control),
+          nameOf(kAxisDriveWords, c.biaxial.control),
+          nameOf(kAxisDriveWords, c.biaxial.lateral_control),
+          nameOf(kPrecisionWords, c.numerics.precision),
+          nameOf(kPairWalkWords, c.numerics.pair_kernel)};
 }
 
 // The config keys. Every field of EngineConfig appears exactly once here.
@@ -163,86 +163,27 @@ po::options_description programOptions() {
   return d;
 }
 
-SnapshotPrecision parseSnapshotPrecision(const std::string& text) {
-  if (text == "float64") return SnapshotPrecision::kFloat64;
-  if (text == "float32") return SnapshotPrecision::kFloat32;
-  throw InputError(invalidValue("output.strain_snapshot_precision", text, "must be float64 or float32"));
-}
-
-LogProfile parseLogProfile(const std::string& text) {
-  if (text == "full") return LogProfile::kFull;
-  if (text == "minimal") return LogProfile::kMinimal;
-  throw InputError(invalidValue("output.profile", text, "must be full or minimal"));
-}
-
-TangentialSpring parseTangentialSpring(const std::string& text) {
-  if (text == "rotate") return TangentialSpring::kRotate;
-  if (text == "project") return TangentialSpring::kProject;
-  throw InputError(invalidValue("contact.tangential_spring", text, "must be rotate or project"));
-}
-
-DampingForm parseDampingForm(const std::string& text) {
-  if (text == "ratio") return DampingForm::kRatio;
-  if (text == "per_mass") return DampingForm::kPerMass;
-  throw InputError(invalidValue("contact.damping_form", text, "must be ratio or per_mass"));
-}
-
-NormalForceSign parseNormalForce(const std::string& text) {
-  if (text == "clamped") return NormalForceSign::kClamped;
-  if (text == "signed") return NormalForceSign::kSigned;
-  throw InputError(invalidValue("contact.normal_force", text, "must be clamped or signed"));
-}
-
-CellDynamics parseCellControl(const std::string& text) {
-  if (text == "inertial") return CellDynamics::kInertial;
-  if (text == "berendsen") return CellDynamics::kBerendsen;
-  throw InputError(invalidValue("cell.control", text, "must be inertial or berendsen"));
-}
-
-LeverArm parseLeverArm(const std::string& text) {
-  if (text == "contact_point") return LeverArm::kContactPoint;
-  if (text == "radius") return LeverArm::kRadius;
-  throw InputError(invalidValue("contact.lever_arm", text, "must be contact_point or radius"));
-}
-
-ArithmeticPrecision parsePrecision(const std::string& text) {
-  if (text == "double") return ArithmeticPrecision::kDouble;
-  if (text == "mixed") return ArithmeticPrecision::kMixed;
-  throw InputError(invalidValue("numerics.precision", text, "must be double or mixed"));
-}
-
-PairWalk parsePairWalk(const std::string& text) {
-  if (text == "vector") return PairWalk::kVector;
-  if (text == "scalar") return PairWalk::kScalar;
-  throw InputError(invalidValue("numerics.pair_kernel", text, "must be vector or scalar"));
-}
-
-AxisDrive parseAxisDrive(const char* name, const std::string& text) {
-  if (text == "stress") return AxisDrive::kStress;
-  if (text == "strain") return AxisDrive::kStrain;
-  throw InputError(invalidValue(name, text, "must be stress or strain"));
-}
-
-Protocol parseProtocol(const std::string& text) {
-  if (text == "prepare") return Protocol::kPrepare;
-  if (text == "biaxial") return Protocol::kBiaxial;
-  if (text == "prepare+biaxial") return Protocol::kPrepareThenBiaxial;
-  throw InputError(invalidValue("run.protocol", text, "must be prepare, biaxial or prepare+biaxial"));
+// The value of a word key, or an InputError naming the key and its words.
+template <typename Enum, size_t N>
+Enum parseWord(const char* key, const std::string& text, const Words<Enum, N>& words) {
+  if (const std::optional<Enum> value = valueOf(words, text)) return *value;
+  throw InputError(invalidValue(key, text, "must be " + wordList(words)));
 }
 
 void applyWords(const WordKeys& words, EngineConfig& c) {
-  c.run.protocol = parseProtocol(words.protocol);
-  c.output.profile = parseLogProfile(words.profile);
-  c.output.strain_snapshot_precision = parseSnapshotPrecision(words.strain_snapshot_precision);
-  c.contact.lever_arm = parseLeverArm(words.lever_arm);
-  c.contact.tangential_spring = parseTangentialSpring(words.tangential_spring);
-  c.contact.damping_form = parseDampingForm(words.damping_form);
-  c.contact.normal_force = parseNormalForce(words.normal_force);
-  c.cell.control = parseCellControl(words.cell_control);
-  c.biaxial.control = parseAxisDrive("biaxial.control", words.axial_control);
-  c.biaxial.lateral_control = parseAxisDrive("biaxial.lateral_control", words.lateral_control);
-  c.numerics.precision = parsePrecision(words.precision);
-  c.numerics.pair_kernel = parsePairWalk(words.pair_kernel);
+  c.run.protocol = parseWord("run.protocol", words.protocol, kProtocolWords);
+  c.output.profile = parseWord("output.profile", words.profile, kLogProfileWords);
+  c.output.strain_snapshot_precision =
+      parseWord("output.strain_snapshot_precision", words.strain_snapshot_precision, kSnapshotPrecisionWords);
+  c.contact.lever_arm = parseWord("contact.lever_arm", words.lever_arm, kLeverArmWords);
+  c.contact.tangential_spring = parseWord("contact.tangential_spring", words.tangential_spring, kTangentialSpringWords);
+  c.contact.damping_form = parseWord("contact.damping_form", words.damping_form, kDampingFormWords);
+  c.contact.normal_force = parseWord("contact.normal_force", words.normal_force, kNormalForceWords);
+  c.cell.control = parseWord("cell.control", words.cell_control, kCellControlWords);
+  c.biaxial.control = parseWord("biaxial.control", words.axial_control, kAxisDriveWords);
+  c.biaxial.lateral_control = parseWord("biaxial.lateral_control", words.lateral_control, kAxisDriveWords);
+  c.numerics.precision = parseWord("numerics.precision", words.precision, kPrecisionWords);
+  c.numerics.pair_kernel = parseWord("numerics.pair_kernel", words.pair_kernel, kPairWalkWords);
 }
 
 std::string anyText(const boost::any& v) {

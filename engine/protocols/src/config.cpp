@@ -157,55 +157,6 @@ double snapshotEveryEps1(const EngineConfig& config) {
   return config.output.profile == LogProfile::kMinimal ? 0.0 : config.output.snapshot_every_eps1;
 }
 
-const char* logProfileName(LogProfile profile) {
-  return profile == LogProfile::kMinimal ? "minimal" : "full";
-}
-
-const char* snapshotPrecisionName(SnapshotPrecision precision) {
-  return precision == SnapshotPrecision::kFloat32 ? "float32" : "float64";
-}
-
-const char* leverArmName(LeverArm lever_arm) {
-  return lever_arm == LeverArm::kRadius ? "radius" : "contact_point";
-}
-
-const char* tangentialSpringName(TangentialSpring spring) {
-  return spring == TangentialSpring::kProject ? "project" : "rotate";
-}
-
-const char* arithmeticPrecisionName(ArithmeticPrecision precision) {
-  return precision == ArithmeticPrecision::kMixed ? "mixed" : "double";
-}
-
-const char* pairWalkName(PairWalk walk) {
-  return walk == PairWalk::kScalar ? "scalar" : "vector";
-}
-
-const char* dampingFormName(DampingForm form) {
-  return form == DampingForm::kPerMass ? "per_mass" : "ratio";
-}
-
-const char* normalForceName(NormalForceSign sign) {
-  return sign == NormalForceSign::kSigned ? "signed" : "clamped";
-}
-
-const char* cellControlName(CellDynamics dynamics) {
-  return dynamics == CellDynamics::kBerendsen ? "berendsen" : "inertial";
-}
-
-const char* axisDriveName(AxisDrive drive) {
-  return drive == AxisDrive::kStrain ? "strain" : "stress";
-}
-
-const char* protocolName(Protocol protocol) {
-  switch (protocol) {
-    case Protocol::kPrepare: return "prepare";
-    case Protocol::kBiaxial: return "biaxial";
-    case Protocol::kPrepareThenBiaxial: return "prepare+biaxial";
-  }
-  return "?";
-}
-
 void validate(const EngineConfig& c) {
   require(c.grains.count >= 2, "grains.count", c.grains.count, "needs at least 2 grains");
   require(c.grains.count <= (int64_t{1} << 31), "grains.count", c.grains.count, "grain ids are 32-bit");

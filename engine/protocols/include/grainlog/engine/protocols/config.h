@@ -11,6 +11,7 @@
 
 #include "grainlog/engine/physics/contact_law.h"
 #include "grainlog/engine/physics/periodic_cell.h"
+#include "grainlog/vocabulary/words.h"
 
 namespace grainlog {
 
@@ -181,22 +182,33 @@ void validate(const EngineConfig& config);
 // its own masses once read).
 void checkCellInertia(const EngineConfig& config, double mean_over_min_mass);
 
-const char* protocolName(Protocol protocol);
-const char* leverArmName(LeverArm lever_arm);
-const char* tangentialSpringName(TangentialSpring spring);
-const char* axisDriveName(AxisDrive drive);
-const char* arithmeticPrecisionName(ArithmeticPrecision precision);
-const char* pairWalkName(PairWalk walk);
-const char* dampingFormName(DampingForm form);
-const char* normalForceName(NormalForceSign sign);
-const char* cellControlName(CellDynamics dynamics);
+// Each enum's words (config files, the command line, run.ini).
+inline constexpr Words<Protocol, 3> kProtocolWords{{{Protocol::kPrepare, "prepare"},
+                                                    {Protocol::kBiaxial, "biaxial"},
+                                                    {Protocol::kPrepareThenBiaxial, "prepare+biaxial"}}};
+inline constexpr Words<LeverArm, 2> kLeverArmWords{
+    {{LeverArm::kContactPoint, "contact_point"}, {LeverArm::kRadius, "radius"}}};
+inline constexpr Words<TangentialSpring, 2> kTangentialSpringWords{
+    {{TangentialSpring::kRotate, "rotate"}, {TangentialSpring::kProject, "project"}}};
+inline constexpr Words<DampingForm, 2> kDampingFormWords{
+    {{DampingForm::kRatio, "ratio"}, {DampingForm::kPerMass, "per_mass"}}};
+inline constexpr Words<NormalForceSign, 2> kNormalForceWords{
+    {{NormalForceSign::kClamped, "clamped"}, {NormalForceSign::kSigned, "signed"}}};
+inline constexpr Words<CellDynamics, 2> kCellControlWords{
+    {{CellDynamics::kInertial, "inertial"}, {CellDynamics::kBerendsen, "berendsen"}}};
+inline constexpr Words<AxisDrive, 2> kAxisDriveWords{{{AxisDrive::kStress, "stress"}, {AxisDrive::kStrain, "strain"}}};
+inline constexpr Words<ArithmeticPrecision, 2> kPrecisionWords{
+    {{ArithmeticPrecision::kDouble, "double"}, {ArithmeticPrecision::kMixed, "mixed"}}};
+inline constexpr Words<PairWalk, 2> kPairWalkWords{{{PairWalk::kVector, "vector"}, {PairWalk::kScalar, "scalar"}}};
+inline constexpr Words<LogProfile, 2> kLogProfileWords{
+    {{LogProfile::kFull, "full"}, {LogProfile::kMinimal, "minimal"}}};
+inline constexpr Words<SnapshotPrecision, 2> kSnapshotPrecisionWords{
+    {{SnapshotPrecision::kFloat64, "float64"}, {SnapshotPrecision::kFloat32, "float32"}}};
 
 // output.snapshot_every_steps with 0 resolved to 100 sqrt(N) (full) or
 // 100 times that (minimal).
 int64_t snapshotEverySteps(const EngineConfig& config, size_t grain_count);
 // output.snapshot_every_eps1, or 0 (off) in the minimal profile.
 double snapshotEveryEps1(const EngineConfig& config);
-const char* logProfileName(LogProfile profile);
-const char* snapshotPrecisionName(SnapshotPrecision precision);
 
 }  // namespace grainlog
