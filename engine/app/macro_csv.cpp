@@ -4,15 +4,15 @@
 #include <cstring>
 
 #include "grainlog/engine/log_bridge/log_records.h"
-#include "grainlog/vocabulary/input_error.h"
 #include "grainlog/log_format/macro_csv.h"
+#include "grainlog/vocabulary/input_error.h"
 
 namespace grainlog::app {
 
 MacroCsvWriter::MacroCsvWriter(const std::string& path) : path_(path) {
   file_ = std::fopen(path.c_str(), "w");
   if (!file_) throw std::runtime_error(path + ": cannot create: " + std::strerror(errno));
-  std::fprintf(file_, "%s\n", log::kMacroCsvHeader);
+  std::fprintf(file_, "%s\n", log::macroCsvHeader().c_str());
   std::fflush(file_);
 }
 

@@ -2,16 +2,28 @@
 
 #include <cstdio>
 
+#include "grainlog/log_format/macro_columns.h"
+
 namespace grainlog::log {
 
+std::string macroCsvHeader() {
+  std::string header;
+  for (const MacroColumn& c : kMacroColumns) header += std::string(c.name) + ",";
+  return header + "phase";
+}
+
 std::string macroCsvRow(const MacroRecord& m) {
-  char row[512];
-  std::snprintf(row, sizeof row,
-                "%lld,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.6g,%.10g,%.6g,%.6g,%.6g,%lld,%.6g,%s\n",
-                static_cast<long long>(m.step), m.time, m.sigma_xx, m.sigma_yy, m.sigma_xy, m.tau, m.eps1, m.dS_S0,
-                m.inertial_number, m.phi, m.z_star, m.rattler_fraction, m.sliding_fraction,
-                static_cast<long long>(m.contacts), m.kinetic_energy, m.phase.c_str());
-  return row;
+  std::string row;
+  char field[64];
+  for (const MacroColumn& c : kMacroColumns) {
+    if (c.real)
+      std::snprintf(field, sizeof field, c.csv_format, m.*c.real);
+    else
+      std::snprintf(field, sizeof field, c.csv_format, static_cast<long long>(m.*c.integer));
+    row += field;
+    row += ',';
+  }
+  return row + m.phase + "\n";
 }
 
 }  // namespace grainlog::log

@@ -1,4 +1,5 @@
 #include "grainlog/log_format/records.h"
+#include "grainlog/log_format/macro_columns.h"
 
 #include <algorithm>
 #include <array>
@@ -201,26 +202,14 @@ std::vector<SlipEvent> decodeSlipEvents(const std::vector<uint8_t>& payload, int
 
 namespace {
 
-// The float64 columns of a macro row, in stream order.
-constexpr int kMacroDoubles = 13;
-
-// Pointers to a record's float64 columns (const for a const record).
-template <typename Record>
-std::array<decltype(&std::declval<Record&>().time), kMacroDoubles> doubleColumns(Record& m) {
-  return {&m.time,
-          &m.sigma_xx,
-          &m.sigma_yy,
-          &m.sigma_xy,
-          &m.tau,
-          &m.eps1,
-          &m.dS_S0,
-          &m.inertial_number,
-          &m.phi,
-          &m.z_star,
-          &m.rattler_fraction,
-          &m.sliding_fraction,
-          &m.kinetic_energy};
-}
+// The float64 columns of a macro row, in stream order (macro_columns.h).
+const std::array<double MacroRecord::*, kMacroRealColumns> kStreamReals = [] {
+  std::array<double MacroRecord::*, kMacroRealColumns> reals{};
+  size_t k = 0;
+  for (const MacroColumn& c : kMacroColumns)
+    if (c.real) reals.at(k++) = c.real;
+  return reals;
+}();
 
 }  // namespace
 
@@ -234,10 +223,10 @@ std::vector<uint8_t> encodeMacro(const std::vector<MacroRecord>& rows) {
     w.putSigned(m.step - previous_step);
     previous_step = m.step;
   }
-  for (int c = 0; c < kMacroDoubles; ++c) {
+  for (double MacroRecord::*column : kStreamReals) {
     uint64_t previous = 0;
     for (const MacroRecord& m : rows) {
-      const uint64_t b = bitCast<uint64_t>(*doubleColumns(m)[c]);
+      const uint64_t b = bitCast<uint64_t>(m.*column);
       w.putU64(b ^ previous);
       previous = b;
     }
@@ -257,11 +246,11 @@ std::vector<MacroRecord> decodeMacro(const std::vector<uint8_t>& payload, const 
   std::vector<MacroRecord> rows(n);
   int64_t step = 0, contacts = 0;
   for (MacroRecord& m : rows) m.step = step = checkedSum(step, r.getSigned(), where, "macro step");
-  for (int c = 0; c < kMacroDoubles; ++c) {
+  for (double MacroRecord::*column : kStreamReals) {
     uint64_t previous = 0;
     for (MacroRecord& m : rows) {
       previous ^= r.getU64();
-      *doubleColumns(m)[c] = bitCast<double>(previous);
+      m.*column = bitCast<double>(previous);
     }
   }
   for (MacroRecord& m : rows) m.contacts = contacts = checkedSum(contacts, r.getSigned(), where, "macro contact count");

@@ -1,5 +1,6 @@
 #include "grainlog/log_format/run_summary.h"
 #include "grainlog/log_format/hdf5_lock.h"
+#include "grainlog/log_format/macro_columns.h"
 
 #include <algorithm>
 #include <filesystem>
@@ -13,51 +14,26 @@ namespace grainlog::log {
 namespace {
 
 constexpr const char* kFormatName = "grainlog-summary";
-constexpr size_t kMacroColumns = 15;
 constexpr size_t kCrossoverColumns = 7;
 
 // --- macro rows as an N x 15 float64 table and a phase index per row ----
 std::vector<double> macroTable(const std::vector<MacroRecord>& macro) {
   std::vector<double> t;
-  t.reserve(macro.size() * kMacroColumns);
-  for (const MacroRecord& m : macro) {
-    const double row[kMacroColumns] = {static_cast<double>(m.step),
-                                       m.time,
-                                       m.sigma_xx,
-                                       m.sigma_yy,
-                                       m.sigma_xy,
-                                       m.tau,
-                                       m.eps1,
-                                       m.dS_S0,
-                                       m.inertial_number,
-                                       m.phi,
-                                       m.z_star,
-                                       m.rattler_fraction,
-                                       m.sliding_fraction,
-                                       static_cast<double>(m.contacts),
-                                       m.kinetic_energy};
-    t.insert(t.end(), row, row + kMacroColumns);
-  }
+  t.reserve(macro.size() * kMacroColumns.size());
+  for (const MacroRecord& m : macro)
+    for (const MacroColumn& c : kMacroColumns) t.push_back(c.valueOf(m));
   return t;
 }
 
 MacroRecord macroRow(const double* r) {
   MacroRecord m;
-  m.step = static_cast<int64_t>(r[0]);
-  m.time = r[1];
-  m.sigma_xx = r[2];
-  m.sigma_yy = r[3];
-  m.sigma_xy = r[4];
-  m.tau = r[5];
-  m.eps1 = r[6];
-  m.dS_S0 = r[7];
-  m.inertial_number = r[8];
-  m.phi = r[9];
-  m.z_star = r[10];
-  m.rattler_fraction = r[11];
-  m.sliding_fraction = r[12];
-  m.contacts = static_cast<int64_t>(r[13]);
-  m.kinetic_energy = r[14];
+  for (size_t k = 0; k < kMacroColumns.size(); ++k) {
+    const MacroColumn& c = kMacroColumns[k];
+    if (c.real)
+      m.*c.real = r[k];
+    else
+      m.*c.integer = static_cast<int64_t>(r[k]);
+  }
   return m;
 }
 
@@ -84,11 +60,11 @@ void writeMacro(hid_t root, const std::vector<MacroRecord>& macro, const std::ve
     if (at == phases.end()) at = phases.insert(phases.end(), m.phase);
     phase.push_back(static_cast<int32_t>(at - phases.begin()));
   }
-  h5::writeStringAttribute(g.id(), "columns",
-                           "step,time,sigma_xx,sigma_yy,sigma_xy,tau,eps1,dS_S0,inertial_number,phi,z_star,"
-                           "rattler_fraction,sliding_fraction,contacts,kinetic_energy");
+  std::string columns;
+  for (const MacroColumn& c : kMacroColumns) columns += (columns.empty() ? "" : ",") + std::string(c.name);
+  h5::writeStringAttribute(g.id(), "columns", columns);
   h5::writeStringAttribute(g.id(), "phases", joined(phases));
-  h5::writeArray(g.id(), "values", macroTable(macro).data(), macro.size(), kMacroColumns);
+  h5::writeArray(g.id(), "values", macroTable(macro).data(), macro.size(), kMacroColumns.size());
   h5::writeArray(g.id(), "phase", phase);
   if (slip_events.size() != macro.size()) throw FormatError("run summary: slip event counts and macro rows differ");
   h5::writeArray(g.id(), "slip_events", slip_events);
@@ -97,14 +73,14 @@ void writeMacro(hid_t root, const std::vector<MacroRecord>& macro, const std::ve
 std::vector<MacroRecord> readMacro(hid_t root, const std::string& path, std::vector<int64_t>& slip_events) {
   h5::Handle g = h5::openGroup(root, "macro", path);
   const std::vector<std::string> phases = split(h5::readStringAttribute(g.id(), "phases", path));
-  const std::vector<double> values = h5::readArray<double>(g.id(), "values", path, -1, kMacroColumns);
-  const size_t rows = values.size() / kMacroColumns;
+  const std::vector<double> values = h5::readArray<double>(g.id(), "values", path, -1, kMacroColumns.size());
+  const size_t rows = values.size() / kMacroColumns.size();
   const std::vector<int32_t> phase = h5::readArray<int32_t>(g.id(), "phase", path, static_cast<long>(rows));
   std::vector<MacroRecord> macro;
   for (size_t k = 0; k < rows; ++k) {
     if (phase[k] < 0 || static_cast<size_t>(phase[k]) >= phases.size())
       throw FormatError(path + ": /macro/phase row " + std::to_string(k) + " names no phase");
-    macro.push_back(macroRow(&values[k * kMacroColumns]));
+    macro.push_back(macroRow(&values[k * kMacroColumns.size()]));
     macro.back().phase = phases[phase[k]];
   }
   slip_events = h5::readArray<int64_t>(g.id(), "slip_events", path, static_cast<long>(rows));

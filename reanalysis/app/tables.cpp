@@ -18,7 +18,7 @@ int macroCommand(const Arguments& args) {
   po::variables_map vm;
   if (!parseArguments(args, "Usage: grainlog-reanalyze macro LOG", options, positional, vm)) return kExitOk;
   const log::RunLogReader reader(dir);
-  std::fputs(log::kMacroCsvHeader, stdout);
+  std::fputs(log::macroCsvHeader().c_str(), stdout);
   std::fputc('\n', stdout);
   int64_t last_step = -1;
   const log::StreamEnd end = reader.scan([&](const log::BlockInfo& info, const log::IntervalRecord& block) {

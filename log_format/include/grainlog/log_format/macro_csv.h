@@ -9,9 +9,8 @@
 
 namespace grainlog::log {
 
-inline constexpr const char* kMacroCsvHeader =
-    "step,time,sigma_xx,sigma_yy,sigma_xy,tau,eps1,dS_S0,inertial_number,phi,z_star,rattler_fraction,"
-    "sliding_fraction,contacts,kinetic_energy,phase";
+// The header line (without its newline): the columns of macro_columns.h, then phase.
+std::string macroCsvHeader();
 
 // One row, newline-terminated.
 std::string macroCsvRow(const MacroRecord& m);
