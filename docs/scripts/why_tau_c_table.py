@@ -106,10 +106,11 @@ def main():
             continue
         m_mean = mean_mass(os.path.join(seed_dir, "packing.data"))
         seed = os.path.basename(seed_dir)
-        runs.append((seed, measures(lammps_series(seed_dir, m_mean)), measures(grainlog_series(seed_dir, m_mean))))
+        theirs, ours = lammps_series(seed_dir, m_mean), grainlog_series(seed_dir, m_mean)
+        runs.append((seed, measures(theirs), measures(ours), theirs, ours))
     keys = ("tau_c", "first_tau_above", "max_i_below_09", "eps1_at_tau_c", "mu_at_tau_c")
     print("%-10s %-8s %s" % ("packing", "code", "  ".join("%-16s" % k for k in keys)))
-    for seed, lmp, ours in runs:
+    for seed, lmp, ours, _, _ in runs:
         for code, m in (("LAMMPS", lmp), ("grainlog", ours)):
             print("%-10s %-8s %s" % (seed, code, "  ".join("%-16s" % ("-" if m[k] is None else "%.4g" % m[k])
                                                            for k in keys)))
@@ -118,10 +119,18 @@ def main():
         ours = [r[2][k] for r in runs]
         paired = [b - a for a, b in zip(lmp, ours) if a is not None and b is not None]
         print("%-16s LAMMPS %s; grainlog %s; grainlog - LAMMPS %s" % (k, mean_se(lmp), mean_se(ours), mean_se(paired)))
+    # What the rule itself does: tau_c at half and twice its threshold.
+    print("tau_c by the I rule's threshold (same runs):")
+    for factor in (0.5, 1.0, 2.0):
+        lmp = [critical_tau(r[3], factor * QUASI_STATIC) for r in runs]
+        ours = [critical_tau(r[4], factor * QUASI_STATIC) for r in runs]
+        paired = [b - a for a, b in zip(lmp, ours) if a is not None and b is not None]
+        print("  I < %.1e: LAMMPS %s; grainlog %s; grainlog - LAMMPS %s" %
+              (factor * QUASI_STATIC, mean_se(lmp), mean_se(ours), mean_se(paired)))
     if args.csv:
         with open(args.csv, "w") as out:
             out.write("packing,code," + ",".join(keys) + "\n")
-            for seed, lmp, ours in runs:
+            for seed, lmp, ours, _, _ in runs:
                 for code, m in (("lammps", lmp), ("grainlog", ours)):
                     out.write("%s,%s,%s\n" % (seed, code, ",".join("" if m[k] is None else repr(m[k]) for k in keys)))
 
