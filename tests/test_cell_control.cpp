@@ -8,9 +8,9 @@
 #include "builders.h"
 #include "grainlog/engine/log_bridge/state_capture.h"
 #include "grainlog/engine/packings/packing_generation.h"
-#include "grainlog/vocabulary/input_error.h"
 #include "grainlog/engine/protocols/observables.h"
 #include "grainlog/engine/protocols/protocols.h"
+#include "grainlog/vocabulary/input_error.h"
 
 using namespace grainlog;
 
@@ -52,7 +52,7 @@ const Prepared& prepared() {
     EXPECT_TRUE(sim.initialize().ok());
     NullObserver observer;
     StepBudget budget{3000000};
-    PhaseOutcome outcome = runPreparation(sim, config, phaseReferenceNow(sim, "prepare"), budget, observer);
+    PhaseOutcome outcome = runPreparation(sim, config, phaseReferenceNow(sim, RunPhase::kPrepare), budget, observer);
     return Prepared{outcome, sim.internalStress(), packingFromSimulation(sim)};
   }();
   return result;
@@ -71,7 +71,7 @@ Simulation preparedSimulation(const EngineConfig& config) {
 TEST(CellControl, PreparationConvergesToImposedStressOnEachAxis) {
   const PhaseOutcome& out = prepared().outcome;
   ASSERT_TRUE(out.status.ok()) << out.status.message;
-  EXPECT_EQ(out.stop_reason, "equilibrium");
+  EXPECT_EQ(out.stop_reason, StopReason::kEquilibrium);
   EXPECT_NEAR(prepared().stress.xx, kSigma3, 1e-4);
   EXPECT_NEAR(prepared().stress.yy, kSigma3, 1e-4);
   EXPECT_GT(out.last.phi, 0.80);
@@ -207,9 +207,9 @@ TEST(CellControl, StrainControlledBiaxialCompressesAtItsRateWithSigma3Held) {
   const double hy0 = sim.cell().h[1], t0 = sim.time();
   NullObserver observer;
   StepBudget budget{20000};
-  const PhaseOutcome out = runBiaxial(sim, config, phaseReferenceNow(sim, "biaxial"), budget, observer);
+  const PhaseOutcome out = runBiaxial(sim, config, phaseReferenceNow(sim, RunPhase::kBiaxial), budget, observer);
   ASSERT_TRUE(out.status.ok()) << out.status.message;
-  EXPECT_EQ(out.stop_reason, "run.max_steps");
+  EXPECT_EQ(out.stop_reason, StopReason::kRunMaxSteps);
   const double expected = hy0 * std::exp(-2e-4 * (sim.time() - t0));
   EXPECT_NEAR(sim.cell().h[1], expected, 1e-12 * expected);
   const StressTensor& s = sim.internalStress();

@@ -378,7 +378,7 @@ StateRecord smallState() {
                            grainlog::scene::settingsWith(1e-3));
   EXPECT_TRUE(sim.initialize().ok());
   for (int k = 0; k < 50; ++k) EXPECT_TRUE(sim.step().ok());
-  return grainlog::captureState(sim, grainlog::phaseReferenceNow(sim, "biaxial"));
+  return grainlog::captureState(sim, grainlog::phaseReferenceNow(sim, grainlog::RunPhase::kBiaxial));
 }
 
 }  // namespace

@@ -351,7 +351,7 @@ TEST(StressField, WholeCellReproducesTheEnginesContactStress) {
     ASSERT_TRUE(status.ok()) << status.message;
   }
   grainlog::PhaseReference reference;
-  reference.phase = "biaxial";
+  reference.phase = grainlog::RunPhase::kBiaxial;
   gr::SnapshotAnalysis snapshot(grainlog::captureState(sim, reference), 2);
   ASSERT_GT(snapshot.view().contacts().size(), 300u);
   const std::vector<double>& area = snapshot.voronoi().area;

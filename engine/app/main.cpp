@@ -3,8 +3,8 @@
 #include <exception>
 
 #include "cli.h"
-#include "grainlog/vocabulary/input_error.h"
 #include "grainlog/log_format/state_file.h"
+#include "grainlog/vocabulary/input_error.h"
 #include "run_engine.h"
 
 int main(int argc, char** argv) {

@@ -35,9 +35,9 @@ void ProgressLine::update(const ProgressState& p) {
     const long s = static_cast<long>(static_cast<double>(p.steps_left) / steps_per_second_);
     std::snprintf(eta, sizeof eta, "%ld:%02ld:%02ld", s / 3600, (s / 60) % 60, s % 60);
   }
-  std::fprintf(stderr, "\r[%s] step %lld  tau/s3 %.4f  eps1 %.3e  I %.2e  %.0f steps/s  ETA %s  %s   ", p.phase.c_str(),
-               static_cast<long long>(p.step), p.tau, p.eps1, p.inertial_number, steps_per_second_, eta,
-               p.detail.c_str());
+  std::fprintf(stderr, "\r[%s] step %lld  tau/s3 %.4f  eps1 %.3e  I %.2e  %.0f steps/s  ETA %s  %s   ",
+               nameOf(kPhaseWords, p.phase), static_cast<long long>(p.step), p.tau, p.eps1, p.inertial_number,
+               steps_per_second_, eta, p.detail.c_str());
   std::fflush(stderr);
   drawn_ = true;
   last_draw_ = now;

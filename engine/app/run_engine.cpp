@@ -14,11 +14,11 @@
 #include "grainlog/engine/log_bridge/state_capture.h"
 #include "grainlog/engine/packings/packing.h"
 #include "grainlog/engine/packings/packing_generation.h"
-#include "grainlog/vocabulary/input_error.h"
 #include "grainlog/engine/protocols/protocols.h"
 #include "grainlog/log_format/state_file.h"
 #include "grainlog/log_format/text_file.h"
 #include "grainlog/log_format/writer_lock.h"
+#include "grainlog/vocabulary/input_error.h"
 #include "interruption.h"
 #include "program_version.h"
 #include "run_recorder.h"
@@ -82,15 +82,15 @@ struct PreparedStats {
   double phi = 0, z_star = 0, rattler_fraction = 0;
 };
 
-std::string resultIni(const std::string& stop_reason, const Simulation& sim, const PreparedStats& prepared,
+std::string resultIni(StopReason stop_reason, const Simulation& sim, const PreparedStats& prepared,
                       const MacroSample& last) {
   std::string out = "# outcome of the run (deterministic: same config, same file)\n[result]\n";
-  out += "stop_reason = " + stop_reason + "\n";
+  out += "stop_reason = " + std::string(nameOf(kStopReasonWords, stop_reason)) + "\n";
   out += "final_step = " + std::to_string(sim.stepCount()) + "\n";
   out += "dt = " + formatNumber(sim.dt()) + "\n";
   out += "grains = " + std::to_string(sim.grains().size()) + "\n";
   out += "mean_grain_mass = " + formatNumber(sim.grains().meanMass()) + "\n";
-  out += "final_phase = " + last.phase + "\n";
+  out += "final_phase = " + std::string(nameOf(kPhaseWords, last.phase)) + "\n";
   out += "final_tau = " + formatNumber(last.tau) + "\n";
   out += "final_eps1 = " + formatNumber(last.eps1) + "\n";
   if (prepared.present) {
@@ -101,12 +101,12 @@ std::string resultIni(const std::string& stop_reason, const Simulation& sim, con
   return out;
 }
 
-void printSummary(const Simulation& sim, int64_t steps, double seconds, const std::string& stop_reason,
-                  double log_seconds, double snapshot_seconds) {
+void printSummary(const Simulation& sim, int64_t steps, double seconds, StopReason stop_reason, double log_seconds,
+                  double snapshot_seconds) {
   const double rate = seconds > 0 ? static_cast<double>(steps) * static_cast<double>(sim.grains().size()) / seconds : 0;
   std::printf("grainlog-sim: %lld steps of %zu grains in %.2f s (%.3g particle-steps/s, %d thread%s); stopped by %s\n",
               static_cast<long long>(steps), sim.grains().size(), seconds, rate, sim.settings().threads,
-              sim.settings().threads == 1 ? "" : "s", stop_reason.c_str());
+              sim.settings().threads == 1 ? "" : "s", nameOf(kStopReasonWords, stop_reason));
   const PhaseProfile& p = sim.profile();
   std::printf("grainlog-sim: time by phase:");
   for (int k = 0; k < static_cast<int>(Phase::kCount); ++k)
@@ -179,7 +179,7 @@ int runPhases(const EngineConfig& config, Simulation& sim, RunRecorder& recorder
 
   PreparedStats prepared = entry.prepared;
   PhaseOutcome outcome;
-  PhaseReference ref = entry.resumed ? entry.reference : phaseReferenceNow(sim, "prepare");
+  PhaseReference ref = entry.resumed ? entry.reference : phaseReferenceNow(sim, RunPhase::kPrepare);
   bool resuming = entry.resumed;
   if (prepare) {
     configurePreparation(sim, config);
@@ -190,7 +190,7 @@ int runPhases(const EngineConfig& config, Simulation& sim, RunRecorder& recorder
     resuming = false;
     recorder.endPhase();
     if (!outcome.status.ok()) return failRun(outcome.status, config.output.dir);
-    if (outcome.stop_reason == "equilibrium") {
+    if (outcome.stop_reason == StopReason::kEquilibrium) {
       recorder.drainSnapshots();  // the preparation's snapshots are on disk before its packing
       saveState(dir / "prepared.h5", sim, ref);
       prepared = {true, outcome.last.phi, outcome.last.z_star, outcome.last.rattler_fraction};
@@ -203,7 +203,7 @@ int runPhases(const EngineConfig& config, Simulation& sim, RunRecorder& recorder
     } else {
       if (!prepare)
         if (StepStatus s = sim.initialize(entry.history); !s.ok()) return failRun(s, config.output.dir);
-      ref = phaseReferenceNow(sim, "biaxial");
+      ref = phaseReferenceNow(sim, RunPhase::kBiaxial);
     }
     outcome = runBiaxial(sim, config, ref, budget, recorder, resuming ? &entry.last_sample : nullptr);
     recorder.endPhase();
@@ -350,9 +350,7 @@ int resumeEngine(const CommandLine& cl) {
     throw InputError("--resume " + dir +
                      ": the log has no snapshot to resume from yet; start the run again with "
                      "--overwrite");
-  if (snapshot.phase != "prepare" && snapshot.phase != "biaxial")
-    throw log::FormatError(dir + ": snapshot at step " + std::to_string(snapshot.step) + ": phase '" + snapshot.phase +
-                           "' cannot be resumed");
+  const RunPhase phase = phaseNamed(snapshot.phase, dir + ": snapshot at step " + std::to_string(snapshot.step));
   // The header, the stream and the snapshots must be one run's: the grains
   // a header lists (their radii and masses, drawn from the run's seed) are
   // the snapshot's, bit for bit, or the header is another run's.
@@ -368,17 +366,17 @@ int resumeEngine(const CommandLine& cl) {
 
   PhaseEntry entry;
   entry.resumed = true;
-  entry.in_biaxial = snapshot.phase == "biaxial";
-  entry.reference = {snapshot.phase, snapshot.reference_h_y0, snapshot.reference_area0, kSigma3,
-                     snapshot.phase_start_step};
+  entry.in_biaxial = phase == RunPhase::kBiaxial;
+  entry.reference = {phase, snapshot.reference_h_y0, snapshot.reference_area0, kSigma3, snapshot.phase_start_step};
   std::vector<log::MacroRecord> kept;
   for (const log::MacroRecord& row : series)
     if (row.step <= snapshot.step && !drop(row)) kept.push_back(row);
   for (const log::MacroRecord& row : kept) {
     if (row.phase == snapshot.phase) entry.last_sample = macroSample(row);
-    if (row.phase == "prepare" && entry.in_biaxial) entry.prepared = {true, row.phi, row.z_star, row.rattler_fraction};
+    if (row.phase == nameOf(kPhaseWords, RunPhase::kPrepare) && entry.in_biaxial)
+      entry.prepared = {true, row.phi, row.z_star, row.rattler_fraction};
   }
-  if (kept.empty() || entry.last_sample.phase != snapshot.phase)
+  if (kept.empty() || entry.last_sample.phase != phase)
     throw log::FormatError(dir + ": the log holds no macro sample of the snapshot's phase before step " +
                            std::to_string(snapshot.step));
 

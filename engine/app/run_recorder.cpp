@@ -73,7 +73,7 @@ void RunRecorder::onState(const Simulation& sim, const PhaseReference& ref, bool
 
 RunRecorder::SnapshotReason RunRecorder::snapshotDue(const Simulation& sim, const PhaseReference& ref,
                                                      bool phase_start) {
-  const bool strain_cadence = ref.phase == "biaxial" && cadence_.every_eps1 > 0.0;
+  const bool strain_cadence = ref.phase == RunPhase::kBiaxial && cadence_.every_eps1 > 0.0;
   if (phase_start) {
     next_snapshot_eps1_ = strain_cadence ? cadence_.every_eps1 : 0.0;
     return SnapshotReason::kStepCadence;

@@ -1,6 +1,10 @@
 #include "grainlog/engine/log_bridge/log_records.h"
 
 #include <cmath>
+#include <optional>
+#include <string>
+
+#include "grainlog/log_format/format_error.h"
 
 namespace grainlog {
 
@@ -21,7 +25,7 @@ log::MacroRecord macroRecord(const MacroSample& s) {
   r.sliding_fraction = s.sliding_fraction;
   r.contacts = s.contacts;
   r.kinetic_energy = s.kinetic_energy;
-  r.phase = s.phase;
+  r.phase = nameOf(kPhaseWords, s.phase);
   return r;
 }
 
@@ -42,8 +46,13 @@ MacroSample macroSample(const log::MacroRecord& r) {
   s.sliding_fraction = r.sliding_fraction;
   s.contacts = static_cast<long>(r.contacts);
   s.kinetic_energy = r.kinetic_energy;
-  s.phase = r.phase;
+  s.phase = phaseNamed(r.phase, "macro row at step " + std::to_string(r.step));
   return s;
+}
+
+RunPhase phaseNamed(const std::string& word, const std::string& where) {
+  if (const std::optional<RunPhase> phase = valueOf(kPhaseWords, word)) return *phase;
+  throw log::FormatError(where + ": phase '" + word + "' is none of " + wordList(kPhaseWords));
 }
 
 std::vector<log::SlipEvent> slipEventsOfLastStep(const Simulation& sim) {

@@ -19,7 +19,7 @@ log::StateRecord captureState(const Simulation& sim, const PhaseReference& refer
   log::StateRecord s;
   s.step = sim.stepCount();
   s.dt = sim.dt();
-  s.phase = reference.phase;
+  s.phase = nameOf(kPhaseWords, reference.phase);
   s.phase_start_step = reference.start_step;
   s.reference_h_y0 = reference.h_y0;
   s.reference_area0 = reference.area0;

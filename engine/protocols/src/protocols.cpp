@@ -13,7 +13,7 @@ constexpr int64_t kProgressEvery = 1024;
 
 // Returns the reason to stop, if any. `sampled` tells whether `last` was
 // taken at this step.
-using StopRule = std::function<std::optional<std::string>(const Simulation&, const MacroSample& last, bool sampled)>;
+using StopRule = std::function<std::optional<StopReason>(const Simulation&, const MacroSample& last, bool sampled)>;
 // Fills what only the phase knows: steps left (estimate) and a detail text.
 using DescribeProgress = std::function<void(const Simulation&, ProgressState&)>;
 
@@ -43,7 +43,7 @@ PhaseOutcome runPhase(Simulation& sim, const PhaseReference& ref, int64_t macro_
   }
   while (true) {
     if (budget.remaining <= 0) {
-      out.stop_reason = "run.max_steps";
+      out.stop_reason = StopReason::kRunMaxSteps;
       break;
     }
     out.status = sim.step();
@@ -112,10 +112,9 @@ ContactLaw contactLaw(const EngineConfig& config, double mu) {
   const double kn = config.contact.kappa * kSigma3;
   const double lever_shrink =
       config.contact.lever_arm == LeverArm::kRadius ? ContactLaw::kRadii : ContactLaw::kMidOverlap;
-  const ContactLaw law =
-      ContactLaw(kn, config.contact.stiffness_ratio * kn, mu, config.contact.damping_ratio, lever_shrink,
-                 config.contact.tangential_spring == TangentialSpring::kProject)
-          .withNormalForce(config.contact.normal_force);
+  const ContactLaw law = ContactLaw(kn, config.contact.stiffness_ratio * kn, mu, config.contact.damping_ratio,
+                                    lever_shrink, config.contact.tangential_spring == TangentialSpring::kProject)
+                             .withNormalForce(config.contact.normal_force);
   if (config.contact.damping_form == DampingForm::kPerMass)
     return law.withPerMassDamping(config.contact.damping_per_mass);
   return law;
@@ -143,16 +142,16 @@ PhaseOutcome runPreparation(Simulation& sim, const EngineConfig& config, const P
   const int64_t start = ref.start_step;
   bool gave_up = false;
   EquilibriumMeasures e;
-  StopRule stop = [&](const Simulation& s, const MacroSample&, bool) -> std::optional<std::string> {
+  StopRule stop = [&](const Simulation& s, const MacroSample&, bool) -> std::optional<StopReason> {
     const int64_t done = s.stepCount() - start;
     if (done == 0 || done % pc.check_every != 0) return std::nullopt;
     e = measureEquilibrium(s, rattlerMinContacts(s.law().frictional()), kSigma3);
     if (e.stress_error < pc.stress_tolerance && e.velocity_rms < pc.velocity_tolerance &&
         e.unbalanced_force < pc.force_tolerance && e.cell_rate < pc.velocity_tolerance)
-      return std::string("equilibrium");
+      return StopReason::kEquilibrium;
     if (done >= pc.max_steps) {
       gave_up = true;
-      return std::string("prepare.max_steps");
+      return StopReason::kPrepareMaxSteps;
     }
     return std::nullopt;
   };
@@ -176,7 +175,7 @@ PhaseOutcome runPreparation(Simulation& sim, const EngineConfig& config, const P
   return out;
 }
 
-PhaseReference phaseReferenceNow(const Simulation& sim, const std::string& phase) {
+PhaseReference phaseReferenceNow(const Simulation& sim, RunPhase phase) {
   return PhaseReference{phase, sim.cell().h[1], sim.cell().area(), kSigma3, sim.stepCount()};
 }
 
@@ -205,11 +204,11 @@ void configureBiaxial(Simulation& sim, const EngineConfig& config) {
 PhaseOutcome runBiaxial(Simulation& sim, const EngineConfig& config, const PhaseReference& reference,
                         StepBudget& budget, RunObserver& observer, const MacroSample* resumed_last) {
   const BiaxialConfig& bc = config.biaxial;
-  StopRule stop = [&](const Simulation& s, const MacroSample& last, bool sampled) -> std::optional<std::string> {
+  StopRule stop = [&](const Simulation& s, const MacroSample& last, bool sampled) -> std::optional<StopReason> {
     const PeriodicCell& cell = s.cell();
-    if (deviator(s) / kSigma3 >= bc.stop_tau) return std::string("biaxial.stop_tau");
-    if ((reference.h_y0 - cell.h[1]) / reference.h_y0 >= bc.stop_eps1) return std::string("biaxial.stop_eps1");
-    if (sampled && last.inertial_number >= bc.stop_inertial_number) return std::string("biaxial.stop_inertial_number");
+    if (deviator(s) / kSigma3 >= bc.stop_tau) return StopReason::kStopTau;
+    if ((reference.h_y0 - cell.h[1]) / reference.h_y0 >= bc.stop_eps1) return StopReason::kStopEps1;
+    if (sampled && last.inertial_number >= bc.stop_inertial_number) return StopReason::kStopInertialNumber;
     return std::nullopt;
   };
   DescribeProgress describe = [&](const Simulation& s, ProgressState& p) {

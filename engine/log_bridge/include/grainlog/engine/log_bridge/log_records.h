@@ -11,8 +11,13 @@
 namespace grainlog {
 
 // Lossless both ways: a resumed run continues from the logged sample.
+// A record of a phase the engine does not know is a log::FormatError.
 log::MacroRecord macroRecord(const MacroSample& sample);
 MacroSample macroSample(const log::MacroRecord& record);
+
+// The phase a log names by its word (log::FormatError, naming `where`,
+// for any other word).
+RunPhase phaseNamed(const std::string& word, const std::string& where);
 
 // The slip onsets of the last step, by grain ids, forces as stored (float).
 // A contact at onset is on the Coulomb cone; its ft is written as the

@@ -7,12 +7,18 @@
 
 #include "grainlog/engine/physics/simulation.h"
 #include "grainlog/vocabulary/rattlers.h"
+#include "grainlog/vocabulary/words.h"
 
 namespace grainlog {
 
+// The phases of a run; their words are what the log, macro.csv and
+// result.ini write.
+enum class RunPhase { kPrepare, kBiaxial };
+inline constexpr Words<RunPhase, 2> kPhaseWords{{{RunPhase::kPrepare, "prepare"}, {RunPhase::kBiaxial, "biaxial"}}};
+
 // Where strains count from: the start of the current phase.
 struct PhaseReference {
-  std::string phase;       // "prepare" or "biaxial"
+  RunPhase phase = RunPhase::kPrepare;
   double h_y0 = 1.0;       // axial period at the start
   double area0 = 1.0;      // cell area at the start
   double sigma3 = 1.0;     // the confining stress
@@ -33,7 +39,7 @@ struct MacroSample {
   double sliding_fraction = 0.0;  // sliding / force-carrying contacts
   long contacts = 0;              // force-carrying contacts
   double kinetic_energy = 0.0;    // fluctuating, translational + rotational
-  std::string phase;
+  RunPhase phase = RunPhase::kPrepare;
 };
 
 // Rattler analysis of the current contact network.

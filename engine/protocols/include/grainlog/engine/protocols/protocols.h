@@ -18,7 +18,7 @@ inline constexpr double kSigma3 = 1.0;  // the unit of stress
 
 struct ProgressState {
   int64_t step = 0;
-  std::string phase;
+  RunPhase phase = RunPhase::kPrepare;
   double tau = 0.0;
   double eps1 = 0.0;
   double inertial_number = 0.0;  // of the last macro sample
@@ -46,10 +46,22 @@ struct StepBudget {
   int64_t remaining = 0;
 };
 
+// Which rule ended a phase; its word is result.ini's stop_reason (the key
+// of the rule's limit, or equilibrium).
+enum class StopReason { kNone, kEquilibrium, kPrepareMaxSteps, kRunMaxSteps, kStopTau, kStopEps1, kStopInertialNumber };
+inline constexpr Words<StopReason, 7> kStopReasonWords{
+    {{StopReason::kNone, "none"},
+     {StopReason::kEquilibrium, "equilibrium"},
+     {StopReason::kPrepareMaxSteps, "prepare.max_steps"},
+     {StopReason::kRunMaxSteps, "run.max_steps"},
+     {StopReason::kStopTau, "biaxial.stop_tau"},
+     {StopReason::kStopEps1, "biaxial.stop_eps1"},
+     {StopReason::kStopInertialNumber, "biaxial.stop_inertial_number"}}};
+
 struct PhaseOutcome {
-  StepStatus status;        // not ok: the run must stop with this error
-  std::string stop_reason;  // which rule ended the phase
-  MacroSample last;         // the phase's last macro sample
+  StepStatus status;                           // not ok: the run must stop with this error
+  StopReason stop_reason = StopReason::kNone;  // which rule ended the phase
+  MacroSample last;                            // the phase's last macro sample
 };
 
 // The engine's settings for a config and grain set: dt = factor sqrt(m_min/kn),
@@ -70,6 +82,6 @@ PhaseOutcome runBiaxial(Simulation& sim, const EngineConfig& config, const Phase
                         StepBudget& budget, RunObserver& observer, const MacroSample* resumed_last = nullptr);
 
 // Strains of a phase that starts now count from the current cell.
-PhaseReference phaseReferenceNow(const Simulation& sim, const std::string& phase);
+PhaseReference phaseReferenceNow(const Simulation& sim, RunPhase phase);
 
 }  // namespace grainlog
