@@ -51,8 +51,8 @@ void setCounters(benchmark::State& state, const Simulation& sim) {
 // on the vector kernel, 1 double on the scalar kernel, 2 mixed (scalar).
 NumericsConfig numericsOf(int64_t choice) {
   NumericsConfig numerics;
-  numerics.pair_kernel = choice == 0 ? PairWalk::kVector : PairWalk::kScalar;
-  numerics.precision = choice == 2 ? ArithmeticPrecision::kMixed : ArithmeticPrecision::kDouble;
+  numerics.pair_kernel = choice == 0 ? PairKernel::kVector : PairKernel::kScalar;
+  numerics.precision = choice == 2 ? Precision::kMixed : Precision::kDouble;
   return numerics;
 }
 

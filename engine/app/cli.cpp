@@ -46,7 +46,7 @@ WordKeys wordsFrom(const EngineConfig& c) {
           nameOf(kAxisDriveWords, c.biaxial.control),
           nameOf(kAxisDriveWords, c.biaxial.lateral_control),
           nameOf(kPrecisionWords, c.numerics.precision),
-          nameOf(kPairWalkWords, c.numerics.pair_kernel)};
+          nameOf(kPairKernelWords, c.numerics.pair_kernel)};
 }
 
 // The config keys. Every field of EngineConfig appears exactly once here.
@@ -183,7 +183,7 @@ void applyWords(const WordKeys& words, EngineConfig& c) {
   c.biaxial.control = parseWord("biaxial.control", words.axial_control, kAxisDriveWords);
   c.biaxial.lateral_control = parseWord("biaxial.lateral_control", words.lateral_control, kAxisDriveWords);
   c.numerics.precision = parseWord("numerics.precision", words.precision, kPrecisionWords);
-  c.numerics.pair_kernel = parseWord("numerics.pair_kernel", words.pair_kernel, kPairWalkWords);
+  c.numerics.pair_kernel = parseWord("numerics.pair_kernel", words.pair_kernel, kPairKernelWords);
 }
 
 std::string anyText(const boost::any& v) {

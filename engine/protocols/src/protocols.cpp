@@ -103,8 +103,8 @@ SimulationSettings simulationSettings(const EngineConfig& config, const Grains& 
   s.skin = config.neighbor.skin * 2.0 * grains.minRadius();
   s.threads = config.run.threads;
   s.max_overlap_ratio = config.numerics.max_overlap;
-  s.precision = config.numerics.precision == ArithmeticPrecision::kMixed ? Precision::kMixed : Precision::kDouble;
-  s.pair_kernel = config.numerics.pair_kernel == PairWalk::kScalar ? PairKernel::kScalar : PairKernel::kVector;
+  s.precision = config.numerics.precision;
+  s.pair_kernel = config.numerics.pair_kernel;
   return s;
 }
 

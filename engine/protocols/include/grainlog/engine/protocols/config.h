@@ -9,6 +9,7 @@
 #include <limits>
 #include <string>
 
+#include "grainlog/engine/physics/contact_forces.h"
 #include "grainlog/engine/physics/contact_law.h"
 #include "grainlog/engine/physics/periodic_cell.h"
 #include "grainlog/vocabulary/words.h"
@@ -146,18 +147,12 @@ struct OutputConfig {
   SnapshotPrecision strain_snapshot_precision = SnapshotPrecision::kFloat64;
 };
 
-// The pair kernel's arithmetic: double, or mixed (each contact's geometry
-// and force in float; positions, springs, torques and sums in double).
-enum class ArithmeticPrecision { kDouble, kMixed };
-
-// How the pair pass walks its pairs: a vector register's width at a time,
-// or one at a time (the reference; the same bits).
-enum class PairWalk { kVector, kScalar };
-
+// The pair kernel's arithmetic and walk are the physics' own enums
+// (Precision, PairKernel: physics/contact_forces.h).
 struct NumericsConfig {
   double max_overlap = 0.2;  // stop with an error if an overlap exceeds this fraction of the smaller radius
-  ArithmeticPrecision precision = ArithmeticPrecision::kDouble;
-  PairWalk pair_kernel = PairWalk::kVector;
+  Precision precision = Precision::kDouble;
+  PairKernel pair_kernel = PairKernel::kVector;
 };
 
 struct EngineConfig {
@@ -197,9 +192,9 @@ inline constexpr Words<NormalForceSign, 2> kNormalForceWords{
 inline constexpr Words<CellDynamics, 2> kCellControlWords{
     {{CellDynamics::kInertial, "inertial"}, {CellDynamics::kBerendsen, "berendsen"}}};
 inline constexpr Words<AxisDrive, 2> kAxisDriveWords{{{AxisDrive::kStress, "stress"}, {AxisDrive::kStrain, "strain"}}};
-inline constexpr Words<ArithmeticPrecision, 2> kPrecisionWords{
-    {{ArithmeticPrecision::kDouble, "double"}, {ArithmeticPrecision::kMixed, "mixed"}}};
-inline constexpr Words<PairWalk, 2> kPairWalkWords{{{PairWalk::kVector, "vector"}, {PairWalk::kScalar, "scalar"}}};
+inline constexpr Words<Precision, 2> kPrecisionWords{{{Precision::kDouble, "double"}, {Precision::kMixed, "mixed"}}};
+inline constexpr Words<PairKernel, 2> kPairKernelWords{
+    {{PairKernel::kVector, "vector"}, {PairKernel::kScalar, "scalar"}}};
 inline constexpr Words<LogProfile, 2> kLogProfileWords{
     {{LogProfile::kFull, "full"}, {LogProfile::kMinimal, "minimal"}}};
 inline constexpr Words<SnapshotPrecision, 2> kSnapshotPrecisionWords{
