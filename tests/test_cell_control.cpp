@@ -198,7 +198,7 @@ TEST(CellControl, AHeavilyDampedCellCreepsTowardsItsTerminalRateWithoutFlickerin
 // sigma3 is held on the other, and tau is the packing's own deviator.
 TEST(CellControl, StrainControlledBiaxialCompressesAtItsRateWithSigma3Held) {
   EngineConfig config = smallConfig(150);
-  config.biaxial.control = AxisDrive::kStrain;
+  config.biaxial.control = AxisControl::kStrainRate;
   config.biaxial.strain_rate = 2e-4;
   config.biaxial.stop_eps1 = 1.0;
   config.output.macro_every = 500;
@@ -221,8 +221,8 @@ TEST(CellControl, StrainControlledBiaxialCompressesAtItsRateWithSigma3Held) {
 // Both sides strain-driven at rate 0: the cell is held fixed, exactly.
 TEST(CellControl, BothSidesAtStrainRateZeroHoldTheCellFixed) {
   EngineConfig config = smallConfig(150);
-  config.biaxial.control = AxisDrive::kStrain;
-  config.biaxial.lateral_control = AxisDrive::kStrain;
+  config.biaxial.control = AxisControl::kStrainRate;
+  config.biaxial.lateral_control = AxisControl::kStrainRate;
   Simulation sim = preparedSimulation(config);
   configureBiaxial(sim, config);
   const std::array<double, 2> h0 = sim.cell().h;
@@ -244,8 +244,8 @@ TEST(CellControl, CellInertiaIsCheckedAgainstThePackingsOwnMasses) {
   EXPECT_NO_THROW(checkCellInertia(config, 5.0)) << "a biaxial test alone may load a heavy cell";
   config.cell.mass_ratio = 1e-7;
   EXPECT_THROW(checkCellInertia(config, 5.0), InputError) << "an undamped feather-weight cell rings";
-  config.biaxial.control = AxisDrive::kStrain;
-  config.biaxial.lateral_control = AxisDrive::kStrain;
+  config.biaxial.control = AxisControl::kStrainRate;
+  config.biaxial.lateral_control = AxisControl::kStrainRate;
   EXPECT_NO_THROW(checkCellInertia(config, 5.0)) << "a fixed cell has no dynamics";
   config.cell.mass_ratio = 5.0;
   config.run.protocol = Protocol::kPrepareThenBiaxial;

@@ -74,13 +74,13 @@ TEST(Config, LammpsFormsAreCheckedWhereTheyApply) {
   EXPECT_TRUE(rejected(
       [&](EngineConfig& c) {
         berendsen(c);
-        c.biaxial.control = AxisDrive::kStrain;
+        c.biaxial.control = AxisControl::kStrainRate;
       },
       "cell.control", "berendsen"));
   EXPECT_TRUE(rejected(
       [&](EngineConfig& c) {
         berendsen(c);
-        c.biaxial.lateral_control = AxisDrive::kStrain;
+        c.biaxial.lateral_control = AxisControl::kStrainRate;
       },
       "cell.control", "berendsen"));
   EXPECT_TRUE(rejected(

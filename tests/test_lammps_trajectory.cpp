@@ -107,8 +107,8 @@ EngineConfig lammpsLaw() {
   c.contact.damping_ratio = 0.0;
   c.contact.lever_arm = LeverArm::kRadius;
   c.contact.tangential_spring = TangentialSpring::kProject;
-  c.biaxial.control = AxisDrive::kStrain;
-  c.biaxial.lateral_control = AxisDrive::kStrain;
+  c.biaxial.control = AxisControl::kStrainRate;
+  c.biaxial.lateral_control = AxisControl::kStrainRate;
   return c;
 }
 

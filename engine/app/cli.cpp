@@ -43,8 +43,8 @@ WordKeys wordsFrom(const EngineConfig& c) {
           nameOf(kDampingFormWords, c.contact.damping_form),
           nameOf(kNormalForceWords, c.contact.normal_force),
           nameOf(kCellControlWords, c.cell.control),
-          nameOf(kAxisDriveWords, c.biaxial.control),
-          nameOf(kAxisDriveWords, c.biaxial.lateral_control),
+          nameOf(kAxisControlWords, c.biaxial.control),
+          nameOf(kAxisControlWords, c.biaxial.lateral_control),
           nameOf(kPrecisionWords, c.numerics.precision),
           nameOf(kPairKernelWords, c.numerics.pair_kernel)};
 }
@@ -180,8 +180,8 @@ void applyWords(const WordKeys& words, EngineConfig& c) {
   c.contact.damping_form = parseWord("contact.damping_form", words.damping_form, kDampingFormWords);
   c.contact.normal_force = parseWord("contact.normal_force", words.normal_force, kNormalForceWords);
   c.cell.control = parseWord("cell.control", words.cell_control, kCellControlWords);
-  c.biaxial.control = parseWord("biaxial.control", words.axial_control, kAxisDriveWords);
-  c.biaxial.lateral_control = parseWord("biaxial.lateral_control", words.lateral_control, kAxisDriveWords);
+  c.biaxial.control = parseWord("biaxial.control", words.axial_control, kAxisControlWords);
+  c.biaxial.lateral_control = parseWord("biaxial.lateral_control", words.lateral_control, kAxisControlWords);
   c.numerics.precision = parseWord("numerics.precision", words.precision, kPrecisionWords);
   c.numerics.pair_kernel = parseWord("numerics.pair_kernel", words.pair_kernel, kPairKernelWords);
 }

@@ -105,8 +105,8 @@ void checkBerendsenCell(const EngineConfig& c) {
   if (c.cell.control != CellDynamics::kBerendsen) return;
   requirePositive("cell.berendsen_time", c.cell.berendsen_time);
   requirePositive("cell.bulk_modulus", c.cell.bulk_modulus);
-  require(c.biaxial.control == AxisDrive::kStress && c.biaxial.lateral_control == AxisDrive::kStress, "cell.control",
-          std::string("berendsen"),
+  require(c.biaxial.control == AxisControl::kStress && c.biaxial.lateral_control == AxisControl::kStress,
+          "cell.control", std::string("berendsen"),
           "rescales stress-controlled sides only: set biaxial.control = stress and biaxial.lateral_control = stress, "
           "or cell.control = inertial");
 }
@@ -131,7 +131,7 @@ void checkCellInertia(const EngineConfig& c, double mean_over_min_mass) {
   const bool preparing = c.run.protocol != Protocol::kBiaxial;
   const bool moving =
       preparing || (c.cell.control == CellDynamics::kInertial &&
-                    (c.biaxial.control == AxisDrive::kStress || c.biaxial.lateral_control == AxisDrive::kStress));
+                    (c.biaxial.control == AxisControl::kStress || c.biaxial.lateral_control == AxisControl::kStress));
   if (!moving) return;
   const double period_per_t =
       2.0 * kPi * std::sqrt(2.0 * mean_over_min_mass * c.cell.mass_ratio) / (100.0 * c.time.step_factor);
@@ -207,7 +207,7 @@ void validate(const EngineConfig& c) {
 
   requireNonNegative("biaxial.dsigma1", c.biaxial.dsigma1);
   // A stress ramp of zero loads nothing: only run.max_steps would stop the test.
-  require(c.run.protocol == Protocol::kPrepare || c.biaxial.control != AxisDrive::kStress || c.biaxial.dsigma1 > 0.0,
+  require(c.run.protocol == Protocol::kPrepare || c.biaxial.control != AxisControl::kStress || c.biaxial.dsigma1 > 0.0,
           "biaxial.dsigma1", c.biaxial.dsigma1,
           "must be > 0 under biaxial.control = stress (nothing would load the packing; to hold the axial side, "
           "set biaxial.control = strain with biaxial.strain_rate = 0)");

@@ -183,11 +183,11 @@ void configureBiaxial(Simulation& sim, const EngineConfig& config) {
   sim.setContactLaw(contactLaw(config, config.contact.mu));
   const BiaxialConfig& bc = config.biaxial;
   PeriodicCell& cell = sim.cell();
-  if (bc.lateral_control == AxisDrive::kStress)
+  if (bc.lateral_control == AxisControl::kStress)
     holdStress(cell.axis[0], kSigma3, 0.0);
   else
     holdStrainRate(cell.axis[0], bc.lateral_strain_rate);
-  if (bc.control == AxisDrive::kStress)
+  if (bc.control == AxisControl::kStress)
     holdStress(cell.axis[1], kSigma3, bc.dsigma1 * kSigma3);
   else
     holdStrainRate(cell.axis[1], -bc.strain_rate);  // eps1 counts compression
@@ -212,7 +212,7 @@ PhaseOutcome runBiaxial(Simulation& sim, const EngineConfig& config, const Phase
     return std::nullopt;
   };
   DescribeProgress describe = [&](const Simulation& s, ProgressState& p) {
-    if (bc.control == AxisDrive::kStress)
+    if (bc.control == AxisControl::kStress)
       p.steps_left = bc.dsigma1 > 0 ? static_cast<int64_t>((bc.stop_tau - p.tau) / bc.dsigma1) : -1;
     else
       p.steps_left =

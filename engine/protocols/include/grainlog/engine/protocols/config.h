@@ -88,18 +88,19 @@ struct PrepareConfig {
   int64_t max_steps = 20000000;      // give up (error) after this many prepare steps
 };
 
-// How the biaxial test drives a side of the cell: at a stress (the cell's
-// own equation of motion keeps the packing's stress at the target), or at a
-// prescribed strain rate (h follows exp(rate t) exactly; rate 0 holds it).
-enum class AxisDrive { kStress, kStrain };
+// How the biaxial test drives a side of the cell is the cell's own
+// AxisControl (physics/periodic_cell.h): at a stress (the cell's dynamics
+// keep the packing's stress at the target), or at a prescribed strain rate
+// (h follows exp(rate t) exactly; rate 0 holds it); the words are stress
+// and strain.
 
 struct BiaxialConfig {
   // The axial side (y): sigma1 ramped by dsigma1 per step (stress, the
   // paper's loading), or compressed at strain_rate (strain).
-  AxisDrive control = AxisDrive::kStress;
+  AxisControl control = AxisControl::kStress;
   double strain_rate = 0.0;  // d eps1 / dt under strain control, compression positive (0: held fixed)
   // The lateral side (x): sigma3 held (stress), or moved at lateral_strain_rate (strain).
-  AxisDrive lateral_control = AxisDrive::kStress;
+  AxisControl lateral_control = AxisControl::kStress;
   double lateral_strain_rate = 0.0;    // hdot_x / h_x under strain control, extension positive (0: held fixed)
   double dsigma1 = 1e-6;               // increment of sigma1 per time step, units of sigma3
   double stop_tau = 4.0;               // stop when tau / sigma3 reaches this
@@ -191,7 +192,8 @@ inline constexpr Words<NormalForceSign, 2> kNormalForceWords{
     {{NormalForceSign::kClamped, "clamped"}, {NormalForceSign::kSigned, "signed"}}};
 inline constexpr Words<CellDynamics, 2> kCellControlWords{
     {{CellDynamics::kInertial, "inertial"}, {CellDynamics::kBerendsen, "berendsen"}}};
-inline constexpr Words<AxisDrive, 2> kAxisDriveWords{{{AxisDrive::kStress, "stress"}, {AxisDrive::kStrain, "strain"}}};
+inline constexpr Words<AxisControl, 2> kAxisControlWords{
+    {{AxisControl::kStress, "stress"}, {AxisControl::kStrainRate, "strain"}}};
 inline constexpr Words<Precision, 2> kPrecisionWords{{{Precision::kDouble, "double"}, {Precision::kMixed, "mixed"}}};
 inline constexpr Words<PairKernel, 2> kPairKernelWords{
     {{PairKernel::kVector, "vector"}, {PairKernel::kScalar, "scalar"}}};
