@@ -21,6 +21,7 @@
 #include <memory>
 #include <string>
 
+#include "engine_frames.h"
 #include "grainlog/engine/packings/packing.h"
 #include "grainlog/engine/protocols/protocols.h"
 #include "lammps_dump.h"
@@ -62,7 +63,7 @@ EngineConfig lammpsBiaxial() {
 
 struct EngineRun {
   std::unique_ptr<Simulation> sim;
-  std::map<uint32_t, size_t> index;  // our id -> storage index
+  GrainIndex index;  // our id -> storage index
 };
 
 EngineRun engineRun(const EngineConfig& config, int dt_ulps = 0) {
@@ -92,29 +93,10 @@ double stepTo(Simulation& sim, int64_t step) {
 }
 
 std::array<double, 10> row(const EngineRun& run, int id) {
-  const size_t k = run.index.at(static_cast<uint32_t>(id - 1));
-  const GrainState& s = run.sim->grains().state;
-  const std::array<double, 2> h = run.sim->cell().h;
-  return {s.sx[k] * h[0],
-          s.sy[k] * h[1],
-          static_cast<double>(s.image_x[k]),
-          static_cast<double>(s.image_y[k]),
-          s.ux[k],
-          s.uy[k],
-          s.spin[k],
-          s.fx[k],
-          s.fy[k],
-          s.torque[k]};
+  return engineRow(*run.sim, run.index, id);
 }
 
-Frame engineFrame(const EngineRun& run) {
-  Frame f;
-  f.step = run.sim->stepCount();
-  for (const auto& [id, k] : run.index) f.atoms[static_cast<int>(id) + 1] = row(run, static_cast<int>(id) + 1);
-  return f;
-}
-
-Distance fromFrame(const Frame reference, const EngineRun& run) {
+Distance fromFrame(const Frame& reference, const EngineRun& run) {
   return distance(reference, run.sim->cell().h, 2.0 * run.sim->grains().maxRadius(),
                   [&](int id) { return row(run, id); });
 }
@@ -195,7 +177,7 @@ TEST(LammpsBerendsen, TheLoadingStaysWithinRoundOffDrift) {
     const Distance lammps_state_drift = distance(reference, run.sim->cell().h, 2.0 * run.sim->grains().maxRadius(),
                                                  [&](int id) { return reference_on.atoms.at(id); });
     const Distance engine_state_drift =
-        distance(engineFrame(run), run.sim->cell().h, 2.0 * run.sim->grains().maxRadius(),
+        distance(engineFrame(*run.sim, run.index), run.sim->cell().h, 2.0 * run.sim->grains().maxRadius(),
                  [&](int id) { return row(nudged, id); });
     EXPECT_LT(dist.position, roundOffBound(lammps_state_drift.position, engine_state_drift.position))
         << "step " << step;

@@ -28,6 +28,7 @@
 #include <string>
 #include <vector>
 
+#include "engine_frames.h"
 #include "grainlog/engine/packings/packing.h"
 #include "grainlog/engine/protocols/protocols.h"
 #include "lammps_dump.h"
@@ -38,31 +39,6 @@ using namespace lammps_dump;
 namespace {
 
 const std::string kReference = std::string(GRAINLOG_SOURCE_DIR) + "/tests/lammps_reference/";
-
-// The engine's state in the dump's columns, for LAMMPS id `id` (our id id - 1).
-std::array<double, 10> engineRow(const Simulation& sim, const std::map<uint32_t, size_t>& index, int id) {
-  const size_t k = index.at(static_cast<uint32_t>(id - 1));
-  const GrainState& s = sim.grains().state;
-  const std::array<double, 2> h = sim.cell().h;
-  return {s.sx[k] * h[0],
-          s.sy[k] * h[1],
-          static_cast<double>(s.image_x[k]),
-          static_cast<double>(s.image_y[k]),
-          s.ux[k],
-          s.uy[k],
-          s.spin[k],
-          s.fx[k],
-          s.fy[k],
-          s.torque[k]};
-}
-
-// The engine's state as a dump frame.
-Frame engineFrame(const Simulation& sim, const std::map<uint32_t, size_t>& index) {
-  Frame f;
-  f.step = sim.stepCount();
-  for (const auto& [id, k] : index) f.atoms[static_cast<int>(id) + 1] = engineRow(sim, index, static_cast<int>(id) + 1);
-  return f;
-}
 
 // LAMMPS's virial: sum over pairs of del (x) f_i with del = x_i - x_j, i.e.
 // l (x) f_j with l from i to j; xy unsymmetrised, over the cell's area.

@@ -70,10 +70,9 @@ int exportCommand(const Arguments& args) {
   const StepRange range = parseRange(range_text);
   const log::RunLogReader reader(dir);
   if (out.empty()) {
-    const std::filesystem::path log_dir = std::filesystem::path(dir).lexically_normal();
-    const std::string name = (log_dir.has_filename() ? log_dir : log_dir.parent_path()).filename().string();
-    out = ((log_dir.has_filename() ? log_dir : log_dir.parent_path()).parent_path() / (name + "-export-" + format_text))
-              .string();
+    std::filesystem::path log_dir = std::filesystem::path(dir).lexically_normal();
+    if (!log_dir.has_filename()) log_dir = log_dir.parent_path();  // LOG/ spelt with its slash
+    out = log_dir.string() + "-export-" + format_text;
   }
   refuseOutputInRunLog(out);
   // Frames of an earlier export would mix with these in the client's series.
