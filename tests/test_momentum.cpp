@@ -83,7 +83,7 @@ TEST(Momentum, EachContactBalancesForceAndTorque) {
 // instead of zero; the radius law trades exact angular momentum for the
 // peers' convention.
 TEST(Momentum, RadiusLeverArmsGiveTorquesRFtAndAMomentOfMinusDeltaFt) {
-  const int tested = checkLoadedPairs(4, ContactLaw(1000.0, 1000.0, 0.7, 0.5, ContactLaw::kRadii),
+  const int tested = checkLoadedPairs(4, ContactLaw(1000.0, 1000.0, 0.7, 0.5, LeverArm::kRadius),
                                       [](const Simulation& sim, double ri, double rj, double lx, double ly) {
                                         const auto& s = sim.grains().state;
                                         const double ft = sim.contacts().ft[0], delta = sim.contacts().overlap[0];

@@ -19,17 +19,17 @@ namespace {
 
 struct LawCase {
   const char* name;
-  double lever_shrink;
-  bool project;
+  LeverArm lever_arm;
+  TangentialSpring spring;
 };
 
-const LawCase kLaws[] = {{"contact point, rotate", ContactLaw::kMidOverlap, false},
-                         {"contact point, project", ContactLaw::kMidOverlap, true},
-                         {"radius, project", ContactLaw::kRadii, true},
-                         {"radius, rotate", ContactLaw::kRadii, false}};
+const LawCase kLaws[] = {{"contact point, rotate", LeverArm::kContactPoint, TangentialSpring::kRotate},
+                         {"contact point, project", LeverArm::kContactPoint, TangentialSpring::kProject},
+                         {"radius, project", LeverArm::kRadius, TangentialSpring::kProject},
+                         {"radius, rotate", LeverArm::kRadius, TangentialSpring::kRotate}};
 
 ContactLaw lawOf(const LawCase& c) {
-  return ContactLaw(1000.0, 800.0, 0.4, 0.5, c.lever_shrink, c.project);
+  return ContactLaw(1000.0, 800.0, 0.4, 0.5, c.lever_arm, c.spring);
 }
 
 // A gas squeezed into a stressed packing, so that contacts touch, slide,

@@ -110,10 +110,8 @@ SimulationSettings simulationSettings(const EngineConfig& config, const Grains& 
 
 ContactLaw contactLaw(const EngineConfig& config, double mu) {
   const double kn = config.contact.kappa * kSigma3;
-  const double lever_shrink =
-      config.contact.lever_arm == LeverArm::kRadius ? ContactLaw::kRadii : ContactLaw::kMidOverlap;
   const ContactLaw law = ContactLaw(kn, config.contact.stiffness_ratio * kn, mu, config.contact.damping_ratio,
-                                    lever_shrink, config.contact.tangential_spring == TangentialSpring::kProject)
+                                    config.contact.lever_arm, config.contact.tangential_spring)
                              .withNormalForce(config.contact.normal_force);
   if (config.contact.damping_form == DampingForm::kPerMass)
     return law.withPerMassDamping(config.contact.damping_per_mass);

@@ -39,6 +39,16 @@ enum class DampingForm { kRatio, kPerMass };
 // (contact.normal_force).
 enum class NormalForceSign { kClamped, kSigned };
 
+// Where the spin terms' lever arms end (contact.lever_arm): at mid-overlap,
+// R - delta/2 from each centre (contact_point: they add up to |l|, so every
+// contact conserves angular momentum exactly), or at R (radius: Cundall and
+// Strack, LAMMPS's granular pair styles).
+enum class LeverArm { kContactPoint, kRadius };
+
+// How the tangential spring follows a turning contact
+// (contact.tangential_spring): rotate or project, as above.
+enum class TangentialSpring { kRotate, kProject };
+
 // One contact's force in the number type Spring: the spring f_t's (double,
 // or the vector lane type), with `sliding` a mask of it.
 template <typename Spring>
@@ -52,13 +62,14 @@ using ContactForce = ContactForceOf<double>;
 class ContactLaw {
  public:
   ContactLaw() = default;
-  ContactLaw(double kn, double kt, double mu, double zeta) : kn_(kn), kt_(kt), mu_(mu), zeta_(zeta) {}
-  // `lever_shrink` s: the lever arms are R - s delta (1/2: mid-overlap, 0: the radii).
-  ContactLaw(double kn, double kt, double mu, double zeta, double lever_shrink, bool project_spring = false)
-      : kn_(kn), kt_(kt), mu_(mu), zeta_(zeta), lever_shrink_(lever_shrink), project_spring_(project_spring) {}
-
-  static constexpr double kMidOverlap = 0.5;
-  static constexpr double kRadii = 0.0;
+  ContactLaw(double kn, double kt, double mu, double zeta, LeverArm lever_arm = LeverArm::kContactPoint,
+             TangentialSpring spring = TangentialSpring::kRotate)
+      : kn_(kn),
+        kt_(kt),
+        mu_(mu),
+        zeta_(zeta),
+        lever_shrink_(lever_arm == LeverArm::kRadius ? 0.0 : 0.5),
+        project_spring_(spring == TangentialSpring::kProject) {}
 
   // The same law with LAMMPS's damping, gamma_n = m_ij `rate` (zeta unused).
   ContactLaw withPerMassDamping(double rate) const {
@@ -132,7 +143,7 @@ class ContactLaw {
   double kt_ = 1000.0;
   double mu_ = 0.0;
   double zeta_ = 0.0;
-  double lever_shrink_ = kMidOverlap;
+  double lever_shrink_ = 0.5;  // s of the lever arms R - s delta
   bool project_spring_ = false;
   DampingForm damping_form_ = DampingForm::kRatio;
   double damping_per_mass_ = 0.0;

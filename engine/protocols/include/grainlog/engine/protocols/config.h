@@ -25,19 +25,6 @@ struct GrainsConfig {
   std::string from_file;    // start from a packing (ours .h5, LAMMPS data, CSV); empty: generate
 };
 
-// The lever arms of a contact's spin terms (the spins' part of the sliding
-// velocity, and the torques): contact_point puts them at mid-overlap,
-// R - delta/2 from each centre (they add up to |l|, so every contact
-// conserves angular momentum exactly); radius puts them at R, as Cundall and
-// Strack's law and LAMMPS's granular pair styles do. The two differ by
-// delta/2R ~ 1/kappa (docs/model.md).
-enum class LeverArm { kContactPoint, kRadius };
-
-// How a contact's tangential spring follows the contact as it turns: rotate
-// keeps its size (along the new tangent), project keeps its projection on
-// the new tangent, as LAMMPS's gran/hooke/history does (contact_law.h).
-enum class TangentialSpring { kRotate, kProject };
-
 struct ContactConfig {
   double kappa = 1000.0;         // kn / sigma3 (dimensionless stiffness level)
   double stiffness_ratio = 1.0;  // kt / kn
