@@ -10,6 +10,7 @@ add_library(grainlog_log_format
   src/hdf5_io.cpp
   src/macro_csv.cpp
   src/records.cpp
+  src/run_id.cpp
   src/run_summary.cpp
   src/run_log.cpp
   src/snapshot_worker.cpp
@@ -19,5 +20,5 @@ add_library(grainlog_log_format
 )
 target_include_directories(grainlog_log_format PUBLIC include PRIVATE src)
 target_include_directories(grainlog_log_format SYSTEM PRIVATE ${HDF5_C_INCLUDE_DIRS} ${HDF5_INCLUDE_DIRS})
-target_link_libraries(grainlog_log_format PUBLIC grainlog_vocabulary PRIVATE ${HDF5_C_LIBRARIES} ZLIB::ZLIB Threads::Threads)
+target_link_libraries(grainlog_log_format PUBLIC grainlog_vocabulary PRIVATE ${HDF5_C_LIBRARIES} Boost::program_options ZLIB::ZLIB Threads::Threads)
 target_compile_definitions(grainlog_log_format PRIVATE ${HDF5_C_DEFINITIONS})

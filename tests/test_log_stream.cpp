@@ -106,7 +106,7 @@ SmallStream writeSmallStream(const std::string& name) {
   s.path = scratch(name);
   fs::remove(s.path);
   std::mt19937_64 rng(7);
-  BlockWriter writer(s.path.string());
+  BlockWriter writer(s.path.string(), 0x5eed);
   int64_t step = 1;
   for (int b = 0; b < 4; ++b) {
     std::vector<SlipEvent> events = randomEvents(rng, step, 20 + 15 * static_cast<size_t>(b), 0.5);

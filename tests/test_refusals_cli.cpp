@@ -13,6 +13,8 @@
 #include <vector>
 
 #include "grainlog/log_format/block_stream.h"
+#include "grainlog/log_format/run_log.h"
+#include "grainlog/log_format/run_summary.h"
 #include "program_runner.h"
 
 namespace fs = std::filesystem;
@@ -148,6 +150,30 @@ TEST_F(Refusals, TheSameRunTwiceIsRefused) {
   const std::string moved = copyOf("a");
   EXPECT_EQ(reanalyze("chi4 " + log("a") + " " + moved + " --out " + out("chi4")).exit_code, 2);
   EXPECT_EQ(reanalyze("chi4 " + log("a") + " " + log("b") + " --out " + out("chi4")).exit_code, 0);
+}
+
+// A run's identity is its run id (header.h5, copied into its summary): one
+// config run on two packings that a file path held in turn is two runs,
+// and a log with its own summary is one.
+TEST_F(Refusals, TheRunIdTellsRunsOfOneConfigApart) {
+  ASSERT_EQ(reanalyze("summarize " + log("a") + " --out " + out("a.h5")).exit_code, 0);
+  const std::string run_id = grainlog::log::RunLogReader(log("a")).header().run_id;
+  ASSERT_EQ(run_id.size(), 16u);
+  EXPECT_EQ(grainlog::log::readRunSummary(out("a.h5")).run_id, run_id);
+  const Result twice = reanalyze("chi4 " + log("a") + " " + out("a.h5") + " --out " + out("chi4"));
+  EXPECT_EQ(twice.exit_code, 2) << twice.output;
+  EXPECT_NE(twice.output.find("are the same run (run id " + run_id + ")"), std::string::npos) << twice.output;
+
+  const std::string biaxial = std::string(GRAINLOG_SIM) +
+                              " --run.protocol=biaxial --grains.from_file=" + out("packing.h5") +
+                              " --output.macro_every=200 --biaxial.stop_tau=2.2 --biaxial.dsigma1=2e-5 --output.dir=";
+  for (const char* name : {"a", "b"}) {
+    fs::copy_file(base_ / name / "prepared.h5", out("packing.h5"), fs::copy_options::overwrite_existing);
+    const std::string command = biaxial + out(std::string("on_") + name) + " > /dev/null 2>&1";
+    ASSERT_EQ(std::system(command.c_str()), 0) << command;
+  }
+  const Result two = reanalyze("chi4 " + out("on_a") + " " + out("on_b") + " --out " + out("chi4_two"));
+  EXPECT_EQ(two.exit_code, 0) << two.output;
 }
 
 TEST_F(Refusals, AnInterruptedWritesTemporaryIsNoSummary) {

@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <set>
 
+#include "grainlog/log_format/run_log.h"
 #include "grainlog/log_format/state_file.h"
 #include "program_runner.h"
 #include "published_files.h"
@@ -279,8 +280,47 @@ TEST_F(RunLog, ResumeRefusesAnotherRunsHeader) {
   const std::string stream = readFile(dir_ / "run" / "stream.glog");
   const Result r = sim("--resume " + out("run") + " --run.max_steps=30000");
   EXPECT_NE(r.exit_code, 0) << r.output;
-  EXPECT_NE(r.output.find("the header is another run's"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("the header or the stream is another run's"), std::string::npos) << r.output;
   EXPECT_EQ(readFile(dir_ / "run" / "stream.glog"), stream) << "a refused resume must not touch the log";
+}
+
+// Two runs of the same grains that differ in their loading: their run ids
+// differ, and each part of one log (stream, snapshot) copied into the other
+// is refused though the grains match.
+TEST_F(RunLog, PartsOfAnotherRunOnTheSameGrainsAreRefused) {
+  ASSERT_EQ(sim(biaxial("run") + " --run.max_steps=12000").exit_code, 0);
+  ASSERT_EQ(sim(biaxial("other") + " --contact.mu=0.8 --run.max_steps=12000").exit_code, 0);
+  const auto run_id = [&](const std::string& name) {
+    return grainlog::log::RunLogReader((dir_ / name).string()).header().run_id;
+  };
+  ASSERT_EQ(run_id("run").size(), 16u);
+  ASSERT_NE(run_id("run"), run_id("other"));
+  EXPECT_EQ(grainlog::log::readStateFile((dir_ / "run" / "snapshots" / "step_000000009000.h5").string()).run_id,
+            run_id("run"));
+
+  // The other run's snapshot at the step the resume restarts from.
+  fs::create_directories(dir_ / "swapped_snapshot");
+  fs::copy(dir_ / "run", dir_ / "swapped_snapshot", fs::copy_options::recursive);
+  fs::remove(dir_ / "swapped_snapshot" / "writer.lock");
+  const fs::path latest = dir_ / "swapped_snapshot" / "snapshots" / "step_000000012000.h5";
+  ASSERT_TRUE(fs::exists(latest));
+  fs::copy_file(dir_ / "other" / "snapshots" / "step_000000012000.h5", latest, fs::copy_options::overwrite_existing);
+  const std::string stream = readFile(dir_ / "swapped_snapshot" / "stream.glog");
+  Result r = sim("--resume " + out("swapped_snapshot") + " --run.max_steps=20000");
+  EXPECT_NE(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("the snapshot or the header is another run's"), std::string::npos) << r.output;
+  EXPECT_EQ(readFile(dir_ / "swapped_snapshot" / "stream.glog"), stream) << "a refused resume must not touch the log";
+
+  // The other run's stream: every reader stops at its first block.
+  fs::copy_file(dir_ / "other" / "stream.glog", dir_ / "run" / "stream.glog", fs::copy_options::overwrite_existing);
+  for (const std::string command : {"inspect", "summarize"}) {
+    r = reanalyze(command + " " + out("run") + (command == "summarize" ? " --out " + out("run.h5") : ""));
+    EXPECT_EQ(r.exit_code, 1) << command << r.output;
+    EXPECT_NE(r.output.find("stream.glog block at byte 0: of another run"), std::string::npos) << command << r.output;
+  }
+  r = sim("--resume " + out("run") + " --run.max_steps=20000");
+  EXPECT_NE(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("the header or the stream is another run's"), std::string::npos) << r.output;
 }
 
 TEST_F(RunLog, ResumeRefusesChangesAndDamage) {

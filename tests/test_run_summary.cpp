@@ -8,9 +8,12 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <functional>
+#include <map>
 
 #include "grainlog/log_format/format_error.h"
 #include "grainlog/log_format/run_summary.h"
+#include "grainlog/log_format/summary_datasets.h"
 #include "program_runner.h"
 
 namespace {
@@ -24,6 +27,7 @@ RunSummary sampleSummary() {
   s.program_version = "grainlog test";
   s.log_program_version = "grainlog engine";
   s.source = "runs/n2500/seed_0001";
+  s.run_id = "0123456789abcdef";
   s.config_ini = "[grains]\ncount = 2500\n";
   s.result_ini = "[result]\nfinal_step = 3007000\n";
   s.options = "q = 1,2\ndeltas = 0.42,0.1\n";
@@ -72,6 +76,7 @@ TEST_F(RunSummaryFile, EveryFieldComesBackAsWritten) {
   EXPECT_EQ(r.program_version, s.program_version);
   EXPECT_EQ(r.log_program_version, s.log_program_version);
   EXPECT_EQ(r.source, s.source);
+  EXPECT_EQ(r.run_id, s.run_id);
   EXPECT_EQ(r.config_ini, s.config_ini);
   EXPECT_EQ(r.result_ini, s.result_ini);
   EXPECT_EQ(r.options, s.options);
@@ -119,6 +124,42 @@ TEST_F(RunSummaryFile, EveryFieldComesBackAsWritten) {
     EXPECT_EQ(r.overlaps[k].slid_by_tau_c, s.overlaps[k].slid_by_tau_c);
     EXPECT_EQ(r.overlaps[k].slid_to_end, s.overlaps[k].slid_to_end);
   }
+}
+
+// Every dataset of a written summary, with its type: what kSummaryDatasets
+// declares (FORMAT.md's table and the Python reader are held to the same
+// declaration by python/tests/test_schema.py).
+TEST_F(RunSummaryFile, TheFileHoldsExactlyTheDeclaredDatasets) {
+  const std::string path = out("s.h5");
+  grainlog::log::writeRunSummary(path, sampleSummary());
+  std::map<std::string, std::string> found;
+  // Walks the file by link index (an API stable across HDF5 1.10 and later).
+  std::function<void(hid_t, const std::string&)> walk = [&](hid_t group, const std::string& prefix) {
+    H5G_info_t info;
+    ASSERT_GE(H5Gget_info(group, &info), 0);
+    for (hsize_t k = 0; k < info.nlinks; ++k) {
+      char name[256];
+      ASSERT_GT(H5Lget_name_by_idx(group, ".", H5_INDEX_NAME, H5_ITER_INC, k, name, sizeof name, H5P_DEFAULT), 0);
+      const hid_t object = H5Oopen(group, name, H5P_DEFAULT);
+      ASSERT_GE(object, 0) << name;
+      if (H5Iget_type(object) == H5I_GROUP) {
+        walk(object, prefix + name + "/");
+      } else if (H5Iget_type(object) == H5I_DATASET) {
+        const hid_t type = H5Dget_type(object);
+        found[prefix + name] =
+            std::string(H5Tget_class(type) == H5T_FLOAT ? "float" : "int") + std::to_string(8 * H5Tget_size(type));
+        H5Tclose(type);
+      }
+      H5Oclose(object);
+    }
+  };
+  const hid_t file = H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+  ASSERT_GE(file, 0);
+  walk(file, "");
+  H5Fclose(file);
+  std::map<std::string, std::string> declared;
+  for (const auto& d : grainlog::log::kSummaryDatasets) declared[d.path] = d.type;
+  EXPECT_EQ(found, declared);
 }
 
 // A summary of format 1.0 (counted to tau_c only) is still read, and says

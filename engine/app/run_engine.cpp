@@ -351,9 +351,15 @@ int resumeEngine(const CommandLine& cl) {
                      ": the log has no snapshot to resume from yet; start the run again with "
                      "--overwrite");
   const RunPhase phase = phaseNamed(snapshot.phase, dir + ": snapshot at step " + std::to_string(snapshot.step));
-  // The header, the stream and the snapshots must be one run's: the grains
-  // a header lists (their radii and masses, drawn from the run's seed) are
-  // the snapshot's, bit for bit, or the header is another run's.
+  // The header, the stream and the snapshots must be one run's: the
+  // stream's blocks carry the header's run id (scan() above stops at a
+  // block that does not), the snapshot carries it too, and the grains a
+  // header lists (their radii and masses) are the snapshot's, bit for bit.
+  if (snapshot.run_id != reader.header().run_id)
+    throw log::FormatError(log::snapshotPath(dir, snapshot.step) + ": of run " +
+                           (snapshot.run_id.empty() ? "(none)" : snapshot.run_id) + ", not of " + reader.headerPath() +
+                           "'s run " + (reader.header().run_id.empty() ? "(none)" : reader.header().run_id) +
+                           ": the snapshot or the header is another run's; not resuming");
   if (snapshot.radius != reader.header().radius || snapshot.mass != reader.header().mass)
     throw log::FormatError(reader.headerPath() + ": its " + std::to_string(reader.header().radius.size()) +
                            " grains are not those of " + log::snapshotPath(dir, snapshot.step) + " (" +

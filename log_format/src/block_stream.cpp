@@ -27,7 +27,8 @@ std::string ioError(const std::string& path, const char* what) {
 
 }  // namespace
 
-BlockWriter::BlockWriter(const std::string& path, int64_t truncate_to) : path_(path) {
+BlockWriter::BlockWriter(const std::string& path, uint32_t run_tag, int64_t truncate_to)
+    : path_(path), run_tag_(run_tag) {
   if (truncate_to >= 0 && std::filesystem::exists(path))
     std::filesystem::resize_file(path, static_cast<uintmax_t>(truncate_to));
   file_ = std::fopen(path.c_str(), "ab");
@@ -63,7 +64,7 @@ void BlockWriter::append(RecordType type, int64_t first_step, int64_t last_step,
   h.putU32(crc(stored->data(), stored->size()));
   h.putI64(first_step);
   h.putI64(last_step);
-  h.putU32(0);
+  h.putU32(run_tag_);
   h.putU32(crc(h.bytes().data(), h.bytes().size()));
   if (std::fwrite(h.bytes().data(), 1, kBlockHeaderBytes, file_) != kBlockHeaderBytes ||
       (!stored->empty() && std::fwrite(stored->data(), 1, stored->size(), file_) != stored->size()) ||
@@ -111,7 +112,7 @@ bool BlockReader::next(BlockInfo& info, std::vector<uint8_t>& payload) {
   const uint32_t payload_crc = h.getU32();
   const int64_t first = h.getI64();
   const int64_t last = h.getI64();
-  h.getU32();
+  const uint32_t run_tag = h.getU32();
   const uint32_t header_crc = h.getU32();
   // A complete header that fails its checksum is damage: a killed writer
   // leaves a short file, never wrong bytes.
@@ -141,7 +142,7 @@ bool BlockReader::next(BlockInfo& info, std::vector<uint8_t>& payload) {
     if (stored != raw) return stop(StreamEnd::kCorrupt, offset_, "raw block with inconsistent sizes");
     payload.swap(buffer);
   }
-  info = {static_cast<RecordType>(type), first, last, offset_, stored, raw};
+  info = {static_cast<RecordType>(type), first, last, offset_, stored, raw, run_tag};
   offset_ += kBlockHeaderBytes + stored;
   return true;
 }

@@ -46,6 +46,12 @@ std::string snapshotPath(const std::string& dir, int64_t step) {
   return dir + name;
 }
 
+std::string hexTag(uint32_t tag) {
+  char text[9];
+  std::snprintf(text, sizeof text, "%08x", tag);
+  return text;
+}
+
 bool isRunLog(const std::string& dir) {
   return fs::exists(headerPathOf(dir));
 }
@@ -58,6 +64,7 @@ void writeRunHeader(const std::string& path, const RunHeader& h) {
     h5::writeAttribute(root, "stream_format_version", std::array<int32_t, 2>{kStreamFormatMajor, kStreamFormatMinor});
     h5::writeAttribute(root, "state_format_version", std::array<int32_t, 2>{kStateFormatMajor, kStateFormatMinor});
     h5::writeStringAttribute(root, "program_version", h.program_version);
+    if (!h.run_id.empty()) h5::writeStringAttribute(root, "run_id", h.run_id);
     h5::writeStringAttribute(root, "units", unitsDescription(h.radius, h.mass));
     h5::writeStringAttribute(root, "config", h.config_ini);
     h5::writeStringAttribute(root, "config_reference", h.config_reference);
@@ -80,6 +87,14 @@ RunHeader readRunHeader(const std::string& path) {
   const hid_t root = file.id();
   h.program_version = h5::readStringAttribute(root, "program_version", path);
   h.config_ini = h5::readStringAttribute(root, "config", path);
+  if (h5::hasAttribute(root, "run_id")) {  // run log 1.1
+    h.run_id = h5::readStringAttribute(root, "run_id", path);
+    try {
+      streamTagOf(h.run_id);
+    } catch (const FormatError& e) {
+      throw FormatError(path + ": " + e.what());
+    }
+  }
   if (h5::hasAttribute(root, "config_reference"))  // added in 1.0's development; optional
     h.config_reference = h5::readStringAttribute(root, "config_reference", path);
   h.seed = h5::readAttribute<int64_t>(root, "seed", path);
@@ -125,11 +140,16 @@ ResumePoint resumePoint(const std::string& stream_path, int64_t step,
 }
 
 RunLogWriter::RunLogWriter(const std::string& dir, const RunHeader& header)
-    : dir_(dir), mu_(header.mu), event_force_bits_(header.event_force_bits) {
+    : dir_(dir),
+      run_id_(runIdOf(header.config_ini, header.radius, header.mass)),
+      mu_(header.mu),
+      event_force_bits_(header.event_force_bits) {
   if (isRunLog(dir)) throw FormatError(dir + ": already holds a run log");
   fs::create_directories(dir + "/snapshots");
-  writeRunHeader(headerPathOf(dir), header);
-  stream_ = std::make_unique<BlockWriter>(streamPathOf(dir), 0);
+  RunHeader stamped = header;
+  stamped.run_id = run_id_;
+  writeRunHeader(headerPathOf(dir), stamped);
+  stream_ = std::make_unique<BlockWriter>(streamPathOf(dir), streamTagOf(run_id_), 0);
   snapshots_ = std::make_unique<SnapshotWorker>([this] { stream_->sync(); });
 }
 
@@ -138,6 +158,7 @@ RunLogWriter::~RunLogWriter() = default;  // the worker joins after writing its 
 RunLogWriter::RunLogWriter(const std::string& dir, const ResumePoint& from) : dir_(dir) {
   if (!from.covered) throw FormatError(dir + ": the stream does not reach step " + std::to_string(from.step));
   const RunHeader header = readRunHeader(headerPathOf(dir));
+  run_id_ = header.run_id;
   mu_ = header.mu;
   event_force_bits_ = header.event_force_bits;
   // Snapshot temporaries of the killed writer are not snapshots.
@@ -150,7 +171,8 @@ RunLogWriter::RunLogWriter(const std::string& dir, const ResumePoint& from) : di
     if (name.find(".tmp") != std::string::npos || (snapshotStepOf(name, step) && step > from.step))
       fs::remove(entry.path());
   }
-  stream_ = std::make_unique<BlockWriter>(streamPathOf(dir), static_cast<int64_t>(from.keep_bytes));
+  stream_ =
+      std::make_unique<BlockWriter>(streamPathOf(dir), streamTagOf(run_id_), static_cast<int64_t>(from.keep_bytes));
   snapshots_ = std::make_unique<SnapshotWorker>([this] { stream_->sync(); });
   block_start_step_ = from.block_start_step;
   pending_events_ = from.pending_events;
@@ -183,6 +205,7 @@ void RunLogWriter::flush(int64_t through_step) {
 void RunLogWriter::writeSnapshot(StateRecord state, const std::string& program_version, bool flush_first) {
   if (flush_first) flush(state.step);
   const std::string path = snapshotPath(dir_, state.step);
+  state.run_id = run_id_;
   snapshots_->submit(std::move(state), path, program_version);
 }
 

@@ -1,6 +1,7 @@
 #include "grainlog/log_format/run_summary.h"
 #include "grainlog/log_format/hdf5_lock.h"
 #include "grainlog/log_format/macro_columns.h"
+#include "grainlog/log_format/summary_datasets.h"
 
 #include <algorithm>
 #include <filesystem>
@@ -14,7 +15,6 @@ namespace grainlog::log {
 namespace {
 
 constexpr const char* kFormatName = "grainlog-summary";
-constexpr size_t kCrossoverColumns = 7;
 
 // --- macro rows as an N x 15 float64 table and a phase index per row ----
 std::vector<double> macroTable(const std::vector<MacroRecord>& macro) {
@@ -91,9 +91,10 @@ void writeCrossovers(hid_t root, const RunSummary& s) {
   h5::Handle g = h5::createGroup(root, "crossovers");
   h5::writeAttribute(g.id(), "done", static_cast<int32_t>(s.crossovers_done));
   h5::writeStringAttribute(g.id(), "skipped", s.crossovers_skipped);
-  h5::writeStringAttribute(g.id(), "columns", "state,delta,xi,size,l_star,l_star_null,decay_exponent");
+  h5::writeStringAttribute(g.id(), "columns", kCrossoverColumnNames);
   std::vector<int32_t> study, bounds;
   std::vector<double> values;
+  static_assert(kCrossoverColumns == 7, "a crossover row is the seven values below");
   for (const CrossoverSample& c : s.crossovers) {
     study.push_back(static_cast<int32_t>(c.study));
     bounds.insert(bounds.end(), {c.bound, c.bound_null});
@@ -104,8 +105,8 @@ void writeCrossovers(hid_t root, const RunSummary& s) {
   h5::writeArray(g.id(), "bound", bounds.data(), s.crossovers.size(), 2);
   std::vector<double> decays;
   for (const DecaySample& d : s.decays) decays.insert(decays.end(), {d.state, d.delta, d.q, d.exponent});
-  h5::writeStringAttribute(g.id(), "decay_columns", "state,delta,q,exponent");
-  h5::writeArray(g.id(), "decay", decays.data(), s.decays.size(), 4);
+  h5::writeStringAttribute(g.id(), "decay_columns", kDecayColumnNames);
+  h5::writeArray(g.id(), "decay", decays.data(), s.decays.size(), kDecayColumns);
 }
 
 void readCrossovers(hid_t root, const std::string& path, RunSummary& s) {
@@ -123,7 +124,8 @@ void readCrossovers(hid_t root, const std::string& path, RunSummary& s) {
     s.crossovers.push_back({static_cast<CrossoverStudy>(study[k]), v[0], v[1], v[2], v[3], v[4], v[5], v[6],
                             bounds[2 * k], bounds[2 * k + 1]});
   }
-  const std::vector<double> d = h5::readArray<double>(g.id(), "decay", path, -1, 4);
+  const std::vector<double> d = h5::readArray<double>(g.id(), "decay", path, -1, kDecayColumns);
+  static_assert(kDecayColumns == 4, "a decay row is state, delta, q, exponent");
   for (size_t k = 0; k + 3 < d.size(); k += 4) s.decays.push_back({d[k], d[k + 1], d[k + 2], d[k + 3]});
 }
 
@@ -190,6 +192,7 @@ void writeRunSummary(const std::string& path, const RunSummary& s) {
     h5::writeStringAttribute(root, "program_version", s.program_version);
     h5::writeStringAttribute(root, "log_program_version", s.log_program_version);
     h5::writeStringAttribute(root, "source", s.source);
+    if (!s.run_id.empty()) h5::writeStringAttribute(root, "run_id", s.run_id);
     h5::writeStringAttribute(root, "config", s.config_ini);
     h5::writeStringAttribute(root, "result", s.result_ini);
     h5::writeStringAttribute(root, "options", s.options);
@@ -213,6 +216,7 @@ RunSummary readRunSummary(const std::string& path) {
   s.program_version = h5::readStringAttribute(root, "program_version", path);
   s.log_program_version = h5::readStringAttribute(root, "log_program_version", path);
   s.source = h5::readStringAttribute(root, "source", path);
+  if (h5::hasAttribute(root, "run_id")) s.run_id = h5::readStringAttribute(root, "run_id", path);  // 1.2
   s.config_ini = h5::readStringAttribute(root, "config", path);
   s.result_ini = h5::readStringAttribute(root, "result", path);
   s.options = h5::readStringAttribute(root, "options", path);

@@ -204,6 +204,7 @@ void writeStateFile(const std::string& path, const StateRecord& s, const std::st
     h5::writeAttribute(root, "format_version", std::array<int32_t, 2>{kStateFormatMajor, kStateFormatMinor});
     h5::writeStringAttribute(root, "program_version", program_version);
     h5::writeStringAttribute(root, "phase", s.phase);
+    if (!s.run_id.empty()) h5::writeStringAttribute(root, "run_id", s.run_id);
     h5::writeStringAttribute(root, "units", unitsDescription(s.radius, s.mass));
     h5::writeAttribute(root, "step", s.step);
     h5::writeAttribute(root, "phase_start_step", s.phase_start_step);
@@ -224,6 +225,7 @@ StateRecord readStateFile(const std::string& path) {
   const hid_t root = file.id();
   StateRecord s;
   s.phase = h5::readStringAttribute(root, "phase", path);
+  if (h5::hasAttribute(root, "run_id")) s.run_id = h5::readStringAttribute(root, "run_id", path);  // 2.1
   s.step = h5::readAttribute<int64_t>(root, "step", path);
   s.phase_start_step = h5::readAttribute<int64_t>(root, "phase_start_step", path);
   s.next_snapshot_eps1 = h5::readAttribute<double>(root, "next_snapshot_eps1", path);

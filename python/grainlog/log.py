@@ -18,7 +18,7 @@ from . import events as _events
 from . import macro as _macro
 from .errors import FormatError, NoSuchRunError, NotALogError, RunStartingError
 from .snapshots import SnapshotList
-from .stream import INTERVAL, Block, Cursor, Stream, StreamEnd
+from .stream import INTERVAL, Block, Cursor, Stream, StreamEnd, stream_tag
 from .values import Value, ini_values, scalar
 
 LOG_FORMAT = "grainlog-run-log"
@@ -102,7 +102,13 @@ class RunLog:
         except (OSError, KeyError) as e:
             raise FormatError("%s: unreadable header (%s)" % (header, e), header) from None
         self.config: Dict[str, Value] = ini_values(self.header["config"])
-        self.stream = Stream(os.path.join(directory, "stream.glog"))
+        #: The run's identity (16 hex digits; None for a log from before run ids):
+        #: the stream's blocks and the snapshots carry it.
+        self.run_id: Optional[str] = self.header.get("run_id")
+        if self.run_id is not None and not (len(self.run_id) == 16 and
+                                            all(c in "0123456789abcdefABCDEF" for c in self.run_id)):
+            raise FormatError("%s: run_id %r is not 16 hex digits" % (header, self.run_id), header)
+        self.stream = Stream(os.path.join(directory, "stream.glog"), stream_tag(self.run_id))
         self.snapshots = SnapshotList(directory, self._eps1_of_steps)
         self._macro_cache: Optional[np.ndarray] = None
 

@@ -109,6 +109,7 @@ class Snapshot:
                          "ft": c["tangential_force"][...].astype(float),
                          "touching": (flags & 1) != 0, "sliding": (flags & 2) != 0},
             "exact": _text(f.attrs["precision"]) == "float64",
+            "run_id": _text(f.attrs["run_id"]) if "run_id" in f.attrs else None,
         }
 
 

@@ -113,11 +113,23 @@ class Cursor:
         return _inflate(body, raw_size, self.where + " section")
 
 
-class Stream:
-    """The blocks of one stream.glog file."""
+def stream_tag(run_id: Optional[str]) -> int:
+    """The 32 bits of a run id that each of its stream's blocks carries (0:
+    a log from before run ids)."""
+    if not run_id:
+        return 0
+    tag = int(run_id, 16) & 0xFFFFFFFF
+    return tag if tag else 1
 
-    def __init__(self, path: str):
+
+class Stream:
+    """The blocks of one stream.glog file; with `run_tag`, every block must
+    carry it (stream_tag of the header's run id), or the stream is another
+    run's."""
+
+    def __init__(self, path: str, run_tag: Optional[int] = None):
         self.path = path
+        self.run_tag = run_tag
 
     def _read(self) -> bytes:
         """The file's bytes; none where the engine has not created it yet (a
@@ -144,13 +156,16 @@ class Stream:
                     self.end = StreamEnd("truncated", offset, last_step)
                     return
                 fields = BLOCK_HEADER.unpack_from(data, offset)
-                magic, major, _, kind, encoding, stored, raw, crc, first, last, _, header_crc = fields
+                magic, major, _, kind, encoding, stored, raw, crc, first, last, tag, header_crc = fields
                 where = "%s: block at byte %d" % (self.path, offset)
                 if magic != MAGIC or zlib.crc32(data[offset:offset + 44]) != header_crc:
                     raise _Damage(offset, "damaged header")
                 if major > READABLE_MAJOR:
                     raise FormatError("%s: stream format %d is newer than this reader" % (where, major), self.path,
                                       offset)
+                if self.run_tag is not None and tag != self.run_tag:
+                    raise _Damage(offset, "of another run than the header (stream tag %08x, the header's %08x): "
+                                          "the header or the stream is another run's" % (tag, self.run_tag))
                 if stored > MAX_PAYLOAD or raw > MAX_PAYLOAD or encoding not in (0, ZLIB):
                     raise _Damage(offset, "impossible sizes or encoding in a header that passes its checksum")
                 start = offset + BLOCK_HEADER.size

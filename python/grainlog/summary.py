@@ -102,6 +102,8 @@ class RunSummary:
         self.config: Dict[str, Value] = ini_values(self.attrs["config"])
         self.options: Dict[str, Value] = ini_values("[options]\n" + self.attrs["options"], prefix_sections=False)
         self.source = self.attrs["source"]
+        #: The log's run id (None for a summary from before run ids).
+        self.run_id: Optional[str] = self.attrs.get("run_id")
         self.grains = int(self.attrs["grains"])
         self.tau_c = float(self.attrs["tau_c"])
         self.critical_point = self.attrs["critical_point"]

@@ -107,6 +107,25 @@ def test_a_block_length_past_the_end_of_a_finished_run_is_damage(log_dir, copy_o
         grainlog.open_log(bogus).events()
 
 
+def test_a_block_of_another_run_is_refused(log_dir, copy_of):
+    log = grainlog.open_log(log_dir)
+    assert len(log.run_id) == 16
+    assert log.snapshots[0].read()["run_id"] == log.run_id
+    foreign = copy_of(log_dir, "foreign")
+    stream = os.path.join(foreign, "stream.glog")
+    second = blocks(foreign)[1]
+    data = bytearray(open(stream, "rb").read())
+    fields = list(BLOCK_HEADER.unpack_from(data, second.offset))
+    fields[10] ^= 1  # the run tag, with a valid header checksum: a block another run wrote
+    header = bytearray(BLOCK_HEADER.pack(*fields))
+    header[44:48] = struct.pack("<I", zlib.crc32(bytes(header[:44])))
+    data[second.offset:second.offset + BLOCK_HEADER.size] = header
+    open(stream, "wb").write(bytes(data))
+    with pytest.raises(grainlog.FormatError, match="block at byte %d: of another run" % second.offset) as caught:
+        grainlog.open_log(foreign).events()
+    assert caught.value.offset == second.offset
+
+
 def test_crafted_sizes_and_counts_are_refused_within_the_files_memory(log_dir, copy_of):
     before = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss  # kB
     bomb = copy_of(log_dir, "bomb")

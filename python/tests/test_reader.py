@@ -112,7 +112,7 @@ def test_a_state_file_of_format_1_is_still_read(log_dir, reanalyze, copy_of):
     old = copy_of(log_dir, "format1")
     snapshot = grainlog.open_log(old).snapshots[-1]
     with h5py.File(snapshot.path, "r+") as f:
-        assert tuple(f.attrs["format_version"]) == (2, 0)
+        assert tuple(f.attrs["format_version"])[0] == 2
         f["grains"].move("fluctuating_velocity", "velocity")
         f.attrs["format_version"] = np.array([1, 1], dtype=np.int32)
     new_state = grainlog.open_log(log_dir).snapshots[-1].read()

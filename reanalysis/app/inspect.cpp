@@ -100,6 +100,7 @@ void printReport(const std::string& dir, const log::RunLogReader& reader, const 
   std::printf("log            %s\n", dir.c_str());
   std::printf("format         run log %d.%d, written by %s\n", h.format_version[0], h.format_version[1],
               h.program_version.c_str());
+  std::printf("run id         %s\n", h.run_id.empty() ? "none (a log from before run ids)" : h.run_id.c_str());
   std::printf("grains         %zu   seed %lld   dt %.10g   mu %.6g\n", h.radius.size(), static_cast<long long>(h.seed),
               h.dt, h.mu);
   std::printf("steps          %s (macro series)\n", rangeText(s.steps, "%.0f").c_str());

@@ -44,7 +44,8 @@ int eventsCommand(const Arguments& args) {
   if (from > to)
     throw std::invalid_argument("--from-step " + std::to_string(from) + " is after --to-step " + std::to_string(to));
   const log::RunLogReader reader(dir);
-  std::puts("step,i,j,fn,ft");
+  for (size_t k = 0; k < log::kSlipEventFields.size(); ++k)
+    std::printf("%s%c", log::kSlipEventFields[k], k + 1 < log::kSlipEventFields.size() ? ',' : '\n');
   int64_t last_step = -1;
   const log::StreamEnd end = reader.scan([&](const log::BlockInfo& info, const log::IntervalRecord& block) {
     last_step = info.last_step;

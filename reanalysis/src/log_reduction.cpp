@@ -14,6 +14,7 @@
 
 #include <boost/program_options/parsers.hpp>
 
+#include "grainlog/log_format/run_id.h"
 #include "grainlog/log_format/run_log.h"
 #include "grainlog/reanalysis/text_values.h"
 
@@ -173,6 +174,7 @@ log::RunSummary summarizeLog(const std::string& dir, const SummarySettings& sett
   log::RunSummary s;
   s.log_program_version = reader.header().program_version;
   s.source = dir;
+  s.run_id = reader.header().run_id;
   s.config_ini = reader.header().config_ini;
   std::ifstream result(dir + "/result.ini");
   s.result_ini.assign(std::istreambuf_iterator<char>(result), std::istreambuf_iterator<char>());
@@ -187,9 +189,8 @@ log::RunSummary summarizeLog(const std::string& dir, const SummarySettings& sett
 
 namespace {
 
-bool outputOnlyKey(const std::string& key) {
-  return key.rfind("output.", 0) == 0 || key == "run.threads" || key == "run.max_steps";
-}
+using log::outputOnlyKey;
+
 // Keys in which the members of one ensemble differ: the sample.
 bool sampleKey(const std::string& key) {
   return key == "grains.seed" || key == "grains.count" || key == "grains.from_file";
@@ -234,17 +235,11 @@ void requireSameExperiment(const std::vector<std::string>& inputs, const std::ve
 
 }  // namespace
 
-std::string runIdentity(const std::string& config_ini) {
-  std::string identity;
-  for (const auto& [key, value] : settingKeys(config_ini))
-    if (!outputOnlyKey(key)) identity += key + " = " + value + "\n";
-  return identity;
-}
-
 std::vector<log::RunSummary> loadSummaries(const std::vector<std::string>& inputs, const SummarySettings& requested,
                                            int sections, const EnsembleRules& rules) {
   std::vector<log::RunSummary> out;
-  std::map<std::string, std::string> seen;  // run identity -> the input that gave it
+  // run identity -> the inputs that gave it, with their run ids
+  std::map<std::string, std::vector<std::pair<std::string, std::string>>> seen;
   for (const std::string& input : inputs) {
     if (std::filesystem::path(input).filename().string().find(".tmp-") != std::string::npos)
       throw std::invalid_argument(input + ": the temporary of an interrupted write, not a summary; remove it");
@@ -261,10 +256,18 @@ std::vector<log::RunSummary> loadSummaries(const std::vector<std::string>& input
                                     ": the summary of an unfinished run (its log had no result.ini); give "
                                     "--allow-unfinished to pool what it holds");
     }
-    const auto [at, fresh] = seen.emplace(runIdentity(out.back().config_ini), input);
-    if (!fresh)
-      throw std::invalid_argument(input + " and " + at->second +
-                                  " are the same run (the same config but for its output): it would count twice");
+    const std::string& id = out.back().run_id;
+    auto& same_config = seen[log::runIdentity(out.back().config_ini)];
+    for (const auto& [other, other_id] : same_config) {
+      // Two ids tell apart runs of one config on different grains (a
+      // packing file that changed); without both, the config decides.
+      if (!id.empty() && !other_id.empty() && id != other_id) continue;
+      throw std::invalid_argument(
+          input + " and " + other + " are the same run (" +
+          (id.empty() || other_id.empty() ? "the same config but for its output" : "run id " + id) +
+          "): it would count twice");
+    }
+    same_config.emplace_back(input, id);
   }
   if (rules.same_experiment) requireSameExperiment(inputs, out, rules);
   return out;

@@ -9,7 +9,7 @@
 //   12     4    stored payload bytes, 4 raw payload bytes
 //   20     4    CRC-32 of the stored payload
 //   24     8    first step, 8 last step covered by the block
-//   40     4    reserved (0)
+//   40     4    the run's stream tag (run_id.h; 0: a log from before run ids)
 //   44     4    CRC-32 of header bytes 0..43
 //
 // A writer killed at any instant leaves at most one incomplete block at the
@@ -25,7 +25,7 @@
 namespace grainlog::log {
 
 inline constexpr int kStreamFormatMajor = 1;
-inline constexpr int kStreamFormatMinor = 0;
+inline constexpr int kStreamFormatMinor = 1;  // 1.1: blocks carry the run's tag
 inline constexpr size_t kBlockHeaderBytes = 48;
 
 enum class RecordType : uint16_t {
@@ -39,13 +39,15 @@ struct BlockInfo {
   uint64_t offset = 0;        // of the block header in the file
   uint32_t stored_bytes = 0;  // payload as stored
   uint32_t raw_bytes = 0;     // payload decoded
+  uint32_t run_tag = 0;       // the writing run's stream tag (run_id.h)
 };
 
 class BlockWriter {
  public:
   // Opens `path` for appending; truncate_to >= 0 first cuts the file there
   // (resuming drops what followed the last snapshot). Creates the file.
-  explicit BlockWriter(const std::string& path, int64_t truncate_to = -1);
+  // Every block carries run_tag, the run's stream tag.
+  BlockWriter(const std::string& path, uint32_t run_tag, int64_t truncate_to = -1);
   ~BlockWriter();
   BlockWriter(const BlockWriter&) = delete;
   BlockWriter& operator=(const BlockWriter&) = delete;
@@ -62,6 +64,7 @@ class BlockWriter {
  private:
   std::FILE* file_ = nullptr;
   std::string path_;
+  uint32_t run_tag_ = 0;
   uint64_t size_ = 0;
 };
 

@@ -1,6 +1,7 @@
 // The records of the run log's stream, as plain data, and their encodings.
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -15,6 +16,10 @@ struct SlipEvent {
   float fn = 0.0f;
   float ft = 0.0f;
 };
+
+// A slip onset's fields, in SlipEvent's order: the columns `grainlog-reanalyze
+// events` prints and the Python package's (python/tests/test_schema.py).
+inline constexpr std::array<const char*, 5> kSlipEventFields{{"step", "i", "j", "fn", "ft"}};
 
 // One macro sample (a row of macro.csv).
 struct MacroRecord {

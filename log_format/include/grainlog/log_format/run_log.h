@@ -23,17 +23,19 @@
 #include "grainlog/log_format/block_stream.h"
 #include "grainlog/log_format/format_error.h"
 #include "grainlog/log_format/records.h"
+#include "grainlog/log_format/run_id.h"
 #include "grainlog/log_format/state_record.h"
 
 namespace grainlog::log {
 
 inline constexpr int kLogFormatMajor = 1;
-inline constexpr int kLogFormatMinor = 0;
+inline constexpr int kLogFormatMinor = 1;  // 1.1: run_id
 
 struct RunHeader {
   std::string config_ini;        // every config key = value
   std::string config_reference;  // every key's default, unit and meaning (the engine's --help)
   std::string program_version;   // writer
+  std::string run_id;            // run_id.h; set by the writer; empty in a log from before run ids
   std::array<int32_t, 2> format_version{kLogFormatMajor, kLogFormatMinor};  // as read from the file
   int64_t seed = 0;
   double dt = 0.0;
@@ -46,7 +48,8 @@ class SnapshotWorker;
 
 class RunLogWriter {
  public:
-  // Starts a new log in `dir` (which must not hold one): writes header.h5.
+  // Starts a new log in `dir` (which must not hold one): writes header.h5,
+  // with the run id of its config and grains (run_id.h).
   RunLogWriter(const std::string& dir, const RunHeader& header);
   // Continues the log in `dir` from a resume point (resumePoint()).
   RunLogWriter(const std::string& dir, const struct ResumePoint& from);
@@ -59,11 +62,11 @@ class RunLogWriter {
   void addMacro(const MacroRecord& row);
   // Writes what is pending as one block ending at `through_step`.
   void flush(int64_t through_step);
-  // Has the snapshot written on the writer's own thread (the stream forced
-  // to disk first, the file published atomically); flush_first: the pending
-  // records go to the stream first (a block ends at the snapshot). HDF5 is
-  // not thread-safe: drainSnapshots() before any other HDF5 call of this
-  // process.
+  // Has the snapshot written on the writer's own thread, stamped with the
+  // run id (the stream forced to disk first, the file published
+  // atomically); flush_first: the pending records go to the stream first (a
+  // block ends at the snapshot). HDF5 is not thread-safe: drainSnapshots()
+  // before any other HDF5 call of this process.
   void writeSnapshot(StateRecord state, const std::string& program_version, bool flush_first);
   // Waits until every snapshot is on disk; throws if one could not be written.
   void drainSnapshots();
@@ -74,9 +77,11 @@ class RunLogWriter {
   size_t pendingEvents() const { return pending_events_.size(); }
   size_t pendingMacroRows() const { return pending_macro_.size(); }
   const BlockWriter& stream() const { return *stream_; }
+  const std::string& runId() const { return run_id_; }
 
  private:
   std::string dir_;
+  std::string run_id_;
   std::unique_ptr<BlockWriter> stream_;
   std::unique_ptr<SnapshotWorker> snapshots_;
   std::vector<SlipEvent> pending_events_;
@@ -160,6 +165,9 @@ RunHeader readRunHeader(const std::string& path);
 
 std::string snapshotPath(const std::string& dir, int64_t step);
 
+// A stream tag as 8 hex digits.
+std::string hexTag(uint32_t tag);
+
 template <typename OnBlock>
 StreamEnd RunLogReader::scan(OnBlock on_block) const {
   BlockReader reader(streamPath());
@@ -167,9 +175,18 @@ StreamEnd RunLogReader::scan(OnBlock on_block) const {
   std::vector<uint8_t> payload;
   BlockInfo previous;
   bool first_block = true;
+  const uint32_t run_tag = streamTagOf(header_.run_id);
   while (reader.next(info, payload)) {
     const std::string where = streamPath() + " block at byte " + std::to_string(info.offset);
     if (info.type != RecordType::kInterval) continue;
+    if (info.run_tag != run_tag) {
+      StreamEnd foreign;
+      foreign.kind = StreamEnd::kCorrupt;
+      foreign.offset = info.offset;
+      foreign.message = where + ": of another run than " + headerPath() + " (stream tag " + hexTag(info.run_tag) +
+                        ", the header's " + hexTag(run_tag) + "): the header or the stream is another run's";
+      return foreign;
+    }
     if (!first_block && (info.first_step < previous.first_step || info.last_step < previous.last_step)) {
       StreamEnd backwards;
       backwards.kind = StreamEnd::kCorrupt;

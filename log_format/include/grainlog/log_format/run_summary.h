@@ -18,7 +18,7 @@
 namespace grainlog::log {
 
 inline constexpr int kSummaryFormatMajor = 1;
-inline constexpr int kSummaryFormatMinor = 1;  // 1.1: /overlaps/slid_to_end
+inline constexpr int kSummaryFormatMinor = 2;  // 1.1: /overlaps/slid_to_end; 1.2: run_id
 
 // The three l* studies of the collapse.
 enum class CrossoverStudy : int32_t { kStressRate = 0, kStrain = 1, kStrainWindow = 2 };
@@ -64,7 +64,8 @@ struct RunSummary {
   std::string program_version;                                                      // of the program that summarized
   std::string log_program_version;                                                  // of the engine that wrote the log
   std::string source;                                                               // the log's directory, as given
-  std::string config_ini;                                                           // the run's config, every key
+  std::string run_id;      // the log's (run_id.h); empty for a log or summary from before run ids
+  std::string config_ini;  // the run's config, every key
   std::string result_ini;  // the run's outcome (result.ini; empty if it has none)
   std::string options;     // the analysis settings, "key = value" lines
   int64_t grains = 0;

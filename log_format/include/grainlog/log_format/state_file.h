@@ -12,7 +12,7 @@
 namespace grainlog::log {
 
 inline constexpr int kStateFormatMajor = 2;  // 2.0: /grains/fluctuating_velocity (1.x: velocity)
-inline constexpr int kStateFormatMinor = 0;
+inline constexpr int kStateFormatMinor = 1;  // 2.1: run_id in a run log's snapshots
 
 // program_version: the writer's version, recorded in the file.
 void writeStateFile(const std::string& path, const StateRecord& state, const std::string& program_version);

@@ -28,6 +28,7 @@ struct StateRecord {
   int64_t step = 0;
   double dt = 0.0;
   std::string phase;             // "prepare", "biaxial" or "packing"
+  std::string run_id;            // the run log's (run_id.h), in its snapshots; empty elsewhere
   int64_t phase_start_step = 0;  // the step the phase began at
   double reference_h_y0 = 0.0;   // where the phase's strains count from
   double reference_area0 = 0.0;

@@ -60,11 +60,6 @@ struct EnsembleRules {
   std::vector<std::string> allow_mixed;  // config keys that may still differ (--allow-mixed)
 };
 
-// The identity of a run: its config less the keys that change only the
-// output (output.*, run.threads, run.max_steps). Two runs of one identity
-// wrote the same sample, bit for bit.
-std::string runIdentity(const std::string& config_ini);
-
 // The summaries of `inputs`, each a log directory (reduced here) or a
 // summary file; `requested` says which settings the command uses:
 // a summary made with other common options or chi4 windows, or lacking a

@@ -1,0 +1,34 @@
+// A run's identity, so that a log's parts (header.h5, the stream's blocks,
+// the snapshots) and its summaries can be told to be one run's, and an
+// ensemble never counts one run twice.
+//
+// The run id is a function of the run, not of the moment it was made: the
+// same config and grains give the same id (and so the same log, bit for
+// bit), on any thread count; two runs that would write different logs get
+// different ids. It hashes the config less the keys that change only the
+// output (runIdentity) and the grains' radii and masses (which a packing
+// read from a file brings), as CRC-64/XZ, written as 16 hex digits.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace grainlog::log {
+
+// Keys that change only what a run writes, not what it computes.
+bool outputOnlyKey(const std::string& key);
+
+// The config text (INI, as header.h5 holds it) less comments and the keys
+// that change only the output: output.*, run.threads, run.max_steps (a
+// resumed run may reach further), one "key = value" line per key, sorted.
+std::string runIdentity(const std::string& config_ini);
+
+// 16 lower-case hex digits.
+std::string runIdOf(const std::string& config_ini, const std::vector<double>& radius, const std::vector<double>& mass);
+
+// The 32 bits of a run id that each stream block carries (never 0; 0 is a
+// block of a log written before run ids). An empty id gives 0.
+uint32_t streamTagOf(const std::string& run_id);
+
+}  // namespace grainlog::log

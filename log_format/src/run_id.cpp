@@ -1,0 +1,60 @@
+#include "grainlog/log_format/run_id.h"
+
+#include <algorithm>
+#include <boost/crc.hpp>
+#include <boost/program_options/options_description.hpp>
+#include <boost/program_options/parsers.hpp>
+#include <cctype>
+#include <cstdio>
+#include <map>
+#include <sstream>
+
+#include "grainlog/log_format/format_error.h"
+
+namespace grainlog::log {
+namespace {
+
+using Crc64 = boost::crc_optimal<64, 0x42F0E1EBA9EA3693ull, ~0ull, ~0ull, true, true>;  // CRC-64/XZ
+
+void addDoubles(Crc64& crc, const std::vector<double>& values) {
+  crc.process_bytes(values.data(), values.size() * sizeof(double));
+}
+
+}  // namespace
+
+bool outputOnlyKey(const std::string& key) {
+  return key.rfind("output.", 0) == 0 || key == "run.threads" || key == "run.max_steps";
+}
+
+std::string runIdentity(const std::string& config_ini) {
+  std::istringstream in(config_ini);
+  const boost::program_options::options_description none;
+  std::map<std::string, std::string> keys;
+  for (const auto& option : boost::program_options::parse_config_file(in, none, true).options)
+    if (!outputOnlyKey(option.string_key)) keys[option.string_key] = option.value.empty() ? "" : option.value.front();
+  std::string identity;
+  for (const auto& [key, value] : keys) identity += key + " = " + value + "\n";
+  return identity;
+}
+
+std::string runIdOf(const std::string& config_ini, const std::vector<double>& radius, const std::vector<double>& mass) {
+  static_assert(sizeof(double) == 8, "the id hashes float64 bytes");
+  Crc64 crc;
+  const std::string identity = runIdentity(config_ini);
+  crc.process_bytes(identity.data(), identity.size());
+  addDoubles(crc, radius);
+  addDoubles(crc, mass);
+  char text[17];
+  std::snprintf(text, sizeof text, "%016llx", static_cast<unsigned long long>(crc.checksum()));
+  return text;
+}
+
+uint32_t streamTagOf(const std::string& run_id) {
+  if (run_id.empty()) return 0;
+  if (run_id.size() != 16 || !std::all_of(run_id.begin(), run_id.end(), [](char c) { return std::isxdigit(c); }))
+    throw FormatError("run id '" + run_id + "' is not 16 hex digits");
+  const auto tag = static_cast<uint32_t>(std::stoull(run_id, nullptr, 16));
+  return tag != 0 ? tag : 1u;
+}
+
+}  // namespace grainlog::log
