@@ -5,6 +5,10 @@
 # and grainlog-sim with examples/lammps_biaxial.ini, both at dsigma1 = 1e-6
 # per step into dense flow. Resumable: a seed whose outputs exist is skipped.
 #   docs/scripts/why_tau_c.sh WORK SEED... [BUILD_DIR=build via $BUILD]
+# With PACKINGS=CAMPAIGN_GROUP_DIR the packings are grainlog's own instead:
+# CAMPAIGN_GROUP_DIR/seed_NNNN/prepared.h5 (a campaign's run of
+# examples/paper_2500.ini), converted to LAMMPS data; that run itself, with
+# grainlog's defaults, is linked as WORK/seed_S/defaults.
 # Writes WORK/seed_S/{packing.data, dt.txt, lammps.thermo (step, pxx, pyy,
 # lx, ly, ke every 1000 steps), grainlog/ (the run log, minimal profile, a
 # macro sample every 1000 steps)}; docs/scripts/why_tau_c_table.py WORK
@@ -21,6 +25,12 @@ for seed in "$@"; do
   dir="$work/seed_$seed"
   mkdir -p "$dir"
   cd "$dir"
+  if [ -n "${PACKINGS:-}" ] && [ ! -s packing.data ]; then
+    run=$(printf '%s/seed_%04d' "$PACKINGS" "$seed")
+    "$build/engine/grainlog-sim" --convert "$run/prepared.h5" packing.tmp.data > /dev/null
+    mv packing.tmp.data packing.data
+    ln -sfn "$run" defaults
+  fi
   if [ ! -s packing.data ]; then
     lmp -in "$root/tests/lammps_reference/prepare.in" -var n 2500 -var seed "$seed" -var out packing.tmp \
       -log prepare.log > /dev/null

@@ -1,14 +1,18 @@
-"""The table of docs/reproduction.md's "Why tau_c differs", from the runs of
-docs/scripts/why_tau_c.sh: per packing, LAMMPS's Berendsen deck and
-grainlog-sim with examples/lammps_biaxial.ini, the same measures by the same
-rule (grainlog.plots.macro_series.critical_tau, the reanalysis's I rule), and
-the paired difference over the packings.
+"""The tables of docs/reproduction.md's "Why tau_c differs", from the runs of
+docs/scripts/why_tau_c.sh and why_tau_c_groups.sh: per packing, LAMMPS's
+Berendsen deck (`lammps`), grainlog-sim with examples/lammps_biaxial.ini
+(`scene`) and each group of one-factor runs, the same measures by the same
+rule (grainlog.plots.macro_series.critical_tau, the reanalysis's I rule),
+and paired differences over the packings.
 
-    PYTHONPATH=python python3 docs/scripts/why_tau_c_table.py WORK [--csv OUT]
+    PYTHONPATH=python python3 docs/scripts/why_tau_c_table.py WORK [--ours WORK_OURS] [--csv OUT]
 
-A run's series: tau = sigma_yy - sigma_xx (sigma3 = 1), eps1 from the cell's
-height, I = |d eps1/dt| sqrt(m_mean / sigma3) over each sample interval
-(1000 steps in both codes).
+WORK holds LAMMPS's packings (seed_S/), WORK_OURS grainlog's own
+(why_tau_c.sh with PACKINGS=..., where `defaults` is the campaign's run).
+A run's series: tau = sigma_yy - sigma_xx (sigma3 = 1), eps1 from the
+cell's height, I = |d eps1/dt| sqrt(m_mean / sigma3) over each sample
+interval (1000 steps in both codes unless a group says otherwise).
+Prints markdown tables; --csv writes every run's measures.
 """
 import argparse
 import glob
@@ -17,9 +21,14 @@ import os
 
 import numpy as np
 
+import grainlog
 from grainlog.plots.macro_series import critical_tau
 
 QUASI_STATIC = 1e-4
+SINGLE_FACTORS = ("inertial", "ratio", "clamped", "lever_spring")
+MEASURES = ("tau_c", "first_tau_above", "max_i_below_09", "eps1_at_tau_c", "mu_at_tau_c", "onsets_per_eps1")
+HEADINGS = ("tau_c", "first tau with I > 1e-4", "largest I before 0.9 tau_c", "eps1 at tau_c", "mu at tau_c",
+            "slip onsets per unit eps1 to tau_c")
 
 
 def mean_mass(packing):
@@ -40,7 +49,11 @@ def mean_mass(packing):
     return float(np.mean(masses))
 
 
-def series(step, time, sigma_xx, sigma_yy, ly, m_mean):
+def series(step, time, sigma_xx, sigma_yy, ly, m_mean, every=None):
+    """The macro series, sampled every `every` steps when given (a coarser
+    interval of the same run)."""
+    keep = np.ones(len(step), bool) if every is None else (step.astype(np.int64) - int(step[0])) % every == 0
+    step, time, sigma_xx, sigma_yy, ly = step[keep], time[keep], sigma_xx[keep], sigma_yy[keep], ly[keep]
     eps1 = (ly[0] - ly) / ly[0]
     rate = np.zeros_like(eps1)
     rate[1:] = np.abs(np.diff(eps1) / np.diff(time))
@@ -49,90 +62,249 @@ def series(step, time, sigma_xx, sigma_yy, ly, m_mean):
             "inertial_number": rate * math.sqrt(m_mean)}
 
 
-def lammps_series(seed_dir, m_mean):
+def lammps_series(seed_dir, m_mean, every=None):
     rows = np.loadtxt(os.path.join(seed_dir, "lammps.thermo"), ndmin=2)
     dt = float(open(os.path.join(seed_dir, "dt.txt")).read())
     step = rows[:, 0]
-    return series(step, step * dt, rows[:, 1], rows[:, 2], rows[:, 4], m_mean)
+    return series(step, step * dt, rows[:, 1], rows[:, 2], rows[:, 4], m_mean, every)
 
 
-def grainlog_series(seed_dir, m_mean):
-    data = np.genfromtxt(os.path.join(seed_dir, "grainlog", "macro.csv"), delimiter=",", names=True, dtype=None,
-                         encoding="utf-8")
+def grainlog_series(run_dir, m_mean, every=None):
+    data = np.genfromtxt(os.path.join(run_dir, "macro.csv"), delimiter=",", names=True, dtype=None, encoding="utf-8")
     biaxial = data[data["phase"] == "biaxial"]
-    step = biaxial["step"].astype(float)
     # The cell's height from eps1 (the macro series' own reference).
-    ly = 1.0 - biaxial["eps1"]
-    return series(step, biaxial["time"], biaxial["sigma_xx"], biaxial["sigma_yy"], ly, m_mean)
+    return series(biaxial["step"].astype(float), biaxial["time"], biaxial["sigma_xx"], biaxial["sigma_yy"],
+                  1.0 - biaxial["eps1"], m_mean, every)
 
 
-def measures(s):
+def critical_sample(s, limit=QUASI_STATIC):
+    """Index (in the rows after the first) of the sample critical_tau takes."""
+    return np.nonzero(s["inertial_number"][1:] < limit)[0][-1] + 1
+
+
+def measures(s, run_dir=None):
     """tau_c by the I rule, with where it is (eps1, mu there); the first tau
-    with I above 1e-4; the largest I before tau first reaches 0.9 tau_c."""
-    out = {"tau_c": critical_tau(s), "first_tau_above": None, "max_i_below_09": None, "eps1_at_tau_c": None,
-           "mu_at_tau_c": None}
+    with I above 1e-4; the largest I before tau first reaches 0.9 tau_c;
+    for a grainlog run, the slip onsets of the biaxial test up to tau_c per
+    unit eps1."""
+    out = dict.fromkeys(MEASURES)
+    out["tau_c"] = critical_tau(s)
     inertial, tau = s["inertial_number"][1:], s["tau"][1:]  # the first row has no interval
     above = np.nonzero(inertial > QUASI_STATIC)[0]
     if len(above):
         out["first_tau_above"] = float(tau[above[0]])
-    if out["tau_c"] is not None:
-        critical = np.nonzero(inertial < QUASI_STATIC)[0][-1] + 1  # the sample critical_tau takes
-        out["eps1_at_tau_c"] = float(s["eps1"][1:][critical])
-        out["mu_at_tau_c"] = float(s["mu"][1:][critical])
-        reached = np.nonzero(tau >= 0.9 * out["tau_c"])[0]
-        before = inertial[: reached[0]] if len(reached) else inertial
-        out["max_i_below_09"] = float(np.max(before)) if len(before) else None
+    if out["tau_c"] is None:
+        return out
+    critical = critical_sample(s)
+    out["eps1_at_tau_c"] = float(s["eps1"][1:][critical])
+    out["mu_at_tau_c"] = float(s["mu"][1:][critical])
+    reached = np.nonzero(tau >= 0.9 * out["tau_c"])[0]
+    before = inertial[: reached[0]] if len(reached) else inertial
+    out["max_i_below_09"] = float(np.max(before)) if len(before) else None
+    if run_dir is not None:
+        with grainlog.open_log(run_dir) as log:
+            start, at = int(s["step"][0]), int(s["step"][1:][critical])
+            steps = log.events(from_step=start + 1, to_step=at)["step"]
+            out["onsets_per_eps1"] = float(np.count_nonzero((steps > start) & (steps <= at))) / out["eps1_at_tau_c"]
     return out
+
+
+def runs_of(seed_dir):
+    """{run name: (series, measures)} of one packing's folder; the series
+    at the engine's 1000-step interval."""
+    m_mean = mean_mass(os.path.join(seed_dir, "packing.data"))
+    out = {}
+    if os.path.exists(os.path.join(seed_dir, "lammps.thermo")):
+        s = lammps_series(seed_dir, m_mean)
+        out["lammps"] = (s, measures(s))
+    for entry in sorted(os.listdir(seed_dir)):
+        run_dir = os.path.join(seed_dir, entry)
+        if not os.path.exists(os.path.join(run_dir, "result.ini")):
+            continue
+        name = "scene" if entry == "grainlog" else entry
+        every = 1000 if name.startswith("scene_macro") else None
+        s = grainlog_series(run_dir, m_mean, every)
+        out[name] = (s, measures(s, run_dir))
+    return out
+
+
+def collect(work):
+    packings = {}
+    for seed_dir in sorted(glob.glob(os.path.join(work, "seed_*")), key=lambda d: int(d.rsplit("_", 1)[1])):
+        if os.path.exists(os.path.join(seed_dir, "packing.data")):
+            packings[os.path.basename(seed_dir)] = (seed_dir, runs_of(seed_dir))
+    return packings
 
 
 def mean_se(values):
     v = np.array([x for x in values if x is not None], dtype=float)
     if len(v) == 0:
+        return None, None, 0
+    return float(v.mean()), (float(v.std(ddof=1) / math.sqrt(len(v))) if len(v) > 1 else None), len(v)
+
+
+def show(value, se=None, digits=3):
+    if value is None:
         return "-"
-    if len(v) == 1:
-        return "%.4g (n = 1)" % v[0]
-    return "%.4g +- %.2g (n = %d)" % (v.mean(), v.std(ddof=1) / math.sqrt(len(v)), len(v))
+    text = "%.*g" % (digits, value)
+    return text if se is None else "%s +- %.2g" % (text, se)
+
+
+def paired(packings, a, b, key="tau_c", value=None):
+    """b - a per packing that has both (value(series) instead of a measure when given)."""
+    diffs = []
+    for _, runs in packings.values():
+        if a in runs and b in runs:
+            va = value(runs[a][0]) if value else runs[a][1][key]
+            vb = value(runs[b][0]) if value else runs[b][1][key]
+            if va is not None and vb is not None:
+                diffs.append(vb - va)
+    return diffs
+
+
+def shift_row(label, diffs):
+    m, se, n = mean_se(diffs)
+    ratio = "-" if se in (None, 0.0) else "%.1f" % (m / se)
+    return "| %s | %d | %s | %s |" % (label, n, show(m, se), ratio)
+
+
+def run_names(packings):
+    names = []
+    for _, runs in packings.values():
+        names += [n for n in runs if n not in names]
+    order = ["lammps", "scene"] + list(SINGLE_FACTORS) + ["defaults"]
+    return [n for n in order if n in names] + sorted(n for n in names if n not in order)
+
+
+def measures_table(title, packings):
+    print("\n%s\n" % title)
+    print("| run | n | " + " | ".join(HEADINGS) + " |")
+    print("|---|---|" + "---|" * len(HEADINGS))
+    for name in run_names(packings):
+        cells = []
+        n = 0
+        for key in MEASURES:
+            m, se, count = mean_se([runs[name][1][key] for _, runs in packings.values() if name in runs])
+            n = max(n, count)
+            cells.append(show(m, se))
+        print("| %s | %d | %s |" % (name, n, " | ".join(cells)))
+
+
+def shifts_table(packings):
+    print("\nPaired shifts of tau_c (b - a on the same packings; mean +- s.e., and in s.e.)\n")
+    print("| step | n | shift | shift / s.e. |")
+    print("|---|---|---|---|")
+    print(shift_row("LAMMPS -> grainlog-sim, LAMMPS's scene", paired(packings, "lammps", "scene")))
+    singles = {g: paired(packings, "scene", g) for g in SINGLE_FACTORS}
+    for g in SINGLE_FACTORS:
+        print(shift_row("scene -> %s (one part to grainlog's default)" % g, singles[g]))
+    print(shift_row("scene -> defaults (all four)", paired(packings, "scene", "defaults")))
+    # How well the single steps add up: defaults - scene - sum of singles, per packing.
+    interaction = []
+    for _, runs in packings.values():
+        names = ("scene", "defaults") + SINGLE_FACTORS
+        if all(n in runs and runs[n][1]["tau_c"] is not None for n in names):
+            t = {n: runs[n][1]["tau_c"] for n in names}
+            interaction.append(t["defaults"] - t["scene"] - sum(t[g] - t["scene"] for g in SINGLE_FACTORS))
+    print(shift_row("defaults - scene - (sum of the four single steps)", interaction))
+    print(shift_row("LAMMPS -> grainlog-sim, defaults", paired(packings, "lammps", "defaults")))
+    for name in run_names(packings):
+        if name not in ("lammps", "scene", "defaults") + SINGLE_FACTORS and not name.startswith("scene_macro"):
+            print(shift_row("defaults -> %s" % name, paired(packings, "defaults", name)))
+
+
+def rule_tables(packings):
+    print("\nThe I rule's threshold, on the same runs (tau_c; paired against 1e-4)\n")
+    print("| run | I < 5e-5 | I < 1e-4 | I < 2e-4 | shift at 5e-5 | shift at 2e-4 |")
+    print("|---|---|---|---|---|---|")
+    for name in [n for n in ("lammps", "scene", "defaults") if n in run_names(packings)]:
+        cells, values = [], {}
+        for factor in (0.5, 1.0, 2.0):
+            values[factor] = [critical_tau(runs[name][0], factor * QUASI_STATIC) if name in runs else None
+                              for _, runs in packings.values()]
+            m, se, _ = mean_se(values[factor])
+            cells.append(show(m, se))
+        for factor in (0.5, 2.0):
+            m, se, _ = mean_se([b - a for a, b in zip(values[1.0], values[factor]) if a is not None and b is not None])
+            cells.append(show(m, se))
+        print("| %s | %s |" % (name, " | ".join(cells)))
+    fine = [n for n in run_names(packings) if n.startswith("scene_macro")]
+    for name in fine:
+        every = int(name[len("scene_macro"):])
+        print("\nThe macro interval (%s: LAMMPS's scene sampled every %d steps, subsampled)\n" % (name, every))
+        print("| interval (steps) | n | tau_c | shift against 1000 |")
+        print("|---|---|---|---|")
+        for interval in (200, 1000, 2500):
+            values, shifts = [], []
+            for seed, (seed_dir, runs) in packings.items():
+                if name not in runs:
+                    continue
+                m_mean = mean_mass(os.path.join(seed_dir, "packing.data"))
+                at = critical_tau(grainlog_series(os.path.join(seed_dir, name), m_mean, interval))
+                ref = critical_tau(grainlog_series(os.path.join(seed_dir, name), m_mean, 1000))
+                values.append(at)
+                if at is not None and ref is not None:
+                    shifts.append(at - ref)
+            m, se, n = mean_se(values)
+            sm, sse, _ = mean_se(shifts)
+            print("| %d | %d | %s | %s |" % (interval, n, show(m, se), show(sm, sse)))
+
+
+def bursts_table(packings):
+    print("\nThe bursts: runs that keep I below 1e-4 up to 0.9 tau_c\n")
+    print("| run | below 1e-4 up to 0.9 tau_c | largest I before 0.9 tau_c | tau_c |")
+    print("|---|---|---|---|")
+    for name in run_names(packings):
+        peaks = [runs[name][1]["max_i_below_09"] for _, runs in packings.values() if name in runs]
+        peaks = [p for p in peaks if p is not None]
+        m, se, _ = mean_se(peaks)
+        tm, tse, _ = mean_se([runs[name][1]["tau_c"] for _, runs in packings.values() if name in runs])
+        print("| %s | %d of %d | %s | %s |" % (name, sum(p < QUASI_STATIC for p in peaks), len(peaks), show(m, se),
+                                               show(tm, tse)))
+
+
+def origin_table(theirs, ours):
+    print("\nThe preparation: LAMMPS's packings against grainlog's (different packings: difference of means)\n")
+    print("| run | LAMMPS's packings | grainlog's packings | grainlog's - LAMMPS's |")
+    print("|---|---|---|---|")
+    for name in ("lammps", "scene", "defaults"):
+        a = mean_se([runs[name][1]["tau_c"] for _, runs in theirs.values() if name in runs])
+        b = mean_se([runs[name][1]["tau_c"] for _, runs in ours.values() if name in runs])
+        diff = "-"
+        if a[0] is not None and b[0] is not None and a[1] is not None and b[1] is not None:
+            diff = show(b[0] - a[0], math.hypot(a[1], b[1]))
+        print("| %s | %s (n = %d) | %s (n = %d) | %s |" % (name, show(a[0], a[1]), a[2], show(b[0], b[1]), b[2], diff))
 
 
 def main():
     parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     parser.add_argument("work")
+    parser.add_argument("--ours", help="the runs on grainlog's own packings")
     parser.add_argument("--csv", help="write the per-run measures here")
     args = parser.parse_args()
-    runs = []
-    for seed_dir in sorted(glob.glob(os.path.join(args.work, "seed_*"))):
-        if not (os.path.exists(os.path.join(seed_dir, "lammps.thermo")) and
-                os.path.exists(os.path.join(seed_dir, "grainlog", "result.ini"))):
-            continue
-        m_mean = mean_mass(os.path.join(seed_dir, "packing.data"))
-        seed = os.path.basename(seed_dir)
-        theirs, ours = lammps_series(seed_dir, m_mean), grainlog_series(seed_dir, m_mean)
-        runs.append((seed, measures(theirs), measures(ours), theirs, ours))
-    keys = ("tau_c", "first_tau_above", "max_i_below_09", "eps1_at_tau_c", "mu_at_tau_c")
-    print("%-10s %-8s %s" % ("packing", "code", "  ".join("%-16s" % k for k in keys)))
-    for seed, lmp, ours, _, _ in runs:
-        for code, m in (("LAMMPS", lmp), ("grainlog", ours)):
-            print("%-10s %-8s %s" % (seed, code, "  ".join("%-16s" % ("-" if m[k] is None else "%.4g" % m[k])
-                                                           for k in keys)))
-    for k in keys:
-        lmp = [r[1][k] for r in runs]
-        ours = [r[2][k] for r in runs]
-        paired = [b - a for a, b in zip(lmp, ours) if a is not None and b is not None]
-        print("%-16s LAMMPS %s; grainlog %s; grainlog - LAMMPS %s" % (k, mean_se(lmp), mean_se(ours), mean_se(paired)))
-    # What the rule itself does: tau_c at half and twice its threshold.
-    print("tau_c by the I rule's threshold (same runs):")
-    for factor in (0.5, 1.0, 2.0):
-        lmp = [critical_tau(r[3], factor * QUASI_STATIC) for r in runs]
-        ours = [critical_tau(r[4], factor * QUASI_STATIC) for r in runs]
-        paired = [b - a for a, b in zip(lmp, ours) if a is not None and b is not None]
-        print("  I < %.1e: LAMMPS %s; grainlog %s; grainlog - LAMMPS %s" %
-              (factor * QUASI_STATIC, mean_se(lmp), mean_se(ours), mean_se(paired)))
+    theirs = collect(args.work)
+    ours = collect(args.ours) if args.ours else {}
+    measures_table("On LAMMPS's packings (mean +- s.e. over packings)", theirs)
+    shifts_table(theirs)
+    rule_tables(theirs)
+    bursts_table(theirs)
+    if ours:
+        measures_table("On grainlog's packings (mean +- s.e. over packings)", ours)
+        print("\nPaired shifts on grainlog's packings\n")
+        print("| step | n | shift | shift / s.e. |")
+        print("|---|---|---|---|")
+        print(shift_row("LAMMPS -> grainlog-sim, LAMMPS's scene", paired(ours, "lammps", "scene")))
+        print(shift_row("scene -> defaults", paired(ours, "scene", "defaults")))
+        print(shift_row("LAMMPS -> grainlog-sim, defaults", paired(ours, "lammps", "defaults")))
+        origin_table(theirs, ours)
     if args.csv:
         with open(args.csv, "w") as out:
-            out.write("packing,code," + ",".join(keys) + "\n")
-            for seed, lmp, ours, _, _ in runs:
-                for code, m in (("lammps", lmp), ("grainlog", ours)):
-                    out.write("%s,%s,%s\n" % (seed, code, ",".join("" if m[k] is None else repr(m[k]) for k in keys)))
+            out.write("origin,packing,run," + ",".join(MEASURES) + "\n")
+            for origin, packings in (("lammps", theirs), ("grainlog", ours)):
+                for seed, (_, runs) in packings.items():
+                    for name, (_, m) in runs.items():
+                        out.write("%s,%s,%s,%s\n" % (origin, seed, name, ",".join(
+                            "" if m[k] is None else repr(m[k]) for k in MEASURES)))
 
 
 if __name__ == "__main__":

@@ -1,0 +1,56 @@
+#!/usr/bin/env bash
+# The one-factor groups of docs/reproduction.md's "Why tau_c differs": on the
+# LAMMPS-prepared packings of docs/scripts/why_tau_c.sh (run that first),
+# grainlog-sim with examples/lammps_biaxial.ini and one part of the scene
+# switched to grainlog's default, or with all of them switched (defaults) and
+# then the damping's level or the cell's mass or damping changed; or LAMMPS's
+# scene sampled every N steps (scene_macroN) for the I rule's interval.
+# Resumable: a run with a result.ini is skipped.
+#   docs/scripts/why_tau_c_groups.sh WORK GROUP[,GROUP...] SEED...   [BUILD_DIR=build via $BUILD]
+# Writes WORK/seed_S/GROUP/ (the run log, minimal profile, a macro sample
+# every 1000 steps); docs/scripts/why_tau_c_table.py WORK prints the table.
+set -euo pipefail
+root=$(cd "$(dirname "$0")/../.." && pwd)
+build=${BUILD:-$root/build}
+work=$(cd "${1:?usage: why_tau_c_groups.sh WORK GROUP[,GROUP...] SEED...}" && pwd)
+groups=${2:?usage: why_tau_c_groups.sh WORK GROUP[,GROUP...] SEED...}
+shift 2
+
+defaults="--cell.control=inertial --contact.damping_form=ratio --contact.damping_ratio=0.98
+  --contact.normal_force=clamped --contact.lever_arm=contact_point --contact.tangential_spring=rotate"
+
+# The overrides of each group, on top of examples/lammps_biaxial.ini.
+overrides() {
+  case "$1" in
+    inertial) echo "--cell.control=inertial" ;;
+    ratio) echo "--contact.damping_form=ratio --contact.damping_ratio=0.98" ;;
+    clamped) echo "--contact.normal_force=clamped" ;;
+    lever_spring) echo "--contact.lever_arm=contact_point --contact.tangential_spring=rotate" ;;
+    defaults) echo "$defaults" ;;
+    defaults_berendsen) echo "$defaults --cell.control=berendsen" ;;
+    zeta_*) echo "$defaults --contact.damping_ratio=${1#zeta_}" ;;
+    cell_mass_*) echo "$defaults --cell.mass_ratio=${1#cell_mass_}" ;;
+    cell_damping_*) echo "$defaults --cell.damping=${1#cell_damping_}" ;;
+    scene_macro*) echo "" ;;  # LAMMPS's scene, sampled more often (the macro interval of the I rule)
+    *) echo "why_tau_c_groups.sh: unknown group '$1'" >&2; return 1 ;;
+  esac
+}
+
+for seed in "$@"; do
+  dir="$work/seed_$seed"
+  if [ ! -s "$dir/dt.txt" ]; then
+    echo "why_tau_c_groups.sh: $dir has no prepared packing yet (run why_tau_c.sh $seed)" >&2
+    continue
+  fi
+  pdamp=$(python3 -c "print('%.15g' % (1000 * float(open('$dir/dt.txt').read())))")
+  for group in ${groups//,/ }; do
+    flags=$(overrides "$group")
+    [ -s "$dir/$group/result.ini" ] && continue
+    every=1000
+    [[ $group == scene_macro* ]] && every=${group#scene_macro}
+    # shellcheck disable=SC2086  # the overrides are words
+    "$build/engine/grainlog-sim" "$root/examples/lammps_biaxial.ini" --grains.from_file="$dir/packing.data" \
+      --cell.berendsen_time="$pdamp" $flags --output.macro_every="$every" --output.profile=minimal \
+      --output.dir="$dir/$group" --overwrite > "$dir/$group.out" 2>&1
+  done
+done
