@@ -16,6 +16,7 @@ Prints markdown tables; --csv writes every run's measures.
 """
 import argparse
 import glob
+import gzip
 import math
 import os
 
@@ -49,17 +50,23 @@ def mean_mass(packing):
     return float(np.mean(masses))
 
 
-def series(step, time, sigma_xx, sigma_yy, ly, m_mean, every=None):
+ARCHIVED = ("step", "time", "sigma_xx", "sigma_yy", "ly", "onsets")
+
+
+def series(step, time, sigma_xx, sigma_yy, ly, m_mean, every=None, onsets=None):
     """The macro series, sampled every `every` steps when given (a coarser
-    interval of the same run)."""
+    interval of the same run); `onsets`: slip onsets since the first row,
+    at each row (grainlog runs)."""
+    onsets = np.full(len(step), -1.0) if onsets is None else onsets
     keep = np.ones(len(step), bool) if every is None else (step.astype(np.int64) - int(step[0])) % every == 0
-    step, time, sigma_xx, sigma_yy, ly = step[keep], time[keep], sigma_xx[keep], sigma_yy[keep], ly[keep]
-    eps1 = (ly[0] - ly) / ly[0]
+    raw = {"step": step[keep], "time": time[keep], "sigma_xx": sigma_xx[keep], "sigma_yy": sigma_yy[keep],
+           "ly": ly[keep], "onsets": onsets[keep]}
+    eps1 = (raw["ly"][0] - raw["ly"]) / raw["ly"][0]
     rate = np.zeros_like(eps1)
-    rate[1:] = np.abs(np.diff(eps1) / np.diff(time))
-    return {"step": step, "tau": sigma_yy - sigma_xx, "eps1": eps1,
-            "mu": (sigma_yy - sigma_xx) / (sigma_yy + sigma_xx),
-            "inertial_number": rate * math.sqrt(m_mean)}
+    rate[1:] = np.abs(np.diff(eps1) / np.diff(raw["time"]))
+    tau = raw["sigma_yy"] - raw["sigma_xx"]
+    return dict(raw, tau=tau, eps1=eps1, mu=tau / (raw["sigma_yy"] + raw["sigma_xx"]),
+                inertial_number=rate * math.sqrt(m_mean), m_mean=m_mean)
 
 
 def lammps_series(seed_dir, m_mean, every=None):
@@ -72,9 +79,19 @@ def lammps_series(seed_dir, m_mean, every=None):
 def grainlog_series(run_dir, m_mean, every=None):
     data = np.genfromtxt(os.path.join(run_dir, "macro.csv"), delimiter=",", names=True, dtype=None, encoding="utf-8")
     biaxial = data[data["phase"] == "biaxial"]
+    step = biaxial["step"].astype(np.int64)
+    with grainlog.open_log(run_dir) as log:
+        events = np.sort(log.events(from_step=int(step[0]) + 1)["step"])
+    onsets = np.searchsorted(events, step, side="right").astype(float)
     # The cell's height from eps1 (the macro series' own reference).
-    return series(biaxial["step"].astype(float), biaxial["time"], biaxial["sigma_xx"], biaxial["sigma_yy"],
-                  1.0 - biaxial["eps1"], m_mean, every)
+    return series(step.astype(float), biaxial["time"], biaxial["sigma_xx"], biaxial["sigma_yy"],
+                  1.0 - biaxial["eps1"], m_mean, every, onsets - onsets[0])
+
+
+def archived_series(path, m_mean):
+    rows = np.loadtxt(path, delimiter=",", skiprows=1, ndmin=2)
+    c = {name: rows[:, k] for k, name in enumerate(ARCHIVED)}
+    return series(c["step"], c["time"], c["sigma_xx"], c["sigma_yy"], c["ly"], m_mean, None, c["onsets"])
 
 
 def critical_sample(s, limit=QUASI_STATIC):
@@ -82,7 +99,7 @@ def critical_sample(s, limit=QUASI_STATIC):
     return np.nonzero(s["inertial_number"][1:] < limit)[0][-1] + 1
 
 
-def measures(s, run_dir=None):
+def measures(s):
     """tau_c by the I rule, with where it is (eps1, mu there); the first tau
     with I above 1e-4; the largest I before tau first reaches 0.9 tau_c;
     for a grainlog run, the slip onsets of the biaxial test up to tau_c per
@@ -101,19 +118,26 @@ def measures(s, run_dir=None):
     reached = np.nonzero(tau >= 0.9 * out["tau_c"])[0]
     before = inertial[: reached[0]] if len(reached) else inertial
     out["max_i_below_09"] = float(np.max(before)) if len(before) else None
-    if run_dir is not None:
-        with grainlog.open_log(run_dir) as log:
-            start, at = int(s["step"][0]), int(s["step"][1:][critical])
-            steps = log.events(from_step=start + 1, to_step=at)["step"]
-            out["onsets_per_eps1"] = float(np.count_nonzero((steps > start) & (steps <= at))) / out["eps1_at_tau_c"]
+    onsets = s["onsets"][1:][critical]
+    if onsets >= 0:
+        out["onsets_per_eps1"] = float(onsets) / out["eps1_at_tau_c"]
     return out
 
 
 def runs_of(seed_dir):
-    """{run name: (series, measures)} of one packing's folder; the series
-    at the engine's 1000-step interval."""
-    m_mean = mean_mass(os.path.join(seed_dir, "packing.data"))
+    """{run name: (series, measures)} of one packing's folder (the runs'
+    outputs, or their archive: meta.txt and RUN.csv.gz), at the runs' own
+    1000-step interval."""
+    meta = os.path.join(seed_dir, "meta.txt")
     out = {}
+    if os.path.exists(meta):
+        m_mean = float(open(meta).read().split("=")[1])
+        for path in sorted(glob.glob(os.path.join(seed_dir, "*.csv.gz"))):
+            name = os.path.basename(path)[: -len(".csv.gz")]
+            s = archived_series(path, m_mean)
+            out[name] = (s, measures(resampled(s, 1000) if name.startswith("scene_macro") else s))
+        return out
+    m_mean = mean_mass(os.path.join(seed_dir, "packing.data"))
     if os.path.exists(os.path.join(seed_dir, "lammps.thermo")):
         s = lammps_series(seed_dir, m_mean)
         out["lammps"] = (s, measures(s))
@@ -122,16 +146,30 @@ def runs_of(seed_dir):
         if not os.path.exists(os.path.join(run_dir, "result.ini")):
             continue
         name = "scene" if entry == "grainlog" else entry
-        every = 1000 if name.startswith("scene_macro") else None
-        s = grainlog_series(run_dir, m_mean, every)
-        out[name] = (s, measures(s, run_dir))
+        s = grainlog_series(run_dir, m_mean)
+        out[name] = (s, measures(resampled(s, 1000) if name.startswith("scene_macro") else s))
     return out
+
+
+def archive(packings, out_dir):
+    """Each run's series (biaxial test, every sample) as RUN.csv.gz and the
+    packing's mean mass as meta.txt: what this script reads back."""
+    for seed, (seed_dir, runs) in packings.items():
+        target = os.path.join(out_dir, seed)
+        os.makedirs(target, exist_ok=True)
+        with open(os.path.join(target, "meta.txt"), "w") as f:
+            f.write("mean_mass = %r\n" % mean_mass(os.path.join(seed_dir, "packing.data")))
+        for name, (s, _) in runs.items():
+            with gzip.open(os.path.join(target, name + ".csv.gz"), "wt") as f:
+                f.write(",".join(ARCHIVED) + "\n")
+                for row in zip(*(s[c] for c in ARCHIVED)):
+                    f.write("%d,%.12g,%.12g,%.12g,%.12g,%d\n" % row)
 
 
 def collect(work):
     packings = {}
     for seed_dir in sorted(glob.glob(os.path.join(work, "seed_*")), key=lambda d: int(d.rsplit("_", 1)[1])):
-        if os.path.exists(os.path.join(seed_dir, "packing.data")):
+        if os.path.exists(os.path.join(seed_dir, "packing.data")) or os.path.exists(os.path.join(seed_dir, "meta.txt")):
             packings[os.path.basename(seed_dir)] = (seed_dir, runs_of(seed_dir))
     return packings
 
@@ -236,18 +274,23 @@ def rule_tables(packings):
         print("|---|---|---|---|")
         for interval in (200, 1000, 2500):
             values, shifts = [], []
-            for seed, (seed_dir, runs) in packings.items():
+            for _, runs in packings.values():
                 if name not in runs:
                     continue
-                m_mean = mean_mass(os.path.join(seed_dir, "packing.data"))
-                at = critical_tau(grainlog_series(os.path.join(seed_dir, name), m_mean, interval))
-                ref = critical_tau(grainlog_series(os.path.join(seed_dir, name), m_mean, 1000))
+                full = runs[name][0]
+                at = critical_tau(resampled(full, interval))
+                ref = critical_tau(resampled(full, 1000))
                 values.append(at)
                 if at is not None and ref is not None:
                     shifts.append(at - ref)
             m, se, n = mean_se(values)
             sm, sse, _ = mean_se(shifts)
             print("| %d | %d | %s | %s |" % (interval, n, show(m, se), show(sm, sse)))
+
+
+def resampled(s, every):
+    """A series at a coarser interval: the rows every `every` steps, I over them."""
+    return series(s["step"], s["time"], s["sigma_xx"], s["sigma_yy"], s["ly"], s["m_mean"], every, s["onsets"])
 
 
 def bursts_table(packings):
@@ -276,11 +319,31 @@ def origin_table(theirs, ours):
         print("| %s | %s (n = %d) | %s (n = %d) | %s |" % (name, show(a[0], a[1]), a[2], show(b[0], b[1]), b[2], diff))
 
 
+def ensemble_table(theirs, summaries):
+    """The preparation, unpaired: grainlog's defaults on LAMMPS's packings
+    against its ensemble on its own (the summaries' tau_c, the same I rule
+    in the reanalysis)."""
+    ours = [grainlog.open_summary(path).tau_c for path in summaries]
+    a = mean_se([runs["defaults"][1]["tau_c"] for _, runs in theirs.values() if "defaults" in runs])
+    b = mean_se([t for t in ours if not math.isnan(t)])
+    print("\nThe preparation: grainlog's defaults on LAMMPS's packings and on its own (different packings)\n")
+    print("| packings | n | tau_c |")
+    print("|---|---|---|")
+    print("| LAMMPS's (`defaults` above) | %d | %s |" % (a[2], show(a[0], a[1])))
+    print("| grainlog's (its ensemble's summaries) | %d | %s |" % (b[2], show(b[0], b[1])))
+    if a[1] is not None and b[1] is not None:
+        diff, se = b[0] - a[0], math.hypot(a[1], b[1])
+        print("| grainlog's - LAMMPS's | | %s (%.1f s.e.) |" % (show(diff, se), diff / se))
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     parser.add_argument("work")
     parser.add_argument("--ours", help="the runs on grainlog's own packings")
     parser.add_argument("--csv", help="write the per-run measures here")
+    parser.add_argument("--archive", help="write every run's series here (this script reads them back as WORK)")
+    parser.add_argument("--ensemble", nargs="*", default=[],
+                        help="run summaries of grainlog's defaults on its own packings (results/small/n2500/*.h5)")
     args = parser.parse_args()
     theirs = collect(args.work)
     ours = collect(args.ours) if args.ours else {}
@@ -288,6 +351,8 @@ def main():
     shifts_table(theirs)
     rule_tables(theirs)
     bursts_table(theirs)
+    if args.ensemble:
+        ensemble_table(theirs, args.ensemble)
     if ours:
         measures_table("On grainlog's packings (mean +- s.e. over packings)", ours)
         print("\nPaired shifts on grainlog's packings\n")
@@ -297,6 +362,10 @@ def main():
         print(shift_row("scene -> defaults", paired(ours, "scene", "defaults")))
         print(shift_row("LAMMPS -> grainlog-sim, defaults", paired(ours, "lammps", "defaults")))
         origin_table(theirs, ours)
+    if args.archive:
+        archive(theirs, os.path.join(args.archive, "lammps_packings"))
+        if ours:
+            archive(ours, os.path.join(args.archive, "grainlog_packings"))
     if args.csv:
         with open(args.csv, "w") as out:
             out.write("origin,packing,run," + ",".join(MEASURES) + "\n")
