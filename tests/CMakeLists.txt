@@ -90,6 +90,8 @@ add_test(NAME Docs.SpeakOfTheSoftwareAsItIs
 # (docs/scripts/report_rules.py): unconstrained fits, distances in
 # standard errors, readings that follow them.
 add_test(NAME Docs.ReportRules COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/docs/scripts/test_report_rules.py -v)
+# The tables of docs/reproduction.md's "Why tau_c differs" (why_tau_c_table.py).
+add_test(NAME Docs.WhyTauCTable COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/docs/scripts/test_why_tau_c_table.py -v)
 # The README and docs/performance.md within their size bars.
 add_test(NAME Docs.WithinTheirSizes
          COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tests/docs_check/check_document_sizes.py ${CMAKE_SOURCE_DIR})

@@ -71,7 +71,8 @@ def series(step, time, sigma_xx, sigma_yy, ly, m_mean, every=None, onsets=None):
 
 def lammps_series(seed_dir, m_mean, every=None):
     rows = np.loadtxt(os.path.join(seed_dir, "lammps.thermo"), ndmin=2)
-    dt = float(open(os.path.join(seed_dir, "dt.txt")).read())
+    with open(os.path.join(seed_dir, "dt.txt")) as f:
+        dt = float(f.read())
     step = rows[:, 0]
     return series(step, step * dt, rows[:, 1], rows[:, 2], rows[:, 4], m_mean, every)
 
@@ -131,7 +132,8 @@ def runs_of(seed_dir):
     meta = os.path.join(seed_dir, "meta.txt")
     out = {}
     if os.path.exists(meta):
-        m_mean = float(open(meta).read().split("=")[1])
+        with open(meta) as f:
+            m_mean = float(f.read().split("=")[1])
         for path in sorted(glob.glob(os.path.join(seed_dir, "*.csv.gz"))):
             name = os.path.basename(path)[: -len(".csv.gz")]
             s = archived_series(path, m_mean)
