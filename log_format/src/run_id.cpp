@@ -26,14 +26,19 @@ bool outputOnlyKey(const std::string& key) {
   return key.rfind("output.", 0) == 0 || key == "run.threads" || key == "run.max_steps";
 }
 
-std::string runIdentity(const std::string& config_ini) {
-  std::istringstream in(config_ini);
+std::map<std::string, std::string> settingKeys(const std::string& ini) {
+  std::istringstream in(ini);
   const boost::program_options::options_description none;
   std::map<std::string, std::string> keys;
   for (const auto& option : boost::program_options::parse_config_file(in, none, true).options)
-    if (!outputOnlyKey(option.string_key)) keys[option.string_key] = option.value.empty() ? "" : option.value.front();
+    keys[option.string_key] = option.value.empty() ? "" : option.value.front();
+  return keys;
+}
+
+std::string runIdentity(const std::string& config_ini) {
   std::string identity;
-  for (const auto& [key, value] : keys) identity += key + " = " + value + "\n";
+  for (const auto& [key, value] : settingKeys(config_ini))
+    if (!outputOnlyKey(key)) identity += key + " = " + value + "\n";
   return identity;
 }
 

@@ -12,8 +12,6 @@
 #include <map>
 #include <sstream>
 
-#include <boost/program_options/parsers.hpp>
-
 #include "grainlog/log_format/run_id.h"
 #include "grainlog/log_format/run_log.h"
 #include "grainlog/reanalysis/text_values.h"
@@ -22,7 +20,6 @@ namespace grainlog::reanalysis {
 
 namespace {
 
-namespace po = boost::program_options;
 using Keys = std::map<std::string, std::string>;
 
 // Per macro row, the slip onsets after the previous row up to this one
@@ -63,14 +60,7 @@ void summarizeMacro(const log::RunLogReader& reader, const MultiscaleOptions& co
   if (!before.empty()) s.median_inertial_number_before_tau_c = before[before.size() / 2];
 }
 
-Keys settingKeys(const std::string& text) {
-  std::istringstream in(text);
-  po::options_description none;
-  Keys keys;
-  for (const po::option& o : po::parse_config_file(in, none, true).options)
-    keys[o.string_key] = o.value.empty() ? "" : o.value.front();
-  return keys;
-}
+using log::settingKeys;
 
 const char* const kCommonKeys[] = {"q",         "tau-c",       "quasi-static-I", "null-seed", "smallest-box",
                                    "box-ratio", "fluctuations"};

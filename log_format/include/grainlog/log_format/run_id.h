@@ -11,10 +11,15 @@
 #pragma once
 
 #include <cstdint>
+#include <map>
 #include <string>
 #include <vector>
 
 namespace grainlog::log {
+
+// Every "section.key" of an INI text (a config as header.h5 holds it, or a
+// summary's settings) with its value; comments dropped.
+std::map<std::string, std::string> settingKeys(const std::string& ini);
 
 // Keys that change only what a run writes, not what it computes.
 bool outputOnlyKey(const std::string& key);
