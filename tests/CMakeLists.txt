@@ -22,6 +22,7 @@ add_executable(grainlog_tests
   test_parallel_pass.cpp
   test_periodic_boundary.cpp
   test_rattlers.cpp
+  test_run_id.cpp
   test_run_summary.cpp
   test_reduced_models.cpp
   test_sliding_contact.cpp

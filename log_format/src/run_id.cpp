@@ -22,8 +22,9 @@ void addDoubles(Crc64& crc, const std::vector<double>& values) {
 
 }  // namespace
 
-bool outputOnlyKey(const std::string& key) {
-  return key.rfind("output.", 0) == 0 || key == "run.threads" || key == "run.max_steps";
+bool notInRunIdentity(const std::string& key) {
+  return key.rfind("output.", 0) == 0 || key == "run.threads" || key == "run.max_steps" ||
+         key == "numerics.pair_kernel";
 }
 
 std::map<std::string, std::string> settingKeys(const std::string& ini) {
@@ -38,7 +39,7 @@ std::map<std::string, std::string> settingKeys(const std::string& ini) {
 std::string runIdentity(const std::string& config_ini) {
   std::string identity;
   for (const auto& [key, value] : settingKeys(config_ini))
-    if (!outputOnlyKey(key)) identity += key + " = " + value + "\n";
+    if (!notInRunIdentity(key)) identity += key + " = " + value + "\n";
   return identity;
 }
 

@@ -179,7 +179,7 @@ log::RunSummary summarizeLog(const std::string& dir, const SummarySettings& sett
 
 namespace {
 
-using log::outputOnlyKey;
+using log::notInRunIdentity;
 
 // Keys in which the members of one ensemble differ: the sample.
 bool sampleKey(const std::string& key) {
@@ -198,7 +198,7 @@ void requireSameExperiment(const std::vector<std::string>& inputs, const std::ve
     const Keys other = settingKeys(runs[k].config_ini);
     std::string listed, unmatched;
     for (const auto& [key, value] : first) {
-      if (outputOnlyKey(key) || sampleKey(key)) continue;
+      if (notInRunIdentity(key) || sampleKey(key)) continue;
       if (!other.count(key)) {
         unmatched += (unmatched.empty() ? "" : ", ") + key;
         continue;
@@ -209,7 +209,7 @@ void requireSameExperiment(const std::vector<std::string>& inputs, const std::ve
       listed += (listed.empty() ? "" : ", ") + key + " = " + value + " and " + other.at(key);
     }
     for (const auto& [key, value] : other)
-      if (!first.count(key) && !outputOnlyKey(key) && !sampleKey(key))
+      if (!first.count(key) && !notInRunIdentity(key) && !sampleKey(key))
         unmatched += (unmatched.empty() ? "" : ", ") + key;
     if (!listed.empty())
       throw std::invalid_argument(inputs.front() + " and " + inputs[k] + " are different experiments (" + listed +

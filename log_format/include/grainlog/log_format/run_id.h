@@ -5,8 +5,8 @@
 // The run id is a function of the run, not of the moment it was made: the
 // same config and grains give the same id (and so the same log, bit for
 // bit), on any thread count; two runs that would write different logs get
-// different ids. It hashes the config less the keys that change only the
-// output (runIdentity) and the grains' radii and masses (which a packing
+// different ids. It hashes the config less the keys that leave what the
+// run computes unchanged (runIdentity) and the grains' radii and masses (which a packing
 // read from a file brings), as CRC-64/XZ, written as 16 hex digits.
 #pragma once
 
@@ -21,12 +21,14 @@ namespace grainlog::log {
 // summary's settings) with its value; comments dropped.
 std::map<std::string, std::string> settingKeys(const std::string& ini);
 
-// Keys that change only what a run writes, not what it computes.
-bool outputOnlyKey(const std::string& key);
+// Keys that change what a run writes or how fast it runs, never the numbers
+// it computes: output.*, run.threads, run.max_steps (a resumed run may
+// reach further) and numerics.pair_kernel (both kernels write the same
+// bits). Runs that differ only in these are one run.
+bool notInRunIdentity(const std::string& key);
 
 // The config text (INI, as header.h5 holds it) less comments and the keys
-// that change only the output: output.*, run.threads, run.max_steps (a
-// resumed run may reach further), one "key = value" line per key, sorted.
+// notInRunIdentity names, one "key = value" line per key, sorted.
 std::string runIdentity(const std::string& config_ini);
 
 // 16 lower-case hex digits.

@@ -1,0 +1,46 @@
+// The run id (log_format/run_id.h): one id for runs that write the same
+// numbers, another for any run that would not.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include "grainlog/log_format/run_id.h"
+
+namespace {
+
+using grainlog::log::runIdOf;
+
+const std::vector<double> kRadius{0.5, 0.7, 0.6};
+const std::vector<double> kMass{0.785, 1.539, 1.131};
+
+std::string config(const std::string& extra_numerics, const std::string& extra_run = "", const std::string& mu = "0.3",
+                   const std::string& precision = "double") {
+  return "[run]\nprotocol = biaxial\n" + extra_run + "[contact]\nmu = " + mu +
+         "\n[numerics]\nprecision = " + precision + "\n" + extra_numerics;
+}
+
+TEST(RunId, SettingsThatLeaveTheNumbersAloneKeepIt) {
+  const std::string id = runIdOf(config(""), kRadius, kMass);
+  ASSERT_EQ(id.size(), 16u);
+  EXPECT_EQ(runIdOf(config("pair_kernel = scalar\n"), kRadius, kMass), id);
+  EXPECT_EQ(runIdOf(config("pair_kernel = vector\n"), kRadius, kMass), id);
+  EXPECT_EQ(runIdOf(config("", "threads = 7\nmax_steps = 100\n"), kRadius, kMass), id);
+  EXPECT_EQ(runIdOf(config("") + "[output]\ndir = elsewhere\nmacro_every = 50\n", kRadius, kMass), id);
+  EXPECT_EQ(runIdOf("# a comment\n" + config(""), kRadius, kMass), id);
+}
+
+TEST(RunId, AnySettingOrGrainThatChangesTheNumbersChangesIt) {
+  const std::string id = runIdOf(config(""), kRadius, kMass);
+  EXPECT_NE(runIdOf(config("", "", "0.3", "mixed"), kRadius, kMass), id);
+  EXPECT_NE(runIdOf(config("", "", "0.4"), kRadius, kMass), id);
+  std::vector<double> radius = kRadius;
+  radius[1] = std::nextafter(radius[1], 1.0);  // one bit of one grain
+  EXPECT_NE(runIdOf(config(""), radius, kMass), id);
+  std::vector<double> mass = kMass;
+  mass[2] = std::nextafter(mass[2], 2.0);
+  EXPECT_NE(runIdOf(config(""), kRadius, mass), id);
+}
+
+}  // namespace
