@@ -2,7 +2,8 @@
 """The tables of "Why tau_c differs" (why_tau_c_table.py) on series built by
 hand: tau_c and the measures where the I rule puts them, paired shifts as
 the mean and standard error of per-packing differences, a coarser macro
-interval by subsampling, and the archive read back as the runs were."""
+interval by subsampling, a strain-controlled run's peak of tau, and the
+archive read back as the runs were."""
 import math
 import os
 import sys
@@ -66,6 +67,22 @@ class PairedShifts(unittest.TestCase):
         self.assertAlmostEqual(m, 0.2)
         self.assertAlmostEqual(se, np.std([0.2, 0.1, 0.3], ddof=1) / math.sqrt(3))
         self.assertEqual(n, 3)
+
+
+class TheStrength(unittest.TestCase):
+    def test_a_strain_controlled_run_gives_its_peak_and_no_tau_c(self):
+        s = made_series([1e-5] * 60)
+        s["tau"] = np.concatenate([np.linspace(0.0, 2.3, 40), np.linspace(2.2, 2.1, 21)])
+        m = table.run_measures("strength_defaults", s)
+        self.assertEqual(set(m), {"peak_tau", "eps1_at_peak"})
+        self.assertAlmostEqual(m["peak_tau"], 2.3)
+        self.assertAlmostEqual(m["eps1_at_peak"], s["eps1"][39])
+
+    def test_strength_runs_stay_out_of_the_stress_controlled_tables(self):
+        runs = {"defaults": (None, {"tau_c": 2.2}), "strength_defaults": (None, {"peak_tau": 2.3})}
+        packings = {"seed_1": ("", runs)}
+        self.assertEqual(table.run_names(packings), ["defaults"])
+        self.assertEqual(table.run_names(packings, strength=True), ["strength_defaults"])
 
 
 class TheArchive(unittest.TestCase):

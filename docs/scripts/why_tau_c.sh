@@ -12,7 +12,8 @@
 # Writes WORK/seed_S/{packing.data, dt.txt, lammps.thermo (step, pxx, pyy,
 # lx, ly, ke every 1000 steps), grainlog/ (the run log, minimal profile, a
 # macro sample every 1000 steps)}; docs/scripts/why_tau_c_table.py WORK
-# prints the table. Needs Debian's lammps (lmp).
+# prints the table. With NPH=1, LAMMPS's inertial barostat (fix nph/sphere)
+# too, as WORK/seed_S/lammps_nph.thermo. Needs Debian's lammps (lmp).
 set -euo pipefail
 root=$(cd "$(dirname "$0")/../.." && pwd)
 build=${BUILD:-$root/build}
@@ -44,6 +45,13 @@ for seed in "$@"; do
     awk '/^ *Step +c_loading_press/ { header = 1; next } header && /^ *[0-9]+ / && !seen[$1]++ { print } /^Loop time/ { header = 0 }' \
       lammps.log > lammps.thermo.tmp
     mv lammps.thermo.tmp lammps.thermo
+  fi
+  if [ -n "${NPH:-}" ] && [ ! -s lammps_nph.thermo ]; then
+    lmp -in "$root/tests/lammps_reference/berendsen.in" -var packing packing.data -var steps "$steps" \
+      -var gamman 132.7 -var newton on -var every 1000 -var barostat nph -log lammps_nph.log > /dev/null || true
+    awk '/^ *Step +c_loading_press/ { header = 1; next } header && /^ *[0-9]+ / && !seen[$1]++ { print } /^Loop time/ { header = 0 }' \
+      lammps_nph.log > lammps_nph.thermo.tmp
+    mv lammps_nph.thermo.tmp lammps_nph.thermo
   fi
   if [ ! -s grainlog/result.ini ]; then
     # Pdamp = 1000 dt of this packing, with the 15 digits LAMMPS passes.

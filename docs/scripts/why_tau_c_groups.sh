@@ -4,7 +4,8 @@
 # grainlog-sim with examples/lammps_biaxial.ini and one part of the scene
 # switched to grainlog's default, or with all of them switched (defaults) and
 # then the damping's level or the cell's mass or damping changed; or LAMMPS's
-# scene sampled every N steps (scene_macroN) for the I rule's interval.
+# scene sampled every N steps (scene_macroN) for the I rule's interval; or
+# either law under strain control (strength_scene, strength_defaults).
 # Resumable: a run with a result.ini is skipped.
 #   docs/scripts/why_tau_c_groups.sh WORK GROUP[,GROUP...] SEED...   [BUILD_DIR=build via $BUILD]
 # Writes WORK/seed_S/GROUP/ (the run log, minimal profile, a macro sample
@@ -19,6 +20,8 @@ shift 2
 defaults="--cell.control=inertial --contact.damping_form=ratio --contact.damping_ratio=0.98
   --contact.normal_force=clamped --contact.lever_arm=contact_point --contact.tangential_spring=rotate"
 
+strain_control="--biaxial.control=strain --biaxial.strain_rate=5e-6 --biaxial.stop_eps1=0.01"
+
 # The overrides of each group, on top of examples/lammps_biaxial.ini.
 overrides() {
   case "$1" in
@@ -32,6 +35,12 @@ overrides() {
     cell_mass_*) echo "$defaults --cell.mass_ratio=${1#cell_mass_}" ;;
     cell_damping_*) echo "$defaults --cell.damping=${1#cell_damping_}" ;;
     scene_macro*) echo "" ;;  # LAMMPS's scene, sampled more often (the macro interval of the I rule)
+    # The packing's strength under each law: strain control at the
+    # stress-controlled runs' quasi-static eps1 rate, sigma3 held on the
+    # lateral side by the cell's equation of motion (Berendsen's rescaling
+    # drives stress-controlled sides only).
+    strength_scene) echo "--cell.control=inertial $strain_control" ;;
+    strength_defaults) echo "$defaults $strain_control" ;;
     *) echo "why_tau_c_groups.sh: unknown group '$1'" >&2; return 1 ;;
   esac
 }

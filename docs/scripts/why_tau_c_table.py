@@ -26,6 +26,7 @@ import grainlog
 from grainlog.plots.macro_series import critical_tau
 
 QUASI_STATIC = 1e-4
+STRENGTH = "strength_"  # the groups under strain control: the packing's strength, no tau_c
 SINGLE_FACTORS = ("inertial", "ratio", "clamped", "lever_spring")
 MEASURES = ("tau_c", "first_tau_above", "max_i_below_09", "eps1_at_tau_c", "mu_at_tau_c", "onsets_per_eps1")
 HEADINGS = ("tau_c", "first tau with I > 1e-4", "largest I before 0.9 tau_c", "eps1 at tau_c", "mu at tau_c",
@@ -69,8 +70,8 @@ def series(step, time, sigma_xx, sigma_yy, ly, m_mean, every=None, onsets=None):
                 inertial_number=rate * math.sqrt(m_mean), m_mean=m_mean)
 
 
-def lammps_series(seed_dir, m_mean, every=None):
-    rows = np.loadtxt(os.path.join(seed_dir, "lammps.thermo"), ndmin=2)
+def lammps_series(seed_dir, m_mean, every=None, thermo="lammps.thermo"):
+    rows = np.loadtxt(os.path.join(seed_dir, thermo), ndmin=2)
     with open(os.path.join(seed_dir, "dt.txt")) as f:
         dt = float(f.read())
     step = rows[:, 0]
@@ -125,6 +126,21 @@ def measures(s):
     return out
 
 
+def strength_measures(s):
+    """A strain-controlled run: the peak of tau (the packing's strength under
+    this law) and eps1 there."""
+    peak = int(np.argmax(s["tau"]))
+    return {"peak_tau": float(s["tau"][peak]), "eps1_at_peak": float(s["eps1"][peak])}
+
+
+def run_measures(name, s):
+    """The measures of one run: a strength group's, or the I rule's at the
+    1000-step interval (a finer-sampled run subsampled to it)."""
+    if name.startswith(STRENGTH):
+        return strength_measures(s)
+    return measures(resampled(s, 1000) if name.startswith("scene_macro") else s)
+
+
 def runs_of(seed_dir):
     """{run name: (series, measures)} of one packing's folder (the runs'
     outputs, or their archive: meta.txt and RUN.csv.gz), at the runs' own
@@ -137,19 +153,20 @@ def runs_of(seed_dir):
         for path in sorted(glob.glob(os.path.join(seed_dir, "*.csv.gz"))):
             name = os.path.basename(path)[: -len(".csv.gz")]
             s = archived_series(path, m_mean)
-            out[name] = (s, measures(resampled(s, 1000) if name.startswith("scene_macro") else s))
+            out[name] = (s, run_measures(name, s))
         return out
     m_mean = mean_mass(os.path.join(seed_dir, "packing.data"))
-    if os.path.exists(os.path.join(seed_dir, "lammps.thermo")):
-        s = lammps_series(seed_dir, m_mean)
-        out["lammps"] = (s, measures(s))
+    for name in ("lammps", "lammps_nph"):  # Berendsen's cell, and LAMMPS's inertial barostat
+        if os.path.exists(os.path.join(seed_dir, name + ".thermo")):
+            s = lammps_series(seed_dir, m_mean, thermo=name + ".thermo")
+            out[name] = (s, measures(s))
     for entry in sorted(os.listdir(seed_dir)):
         run_dir = os.path.join(seed_dir, entry)
         if not os.path.exists(os.path.join(run_dir, "result.ini")):
             continue
         name = "scene" if entry == "grainlog" else entry
         s = grainlog_series(run_dir, m_mean)
-        out[name] = (s, measures(resampled(s, 1000) if name.startswith("scene_macro") else s))
+        out[name] = (s, run_measures(name, s))
     return out
 
 
@@ -208,11 +225,12 @@ def shift_row(label, diffs):
     return "| %s | %d | %s | %s |" % (label, n, show(m, se), ratio)
 
 
-def run_names(packings):
+def run_names(packings, strength=False):
+    """The stress-controlled runs' names (or, with strength, the strain-controlled ones')."""
     names = []
     for _, runs in packings.values():
-        names += [n for n in runs if n not in names]
-    order = ["lammps", "scene"] + list(SINGLE_FACTORS) + ["defaults"]
+        names += [n for n in runs if n not in names and n.startswith(STRENGTH) == strength]
+    order = ["lammps", "lammps_nph", "scene"] + list(SINGLE_FACTORS) + ["defaults"]
     return [n for n in order if n in names] + sorted(n for n in names if n not in order)
 
 
@@ -248,8 +266,12 @@ def shifts_table(packings):
             interaction.append(t["defaults"] - t["scene"] - sum(t[g] - t["scene"] for g in SINGLE_FACTORS))
     print(shift_row("defaults - scene - (sum of the four single steps)", interaction))
     print(shift_row("LAMMPS -> grainlog-sim, defaults", paired(packings, "lammps", "defaults")))
+    if "lammps_nph" in run_names(packings):
+        print(shift_row("LAMMPS: Berendsen -> nph/sphere (its inertial barostat)", paired(packings, "lammps", "lammps_nph")))
+        print(shift_row("LAMMPS nph/sphere -> grainlog-sim inertial", paired(packings, "lammps_nph", "inertial")))
     for name in run_names(packings):
-        if name not in ("lammps", "scene", "defaults") + SINGLE_FACTORS and not name.startswith("scene_macro"):
+        if name not in ("lammps", "lammps_nph", "scene", "defaults") + SINGLE_FACTORS and \
+                not name.startswith("scene_macro"):
             print(shift_row("defaults -> %s" % name, paired(packings, "defaults", name)))
 
 
@@ -288,6 +310,36 @@ def rule_tables(packings):
             m, se, n = mean_se(values)
             sm, sse, _ = mean_se(shifts)
             print("| %d | %d | %s | %s |" % (interval, n, show(m, se), show(sm, sse)))
+
+
+def strength_table(packings):
+    """The packing's strength (the peak of tau under strain control) per law,
+    beside and paired with the stress-controlled tau_c of that law and cell."""
+    groups = run_names(packings, strength=True)
+    if not groups:
+        return
+    print("\nThe packing's strength: the peak of tau under strain control (the lateral side held at sigma3 by "
+          "the cell's equation of motion), against tau_c under stress control on the same packings\n")
+    print("| run | n | peak tau | eps1 at the peak | stress-controlled run | its tau_c - peak tau (paired) |")
+    print("|---|---|---|---|---|---|")
+    against = {"strength_scene": "inertial", "strength_defaults": "defaults"}
+    for name in groups:
+        peak = mean_se([runs[name][1]["peak_tau"] for _, runs in packings.values() if name in runs])
+        at = mean_se([runs[name][1]["eps1_at_peak"] for _, runs in packings.values() if name in runs])
+        ref = against.get(name)
+        diffs = []
+        for _, runs in packings.values():
+            if ref and name in runs and ref in runs and runs[ref][1]["tau_c"] is not None:
+                diffs.append(runs[ref][1]["tau_c"] - runs[name][1]["peak_tau"])
+        d = mean_se(diffs)
+        print("| %s | %d | %s | %s | %s | %s (n = %d) |" % (name, peak[2], show(peak[0], peak[1]), show(at[0], at[1]),
+                                                           ref or "-", show(d[0], d[1]), d[2]))
+    if "strength_scene" in groups and "strength_defaults" in groups:
+        diffs = [runs["strength_defaults"][1]["peak_tau"] - runs["strength_scene"][1]["peak_tau"]
+                 for _, runs in packings.values() if "strength_scene" in runs and "strength_defaults" in runs]
+        m, se, n = mean_se(diffs)
+        print("\nThe law's part of the strength (strength_defaults - strength_scene, paired): %s (n = %d)"
+              % (show(m, se), n))
 
 
 def resampled(s, every):
@@ -353,6 +405,7 @@ def main():
     shifts_table(theirs)
     rule_tables(theirs)
     bursts_table(theirs)
+    strength_table(theirs)
     if args.ensemble:
         ensemble_table(theirs, args.ensemble)
     if ours:
@@ -370,12 +423,13 @@ def main():
             archive(ours, os.path.join(args.archive, "grainlog_packings"))
     if args.csv:
         with open(args.csv, "w") as out:
-            out.write("origin,packing,run," + ",".join(MEASURES) + "\n")
+            columns = MEASURES + ("peak_tau", "eps1_at_peak")
+            out.write("origin,packing,run," + ",".join(columns) + "\n")
             for origin, packings in (("lammps", theirs), ("grainlog", ours)):
                 for seed, (_, runs) in packings.items():
                     for name, (_, m) in runs.items():
                         out.write("%s,%s,%s,%s\n" % (origin, seed, name, ",".join(
-                            "" if m[k] is None else repr(m[k]) for k in MEASURES)))
+                            "" if m.get(k) is None else repr(m[k]) for k in columns)))
 
 
 if __name__ == "__main__":
