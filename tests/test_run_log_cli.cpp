@@ -38,28 +38,69 @@ class RunLog : public grainlog::testing::ScratchDirectory {
   Result sim(const std::string& args) const { return runProgram(GRAINLOG_SIM, args); }
   Result reanalyze(const std::string& args) const { return runProgram(GRAINLOG_REANALYZE, args); }
 
-  // The biaxial test of the prepared packing to tau = 2 (20000 steps),
-  // snapshots every 3000 steps and every 2e-4 of strain.
+  // The biaxial test of the prepared packing to tau = 2 (20000 steps at
+  // dsigma1 = 1e-4), snapshots every 3000 steps and every 2e-4 of strain.
   std::string biaxial(const std::string& run_dir, int macro_every = 200,
                       const std::string& snapshots =
                           "--output.snapshot_every_steps=3000 "
-                          "--output.snapshot_every_eps1=2e-4") const {
+                          "--output.snapshot_every_eps1=2e-4",
+                      const std::string& dsigma1 = "1e-4") const {
     return std::string("--run.protocol=biaxial --grains.from_file=") + (packing_dir_ / "prepared.h5").string() +
-           " --biaxial.dsigma1=1e-4 --biaxial.stop_tau=2 --output.macro_every=" + std::to_string(macro_every) + " " +
-           snapshots + " --output.dir=" + out(run_dir);
+           " --biaxial.dsigma1=" + dsigma1 +
+           " --biaxial.stop_tau=2 --output.macro_every=" + std::to_string(macro_every) + " " + snapshots +
+           " --output.dir=" + out(run_dir);
+  }
+
+  // The same test loaded a thousand times slower (tau = 2 after 2e7 steps):
+  // a writer that is still running whatever the machine's load when the
+  // test acts on it, and that the test itself ends.
+  std::string endless(const std::string& run_dir) const {
+    return biaxial(run_dir, 200, "--output.snapshot_every_steps=3000 --output.snapshot_every_eps1=2e-4", "1e-7");
   }
 
   // Starts grainlog-sim `args` writing the log `name` (its output in
-  // NAME.txt), waits until the log has `published` snapshots, then runs the
-  // shell commands `meanwhile` (the writer's pid is $pid) and waits for the
-  // writer to end.
-  void whileWriting(const std::string& args, const std::string& name, int published,
-                    const std::string& meanwhile) const {
-    const std::string command = "( " + std::string(GRAINLOG_SIM) + " " + args + " > " + out(name + ".txt") +
-                                " 2>&1 & pid=$!; while [ \"$(ls " + out(name + "/snapshots") +
-                                " 2> /dev/null | grep -c '^step_[0-9]*\\.h5$')\" -lt " + std::to_string(published) +
-                                " ]; do sleep 0.01; done; " + meanwhile + "; wait $pid )";
-    std::system(command.c_str());
+  // NAME.txt) and waits, bounded, until the log has `published` snapshots:
+  // the writer's pid, or -1 when it ended (or never published) first.
+  pid_t startWriter(const std::string& args, const std::string& name, size_t published) const {
+    const pid_t pid = grainlog::testing::startInOwnGroup("exec " + std::string(GRAINLOG_SIM) + " " + args + " > " +
+                                                         out(name + ".txt") + " 2>&1");
+    if (pid <= 0) return -1;
+    bool ended = false;
+    const bool there = grainlog::testing::waitForPublishedSnapshots(
+        dir_ / name, published, 600.0, [&] { return ended = ended || grainlog::testing::childEnded(pid); });
+    if (there && !ended) return pid;
+    if (!ended) stopWriter(pid, SIGKILL);
+    return -1;
+  }
+
+  // Sends `signal` to the writer and waits for it to end: its wait status.
+  static int stopWriter(pid_t pid, int signal) {
+    ::kill(pid, signal);
+    int status = 0;
+    ::waitpid(pid, &status, 0);
+    return status;
+  }
+
+  // The step of the last snapshot the log `name` published.
+  int64_t lastPublishedStep(const std::string& name) const {
+    int64_t last = -1;
+    for (const auto& e : fs::directory_iterator(dir_ / name / "snapshots")) {
+      const std::string file = e.path().filename().string();
+      if (file.rfind("step_", 0) == 0 && file.size() > 8 && file.compare(file.size() - 3, 3, ".h5") == 0)
+        last = std::max<int64_t>(last, std::stoll(file.substr(5, file.size() - 8)));
+    }
+    return last;
+  }
+
+  // An endless() log `name` that was stopped: resumed to five snapshots past
+  // its last one, it holds the bytes of the run made uninterrupted to that
+  // step.
+  void expectResumesToTheUninterruptedBytes(const std::string& name) const {
+    const std::string stop = " --run.max_steps=" + std::to_string(lastPublishedStep(name) + 15000);
+    const Result resumed = sim("--resume " + out(name) + stop);
+    ASSERT_EQ(resumed.exit_code, 0) << resumed.output;
+    ASSERT_EQ(sim(endless(name + "_whole") + stop).exit_code, 0);
+    expectSameLog(name + "_whole", name);
   }
 
   // Every file a resumed run must reproduce (header.h5 holds the command
@@ -235,30 +276,21 @@ TEST_F(RunLog, Float32StrainSnapshotsRoundOnlyTheStrainSnapshots) {
 // moment between header.h5 and stream.glog: the log stays readable and
 // resumes to the uninterrupted run's bytes.
 TEST_F(RunLog, KilledAtChosenMomentsStaysReadableAndResumesBitIdentically) {
-  ASSERT_EQ(sim(biaxial("whole")).exit_code, 0);
-  const size_t snapshots = grainlog::testing::publishedSnapshots(dir_ / "whole");
-  ASSERT_GE(snapshots, 6u);
-  for (const size_t k : {size_t{1}, snapshots / 3, 2 * snapshots / 3}) {
+  for (const size_t k : {size_t{1}, size_t{3}, size_t{5}}) {
     const std::string run = "killed_at_" + std::to_string(k);
-    SCOPED_TRACE("killed at its snapshot " + std::to_string(k) + " of " + std::to_string(snapshots));
-    const pid_t pid = grainlog::testing::startInOwnGroup("exec " + std::string(GRAINLOG_SIM) + " " + biaxial(run) +
-                                                         " > /dev/null 2>&1");
-    ASSERT_GT(pid, 0);
-    bool ended = false;
-    const bool there = grainlog::testing::waitForPublishedSnapshots(
-        dir_ / run, k, 600.0, [&] { return ended = ended || grainlog::testing::childEnded(pid); });
-    ::kill(-pid, SIGKILL);
-    if (!ended) ::waitpid(pid, nullptr, 0);
-    ASSERT_TRUE(there) << "the run published no snapshot " << k;
-    ASSERT_FALSE(fs::exists(dir_ / run / "result.ini")) << "the kill came after the run's end";
+    SCOPED_TRACE("killed at its snapshot " + std::to_string(k));
+    const pid_t pid = startWriter(endless(run), run, k);
+    ASSERT_GT(pid, 0) << "the run ended before publishing snapshot " << k << ": " << readFile(dir_ / (run + ".txt"));
+    const int status = stopWriter(-pid, SIGKILL);
+    EXPECT_TRUE(WIFSIGNALED(status) && WTERMSIG(status) == SIGKILL);
+    ASSERT_FALSE(fs::exists(dir_ / run / "result.ini"));
     const Result inspect = reanalyze("inspect " + out(run));
     EXPECT_EQ(inspect.exit_code, 0) << inspect.output;
     const Result macro = reanalyze("macro " + out(run));
     EXPECT_EQ(macro.exit_code, 0) << macro.output;
-    const Result resumed = sim("--resume " + out(run));
-    ASSERT_EQ(resumed.exit_code, 0) << resumed.output;
-    expectSameLog("whole", run);
+    expectResumesToTheUninterruptedBytes(run);
   }
+  ASSERT_EQ(sim(biaxial("whole")).exit_code, 0);
   // Stopped after publishing header.h5 and before creating stream.glog.
   fs::create_directories(dir_ / "header_only");
   fs::copy_file(dir_ / "whole" / "header.h5", dir_ / "header_only" / "header.h5");
@@ -428,11 +460,21 @@ TEST_F(RunLog, ReanalyzeReadsEveryPart) {
 
 TEST_F(RunLog, FollowingALiveLogReadsItWithoutDisturbingTheWriter) {
   ASSERT_EQ(sim(biaxial("quiet")).exit_code, 0);
-  const std::string both = "( " + std::string(GRAINLOG_SIM) + " " + biaxial("watched") + " > /dev/null 2>&1 & " +
-                           "sleep 0.05; " + GRAINLOG_REANALYZE + " inspect " + out("watched") +
-                           " --follow --interval 0.02 > " + out("follow.txt") + " 2>&1; wait )";
-  ASSERT_EQ(std::system(both.c_str()), 0);
-  const std::string follow = readFile(dir_ / "follow.txt");
+  // Followed from its first published snapshot on (or, on a loaded machine,
+  // from its end: the follower then reads the finished log).
+  const pid_t pid = grainlog::testing::startInOwnGroup("exec " + std::string(GRAINLOG_SIM) + " " + biaxial("watched") +
+                                                       " > /dev/null 2>&1");
+  ASSERT_GT(pid, 0);
+  int status = -1;
+  bool ended = false;
+  const bool there = grainlog::testing::waitForPublishedSnapshots(
+      dir_ / "watched", 1, 600.0, [&] { return ended = ended || grainlog::testing::childEnded(pid, &status); });
+  const Result follow_run = reanalyze("inspect " + out("watched") + " --follow --interval 0.02");
+  if (!ended) ::waitpid(pid, &status, 0);
+  ASSERT_TRUE(there) << "the run published no snapshot";
+  EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0);
+  EXPECT_EQ(follow_run.exit_code, 0) << follow_run.output;
+  const std::string& follow = follow_run.output;
   EXPECT_NE(follow.find("step "), std::string::npos) << follow;
   EXPECT_NE(follow.find("stream         complete"), std::string::npos) << "the final report, once the run ended";
   expectSameLog("quiet", "watched");
@@ -514,54 +556,46 @@ TEST_F(RunLog, AFullDiskStopsTheRunCleanlyAndItResumesIdentically) {
 TEST_F(RunLog, AnInterruptedRunSaysItIsResumableAndIs) {
   // Signalled once two snapshots are published: the first one's records
   // have then reached the stream, so there is a point to resume from.
-  whileWriting(biaxial("run"), "run", 2, "kill -TERM $pid; wait $pid; echo $? > " + out("rc.txt"));
-  const std::string rc = readFile(dir_ / "rc.txt");
-  if (fs::exists(dir_ / "run" / "result.ini")) GTEST_SKIP() << "the run finished before the signal landed";
-  EXPECT_EQ(rc, "143\n");
+  const pid_t pid = startWriter(endless("run"), "run", 2);
+  ASSERT_GT(pid, 0) << readFile(dir_ / "run.txt");
+  const int status = stopWriter(pid, SIGTERM);
+  EXPECT_TRUE(WIFSIGNALED(status) && WTERMSIG(status) == SIGTERM) << "ended by the signal, as its shell reports 143";
+  ASSERT_FALSE(fs::exists(dir_ / "run" / "result.ini"));
   const std::string said = readFile(dir_ / "run.txt");
   EXPECT_NE(said.find("is resumable"), std::string::npos) << said;
   EXPECT_NE(said.find("grainlog-sim --resume " + out("run")), std::string::npos) << said;
-  ASSERT_EQ(sim("--resume " + out("run")).exit_code, 0);
-  ASSERT_EQ(sim(biaxial("reference")).exit_code, 0);
-  expectSameLog("reference", "run");
+  expectResumesToTheUninterruptedBytes("run");
 }
 
 // One writer per run directory: a second start, a --resume or an
 // --overwrite while a run is being written is refused with the writer's
 // pid, and the live run's log comes out as if nothing had happened.
 TEST_F(RunLog, ASecondWriterIsRefusedWhileARunIsWritten) {
-  // Loaded five times slower than biaxial()'s runs, so that the run is
-  // still being written while the second writers and the readers try.
-  auto slowly = [](std::string args) { return args.replace(args.find("dsigma1=1e-4"), 12, "dsigma1=2e-5"); };
-  const std::string run = slowly(biaxial("live"));
-  whileWriting(run, "live", 1,
-               std::string(GRAINLOG_SIM) + " --resume " + out("live") + " > " + out("resume.txt") +
-                   " 2>&1; echo $? > " + out("resume_rc.txt") + "; " + GRAINLOG_SIM + " " + run + " --overwrite > " +
-                   out("overwrite.txt") + " 2>&1; echo $? > " + out("overwrite_rc.txt") + "; " + GRAINLOG_REANALYZE +
-                   " inspect " + out("live") + " > " + out("inspect.txt") + " 2>&1; " + GRAINLOG_REANALYZE + " chi4 " +
-                   out("live") + " --out " + out("chi4") + " > " + out("chi4.txt") + " 2>&1; echo $? > " +
-                   out("chi4_rc.txt") + "; kill -0 $pid 2> /dev/null && echo live > " + out("alive_after_chi4.txt"));
+  const std::string run = endless("live");
+  const pid_t pid = startWriter(run, "live", 1);
+  ASSERT_GT(pid, 0) << readFile(dir_ / "live.txt");
+  const std::string meanwhile =
+      std::string(GRAINLOG_SIM) + " --resume " + out("live") + " > " + out("resume.txt") + " 2>&1; echo $? > " +
+      out("resume_rc.txt") + "; " + GRAINLOG_SIM + " " + run + " --overwrite > " + out("overwrite.txt") +
+      " 2>&1; echo $? > " + out("overwrite_rc.txt") + "; " + GRAINLOG_REANALYZE + " inspect " + out("live") + " > " +
+      out("inspect.txt") + " 2>&1; " + GRAINLOG_REANALYZE + " chi4 " + out("live") + " --out " + out("chi4") + " > " +
+      out("chi4.txt") + " 2>&1; echo $? > " + out("chi4_rc.txt");
+  std::system(meanwhile.c_str());
+  EXPECT_FALSE(grainlog::testing::childEnded(pid)) << "the writer ran through the attempts";
+  const int status = stopWriter(pid, SIGTERM);
+  EXPECT_TRUE(WIFSIGNALED(status) && WTERMSIG(status) == SIGTERM);
   for (const char* attempt : {"resume", "overwrite"}) {
-    const std::string rc = readFile(dir_ / (std::string(attempt) + "_rc.txt"));
     const std::string said = readFile(dir_ / (std::string(attempt) + ".txt"));
-    if (rc == "0\n" && said.find("being written") == std::string::npos) {
-      GTEST_SKIP() << "the live run finished before the " << attempt << " started";
-    }
-    EXPECT_EQ(rc, "2\n") << attempt << ": " << said;
-    EXPECT_NE(said.find("being written by another process (pid "), std::string::npos) << attempt << ": " << said;
+    EXPECT_EQ(readFile(dir_ / (std::string(attempt) + "_rc.txt")), "2\n") << attempt << ": " << said;
+    EXPECT_NE(said.find("being written by another process (pid " + std::to_string(pid) + ")"), std::string::npos)
+        << attempt << ": " << said;
   }
-  // Readers see the writer: inspect says so, the ensemble commands refuse
-  // (checked when the writer was still running after chi4, and so through
-  // inspect and chi4; a finished run is read as any other).
-  if (readFile(dir_ / "alive_after_chi4.txt") == "live\n") {
-    EXPECT_NE(readFile(dir_ / "inspect.txt").find("the run is being written (pid "), std::string::npos)
-        << readFile(dir_ / "inspect.txt");
-    EXPECT_EQ(readFile(dir_ / "chi4_rc.txt"), "2\n") << readFile(dir_ / "chi4.txt");
-    EXPECT_NE(readFile(dir_ / "chi4.txt").find("still being written"), std::string::npos)
-        << readFile(dir_ / "chi4.txt");
-  }
-  ASSERT_EQ(sim(slowly(biaxial("reference"))).exit_code, 0);
-  expectSameLog("reference", "live");
+  // Readers see the writer: inspect says so, the ensemble commands refuse.
+  EXPECT_NE(readFile(dir_ / "inspect.txt").find("the run is being written (pid "), std::string::npos)
+      << readFile(dir_ / "inspect.txt");
+  EXPECT_EQ(readFile(dir_ / "chi4_rc.txt"), "2\n") << readFile(dir_ / "chi4.txt");
+  EXPECT_NE(readFile(dir_ / "chi4.txt").find("still being written"), std::string::npos) << readFile(dir_ / "chi4.txt");
+  expectResumesToTheUninterruptedBytes("live");
 }
 
 // Many simultaneous starts on fresh directories, two writers each: one

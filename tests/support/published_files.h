@@ -33,14 +33,15 @@ inline size_t publishedSnapshots(const std::filesystem::path& run_dir) {
 
 // Blocks until `run_dir` holds at least `k` published snapshots, or
 // `done()` says waiting is pointless (the writer ended), or `timeout_s`
-// passes; true when the snapshots are there.
+// passes; true when the snapshots are there (also when the writer ended
+// after publishing them).
 template <typename Done>
 bool waitForPublishedSnapshots(const std::filesystem::path& run_dir, size_t k, double timeout_s, Done done) {
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);
   const std::filesystem::path folder = run_dir / "snapshots";
   // The folder appears when the run starts: a bounded wait for that event.
   while (!std::filesystem::is_directory(folder)) {
-    if (done() || std::chrono::steady_clock::now() > deadline) return false;
+    if (done() || std::chrono::steady_clock::now() > deadline) return publishedSnapshots(run_dir) >= k;
     std::this_thread::sleep_for(std::chrono::milliseconds(5));
   }
   const int fd = inotify_init1(IN_NONBLOCK | IN_CLOEXEC);
@@ -52,7 +53,10 @@ bool waitForPublishedSnapshots(const std::filesystem::path& run_dir, size_t k, d
       there = true;
       break;
     }
-    if (done() || std::chrono::steady_clock::now() > deadline) break;
+    if (done() || std::chrono::steady_clock::now() > deadline) {
+      there = publishedSnapshots(run_dir) >= k;  // what the writer published before it ended
+      break;
+    }
     pollfd p{fd, POLLIN, 0};
     if (::poll(&p, 1, 50) > 0) {
       char events[4096];
