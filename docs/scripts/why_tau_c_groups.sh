@@ -17,8 +17,12 @@ work=$(cd "${1:?usage: why_tau_c_groups.sh WORK GROUP[,GROUP...] SEED...}" && pw
 groups=${2:?usage: why_tau_c_groups.sh WORK GROUP[,GROUP...] SEED...}
 shift 2
 
-defaults="--cell.control=inertial --contact.damping_form=ratio --contact.damping_ratio=0.98
+# grainlog's defaults with the cell's control and the damping's level given.
+defaults_with() {  # CELL_CONTROL ZETA
+  echo "--cell.control=$1 --contact.damping_form=ratio --contact.damping_ratio=$2
   --contact.normal_force=clamped --contact.lever_arm=contact_point --contact.tangential_spring=rotate"
+}
+defaults=$(defaults_with inertial 0.98)
 
 strain_control="--biaxial.control=strain --biaxial.strain_rate=5e-6 --biaxial.stop_eps1=0.01"
 
@@ -30,8 +34,8 @@ overrides() {
     clamped) echo "--contact.normal_force=clamped" ;;
     lever_spring) echo "--contact.lever_arm=contact_point --contact.tangential_spring=rotate" ;;
     defaults) echo "$defaults" ;;
-    defaults_berendsen) echo "$defaults --cell.control=berendsen" ;;
-    zeta_*) echo "$defaults --contact.damping_ratio=${1#zeta_}" ;;
+    defaults_berendsen) defaults_with berendsen 0.98 ;;
+    zeta_*) defaults_with inertial "${1#zeta_}" ;;
     cell_mass_*) echo "$defaults --cell.mass_ratio=${1#cell_mass_}" ;;
     cell_damping_*) echo "$defaults --cell.damping=${1#cell_damping_}" ;;
     scene_macro*) echo "" ;;  # LAMMPS's scene, sampled more often (the macro interval of the I rule)
@@ -60,6 +64,7 @@ for seed in "$@"; do
     # shellcheck disable=SC2086  # the overrides are words
     "$build/engine/grainlog-sim" "$root/examples/lammps_biaxial.ini" --grains.from_file="$dir/packing.data" \
       --cell.berendsen_time="$pdamp" $flags --output.macro_every="$every" --output.profile=minimal \
-      --output.dir="$dir/$group" --overwrite > "$dir/$group.out" 2>&1
+      --output.dir="$dir/$group" --overwrite > "$dir/$group.out" 2>&1 ||
+      { echo "why_tau_c_groups.sh: $group on $dir failed: $(tail -n 1 "$dir/$group.out")" >&2; exit 1; }
   done
 done
