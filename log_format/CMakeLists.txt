@@ -2,6 +2,7 @@
 # the reanalysis.
 find_package(ZLIB REQUIRED)
 find_package(Threads REQUIRED)
+find_package(Boost 1.71 REQUIRED COMPONENTS program_options)  # the run id: the config's keys (and Boost.CRC)
 add_library(grainlog_log_format
   src/atomic_file.cpp
   src/block_stream.cpp
