@@ -581,7 +581,7 @@ TEST_F(RunLog, ASecondWriterIsRefusedWhileARunIsWritten) {
       out("inspect.txt") + " 2>&1; " + GRAINLOG_REANALYZE + " chi4 " + out("live") + " --out " + out("chi4") + " > " +
       out("chi4.txt") + " 2>&1; echo $? > " + out("chi4_rc.txt");
   std::system(meanwhile.c_str());
-  EXPECT_FALSE(grainlog::testing::childEnded(pid)) << "the writer ran through the attempts";
+  ASSERT_FALSE(grainlog::testing::childEnded(pid)) << "the writer ran through the attempts";
   const int status = stopWriter(pid, SIGTERM);
   EXPECT_TRUE(WIFSIGNALED(status) && WTERMSIG(status) == SIGTERM);
   for (const char* attempt : {"resume", "overwrite"}) {
