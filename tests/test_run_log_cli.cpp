@@ -529,20 +529,22 @@ TEST_F(RunLog, ResumingAFinishedRunChangesNothing) {
 // A disk that fills while a snapshot is written: the run stops with exit 1
 // and the cause named (HDF5 must not crash on the way out), and once there
 // is room the log resumes to what the uninterrupted run writes. The full
-// disk is a tiny tmpfs (root only; skipped with a message otherwise).
+// disk is a tiny tmpfs, mounted as root, or else in a user and mount
+// namespace of the run's own (unshare -rm).
 TEST_F(RunLog, AFullDiskStopsTheRunCleanlyAndItResumesIdentically) {
   const fs::path small = dir_ / "small";
   fs::create_directories(small);
-  if (::geteuid() != 0 ||
-      std::system(("mount -t tmpfs -o size=300k tmpfs " + small.string() + " 2> /dev/null").c_str()))
-    GTEST_SKIP() << "a full disk needs a tmpfs mount, which needs root: skipped";
-  const std::string run = biaxial("small/run");
-  const Result full = sim(run);
-  const std::string copied = "cp -r " + (small / "run").string() + " " + out("resumed");
-  std::system(copied.c_str());
-  std::system(("umount " + small.string()).c_str());
-  EXPECT_EQ(full.exit_code, 1) << full.output;
-  EXPECT_NE(full.output.find("No space left on device"), std::string::npos) << full.output;
+  const std::string on_the_full_disk = "mount -t tmpfs -o size=300k tmpfs " + small.string() + " || exit 99; " +
+                                       GRAINLOG_SIM + " " + biaxial("small/run") + " > " + out("full.txt") +
+                                       " 2>&1; echo $? > " + out("full_rc.txt") + "; cp -r " +
+                                       (small / "run").string() + " " + out("resumed") + "; umount " + small.string();
+  const std::string shell = ::geteuid() == 0 ? "sh -c '" : "unshare -rm sh -c '";
+  const int status = std::system((shell + on_the_full_disk + "'").c_str());
+  ASSERT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) != 99)
+      << "no tmpfs could be mounted, as root or in a user namespace (unshare -rm)";
+  const std::string said = readFile(dir_ / "full.txt");
+  EXPECT_EQ(readFile(dir_ / "full_rc.txt"), "1\n") << said;
+  EXPECT_NE(said.find("No space left on device"), std::string::npos) << said;
   ASSERT_TRUE(fs::exists(dir_ / "resumed" / "header.h5"));
   const Result resumed = sim("--resume " + out("resumed"));
   ASSERT_EQ(resumed.exit_code, 0) << resumed.output;
