@@ -104,6 +104,11 @@ class TheArchive(unittest.TestCase):
                                                    None, s["onsets"]))
             for key, value in expected.items():
                 self.assertAlmostEqual(back["scene"][1][key], value, places=9, msg=key)
+            written = open(os.path.join(out, "seed_1", "scene.csv.gz"), "rb").read()
+            table.archive(packings, out)
+            self.assertEqual(open(os.path.join(out, "seed_1", "scene.csv.gz"), "rb").read(), written,
+                             "archiving the same series again writes the same bytes")
+            self.assertEqual(written[4:8], b"\0\0\0\0", "no time stamp in the gzip header")
 
 
 if __name__ == "__main__":

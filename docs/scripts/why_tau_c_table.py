@@ -179,10 +179,12 @@ def archive(packings, out_dir):
         with open(os.path.join(target, "meta.txt"), "w") as f:
             f.write("mean_mass = %r\n" % mean_mass(os.path.join(seed_dir, "packing.data")))
         for name, (s, _) in runs.items():
-            with gzip.open(os.path.join(target, name + ".csv.gz"), "wt") as f:
-                f.write(",".join(ARCHIVED) + "\n")
-                for row in zip(*(s[c] for c in ARCHIVED)):
-                    f.write("%d,%.12g,%.12g,%.12g,%.12g,%d\n" % row)
+            lines = [",".join(ARCHIVED) + "\n"] + ["%d,%.12g,%.12g,%.12g,%.12g,%d\n" % row
+                                                  for row in zip(*(s[c] for c in ARCHIVED))]
+            # No time stamp or name in the gzip header: the same series, the same bytes.
+            with open(os.path.join(target, name + ".csv.gz"), "wb") as raw, \
+                    gzip.GzipFile(filename="", mode="wb", fileobj=raw, mtime=0) as f:
+                f.write("".join(lines).encode())
 
 
 def collect(work):
