@@ -290,10 +290,9 @@ TEST_F(RunLog, KilledAtChosenMomentsStaysReadableAndResumesBitIdentically) {
     EXPECT_EQ(macro.exit_code, 0) << macro.output;
     expectResumesToTheUninterruptedBytes(run);
   }
-  ASSERT_EQ(sim(biaxial("whole")).exit_code, 0);
   // Stopped after publishing header.h5 and before creating stream.glog.
   fs::create_directories(dir_ / "header_only");
-  fs::copy_file(dir_ / "whole" / "header.h5", dir_ / "header_only" / "header.h5");
+  fs::copy_file(dir_ / "killed_at_1_whole" / "header.h5", dir_ / "header_only" / "header.h5");
   const Result resumed = sim("--resume " + out("header_only"));
   EXPECT_EQ(resumed.exit_code, 2) << resumed.output;
   EXPECT_NE(resumed.output.find("--overwrite"), std::string::npos) << resumed.output;
