@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <set>
+#include <vector>
 
 #include "grainlog/log_format/run_log.h"
 #include "grainlog/log_format/state_file.h"
@@ -40,10 +41,8 @@ class RunLog : public grainlog::testing::ScratchDirectory {
 
   // The biaxial test of the prepared packing to tau = 2 (20000 steps at
   // dsigma1 = 1e-4), snapshots every 3000 steps and every 2e-4 of strain.
-  std::string biaxial(const std::string& run_dir, int macro_every = 200,
-                      const std::string& snapshots =
-                          "--output.snapshot_every_steps=3000 "
-                          "--output.snapshot_every_eps1=2e-4",
+  static constexpr const char* kSnapshots = "--output.snapshot_every_steps=3000 --output.snapshot_every_eps1=2e-4";
+  std::string biaxial(const std::string& run_dir, int macro_every = 200, const std::string& snapshots = kSnapshots,
                       const std::string& dsigma1 = "1e-4") const {
     return std::string("--run.protocol=biaxial --grains.from_file=") + (packing_dir_ / "prepared.h5").string() +
            " --biaxial.dsigma1=" + dsigma1 +
@@ -54,9 +53,7 @@ class RunLog : public grainlog::testing::ScratchDirectory {
   // The same test loaded a thousand times slower (tau = 2 after 2e7 steps):
   // a writer that is still running whatever the machine's load when the
   // test acts on it, and that the test itself ends.
-  std::string endless(const std::string& run_dir) const {
-    return biaxial(run_dir, 200, "--output.snapshot_every_steps=3000 --output.snapshot_every_eps1=2e-4", "1e-7");
-  }
+  std::string endless(const std::string& run_dir) const { return biaxial(run_dir, 200, kSnapshots, "1e-7"); }
 
   // Starts grainlog-sim `args` writing the log `name` (its output in
   // NAME.txt) and waits, bounded, until the log has `published` snapshots:
@@ -81,22 +78,14 @@ class RunLog : public grainlog::testing::ScratchDirectory {
     return status;
   }
 
-  // The step of the last snapshot the log `name` published.
-  int64_t lastPublishedStep(const std::string& name) const {
-    int64_t last = -1;
-    for (const auto& e : fs::directory_iterator(dir_ / name / "snapshots")) {
-      const std::string file = e.path().filename().string();
-      if (file.rfind("step_", 0) == 0 && file.size() > 8 && file.compare(file.size() - 3, 3, ".h5") == 0)
-        last = std::max<int64_t>(last, std::stoll(file.substr(5, file.size() - 8)));
-    }
-    return last;
-  }
-
   // An endless() log `name` that was stopped: resumed to five snapshots past
   // its last one, it holds the bytes of the run made uninterrupted to that
   // step.
   void expectResumesToTheUninterruptedBytes(const std::string& name) const {
-    const std::string stop = " --run.max_steps=" + std::to_string(lastPublishedStep(name) + 15000);
+    const std::vector<int64_t> steps = grainlog::testing::publishedSnapshotSteps(dir_ / name);
+    ASSERT_FALSE(steps.empty()) << name << " published no snapshot";
+    const std::string stop =
+        " --run.max_steps=" + std::to_string(*std::max_element(steps.begin(), steps.end()) + 15000);
     const Result resumed = sim("--resume " + out(name) + stop);
     ASSERT_EQ(resumed.exit_code, 0) << resumed.output;
     ASSERT_EQ(sim(endless(name + "_whole") + stop).exit_code, 0);

@@ -12,23 +12,30 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <cstdint>
 #include <cstdlib>
 #include <filesystem>
 #include <string>
 #include <thread>
+#include <vector>
 
 namespace grainlog::testing {
 
-// Published snapshots in `run_dir`/snapshots (step_N.h5; a temporary's
-// name ends otherwise).
-inline size_t publishedSnapshots(const std::filesystem::path& run_dir) {
+// The steps of the published snapshots in `run_dir`/snapshots (step_N.h5;
+// a temporary's name ends otherwise), in no particular order.
+inline std::vector<int64_t> publishedSnapshotSteps(const std::filesystem::path& run_dir) {
   std::error_code ec;
-  size_t n = 0;
+  std::vector<int64_t> steps;
   for (const auto& e : std::filesystem::directory_iterator(run_dir / "snapshots", ec)) {
     const std::string name = e.path().filename().string();
-    if (name.rfind("step_", 0) == 0 && name.size() > 8 && name.compare(name.size() - 3, 3, ".h5") == 0) ++n;
+    if (name.rfind("step_", 0) == 0 && name.size() > 8 && name.compare(name.size() - 3, 3, ".h5") == 0)
+      steps.push_back(std::stoll(name.substr(5, name.size() - 8)));
   }
-  return n;
+  return steps;
+}
+
+inline size_t publishedSnapshots(const std::filesystem::path& run_dir) {
+  return publishedSnapshotSteps(run_dir).size();
 }
 
 // Blocks until `run_dir` holds at least `k` published snapshots, or
