@@ -22,6 +22,17 @@ shift
 mkdir -p "$work"
 work=$(cd "$work" && pwd)
 steps=2600000  # tau up to 2.6: past every tau_c measured so far
+# LAMMPS's biaxial deck with the barostat BAROSTAT on ./packing.data: its
+# log NAME.log and thermo rows NAME.thermo. Deep in dense flow LAMMPS may
+# stop on its own (lost atoms): the rows up to there are the run.
+lammps_biaxial() {  # NAME BAROSTAT
+  lmp -in "$root/tests/lammps_reference/berendsen.in" -var packing packing.data -var steps "$steps" \
+    -var gamman 132.7 -var newton on -var every 1000 -var barostat "$2" -log "$1.log" > /dev/null || true
+  awk '/^ *Step +c_loading_press/ { header = 1; next } header && /^ *[0-9]+ / && !seen[$1]++ { print } /^Loop time/ { header = 0 }' \
+    "$1.log" > "$1.thermo.tmp"
+  mv "$1.thermo.tmp" "$1.thermo"
+}
+
 for seed in "$@"; do
   dir="$work/seed_$seed"
   mkdir -p "$dir"
@@ -37,22 +48,8 @@ for seed in "$@"; do
       -log prepare.log > /dev/null
     mv packing.tmp packing.data
   fi
-  if [ ! -s lammps.thermo ]; then
-    # Deep in dense flow LAMMPS may stop on its own (lost atoms): the rows
-    # up to there are the run.
-    lmp -in "$root/tests/lammps_reference/berendsen.in" -var packing packing.data -var steps "$steps" \
-      -var gamman 132.7 -var newton on -var every 1000 -log lammps.log > /dev/null || true
-    awk '/^ *Step +c_loading_press/ { header = 1; next } header && /^ *[0-9]+ / && !seen[$1]++ { print } /^Loop time/ { header = 0 }' \
-      lammps.log > lammps.thermo.tmp
-    mv lammps.thermo.tmp lammps.thermo
-  fi
-  if [ -n "${NPH:-}" ] && [ ! -s lammps_nph.thermo ]; then
-    lmp -in "$root/tests/lammps_reference/berendsen.in" -var packing packing.data -var steps "$steps" \
-      -var gamman 132.7 -var newton on -var every 1000 -var barostat nph -log lammps_nph.log > /dev/null || true
-    awk '/^ *Step +c_loading_press/ { header = 1; next } header && /^ *[0-9]+ / && !seen[$1]++ { print } /^Loop time/ { header = 0 }' \
-      lammps_nph.log > lammps_nph.thermo.tmp
-    mv lammps_nph.thermo.tmp lammps_nph.thermo
-  fi
+  [ -s lammps.thermo ] || lammps_biaxial lammps berendsen
+  [ -z "${NPH:-}" ] || [ -s lammps_nph.thermo ] || lammps_biaxial lammps_nph nph
   if [ ! -s grainlog/result.ini ]; then
     # Pdamp = 1000 dt of this packing, with the 15 digits LAMMPS passes.
     pdamp=$(python3 -c "print('%.15g' % (1000 * float(open('dt.txt').read())))")
