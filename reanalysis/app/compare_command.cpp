@@ -6,12 +6,13 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <map>
 #include <optional>
 #include <set>
-#include <sstream>
 
 #include "arguments.h"
+#include "grainlog/log_format/run_id.h"
 #include "grainlog/log_format/run_log.h"
 #include "multiscale_setup.h"
 #include "plot_script.h"
@@ -33,11 +34,8 @@ bool describesTheRun(const std::string& key) {
 }
 
 std::map<std::string, std::string> configKeys(const std::string& ini) {
-  std::istringstream in(ini);
-  po::options_description none;
-  std::map<std::string, std::string> keys;
-  for (const po::option& o : po::parse_config_file(in, none, true).options)
-    if (describesTheRun(o.string_key)) keys[o.string_key] = o.value.empty() ? "" : o.value.front();
+  std::map<std::string, std::string> keys = log::settingKeys(ini);
+  for (auto it = keys.begin(); it != keys.end();) it = describesTheRun(it->first) ? std::next(it) : keys.erase(it);
   return keys;
 }
 
