@@ -159,7 +159,7 @@ def runs_of(seed_dir):
     for name in ("lammps", "lammps_nph"):  # Berendsen's cell, and LAMMPS's inertial barostat
         if os.path.exists(os.path.join(seed_dir, name + ".thermo")):
             s = lammps_series(seed_dir, m_mean, thermo=name + ".thermo")
-            out[name] = (s, measures(s))
+            out[name] = (s, run_measures(name, s))
     for entry in sorted(os.listdir(seed_dir)):
         run_dir = os.path.join(seed_dir, entry)
         if not os.path.exists(os.path.join(run_dir, "result.ini")):
@@ -209,13 +209,14 @@ def show(value, se=None, digits=3):
     return text if se is None else "%s +- %.2g" % (text, se)
 
 
-def paired(packings, a, b, key="tau_c", value=None):
-    """b - a per packing that has both (value(series) instead of a measure when given)."""
+def paired(packings, a, b, key="tau_c", value=None, key_b=None):
+    """b - a per packing that has both (value(series) instead of a measure
+    when given; b's measure key_b when given, a's and b's key otherwise)."""
     diffs = []
     for _, runs in packings.values():
         if a in runs and b in runs:
             va = value(runs[a][0]) if value else runs[a][1][key]
-            vb = value(runs[b][0]) if value else runs[b][1][key]
+            vb = value(runs[b][0]) if value else runs[b][1][key_b or key]
             if va is not None and vb is not None:
                 diffs.append(vb - va)
     return diffs
@@ -329,17 +330,11 @@ def strength_table(packings):
         peak = mean_se([runs[name][1]["peak_tau"] for _, runs in packings.values() if name in runs])
         at = mean_se([runs[name][1]["eps1_at_peak"] for _, runs in packings.values() if name in runs])
         ref = against.get(name)
-        diffs = []
-        for _, runs in packings.values():
-            if ref and name in runs and ref in runs and runs[ref][1]["tau_c"] is not None:
-                diffs.append(runs[ref][1]["tau_c"] - runs[name][1]["peak_tau"])
-        d = mean_se(diffs)
+        d = mean_se([-x for x in paired(packings, ref, name, "tau_c", key_b="peak_tau")] if ref else [])
         print("| %s | %d | %s | %s | %s | %s (n = %d) |" % (name, peak[2], show(peak[0], peak[1]), show(at[0], at[1]),
                                                            ref or "-", show(d[0], d[1]), d[2]))
     if "strength_scene" in groups and "strength_defaults" in groups:
-        diffs = [runs["strength_defaults"][1]["peak_tau"] - runs["strength_scene"][1]["peak_tau"]
-                 for _, runs in packings.values() if "strength_scene" in runs and "strength_defaults" in runs]
-        m, se, n = mean_se(diffs)
+        m, se, n = mean_se(paired(packings, "strength_scene", "strength_defaults", "peak_tau"))
         print("\nThe law's part of the strength (strength_defaults - strength_scene, paired): %s (n = %d)"
               % (show(m, se), n))
 
