@@ -61,19 +61,26 @@ TEST_F(Campaign, KilledAndRestartedItSkipsTheDoneAndResumesTheKilled) {
 
   // One run at a time; the whole process group is killed once run 0 is done
   // and run 1 has published its first snapshot (events, seen by inotify;
-  // every wait bounded).
+  // every wait bounded). Run 1 has about a second to go then; should a
+  // starved test process send the kill after run 1's end, nothing was left
+  // to resume, and the campaign is started afresh (at most five times).
   const fs::path run0 = dir_ / "out/a/seed_0007", run1 = dir_ / "out/a/seed_0008";
-  const pid_t pid = grainlog::testing::startInOwnGroup("cd " + dir_.string() + " && exec " + GRAINLOG_CAMPAIGN +
-                                                       " c.ini --jobs 1 > killed.txt 2>&1");
-  ASSERT_GT(pid, 0);
-  bool ended = false;
-  auto campaign_ended = [&] { return ended = ended || grainlog::testing::childEnded(pid); };
-  const bool there = grainlog::testing::waitForPublishedSnapshots(run1, 1, 600.0, campaign_ended);
-  ::kill(-pid, SIGKILL);
-  if (!ended) ::waitpid(pid, nullptr, 0);
-  ASSERT_TRUE(there) << "run 1 published no snapshot";
-  ASSERT_TRUE(fs::exists(run0 / "result.ini"));
-  ASSERT_FALSE(fs::exists(run1 / "result.ini")) << "the kill came after run 1's end";
+  bool killed_mid_run = false;
+  for (int attempt = 0; attempt < 5 && !killed_mid_run; ++attempt) {
+    fs::remove_all(dir_ / "out");
+    const pid_t pid = grainlog::testing::startInOwnGroup("cd " + dir_.string() + " && exec " + GRAINLOG_CAMPAIGN +
+                                                         " c.ini --jobs 1 > killed.txt 2>&1");
+    ASSERT_GT(pid, 0);
+    bool ended = false;
+    auto campaign_ended = [&] { return ended = ended || grainlog::testing::childEnded(pid); };
+    const bool there = grainlog::testing::waitForPublishedSnapshots(run1, 1, 600.0, campaign_ended);
+    ::kill(-pid, SIGKILL);
+    if (!ended) ::waitpid(pid, nullptr, 0);
+    ASSERT_TRUE(there) << "run 1 published no snapshot";
+    ASSERT_TRUE(fs::exists(run0 / "result.ini"));
+    killed_mid_run = !fs::exists(run1 / "result.ini");
+  }
+  ASSERT_TRUE(killed_mid_run) << "every kill came after run 1's end";
   ASSERT_TRUE(fs::exists(run1 / "header.h5"));
   const auto run0_time = fs::last_write_time(run0 / "result.ini");
 

@@ -14,6 +14,21 @@
 
 using namespace grainlog;
 
+namespace {
+
+// Waits (yielding the core, bounded at a minute) until every worker of the
+// team has gone to sleep for want of a job; false if they never did.
+bool untilAllWorkersSleep(const ThreadTeam& team) {
+  const auto give_up = std::chrono::steady_clock::now() + std::chrono::minutes(1);
+  while (team.sleepingWorkers() < team.size() - 1) {
+    if (std::chrono::steady_clock::now() > give_up) return false;
+    std::this_thread::yield();
+  }
+  return true;
+}
+
+}  // namespace
+
 TEST(ThreadTeam, EveryMemberRunsItsPartOnceAndPartZeroOnTheCaller) {
   for (int size : {1, 2, 3, 4}) {
     ThreadTeam team(size);
@@ -76,7 +91,7 @@ TEST(ThreadTeam, ASleepingTeamWakesForTheNextJob) {
   };
   for (int round = 0; round < 3; ++round) {
     team.run(part);
-    std::this_thread::sleep_for(std::chrono::milliseconds(50));  // long enough for the worker to sleep
+    ASSERT_TRUE(untilAllWorkersSleep(team)) << "round " << round;
   }
   EXPECT_EQ(done, 3);
 }
@@ -102,7 +117,9 @@ TEST(ThreadTeam, TeamsComeAndGoWhileTheirWorkersSleepOrSpin) {
       if (member == 2) ran = 1;
     };
     team.run(part);
-    if (k % 2 == 0) std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    if (k % 2 == 0) {
+      ASSERT_TRUE(untilAllWorkersSleep(team)) << "team " << k;
+    }
     EXPECT_EQ(ran, 1);
   }  // each destructor must end its workers, awake or asleep
 }

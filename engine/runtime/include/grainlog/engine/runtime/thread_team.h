@@ -30,6 +30,10 @@ class ThreadTeam {
 
   int size() const { return size_; }
 
+  // Workers gone to sleep for want of a job (or about to: counted before
+  // their last look for one); what a test waits for to exercise the wake-up.
+  int sleepingWorkers() const { return sleepers_.load(std::memory_order_seq_cst); }
+
   // part(t) for every member t, part(0) on the calling thread; returns when
   // every part has returned, with their writes visible. Not reentrant: a
   // part must not call run() on its own team. Parts must not throw.
