@@ -3,7 +3,8 @@
 # LAMMPS-prepared packings of docs/scripts/why_tau_c.sh (run that first),
 # grainlog-sim with examples/lammps_biaxial.ini and one part of the scene
 # switched to grainlog's default, or with all of them switched (defaults) and
-# then the damping's level or the cell's mass or damping changed; or LAMMPS's
+# then the damping's level or the cell's mass or damping changed (a light
+# cell also critically damped: damped_cell_mass_M); or LAMMPS's
 # scene sampled every N steps (scene_macroN) for the I rule's interval; or
 # either law under strain control (strength_scene, strength_defaults).
 # Resumable: a run with a result.ini is skipped.
@@ -36,6 +37,8 @@ overrides() {
     defaults) echo "$defaults" ;;
     defaults_berendsen) defaults_with berendsen 0.98 ;;
     zeta_*) defaults_with inertial "${1#zeta_}" ;;
+    # A cell too light to settle undamped, critically damped (c_h = 2 sqrt(M k_n)).
+    damped_cell_mass_*) echo "$defaults --cell.mass_ratio=${1#damped_cell_mass_} --cell.damping=1" ;;
     cell_mass_*) echo "$defaults --cell.mass_ratio=${1#cell_mass_}" ;;
     cell_damping_*) echo "$defaults --cell.damping=${1#cell_damping_}" ;;
     scene_macro*) echo "" ;;  # LAMMPS's scene, sampled more often (the macro interval of the I rule)
