@@ -441,8 +441,8 @@ TEST_F(Multiscale, CollapseFitsTheEnsembleAndWritesItsTables) {
   EXPECT_EQ(below.exit_code, 2) << below.output;
 }
 
-// compare labels logs by what differs in their configs and says which one
-// has a critical point.
+// compare labels logs by what differs in their configs (not by how fast
+// they ran: the kernel, the threads) and says which one has a critical point.
 TEST_F(Multiscale, CompareLabelsLogsByTheirDifferingKeys) {
   const std::string faster = std::string(GRAINLOG_SIM) +
                              " --grains.count=200 --prepare.phi_initial=0.6 "
@@ -450,7 +450,7 @@ TEST_F(Multiscale, CompareLabelsLogsByTheirDifferingKeys) {
                              "--grains.from_file=" +
                              (log_dir_ / "packing" / "prepared.h5").string() +
                              " --biaxial.dsigma1=1e-4 --biaxial.stop_tau=2.5 --output.snapshot_every_eps1=2e-4"
-                             " --output.dir=" +
+                             " --numerics.pair_kernel=scalar --run.threads=2 --output.dir=" +
                              out("faster") + " > /dev/null 2>&1";
   ASSERT_EQ(std::system(faster.c_str()), 0);
   const Result r = runProgram(

@@ -28,9 +28,10 @@ const char* const kUsage =
     "  and DIR/compare_multiscale.csv (l*_tau and its null at each Delta, window T), and draws\n"
     "  DIR/compare.png. Each input is a run log or its summary (grainlog-reanalyze summarize).";
 
-// Keys that name where or how fast a run was computed, not what it computed.
+// Keys that name what a run computed or wrote (its output settings too:
+// the macro interval moves the I rule), not where or how fast it ran.
 bool describesTheRun(const std::string& key) {
-  return key != "output.dir" && key != "run.threads" && key != "run.max_steps";
+  return key != "output.dir" && (key.rfind("output.", 0) == 0 || !log::notInRunIdentity(key));
 }
 
 std::map<std::string, std::string> configKeys(const std::string& ini) {
