@@ -85,6 +85,28 @@ class TheStrength(unittest.TestCase):
         self.assertEqual(table.run_names(packings, strength=True), ["strength_defaults"])
 
 
+class LammpsRuns(unittest.TestCase):
+    def test_every_lammps_thermo_of_a_packing_is_a_run_listed_first(self):
+        with tempfile.TemporaryDirectory() as seed_dir:
+            with open(os.path.join(seed_dir, "packing.data"), "w") as f:
+                f.write("x\n\n2 atoms\n\nAtoms # sphere\n\n1 1 1.0 1.5 0 0 0\n2 1 1.0 1.5 0.5 0.5 0\n")
+            with open(os.path.join(seed_dir, "dt.txt"), "w") as f:
+                f.write("0.1\n")
+            for k, name in enumerate(table.LAMMPS_RUNS):
+                with open(os.path.join(seed_dir, name + ".thermo"), "w") as f:
+                    for row in range(60):  # I about 1e-6, then above 1e-4 in the last ten rows
+                        ly = 10.0 - 0.001 * min(row, 50) - (k + 1) * 0.3 * max(row - 50, 0)
+                        f.write("%d 1.0 %.6f 10.0 %.6f 0\n" % (1000 * row, 1.0 + 0.01 * row, ly))
+            runs = table.runs_of(seed_dir)
+            self.assertEqual(set(runs), set(table.LAMMPS_RUNS))
+            packings = {"seed_1": (seed_dir, dict(runs, defaults=(None, {"tau_c": 2.2})))}
+            self.assertEqual(table.run_names(packings), list(table.LAMMPS_RUNS) + ["defaults"])
+            for name in table.LAMMPS_RUNS:  # the sample after the last quiet one, row 51
+                series, measures = runs[name]
+                self.assertAlmostEqual(measures["tau_c"], series["tau"][51], msg=name)
+                self.assertLess(measures["max_i_below_09"], 1e-5, msg=name)
+
+
 class TheArchive(unittest.TestCase):
     def test_runs_read_back_from_the_archive_give_the_same_measures(self):
         with tempfile.TemporaryDirectory() as work:

@@ -13,7 +13,9 @@
 # lx, ly, ke every 1000 steps), grainlog/ (the run log, minimal profile, a
 # macro sample every 1000 steps)}; docs/scripts/why_tau_c_table.py WORK
 # prints the table. With NPH=1, LAMMPS's inertial barostat (fix nph/sphere)
-# too, as WORK/seed_S/lammps_nph.thermo. Needs Debian's lammps (lmp).
+# too, as WORK/seed_S/lammps_nph.thermo; with NPH_CELL=1 that barostat as
+# grainlog's cell (its mass, mass ratio 1e-3, and no thermostat chain on it),
+# as lammps_nph_cell.thermo. Needs Debian's lammps (lmp).
 set -euo pipefail
 root=$(cd "$(dirname "$0")/../.." && pwd)
 build=${BUILD:-$root/build}
@@ -25,9 +27,10 @@ steps=2600000  # tau up to 2.6: past every tau_c measured so far
 # LAMMPS's biaxial deck with the barostat BAROSTAT on ./packing.data: its
 # log NAME.log and thermo rows NAME.thermo. Deep in dense flow LAMMPS may
 # stop on its own (lost atoms): the rows up to there are the run.
-lammps_biaxial() {  # NAME BAROSTAT
+lammps_biaxial() {  # NAME BAROSTAT [CELL_MASS_RATIO]
   lmp -in "$root/tests/lammps_reference/berendsen.in" -var packing packing.data -var steps "$steps" \
-    -var gamman 132.7 -var newton on -var every 1000 -var barostat "$2" -log "$1.log" > /dev/null || true
+    -var gamman 132.7 -var newton on -var every 1000 -var barostat "$2" -var cell_mass_ratio "${3:-0}" \
+    -log "$1.log" > /dev/null || true
   awk '/^ *Step +c_loading_press/ { header = 1; next } header && /^ *[0-9]+ / && !seen[$1]++ { print } /^Loop time/ { header = 0 }' \
     "$1.log" > "$1.thermo.tmp"
   mv "$1.thermo.tmp" "$1.thermo"
@@ -50,6 +53,7 @@ for seed in "$@"; do
   fi
   [ -s lammps.thermo ] || lammps_biaxial lammps berendsen
   [ -z "${NPH:-}" ] || [ -s lammps_nph.thermo ] || lammps_biaxial lammps_nph nph
+  [ -z "${NPH_CELL:-}" ] || [ -s lammps_nph_cell.thermo ] || lammps_biaxial lammps_nph_cell nph 0.001
   if [ ! -s grainlog/result.ini ]; then
     # Pdamp = 1000 dt of this packing, with the 15 digits LAMMPS passes.
     pdamp=$(python3 -c "print('%.15g' % (1000 * float(open('dt.txt').read())))")

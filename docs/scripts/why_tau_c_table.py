@@ -27,6 +27,9 @@ from grainlog.plots.macro_series import critical_tau
 
 QUASI_STATIC = 1e-4
 STRENGTH = "strength_"  # the groups under strain control: the packing's strength, no tau_c
+# LAMMPS's runs (their thermo rows): its Berendsen cell, its inertial
+# barostat as a user writes it, and that barostat as grainlog's cell.
+LAMMPS_RUNS = ("lammps", "lammps_nph", "lammps_nph_cell")
 SINGLE_FACTORS = ("inertial", "ratio", "clamped", "lever_spring")
 MEASURES = ("tau_c", "first_tau_above", "max_i_below_09", "eps1_at_tau_c", "mu_at_tau_c", "onsets_per_eps1")
 HEADINGS = ("tau_c", "first tau with I > 1e-4", "largest I before 0.9 tau_c", "eps1 at tau_c", "mu at tau_c",
@@ -156,7 +159,7 @@ def runs_of(seed_dir):
             out[name] = (s, run_measures(name, s))
         return out
     m_mean = mean_mass(os.path.join(seed_dir, "packing.data"))
-    for name in ("lammps", "lammps_nph"):  # Berendsen's cell, and LAMMPS's inertial barostat
+    for name in LAMMPS_RUNS:
         if os.path.exists(os.path.join(seed_dir, name + ".thermo")):
             s = lammps_series(seed_dir, m_mean, thermo=name + ".thermo")
             out[name] = (s, run_measures(name, s))
@@ -233,7 +236,7 @@ def run_names(packings, strength=False):
     names = []
     for _, runs in packings.values():
         names += [n for n in runs if n not in names and n.startswith(STRENGTH) == strength]
-    order = ["lammps", "lammps_nph", "scene"] + list(SINGLE_FACTORS) + ["defaults"]
+    order = list(LAMMPS_RUNS) + ["scene"] + list(SINGLE_FACTORS) + ["defaults"]
     return [n for n in order if n in names] + sorted(n for n in names if n not in order)
 
 
@@ -269,11 +272,14 @@ def shifts_table(packings):
             interaction.append(t["defaults"] - t["scene"] - sum(t[g] - t["scene"] for g in SINGLE_FACTORS))
     print(shift_row("defaults - scene - (sum of the four single steps)", interaction))
     print(shift_row("LAMMPS -> grainlog-sim, defaults", paired(packings, "lammps", "defaults")))
-    if "lammps_nph" in run_names(packings):
-        print(shift_row("LAMMPS: Berendsen -> nph/sphere (its inertial barostat)", paired(packings, "lammps", "lammps_nph")))
-        print(shift_row("LAMMPS nph/sphere -> grainlog-sim inertial", paired(packings, "lammps_nph", "inertial")))
+    barostats = {"lammps_nph": "nph/sphere (its inertial barostat)",
+                 "lammps_nph_cell": "nph/sphere as grainlog's cell (its mass, no chain)"}
+    for name, label in barostats.items():
+        if name in run_names(packings):
+            print(shift_row("LAMMPS: Berendsen -> %s" % label, paired(packings, "lammps", name)))
+            print(shift_row("LAMMPS %s -> grainlog-sim inertial" % label, paired(packings, name, "inertial")))
     for name in run_names(packings):
-        if name not in ("lammps", "lammps_nph", "scene", "defaults") + SINGLE_FACTORS and \
+        if name not in LAMMPS_RUNS + ("scene", "defaults") + SINGLE_FACTORS and \
                 not name.startswith("scene_macro"):
             print(shift_row("defaults -> %s" % name, paired(packings, "defaults", name)))
 
