@@ -16,7 +16,6 @@
 #include <cstdlib>
 #include <filesystem>
 #include <string>
-#include <thread>
 #include <vector>
 
 namespace grainlog::testing {
@@ -38,40 +37,59 @@ inline size_t publishedSnapshots(const std::filesystem::path& run_dir) {
   return publishedSnapshotSteps(run_dir).size();
 }
 
+// Blocks until `predicate()` holds, watching `folder` (which must exist)
+// with inotify for `events`; false when `done()` says waiting is pointless
+// or the deadline passes first (`predicate()` is then asked once more).
+template <typename Predicate, typename Done>
+bool waitForChangeIn(const std::filesystem::path& folder, uint32_t events, Predicate predicate, Done done,
+                     std::chrono::steady_clock::time_point deadline) {
+  const int fd = inotify_init1(IN_NONBLOCK | IN_CLOEXEC);
+  if (fd < 0) return false;
+  const int watch = inotify_add_watch(fd, folder.c_str(), events);
+  bool there = false;
+  while (watch >= 0) {
+    if (predicate()) {  // after the watch: no change is missed
+      there = true;
+      break;
+    }
+    if (done() || std::chrono::steady_clock::now() > deadline) {
+      there = predicate();
+      break;
+    }
+    pollfd p{fd, POLLIN, 0};
+    if (::poll(&p, 1, 50) > 0) {
+      char buffer[4096];
+      while (::read(fd, buffer, sizeof buffer) > 0) {}
+    }
+  }
+  ::close(fd);
+  return there;
+}
+
 // Blocks until `run_dir` holds at least `k` published snapshots, or
 // `done()` says waiting is pointless (the writer ended), or `timeout_s`
 // passes; true when the snapshots are there (also when the writer ended
 // after publishing them).
 template <typename Done>
 bool waitForPublishedSnapshots(const std::filesystem::path& run_dir, size_t k, double timeout_s, Done done) {
-  const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);
+  const auto deadline =
+      std::chrono::steady_clock::now() +
+      std::chrono::duration_cast<std::chrono::steady_clock::duration>(std::chrono::duration<double>(timeout_s));
   const std::filesystem::path folder = run_dir / "snapshots";
-  // The folder appears when the run starts: a bounded wait for that event.
-  while (!std::filesystem::is_directory(folder)) {
-    if (done() || std::chrono::steady_clock::now() > deadline) return publishedSnapshots(run_dir) >= k;
-    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  // The folder appears when the run starts: wait for each missing level of
+  // it to be created in the one above, the nearest that exists.
+  for (;;) {
+    std::filesystem::path missing = folder;
+    while (!std::filesystem::is_directory(missing.parent_path())) missing = missing.parent_path();
+    if (std::filesystem::is_directory(missing)) break;
+    const bool created = waitForChangeIn(
+        missing.parent_path(), IN_CREATE | IN_MOVED_TO, [&] { return std::filesystem::is_directory(missing); }, done,
+        deadline);
+    if (!created) return publishedSnapshots(run_dir) >= k;
   }
-  const int fd = inotify_init1(IN_NONBLOCK | IN_CLOEXEC);
-  if (fd < 0) return false;
-  const int watch = inotify_add_watch(fd, folder.c_str(), IN_MOVED_TO | IN_CREATE | IN_CLOSE_WRITE);
-  bool there = false;
-  while (watch >= 0) {
-    if (publishedSnapshots(run_dir) >= k) {  // after the watch: nothing published is missed
-      there = true;
-      break;
-    }
-    if (done() || std::chrono::steady_clock::now() > deadline) {
-      there = publishedSnapshots(run_dir) >= k;  // what the writer published before it ended
-      break;
-    }
-    pollfd p{fd, POLLIN, 0};
-    if (::poll(&p, 1, 50) > 0) {
-      char events[4096];
-      while (::read(fd, events, sizeof events) > 0) {}
-    }
-  }
-  ::close(fd);
-  return there;
+  return waitForChangeIn(
+      folder, IN_MOVED_TO | IN_CREATE | IN_CLOSE_WRITE, [&] { return publishedSnapshots(run_dir) >= k; }, done,
+      deadline);
 }
 
 // Starts `command` through the shell in a process group of its own; its pid
