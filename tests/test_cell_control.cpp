@@ -2,6 +2,7 @@
 // the imposed one; a strain-rate-controlled axis follows its rate exactly.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
@@ -139,6 +140,33 @@ TEST(CellControl, StrainRateAxisFollowsPrescribedRate) {
   const double expected = hx0 * std::exp(-2e-3 * (sim.time() - t0));
   EXPECT_NEAR(sim.cell().h[0], expected, 1e-12 * expected);
   EXPECT_GT(sim.internalStress().xx, 1.0) << "compressing x loads the packing along x";
+}
+
+// A packing at rest in a cell that compresses along x: with the cell's
+// motion included, each contact's dashpot sees the approach hdot/h l_x and
+// resists it (sigma_xx above its value at rest); excluded (LAMMPS's fix
+// nph), the forces are those of the cell at rest, bit for bit.
+TEST(CellControl, ContactsExcludingTheCellsMotionDoNotDampIt) {
+  auto stressWhileCompressing = [](CellMotionInContacts seen, double rate) {
+    const EngineConfig config = smallConfig(150);
+    const Packing& p = prepared().packing;
+    Grains grains = p.grains;
+    for (std::vector<double>* u : {&grains.state.ux, &grains.state.uy, &grains.state.spin})
+      std::fill(u->begin(), u->end(), 0.0);
+    PeriodicCell cell = p.cell;
+    cell.hdot = {rate * cell.h[0], 0.0};
+    Simulation sim(grains, cell, contactLaw(config, 1.0), simulationSettings(config, grains));
+    sim.setCellMotionInContacts(seen);
+    EXPECT_TRUE(sim.initialize(p.history).ok());
+    return sim.internalStress();
+  };
+  const StressTensor at_rest = stressWhileCompressing(CellMotionInContacts::kIncluded, 0.0);
+  const StressTensor included = stressWhileCompressing(CellMotionInContacts::kIncluded, -1e-3);
+  const StressTensor excluded = stressWhileCompressing(CellMotionInContacts::kExcluded, -1e-3);
+  EXPECT_GT(included.xx, at_rest.xx + 1e-4) << "the dashpots resist the cell's compression";
+  EXPECT_EQ(excluded.xx, at_rest.xx);
+  EXPECT_EQ(excluded.yy, at_rest.yy);
+  EXPECT_EQ(excluded.xy, at_rest.xy);
 }
 
 TEST(CellControl, PackingPushingHarderMakesCellGrow) {

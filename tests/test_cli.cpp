@@ -125,6 +125,7 @@ TEST_F(Cli, RejectsBadInputWithKeyValueAndExitTwo) {
   EXPECT_TRUE(badInput("--numerics.pair_kernel=simd", "numerics.pair_kernel = simd"));
   EXPECT_TRUE(badInput("--biaxial.control=shear", "biaxial.control = shear"));
   EXPECT_TRUE(badInput("--biaxial.lateral_control=none", "biaxial.lateral_control = none"));
+  EXPECT_TRUE(badInput("--contact.cell_motion=sometimes", "contact.cell_motion = sometimes"));
   EXPECT_TRUE(badInput("--biaxial.strain_rate=nan", "biaxial.strain_rate"));
   // A bare command starts nothing: it says how to run.
   const Result bare = run("");
@@ -221,6 +222,23 @@ TEST_F(Cli, ConfigFileValuesAndOverrides) {
   const std::string ini = read(dir_ / "run" / "run.ini");
   EXPECT_NE(ini.find("stop_tau = 0.1\n"), std::string::npos) << ini;
   EXPECT_NE(ini.find("dsigma1 = 0.0001\n"), std::string::npos) << ini;
+}
+
+// contact.cell_motion appears in run.ini and the log's config only away
+// from its default: a config that gives the default, or does not name the
+// key, keeps the run id and the numbers it had before the key existed (the
+// stream, whose header carries the id, and the macro series).
+TEST_F(Cli, AKeyAtItsDefaultLeavesTheLogAsItWasBeforeTheKey) {
+  ASSERT_EQ(run(tiny("plain")).exit_code, 0);
+  ASSERT_EQ(run(tiny("given") + " --contact.cell_motion=included").exit_code, 0);
+  ASSERT_EQ(run(tiny("excluded") + " --contact.cell_motion=excluded").exit_code, 0);
+  EXPECT_EQ(read(dir_ / "plain" / "run.ini").find("cell_motion"), std::string::npos);
+  EXPECT_EQ(read(dir_ / "given" / "run.ini").find("cell_motion"), std::string::npos);
+  EXPECT_NE(read(dir_ / "excluded" / "run.ini").find("cell_motion = excluded\n"), std::string::npos);
+  for (const char* name : {"stream.glog", "macro.csv"}) {
+    EXPECT_EQ(read(dir_ / "plain" / name), read(dir_ / "given" / name)) << name;
+    EXPECT_NE(read(dir_ / "plain" / name), read(dir_ / "excluded" / name)) << name;
+  }
 }
 
 TEST_F(Cli, SameConfigWritesSameBytesOnAnyThreadCount) {

@@ -2,7 +2,8 @@
 # The one-factor groups of docs/reproduction.md's "Why tau_c differs": on the
 # LAMMPS-prepared packings of docs/scripts/why_tau_c.sh (run that first),
 # grainlog-sim with examples/lammps_biaxial.ini and one part of the scene
-# switched to grainlog's default, or with all of them switched (defaults) and
+# switched to grainlog's default (the inertial cell also with the contacts
+# blind to its motion, inertial_excluded), or with all of them switched (defaults) and
 # then the damping's level or the cell's mass or damping changed (a light
 # cell also critically damped: damped_cell_mass_M); or LAMMPS's
 # scene sampled every N steps (scene_macroN) for the I rule's interval; or
@@ -31,6 +32,8 @@ strain_control="--biaxial.control=strain --biaxial.strain_rate=5e-6 --biaxial.st
 overrides() {
   case "$1" in
     inertial) echo "--cell.control=inertial" ;;
+    # The inertial cell as LAMMPS's fix nph has it: no contact sees its motion.
+    inertial_excluded) echo "--cell.control=inertial --contact.cell_motion=excluded" ;;
     ratio) echo "--contact.damping_form=ratio --contact.damping_ratio=0.98" ;;
     clamped) echo "--contact.normal_force=clamped" ;;
     lever_spring) echo "--contact.lever_arm=contact_point --contact.tangential_spring=rotate" ;;

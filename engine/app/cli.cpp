@@ -31,7 +31,7 @@ void key(po::options_description& d, const char* name, T& field, const std::stri
 // their enums (wordsFrom, applyWords).
 struct WordKeys {
   std::string protocol, profile, strain_snapshot_precision, lever_arm, tangential_spring, damping_form, normal_force,
-      cell_control, axial_control, lateral_control, precision, pair_kernel;
+      cell_motion, cell_control, axial_control, lateral_control, precision, pair_kernel;
 };
 
 WordKeys wordsFrom(const EngineConfig& c) {
@@ -42,6 +42,7 @@ WordKeys wordsFrom(const EngineConfig& c) {
           nameOf(kTangentialSpringWords, c.contact.tangential_spring),
           nameOf(kDampingFormWords, c.contact.damping_form),
           nameOf(kNormalForceWords, c.contact.normal_force),
+          nameOf(kCellMotionWords, c.contact.cell_motion),
           nameOf(kCellControlWords, c.cell.control),
           nameOf(kAxisControlWords, c.biaxial.control),
           nameOf(kAxisControlWords, c.biaxial.lateral_control),
@@ -78,6 +79,11 @@ po::options_description configOptions(EngineConfig& c, WordKeys& words) {
                   po::value<std::string>(&words.normal_force)->default_value(words.normal_force),
                   "clamped (the damped normal force is never negative; LAMMPS's limit_damping) or signed (the "
                   "dashpot may pull while overlapping disks separate, friction capped at mu |f_n|: LAMMPS's default)");
+  d.add_options()("contact.cell_motion", po::value<std::string>(&words.cell_motion)->default_value(words.cell_motion),
+                  "whether a contact's relative velocity in the biaxial test holds the cell's homogeneous motion "
+                  "hdot h^-1 l: included "
+                  "(the contact points' true relative velocity) or excluded (the grains' own velocities only, as "
+                  "LAMMPS's fix nph sees them: no contact damps the cell's motion)");
   key(d, "time.step_factor", c.time.step_factor,
       "dt = factor * sqrt(m_min/kn), m_min the lightest grain of the packing, generated or read (paper: 1/25)");
   key(d, "cell.mass_ratio", c.cell.mass_ratio, "cell mass per axis / total grain mass");
@@ -179,6 +185,7 @@ void applyWords(const WordKeys& words, EngineConfig& c) {
   c.contact.tangential_spring = parseWord("contact.tangential_spring", words.tangential_spring, kTangentialSpringWords);
   c.contact.damping_form = parseWord("contact.damping_form", words.damping_form, kDampingFormWords);
   c.contact.normal_force = parseWord("contact.normal_force", words.normal_force, kNormalForceWords);
+  c.contact.cell_motion = parseWord("contact.cell_motion", words.cell_motion, kCellMotionWords);
   c.cell.control = parseWord("cell.control", words.cell_control, kCellControlWords);
   c.biaxial.control = parseWord("biaxial.control", words.axial_control, kAxisControlWords);
   c.biaxial.lateral_control = parseWord("biaxial.lateral_control", words.lateral_control, kAxisControlWords);
@@ -214,12 +221,26 @@ std::string loggedConfig(const std::string& dir) {
   }
 }
 
+// Keys written into run.ini and the log's header only away from their
+// default, with the default's text: at the default a config gives the log
+// it gave before the key existed, byte for byte (a log without the key
+// reads back as the default).
+const std::map<std::string, std::string>& writtenOnlyAwayFromDefault() {
+  static const std::map<std::string, std::string> keys{
+      {"contact.cell_motion", std::string(nameOf(kCellMotionWords, EngineConfig{}.contact.cell_motion))}};
+  return keys;
+}
+
 // Every config key in effect, grouped by section, as an INI file.
 std::string resolvedIni(const po::variables_map& vm, const po::options_description& keys) {
   std::ostringstream out;
   std::string section;
   std::map<std::string, std::string> sorted;
-  for (const auto& option : keys.options()) sorted[option->long_name()] = anyText(vm[option->long_name()].value());
+  for (const auto& option : keys.options()) {
+    const std::string text = anyText(vm[option->long_name()].value());
+    const auto quiet = writtenOnlyAwayFromDefault().find(option->long_name());
+    if (quiet == writtenOnlyAwayFromDefault().end() || text != quiet->second) sorted[option->long_name()] = text;
+  }
   for (const auto& [name, value] : sorted) {
     const std::string sec = name.substr(0, name.find('.'));
     if (sec != section) {

@@ -131,7 +131,9 @@ StepStatus Simulation::refreshNeighbors(bool force, double max_displacement_squa
 void Simulation::computeForces(const std::array<double, 2>& h, const std::array<double, 2>& rate,
                                double tangential_dt) {
   ScopedPhase timer(profile_, Phase::kPairForces);
-  const PairPassContext context{law_, h, rate, tangential_dt, settings_.precision, settings_.pair_kernel, step_};
+  const std::array<double, 2> seen_rate =
+      cell_motion_ == CellMotionInContacts::kIncluded ? rate : std::array<double, 2>{0.0, 0.0};
+  const PairPassContext context{law_, h, seen_rate, tangential_dt, settings_.precision, settings_.pair_kernel, step_};
   pair_sums_ =
       computePairForcesAndScatter(context, grains_, contacts_, scatter_plan_, grain_records_, runtime_.pairs());
 }

@@ -126,6 +126,7 @@ void applyCellInertia(const EngineConfig& config, const Grains& grains, Periodic
 
 void configurePreparation(Simulation& sim, const EngineConfig& config) {
   sim.setContactLaw(contactLaw(config, 0.0));
+  sim.setCellMotionInContacts(CellMotionInContacts::kIncluded);  // the contacts settle the gas's cell
   PeriodicCell& cell = sim.cell();
   cell.dynamics = CellDynamics::kInertial;
   holdStress(cell.axis[0], kSigma3, 0.0);
@@ -179,6 +180,7 @@ PhaseReference phaseReferenceNow(const Simulation& sim, RunPhase phase) {
 
 void configureBiaxial(Simulation& sim, const EngineConfig& config) {
   sim.setContactLaw(contactLaw(config, config.contact.mu));
+  sim.setCellMotionInContacts(config.contact.cell_motion);
   const BiaxialConfig& bc = config.biaxial;
   PeriodicCell& cell = sim.cell();
   if (bc.lateral_control == AxisControl::kStress)

@@ -45,6 +45,13 @@ enum class PairKernel { kVector, kScalar };
 // frictional law).
 bool usesVectorKernel(PairKernel kernel, Precision precision, const ContactLaw& law);
 
+// Whether a contact's relative velocity holds the cell's homogeneous
+// motion, hdot h^-1 l: included, the contact points' true relative
+// velocity; excluded, the grains' own velocities alone, as LAMMPS's fix nph
+// sees them (its barostat moves the positions, not the velocities the pair
+// style reads), so that no contact damps the cell's motion.
+enum class CellMotionInContacts { kIncluded, kExcluded };
+
 // What a pair pass evaluates with, built once per pass by its caller: the
 // law, the cell's sides h and affine rate hdot / h, the time over which the
 // tangential springs are incremented (dt in a step, 0 when forces are only

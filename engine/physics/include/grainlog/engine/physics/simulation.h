@@ -63,6 +63,8 @@ class Simulation {
   // Switches the contact law (the preparation is frictionless, the test is
   // not); contacts keep their state.
   void setContactLaw(const ContactLaw& law);
+  // Whether the contacts see the cell's homogeneous motion (default: they do).
+  void setCellMotionInContacts(CellMotionInContacts seen) { cell_motion_ = seen; }
 
   const Grains& grains() const { return grains_; }
   Grains& grains() { return grains_; }
@@ -109,6 +111,7 @@ class Simulation {
   Grains grains_;
   PeriodicCell cell_;
   ContactLaw law_;
+  CellMotionInContacts cell_motion_ = CellMotionInContacts::kIncluded;
   SimulationSettings settings_;
   NeighborList neighbors_;
   ContactStore contacts_;

@@ -38,6 +38,10 @@ struct ContactConfig {
   double damping_per_mass = 0.0;
   // clamped: f_n >= 0; signed: the dashpot may pull (LAMMPS without limit_damping).
   NormalForceSign normal_force = NormalForceSign::kClamped;
+  // The biaxial test's contacts: included, the relative velocity holds the
+  // cell's motion hdot h^-1 l; excluded, the grains' own velocities only
+  // (LAMMPS's fix nph). The preparation's contacts include it either way.
+  CellMotionInContacts cell_motion = CellMotionInContacts::kIncluded;
 };
 
 struct TimeConfig {
@@ -177,6 +181,8 @@ inline constexpr Words<DampingForm, 2> kDampingFormWords{
     {{DampingForm::kRatio, "ratio"}, {DampingForm::kPerMass, "per_mass"}}};
 inline constexpr Words<NormalForceSign, 2> kNormalForceWords{
     {{NormalForceSign::kClamped, "clamped"}, {NormalForceSign::kSigned, "signed"}}};
+inline constexpr Words<CellMotionInContacts, 2> kCellMotionWords{
+    {{CellMotionInContacts::kIncluded, "included"}, {CellMotionInContacts::kExcluded, "excluded"}}};
 inline constexpr Words<CellDynamics, 2> kCellControlWords{
     {{CellDynamics::kInertial, "inertial"}, {CellDynamics::kBerendsen, "berendsen"}}};
 inline constexpr Words<AxisControl, 2> kAxisControlWords{
