@@ -31,6 +31,8 @@ STRENGTH = "strength_"  # the groups under strain control: the packing's strengt
 # barostat as a user writes it, and that barostat as grainlog's cell.
 LAMMPS_RUNS = ("lammps", "lammps_nph", "lammps_nph_cell")
 SINGLE_FACTORS = ("inertial", "ratio", "clamped", "lever_spring")
+# The inertial cell with the contacts blind to its motion: LAMMPS's fix nph's scene.
+CELL_UNSEEN = "inertial_excluded"
 MEASURES = ("tau_c", "first_tau_above", "max_i_below_09", "eps1_at_tau_c", "mu_at_tau_c", "onsets_per_eps1")
 HEADINGS = ("tau_c", "first tau with I > 1e-4", "largest I before 0.9 tau_c", "eps1 at tau_c", "mu at tau_c",
             "slip onsets per unit eps1 to tau_c")
@@ -236,7 +238,7 @@ def run_names(packings, strength=False):
     names = []
     for _, runs in packings.values():
         names += [n for n in runs if n not in names and n.startswith(STRENGTH) == strength]
-    order = list(LAMMPS_RUNS) + ["scene"] + list(SINGLE_FACTORS) + ["defaults"]
+    order = list(LAMMPS_RUNS) + ["scene", SINGLE_FACTORS[0], CELL_UNSEEN] + list(SINGLE_FACTORS[1:]) + ["defaults"]
     return [n for n in order if n in names] + sorted(n for n in names if n not in order)
 
 
@@ -272,14 +274,23 @@ def shifts_table(packings):
             interaction.append(t["defaults"] - t["scene"] - sum(t[g] - t["scene"] for g in SINGLE_FACTORS))
     print(shift_row("defaults - scene - (sum of the four single steps)", interaction))
     print(shift_row("LAMMPS -> grainlog-sim, defaults", paired(packings, "lammps", "defaults")))
-    barostats = {"lammps_nph": "nph/sphere (its inertial barostat)",
-                 "lammps_nph_cell": "nph/sphere as grainlog's cell (its mass, no chain)"}
-    for name, label in barostats.items():
-        if name in run_names(packings):
-            print(shift_row("LAMMPS: Berendsen -> %s" % label, paired(packings, "lammps", name)))
-            print(shift_row("LAMMPS %s -> grainlog-sim inertial" % label, paired(packings, name, "inertial")))
-    for name in run_names(packings):
-        if name not in LAMMPS_RUNS + ("scene", "defaults") + SINGLE_FACTORS and \
+    names = run_names(packings)
+    if "lammps_nph" in names:
+        print(shift_row("LAMMPS: Berendsen -> nph/sphere as a user writes it (ptemp 1, a chain on its barostat)",
+                        paired(packings, "lammps", "lammps_nph")))
+    if "lammps_nph_cell" in names:
+        print(shift_row("LAMMPS: Berendsen -> nph/sphere as grainlog's cell (its mass, no chain)",
+                        paired(packings, "lammps", "lammps_nph_cell")))
+    if CELL_UNSEEN in names:
+        print(shift_row("scene -> %s (the inertial cell, no contact sees its motion)" % CELL_UNSEEN,
+                        paired(packings, "scene", CELL_UNSEEN)))
+        print(shift_row("%s -> inertial (the contacts see the cell's motion)" % CELL_UNSEEN,
+                        paired(packings, CELL_UNSEEN, "inertial")))
+        if "lammps_nph_cell" in names:
+            print(shift_row("LAMMPS nph/sphere as grainlog's cell -> grainlog-sim %s (the same scene)" % CELL_UNSEEN,
+                            paired(packings, "lammps_nph_cell", CELL_UNSEEN)))
+    for name in names:
+        if name not in LAMMPS_RUNS + ("scene", "defaults", CELL_UNSEEN) + SINGLE_FACTORS and \
                 not name.startswith("scene_macro"):
             print(shift_row("defaults -> %s" % name, paired(packings, "defaults", name)))
 
