@@ -442,16 +442,18 @@ TEST_F(Multiscale, CollapseFitsTheEnsembleAndWritesItsTables) {
 }
 
 // compare labels logs by what differs in their configs (not by how fast
-// they ran: the kernel, the threads) and says which one has a critical point.
+// they ran: the kernel, the threads; a key only one log has is at its
+// default in the other) and says which one has a critical point.
 TEST_F(Multiscale, CompareLabelsLogsByTheirDifferingKeys) {
-  const std::string faster = std::string(GRAINLOG_SIM) +
-                             " --grains.count=200 --prepare.phi_initial=0.6 "
-                             "--prepare.inertial_number=0.1 --output.macro_every=200 --run.protocol=biaxial "
-                             "--grains.from_file=" +
-                             (log_dir_ / "packing" / "prepared.h5").string() +
-                             " --biaxial.dsigma1=1e-4 --biaxial.stop_tau=2.5 --output.snapshot_every_eps1=2e-4"
-                             " --numerics.pair_kernel=scalar --run.threads=2 --output.dir=" +
-                             out("faster") + " > /dev/null 2>&1";
+  const std::string faster =
+      std::string(GRAINLOG_SIM) +
+      " --grains.count=200 --prepare.phi_initial=0.6 "
+      "--prepare.inertial_number=0.1 --output.macro_every=200 --run.protocol=biaxial "
+      "--grains.from_file=" +
+      (log_dir_ / "packing" / "prepared.h5").string() +
+      " --biaxial.dsigma1=1e-4 --biaxial.stop_tau=2.5 --output.snapshot_every_eps1=2e-4"
+      " --numerics.pair_kernel=scalar --run.threads=2 --contact.cell_motion=excluded --output.dir=" +
+      out("faster") + " > /dev/null 2>&1";
   ASSERT_EQ(std::system(faster.c_str()), 0);
   const Result r = runProgram(
       GRAINLOG_REANALYZE, "compare " + logDir() + " " + out("faster") + " --deltas 0.3,0.1 --out " + out("compare"));
@@ -460,7 +462,9 @@ TEST_F(Multiscale, CompareLabelsLogsByTheirDifferingKeys) {
   EXPECT_NE(r.output.find("biaxial.dsigma1=0.0001"), std::string::npos) << r.output;
   const auto summary = readTable(readFile(dir_ / "compare" / "compare_summary.csv"));
   ASSERT_EQ(summary.size(), 2u);
-  EXPECT_EQ(summary[0].at("label"), "\"biaxial.dsigma1=2e-05\"") << "only the differing key labels a log";
+  EXPECT_EQ(summary[0].at("label"), "\"biaxial.dsigma1=2e-05 contact.cell_motion=default\"")
+      << "only the differing keys label a log";
+  EXPECT_EQ(summary[1].at("label"), "\"biaxial.dsigma1=0.0001 contact.cell_motion=excluded\"");
   const auto macro = readTable(readFile(dir_ / "compare" / "compare_macro.csv"));
   EXPECT_GT(macro.size(), 100u);
   EXPECT_GT(fs::file_size(dir_ / "compare" / "compare.png"), 1000u);

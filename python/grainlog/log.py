@@ -79,7 +79,8 @@ class RunLog:
     header : dict
         The header's attributes, typed (``dt`` a float, ``seed`` an int).
     config : dict
-        Every config key in effect, ``"section.key"``, typed (numbers as numbers).
+        Every config key in effect, ``"section.key"``, typed (numbers as numbers);
+        ``contact.cell_motion`` only away from its default (``"included"``).
     radius, mass : numpy arrays by grain id.
     snapshots : SnapshotList
     """

@@ -40,19 +40,27 @@ std::map<std::string, std::string> configKeys(const std::string& ini) {
   return keys;
 }
 
-// "key=value, key=value" over the keys that differ between logs; the folder
-// name when none does.
+// The value of `key` in `config`; a key the config lacks is at its default
+// (an older log, or a key written only away from its default).
+std::string valueIn(const std::map<std::string, std::string>& config, const std::string& key) {
+  const auto it = config.find(key);
+  return it == config.end() ? "default" : it->second;
+}
+
+// "key=value, key=value" over the keys that differ between logs (a key any
+// of them has); the folder name when none does.
 std::vector<std::string> labels(const std::vector<std::string>& dirs,
                                 const std::vector<std::map<std::string, std::string>>& configs) {
-  std::set<std::string> differing;
-  for (const auto& [key, value] : configs.front())
+  std::set<std::string> keys, differing;
+  for (const auto& c : configs)
+    for (const auto& entry : c) keys.insert(entry.first);
+  for (const std::string& key : keys)
     for (const auto& c : configs)
-      if (!c.count(key) || c.at(key) != value) differing.insert(key);
+      if (valueIn(c, key) != valueIn(configs.front(), key)) differing.insert(key);
   std::vector<std::string> out;
   for (size_t k = 0; k < dirs.size(); ++k) {
     std::string label;
-    for (const std::string& key : differing)
-      label += (label.empty() ? "" : " ") + key + "=" + (configs[k].count(key) ? configs[k].at(key) : "?");
+    for (const std::string& key : differing) label += (label.empty() ? "" : " ") + key + "=" + valueIn(configs[k], key);
     out.push_back(label.empty() ? std::filesystem::path(dirs[k]).filename().string() : label);
   }
   return out;
