@@ -4,7 +4,8 @@
 # grainlog-sim with examples/lammps_biaxial.ini and one part of the scene
 # switched to grainlog's default (the inertial cell also with the contacts
 # blind to its motion, inertial_excluded), or with all of them switched
-# (defaults; defaults_excluded with the contacts blind to the cell) and
+# (defaults; defaults_excluded with the contacts blind to the cell, and
+# defaults_excluded_damped with that cell critically damped) and
 # then the damping's level or the cell's mass or damping changed (a light
 # cell also critically damped: damped_cell_mass_M); or LAMMPS's
 # scene sampled every N steps (scene_macroN) for the I rule's interval; or
@@ -41,6 +42,7 @@ overrides() {
     defaults) echo "$defaults" ;;
     defaults_berendsen) defaults_with berendsen 0.98 ;;
     defaults_excluded) echo "$defaults --contact.cell_motion=excluded" ;;
+    defaults_excluded_damped) echo "$defaults --contact.cell_motion=excluded --cell.damping=1" ;;
     zeta_*) defaults_with inertial "${1#zeta_}" ;;
     # A cell too light to settle undamped, critically damped (c_h = 2 sqrt(M k_n)).
     damped_cell_mass_*) echo "$defaults --cell.mass_ratio=${1#damped_cell_mass_} --cell.damping=1" ;;
