@@ -81,9 +81,8 @@ po::options_description configOptions(EngineConfig& c, WordKeys& words) {
                   "dashpot may pull while overlapping disks separate, friction capped at mu |f_n|: LAMMPS's default)");
   d.add_options()("contact.cell_motion", po::value<std::string>(&words.cell_motion)->default_value(words.cell_motion),
                   "whether a contact's relative velocity in the biaxial test holds the cell's homogeneous motion "
-                  "hdot h^-1 l: included "
-                  "(the contact points' true relative velocity) or excluded (the grains' own velocities only, as "
-                  "LAMMPS's fix nph sees them: no contact damps the cell's motion)");
+                  "hdot h^-1 l: included (the contact points' true relative velocity) or excluded (the grains' own "
+                  "velocities only, as LAMMPS's fix nph sees them: no contact damps the cell's motion)");
   key(d, "time.step_factor", c.time.step_factor,
       "dt = factor * sqrt(m_min/kn), m_min the lightest grain of the packing, generated or read (paper: 1/25)");
   key(d, "cell.mass_ratio", c.cell.mass_ratio, "cell mass per axis / total grain mass");
