@@ -19,7 +19,7 @@ from . import macro as _macro
 from .errors import FormatError, NoSuchRunError, NotALogError, RunStartingError
 from .snapshots import SnapshotList
 from .stream import INTERVAL, Block, Cursor, Stream, StreamEnd, stream_tag
-from .values import Value, ini_values, scalar
+from .values import Value, ini_values, reference_defaults, scalar
 
 LOG_FORMAT = "grainlog-run-log"
 READABLE_MAJOR = 1
@@ -80,7 +80,8 @@ class RunLog:
         The header's attributes, typed (``dt`` a float, ``seed`` an int).
     config : dict
         Every config key in effect, ``"section.key"``, typed (numbers as numbers);
-        ``contact.cell_motion`` only away from its default (``"included"``).
+        a key the header's config leaves out (``contact.cell_motion`` at its
+        default) at the default its ``config_reference`` gives.
     radius, mass : numpy arrays by grain id.
     snapshots : SnapshotList
     """
@@ -102,7 +103,9 @@ class RunLog:
                 self.radius, self.mass = f["grains/radius"][...], f["grains/mass"][...]
         except (OSError, KeyError) as e:
             raise FormatError("%s: unreadable header (%s)" % (header, e), header) from None
-        self.config: Dict[str, Value] = ini_values(self.header["config"])
+        # The config as written, and the defaults of the keys it leaves out.
+        self.config: Dict[str, Value] = {**reference_defaults(self.header.get("config_reference", "")),
+                                         **ini_values(self.header["config"])}
         #: The run's identity (16 hex digits; None for a log from before run ids):
         #: the stream's blocks and the snapshots carry it.
         self.run_id: Optional[str] = self.header.get("run_id")

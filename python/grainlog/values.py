@@ -1,6 +1,7 @@
 """Text values of the programs' INI files (configs, outcomes, analysis
 settings) as Python numbers where they are numbers."""
 import configparser
+import re
 from typing import Any, Dict, Union
 
 Value = Union[int, float, bool, str]
@@ -35,6 +36,18 @@ def ini_values(text: str, prefix_sections: bool = True) -> Dict[str, Value]:
     for section in parser.sections():
         for key, value in parser[section].items():
             out["%s.%s" % (section, key) if prefix_sections else key] = typed(value)
+    return out
+
+
+def reference_defaults(reference: str) -> Dict[str, Value]:
+    """The default of every key the engine's help text (the header's
+    ``config_reference``) lists, typed: its ``--section.key arg (=value)``
+    lines. What a log's config leaves out (a key written only away from its
+    default) is at this default."""
+    out: Dict[str, Value] = {}
+    for match in re.finditer(r"^\s*--([a-z_0-9]+\.[a-z_0-9]+) arg \(=(.*?)\)(?:\s|$)", reference, re.MULTILINE):
+        text = match.group(2)
+        out[match.group(1)] = "" if text == '""' else typed(text)
     return out
 
 

@@ -14,6 +14,7 @@ import pytest
 
 import grainlog
 from conftest import run
+from grainlog.values import reference_defaults
 
 
 def test_the_version_is_the_programs(log_dir):
@@ -33,6 +34,16 @@ def test_config_outcome_and_header_are_typed(log_dir):
     assert log.config["biaxial.dsigma1"] == 2e-5
     assert log.config["grains.count"] == 150 and isinstance(log.config["grains.count"], int)
     assert log.config["run.protocol"] == "biaxial"
+    # Written only away from its default: read back as the default the header's reference gives.
+    assert "cell_motion" not in log.header["config"]
+    assert log.config["contact.cell_motion"] == "included"
+
+    help_text = ("  --grains.count arg (=10000)           number of disks N\n"
+                 "  --grains.from_file arg (=\"\")          start from this packing\n"
+                 "  --prepare.stress_tolerance arg (=0.0001)\n"
+                 "                                        equilibrium: below this\n")
+    assert reference_defaults(help_text) == {"grains.count": 10000, "grains.from_file": "",
+                                             "prepare.stress_tolerance": 1e-4}
     assert isinstance(log.header["dt"], float) and log.header["dt"] > 0
     assert isinstance(log.header["seed"], int)
     outcome = log.outcome
