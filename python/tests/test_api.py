@@ -37,18 +37,20 @@ def test_config_outcome_and_header_are_typed(log_dir):
     # Written only away from its default: read back as the default the header's reference gives.
     assert "cell_motion" not in log.header["config"]
     assert log.config["contact.cell_motion"] == "included"
+    assert isinstance(log.header["dt"], float) and log.header["dt"] > 0
+    assert isinstance(log.header["seed"], int)
+    outcome = log.outcome
+    assert outcome["stop_reason"] == "biaxial.stop_tau"
+    assert isinstance(outcome["final_step"], int) and isinstance(outcome["final_tau"], float)
 
+
+def test_the_help_texts_defaults_are_read_typed():
     help_text = ("  --grains.count arg (=10000)           number of disks N\n"
                  "  --grains.from_file arg (=\"\")          start from this packing\n"
                  "  --prepare.stress_tolerance arg (=0.0001)\n"
                  "                                        equilibrium: below this\n")
     assert reference_defaults(help_text) == {"grains.count": 10000, "grains.from_file": "",
                                              "prepare.stress_tolerance": 1e-4}
-    assert isinstance(log.header["dt"], float) and log.header["dt"] > 0
-    assert isinstance(log.header["seed"], int)
-    outcome = log.outcome
-    assert outcome["stop_reason"] == "biaxial.stop_tau"
-    assert isinstance(outcome["final_step"], int) and isinstance(outcome["final_tau"], float)
 
 
 def test_ids_are_int64_and_events_come_as_a_dataframe(log_dir):
