@@ -50,8 +50,8 @@ add_dependencies(grainlog_reanalysis_tests grainlog-sim)
 gtest_discover_tests(grainlog_reanalysis_tests DISCOVERY_TIMEOUT 60)
 
 # The command-line program, driven as a user would.
-add_executable(grainlog_cli_tests test_cli.cpp test_lammps_example_cli.cpp test_multiscale_cli.cpp test_refusals_cli.cpp
-                                  test_run_log_cli.cpp)
+add_executable(grainlog_cli_tests test_cli.cpp test_lammps_example_cli.cpp test_multiscale_cli.cpp test_prepared_run_cli.cpp
+                                  test_refusals_cli.cpp test_run_log_cli.cpp)
 target_link_libraries(grainlog_cli_tests PRIVATE grainlog_test_support GTest::gtest_main)
 target_compile_definitions(grainlog_cli_tests PRIVATE GRAINLOG_SIM="$<TARGET_FILE:grainlog-sim>"
                                                       GRAINLOG_REANALYZE="$<TARGET_FILE:grainlog-reanalyze>"

@@ -2,6 +2,7 @@
 
 #include <boost/program_options.hpp>
 #include <fstream>
+#include <set>
 #include <sstream>
 
 #include "grainlog/log_format/format_error.h"
@@ -58,6 +59,9 @@ po::options_description configOptions(EngineConfig& c, WordKeys& words) {
   key(d, "grains.seed", c.grains.seed, "seed of the size draw and of the random gas");
   key(d, "grains.from_file", c.grains.from_file,
       "start from this packing: a grainlog .h5 state, a LAMMPS data file (atom_style sphere) or a .csv table");
+  key(d, "grains.from_run", c.grains.from_run,
+      "continue the preparation of the run in this folder with a biaxial test (run.protocol = biaxial): from its "
+      "prepared.h5, bit for bit as that run's own test starts; every key the preparation reads must be that run's");
   key(d, "contact.kappa", c.contact.kappa, "kn/sigma3, normal stiffness level (dimensionless)");
   key(d, "contact.stiffness_ratio", c.contact.stiffness_ratio, "kt/kn");
   key(d, "contact.mu", c.contact.mu, "Coulomb friction coefficient of the biaxial test (preparation uses 0)");
@@ -122,7 +126,7 @@ po::options_description configOptions(EngineConfig& c, WordKeys& words) {
   key(d, "biaxial.stop_inertial_number", c.biaxial.stop_inertial_number,
       "stop when I (over one macro interval) reaches this");
   d.add_options()("run.protocol", po::value<std::string>(&words.protocol)->default_value(words.protocol),
-                  "prepare, biaxial (needs grains.from_file) or prepare+biaxial");
+                  "prepare, biaxial (needs grains.from_file or grains.from_run) or prepare+biaxial");
   key(d, "run.max_steps", c.run.max_steps, "hard cap on the run's global step count");
   key(d, "run.threads", c.run.threads, "threads of the step (results are identical for any value)");
   key(d, "output.dir", c.output.dir, "directory for everything the run writes (created)");
@@ -226,8 +230,55 @@ std::string loggedConfig(const std::string& dir) {
 // reads back as the default).
 const std::map<std::string, std::string>& writtenOnlyAwayFromDefault() {
   static const std::map<std::string, std::string> keys{
-      {"contact.cell_motion", std::string(nameOf(kCellMotionWords, EngineConfig{}.contact.cell_motion))}};
+      {"contact.cell_motion", std::string(nameOf(kCellMotionWords, EngineConfig{}.contact.cell_motion))},
+      {"grains.from_run", ""}};
   return keys;
+}
+
+// Keys the preparation does not read (the biaxial test's, the run's and
+// the output's): a run continuing another run's preparation may set them
+// as it likes. numerics.pair_kernel gives the same bits with any kernel.
+bool preparationIgnores(const std::string& key) {
+  for (const char* section : {"biaxial.", "run.", "output."})
+    if (key.rfind(section, 0) == 0) return true;
+  static const std::set<std::string> keys{"grains.from_run",     "contact.mu",        "contact.cell_motion",
+                                          "cell.control",        "cell.bulk_modulus", "cell.berendsen_time",
+                                          "numerics.pair_kernel"};
+  return keys.count(key) > 0;
+}
+
+// grains.from_run: every key the preparation reads must be the one the run
+// in that folder was prepared with (its log's config), or the test would
+// not start from the packing this config describes.
+void requireTheSamePreparation(const po::variables_map& vm, const po::options_description& keys,
+                               const std::string& dir) {
+  std::string logged;
+  try {
+    logged = log::readRunHeader(dir + "/header.h5").config_ini;
+  } catch (const log::FormatError& e) {
+    throw InputError("grains.from_run = " + dir + ": not a readable run log: " + e.what());
+  }
+  EngineConfig source_config;
+  WordKeys source_words = wordsFrom(source_config);
+  const po::options_description source_keys = configOptions(source_config, source_words);
+  po::variables_map source;
+  std::istringstream in(logged);
+  try {
+    po::store(po::parse_config_file(in, source_keys, false), source);
+  } catch (const po::error& e) {
+    throw InputError("grains.from_run = " + dir + ": its log's config does not read back: " + e.what());
+  }
+  std::string differing;
+  for (const auto& option : keys.options()) {
+    const std::string& name = option->long_name();
+    if (preparationIgnores(name)) continue;
+    const std::string mine = anyText(vm[name].value()), theirs = anyText(source[name].value());
+    if (mine != theirs) differing += (differing.empty() ? "" : ", ") + name + " = " + mine + " (" + theirs + " there)";
+  }
+  if (!differing.empty())
+    throw InputError("grains.from_run = " + dir + ": the run there was prepared with other keys: " + differing +
+                     "; a run continuing a preparation keeps every key it reads (all but biaxial.*, run.*, "
+                     "output.*, contact.mu, contact.cell_motion and the Berendsen cell's keys)");
 }
 
 // Every config key in effect, grouped by section, as an INI file.
@@ -312,6 +363,8 @@ CommandLine parseCommandLine(int argc, const char* const* argv) {
   applyWords(words, cl.config);
   if (!cl.resume_dir.empty()) cl.config.output.dir = cl.resume_dir;  // the log may have moved
   cl.resolved_ini = resolvedIni(vm, keys);
+  if (cl.resume_dir.empty() && !cl.help && !cl.config.grains.from_run.empty())
+    requireTheSamePreparation(vm, keys, cl.config.grains.from_run);
   return cl;
 }
 

@@ -82,6 +82,41 @@ struct PreparedStats {
   double phi = 0, z_star = 0, rattler_fraction = 0;
 };
 
+// The prepared packing's measures, of a simulation standing where its
+// preparation ended (with the preparation's frictionless law, which
+// decides the rattlers): what that run's result.ini gives.
+PreparedStats preparedStatsNow(const Simulation& sim, const PhaseReference& ref) {
+  const MacroSample s = measureMacro(sim, ref, nullptr);
+  return {true, s.phi, s.z_star, s.rattler_fraction};
+}
+
+PhaseReference referenceOf(const log::StateRecord& state, RunPhase phase) {
+  return {phase, state.reference_h_y0, state.reference_area0, kSigma3, state.phase_start_step};
+}
+
+// The state the preparation of the run in `dir` ended in (grains.from_run):
+// its prepared.h5, of the grains its log lists.
+log::StateRecord preparedStateOf(const std::string& dir) {
+  const fs::path file = fs::path(dir) / "prepared.h5";
+  if (!fs::exists(file))
+    throw InputError("grains.from_run = " + dir +
+                     ": no prepared.h5 there (the run's preparation has not reached equilibrium yet)");
+  log::StateRecord state = log::readStateFile(file.string());
+  const log::RunHeader header = log::readRunHeader((fs::path(dir) / "header.h5").string());
+  if (state.phase != nameOf(kPhaseWords, RunPhase::kPrepare))
+    throw log::FormatError(file.string() + ": a state of phase " + state.phase + ", not the preparation's end");
+  if (state.radius != header.radius || state.mass != header.mass)
+    throw log::FormatError(file.string() + ": its grains are not those of " + dir + "/header.h5");
+  return state;
+}
+
+// A simulation continuing exactly from the end of a preparation, with its
+// frictionless law (the biaxial test sets its own).
+Simulation simulationFromPrepared(const log::StateRecord& state, const EngineConfig& config, StepStatus& status) {
+  const SimulationSettings settings = simulationSettings(config, packingFromState(state).grains);
+  return restoreSimulation(state, contactLaw(config, 0.0), settings, status);
+}
+
 std::string resultIni(StopReason stop_reason, const Simulation& sim, const PreparedStats& prepared,
                       const MacroSample& last) {
   std::string out = "# outcome of the run (deterministic: same config, same file)\n[result]\n";
@@ -153,12 +188,13 @@ namespace {
 // Where the phases pick up: at the start of the run, or inside a phase from
 // a snapshot.
 struct PhaseEntry {
-  bool resumed = false;        // the simulation is restored; no initialize()
-  bool in_biaxial = false;     // resumed inside the biaxial test
-  PhaseReference reference;    // of the resumed phase
-  MacroSample last_sample;     // the resumed phase's last logged sample
-  ContactHistory history;      // for initialize() of a new run
-  PeriodicCell restored_cell;  // loading state of the resumed phase
+  bool resumed = false;          // the simulation is restored; no initialize()
+  bool in_biaxial = false;       // resumed inside the biaxial test
+  bool prepared_before = false;  // restored where another run's preparation ended (grains.from_run)
+  PhaseReference reference;      // of the resumed phase
+  MacroSample last_sample;       // the resumed phase's last logged sample
+  ContactHistory history;        // for initialize() of a new run
+  PeriodicCell restored_cell;    // loading state of the resumed phase
   PreparedStats prepared;
 };
 
@@ -201,7 +237,7 @@ int runPhases(const EngineConfig& config, Simulation& sim, RunRecorder& recorder
     if (resuming) {
       continueLoading(sim, entry);
     } else {
-      if (!prepare)
+      if (!prepare && !entry.prepared_before)
         if (StepStatus s = sim.initialize(entry.history); !s.ok()) return failRun(s, config.output.dir);
       ref = phaseReferenceNow(sim, RunPhase::kBiaxial);
     }
@@ -277,12 +313,37 @@ void warnOfMoreThreadsThanCores(const EngineConfig& config) {
 
 }  // namespace
 
+// A run continuing another run's preparation (grains.from_run): the
+// biaxial test from that run's prepared.h5, whose state the new run's
+// folder keeps as its own prepared.h5, so that the run stands alone.
+int continuePreparedRun(const CommandLine& cl) {
+  const EngineConfig& config = cl.config;
+  const log::StateRecord prepared = preparedStateOf(config.grains.from_run);  // nothing is written yet
+  const log::WriterLock lock = prepareOutputDirectory(config.output.dir, cl.overwrite);
+  announceResumeOnInterrupt(config.output.dir);
+  const fs::path dir(config.output.dir);
+  writeText(dir / "run.ini", "# grainlog-sim configuration in effect (" + kProgramVersion + ")\n" + cl.resolved_ini);
+  log::writeStateFile((dir / "prepared.h5").string(), prepared, kProgramVersion);
+
+  StepStatus status;
+  Simulation sim = simulationFromPrepared(prepared, config, status);
+  if (!status.ok()) return failRun(status, config.output.dir);
+  RunRecorder recorder(std::make_unique<log::RunLogWriter>(dir.string(), runHeader(config, cl.resolved_ini, sim)),
+                       (dir / "macro.csv").string(), stderrIsTerminal(), snapshotCadence(config, sim.grains().size()),
+                       0.0);
+  PhaseEntry entry;
+  entry.prepared_before = true;
+  entry.prepared = preparedStatsNow(sim, referenceOf(prepared, RunPhase::kPrepare));
+  return runPhases(config, sim, recorder, entry);
+}
+
 int runEngine(const CommandLine& cl) {
   if (!cl.resume_dir.empty()) return resumeEngine(cl);
   const EngineConfig& config = cl.config;
   validate(config);
-  warnOfMonodisperseDisks(config);
   warnOfMoreThreadsThanCores(config);
+  if (!config.grains.from_run.empty()) return continuePreparedRun(cl);
+  warnOfMonodisperseDisks(config);
   Packing packing = initialPacking(config);  // may throw InputError: nothing is written yet
   if (!config.grains.from_file.empty()) checkCellInertia(config, packing.grains.meanMass() / packing.grains.minMass());
   const log::WriterLock lock = prepareOutputDirectory(config.output.dir, cl.overwrite);
@@ -303,6 +364,7 @@ int runEngine(const CommandLine& cl) {
 
 int checkRun(const CommandLine& cl) {
   validate(cl.config);
+  if (!cl.config.grains.from_run.empty()) preparedStateOf(cl.config.grains.from_run);
   if (!cl.config.grains.from_file.empty()) {
     const Packing packing = loadPacking(cl.config.grains.from_file);
     checkCellInertia(cl.config, packing.grains.meanMass() / packing.grains.minMass());
@@ -373,7 +435,7 @@ int resumeEngine(const CommandLine& cl) {
   PhaseEntry entry;
   entry.resumed = true;
   entry.in_biaxial = phase == RunPhase::kBiaxial;
-  entry.reference = {phase, snapshot.reference_h_y0, snapshot.reference_area0, kSigma3, snapshot.phase_start_step};
+  entry.reference = referenceOf(snapshot, phase);
   std::vector<log::MacroRecord> kept;
   for (const log::MacroRecord& row : series)
     if (row.step <= snapshot.step && !drop(row)) kept.push_back(row);
@@ -387,6 +449,14 @@ int resumeEngine(const CommandLine& cl) {
                            std::to_string(snapshot.step));
 
   StepStatus status;
+  if (!entry.prepared.present && !config.grains.from_run.empty()) {
+    // Its log starts with the biaxial test: the packing's measures come
+    // from the prepared.h5 it keeps.
+    const log::StateRecord prepared = log::readStateFile((fs::path(dir) / "prepared.h5").string());
+    const Simulation at_preparation = simulationFromPrepared(prepared, config, status);
+    if (!status.ok()) return failRun(status, dir);
+    entry.prepared = preparedStatsNow(at_preparation, referenceOf(prepared, RunPhase::kPrepare));
+  }
   const SimulationSettings settings = simulationSettings(config, packingFromState(snapshot).grains);
   Simulation sim =
       restoreSimulation(snapshot, contactLaw(config, entry.in_biaxial ? config.contact.mu : 0.0), settings, status);

@@ -50,7 +50,26 @@ StepStatus Simulation::restore(const std::vector<double>& reference_x, const std
   neighbors_.build(at_build, cell_at_build, contacts_);
   adoptNewPairs();
   contacts_.carryHistory(history.key, history.ft, history.flags);
-  return StepStatus::success();
+  measureRestoredState();
+  return checkHealth();
+}
+
+// A restored state's stress and sums come from a pass over its pairs at the
+// saved velocities with the springs held (as initialize() evaluates them),
+// not from the saved run's last step, whose velocities were half a step
+// behind: they can differ from that step's in the last digits. The forces,
+// torques and contact flags the next step starts from stay the saved ones.
+void Simulation::measureRestoredState() {
+  const GrainState saved_grains = grains_.state;
+  const ContactStore saved_contacts = contacts_;
+  const std::array<double, 2> rate{cell_.hdot[0] / cell_.h[0], cell_.hdot[1] / cell_.h[1]};
+  computeForces(cell_.h, rate, 0.0);
+  kinetic_ = measureKinetic(grains_, runtime_.outsideStep());
+  internal_stress_ = pair_sums_.force_branch;
+  internal_stress_ += kinetic_.momentum_flux;
+  internal_stress_ = internal_stress_.scaled(1.0 / cell_.area());
+  grains_.state = saved_grains;
+  contacts_ = saved_contacts;
 }
 
 StepStatus Simulation::step() {

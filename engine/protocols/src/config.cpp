@@ -220,8 +220,13 @@ void validate(const EngineConfig& c) {
 
   require(c.run.max_steps >= 0, "run.max_steps", c.run.max_steps, "must be >= 0");
   require(c.run.threads >= 1 && c.run.threads <= 1024, "run.threads", c.run.threads, "must be in [1, 1024]");
-  require(c.run.protocol != Protocol::kBiaxial || !c.grains.from_file.empty(), "run.protocol", std::string("biaxial"),
-          "a biaxial test alone needs a prepared packing: set grains.from_file");
+  require(c.run.protocol != Protocol::kBiaxial || !c.grains.from_file.empty() || !c.grains.from_run.empty(),
+          "run.protocol", std::string("biaxial"),
+          "a biaxial test alone needs a prepared packing: set grains.from_file or grains.from_run");
+  require(c.grains.from_run.empty() || c.run.protocol == Protocol::kBiaxial, "grains.from_run", c.grains.from_run,
+          "continues another run's preparation with a biaxial test: set run.protocol = biaxial");
+  require(c.grains.from_run.empty() || c.grains.from_file.empty(), "grains.from_run", c.grains.from_run,
+          "takes the grains from that run's prepared.h5: leave grains.from_file unset");
   require(!c.output.dir.empty(), "output.dir", std::string("\"\""), "must name a directory");
   // The config is kept as INI text (run.ini, the header): a control
   // character would not read back, and the run could never be resumed.

@@ -56,7 +56,8 @@ class Simulation {
   // from its saved reference (positions and cell of its last build), then
   // the saved history applied; forces, torques and the cell's acceleration
   // are those of the saved state. The next step is then the step the saved
-  // run would have taken, bit for bit.
+  // run would have taken, bit for bit. The stress and sums below are
+  // evaluated afresh for the saved state (measureRestoredState).
   StepStatus restore(const std::vector<double>& reference_x, const std::vector<double>& reference_y,
                      const std::array<double, 2>& reference_h, const ContactHistory& history);
 
@@ -101,6 +102,7 @@ class Simulation {
   StepStatus refreshNeighbors(bool force, double max_displacement_squared = 0.0);
   void computeForces(const std::array<double, 2>& h, const std::array<double, 2>& rate, double tangential_dt);
   void kickSecondHalf();
+  void measureRestoredState();
   void updateCell();
   StepStatus checkHealth() const;
   // The whole-structure checks of validation.h (kValidate builds only).

@@ -23,6 +23,10 @@ struct GrainsConfig {
   double size_ratio = 3.0;  // Dmax / Dmin; areas uniform in [Amin, ratio^2 Amin]
   int64_t seed = 1;         // seed of the size draw and of the random gas (>= 0)
   std::string from_file;    // start from a packing (ours .h5, LAMMPS data, CSV); empty: generate
+  // A run folder whose preparation this run's biaxial test continues, from
+  // its prepared.h5, exactly where that run's own biaxial test starts
+  // (docs/model.md, "Protocols"); empty: none.
+  std::string from_run;
 };
 
 struct ContactConfig {
