@@ -283,6 +283,36 @@ TEST_F(Campaign, ARunBeingWorkedOnElsewhereIsLeftAlone) {
   EXPECT_FALSE(fs::exists(dir_ / "out/a/seed_0007/header.h5"));
 }
 
+// prepared_by: a run whose source has its prepared.h5 continues it; one
+// that starts before prepares the same packing itself. Either way the same
+// test: the same outcome and final state, bit for bit.
+TEST_F(Campaign, AGroupPreparedByAnotherContinuesItsPreparations) {
+  write("c.ini", "[campaign]\nname = paired\nbase = base.ini\noutput = " + out("out") +
+                     "\nfirst_seed = 7\n\n[group.fast]\ngrains = 150\ndsigma1 = 1e-4\nsamples = 2\nprepared_by = slow\n"
+                     "\n[group.slow]\ngrains = 150\ndsigma1 = 2e-5\nsamples = 2\n");
+  // One run at a time, in the file's order: the fast runs start before any
+  // slow one is prepared.
+  Result r = campaign(out("c.ini") + " --jobs 1");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const fs::path fast = dir_ / "out/fast/seed_0008";
+  EXPECT_EQ(readFile(fast / "run.ini").find("from_run"), std::string::npos) << "it prepared itself";
+  fs::rename(fast, dir_ / "self_prepared");
+  fs::remove(dir_ / "out/fast/seed_0008.out");
+
+  // Started again, it finds seed 8's slow run prepared.
+  r = campaign(out("c.ini") + " --jobs 1");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("3 done before, 1 to do"), std::string::npos) << r.output;
+  EXPECT_NE(readFile(fast / "run.ini").find("from_run = " + out("out/slow/seed_0008")), std::string::npos);
+  EXPECT_FALSE(fs::exists(fast / "snapshots" / "step_000000000000.h5")) << "no preparation of its own";
+  for (const char* name : {"result.ini", "final.h5"})
+    EXPECT_TRUE(readFile(fast / name) == readFile(dir_ / "self_prepared" / name)) << name;
+
+  r = campaign(out("c.ini") + " --jobs 1");
+  EXPECT_EQ(r.exit_code, 0) << r.output << "\n(a continued run is the plan's run)";
+  EXPECT_NE(r.output.find("4 done before"), std::string::npos) << r.output;
+}
+
 TEST_F(Campaign, BadCampaignFilesNameTheKeyAndTheValue) {
   const std::string head = "[campaign]\nname = t\nbase = base.ini\noutput = " + out("out") + "\n";
   const std::vector<std::pair<std::string, std::string>> cases = {
@@ -298,6 +328,15 @@ TEST_F(Campaign, BadCampaignFilesNameTheKeyAndTheValue) {
        "missing.ini"},
       {head + "[group.a]\ngrains = 100\ndsigma1 = 1e-6\nsamples = 2\n[slurm]\nnodes = 4\n", "slurm.nodes"},
       {head + "[campaign]\nname = u\n", "campaign.name"},
+      {head + "[group.a]\ngrains = 100\ndsigma1 = 1e-6\nsamples = 2\nprepared_by = b\n", "group.a.prepared_by = b"},
+      {head + "[group.a]\ngrains = 100\ndsigma1 = 1e-6\nsamples = 2\nprepared_by = a\n", "group.a.prepared_by = a"},
+      {head + "[group.a]\ngrains = 100\ndsigma1 = 1e-6\nsamples = 2\n[group.b]\ngrains = 200\ndsigma1 = 5e-6\n"
+              "samples = 2\nprepared_by = a\n",
+       "this one's 200"},
+      {head + "[group.a]\ngrains = 100\ndsigma1 = 1e-6\nsamples = 2\n[group.b]\ngrains = 100\ndsigma1 = 5e-6\n"
+              "samples = 3\nprepared_by = a\n",
+       "group.b.prepared_by = a"},
+      {head + "[group.a]\ngrains = 100\ndsigma1 = 1e-6\nsamples = 2\ngrains.from_run = x\n", "prepared_by"},
   };
   for (const auto& [text, expected] : cases) {
     write("bad.ini", text);

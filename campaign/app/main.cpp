@@ -223,6 +223,9 @@ int runAll(const CampaignSpec& spec, const Options& o, const std::vector<Planned
     else
       todo.push_back(r.index);
   }
+  // The runs that can continue a preparation now go first: a biaxial test
+  // alone, without the preparation they would otherwise repeat.
+  std::stable_partition(todo.begin(), todo.end(), [&](size_t k) { return continuesPreparation(spec, runs[k]); });
   std::printf("grainlog-campaign: %s: %zu runs, %zu done before, %zu to do, %d at a time\n", spec.name.c_str(),
               runs.size(), done_before, todo.size(), o.jobs);
   const bool terminal = ::isatty(STDOUT_FILENO);

@@ -59,7 +59,7 @@ void addGroupEntry(std::vector<RunGroup>& groups, const std::string& full_key, c
   if (!isPlainName(name))
     throw InputError(invalidValue("[group." + name + "]", name, "a group name is letters, digits, '_' and '-'"));
   auto group = std::find_if(groups.begin(), groups.end(), [&](const RunGroup& g) { return g.name == name; });
-  if (group == groups.end()) group = groups.insert(groups.end(), RunGroup{name, 0, 0.0, 0, {}});
+  if (group == groups.end()) group = groups.insert(groups.end(), RunGroup{name, 0, 0.0, 0, {}, {}});
   if (key == "grains") {
     group->grains = parseCount(full_key, value, 2);
   } else if (key == "dsigma1") {
@@ -68,7 +68,14 @@ void addGroupEntry(std::vector<RunGroup>& groups, const std::string& full_key, c
     group->samples = parseCount(full_key, value, 1);
     if (group->samples > kMostSamples)
       throw InputError(invalidValue(full_key, value, "at most " + std::to_string(kMostSamples) + " runs a group"));
+  } else if (key == "prepared_by") {
+    if (!isPlainName(value)) throw InputError(invalidValue(full_key, value, "the name of another group"));
+    group->prepared_by = value;
   } else if (key.find('.') != std::string::npos) {
+    if (key == "grains.from_run")
+      throw InputError(invalidValue(full_key, value,
+                                    "the campaign sets this key itself: prepared_by = GROUP continues the "
+                                    "preparations of that group's runs"));
     if (key == "grains.count" || key == "grains.seed" || key == "biaxial.dsigma1" || key == "output.dir" ||
         key == "run.threads")
       throw InputError(invalidValue(full_key, value,
@@ -77,9 +84,30 @@ void addGroupEntry(std::vector<RunGroup>& groups, const std::string& full_key, c
     group->overrides.emplace_back(key, value);
   } else {
     throw InputError(invalidValue(full_key, value,
-                                  "unknown group key (grains, dsigma1, samples, or an engine "
+                                  "unknown group key (grains, dsigma1, samples, prepared_by, or an engine "
                                   "key as section.key)"));
   }
+}
+
+// prepared_by: seed s of the group continues the preparation of seed s of
+// another group of the same grains that prepares its own packings.
+void checkPreparedBy(const std::vector<RunGroup>& groups, const RunGroup& g) {
+  if (g.prepared_by.empty()) return;
+  const std::string key = "group." + g.name + ".prepared_by";
+  const auto source =
+      std::find_if(groups.begin(), groups.end(), [&](const RunGroup& other) { return other.name == g.prepared_by; });
+  if (source == groups.end() || &*source == &g)
+    throw InputError(invalidValue(key, g.prepared_by, "names no other group of this file"));
+  if (!source->prepared_by.empty())
+    throw InputError(invalidValue(key, g.prepared_by, "that group continues the preparations of another itself"));
+  if (source->grains != g.grains)
+    throw InputError(invalidValue(key, g.prepared_by,
+                                  "that group's runs have " + std::to_string(source->grains) + " grains, this one's " +
+                                      std::to_string(g.grains)));
+  if (source->samples < g.samples)
+    throw InputError(invalidValue(key, g.prepared_by,
+                                  "that group has " + std::to_string(source->samples) + " samples, fewer than the " +
+                                      std::to_string(g.samples) + " whose preparations this one continues"));
 }
 
 }  // namespace
@@ -148,6 +176,7 @@ CampaignSpec parseCampaign(std::istream& in, const std::filesystem::path& campai
     if (g.grains == 0) throw InputError(invalidValue(prefix + "grains", "", "required"));
     if (g.dsigma1 == 0.0) throw InputError(invalidValue(prefix + "dsigma1", "", "required"));
     if (g.samples == 0) throw InputError(invalidValue(prefix + "samples", "", "required"));
+    checkPreparedBy(spec.groups, g);
   }
   return spec;
 }

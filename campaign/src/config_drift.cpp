@@ -56,9 +56,12 @@ std::vector<ConfigDrift> configDrift(const CampaignSpec& spec, const PlannedRun&
   planned["biaxial.dsigma1"] = formatNumber(run.group->dsigma1);
   for (const EngineOverride& o : run.group->overrides) planned[o.first] = o.second;
   const Keys logged = iniKeys(logged_ini);
+  // A run that continued its source's preparation (prepared_by) ran the
+  // biaxial test alone, the one its own preparation would have led to.
+  const bool continued = logged.count("grains.from_run") > 0;
   std::vector<ConfigDrift> drift;
   for (const auto& [key, value] : planned) {
-    if (changesNoResult(key)) continue;
+    if (changesNoResult(key) || (continued && key == "run.protocol")) continue;
     const auto it = logged.find(key);
     const std::string was = it == logged.end() ? "(absent)" : it->second;
     if (!sameSetting(key, was, value)) drift.push_back({key, value, was});

@@ -31,6 +31,16 @@ std::vector<PlannedRun> planRuns(const CampaignSpec& spec) {
   return runs;
 }
 
+std::filesystem::path preparationSource(const CampaignSpec& spec, const PlannedRun& run) {
+  if (run.group->prepared_by.empty()) return {};
+  return spec.output / run.group->prepared_by / seedFolder(run.seed);
+}
+
+bool continuesPreparation(const CampaignSpec& spec, const PlannedRun& run) {
+  const std::filesystem::path source = preparationSource(spec, run);
+  return !source.empty() && std::filesystem::exists(source / "prepared.h5");
+}
+
 std::vector<std::string> freshRunArguments(const CampaignSpec& spec, const PlannedRun& run) {
   std::vector<std::string> args = {spec.base_config.string(),
                                    "--grains.count=" + std::to_string(run.group->grains),
@@ -39,6 +49,10 @@ std::vector<std::string> freshRunArguments(const CampaignSpec& spec, const Plann
                                    "--run.threads=" + std::to_string(spec.threads_per_run),
                                    "--output.dir=" + run.dir.string()};
   for (const EngineOverride& o : run.group->overrides) args.push_back("--" + o.first + "=" + o.second);
+  if (continuesPreparation(spec, run)) {
+    args.push_back("--grains.from_run=" + preparationSource(spec, run).string());
+    args.push_back("--run.protocol=biaxial");
+  }
   args.push_back("--overwrite");  // a run without a resumable log starts over
   return args;
 }

@@ -17,6 +17,15 @@
 //   samples = 32                 ; seeds first_seed .. first_seed + 31
 //   biaxial.stop_tau = 4         ; any other key: an engine override
 //
+//   [group.n1000_fast]
+//   grains = 1000
+//   dsigma1 = 5e-6
+//   samples = 8
+//   prepared_by = n1000          ; optional: seed s continues the preparation of
+//                                ; n1000's seed s (grains.from_run) once that run has
+//                                ; its prepared.h5, else prepares the same packing
+//                                ; itself: the same test bit for bit either way
+//
 //   [slurm]                      ; optional: #SBATCH --KEY=VALUE lines
 //   time = 12:00:00              ; time, partition, account, qos, mem
 #pragma once
@@ -38,6 +47,7 @@ struct RunGroup {
   double dsigma1 = 0.0;
   int64_t samples = 0;
   std::vector<EngineOverride> overrides;  // in file order
+  std::string prepared_by;                // a group whose preparations this one continues; empty: none
 };
 
 struct CampaignSpec {

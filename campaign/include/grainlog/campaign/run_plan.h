@@ -19,6 +19,14 @@ struct PlannedRun {
 
 std::vector<PlannedRun> planRuns(const CampaignSpec& spec);
 
+// prepared_by: the run whose preparation `run` continues (the same seed in
+// that group); empty for a group that prepares its own packings.
+std::filesystem::path preparationSource(const CampaignSpec& spec, const PlannedRun& run);
+// Whether `run` starts from that run's prepared.h5 (grains.from_run) when it
+// starts now: once the source has one. Before, it prepares the same packing
+// itself, which gives the same biaxial test.
+bool continuesPreparation(const CampaignSpec& spec, const PlannedRun& run);
+
 // The engine's arguments for a fresh run (after the program name).
 std::vector<std::string> freshRunArguments(const CampaignSpec& spec, const PlannedRun& run);
 // ... and for continuing a killed one from its log.
