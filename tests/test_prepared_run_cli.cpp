@@ -124,6 +124,10 @@ TEST_F(PreparedRun, AConfigThatWouldNotHavePreparedItIsRefused) {
   r = sim(std::string(kScene) + " --grains.from_run=" + out("source") + " --output.dir=" + out("both"));
   EXPECT_EQ(r.exit_code, 2) << r.output;
   EXPECT_NE(r.output.find("run.protocol = biaxial"), std::string::npos) << r.output;
+  r = sim(continuing("source", "source") + " --overwrite");
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("is output.dir"), std::string::npos) << r.output;
+  EXPECT_TRUE(fs::exists(dir_ / "source" / "prepared.h5")) << "the source is left as it was";
   r = sim(continuing("nothing_here", "orphan"));
   EXPECT_EQ(r.exit_code, 2) << r.output;
   EXPECT_NE(r.output.find("nothing_here"), std::string::npos) << r.output;

@@ -94,9 +94,13 @@ PhaseReference referenceOf(const log::StateRecord& state, RunPhase phase) {
   return {phase, state.reference_h_y0, state.reference_area0, kSigma3, state.phase_start_step};
 }
 
-// The state the preparation of the run in `dir` ended in (grains.from_run):
-// its prepared.h5, of the grains its log lists.
-log::StateRecord preparedStateOf(const std::string& dir) {
+// The state the preparation of the run in grains.from_run ended in: its
+// prepared.h5, of the grains its log lists.
+log::StateRecord preparedStateOf(const EngineConfig& config) {
+  const std::string& dir = config.grains.from_run;
+  std::error_code ec;
+  if (fs::equivalent(dir, config.output.dir, ec))
+    throw InputError(invalidValue("grains.from_run", dir, "is output.dir: the run would replace the log it continues"));
   const fs::path file = fs::path(dir) / "prepared.h5";
   if (!fs::exists(file))
     throw InputError("grains.from_run = " + dir +
@@ -318,7 +322,7 @@ void warnOfMoreThreadsThanCores(const EngineConfig& config) {
 // folder keeps as its own prepared.h5, so that the run stands alone.
 int continuePreparedRun(const CommandLine& cl) {
   const EngineConfig& config = cl.config;
-  const log::StateRecord prepared = preparedStateOf(config.grains.from_run);  // nothing is written yet
+  const log::StateRecord prepared = preparedStateOf(config);  // nothing is written yet
   const log::WriterLock lock = prepareOutputDirectory(config.output.dir, cl.overwrite);
   announceResumeOnInterrupt(config.output.dir);
   const fs::path dir(config.output.dir);
@@ -364,7 +368,7 @@ int runEngine(const CommandLine& cl) {
 
 int checkRun(const CommandLine& cl) {
   validate(cl.config);
-  if (!cl.config.grains.from_run.empty()) preparedStateOf(cl.config.grains.from_run);
+  if (!cl.config.grains.from_run.empty()) preparedStateOf(cl.config);
   if (!cl.config.grains.from_file.empty()) {
     const Packing packing = loadPacking(cl.config.grains.from_file);
     checkCellInertia(cl.config, packing.grains.meanMass() / packing.grains.minMass());
