@@ -20,12 +20,7 @@ StepStatus Simulation::initialize(const ContactHistory& history) {
   grain_records_.written_at_step = GrainRecordSet::kNever;  // the grains may have moved since any drift
   if (StepStatus status = refreshNeighbors(true); !status.ok()) return status;
   contacts_.carryHistory(history.key, history.ft, history.flags);
-  const std::array<double, 2> rate{cell_.hdot[0] / cell_.h[0], cell_.hdot[1] / cell_.h[1]};
-  computeForces(cell_.h, rate, 0.0);
-  kinetic_ = measureKinetic(grains_, runtime_.outsideStep());
-  internal_stress_ = pair_sums_.force_branch;
-  internal_stress_ += kinetic_.momentum_flux;
-  internal_stress_ = internal_stress_.scaled(1.0 / cell_.area());
+  evaluateWithSpringsHeld();
   // Cell acceleration of the initial state, without advancing its ramps
   // (the stress imbalance's part: the half kicks add the damping).
   for (int a = 0; a < 2 && hasInertia(cell_); ++a) {
@@ -62,14 +57,26 @@ StepStatus Simulation::restore(const std::vector<double>& reference_x, const std
 void Simulation::measureRestoredState() {
   const GrainState saved_grains = grains_.state;
   const ContactStore saved_contacts = contacts_;
+  evaluateWithSpringsHeld();
+  grains_.state = saved_grains;
+  contacts_ = saved_contacts;
+}
+
+// The forces of the state as it stands, the springs not advanced, and the
+// kinetic sums and stress that go with them.
+void Simulation::evaluateWithSpringsHeld() {
   const std::array<double, 2> rate{cell_.hdot[0] / cell_.h[0], cell_.hdot[1] / cell_.h[1]};
   computeForces(cell_.h, rate, 0.0);
   kinetic_ = measureKinetic(grains_, runtime_.outsideStep());
+  sumInternalStress();
+}
+
+// The contacts' force-branch sums and the kinetic momentum flux over the
+// cell's area.
+void Simulation::sumInternalStress() {
   internal_stress_ = pair_sums_.force_branch;
   internal_stress_ += kinetic_.momentum_flux;
   internal_stress_ = internal_stress_.scaled(1.0 / cell_.area());
-  grains_.state = saved_grains;
-  contacts_ = saved_contacts;
 }
 
 StepStatus Simulation::step() {
@@ -165,9 +172,7 @@ void Simulation::kickSecondHalf() {
 
 void Simulation::updateCell() {
   ScopedPhase timer(profile_, Phase::kCell);
-  internal_stress_ = pair_sums_.force_branch;
-  internal_stress_ += kinetic_.momentum_flux;
-  internal_stress_ = internal_stress_.scaled(1.0 / cell_.area());
+  sumInternalStress();
   if (hasInertia(cell_))
     kickCellSecondHalf(cell_, settings_.dt, internal_stress_);
   else

@@ -103,6 +103,8 @@ class Simulation {
   void computeForces(const std::array<double, 2>& h, const std::array<double, 2>& rate, double tangential_dt);
   void kickSecondHalf();
   void measureRestoredState();
+  void evaluateWithSpringsHeld();
+  void sumInternalStress();
   void updateCell();
   StepStatus checkHealth() const;
   // The whole-structure checks of validation.h (kValidate builds only).
