@@ -10,6 +10,7 @@
 #include <sstream>
 #include <thread>
 
+#include "grainlog/log_format/run_id.h"
 #include "program_runner.h"
 
 namespace fs = std::filesystem;
@@ -239,6 +240,11 @@ TEST_F(Cli, AKeyAtItsDefaultLeavesTheLogAsItWasBeforeTheKey) {
     EXPECT_EQ(read(dir_ / "plain" / name), read(dir_ / "given" / name)) << name;
     EXPECT_NE(read(dir_ / "plain" / name), read(dir_ / "excluded" / name)) << name;
   }
+  // The defaults a reader fills in for the keys a config leaves out are
+  // the engine's.
+  const std::string help = run("--help").output;
+  for (const auto& [key, text] : grainlog::log::keysWrittenOnlyAwayFromDefault())
+    EXPECT_NE(help.find("--" + key + " arg (=" + (text.empty() ? "\"\"" : text) + ")"), std::string::npos) << key;
 }
 
 TEST_F(Cli, SameConfigWritesSameBytesOnAnyThreadCount) {

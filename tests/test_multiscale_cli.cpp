@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "grainlog/log_format/run_log.h"
+#include "grainlog/log_format/run_summary.h"
 #include "program_runner.h"
 
 namespace fs = std::filesystem;
@@ -462,9 +463,26 @@ TEST_F(Multiscale, CompareLabelsLogsByTheirDifferingKeys) {
   EXPECT_NE(r.output.find("biaxial.dsigma1=0.0001"), std::string::npos) << r.output;
   const auto summary = readTable(readFile(dir_ / "compare" / "compare_summary.csv"));
   ASSERT_EQ(summary.size(), 2u);
-  EXPECT_EQ(summary[0].at("label"), "\"biaxial.dsigma1=2e-05 contact.cell_motion=default\"")
+  EXPECT_EQ(summary[0].at("label"), "\"biaxial.dsigma1=2e-05 contact.cell_motion=included\"")
       << "only the differing keys label a log";
   EXPECT_EQ(summary[1].at("label"), "\"biaxial.dsigma1=0.0001 contact.cell_motion=excluded\"");
+
+  // A log older than a key has no value of it: the key labels no log while
+  // the logs that have it agree (contact.lever_arm, left out of one
+  // summary's config here, is at the same default in both).
+  const Result made = runProgram(GRAINLOG_REANALYZE, "summarize " + out("faster") + " --out " + out("faster.h5"));
+  ASSERT_EQ(made.exit_code, 0) << made.output;
+  grainlog::log::RunSummary older = grainlog::log::readRunSummary(out("faster.h5"));
+  const size_t line = older.config_ini.find("lever_arm = contact_point\n");
+  ASSERT_NE(line, std::string::npos) << older.config_ini;
+  older.config_ini.erase(line, std::string("lever_arm = contact_point\n").size());
+  grainlog::log::writeRunSummary(out("older.h5"), older);
+  const Result mixed = runProgram(GRAINLOG_REANALYZE, "compare " + logDir() + " " + out("older.h5") +
+                                                          " --no-multiscale --out " + out("compare_older"));
+  ASSERT_EQ(mixed.exit_code, 0) << mixed.output;
+  const auto older_summary = readTable(readFile(dir_ / "compare_older" / "compare_summary.csv"));
+  ASSERT_EQ(older_summary.size(), 2u);
+  EXPECT_EQ(older_summary[1].at("label"), "\"biaxial.dsigma1=0.0001 contact.cell_motion=excluded\"");
   const auto macro = readTable(readFile(dir_ / "compare" / "compare_macro.csv"));
   EXPECT_GT(macro.size(), 100u);
   EXPECT_GT(fs::file_size(dir_ / "compare" / "compare.png"), 1000u);

@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "grainlog/log_format/format_error.h"
+#include "grainlog/log_format/run_id.h"
 #include "grainlog/log_format/run_log.h"
 #include "grainlog/vocabulary/input_error.h"
 
@@ -224,17 +225,6 @@ std::string loggedConfig(const std::string& dir) {
   }
 }
 
-// Keys written into run.ini and the log's header only away from their
-// default, with the default's text: at the default a config gives the log
-// it gave before the key existed, byte for byte (a log without the key
-// reads back as the default).
-const std::map<std::string, std::string>& writtenOnlyAwayFromDefault() {
-  static const std::map<std::string, std::string> keys{
-      {"contact.cell_motion", std::string(nameOf(kCellMotionWords, EngineConfig{}.contact.cell_motion))},
-      {"grains.from_run", ""}};
-  return keys;
-}
-
 // Keys the preparation does not read (the biaxial test's, the run's and
 // the output's): a run continuing another run's preparation may set them
 // as it likes. numerics.pair_kernel gives the same bits with any kernel.
@@ -281,15 +271,17 @@ void requireTheSamePreparation(const po::variables_map& vm, const po::options_de
                      "output.*, contact.mu, contact.cell_motion and the Berendsen cell's keys)");
 }
 
-// Every config key in effect, grouped by section, as an INI file.
+// Every config key in effect, grouped by section, as an INI file (a key
+// of log::keysWrittenOnlyAwayFromDefault only away from its default).
 std::string resolvedIni(const po::variables_map& vm, const po::options_description& keys) {
   std::ostringstream out;
   std::string section;
   std::map<std::string, std::string> sorted;
   for (const auto& option : keys.options()) {
     const std::string text = anyText(vm[option->long_name()].value());
-    const auto quiet = writtenOnlyAwayFromDefault().find(option->long_name());
-    if (quiet == writtenOnlyAwayFromDefault().end() || text != quiet->second) sorted[option->long_name()] = text;
+    const auto quiet = log::keysWrittenOnlyAwayFromDefault().find(option->long_name());
+    if (quiet == log::keysWrittenOnlyAwayFromDefault().end() || text != quiet->second)
+      sorted[option->long_name()] = text;
   }
   for (const auto& [name, value] : sorted) {
     const std::string sec = name.substr(0, name.find('.'));

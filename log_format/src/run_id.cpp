@@ -27,6 +27,11 @@ bool notInRunIdentity(const std::string& key) {
          key == "numerics.pair_kernel";
 }
 
+const std::map<std::string, std::string>& keysWrittenOnlyAwayFromDefault() {
+  static const std::map<std::string, std::string> keys{{"contact.cell_motion", "included"}, {"grains.from_run", ""}};
+  return keys;
+}
+
 std::map<std::string, std::string> settingKeys(const std::string& ini) {
   std::istringstream in(ini);
   const boost::program_options::options_description none;

@@ -40,27 +40,40 @@ std::map<std::string, std::string> configKeys(const std::string& ini) {
   return keys;
 }
 
-// The value of `key` in `config`; a key the config lacks is at its default
-// (an older log, or a key written only away from its default).
-std::string valueIn(const std::map<std::string, std::string>& config, const std::string& key) {
-  const auto it = config.find(key);
-  return it == config.end() ? "default" : it->second;
+// The value of `key` in `config`: a key the engine writes only away from
+// its default is at that default where the config lacks it; any other key
+// a config lacks did not exist when its log was written (nullopt).
+std::optional<std::string> valueIn(const std::map<std::string, std::string>& config, const std::string& key) {
+  if (const auto it = config.find(key); it != config.end()) return it->second;
+  const auto& quiet = log::keysWrittenOnlyAwayFromDefault();
+  if (const auto it = quiet.find(key); it != quiet.end()) return it->second;
+  return std::nullopt;
 }
 
-// "key=value, key=value" over the keys that differ between logs (a key any
-// of them has); the folder name when none does.
+// Whether the logs that know `key` hold more than one value of it (a key
+// newer than some logs has the behaviour they ran with at its default, so
+// only the logs that name it tell).
+bool differs(const std::vector<std::map<std::string, std::string>>& configs, const std::string& key) {
+  std::set<std::string> values;
+  for (const auto& c : configs)
+    if (const std::optional<std::string> v = valueIn(c, key)) values.insert(*v);
+  return values.size() > 1;
+}
+
+// "key=value, key=value" over the keys that differ between logs; the
+// folder name when none does.
 std::vector<std::string> labels(const std::vector<std::string>& dirs,
                                 const std::vector<std::map<std::string, std::string>>& configs) {
   std::set<std::string> keys, differing;
   for (const auto& c : configs)
     for (const auto& entry : c) keys.insert(entry.first);
   for (const std::string& key : keys)
-    for (const auto& c : configs)
-      if (valueIn(c, key) != valueIn(configs.front(), key)) differing.insert(key);
+    if (differs(configs, key)) differing.insert(key);
   std::vector<std::string> out;
   for (size_t k = 0; k < dirs.size(); ++k) {
     std::string label;
-    for (const std::string& key : differing) label += (label.empty() ? "" : " ") + key + "=" + valueIn(configs[k], key);
+    for (const std::string& key : differing)
+      label += (label.empty() ? "" : " ") + key + "=" + valueIn(configs[k], key).value_or("(none)");
     out.push_back(label.empty() ? std::filesystem::path(dirs[k]).filename().string() : label);
   }
   return out;

@@ -27,6 +27,12 @@ std::map<std::string, std::string> settingKeys(const std::string& ini);
 // bits). Runs that differ only in these are one run.
 bool notInRunIdentity(const std::string& key);
 
+// Keys the engine writes into a log's config only away from their default,
+// with the default's text: a config without one of them is at that
+// default, and a config at every default keeps the bytes and run id it had
+// before the key existed.
+const std::map<std::string, std::string>& keysWrittenOnlyAwayFromDefault();
+
 // The config text (INI, as header.h5 holds it) less comments and the keys
 // notInRunIdentity names, one "key = value" line per key, sorted.
 std::string runIdentity(const std::string& config_ini);
