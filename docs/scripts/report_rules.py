@@ -105,3 +105,12 @@ def mean_and_error(values):
     if len(v) < 2:
         return m, float("nan"), 1
     return m, math.sqrt(sum((x - m) ** 2 for x in v) / (len(v) - 1) / len(v)), len(v)
+
+
+def paired_difference(before, after):
+    """(mean, standard error, pairs) of after[k] - before[k] over the keys both dicts have (each
+    value a number, or a tuple whose first item is): the runs of one packing at two settings, whose
+    packing-to-packing spread cancels."""
+    keys = sorted(set(before) & set(after))
+    first = lambda v: v[0] if isinstance(v, tuple) else v
+    return mean_and_error([first(after[k]) - first(before[k]) for k in keys])

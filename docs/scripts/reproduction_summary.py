@@ -196,42 +196,54 @@ def bounds_table(out):
                 print("| %s | %d | %s |" % (fit, grains, " | ".join(cells)))
 
 
-def ensemble_l_star(path, fit="stress_rate"):
-    """{(grains, Delta): (mean l*, standard error, logs, bounds)} of a collapse_points.csv."""
+def l_star_by_log(path, fit="stress_rate"):
+    """{(grains, Delta): {run folder name: (l*, bound)}} of a collapse_points.csv (the folder name is
+    seed_SEED, the same in every group of a campaign)."""
     values = {}
     for r in rows(path):
         if r["fit"] == fit:
-            values.setdefault((int(r["grains"]), float(r["control"])), []).append(
-                (float(r["l_star"]), r["l_star_bound"] != "value"))
-    out = {}
-    for key, v in values.items():
-        m, e, n = rules.mean_and_error([x for x, _ in v])
-        out[key] = (m, e, n, sum(b for _, b in v))
-    return out
+            values.setdefault((int(r["grains"]), float(r["control"])), {})[os.path.basename(r["log"])] = (
+                float(r["l_star"]), r["l_star_bound"] != "value")
+    return values
+
+
+def ensemble_l_star(by_log):
+    """(mean l*, standard error, logs, bounds) of one (grains, Delta) of l_star_by_log."""
+    m, e, n = rules.mean_and_error([x for x, _ in by_log.values()])
+    return m, e, n, sum(b for _, b in by_log.values())
+
+
+def difference_cell(diff, err, pairs=None):
+    """The difference and its distance from 0 in standard errors (and the pairs it is over)."""
+    distance = rules.sig3(diff / err) if err == err and err > 0 else "-"
+    return "%s (%s%s)" % (rules.signed(diff), distance, "" if pairs is None else ", %d pairs" % pairs)
 
 
 def rate_l_star_table(out):
-    """l*_tau(Delta) at 5e-6 beside 1e-6, for the sizes both rates have."""
+    """l*_tau(Delta) at 5e-6 beside 1e-6, for the sizes both rates have: the ensembles' difference,
+    and the difference seed by seed on the same packings."""
     slow_path = os.path.join(out, "collapse_all", "collapse_points.csv")
     fast_path = os.path.join(out, "collapse_fast", "collapse_points.csv")
     if not (os.path.exists(slow_path) and os.path.exists(fast_path)):
         return
-    slow, fast = ensemble_l_star(slow_path), ensemble_l_star(fast_path)
+    slow, fast = l_star_by_log(slow_path), l_star_by_log(fast_path)
     sizes = sorted({g for g, _ in fast} & {g for g, _ in slow})
     deltas = sorted({d for _, d in slow}, reverse=True)
-    print("\nl*_tau (window T, Dmax; ensemble mean +- s.e., bounds of the logs) at both loading rates:\n")
-    print("| N | Delta | dsigma1 = 1e-6 | dsigma1 = 5e-6 | 5e-6 minus 1e-6 (s.e.) |")
-    print("|---|---|---|---|---|")
+    print("\nl*_tau (window T, Dmax; ensemble mean +- s.e., bounds of the logs) at both loading rates; the last "
+          "column pairs each 5e-6 run with the 1e-6 run of its seed, which loads the same packing:\n")
+    print("| N | Delta | dsigma1 = 1e-6 | dsigma1 = 5e-6 | 5e-6 minus 1e-6 (s.e.) | the same, paired (s.e.) |")
+    print("|---|---|---|---|---|---|")
     for grains in sizes:
         for d in deltas:
-            a, b = slow.get((grains, d)), fast.get((grains, d))
-            if not a or not b:
+            if (grains, d) not in slow or (grains, d) not in fast:
                 continue
-            diff = b[0] - a[0]
+            a, b = ensemble_l_star(slow[(grains, d)]), ensemble_l_star(fast[(grains, d)])
             err = math.hypot(a[1], b[1]) if a[1] == a[1] and b[1] == b[1] else float("nan")
-            print("| %d | %g | %s (%d logs, %d bounds) | %s (%d logs, %d bounds) | %s (%s) |" % (
+            pm, pe, pn = rules.paired_difference(slow[(grains, d)], fast[(grains, d)])
+            paired = "-" if pn == 0 else difference_cell(pm, pe, pn)
+            print("| %d | %g | %s (%d logs, %d bounds) | %s (%d logs, %d bounds) | %s | %s |" % (
                 grains, d, rules.value_with_error(a[0], a[1]), a[2], a[3], rules.value_with_error(b[0], b[1]), b[2],
-                b[3], rules.signed(diff), rules.sig3(diff / err) if err == err and err > 0 else "-"))
+                b[3], difference_cell(b[0] - a[0], err), paired))
 
 
 def main(results, out):

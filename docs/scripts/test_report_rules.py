@@ -36,6 +36,17 @@ class UnconstrainedFits(unittest.TestCase):
                          "unconstrained (24 points, 20 bounds)")
 
 
+class PairedDifferences(unittest.TestCase):
+    def test_only_the_keys_both_have_pair_and_the_spread_between_pairs_cancels(self):
+        before = {"seed_0001": 10.0, "seed_0002": 20.0, "seed_0003": 30.0, "seed_0009": 99.0}
+        after = {"seed_0001": (11.0, False), "seed_0002": (21.5, True), "seed_0003": (30.5, False)}
+        mean, error, pairs = rules.paired_difference(before, after)
+        self.assertEqual(pairs, 3)
+        self.assertAlmostEqual(mean, 1.0)
+        self.assertAlmostEqual(error, math.sqrt(0.5 ** 2 * 2 / 2 / 3))
+        self.assertEqual(rules.paired_difference(before, {"seed_0004": 1.0})[2], 0)
+
+
 class DistancesInStandardErrors(unittest.TestCase):
     def test_paper_values_are_parsed(self):
         self.assertEqual(rules.paper_number("~2"), (2.0, None))
