@@ -17,6 +17,14 @@ FIELDS = ["campaign", "group", "seed", "grains", "steps", "seconds", "log_bytes"
 PARTIAL = "partial"  # a finished run whose console lacks some of its steps
 
 
+def first_step(run_dir):
+    """The step of the run's first macro row (0 unless it continued another run's preparation)."""
+    with open(os.path.join(run_dir, "macro.csv")) as f:
+        f.readline()
+        row = f.readline()
+    return int(row.split(",")[0]) if row else 0
+
+
 def run_cost(run_dir):
     """(steps, grains, seconds, bytes, peak kB or "") of a finished run, None
     if it is not finished, PARTIAL if its cost is not known."""
@@ -29,10 +37,13 @@ def run_cost(run_dir):
         return None
     # A run killed and resumed keeps only the parts its console saw whole;
     # if those do not add up to the run, its cost is not known.
+    # A run continuing another's preparation (grains.from_run) starts at
+    # the step that preparation ended: its first macro row.
     final = re.search(r"^final_step = (\d+)", open(os.path.join(run_dir, "result.ini")).read(), re.M)
-    if final and sum(int(f[0]) for f in found) < int(final.group(1)):
-        print("run_costs: %s: its console holds %d of its %s steps; left out" %
-              (run_dir, sum(int(f[0]) for f in found), final.group(1)), file=sys.stderr)
+    own_steps = int(final.group(1)) - first_step(run_dir) if final else None
+    if own_steps is not None and sum(int(f[0]) for f in found) < own_steps:
+        print("run_costs: %s: its console holds %d of its %d steps; left out" %
+              (run_dir, sum(int(f[0]) for f in found), own_steps), file=sys.stderr)
         return PARTIAL
     footprint = re.findall(r"peak memory ([0-9.]+) MB; the run's folder holds ([0-9]+) bytes", text)
     if footprint:
