@@ -313,6 +313,27 @@ TEST_F(Campaign, AGroupPreparedByAnotherContinuesItsPreparations) {
   EXPECT_NE(r.output.find("4 done before"), std::string::npos) << r.output;
 }
 
+// Whenever a worker is free, a run whose source has just been prepared
+// goes before the runs planned ahead of it.
+TEST_F(Campaign, ARunThatCanContinueAPreparationGoesFirst) {
+  write("c.ini", "[campaign]\nname = order\nbase = base.ini\noutput = " + out("out") +
+                     "\nfirst_seed = 7\n\n[group.slow]\ngrains = 150\ndsigma1 = 2e-5\nsamples = 2\n"
+                     "\n[group.other]\ngrains = 150\ndsigma1 = 3e-5\nsamples = 1\n"
+                     "\n[group.fast]\ngrains = 150\ndsigma1 = 1e-4\nsamples = 2\nprepared_by = slow\n");
+  const Result r = campaign(out("c.ini") + " --jobs 1");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  std::vector<std::string> order;
+  for (size_t at = r.output.find("): completed"); at != std::string::npos; at = r.output.find("): completed", at + 1)) {
+    const size_t start = r.output.rfind(out("out") + "/", at) + out("out").size() + 1;
+    order.push_back(r.output.substr(start, at - start));
+  }
+  EXPECT_EQ(order, (std::vector<std::string>{"slow/seed_0007", "fast/seed_0007", "slow/seed_0008", "fast/seed_0008",
+                                             "other/seed_0007"}))
+      << r.output;
+  for (const char* run : {"fast/seed_0007", "fast/seed_0008"})
+    EXPECT_NE(readFile(dir_ / "out" / run / "run.ini").find("from_run"), std::string::npos) << run;
+}
+
 TEST_F(Campaign, BadCampaignFilesNameTheKeyAndTheValue) {
   const std::string head = "[campaign]\nname = t\nbase = base.ini\noutput = " + out("out") + "\n";
   const std::vector<std::pair<std::string, std::string>> cases = {

@@ -223,9 +223,6 @@ int runAll(const CampaignSpec& spec, const Options& o, const std::vector<Planned
     else
       todo.push_back(r.index);
   }
-  // The runs that can continue a preparation now go first: a biaxial test
-  // alone, without the preparation they would otherwise repeat.
-  std::stable_partition(todo.begin(), todo.end(), [&](size_t k) { return continuesPreparation(spec, runs[k]); });
   std::printf("grainlog-campaign: %s: %zu runs, %zu done before, %zu to do, %d at a time\n", spec.name.c_str(),
               runs.size(), done_before, todo.size(), o.jobs);
   const bool terminal = ::isatty(STDOUT_FILENO);
@@ -252,7 +249,11 @@ int runAll(const CampaignSpec& spec, const Options& o, const std::vector<Planned
           std::printf("grainlog-campaign: %zu/%zu finished, %zu not done, %.0f s, ETA %.0f s", finished, todo.size(),
                       failed + busy, seconds, seconds / finished * (todo.size() - finished));
         std::fflush(stdout);
-      });
+      },
+      // A run that can continue a preparation goes first whenever a worker
+      // is free: a biaxial test alone, without the preparation it would
+      // otherwise repeat.
+      [&](size_t k) { return continuesPreparation(spec, runs[k]); });
   publish(spec.output / "status.csv", statusCsv(spec, runs));
   std::printf("grainlog-campaign: %zu of %zu runs done; %zu not done (see %s)\n",
               runs.size() - failed - busy - (todo.size() - finished), runs.size(), failed + busy,
