@@ -201,6 +201,26 @@ TEST_F(Refusals, DifferentExperimentsArePooledOnlyWhenAsked) {
             0);
 }
 
+// A biaxial test continuing another run's preparation is the experiment of
+// a run that prepares its packing itself, and a key a config lacks because
+// the engine writes it only away from its default is at that default.
+TEST_F(Refusals, EnsemblesCompareWhatEachConfigMeans) {
+  const std::string continued =
+      std::string(GRAINLOG_SIM) +
+      " --grains.count=150 --prepare.phi_initial=0.6 --prepare.inertial_number=0.1"
+      " --output.macro_every=200 --biaxial.stop_tau=2.2 --grains.seed=3 --biaxial.dsigma1=2e-5"
+      " --run.protocol=biaxial --grains.from_run=" +
+      log("fast") + " --output.dir=";
+  ASSERT_EQ(std::system((continued + out("c") + " > /dev/null 2>&1").c_str()), 0);
+  ASSERT_EQ(std::system((continued + out("excluded") + " --contact.cell_motion=excluded > /dev/null 2>&1").c_str()), 0);
+  const Result pooled = reanalyze("chi4 " + log("a") + " " + log("b") + " " + out("c") + " --out " + out("chi4"));
+  EXPECT_EQ(pooled.exit_code, 0) << pooled.output;
+  const Result mixed = reanalyze("chi4 " + log("a") + " " + out("excluded") + " --out " + out("chi4_mixed"));
+  EXPECT_EQ(mixed.exit_code, 2) << mixed.output;
+  EXPECT_NE(mixed.output.find("different experiments (contact.cell_motion = included and excluded)"), std::string::npos)
+      << mixed.output;
+}
+
 TEST_F(Refusals, AFileThatIsNeitherSummaryNorLogIsNamedAsSuch) {
   write("notes.h5", "these are notes, not HDF5\n");
   const Result r = reanalyze("chi4 " + out("notes.h5") + " --out " + out("chi4"));

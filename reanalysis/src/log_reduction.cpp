@@ -181,9 +181,21 @@ namespace {
 
 using log::notInRunIdentity;
 
-// Keys in which the members of one ensemble differ: the sample.
+// Keys in which the members of one ensemble differ: the sample (a run that
+// continues another's preparation names that run's folder).
 bool sampleKey(const std::string& key) {
-  return key == "grains.seed" || key == "grains.count" || key == "grains.from_file";
+  return key == "grains.seed" || key == "grains.count" || key == "grains.from_file" || key == "grains.from_run";
+}
+
+// A config's keys as the experiment it describes: a key the engine writes
+// only away from its default at that default where the config lacks it,
+// and a biaxial test continuing another run's preparation (grains.from_run)
+// as the prepare+biaxial run it is step for step.
+Keys experimentKeys(const std::string& config_ini) {
+  Keys keys = settingKeys(config_ini);
+  for (const auto& [key, value] : log::keysWrittenOnlyAwayFromDefault()) keys.emplace(key, value);
+  if (!keys["grains.from_run"].empty()) keys["run.protocol"] = "prepare+biaxial";
+  return keys;
 }
 
 // The members' configs may differ in their samples only (and the keys
@@ -192,10 +204,10 @@ bool sampleKey(const std::string& key) {
 void requireSameExperiment(const std::vector<std::string>& inputs, const std::vector<log::RunSummary>& runs,
                            const EnsembleRules& rules) {
   if (runs.empty()) return;
-  const Keys first = settingKeys(runs.front().config_ini);
+  const Keys first = experimentKeys(runs.front().config_ini);
   std::map<std::string, size_t> unmatched_sets;  // keys one side lacks -> members
   for (size_t k = 1; k < runs.size(); ++k) {
-    const Keys other = settingKeys(runs[k].config_ini);
+    const Keys other = experimentKeys(runs[k].config_ini);
     std::string listed, unmatched;
     for (const auto& [key, value] : first) {
       if (notInRunIdentity(key) || sampleKey(key)) continue;
