@@ -194,6 +194,18 @@ TEST(Chi4Ensemble, ErrorsComeFromResamplingTheLogs) {
   EXPECT_EQ(differ.at("n_logs"), "6");
   EXPECT_EQ(differ.at("resamples"), "50");
   EXPECT_EQ(ensemble(true).summaryTable(50, 7), differ_table);
+  EXPECT_GT(std::stod(differ.at("beta_by_delta_err")), 0.0);
+
+  // Of two logs, the by-Delta chi4 (a variance over the samples) has no
+  // resampling error: every draw that has a variance is the pair itself.
+  Chi4Ensemble pair(windows, {0.5});
+  for (int k = 0; k < 2; ++k)
+    pair.add(run("log" + std::to_string(k),
+                 {sample(400, {1 + k, 2 + 3 * k, 4 + 6 * k, 6 + 9 * k, 8 + 12 * k}, 0.5, 100 + 10 * k)}));
+  const auto two = find(pair.summaryTable(50, 7), {{"network", "all"}});
+  EXPECT_NE(two.at("beta_by_delta"), "nan");
+  EXPECT_EQ(two.at("beta_by_delta_err"), "nan");
+  EXPECT_GT(std::stod(two.at("never_slid_to_end_err")), 0.0) << "a mean over the logs keeps its error";
 }
 
 TEST(Chi4Ensemble, ADeltaOutsideTheQuasiStaticRangeIsRefused) {

@@ -302,6 +302,10 @@ std::string Chi4Ensemble::summaryTable(int resamples, uint64_t seed) const {
     }
   }
   auto show = [](bool valid, double x) { return valid && std::isfinite(x) ? showNumber(x) : std::string("nan"); };
+  // By Delta, chi4 is a variance over the samples: a draw of one log has
+  // none, so of two logs only the draws of both give it, every one the
+  // ensemble itself, and their spread is no error.
+  const bool varies_by_delta = logs.size() >= 3;
   std::ostringstream summary;
   summary << "network,beta,d_eps_p,d_eps_p_err,never_slid_in_largest_window,never_slid_by_tau_c,slid_by_d_eps_p,"
              "n_samples,d_eps_p_bound,beta_err,never_slid_by_tau_c_err,never_slid_to_end,never_slid_to_end_err,"
@@ -317,7 +321,7 @@ std::string Chi4Ensemble::summaryTable(int resamples, uint64_t seed) const {
             << p.d_eps_p_bound << ',' << show(p.valid, spread(pooled_draws[k][0])) << ','
             << show(true, spread(pooled_draws[k][1])) << ',' << show(true, p.never_slid_to_end) << ','
             << show(true, spread(pooled_draws[k][2])) << ',' << show(d.valid, d.beta) << ','
-            << show(d.valid, spread(delta_draws[k][0])) << ',' << show(d.valid, d.d_eps_p) << ','
+            << show(d.valid && varies_by_delta, spread(delta_draws[k][0])) << ',' << show(d.valid, d.d_eps_p) << ','
             << show(d.valid, d.d_eps_p_err) << ',' << d.d_eps_p_bound << ',' << show(true, d.never_slid_by_tau_c) << ','
             << show(true, spread(delta_draws[k][1])) << ',' << show(true, d.never_slid_to_end) << ','
             << show(true, spread(delta_draws[k][2])) << ',' << show(d.valid, d.slid_by_d_eps_p) << ',' << logs.size()
