@@ -217,11 +217,13 @@ void requireResumableOverrides(const po::parsed_options& given, bool has_config_
   }
 }
 
-std::string loggedConfig(const std::string& dir) {
+// The config a run log's header holds; `what` names the log in the error
+// (the option that named it).
+std::string loggedConfig(const std::string& dir, const std::string& what) {
   try {
     return log::readRunHeader(dir + "/header.h5").config_ini;
   } catch (const log::FormatError& e) {
-    throw InputError("--resume " + dir + ": not a readable run log: " + e.what());
+    throw InputError(what + ": not a readable run log: " + e.what());
   }
 }
 
@@ -242,12 +244,7 @@ bool preparationIgnores(const std::string& key) {
 // not start from the packing this config describes.
 void requireTheSamePreparation(const po::variables_map& vm, const po::options_description& keys,
                                const std::string& dir) {
-  std::string logged;
-  try {
-    logged = log::readRunHeader(dir + "/header.h5").config_ini;
-  } catch (const log::FormatError& e) {
-    throw InputError("grains.from_run = " + dir + ": not a readable run log: " + e.what());
-  }
+  const std::string logged = loggedConfig(dir, "grains.from_run = " + dir);
   EngineConfig source_config;
   WordKeys source_words = wordsFrom(source_config);
   const po::options_description source_keys = configOptions(source_config, source_words);
@@ -330,7 +327,7 @@ CommandLine parseCommandLine(int argc, const char* const* argv) {
       cl.resume_dir = vm["resume"].as<std::string>();
       requireResumableOverrides(given, vm.count("config") > 0);
       // Values given on the command line were stored first and win.
-      std::istringstream logged(loggedConfig(cl.resume_dir));
+      std::istringstream logged(loggedConfig(cl.resume_dir, "--resume " + cl.resume_dir));
       po::store(po::parse_config_file(logged, keys, false), vm);
     } else if (vm.count("config")) {
       cl.config_file = vm["config"].as<std::string>();
