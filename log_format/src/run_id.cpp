@@ -41,6 +41,12 @@ std::map<std::string, std::string> settingKeys(const std::string& ini) {
   return keys;
 }
 
+std::map<std::string, std::string> settingKeysInEffect(const std::string& config_ini) {
+  std::map<std::string, std::string> keys = settingKeys(config_ini);
+  for (const auto& [key, value] : keysWrittenOnlyAwayFromDefault()) keys.emplace(key, value);
+  return keys;
+}
+
 std::string runIdentity(const std::string& config_ini) {
   std::string identity;
   for (const auto& [key, value] : settingKeys(config_ini))

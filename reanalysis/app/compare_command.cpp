@@ -35,18 +35,16 @@ bool describesTheRun(const std::string& key) {
 }
 
 std::map<std::string, std::string> configKeys(const std::string& ini) {
-  std::map<std::string, std::string> keys = log::settingKeys(ini);
+  std::map<std::string, std::string> keys = log::settingKeysInEffect(ini);
   for (auto it = keys.begin(); it != keys.end();) it = describesTheRun(it->first) ? std::next(it) : keys.erase(it);
   return keys;
 }
 
-// The value of `key` in `config`: a key the engine writes only away from
-// its default is at that default where the config lacks it; any other key
-// a config lacks did not exist when its log was written (nullopt).
+// The value of `key` in `config` (configKeys: a key written only away from
+// its default is there at it); a key the config lacks did not exist when
+// its log was written (nullopt).
 std::optional<std::string> valueIn(const std::map<std::string, std::string>& config, const std::string& key) {
   if (const auto it = config.find(key); it != config.end()) return it->second;
-  const auto& quiet = log::keysWrittenOnlyAwayFromDefault();
-  if (const auto it = quiet.find(key); it != quiet.end()) return it->second;
   return std::nullopt;
 }
 

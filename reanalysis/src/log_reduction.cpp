@@ -192,8 +192,7 @@ bool sampleKey(const std::string& key) {
 // and a biaxial test continuing another run's preparation (grains.from_run)
 // as the prepare+biaxial run it is step for step.
 Keys experimentKeys(const std::string& config_ini) {
-  Keys keys = settingKeys(config_ini);
-  for (const auto& [key, value] : log::keysWrittenOnlyAwayFromDefault()) keys.emplace(key, value);
+  Keys keys = log::settingKeysInEffect(config_ini);
   if (!keys["grains.from_run"].empty()) keys["run.protocol"] = "prepare+biaxial";
   return keys;
 }

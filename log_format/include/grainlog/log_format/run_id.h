@@ -33,6 +33,10 @@ bool notInRunIdentity(const std::string& key);
 // before the key existed.
 const std::map<std::string, std::string>& keysWrittenOnlyAwayFromDefault();
 
+// settingKeys of a log's config, with each key of
+// keysWrittenOnlyAwayFromDefault that it leaves out at that default.
+std::map<std::string, std::string> settingKeysInEffect(const std::string& config_ini);
+
 // The config text (INI, as header.h5 holds it) less comments and the keys
 // notInRunIdentity names, one "key = value" line per key, sorted.
 std::string runIdentity(const std::string& config_ini);
