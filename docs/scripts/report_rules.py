@@ -1,6 +1,7 @@
 """How docs/reproduction.md states a number beside the paper's: three
 significant digits; a fit whose error exceeds its value is
-"unconstrained (n points, m bounds)"; every row has its distance to the
+"unconstrained (n points, m bounds)", and so is a parameter that shares
+one term of the model with an unconstrained one; every row has its distance to the
 paper's value in standard errors, and its reading follows that distance
 ("differs by X" beyond three standard errors, never "agrees").
 
@@ -32,12 +33,38 @@ def unconstrained(value, error):
     return error is not None and error == error and (abs(error) > abs(value) or math.isinf(error))
 
 
-def fit_text(value, error, n_points, n_bounds):
-    """A fitted parameter as the report prints it."""
+# Parameters that enter the model as one term: the collapse's finite-size
+# term C L^-d (docs/reanalysis.md, collapse). Where one of them is free, the
+# other follows it: d running away drags C over decades, and C consistent
+# with 0 leaves d to anything, whatever the other's own error says.
+ONE_TERM = (("C", "d"),)
+
+
+def unconstrained_partners(fit):
+    """{parameter: the unconstrained parameter it shares a term with} for
+    the parameters of one fit, `fit` = {parameter: (value, error)}; a
+    parameter unconstrained on its own error is not listed."""
+    partners = {}
+    for term in ONE_TERM:
+        free = [p for p in term if p in fit and unconstrained(*fit[p])]
+        for p in term:
+            if p in fit and p not in free and free:
+                partners[p] = free[0]
+    return partners
+
+
+def _unconstrained_text(n_points, n_bounds, partner):
+    return "unconstrained%s (%d points, %d bounds)" % ("" if partner is None else " with " + partner, n_points,
+                                                        n_bounds)
+
+
+def fit_text(value, error, n_points, n_bounds, partner=None):
+    """A fitted parameter as the report prints it (`partner`: the
+    unconstrained parameter it shares a term with, if any)."""
     if value is None or value != value:
         return "no valid fit (%d points, %d bounds)" % (n_points, n_bounds)
-    if unconstrained(value, error):
-        return "unconstrained (%d points, %d bounds)" % (n_points, n_bounds)
+    if partner is not None or unconstrained(value, error):
+        return _unconstrained_text(n_points, n_bounds, partner)
     return "%s (%d points, %d bounds)" % (value_with_error(value, error), n_points, n_bounds)
 
 
@@ -72,14 +99,14 @@ def distance(ours, error, paper_text):
     return (ours - value) / combined
 
 
-def reading(ours, error, paper_text, fit_points=None):
+def reading(ours, error, paper_text, fit_points=None, partner=None):
     """The reading column: 'differs by X (z s.e.)', 'within 3 s.e. (z s.e.)',
     'unconstrained' or why no distance can be given. `fit_points` =
-    (n, bounds) for a fitted parameter."""
+    (n, bounds) for a fitted parameter, `partner` as for fit_text."""
     if ours is None or ours != ours:
         return "no value"
-    if fit_points is not None and unconstrained(ours, error):
-        return "unconstrained (%d points, %d bounds)" % fit_points
+    if fit_points is not None and (partner is not None or unconstrained(ours, error)):
+        return _unconstrained_text(fit_points[0], fit_points[1], partner)
     paper = paper_number(paper_text)
     if paper is None:
         return "no paper value to compare"

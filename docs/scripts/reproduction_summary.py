@@ -37,10 +37,12 @@ class Table:
         print("| quantity | paper | ours | distance (s.e.) | reading | command |")
         print("|---|---|---|---|---|---|")
 
-    def row(self, quantity, paper, value, error, ours_text, command, fit_points=None, reading=None):
-        z = None if fit_points and rules.unconstrained(value, error) else rules.distance(value, error, paper)
-        print("| %s | %s | %s | %s | %s | %s |" % (quantity, paper, ours_text, "-" if z is None else rules.sig3(z),
-                                                  reading or rules.reading(value, error, paper, fit_points), command))
+    def row(self, quantity, paper, value, error, ours_text, command, fit_points=None, reading=None, partner=None):
+        free = fit_points and (partner is not None or rules.unconstrained(value, error))
+        z = None if free else rules.distance(value, error, paper)
+        print("| %s | %s | %s | %s | %s | %s |" % (
+            quantity, paper, ours_text, "-" if z is None else rules.sig3(z),
+            reading or rules.reading(value, error, paper, fit_points, partner), command))
 
 
 def macro_rows(table, results):
@@ -85,6 +87,10 @@ def collapse_rows(table, out, name, label):
         if not os.path.exists(path):
             continue
         fits = {(r["fit"], r["parameter"]): r for r in rows(path)}
+        partners = {}
+        for fit in {f for f, _ in fits}:
+            partners[fit] = rules.unconstrained_partners(
+                {p: (number(r["value"]), number(r["error"])) for (f, p), r in fits.items() if f == fit})
         points = fit_points(folder)
         sizes = ", ".join(str(s) for s in sizes_of(folder))
         for key, quantity, paper in FITS:
@@ -93,10 +99,12 @@ def collapse_rows(table, out, name, label):
                 continue
             value, error = number(r["value"]), number(r["error"])
             n_points, n_bounds = points.get(key[0], 0), int(r.get("n_bounds") or 0)
-            text = rules.fit_text(value, error, n_points, n_bounds) + " (%s logs, %s resamples)" % (
+            partner = partners[key[0]].get(key[1])
+            text = rules.fit_text(value, error, n_points, n_bounds, partner) + " (%s logs, %s resamples)" % (
                 r["n_logs"], r["resamples"])
             table.row("%s, fitting %s, %s (N = %s)" % (quantity, measure, label, sizes), paper, value, error, text,
-                      COLLAPSE_CMD % ("" if measure == "l*" else " --measure ratio"), (n_points, n_bounds))
+                      COLLAPSE_CMD % ("" if measure == "l*" else " --measure ratio"), (n_points, n_bounds),
+                      partner=partner)
         if measure == "l*":
             for parameter, quantity, paper in (("rho", "rho_tau", "0.38"), ("rho_q2", "rho_tau(q = 2)", "-")):
                 r = fits.get(("rho_tau", parameter))

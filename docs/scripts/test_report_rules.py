@@ -36,6 +36,31 @@ class UnconstrainedFits(unittest.TestCase):
                          "unconstrained (24 points, 20 bounds)")
 
 
+class ParametersOfOneTerm(unittest.TestCase):
+    # The stress-rate collapse fitting l*/l*_null over the paper's sizes: d ran
+    # away, and C, whose error is below its value, followed it over decades.
+    RUNAWAY = {"nu": (0.517, 0.0506), "C": (2.73e10, 1.78e10), "d": (7.67, 22.9)}
+
+    def test_a_parameter_sharing_a_term_with_an_unconstrained_one_is_unconstrained(self):
+        partners = rules.unconstrained_partners(self.RUNAWAY)
+        self.assertEqual(partners, {"C": "d"})
+        self.assertEqual(rules.fit_text(2.73e10, 1.78e10, 24, 16, partners["C"]),
+                         "unconstrained with d (24 points, 16 bounds)")
+        self.assertEqual(rules.reading(2.73e10, 1.78e10, "0.5", (24, 16), partners["C"]),
+                         "unconstrained with d (24 points, 16 bounds)")
+
+    def test_a_c_consistent_with_zero_frees_d(self):
+        self.assertEqual(rules.unconstrained_partners({"C": (0.1, 0.3), "d": (1.1, 0.2)}), {"d": "C"})
+
+    def test_a_term_whose_parameters_are_both_constrained_keeps_them(self):
+        self.assertEqual(rules.unconstrained_partners({"nu": (1.8, 0.06), "C": (1.62, 0.78), "d": (0.8, 0.14)}), {})
+        # nu is in no shared term: the runaway leaves it as its own error says.
+        self.assertNotIn("nu", rules.unconstrained_partners(self.RUNAWAY))
+
+    def test_both_free_name_no_partner(self):
+        self.assertEqual(rules.unconstrained_partners({"C": (170.6, 1.2e11), "d": (2.5, 3.3)}), {})
+
+
 class PairedDifferences(unittest.TestCase):
     def test_only_the_keys_both_have_pair_and_the_spread_between_pairs_cancels(self):
         before = {"seed_0001": 10.0, "seed_0002": 20.0, "seed_0003": 30.0, "seed_0009": 99.0}
