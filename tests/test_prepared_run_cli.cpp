@@ -91,6 +91,10 @@ TEST_F(PreparedRun, ItsBiaxialTestIsTheSelfPreparedRunsStepForStep) {
   ASSERT_EQ(events_test.exit_code, 0) << events_test.output;
   EXPECT_GT(std::count(events_whole_text.begin(), events_whole_text.end(), '\n'), 10) << "slip onsets to compare";
   EXPECT_EQ(events_test.output, events_whole_text);
+  const Result inspected = reanalyze("inspect " + out("continued"));
+  ASSERT_EQ(inspected.exit_code, 0) << inspected.output;
+  EXPECT_NE(inspected.output.find("prepare      in " + out("whole") + " (grains.from_run)"), std::string::npos)
+      << inspected.output;
 
   // The same packing at another rate.
   const Result faster = sim(continuing("whole", "faster", "3e-4", "--contact.mu=0.5"));

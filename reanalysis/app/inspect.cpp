@@ -10,6 +10,7 @@
 
 #include "arguments.h"
 #include "grainlog/log_format/format_error.h"
+#include "grainlog/log_format/run_id.h"
 #include "grainlog/log_format/run_log.h"
 #include "grainlog/log_format/state_file.h"
 #include "grainlog/log_format/writer_lock.h"
@@ -104,7 +105,11 @@ void printReport(const std::string& dir, const log::RunLogReader& reader, const 
   std::printf("grains         %zu   seed %lld   dt %.10g   mu %.6g\n", h.radius.size(), static_cast<long long>(h.seed),
               h.dt, h.mu);
   std::printf("steps          %s (macro series)\n", rangeText(s.steps, "%.0f").c_str());
-  std::printf("  prepare      %s\n", rangeText(s.phase_steps[0], "%.0f").c_str());
+  const std::string prepared_by = log::settingKeys(h.config_ini)["grains.from_run"];
+  if (prepared_by.empty() || !s.phase_steps[0].empty())
+    std::printf("  prepare      %s\n", rangeText(s.phase_steps[0], "%.0f").c_str());
+  else
+    std::printf("  prepare      in %s (grains.from_run)\n", prepared_by.c_str());
   std::printf("  biaxial      %s\n", rangeText(s.phase_steps[1], "%.0f").c_str());
   std::printf("eps1           %s\n", rangeText(s.eps1, "%.6g").c_str());
   std::printf("tau/sigma3     %s\n", rangeText(s.tau, "%.6g").c_str());
