@@ -221,6 +221,29 @@ TEST_F(Refusals, EnsemblesCompareWhatEachConfigMeans) {
       << mixed.output;
 }
 
+// A run continuing another's preparation at that run's own rate is that
+// run's test again, and so is the continuation of a copy of it: pooled,
+// either would count one sample twice, though no two of their ids agree.
+TEST_F(Refusals, AContinuedRunIsTheSameRunAsTheTestItRepeats) {
+  const std::string continuing =
+      std::string(GRAINLOG_SIM) +
+      " --grains.count=150 --prepare.phi_initial=0.6 --prepare.inertial_number=0.1"
+      " --output.macro_every=200 --biaxial.stop_tau=2.2 --grains.seed=3 --biaxial.dsigma1=4e-5"
+      " --run.protocol=biaxial --grains.from_run=";
+  const std::string copy = copyOf("fast");
+  ASSERT_EQ(std::system((continuing + log("fast") + " --output.dir=" + out("again") + " > /dev/null 2>&1").c_str()), 0);
+  ASSERT_EQ(std::system((continuing + copy + " --output.dir=" + out("from_copy") + " > /dev/null 2>&1").c_str()), 0);
+  for (const auto& [first, second] : std::vector<std::pair<std::string, std::string>>{
+           {log("fast"), out("again")}, {out("again"), log("fast")}, {out("again"), out("from_copy")}}) {
+    const Result r = reanalyze("chi4 " + log("a") + " " + first + " " + second + " --out " + out("chi4"));
+    EXPECT_EQ(r.exit_code, 2) << r.output;
+    EXPECT_NE(r.output.find(second + " and " + first +
+                            " are the same run (one packing and one test, one of them continuing a preparation)"),
+              std::string::npos)
+        << r.output;
+  }
+}
+
 TEST_F(Refusals, AFileThatIsNeitherSummaryNorLogIsNamedAsSuch) {
   write("notes.h5", "these are notes, not HDF5\n");
   const Result r = reanalyze("chi4 " + out("notes.h5") + " --out " + out("chi4"));

@@ -234,13 +234,35 @@ void requireSameExperiment(const std::vector<std::string>& inputs, const std::ve
                  members, inputs.front().c_str(), keys.c_str());
 }
 
+// A config's run identity (log::runIdentity) as the experiment it
+// describes: a continued run's reads as the prepare+biaxial run it is, and
+// the folder it continued is not part of it.
+std::string experimentIdentity(const std::string& config_ini) {
+  Keys keys = experimentKeys(config_ini);
+  keys.erase("grains.from_run");
+  std::string identity;
+  for (const auto& [key, value] : keys)
+    if (!notInRunIdentity(key)) identity += key + " = " + value + "\n";
+  return identity;
+}
+
+bool continuesAPreparation(const std::string& config_ini) {
+  return !log::settingKeysInEffect(config_ini)["grains.from_run"].empty();
+}
+
+struct SeenRun {
+  std::string input;
+  std::string id;  // its run id, empty where it cannot tell runs apart
+  bool continued;  // it continues another run's preparation
+};
+
 }  // namespace
 
 std::vector<log::RunSummary> loadSummaries(const std::vector<std::string>& inputs, const SummarySettings& requested,
                                            int sections, const EnsembleRules& rules) {
   std::vector<log::RunSummary> out;
-  // run identity -> the inputs that gave it, with their run ids
-  std::map<std::string, std::vector<std::pair<std::string, std::string>>> seen;
+  // experiment identity -> the inputs that gave it
+  std::map<std::string, std::vector<SeenRun>> seen;
   for (const std::string& input : inputs) {
     if (std::filesystem::path(input).filename().string().find(".tmp-") != std::string::npos)
       throw std::invalid_argument(input + ": the temporary of an interrupted write, not a summary; remove it");
@@ -257,18 +279,23 @@ std::vector<log::RunSummary> loadSummaries(const std::vector<std::string>& input
                                     ": the summary of an unfinished run (its log had no result.ini); give "
                                     "--allow-unfinished to pool what it holds");
     }
-    const std::string& id = out.back().run_id;
-    auto& same_config = seen[log::runIdentity(out.back().config_ini)];
-    for (const auto& [other, other_id] : same_config) {
-      // Two ids tell apart runs of one config on different grains (a
-      // packing file that changed); without both, the config decides.
-      if (!id.empty() && !other_id.empty() && id != other_id) continue;
-      throw std::invalid_argument(
-          input + " and " + other + " are the same run (" +
-          (id.empty() || other_id.empty() ? "the same config but for its output" : "run id " + id) +
-          "): it would count twice");
+    // Two ids tell apart runs of one config on different grains (a packing
+    // file that changed). A continued run's id hashes the folder it
+    // continued, so it tells nothing apart from a run of another config:
+    // there, as without both ids, the experiment decides.
+    const bool continued = continuesAPreparation(out.back().config_ini);
+    const std::string id = continued ? "" : out.back().run_id;
+    auto& same_experiment = seen[experimentIdentity(out.back().config_ini)];
+    for (const SeenRun& other : same_experiment) {
+      if (!id.empty() && !other.id.empty() && id != other.id) continue;
+      const std::string why = !id.empty() && !other.id.empty() ? "run id " + id
+                              : continued || other.continued
+                                  ? "one packing and one test, one of them continuing a preparation"
+                                  : "the same config but for its output";
+      throw std::invalid_argument(input + " and " + other.input + " are the same run (" + why +
+                                  "): it would count twice");
     }
-    same_config.emplace_back(input, id);
+    same_experiment.push_back({input, id, continued});
   }
   if (rules.same_experiment) requireSameExperiment(inputs, out, rules);
   return out;
