@@ -313,6 +313,63 @@ TEST_F(Campaign, AGroupPreparedByAnotherContinuesItsPreparations) {
   EXPECT_NE(r.output.find("4 done before"), std::string::npos) << r.output;
 }
 
+// On Slurm a prepared_by group is an array of its own, each task waiting
+// (aftercorr) for the run it continues. Submitted through a stand-in
+// sbatch that runs each array's tasks in turn, as a cluster honouring the
+// dependency would, every continuing run continues its source.
+TEST_F(Campaign, OnSlurmAContinuingRunWaitsForTheRunItContinues) {
+  write("c.ini", "[campaign]\nname = paired\nbase = base.ini\noutput = " + out("out") +
+                     "\nfirst_seed = 7\n\n[group.fast]\ngrains = 150\ndsigma1 = 1e-4\nsamples = 2\nprepared_by = slow\n"
+                     "\n[group.slow]\ngrains = 150\ndsigma1 = 2e-5\nsamples = 3\n"
+                     "\n[group.other]\ngrains = 150\ndsigma1 = 3e-5\nsamples = 1\n");
+  const Result r = campaign(out("c.ini") + " --slurm");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("submit them with: bash " + out("out") + "/submit.sh"), std::string::npos) << r.output;
+  // Runs 0-1 are fast (seeds 7, 8), 2-4 slow, 5 other.
+  const std::string first = readFile(dir_ / "out/campaign.sbatch"), fast = readFile(dir_ / "out/campaign_fast.sbatch");
+  EXPECT_NE(first.find("#SBATCH --array=2-5\n"), std::string::npos) << first;
+  EXPECT_NE(fast.find("#SBATCH --array=2-3\n"), std::string::npos) << fast;
+  EXPECT_NE(fast.find("continuing=([2]=0 [3]=1)\n"), std::string::npos) << fast;
+  EXPECT_NE(readFile(dir_ / "out/submit.sh")
+                .find("sbatch --dependency=aftercorr:\"$first\" '" + out("out") + "/campaign_fast.sbatch'"),
+            std::string::npos);
+
+  fs::create_directories(dir_ / "bin");
+  write("bin/sbatch",
+        "#!/bin/bash\n"
+        "echo \"$*\" >> " +
+            out("sbatch_calls") +
+            "\n"
+            "script=${@: -1}\n"
+            "list=$(sed -n 's/^#SBATCH --array=//p' \"$script\")\n"
+            "output=$(sed -n 's/^#SBATCH --output=//p' \"$script\")\n"
+            "for part in ${list//,/ }; do\n"
+            "  for ((k = ${part%-*}; k <= ${part#*-}; k++)); do\n"
+            "    SLURM_ARRAY_TASK_ID=$k bash \"$script\" > \"${output//%a/$k}\" 2>&1 || exit 1\n"
+            "  done\n"
+            "done\n"
+            "echo '4242;cluster'\n");
+  fs::permissions(dir_ / "bin/sbatch", fs::perms::owner_all);
+  const Result submitted =
+      runProgram("/usr/bin/env", "PATH=" + out("bin") + ":/usr/bin:/bin bash " + out("out/submit.sh"));
+  ASSERT_EQ(submitted.exit_code, 0) << submitted.output;
+  EXPECT_NE(readFile(dir_ / "sbatch_calls").find("--dependency=aftercorr:4242 " + out("out") + "/campaign_fast.sbatch"),
+            std::string::npos)
+      << readFile(dir_ / "sbatch_calls");
+  for (const char* seed : {"seed_0007", "seed_0008"}) {
+    const fs::path run = dir_ / "out/fast" / seed;
+    EXPECT_NE(readFile(run / "run.ini").find("from_run = " + out("out/slow/") + seed), std::string::npos) << seed;
+    EXPECT_TRUE(fs::exists(run / "result.ini")) << seed;
+  }
+  EXPECT_NE(readFile(dir_ / "out/slurm/fast_after_task_3.out").find("fast/seed_0008): completed"), std::string::npos)
+      << "task 3 of the fast array ran the run continuing run 3 (slow, seed 8)";
+  const Result status = campaign(out("c.ini") + " --status");
+  size_t done = 0;
+  for (size_t at = status.output.find(",done,"); at != std::string::npos; at = status.output.find(",done,", at + 1))
+    ++done;
+  EXPECT_EQ(done, 6u) << status.output;
+}
+
 // Whenever a worker is free, a run whose source has just been prepared
 // goes before the runs planned ahead of it.
 TEST_F(Campaign, ARunThatCanContinueAPreparationGoesFirst) {

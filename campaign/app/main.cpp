@@ -32,6 +32,7 @@ const char* const kUsage =
     "Usage: grainlog-campaign CAMPAIGN.ini [--jobs N] [--retry-failed]   run every run not done yet\n"
     "       grainlog-campaign CAMPAIGN.ini --status                      the state of each run\n"
     "       grainlog-campaign CAMPAIGN.ini --slurm                       write OUTPUT/campaign.sbatch\n"
+    "                                                     (and, with prepared_by, OUTPUT/submit.sh)\n"
     "       grainlog-campaign CAMPAIGN.ini --task K                      run K only (a Slurm array task)\n"
     "\n"
     "Runs an ensemble of grainlog-sim runs (groups of sizes and loading rates, one run per\n"
@@ -69,7 +70,8 @@ Options parseOptions(int argc, char** argv) {
       "replan", po::value<std::string>(),
       "restart: start over the runs whose logs were made with another config than the file now plans (their logs "
       "and summaries are deleted); without it such runs stop the campaign, named with the keys")(
-      "slurm", "write the Slurm job-array script OUTPUT/campaign.sbatch and exit")(
+      "slurm", "write the Slurm job-array script OUTPUT/campaign.sbatch (with prepared_by groups, one more per such "
+      "group and OUTPUT/submit.sh, which submits them in order) and exit")(
       "task", po::value<long long>(), "run number K of the manifest only, then exit (what each array task runs)")(
       "output", po::value<std::string>(), "campaign folder (default: the file's campaign.output)")(
       "sim", po::value<std::string>(), "the grainlog-sim program (default: $GRAINLOG_SIM or the built one)")(
@@ -152,12 +154,19 @@ int writeSlurm(const CampaignSpec& spec, const Options& o, const std::vector<Pla
   s.reanalyzer = fs::absolute(o.reanalyzer);
   s.output = fs::absolute(spec.output);
   if (!spec.summaries.empty()) s.summaries = fs::absolute(spec.summaries);
-  s.run_count = runs.size();
   fs::create_directories(spec.output / "slurm");
-  const fs::path script = spec.output / "campaign.sbatch";
-  publish(script, slurmScript(spec, s));
-  std::printf("grainlog-campaign: wrote %s (%zu array tasks); submit it with: sbatch %s\n", script.c_str(), runs.size(),
-              script.c_str());
+  const std::vector<SlurmJob> jobs = slurmJobs(spec, s, runs);
+  for (const SlurmJob& job : jobs) publish(spec.output / job.file, job.text);
+  if (jobs.size() == 1) {
+    const fs::path script = spec.output / jobs.front().file;
+    std::printf("grainlog-campaign: wrote %s (%zu array tasks); submit it with: sbatch %s\n", script.c_str(),
+                runs.size(), script.c_str());
+    return kExitOk;
+  }
+  const fs::path submit = spec.output / "submit.sh";
+  publish(submit, slurmSubmitScript(spec, s, jobs));
+  std::printf("grainlog-campaign: wrote %zu job arrays (%zu array tasks) and %s; submit them with: bash %s\n",
+              jobs.size(), runs.size(), submit.c_str(), submit.c_str());
   return kExitOk;
 }
 
