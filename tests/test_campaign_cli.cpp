@@ -39,6 +39,18 @@ class Campaign : public grainlog::testing::ScratchDirectory {
   }
   Result campaign(const std::string& args) const { return runProgram(GRAINLOG_CAMPAIGN, args); }
 
+  // c.ini: campaign `name` (seeds from 7) of these groups (group()).
+  void writeGroups(const std::string& name, const std::string& groups) const {
+    write("c.ini",
+          "[campaign]\nname = " + name + "\nbase = base.ini\noutput = " + out("out") + "\nfirst_seed = 7\n" + groups);
+  }
+  // A [group.NAME] of 150 grains.
+  static std::string group(const std::string& name, const std::string& dsigma1, int samples,
+                           const std::string& prepared_by = "") {
+    return "\n[group." + name + "]\ngrains = 150\ndsigma1 = " + dsigma1 + "\nsamples = " + std::to_string(samples) +
+           "\n" + (prepared_by.empty() ? "" : "prepared_by = " + prepared_by + "\n");
+  }
+
   // The files a finished run must hold, the same bit for bit in both runs.
   void expectSameRun(const fs::path& a, const fs::path& b) const {
     for (const char* name : {"stream.glog", "macro.csv", "final.h5", "result.ini"}) {
@@ -287,9 +299,7 @@ TEST_F(Campaign, ARunBeingWorkedOnElsewhereIsLeftAlone) {
 // that starts before prepares the same packing itself. Either way the same
 // test: the same outcome and final state, bit for bit.
 TEST_F(Campaign, AGroupPreparedByAnotherContinuesItsPreparations) {
-  write("c.ini", "[campaign]\nname = paired\nbase = base.ini\noutput = " + out("out") +
-                     "\nfirst_seed = 7\n\n[group.fast]\ngrains = 150\ndsigma1 = 1e-4\nsamples = 2\nprepared_by = slow\n"
-                     "\n[group.slow]\ngrains = 150\ndsigma1 = 2e-5\nsamples = 2\n");
+  writeGroups("paired", group("fast", "1e-4", 2, "slow") + group("slow", "2e-5", 2));
   // One run at a time, in the file's order: the fast runs start before any
   // slow one is prepared.
   Result r = campaign(out("c.ini") + " --jobs 1");
@@ -318,10 +328,7 @@ TEST_F(Campaign, AGroupPreparedByAnotherContinuesItsPreparations) {
 // sbatch that runs each array's tasks in turn, as a cluster honouring the
 // dependency would, every continuing run continues its source.
 TEST_F(Campaign, OnSlurmAContinuingRunWaitsForTheRunItContinues) {
-  write("c.ini", "[campaign]\nname = paired\nbase = base.ini\noutput = " + out("out") +
-                     "\nfirst_seed = 7\n\n[group.fast]\ngrains = 150\ndsigma1 = 1e-4\nsamples = 2\nprepared_by = slow\n"
-                     "\n[group.slow]\ngrains = 150\ndsigma1 = 2e-5\nsamples = 3\n"
-                     "\n[group.other]\ngrains = 150\ndsigma1 = 3e-5\nsamples = 1\n");
+  writeGroups("paired", group("fast", "1e-4", 2, "slow") + group("slow", "2e-5", 3) + group("other", "3e-5", 1));
   const Result r = campaign(out("c.ini") + " --slurm");
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_NE(r.output.find("submit them with: bash " + out("out") + "/submit.sh"), std::string::npos) << r.output;
@@ -373,10 +380,7 @@ TEST_F(Campaign, OnSlurmAContinuingRunWaitsForTheRunItContinues) {
 // Whenever a worker is free, a run whose source has just been prepared
 // goes before the runs planned ahead of it.
 TEST_F(Campaign, ARunThatCanContinueAPreparationGoesFirst) {
-  write("c.ini", "[campaign]\nname = order\nbase = base.ini\noutput = " + out("out") +
-                     "\nfirst_seed = 7\n\n[group.slow]\ngrains = 150\ndsigma1 = 2e-5\nsamples = 2\n"
-                     "\n[group.other]\ngrains = 150\ndsigma1 = 3e-5\nsamples = 1\n"
-                     "\n[group.fast]\ngrains = 150\ndsigma1 = 1e-4\nsamples = 2\nprepared_by = slow\n");
+  writeGroups("order", group("slow", "2e-5", 2) + group("other", "3e-5", 1) + group("fast", "1e-4", 2, "slow"));
   const Result r = campaign(out("c.ini") + " --jobs 1");
   ASSERT_EQ(r.exit_code, 0) << r.output;
   std::vector<std::string> order;
