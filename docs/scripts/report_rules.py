@@ -53,9 +53,14 @@ def unconstrained_partners(fit):
     return partners
 
 
-def _unconstrained_text(n_points, n_bounds, partner):
-    return "unconstrained%s (%d points, %d bounds)" % ("" if partner is None else " with " + partner, n_points,
-                                                        n_bounds)
+def fit_detail(fit_points):
+    """What a fit rests on: (points, bounds) of a collapse, or a text such
+    as '4 logs'."""
+    return fit_points if isinstance(fit_points, str) else "%d points, %d bounds" % tuple(fit_points)
+
+
+def _unconstrained_text(fit_points, partner):
+    return "unconstrained%s (%s)" % ("" if partner is None else " with " + partner, fit_detail(fit_points))
 
 
 def fit_text(value, error, n_points, n_bounds, partner=None):
@@ -64,7 +69,7 @@ def fit_text(value, error, n_points, n_bounds, partner=None):
     if value is None or value != value:
         return "no valid fit (%d points, %d bounds)" % (n_points, n_bounds)
     if partner is not None or unconstrained(value, error):
-        return _unconstrained_text(n_points, n_bounds, partner)
+        return _unconstrained_text((n_points, n_bounds), partner)
     return "%s (%d points, %d bounds)" % (value_with_error(value, error), n_points, n_bounds)
 
 
@@ -102,11 +107,12 @@ def distance(ours, error, paper_text):
 def reading(ours, error, paper_text, fit_points=None, partner=None):
     """The reading column: 'differs by X (z s.e.)', 'within 3 s.e. (z s.e.)',
     'unconstrained' or why no distance can be given. `fit_points` =
-    (n, bounds) for a fitted parameter, `partner` as for fit_text."""
+    (n, bounds) for a fitted parameter, or a text of what its fit rests on
+    ('4 logs'); `partner` as for fit_text."""
     if ours is None or ours != ours:
         return "no value"
     if fit_points is not None and (partner is not None or unconstrained(ours, error)):
-        return _unconstrained_text(fit_points[0], fit_points[1], partner)
+        return _unconstrained_text(fit_points, partner)
     paper = paper_number(paper_text)
     if paper is None:
         return "no paper value to compare"

@@ -132,6 +132,11 @@ CHI4_READINGS = (
     ("slid_by_d_eps_p", False, "slid by d eps_p", "0.03", "0.04"))
 
 
+# The chi4 columns that are fits (of chi4 against the window): unconstrained
+# where their error exceeds them, as the collapse's parameters are.
+CHI4_FITS = ("beta", "d_eps_p")
+
+
 def chi4_rows(table, out):
     for path in chi4_tables(out):
         size = path.split("grains_")[1].split(os.sep)[0] if "grains_" in path else "?"
@@ -152,9 +157,12 @@ def chi4_rows(table, out):
                     else:
                         text = rules.value_with_error(value, error)
                     logs = r.get("n_logs_to_end") if key == "never_slid_to_end" else r.get("n_logs")
+                    fitted = "%s logs" % logs if key in CHI4_FITS else None
+                    if fitted and reading is None and rules.unconstrained(value, error):
+                        text = "unconstrained"
                     text += " (%s logs)" % logs
                     table.row("%s, %s, %s, N = %s" % (label, network, method, size), paper, value, error, text,
-                              CHI4_CMD, reading=reading)
+                              CHI4_CMD, fit_points=fitted, reading=reading)
 
 
 def critical_point_rows(table, out):

@@ -36,6 +36,12 @@ class UnconstrainedFits(unittest.TestCase):
                          "unconstrained (24 points, 20 bounds)")
 
 
+    def test_a_fit_over_logs_is_unconstrained_the_same_way(self):
+        # chi4's beta of the major network by Delta at N = 45000 (4 logs).
+        self.assertEqual(rules.reading(0.836, 1.7, "1.8", fit_points="4 logs"), "unconstrained (4 logs)")
+        self.assertEqual(rules.reading(1.6, 0.123, "1.8", fit_points="4 logs"), "within 3 s.e. (-1.63 s.e.)")
+
+
 class ParametersOfOneTerm(unittest.TestCase):
     # The stress-rate collapse fitting l*/l*_null over the paper's sizes: d ran
     # away, and C, whose error is below its value, followed it over decades.
