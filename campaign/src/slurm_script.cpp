@@ -51,56 +51,62 @@ std::string taskCommand(const SlurmSettings& s, const std::string& task) {
 
 const char* kResubmitting = "# Resubmitting skips finished runs and resumes killed ones from their logs.\n";
 
-}  // namespace
-
-std::vector<SlurmJob> slurmJobs(const CampaignSpec& spec, const SlurmSettings& s, const std::vector<PlannedRun>& runs) {
-  std::vector<size_t> own;  // runs preparing their own packings
+// campaign.sbatch: every run that prepares its own packing.
+SlurmJob firstJob(const CampaignSpec& spec, const SlurmSettings& s, const std::vector<PlannedRun>& runs) {
+  std::vector<size_t> own;
   for (const PlannedRun& run : runs)
     if (run.group->prepared_by.empty()) own.push_back(run.index);
   const size_t continuing = runs.size() - own.size();
-  const std::string output = s.output.string();
+  SlurmJob job{"campaign.sbatch", "#!/bin/bash\n", false};
+  job.text += "# Campaign '" + spec.name + "': " + std::to_string(runs.size()) + " runs, one Slurm array task each" +
+              (continuing == 0 ? std::string(".\n")
+                               : "; the " + std::to_string(own.size()) + " here prepare their own packings, the " +
+                                     std::to_string(continuing) + " in campaign_GROUP.sbatch continue them.\n");
+  job.text += "# Submit: " +
+              (continuing == 0 ? "sbatch " + quoted((s.output / job.file).string())
+                               : "bash " + quoted((s.output / "submit.sh").string()) + " (every job, in order)") +
+              "\n";
+  job.text += kResubmitting;
+  job.text += jobOptions(spec, "grainlog-" + spec.name, own, s.output.string() + "/slurm/task_%a.out");
+  job.text += taskCommand(s, "\"$SLURM_ARRAY_TASK_ID\"");
+  return job;
+}
 
-  SlurmJob first{"campaign.sbatch", "#!/bin/bash\n", false};
-  first.text += "# Campaign '" + spec.name + "': " + std::to_string(runs.size()) + " runs, one Slurm array task each" +
-                (continuing == 0 ? std::string(".\n")
-                                 : "; the " + std::to_string(own.size()) + " here prepare their own packings, the " +
-                                       std::to_string(continuing) + " in campaign_GROUP.sbatch continue them.\n");
-  first.text += "# Submit: " +
-                (continuing == 0 ? "sbatch " + quoted((s.output / first.file).string())
-                                 : "bash " + quoted((s.output / "submit.sh").string()) + " (every job, in order)") +
-                "\n";
-  first.text += kResubmitting;
-  first.text += jobOptions(spec, "grainlog-" + spec.name, own, output + "/slurm/task_%a.out");
-  first.text += taskCommand(s, "\"$SLURM_ARRAY_TASK_ID\"");
-  std::vector<SlurmJob> jobs{first};
-
-  for (const RunGroup& group : spec.groups) {
-    if (group.prepared_by.empty()) continue;
-    // Task K (the source's run number) runs the run that continues run K.
-    std::vector<size_t> sources;
-    std::string map;
-    for (const PlannedRun& run : runs) {
-      if (run.group != &group) continue;
-      const auto source = std::find_if(runs.begin(), runs.end(), [&](const PlannedRun& r) {
-        return r.group->name == group.prepared_by && r.seed == run.seed;
-      });
-      assert(source != runs.end() && "the spec checks that the source group has every seed");
-      sources.push_back(source->index);
-      map += (map.empty() ? "" : " ") + ("[" + std::to_string(source->index) + "]=" + std::to_string(run.index));
-    }
-    SlurmJob job{"campaign_" + group.name + ".sbatch", "#!/bin/bash\n", true};
-    job.text += "# Campaign '" + spec.name + "', group '" + group.name + "': " + std::to_string(sources.size()) +
-                " runs, each continuing the preparation of the run of its seed in group '" + group.prepared_by + "'.\n";
-    job.text +=
-        "# Array task K runs the run that continues run K, once run K has completed (submit.sh "
-        "submits this job with --dependency=aftercorr on campaign.sbatch's).\n";
-    job.text += kResubmitting;
-    job.text += jobOptions(spec, "grainlog-" + spec.name + "-" + group.name, sources,
-                           output + "/slurm/" + group.name + "_after_task_%a.out");
-    job.text += "continuing=(" + map + ")\n";
-    job.text += taskCommand(s, "\"${continuing[$SLURM_ARRAY_TASK_ID]}\"");
-    jobs.push_back(job);
+// campaign_GROUP.sbatch of a prepared_by group: its array task K (the
+// source's run number) runs the run that continues run K.
+SlurmJob continuingJob(const CampaignSpec& spec, const SlurmSettings& s, const std::vector<PlannedRun>& runs,
+                       const RunGroup& group) {
+  std::vector<size_t> sources;
+  std::string map;
+  for (const PlannedRun& run : runs) {
+    if (run.group != &group) continue;
+    const auto source = std::find_if(runs.begin(), runs.end(), [&](const PlannedRun& r) {
+      return r.group->name == group.prepared_by && r.seed == run.seed;
+    });
+    assert(source != runs.end() && "the spec checks that the source group has every seed");
+    sources.push_back(source->index);
+    map += (map.empty() ? "" : " ") + ("[" + std::to_string(source->index) + "]=" + std::to_string(run.index));
   }
+  SlurmJob job{"campaign_" + group.name + ".sbatch", "#!/bin/bash\n", true};
+  job.text += "# Campaign '" + spec.name + "', group '" + group.name + "': " + std::to_string(sources.size()) +
+              " runs, each continuing the preparation of the run of its seed in group '" + group.prepared_by + "'.\n";
+  job.text +=
+      "# Array task K runs the run that continues run K, once run K has completed (submit.sh "
+      "submits this job with --dependency=aftercorr on campaign.sbatch's).\n";
+  job.text += kResubmitting;
+  job.text += jobOptions(spec, "grainlog-" + spec.name + "-" + group.name, sources,
+                         s.output.string() + "/slurm/" + group.name + "_after_task_%a.out");
+  job.text += "continuing=(" + map + ")\n";
+  job.text += taskCommand(s, "\"${continuing[$SLURM_ARRAY_TASK_ID]}\"");
+  return job;
+}
+
+}  // namespace
+
+std::vector<SlurmJob> slurmJobs(const CampaignSpec& spec, const SlurmSettings& s, const std::vector<PlannedRun>& runs) {
+  std::vector<SlurmJob> jobs{firstJob(spec, s, runs)};
+  for (const RunGroup& group : spec.groups)
+    if (!group.prepared_by.empty()) jobs.push_back(continuingJob(spec, s, runs, group));
   return jobs;
 }
 
