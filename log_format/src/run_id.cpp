@@ -48,8 +48,12 @@ std::map<std::string, std::string> settingKeysInEffect(const std::string& config
 }
 
 std::string runIdentity(const std::string& config_ini) {
+  return runIdentityOfKeys(settingKeys(config_ini));
+}
+
+std::string runIdentityOfKeys(const std::map<std::string, std::string>& keys) {
   std::string identity;
-  for (const auto& [key, value] : settingKeys(config_ini))
+  for (const auto& [key, value] : keys)
     if (!notInRunIdentity(key)) identity += key + " = " + value + "\n";
   return identity;
 }

@@ -234,27 +234,25 @@ void requireSameExperiment(const std::vector<std::string>& inputs, const std::ve
                  members, inputs.front().c_str(), keys.c_str());
 }
 
-// A config's run identity (log::runIdentity) as the experiment it
-// describes: a continued run's reads as the prepare+biaxial run it is, and
-// the folder it continued is not part of it.
-std::string experimentIdentity(const std::string& config_ini) {
-  Keys keys = experimentKeys(config_ini);
-  keys.erase("grains.from_run");
-  std::string identity;
-  for (const auto& [key, value] : keys)
-    if (!notInRunIdentity(key)) identity += key + " = " + value + "\n";
-  return identity;
-}
-
-bool continuesAPreparation(const std::string& config_ini) {
-  return !log::settingKeysInEffect(config_ini)["grains.from_run"].empty();
-}
-
 struct SeenRun {
   std::string input;
   std::string id;  // its run id, empty where it cannot tell runs apart
   bool continued;  // it continues another run's preparation
 };
+
+// A config's run identity (log::runIdentity) as the experiment it
+// describes: a continued run's reads as the prepare+biaxial run it is, and
+// the folder it continued is not part of it.
+struct Experiment {
+  std::string identity;
+  bool continued;
+};
+Experiment experimentOf(const std::string& config_ini) {
+  Keys keys = experimentKeys(config_ini);
+  const bool continued = !keys["grains.from_run"].empty();
+  keys.erase("grains.from_run");
+  return {log::runIdentityOfKeys(keys), continued};
+}
 
 }  // namespace
 
@@ -283,9 +281,9 @@ std::vector<log::RunSummary> loadSummaries(const std::vector<std::string>& input
     // file that changed). A continued run's id hashes the folder it
     // continued, so it tells nothing apart from a run of another config:
     // there, as without both ids, the experiment decides.
-    const bool continued = continuesAPreparation(out.back().config_ini);
+    const auto [identity, continued] = experimentOf(out.back().config_ini);
     const std::string id = continued ? "" : out.back().run_id;
-    auto& same_experiment = seen[experimentIdentity(out.back().config_ini)];
+    auto& same_experiment = seen[identity];
     for (const SeenRun& other : same_experiment) {
       if (!id.empty() && !other.id.empty() && id != other.id) continue;
       const std::string why = !id.empty() && !other.id.empty() ? "run id " + id

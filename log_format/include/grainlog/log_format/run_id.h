@@ -40,6 +40,8 @@ std::map<std::string, std::string> settingKeysInEffect(const std::string& config
 // The config text (INI, as header.h5 holds it) less comments and the keys
 // notInRunIdentity names, one "key = value" line per key, sorted.
 std::string runIdentity(const std::string& config_ini);
+// The same of keys already read (settingKeys, or a reading of them).
+std::string runIdentityOfKeys(const std::map<std::string, std::string>& keys);
 
 // 16 lower-case hex digits.
 std::string runIdOf(const std::string& config_ini, const std::vector<double>& radius, const std::vector<double>& mass);
