@@ -112,10 +112,19 @@ GRAINLOG_PAIR_INLINE PairEvaluation<Real, Spring> evaluateTouchingPair(
     overlap = b.contact_distance - dist;
   const Real vx = static_cast<Real>((gj.ux - gi.ux) + rate[0] * b.lx);
   const Real vy = static_cast<Real>((gj.uy - gi.uy) + rate[1] * b.ly);
-  const ContactForceOf<Spring> force = contactForce<Real, Spring, kFriction, kProject>(
-      law, gi, gj, b, nx, ny, overlap, vx, vy, ft_previous, gamma_n, tangential_dt);
-  const Real fn = static_cast<Real>(force.fn), ft = static_cast<Real>(force.ft);
-  return {nx, ny, overlap, force, static_cast<Spring>(fn * nx - ft * ny), static_cast<Spring>(fn * ny + ft * nx)};
+  // The law's force is built in place (a copy of it would move the vector
+  // kernel's sliding mask through the stack, padding and all).
+  PairEvaluation<Real, Spring> e{nx,
+                                 ny,
+                                 overlap,
+                                 contactForce<Real, Spring, kFriction, kProject>(
+                                     law, gi, gj, b, nx, ny, overlap, vx, vy, ft_previous, gamma_n, tangential_dt),
+                                 Spring(0.0),
+                                 Spring(0.0)};
+  const Real fn = static_cast<Real>(e.force.fn), ft = static_cast<Real>(e.force.ft);
+  e.fx = static_cast<Spring>(fn * nx - ft * ny);
+  e.fy = static_cast<Spring>(fn * ny + ft * nx);
+  return e;
 }
 
 }  // namespace grainlog
