@@ -77,7 +77,10 @@ def main(folder, measure):
         else:
             bottom.text(0.5, 0.5, "no valid fit", ha="center", transform=bottom.transAxes)
         err = fit.get(exponent, (0, float("nan")))[1]
-        top.set_title("%s: %s = %.3g +- %.2g, C = %.3g, d = %.3g" % (fit_name, exponent, e, err, c, d), fontsize=9)
+        if e == e:
+            top.set_title("%s: %s = %.3g +- %.2g, C = %.3g, d = %.3g" % (fit_name, exponent, e, err, c, d), fontsize=9)
+        else:
+            top.set_title("%s: no valid fit" % fit_name, fontsize=9)
         top.set_xlabel(control_label)
         top.set_ylabel(label + " (Dmax)")
         top.legend(fontsize=7)
