@@ -5,6 +5,55 @@ add_library(grainlog_test_support STATIC support/builders.cpp)
 target_include_directories(grainlog_test_support PUBLIC support)
 target_link_libraries(grainlog_test_support PUBLIC grainlog_engine)
 
+# The run logs that the command-line tests only read, made once per ctest
+# run by a fixture test per set (tests/fixtures/make_logs.sh), which ctest
+# runs before any test that requires it. They are made by the programs of
+# GRAINLOG_FIXTURE_PROGRAMS_DIR where it is set (scripts/test.sh gives the
+# sanitizer build the Release build's, which write the same bits), else by
+# this build's; the engine beneath the campaign tests is that one too.
+# Fixtures.ThisBuildsEngineWritesThem reruns two of the sets' scenes with
+# this build's engine and compares the bytes.
+set(GRAINLOG_FIXTURE_PROGRAMS_DIR "" CACHE PATH
+    "A build folder whose grainlog-sim makes the tests' fixture logs (default: this build's)")
+if(GRAINLOG_FIXTURE_PROGRAMS_DIR)
+  set(GRAINLOG_FIXTURE_SIM ${GRAINLOG_FIXTURE_PROGRAMS_DIR}/engine/grainlog-sim)
+else()
+  set(GRAINLOG_FIXTURE_SIM $<TARGET_FILE:grainlog-sim>)
+endif()
+set(GRAINLOG_FIXTURES_DIR ${CMAKE_BINARY_DIR}/test_fixtures)
+set(make_logs ${CMAKE_SOURCE_DIR}/tests/fixtures/make_logs.sh)
+foreach(fixture_set IN ITEMS refusals fields runlog)
+  add_test(NAME Fixtures.${fixture_set}
+           COMMAND bash ${make_logs} make ${GRAINLOG_FIXTURE_SIM} ${GRAINLOG_FIXTURES_DIR} ${fixture_set})
+  # A high cost starts them first: many tests wait for them.
+  set_tests_properties(Fixtures.${fixture_set} PROPERTIES FIXTURES_SETUP logs_${fixture_set} COST 1000)
+endforeach()
+add_test(NAME Fixtures.ThisBuildsEngineWritesThem
+         COMMAND bash ${make_logs} same $<TARGET_FILE:grainlog-sim> ${GRAINLOG_FIXTURES_DIR}
+                 ${CMAKE_BINARY_DIR}/fixtures_rerun)
+set_tests_properties(Fixtures.ThisBuildsEngineWritesThem PROPERTIES FIXTURES_REQUIRED "logs_refusals;logs_fields")
+
+# gtest_discover_tests for `target`'s suites, each group of suites with the
+# fixture sets it reads (SUITES:SETS, sets joined by '+'), the rest with none.
+function(grainlog_discover_tests target)
+  set(others "")
+  foreach(group IN LISTS ARGN)
+    string(REPLACE ":" ";" pair "${group}")
+    list(GET pair 0 suite)
+    list(GET pair 1 sets)
+    string(REPLACE "+" ";logs_" sets "logs_${sets}")
+    gtest_discover_tests(${target} DISCOVERY_TIMEOUT 60 TEST_FILTER "${suite}.*"
+                         PROPERTIES FIXTURES_REQUIRED "${sets}")
+    string(APPEND others ":${suite}.*")
+  endforeach()
+  if(others)
+    string(SUBSTRING "${others}" 1 -1 others)
+    gtest_discover_tests(${target} DISCOVERY_TIMEOUT 60 TEST_FILTER "-${others}")
+  else()
+    gtest_discover_tests(${target} DISCOVERY_TIMEOUT 60)
+  endif()
+endfunction()
+
 add_executable(grainlog_tests
   test_cell_control.cpp
   test_config.cpp
@@ -38,16 +87,16 @@ find_package(ZLIB REQUIRED)
 target_link_libraries(grainlog_tests PRIVATE grainlog_test_support GTest::gtest_main ZLIB::ZLIB ${HDF5_C_LIBRARIES})
 target_compile_definitions(grainlog_tests PRIVATE GRAINLOG_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 target_include_directories(grainlog_tests SYSTEM PRIVATE ${HDF5_C_INCLUDE_DIRS} ${HDF5_INCLUDE_DIRS})
-gtest_discover_tests(grainlog_tests DISCOVERY_TIMEOUT 60)
+grainlog_discover_tests(grainlog_tests)
 
 # The reanalysis library on cases with known answers, and on a real log
-# against naive computations (test_reference_fields.cpp runs grainlog-sim).
+# against naive computations (test_reference_fields.cpp reads a fixture log).
 add_executable(grainlog_reanalysis_tests test_chi4_ensemble.cpp test_collapse_fit.cpp test_collapse_study.cpp test_multiscale.cpp test_reference_fields.cpp
                                          test_susceptibility.cpp)
 target_link_libraries(grainlog_reanalysis_tests PRIVATE grainlog_test_support grainlog_reanalysis GTest::gtest_main)
-target_compile_definitions(grainlog_reanalysis_tests PRIVATE GRAINLOG_SIM="$<TARGET_FILE:grainlog-sim>")
+target_compile_definitions(grainlog_reanalysis_tests PRIVATE GRAINLOG_FIXTURES_DIR="${GRAINLOG_FIXTURES_DIR}")
 add_dependencies(grainlog_reanalysis_tests grainlog-sim)
-gtest_discover_tests(grainlog_reanalysis_tests DISCOVERY_TIMEOUT 60)
+grainlog_discover_tests(grainlog_reanalysis_tests ReferenceFields:fields)
 
 # The command-line program, driven as a user would.
 add_executable(grainlog_cli_tests test_cli.cpp test_lammps_example_cli.cpp test_multiscale_cli.cpp test_prepared_run_cli.cpp
@@ -55,9 +104,10 @@ add_executable(grainlog_cli_tests test_cli.cpp test_lammps_example_cli.cpp test_
 target_link_libraries(grainlog_cli_tests PRIVATE grainlog_test_support GTest::gtest_main)
 target_compile_definitions(grainlog_cli_tests PRIVATE GRAINLOG_SIM="$<TARGET_FILE:grainlog-sim>"
                                                       GRAINLOG_REANALYZE="$<TARGET_FILE:grainlog-reanalyze>"
-                                                      GRAINLOG_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+                                                      GRAINLOG_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
+                                                      GRAINLOG_FIXTURES_DIR="${GRAINLOG_FIXTURES_DIR}")
 add_dependencies(grainlog_cli_tests grainlog-sim grainlog-reanalyze)
-gtest_discover_tests(grainlog_cli_tests DISCOVERY_TIMEOUT 60)
+grainlog_discover_tests(grainlog_cli_tests Refusals:refusals Multiscale:fields RunLog:runlog)
 
 # The campaign runner, driven as a user would (it runs grainlog-sim).
 add_executable(grainlog_campaign_tests test_campaign_cli.cpp)
@@ -65,14 +115,25 @@ target_link_libraries(grainlog_campaign_tests PRIVATE grainlog_test_support GTes
 target_compile_definitions(grainlog_campaign_tests PRIVATE GRAINLOG_CAMPAIGN="$<TARGET_FILE:grainlog-campaign>"
                                                            GRAINLOG_REANALYZE="$<TARGET_FILE:grainlog-reanalyze>")
 add_dependencies(grainlog_campaign_tests grainlog-campaign grainlog-sim grainlog-reanalyze)
-gtest_discover_tests(grainlog_campaign_tests DISCOVERY_TIMEOUT 60)
+# The campaign's own logic (plans, kills and restarts, Slurm, drift) runs in
+# this build; the runs beneath it are GRAINLOG_FIXTURE_PROGRAMS_DIR's engine
+# where that is set (the engine's resume and kills run in this build in
+# RunLog.*), through the campaign's documented GRAINLOG_SIM.
+if(GRAINLOG_FIXTURE_PROGRAMS_DIR)
+  gtest_discover_tests(grainlog_campaign_tests DISCOVERY_TIMEOUT 60
+                       PROPERTIES ENVIRONMENT "GRAINLOG_SIM=${GRAINLOG_FIXTURE_SIM}")
+else()
+  gtest_discover_tests(grainlog_campaign_tests DISCOVERY_TIMEOUT 60)
+endif()
 
 # The Python package (python/grainlog) against the programs on real logs,
 # with Debian's python3, numpy, h5py, pandas, pytest and the clients
 # (MDAnalysis, VTK: scripts/test.sh installs them): from the source tree,
 # run in the build folder, and from a copy installed by pip into a fresh
 # virtual environment.
-set(GRAINLOG_PROGRAMS_ENV "GRAINLOG_SIM=$<TARGET_FILE:grainlog-sim>;GRAINLOG_REANALYZE=$<TARGET_FILE:grainlog-reanalyze>")
+# The logs they read are made by the fixtures' engine (GRAINLOG_FIXTURE_SIM:
+# the Release one under the sanitizers), and read by this build's programs.
+set(GRAINLOG_PROGRAMS_ENV "GRAINLOG_SIM=${GRAINLOG_FIXTURE_SIM};GRAINLOG_REANALYZE=$<TARGET_FILE:grainlog-reanalyze>")
 add_test(NAME Python.Package COMMAND /usr/bin/python3 -W ignore::DeprecationWarning -m pytest -q -p no:cacheprovider
                                      --basetemp=${CMAKE_BINARY_DIR}/python_tests_tmp
                                      ${CMAKE_SOURCE_DIR}/python/tests

@@ -9,6 +9,7 @@
 #include <set>
 #include <sstream>
 
+#include "fixture_logs.h"
 #include "grainlog/log_format/run_log.h"
 #include "grainlog/log_format/run_summary.h"
 #include "program_runner.h"
@@ -48,31 +49,20 @@ std::string firstLine(const std::string& text) {
   return text.substr(0, text.find('\n'));
 }
 
+// On the fixture set `fields` (tests/fixtures/make_logs.sh), made once per
+// ctest run (by the Release engine where the suite is the sanitizers': these
+// tests check the analysis programs, which run here under them): one
+// biaxial test of 200 grains, T = 100 sqrt(200) = 1414 steps, step
+// snapshots every T and strain snapshots every 2e-4 (`run`), another seed
+// from the same packing for the ensemble commands, which refuse one run
+// twice (`run2`), the same packing loaded faster by other numerics
+// (`faster`), and one of 100 grains (`small`).
 class Multiscale : public grainlog::testing::ScratchDirectory {
  protected:
-  // One biaxial test for the suite: T = 100 sqrt(200) = 1414 steps, step
-  // snapshots every T and strain snapshots every 2e-4.
-  static void SetUpTestSuite() {
-    log_dir_ = fs::temp_directory_path() / ("grainlog_multiscale_" + std::to_string(::getpid()));
-    fs::remove_all(log_dir_);
-    const std::string sim = std::string(GRAINLOG_SIM) +
-                            " --grains.count=200 --prepare.phi_initial=0.6 "
-                            "--prepare.inertial_number=0.1 --output.macro_every=200 ";
-    const std::string prepare = sim + "--run.protocol=prepare --output.dir=" + (log_dir_ / "packing").string();
-    const std::string biaxial =
-        sim + "--run.protocol=biaxial --grains.from_file=" + (log_dir_ / "packing" / "prepared.h5").string() +
-        " --biaxial.dsigma1=2e-5 --biaxial.stop_tau=2.5 --output.snapshot_every_eps1=2e-4"
-        " --output.dir=" +
-        (log_dir_ / "run").string();
-    ASSERT_EQ(std::system((prepare + " > /dev/null 2>&1").c_str()), 0);
-    ASSERT_EQ(std::system((biaxial + " > /dev/null 2>&1").c_str()), 0);
-    // A second member for the ensemble commands, which refuse one run twice:
-    // another seed (from the same packing, the same loading).
-    const std::string second = biaxial.substr(0, biaxial.rfind(" --output.dir=")) +
-                               " --grains.seed=2 --output.dir=" + (log_dir_ / "run2").string();
-    ASSERT_EQ(std::system((second + " > /dev/null 2>&1").c_str()), 0);
+  void SetUp() override {
+    ScratchDirectory::SetUp();
+    ASSERT_TRUE(grainlog::testing::fixtureSetIsWhole("fields"));
   }
-  static void TearDownTestSuite() { fs::remove_all(log_dir_); }
 
   Result multiscale(const std::string& args) const {
     return runProgram(GRAINLOG_REANALYZE, "multiscale " + (log_dir_ / "run").string() + " " + args);
@@ -80,10 +70,8 @@ class Multiscale : public grainlog::testing::ScratchDirectory {
   static std::string logDir() { return (log_dir_ / "run").string(); }
   static std::string secondLogDir() { return (log_dir_ / "run2").string(); }
 
-  static fs::path log_dir_;
+  inline static const fs::path log_dir_ = grainlog::testing::fixtureSet("fields");
 };
-
-fs::path Multiscale::log_dir_;
 
 }  // namespace
 
@@ -369,21 +357,10 @@ TEST_F(Multiscale, Chi4TableAndFigureFromTheEventStream) {
 // Logs of two sizes are never pooled: each size gets its own folder, with
 // what the size alone gives.
 TEST_F(Multiscale, Chi4KeepsEachSizeApart) {
-  const std::string sim = std::string(GRAINLOG_SIM) +
-                          " --grains.count=100 --prepare.phi_initial=0.6 "
-                          "--prepare.inertial_number=0.1 --output.macro_every=200 ";
-  ASSERT_EQ(
-      std::system((sim + "--run.protocol=prepare --output.dir=" + out("small_packing") + " > /dev/null 2>&1").c_str()),
-      0);
-  ASSERT_EQ(std::system((sim + "--run.protocol=biaxial --grains.from_file=" + out("small_packing") +
-                         "/prepared.h5 --biaxial.dsigma1=2e-5 --biaxial.stop_tau=2.5 --output.snapshot_every_eps1=2e-4"
-                         " --output.dir=" +
-                         out("small") + " > /dev/null 2>&1")
-                            .c_str()),
-            0);
+  const std::string small_log = (log_dir_ / "small").string();  // 100 grains, loaded as `run`
   const std::string windows = " --windows 1e-5,1e-4,4e-4 --init-spacing 2e-4 ";
   const Result both =
-      runProgram(GRAINLOG_REANALYZE, "chi4 " + logDir() + " " + out("small") + windows + "--out " + out("sizes"));
+      runProgram(GRAINLOG_REANALYZE, "chi4 " + logDir() + " " + small_log + windows + "--out " + out("sizes"));
   ASSERT_EQ(both.exit_code, 0) << both.output;
   EXPECT_FALSE(fs::exists(dir_ / "sizes" / "chi4.csv")) << "two sizes pooled into one table";
   const Result alone = runProgram(GRAINLOG_REANALYZE, "chi4 " + logDir() + windows + "--out " + out("alone"));
@@ -446,18 +423,11 @@ TEST_F(Multiscale, CollapseFitsTheEnsembleAndWritesItsTables) {
 // they ran: the kernel, the threads; a key only one log has is at its
 // default in the other) and says which one has a critical point.
 TEST_F(Multiscale, CompareLabelsLogsByTheirDifferingKeys) {
-  const std::string faster =
-      std::string(GRAINLOG_SIM) +
-      " --grains.count=200 --prepare.phi_initial=0.6 "
-      "--prepare.inertial_number=0.1 --output.macro_every=200 --run.protocol=biaxial "
-      "--grains.from_file=" +
-      (log_dir_ / "packing" / "prepared.h5").string() +
-      " --biaxial.dsigma1=1e-4 --biaxial.stop_tau=2.5 --output.snapshot_every_eps1=2e-4"
-      " --numerics.pair_kernel=scalar --run.threads=2 --contact.cell_motion=excluded --output.dir=" +
-      out("faster") + " > /dev/null 2>&1";
-  ASSERT_EQ(std::system(faster.c_str()), 0);
-  const Result r = runProgram(
-      GRAINLOG_REANALYZE, "compare " + logDir() + " " + out("faster") + " --deltas 0.3,0.1 --out " + out("compare"));
+  // `faster`: run's packing at 1e-4, by the scalar kernel on two threads, with
+  // contact.cell_motion = excluded.
+  const std::string faster = (log_dir_ / "faster").string();
+  const Result r = runProgram(GRAINLOG_REANALYZE,
+                              "compare " + logDir() + " " + faster + " --deltas 0.3,0.1 --out " + out("compare"));
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_NE(r.output.find("biaxial.dsigma1=2e-05"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("biaxial.dsigma1=0.0001"), std::string::npos) << r.output;
@@ -470,7 +440,7 @@ TEST_F(Multiscale, CompareLabelsLogsByTheirDifferingKeys) {
   // A log older than a key has no value of it: the key labels no log while
   // the logs that have it agree (contact.lever_arm, left out of one
   // summary's config here, is at the same default in both).
-  const Result made = runProgram(GRAINLOG_REANALYZE, "summarize " + out("faster") + " --out " + out("faster.h5"));
+  const Result made = runProgram(GRAINLOG_REANALYZE, "summarize " + faster + " --out " + out("faster.h5"));
   ASSERT_EQ(made.exit_code, 0) << made.output;
   grainlog::log::RunSummary older = grainlog::log::readRunSummary(out("faster.h5"));
   const size_t line = older.config_ini.find("lever_arm = contact_point\n");

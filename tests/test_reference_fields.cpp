@@ -12,21 +12,18 @@
 // The fast paths share none of this code (the mesh's copies, the unwrapped
 // positions, the per-contact loop, CGAL's regular triangulation).
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <Eigen/LU>
 #include <cmath>
-#include <cstdlib>
-#include <filesystem>
 #include <string>
 #include <vector>
 
+#include "fixture_logs.h"
 #include "grainlog/log_format/run_log.h"
 #include "grainlog/reanalysis/coarse_graining.h"
 #include "grainlog/reanalysis/element_strain.h"
 #include "grainlog/reanalysis/multiscale.h"
 
-namespace fs = std::filesystem;
 namespace gr = grainlog::reanalysis;
 using gr::Tensor2;
 using gr::Vec2;
@@ -164,30 +161,17 @@ void expectSameCurves(const std::vector<gr::ScalePoint>& fast, const std::vector
   }
 }
 
+// On the fixture set `fields` (tests/fixtures/make_logs.sh, made once per
+// ctest run): `short`, a biaxial test of 200 grains to tau = 1.5 from a
+// packing that the preparation stirred, so grains have crossed the boundary
+// before any window starts.
 class ReferenceFields : public ::testing::Test {
  protected:
-  // A short biaxial test of 200 grains from a packing that the preparation
-  // stirred: grains have crossed the boundary before any window starts.
-  static void SetUpTestSuite() {
-    dir_ = fs::temp_directory_path() / ("grainlog_reference_" + std::to_string(::getpid()));
-    fs::remove_all(dir_);
-    const std::string sim = std::string(GRAINLOG_SIM) +
-                            " --grains.count=200 --prepare.phi_initial=0.6 "
-                            "--prepare.inertial_number=0.1 --output.macro_every=200 ";
-    const std::string prepare = sim + "--run.protocol=prepare --output.dir=" + (dir_ / "packing").string();
-    const std::string biaxial =
-        sim + "--run.protocol=biaxial --grains.from_file=" + (dir_ / "packing" / "prepared.h5").string() +
-        " --biaxial.dsigma1=2e-5 --biaxial.stop_tau=1.5 --output.snapshot_every_eps1=2e-4"
-        " --output.dir=" +
-        (dir_ / "run").string();
-    ASSERT_EQ(std::system((prepare + " > /dev/null 2>&1").c_str()), 0);
-    ASSERT_EQ(std::system((biaxial + " > /dev/null 2>&1").c_str()), 0);
-  }
-  static void TearDownTestSuite() { fs::remove_all(dir_); }
+  void SetUp() override { ASSERT_TRUE(grainlog::testing::fixtureSetIsWhole("fields")); }
 
   // Windows from the first snapshot, a later one, to some snapshots after.
   static std::vector<std::pair<grainlog::log::StateRecord, grainlog::log::StateRecord>> windows() {
-    const grainlog::log::RunLogReader reader((dir_ / "run").string());
+    const grainlog::log::RunLogReader reader((grainlog::testing::fixtureSet("fields") / "short").string());
     const auto& s = reader.snapshots();
     EXPECT_GE(s.size(), 6u);
     std::vector<std::pair<grainlog::log::StateRecord, grainlog::log::StateRecord>> w;
@@ -196,11 +180,7 @@ class ReferenceFields : public ::testing::Test {
     w.emplace_back(reader.readSnapshot(s[s.size() / 2]), reader.readSnapshot(s[s.size() - 1]));
     return w;
   }
-
-  static fs::path dir_;
 };
-
-fs::path ReferenceFields::dir_;
 
 }  // namespace
 

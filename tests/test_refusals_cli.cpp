@@ -2,8 +2,16 @@
 // stream with the file and byte offset (exit 1), and a run without an
 // outcome unless given --allow-unfinished, the same run twice, an
 // interrupted write's temporary and members of different experiments
-// (exit 2, bad input), each with a message that names what is wrong. On two short biaxial tests of 150
-// grains that differ by their seed, and a third at another dsigma1.
+// (exit 2, bad input), each with a message that names what is wrong. On
+// the fixture set `refusals` (tests/fixtures/make_logs.sh): short biaxial
+// tests of 150 grains that differ by their seed, a third at another
+// dsigma1, and runs continuing or repeating them. The set is made once per
+// ctest run, by the Release engine where the suite is the sanitizers': the
+// tests check the analysis programs' refusals, and those run under them.
+// The engine's paths that made the set run under the sanitizers elsewhere:
+// a whole run and a test from a packing file in
+// Fixtures.ThisBuildsEngineWritesThem, a continued preparation in
+// PreparedRun.*.
 #include <gtest/gtest.h>
 
 #include <cstdint>
@@ -12,6 +20,7 @@
 #include <fstream>
 #include <vector>
 
+#include "fixture_logs.h"
 #include "grainlog/log_format/block_stream.h"
 #include "grainlog/log_format/run_log.h"
 #include "grainlog/log_format/run_summary.h"
@@ -25,21 +34,10 @@ namespace {
 
 class Refusals : public grainlog::testing::ScratchDirectory {
  protected:
-  static void SetUpTestSuite() {
-    base_ = fs::temp_directory_path() / ("grainlog_refusals_" + std::to_string(::getpid()));
-    fs::remove_all(base_);
-    const std::string sim = std::string(GRAINLOG_SIM) +
-                            " --grains.count=150 --prepare.phi_initial=0.6 --prepare.inertial_number=0.1"
-                            " --output.macro_every=200 --biaxial.stop_tau=2.2 ";
-    for (const auto& [name, args] :
-         std::vector<std::pair<std::string, std::string>>{{"a", "--grains.seed=1 --biaxial.dsigma1=2e-5"},
-                                                          {"b", "--grains.seed=2 --biaxial.dsigma1=2e-5"},
-                                                          {"fast", "--grains.seed=3 --biaxial.dsigma1=4e-5"}}) {
-      const std::string command = sim + args + " --output.dir=" + (base_ / name).string() + " > /dev/null 2>&1";
-      ASSERT_EQ(std::system(command.c_str()), 0) << command;
-    }
+  void SetUp() override {
+    ScratchDirectory::SetUp();
+    ASSERT_TRUE(grainlog::testing::fixtureSetIsWhole("refusals"));
   }
-  static void TearDownTestSuite() { fs::remove_all(base_); }
 
   static std::string log(const std::string& name) { return (base_ / name).string(); }
   Result reanalyze(const std::string& args) const { return runProgram(GRAINLOG_REANALYZE, args); }
@@ -59,10 +57,8 @@ class Refusals : public grainlog::testing::ScratchDirectory {
     return offsets;
   }
 
-  static fs::path base_;
+  inline static const fs::path base_ = grainlog::testing::fixtureSet("refusals");
 };
-
-fs::path Refusals::base_;
 
 // Every analysis command, on one log (or summary) `input`.
 std::vector<std::string> analyses(const std::string& input, const std::string& out) {
@@ -164,15 +160,8 @@ TEST_F(Refusals, TheRunIdTellsRunsOfOneConfigApart) {
   EXPECT_EQ(twice.exit_code, 2) << twice.output;
   EXPECT_NE(twice.output.find("are the same run (run id " + run_id + ")"), std::string::npos) << twice.output;
 
-  const std::string biaxial = std::string(GRAINLOG_SIM) +
-                              " --run.protocol=biaxial --grains.from_file=" + out("packing.h5") +
-                              " --output.macro_every=200 --biaxial.stop_tau=2.2 --biaxial.dsigma1=2e-5 --output.dir=";
-  for (const char* name : {"a", "b"}) {
-    fs::copy_file(base_ / name / "prepared.h5", out("packing.h5"), fs::copy_options::overwrite_existing);
-    const std::string command = biaxial + out(std::string("on_") + name) + " > /dev/null 2>&1";
-    ASSERT_EQ(std::system(command.c_str()), 0) << command;
-  }
-  const Result two = reanalyze("chi4 " + out("on_a") + " " + out("on_b") + " --out " + out("chi4_two"));
+  // on_a and on_b: one config, on a's and b's packing held in turn by one path.
+  const Result two = reanalyze("chi4 " + log("on_a") + " " + log("on_b") + " --out " + out("chi4_two"));
   EXPECT_EQ(two.exit_code, 0) << two.output;
 }
 
@@ -205,17 +194,11 @@ TEST_F(Refusals, DifferentExperimentsArePooledOnlyWhenAsked) {
 // a run that prepares its packing itself, and a key a config lacks because
 // the engine writes it only away from its default is at that default.
 TEST_F(Refusals, EnsemblesCompareWhatEachConfigMeans) {
-  const std::string continued =
-      std::string(GRAINLOG_SIM) +
-      " --grains.count=150 --prepare.phi_initial=0.6 --prepare.inertial_number=0.1"
-      " --output.macro_every=200 --biaxial.stop_tau=2.2 --grains.seed=3 --biaxial.dsigma1=2e-5"
-      " --run.protocol=biaxial --grains.from_run=" +
-      log("fast") + " --output.dir=";
-  ASSERT_EQ(std::system((continued + out("c") + " > /dev/null 2>&1").c_str()), 0);
-  ASSERT_EQ(std::system((continued + out("excluded") + " --contact.cell_motion=excluded > /dev/null 2>&1").c_str()), 0);
-  const Result pooled = reanalyze("chi4 " + log("a") + " " + log("b") + " " + out("c") + " --out " + out("chi4"));
+  // c and excluded continue fast's preparation at a's rate, the second with
+  // contact.cell_motion = excluded.
+  const Result pooled = reanalyze("chi4 " + log("a") + " " + log("b") + " " + log("c") + " --out " + out("chi4"));
   EXPECT_EQ(pooled.exit_code, 0) << pooled.output;
-  const Result mixed = reanalyze("chi4 " + log("a") + " " + out("excluded") + " --out " + out("chi4_mixed"));
+  const Result mixed = reanalyze("chi4 " + log("a") + " " + log("excluded") + " --out " + out("chi4_mixed"));
   EXPECT_EQ(mixed.exit_code, 2) << mixed.output;
   EXPECT_NE(mixed.output.find("different experiments (contact.cell_motion = included and excluded)"), std::string::npos)
       << mixed.output;
@@ -225,16 +208,9 @@ TEST_F(Refusals, EnsemblesCompareWhatEachConfigMeans) {
 // run's test again, and so is the continuation of a copy of it: pooled,
 // either would count one sample twice, though no two of their ids agree.
 TEST_F(Refusals, AContinuedRunIsTheSameRunAsTheTestItRepeats) {
-  const std::string continuing =
-      std::string(GRAINLOG_SIM) +
-      " --grains.count=150 --prepare.phi_initial=0.6 --prepare.inertial_number=0.1"
-      " --output.macro_every=200 --biaxial.stop_tau=2.2 --grains.seed=3 --biaxial.dsigma1=4e-5"
-      " --run.protocol=biaxial --grains.from_run=";
-  const std::string copy = copyOf("fast");
-  ASSERT_EQ(std::system((continuing + log("fast") + " --output.dir=" + out("again") + " > /dev/null 2>&1").c_str()), 0);
-  ASSERT_EQ(std::system((continuing + copy + " --output.dir=" + out("from_copy") + " > /dev/null 2>&1").c_str()), 0);
+  // again and from_copy repeat fast's test, from fast and from a copy of it.
   for (const auto& [first, second] : std::vector<std::pair<std::string, std::string>>{
-           {log("fast"), out("again")}, {out("again"), log("fast")}, {out("again"), out("from_copy")}}) {
+           {log("fast"), log("again")}, {log("again"), log("fast")}, {log("again"), log("from_copy")}}) {
     const Result r = reanalyze("chi4 " + log("a") + " " + first + " " + second + " --out " + out("chi4"));
     EXPECT_EQ(r.exit_code, 2) << r.output;
     EXPECT_NE(r.output.find(second + " and " + first +

@@ -10,6 +10,7 @@
 #include <set>
 #include <vector>
 
+#include "fixture_logs.h"
 #include "grainlog/log_format/run_log.h"
 #include "grainlog/log_format/state_file.h"
 #include "program_runner.h"
@@ -21,17 +22,15 @@ using grainlog::testing::Result;
 
 namespace {
 
-// A packing of 100 grains, prepared once for the whole suite.
+// The tests start from a packing of 100 grains: the fixture set `runlog`
+// (tests/fixtures/make_logs.sh), prepared once per ctest run. Every run
+// they resume, kill or compare is their own, by the suite's own engine.
 class RunLog : public grainlog::testing::ScratchDirectory {
  protected:
-  static void SetUpTestSuite() {
-    packing_dir_ = fs::temp_directory_path() / ("grainlog_runlog_packing_" + std::to_string(::getpid()));
-    fs::remove_all(packing_dir_);
-    const std::string command = std::string(GRAINLOG_SIM) + " " + kPrepare +
-                                " --run.protocol=prepare --output.dir=" + packing_dir_.string() + " > /dev/null 2>&1";
-    ASSERT_EQ(std::system(command.c_str()), 0);
+  void SetUp() override {
+    ScratchDirectory::SetUp();
+    ASSERT_TRUE(grainlog::testing::fixtureSetIsWhole("runlog"));
   }
-  static void TearDownTestSuite() { fs::remove_all(packing_dir_); }
 
   static constexpr const char* kPrepare =
       "--grains.count=100 --prepare.phi_initial=0.6 --prepare.inertial_number=0.1 --output.macro_every=200";
@@ -115,10 +114,8 @@ class RunLog : public grainlog::testing::ScratchDirectory {
     return static_cast<size_t>(std::count(text.begin(), text.end(), '\n'));
   }
 
-  static fs::path packing_dir_;
+  inline static const fs::path packing_dir_ = grainlog::testing::fixtureSet("runlog") / "packing";
 };
-
-fs::path RunLog::packing_dir_;
 
 }  // namespace
 
