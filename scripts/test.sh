@@ -6,32 +6,65 @@
 # plain x86-64 (and x86-64-v3 on AVX-512) and the scalar pair kernel write
 # the same log as the main build, then fuzzes the log
 # reader with libFuzzer (clang) for GRAINLOG_FUZZ_SECONDS (30). GRAINLOG_SKIP_SANITIZERS=1 skips the extras.
+# At the end (also after a failure) it prints each phase's wall time and the
+# ten costliest tests of each ctest suite, from ctest's own log.
 #   scripts/test.sh
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 cd "$root"
 jobs=$(nproc 2>/dev/null || echo 2)
+
+phase_report=()
+phase_name=
+phase_start=$SECONDS
+phase() {  # NAME: ends the phase under way (its time kept) and starts NAME
+  [ -z "$phase_name" ] || phase_report+=("$(printf '%6d s  %s' $((SECONDS - phase_start)) "$phase_name")")
+  phase_name=$1
+  phase_start=$SECONDS
+}
+report() {
+  phase ""
+  echo "test.sh: phase times (wall, $jobs cores)"
+  printf '  %s\n' "${phase_report[@]}"
+  printf '%6d s  in all\n' "$SECONDS"
+  for b in build build-sanitize build-tsan; do
+    [ -f "$b/Testing/Temporary/LastTest.log" ] || continue
+    echo "test.sh: the costliest tests of $b"
+    scripts/costliest_tests.sh "$b" 10 | sed 's/^/  /'
+  done
+}
+trap report EXIT
+
+phase "set-up and Release build"
 # clang for the fuzzer, clang-tidy for the naming rules; pytest, pandas and
 # the clients the exports are tested with (MDAnalysis, VTK) for the Python
 # package's suite.
 GRAINLOG_EXTRA_PACKAGES="clang libclang-rt-dev clang-tidy python3-pytest python3-pandas python3-mdanalysis python3-vtk9 ${GRAINLOG_EXTRA_PACKAGES:-}" \
   scripts/setup.sh
+phase "Release suite"
 ctest --test-dir build --output-on-failure -j "$jobs"
 if [ "${GRAINLOG_SKIP_SANITIZERS:-0}" != 1 ]; then
+  # The suite again under the sanitizers. The logs its command-line tests
+  # only read, and the runs beneath the campaign tests, come from the
+  # Release build's engine (the same bits: Fixtures.ThisBuildsEngineWritesThem).
+  phase "sanitizer build"
   cmake -S . -B build-sanitize -DCMAKE_BUILD_TYPE=RelWithDebInfo -DGRAINLOG_SANITIZE=ON -DGRAINLOG_VALIDATE=ON \
-    -DGRAINLOG_BUILD_BENCH=OFF
+    -DGRAINLOG_BUILD_BENCH=OFF -DGRAINLOG_FIXTURE_PROGRAMS_DIR="$root/build"
   cmake --build build-sanitize -j "$jobs"
+  phase "sanitizer suite"
   ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 LSAN_OPTIONS="suppressions=$root/tests/lsan.supp" \
     ctest --test-dir build-sanitize --output-on-failure -j "$jobs"
 
+  phase "ThreadSanitizer build and tests"
   # The step's own threads under ThreadSanitizer: the team, and the passes
   # whose work it shares out (any thread count, any shares, the same bits).
   cmake -S . -B build-tsan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS=-fsanitize=thread \
     -DCMAKE_EXE_LINKER_FLAGS=-fsanitize=thread -DGRAINLOG_BUILD_BENCH=OFF
   cmake --build build-tsan --target grainlog_tests -j "$jobs"
-  TSAN_OPTIONS=halt_on_error=1 build-tsan/tests/grainlog_tests --gtest_brief=1 \
-    --gtest_filter='ThreadTeam.*:WorkSplit.*:ParallelPass.*:Determinism.*:ReducedModels.*:VectorPairs.*'
+  TSAN_OPTIONS=halt_on_error=1 ctest --test-dir build-tsan --output-on-failure -j "$jobs" \
+    -R '^(ThreadTeam|WorkSplit|ParallelPass|Determinism|ReducedModels|VectorPairs)\.'
 
+  phase "naming rules"
   scripts/check_naming.sh build
 
   # The same bits on any instruction set and either pair kernel: grainlog-sim
@@ -40,6 +73,7 @@ if [ "${GRAINLOG_SKIP_SANITIZERS:-0}" != 1 ]; then
   # for x86-64-v3 (AVX2, four lanes) writes the main build's stream, and so
   # does the scalar pair kernel, in both arithmetics, through the
   # preparation and into the frictional biaxial test.
+  phase "instruction-set builds and checks"
   isa_builds="build-x86-64"
   cmake -S . -B build-x86-64 -DGRAINLOG_X86_64_V3=OFF -DGRAINLOG_BUILD_TESTS=OFF -DGRAINLOG_BUILD_BENCH=OFF
   cmake --build build-x86-64 --target grainlog-sim -j "$jobs"
@@ -63,6 +97,7 @@ if [ "${GRAINLOG_SKIP_SANITIZERS:-0}" != 1 ]; then
     echo "isa check: $precision, the scalar kernel and the builds $isa_builds write the main build's stream"
   done
 
+  phase "fuzzer build and run"
   # Fuzz the stream reader, seeded with the stream of a small real run.
   CC=clang CXX=clang++ cmake -S . -B build-fuzz -DCMAKE_BUILD_TYPE=RelWithDebInfo -DGRAINLOG_FUZZ=ON
   cmake --build build-fuzz -j "$jobs"

@@ -1,0 +1,54 @@
+#!/usr/bin/env bash
+# Runs the test command as CI does: a clean clone of COMMIT in a fresh
+# Debian 12 root that has nothing but git, `bash .ci/run` there, every
+# line of its output stamped with the seconds since the start, and the
+# wall time at the end. Needs root and debootstrap (Debian's package).
+#   scripts/ci_in_fresh_root.sh ROOT_DIR [COMMIT]   (default HEAD)
+# ROOT_DIR must not exist; it is made with debootstrap, or copied from
+# GRAINLOG_PRISTINE_ROOT (a root made so before) when that is set, and
+# removed afterwards unless GRAINLOG_KEEP_ROOT=1. The stamped output goes to
+# ROOT_DIR.log.
+set -euo pipefail
+root=$(cd "$(dirname "$0")/.." && pwd)
+target=${1:?usage: scripts/ci_in_fresh_root.sh ROOT_DIR [COMMIT]}
+commit=$(git -C "$root" rev-parse "${2:-HEAD}")
+[ ! -e "$target" ] || { echo "ci_in_fresh_root: $target exists" >&2; exit 2; }
+
+if [ -n "${GRAINLOG_PRISTINE_ROOT:-}" ]; then
+  cp -a "$GRAINLOG_PRISTINE_ROOT" "$target"
+else
+  debootstrap --variant=minbase --include=git,ca-certificates bookworm "$target" http://deb.debian.org/debian
+fi
+# The host's package sources (with its updates and security suites), and
+# its resolver, as a CI image has them.
+if [ -d /etc/apt/sources.list.d ] && ls /etc/apt/sources.list.d/*.sources > /dev/null 2>&1; then
+  rm -f "$target/etc/apt/sources.list"
+  cp /etc/apt/sources.list.d/*.sources "$target/etc/apt/sources.list.d/"
+fi
+cp /etc/resolv.conf "$target/etc/resolv.conf"
+
+unmount() {
+  for m in dev/pts dev proc sys; do umount -l "$target/$m" 2> /dev/null || true; done
+}
+trap unmount EXIT
+mount -t proc proc "$target/proc"
+mount -t sysfs sys "$target/sys"
+mount --bind /dev "$target/dev"
+mount --bind /dev/pts "$target/dev/pts"
+
+git clone -q --no-local "$root" "$target/ci/grainlog"
+git -C "$target/ci/grainlog" checkout -q "$commit"
+
+start=$(date +%s)
+set +e
+chroot "$target" /usr/bin/env -i HOME=/root PATH=/usr/sbin:/usr/bin:/sbin:/bin LANG=C.UTF-8 \
+  bash -c 'cd /ci/grainlog && bash .ci/run' 2>&1 |
+  while IFS= read -r line; do printf -v now '%(%s)T' -1; printf '%5d %s\n' $((now - start)) "$line"; done > "$target.log"
+status=${PIPESTATUS[0]}
+set -e
+end=$(date +%s)
+echo "ci_in_fresh_root: $commit exit $status in $((end - start)) s (stamped output: $target.log)"
+unmount
+trap - EXIT
+[ "${GRAINLOG_KEEP_ROOT:-0}" = 1 ] || rm -rf "$target"
+exit "$status"
