@@ -9,4 +9,4 @@ count=${2:-10}
 [ -f "$log" ] || { echo "costliest_tests.sh: no ctest log at $log" >&2; exit 1; }
 awk '/^[0-9]+\/[0-9]+ Testing: / { name = $3 }
      /^Test time = / && name != "" { printf "%9.2f s  %s\n", $4, name; name = "" }' "$log" |
-  sort -rn | head -n "$count"
+  sort -rn | awk -v count="$count" 'NR <= count'  # reads to the end: no SIGPIPE for sort

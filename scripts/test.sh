@@ -33,7 +33,8 @@ report() {
     scripts/costliest_tests.sh "$b" 10 | sed 's/^/  /'
   done
 }
-trap report EXIT
+# The report never changes the command's exit status.
+trap 'status=$?; report || true; exit "$status"' EXIT
 
 phase "set-up and Release build"
 # clang for the fuzzer, clang-tidy for the naming rules; pytest, pandas and
