@@ -5,10 +5,15 @@
 # wall time at the end. Needs root and debootstrap (Debian's package).
 #   scripts/ci_in_fresh_root.sh ROOT_DIR [COMMIT]   (default HEAD)
 # ROOT_DIR must not exist; it is made with debootstrap, or copied from
-# GRAINLOG_PRISTINE_ROOT (a root made so before) when that is set, and
-# removed afterwards unless GRAINLOG_KEEP_ROOT=1. The stamped output goes to
+# GRAINLOG_PRISTINE_ROOT when that is set (a root made so before; one this
+# script ran in, kept with GRAINLOG_KEEP_ROOT=1, gives the run on a machine
+# that already has the packages: its clone is removed first), and removed
+# afterwards unless GRAINLOG_KEEP_ROOT=1. The stamped output goes to
 # ROOT_DIR.log.
 set -euo pipefail
+# The whole script is one block, read before it runs: an edit of this file
+# while a run takes its half hour cannot change what the run does.
+{
 root=$(cd "$(dirname "$0")/.." && pwd)
 target=${1:?usage: scripts/ci_in_fresh_root.sh ROOT_DIR [COMMIT]}
 commit=$(git -C "$root" rev-parse "${2:-HEAD}")
@@ -16,6 +21,7 @@ commit=$(git -C "$root" rev-parse "${2:-HEAD}")
 
 if [ -n "${GRAINLOG_PRISTINE_ROOT:-}" ]; then
   cp -a "$GRAINLOG_PRISTINE_ROOT" "$target"
+  rm -rf "$target/ci"
 else
   debootstrap --variant=minbase --include=git,ca-certificates bookworm "$target" http://deb.debian.org/debian
 fi
@@ -52,3 +58,4 @@ unmount
 trap - EXIT
 [ "${GRAINLOG_KEEP_ROOT:-0}" = 1 ] || rm -rf "$target"
 exit "$status"
+}
