@@ -1,6 +1,9 @@
 // grainlog-campaign driven as a user drives it: a campaign that is killed
 // and restarted loses nothing and repeats nothing; the Slurm script; bad
-// campaign files; failed and busy runs.
+// campaign files; failed and busy runs. In the sanitizer suite the campaign
+// runs under the sanitizers and the runs beneath it are the Release engine's
+// (GRAINLOG_SIM, tests/CMakeLists.txt); the engine's own resume after a kill
+// runs under them in RunLog.*, a continued preparation in PreparedRun.*.
 #include <sys/stat.h>
 
 #include <algorithm>

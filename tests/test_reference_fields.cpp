@@ -162,9 +162,10 @@ void expectSameCurves(const std::vector<gr::ScalePoint>& fast, const std::vector
 }
 
 // On the fixture set `fields` (tests/fixtures/make_logs.sh, made once per
-// ctest run): `short`, a biaxial test of 200 grains to tau = 1.5 from a
-// packing that the preparation stirred, so grains have crossed the boundary
-// before any window starts.
+// ctest run, by the Release engine where the suite is the sanitizers'):
+// `short`, a biaxial test of 200 grains to tau = 1.5 from a packing that the
+// preparation stirred, so grains have crossed the boundary before any window
+// starts.
 class ReferenceFields : public ::testing::Test {
  protected:
   void SetUp() override { ASSERT_TRUE(grainlog::testing::fixtureSetIsWhole("fields")); }
