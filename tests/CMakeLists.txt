@@ -33,17 +33,16 @@ add_test(NAME Fixtures.ThisBuildsEngineWritesThem
                  ${CMAKE_BINARY_DIR}/fixtures_rerun)
 set_tests_properties(Fixtures.ThisBuildsEngineWritesThem PROPERTIES FIXTURES_REQUIRED "logs_refusals;logs_fields")
 
-# gtest_discover_tests for `target`'s suites, each group of suites with the
-# fixture sets it reads (SUITES:SETS, sets joined by '+'), the rest with none.
+# gtest_discover_tests for `target`'s suites, each suite given as SUITE:SET
+# with the fixture set it reads, the rest with none.
 function(grainlog_discover_tests target)
   set(others "")
   foreach(group IN LISTS ARGN)
     string(REPLACE ":" ";" pair "${group}")
     list(GET pair 0 suite)
-    list(GET pair 1 sets)
-    string(REPLACE "+" ";logs_" sets "logs_${sets}")
+    list(GET pair 1 fixture_set)
     gtest_discover_tests(${target} DISCOVERY_TIMEOUT 60 TEST_FILTER "${suite}.*"
-                         PROPERTIES FIXTURES_REQUIRED "${sets}")
+                         PROPERTIES FIXTURES_REQUIRED logs_${fixture_set})
     string(APPEND others ":${suite}.*")
   endforeach()
   if(others)
@@ -119,12 +118,8 @@ add_dependencies(grainlog_campaign_tests grainlog-campaign grainlog-sim grainlog
 # this build; the runs beneath it are GRAINLOG_FIXTURE_PROGRAMS_DIR's engine
 # where that is set (the engine's resume and kills run in this build in
 # RunLog.*), through the campaign's documented GRAINLOG_SIM.
-if(GRAINLOG_FIXTURE_PROGRAMS_DIR)
-  gtest_discover_tests(grainlog_campaign_tests DISCOVERY_TIMEOUT 60
-                       PROPERTIES ENVIRONMENT "GRAINLOG_SIM=${GRAINLOG_FIXTURE_SIM}")
-else()
-  gtest_discover_tests(grainlog_campaign_tests DISCOVERY_TIMEOUT 60)
-endif()
+gtest_discover_tests(grainlog_campaign_tests DISCOVERY_TIMEOUT 60
+                     PROPERTIES ENVIRONMENT "GRAINLOG_SIM=${GRAINLOG_FIXTURE_SIM}")
 
 # The Python package (python/grainlog) against the programs on real logs,
 # with Debian's python3, numpy, h5py, pandas, pytest and the clients
