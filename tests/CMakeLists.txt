@@ -59,6 +59,7 @@ add_executable(grainlog_tests
   test_contact_law.cpp
   test_determinism.cpp
   test_energy.cpp
+  test_fire_steering.cpp
   test_grain_passes.cpp
   test_lammps_berendsen.cpp
   test_lammps_trajectory.cpp

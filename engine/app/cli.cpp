@@ -104,6 +104,9 @@ po::options_description configOptions(EngineConfig& c, WordKeys& words) {
   key(d, "prepare.phi_initial", c.prepare.phi_initial, "packing fraction of the initial random gas");
   key(d, "prepare.inertial_number", c.prepare.inertial_number,
       "cap on the compression rate, as I = |hdot/h| sqrt(mbar/sigma3)");
+  key(d, "prepare.fire_alpha", c.prepare.fire_alpha,
+      "FIRE's steering of the loaded packing toward its enthalpy minimum, alpha (0: off, the contacts' damping "
+      "alone, the paper's; 0.1: FIRE's usual)");
   key(d, "prepare.stress_tolerance", c.prepare.stress_tolerance, "equilibrium: |sigma_aa - sigma3|/sigma3 below this");
   key(d, "prepare.velocity_tolerance", c.prepare.velocity_tolerance,
       "equilibrium: rms velocity / sqrt(sigma3/rho), and the cell's I, below this");

@@ -4,6 +4,7 @@
 add_library(grainlog_physics
   src/contact_forces.cpp
   src/contact_store.cpp
+  src/fire_relaxation.cpp
   src/grain_records.cpp
   src/grains.cpp
   src/integrator.cpp

@@ -28,7 +28,8 @@ bool notInRunIdentity(const std::string& key) {
 }
 
 const std::map<std::string, std::string>& keysWrittenOnlyAwayFromDefault() {
-  static const std::map<std::string, std::string> keys{{"contact.cell_motion", "included"}, {"grains.from_run", ""}};
+  static const std::map<std::string, std::string> keys{
+      {"contact.cell_motion", "included"}, {"grains.from_run", ""}, {"prepare.fire_alpha", "0"}};
   return keys;
 }
 

@@ -86,6 +86,7 @@ StepStatus Simulation::step() {
   computeForces(kinematics.h_new, kinematics.rate, settings_.dt);
   kickSecondHalf();
   updateCell();
+  steer();
   ++step_;
   if constexpr (kValidate) validateStructures();
   return checkHealth();
@@ -177,6 +178,12 @@ void Simulation::updateCell() {
     kickCellSecondHalf(cell_, settings_.dt, internal_stress_);
   else
     rescaleCellBerendsen(cell_, settings_.dt, internal_stress_);
+}
+
+void Simulation::steer() {
+  if (!fire_.on()) return;
+  ScopedPhase timer(profile_, Phase::kSteer);
+  last_steering_ = steerByFire(fire_, grains_, cell_, contacts_, runtime_.kick());
 }
 
 StepStatus Simulation::checkHealth() const {

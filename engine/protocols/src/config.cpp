@@ -199,6 +199,9 @@ void validate(const EngineConfig& c) {
           "prepare.phi_initial", c.prepare.phi_initial,
           "must be in (0, 0.6]: a random gas of disks cannot be placed denser");
   requirePositive("prepare.inertial_number", c.prepare.inertial_number);
+  require(std::isfinite(c.prepare.fire_alpha) && c.prepare.fire_alpha >= 0.0 && c.prepare.fire_alpha < 1.0,
+          "prepare.fire_alpha", c.prepare.fire_alpha,
+          "must be in [0, 1): the share of each velocity turned toward the force (0: off; FIRE's usual 0.1)");
   requirePositive("prepare.stress_tolerance", c.prepare.stress_tolerance);
   requirePositive("prepare.velocity_tolerance", c.prepare.velocity_tolerance);
   requirePositive("prepare.force_tolerance", c.prepare.force_tolerance);

@@ -133,6 +133,10 @@ void configurePreparation(Simulation& sim, const EngineConfig& config) {
   holdStress(cell.axis[1], kSigma3, 0.0);
   // I = rate sqrt(mbar / sigma3) bounds the compression rate of the gas.
   cell.max_strain_rate = config.prepare.inertial_number / std::sqrt(sim.grains().meanMass() / kSigma3);
+  // The steering waits for a packing near balance (mean |F| / mean f_n
+  // about z/2 ~ 2 times its tolerance): a packing still rearranging keeps
+  // its inertia.
+  sim.setFireSteering(FireSteering{config.prepare.fire_alpha, config.prepare.force_tolerance});
 }
 
 PhaseOutcome runPreparation(Simulation& sim, const EngineConfig& config, const PhaseReference& ref, StepBudget& budget,
@@ -181,6 +185,7 @@ PhaseReference phaseReferenceNow(const Simulation& sim, RunPhase phase) {
 void configureBiaxial(Simulation& sim, const EngineConfig& config) {
   sim.setContactLaw(contactLaw(config, config.contact.mu));
   sim.setCellMotionInContacts(config.contact.cell_motion);
+  sim.setFireSteering(FireSteering{});
   const BiaxialConfig& bc = config.biaxial;
   PeriodicCell& cell = sim.cell();
   if (bc.lateral_control == AxisControl::kStress)

@@ -10,6 +10,8 @@
 //   kick         grains' second half kick and kinetic sums
 //   cell         internal stress, the cell's second half kick (or, for a
 //                Berendsen cell, its rescaling)
+//   steer        FIRE's steering of the velocities, when it is set
+//                (fire_relaxation.h: the fast preparation)
 // Damping and tangential increments use the half-step velocities, as is usual
 // in DEM. Protocols (protocols/protocols.h) drive it; it knows nothing of
 // them, and of the threads it knows only its StepRuntime's passes.
@@ -21,6 +23,7 @@
 #include "grainlog/engine/physics/contact_forces.h"
 #include "grainlog/engine/physics/contact_law.h"
 #include "grainlog/engine/physics/contact_store.h"
+#include "grainlog/engine/physics/fire_relaxation.h"
 #include "grainlog/engine/physics/grain_records.h"
 #include "grainlog/engine/physics/grains.h"
 #include "grainlog/engine/physics/integrator.h"
@@ -67,6 +70,13 @@ class Simulation {
   // Whether the contacts see the cell's homogeneous motion (default: they do).
   void setCellMotionInContacts(CellMotionInContacts seen) { cell_motion_ = seen; }
 
+  // FIRE's velocity steering at each step's end (fire_relaxation.h; the
+  // fast preparation of docs/model.md, "Protocols"); off by default.
+  void setFireSteering(const FireSteering& steering) { fire_ = steering; }
+  const FireSteering& fireSteering() const { return fire_; }
+  // What the steering did at the end of the last step.
+  Steered lastSteering() const { return last_steering_; }
+
   const Grains& grains() const { return grains_; }
   Grains& grains() { return grains_; }
   const PeriodicCell& cell() const { return cell_; }
@@ -106,6 +116,7 @@ class Simulation {
   void evaluateWithSpringsHeld();
   void sumInternalStress();
   void updateCell();
+  void steer();
   StepStatus checkHealth() const;
   // The whole-structure checks of validation.h (kValidate builds only).
   void validateStructures();
@@ -113,6 +124,8 @@ class Simulation {
   void assignPairDamping();
 
   Grains grains_;
+  FireSteering fire_;
+  Steered last_steering_ = Steered::kNo;
   PeriodicCell cell_;
   ContactLaw law_;
   CellMotionInContacts cell_motion_ = CellMotionInContacts::kIncluded;

@@ -74,8 +74,12 @@ struct NeighborConfig {
 };
 
 struct PrepareConfig {
-  double phi_initial = 0.4;          // packing fraction of the random dilute gas
-  double inertial_number = 1e-2;     // cap on |hdot/h| sqrt(mbar/sigma3) while compressing
+  double phi_initial = 0.4;       // packing fraction of the random dilute gas
+  double inertial_number = 1e-2;  // cap on |hdot/h| sqrt(mbar/sigma3) while compressing
+  // FIRE's steering alpha once the packing is near force balance
+  // (physics/fire_relaxation.h, docs/model.md "Protocols"); 0: off, the
+  // contacts' damping alone settles the packing (the paper's preparation).
+  double fire_alpha = 0.0;
   double stress_tolerance = 1e-4;    // |sigma_aa - sigma3| / sigma3, each axis
   double velocity_tolerance = 1e-5;  // rms fluctuating velocity / sqrt(sigma3/rho)
   double force_tolerance = 1e-3;     // mean |net force| / mean normal force (non-rattlers)

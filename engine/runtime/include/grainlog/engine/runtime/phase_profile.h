@@ -7,10 +7,10 @@
 namespace grainlog {
 
 // kPairForces includes adding the forces to the grains.
-enum class Phase { kKickDrift, kNeighbors, kPairForces, kKick, kCell, kCount };
+enum class Phase { kKickDrift, kNeighbors, kPairForces, kKick, kCell, kSteer, kCount };
 
 inline const char* phaseName(Phase p) {
-  static const char* const names[] = {"kick_drift", "neighbors", "pair_forces", "kick", "cell"};
+  static const char* const names[] = {"kick_drift", "neighbors", "pair_forces", "kick", "cell", "steer"};
   return names[static_cast<int>(p)];
 }
 
