@@ -2,7 +2,8 @@ find_package(benchmark REQUIRED)
 add_executable(grainlog_kernel_bench kernel_bench.cpp)
 # OpenMP only for the benchmarks that put two simulations side by side.
 target_link_libraries(grainlog_kernel_bench PRIVATE grainlog_engine benchmark::benchmark OpenMP::OpenMP_CXX)
-target_compile_definitions(grainlog_kernel_bench PRIVATE GRAINLOG_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+target_compile_definitions(grainlog_kernel_bench PRIVATE GRAINLOG_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
+                                                         GRAINLOG_BENCH_CACHE_DIR="${CMAKE_CURRENT_BINARY_DIR}/packings")
 
 # The run log's slip-event encoding measured on a real log (docs/log.md).
 find_package(ZLIB REQUIRED)

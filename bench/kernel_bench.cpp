@@ -1,11 +1,11 @@
-// Google Benchmark of the step's kernels on a dense packing.
+// Google Benchmark of the step's kernels on a prepared packing.
 //
 //   build/bench/grainlog_kernel_bench [--benchmark_filter=...]
-//   GRAINLOG_BENCH_PACKING=runs/bench/prepared_10000/prepared.h5 build/bench/grainlog_kernel_bench
+//   GRAINLOG_BENCH_PACKING=runs/paper_10000/prepared.h5 build/bench/grainlog_kernel_bench
 //
-// With GRAINLOG_BENCH_PACKING the kernels run on that packing (bench/throughput.sh
-// prepares one); otherwise on a random gas squeezed affinely to phi = 0.84,
-// which has as many contacts per grain but is not in equilibrium.
+// With GRAINLOG_BENCH_PACKING the kernels run on that packing; otherwise on
+// one of N = 10000 that the first run prepares and keeps in the build
+// folder (bench_packing.h).
 #include <benchmark/benchmark.h>
 #include <omp.h>
 
@@ -15,9 +15,9 @@
 #include <memory>
 #include <vector>
 
+#include "bench_packing.h"
 #include "bench_simulation.h"
 #include "grainlog/engine/packings/packing.h"
-#include "grainlog/engine/packings/packing_generation.h"
 #include "grainlog/engine/physics/contact_forces.h"
 #include "grainlog/engine/physics/integrator.h"
 #include "grainlog/engine/physics/simulation.h"
@@ -26,15 +26,7 @@ using namespace grainlog;
 
 namespace {
 
-Packing benchPacking(int64_t n) {
-  if (const char* path = std::getenv("GRAINLOG_BENCH_PACKING")) return loadPacking(path);
-  Packing p;
-  p.grains = Grains(polydisperseRadii(n, 3.0, 1), 1.0);
-  p.cell = placeRandomGas(p.grains, 0.5, 1);
-  const double squeeze = std::sqrt(0.5 / 0.84);
-  p.cell.h = {p.cell.h[0] * squeeze, p.cell.h[1] * squeeze};
-  return p;
-}
+using bench::benchPacking;
 
 std::unique_ptr<Simulation> benchSimulation(int64_t n, int threads) {
   return bench::initializedSimulation(benchPacking(n), threads);

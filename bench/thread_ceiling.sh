@@ -2,7 +2,8 @@
 # How close two threads come to what this machine gives two cores:
 #   bench/thread_ceiling.sh [REPEATS] [PACKING.h5]
 # Alternates five kernel benchmarks REPEATS times (default 7) on the same
-# packing, on the first two cores: one simulation on one thread
+# packing (PACKING.h5, or else the N = 10000 packing the benchmark
+# prepares once and keeps, bench/bench_packing.h), on the first two cores: one simulation on one thread
 # (BM_Step/N/1/0, on each core in turn, averaged); one on two threads
 # with the shares of each pass following the threads' speed (BM_Step/N/2/0,
 # the engine's default) and with even shares (BM_Step/N/2/1); two
