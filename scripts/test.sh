@@ -86,19 +86,24 @@ if [ "${GRAINLOG_SKIP_SANITIZERS:-0}" != 1 ]; then
     cmake -S . -B build-x86-64-v3 -DGRAINLOG_X86_64_V4=OFF -DGRAINLOG_BUILD_TESTS=OFF -DGRAINLOG_BUILD_BENCH=OFF
     cmake --build build-x86-64-v3 --target grainlog-sim -j "$jobs"
   fi
-  isa_run() {  # BUILD PRECISION KERNEL
-    "$1/engine/grainlog-sim" examples/quick.ini --run.max_steps=360000 --numerics.precision="$2" \
+  # The third scene is the fast preparation (FIRE's steering) and a loading
+  # schedule, in double.
+  isa_run() {  # BUILD SCENE KERNEL
+    local keys="--numerics.precision=$2"
+    [[ $2 == steered ]] && keys="--prepare.fire_alpha=0.001 --biaxial.early_dsigma1=4e-5 --biaxial.early_until_tau=1"
+    # shellcheck disable=SC2086
+    "$1/engine/grainlog-sim" examples/quick.ini --run.max_steps=360000 $keys \
       --numerics.pair_kernel="$3" --output.dir="$1/isa_check_$2_$3" --overwrite > /dev/null
   }
-  for precision in double mixed; do
-    isa_run build "$precision" vector
-    isa_run build "$precision" scalar
-    cmp "build/isa_check_${precision}_vector/stream.glog" "build/isa_check_${precision}_scalar/stream.glog"
+  for scene in double mixed steered; do
+    isa_run build "$scene" vector
+    isa_run build "$scene" scalar
+    cmp "build/isa_check_${scene}_vector/stream.glog" "build/isa_check_${scene}_scalar/stream.glog"
     for b in $isa_builds; do
-      isa_run "$b" "$precision" vector
-      cmp "build/isa_check_${precision}_vector/stream.glog" "$b/isa_check_${precision}_vector/stream.glog"
+      isa_run "$b" "$scene" vector
+      cmp "build/isa_check_${scene}_vector/stream.glog" "$b/isa_check_${scene}_vector/stream.glog"
     done
-    echo "isa check: $precision, the scalar kernel and the builds $isa_builds write the main build's stream"
+    echo "isa check: $scene, the scalar kernel and the builds $isa_builds write the main build's stream"
   done
 
   phase "fuzzer build and run"

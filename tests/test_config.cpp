@@ -1,6 +1,7 @@
 // validate() rejects every invalid value with the key and the value named.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <functional>
 
 #include "grainlog/engine/protocols/config.h"
@@ -52,6 +53,37 @@ TEST(Config, RejectsEachInvalidValueByName) {
   EXPECT_TRUE(rejected([](EngineConfig& c) { c.run.threads = 0; }, "run.threads", "0"));
   EXPECT_TRUE(rejected([](EngineConfig& c) { c.output.macro_every = 0; }, "output.macro_every", "0"));
   EXPECT_TRUE(rejected([](EngineConfig& c) { c.run.protocol = Protocol::kBiaxial; }, "run.protocol", "biaxial"));
+}
+
+TEST(Config, TheFastPreparationAndTheLoadingScheduleAreChecked) {
+  const double nan = std::nan("");
+  EXPECT_TRUE(rejected([](EngineConfig& c) { c.prepare.fire_alpha = 1.0; }, "prepare.fire_alpha", "1"));
+  EXPECT_TRUE(rejected([](EngineConfig& c) { c.prepare.fire_alpha = -1e-3; }, "prepare.fire_alpha", "-0.001"));
+  EXPECT_TRUE(rejected([nan](EngineConfig& c) { c.prepare.fire_alpha = nan; }, "prepare.fire_alpha", "nan"));
+  auto schedule = [](double early, double until) {
+    return [early, until](EngineConfig& c) {
+      c.biaxial.early_dsigma1 = early;
+      c.biaxial.early_until_tau = until;
+    };
+  };
+  EXPECT_NO_THROW({
+    EngineConfig c;
+    schedule(1e-5, 1.1)(c);
+    validate(c);
+  });
+  EXPECT_TRUE(rejected(schedule(1e-6, 1.1), "biaxial.early_dsigma1", "1e-06"));  // not faster than dsigma1
+  EXPECT_TRUE(rejected(schedule(-1e-5, 0.0), "biaxial.early_dsigma1", "-1e-05"));
+  EXPECT_TRUE(rejected(schedule(1e-5, 0.0), "biaxial.early_until_tau", "0"));
+  EXPECT_TRUE(rejected(schedule(1e-5, 4.0), "biaxial.early_until_tau", "4"));  // at stop_tau
+  EXPECT_TRUE(rejected(schedule(1e-5, nan), "biaxial.early_until_tau", "nan"));
+  EXPECT_TRUE(rejected(schedule(0.0, 1.1), "biaxial.early_until_tau", "1.1"));  // without a faster start
+  EXPECT_TRUE(rejected(
+      [&](EngineConfig& c) {
+        schedule(1e-5, 1.1)(c);
+        c.biaxial.control = AxisControl::kStrainRate;
+        c.biaxial.strain_rate = 1e-5;
+      },
+      "biaxial.early_dsigma1", "1e-05"));
 }
 
 TEST(Config, LammpsFormsAreCheckedWhereTheyApply) {

@@ -142,6 +142,35 @@ TEST_F(RunLog, ResumeAfterAStopIsBitIdenticalInBothPhases) {
   expectSameLog("p_whole", "p_split");
 }
 
+// The fast preparation's steering and the loading schedule keep no state
+// of their own beyond what a snapshot holds: a steered preparation stopped
+// mid-way, and a scheduled test stopped before and after its switch,
+// resume to the uninterrupted runs' bytes. The schedule changes the rate
+// where it says: 4e-4 per step to tau = 0.8 (2000 steps), 1e-4 after
+// (12000 more), where a constant 1e-4 takes 20000.
+TEST_F(RunLog, ASteeredPreparationAndAScheduledLoadingResumeBitIdentically) {
+  const std::string prepare =
+      std::string(kPrepare) + " --run.protocol=prepare --prepare.fire_alpha=0.001 --output.snapshot_every_steps=5000 ";
+  ASSERT_EQ(sim(prepare + "--output.dir=" + out("p_whole")).exit_code, 0);
+  const std::string whole = readFile(dir_ / "p_whole" / "result.ini");
+  EXPECT_NE(whole.find("stop_reason = equilibrium"), std::string::npos) << whole;
+  ASSERT_EQ(sim(prepare + "--run.max_steps=33333 --output.dir=" + out("p_split")).exit_code, 0);
+  ASSERT_EQ(sim("--resume " + out("p_split") + " --run.max_steps=100000000").exit_code, 0);
+  expectSameLog("p_whole", "p_split");
+
+  const std::string schedule = " --biaxial.early_dsigma1=4e-4 --biaxial.early_until_tau=0.8";
+  ASSERT_EQ(sim(biaxial("s_whole") + schedule).exit_code, 0);
+  const std::string result = readFile(dir_ / "s_whole" / "result.ini");
+  EXPECT_NE(result.find("final_step = 14000\n"), std::string::npos) << result;
+  for (const char* stop : {"1500", "9321"}) {
+    const std::string split = std::string("s_split_") + stop;
+    ASSERT_EQ(sim(biaxial(split) + schedule + " --run.max_steps=" + stop).exit_code, 0);
+    const Result resumed = sim("--resume " + out(split) + " --run.max_steps=100000000");
+    ASSERT_EQ(resumed.exit_code, 0) << resumed.output;
+    expectSameLog("s_whole", split);
+  }
+}
+
 // The minimal profile keeps every slip onset and macro row of the full log
 // and drops the strain snapshots and most step snapshots: the same events,
 // a fraction of the bytes, and it still resumes bit for bit.

@@ -125,6 +125,11 @@ po::options_description configOptions(EngineConfig& c, WordKeys& words) {
   key(d, "biaxial.lateral_strain_rate", c.biaxial.lateral_strain_rate,
       "hdot_x/h_x under biaxial.lateral_control = strain, extension positive (0: side held fixed)");
   key(d, "biaxial.dsigma1", c.biaxial.dsigma1, "sigma1 increment per time step, units of sigma3 (paper: 1e-6)");
+  key(d, "biaxial.early_dsigma1", c.biaxial.early_dsigma1,
+      "a faster start: sigma1 raised by this per step until the imposed tau/sigma3 reaches biaxial.early_until_tau, "
+      "by biaxial.dsigma1 after (0: dsigma1 throughout, the paper's)");
+  key(d, "biaxial.early_until_tau", c.biaxial.early_until_tau,
+      "the imposed tau/sigma3 where biaxial.early_dsigma1 gives way to biaxial.dsigma1");
   key(d, "biaxial.stop_tau", c.biaxial.stop_tau, "stop when tau/sigma3 = (sigma1 - sigma3)/sigma3 reaches this");
   key(d, "biaxial.stop_eps1", c.biaxial.stop_eps1, "stop when the axial strain eps1 reaches this");
   key(d, "biaxial.stop_inertial_number", c.biaxial.stop_inertial_number,

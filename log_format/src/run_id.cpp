@@ -28,8 +28,11 @@ bool notInRunIdentity(const std::string& key) {
 }
 
 const std::map<std::string, std::string>& keysWrittenOnlyAwayFromDefault() {
-  static const std::map<std::string, std::string> keys{
-      {"contact.cell_motion", "included"}, {"grains.from_run", ""}, {"prepare.fire_alpha", "0"}};
+  static const std::map<std::string, std::string> keys{{"contact.cell_motion", "included"},
+                                                       {"grains.from_run", ""},
+                                                       {"prepare.fire_alpha", "0"},
+                                                       {"biaxial.early_dsigma1", "0"},
+                                                       {"biaxial.early_until_tau", "0"}};
   return keys;
 }
 

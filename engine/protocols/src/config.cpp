@@ -209,6 +209,20 @@ void validate(const EngineConfig& c) {
   require(c.prepare.max_steps >= 1, "prepare.max_steps", c.prepare.max_steps, "must be >= 1");
 
   requireNonNegative("biaxial.dsigma1", c.biaxial.dsigma1);
+  requireNonNegative("biaxial.early_dsigma1", c.biaxial.early_dsigma1);
+  requireNonNegative("biaxial.early_until_tau", c.biaxial.early_until_tau);
+  if (c.biaxial.early_dsigma1 > 0.0) {
+    require(c.biaxial.control == AxisControl::kStress, "biaxial.early_dsigma1", c.biaxial.early_dsigma1,
+            "a loading schedule needs biaxial.control = stress");
+    require(c.biaxial.early_dsigma1 > c.biaxial.dsigma1, "biaxial.early_dsigma1", c.biaxial.early_dsigma1,
+            "must exceed biaxial.dsigma1 (" + formatNumber(c.biaxial.dsigma1) + "): it is the faster start");
+    require(c.biaxial.early_until_tau > 0.0 && c.biaxial.early_until_tau < c.biaxial.stop_tau,
+            "biaxial.early_until_tau", c.biaxial.early_until_tau,
+            "must be in (0, biaxial.stop_tau = " + formatNumber(c.biaxial.stop_tau) + ")");
+  } else {
+    require(c.biaxial.early_until_tau == 0.0, "biaxial.early_until_tau", c.biaxial.early_until_tau,
+            "set only with biaxial.early_dsigma1 > 0");
+  }
   // A stress ramp of zero loads nothing: only run.max_steps would stop the test.
   require(c.run.protocol == Protocol::kPrepare || c.biaxial.control != AxisControl::kStress || c.biaxial.dsigma1 > 0.0,
           "biaxial.dsigma1", c.biaxial.dsigma1,

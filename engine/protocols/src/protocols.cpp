@@ -1,5 +1,6 @@
 #include "grainlog/engine/protocols/protocols.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <functional>
@@ -16,13 +17,15 @@ constexpr int64_t kProgressEvery = 1024;
 using StopRule = std::function<std::optional<StopReason>(const Simulation&, const MacroSample& last, bool sampled)>;
 // Fills what only the phase knows: steps left (estimate) and a detail text.
 using DescribeProgress = std::function<void(const Simulation&, ProgressState&)>;
+// What the phase changes in the loading before each step (its schedule).
+using BeforeStep = std::function<void(Simulation&)>;
 
 // The loop both protocols share: step, sample every macro_every steps (on
 // the global step count, so a resumed run samples the same steps), report
 // progress, and stop on the phase's rule, the step budget or an error.
 PhaseOutcome runPhase(Simulation& sim, const PhaseReference& ref, int64_t macro_every, StepBudget& budget,
                       RunObserver& observer, const StopRule& stop, const DescribeProgress& describe,
-                      const MacroSample* resumed_last) {
+                      const MacroSample* resumed_last, const BeforeStep& before_step = {}) {
   PhaseOutcome out;
   if (resumed_last) {
     out.last = *resumed_last;  // the phase's start was sampled before the snapshot
@@ -46,6 +49,7 @@ PhaseOutcome runPhase(Simulation& sim, const PhaseReference& ref, int64_t macro_
       out.stop_reason = StopReason::kRunMaxSteps;
       break;
     }
+    if (before_step) before_step(sim);
     out.status = sim.step();
     --budget.remaining;
     if (!out.status.ok()) return out;
@@ -92,6 +96,21 @@ void holdStrainRate(AxisLoading& axis, double rate) {
   axis.strain_rate = rate;
   axis.stress_increment = 0.0;
   axis.ramp_step = 0;
+}
+
+bool loadsEarlyFaster(const BiaxialConfig& bc) {
+  return bc.control == AxisControl::kStress && bc.early_dsigma1 > 0.0;
+}
+
+// The loading schedule: once the imposed tau reaches early_until_tau,
+// sigma1 rises by dsigma1 from where it stands. The axis's own state says
+// which part of the schedule it is in, so a resumed run switches where the
+// uninterrupted one did.
+void followLoadingSchedule(Simulation& sim, const BiaxialConfig& bc) {
+  AxisLoading& axial = sim.cell().axis[1];
+  if (axial.stress_increment != bc.early_dsigma1 * kSigma3) return;
+  if (axial.targetStress() - kSigma3 < bc.early_until_tau * kSigma3) return;
+  holdStress(axial, axial.targetStress(), bc.dsigma1 * kSigma3);
 }
 
 }  // namespace
@@ -193,7 +212,7 @@ void configureBiaxial(Simulation& sim, const EngineConfig& config) {
   else
     holdStrainRate(cell.axis[0], bc.lateral_strain_rate);
   if (bc.control == AxisControl::kStress)
-    holdStress(cell.axis[1], kSigma3, bc.dsigma1 * kSigma3);
+    holdStress(cell.axis[1], kSigma3, (loadsEarlyFaster(bc) ? bc.early_dsigma1 : bc.dsigma1) * kSigma3);
   else
     holdStrainRate(cell.axis[1], -bc.strain_rate);  // eps1 counts compression
   cell.max_strain_rate = PeriodicCell::kNoRateCap;
@@ -217,13 +236,18 @@ PhaseOutcome runBiaxial(Simulation& sim, const EngineConfig& config, const Phase
     return std::nullopt;
   };
   DescribeProgress describe = [&](const Simulation& s, ProgressState& p) {
-    if (bc.control == AxisControl::kStress)
-      p.steps_left = bc.dsigma1 > 0 ? static_cast<int64_t>((bc.stop_tau - p.tau) / bc.dsigma1) : -1;
-    else
+    if (bc.control == AxisControl::kStress) {
+      const double early = loadsEarlyFaster(bc) ? std::max(0.0, bc.early_until_tau - p.tau) : 0.0;
+      p.steps_left = bc.dsigma1 > 0 ? static_cast<int64_t>((bc.stop_tau - p.tau - early) / bc.dsigma1 +
+                                                           (early > 0.0 ? early / bc.early_dsigma1 : 0.0))
+                                    : -1;
+    } else
       p.steps_left =
           bc.strain_rate > 0 ? static_cast<int64_t>((bc.stop_eps1 - p.eps1) / (bc.strain_rate * s.dt())) : -1;
   };
-  return runPhase(sim, reference, config.output.macro_every, budget, observer, stop, describe, resumed_last);
+  BeforeStep schedule;
+  if (loadsEarlyFaster(bc)) schedule = [&](Simulation& s) { followLoadingSchedule(s, bc); };
+  return runPhase(sim, reference, config.output.macro_every, budget, observer, stop, describe, resumed_last, schedule);
 }
 
 }  // namespace grainlog

@@ -100,8 +100,13 @@ struct BiaxialConfig {
   double strain_rate = 0.0;  // d eps1 / dt under strain control, compression positive (0: held fixed)
   // The lateral side (x): sigma3 held (stress), or moved at lateral_strain_rate (strain).
   AxisControl lateral_control = AxisControl::kStress;
-  double lateral_strain_rate = 0.0;    // hdot_x / h_x under strain control, extension positive (0: held fixed)
-  double dsigma1 = 1e-6;               // increment of sigma1 per time step, units of sigma3
+  double lateral_strain_rate = 0.0;  // hdot_x / h_x under strain control, extension positive (0: held fixed)
+  double dsigma1 = 1e-6;             // increment of sigma1 per time step, units of sigma3
+  // A faster start (docs/model.md, "Protocols"): sigma1 raised by
+  // early_dsigma1 per step until the imposed tau reaches early_until_tau,
+  // by dsigma1 after; early_dsigma1 = 0: dsigma1 throughout (the paper's).
+  double early_dsigma1 = 0.0;
+  double early_until_tau = 0.0;
   double stop_tau = 4.0;               // stop when tau / sigma3 reaches this
   double stop_eps1 = 0.2;              // stop when the axial strain reaches this
   double stop_inertial_number = 2e-2;  // stop when I (over one macro interval) reaches this
