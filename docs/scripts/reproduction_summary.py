@@ -289,14 +289,15 @@ def costs(results):
         group = os.path.basename(os.path.dirname(grains_folder))
         summary_bytes.setdefault(group, []).append(os.path.getsize(grains_folder))
     has_memory = any(r.get("max_rss_kb") for runs in by_group.values() for r in runs)
-    print("| campaign, group | runs | steps per run | wall s per run (1 core) | ns per particle-step | log GB per run | "
+    print("| campaign, group | runs | steps per run | core-s per run | core-ns per particle-step | log GB per run | "
           "summary kB per run |" + (" peak memory MB per run |" if has_memory else ""))
     print("|---|---|---|---|---|---|---|" + ("---|" if has_memory else ""))
     cost = {}
     for (campaign, group), runs in sorted(by_group.items()):
         grains = int(runs[0]["grains"])
         steps = sum(float(r["steps"]) for r in runs) / len(runs)
-        seconds = sum(float(r["seconds"]) for r in runs) / len(runs)
+        # core-seconds: wall seconds times the run's threads
+        seconds = sum(float(r["seconds"]) * int(r.get("threads") or 1) for r in runs) / len(runs)
         size = sum(float(r["log_bytes"]) for r in runs) / len(runs)
         kb = summary_bytes.get(group, [])
         rss = [float(r["max_rss_kb"]) for r in runs if r.get("max_rss_kb")]

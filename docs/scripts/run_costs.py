@@ -1,6 +1,7 @@
 #!/usr/bin/python3
-"""What each finished run of a campaign cost: steps, wall seconds on one
-core, log bytes and peak memory, from the engine's console (SEED.out) and
+"""What each finished run of a campaign cost: steps, wall seconds, the
+threads it ran on (core-seconds = seconds x threads), log bytes and peak
+memory, from the engine's console (SEED.out) and
 the run's folder (the console's size of the folder at the run's end where
 it gives one: a campaign with drop_snapshots drops them afterwards). Appends to (or creates) a CSV; rows already there are kept. A resumed
 run whose console lacks part of its steps is left out (and dropped from
@@ -13,7 +14,7 @@ import os
 import re
 import sys
 
-FIELDS = ["campaign", "group", "seed", "grains", "steps", "seconds", "log_bytes", "max_rss_kb"]
+FIELDS = ["campaign", "group", "seed", "grains", "steps", "seconds", "threads", "log_bytes", "max_rss_kb"]
 PARTIAL = "partial"  # a finished run whose console lacks some of its steps
 
 
@@ -26,13 +27,14 @@ def first_step(run_dir):
 
 
 def run_cost(run_dir):
-    """(steps, grains, seconds, bytes, peak kB or "") of a finished run, None
+    """(steps, grains, seconds, threads, bytes, peak kB or "") of a finished run, None
     if it is not finished, PARTIAL if its cost is not known."""
     console = run_dir + ".out"
     if not os.path.exists(os.path.join(run_dir, "result.ini")) or not os.path.exists(console):
         return None
     text = open(console).read()
-    found = re.findall(r"(\d+) steps of (\d+) grains in ([0-9.]+) s", text)
+    found = re.findall(r"(\d+) steps of (\d+) grains in ([0-9.]+) s \([0-9.e+]+ particle-steps/s, (\d+) threads?\)",
+                       text)
     if not found:
         return None
     # A run killed and resumed keeps only the parts its console saw whole;
@@ -53,14 +55,23 @@ def run_cost(run_dir):
         size, peak_kb = 0, ""
         for base, _, files in os.walk(os.path.realpath(run_dir)):
             size += sum(os.path.getsize(os.path.join(base, f)) for f in files)
-    return sum(int(f[0]) for f in found), int(found[-1][1]), sum(float(f[2]) for f in found), size, peak_kb
+    threads = {f[3] for f in found}
+    if len(threads) > 1:
+        print("run_costs: %s: its parts ran on %s threads; left out" % (run_dir, " and ".join(sorted(threads))),
+              file=sys.stderr)
+        return PARTIAL
+    return (sum(int(f[0]) for f in found), int(found[-1][1]), sum(float(f[2]) for f in found), int(found[-1][3]),
+            size, peak_kb)
 
 
 def main(table, campaigns):
     rows = {}
     if os.path.exists(table):
         with open(table) as f:
-            rows = {(r["campaign"], r["group"], r["seed"]): r for r in csv.DictReader(f)}
+            # Rows from before the threads column are of one-thread runs
+            # (every committed campaign ran threads_per_run = 1).
+            rows = {(r["campaign"], r["group"], r["seed"]): dict(r, threads=r.get("threads") or "1")
+                    for r in csv.DictReader(f)}
     for campaign in campaigns:
         name = os.path.basename(os.path.normpath(campaign)).replace("campaign_", "")
         for run in sorted(glob.glob(os.path.join(campaign, "*", "seed_*"))):
@@ -73,7 +84,7 @@ def main(table, campaigns):
             if cost is None or cost == PARTIAL:
                 continue
             rows[(name, group, seed)] = dict(zip(FIELDS, [name, group, seed, cost[1], cost[0], "%.1f" % cost[2], cost[3],
-                                                          cost[4]]))
+                                                          cost[4], cost[5]]))
     with open(table, "w", newline="") as f:
         w = csv.DictWriter(f, FIELDS, restval="")
         w.writeheader()
