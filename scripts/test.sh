@@ -61,12 +61,13 @@ if [ "${GRAINLOG_SKIP_SANITIZERS:-0}" != 1 ]; then
 
   phase "ThreadSanitizer build and tests"
   # The step's own threads under ThreadSanitizer: the team, and the passes
-  # whose work it shares out (any thread count, any shares, the same bits).
+  # whose work it shares out (any thread count, any shares, the same bits),
+  # FIRE's steering among them.
   cmake -S . -B build-tsan "${debug_flags[@]}" -DCMAKE_CXX_FLAGS=-fsanitize=thread \
     -DCMAKE_EXE_LINKER_FLAGS=-fsanitize=thread -DGRAINLOG_BUILD_BENCH=OFF
   cmake --build build-tsan --target grainlog_tests -j "$jobs"
   TSAN_OPTIONS=halt_on_error=1 ctest --test-dir build-tsan --output-on-failure -j "$jobs" \
-    -R '^(ThreadTeam|WorkSplit|ParallelPass|Determinism|ReducedModels|VectorPairs)\.'
+    -R '^((ThreadTeam|WorkSplit|ParallelPass|Determinism|ReducedModels|VectorPairs)\.|FireSteering\.SameBits)'
 
   phase "naming rules"
   scripts/check_naming.sh build

@@ -234,6 +234,8 @@ TEST_F(Cli, AKeyAtItsDefaultLeavesTheLogAsItWasBeforeTheKey) {
   ASSERT_EQ(run(tiny("given") + " --contact.cell_motion=included").exit_code, 0);
   ASSERT_EQ(run(tiny("excluded") + " --contact.cell_motion=excluded").exit_code, 0);
   EXPECT_EQ(read(dir_ / "plain" / "run.ini").find("cell_motion"), std::string::npos);
+  for (const char* quiet : {"fire_alpha", "early_dsigma1", "early_until_tau"})
+    EXPECT_EQ(read(dir_ / "plain" / "run.ini").find(quiet), std::string::npos) << quiet;
   EXPECT_EQ(read(dir_ / "given" / "run.ini").find("cell_motion"), std::string::npos);
   EXPECT_NE(read(dir_ / "excluded" / "run.ini").find("cell_motion = excluded\n"), std::string::npos);
   for (const char* name : {"stream.glog", "macro.csv"}) {

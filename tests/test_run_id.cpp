@@ -43,4 +43,20 @@ TEST(RunId, AnySettingOrGrainThatChangesTheNumbersChangesIt) {
   EXPECT_NE(runIdOf(config(""), kRadius, mass), id);
 }
 
+// The engine writes these keys only away from their defaults, so a config
+// without them (every log made before they existed among them) is read at
+// the default: the paper's preparation and loading, a different experiment
+// from a run that set them.
+TEST(RunId, AKeyWrittenOnlyAwayFromItsDefaultIsReadAtItsDefault) {
+  const auto keys = grainlog::log::settingKeysInEffect(config(""));
+  EXPECT_EQ(keys.at("prepare.fire_alpha"), "0");
+  EXPECT_EQ(keys.at("biaxial.early_dsigma1"), "0");
+  EXPECT_EQ(keys.at("biaxial.early_until_tau"), "0");
+  EXPECT_EQ(keys.at("contact.cell_motion"), "included");
+  const auto steered = grainlog::log::settingKeysInEffect(config("") + "[prepare]\nfire_alpha = 0.001\n");
+  EXPECT_EQ(steered.at("prepare.fire_alpha"), "0.001");
+  EXPECT_NE(runIdOf(config("") + "[prepare]\nfire_alpha = 0.001\n", kRadius, kMass),
+            runIdOf(config(""), kRadius, kMass));
+}
+
 }  // namespace
