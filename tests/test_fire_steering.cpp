@@ -63,6 +63,18 @@ TEST(FireSteering, LeavesAPackingFarFromBalanceAlone) {
   EXPECT_EQ(s.grains.state.ux[0], -1.0);
 }
 
+TEST(FireSteering, DecidesAtTheRatioItselfWhicheverGrainsShowIt) {
+  // sum |F| / sum f_n = 0.5 exactly: steered at 0.5, not just below it
+  // (the full sums decide), nor far below it (the first grains decide).
+  for (const auto& [max_force_ratio, expected] :
+       {std::pair{0.5, Steered::kTurned}, std::pair{std::nextafter(0.5, 0.0), Steered::kNo},
+        std::pair{0.2, Steered::kNo}, std::pair{0.1, Steered::kNo}}) {
+    TwoGrains s({0.25, 0.0}, {1.0, 0.0}, {-1.0, 0.0});
+    EXPECT_EQ(steer(s, 0.1, max_force_ratio), expected) << "max_force_ratio " << max_force_ratio;
+    if (expected == Steered::kNo) EXPECT_EQ(s.grains.state.ux[0], 1.0);
+  }
+}
+
 TEST(FireSteering, StopsEveryMotionThatClimbs) {
   TwoGrains s({0.1, 0.0}, {-1.0, 0.5}, {1.0, 0.0});  // power -0.2
   s.cell.hdot = {0.3, -0.2};

@@ -44,18 +44,37 @@ struct Sum {
 };
 
 // Over the touching pairs that push (as the preparation's equilibrium
-// measure counts them, protocols/observables.h).
+// measure counts them, protocols/observables.h). A pair that does not
+// count adds +0, which leaves a sum of pushes unchanged bit for bit: no
+// branch to mispredict.
 double sumNormalForces(const ContactStore& contacts, ParallelPass& pass) {
   return pass
       .reduce<Sum>(contacts.size(),
                    [&](size_t begin, size_t end) {
                      Sum sum;
-                     for (size_t p = begin; p < end; ++p)
-                       if ((contacts.flags[p] & contact_flag::kTouching) && contacts.fn[p] > 0.0)
-                         sum.value += contacts.fn[p];
+                     for (size_t p = begin; p < end; ++p) {
+                       const bool pushes = (contacts.flags[p] & contact_flag::kTouching) && contacts.fn[p] > 0.0;
+                       sum.value += pushes ? contacts.fn[p] : 0.0;
+                     }
                      return sum;
                    })
       .value;
+}
+
+// Whether sum |F| certainly exceeds `limit`, read from as few grains as
+// show it: the terms are never negative, so a partial sum above twice the
+// limit puts the whole sum, in any order of addition, above it (rounding
+// moves a sum of n terms by n ulps, not by half). While the packing
+// compresses and rearranges, the first grains show it and the power sums
+// are skipped; the decision stays the full sums' own.
+bool certainlyAbove(const GrainState& s, size_t n, double limit) {
+  const double twice = 2.0 * limit;
+  double force = 0.0;
+  for (size_t k = 0; k < n; ++k) {
+    force += std::sqrt(s.fx[k] * s.fx[k] + s.fy[k] * s.fy[k]);
+    if (force > twice) return true;
+  }
+  return false;
 }
 
 // The power of the stress imbalance on the cell's sides that follow it
@@ -74,11 +93,12 @@ Steered steerByFire(const FireSteering& steering, Grains& grains, PeriodicCell& 
   if (!steering.on() || !hasInertia(cell)) return Steered::kNo;
   GrainState& s = grains.state;
   const size_t n = grains.size();
-  const PowerSums sums = sumPower(s, n, pass);
   // Near balance when the net forces are a small part of the pairs' pushes;
   // in a gas every collision is unbalanced (the ratio is 2).
   const double normal = sumNormalForces(contacts, pass);
   if (normal <= 0.0) return Steered::kNo;
+  if (certainlyAbove(s, n, steering.max_force_ratio * normal)) return Steered::kNo;
+  const PowerSums sums = sumPower(s, n, pass);
   if (sums.force / normal > steering.max_force_ratio) return Steered::kNo;
   if (sums.power + cellPower(cell) <= 0.0) {
     pass.forEach(n, [&](size_t k) {
