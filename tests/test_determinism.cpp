@@ -73,6 +73,25 @@ TEST(Determinism, OneAndFourThreadsAgreeBitForBit) {
   expectIdentical(one, four);
 }
 
+// The onsets the log records are every pair flagged as one, in pair order:
+// the word-at-a-time scan against the plain one, on a list whose length is
+// not a whole number of words.
+TEST(Determinism, SlipOnsetsAreEveryFlaggedPairInOrder) {
+  Simulation sim = denseGas(1);
+  ASSERT_TRUE(sim.initialize().ok());
+  ASSERT_NE(sim.contacts().size() % 8, 0u) << "a list whose tail is not a whole word";
+  long onsets = 0;
+  for (int k = 0; k < 300; ++k) {
+    ASSERT_TRUE(sim.step().ok());
+    std::vector<uint32_t> flagged;
+    for (size_t p = 0; p < sim.contacts().size(); ++p)
+      if (sim.contacts().flags[p] & contact_flag::kSlipOnset) flagged.push_back(static_cast<uint32_t>(p));
+    ASSERT_EQ(sim.slipOnsets(), flagged) << "step " << k;
+    onsets += static_cast<long>(flagged.size());
+  }
+  EXPECT_GT(onsets, 100);
+}
+
 // The threads' shares of each pass follow their measured speed
 // (ParallelPass), so they differ from run to run; the results must not. Here
 // they are put far from even and then moved mid-run (the pair pass plans

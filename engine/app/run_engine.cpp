@@ -140,8 +140,14 @@ std::string resultIni(StopReason stop_reason, const Simulation& sim, const Prepa
   return out;
 }
 
-void printSummary(const Simulation& sim, int64_t steps, double seconds, StopReason stop_reason, double log_seconds,
-                  double snapshot_seconds) {
+// What the run log cost: the steps' own time on it, and the snapshot
+// thread's time beside them, wall and CPU (wall is CPU plus its waits for
+// fsync and, beside other runs, for a core).
+struct LogCost {
+  double on_steps = 0.0, snapshot_wall = 0.0, snapshot_cpu = 0.0;
+};
+
+void printSummary(const Simulation& sim, int64_t steps, double seconds, StopReason stop_reason, const LogCost& log) {
   const double rate = seconds > 0 ? static_cast<double>(steps) * static_cast<double>(sim.grains().size()) / seconds : 0;
   std::printf("grainlog-sim: %lld steps of %zu grains in %.2f s (%.3g particle-steps/s, %d thread%s); stopped by %s\n",
               static_cast<long long>(steps), sim.grains().size(), seconds, rate, sim.settings().threads,
@@ -159,11 +165,12 @@ void printSummary(const Simulation& sim, int64_t steps, double seconds, StopReas
     for (int t = 0; t < shares.parts(); ++t) std::printf(" %.0f%%", 100.0 * shares.share(t));
     std::printf("\n");
   }
+  auto percent = [&](double part) { return seconds > 0 ? 100.0 * part / seconds : 0.0; };
   std::printf(
       "grainlog-sim: the run log cost the steps %.2f s (%.1f%% of the run); its snapshot thread wrote "
-      "for %.2f s beside them (%.1f%%)\n",
-      log_seconds, seconds > 0 ? 100.0 * log_seconds / seconds : 0.0, snapshot_seconds,
-      seconds > 0 ? 100.0 * snapshot_seconds / seconds : 0.0);
+      "for %.2f s beside them (%.1f%%), %.2f s of it on a CPU (%.1f%%)\n",
+      log.on_steps, percent(log.on_steps), log.snapshot_wall, percent(log.snapshot_wall), log.snapshot_cpu,
+      percent(log.snapshot_cpu));
 }
 
 // What a run needs of the machine: its peak resident memory and the disk
@@ -254,8 +261,9 @@ int runPhases(const EngineConfig& config, Simulation& sim, RunRecorder& recorder
   saveState(dir / "final.h5", sim, ref);
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   writeText(dir / "result.ini", resultIni(outcome.stop_reason, sim, prepared, outcome.last));
-  printSummary(sim, sim.stepCount() - start_step, seconds, outcome.stop_reason, recorder.secondsWritingLog(),
-               recorder.secondsWritingSnapshots());
+  printSummary(sim, sim.stepCount() - start_step, seconds, outcome.stop_reason,
+               LogCost{recorder.secondsWritingLog(), recorder.secondsWritingSnapshots(),
+                       recorder.cpuSecondsWritingSnapshots()});
   printFootprint(dir);
   return kExitOk;
 }

@@ -55,6 +55,7 @@ class RunRecorder : public RunObserver {
   // over), and time the snapshot thread spent writing beside them.
   double secondsWritingLog() const { return seconds_writing_log_; }
   double secondsWritingSnapshots() const { return log_->snapshotSeconds(); }
+  double cpuSecondsWritingSnapshots() const { return log_->snapshotCpuSeconds(); }
 
  private:
   enum class SnapshotReason { kNone, kStepCadence, kStrainCadence };  // a phase start counts as the step cadence

@@ -217,6 +217,10 @@ double RunLogWriter::snapshotSeconds() const {
   return snapshots_->busySeconds();
 }
 
+double RunLogWriter::snapshotCpuSeconds() const {
+  return snapshots_->cpuSeconds();
+}
+
 namespace {
 
 // final_step of a run's result.ini (written by grainlog-sim when the run

@@ -1,6 +1,7 @@
 #include "snapshot_worker.h"
 
 #include <chrono>
+#include <ctime>
 
 #include "grainlog/log_format/state_file.h"
 
@@ -8,6 +9,13 @@ namespace grainlog::log {
 namespace {
 
 constexpr size_t kMaxWaiting = 2;
+
+// The calling thread's CPU time (POSIX): what it ran, not what it waited.
+double threadCpuSeconds() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
 
 }  // namespace
 
@@ -42,6 +50,11 @@ double SnapshotWorker::busySeconds() const {
   return busy_seconds_;
 }
 
+double SnapshotWorker::cpuSeconds() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return cpu_seconds_;
+}
+
 void SnapshotWorker::rethrow() {
   if (failure_) std::rethrow_exception(failure_);
 }
@@ -56,6 +69,7 @@ void SnapshotWorker::run() {
     busy_ = true;
     lock.unlock();
     const auto start = std::chrono::steady_clock::now();
+    const double cpu_start = threadCpuSeconds();
     std::exception_ptr failure;
     try {
       sync_stream_();
@@ -64,9 +78,11 @@ void SnapshotWorker::run() {
       failure = std::current_exception();
     }
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    const double cpu = threadCpuSeconds() - cpu_start;
     lock.lock();
     busy_ = false;
     busy_seconds_ += seconds;
+    cpu_seconds_ += cpu;
     if (failure) failure_ = failure;
     changed_.notify_all();
   }

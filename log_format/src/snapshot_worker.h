@@ -30,8 +30,10 @@ class SnapshotWorker {
   // Waits until every submitted snapshot is written; rethrows the first
   // failure.
   void drain();
-  // Seconds the worker spent writing.
+  // Seconds the worker spent writing, and of them the seconds it ran on a
+  // CPU (the rest it waited: for fsync, or for a core another run held).
   double busySeconds() const;
+  double cpuSeconds() const;
 
  private:
   struct Job {
@@ -47,7 +49,7 @@ class SnapshotWorker {
   std::deque<Job> queue_;
   bool busy_ = false, stopping_ = false;
   std::exception_ptr failure_;
-  double busy_seconds_ = 0.0;
+  double busy_seconds_ = 0.0, cpu_seconds_ = 0.0;
   std::thread thread_;
 };
 

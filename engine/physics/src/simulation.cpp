@@ -1,6 +1,7 @@
 #include "grainlog/engine/physics/simulation.h"
 
 #include <cmath>
+#include <cstring>
 #include <sstream>
 
 #include "grainlog/engine/physics/validation.h"
@@ -114,12 +115,25 @@ void Simulation::setContactLaw(const ContactLaw& law) {
   }
 }
 
+// Onsets are a few pairs in ten thousand: the flags are read eight at a
+// time, and only a word holding one is looked at pair by pair.
 std::vector<uint32_t> Simulation::slipOnsets() const {
   std::vector<uint32_t> onsets;
   if (pair_sums_.slip_onsets == 0) return onsets;
   onsets.reserve(static_cast<size_t>(pair_sums_.slip_onsets));
-  for (size_t p = 0; p < contacts_.size(); ++p)
-    if (contacts_.flags[p] & contact_flag::kSlipOnset) onsets.push_back(static_cast<uint32_t>(p));
+  constexpr uint64_t kOnsetInEveryByte = 0x0101010101010101ull * contact_flag::kSlipOnset;
+  const uint8_t* flags = contacts_.flags.data();
+  const size_t n = contacts_.size();
+  size_t p = 0;
+  for (; p + 8 <= n; p += 8) {
+    uint64_t word;
+    std::memcpy(&word, flags + p, sizeof word);
+    if (!(word & kOnsetInEveryByte)) continue;
+    for (size_t q = p; q < p + 8; ++q)
+      if (flags[q] & contact_flag::kSlipOnset) onsets.push_back(static_cast<uint32_t>(q));
+  }
+  for (; p < n; ++p)
+    if (flags[p] & contact_flag::kSlipOnset) onsets.push_back(static_cast<uint32_t>(p));
   return onsets;
 }
 

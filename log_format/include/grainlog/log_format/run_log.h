@@ -70,8 +70,10 @@ class RunLogWriter {
   void writeSnapshot(StateRecord state, const std::string& program_version, bool flush_first);
   // Waits until every snapshot is on disk; throws if one could not be written.
   void drainSnapshots();
-  // Seconds the snapshot thread spent writing (off the steps' path).
+  // Seconds the snapshot thread spent writing (off the steps' path), and
+  // of them the seconds it ran on a CPU.
   double snapshotSeconds() const;
+  double snapshotCpuSeconds() const;
 
   uint64_t eventCount() const { return events_written_; }
   size_t pendingEvents() const { return pending_events_.size(); }
