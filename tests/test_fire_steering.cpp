@@ -71,7 +71,9 @@ TEST(FireSteering, DecidesAtTheRatioItselfWhicheverGrainsShowIt) {
         std::pair{0.2, Steered::kNo}, std::pair{0.1, Steered::kNo}}) {
     TwoGrains s({0.25, 0.0}, {1.0, 0.0}, {-1.0, 0.0});
     EXPECT_EQ(steer(s, 0.1, max_force_ratio), expected) << "max_force_ratio " << max_force_ratio;
-    if (expected == Steered::kNo) EXPECT_EQ(s.grains.state.ux[0], 1.0);
+    if (expected == Steered::kNo) {
+      EXPECT_EQ(s.grains.state.ux[0], 1.0);
+    }
   }
 }
 

@@ -45,14 +45,15 @@ template <bool kFriction, bool kSkipShared>
 void scatterPair(const ContactStore& c, size_t p, double fx, double fy, double torque_i, double torque_j,
                  GrainState& scatter, ScatterPlan* plan) {
   const uint32_t i = c.i[p], j = c.j[p];
-  if (!kSkipShared || !plan->shared[j]) {
+  const uint8_t sharing = kSkipShared ? plan->pair_sharing[p] : 0;
+  if (!(sharing & ScatterPlan::kGrainJShared)) {
     scatter.fx[j] += fx;
     scatter.fy[j] += fy;
     if constexpr (kFriction) scatter.torque[j] -= torque_j;
   } else {
     leaveInSlot(slotOf(c, *plan, j, 2 * static_cast<uint32_t>(p) + 1), fx, fy, torque_j, plan->pass);
   }
-  if (!kSkipShared || !plan->shared[i]) {
+  if (!(sharing & ScatterPlan::kGrainIShared)) {
     scatter.fx[i] -= fx;
     scatter.fy[i] -= fy;
     if constexpr (kFriction) scatter.torque[i] -= torque_i;
@@ -158,24 +159,26 @@ PairSums evaluateChunkOnVectors(const PairPassContext& pass, const std::vector<G
   };
   if (!scatter) {
     for (size_t k = 0; k < chunk.touching_count; ++k) add_branch(chunk.touching[k]);
-  } else if constexpr (kSkipShared) {
-    for (size_t k = 0; k < chunk.touching_count; ++k) {
-      const size_t q = chunk.touching[k], p = begin + q;
-      add_branch(q);
-      scatterPair<true, true>(c, p, c.force_x[p], c.force_y[p], chunk.torque_i[q], chunk.torque_j[q], *scatter, plan);
-    }
   } else {
-    // scatterPair<true, false> with the arrays' addresses in registers.
+    // scatterPair<true, false> with the arrays' addresses in registers; with
+    // kSkipShared, a pair that reaches a shared grain (a few in a hundred)
+    // takes scatterPair<true, true> instead.
     const uint32_t* pair_i = c.i.data() + begin;
     const uint32_t* pair_j = c.j.data() + begin;
     const double* force_x = c.force_x.data() + begin;
     const double* force_y = c.force_y.data() + begin;
+    const uint8_t* sharing = kSkipShared ? plan->pair_sharing.data() + begin : nullptr;
     double* grain_fx = scatter->fx.data();
     double* grain_fy = scatter->fy.data();
     double* grain_torque = scatter->torque.data();
     for (size_t k = 0; k < chunk.touching_count; ++k) {
       const size_t q = chunk.touching[k];
       add_branch(q);
+      if (kSkipShared && sharing[q] != 0) {
+        scatterPair<true, true>(c, begin + q, force_x[q], force_y[q], chunk.torque_i[q], chunk.torque_j[q], *scatter,
+                                plan);
+        continue;
+      }
       const uint32_t i = pair_i[q], j = pair_j[q];
       const double fx = force_x[q], fy = force_y[q];
       grain_fx[j] += fx;
@@ -351,6 +354,10 @@ ScatterPlan planScatter(const ContactStore& c, size_t grain_count, const Paralle
     }
   }
   plan.slots.assign(slots, SharedForce{});
+  plan.pair_sharing.resize(c.size());
+  for (size_t p = 0; p < c.size(); ++p)
+    plan.pair_sharing[p] = static_cast<uint8_t>((plan.shared[c.i[p]] ? ScatterPlan::kGrainIShared : 0) |
+                                                (plan.shared[c.j[p]] ? ScatterPlan::kGrainJShared : 0));
   return plan;
 }
 

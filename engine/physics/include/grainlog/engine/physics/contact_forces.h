@@ -102,6 +102,11 @@ struct ScatterPlan {
   uint64_t shares_version = 0;          // ParallelPass::sharesVersion() of the shares planned for
   std::vector<size_t> part_begin;       // share t is chunks [part_begin[t], part_begin[t + 1])
   std::vector<uint8_t> shared;          // per grain
+  // Per pair, in pair order: kGrainIShared | kGrainJShared for the pair's
+  // grains that are shared, so that the scatter reads one byte in sequence
+  // for each pair and not two flags of scattered grains.
+  std::vector<uint8_t> pair_sharing;
+  static constexpr uint8_t kGrainIShared = 1, kGrainJShared = 2;
   std::vector<uint32_t> shared_grains;  // ascending
   std::vector<uint32_t> first_slot;     // per grain: where a shared grain's slots begin
   // Written by the passes made with this plan.
