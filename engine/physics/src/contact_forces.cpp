@@ -269,7 +269,7 @@ void packRecordsUnlessCurrent(const PairPassContext& pass, const Grains& grains,
 
 PairSums scatterOnOneThread(const PairPassContext& pass, Grains& grains, ContactStore& contacts, ScatterPlan& plan,
                             GrainRecordSet* records) {
-  zeroGrainForces(grains.state, 0, grains.size());
+  if (!pass.forces_cleared) zeroGrainForces(grains.state, 0, grains.size());
   packRecordsUnlessCurrent(pass, grains, records, 0, grains.size());
   const std::vector<GrainRecord>* lanes_from = records ? &records->records : nullptr;
   PairSums total;
@@ -294,15 +294,20 @@ PairSums scatterOnThreads(const PairPassContext& context, Grains& grains, Contac
   const int members = pass.members();
   std::vector<PairSums> partial(chunks);
   GrainState& s = grains.state;
+  // Unless the step's drift has cleared the forces and written the records,
+  // the members do so first and meet.
+  const bool grains_ready = context.forces_cleared && (!records || records->currentFor(context.step));
   auto member_job = [&](int member) {
     // A team smaller than the plan takes several shares per member: the
     // shares, not the team, fix the bits.
-    for (int t = member; t < parts; t += members) {
-      const size_t first = evenBegin(grains.size(), parts, t), last = evenBegin(grains.size(), parts, t + 1);
-      zeroGrainForces(s, first, last);
-      packRecordsUnlessCurrent(context, grains, records, first, last);
+    if (!grains_ready) {
+      for (int t = member; t < parts; t += members) {
+        const size_t first = evenBegin(grains.size(), parts, t), last = evenBegin(grains.size(), parts, t + 1);
+        zeroGrainForces(s, first, last);
+        packRecordsUnlessCurrent(context, grains, records, first, last);
+      }
+      pass.barrier();
     }
-    pass.barrier();
     for (int t = member; t < parts; t += members) {
       const double start = secondsNow();
       for (size_t c = plan.part_begin[t]; c < plan.part_begin[t + 1]; ++c) {

@@ -1,5 +1,6 @@
 #include "grainlog/engine/physics/integrator.h"
 
+#include <algorithm>
 #include <experimental/simd>
 
 namespace grainlog {
@@ -61,6 +62,12 @@ Lanes displacementsSquared(const GrainState& s, const BuildPositions& built, siz
   dsy -= stdx::rint(dsy);
   const Lanes dx = built.h[0] * dsx, dy = built.h[1] * dsy;
   return dx * dx + dy * dy;
+}
+
+void clearForces(GrainState& s, size_t begin, size_t end) {
+  std::fill(s.fx.begin() + begin, s.fx.begin() + end, 0.0);
+  std::fill(s.fy.begin() + begin, s.fy.begin() + end, 0.0);
+  std::fill(s.torque.begin() + begin, s.torque.begin() + end, 0.0);
 }
 
 template <bool kSpins>
@@ -134,7 +141,7 @@ KineticSums kickGrainsAndMeasure(Grains& grains, double dt_half, ParallelPass& p
 
 double kickDriftAndMeasure(Grains& grains, double dt_half, const CellStepKinematics& cell, double dt,
                            ParallelPass& pass, bool spins, const BuildPositions& built,
-                           std::vector<GrainRecord>* records) {
+                           std::vector<GrainRecord>* records, bool clear_forces) {
   const double scale_x = dt / cell.h_mid[0], scale_y = dt / cell.h_mid[1];
   auto run = [&](auto spins_constant) {
     constexpr bool kSpins = decltype(spins_constant)::value;
@@ -144,6 +151,7 @@ double kickDriftAndMeasure(Grains& grains, double dt_half, const CellStepKinemat
                                          const double largest = kickDriftAndMeasureRange<kSpins>(
                                              grains, dt_half, scale_x, scale_y, built, begin, end);
                                          if (records) packGrainRecords(grains, begin, end, *records);
+                                         if (clear_forces) clearForces(grains.state, begin, end);
                                          return grain_update::Largest{largest};
                                        })
         .value;

@@ -19,6 +19,7 @@ Simulation::Simulation(Grains grains, PeriodicCell cell, ContactLaw law, Simulat
 
 StepStatus Simulation::initialize(const ContactHistory& history) {
   grain_records_.written_at_step = GrainRecordSet::kNever;  // the grains may have moved since any drift
+  forces_cleared_at_step_ = kNotCleared;
   if (StepStatus status = refreshNeighbors(true); !status.ok()) return status;
   contacts_.carryHistory(history.key, history.ft, history.flags);
   evaluateWithSpringsHeld();
@@ -34,6 +35,7 @@ StepStatus Simulation::initialize(const ContactHistory& history) {
 
 StepStatus Simulation::restore(const std::vector<double>& reference_x, const std::vector<double>& reference_y,
                                const std::array<double, 2>& reference_h, const ContactHistory& history) {
+  forces_cleared_at_step_ = kNotCleared;
   if (reference_x.size() != grains_.size() || reference_y.size() != grains_.size())
     return {StepError::kNotFinite, "the saved state has no neighbour-list reference for every grain"};
   Grains at_build = grains_;
@@ -153,8 +155,9 @@ CellStepKinematics Simulation::kickAndDrift(double& max_displacement_squared) {
   }
   max_displacement_squared =
       kickDriftAndMeasure(grains_, 0.5 * settings_.dt, kinematics, settings_.dt, runtime_.kickDrift(),
-                          law_.frictional(), neighbors_.buildPositions(cell_), records);
+                          law_.frictional(), neighbors_.buildPositions(cell_), records, true);
   if (records) grain_records_.written_at_step = step_;
+  forces_cleared_at_step_ = step_;
   return kinematics;
 }
 
@@ -174,9 +177,17 @@ void Simulation::computeForces(const std::array<double, 2>& h, const std::array<
   ScopedPhase timer(profile_, Phase::kPairForces);
   const std::array<double, 2> seen_rate =
       cell_motion_ == CellMotionInContacts::kIncluded ? rate : std::array<double, 2>{0.0, 0.0};
-  const PairPassContext context{law_, h, seen_rate, tangential_dt, settings_.precision, settings_.pair_kernel, step_};
+  const PairPassContext context{law_,
+                                h,
+                                seen_rate,
+                                tangential_dt,
+                                settings_.precision,
+                                settings_.pair_kernel,
+                                step_,
+                                forces_cleared_at_step_ == step_};
   pair_sums_ =
       computePairForcesAndScatter(context, grains_, contacts_, scatter_plan_, grain_records_, runtime_.pairs());
+  forces_cleared_at_step_ = kNotCleared;  // they hold this pass's sums now
 }
 
 // The second half kick, with the kinetic sums of the new velocities.

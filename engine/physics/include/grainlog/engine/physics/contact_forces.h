@@ -65,6 +65,7 @@ struct PairPassContext {
   Precision precision = Precision::kDouble;
   PairKernel kernel = PairKernel::kVector;
   int64_t step = 0;
+  bool forces_cleared = false;  // the grains' forces and torques are zero already (the step's drift cleared them)
 
   bool onVectors() const;
 };

@@ -106,10 +106,13 @@ struct BuildPositions {
 // vector register's width of grains at a time, each lane the operations of
 // grain_update::kick and drift: the same bits as one grain at a time. With
 // `records` (one per grain), each grain's record for the pair pass is
-// written while its values are in the cache (grain_records.h).
+// written while its values are in the cache (grain_records.h). With
+// `clear_forces`, each grain's force and torque are set to zero once its
+// kick has read them, for the pair pass to add into (one pass over the
+// grains fewer, and on several threads one meeting point fewer).
 double kickDriftAndMeasure(Grains& grains, double dt_half, const CellStepKinematics& cell, double dt,
                            ParallelPass& pass, bool spins, const BuildPositions& built,
-                           std::vector<GrainRecord>* records = nullptr);
+                           std::vector<GrainRecord>* records = nullptr, bool clear_forces = false);
 
 // The second half kick, with the kinetic sums of the kicked velocities;
 // spins are kicked only if `spins`.

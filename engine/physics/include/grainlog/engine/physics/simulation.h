@@ -138,6 +138,10 @@ class Simulation {
   long validated_builds_ = -1;    // the neighbour builds validateStructures() has seen
   PhaseProfile profile_;
   int64_t step_ = 0;
+  // The step whose drift set every grain's force and torque to zero, until
+  // the pair pass adds into them.
+  static constexpr int64_t kNotCleared = -1;
+  int64_t forces_cleared_at_step_ = kNotCleared;
   StressTensor internal_stress_;
   PairSums pair_sums_;
   KineticSums kinetic_;
