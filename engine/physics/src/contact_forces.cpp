@@ -280,10 +280,11 @@ PairSums scatterOnOneThread(const PairPassContext& pass, Grains& grains, Contact
   return total;
 }
 
-// One job for the team: each member zeroes its share of the grains, then
-// evaluates its shares of the pairs and scatters to the grains only its
-// pairs reach; after a barrier the shared grains are gathered. Chunk sums
-// are folded in chunk order, as on one thread.
+// One job for the team: unless the step's drift has done it, each member
+// zeroes its share of the grains and packs their records, and the members
+// meet; then each evaluates its shares of the pairs and scatters to the
+// grains only its pairs reach; after a barrier the shared grains are
+// gathered. Chunk sums are folded in chunk order, as on one thread.
 PairSums scatterOnThreads(const PairPassContext& context, Grains& grains, ContactStore& contacts, ScatterPlan& plan,
                           GrainRecordSet* records, ParallelPass& pass) {
   startSlotPass(plan);

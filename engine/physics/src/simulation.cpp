@@ -141,9 +141,10 @@ std::vector<uint32_t> Simulation::slipOnsets() const {
 
 // The cell's half kick and drift first (they need nothing of the grains'),
 // then one pass over the grains: kick, drift, the displacement since the
-// neighbour list's build and, for the vector pair kernel, the grains'
-// records. Each pass over the grains is a job for the threads and a trip
-// through memory; the step makes three.
+// neighbour list's build, for the vector pair kernel the grains' records,
+// and the forces cleared for the pair pass to add into. Each pass over the
+// grains is a job for the threads and a trip through memory; the step
+// makes three.
 CellStepKinematics Simulation::kickAndDrift(double& max_displacement_squared) {
   ScopedPhase timer(profile_, Phase::kKickDrift);
   kickCellFirstHalf(cell_, settings_.dt);
