@@ -211,12 +211,6 @@ int partOfChunk(const ScatterPlan& plan, size_t c) {
          1;
 }
 
-void zeroGrainForces(GrainState& s, size_t begin, size_t end) {
-  std::fill(s.fx.begin() + begin, s.fx.begin() + end, 0.0);
-  std::fill(s.fy.begin() + begin, s.fy.begin() + end, 0.0);
-  std::fill(s.torque.begin() + begin, s.torque.begin() + end, 0.0);
-}
-
 // Grain g's net force and torque from its pairs' stored forces, in pair order.
 void gatherGrain(const ContactLaw& law, const ContactStore& c, const double* radius, GrainState& s, size_t g) {
   double fx = 0.0, fy = 0.0, torque = 0.0;
@@ -269,7 +263,7 @@ void packRecordsUnlessCurrent(const PairPassContext& pass, const Grains& grains,
 
 PairSums scatterOnOneThread(const PairPassContext& pass, Grains& grains, ContactStore& contacts, ScatterPlan& plan,
                             GrainRecordSet* records) {
-  if (!pass.forces_cleared) zeroGrainForces(grains.state, 0, grains.size());
+  if (!pass.forces_cleared) clearForces(grains.state, 0, grains.size());
   packRecordsUnlessCurrent(pass, grains, records, 0, grains.size());
   const std::vector<GrainRecord>* lanes_from = records ? &records->records : nullptr;
   PairSums total;
@@ -304,7 +298,7 @@ PairSums scatterOnThreads(const PairPassContext& context, Grains& grains, Contac
     if (!grains_ready) {
       for (int t = member; t < parts; t += members) {
         const size_t first = evenBegin(grains.size(), parts, t), last = evenBegin(grains.size(), parts, t + 1);
-        zeroGrainForces(s, first, last);
+        clearForces(s, first, last);
         packRecordsUnlessCurrent(context, grains, records, first, last);
       }
       pass.barrier();
@@ -361,9 +355,7 @@ ScatterPlan planScatter(const ContactStore& c, size_t grain_count, const Paralle
   }
   plan.slots.assign(slots, SharedForce{});
   plan.pair_sharing.resize(c.size());
-  for (size_t p = 0; p < c.size(); ++p)
-    plan.pair_sharing[p] = static_cast<uint8_t>((plan.shared[c.i[p]] ? ScatterPlan::kGrainIShared : 0) |
-                                                (plan.shared[c.j[p]] ? ScatterPlan::kGrainJShared : 0));
+  for (size_t p = 0; p < c.size(); ++p) plan.pair_sharing[p] = plan.sharingOf(c.i[p], c.j[p]);
   return plan;
 }
 

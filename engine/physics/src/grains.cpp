@@ -44,6 +44,12 @@ double Grains::maxRadius() const {
   return *std::max_element(props.radius.begin(), props.radius.end());
 }
 
+void clearForces(GrainState& s, size_t begin, size_t end) {
+  std::fill(s.fx.begin() + begin, s.fx.begin() + end, 0.0);
+  std::fill(s.fy.begin() + begin, s.fy.begin() + end, 0.0);
+  std::fill(s.torque.begin() + begin, s.torque.begin() + end, 0.0);
+}
+
 double Grains::minRadius() const {
   return *std::min_element(props.radius.begin(), props.radius.end());
 }

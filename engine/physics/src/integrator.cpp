@@ -1,6 +1,5 @@
 #include "grainlog/engine/physics/integrator.h"
 
-#include <algorithm>
 #include <experimental/simd>
 
 namespace grainlog {
@@ -62,12 +61,6 @@ Lanes displacementsSquared(const GrainState& s, const BuildPositions& built, siz
   dsy -= stdx::rint(dsy);
   const Lanes dx = built.h[0] * dsx, dy = built.h[1] * dsy;
   return dx * dx + dy * dy;
-}
-
-void clearForces(GrainState& s, size_t begin, size_t end) {
-  std::fill(s.fx.begin() + begin, s.fx.begin() + end, 0.0);
-  std::fill(s.fy.begin() + begin, s.fy.begin() + end, 0.0);
-  std::fill(s.torque.begin() + begin, s.torque.begin() + end, 0.0);
 }
 
 template <bool kSpins>

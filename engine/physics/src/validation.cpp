@@ -83,11 +83,8 @@ std::string scatterPlanProblem(const ScatterPlan& plan, const ContactStore& c, s
   }
   if (slots != plan.slots.size()) return "slots for grains that are not shared";
   if (plan.pair_sharing.size() != c.size()) return "a sharing flag per pair is missing";
-  for (size_t p = 0; p < c.size(); ++p) {
-    const uint8_t expected = static_cast<uint8_t>((plan.shared[c.i[p]] ? ScatterPlan::kGrainIShared : 0) |
-                                                  (plan.shared[c.j[p]] ? ScatterPlan::kGrainJShared : 0));
-    if (plan.pair_sharing[p] != expected) return at("a pair's sharing flags", p);
-  }
+  for (size_t p = 0; p < c.size(); ++p)
+    if (plan.pair_sharing[p] != plan.sharingOf(c.i[p], c.j[p])) return at("a pair's sharing flags", p);
   return {};
 }
 

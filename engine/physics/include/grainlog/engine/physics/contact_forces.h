@@ -108,6 +108,10 @@ struct ScatterPlan {
   // for each pair and not two flags of scattered grains.
   std::vector<uint8_t> pair_sharing;
   static constexpr uint8_t kGrainIShared = 1, kGrainJShared = 2;
+  // pair_sharing's byte for a pair of grains i and j, from `shared`.
+  uint8_t sharingOf(uint32_t i, uint32_t j) const {
+    return static_cast<uint8_t>((shared[i] ? kGrainIShared : 0) | (shared[j] ? kGrainJShared : 0));
+  }
   std::vector<uint32_t> shared_grains;  // ascending
   std::vector<uint32_t> first_slot;     // per grain: where a shared grain's slots begin
   // Written by the passes made with this plan.

@@ -50,4 +50,8 @@ class Grains {
   GrainState state;
 };
 
+// Sets the force and torque of grains [begin, end) to zero, for a pass to
+// add into.
+void clearForces(GrainState& s, size_t begin, size_t end);
+
 }  // namespace grainlog
