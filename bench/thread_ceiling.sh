@@ -14,8 +14,9 @@
 # and median particle-steps/s and the ratios to one thread. Alternated with
 # them, arithmetic alone on one core and on two (BM_ArithmeticOnCores):
 # what the two vCPUs give work that never touches memory, so that a ceiling
-# below it is the memory system's. On a shared machine only alternate runs
-# compare.
+# below it is the memory system's. Last, the time a cache line takes to
+# move between the two cores, which sets what the step's shared lines
+# cost. On a shared machine only alternate runs compare.
 set -euo pipefail
 repeats=${1:-7}
 packing=${2:-${GRAINLOG_BENCH_PACKING:-}}
@@ -46,9 +47,20 @@ names=("BM_Step/10000/1/0" "BM_Step/10000/2/0" "BM_Step/10000/2/1"
 arithmetic=("BM_ArithmeticOnCores/1/real_time" "BM_ArithmeticOnCores/2/real_time")
 labels=("one thread" "two threads" "two threads, even shares" "two independent copies" "the same, in lockstep")
 notes=("" "" "" "the ceiling" "a barrier after every step")
+# What a cache line costs to move between the two cores (each round, before
+# the benchmarks): the hand-overs of a two-thread step. On the project's VM
+# the same build gave two threads 1.85x one thread with one placement of its
+# vCPUs and 1.40-1.45x with another, hand-overs of 150-190 ns.
+handover_ns() {
+  taskset -c "$pair" "$bench" --benchmark_filter='^BM_CacheLineHandOver$' --benchmark_min_time=0.2 \
+    --benchmark_format=csv 2>/dev/null |
+    awk -F, 'NR == 1 { for (k = 1; k <= NF; ++k) if ($k == "items_per_second") col = k }
+             NR == 2 { printf "%.0f\n", 1e9 / $col }'
+}
 results=$(mktemp); per_core=$(mktemp)
 trap 'rm -f "$results" "$per_core"' EXIT
 for _ in $(seq "$repeats"); do
+  echo "h $(handover_ns)" >> "$results"
   echo "0 $(rate_on_each_core "${names[0]}")" >> "$results"
   for k in "${!names[@]}"; do
     (( k == 0 )) && continue
@@ -84,3 +96,4 @@ for k in 0 1; do
 done | awk '{ best[NR] = $1; med[NR] = $2 } END {
   printf "arithmetic alone on two cores: %.2fx / %.2fx one core (a ceiling below this is the memory system'"'"'s)\n",
          best[2] / best[1], med[2] / med[1] }'
+awk '$1 == "h" { v = v " " $2 } END { print "a cache line handed from one core to the other, ns by round:" v }' "$results"
