@@ -48,6 +48,7 @@ add_executable(grainlog-reanalyze
   app/multiscale_command.cpp
   app/multiscale_setup.cpp
   app/map_command.cpp
+  app/output_paths.cpp
   app/figures_command.cpp
   app/plot_script.cpp
   app/summarize_command.cpp

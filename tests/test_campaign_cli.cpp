@@ -42,6 +42,16 @@ class Campaign : public grainlog::testing::ScratchDirectory {
   }
   Result campaign(const std::string& args) const { return runProgram(GRAINLOG_CAMPAIGN, args); }
 
+  // c.ini's one run made, then its group's dsigma1 changed in the file
+  // (2e-5 -> 4e-5): the log no longer matches the plan.
+  void runThenChangeTheRate() const {
+    writeCampaign("c.ini", "", 1);
+    ASSERT_EQ(campaign(out("c.ini")).exit_code, 0);
+    std::string text = readFile(dir_ / "c.ini");
+    text.replace(text.find("dsigma1 = 2e-5"), 14, "dsigma1 = 4e-5");
+    write("c.ini", text);
+  }
+
   // c.ini: campaign `name` (seeds from 7) of these groups (group()).
   void writeGroups(const std::string& name, const std::string& groups) const {
     write("c.ini",
@@ -458,13 +468,11 @@ TEST_F(Campaign, ManyProcessesPublishTheManifestAtOnce) {
 // naming the run, the key and both values, and --status says which runs;
 // --replan restart starts them over with the file's config.
 TEST_F(Campaign, AChangedPlanIsRefusedUntilReplanned) {
-  writeCampaign("c.ini", "", 1);
-  ASSERT_EQ(campaign(out("c.ini")).exit_code, 0);
-  std::string text = readFile(dir_ / "c.ini");
-  text.replace(text.find("dsigma1 = 2e-5"), 14, "dsigma1 = 4e-5");
-  write("c.ini", text);
+  runThenChangeTheRate();
+  const std::string manifest = readFile(dir_ / "out/manifest.csv");
   const Result refused = campaign(out("c.ini"));
   EXPECT_EQ(refused.exit_code, 2) << refused.output;
+  EXPECT_EQ(readFile(dir_ / "out/manifest.csv"), manifest) << "a refused pass changes no file of the campaign";
   EXPECT_NE(refused.output.find("run 0 (" + out("out/a/seed_0007") +
                                 "): biaxial.dsigma1 = 2e-05 in the log, 4e-05 in the campaign file"),
             std::string::npos)
@@ -480,4 +488,25 @@ TEST_F(Campaign, AChangedPlanIsRefusedUntilReplanned) {
   EXPECT_NE(replanned.output.find("started over (--replan restart)"), std::string::npos) << replanned.output;
   EXPECT_NE(readFile(dir_ / "out/a/seed_0007/run.ini").find("dsigma1 = 4e-05"), std::string::npos);
   EXPECT_EQ(campaign(out("c.ini")).exit_code, 0) << "the plan and the logs agree again";
+}
+
+// --replan restart never deletes a run that another process is working on
+// (flock(1) holds its lock, as a campaign running it does): refused, naming
+// the run, and nothing removed, the manifest included.
+TEST_F(Campaign, AReplanLeavesARunBeingWorkedOnAlone) {
+  runThenChangeTheRate();
+  const std::string manifest = readFile(dir_ / "out/manifest.csv");
+  const std::string stream = readFile(dir_ / "out/a/seed_0007/stream.glog");
+  const Result r = runProgram("flock", out("out/a/seed_0007.lock") + " " + GRAINLOG_CAMPAIGN + " " + out("c.ini") +
+                                           " --replan restart");
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("run 0 (" + out("out/a/seed_0007") + "): being run by another process"), std::string::npos)
+      << r.output;
+  EXPECT_NE(r.output.find("nothing was removed"), std::string::npos) << r.output;
+  EXPECT_TRUE(readFile(dir_ / "out/a/seed_0007/stream.glog") == stream) << "the run's log is intact";
+  EXPECT_TRUE(fs::exists(dir_ / "out/a/seed_0007/result.ini"));
+  EXPECT_EQ(readFile(dir_ / "out/manifest.csv"), manifest);
+  const Result unheld = campaign(out("c.ini") + " --replan restart");
+  ASSERT_EQ(unheld.exit_code, 0) << "once no one holds it, it is started over\n" << unheld.output;
+  EXPECT_NE(readFile(dir_ / "out/a/seed_0007/run.ini").find("dsigma1 = 4e-05"), std::string::npos);
 }

@@ -53,9 +53,9 @@ std::string firstLine(const std::string& text) {
 // ctest run (by the Release engine where the suite is the sanitizers': these
 // tests check the analysis programs, which run here under them): one
 // biaxial test of 200 grains, T = 100 sqrt(200) = 1414 steps, step
-// snapshots every T and strain snapshots every 2e-4 (`run`), another seed
-// from the same packing for the ensemble commands, which refuse one run
-// twice (`run2`), the same packing loaded faster by other numerics
+// snapshots every T and strain snapshots every 2e-4 (`run`), the same test
+// of a packing of another seed for the ensemble commands, which refuse one
+// run twice (`run2`), the same packing loaded faster by other numerics
 // (`faster`), and one of 100 grains (`small`).
 class Multiscale : public grainlog::testing::ScratchDirectory {
  protected:
@@ -305,7 +305,7 @@ TEST_F(Multiscale, Chi4TableAndFigureFromTheEventStream) {
     previous[row.at("network")] = q;
     EXPECT_GE(std::stod(row.at("chi4")), 0.0);
     EXPECT_GT(std::stod(row.at("nc_mean")), 100.0);
-    EXPECT_EQ(std::stoi(row.at("n_samples")) % 2, 0) << "the same log twice gives samples in pairs";
+    EXPECT_GE(std::stoi(row.at("n_samples")), 2) << "each of the two logs gives its samples";
   }
   EXPECT_LT(previous["all"], 1.0) << "no contact slid in the largest window";
   EXPECT_NE(readFile(dir_ / "chi4" / "chi4_summary.csv").find("major,"), std::string::npos);
@@ -315,11 +315,11 @@ TEST_F(Multiscale, Chi4TableAndFigureFromTheEventStream) {
   }
   EXPECT_GT(fs::file_size(dir_ / "chi4" / "fig6_chi4.png"), 1000u);
 
-  // chi4 of the same log with other readings of the count, into DIR/NAME.
+  // chi4 of the same logs with other readings of the count, into DIR/NAME.
   auto variant = [&](const std::string& args, const char* name) {
-    const Result r =
-        runProgram(GRAINLOG_REANALYZE, "chi4 " + logDir() + " --windows 1e-6,1e-5,1e-4,4e-4 --init-spacing 2e-4 " +
-                                           args + " --out " + out(name));
+    const Result r = runProgram(GRAINLOG_REANALYZE, "chi4 " + logDir() + " " + secondLogDir() +
+                                                        " --windows 1e-6,1e-5,1e-4,4e-4 --init-spacing 2e-4 " + args +
+                                                        " --out " + out(name));
     EXPECT_EQ(r.exit_code, 0) << args << "\n" << r.output;
     return r.exit_code == 0;
   };

@@ -148,6 +148,64 @@ TEST_F(Refusals, TheSameRunTwiceIsRefused) {
   EXPECT_EQ(reanalyze("chi4 " + log("a") + " " + log("b") + " --out " + out("chi4")).exit_code, 0);
 }
 
+// A header's run id is recomputed from the config and grains it holds: a
+// setting edited by hand with the id kept, or an id cut to its stream tag,
+// is refused by the analyses and by a resume, naming the header.
+TEST_F(Refusals, AHeaderWhoseIdIsNotItsConfigsIsRefused) {
+  const std::string edited = copyOf("a"), cut = copyOf("b");
+  grainlog::log::RunHeader header = grainlog::log::readRunHeader(edited + "/header.h5");
+  const std::string id = header.run_id;
+  ASSERT_NE(header.config_ini.find("dsigma1 = 2e-05"), std::string::npos) << header.config_ini;
+  header.config_ini.replace(header.config_ini.find("dsigma1 = 2e-05"), 15, "dsigma1 = 4e-05");
+  grainlog::log::writeRunHeader(edited + "/header.h5", header);
+  header = grainlog::log::readRunHeader(cut + "/header.h5");
+  header.run_id = "00000000" + header.run_id.substr(8);
+  grainlog::log::writeRunHeader(cut + "/header.h5", header);
+  for (const auto& [dir, claimed] : {std::pair<std::string, std::string>{edited, id}, {cut, header.run_id}}) {
+    for (const std::string& command : {"summarize " + dir + " --out " + out("s.h5"), "inspect " + dir}) {
+      const Result r = reanalyze(command);
+      EXPECT_EQ(r.exit_code, 1) << command << "\n" << r.output;
+      EXPECT_NE(r.output.find(dir + "/header.h5: its run id " + claimed +
+                              " is not the id of the config and grains it holds"),
+                std::string::npos)
+          << command << "\n" << r.output;
+    }
+    const Result resume = runProgram(GRAINLOG_SIM, "--resume " + dir);
+    EXPECT_NE(resume.exit_code, 0) << resume.output;
+    EXPECT_NE(resume.output.find("is not the id of the config and grains it holds"), std::string::npos)
+        << resume.output;
+  }
+  EXPECT_FALSE(fs::exists(out("s.h5")));
+}
+
+// One macro series bit for bit is one run, whatever ids the files claim: a
+// summary copied with its id edited (to another id, or to what is no id),
+// and two tests of one packing file under grains.seeds it does not use.
+TEST_F(Refusals, OneMacroSeriesIsOneRunWhateverItsId) {
+  ASSERT_EQ(reanalyze("summarize " + log("a") + " --out " + out("a.h5")).exit_code, 0);
+  for (const std::string& forged : {std::string("0123456789abcdef"), std::string("zz")}) {
+    grainlog::log::RunSummary copy = grainlog::log::readRunSummary(out("a.h5"));
+    copy.run_id = forged;
+    grainlog::log::writeRunSummary(out("forged.h5"), copy);
+    const Result r = reanalyze("chi4 " + out("a.h5") + " " + out("forged.h5") + " --out " + out("chi4"));
+    EXPECT_EQ(r.exit_code, 2) << forged << "\n" << r.output;
+    EXPECT_NE(r.output.find(out("forged.h5") + " and " + out("a.h5") +
+                            " are the same run (the same macro series, bit for bit)"),
+              std::string::npos)
+        << r.output;
+  }
+  for (const char* seed : {"1", "2"}) {
+    const Result run = runProgram(GRAINLOG_SIM, "--run.protocol=biaxial --grains.from_file=" + log("a") +
+                                                    "/prepared.h5 --grains.seed=" + seed +
+                                                    " --biaxial.stop_tau=1.2 --output.macro_every=200 --output.dir=" +
+                                                    out(std::string("seed_") + seed));
+    ASSERT_EQ(run.exit_code, 0) << run.output;
+  }
+  const Result r = reanalyze("collapse " + out("seed_1") + " " + out("seed_2") + " --out " + out("collapse"));
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("are the same run (the same macro series, bit for bit)"), std::string::npos) << r.output;
+}
+
 // A run's identity is its run id (header.h5, copied into its summary): one
 // config run on two packings that a file path held in turn is two runs,
 // and a log with its own summary is one.
@@ -246,6 +304,96 @@ TEST_F(Refusals, NoCommandReplacesALogsOwnFiles) {
   EXPECT_EQ(reanalyze("summarize " + run + " --out " + out("s.h5")).exit_code, 0);
 }
 
+// A summary names its run: summarize replaces one of the same run, never
+// another run's without --force, and says then whose it replaced.
+TEST_F(Refusals, NoSummaryReplacesAnotherRunsWithoutForce) {
+  ASSERT_EQ(reanalyze("summarize " + log("a") + " --out " + out("s.h5")).exit_code, 0);
+  const std::string a_summary = readFile(out("s.h5"));
+  const std::string a_id = grainlog::log::readRunSummary(out("s.h5")).run_id;
+  const Result refused = reanalyze("summarize " + log("b") + " --out " + out("s.h5"));
+  EXPECT_EQ(refused.exit_code, 2) << refused.output;
+  EXPECT_NE(refused.output.find("is the summary of another run (run id " + a_id + ", 150 grains, summarized from " +
+                                log("a") + "); give --force to replace it"),
+            std::string::npos)
+      << refused.output;
+  EXPECT_TRUE(readFile(out("s.h5")) == a_summary) << "the other run's summary is untouched";
+  const Result forced = reanalyze("summarize " + log("b") + " --out " + out("s.h5") + " --force");
+  ASSERT_EQ(forced.exit_code, 0) << forced.output;
+  EXPECT_NE(forced.output.find("--force: replaced " + out("s.h5") + ", the summary of another run (run id " + a_id),
+            std::string::npos)
+      << forced.output;
+  EXPECT_NE(grainlog::log::readRunSummary(out("s.h5")).run_id, a_id);
+  EXPECT_EQ(grainlog::log::readRunSummary(out("s.h5")).source, log("b"));
+}
+
+// An ensemble's members must be rebuildable from git: a member whose run or
+// summary a build of an uncommitted tree made is refused unless
+// --allow-dirty, and members from different builds are named in a note.
+TEST_F(Refusals, MembersFromUncommittedBuildsNeedAllowDirty) {
+  ASSERT_EQ(reanalyze("summarize " + log("a") + " --out " + out("a.h5")).exit_code, 0);
+  ASSERT_EQ(reanalyze("summarize " + log("b") + " --out " + out("b.h5")).exit_code, 0);
+  const std::string dirty = "grainlog 0.0.0-0123456789ab-dirty";
+  grainlog::log::RunSummary edited = grainlog::log::readRunSummary(out("a.h5"));
+  edited.program_version = dirty;
+  grainlog::log::writeRunSummary(out("a_dirty_summary.h5"), edited);
+  edited = grainlog::log::readRunSummary(out("a.h5"));
+  edited.log_program_version = dirty;
+  grainlog::log::writeRunSummary(out("a_dirty_run.h5"), edited);
+  for (const auto& [member, who] : {std::pair<std::string, std::string>{"a_dirty_summary.h5", "its summary"},
+                                    {"a_dirty_run.h5", "its run"}}) {
+    for (const std::string& command : {std::string("chi4 "), std::string("collapse ")}) {
+      const Result r = reanalyze(command + out(member) + " " + out("b.h5") + " --out " + out("pooled"));
+      EXPECT_EQ(r.exit_code, 2) << command << member << "\n" << r.output;
+      EXPECT_NE(r.output.find(out(member) + ": " + who + " was made by a build of an uncommitted tree (" + dirty +
+                              "), whose numbers git cannot rebuild; give --allow-dirty to pool it"),
+                std::string::npos)
+          << r.output;
+    }
+  }
+  const Result allowed =
+      reanalyze("chi4 " + out("a_dirty_summary.h5") + " " + out("b.h5") + " --allow-dirty --out " + out("pooled"));
+  ASSERT_EQ(allowed.exit_code, 0) << allowed.output;
+  EXPECT_NE(allowed.output.find("note: the members were summarized by different builds: " + dirty + " (1 member)"),
+            std::string::npos)
+      << allowed.output;
+  const Result same = reanalyze("chi4 " + out("a.h5") + " " + out("b.h5") + " --out " + out("same_builds"));
+  ASSERT_EQ(same.exit_code, 0) << "this program's own build pools its own runs\n" << same.output;
+  EXPECT_EQ(same.output.find("note: "), std::string::npos) << same.output;
+}
+
+// Every output option is guarded, not only --out: a table asked for with
+// --crossover never lands on a log's file, and two outputs of one command
+// are two paths.
+TEST_F(Refusals, EveryOutputOptionIsGuarded) {
+  const std::string run = copyOf("a"), other = copyOf("b");
+  const std::string header = readFile(run + "/header.h5"), stream = readFile(other + "/stream.glog");
+  const std::string sweep = "multiscale " + run + " --field strain --states step:0 --windows 1e-5 ";
+  for (const std::string& target : {run + "/header.h5", other + "/stream.glog"}) {
+    const Result r = reanalyze(sweep + "--out " + out("curves.csv") + " --crossover " + target);
+    EXPECT_EQ(r.exit_code, 2) << target << "\n" << r.output;
+    EXPECT_NE(r.output.find("--crossover " + target + " lies in the run log"), std::string::npos) << r.output;
+  }
+  EXPECT_TRUE(readFile(run + "/header.h5") == header);
+  EXPECT_TRUE(readFile(other + "/stream.glog") == stream);
+  EXPECT_FALSE(fs::exists(out("curves.csv"))) << "a refusal comes before any output";
+  const Result same = reanalyze(sweep + "--out " + out("t.csv") + " --crossover " + out("./t.csv"));
+  EXPECT_EQ(same.exit_code, 2) << same.output;
+  EXPECT_NE(same.output.find("is also --out"), std::string::npos) << same.output;
+  const Result both = reanalyze(sweep + "--out - --crossover -");
+  EXPECT_EQ(both.exit_code, 2) << both.output;
+  EXPECT_NE(both.output.find("standard output takes one of them"), std::string::npos) << both.output;
+  const Result map = reanalyze("map " + run + " --field strain --state step:0 --window 1e-5 --W 4 --out " + run +
+                               "/snapshots/m.png");
+  EXPECT_EQ(map.exit_code, 2) << map.output;
+  EXPECT_NE(map.output.find("lies in the run log"), std::string::npos) << map.output;
+  write("file", "not a folder");
+  const Result onto_file = reanalyze("chi4 " + run + " --out " + out("file"));
+  EXPECT_EQ(onto_file.exit_code, 2) << onto_file.output;
+  EXPECT_NE(onto_file.output.find("exists and is not a folder; it is left alone"), std::string::npos)
+      << onto_file.output;
+  EXPECT_EQ(readFile(out("file")), "not a folder");
+}
+
 // A run directory is the engine's: no command writes into it, wherever in
 // it --out points, and export's default lies beside the log.
 TEST_F(Refusals, NoCommandWritesIntoARunLog) {
@@ -268,6 +416,12 @@ TEST_F(Refusals, NoCommandWritesIntoARunLog) {
   const Result exported = reanalyze("export " + run + " --snapshots all --format csv");
   ASSERT_EQ(exported.exit_code, 0) << exported.output;
   EXPECT_TRUE(std::filesystem::is_directory(run + "-export-csv")) << exported.output;
+  size_t frames = 0;
+  for (const auto& e : fs::directory_iterator(run + "-export-csv")) {
+    EXPECT_EQ(e.path().filename().string().find(".tmp-"), std::string::npos) << "left behind: " << e.path();
+    ++frames;
+  }
+  EXPECT_GT(frames, 2u) << "each frame published under its own name";
 }
 
 TEST_F(Refusals, AnExportNeverMixesWithAnEarlierOne) {

@@ -344,18 +344,46 @@ TEST_F(RunLog, PartsOfAnotherRunOnTheSameGrainsAreRefused) {
   EXPECT_EQ(grainlog::log::readStateFile((dir_ / "run" / "snapshots" / "step_000000009000.h5").string()).run_id,
             run_id("run"));
 
+  // A copy of `run` as `name` with the other run's snapshot at `step`.
+  const auto with_foreign_snapshot = [&](const std::string& name, const std::string& step) {
+    fs::create_directories(dir_ / name);
+    fs::copy(dir_ / "run", dir_ / name, fs::copy_options::recursive);
+    fs::remove(dir_ / name / "writer.lock");
+    const fs::path snapshot = dir_ / name / "snapshots" / ("step_" + step + ".h5");
+    EXPECT_TRUE(fs::exists(snapshot));
+    fs::copy_file(dir_ / "other" / "snapshots" / ("step_" + step + ".h5"), snapshot,
+                  fs::copy_options::overwrite_existing);
+    return snapshot;
+  };
+
   // The other run's snapshot at the step the resume restarts from.
-  fs::create_directories(dir_ / "swapped_snapshot");
-  fs::copy(dir_ / "run", dir_ / "swapped_snapshot", fs::copy_options::recursive);
-  fs::remove(dir_ / "swapped_snapshot" / "writer.lock");
-  const fs::path latest = dir_ / "swapped_snapshot" / "snapshots" / "step_000000012000.h5";
-  ASSERT_TRUE(fs::exists(latest));
-  fs::copy_file(dir_ / "other" / "snapshots" / "step_000000012000.h5", latest, fs::copy_options::overwrite_existing);
+  with_foreign_snapshot("swapped_snapshot", "000000012000");
   const std::string stream = readFile(dir_ / "swapped_snapshot" / "stream.glog");
   Result r = sim("--resume " + out("swapped_snapshot") + " --run.max_steps=20000");
   EXPECT_NE(r.exit_code, 0) << r.output;
   EXPECT_NE(r.output.find("the snapshot or the header is another run's"), std::string::npos) << r.output;
   EXPECT_EQ(readFile(dir_ / "swapped_snapshot" / "stream.glog"), stream) << "a refused resume must not touch the log";
+
+  // The other run's snapshot earlier in the log, where a resume does not
+  // restart from and an analysis reads: refused by both, naming the file.
+  const fs::path earlier = with_foreign_snapshot("earlier_foreign", "000000003000");
+  r = sim("--resume " + out("earlier_foreign") + " --run.max_steps=20000");
+  EXPECT_NE(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find(earlier.string() + ": of run " + run_id("other") + ", not of"), std::string::npos)
+      << r.output;
+  std::error_code no_lock;
+  fs::remove(dir_ / "earlier_foreign" / "writer.lock", no_lock);
+  for (const std::string& command :
+       {"multiscale " + out("earlier_foreign") + " --field stress-rate --states step:3000 --windows 3000 --out " +
+            out("earlier.csv"),
+        "export " + out("earlier_foreign") + " --snapshots all --format csv --out " + out("earlier_csv")}) {
+    r = reanalyze(command);
+    EXPECT_EQ(r.exit_code, 1) << command << "\n" << r.output;
+    EXPECT_NE(r.output.find(earlier.string() + ": of run " + run_id("other") + ", not of "), std::string::npos)
+        << command << "\n" << r.output;
+    EXPECT_NE(r.output.find("the snapshot or the header is another run's"), std::string::npos) << r.output;
+  }
+  EXPECT_FALSE(fs::exists(out("earlier.csv")));
 
   // The other run's stream: every reader stops at its first block.
   fs::copy_file(dir_ / "other" / "stream.glog", dir_ / "run" / "stream.glog", fs::copy_options::overwrite_existing);

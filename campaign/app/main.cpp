@@ -184,34 +184,42 @@ void checkGroups(const CampaignSpec& spec, const Options& o, const std::vector<P
   }
 }
 
-// Runs whose logs were made with another config than the file plans now:
-// refused, naming each run and key, or (--replan restart) started over.
+// The runs this pass works on whose logs were made with another config
+// than the file plans now: refused, naming each run and key, or (--replan
+// restart) started over, unless another process is working on one of them.
+// A refusal comes before any file of the campaign changes.
 void checkPlans(const CampaignSpec& spec, const Options& o, const std::vector<const PlannedRun*>& runs) {
-  std::string refused;
+  std::string described;
+  std::vector<const PlannedRun*> drifted;
   for (const PlannedRun* r : runs) {
     const std::vector<ConfigDrift> drift = configDrift(spec, *r);
     if (drift.empty()) continue;
-    if (!o.replan) {
-      refused += "\n  run " + std::to_string(r->index) + " (" + r->dir.string() + "): " + describeDrift(drift);
-      continue;
-    }
-    std::printf("grainlog-campaign: run %zu (%s): %s; started over (--replan restart)\n", r->index, r->dir.c_str(),
-                describeDrift(drift).c_str());
-    fs::remove_all(r->dir);
-    if (!summaryPath(spec, *r).empty()) fs::remove(summaryPath(spec, *r));
-    fs::remove(r->dir.parent_path() / (r->dir.filename().string() + ".failed"));
+    drifted.push_back(r);
+    described += "\n  run " + std::to_string(r->index) + " (" + r->dir.string() + "): " + describeDrift(drift);
   }
-  if (!refused.empty())
-    throw InputError("runs whose logs were made with another config than the campaign file now plans:" + refused +
+  if (drifted.empty()) return;
+  if (!o.replan)
+    throw InputError("runs whose logs were made with another config than the campaign file now plans:" + described +
                      "\nrestore the file, or give --replan restart to start those runs over");
+  if (const std::string busy = startOver(spec, drifted); !busy.empty())
+    throw InputError("--replan restart: runs that another process is working on are not started over (nothing was "
+                     "removed):" + busy + "\nwait for it to finish, or stop it, and replan again");
+  std::printf("grainlog-campaign: started over (--replan restart):%s\n", described.c_str());
 }
 
-int runOne(const CampaignSpec& spec, const Options& o, const std::vector<PlannedRun>& runs) {
+// The runs this pass works on: the one of --task, or all of them.
+std::vector<const PlannedRun*> runsOfThisPass(const Options& o, const std::vector<PlannedRun>& runs) {
   if (o.task >= static_cast<long long>(runs.size()))
     throw InputError(invalidValue("--task", std::to_string(o.task),
                                   "the campaign has runs 0 to " + std::to_string(runs.size() - 1)));
+  std::vector<const PlannedRun*> touched;
+  for (const PlannedRun& r : runs)
+    if (o.task < 0 || r.index == static_cast<size_t>(o.task)) touched.push_back(&r);
+  return touched;
+}
+
+int runOne(const CampaignSpec& spec, const Options& o, const std::vector<PlannedRun>& runs) {
   const PlannedRun& run = runs[static_cast<size_t>(o.task)];
-  checkPlans(spec, o, {&run});
   const TaskOutcome outcome = runTask(spec, run, {o.engine, o.reanalyzer, o.retry_failed});
   std::printf("grainlog-campaign: run %zu (%s): %s\n", run.index, run.dir.c_str(), taskOutcomeName(outcome));
   return outcome == TaskOutcome::kFailed || outcome == TaskOutcome::kInterrupted ||
@@ -221,9 +229,6 @@ int runOne(const CampaignSpec& spec, const Options& o, const std::vector<Planned
 }
 
 int runAll(const CampaignSpec& spec, const Options& o, const std::vector<PlannedRun>& runs) {
-  std::vector<const PlannedRun*> every;
-  for (const PlannedRun& r : runs) every.push_back(&r);
-  checkPlans(spec, o, every);
   std::vector<size_t> todo;
   size_t done_before = 0;
   for (const PlannedRun& r : runs) {
@@ -286,8 +291,9 @@ int main(int argc, char** argv) {
       throw InputError(
           invalidValue("--reanalyze", o.reanalyzer.string(), "no such program (campaign.summaries needs it)"));
     fs::create_directories(spec.output);
-    publish(spec.output / "manifest.csv", manifestCsv(runs));
     if (fs::is_regular_file(o.engine)) checkGroups(spec, o, runs);
+    if (!o.slurm) checkPlans(spec, o, runsOfThisPass(o, runs));
+    publish(spec.output / "manifest.csv", manifestCsv(runs));
     if (o.slurm) return writeSlurm(spec, o, runs);
     if (o.task >= 0) return runOne(spec, o, runs);
     return runAll(spec, o, runs);

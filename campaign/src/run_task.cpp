@@ -9,8 +9,11 @@
 #include <cerrno>
 #include <cstring>
 #include <fstream>
+#include <memory>
 #include <stdexcept>
 #include <vector>
+
+#include "grainlog/log_format/writer_lock.h"
 
 extern char** environ;
 
@@ -193,6 +196,26 @@ TaskOutcome runTask(const CampaignSpec& spec, const PlannedRun& run, const TaskO
   if (status >= 128) return TaskOutcome::kInterrupted;  // killed, not failed: resumed next time
   std::ofstream(beside(run, ".failed")) << "exit status " << status << "\n";
   return TaskOutcome::kFailed;
+}
+
+std::string startOver(const CampaignSpec& spec, const std::vector<const PlannedRun*>& runs) {
+  std::vector<std::unique_ptr<RunLock>> locks;
+  std::string busy;
+  for (const PlannedRun* r : runs) {
+    fs::create_directories(r->dir.parent_path());
+    locks.push_back(std::make_unique<RunLock>(beside(*r, ".lock")));
+    const long writer = fs::is_directory(r->dir) ? log::runWriter(r->dir.string()) : 0;
+    if (!locks.back()->held() || writer != 0)
+      busy += "\n  run " + std::to_string(r->index) + " (" + r->dir.string() + "): being run by " +
+              (writer != 0 ? "process " + std::to_string(writer) : std::string("another process"));
+  }
+  if (!busy.empty()) return busy;
+  for (const PlannedRun* r : runs) {
+    fs::remove_all(r->dir);
+    if (!summaryPath(spec, *r).empty()) fs::remove(summaryPath(spec, *r));
+    fs::remove(beside(*r, ".failed"));
+  }
+  return "";
 }
 
 }  // namespace grainlog::campaign

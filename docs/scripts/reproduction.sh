@@ -28,17 +28,20 @@ slow=$(summaries small/n1000 small/n2500 n10000/n10000 n45000/n45000)
 fast=$(summaries small/n1000_fast n10000/n10000_fast n45000/n45000_fast)
 [ -n "$slow" ] || { echo "reproduction: no summary in $results/small, $results/n10000 or $results/n45000" >&2; exit 2; }
 
+# Most committed summaries were made by builds of uncommitted trees
+# (results/README.md, "Provenance"): pooled knowingly.
 collapse() {  # NAME SUMMARIES... : both measures
   local name=$1; shift
-  "$reanalyze" collapse "$@" --out "$out/$name" > "$out/$name.txt" 2>> "$out/collapse.log"
-  "$reanalyze" collapse "$@" --measure ratio --out "$out/${name}_ratio" > "$out/${name}_ratio.txt" 2>> "$out/collapse.log"
+  "$reanalyze" collapse "$@" --allow-dirty --out "$out/$name" > "$out/$name.txt" 2>> "$out/collapse.log"
+  "$reanalyze" collapse "$@" --allow-dirty --measure ratio --out "$out/${name}_ratio" > "$out/${name}_ratio.txt" \
+    2>> "$out/collapse.log"
 }
 : > "$out/collapse.log"
 collapse collapse $paper_sizes
 collapse collapse_all $slow
 [ -z "$fast" ] || collapse collapse_fast $fast
 # chi4 = <Nc> var Q over the samples of one size: each size apart (grains_N).
-"$reanalyze" chi4 $slow --out "$out/chi4" > "$out/chi4.txt" 2> "$out/chi4.log"
+"$reanalyze" chi4 $slow --allow-dirty --out "$out/chi4" > "$out/chi4.txt" 2> "$out/chi4.log"
 "$reanalyze" compare $(summaries small/n1000 | cut -d' ' -f1-2) $(summaries small/n1000_fast | cut -d' ' -f1-2) \
   --no-multiscale --out "$out/compare" > "$out/compare.txt" 2>&1
 for n in 10000 45000; do

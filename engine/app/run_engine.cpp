@@ -408,6 +408,12 @@ int resumeEngine(const CommandLine& cl) {
   if (end.kind == log::StreamEnd::kCorrupt || end.kind == log::StreamEnd::kNewerVersion)
     throw log::FormatError(end.message + "; not resuming (it would discard the log from there on)");
 
+  // The header, the stream and the snapshots must be one run's: the
+  // stream's blocks carry the header's run id (scan() above stops at a
+  // block that does not), and so does every snapshot (readSnapshot checks
+  // the grains of the one it reads as well), so that no snapshot of
+  // another run stays in the log for an analysis to read.
+  reader.checkSnapshotRunIds();
   // The latest exact snapshot whose records reached the stream (a killed
   // run may have written a snapshot whose block it never wrote; float32
   // strain snapshots cannot restart a run bit for bit).
@@ -425,20 +431,6 @@ int resumeEngine(const CommandLine& cl) {
                      ": the log has no snapshot to resume from yet; start the run again with "
                      "--overwrite");
   const RunPhase phase = phaseNamed(snapshot.phase, dir + ": snapshot at step " + std::to_string(snapshot.step));
-  // The header, the stream and the snapshots must be one run's: the
-  // stream's blocks carry the header's run id (scan() above stops at a
-  // block that does not), the snapshot carries it too, and the grains a
-  // header lists (their radii and masses) are the snapshot's, bit for bit.
-  if (snapshot.run_id != reader.header().run_id)
-    throw log::FormatError(log::snapshotPath(dir, snapshot.step) + ": of run " +
-                           (snapshot.run_id.empty() ? "(none)" : snapshot.run_id) + ", not of " + reader.headerPath() +
-                           "'s run " + (reader.header().run_id.empty() ? "(none)" : reader.header().run_id) +
-                           ": the snapshot or the header is another run's; not resuming");
-  if (snapshot.radius != reader.header().radius || snapshot.mass != reader.header().mass)
-    throw log::FormatError(reader.headerPath() + ": its " + std::to_string(reader.header().radius.size()) +
-                           " grains are not those of " + log::snapshotPath(dir, snapshot.step) + " (" +
-                           std::to_string(snapshot.radius.size()) +
-                           " grains): the header is another run's; not resuming");
   if (snapshot.step >= config.run.max_steps)
     throw InputError(invalidValue("run.max_steps", std::to_string(config.run.max_steps),
                                   "the log's last snapshot is at step " + std::to_string(snapshot.step) +

@@ -20,6 +20,12 @@ void addDoubles(Crc64& crc, const std::vector<double>& values) {
   crc.process_bytes(values.data(), values.size() * sizeof(double));
 }
 
+std::string hexOf(uint64_t checksum) {
+  char text[17];
+  std::snprintf(text, sizeof text, "%016llx", static_cast<unsigned long long>(checksum));
+  return text;
+}
+
 }  // namespace
 
 bool notInRunIdentity(const std::string& key) {
@@ -62,16 +68,42 @@ std::string runIdentityOfKeys(const std::map<std::string, std::string>& keys) {
   return identity;
 }
 
-std::string runIdOf(const std::string& config_ini, const std::vector<double>& radius, const std::vector<double>& mass) {
+namespace {
+
+std::string idOfIdentity(const std::string& identity, const std::vector<double>& radius,
+                         const std::vector<double>& mass) {
   static_assert(sizeof(double) == 8, "the id hashes float64 bytes");
   Crc64 crc;
-  const std::string identity = runIdentity(config_ini);
   crc.process_bytes(identity.data(), identity.size());
   addDoubles(crc, radius);
   addDoubles(crc, mass);
-  char text[17];
-  std::snprintf(text, sizeof text, "%016llx", static_cast<unsigned long long>(crc.checksum()));
-  return text;
+  return hexOf(crc.checksum());
+}
+
+}  // namespace
+
+std::string runIdOf(const std::string& config_ini, const std::vector<double>& radius, const std::vector<double>& mass) {
+  return idOfIdentity(runIdentity(config_ini), radius, mass);
+}
+
+bool runIdNames(const std::string& run_id, const std::string& config_ini, const std::vector<double>& radius,
+                const std::vector<double>& mass) {
+  const std::map<std::string, std::string> keys = settingKeys(config_ini);
+  if (idOfIdentity(runIdentityOfKeys(keys), radius, mass) == run_id) return true;
+  const auto kernel = keys.find("numerics.pair_kernel");
+  if (kernel == keys.end()) return false;
+  std::string identity;  // the first definition's: every key but output.*, run.threads, run.max_steps
+  for (const auto& [key, value] : keys)
+    if (!notInRunIdentity(key) || key == kernel->first) identity += key + " = " + value + "\n";
+  return idOfIdentity(identity, radius, mass) == run_id;
+}
+
+std::string macroSeriesDigest(const std::vector<MacroRecord>& rows) {
+  if (rows.empty()) return "";
+  const std::vector<uint8_t> bytes = encodeMacro(rows);
+  Crc64 crc;
+  crc.process_bytes(bytes.data(), bytes.size());
+  return hexOf(crc.checksum());
 }
 
 uint32_t streamTagOf(const std::string& run_id) {

@@ -250,6 +250,13 @@ std::optional<int64_t> finalStepOf(const fs::path& result_ini) {
 
 RunLogReader::RunLogReader(const std::string& dir) : dir_(dir) {
   header_ = readRunHeader(headerPathOf(dir));
+  // The id names the config and grains beside it: recomputed, it catches a
+  // header edited by hand (a setting changed, the id kept) or cut short.
+  if (!header_.run_id.empty() && !runIdNames(header_.run_id, header_.config_ini, header_.radius, header_.mass))
+    throw FormatError(headerPathOf(dir) + ": its run id " + header_.run_id +
+                      " is not the id of the config and grains it holds (" +
+                      runIdOf(header_.config_ini, header_.radius, header_.mass) +
+                      "): the header was edited or is damaged");
   const fs::path snapshots = fs::path(dir) / "snapshots";
   if (fs::is_directory(snapshots)) {
     for (const auto& entry : fs::directory_iterator(snapshots)) {
@@ -274,8 +281,31 @@ std::optional<std::string> RunLogReader::damage(const StreamEnd& end, int64_t la
   return std::nullopt;
 }
 
+namespace {
+
+std::string runNamed(const std::string& id) {
+  return id.empty() ? "(none)" : id;
+}
+
+}  // namespace
+
 StateRecord RunLogReader::readSnapshot(const SnapshotEntry& entry) const {
-  return readStateFile(entry.path);
+  StateRecord state = readStateFile(entry.path);
+  if (state.run_id != header_.run_id)
+    throw FormatError(entry.path + ": of run " + runNamed(state.run_id) + ", not of " + headerPath() + "'s run " +
+                      runNamed(header_.run_id) + ": the snapshot or the header is another run's");
+  if (state.radius != header_.radius || state.mass != header_.mass)
+    throw FormatError(headerPath() + ": its " + std::to_string(header_.radius.size()) + " grains are not those of " +
+                      entry.path + " (" + std::to_string(state.radius.size()) +
+                      " grains): the snapshot or the header is another run's");
+  return state;
+}
+
+void RunLogReader::checkSnapshotRunIds() const {
+  for (const SnapshotEntry& entry : snapshots_)
+    if (const std::string id = stateFileRunId(entry.path); id != header_.run_id)
+      throw FormatError(entry.path + ": of run " + runNamed(id) + ", not of " + headerPath() + "'s run " +
+                        runNamed(header_.run_id) + ": the snapshot or the header is another run's");
 }
 
 }  // namespace grainlog::log

@@ -188,6 +188,12 @@ bool isExactStateFile(const std::string& path) {
   return exactPrecision(file.id(), path);
 }
 
+std::string stateFileRunId(const std::string& path) {
+  const auto hdf5 = lockHdf5();
+  h5::Handle file = openStateFile(path);
+  return h5::hasAttribute(file.id(), "run_id") ? h5::readStringAttribute(file.id(), "run_id", path) : "";
+}
+
 bool looksLikeHdf5(const std::string& path) {
   const auto hdf5 = lockHdf5();
   static constexpr unsigned char kSignature[8] = {0x89, 'H', 'D', 'F', '\r', '\n', 0x1a, '\n'};

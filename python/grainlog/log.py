@@ -17,7 +17,7 @@ import numpy as np
 from . import events as _events
 from . import macro as _macro
 from .errors import FormatError, NoSuchRunError, NotALogError, RunStartingError
-from .snapshots import SnapshotList
+from .snapshots import RunOfSnapshots, SnapshotList
 from .stream import INTERVAL, Block, Cursor, Stream, StreamEnd, stream_tag
 from .values import Value, ini_values, reference_defaults, scalar
 
@@ -113,7 +113,8 @@ class RunLog:
                                             all(c in "0123456789abcdefABCDEF" for c in self.run_id)):
             raise FormatError("%s: run_id %r is not 16 hex digits" % (header, self.run_id), header)
         self.stream = Stream(os.path.join(directory, "stream.glog"), stream_tag(self.run_id))
-        self.snapshots = SnapshotList(directory, self._eps1_of_steps)
+        self.snapshots = SnapshotList(directory, self._eps1_of_steps,
+                                      RunOfSnapshots(header, self.run_id, self.radius, self.mass))
         self._macro_cache: Optional[np.ndarray] = None
 
     def __enter__(self) -> "RunLog":

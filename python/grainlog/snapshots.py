@@ -29,9 +29,10 @@ class Snapshot:
         The global step of the state.
     """
 
-    def __init__(self, path: str):
+    def __init__(self, path: str, run: Optional["RunOfSnapshots"] = None):
         self.path = path
         self.step = int(os.path.basename(path)[5:-3])
+        self._run = run
 
     def __repr__(self) -> str:
         return "Snapshot(step=%d)" % self.step
@@ -72,9 +73,12 @@ class Snapshot:
                 major = int(f.attrs["format_version"][0])
                 if major > READABLE_MAJOR:
                     raise FormatError("%s: state format %d is newer than this reader" % (self.path, major), self.path)
-                return self._arrays(f, dims)
+                state = self._arrays(f, dims)
         except (OSError, KeyError) as e:
             raise FormatError("%s: unreadable snapshot (%s)" % (self.path, e), self.path) from None
+        if self._run is not None:
+            self._run.check(self.path, state)
+        return state
 
     def _arrays(self, f: Any, dims: int) -> Dict[str, Any]:
         g, c = f["grains"], f["contacts"]
@@ -113,15 +117,33 @@ class Snapshot:
         }
 
 
+class RunOfSnapshots:
+    """What a log's snapshots must carry to be its run's: the header's run id
+    and its grains (radii and masses, bit for bit)."""
+
+    def __init__(self, header_path: str, run_id: Optional[str], radius: np.ndarray, mass: np.ndarray):
+        self.header_path, self.run_id, self.radius, self.mass = header_path, run_id, radius, mass
+
+    def check(self, path: str, state: Dict[str, Any]) -> None:
+        if state["run_id"] != self.run_id:
+            raise FormatError("%s: of run %s, not of %s's run %s: the snapshot or the header is another run's" %
+                              (path, state["run_id"] or "(none)", self.header_path, self.run_id or "(none)"), path)
+        if not (np.array_equal(state["radius"], self.radius) and np.array_equal(state["mass"], self.mass)):
+            raise FormatError("%s: its %d grains are not those of %s (%d grains): the snapshot or the header is "
+                              "another run's" % (self.header_path, len(self.radius), path, len(state["radius"])), path)
+
+
 class SnapshotList:
     """The snapshots of a log, in step order: ``len``, iteration, indexing
     and slicing as a list, lookup by step (``at_step``) and by axial strain
     (``nearest_eps1``), and ``refresh()`` to see the snapshots a live run
     has published since."""
 
-    def __init__(self, directory: str, eps1_of_step: Optional[Callable[[np.ndarray], np.ndarray]] = None):
+    def __init__(self, directory: str, eps1_of_step: Optional[Callable[[np.ndarray], np.ndarray]] = None,
+                 run: Optional[RunOfSnapshots] = None):
         self.directory = directory
         self._eps1_of_step = eps1_of_step
+        self._run = run
         self._items: List[Snapshot] = []
         self.refresh()
 
@@ -129,7 +151,7 @@ class SnapshotList:
         """Re-reads the folder (a published snapshot is complete: the engine
         renames it into place)."""
         paths = glob.glob(os.path.join(self.directory, "snapshots", "step_*.h5"))
-        self._items = sorted((Snapshot(p) for p in paths if os.path.basename(p)[5:-3].isdigit()),
+        self._items = sorted((Snapshot(p, self._run) for p in paths if os.path.basename(p)[5:-3].isdigit()),
                              key=lambda s: s.step)
         return self
 

@@ -5,6 +5,7 @@ reach its final step, a crafted block cannot make the reader allocate
 beyond the file, and a log being written says so."""
 import os
 import resource
+import shutil
 import signal
 import struct
 import subprocess
@@ -124,6 +125,24 @@ def test_a_block_of_another_run_is_refused(log_dir, copy_of):
     with pytest.raises(grainlog.FormatError, match="block at byte %d: of another run" % second.offset) as caught:
         grainlog.open_log(foreign).events()
     assert caught.value.offset == second.offset
+
+
+def test_a_snapshot_of_another_run_is_refused(log_dir, moving_log_dir, copy_of):
+    """Another run's snapshot copied into a log, even of the same grains
+    under the same name, is refused when read, naming the file."""
+    foreign = copy_of(log_dir, "foreign_snapshot")
+    ours = grainlog.open_log(foreign)
+    theirs = grainlog.open_log(moving_log_dir)
+    assert ours.run_id != theirs.run_id
+    step = theirs.snapshots[1].step
+    target = os.path.join(foreign, "snapshots", os.path.basename(theirs.snapshots[1].path))
+    shutil.copyfile(theirs.snapshots[1].path, target)
+    log = grainlog.open_log(foreign)
+    with pytest.raises(grainlog.FormatError, match="of run %s, not of .*header.h5's run %s: the snapshot or the "
+                                                   "header is another run's" % (theirs.run_id, ours.run_id)) as caught:
+        log.snapshots.at_step(step).read()
+    assert caught.value.path == target
+    assert log.snapshots[0].read()["run_id"] == ours.run_id, "the log's own snapshots still read"
 
 
 def test_crafted_sizes_and_counts_are_refused_within_the_files_memory(log_dir, copy_of):

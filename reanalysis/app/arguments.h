@@ -4,12 +4,10 @@
 
 #include <boost/program_options.hpp>
 #include <cstdio>
-#include <filesystem>
 #include <stdexcept>
 #include <string>
 
 #include "commands.h"
-#include "grainlog/log_format/run_log.h"
 
 namespace grainlog::reanalysis::app {
 
@@ -36,22 +34,6 @@ inline bool parseArguments(const Arguments& args, const std::string& usage, po::
     throw std::invalid_argument(std::string(e.what()) + "\n" + usage);
   }
   return true;
-}
-
-// A run directory is the engine's: no analysis writes into it (a file there
-// could replace the log's own, and a resumed run would not know it).
-// Throws std::invalid_argument when `out` lies in a run log or is one.
-inline void refuseOutputInRunLog(const std::string& out, const char* option = "--out") {
-  if (out.empty() || out == "-") return;
-  std::error_code ignored;
-  // The path as it resolves (.., links), not as it is spelt.
-  const std::filesystem::path resolved = std::filesystem::weakly_canonical(std::filesystem::absolute(out), ignored);
-  for (std::filesystem::path dir = resolved; !dir.empty(); dir = dir.parent_path()) {
-    if (log::isRunLog(dir.string()))
-      throw std::invalid_argument(std::string(option) + " " + out + " lies in the run log " + dir.string() +
-                                  ", which only the engine writes; write the outputs beside it");
-    if (dir == dir.parent_path()) break;
-  }
 }
 
 }  // namespace grainlog::reanalysis::app

@@ -4,7 +4,6 @@
 // --opened slid, the last snapshot before each window's end).
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <map>
 
 #include "arguments.h"
@@ -14,6 +13,7 @@
 #include "grainlog/reanalysis/text_values.h"
 #include "grainlog/reanalysis/window_selection.h"
 #include "multiscale_setup.h"
+#include "output_paths.h"
 #include "plot_script.h"
 
 namespace grainlog::reanalysis::app {
@@ -51,10 +51,10 @@ struct Chi4Options {
 // chi4.csv, chi4_summary.csv and Figure 6 of one ensemble in `out`.
 void writeChi4(const Chi4Ensemble& ensemble, const std::filesystem::path& out) {
   std::filesystem::create_directories(out);
-  std::ofstream(out / "chi4.csv") << ensemble.table();
-  std::ofstream(out / "chi4_by_delta.csv") << ensemble.byDeltaTable();
+  writeOutputFile(out / "chi4.csv", ensemble.table());
+  writeOutputFile(out / "chi4_by_delta.csv", ensemble.byDeltaTable());
   const std::string summary = ensemble.summaryTable();
-  std::ofstream(out / "chi4_summary.csv") << summary;
+  writeOutputFile(out / "chi4_summary.csv", summary);
   runPlotScript("chi4_figure", {(out / "chi4.csv").string(), (out / "chi4_by_delta.csv").string(),
                                 (out / "chi4_summary.csv").string(), (out / "fig6_chi4.png").string()});
   std::fputs(summary.c_str(), stdout);
@@ -74,15 +74,16 @@ int chi4Command(const Arguments& args) {
       "deltas", po::value<std::string>(&settings.deltas)->default_value(settings.deltas),
       "initial states of the by-Delta chi4, as Delta values");
   addChi4CountOptions(options, settings);
-  std::string allow_mixed;
-  addAllowMixedOption(options, allow_mixed);
+  EnsembleOptions ensemble;
+  addEnsembleOptions(options, ensemble);
   options.add_options()("allow-unfinished", po::bool_switch(&settings.common.allow_unfinished),
                         "pool runs without an outcome (killed or failed: no result.ini), or their summaries");
   po::positional_options_description positional;
   positional.add("logs", -1);
   po::variables_map vm;
   if (!parseArguments(args, kUsage, options, positional, vm)) return kExitOk;
-  refuseOutputInRunLog(o.out);
+  OutputPaths outputs;
+  outputs.folder(o.out);
   if (vm.count("init-spacing") && !(settings.init_spacing > 0.0))
     throw std::invalid_argument("--init-spacing " + showNumber(settings.init_spacing) + " must be positive");
   checkSummarySettings(settings);
@@ -93,21 +94,22 @@ int chi4Command(const Arguments& args) {
   // spread of Nc between sizes. One size writes to DIR; several, to
   // DIR/grains_N each.
   std::map<size_t, std::vector<log::RunSummary>> by_size;
-  for (log::RunSummary& run : loadSummaries(o.inputs, settings, kOverlapSection, ensembleRules(allow_mixed)))
-    by_size[static_cast<size_t>(run.grains)].push_back(std::move(run));
+  std::vector<log::RunSummary> members = loadSummaries(o.inputs, settings, kOverlapSection, ensembleRules(ensemble));
+  noteBuilds("chi4", members);
+  for (log::RunSummary& run : members) by_size[static_cast<size_t>(run.grains)].push_back(std::move(run));
   std::vector<double> window_sizes;
   for (const WindowRequest& w : windows) window_sizes.push_back(w.size);
   for (const auto& [grains, runs] : by_size) {
-    Chi4Ensemble ensemble(window_sizes, deltas);
-    for (const log::RunSummary& run : runs) ensemble.add(run);
-    if (ensemble.samples() == 0)
+    Chi4Ensemble chi4(window_sizes, deltas);
+    for (const log::RunSummary& run : runs) chi4.add(run);
+    if (chi4.samples() == 0)
       throw std::invalid_argument("no log of " + std::to_string(grains) +
                                   " grains gave an initial snapshot in its quasi-static region");
     const std::filesystem::path out = by_size.size() == 1
                                           ? std::filesystem::path(o.out)
                                           : std::filesystem::path(o.out) / ("grains_" + std::to_string(grains));
-    writeChi4(ensemble, out);
-    std::printf("grainlog-reanalyze chi4: %zu samples from %zu logs of %zu grains -> %s\n", ensemble.samples(),
+    writeChi4(chi4, out);
+    std::printf("grainlog-reanalyze chi4: %zu samples from %zu logs of %zu grains -> %s\n", chi4.samples(),
                 runs.size(), grains, out.string().c_str());
   }
   return kExitOk;

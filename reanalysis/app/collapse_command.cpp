@@ -2,11 +2,11 @@
 // their summaries (CollapseStudy): the options, the tables and the plots.
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 
 #include "arguments.h"
 #include "grainlog/reanalysis/collapse_study.h"
 #include "multiscale_setup.h"
+#include "output_paths.h"
 #include "plot_script.h"
 
 namespace grainlog::reanalysis::app {
@@ -54,13 +54,14 @@ int collapseCommand(const Arguments& args) {
                                         "bootstrap resamples")(
       "seed", po::value<uint64_t>(&study.seed)->default_value(study.seed), "bootstrap seed");
   addMultiscaleOptions(options, settings.common);
-  std::string allow_mixed;
-  addAllowMixedOption(options, allow_mixed);
+  EnsembleOptions ensemble;
+  addEnsembleOptions(options, ensemble);
   po::positional_options_description positional;
   positional.add("logs", -1);
   po::variables_map vm;
   if (!parseArguments(args, kUsage, options, positional, vm)) return kExitOk;
-  refuseOutputInRunLog(out);
+  OutputPaths outputs;
+  const std::filesystem::path folder = outputs.folder(out);
   if (study.bootstrap < 0 || study.bootstrap > 100000)
     throw std::invalid_argument("--bootstrap " + std::to_string(study.bootstrap) + ": 0 to 100000");
   CollapseRequest request;
@@ -74,8 +75,10 @@ int collapseCommand(const Arguments& args) {
   checkSummarySettings(settings);
 
   CollapseStudy collapse(request);
-  for (const log::RunSummary& run :
-       loadSummaries(inputs, settings, kCrossoverSection | kStrainWindowUse, ensembleRules(allow_mixed))) {
+  const std::vector<log::RunSummary> members =
+      loadSummaries(inputs, settings, kCrossoverSection | kStrainWindowUse, ensembleRules(ensemble));
+  noteBuilds("collapse", members);
+  for (const log::RunSummary& run : members) {
     if (!run.crossovers_done) {
       std::fprintf(stderr, "grainlog-reanalyze collapse: %s: skipped (%s)\n", run.source.c_str(),
                    run.crossovers_skipped.c_str());
@@ -85,10 +88,11 @@ int collapseCommand(const Arguments& args) {
   }
   if (collapse.logs() == 0) throw std::invalid_argument("no log could be analysed");
 
-  std::filesystem::create_directories(out);
-  std::ofstream(std::filesystem::path(out) / "collapse_points.csv") << collapse.pointsTable();
+  const std::string points = collapse.pointsTable();
   const std::string fits = collapse.fitTable(study.bootstrap, study.seed);
-  std::ofstream(std::filesystem::path(out) / "collapse_fit.csv") << fits;
+  std::filesystem::create_directories(folder);
+  writeOutputFile(folder / "collapse_points.csv", points);
+  writeOutputFile(folder / "collapse_fit.csv", fits);
   runPlotScript("collapse_figure", {out, study.measure});
   std::printf("grainlog-reanalyze collapse: %zu logs (measure %s) -> %s\n%s", collapse.logs(), study.measure.c_str(),
               out.c_str(), fits.c_str());

@@ -5,16 +5,17 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <iterator>
 #include <map>
 #include <optional>
 #include <set>
+#include <sstream>
 
 #include "arguments.h"
 #include "grainlog/log_format/run_id.h"
 #include "grainlog/log_format/run_log.h"
 #include "multiscale_setup.h"
+#include "output_paths.h"
 #include "plot_script.h"
 
 namespace grainlog::reanalysis::app {
@@ -83,6 +84,17 @@ std::string quotedCsv(const std::string& s) {
 
 }  // namespace
 
+namespace {
+
+// compare's members differ on purpose: the same run twice is all it refuses.
+EnsembleRules compareRules() {
+  EnsembleRules rules;
+  rules.same_experiment = false;
+  return rules;
+}
+
+}  // namespace
+
 int compareCommand(const Arguments& args) {
   po::options_description options("compare options");
   std::vector<std::string> inputs;
@@ -101,7 +113,8 @@ int compareCommand(const Arguments& args) {
   positional.add("logs", -1);
   po::variables_map vm;
   if (!parseArguments(args, kUsage, options, positional, vm)) return kExitOk;
-  refuseOutputInRunLog(out);
+  OutputPaths outputs;
+  const std::filesystem::path folder = outputs.folder(out);
   const std::vector<double> deltas =
       parseStates("delta:" + settings.deltas).values;  // refuse a bad list before any work
   checkSummarySettings(settings);
@@ -109,7 +122,8 @@ int compareCommand(const Arguments& args) {
   // point that compare reports (--tau-c, or detected).
   const std::vector<log::RunSummary> runs =
       loadSummaries(inputs, settings, no_multiscale ? kMacroSection : kMacroSection | kCrossoverSection,
-                    EnsembleRules{false, {}});  // its members differ on purpose
+                    compareRules());
+  noteBuilds("compare", runs);
 
   std::vector<std::string> sources;
   std::vector<std::map<std::string, std::string>> configs;
@@ -119,10 +133,7 @@ int compareCommand(const Arguments& args) {
   }
   const std::vector<std::string> names = labels(sources, configs);
 
-  std::filesystem::create_directories(out);
-  std::ofstream macro(std::filesystem::path(out) / "compare_macro.csv");
-  std::ofstream summary(std::filesystem::path(out) / "compare_summary.csv");
-  std::ofstream curves(std::filesystem::path(out) / "compare_multiscale.csv");
+  std::ostringstream macro, summary, curves;
   macro << "label,log,step,tau,eps1,inertial_number,phi,z_star,sliding_fraction\n";
   summary << "label,log,grains,tau_c,critical_point,median_I_before_tau_c\n";
   curves << "label,log,delta,l_star,l_star_null\n";
@@ -147,9 +158,10 @@ int compareCommand(const Arguments& args) {
         curves << label << ',' << dir << ',' << showNumber(c.delta) << ',' << showNumber(c.l_star) << ','
                << showNumber(c.l_star_null) << '\n';
   }
-  macro.close();
-  summary.close();
-  curves.close();
+  std::filesystem::create_directories(folder);
+  writeOutputFile(folder / "compare_macro.csv", macro.str());
+  writeOutputFile(folder / "compare_summary.csv", summary.str());
+  writeOutputFile(folder / "compare_multiscale.csv", curves.str());
   runPlotScript("compare_figure", {out});
   std::printf("grainlog-reanalyze compare: %zu logs -> %s\n", runs.size(), out.c_str());
   for (size_t k = 0; k < runs.size(); ++k) std::printf("  %s: %s\n", runs[k].source.c_str(), names[k].c_str());

@@ -8,6 +8,7 @@
 #include "grainlog/log_format/run_log.h"
 #include "grainlog/reanalysis/snapshot_export.h"
 #include "grainlog_version.h"  // generated at build time: cmake/git_version.cmake
+#include "output_paths.h"
 
 namespace grainlog::reanalysis::app {
 namespace {
@@ -74,7 +75,8 @@ int exportCommand(const Arguments& args) {
     if (!log_dir.has_filename()) log_dir = log_dir.parent_path();  // LOG/ spelt with its slash
     out = log_dir.string() + "-export-" + format_text;
   }
-  refuseOutputInRunLog(out);
+  OutputPaths outputs;
+  outputs.folder(out);
   // Frames of an earlier export would mix with these in the client's series.
   if (std::filesystem::is_directory(out) && !std::filesystem::is_empty(out))
     throw std::invalid_argument("--out " + out + " is not empty (an earlier export?): name a new or empty folder");

@@ -4,10 +4,11 @@
 // each tessellation is computed once for every curve that needs it.
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
+#include <sstream>
 
 #include "arguments.h"
 #include "multiscale_setup.h"
+#include "output_paths.h"
 #include "plot_script.h"
 
 namespace grainlog::reanalysis::app {
@@ -37,8 +38,7 @@ void writeTessellationExcerpt(const std::string& dir, SnapshotAnalysis& snapshot
   const double dmax = snapshot.largestDiameter(), side = region * dmax;
   const std::vector<Vec2>& p = snapshot.positions();
   const auto inside = [&](const Vec2& x) { return x[0] < side && x[1] < side; };
-  std::ofstream disks(dir + "/fig3_disks.csv", std::ios::trunc), cells(dir + "/fig3_voronoi.csv", std::ios::trunc),
-      mesh(dir + "/fig3_delaunay.csv", std::ios::trunc);
+  std::ostringstream disks, cells, mesh;
   disks << "grain,x,y,radius,rattler\n";
   cells << "grain,vertex,x,y\n";
   mesh << "x1,y1,x2,y2,x3,y3\n";
@@ -60,6 +60,9 @@ void writeTessellationExcerpt(const std::string& dir, SnapshotAnalysis& snapshot
            << (p[t.grain[v]][1] + t.image[v][1] * h[1]) / dmax;
     mesh << '\n';
   }
+  writeOutputFile(dir + "/fig3_disks.csv", disks.str());
+  writeOutputFile(dir + "/fig3_voronoi.csv", cells.str());
+  writeOutputFile(dir + "/fig3_delaunay.csv", mesh.str());
 }
 
 }  // namespace
@@ -83,7 +86,8 @@ int figuresCommand(const Arguments& args) {
   positional.add("log", 1);
   po::variables_map vm;
   if (!parseArguments(args, kUsage, options, positional, vm)) return kExitOk;
-  refuseOutputInRunLog(out);
+  OutputPaths outputs;
+  outputs.folder(out);
   if (!(region > 0.0)) throw std::invalid_argument("--region " + showNumber(region) + " must be positive");
 
   MultiscaleSession session(dir, common, true);

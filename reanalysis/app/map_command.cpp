@@ -1,10 +1,10 @@
 // `map`: one field at one state and window, coarse-grained at one box side
 // W, drawn like the paper's side panels (arbitrary colour scale).
-#include <fstream>
 #include <sstream>
 
 #include "arguments.h"
 #include "multiscale_setup.h"
+#include "output_paths.h"
 #include "plot_script.h"
 
 namespace grainlog::reanalysis::app {
@@ -39,7 +39,9 @@ int mapCommand(const Arguments& args) {
   positional.add("log", 1);
   po::variables_map vm;
   if (!parseArguments(args, kUsage, options, positional, vm)) return kExitOk;
-  refuseOutputInRunLog(out);
+  OutputPaths outputs;
+  outputs.file(out);
+  const std::string csv = outputs.file(out + ".csv", "--out's table");
   if (!(side > 0.0)) throw std::invalid_argument("--W " + showNumber(side) + " must be positive");
 
   SweepRequest request = sweepRequest(common, parseField(field_text), state);
@@ -80,8 +82,7 @@ int mapCommand(const Arguments& args) {
       table << ix << ',' << iy << ',' << ix * tiling.width / dmax << ',' << iy * height / dmax << ','
             << tiling.width / dmax << ',' << height / dmax << ',' << x[static_cast<size_t>(iy) * tiling.nx + ix]
             << '\n';
-  const std::string csv = out + ".csv";
-  std::ofstream(csv, std::ios::trunc) << table.str();
+  writeOutputFile(csv, table.str());
   runPlotScript("field_map", {csv, out});
   return kExitOk;
 }

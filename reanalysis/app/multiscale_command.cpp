@@ -6,6 +6,7 @@
 #include "arguments.h"
 #include "grainlog/reanalysis/sweep.h"
 #include "multiscale_setup.h"
+#include "output_paths.h"
 
 namespace grainlog::reanalysis::app {
 
@@ -36,7 +37,9 @@ int multiscaleCommand(const Arguments& args) {
   positional.add("log", 1);
   po::variables_map vm;
   if (!parseArguments(args, kUsage, options, positional, vm)) return kExitOk;
-  refuseOutputInRunLog(out);
+  OutputPaths outputs;
+  outputs.file(out);
+  outputs.file(crossover, "--crossover");
 
   SweepRequest request = sweepRequest(common, parseField(field), states);
   MultiscaleSession session(dir, common, request.states.kind == StateList::Kind::kDelta);

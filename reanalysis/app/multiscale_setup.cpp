@@ -1,11 +1,13 @@
 #include "multiscale_setup.h"
 
-#include <fstream>
+#include <cstdio>
 #include <iostream>
 #include <sstream>
 #include <stdexcept>
 
 #include "grainlog/reanalysis/text_values.h"
+#include "grainlog_version.h"  // generated at build time: cmake/git_version.cmake
+#include "output_paths.h"
 
 namespace grainlog::reanalysis::app {
 
@@ -36,15 +38,24 @@ void addSummaryOptions(po::options_description& options, SummarySettings& v) {
   addMultiscaleOptions(options, v.common);
 }
 
-void addAllowMixedOption(po::options_description& options, std::string& keys) {
-  options.add_options()("allow-mixed", po::value<std::string>(&keys),
-                        "pool members whose configs differ in these keys (a list such as biaxial.dsigma1,contact.mu)");
+void addEnsembleOptions(po::options_description& options, EnsembleOptions& values) {
+  options.add_options()("allow-mixed", po::value<std::string>(&values.allow_mixed),
+                        "pool members whose configs differ in these keys (a list such as biaxial.dsigma1,contact.mu)")(
+      "allow-dirty", po::bool_switch(&values.allow_dirty),
+      "pool members whose run or summary was made by a build of an uncommitted tree (version ending -dirty)");
 }
 
-EnsembleRules ensembleRules(const std::string& allow_mixed) {
+EnsembleRules ensembleRules(const EnsembleOptions& values) {
   EnsembleRules rules;
-  if (!allow_mixed.empty()) rules.allow_mixed = splitList(allow_mixed, "--allow-mixed");
+  if (!values.allow_mixed.empty()) rules.allow_mixed = splitList(values.allow_mixed, "--allow-mixed");
+  rules.allow_dirty = values.allow_dirty;
+  rules.own_build = std::string("grainlog ") + GRAINLOG_VERSION;
   return rules;
+}
+
+void noteBuilds(const char* command, const std::vector<log::RunSummary>& members) {
+  if (const std::string note = buildsNote(members); !note.empty())
+    std::fprintf(stderr, "grainlog-reanalyze %s: note: %s\n", command, note.c_str());
 }
 
 void addChi4CountOptions(po::options_description& options, SummarySettings& v) {
@@ -67,9 +78,7 @@ void writeTable(const std::string& path, const char* header, const SweepResult& 
     std::cout << text.str();
     return;
   }
-  std::ofstream out(path, std::ios::binary | std::ios::trunc);
-  out << text.str();
-  if (!out.flush()) throw std::runtime_error("cannot write " + path);
+  writeOutputFile(path, text.str());
 }
 
 }  // namespace grainlog::reanalysis::app

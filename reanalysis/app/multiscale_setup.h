@@ -3,6 +3,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include "arguments.h"
 #include "grainlog/reanalysis/log_reduction.h"
@@ -16,10 +17,17 @@ void addSummaryOptions(po::options_description& options, SummarySettings& settin
 // How chi4 counts (--init-spacing, --opened, --count-to, --networks): the
 // chi4 command's options, and the summary's.
 void addChi4CountOptions(po::options_description& options, SummarySettings& settings);
-// --allow-mixed KEY,...: config keys in which an ensemble's members may
-// still differ (EnsembleRules); its text, split after parsing.
-void addAllowMixedOption(po::options_description& options, std::string& keys);
-EnsembleRules ensembleRules(const std::string& allow_mixed);
+// What an ensemble command may pool beyond its rules (EnsembleRules):
+// --allow-mixed KEY,... (config keys in which its members may still
+// differ; the text, split after parsing) and --allow-dirty.
+struct EnsembleOptions {
+  std::string allow_mixed;
+  bool allow_dirty = false;
+};
+void addEnsembleOptions(po::options_description& options, EnsembleOptions& values);
+EnsembleRules ensembleRules(const EnsembleOptions& values);
+// Says on stderr, as `command`, when the members come from different builds.
+void noteBuilds(const char* command, const std::vector<log::RunSummary>& members);
 
 // One of the sweep's tables (header, then `rows` of every curve) to `path`,
 // or to stdout for "-" or "".

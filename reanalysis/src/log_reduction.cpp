@@ -256,11 +256,52 @@ Experiment experimentOf(const std::string& config_ini) {
 
 }  // namespace
 
+namespace {
+
+bool isDirtyBuild(const std::string& version) {
+  const std::string mark = "-dirty";
+  return version.size() >= mark.size() && version.compare(version.size() - mark.size(), mark.size(), mark) == 0;
+}
+
+void refuseDirtyBuild(const std::string& input, const log::RunSummary& member, const std::string& own_build) {
+  for (const auto& [who, version] : {std::pair<const char*, const std::string&>{"its run", member.log_program_version},
+                                     {"its summary", member.program_version}})
+    if (isDirtyBuild(version) && version != own_build)
+      throw std::invalid_argument(input + ": " + who + " was made by a build of an uncommitted tree (" + version +
+                                  "), whose numbers git cannot rebuild; give --allow-dirty to pool it");
+}
+
+// "A (3 members), B (1 member)" for the distinct values of one build field.
+std::string countedBuilds(const std::vector<log::RunSummary>& members, std::string log::RunSummary::*field) {
+  std::map<std::string, size_t> counts;
+  for (const log::RunSummary& m : members) ++counts[m.*field];
+  if (counts.size() < 2) return "";
+  std::string text;
+  for (const auto& [version, n] : counts)
+    text += (text.empty() ? "" : ", ") + (version.empty() ? std::string("(none: a log read in place)") : version) +
+            " (" + std::to_string(n) + (n == 1 ? " member)" : " members)");
+  return text;
+}
+
+}  // namespace
+
+std::string buildsNote(const std::vector<log::RunSummary>& members) {
+  const std::string engines = countedBuilds(members, &log::RunSummary::log_program_version);
+  const std::string summarizers = countedBuilds(members, &log::RunSummary::program_version);
+  std::string note;
+  if (!engines.empty()) note = "the members' runs come from different engine builds: " + engines;
+  if (!summarizers.empty())
+    note += (note.empty() ? "the members" : "; they") + std::string(" were summarized by different builds: ") +
+            summarizers;
+  return note;
+}
+
 std::vector<log::RunSummary> loadSummaries(const std::vector<std::string>& inputs, const SummarySettings& requested,
                                            int sections, const EnsembleRules& rules) {
   std::vector<log::RunSummary> out;
   // experiment identity -> the inputs that gave it
   std::map<std::string, std::vector<SeenRun>> seen;
+  std::map<std::string, std::string> macro_series;  // digest -> the input that gave it
   for (const std::string& input : inputs) {
     if (std::filesystem::path(input).filename().string().find(".tmp-") != std::string::npos)
       throw std::invalid_argument(input + ": the temporary of an interrupted write, not a summary; remove it");
@@ -268,7 +309,7 @@ std::vector<log::RunSummary> loadSummaries(const std::vector<std::string>& input
     if (std::filesystem::is_regular_file(input) && !log::looksLikeRunSummary(input))
       throw log::FormatError(input + ": not an HDF5 file: neither a run summary nor a run log (a run's folder)");
     if (!log::looksLikeRunSummary(input)) {
-      out.push_back(summarizeLog(input, requested, sections));
+      out.push_back(summarizeLog(input, requested, sections | kMacroSection));  // the macro series: its content
     } else {
       out.push_back(log::readRunSummary(input));
       checkServes(input, out.back(), requested, sections);
@@ -277,6 +318,7 @@ std::vector<log::RunSummary> loadSummaries(const std::vector<std::string>& input
                                     ": the summary of an unfinished run (its log had no result.ini); give "
                                     "--allow-unfinished to pool what it holds");
     }
+    if (rules.same_experiment && !rules.allow_dirty) refuseDirtyBuild(input, out.back(), rules.own_build);
     // Two ids tell apart runs of one config on different grains (a packing
     // file that changed). A continued run's id hashes the folder it
     // continued, so it tells nothing apart from a run of another config:
@@ -294,6 +336,14 @@ std::vector<log::RunSummary> loadSummaries(const std::vector<std::string>& input
                                   "): it would count twice");
     }
     same_experiment.push_back({input, id, continued});
+    // Whatever its id and config say, one macro series bit for bit is one
+    // run (a copy with an edited id; one packing under two unused seeds).
+    if (const std::string digest = log::macroSeriesDigest(out.back().macro); !digest.empty()) {
+      const auto [other, fresh] = macro_series.emplace(digest, input);
+      if (!fresh)
+        throw std::invalid_argument(input + " and " + other->second +
+                                    " are the same run (the same macro series, bit for bit): it would count twice");
+    }
   }
   if (rules.same_experiment) requireSameExperiment(inputs, out, rules);
   return out;

@@ -1,5 +1,10 @@
-// A text file that reports a failed write by name, for the exporters.
+// A text file for the exporters, written whole or not at all: into a
+// temporary beside it, renamed over `path` by close() (an export killed
+// midway leaves no half frame under a frame's name); a failed write is
+// reported by the file's name.
 #pragma once
+
+#include <unistd.h>
 
 #include <cerrno>
 #include <cstdio>
@@ -11,11 +16,16 @@ namespace grainlog::reanalysis {
 
 class TextFile {
  public:
-  explicit TextFile(const std::string& path) : path_(path), file_(std::fopen(path.c_str(), "w")) {
+  explicit TextFile(const std::string& path)
+      : path_(path),
+        temporary_(path + ".tmp-" + std::to_string(::getpid())),
+        file_(std::fopen(temporary_.c_str(), "w")) {
     if (!file_) throw std::runtime_error(path + ": cannot create: " + std::strerror(errno));
   }
-  ~TextFile() {
-    if (file_) std::fclose(file_);
+  ~TextFile() {  // not closed: abandoned
+    if (!file_) return;
+    std::fclose(file_);
+    std::remove(temporary_.c_str());
   }
   TextFile(const TextFile&) = delete;
   TextFile& operator=(const TextFile&) = delete;
@@ -33,13 +43,19 @@ class TextFile {
   void close() {
     const int rc = std::fclose(file_);
     file_ = nullptr;
-    if (rc != 0) fail();
+    if (rc != 0 || std::rename(temporary_.c_str(), path_.c_str()) != 0) {
+      const int cause = errno;
+      std::remove(temporary_.c_str());
+      errno = cause;
+      fail();
+    }
   }
   const std::string& path() const { return path_; }
 
  private:
   [[noreturn]] void fail() { throw std::runtime_error(path_ + ": write failed: " + std::strerror(errno)); }
   std::string path_;
+  std::string temporary_;
   std::FILE* file_;
 };
 

@@ -11,6 +11,7 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt
 
+from .figure_file import save_figure
 from ..tables import number
 from ..tables import read_rows as rows
 
@@ -44,7 +45,7 @@ def main(table_path, by_delta_path, summary_path, out_path):
                  r"$\delta\epsilon_p$ by Delta; dotted: the paper's)" % (summary["all"]["n_logs"],
                                                                        summary["all"]["n_samples"]), fontsize=9)
     fig.tight_layout()
-    fig.savefig(out_path, dpi=120)
+    save_figure(fig, out_path, dpi=120)
 
 
 if __name__ == "__main__":

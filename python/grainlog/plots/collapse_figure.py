@@ -13,6 +13,8 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt
 
+from .figure_file import save_figure  # noqa: E402
+
 
 def rows(path):
     with open(path) as f:
@@ -87,7 +89,7 @@ def main(folder, measure):
         bottom.set_xlabel(control_label + r" $L^{d/%s}$" % ("\\nu" if exponent == "nu" else "\\alpha"))
         bottom.set_ylabel(label + r" / $L^d$")
     fig.tight_layout()
-    fig.savefig(os.path.join(folder, "collapse.png"), dpi=110)
+    save_figure(fig, os.path.join(folder, "collapse.png"), dpi=110)
 
 
 if __name__ == "__main__":

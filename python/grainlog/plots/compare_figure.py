@@ -10,6 +10,8 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt
 
+from .figure_file import save_figure  # noqa: E402
+
 
 def rows(path):
     with open(path) as f:
@@ -45,7 +47,7 @@ def main(folder):
     ax_l.set_ylabel(r"$l^*_\tau$ (Dmax); x: null model")
     ax_l.invert_xaxis()
     fig.tight_layout()
-    fig.savefig(os.path.join(folder, "compare.png"), dpi=110)
+    save_figure(fig, os.path.join(folder, "compare.png"), dpi=110)
 
 
 if __name__ == "__main__":

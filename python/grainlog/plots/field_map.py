@@ -12,6 +12,8 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
+from .figure_file import save_figure  # noqa: E402
+
 
 def main():
     if len(sys.argv) != 3:
@@ -31,7 +33,7 @@ def main():
     ax.set_ylabel("y / Dmax")
     ax.set_title(title, fontsize=9)
     fig.tight_layout()
-    fig.savefig(out, dpi=150)
+    save_figure(fig, out, dpi=150)
 
 
 if __name__ == "__main__":

@@ -28,6 +28,8 @@ import matplotlib.pyplot as plt  # noqa: E402
 from matplotlib.collections import LineCollection, PatchCollection, PolyCollection  # noqa: E402
 from matplotlib.patches import Circle  # noqa: E402
 
+from .figure_file import save_figure  # noqa: E402
+
 
 def read_rows(path):
     if not os.path.exists(path):
@@ -139,7 +141,7 @@ def field_figure(directory, prefix, symbol, window_unit, out):
     plot_crossover_ratio(axes[1, 1], crossover)
     plot_fluctuation_exponent(axes[1, 2], fluct)
     fig.tight_layout()
-    fig.savefig(out, dpi=110)
+    save_figure(fig, out, dpi=110)
     plt.close(fig)
 
 
@@ -171,7 +173,7 @@ def tessellation_figure(directory, out):
     ax_v.add_collection(LineCollection(segments, colors="tab:red", linewidths=0.6))
     ax_v.set_title("radical (modified) Voronoi cells", fontsize=9)
     fig.tight_layout()
-    fig.savefig(out, dpi=90)
+    save_figure(fig, out, dpi=90)
     plt.close(fig)
 
 

@@ -16,6 +16,7 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
+from .figure_file import save_figure
 from .macro_series import QUASI_STATIC_LIMIT, biaxial_part, critical_tau, read_macro
 
 
@@ -49,7 +50,7 @@ def main():
     ax_s.set_ylabel("dS/S0 (dotted)")
     ax_e.set_title("(b) axial strain and surface change")
     fig.tight_layout()
-    fig.savefig(args.out, dpi=130)
+    save_figure(fig, args.out, dpi=130)
     print(f"wrote {args.out}")
 
 

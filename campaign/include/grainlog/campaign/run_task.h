@@ -20,6 +20,7 @@
 
 #include <filesystem>
 #include <string>
+#include <vector>
 
 #include "grainlog/campaign/campaign_spec.h"
 #include "grainlog/campaign/run_plan.h"
@@ -61,5 +62,11 @@ struct TaskOptions {
 };
 
 TaskOutcome runTask(const CampaignSpec& spec, const PlannedRun& run, const TaskOptions& options);
+
+// Starts `runs` over: each one's folder, summary and failure mark removed,
+// under its lock. When another process is working on any of them (it holds
+// the run's lock, or an engine holds its log's writer lock), nothing is
+// removed and the answer names each such run; else it is empty.
+std::string startOver(const CampaignSpec& spec, const std::vector<const PlannedRun*>& runs);
 
 }  // namespace grainlog::campaign

@@ -15,6 +15,8 @@
 #include <string>
 #include <vector>
 
+#include "grainlog/log_format/records.h"
+
 namespace grainlog::log {
 
 // Every "section.key" of an INI text (a config as header.h5 holds it, or a
@@ -45,6 +47,17 @@ std::string runIdentityOfKeys(const std::map<std::string, std::string>& keys);
 
 // 16 lower-case hex digits.
 std::string runIdOf(const std::string& config_ini, const std::vector<double>& radius, const std::vector<double>& mass);
+
+// Whether `run_id` is the id of this config and these grains, as the
+// writer computed it: runIdOf, or for a log written before
+// numerics.pair_kernel left the identity, the id with that key in it.
+bool runIdNames(const std::string& run_id, const std::string& config_ini, const std::vector<double>& radius,
+                const std::vector<double>& mass);
+
+// 16 lower-case hex digits of a macro series' content (CRC-64/XZ of its
+// stream encoding): two logs or summaries of one series, bit for bit, hold
+// one run, whatever ids they claim ("" for no rows).
+std::string macroSeriesDigest(const std::vector<MacroRecord>& rows);
 
 // The 32 bits of a run id that each stream block carries (never 0; 0 is a
 // block of a log written before run ids). An empty id gives 0.

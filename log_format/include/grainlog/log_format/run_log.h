@@ -110,7 +110,13 @@ class RunLogReader {
   // for a run still being written, killed, or failed.
   std::optional<int64_t> finalStep() const { return final_step_; }
   const std::vector<SnapshotEntry>& snapshots() const { return snapshots_; }
+  // The snapshot, checked to be this run's: it carries the header's run id
+  // and the header's grains (radii and masses, bit for bit); throws
+  // FormatError naming the file when it is another run's.
   StateRecord readSnapshot(const SnapshotEntry& entry) const;
+  // Every snapshot's run id against the header's, from their attributes
+  // alone (a resume, which reads one snapshot, checks the others so).
+  void checkSnapshotRunIds() const;
 
   // Calls on_block(const BlockInfo&, const IntervalRecord&) for each block
   // in order, up to the first unreadable byte; returns how the stream ended.

@@ -21,6 +21,10 @@ StateRecord readStateFile(const std::string& path);
 // no precision attribute), from its root attributes alone: no array is read.
 bool isExactStateFile(const std::string& path);
 
+// The run id a state file carries (a run log's snapshot; "" where it has
+// none), from its root attributes alone.
+std::string stateFileRunId(const std::string& path);
+
 // True when the file begins with the HDF5 signature.
 bool looksLikeHdf5(const std::string& path);
 

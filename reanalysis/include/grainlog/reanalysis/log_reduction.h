@@ -58,6 +58,13 @@ log::RunSummary summarizeLog(const std::string& dir, const SummarySettings& sett
 struct EnsembleRules {
   bool same_experiment = true;           // false for compare, whose members differ on purpose
   std::vector<std::string> allow_mixed;  // config keys that may still differ (--allow-mixed)
+  // Members whose engine or summarizer was built from an uncommitted tree
+  // ("-dirty"): git cannot rebuild their numbers, so an ensemble refuses
+  // them unless allowed (--allow-dirty), or unless that build's version is
+  // `own_build`, the pooling program's own (a working tree analysing the
+  // runs it just made).
+  bool allow_dirty = false;
+  std::string own_build;
 };
 
 // The summaries of `inputs`, each a log directory (reduced here) or a
@@ -67,11 +74,16 @@ struct EnsembleRules {
 // a summary of an unfinished run (unless requested.common.allow_unfinished),
 // a file named as a temporary (".tmp-"), the same run twice (naming both
 // inputs), and, under `rules.same_experiment`, members whose configs
-// differ in a key outside `rules.allow_mixed` (naming the key and values).
+// differ in a key outside `rules.allow_mixed` (naming the key and values)
+// and members from a "-dirty" build unless `rules.allow_dirty`.
 // Logs that cannot be used are reported by the reduction and keep an empty
 // section with the reason.
 std::vector<log::RunSummary> loadSummaries(const std::vector<std::string>& inputs, const SummarySettings& requested,
                                            int sections, const EnsembleRules& rules = {});
+
+// "" when every member was made by one engine build and summarized by one
+// build; else a sentence naming the builds and how many members each made.
+std::string buildsNote(const std::vector<log::RunSummary>& members);
 
 // The collapse's l* samples and the decay exponents (collapse, compare).
 void summarizeCrossovers(const std::string& dir, const SummarySettings& settings, log::RunSummary& summary);
