@@ -134,6 +134,28 @@ TEST_F(Cli, RejectsBadInputWithKeyValueAndExitTwo) {
   EXPECT_NE(bare.output.find("no config given"), std::string::npos) << bare.output;
 }
 
+// A key that only another key's setting reads, set without that setting,
+// would stand in the run's config and id unread: refused by --check and by
+// the run, naming the setting that reads it; not a number is no default.
+TEST_F(Cli, AKeySetWhereNothingReadsItIsRefused) {
+  for (const auto& [args, message] : std::vector<std::pair<std::string, std::string>>{
+           {"--contact.damping_per_mass=5", "contact.damping_per_mass = 5: is read only under contact.damping_form = "
+                                            "per_mass"},
+           {"--contact.damping_form=per_mass --contact.damping_per_mass=50 --contact.damping_ratio=0.5",
+            "contact.damping_ratio = 0.5: is read only under contact.damping_form = ratio"},
+           {"--cell.berendsen_time=nan", "cell.berendsen_time = nan: is read only under cell.control = berendsen"},
+           {"--cell.bulk_modulus=50", "cell.bulk_modulus = 50: is read only under cell.control = berendsen"},
+           {"--biaxial.strain_rate=1e-5", "biaxial.strain_rate = 1e-05: is read only under biaxial.control = strain"},
+           {"--biaxial.lateral_strain_rate=1e-5",
+            "biaxial.lateral_strain_rate = 1e-05: is read only under biaxial.lateral_control = strain"}}) {
+    EXPECT_TRUE(badInput(args, message));
+    EXPECT_TRUE(badInput("--check " + args, message));
+  }
+  // Under the setting that reads it, the same key is taken.
+  EXPECT_EQ(run("--check --cell.control=berendsen --cell.berendsen_time=2 --output.dir=" + out("checked")).exit_code,
+            0);
+}
+
 TEST_F(Cli, TinyRunWritesItsOutputsAndRefusesToOverwrite) {
   const Result first = run(tiny("run"));
   ASSERT_EQ(first.exit_code, 0) << first.output;

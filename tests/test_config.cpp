@@ -99,8 +99,14 @@ TEST(Config, LammpsFormsAreCheckedWhereTheyApply) {
   EXPECT_TRUE(rejected(per_mass(1e5), "contact.damping_per_mass", "100000"));
   EngineConfig lammps;
   per_mass(132.7)(lammps);
-  lammps.contact.damping_ratio = 0.0;  // unused by per_mass
   EXPECT_NO_THROW(validate(lammps));
+  // zeta, which per_mass does not read, set all the same: refused.
+  EXPECT_TRUE(rejected(
+      [&](EngineConfig& c) {
+        per_mass(132.7)(c);
+        c.contact.damping_ratio = 0.0;
+      },
+      "contact.damping_ratio", "0"));
   // The Berendsen cell rescales stress-controlled sides only.
   auto berendsen = [](EngineConfig& c) { c.cell.control = CellDynamics::kBerendsen; };
   EXPECT_TRUE(rejected(

@@ -111,6 +111,39 @@ void checkBerendsenCell(const EngineConfig& c) {
           "or cell.control = inertial");
 }
 
+// A key that only a setting of another key reads, set away from its
+// default without that setting: the run would not read it, yet it would
+// stand in the run's config and id as if it had (two such runs would write
+// the same numbers under two ids). Refused, naming the setting that reads
+// it. A value that is not a number is never its default.
+void refuseKeysNotRead(const EngineConfig& c) {
+  const EngineConfig defaults;
+  struct ReadOnlyUnder {
+    const char* key;
+    double value, default_value;
+    bool read;
+    const char* setting;
+  };
+  const ReadOnlyUnder keys[] = {
+      {"contact.damping_per_mass", c.contact.damping_per_mass, defaults.contact.damping_per_mass,
+       c.contact.damping_form == DampingForm::kPerMass, "contact.damping_form = per_mass"},
+      {"contact.damping_ratio", c.contact.damping_ratio, defaults.contact.damping_ratio,
+       c.contact.damping_form == DampingForm::kRatio, "contact.damping_form = ratio"},
+      {"cell.berendsen_time", c.cell.berendsen_time, defaults.cell.berendsen_time,
+       c.cell.control == CellDynamics::kBerendsen, "cell.control = berendsen"},
+      {"cell.bulk_modulus", c.cell.bulk_modulus, defaults.cell.bulk_modulus,
+       c.cell.control == CellDynamics::kBerendsen, "cell.control = berendsen"},
+      {"biaxial.strain_rate", c.biaxial.strain_rate, defaults.biaxial.strain_rate,
+       c.biaxial.control == AxisControl::kStrainRate, "biaxial.control = strain"},
+      {"biaxial.lateral_strain_rate", c.biaxial.lateral_strain_rate, defaults.biaxial.lateral_strain_rate,
+       c.biaxial.lateral_control == AxisControl::kStrainRate, "biaxial.lateral_control = strain"},
+  };
+  for (const ReadOnlyUnder& k : keys)
+    require(k.read || k.value == k.default_value, k.key, k.value,
+            std::string("is read only under ") + k.setting + ": leave it at its default (" +
+                formatNumber(k.default_value) + ") or set " + k.setting);
+}
+
 // The cell's oscillation, in elastic times T = 100 sqrt(N) steps: with the
 // packing's stiffness ~ kn / 2 per axis, its period is
 // P = 2 pi sqrt((1 + r^2) m N) / factor steps, so P / T depends on the mass
@@ -158,6 +191,7 @@ double snapshotEveryEps1(const EngineConfig& config) {
 }
 
 void validate(const EngineConfig& c) {
+  refuseKeysNotRead(c);
   require(c.grains.count >= 2, "grains.count", c.grains.count, "needs at least 2 grains");
   require(c.grains.count <= (int64_t{1} << 31), "grains.count", c.grains.count, "grain ids are 32-bit");
   require(c.grains.seed >= 0, "grains.seed", c.grains.seed, "must be >= 0");
