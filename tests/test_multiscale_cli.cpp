@@ -202,11 +202,34 @@ TEST_F(Multiscale, BadInputNamesTheFieldAndTheValue) {
       {"--field strain --states delta:0.1 --windows 1e-5 --tau-c -2", "--tau-c -2"},
       {"--field strain --states step:99999999999999999999 --windows 1e-5", "step '99999999999999999999'"},
       {"--field strain --states step:1.5 --windows 1e-5", "step '1.5'"},
+      // Settings that would give numbers with no meaning, each refused.
+      {"--field strain --states delta:0.1 --windows 1e-5 --tau-c nan", "--tau-c nan"},
+      {"--field strain --states delta:0.1 --windows 1e-5 --tau-c inf", "--tau-c inf"},
+      {"--field strain --states delta:0.1 --windows 1e-5 --tau-c 1e-300",
+       "--tau-c 1e-300: no sample of the biaxial test lies between its start and it"},
+      {"--field strain --states delta:0.1 --windows 1e-5 --tau-c 2 --smallest-box 1e9",
+       "--smallest-box 1e+09 Dmax leaves fewer than two boxes across the cell"},
+      {"--field strain --states delta:0.1 --windows 1e-5 --tau-c 2 --box-ratio inf", "--box-ratio inf"},
+      {"--field strain --states delta:0.1 --windows 1e-5 --quasi-static-I -1", "--quasi-static-I -1"},
+      {"--field strain --states delta:0.1 --windows 1e-5 --quasi-static-I 0", "--quasi-static-I 0"},
+      {"--field strain --states delta:0.1 --windows 1e-5 --quasi-static-I nan", "--quasi-static-I nan"},
+      {"--field strain --states delta:0.1,0.1 --windows 1e-5 --tau-c 2", "'0.1' is given twice"},
+      {"--field strain --states delta:0.1 --windows 1e-5 --tau-c 2 --null-seed -1", "--null-seed -1"},
   };
   for (const auto& [args, message] : cases) {
     const Result r = multiscale(args);
     EXPECT_EQ(r.exit_code, 2) << args << "\n" << r.output;
     EXPECT_NE(r.output.find(message), std::string::npos) << args << "\n" << r.output;
+  }
+  // summarize checks the same settings before it writes anything.
+  for (const auto& [args, message] : std::vector<std::pair<std::string, std::string>>{
+           {"--tau-c 1e-300", "no sample of the biaxial test lies between its start and it"},
+           {"--deltas 0.1,0.1", "'0.1' is given twice"},
+           {"--quasi-static-I 0", "--quasi-static-I 0"}}) {
+    const Result r = runProgram(GRAINLOG_REANALYZE, "summarize " + logDir() + " " + args + " --out " + out("s.h5"));
+    EXPECT_EQ(r.exit_code, 2) << args << "\n" << r.output;
+    EXPECT_NE(r.output.find(message), std::string::npos) << args << "\n" << r.output;
+    EXPECT_FALSE(fs::exists(out("s.h5"))) << args;
   }
   const Result missing =
       runProgram(GRAINLOG_REANALYZE, "multiscale " + out("nothing") + " --field strain --states step:0 --windows 1e-5");

@@ -17,7 +17,12 @@ void addMultiscaleOptions(po::options_description& options, MultiscaleOptions& v
       "tau_c / sigma3 (default: detected from the macro series)")(
       "quasi-static-I", po::value<double>(&v.quasi_static_inertial_number)->default_value(1e-4),
       "the detector's quasi-static range, I below this")(
-      "null-seed", po::value<uint64_t>(&v.null_seed)->default_value(1), "seed of the null model's permutations")(
+      "null-seed",
+      po::value<int64_t>()->default_value(1)->notifier([&v](int64_t seed) {
+        if (seed < 0) throw std::invalid_argument("--null-seed " + std::to_string(seed) + " must be 0 or more");
+        v.null_seed = static_cast<uint64_t>(seed);
+      }),
+      "seed of the null model's permutations")(
       "smallest-box", po::value<double>(&v.ladder.smallest_box)->default_value(v.ladder.smallest_box),
       "smallest box side, in Dmax")("box-ratio", po::value<double>(&v.ladder.ratio)->default_value(v.ladder.ratio),
                                     "ratio of successive box sides (> 1)")(

@@ -43,6 +43,7 @@ void summarizeMacro(const log::RunLogReader& reader, const MultiscaleOptions& co
   const RunTimeline timeline(reader);
   s.macro = timeline.macro();
   if (common.tau_c) {
+    requireCriticalTauInTest(*common.tau_c, s.macro, reader.dir());
     s.tau_c = *common.tau_c;
     s.critical_point = "given (--tau-c)";
   } else {

@@ -3,6 +3,7 @@
 #include <stdexcept>
 
 #include "grainlog/reanalysis/element_strain.h"
+#include "grainlog/reanalysis/text_values.h"
 
 namespace grainlog::reanalysis {
 
@@ -51,7 +52,15 @@ ItemField windowField(FieldKind field, SnapshotAnalysis& from, SnapshotAnalysis&
 }
 
 std::vector<BoxTiling> ladderFor(const SnapshotAnalysis& snapshot, const LadderSettings& settings) {
-  return boxLadder(snapshot.view().cellSize(), settings.smallest_box * snapshot.largestDiameter(), settings.ratio);
+  const double smallest = settings.smallest_box * snapshot.largestDiameter();
+  const Vec2 cell = snapshot.view().cellSize();
+  // One rung (the whole cell) has no scale to cross over at.
+  if (!(2.0 * smallest <= cell[0]))
+    throw std::invalid_argument("--smallest-box " + showNumber(settings.smallest_box) +
+                                " Dmax leaves fewer than two boxes across the cell (" +
+                                showNumber(cell[0] / snapshot.largestDiameter()) +
+                                " Dmax): no ladder of scales to find a crossover on");
+  return boxLadder(cell, smallest, settings.ratio);
 }
 
 }  // namespace grainlog::reanalysis

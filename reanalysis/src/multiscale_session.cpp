@@ -55,11 +55,17 @@ SweepRequest sweepRequest(const MultiscaleOptions& options, FieldKind field, con
   r.fluctuations = options.fluctuations;
   // Boxes much smaller than a grain hold no grain centre: the micro-scale is
   // about one mesh element (the paper's smallest L is 1.1 Dmax).
-  if (!(options.ladder.smallest_box >= 0.25))
+  if (!(options.ladder.smallest_box >= 0.25 && std::isfinite(options.ladder.smallest_box)))
     throw std::invalid_argument("--smallest-box " + showNumber(options.ladder.smallest_box) +
-                                " must be at least 0.25 (Dmax)");
-  if (!(options.ladder.ratio > 1.0))
-    throw std::invalid_argument("--box-ratio " + showNumber(options.ladder.ratio) + " must be above 1");
+                                " must be a number of at least 0.25 (Dmax)");
+  if (!(options.ladder.ratio > 1.0 && std::isfinite(options.ladder.ratio)))
+    throw std::invalid_argument("--box-ratio " + showNumber(options.ladder.ratio) + " must be a number above 1");
+  if (options.tau_c && !(*options.tau_c > 0.0 && std::isfinite(*options.tau_c)))
+    throw std::invalid_argument("--tau-c " + showNumber(*options.tau_c) + " must be a positive number");
+  // I is a ratio of time scales; the quasi-static range lies far below 1.
+  if (!(options.quasi_static_inertial_number > 0.0 && options.quasi_static_inertial_number < 1.0))
+    throw std::invalid_argument("--quasi-static-I " + showNumber(options.quasi_static_inertial_number) +
+                                " must be in (0, 1) (the paper's: 1e-4)");
   r.ladder = options.ladder;
   return r;
 }
@@ -69,9 +75,8 @@ MultiscaleSession::MultiscaleSession(const std::string& dir, const MultiscaleOpt
       timeline_(reader_),
       cache_(reader_, rattlerMinContacts(reader_.header().mu > 0.0)) {
   if (options.tau_c) {
-    if (!(*options.tau_c > 0.0 && std::isfinite(*options.tau_c)))
-      throw std::invalid_argument("--tau-c " + showNumber(*options.tau_c) + " must be a positive number");
     tau_c_ = *options.tau_c;
+    requireCriticalTauInTest(*tau_c_, timeline_.macro(), dir);
     return;
   }
   try {

@@ -1,6 +1,7 @@
 #include "grainlog/reanalysis/run_timeline.h"
 
 #include <algorithm>
+#include <cmath>
 #include <stdexcept>
 
 #include "grainlog/reanalysis/text_values.h"
@@ -55,6 +56,25 @@ double detectCriticalTau(const std::vector<log::MacroRecord>& macro, double quas
     throw std::runtime_error("no critical point: the run ends in the quasi-static range (" + range +
                              "); give tau_c with --tau-c");
   return macro[next].tau;
+}
+
+void requireCriticalTauInTest(double tau_c, const std::vector<log::MacroRecord>& macro, const std::string& dir) {
+  const auto first = std::find_if(macro.begin(), macro.end(), [](const log::MacroRecord& m) {
+    return m.phase == "biaxial";
+  });
+  if (first == macro.end()) throw std::invalid_argument(dir + ": --tau-c given, but the log has no biaxial samples");
+  double last_tau = first->tau;
+  bool sample_before = false;  // a sample of the test after its start and before tau_c
+  for (auto m = first; m != macro.end(); ++m) {
+    if (m->phase != "biaxial") continue;
+    last_tau = std::max(last_tau, m->tau);
+    sample_before = sample_before || (m->tau > first->tau && m->tau < tau_c);
+  }
+  if (!(sample_before && std::isfinite(tau_c)))
+    throw std::invalid_argument(dir + ": --tau-c " + showNumber(tau_c) +
+                                ": no sample of the biaxial test lies between its start and it (the test's tau runs "
+                                "from " + showNumber(first->tau) + " to " + showNumber(last_tau) +
+                                "), so no state of Delta in (0, 1) precedes it");
 }
 
 }  // namespace grainlog::reanalysis

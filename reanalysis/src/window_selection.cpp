@@ -48,6 +48,8 @@ StateList parseStates(const std::string& text) {
       throw std::invalid_argument(what + ": '" + item + "' must not be negative");
     if (states.kind == StateList::Kind::kStep && !(v <= kLargestStep && v == std::floor(v)))
       throw std::invalid_argument(what + ": step '" + item + "' must be a whole step count up to 2^62");
+    if (std::find(states.values.begin(), states.values.end(), v) != states.values.end())
+      throw std::invalid_argument(what + ": '" + item + "' is given twice");
     states.values.push_back(v);
   }
   return states;

@@ -137,6 +137,7 @@ class RunLogReader {
   // none for a sound stream (or an unfinished run's incomplete last block).
   std::optional<std::string> damage(const StreamEnd& end, int64_t last_step) const;
 
+  const std::string& dir() const { return dir_; }
   std::string streamPath() const { return dir_ + "/stream.glog"; }
   std::string headerPath() const { return dir_ + "/header.h5"; }
 

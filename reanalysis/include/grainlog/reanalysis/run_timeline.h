@@ -40,4 +40,10 @@ class RunTimeline {
 // never is in it (dense flow from the start, as at dsigma1 = 5e-6).
 double detectCriticalTau(const std::vector<log::MacroRecord>& macro, double quasi_static_inertial_number = 1e-4);
 
+// A tau_c given by hand must lie inside the log's biaxial test, with a
+// sample of the test between its start and tau_c: else no state of the
+// test has Delta in (0, 1), and every Delta would be served by its first
+// snapshot. Throws std::invalid_argument naming `dir` and the test's range.
+void requireCriticalTauInTest(double tau_c, const std::vector<log::MacroRecord>& macro, const std::string& dir);
+
 }  // namespace grainlog::reanalysis
