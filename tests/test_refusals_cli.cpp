@@ -178,9 +178,11 @@ TEST_F(Refusals, AHeaderWhoseIdIsNotItsConfigsIsRefused) {
   EXPECT_FALSE(fs::exists(out("s.h5")));
 }
 
-// One macro series bit for bit is one run, whatever ids the files claim: a
-// summary copied with its id edited (to another id, or to what is no id),
-// and two tests of one packing file under grains.seeds it does not use.
+// One macro series bit for bit is one run, whatever ids the files claim (a
+// summary copied with its id edited, to another id or to what is no id),
+// and one run id is one run: two tests of one packing file under
+// grains.seeds they do not read, or of one packing under two paths, have
+// one id and write one log.
 TEST_F(Refusals, OneMacroSeriesIsOneRunWhateverItsId) {
   ASSERT_EQ(reanalyze("summarize " + log("a") + " --out " + out("a.h5")).exit_code, 0);
   for (const std::string& forged : {std::string("0123456789abcdef"), std::string("zz")}) {
@@ -201,9 +203,22 @@ TEST_F(Refusals, OneMacroSeriesIsOneRunWhateverItsId) {
                                                     out(std::string("seed_") + seed));
     ASSERT_EQ(run.exit_code, 0) << run.output;
   }
+  EXPECT_EQ(grainlog::log::RunLogReader(out("seed_1")).header().run_id,
+            grainlog::log::RunLogReader(out("seed_2")).header().run_id)
+      << "the run id holds the packing read, not a seed the test does not read";
+  EXPECT_TRUE(readFile(out("seed_1") + "/stream.glog") == readFile(out("seed_2") + "/stream.glog"));
   const Result r = reanalyze("collapse " + out("seed_1") + " " + out("seed_2") + " --out " + out("collapse"));
   EXPECT_EQ(r.exit_code, 2) << r.output;
-  EXPECT_NE(r.output.find("are the same run (the same macro series, bit for bit)"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("are the same run (run id"), std::string::npos) << r.output;
+  // The same packing under another path is the same run.
+  fs::copy_file(log("a") + "/prepared.h5", out("moved_packing.h5"));
+  ASSERT_EQ(runProgram(GRAINLOG_SIM, "--run.protocol=biaxial --grains.from_file=" + out("moved_packing.h5") +
+                                         " --biaxial.stop_tau=1.2 --output.macro_every=200 --output.dir=" +
+                                         out("moved"))
+                .exit_code,
+            0);
+  EXPECT_EQ(grainlog::log::RunLogReader(out("moved")).header().run_id,
+            grainlog::log::RunLogReader(out("seed_1")).header().run_id);
 }
 
 // A run's identity is its run id (header.h5, copied into its summary): one

@@ -59,4 +59,34 @@ TEST(RunId, AKeyWrittenOnlyAwayFromItsDefaultIsReadAtItsDefault) {
             runIdOf(config(""), kRadius, kMass));
 }
 
+// Definition 2: the keys the run reads and the state it starts from.
+grainlog::log::RunIdInputs inputs(const std::string& extra, const std::string& state = "0123456789abcdef") {
+  return {2, config("") + extra, state, kRadius, kMass};
+}
+
+TEST(RunId, TheSecondDefinitionHashesWhatTheRunReads) {
+  using grainlog::log::runIdOf;
+  const std::string id = runIdOf(inputs(""));
+  ASSERT_EQ(id.size(), 16u);
+  // The grains' keys: the initial state stands for what they make or name.
+  EXPECT_EQ(runIdOf(inputs("[grains]\nseed = 2\nfrom_file = /a/copy/elsewhere.h5\n")), id);
+  EXPECT_NE(runIdOf(inputs("", "fedcba9876543210")), id) << "another initial state is another run";
+  // The macro interval sets the inertial-number stop rule's: it moves numbers.
+  EXPECT_NE(runIdOf(inputs("[output]\nmacro_every = 500\n")), runIdOf(inputs("[output]\nmacro_every = 100\n")));
+  EXPECT_EQ(runIdOf(inputs("[output]\ndir = x\n")), id);
+  // A biaxial test alone does not read the preparation's keys; a key read
+  // only under another's setting is not read without it.
+  EXPECT_EQ(runIdOf(inputs("[prepare]\nphi_initial = 0.5\n")), id);
+  EXPECT_EQ(runIdOf(inputs("[cell]\nberendsen_time = 7\n")), id);
+  EXPECT_NE(runIdOf(inputs("[cell]\ncontrol = berendsen\nberendsen_time = 7\n")),
+            runIdOf(inputs("[cell]\ncontrol = berendsen\nberendsen_time = 8\n")));
+  EXPECT_NE(runIdOf(inputs("[contact]\nkappa = 100\n")), id);
+  // Both definitions are checked as they were made.
+  grainlog::log::RunIdInputs first = inputs("");
+  first.definition = 1;
+  EXPECT_TRUE(grainlog::log::runIdNames(runIdOf(config(""), kRadius, kMass), first));
+  EXPECT_FALSE(grainlog::log::runIdNames(id, first));
+  EXPECT_TRUE(grainlog::log::runIdNames(id, inputs("")));
+}
+
 }  // namespace

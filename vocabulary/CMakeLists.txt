@@ -1,9 +1,10 @@
 # vocabulary: the words the engine, the log and the reanalysis share (how a
 # contact is keyed, what its flags mean, which grains are rattlers, what
 # units a file is in, how an input error and a number are written, the
-# assertion tiers). Depends on nothing; everything else may use it.
+# assertion tiers, which config keys a run reads). Depends on nothing; everything else may use it.
 add_library(grainlog_vocabulary
   src/assertions.cpp
+  src/config_keys.cpp
   src/input_error.cpp
   src/rattlers.cpp
   src/units.cpp

@@ -268,8 +268,23 @@ int runPhases(const EngineConfig& config, Simulation& sim, RunRecorder& recorder
   return kExitOk;
 }
 
-log::RunHeader runHeader(const EngineConfig& config, const std::string& resolved_ini, const Simulation& sim) {
+// The state the run starts from, as its run id hashes it (log::stateDigest):
+// the grains and the cell, and the contacts' springs, those of `history`
+// where the packing brings them before the first neighbour build.
+std::string initialStateDigest(const Simulation& sim, const ContactHistory& history) {
+  log::StateRecord state = captureState(sim, phaseReferenceNow(sim, RunPhase::kPrepare));
+  if (!history.key.empty()) {
+    state.contact_key = history.key;
+    state.contact_ft = history.ft;
+    state.contact_flags = history.flags;
+  }
+  return log::stateDigest(state);
+}
+
+log::RunHeader runHeader(const EngineConfig& config, const std::string& resolved_ini, const Simulation& sim,
+                         const ContactHistory& history) {
   log::RunHeader h;
+  h.initial_state = initialStateDigest(sim, history);
   h.config_ini = resolved_ini;
   h.config_reference = helpText();
   h.program_version = kProgramVersion;
@@ -340,9 +355,9 @@ int continuePreparedRun(const CommandLine& cl) {
   StepStatus status;
   Simulation sim = simulationFromPrepared(prepared, config, status);
   if (!status.ok()) return failRun(status, config.output.dir);
-  RunRecorder recorder(std::make_unique<log::RunLogWriter>(dir.string(), runHeader(config, cl.resolved_ini, sim)),
-                       (dir / "macro.csv").string(), stderrIsTerminal(), snapshotCadence(config, sim.grains().size()),
-                       0.0);
+  RunRecorder recorder(
+      std::make_unique<log::RunLogWriter>(dir.string(), runHeader(config, cl.resolved_ini, sim, ContactHistory{})),
+      (dir / "macro.csv").string(), stderrIsTerminal(), snapshotCadence(config, sim.grains().size()), 0.0);
   PhaseEntry entry;
   entry.prepared_before = true;
   entry.prepared = preparedStatsNow(sim, referenceOf(prepared, RunPhase::kPrepare));
@@ -366,9 +381,9 @@ int runEngine(const CommandLine& cl) {
   applyCellInertia(config, packing.grains, packing.cell);
   const SimulationSettings settings = simulationSettings(config, packing.grains);
   Simulation sim(std::move(packing.grains), packing.cell, contactLaw(config, 0.0), settings);
-  RunRecorder recorder(std::make_unique<log::RunLogWriter>(dir.string(), runHeader(config, cl.resolved_ini, sim)),
-                       (dir / "macro.csv").string(), stderrIsTerminal(), snapshotCadence(config, sim.grains().size()),
-                       0.0);
+  RunRecorder recorder(
+      std::make_unique<log::RunLogWriter>(dir.string(), runHeader(config, cl.resolved_ini, sim, packing.history)),
+      (dir / "macro.csv").string(), stderrIsTerminal(), snapshotCadence(config, sim.grains().size()), 0.0);
   PhaseEntry entry;
   entry.history = std::move(packing.history);
   return runPhases(config, sim, recorder, entry);

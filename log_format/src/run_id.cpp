@@ -10,6 +10,8 @@
 #include <sstream>
 
 #include "grainlog/log_format/format_error.h"
+#include "grainlog/vocabulary/assertions.h"
+#include "grainlog/vocabulary/config_keys.h"
 
 namespace grainlog::log {
 namespace {
@@ -86,16 +88,47 @@ std::string runIdOf(const std::string& config_ini, const std::vector<double>& ra
   return idOfIdentity(runIdentity(config_ini), radius, mass);
 }
 
-bool runIdNames(const std::string& run_id, const std::string& config_ini, const std::vector<double>& radius,
-                const std::vector<double>& mass) {
-  const std::map<std::string, std::string> keys = settingKeys(config_ini);
-  if (idOfIdentity(runIdentityOfKeys(keys), radius, mass) == run_id) return true;
+std::string readKeysIdentity(const std::string& config_ini) {
+  const std::map<std::string, std::string> keys = settingKeysInEffect(config_ini);
+  std::string identity;
+  for (const auto& [key, value] : keys)
+    if (runReadsKey(key, keys)) identity += key + " = " + value + "\n";
+  return identity;
+}
+
+std::string runIdOf(const RunIdInputs& in) {
+  if (in.definition == 1) return runIdOf(in.config_ini, in.radius, in.mass);
+  GRAINLOG_ASSERT(in.definition == 2, "a run id definition this library knows");
+  return idOfIdentity("run id 2\n" + readKeysIdentity(in.config_ini) + "initial state = " + in.initial_state + "\n",
+                      in.radius, in.mass);
+}
+
+bool runIdNames(const std::string& run_id, const RunIdInputs& in) {
+  if (in.definition != 1) return runIdOf(in) == run_id;
+  const std::map<std::string, std::string> keys = settingKeys(in.config_ini);
+  if (idOfIdentity(runIdentityOfKeys(keys), in.radius, in.mass) == run_id) return true;
   const auto kernel = keys.find("numerics.pair_kernel");
   if (kernel == keys.end()) return false;
   std::string identity;  // the first definition's: every key but output.*, run.threads, run.max_steps
   for (const auto& [key, value] : keys)
     if (!notInRunIdentity(key) || key == kernel->first) identity += key + " = " + value + "\n";
-  return idOfIdentity(identity, radius, mass) == run_id;
+  return idOfIdentity(identity, in.radius, in.mass) == run_id;
+}
+
+std::string stateDigest(const StateRecord& s) {
+  Crc64 crc;
+  auto add = [&](const auto& values) {
+    crc.process_bytes(values.data(), values.size() * sizeof(values[0]));
+  };
+  add(s.cell.h);
+  add(s.cell.hdot);
+  for (const auto* column : {&s.sx, &s.sy, &s.ux, &s.uy, &s.spin}) add(*column);
+  add(s.image_x);
+  add(s.image_y);
+  add(s.contact_key);
+  add(s.contact_ft);
+  add(s.contact_flags);
+  return hexOf(crc.checksum());
 }
 
 std::string macroSeriesDigest(const std::vector<MacroRecord>& rows) {

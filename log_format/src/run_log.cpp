@@ -52,6 +52,10 @@ std::string hexTag(uint32_t tag) {
   return text;
 }
 
+RunIdInputs runIdInputsOf(const RunHeader& header) {
+  return {header.run_id_definition, header.config_ini, header.initial_state, header.radius, header.mass};
+}
+
 bool isRunLog(const std::string& dir) {
   return fs::exists(headerPathOf(dir));
 }
@@ -64,7 +68,11 @@ void writeRunHeader(const std::string& path, const RunHeader& h) {
     h5::writeAttribute(root, "stream_format_version", std::array<int32_t, 2>{kStreamFormatMajor, kStreamFormatMinor});
     h5::writeAttribute(root, "state_format_version", std::array<int32_t, 2>{kStateFormatMajor, kStateFormatMinor});
     h5::writeStringAttribute(root, "program_version", h.program_version);
-    if (!h.run_id.empty()) h5::writeStringAttribute(root, "run_id", h.run_id);
+    if (!h.run_id.empty()) {
+      h5::writeStringAttribute(root, "run_id", h.run_id);
+      h5::writeAttribute(root, "run_id_definition", h.run_id_definition);
+      h5::writeStringAttribute(root, "initial_state", h.initial_state);
+    }
     h5::writeStringAttribute(root, "units", unitsDescription(h.radius, h.mass));
     h5::writeStringAttribute(root, "config", h.config_ini);
     h5::writeStringAttribute(root, "config_reference", h.config_reference);
@@ -94,6 +102,14 @@ RunHeader readRunHeader(const std::string& path) {
     } catch (const FormatError& e) {
       throw FormatError(path + ": " + e.what());
     }
+    h.run_id_definition = 1;
+    if (h5::hasAttribute(root, "run_id_definition")) {  // run log 1.2
+      h.run_id_definition = h5::readAttribute<int32_t>(root, "run_id_definition", path);
+      h.initial_state = h5::readStringAttribute(root, "initial_state", path);
+    }
+    if (h.run_id_definition < 1 || h.run_id_definition > kRunIdDefinition)
+      throw FormatError(path + ": run id definition " + std::to_string(h.run_id_definition) +
+                        " is not one this reader knows (1 to " + std::to_string(kRunIdDefinition) + ")");
   }
   if (h5::hasAttribute(root, "config_reference"))  // added in 1.0's development; optional
     h.config_reference = h5::readStringAttribute(root, "config_reference", path);
@@ -141,7 +157,7 @@ ResumePoint resumePoint(const std::string& stream_path, int64_t step,
 
 RunLogWriter::RunLogWriter(const std::string& dir, const RunHeader& header)
     : dir_(dir),
-      run_id_(runIdOf(header.config_ini, header.radius, header.mass)),
+      run_id_(runIdOf(runIdInputsOf(header))),
       mu_(header.mu),
       event_force_bits_(header.event_force_bits) {
   if (isRunLog(dir)) throw FormatError(dir + ": already holds a run log");
@@ -252,10 +268,9 @@ RunLogReader::RunLogReader(const std::string& dir) : dir_(dir) {
   header_ = readRunHeader(headerPathOf(dir));
   // The id names the config and grains beside it: recomputed, it catches a
   // header edited by hand (a setting changed, the id kept) or cut short.
-  if (!header_.run_id.empty() && !runIdNames(header_.run_id, header_.config_ini, header_.radius, header_.mass))
+  if (!header_.run_id.empty() && !runIdNames(header_.run_id, runIdInputsOf(header_)))
     throw FormatError(headerPathOf(dir) + ": its run id " + header_.run_id +
-                      " is not the id of the config and grains it holds (" +
-                      runIdOf(header_.config_ini, header_.radius, header_.mass) +
+                      " is not the id of the config and grains it holds (" + runIdOf(runIdInputsOf(header_)) +
                       "): the header was edited or is damaged");
   const fs::path snapshots = fs::path(dir) / "snapshots";
   if (fs::is_directory(snapshots)) {

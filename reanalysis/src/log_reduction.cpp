@@ -302,7 +302,7 @@ std::vector<log::RunSummary> loadSummaries(const std::vector<std::string>& input
   std::vector<log::RunSummary> out;
   // experiment identity -> the inputs that gave it
   std::map<std::string, std::vector<SeenRun>> seen;
-  std::map<std::string, std::string> macro_series;  // digest -> the input that gave it
+  std::map<std::string, std::string> run_ids, macro_series;  // id or digest -> the input that gave it
   for (const std::string& input : inputs) {
     if (std::filesystem::path(input).filename().string().find(".tmp-") != std::string::npos)
       throw std::invalid_argument(input + ": the temporary of an interrupted write, not a summary; remove it");
@@ -337,6 +337,14 @@ std::vector<log::RunSummary> loadSummaries(const std::vector<std::string>& input
                                   "): it would count twice");
     }
     same_experiment.push_back({input, id, continued});
+    // One id is one run whatever the configs say (two tests of one packing
+    // file under seeds they do not read have one).
+    if (!out.back().run_id.empty()) {
+      const auto [other, fresh] = run_ids.emplace(out.back().run_id, input);
+      if (!fresh)
+        throw std::invalid_argument(input + " and " + other->second + " are the same run (run id " +
+                                    out.back().run_id + "): it would count twice");
+    }
     // Whatever its id and config say, one macro series bit for bit is one
     // run (a copy with an edited id; one packing under two unused seeds).
     if (const std::string digest = log::macroSeriesDigest(out.back().macro); !digest.empty()) {

@@ -5,9 +5,13 @@
 // The run id is a function of the run, not of the moment it was made: the
 // same config and grains give the same id (and so the same log, bit for
 // bit), on any thread count; two runs that would write different logs get
-// different ids. It hashes the config less the keys that leave what the
-// run computes unchanged (runIdentity) and the grains' radii and masses (which a packing
-// read from a file brings), as CRC-64/XZ, written as 16 hex digits.
+// different ids. As CRC-64/XZ, written as 16 hex digits, of (definition 2)
+// the keys the run reads (vocabulary/config_keys.h: not an unused seed, not
+// a packing file's path), the digest of the state it starts from (the gas
+// it generates or the packing it reads, the contacts' springs included),
+// and the grains' radii and masses. Definition 1, of logs before run log
+// 1.2, hashed the config less output.*, run.threads, run.max_steps (and
+// later numerics.pair_kernel) with the radii and masses.
 #pragma once
 
 #include <cstdint>
@@ -16,8 +20,12 @@
 #include <vector>
 
 #include "grainlog/log_format/records.h"
+#include "grainlog/log_format/state_record.h"
 
 namespace grainlog::log {
+
+// The definition new logs' ids follow.
+inline constexpr int kRunIdDefinition = 2;
 
 // Every "section.key" of an INI text (a config as header.h5 holds it, or a
 // summary's settings) with its value; comments dropped.
@@ -45,14 +53,34 @@ std::string runIdentity(const std::string& config_ini);
 // The same of keys already read (settingKeys, or a reading of them).
 std::string runIdentityOfKeys(const std::map<std::string, std::string>& keys);
 
-// 16 lower-case hex digits.
+// Definition 1's id (16 lower-case hex digits): runIdentity and the grains.
 std::string runIdOf(const std::string& config_ini, const std::vector<double>& radius, const std::vector<double>& mass);
 
-// Whether `run_id` is the id of this config and these grains, as the
-// writer computed it: runIdOf, or for a log written before
-// numerics.pair_kernel left the identity, the id with that key in it.
-bool runIdNames(const std::string& run_id, const std::string& config_ini, const std::vector<double>& radius,
-                const std::vector<double>& mass);
+// What a run id is computed from: the definition, the config as header.h5
+// holds it, the digest of the initial state (definition 2) and the grains.
+struct RunIdInputs {
+  int definition = kRunIdDefinition;
+  std::string config_ini;
+  std::string initial_state;  // stateDigest of the state the run starts from
+  std::vector<double> radius, mass;
+};
+
+// The id of `inputs` under their definition.
+std::string runIdOf(const RunIdInputs& inputs);
+
+// Whether `run_id` is the id of `inputs`, as the writer computed it (under
+// definition 1, for a log written before numerics.pair_kernel left the
+// identity, also the id with that key in it).
+bool runIdNames(const std::string& run_id, const RunIdInputs& inputs);
+
+// Definition 2's identity text: the keys the run of `config_ini` reads
+// (runReadsKey), one "key = value" line each, sorted.
+std::string readKeysIdentity(const std::string& config_ini);
+
+// 16 hex digits of a state's content that makes the run: the cell, each
+// grain's position, image, velocity and spin, the contacts' keys, springs
+// and flags (not its step, forces or neighbour reference).
+std::string stateDigest(const StateRecord& state);
 
 // 16 lower-case hex digits of a macro series' content (CRC-64/XZ of its
 // stream encoding): two logs or summaries of one series, bit for bit, hold

@@ -29,13 +29,15 @@
 namespace grainlog::log {
 
 inline constexpr int kLogFormatMajor = 1;
-inline constexpr int kLogFormatMinor = 1;  // 1.1: run_id
+inline constexpr int kLogFormatMinor = 2;  // 1.1: run_id; 1.2: run_id_definition 2, initial_state
 
 struct RunHeader {
   std::string config_ini;        // every config key = value
   std::string config_reference;  // every key's default, unit and meaning (the engine's --help)
   std::string program_version;   // writer
   std::string run_id;            // run_id.h; set by the writer; empty in a log from before run ids
+  int32_t run_id_definition = kRunIdDefinition;  // 1 in a run log 1.1
+  std::string initial_state;                     // stateDigest of the state the run starts from (definition 2)
   std::array<int32_t, 2> format_version{kLogFormatMajor, kLogFormatMinor};  // as read from the file
   int64_t seed = 0;
   double dt = 0.0;
@@ -147,6 +149,9 @@ class RunLogReader {
   std::vector<SnapshotEntry> snapshots_;
   std::optional<int64_t> final_step_;
 };
+
+// What the header's run id is computed from.
+RunIdInputs runIdInputsOf(const RunHeader& header);
 
 // True when `dir` holds a run log (a header).
 bool isRunLog(const std::string& dir);
