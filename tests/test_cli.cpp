@@ -11,6 +11,7 @@
 #include <thread>
 
 #include "grainlog/log_format/run_id.h"
+#include "grainlog/log_format/run_log.h"
 #include "program_runner.h"
 
 namespace fs = std::filesystem;
@@ -154,6 +155,28 @@ TEST_F(Cli, AKeySetWhereNothingReadsItIsRefused) {
   // Under the setting that reads it, the same key is taken.
   EXPECT_EQ(run("--check --cell.control=berendsen --cell.berendsen_time=2 --output.dir=" + out("checked")).exit_code,
             0);
+}
+
+// A key the run has no use for at all (a packing file's test given a seed
+// or a preparation's key) is ignored, said so, and left out of the run id.
+TEST_F(Cli, AKeyTheRunHasNoUseForIsIgnoredAndSaid) {
+  ASSERT_EQ(run(tiny("prepared") + " --run.protocol=prepare").exit_code, 0);
+  const std::string test = "--run.protocol=biaxial --grains.from_file=" + out("prepared/prepared.h5") +
+                           " --biaxial.dsigma1=1e-4 --biaxial.stop_tau=0.2 --output.macro_every=500";
+  const Result checked = run("--check " + test + " --grains.seed=3 --prepare.phi_initial=0.5 --output.dir=" + out("x"));
+  EXPECT_EQ(checked.exit_code, 0) << checked.output;
+  EXPECT_NE(checked.output.find("note: this run does not read grains.seed, prepare.phi_initial (ignored, not in "
+                                "its run id)"),
+            std::string::npos)
+      << checked.output;
+  const Result plain = run(test + " --output.dir=" + out("plain"));
+  const Result given = run(test + " --grains.seed=3 --prepare.phi_initial=0.5 --output.dir=" + out("given"));
+  ASSERT_EQ(plain.exit_code, 0) << plain.output;
+  ASSERT_EQ(given.exit_code, 0) << given.output;
+  EXPECT_EQ(plain.output.find("does not read"), std::string::npos) << plain.output;
+  EXPECT_EQ(grainlog::log::RunLogReader(out("plain")).header().run_id,
+            grainlog::log::RunLogReader(out("given")).header().run_id);
+  EXPECT_TRUE(read(dir_ / "plain" / "stream.glog") == read(dir_ / "given" / "stream.glog"));
 }
 
 TEST_F(Cli, TinyRunWritesItsOutputsAndRefusesToOverwrite) {

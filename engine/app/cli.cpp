@@ -8,6 +8,7 @@
 #include "grainlog/log_format/format_error.h"
 #include "grainlog/log_format/run_id.h"
 #include "grainlog/log_format/run_log.h"
+#include "grainlog/vocabulary/config_keys.h"
 #include "grainlog/vocabulary/input_error.h"
 
 namespace po = boost::program_options;
@@ -360,6 +361,14 @@ CommandLine parseCommandLine(int argc, const char* const* argv) {
   applyWords(words, cl.config);
   if (!cl.resume_dir.empty()) cl.config.output.dir = cl.resume_dir;  // the log may have moved
   cl.resolved_ini = resolvedIni(vm, keys);
+  if (cl.resume_dir.empty()) {
+    ConfigValues in_effect;
+    for (const auto& option : keys.options())
+      in_effect[option->long_name()] = anyText(vm[option->long_name()].value());
+    for (const auto& option : keys.options())
+      if (!vm[option->long_name()].defaulted() && runIgnoresKey(option->long_name(), in_effect))
+        cl.ignored_keys.push_back(option->long_name());
+  }
   if (cl.resume_dir.empty() && !cl.help && !cl.config.grains.from_run.empty())
     requireTheSamePreparation(vm, keys, cl.config.grains.from_run);
   return cl;

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include "grainlog/engine/protocols/config.h"
 
@@ -17,6 +18,9 @@ struct CommandLine {
   std::string convert_from, convert_to;  // --convert IN OUT
   std::string resume_dir;                // --resume LOG
   std::string resolved_ini;              // every key = value in effect, INI syntax
+  // Keys given (not at their defaults by omission) that this run has no
+  // use for (runIgnoresKey): ignored, and said so when the run starts.
+  std::vector<std::string> ignored_keys;
 };
 
 // Throws InputError on unknown keys, malformed values, or a missing file.

@@ -327,6 +327,15 @@ void warnOfMonodisperseDisks(const EngineConfig& config) {
                  config.grains.size_ratio);
 }
 
+// Keys given that this run has no use for (a packing file's run given a
+// seed or a preparation's keys): ignored, kept out of the run id, said.
+void noteIgnoredKeys(const CommandLine& cl) {
+  if (cl.ignored_keys.empty()) return;
+  std::string keys;
+  for (const std::string& key : cl.ignored_keys) keys += (keys.empty() ? "" : ", ") + key;
+  std::fprintf(stderr, "grainlog-sim: note: this run does not read %s (ignored, not in its run id)\n", keys.c_str());
+}
+
 // Allowed (the results are the same), but the step's threads meet several
 // times per step, and a thread without a core holds the others up.
 void warnOfMoreThreadsThanCores(const EngineConfig& config) {
@@ -369,6 +378,7 @@ int runEngine(const CommandLine& cl) {
   const EngineConfig& config = cl.config;
   validate(config);
   warnOfMoreThreadsThanCores(config);
+  noteIgnoredKeys(cl);
   if (!config.grains.from_run.empty()) return continuePreparedRun(cl);
   warnOfMonodisperseDisks(config);
   Packing packing = initialPacking(config);  // may throw InputError: nothing is written yet
@@ -391,6 +401,7 @@ int runEngine(const CommandLine& cl) {
 
 int checkRun(const CommandLine& cl) {
   validate(cl.config);
+  noteIgnoredKeys(cl);
   if (!cl.config.grains.from_run.empty()) preparedStateOf(cl.config);
   if (!cl.config.grains.from_file.empty()) {
     const Packing packing = loadPacking(cl.config.grains.from_file);

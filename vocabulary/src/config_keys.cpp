@@ -48,4 +48,13 @@ bool runReadsKey(const std::string& key, const ConfigValues& config) {
   return true;
 }
 
+bool runIgnoresKey(const std::string& key, const ConfigValues& config) {
+  const std::string protocol = valueOf(config, "run.protocol");
+  if (protocol == "prepare") return startsWith(key, "biaxial.");
+  const bool from_file = !valueOf(config, "grains.from_file").empty();
+  if (!from_file) return false;
+  return key == "grains.count" || key == "grains.size_ratio" || key == "grains.seed" ||
+         (protocol == "biaxial" && startsWith(key, "prepare."));
+}
+
 }  // namespace grainlog

@@ -23,4 +23,12 @@ using ConfigValues = std::map<std::string, std::string>;
 // engine/protocols/src/config.cpp, refuseKeysNotRead).
 bool runReadsKey(const std::string& key, const ConfigValues& config);
 
+// Whether the run of `config` has no use for `key` at all, as a key given
+// to it is then ignored (and said so): the grains' generation keys
+// (grains.count, grains.size_ratio, grains.seed) in a test from a packing
+// file, the preparation's keys there too, the test's keys in a preparation
+// alone. (A test continuing a run's preparation, grains.from_run, checks
+// the preparation's keys against that run's instead.)
+bool runIgnoresKey(const std::string& key, const ConfigValues& config);
+
 }  // namespace grainlog
