@@ -510,3 +510,20 @@ TEST_F(Campaign, AReplanLeavesARunBeingWorkedOnAlone) {
   ASSERT_EQ(unheld.exit_code, 0) << "once no one holds it, it is started over\n" << unheld.output;
   EXPECT_NE(readFile(dir_ / "out/a/seed_0007/run.ini").find("dsigma1 = 4e-05"), std::string::npos);
 }
+
+// Drift is a change that makes another run: the macro interval (it moves
+// the inertial-number stop rule) is one, a cap on the steps is not.
+TEST_F(Campaign, DriftIsAChangeThatMakesAnotherRun) {
+  writeCampaign("c.ini", "", 1);
+  ASSERT_EQ(campaign(out("c.ini")).exit_code, 0);
+  write("base.ini", std::string(kBase) + "[run]\nmax_steps = 90000000\n");
+  const Result capped = campaign(out("c.ini"));
+  EXPECT_EQ(capped.exit_code, 0) << "run.max_steps makes the same run\n" << capped.output;
+  std::string text = kBase;
+  text.replace(text.find("macro_every = 200"), 17, "macro_every = 100");
+  write("base.ini", text);
+  const Result resampled = campaign(out("c.ini"));
+  EXPECT_EQ(resampled.exit_code, 2) << resampled.output;
+  EXPECT_NE(resampled.output.find("output.macro_every = 200 in the log, 100 in the campaign file"), std::string::npos)
+      << resampled.output;
+}

@@ -263,6 +263,29 @@ TEST_F(Refusals, DifferentExperimentsArePooledOnlyWhenAsked) {
             0);
 }
 
+// Members differ as experiments only in keys a run reads: a key neither
+// reads (damping_per_mass under damping_form = ratio, in an older config)
+// is no difference, the macro interval (which moves the I stop rule) is.
+TEST_F(Refusals, OnlyKeysTheRunsReadMakeDifferentExperiments) {
+  ASSERT_EQ(reanalyze("summarize " + log("a") + " --out " + out("a.h5")).exit_code, 0);
+  ASSERT_EQ(reanalyze("summarize " + log("b") + " --out " + out("b.h5")).exit_code, 0);
+  const auto edited = [&](const std::string& from, const std::string& to, const std::string& name) {
+    grainlog::log::RunSummary b = grainlog::log::readRunSummary(out("b.h5"));
+    EXPECT_NE(b.config_ini.find(from), std::string::npos) << b.config_ini;
+    b.config_ini.replace(b.config_ini.find(from), from.size(), to);
+    grainlog::log::writeRunSummary(out(name), b);
+    return out(name);
+  };
+  const std::string unread = edited("damping_per_mass = 0\n", "damping_per_mass = 5\n", "unread.h5");
+  const Result pooled = reanalyze("chi4 " + out("a.h5") + " " + unread + " --out " + out("chi4"));
+  EXPECT_EQ(pooled.exit_code, 0) << pooled.output;
+  const std::string sampled = edited("macro_every = 200\n", "macro_every = 100\n", "sampled.h5");
+  const Result refused = reanalyze("chi4 " + out("a.h5") + " " + sampled + " --out " + out("chi4_refused"));
+  EXPECT_EQ(refused.exit_code, 2) << refused.output;
+  EXPECT_NE(refused.output.find("different experiments (output.macro_every = 200 and 100)"), std::string::npos)
+      << refused.output;
+}
+
 // A biaxial test continuing another run's preparation is the experiment of
 // a run that prepares its packing itself, and a key a config lacks because
 // the engine writes it only away from its default is at that default.

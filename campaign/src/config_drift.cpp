@@ -1,16 +1,17 @@
 #include "grainlog/campaign/config_drift.h"
 
-#include <boost/program_options/parsers.hpp>
 #include <cstdlib>
 #include <fstream>
+#include <iterator>
 #include <map>
 
+#include "grainlog/log_format/run_id.h"
+#include "grainlog/vocabulary/config_keys.h"
 #include "grainlog/vocabulary/input_error.h"
 
 namespace grainlog::campaign {
 
 namespace fs = std::filesystem;
-namespace po = boost::program_options;
 
 namespace {
 
@@ -20,11 +21,7 @@ using Keys = std::map<std::string, std::string>;
 Keys iniKeys(const fs::path& path) {
   std::ifstream in(path);
   if (!in) throw InputError(path.string() + ": cannot read it");
-  Keys keys;
-  const po::options_description none;
-  for (const po::option& o : po::parse_config_file(in, none, true).options)
-    keys[o.string_key] = o.value.empty() ? "" : o.value.front();
-  return keys;
+  return log::settingKeys(std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()));
 }
 
 bool sameValue(const std::string& a, const std::string& b) {
@@ -34,8 +31,12 @@ bool sameValue(const std::string& a, const std::string& b) {
   return end_a != a.c_str() && *end_a == '\0' && end_b != b.c_str() && *end_b == '\0' && x == y;
 }
 
-bool changesNoResult(const std::string& key) {
-  return key.rfind("output.", 0) == 0 || key == "run.threads";
+// A key whose change makes another run: one the run reads
+// (vocabulary/config_keys.h), or one of the grains' keys that say which
+// grains it starts from (the run id holds the state they make).
+bool makesAnotherRun(const std::string& key, const Keys& planned) {
+  if (key.rfind("grains.", 0) == 0) return !runIgnoresKey(key, planned);
+  return runReadsKey(key, planned);
 }
 
 // A packing file may be named relative to the base config's folder in the
@@ -61,7 +62,7 @@ std::vector<ConfigDrift> configDrift(const CampaignSpec& spec, const PlannedRun&
   const bool continued = logged.count("grains.from_run") > 0;
   std::vector<ConfigDrift> drift;
   for (const auto& [key, value] : planned) {
-    if (changesNoResult(key) || (continued && key == "run.protocol")) continue;
+    if (!makesAnotherRun(key, planned) || (continued && key == "run.protocol")) continue;
     const auto it = logged.find(key);
     const std::string was = it == logged.end() ? "(absent)" : it->second;
     if (!sameSetting(key, was, value)) drift.push_back({key, value, was});

@@ -15,6 +15,7 @@
 #include "grainlog/log_format/run_id.h"
 #include "grainlog/log_format/run_log.h"
 #include "grainlog/reanalysis/text_values.h"
+#include "grainlog/vocabulary/config_keys.h"
 
 namespace grainlog::reanalysis {
 
@@ -180,12 +181,17 @@ log::RunSummary summarizeLog(const std::string& dir, const SummarySettings& sett
 
 namespace {
 
-using log::notInRunIdentity;
-
 // Keys in which the members of one ensemble differ: the sample (a run that
 // continues another's preparation names that run's folder).
 bool sampleKey(const std::string& key) {
   return key == "grains.seed" || key == "grains.count" || key == "grains.from_file" || key == "grains.from_run";
+}
+
+// A key that tells experiments apart: one that either member's run reads
+// (vocabulary/config_keys.h; a key neither reads, like damping_per_mass
+// under damping_form = ratio, is no difference) and not the sample's.
+bool experimentKey(const std::string& key, const Keys& a, const Keys& b) {
+  return !sampleKey(key) && (runReadsKey(key, a) || runReadsKey(key, b));
 }
 
 // A config's keys as the experiment it describes: a key the engine writes
@@ -210,7 +216,7 @@ void requireSameExperiment(const std::vector<std::string>& inputs, const std::ve
     const Keys other = experimentKeys(runs[k].config_ini);
     std::string listed, unmatched;
     for (const auto& [key, value] : first) {
-      if (notInRunIdentity(key) || sampleKey(key)) continue;
+      if (!experimentKey(key, first, other)) continue;
       if (!other.count(key)) {
         unmatched += (unmatched.empty() ? "" : ", ") + key;
         continue;
@@ -221,7 +227,7 @@ void requireSameExperiment(const std::vector<std::string>& inputs, const std::ve
       listed += (listed.empty() ? "" : ", ") + key + " = " + value + " and " + other.at(key);
     }
     for (const auto& [key, value] : other)
-      if (!first.count(key) && !notInRunIdentity(key) && !sampleKey(key))
+      if (!first.count(key) && experimentKey(key, first, other))
         unmatched += (unmatched.empty() ? "" : ", ") + key;
     if (!listed.empty())
       throw std::invalid_argument(inputs.front() + " and " + inputs[k] + " are different experiments (" + listed +
