@@ -255,9 +255,22 @@ TEST_F(Refusals, DifferentExperimentsArePooledOnlyWhenAsked) {
         << command << r.output;
     EXPECT_NE(r.output.find("--allow-mixed"), std::string::npos) << r.output;
   }
-  EXPECT_EQ(reanalyze("chi4 " + log("a") + " " + log("fast") + " --allow-mixed biaxial.dsigma1 --out " + out("chi4"))
-                .exit_code,
-            0);
+  const Result mixed =
+      reanalyze("chi4 " + log("a") + " " + log("fast") + " --allow-mixed biaxial.dsigma1 --out " + out("chi4"));
+  EXPECT_EQ(mixed.exit_code, 0) << mixed.output;
+  EXPECT_NE(mixed.output.find("note: pooled members that differ in biaxial.dsigma1 (--allow-mixed)"),
+            std::string::npos)
+      << "pooling what differs is said\n" << mixed.output;
+  // A key no member has (unqualified, misspelt) or an empty list is refused as such.
+  for (const auto& [keys, says] : std::vector<std::pair<std::string, std::string>>{
+           {"dsigma1", "--allow-mixed dsigma1: no member's config has this key"},
+           {"nonsense.key", "--allow-mixed nonsense.key: no member's config has this key"},
+           {"''", "empty item in the list"}}) {
+    const Result r =
+        reanalyze("chi4 " + log("a") + " " + log("fast") + " --allow-mixed " + keys + " --out " + out("chi4_bad"));
+    EXPECT_EQ(r.exit_code, 2) << keys << "\n" << r.output;
+    EXPECT_NE(r.output.find(says), std::string::npos) << keys << "\n" << r.output;
+  }
   // compare is for different experiments.
   EXPECT_EQ(reanalyze("compare " + log("a") + " " + log("fast") + " --no-multiscale --out " + out("compare")).exit_code,
             0);

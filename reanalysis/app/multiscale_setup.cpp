@@ -44,7 +44,10 @@ void addSummaryOptions(po::options_description& options, SummarySettings& v) {
 }
 
 void addEnsembleOptions(po::options_description& options, EnsembleOptions& values) {
-  options.add_options()("allow-mixed", po::value<std::string>(&values.allow_mixed),
+  options.add_options()("allow-mixed",
+                        po::value<std::string>()->notifier([&values](const std::string& keys) {
+                          values.allow_mixed = keys;
+                        }),
                         "pool members whose configs differ in these keys (a list such as biaxial.dsigma1,contact.mu)")(
       "allow-dirty", po::bool_switch(&values.allow_dirty),
       "pool members whose run or summary was made by a build of an uncommitted tree (version ending -dirty)");
@@ -52,7 +55,7 @@ void addEnsembleOptions(po::options_description& options, EnsembleOptions& value
 
 EnsembleRules ensembleRules(const EnsembleOptions& values) {
   EnsembleRules rules;
-  if (!values.allow_mixed.empty()) rules.allow_mixed = splitList(values.allow_mixed, "--allow-mixed");
+  if (values.allow_mixed) rules.allow_mixed = splitList(*values.allow_mixed, "--allow-mixed");
   rules.allow_dirty = values.allow_dirty;
   rules.own_build = std::string("grainlog ") + GRAINLOG_VERSION;
   return rules;

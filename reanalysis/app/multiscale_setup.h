@@ -2,6 +2,7 @@
 // their options, and writing a sweep's table.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -21,7 +22,7 @@ void addChi4CountOptions(po::options_description& options, SummarySettings& sett
 // --allow-mixed KEY,... (config keys in which its members may still
 // differ; the text, split after parsing) and --allow-dirty.
 struct EnsembleOptions {
-  std::string allow_mixed;
+  std::optional<std::string> allow_mixed;  // given, though perhaps empty
   bool allow_dirty = false;
 };
 void addEnsembleOptions(po::options_description& options, EnsembleOptions& values);

@@ -10,6 +10,7 @@
 #include <fstream>
 #include <iterator>
 #include <map>
+#include <set>
 #include <sstream>
 
 #include "grainlog/log_format/run_id.h"
@@ -211,7 +212,13 @@ void requireSameExperiment(const std::vector<std::string>& inputs, const std::ve
                            const EnsembleRules& rules) {
   if (runs.empty()) return;
   const Keys first = experimentKeys(runs.front().config_ini);
+  for (const std::string& key : rules.allow_mixed)
+    if (std::none_of(runs.begin(), runs.end(),
+                     [&](const log::RunSummary& r) { return experimentKeys(r.config_ini).count(key) > 0; }))
+      throw std::invalid_argument("--allow-mixed " + key +
+                                  ": no member's config has this key (a key is section.key, as biaxial.dsigma1)");
   std::map<std::string, size_t> unmatched_sets;  // keys one side lacks -> members
+  std::set<std::string> mixed;                   // allowed keys in which members do differ
   for (size_t k = 1; k < runs.size(); ++k) {
     const Keys other = experimentKeys(runs[k].config_ini);
     std::string listed, unmatched;
@@ -221,9 +228,11 @@ void requireSameExperiment(const std::vector<std::string>& inputs, const std::ve
         unmatched += (unmatched.empty() ? "" : ", ") + key;
         continue;
       }
-      if (other.at(key) == value ||
-          std::find(rules.allow_mixed.begin(), rules.allow_mixed.end(), key) != rules.allow_mixed.end())
+      if (other.at(key) == value) continue;
+      if (std::find(rules.allow_mixed.begin(), rules.allow_mixed.end(), key) != rules.allow_mixed.end()) {
+        mixed.insert(key);
         continue;
+      }
       listed += (listed.empty() ? "" : ", ") + key + " = " + value + " and " + other.at(key);
     }
     for (const auto& [key, value] : other)
@@ -234,6 +243,11 @@ void requireSameExperiment(const std::vector<std::string>& inputs, const std::ve
                                   "); pool them only if you mean to, with --allow-mixed KEY,...");
     if (!unmatched.empty()) ++unmatched_sets[unmatched];
   }
+  std::string pooled;
+  for (const std::string& key : mixed) pooled += (pooled.empty() ? "" : ", ") + key;
+  if (!pooled.empty())
+    std::fprintf(stderr, "grainlog-reanalyze: note: pooled members that differ in %s (--allow-mixed)\n",
+                 pooled.c_str());
   for (const auto& [keys, members] : unmatched_sets)
     std::fprintf(stderr,
                  "grainlog-reanalyze: note: %zu members and %s differ in which keys their configs have (%s: "
