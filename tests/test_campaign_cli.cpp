@@ -221,14 +221,17 @@ TEST_F(Campaign, FinishedRunsAreSummarizedAndTheirSnapshotsDropped) {
   EXPECT_EQ(macro.exit_code, 0) << macro.output;
   EXPECT_NE(readFile(dir_ / "cmp/compare_summary.csv").find("seed_0008"), std::string::npos);
 
+  // Killed at the summary's rename: the complete summary under its
+  // temporary's name (which every ensemble command refuses).
   const auto finished = fs::last_write_time(dir_ / "out/a/seed_0007/result.ini");
-  fs::remove(dir_ / "results/a/seed_0007.h5");
+  fs::rename(dir_ / "results/a/seed_0007.h5", dir_ / "results/a/seed_0007.h5.tmp-4242");
   const Result status = campaign(out("c.ini") + " --status");
   EXPECT_NE(status.output.find("seed_0007,no"), std::string::npos) << status.output;
   const Result again = campaign(out("c.ini"));
   ASSERT_EQ(again.exit_code, 0) << again.output;
   EXPECT_NE(again.output.find("1 done before, 1 to do"), std::string::npos) << again.output;
   EXPECT_TRUE(fs::exists(dir_ / "results/a/seed_0007.h5"));
+  EXPECT_FALSE(fs::exists(dir_ / "results/a/seed_0007.h5.tmp-4242")) << "the interrupted summary's temporary is left";
   EXPECT_EQ(fs::last_write_time(dir_ / "out/a/seed_0007/result.ini"), finished) << "the run was run again";
 
   // Killed after the summary was published, while its snapshots were being

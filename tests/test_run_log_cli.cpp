@@ -301,6 +301,9 @@ TEST_F(RunLog, KilledAtChosenMomentsStaysReadableAndResumesBitIdentically) {
     ASSERT_FALSE(fs::exists(dir_ / run / "result.ini"));
     const Result inspect = reanalyze("inspect " + out(run));
     EXPECT_EQ(inspect.exit_code, 0) << inspect.output;
+    EXPECT_NE(inspect.output.find("outcome        none: no process writes the run and it has no result.ini"),
+              std::string::npos)
+        << "a killed run's inspect says it has no outcome\n" << inspect.output;
     const Result macro = reanalyze("macro " + out(run));
     EXPECT_EQ(macro.exit_code, 0) << macro.output;
     expectResumesToTheUninterruptedBytes(run);

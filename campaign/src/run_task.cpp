@@ -88,9 +88,19 @@ void dropSnapshots(const PlannedRun& run) {
 }
 
 // The summary of a done run, then (if asked) its snapshots dropped.
+// What an earlier summarize of this run, killed before its rename, left
+// beside the summary (SEED.h5.tmp-PID): stale, as the caller holds the
+// run's lock, and in the way of every ensemble command over the folder.
+void removeSummaryTemporaries(const fs::path& summary) {
+  const std::string prefix = summary.filename().string() + ".tmp-";
+  for (const auto& entry : fs::directory_iterator(summary.parent_path()))
+    if (entry.path().filename().string().rfind(prefix, 0) == 0) fs::remove(entry.path());
+}
+
 TaskOutcome summarize(const CampaignSpec& spec, const PlannedRun& run, const TaskOptions& options) {
   const fs::path summary = summaryPath(spec, run);
   fs::create_directories(summary.parent_path());
+  removeSummaryTemporaries(summary);
   const int status =
       runEngine(options.reanalyzer, {"summarize", run.dir.string(), "--out", summary.string()}, beside(run, ".out"));
   if (status != 0 || !fs::exists(summary)) return TaskOutcome::kSummaryFailed;

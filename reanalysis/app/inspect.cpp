@@ -142,7 +142,11 @@ void printReport(const std::string& dir, const log::RunLogReader& reader, const 
   std::printf("stream         %s", state);
   if (s.end.kind != log::StreamEnd::kClean || short_of_final)
     std::printf(" at byte %llu", static_cast<unsigned long long>(s.end.offset));
-  if (const long writer = log::runWriter(dir)) std::printf(" so far: the run is being written (pid %ld)", writer);
+  if (const long writer = log::runWriter(dir))
+    std::printf(" so far: the run is being written (pid %ld)", writer);
+  else if (!fs::exists(fs::path(dir) / "result.ini"))
+    std::printf("\noutcome        none: no process writes the run and it has no result.ini (killed or failed); "
+                "grainlog-sim --resume %s continues it", dir.c_str());
   std::printf("\n\nsizes (bytes)\n");
   const uint64_t header = sizeOf(reader.headerPath()), stream = sizeOf(reader.streamPath());
   const uint64_t snapshot_bytes = sizeOf(fs::path(dir) / "snapshots"), csv = sizeOf(fs::path(dir) / "macro.csv");
