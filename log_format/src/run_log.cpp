@@ -302,13 +302,18 @@ std::string runNamed(const std::string& id) {
   return id.empty() ? "(none)" : id;
 }
 
+// A snapshot at `path` carrying run `id`, not the header's.
+FormatError anotherRunsSnapshot(const std::string& path, const std::string& id, const RunLogReader& reader) {
+  return FormatError(path + ": of run " + runNamed(id) + ", not of " + reader.headerPath() + "'s run " +
+                     runNamed(reader.header().run_id) + ": the snapshot or the header is another run's");
+}
+
 }  // namespace
 
 StateRecord RunLogReader::readSnapshot(const SnapshotEntry& entry) const {
   StateRecord state = readStateFile(entry.path);
   if (state.run_id != header_.run_id)
-    throw FormatError(entry.path + ": of run " + runNamed(state.run_id) + ", not of " + headerPath() + "'s run " +
-                      runNamed(header_.run_id) + ": the snapshot or the header is another run's");
+    throw anotherRunsSnapshot(entry.path, state.run_id, *this);
   if (state.radius != header_.radius || state.mass != header_.mass)
     throw FormatError(headerPath() + ": its " + std::to_string(header_.radius.size()) + " grains are not those of " +
                       entry.path + " (" + std::to_string(state.radius.size()) +
@@ -319,8 +324,7 @@ StateRecord RunLogReader::readSnapshot(const SnapshotEntry& entry) const {
 void RunLogReader::checkSnapshotRunIds() const {
   for (const SnapshotEntry& entry : snapshots_)
     if (const std::string id = stateFileRunId(entry.path); id != header_.run_id)
-      throw FormatError(entry.path + ": of run " + runNamed(id) + ", not of " + headerPath() + "'s run " +
-                        runNamed(header_.run_id) + ": the snapshot or the header is another run's");
+      throw anotherRunsSnapshot(entry.path, id, *this);
 }
 
 }  // namespace grainlog::log

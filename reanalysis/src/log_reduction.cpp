@@ -211,16 +211,17 @@ Keys experimentKeys(const std::string& config_ini) {
 void requireSameExperiment(const std::vector<std::string>& inputs, const std::vector<log::RunSummary>& runs,
                            const EnsembleRules& rules) {
   if (runs.empty()) return;
-  const Keys first = experimentKeys(runs.front().config_ini);
+  std::vector<Keys> configs;
+  for (const log::RunSummary& r : runs) configs.push_back(experimentKeys(r.config_ini));
+  const Keys& first = configs.front();
   for (const std::string& key : rules.allow_mixed)
-    if (std::none_of(runs.begin(), runs.end(),
-                     [&](const log::RunSummary& r) { return experimentKeys(r.config_ini).count(key) > 0; }))
+    if (std::none_of(configs.begin(), configs.end(), [&](const Keys& c) { return c.count(key) > 0; }))
       throw std::invalid_argument("--allow-mixed " + key +
                                   ": no member's config has this key (a key is section.key, as biaxial.dsigma1)");
   std::map<std::string, size_t> unmatched_sets;  // keys one side lacks -> members
   std::set<std::string> mixed;                   // allowed keys in which members do differ
   for (size_t k = 1; k < runs.size(); ++k) {
-    const Keys other = experimentKeys(runs[k].config_ini);
+    const Keys& other = configs[k];
     std::string listed, unmatched;
     for (const auto& [key, value] : first) {
       if (!experimentKey(key, first, other)) continue;
