@@ -19,6 +19,9 @@ option(GRAINLOG_FUZZ "Build only log_format and its libFuzzer target (needs clan
 
 # Results must not depend on the machine's FMA support: no contraction of a*b+c.
 add_compile_options(-Wall -Wextra -ffp-contract=off)
+# Source files named from the source folder's root (an assertion's message,
+# the debug info): the programs hold no path of the machine that built them.
+add_compile_options(-ffile-prefix-map=${CMAKE_SOURCE_DIR}/=)
 # GCC 12's SLP vectorizer fuses a*b - c*d, a*d + c*b pairs into vfmaddsub
 # even under -ffp-contract=off; the fused pair force then differed in its last
 # bit between two instantiations of the same loop (and between x86-64-v3 and
@@ -64,6 +67,26 @@ if(GRAINLOG_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
+# The installed layout, which the build folder repeats: the three programs
+# in bin/, the Python package that draws the figures in
+# GRAINLOG_INSTALL_PYTHONDIR (Debian's place for it under /usr), found by the
+# programs relative to their own folder (vocabulary/installation.h).
+include(GNUInstallDirs)
+set(GRAINLOG_INSTALL_PYTHONDIR "lib/python3/dist-packages" CACHE STRING
+    "Where the Python package grainlog is installed, relative to the prefix")
+foreach(dir IN ITEMS CMAKE_INSTALL_BINDIR GRAINLOG_INSTALL_PYTHONDIR)
+  if(IS_ABSOLUTE "${${dir}}")
+    message(FATAL_ERROR "${dir} must be relative to the prefix (it is ${${dir}}): the programs find the Python "
+                        "package relative to themselves")
+  endif()
+endforeach()
+file(RELATIVE_PATH GRAINLOG_PYTHON_FROM_BINDIR "/prefix/${CMAKE_INSTALL_BINDIR}" "/prefix/${GRAINLOG_INSTALL_PYTHONDIR}")
+set(GRAINLOG_PROGRAMS_DIR ${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_BINDIR})
+# The build folder's Python package is the source's (a link, so an edit of
+# python/ needs no build).
+file(MAKE_DIRECTORY ${CMAKE_BINARY_DIR}/${GRAINLOG_INSTALL_PYTHONDIR})
+file(CREATE_LINK ${CMAKE_SOURCE_DIR}/python/grainlog ${CMAKE_BINARY_DIR}/${GRAINLOG_INSTALL_PYTHONDIR}/grainlog SYMBOLIC)
+
 if(GRAINLOG_FUZZ)
   # Instrument the library under test; libFuzzer supplies main.
   # Undefined behaviour stops the fuzzer like a crash, so that CI fails on it.
@@ -98,6 +121,7 @@ add_subdirectory(engine)
 add_subdirectory(reanalysis)
 add_subdirectory(campaign)
 add_subdirectory(examples)
+include(cmake/packaging.cmake)
 
 if(GRAINLOG_BUILD_TESTS)
   enable_testing()

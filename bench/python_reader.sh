@@ -19,7 +19,7 @@ events=$(PYTHONPATH="$root/python" /usr/bin/python3 -c \
   "import grainlog, sys; print(len(grainlog.open_log(sys.argv[1]).events()['step']))" "$log")
 py=$(best env PYTHONPATH="$root/python" /usr/bin/python3 -c \
   "import grainlog, sys; grainlog.open_log(sys.argv[1]).events()" "$log")
-cpp=$(best "$root/build/reanalysis/grainlog-reanalyze" events "$log")
+cpp=$(best "$root/build/bin/grainlog-reanalyze" events "$log")
 awk -v n="$events" -v p="$py" -v c="$cpp" 'BEGIN {
   printf "%d events: python/grainlog %.3g events/s (%.2f s), grainlog-reanalyze events %.3g events/s (%.2f s), ratio %.2f\n",
          n, n / p, p, n / c, c, c / p }'

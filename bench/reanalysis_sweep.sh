@@ -8,8 +8,8 @@ set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 log=${1:-$root/runs/paper_10000}
 threads=${2:-1}
-reanalyze="$root/build/reanalysis/grainlog-reanalyze"
-sim="$root/build/engine/grainlog-sim"
+reanalyze="$root/build/bin/grainlog-reanalyze"
+sim="$root/build/bin/grainlog-sim"
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 states="delta:0.42,0.2,0.1,0.05,0.02,0.005"

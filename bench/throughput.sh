@@ -9,7 +9,7 @@
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 n=${1:-10000}; steps=${2:-20000}; threads=${3:-1}; repeats=${4:-3}
-sim="$root/build/engine/grainlog-sim"
+sim="$root/build/bin/grainlog-sim"
 prepared="$root/runs/bench/prepared_$n"
 mkdir -p "$root/runs/bench"
 packing=${GRAINLOG_BENCH_PACKING:-$prepared/prepared.h5}

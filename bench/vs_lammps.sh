@@ -32,7 +32,7 @@
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 steps=${1:-10000}; repeats=${2:-3}; sizes=${3:-"2500 10000 45000"}; thread_counts=${4:-"1 2"}
-sim="$root/build/engine/grainlog-sim"
+sim="$root/build/bin/grainlog-sim"
 work="$root/runs/bench/vs_lammps"
 mkdir -p "$work"
 

@@ -14,7 +14,8 @@ target_include_directories(grainlog_campaign PUBLIC include)
 target_link_libraries(grainlog_campaign PUBLIC grainlog_log_format grainlog_vocabulary PRIVATE Boost::program_options)
 
 add_executable(grainlog-campaign app/main.cpp)
-target_compile_definitions(grainlog-campaign PRIVATE GRAINLOG_SIM_PATH="$<TARGET_FILE:grainlog-sim>"
-                                                     GRAINLOG_REANALYZE_PATH="$<TARGET_FILE:grainlog-reanalyze>")
-add_dependencies(grainlog-campaign grainlog-sim grainlog-reanalyze)
+set_target_properties(grainlog-campaign PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${GRAINLOG_PROGRAMS_DIR})
+install(TARGETS grainlog-campaign RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+add_dependencies(grainlog-campaign grainlog-sim grainlog-reanalyze grainlog_version)
+target_include_directories(grainlog-campaign PRIVATE ${GRAINLOG_GENERATED_DIR})
 target_link_libraries(grainlog-campaign PRIVATE grainlog_campaign Boost::program_options)

@@ -13,7 +13,10 @@ else()
     string(APPEND revision "-dirty")
   endif()
 endif()
-set(text "// Generated at build time by cmake/git_version.cmake.\n#define GRAINLOG_VERSION \"${VERSION}-${revision}\"\n")
+# GRAINLOG_VERSION is what every output records; --version prints the
+# number and the revision apart.
+string(CONCAT text "// Generated at build time by cmake/git_version.cmake.\n#define GRAINLOG_VERSION \"${VERSION}-${revision}\"\n"
+         "#define GRAINLOG_VERSION_NUMBER \"${VERSION}\"\n#define GRAINLOG_REVISION \"${revision}\"\n")
 set(old "")
 if(EXISTS "${OUT}")
   file(READ "${OUT}" old)

@@ -31,3 +31,5 @@ add_executable(grainlog-sim
 target_include_directories(grainlog-sim PRIVATE ${GRAINLOG_GENERATED_DIR})
 add_dependencies(grainlog-sim grainlog_version)
 target_link_libraries(grainlog-sim PRIVATE grainlog_engine Boost::program_options)
+set_target_properties(grainlog-sim PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${GRAINLOG_PROGRAMS_DIR})
+install(TARGETS grainlog-sim RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

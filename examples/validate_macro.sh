@@ -12,7 +12,7 @@ n=${1:-2500}; samples=${2:-2}; jobs=${3:-2}
 runs=()
 for s in $(seq "$samples"); do runs+=("runs/paper_${n}_s$s"); done
 printf '%s\n' $(seq "$samples") | xargs -P "$jobs" -I{} \
-  build/engine/grainlog-sim "examples/paper_$n.ini" --grains.seed={} --output.dir="runs/paper_${n}_s{}" --overwrite
+  build/bin/grainlog-sim "examples/paper_$n.ini" --grains.seed={} --output.dir="runs/paper_${n}_s{}" --overwrite
 mkdir -p docs/figures
 PYTHONPATH=python /usr/bin/python3 -m grainlog.plots.plot_macro "${runs[@]}" --out "docs/figures/figure2_N$n.png"
 PYTHONPATH=python /usr/bin/python3 -m grainlog.plots.macro_table "${runs[@]}" --markdown

@@ -19,7 +19,19 @@ add_library(grainlog_log_format
   src/text_file.cpp
   src/writer_lock.cpp
 )
-target_include_directories(grainlog_log_format PUBLIC include PRIVATE src)
-target_include_directories(grainlog_log_format SYSTEM PRIVATE ${HDF5_C_INCLUDE_DIRS} ${HDF5_INCLUDE_DIRS})
-target_link_libraries(grainlog_log_format PUBLIC grainlog_vocabulary PRIVATE ${HDF5_C_LIBRARIES} Boost::program_options ZLIB::ZLIB Threads::Threads)
+target_include_directories(grainlog_log_format PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+                                                      $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
+                                              PRIVATE src)
+# HDF5, zlib, Boost and the threads are the library's own business (no
+# public header includes them): a program that links log_format (the
+# installed grainlog::log_format, cmake/grainlogConfig.cmake.in) needs them
+# at link time only.
+target_link_libraries(grainlog_log_format PUBLIC grainlog_vocabulary
+                                          PRIVATE hdf5::hdf5 Boost::program_options ZLIB::ZLIB Threads::Threads)
 target_compile_definitions(grainlog_log_format PRIVATE ${HDF5_C_DEFINITIONS})
+set_target_properties(grainlog_log_format PROPERTIES EXPORT_NAME log_format)
+
+# The library a user's own program links to read run logs (docs/FORMAT.md):
+# grainlog::log_format of the installed CMake package.
+install(TARGETS grainlog_log_format EXPORT grainlogTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(DIRECTORY include/grainlog DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})

@@ -33,9 +33,8 @@ add_library(grainlog_reanalysis
   src/window_selection.cpp
 )
 target_include_directories(grainlog_reanalysis PUBLIC include PRIVATE src)
-target_include_directories(grainlog_reanalysis SYSTEM PRIVATE ${HDF5_C_INCLUDE_DIRS} ${HDF5_INCLUDE_DIRS})
-target_link_libraries(grainlog_reanalysis PUBLIC grainlog_log_format Eigen3::Eigen PRIVATE CGAL::CGAL Boost::program_options
-                                                                                           ${HDF5_C_LIBRARIES})
+target_link_libraries(grainlog_reanalysis PUBLIC grainlog_log_format Eigen3::Eigen
+                                          PRIVATE CGAL::CGAL Boost::program_options hdf5::hdf5)
 target_compile_definitions(grainlog_reanalysis PRIVATE ${HDF5_C_DEFINITIONS})
 
 add_executable(grainlog-reanalyze
@@ -55,7 +54,8 @@ add_executable(grainlog-reanalyze
   app/tables.cpp
 )
 target_link_libraries(grainlog-reanalyze PRIVATE grainlog_reanalysis Boost::program_options)
-target_compile_definitions(grainlog-reanalyze PRIVATE GRAINLOG_PYTHON_DIR="${CMAKE_SOURCE_DIR}/python")
+set_target_properties(grainlog-reanalyze PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${GRAINLOG_PROGRAMS_DIR})
+install(TARGETS grainlog-reanalyze RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 # Summaries record the version that made them.
 target_include_directories(grainlog-reanalyze PRIVATE ${GRAINLOG_GENERATED_DIR})
 add_dependencies(grainlog-reanalyze grainlog_version)

@@ -19,28 +19,12 @@ target=${1:?usage: scripts/ci_in_fresh_root.sh ROOT_DIR [COMMIT]}
 commit=$(git -C "$root" rev-parse "${2:-HEAD}")
 [ ! -e "$target" ] || { echo "ci_in_fresh_root: $target exists" >&2; exit 2; }
 
-if [ -n "${GRAINLOG_PRISTINE_ROOT:-}" ]; then
-  cp -a "$GRAINLOG_PRISTINE_ROOT" "$target"
-  rm -rf "$target/ci"
-else
-  debootstrap --variant=minbase --include=git,ca-certificates bookworm "$target" http://deb.debian.org/debian
-fi
-# The host's package sources (with its updates and security suites), and
-# its resolver, as a CI image has them.
-if [ -d /etc/apt/sources.list.d ] && ls /etc/apt/sources.list.d/*.sources > /dev/null 2>&1; then
-  rm -f "$target/etc/apt/sources.list"
-  cp /etc/apt/sources.list.d/*.sources "$target/etc/apt/sources.list.d/"
-fi
-cp /etc/resolv.conf "$target/etc/resolv.conf"
-
-unmount() {
-  for m in dev/pts dev proc sys; do umount -l "$target/$m" 2> /dev/null || true; done
-}
-trap unmount EXIT
-mount -t proc proc "$target/proc"
-mount -t sysfs sys "$target/sys"
-mount --bind /dev "$target/dev"
-mount --bind /dev/pts "$target/dev/pts"
+# shellcheck source=scripts/fresh_root.sh
+. "$root/scripts/fresh_root.sh"
+fresh_root_make "$target"
+rm -rf "$target/ci"
+trap 'fresh_root_unmount "$target"' EXIT
+fresh_root_mount "$target"
 
 git clone -q --no-local "$root" "$target/ci/grainlog"
 git -C "$target/ci/grainlog" checkout -q "$commit"
@@ -54,7 +38,7 @@ status=${PIPESTATUS[0]}
 set -e
 end=$(date +%s)
 echo "ci_in_fresh_root: $commit exit $status in $((end - start)) s (stamped output: $target.log)"
-unmount
+fresh_root_unmount "$target"
 trap - EXIT
 [ "${GRAINLOG_KEEP_ROOT:-0}" = 1 ] || rm -rf "$target"
 exit "$status"

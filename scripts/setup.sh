@@ -14,6 +14,7 @@ packages=(
   libhdf5-dev hdf5-tools zlib1g-dev
   libboost-program-options-dev
   libgtest-dev googletest libbenchmark-dev
+  help2man
   python3 python3-numpy python3-matplotlib python3-h5py python3-venv python3-pip python3-setuptools
 )
 # shellcheck disable=SC2206

@@ -93,7 +93,7 @@ if [ "${GRAINLOG_SKIP_SANITIZERS:-0}" != 1 ]; then
     local keys="--numerics.precision=$2"
     [[ $2 == steered ]] && keys="--prepare.fire_alpha=0.001 --biaxial.early_dsigma1=4e-5 --biaxial.early_until_tau=1"
     # shellcheck disable=SC2086
-    "$1/engine/grainlog-sim" examples/quick.ini --run.max_steps=360000 $keys \
+    "$1/bin/grainlog-sim" examples/quick.ini --run.max_steps=360000 $keys \
       --numerics.pair_kernel="$3" --output.dir="$1/isa_check_$2_$3" --overwrite > /dev/null
   }
   for scene in double mixed steered; do
@@ -112,7 +112,7 @@ if [ "${GRAINLOG_SKIP_SANITIZERS:-0}" != 1 ]; then
   CC=clang CXX=clang++ cmake -S . -B build-fuzz -DCMAKE_BUILD_TYPE=RelWithDebInfo -DGRAINLOG_FUZZ=ON
   cmake --build build-fuzz -j "$jobs"
   mkdir -p build-fuzz/corpus
-  build/engine/grainlog-sim --grains.count=60 --prepare.phi_initial=0.6 --prepare.inertial_number=0.1 \
+  build/bin/grainlog-sim --grains.count=60 --prepare.phi_initial=0.6 --prepare.inertial_number=0.1 \
     --biaxial.dsigma1=1e-4 --biaxial.stop_tau=1 --output.macro_every=200 --output.dir=build-fuzz/seed_run \
     --overwrite > /dev/null
   cp build-fuzz/seed_run/stream.glog build-fuzz/corpus/seed_run.glog

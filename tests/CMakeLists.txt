@@ -16,7 +16,7 @@ target_link_libraries(grainlog_test_support PUBLIC grainlog_engine)
 set(GRAINLOG_FIXTURE_PROGRAMS_DIR "" CACHE PATH
     "A build folder whose grainlog-sim makes the tests' fixture logs (default: this build's)")
 if(GRAINLOG_FIXTURE_PROGRAMS_DIR)
-  set(GRAINLOG_FIXTURE_SIM ${GRAINLOG_FIXTURE_PROGRAMS_DIR}/engine/grainlog-sim)
+  set(GRAINLOG_FIXTURE_SIM ${GRAINLOG_FIXTURE_PROGRAMS_DIR}/bin/grainlog-sim)
 else()
   set(GRAINLOG_FIXTURE_SIM $<TARGET_FILE:grainlog-sim>)
 endif()
@@ -172,3 +172,14 @@ foreach(wrong IN ITEMS physics:protocols packings:log_bridge runtime:physics)
 endforeach()
 add_test(NAME Layers.ArchitectureNamesTheBuildsArrows
          COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tests/docs_check/check_layer_graph.py ${CMAKE_SOURCE_DIR})
+
+# cmake --install into a prefix, moved, used from outside the source and
+# build folders, and a program of a user's built against it with
+# find_package(grainlog) (tests/install/check_install.sh, tests/consumer/).
+set(consumer_link_flags "")
+if(GRAINLOG_SANITIZE)
+  set(consumer_link_flags "-fsanitize=address,undefined")
+endif()
+add_test(NAME Install.MovedPrefixAndConsumer
+         COMMAND bash ${CMAKE_SOURCE_DIR}/tests/install/check_install.sh ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}
+                 ${CMAKE_BINARY_DIR}/install_check "${consumer_link_flags}")

@@ -16,8 +16,10 @@
 #include "grainlog/campaign/run_plan.h"
 #include "grainlog/campaign/run_task.h"
 #include "grainlog/campaign/slurm_script.h"
-#include "grainlog/vocabulary/input_error.h"
 #include "grainlog/log_format/text_file.h"
+#include "grainlog/vocabulary/input_error.h"
+#include "grainlog/vocabulary/installation.h"
+#include "grainlog_version.h"  // generated at build time: cmake/git_version.cmake
 
 namespace fs = std::filesystem;
 namespace po = boost::program_options;
@@ -52,19 +54,20 @@ struct Options {
   long long task = -1;
 };
 
+// The programs installed beside this one, unless the environment names others.
 fs::path defaultEngine() {
   if (const char* env = std::getenv("GRAINLOG_SIM")) return env;
-  return GRAINLOG_SIM_PATH;
+  return grainlog::companionProgram("grainlog-sim");
 }
 
 fs::path defaultReanalyzer() {
   if (const char* env = std::getenv("GRAINLOG_REANALYZE")) return env;
-  return GRAINLOG_REANALYZE_PATH;
+  return grainlog::companionProgram("grainlog-reanalyze");
 }
 
 Options parseOptions(int argc, char** argv) {
   po::options_description visible("Options");
-  visible.add_options()("help,h", "print this help and exit")("jobs", po::value<int>()->default_value(1),
+  visible.add_options()("help,h", "print this help and exit")("version", "print the version and exit")("jobs", po::value<int>()->default_value(1),
                                                               "runs at a time on this machine")(
       "retry-failed", "run again the runs that failed before")("status", "print the state of each run and exit")(
       "replan", po::value<std::string>(),
@@ -74,10 +77,11 @@ Options parseOptions(int argc, char** argv) {
       "group and OUTPUT/submit.sh, which submits them in order) and exit")(
       "task", po::value<long long>(), "run number K of the manifest only, then exit (what each array task runs)")(
       "output", po::value<std::string>(), "campaign folder (default: the file's campaign.output)")(
-      "sim", po::value<std::string>(), "the grainlog-sim program (default: $GRAINLOG_SIM or the built one)")(
+      "sim", po::value<std::string>(), "the grainlog-sim program (default: $GRAINLOG_SIM, else the one beside this program)")(
       "summaries", po::value<std::string>(), "folder of the run summaries (default: the file's campaign.summaries)")(
       "reanalyze", po::value<std::string>(),
-      "the grainlog-reanalyze program that summarizes (default: $GRAINLOG_REANALYZE or the built one)");
+      "the grainlog-reanalyze program that summarizes (default: $GRAINLOG_REANALYZE, else the one beside this "
+      "program)");
   po::options_description all;
   all.add(visible).add_options()("campaign", po::value<std::string>());
   po::positional_options_description positional;
@@ -91,6 +95,10 @@ Options parseOptions(int argc, char** argv) {
   }
   if (vm.count("help")) {
     std::cout << kUsage << visible;
+    std::exit(kExitOk);
+  }
+  if (vm.count("version")) {
+    std::cout << versionLine("grainlog-campaign", GRAINLOG_VERSION_NUMBER, GRAINLOG_REVISION) << "\n";
     std::exit(kExitOk);
   }
   Options o;

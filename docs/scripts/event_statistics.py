@@ -8,7 +8,7 @@ end every 100 sqrt(N) steps), the fraction of onsets that repeat a pair
 already seen in the window, and the median and 90th percentile of that
 pair's rank among the window's recent pairs (most recent 0).
 
-  build/reanalysis/grainlog-reanalyze events LOG > events.csv
+  build/bin/grainlog-reanalyze events LOG > events.csv
   /usr/bin/python3 docs/scripts/event_statistics.py events.csv --window 5000
 """
 import argparse

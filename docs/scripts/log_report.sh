@@ -10,7 +10,7 @@ root=$(cd "$(dirname "$0")/../.." && pwd)
 export PYTHONPATH="$root/python${PYTHONPATH:+:$PYTHONPATH}"  # the package, installed or not
 for log in "$@"; do
   echo "== $log"
-  "$root/build/reanalysis/grainlog-reanalyze" inspect "$log" | sed -n '2,24p'
+  "$root/build/bin/grainlog-reanalyze" inspect "$log" | sed -n '2,24p'
   if [ -f "$log.log" ]; then grep -E "particle-steps|run log" "$log.log"; fi
   /usr/bin/python3 "$root/docs/scripts/snapshot_precision.py" "$log" --pairs 6 | tail -n 1
 done

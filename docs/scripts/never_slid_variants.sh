@@ -11,7 +11,7 @@
 set -euo pipefail
 root=$(cd "$(dirname "$0")/../.." && pwd)
 out=$1; shift
-reanalyze="${GRAINLOG_BUILD:-$root/build}/reanalysis/grainlog-reanalyze"
+reanalyze="${GRAINLOG_BUILD:-$root/build}/bin/grainlog-reanalyze"
 mkdir -p "$out"
 variants=("definition:" "opened_slid:--opened slid" "to_end:--count-to end" "by_force_size:--networks force")
 for v in "${variants[@]}"; do

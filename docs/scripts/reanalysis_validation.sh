@@ -12,7 +12,7 @@ for arg in "$@"; do
   name=${arg%%=*}
   log=${arg#*=}
   out="$root/runs/reanalysis/$name"
-  "$root/build/reanalysis/grainlog-reanalyze" figures "$log" --out "$out" 2> "$out.skipped" || {
+  "$root/build/bin/grainlog-reanalyze" figures "$log" --out "$out" 2> "$out.skipped" || {
     cat "$out.skipped"
     exit 1
   }

@@ -19,7 +19,7 @@ root=$(cd "$(dirname "$0")/../.." && pwd)
 export PYTHONPATH="$root/python${PYTHONPATH:+:$PYTHONPATH}"  # the package, installed or not
 results=${1:-results}
 out=${2:-runs/reproduction}
-reanalyze="${GRAINLOG_BUILD:-$root/build}/reanalysis/grainlog-reanalyze"
+reanalyze="${GRAINLOG_BUILD:-$root/build}/bin/grainlog-reanalyze"
 mkdir -p "$out"
 
 summaries() { for g in "$@"; do ls "$results"/$g/seed_*.h5 2> /dev/null || true; done | tr '\n' ' '; }

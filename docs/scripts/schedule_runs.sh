@@ -7,8 +7,8 @@
 #   docs/scripts/schedule_runs.sh GROUP SEED...     e.g.  n2500 1 2 3 4 5 6 7 8
 set -euo pipefail
 group=$1; shift
-sim=${GRAINLOG_SIM:-build/engine/grainlog-sim}
-reanalyze=${GRAINLOG_REANALYZE:-build/reanalysis/grainlog-reanalyze}
+sim=${GRAINLOG_SIM:-build/bin/grainlog-sim}
+reanalyze=${GRAINLOG_REANALYZE:-build/bin/grainlog-reanalyze}
 runs=runs/campaign_fast_prepare
 out=results/fast_prepare/${group}_schedule
 mkdir -p "$runs/${group}_schedule" "$out"

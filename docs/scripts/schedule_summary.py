@@ -8,7 +8,7 @@ Per sample: tau_c and l* of both studies at each Delta state, the paired
 difference (mean +- standard error over pairs); per ensemble: chi4's beta
 from grainlog-reanalyze chi4 on each group's summaries.
 
-  PYTHONPATH=python /usr/bin/python3 docs/scripts/schedule_summary.py [RESULTS=results/fast_prepare] [REANALYZE=build/reanalysis/grainlog-reanalyze]"""
+  PYTHONPATH=python /usr/bin/python3 docs/scripts/schedule_summary.py [RESULTS=results/fast_prepare] [REANALYZE=build/bin/grainlog-reanalyze]"""
 import csv
 import glob
 import os
@@ -73,7 +73,7 @@ def chi4_betas(reanalyze, paths):
 
 def main():
     root = sys.argv[1] if len(sys.argv) > 1 else "results/fast_prepare"
-    reanalyze = sys.argv[2] if len(sys.argv) > 2 else "build/reanalysis/grainlog-reanalyze"
+    reanalyze = sys.argv[2] if len(sys.argv) > 2 else "build/bin/grainlog-reanalyze"
     for constant_name, schedule_name in PAIRS:
         scheduled = by_seed(os.path.join(root, schedule_name))
         if not scheduled:

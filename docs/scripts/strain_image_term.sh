@@ -17,7 +17,7 @@ root=$(cd "$(dirname "$0")/../.." && pwd)
 out=${1:-$root/runs/strain_image_term}
 tree="$out/worktree"
 mkdir -p "$out"
-if [ ! -x "$tree/build/reanalysis/grainlog-reanalyze" ]; then
+if [ ! -x "$tree/build/bin/grainlog-reanalyze" ]; then
   rm -rf "$tree" && mkdir -p "$tree"
   git -C "$root" archive HEAD | tar -x -C "$tree"
   sed -i 's/static_cast<double>(copy\[0\]) - from.state().image_x\[grain\]/static_cast<double>(copy[0])/;
@@ -28,8 +28,8 @@ if [ ! -x "$tree/build/reanalysis/grainlog-reanalyze" ]; then
   cmake -S "$tree" -B "$tree/build" -DCMAKE_BUILD_TYPE=Release -DGRAINLOG_BUILD_BENCH=OFF > /dev/null
   cmake --build "$tree/build" --target grainlog-reanalyze -j "$(nproc)" > /dev/null
 fi
-image="$tree/build/reanalysis/grainlog-reanalyze"
-fixed="$root/build/reanalysis/grainlog-reanalyze"
+image="$tree/build/bin/grainlog-reanalyze"
+fixed="$root/build/bin/grainlog-reanalyze"
 
 strain_rows() {  # program log
   "$1" multiscale "$2" --field strain --states delta:0.42,0.2,0.1,0.05,0.02,0.005 --windows 1p --q 1 \

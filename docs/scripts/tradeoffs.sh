@@ -17,7 +17,7 @@ set -euo pipefail
 root=$(cd "$(dirname "$0")/../.." && pwd)
 export PYTHONPATH="$root/python${PYTHONPATH:+:$PYTHONPATH}"  # the package, installed or not
 n=${1:-400}; dsigma1=${2:-1e-5}; out=${3:-runs/tradeoffs}
-sim="$root/build/engine/grainlog-sim"; reanalyze="$root/build/reanalysis/grainlog-reanalyze"
+sim="$root/build/bin/grainlog-sim"; reanalyze="$root/build/bin/grainlog-reanalyze"
 mkdir -p "$out"
 if [ ! -f "$out/packing/prepared.h5" ]; then
   "$sim" --grains.count="$n" --run.protocol=prepare --output.dir="$out/packing" --overwrite > "$out/packing.log" 2>&1

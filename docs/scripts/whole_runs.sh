@@ -8,7 +8,7 @@
 #   docs/scripts/whole_runs.sh THREADS SIZE...        e.g.  1 2500 10000 45000
 set -euo pipefail
 threads=$1; shift
-sim=${GRAINLOG_SIM:-build/engine/grainlog-sim}
+sim=${GRAINLOG_SIM:-build/bin/grainlog-sim}
 out=runs/whole_runs_t$threads
 for n in "$@"; do
   run=$out/n$n/seed_0001

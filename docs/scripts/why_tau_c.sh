@@ -42,7 +42,7 @@ for seed in "$@"; do
   cd "$dir"
   if [ -n "${PACKINGS:-}" ] && [ ! -s packing.data ]; then
     run=$(printf '%s/seed_%04d' "$PACKINGS" "$seed")
-    "$build/engine/grainlog-sim" --convert "$run/prepared.h5" packing.tmp.data > /dev/null
+    "$build/bin/grainlog-sim" --convert "$run/prepared.h5" packing.tmp.data > /dev/null
     mv packing.tmp.data packing.data
     ln -sfn "$run" defaults
   fi
@@ -57,7 +57,7 @@ for seed in "$@"; do
   if [ ! -s grainlog/result.ini ]; then
     # Pdamp = 1000 dt of this packing, with the 15 digits LAMMPS passes.
     pdamp=$(python3 -c "print('%.15g' % (1000 * float(open('dt.txt').read())))")
-    "$build/engine/grainlog-sim" "$root/examples/lammps_biaxial.ini" --grains.from_file="$dir/packing.data" \
+    "$build/bin/grainlog-sim" "$root/examples/lammps_biaxial.ini" --grains.from_file="$dir/packing.data" \
       --cell.berendsen_time="$pdamp" --output.macro_every=1000 --output.profile=minimal \
       --output.dir="$dir/grainlog" --overwrite > grainlog.out 2>&1
   fi

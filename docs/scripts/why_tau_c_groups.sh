@@ -77,7 +77,7 @@ for seed in "$@"; do
     [[ $flags == *"--cell.control=inertial"* ]] && unread+=" --cell.berendsen_time=1" || unread+=" --cell.berendsen_time=$pdamp"
     [[ $flags == *"--contact.damping_form=ratio"* ]] && unread+=" --contact.damping_per_mass=0"
     # shellcheck disable=SC2086  # the overrides are words
-    "$build/engine/grainlog-sim" "$root/examples/lammps_biaxial.ini" --grains.from_file="$dir/packing.data" \
+    "$build/bin/grainlog-sim" "$root/examples/lammps_biaxial.ini" --grains.from_file="$dir/packing.data" \
       $unread $flags --output.macro_every="$every" --output.profile=minimal \
       --output.dir="$dir/$group" --overwrite > "$dir/$group.out" 2>&1 ||
       { echo "why_tau_c_groups.sh: $group on $dir failed: $(tail -n 1 "$dir/$group.out")" >&2; exit 1; }

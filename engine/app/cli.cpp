@@ -170,7 +170,7 @@ po::options_description configOptions(EngineConfig& c, WordKeys& words) {
 
 po::options_description programOptions() {
   po::options_description d("Options");
-  d.add_options()("help,h", "print this help and exit")(
+  d.add_options()("help,h", "print this help and exit")("version", "print the version and exit")(
       "check", "check the config (and read grains.from_file), then exit without writing anything")(
       "overwrite", "replace the outputs of an earlier run in output.dir")(
       "convert", po::value<std::vector<std::string>>()->multitoken(),
@@ -350,6 +350,7 @@ CommandLine parseCommandLine(int argc, const char* const* argv) {
     throw InputError(std::string(cl.config_file.empty() ? "" : cl.config_file + ": ") + e.what());
   }
   cl.help = vm.count("help") > 0;
+  cl.version = vm.count("version") > 0;
   cl.overwrite = vm.count("overwrite") > 0;
   cl.check = vm.count("check") > 0;
   if (vm.count("convert")) {
@@ -369,7 +370,7 @@ CommandLine parseCommandLine(int argc, const char* const* argv) {
       if (!vm[option->long_name()].defaulted() && runIgnoresKey(option->long_name(), in_effect))
         cl.ignored_keys.push_back(option->long_name());
   }
-  if (cl.resume_dir.empty() && !cl.help && !cl.config.grains.from_run.empty())
+  if (cl.resume_dir.empty() && !cl.help && !cl.version && !cl.config.grains.from_run.empty())
     requireTheSamePreparation(vm, keys, cl.config.grains.from_run);
   return cl;
 }

@@ -12,6 +12,7 @@ namespace grainlog::app {
 struct CommandLine {
   EngineConfig config;
   bool help = false;
+  bool version = false;  // --version
   bool overwrite = false;
   bool check = false;  // --check: validate, write nothing
   std::string config_file;

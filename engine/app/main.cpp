@@ -5,6 +5,8 @@
 #include "cli.h"
 #include "grainlog/log_format/state_file.h"
 #include "grainlog/vocabulary/input_error.h"
+#include "grainlog/vocabulary/installation.h"
+#include "program_version.h"
 #include "run_engine.h"
 
 int main(int argc, char** argv) {
@@ -22,6 +24,10 @@ int main(int argc, char** argv) {
     const app::CommandLine cl = app::parseCommandLine(argc, argv);
     if (cl.help) {
       std::fputs(app::helpText().c_str(), stdout);
+      return app::kExitOk;
+    }
+    if (cl.version) {
+      std::puts(versionLine("grainlog-sim", GRAINLOG_VERSION_NUMBER, GRAINLOG_REVISION).c_str());
       return app::kExitOk;
     }
     if (!cl.convert_from.empty()) return app::convertPacking(cl);

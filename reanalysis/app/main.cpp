@@ -8,11 +8,13 @@
 
 #include "commands.h"
 #include "grainlog/log_format/format_error.h"
+#include "grainlog/vocabulary/installation.h"
+#include "grainlog_version.h"  // generated at build time: cmake/git_version.cmake
 
 namespace {
 
 const char* const kUsage =
-    "Usage: grainlog-reanalyze COMMAND LOG [options]   (COMMAND --help for its options)\n"
+    "Usage: grainlog-reanalyze COMMAND LOG [options]   (COMMAND --help for its options; --version)\n"
     "  inspect LOG [--follow]             parameters, ranges, counts and sizes of a run log\n"
     "  macro LOG                          the macro series as CSV (the engine's macro.csv header)\n"
     "  events LOG [--from-step A] [--to-step B]   slip onsets as CSV step,i,j,fn,ft\n"
@@ -40,6 +42,10 @@ int main(int argc, char** argv) {
   if (argc < 2 || std::strcmp(argv[1], "--help") == 0 || std::strcmp(argv[1], "-h") == 0) {
     std::fputs(kUsage, argc < 2 ? stderr : stdout);
     return argc < 2 ? kExitBadInput : kExitOk;
+  }
+  if (std::strcmp(argv[1], "--version") == 0) {
+    std::puts(grainlog::versionLine("grainlog-reanalyze", GRAINLOG_VERSION_NUMBER, GRAINLOG_REVISION).c_str());
+    return kExitOk;
   }
   const auto command = commands.find(argv[1]);
   if (command == commands.end()) {

@@ -5,6 +5,8 @@
 #include <cstdlib>
 #include <stdexcept>
 
+#include "grainlog/vocabulary/installation.h"
+
 namespace grainlog::reanalysis::app {
 
 namespace {
@@ -20,9 +22,9 @@ std::string quoted(const std::string& s) {
 
 void runPlotScript(const std::string& module, const std::vector<std::string>& args) {
   const char* python = std::getenv("GRAINLOG_PYTHON");
-  // The source tree's package first, so that the figures match these
-  // programs; an installed grainlog serves where that tree is gone.
-  std::string command = "PYTHONPATH=" + quoted(GRAINLOG_PYTHON_DIR) + "${PYTHONPATH:+:$PYTHONPATH} " +
+  // The package installed beside this program first, so that the figures
+  // match it (vocabulary/installation.h).
+  std::string command = "PYTHONPATH=" + quoted(pythonPackageParent().string()) + "${PYTHONPATH:+:$PYTHONPATH} " +
                         quoted(python && *python ? python : "/usr/bin/python3") + " -m grainlog.plots." + module;
   for (const std::string& a : args) command += " " + quoted(a);
   const int status = std::system(command.c_str());

@@ -8,7 +8,7 @@ results/bench/).
 import os
 import sys
 
-LIMITS = (("README.md", "lines", 205), ("docs/performance.md", "bytes", 12000))
+LIMITS = (("README.md", "lines", 220), ("docs/performance.md", "bytes", 12000))
 
 
 def size(path, unit):

@@ -31,7 +31,7 @@
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
 root=$(cd "$here/../.." && pwd)
-sim="${1:-$root/build}/engine/grainlog-sim"
+sim="${1:-$root/build}/bin/grainlog-sim"
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 "$sim" --grains.count=300 --grains.seed=3 --run.protocol=prepare --output.dir="$work/packing" > /dev/null
