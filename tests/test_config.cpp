@@ -138,6 +138,39 @@ TEST(Config, LammpsFormsAreCheckedWhereTheyApply) {
   EXPECT_NO_THROW(validate(cell));
 }
 
+// The Berendsen cell's relaxation against the step (shorter than a step: it
+// overshoots and diverges) and against the test's ramp (longer than a
+// hundredth of it: the sides lag the load, and at 1e300 never move).
+TEST(Config, TheBerendsenCellRelaxesWithinTheTestAndNotFasterThanAStep) {
+  const auto berendsen = [](double time, double modulus) {
+    return [=](EngineConfig& c) {
+      c.cell.control = CellDynamics::kBerendsen;
+      c.cell.berendsen_time = time;
+      c.cell.bulk_modulus = modulus;
+    };
+  };
+  EXPECT_TRUE(rejected(berendsen(1e-300, 200.0), "cell.berendsen_time", "1e-300"));
+  EXPECT_TRUE(rejected(berendsen(1e-6, 200.0), "cell.berendsen_time", "1e-06"));
+  EXPECT_TRUE(rejected(berendsen(1.0, 1e-300), "cell.berendsen_time", "1"));
+  EXPECT_TRUE(rejected(berendsen(1e300, 200.0), "cell.berendsen_time", "1e+300"));
+  // LAMMPS's deck (Pdamp = 1000 dt, K = 200) and the defaults run.
+  EngineConfig lammps;
+  const double lightest = std::acos(-1.0) / 36.0;  // a generated packing's, Dmin = 1/3
+  berendsen(1000.0 * 0.04 * std::sqrt(lightest / 1000.0), 200.0)(lammps);
+  EXPECT_NO_THROW(validate(lammps));
+  // The lag's bound follows the test's ramp: a slower ramp takes a slower cell.
+  EngineConfig slow_cell;
+  berendsen(2000.0, 200.0)(slow_cell);
+  EXPECT_TRUE(rejected(berendsen(2000.0, 200.0), "cell.berendsen_time", "2000"));
+  slow_cell.biaxial.dsigma1 = 1e-9;
+  EXPECT_NO_THROW(validate(slow_cell));
+  // A preparation alone never uses the Berendsen cell.
+  EngineConfig preparation;
+  berendsen(1e300, 200.0)(preparation);
+  preparation.run.protocol = Protocol::kPrepare;
+  EXPECT_NO_THROW(validate(preparation));
+}
+
 TEST(Config, TheLimitsLeaveRoomForWhatRunsStably) {
   // Measured to run (tests, docs/tradeoffs.md): these must stay accepted.
   const std::vector<std::function<void(EngineConfig&)>> accepted = {

@@ -327,6 +327,13 @@ void warnOfMonodisperseDisks(const EngineConfig& config) {
                  config.grains.size_ratio);
 }
 
+// A packing read from a file: the cell's dynamics checked with its own masses
+// (validate() checks a generated packing's).
+void checkCellAgainstPacking(const EngineConfig& config, const Grains& grains) {
+  checkCellInertia(config, grains.meanMass() / grains.minMass());
+  checkBerendsenRelaxation(config, grains.minMass());
+}
+
 // Keys given that this run has no use for (a packing file's run given a
 // seed or a preparation's keys): ignored, kept out of the run id, said.
 void noteIgnoredKeys(const CommandLine& cl) {
@@ -382,7 +389,7 @@ int runEngine(const CommandLine& cl) {
   if (!config.grains.from_run.empty()) return continuePreparedRun(cl);
   warnOfMonodisperseDisks(config);
   Packing packing = initialPacking(config);  // may throw InputError: nothing is written yet
-  if (!config.grains.from_file.empty()) checkCellInertia(config, packing.grains.meanMass() / packing.grains.minMass());
+  if (!config.grains.from_file.empty()) checkCellAgainstPacking(config, packing.grains);
   const log::WriterLock lock = prepareOutputDirectory(config.output.dir, cl.overwrite);
   announceResumeOnInterrupt(config.output.dir);
   const fs::path dir(config.output.dir);
@@ -405,7 +412,7 @@ int checkRun(const CommandLine& cl) {
   if (!cl.config.grains.from_run.empty()) preparedStateOf(cl.config);
   if (!cl.config.grains.from_file.empty()) {
     const Packing packing = loadPacking(cl.config.grains.from_file);
-    checkCellInertia(cl.config, packing.grains.meanMass() / packing.grains.minMass());
+    checkCellAgainstPacking(cl.config, packing.grains);
   }
   std::printf("grainlog-sim: the config is valid\n");
   return kExitOk;

@@ -179,6 +179,44 @@ void checkCellInertia(const EngineConfig& c, double mean_over_min_mass) {
               "or set cell.damping > 0 (paper: 0.001)");
 }
 
+// Steps the biaxial test's stress ramp takes to the imposed stop_tau (an
+// early_dsigma1 first, then dsigma1).
+double loadingSteps(const BiaxialConfig& b) {
+  if (b.early_dsigma1 <= 0.0 || b.early_until_tau <= 0.0) return b.stop_tau / b.dsigma1;
+  const double early_tau = std::min(b.early_until_tau, b.stop_tau);
+  return early_tau / b.early_dsigma1 + (b.stop_tau - early_tau) / b.dsigma1;
+}
+
+// The Berendsen cell's relaxation time, in steps. A side scaled by
+// d = [1 - (dt / tau_p)(sigma_ext - sigma_int) / K]^(1/3) strains by
+// dt (sigma_ext - sigma_int) / (3 tau_p K) a step, which moves its stress by
+// that strain times the packing's stiffness per axis, at most ~ kn / 2 (the
+// inertial cell's estimate): the stress error shrinks by 1 - 1/n a step,
+// n = 6 tau_p K / (kn dt). Below n = 1 a step overshoots (below 1/2 the
+// error grows every step: the run dies with a coordinate no longer finite);
+// a cell that relaxes over more than a hundredth of the test's ramp lags the
+// imposed stress by more than a hundredth of stop_tau (at tau_p = 1e300
+// the sides never move). A real packing is softer than kn / 2, which only
+// lengthens the true relaxation: measured on LAMMPS's 2500-grain packing
+// (tests/lammps_reference/berendsen_2500, its deck's law, 20000 steps), the
+// estimate's n = 0.03 diverges and n = 0.1, 0.3, 1 and 3 run, so the bound
+// at 1 keeps a margin of ten.
+void checkBerendsenRelaxation(const EngineConfig& c, double lightest_mass) {
+  if (c.cell.control != CellDynamics::kBerendsen || c.run.protocol == Protocol::kPrepare) return;
+  const double kn = c.contact.kappa;  // sigma3 = 1
+  const double dt = c.time.step_factor * std::sqrt(lightest_mass / kn);
+  const double relaxation = 6.0 * c.cell.berendsen_time * c.cell.bulk_modulus / (kn * dt);
+  const std::string with = " with cell.bulk_modulus = " + formatNumber(c.cell.bulk_modulus) + " and dt = " +
+                           estimate(dt) + ": the cell's stress would relax over " + estimate(relaxation) + " steps";
+  require(relaxation >= 1.0, "cell.berendsen_time", c.cell.berendsen_time,
+          "too short" + with + " (at least 1), so each rescaling would overshoot the imposed stress and the run "
+          "diverge; raise it or cell.bulk_modulus (LAMMPS's deck: 1000 dt)");
+  const double ramp = loadingSteps(c.biaxial);
+  require(relaxation <= ramp / 100.0, "cell.berendsen_time", c.cell.berendsen_time,
+          "too long" + with + ", more than a hundredth of the test's ramp to stop_tau (" + estimate(ramp) +
+              " steps), so the sides would lag the imposed stress; lower it or cell.bulk_modulus");
+}
+
 int64_t snapshotEverySteps(const EngineConfig& config, size_t grain_count) {
   if (config.output.snapshot_every_steps > 0) return config.output.snapshot_every_steps;
   const double elastic_time = 100.0 * std::sqrt(static_cast<double>(grain_count));
@@ -300,7 +338,10 @@ void validate(const EngineConfig& c) {
   checkPreparationDissipates(c);
   checkBerendsenCell(c);
   // A packing from a file is checked with its own masses once it is read.
-  if (c.grains.from_file.empty()) checkCellInertia(c, 0.5 * (1.0 + c.grains.size_ratio * c.grains.size_ratio));
+  if (c.grains.from_file.empty()) {
+    checkCellInertia(c, 0.5 * (1.0 + c.grains.size_ratio * c.grains.size_ratio));
+    checkBerendsenRelaxation(c, kPi / (4.0 * c.grains.size_ratio * c.grains.size_ratio));
+  }
 }
 
 }  // namespace grainlog

@@ -182,6 +182,11 @@ void validate(const EngineConfig& config);
 // its own masses once read).
 void checkCellInertia(const EngineConfig& config, double mean_over_min_mass);
 
+// cell.berendsen_time and cell.bulk_modulus against the step and the
+// test's ramp, for a packing whose lightest grain weighs `lightest_mass`
+// (applied like checkCellInertia).
+void checkBerendsenRelaxation(const EngineConfig& config, double lightest_mass);
+
 // Each enum's words (config files, the command line, run.ini).
 inline constexpr Words<Protocol, 3> kProtocolWords{{{Protocol::kPrepare, "prepare"},
                                                     {Protocol::kBiaxial, "biaxial"},
