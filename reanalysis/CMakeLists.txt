@@ -21,6 +21,7 @@ add_library(grainlog_reanalysis
   src/multiscale.cpp
   src/multiscale_session.cpp
   src/overlap_reduction.cpp
+  src/power_law_fit.cpp
   src/run_timeline.cpp
   src/snapshot_analysis.cpp
   src/snapshot_export.cpp

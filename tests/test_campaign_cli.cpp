@@ -79,17 +79,21 @@ class Campaign : public grainlog::testing::ScratchDirectory {
 };
 
 TEST_F(Campaign, KilledAndRestartedItSkipsTheDoneAndResumesTheKilled) {
-  writeCampaign("c.ini");
+  // Run 0 (group a) is a short run; run 1 (group b) is loaded a hundred
+  // times slower and stopped by run.max_steps, about 7 s later: the window
+  // in which the kill below must fall, seven times run 0's whole length.
+  writeGroups("tiny", group("a", "2e-5", 1) + group("b", "2e-7", 1) +
+                          "run.max_steps = 1500000\noutput.snapshot_every_steps = 30000\n");
   // The reference: the same campaign uninterrupted, elsewhere.
   const Result reference = campaign(out("c.ini") + " --jobs 2 --output " + out("reference"));
   ASSERT_EQ(reference.exit_code, 0) << reference.output;
 
   // One run at a time; the whole process group is killed once run 0 is done
   // and run 1 has published its first snapshot (events, seen by inotify;
-  // every wait bounded). Run 1 has about a second to go then; should a
-  // starved test process send the kill after run 1's end, nothing was left
-  // to resume, and the campaign is started afresh (at most five times).
-  const fs::path run0 = dir_ / "out/a/seed_0007", run1 = dir_ / "out/a/seed_0008";
+  // every wait bounded). Should a starved test process send the kill after
+  // run 1's end all the same, nothing was left to resume, and the campaign
+  // is started afresh (at most five times).
+  const fs::path run0 = dir_ / "out/a/seed_0007", run1 = dir_ / "out/b/seed_0007";
   bool killed_mid_run = false;
   for (int attempt = 0; attempt < 5 && !killed_mid_run; ++attempt) {
     fs::remove_all(dir_ / "out");
@@ -110,18 +114,18 @@ TEST_F(Campaign, KilledAndRestartedItSkipsTheDoneAndResumesTheKilled) {
   const auto run0_time = fs::last_write_time(run0 / "result.ini");
 
   const Result status = campaign(out("c.ini") + " --status");
-  EXPECT_NE(status.output.find(",7,done,"), std::string::npos) << status.output;
-  EXPECT_NE(status.output.find(",8,started,"), std::string::npos) << status.output;
+  EXPECT_NE(status.output.find(",a,7,done,"), std::string::npos) << status.output;
+  EXPECT_NE(status.output.find(",b,7,started,"), std::string::npos) << status.output;
 
   const Result restarted = campaign(out("c.ini") + " --jobs 2");
   ASSERT_EQ(restarted.exit_code, 0) << restarted.output;
   EXPECT_NE(restarted.output.find("2 runs, 1 done before, 1 to do"), std::string::npos) << restarted.output;
   EXPECT_EQ(fs::last_write_time(run0 / "result.ini"), run0_time) << "a finished run was run again";
-  EXPECT_NE(readFile(dir_ / "out/a/seed_0008.out").find(" --resume "), std::string::npos)
+  EXPECT_NE(readFile(dir_ / "out/b/seed_0007.out").find(" --resume "), std::string::npos)
       << "the killed run was not resumed from its log";
   expectSameRun(dir_ / "reference/a/seed_0007", run0);
-  expectSameRun(dir_ / "reference/a/seed_0008", run1);
-  EXPECT_NE(readFile(dir_ / "out/status.csv").find(",8,done,"), std::string::npos);
+  expectSameRun(dir_ / "reference/b/seed_0007", run1);
+  EXPECT_NE(readFile(dir_ / "out/status.csv").find(",b,7,done,"), std::string::npos);
 
   const Result again = campaign(out("c.ini"));
   EXPECT_EQ(again.exit_code, 0);

@@ -6,6 +6,7 @@
 #include <random>
 
 #include "grainlog/reanalysis/collapse_fit.h"
+#include "grainlog/reanalysis/power_law_fit.h"
 
 using namespace grainlog::reanalysis;
 
@@ -143,4 +144,37 @@ TEST(CollapseFit, TheMeanOfValuesAndBoundsOfOneKindIsABoundOfThatKind) {
   EXPECT_EQ(p[1].bound, B::kLower);
   EXPECT_DOUBLE_EQ(p[2].size, 40.0);
   EXPECT_EQ(p[2].bound, B::kValue) << "no bounds given: values";
+}
+
+// The power law alone at one size: l* = A Delta^-nu recovered exactly, a
+// Delta where any sample is a bound left out (in every resample too), and
+// fewer than two Delta no fit.
+TEST(PowerLawFit, RecoversTheLawOverTheDeltaWhoseSamplesAreAllValues) {
+  const std::vector<double> deltas = {0.005, 0.01, 0.02, 0.05, 0.1};
+  std::vector<SampleCurve> curves;
+  for (int s = 0; s < 4; ++s) {
+    SampleCurve c{150.0, deltas, {}, {}};
+    for (double delta : deltas) c.l_star.push_back(1.5 * std::pow(delta, -0.8) * (1.0 + 0.01 * s));
+    c.bound.assign(deltas.size(), CrossoverBound::kValue);
+    curves.push_back(c);
+  }
+  // One sample's l* at the two smallest Delta reached the cell: bounds, far below the law.
+  curves[2].bound[0] = curves[2].bound[1] = CrossoverBound::kLower;
+  curves[2].l_star[0] = curves[2].l_star[1] = 1.0;
+  const PowerLawEstimate e = estimatePowerLaw(curves, 50, 3);
+  ASSERT_TRUE(e.fit.valid);
+  EXPECT_EQ(e.fit.points, 3);
+  EXPECT_NEAR(e.fit.exponent, 0.8, 1e-9);
+  EXPECT_NEAR(e.fit.amplitude, 1.5 * 1.015, 1e-9);  // the mean of the four samples' factors
+  EXPECT_LT(e.fit.rms_log_residual, 1e-12);
+  EXPECT_EQ(e.resamples, 50);
+  EXPECT_LT(e.exponent_err, 1e-6) << "every resample has the same slope, to round-off";
+
+  // Taken as values, the bounds would bend the law at the small Delta.
+  std::vector<SampleCurve> as_values = curves;
+  as_values[2].bound.assign(deltas.size(), CrossoverBound::kValue);
+  EXPECT_GT(std::fabs(estimatePowerLaw(as_values, 0, 3).fit.exponent - 0.8), 0.05);
+
+  std::vector<CollapsePoint> one = {{150.0, 0.1, 2.0, CrossoverBound::kValue}, {150.0, 0.05, 3.0, CrossoverBound::kLower}};
+  EXPECT_FALSE(fitPowerLaw(one).valid);
 }

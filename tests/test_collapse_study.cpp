@@ -126,3 +126,58 @@ TEST(CollapseStudy, AnUnknownMeasureIsRefusedByName) {
     EXPECT_NE(std::string(e.what()).find("'log'"), std::string::npos) << e.what();
   }
 }
+
+// collapse_readings.csv: eq. 2 read three ways and the power law at each
+// size. A known law with no bound: the three readings give it back alike;
+// bounds at a size's smallest Delta are fitted as bounds by the censored
+// reading, as values by the second, and leave that Delta out of that
+// size's power law.
+TEST(CollapseStudy, TheReadingsOfEquationTwoTreatBoundsEachTheirWay) {
+  const auto readings = [](const std::string& table) {
+    std::map<std::string, std::string> cells;  // "reading,fit,L,parameter" -> "value,error,...": the row's rest
+    std::istringstream in(table);
+    std::string line;
+    std::getline(in, line);
+    EXPECT_EQ(line, "reading,fit,L,parameter,value,error,n_logs,n_sizes,resamples,n_bounds");
+    while (std::getline(in, line)) {
+      size_t cut = 0;
+      for (int comma = 0; comma < 4; ++comma) cut = line.find(',', cut) + 1;
+      cells[line.substr(0, cut - 1)] = line.substr(cut);
+    }
+    return cells;
+  };
+  const auto value = [](const std::string& rest) { return std::stod(rest.substr(0, rest.find(','))); };
+  const auto bounds = [](const std::string& rest) { return rest.substr(rest.rfind(',') + 1); };
+
+  CollapseStudy exact(paperRequest());
+  for (auto [grains, size] : {std::pair<int64_t, double>{1000, 30.0}, {2500, 48.0}, {10000, 95.0}})
+    exact.add(syntheticRun(grains, size, 0.5));
+  auto r = readings(exact.readingsTable(0, 1));
+  for (const char* reading : {"censored", "values", "d_fixed_1"})
+    EXPECT_NEAR(value(r.at(std::string(reading) + ",stress_rate,,nu")), 1.3, 1e-6) << reading;
+  EXPECT_EQ(value(r.at("d_fixed_1,strain,,d_fixed")), 1.0);
+  EXPECT_EQ(value(r.at("power_law,stress_rate,95,n_delta")), 4.0);
+  // Near the smallest Delta l* bends below the power law (the finite-size term): a slope below nu.
+  const double power_nu = value(r.at("power_law,stress_rate,95,nu"));
+  EXPECT_GT(power_nu, 0.3);
+  EXPECT_LT(power_nu, 1.3);
+
+  CollapseStudy bounded(paperRequest());
+  for (auto [grains, size] : {std::pair<int64_t, double>{1000, 30.0}, {2500, 48.0}, {10000, 95.0}}) {
+    log::RunSummary run = syntheticRun(grains, size, 0.5);
+    for (log::CrossoverSample& c : run.crossovers)
+      if (grains == 10000 && c.state == 0.001 && c.study == log::CrossoverStudy::kStressRate) {
+        c.l_star *= 0.5;  // reached the cell: half the law's value, a lower bound
+        c.bound = static_cast<int>(CrossoverBound::kLower);
+      }
+    bounded.add(run);
+  }
+  r = readings(bounded.readingsTable(0, 1));
+  EXPECT_EQ(bounds(r.at("censored,stress_rate,,nu")), "1");
+  EXPECT_EQ(bounds(r.at("values,stress_rate,,nu")), "1") << "the bound it took for a value";
+  EXPECT_NEAR(value(r.at("censored,stress_rate,,nu")), 1.3, 1e-3) << "a bound below the law costs nothing";
+  EXPECT_GT(std::fabs(value(r.at("values,stress_rate,,nu")) - 1.3), 1e-3) << "taken as a value, it pulls the fit";
+  EXPECT_EQ(value(r.at("power_law,stress_rate,95,n_delta")), 3.0);
+  EXPECT_EQ(bounds(r.at("power_law,stress_rate,95,nu")), "1");
+  EXPECT_EQ(value(r.at("power_law,strain,95,n_delta")), 4.0) << "the strain's crossovers had no bound";
+}

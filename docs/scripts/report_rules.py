@@ -147,3 +147,70 @@ def paired_difference(before, after):
     keys = sorted(set(before) & set(after))
     first = lambda v: v[0] if isinstance(v, tuple) else v
     return mean_and_error([first(after[k]) - first(before[k]) for k in keys])
+
+
+def _fit_of(parameters, name):
+    """(value, error) of a parameter of a readings fit, (nan, nan) where absent."""
+    return parameters.get(name, (float("nan"), float("nan")))
+
+
+def _valid(parameters, exponent="nu"):
+    value = _fit_of(parameters, exponent)[0]
+    return value == value
+
+
+def finite_size_term(parameters):
+    """Whether a fit of eq. 2 measures its finite-size term C L^-d: both
+    values constrained (an error below the value, neither dragged by the
+    other: ONE_TERM)."""
+    if not _valid(parameters):
+        return False
+    d_name = "d" if "d" in parameters else "d_fixed"
+    fit = {"C": _fit_of(parameters, "C"), "d": _fit_of(parameters, d_name)}
+    return d_name == "d" and not unconstrained(*fit["C"]) and not unconstrained(*fit["d"]) and \
+        not unconstrained_partners(fit)
+
+
+def eq2_reading(readings):
+    """The reading of eq. 2 read several ways, for one field. `readings` =
+    {"censored" | "values" | "d_fixed_1": {parameter: (value, error)},
+    "power_law": [(N, {parameter: (value, error)}), ...] by size}. Says
+    what each reading finds, how nu drifts with N under the power law
+    alone, which reading the data support and whether the finite-size term
+    is measured (a value, not a bound)."""
+    parts = []
+    censored, values, d_one = (readings.get(k, {}) for k in ("censored", "values", "d_fixed_1"))
+
+    def minimum(parameters, d_name="d"):
+        return "nu = %s, C = %s, d = %s" % tuple(
+            value_with_error(*_fit_of(parameters, p)) for p in ("nu", "C", d_name))
+
+    if not _valid(censored):
+        parts.append("the censored fit (bounds as bounds) finds no valid minimum")
+    elif finite_size_term(censored):
+        parts.append("the censored fit finds %s" % minimum(censored))
+    else:
+        parts.append("the censored fit finds nu = %s with C L^-d unconstrained" %
+                     value_with_error(*_fit_of(censored, "nu")))
+    parts.append(("taking the bounds as values, %s" % minimum(values)) if _valid(values)
+                 else "taking the bounds as values finds none")
+    parts.append(("with d held at 1, nu = %s, C = %s" % tuple(value_with_error(*_fit_of(d_one, p)) for p in ("nu", "C")))
+                 if _valid(d_one) else "with d held at 1, none")
+    laws = [(n, p) for n, p in readings.get("power_law", []) if _valid(p) and not unconstrained(*_fit_of(p, "nu"))]
+    if len(laws) >= 2:
+        (n0, p0), (n1, p1) = laws[0], laws[-1]
+        (a, ea), (b, eb) = _fit_of(p0, "nu"), _fit_of(p1, "nu")
+        z = (b - a) / math.hypot(ea, eb) if math.hypot(ea, eb) > 0 else math.inf
+        drift = "drifts" if abs(z) > DIFFERS_BEYOND else "does not drift beyond %g s.e." % DIFFERS_BEYOND
+        parts.append("the power law alone gives nu = %s at N = %s and %s at N = %s: it %s (%s s.e.)" % (
+            value_with_error(a, ea), n0, value_with_error(b, eb), n1, drift, sig3(z)))
+    else:
+        parts.append("the power law alone is constrained at %d size%s only" % (len(laws), "" if len(laws) == 1 else "s"))
+    if finite_size_term(censored):
+        verdict = "the data support eq. 2 with its finite-size term measured (a value, not a bound)"
+    elif _valid(values):
+        verdict = ("the data support eq. 2 only with bounds read as values, so its finite-size term is not "
+                   "measured: it rests on lower bounds")
+    else:
+        verdict = "no reading of eq. 2 fits: the finite-size term is not measured"
+    return "; ".join(parts) + ". So " + verdict + "."

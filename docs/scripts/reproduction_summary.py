@@ -212,6 +212,66 @@ def bounds_table(out):
                 print("| %s | %d | %s |" % (fit, grains, " | ".join(cells)))
 
 
+READINGS = (("censored", "(a) censored: bounds fitted as bounds"), ("values", "(b) bounds taken as values"),
+            ("d_fixed_1", "(c) d held at 1, censored"))
+
+
+def readings_table(out, name="collapse", label="the paper's sizes"):
+    """Eq. 2 read three ways and the power law alone at each size
+    (collapse_readings.csv), each field's reading below its table."""
+    path = os.path.join(out, name, "collapse_readings.csv")
+    if not os.path.exists(path):
+        return
+    table = rows(path)
+    grains_of = {}  # the pooled L of each N, as the fit pools them
+    for r in rows(os.path.join(out, name, "collapse_points.csv")):
+        grains_of.setdefault(int(r["grains"]), []).append(float(r["L"]))
+    grains_of = {n: sum(ls) / len(ls) for n, ls in grains_of.items()}
+
+    def grains(size):
+        return min(grains_of, key=lambda n: abs(grains_of[n] - size))
+
+    for field in ("stress_rate", "strain"):
+        mine = [r for r in table if r["fit"] == field]
+        if not mine:
+            continue
+        print("\nEq. 2 read three ways, and the power law alone, for the %s's l* over %s (N = %s):\n" % (
+            field.replace("_", " "), label, ", ".join(str(n) for n in sorted(grains_of))))
+        print("| reading | nu | C | d | rms log residual | fitted | resamples |")
+        print("|---|---|---|---|---|---|---|")
+        readings = {}
+        for key, text in READINGS:
+            fit = {r["parameter"]: (number(r["value"]), number(r["error"])) for r in mine if r["reading"] == key}
+            readings[key] = fit
+            some = next(r for r in mine if r["reading"] == key)
+            d_name = "d" if "d" in fit else "d_fixed"
+            cells = [rules.value_with_error(*fit[p]) if fit[p][0] == fit[p][0] else "no valid fit"
+                     for p in ("nu", "C", d_name)]
+            if d_name == "d_fixed":
+                cells[2] = "1 (held)"
+            print("| %s | %s | %s | %s | %s | %s points, %s bounds%s | %s |" % (
+                text, cells[0], cells[1], cells[2], rules.sig3(fit["rms_log_residual"][0]),
+                points_of(out, name, field), some["n_bounds"], " read as values" if key == "values" else "",
+                some["resamples"]))
+        laws = []
+        for size in sorted({float(r["L"]) for r in mine if r["reading"] == "power_law"}):
+            at = {r["parameter"]: r for r in mine if r["reading"] == "power_law" and float(r["L"]) == size}
+            fit = {p: (number(r["value"]), number(r["error"])) for p, r in at.items()}
+            n = grains(size)
+            laws.append((n, fit))
+            nu = rules.value_with_error(*fit["nu"]) if fit["nu"][0] == fit["nu"][0] else "no fit (under 2 Delta)"
+            print("| (d) power law, N = %d | %s | - | - | %s | %s Delta, %s left out (bounds) | %s |" % (
+                n, nu, rules.sig3(fit["rms_log_residual"][0]), int(fit["n_delta"][0]), at["nu"]["n_bounds"],
+                at["nu"]["resamples"]))
+        readings["power_law"] = laws
+        print("\n%s" % rules.eq2_reading(readings)[0].upper() + rules.eq2_reading(readings)[1:])
+
+
+def points_of(out, name, field):
+    """How many ensemble means (size, Delta) a fit of `field` had."""
+    return fit_points(os.path.join(out, name)).get(field, 0)
+
+
 def l_star_by_log(path, fit="stress_rate"):
     """{(grains, Delta): {run folder name: (l*, bound)}} of a collapse_points.csv (the folder name is
     seed_SEED, the same in every group of a campaign)."""
@@ -270,6 +330,7 @@ def main(results, out):
     collapse_rows(table, out, "collapse_fast", "dsigma1 = 5e-6")
     chi4_rows(table, out)
     critical_point_rows(table, out)
+    readings_table(out)
     bounds_table(out)
     rate_l_star_table(out)
     print()

@@ -113,5 +113,52 @@ class DistancesInStandardErrors(unittest.TestCase):
         self.assertEqual(rules.mean_and_error([4.0])[2], 1)
 
 
+NAN = (float("nan"), float("nan"))
+
+
+class EquationTwoReadings(unittest.TestCase):
+    # The stress rate over N = 2500, 10000, 45000 as they came out.
+    stress_rate = {
+        "censored": {"nu": NAN, "C": NAN, "d": NAN},
+        "values": {"nu": (1.52707, 0.0384941), "C": (3.07531, 0.644683), "d": (1.08497, 0.0494335)},
+        "d_fixed_1": {"nu": NAN, "C": NAN, "d_fixed": NAN},
+        "power_law": [(2500, {"nu": NAN}), (10000, {"nu": (1.8816, 0.836817)}), (45000, {"nu": (1.01065, 0.0890615)})],
+    }
+
+    def test_a_minimum_only_with_bounds_read_as_values_leaves_the_term_unmeasured(self):
+        text = rules.eq2_reading(self.stress_rate)
+        self.assertIn("the censored fit (bounds as bounds) finds no valid minimum", text)
+        self.assertIn("taking the bounds as values, nu = 1.53 +- 0.0385, C = 3.08 +- 0.645, d = 1.08 +- 0.0494", text)
+        self.assertIn("with d held at 1, none", text)
+        self.assertTrue(text.endswith("So the data support eq. 2 only with bounds read as values, so its "
+                                      "finite-size term is not measured: it rests on lower bounds."), text)
+
+    def test_a_censored_minimum_with_c_and_d_constrained_measures_the_term(self):
+        strain = {"censored": {"nu": (1.84, 0.042), "C": (1.31, 0.59), "d": (0.751, 0.101)},
+                  "values": {"nu": (1.86, 0.043), "C": (2.23, 0.59), "d": (0.857, 0.061)},
+                  "d_fixed_1": {"nu": (1.85, 0.042), "C": (3.98, 0.14), "d_fixed": (1.0, 0.0)}}
+        text = rules.eq2_reading(strain)
+        self.assertIn("the censored fit finds nu = 1.84 +- 0.042, C = 1.31 +- 0.59, d = 0.751 +- 0.101", text)
+        self.assertIn("with d held at 1, nu = 1.85 +- 0.042, C = 3.98 +- 0.14", text)
+        self.assertTrue(text.endswith("eq. 2 with its finite-size term measured (a value, not a bound)."), text)
+
+    def test_a_censored_minimum_with_d_free_does_not_measure_the_term(self):
+        loose = {"censored": {"nu": (1.6, 0.14), "C": (170.6, 1.2e11), "d": (2.5, 3.3)}, "values": {"nu": NAN}}
+        self.assertFalse(rules.finite_size_term(loose["censored"]))
+        text = rules.eq2_reading(loose)
+        self.assertIn("finds nu = 1.6 +- 0.14 with C L^-d unconstrained", text)
+        self.assertTrue(text.endswith("no reading of eq. 2 fits: the finite-size term is not measured."), text)
+
+    def test_the_power_law_says_whether_nu_drifts_with_n(self):
+        drifting = rules.eq2_reading(dict(self.stress_rate, power_law=[
+            (10000, {"nu": (0.3, 0.03)}), (45000, {"nu": (1.0, 0.09)})]))
+        self.assertIn("nu = 0.3 +- 0.03 at N = 10000 and 1 +- 0.09 at N = 45000: it drifts (7.38 s.e.)", drifting)
+        steady = rules.eq2_reading(dict(self.stress_rate, power_law=[
+            (10000, {"nu": (1.0, 0.1)}), (45000, {"nu": (1.1, 0.1)})]))
+        self.assertIn("it does not drift beyond 3 s.e. (0.707 s.e.)", steady)
+        # N = 10000's nu of two Delta is constrained (its error below its value); N = 2500 has none.
+        self.assertIn("1.88 +- 0.837 at N = 10000 and 1.01 +- 0.0891 at N = 45000", rules.eq2_reading(self.stress_rate))
+
+
 if __name__ == "__main__":
     unittest.main()

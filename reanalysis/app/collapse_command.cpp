@@ -25,7 +25,9 @@ const char* const kUsage =
     "  no cost while the model respects it). Errors: bootstrap over the logs of each size.\n"
     "  Each input is a run log or its summary (grainlog-reanalyze summarize); a summary serves the\n"
     "  multi-scale options it was made with, and any Delta or strain window it holds.\n"
-    "  Writes DIR/collapse_points.csv, DIR/collapse_fit.csv, DIR/collapse.png.";
+    "  DIR/collapse_readings.csv reads eq. 2 three ways (censored; bounds taken as values; d held at 1) and\n"
+    "  fits the power law l* = A Delta^-nu at each size over the Delta whose samples are all values.\n"
+    "  Writes DIR/collapse_points.csv, DIR/collapse_fit.csv, DIR/collapse_readings.csv, DIR/collapse.png.";
 
 constexpr double kPlastic = 1e-5;  // d eps_p
 
@@ -90,9 +92,11 @@ int collapseCommand(const Arguments& args) {
 
   const std::string points = collapse.pointsTable();
   const std::string fits = collapse.fitTable(study.bootstrap, study.seed);
+  const std::string readings = collapse.readingsTable(study.bootstrap, study.seed);
   std::filesystem::create_directories(folder);
   writeOutputFile(folder / "collapse_points.csv", points);
   writeOutputFile(folder / "collapse_fit.csv", fits);
+  writeOutputFile(folder / "collapse_readings.csv", readings);
   runPlotScript("collapse_figure", {out, study.measure});
   std::printf("grainlog-reanalyze collapse: %zu logs (measure %s) -> %s\n%s", collapse.logs(), study.measure.c_str(),
               out.c_str(), fits.c_str());

@@ -143,22 +143,26 @@ std::vector<CollapsePoint> ensembleMeans(const std::vector<SampleCurve>& curves)
   return points;
 }
 
+std::vector<SampleCurve> resampleWithinSizes(const std::vector<SampleCurve>& curves, std::mt19937_64& rng) {
+  std::map<double, std::vector<size_t>> by_size;
+  for (size_t k = 0; k < curves.size(); ++k) by_size[curves[k].size].push_back(k);
+  std::vector<SampleCurve> resampled;
+  for (const auto& [size, members] : by_size) {
+    std::uniform_int_distribution<size_t> pick(0, members.size() - 1);
+    for (size_t k = 0; k < members.size(); ++k) resampled.push_back(curves[members[pick(rng)]]);
+  }
+  return resampled;
+}
+
 CollapseEstimate estimateCollapse(const std::vector<SampleCurve>& curves, int resamples, uint64_t seed,
                                   double fixed_d) {
   CollapseEstimate estimate;
   estimate.fit = fitCollapse(ensembleMeans(curves), fixed_d);
   if (!estimate.fit.valid) return estimate;
-  std::map<double, std::vector<size_t>> by_size;
-  for (size_t k = 0; k < curves.size(); ++k) by_size[curves[k].size].push_back(k);
   std::mt19937_64 rng(seed);
   double sum[3] = {0, 0, 0}, sum2[3] = {0, 0, 0};
   for (int b = 0; b < resamples; ++b) {
-    std::vector<SampleCurve> resampled;
-    for (const auto& [size, members] : by_size) {
-      std::uniform_int_distribution<size_t> pick(0, members.size() - 1);
-      for (size_t k = 0; k < members.size(); ++k) resampled.push_back(curves[members[pick(rng)]]);
-    }
-    const CollapseFit fit = fitCollapse(ensembleMeans(resampled), fixed_d);
+    const CollapseFit fit = fitCollapse(ensembleMeans(resampleWithinSizes(curves, rng)), fixed_d);
     if (!fit.valid) continue;
     const double values[3] = {fit.exponent, fit.c, fit.d};
     for (int p = 0; p < 3; ++p) {

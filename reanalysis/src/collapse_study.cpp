@@ -5,6 +5,7 @@
 #include <set>
 #include <stdexcept>
 
+#include "grainlog/reanalysis/power_law_fit.h"
 #include "grainlog/reanalysis/text_values.h"
 
 namespace grainlog::reanalysis {
@@ -75,6 +76,28 @@ std::string fitRows(const std::string& fit, const std::string& exponent_name, co
 
 size_t distinctSizes(const std::vector<size_t>& grains) {
   return std::set<size_t>(grains.begin(), grains.end()).size();
+}
+
+// The curves with every bound taken for a value.
+std::vector<SampleCurve> boundsAsValues(std::vector<SampleCurve> curves) {
+  for (SampleCurve& c : curves) c.bound.assign(c.control.size(), CrossoverBound::kValue);
+  return curves;
+}
+
+// power_law rows of one size: nu, A, the residual and how many Delta.
+std::string powerLawRows(const std::string& fit, double size, const PowerLawEstimate& e, size_t logs, int left_out) {
+  std::ostringstream out;
+  const auto row = [&](const char* name, double value, double error) {
+    out << "power_law," << fit << ',' << showNumber(size) << ',' << name << ','
+        << (e.fit.valid ? showNumber(value) : "nan") << ',' << (e.fit.valid ? showNumber(error) : "nan") << ','
+        << logs << ",1," << e.resamples << ',' << left_out << '\n';
+  };
+  row("nu", e.fit.exponent, e.exponent_err);
+  row("A", e.fit.amplitude, e.amplitude_err);
+  row("rms_log_residual", e.fit.rms_log_residual, 0.0);
+  out << "power_law," << fit << ',' << showNumber(size) << ",n_delta," << e.fit.points << ",0," << logs << ",1,"
+      << e.resamples << ',' << left_out << '\n';
+  return out.str();
 }
 
 }  // namespace
@@ -152,6 +175,36 @@ std::string CollapseStudy::fitTable(int bootstrap, uint64_t seed) {
          << showNumber(std::sqrt(var / values.size())) << ',' << values.size() << ",,0,0\n";
   }
   return fits.str();
+}
+
+std::string CollapseStudy::readingsTable(int bootstrap, uint64_t seed) {
+  std::ostringstream table;
+  table << "reading,fit,L,parameter,value,error,n_logs,n_sizes,resamples,n_bounds\n";
+  const struct {
+    const char* name;
+    FitInput* input;
+  } fields[] = {{"stress_rate", &stress_}, {"strain", &strain_}};
+  for (const auto& f : fields) {
+    std::vector<SampleCurve>& curves = f.input->curves;
+    poolSizesByGrainCount(curves, f.input->grains);
+    const size_t logs = curves.size(), sizes = distinctSizes(f.input->grains);
+    const double censored_d = sizes < 2 ? 1.0 : 0.0;  // as fitTable
+    const std::string field = std::string(f.name) + ",";  // L: empty, every size
+    const CollapseEstimate censored = estimateCollapse(curves, bootstrap, seed, censored_d);
+    CollapseEstimate values = estimateCollapse(boundsAsValues(curves), bootstrap, seed, censored_d);
+    values.fit.bounds = censored.fit.bounds;  // the bounds it took for values
+    table << fitRows("censored," + field, "nu", censored, logs, sizes, censored_d)
+          << fitRows("values," + field, "nu", values, logs, sizes, censored_d)
+          << fitRows("d_fixed_1," + field, "nu", estimateCollapse(curves, bootstrap, seed, 1.0), logs, sizes, 1.0);
+    std::map<double, std::vector<SampleCurve>> by_size;
+    for (const SampleCurve& c : curves) by_size[c.size].push_back(c);
+    for (const auto& [size, members] : by_size) {
+      int bounds = 0;
+      for (const CollapsePoint& p : ensembleMeans(members)) bounds += p.bound != CrossoverBound::kValue;
+      table << powerLawRows(f.name, size, estimatePowerLaw(members, bootstrap, seed), members.size(), bounds);
+    }
+  }
+  return table.str();
 }
 
 }  // namespace grainlog::reanalysis

@@ -16,6 +16,7 @@
 #pragma once
 
 #include <cstdint>
+#include <random>
 #include <vector>
 
 #include "grainlog/reanalysis/crossover.h"
@@ -57,6 +58,10 @@ struct SampleCurve {
 // values and lower bounds is a lower bound (and so for upper ones); a mean
 // over both kinds of bound says nothing and is left out.
 std::vector<CollapsePoint> ensembleMeans(const std::vector<SampleCurve>& curves);
+
+// The logs of each size drawn with replacement, as many as it has (the
+// bootstrap's resample).
+std::vector<SampleCurve> resampleWithinSizes(const std::vector<SampleCurve>& curves, std::mt19937_64& rng);
 
 struct CollapseEstimate {
   CollapseFit fit;                                      // on all samples

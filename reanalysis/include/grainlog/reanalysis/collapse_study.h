@@ -38,6 +38,13 @@ class CollapseStudy {
   // the strain windows (with `bootstrap` resamples from `seed`; one size
   // fixes d = 1, as the paper's), then rho_tau(q) with standard errors.
   std::string fitTable(int bootstrap, uint64_t seed);
+  // collapse_readings.csv: eq. 2 read three ways for the stress rate and the
+  // strain, with `bootstrap` resamples from `seed`: censored (the bounds
+  // fitted as bounds, fitTable's), values (every mean taken as a value,
+  // bounds too: the paper's apparent way), d_fixed_1 (censored, d held at the
+  // paper's 1); and beside them power_law, l* = A Delta^-nu at each size over
+  // the Delta whose samples are all values (power_law_fit.h).
+  std::string readingsTable(int bootstrap, uint64_t seed);
 
  private:
   // One fit's input: a curve per log with its grain count, and its rows.
