@@ -19,9 +19,11 @@ option(GRAINLOG_FUZZ "Build only log_format and its libFuzzer target (needs clan
 
 # Results must not depend on the machine's FMA support: no contraction of a*b+c.
 add_compile_options(-Wall -Wextra -ffp-contract=off)
-# Source files named from the source folder's root (an assertion's message,
-# the debug info): the programs hold no path of the machine that built them.
-add_compile_options(-ffile-prefix-map=${CMAKE_SOURCE_DIR}/=)
+# An assertion's message names its source file from the source folder's
+# root: the programs hold no path of the machine that built them (but for
+# the debug info of a build with -g, which debuggers read and
+# `cmake --install --strip` removes).
+add_compile_options(-fmacro-prefix-map=${CMAKE_SOURCE_DIR}/=)
 # GCC 12's SLP vectorizer fuses a*b - c*d, a*d + c*b pairs into vfmaddsub
 # even under -ffp-contract=off; the fused pair force then differed in its last
 # bit between two instantiations of the same loop (and between x86-64-v3 and

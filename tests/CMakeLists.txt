@@ -183,3 +183,17 @@ endif()
 add_test(NAME Install.MovedPrefixAndConsumer
          COMMAND bash ${CMAKE_SOURCE_DIR}/tests/install/check_install.sh ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}
                  ${CMAKE_BINARY_DIR}/install_check "${consumer_link_flags}")
+
+# Every ready engine config of examples/ passes the engine's --check, from
+# the source root as the README runs them (the campaign files have their own
+# tests).
+file(GLOB example_configs RELATIVE ${CMAKE_SOURCE_DIR} CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/examples/*.ini)
+foreach(config IN LISTS example_configs)
+  get_filename_component(name ${config} NAME_WE)
+  if(name MATCHES "^campaign_")
+    continue()
+  endif()
+  add_test(NAME Examples.${name}_is_valid COMMAND $<TARGET_FILE:grainlog-sim> --check ${config}
+           WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+  set_tests_properties(Examples.${name}_is_valid PROPERTIES PASS_REGULAR_EXPRESSION "the config is valid")
+endforeach()

@@ -2,7 +2,8 @@
 # Installs a build into a prefix and uses it as a user would, from a folder
 # outside the source and build folders, with a PATH that holds the prefix's
 # bin/ and no build folder:
-#  - the installed programs hold no path into the source or build folder;
+#  - the installed programs (stripped of debug info) hold no path into the
+#    source or build folder;
 #  - moved to another place after the install, the prefix still works:
 #    grainlog-sim runs the prefix's own examples/quick.ini, inspect reads the
 #    log, compare draws its figure with the installed Python package;
@@ -25,7 +26,7 @@ mkdir -p "$work"
 work=$(cd "$work" && pwd)
 fail() { echo "check_install: $*" >&2; exit 1; }
 
-cmake --install "$build_dir" --prefix "$work/staged" > "$work/install.log"
+cmake --install "$build_dir" --prefix "$work/staged" --strip > "$work/install.log"
 mv "$work/staged" "$work/prefix"  # nothing may hold the path it was installed to
 prefix=$work/prefix
 for program in grainlog-sim grainlog-reanalyze grainlog-campaign; do
