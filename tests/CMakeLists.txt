@@ -87,6 +87,10 @@ find_package(ZLIB REQUIRED)
 target_link_libraries(grainlog_tests PRIVATE grainlog_test_support GTest::gtest_main ZLIB::ZLIB ${HDF5_C_LIBRARIES})
 target_compile_definitions(grainlog_tests PRIVATE GRAINLOG_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 target_include_directories(grainlog_tests SYSTEM PRIVATE ${HDF5_C_INCLUDE_DIRS} ${HDF5_INCLUDE_DIRS})
+# White-box tests of headers private to their layer (validation.h,
+# spatial_order.h): no other layer sees them.
+target_include_directories(grainlog_tests PRIVATE ${CMAKE_SOURCE_DIR}/engine/physics/src
+                                                  ${CMAKE_SOURCE_DIR}/engine/packings/src)
 grainlog_discover_tests(grainlog_tests)
 
 # The reanalysis library on cases with known answers, and on a real log

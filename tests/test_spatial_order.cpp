@@ -9,7 +9,7 @@
 #include <random>
 
 #include "grainlog/engine/packings/packing_generation.h"
-#include "grainlog/engine/packings/spatial_order.h"
+#include "spatial_order.h"
 
 using namespace grainlog;
 

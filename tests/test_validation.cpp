@@ -1,4 +1,4 @@
-// The expensive tier of invariant checks (engine/physics/validation.h): a
+// The expensive tier of invariant checks (engine/physics/src/validation.h): a
 // stepped simulation passes them, and each purpose-broken structure is
 // named.
 #include <gtest/gtest.h>
@@ -7,7 +7,7 @@
 
 #include "builders.h"
 #include "grainlog/engine/physics/simulation.h"
-#include "grainlog/engine/physics/validation.h"
+#include "validation.h"
 #include "grainlog/engine/runtime/thread_team.h"
 
 using namespace grainlog;

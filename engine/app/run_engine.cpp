@@ -116,9 +116,9 @@ log::StateRecord preparedStateOf(const EngineConfig& config) {
 
 // A simulation continuing exactly from the end of a preparation, with its
 // frictionless law (the biaxial test sets its own).
-Simulation simulationFromPrepared(const log::StateRecord& state, const EngineConfig& config, StepStatus& status) {
+RestoredSimulation simulationFromPrepared(const log::StateRecord& state, const EngineConfig& config) {
   const SimulationSettings settings = simulationSettings(config, packingFromState(state).grains);
-  return restoreSimulation(state, contactLaw(config, 0.0), settings, status);
+  return restoreSimulation(state, contactLaw(config, 0.0), settings);
 }
 
 std::string resultIni(StopReason stop_reason, const Simulation& sim, const PreparedStats& prepared,
@@ -368,8 +368,7 @@ int continuePreparedRun(const CommandLine& cl) {
   writeText(dir / "run.ini", "# grainlog-sim configuration in effect (" + kProgramVersion + ")\n" + cl.resolved_ini);
   log::writeStateFile((dir / "prepared.h5").string(), prepared, kProgramVersion);
 
-  StepStatus status;
-  Simulation sim = simulationFromPrepared(prepared, config, status);
+  auto [sim, status] = simulationFromPrepared(prepared, config);
   if (!status.ok()) return failRun(status, config.output.dir);
   RunRecorder recorder(
       std::make_unique<log::RunLogWriter>(dir.string(), runHeader(config, cl.resolved_ini, sim, ContactHistory{})),
@@ -485,18 +484,17 @@ int resumeEngine(const CommandLine& cl) {
     throw log::FormatError(dir + ": the log holds no macro sample of the snapshot's phase before step " +
                            std::to_string(snapshot.step));
 
-  StepStatus status;
   if (!entry.prepared.present && !config.grains.from_run.empty()) {
     // Its log starts with the biaxial test: the packing's measures come
     // from the prepared.h5 it keeps.
     const log::StateRecord prepared = log::readStateFile((fs::path(dir) / "prepared.h5").string());
-    const Simulation at_preparation = simulationFromPrepared(prepared, config, status);
+    const auto [at_preparation, status] = simulationFromPrepared(prepared, config);
     if (!status.ok()) return failRun(status, dir);
     entry.prepared = preparedStatsNow(at_preparation, referenceOf(prepared, RunPhase::kPrepare));
   }
   const SimulationSettings settings = simulationSettings(config, packingFromState(snapshot).grains);
-  Simulation sim =
-      restoreSimulation(snapshot, contactLaw(config, entry.in_biaxial ? config.contact.mu : 0.0), settings, status);
+  auto [sim, status] =
+      restoreSimulation(snapshot, contactLaw(config, entry.in_biaxial ? config.contact.mu : 0.0), settings);
   if (!status.ok()) return failRun(status, dir);
   entry.restored_cell = sim.cell();
 

@@ -9,6 +9,7 @@ add_library(grainlog_physics
   src/grains.cpp
   src/integrator.cpp
   src/neighbor_list.cpp
+  src/pair_pass_context.cpp
   src/periodic_cell.cpp
   src/simulation.cpp
   src/validation.cpp

@@ -55,6 +55,11 @@ python_dir=$(compgen -G "$prefix/lib/python3*/dist-packages")
 python_version=$(run env PYTHONPATH="$python_dir" /usr/bin/python3 -c 'import grainlog; print(grainlog.__version__)')
 [ "$python_version" = "$version" ] || fail "the installed Python package says version $python_version, not $version"
 
+# The completion, as bash-completion loads it, completes the program's keys.
+completed=$(run bash -c '. "$1"; COMP_WORDS=(grainlog-sim --grains.co); COMP_CWORD=1; _grainlog_sim; echo "${COMPREPLY[*]}"' \
+  completion "$prefix/share/bash-completion/completions/grainlog-sim")
+[ "$completed" = "--grains.count" ] || fail "the installed completion completes --grains.co as '$completed'"
+
 run grainlog-sim "$prefix/share/doc/grainlog/examples/quick.ini" --output.dir=quick > "$work/sim.log"
 run grainlog-reanalyze inspect quick > "$work/inspect.txt"
 run grainlog-reanalyze compare quick --no-multiscale --out compare > "$work/compare.log" 2>&1 ||

@@ -37,14 +37,15 @@ log::StateRecord captureState(const Simulation& sim, const PhaseReference& refer
   return s;
 }
 
-Simulation restoreSimulation(const log::StateRecord& state, const ContactLaw& law, const SimulationSettings& settings,
-                             StepStatus& status) {
+RestoredSimulation restoreSimulation(const log::StateRecord& state, const ContactLaw& law,
+                                     const SimulationSettings& settings) {
   Packing p = packingFromState(state);
-  Simulation sim(std::move(p.grains), p.cell, law, settings);
+  RestoredSimulation restored{Simulation(std::move(p.grains), p.cell, law, settings), StepStatus{}};
+  Simulation& sim = restored.simulation;
   sim.setStepCount(state.step);
-  status = sim.restore(state.neighbor_sx, state.neighbor_sy, state.neighbor_h, p.history);
+  restored.status = sim.restore(state.neighbor_sx, state.neighbor_sy, state.neighbor_h, p.history);
   sim.contacts().carryNormalForces(state.contact_key, state.contact_fn);
-  return sim;
+  return restored;
 }
 
 Packing packingFromSimulation(const Simulation& sim) {

@@ -4,7 +4,7 @@
 #include <cmath>
 #include <sstream>
 
-#include "grainlog/engine/packings/spatial_order.h"
+#include "spatial_order.h"
 #include "grainlog/engine/physics/random.h"
 #include "grainlog/vocabulary/input_error.h"
 

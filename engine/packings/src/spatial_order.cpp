@@ -1,4 +1,4 @@
-#include "grainlog/engine/packings/spatial_order.h"
+#include "spatial_order.h"
 
 #include <algorithm>
 #include <cmath>

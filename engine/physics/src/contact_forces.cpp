@@ -324,14 +324,6 @@ PairSums scatterOnThreads(const PairPassContext& context, Grains& grains, Contac
 
 }  // namespace
 
-bool usesVectorKernel(PairKernel kernel, Precision precision, const ContactLaw& law) {
-  return kernel == PairKernel::kVector && precision == Precision::kDouble && vectorKernelCovers(law);
-}
-
-bool PairPassContext::onVectors() const {
-  return usesVectorKernel(kernel, precision, law);
-}
-
 ScatterPlan planScatter(const ContactStore& c, size_t grain_count, const ParallelPass& pass) {
   ScatterPlan plan;
   plan.shares_version = pass.sharesVersion();

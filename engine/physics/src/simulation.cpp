@@ -4,7 +4,7 @@
 #include <cstring>
 #include <sstream>
 
-#include "grainlog/engine/physics/validation.h"
+#include "validation.h"
 #include "grainlog/vocabulary/assertions.h"
 
 namespace grainlog {

@@ -1,4 +1,4 @@
-#include "grainlog/engine/physics/validation.h"
+#include "validation.h"
 
 #include <algorithm>
 #include <unordered_set>

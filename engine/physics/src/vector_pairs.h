@@ -20,10 +20,10 @@
 #include <cstdint>
 #include <vector>
 
-#include "grainlog/engine/physics/contact_forces.h"
 #include "grainlog/engine/physics/contact_law.h"
 #include "grainlog/engine/physics/contact_store.h"
 #include "grainlog/engine/physics/grain_records.h"
+#include "grainlog/engine/physics/pair_pass_context.h"
 #include "grainlog/engine/runtime/reduction_chunks.h"
 
 namespace grainlog {

@@ -8,7 +8,7 @@
 // kValidate: true where the build asks for the expensive checks (CMake
 // option GRAINLOG_VALIDATE, on in the sanitizer build): whole-structure
 // checks that cost a pass over the data every step (the contact store, the
-// threads' partition, the grain ids; grainlog/engine/physics/validation.h).
+// threads' partition, the grain ids; engine/physics/src/validation.h).
 #pragma once
 
 namespace grainlog {

@@ -14,9 +14,14 @@ namespace grainlog {
 // log writer's strain-cadence trigger, kept with the state.
 log::StateRecord captureState(const Simulation& sim, const PhaseReference& reference, double next_snapshot_eps1 = 0);
 
-// A Simulation continuing exactly from a captured state.
-Simulation restoreSimulation(const log::StateRecord& state, const ContactLaw& law, const SimulationSettings& settings,
-                             StepStatus& status);
+// A Simulation continuing exactly from a captured state, and whether its
+// contacts could be restored there (a failed status: the run fails with it).
+struct [[nodiscard]] RestoredSimulation {
+  Simulation simulation;
+  StepStatus status;
+};
+RestoredSimulation restoreSimulation(const log::StateRecord& state, const ContactLaw& law,
+                                     const SimulationSettings& settings);
 Packing packingFromSimulation(const Simulation& sim);
 
 }  // namespace grainlog

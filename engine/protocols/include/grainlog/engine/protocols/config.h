@@ -9,8 +9,8 @@
 #include <limits>
 #include <string>
 
-#include "grainlog/engine/physics/contact_forces.h"
 #include "grainlog/engine/physics/contact_law.h"
+#include "grainlog/engine/physics/pair_pass_context.h"
 #include "grainlog/engine/physics/periodic_cell.h"
 #include "grainlog/vocabulary/words.h"
 
@@ -153,7 +153,7 @@ struct OutputConfig {
 };
 
 // The pair kernel's arithmetic and walk are the physics' own enums
-// (Precision, PairKernel: physics/contact_forces.h).
+// (Precision, PairKernel: physics/pair_pass_context.h).
 struct NumericsConfig {
   double max_overlap = 0.2;  // stop with an error if an overlap exceeds this fraction of the smaller radius
   Precision precision = Precision::kDouble;
