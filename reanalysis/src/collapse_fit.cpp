@@ -2,6 +2,8 @@
 
 #include <unsupported/Eigen/NonLinearOptimization>
 
+#include "grainlog/reanalysis/bootstrap_spread.h"
+
 #include <algorithm>
 #include <cmath>
 #include <map>
@@ -160,22 +162,16 @@ CollapseEstimate estimateCollapse(const std::vector<SampleCurve>& curves, int re
   estimate.fit = fitCollapse(ensembleMeans(curves), fixed_d);
   if (!estimate.fit.valid) return estimate;
   std::mt19937_64 rng(seed);
-  double sum[3] = {0, 0, 0}, sum2[3] = {0, 0, 0};
+  BootstrapSpread<3> spread;
   for (int b = 0; b < resamples; ++b) {
     const CollapseFit fit = fitCollapse(ensembleMeans(resampleWithinSizes(curves, rng)), fixed_d);
-    if (!fit.valid) continue;
-    const double values[3] = {fit.exponent, fit.c, fit.d};
-    for (int p = 0; p < 3; ++p) {
-      sum[p] += values[p];
-      sum2[p] += values[p] * values[p];
-    }
-    ++estimate.resamples;
+    if (fit.valid) spread.add({fit.exponent, fit.c, fit.d});
   }
-  if (estimate.resamples > 1) {
-    const double n = estimate.resamples;
-    double* errors[3] = {&estimate.exponent_err, &estimate.c_err, &estimate.d_err};
-    for (int p = 0; p < 3; ++p) *errors[p] = std::sqrt(std::max(0.0, sum2[p] / n - (sum[p] / n) * (sum[p] / n)));
-  }
+  estimate.resamples = spread.count();
+  const std::array<double, 3> errors = spread.deviations();
+  estimate.exponent_err = errors[0];
+  estimate.c_err = errors[1];
+  estimate.d_err = errors[2];
   return estimate;
 }
 

@@ -5,6 +5,7 @@
 #include <random>
 #include <set>
 
+#include "grainlog/reanalysis/bootstrap_spread.h"
 #include "grainlog/vocabulary/assertions.h"
 
 namespace grainlog::reanalysis {
@@ -68,23 +69,16 @@ PowerLawEstimate estimatePowerLaw(const std::vector<SampleCurve>& curves, int re
   estimate.fit = fitPowerLaw(at(means, values));
   if (!estimate.fit.valid) return estimate;
   std::mt19937_64 rng(seed);
-  double sum[2] = {0, 0}, sum2[2] = {0, 0};
+  BootstrapSpread<2> spread;
   for (int b = 0; b < resamples; ++b) {
     // Every sample at these Delta is a value, in any resample too.
     const PowerLawFit fit = fitPowerLaw(at(ensembleMeans(resampleWithinSizes(curves, rng)), values));
-    if (!fit.valid) continue;
-    const double parameters[2] = {fit.exponent, fit.amplitude};
-    for (int p = 0; p < 2; ++p) {
-      sum[p] += parameters[p];
-      sum2[p] += parameters[p] * parameters[p];
-    }
-    ++estimate.resamples;
+    if (fit.valid) spread.add({fit.exponent, fit.amplitude});
   }
-  if (estimate.resamples > 1) {
-    const double n = estimate.resamples;
-    estimate.exponent_err = std::sqrt(std::max(0.0, sum2[0] / n - (sum[0] / n) * (sum[0] / n)));
-    estimate.amplitude_err = std::sqrt(std::max(0.0, sum2[1] / n - (sum[1] / n) * (sum[1] / n)));
-  }
+  estimate.resamples = spread.count();
+  const std::array<double, 2> errors = spread.deviations();
+  estimate.exponent_err = errors[0];
+  estimate.amplitude_err = errors[1];
   return estimate;
 }
 
