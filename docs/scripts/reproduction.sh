@@ -51,6 +51,7 @@ for n in 10000 45000; do
 done
 
 /usr/bin/python3 "$root/docs/scripts/reproduction_summary.py" "$results" "$out" | tee "$out/table.md"
+/usr/bin/python3 "$root/docs/scripts/reproduction_summary.py" "$results" "$out" --headlines > "$out/headlines.md"
 if [ -n "$(summaries n10000/n10000_fast)" ]; then
   echo; echo "Loading rate, N = 10000:"; echo
   /usr/bin/python3 "$root/docs/scripts/rate_table.py" "$results/n10000/n10000" "$results/n10000/n10000_fast" |
@@ -83,6 +84,7 @@ PY
 { cat "$out/table.md"; [ ! -f "$out/rate_table.md" ] || { echo; echo "Loading rate, N = 10000:"; echo; cat "$out/rate_table.md"; }; } \
   > "$out/generated.md"
 replace_block docs/scripts/reproduction.sh "$out/generated.md"
+replace_block "docs/scripts/reproduction.sh headlines" "$out/headlines.md"
 # "Why tau_c differs": the paired runs' tables, from their archived series.
 why="$results/why_tau_c/runs"
 if [ -d "$why/lammps_packings" ]; then

@@ -6,7 +6,8 @@ value in standard errors and the reading that distance gives
 at both loading rates, and the measured cost of a run with the
 extrapolation to the paper's campaign.
 
-  PYTHONPATH=python /usr/bin/python3 docs/scripts/reproduction_summary.py RESULTS OUT_DIR
+  PYTHONPATH=python /usr/bin/python3 docs/scripts/reproduction_summary.py RESULTS OUT_DIR [--headlines]
+(--headlines: the one-screen summary at the page's top only)
 (OUT_DIR as written by docs/scripts/reproduction.sh; RESULTS/run_costs.csv
 from docs/scripts/run_costs.py)"""
 import glob
@@ -31,13 +32,17 @@ def summaries(results, group):
 
 
 class Table:
-    """The numbers table: quantity | paper | ours | distance | reading | command."""
+    """The numbers table: quantity | paper | ours | distance | reading | command;
+    with `keep`, only the rows whose quantity it keeps."""
 
-    def __init__(self):
+    def __init__(self, keep=None):
+        self.keep = keep
         print("| quantity | paper | ours | distance (s.e.) | reading | command |")
         print("|---|---|---|---|---|---|")
 
     def row(self, quantity, paper, value, error, ours_text, command, fit_points=None, reading=None, partner=None):
+        if self.keep is not None and not self.keep(quantity):
+            return
         free = fit_points and (partner is not None or rules.unconstrained(value, error))
         z = None if free else rules.distance(value, error, paper)
         print("| %s | %s | %s | %s | %s | %s |" % (
@@ -322,6 +327,30 @@ def rate_l_star_table(out):
                 b[3], difference_cell(b[0] - a[0], err), paired))
 
 
+def headline_filter(results, out):
+    """The one-screen summary's rows: the macroscopic numbers and chi4 (by
+    Delta, the paper's way) at the largest size, the collapse of l* over the
+    paper's sizes."""
+    largest = max((int(n) for n, folder in SIZES if summaries(results, folder)), default=0)
+    chi4_sizes = [int(p.split("grains_")[1].split(os.sep)[0]) for p in chi4_tables(out) if "grains_" in p]
+    chi4_largest = max(chi4_sizes, default=0)
+
+    def keep(quantity):
+        if quantity.startswith(("phi_i", "z*_i", "tau_c/sigma3", "mu_macro")):
+            return quantity.endswith(", N = %d" % largest)
+        if quantity.startswith(("nu_tau, fitting l*,", "nu_gamma, fitting l*,", "rho_tau, the paper's")):
+            return "the paper's sizes" in quantity
+        return "by Delta" in quantity and quantity.endswith(", N = %d" % chi4_largest)
+    return keep
+
+
+def headlines(results, out):
+    table = Table(headline_filter(results, out))
+    macro_rows(table, results)
+    collapse_rows(table, out, "collapse", "the paper's sizes")
+    chi4_rows(table, out)
+
+
 def main(results, out):
     table = Table()
     macro_rows(table, results)
@@ -386,4 +415,7 @@ def costs(results):
 
 
 if __name__ == "__main__":
-    main(sys.argv[1], sys.argv[2])
+    if len(sys.argv) > 3 and sys.argv[3] == "--headlines":
+        headlines(sys.argv[1], sys.argv[2])
+    else:
+        main(sys.argv[1], sys.argv[2])
