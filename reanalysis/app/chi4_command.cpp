@@ -94,7 +94,9 @@ int chi4Command(const Arguments& args) {
   // spread of Nc between sizes. One size writes to DIR; several, to
   // DIR/grains_N each.
   std::map<size_t, std::vector<log::RunSummary>> by_size;
-  std::vector<log::RunSummary> members = loadSummaries(o.inputs, settings, kOverlapSection, ensembleRules(ensemble));
+  Notes notes = notesOnStderr("chi4");
+  std::vector<log::RunSummary> members =
+      loadSummaries(o.inputs, settings, kOverlapSection, ensembleRules(ensemble), notes);
   noteBuilds("chi4", members);
   for (log::RunSummary& run : members) by_size[static_cast<size_t>(run.grains)].push_back(std::move(run));
   std::vector<double> window_sizes;

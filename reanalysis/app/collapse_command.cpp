@@ -77,8 +77,9 @@ int collapseCommand(const Arguments& args) {
   checkSummarySettings(settings);
 
   CollapseStudy collapse(request);
+  Notes notes = notesOnStderr("collapse");
   const std::vector<log::RunSummary> members =
-      loadSummaries(inputs, settings, kCrossoverSection | kStrainWindowUse, ensembleRules(ensemble));
+      loadSummaries(inputs, settings, kCrossoverSection | kStrainWindowUse, ensembleRules(ensemble), notes);
   noteBuilds("collapse", members);
   for (const log::RunSummary& run : members) {
     if (!run.crossovers_done) {

@@ -120,9 +120,10 @@ int compareCommand(const Arguments& args) {
   checkSummarySettings(settings);
   // The curves are the collapse's stress-rate samples, at the critical
   // point that compare reports (--tau-c, or detected).
+  Notes notes = notesOnStderr("compare");
   const std::vector<log::RunSummary> runs =
       loadSummaries(inputs, settings, no_multiscale ? kMacroSection : kMacroSection | kCrossoverSection,
-                    compareRules());
+                    compareRules(), notes);
   noteBuilds("compare", runs);
 
   std::vector<std::string> sources;

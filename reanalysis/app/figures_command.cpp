@@ -90,7 +90,8 @@ int figuresCommand(const Arguments& args) {
   outputs.folder(out);
   if (!(region > 0.0)) throw std::invalid_argument("--region " + showNumber(region) + " must be positive");
 
-  MultiscaleSession session(dir, common, true);
+  Notes notes = notesOnStderr("figures");
+  MultiscaleSession session(dir, common, true, notes);
   std::filesystem::create_directories(out);
   FigureTables tables{out, {}};
   const std::string states = "delta:" + deltas;

@@ -14,6 +14,7 @@
 #include "grainlog/log_format/run_log.h"
 #include "grainlog/log_format/state_file.h"
 #include "grainlog/log_format/writer_lock.h"
+#include "grainlog/vocabulary/run_phase.h"
 #include "stream_report.h"
 
 namespace fs = std::filesystem;
@@ -59,7 +60,7 @@ LogSummary summarize(const log::RunLogReader& reader) {
     s.macro_rows += block.macro.size();
     for (const log::MacroRecord& m : block.macro) {
       s.steps.add(static_cast<double>(m.step));
-      const bool biaxial = m.phase == "biaxial";
+      const bool biaxial = isPhase(m.phase, RunPhase::kBiaxial);
       s.phase_steps[biaxial ? 1 : 0].add(static_cast<double>(m.step));
       if (biaxial) {
         s.eps1.add(m.eps1);

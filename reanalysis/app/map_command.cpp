@@ -46,7 +46,8 @@ int mapCommand(const Arguments& args) {
 
   SweepRequest request = sweepRequest(common, parseField(field_text), state);
   if (request.states.values.size() != 1) throw std::invalid_argument("--state '" + state + "': give one state");
-  MultiscaleSession session(dir, common, request.states.kind == StateList::Kind::kDelta);
+  Notes notes = notesOnStderr("map");
+  MultiscaleSession session(dir, common, request.states.kind == StateList::Kind::kDelta, notes);
   const std::vector<WindowRequest> windows = session.parseWindows(request.field, window);
   if (windows.size() != 1) throw std::invalid_argument("--window '" + window + "': give one window");
 

@@ -42,7 +42,8 @@ int multiscaleCommand(const Arguments& args) {
   outputs.file(crossover, "--crossover");
 
   SweepRequest request = sweepRequest(common, parseField(field), states);
-  MultiscaleSession session(dir, common, request.states.kind == StateList::Kind::kDelta);
+  Notes notes = notesOnStderr("multiscale");
+  MultiscaleSession session(dir, common, request.states.kind == StateList::Kind::kDelta, notes);
   request.windows = session.parseWindows(request.field, windows);
   const SweepResult result = runSweep(session.timeline(), session.cache(), request, session.tauC());
   for (const std::string& s : result.skipped)

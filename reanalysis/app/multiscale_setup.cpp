@@ -61,6 +61,12 @@ EnsembleRules ensembleRules(const EnsembleOptions& values) {
   return rules;
 }
 
+Notes notesOnStderr(const char* command) {
+  return Notes([command](const std::string& line) {
+    std::fprintf(stderr, "grainlog-reanalyze %s: %s\n", command, line.c_str());
+  });
+}
+
 void noteBuilds(const char* command, const std::vector<log::RunSummary>& members) {
   if (const std::string note = buildsNote(members); !note.empty())
     std::fprintf(stderr, "grainlog-reanalyze %s: note: %s\n", command, note.c_str());

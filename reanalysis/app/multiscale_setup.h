@@ -29,6 +29,8 @@ void addEnsembleOptions(po::options_description& options, EnsembleOptions& value
 EnsembleRules ensembleRules(const EnsembleOptions& values);
 // Says on stderr, as `command`, when the members come from different builds.
 void noteBuilds(const char* command, const std::vector<log::RunSummary>& members);
+// The reductions' notes, each said on stderr as `command` as it comes.
+Notes notesOnStderr(const char* command);
 
 // One of the sweep's tables (header, then `rows` of every curve) to `path`,
 // or to stdout for "-" or "".

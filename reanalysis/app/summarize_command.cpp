@@ -69,8 +69,9 @@ int summarizeCommand(const Arguments& args) {
     throw std::invalid_argument("--init-spacing " + showNumber(settings.init_spacing) + " must be positive");
   checkSummarySettings(settings);
   const std::string replaced = claimSummaryPath(out, dir, force);
+  Notes notes = notesOnStderr("summarize");
   log::RunSummary summary =
-      summarizeLog(dir, settings, kMacroSection | kSlipEventSection | kCrossoverSection | kOverlapSection);
+      summarizeLog(dir, settings, kMacroSection | kSlipEventSection | kCrossoverSection | kOverlapSection, notes);
   summary.program_version = std::string("grainlog ") + GRAINLOG_VERSION;
   log::writeRunSummary(out, summary);
   if (!replaced.empty())

@@ -46,10 +46,10 @@ void addDecays(log::RunSummary& s, const SweepResult& result) {
 
 }  // namespace
 
-void summarizeCrossovers(const std::string& dir, const SummarySettings& settings, log::RunSummary& s) {
+void summarizeCrossovers(const std::string& dir, const SummarySettings& settings, log::RunSummary& s, Notes& notes) {
   std::optional<MultiscaleSession> session;
   try {
-    session.emplace(dir, settings.common, true);  // refuses an unfinished run itself
+    session.emplace(dir, settings.common, true, notes);  // refuses an unfinished run itself
   } catch (const std::exception& e) {
     s.crossovers_skipped = e.what();
     return;
@@ -78,8 +78,8 @@ void summarizeCrossovers(const std::string& dir, const SummarySettings& settings
   addSamples(s, log::CrossoverStudy::kStrainWindow,
              runSweep(session->timeline(), session->cache(), windows, session->tauC()));
   s.crossovers_done = true;
-  std::fprintf(stderr, "grainlog-reanalyze: %s: l* samples of N = %lld, tau_c = %s\n", dir.c_str(),
-               static_cast<long long>(s.grains), showNumber(session->tauC().value_or(0)).c_str());
+  notes.add(dir + ": l* samples of N = " + std::to_string(s.grains) + ", tau_c = " +
+            showNumber(session->tauC().value_or(0)));
 }
 
 }  // namespace grainlog::reanalysis

@@ -161,8 +161,8 @@ std::string settingsText(const SummarySettings& v) {
   return out.str();
 }
 
-log::RunSummary summarizeLog(const std::string& dir, const SummarySettings& settings, int sections) {
-  requireFinishedRun(dir, settings.common.allow_unfinished);
+log::RunSummary summarizeLog(const std::string& dir, const SummarySettings& settings, int sections, Notes& notes) {
+  requireFinishedRun(dir, settings.common.allow_unfinished, notes);
   const log::RunLogReader reader(dir);
   log::RunSummary s;
   s.log_program_version = reader.header().program_version;
@@ -175,8 +175,8 @@ log::RunSummary summarizeLog(const std::string& dir, const SummarySettings& sett
   s.grains = static_cast<int64_t>(reader.header().radius.size());
   summarizeMacro(reader, settings.common, s);
   if (sections & kSlipEventSection) s.slip_events = slipEventsPerRow(reader, s.macro);
-  if (sections & kCrossoverSection) summarizeCrossovers(dir, settings, s);
-  if (sections & kOverlapSection) summarizeOverlaps(dir, settings, s);
+  if (sections & kCrossoverSection) summarizeCrossovers(dir, settings, s, notes);
+  if (sections & kOverlapSection) summarizeOverlaps(dir, settings, s, notes);
   return s;
 }
 
@@ -209,7 +209,7 @@ Keys experimentKeys(const std::string& config_ini) {
 // allowed). A key that one config lacks (an engine older than the key,
 // whose behaviour was the key's default) is not compared, and said so.
 void requireSameExperiment(const std::vector<std::string>& inputs, const std::vector<log::RunSummary>& runs,
-                           const EnsembleRules& rules) {
+                           const EnsembleRules& rules, Notes& notes) {
   if (runs.empty()) return;
   std::vector<Keys> configs;
   for (const log::RunSummary& r : runs) configs.push_back(experimentKeys(r.config_ini));
@@ -246,14 +246,10 @@ void requireSameExperiment(const std::vector<std::string>& inputs, const std::ve
   }
   std::string pooled;
   for (const std::string& key : mixed) pooled += (pooled.empty() ? "" : ", ") + key;
-  if (!pooled.empty())
-    std::fprintf(stderr, "grainlog-reanalyze: note: pooled members that differ in %s (--allow-mixed)\n",
-                 pooled.c_str());
+  if (!pooled.empty()) notes.add("note: pooled members that differ in " + pooled + " (--allow-mixed)");
   for (const auto& [keys, members] : unmatched_sets)
-    std::fprintf(stderr,
-                 "grainlog-reanalyze: note: %zu members and %s differ in which keys their configs have (%s: "
-                 "engines of different ages), not compared\n",
-                 members, inputs.front().c_str(), keys.c_str());
+    notes.add("note: " + std::to_string(members) + " members and " + inputs.front() +
+              " differ in which keys their configs have (" + keys + ": engines of different ages), not compared");
 }
 
 struct SeenRun {
@@ -319,7 +315,7 @@ std::string buildsNote(const std::vector<log::RunSummary>& members) {
 }
 
 std::vector<log::RunSummary> loadSummaries(const std::vector<std::string>& inputs, const SummarySettings& requested,
-                                           int sections, const EnsembleRules& rules) {
+                                           int sections, const EnsembleRules& rules, Notes& notes) {
   std::vector<log::RunSummary> out;
   // experiment identity -> the inputs that gave it
   std::map<std::string, std::vector<SeenRun>> seen;
@@ -331,7 +327,7 @@ std::vector<log::RunSummary> loadSummaries(const std::vector<std::string>& input
     if (std::filesystem::is_regular_file(input) && !log::looksLikeRunSummary(input))
       throw log::FormatError(input + ": not an HDF5 file: neither a run summary nor a run log (a run's folder)");
     if (!log::looksLikeRunSummary(input)) {
-      out.push_back(summarizeLog(input, requested, sections | kMacroSection));  // the macro series: its content
+      out.push_back(summarizeLog(input, requested, sections | kMacroSection, notes));  // the macro series: its content
     } else {
       out.push_back(log::readRunSummary(input));
       checkServes(input, out.back(), requested, sections);
@@ -375,7 +371,7 @@ std::vector<log::RunSummary> loadSummaries(const std::vector<std::string>& input
                                     " are the same run (the same macro series, bit for bit): it would count twice");
     }
   }
-  if (rules.same_experiment) requireSameExperiment(inputs, out, rules);
+  if (rules.same_experiment) requireSameExperiment(inputs, out, rules, notes);
   return out;
 }
 

@@ -30,7 +30,7 @@ std::vector<double> parseExponents(const std::string& text) {
 
 }  // namespace
 
-void requireFinishedRun(const std::string& dir, bool allow_unfinished) {
+void requireFinishedRun(const std::string& dir, bool allow_unfinished, Notes& notes) {
   if (!log::isRunLog(dir)) return;  // not a log at all: the reader says so, naming what is missing
   const long writer = log::runWriter(dir);
   const bool finished = !writer && std::filesystem::exists(std::filesystem::path(dir) / "result.ini");
@@ -42,8 +42,7 @@ void requireFinishedRun(const std::string& dir, bool allow_unfinished) {
         dir + ": " + what + ", so its log holds part of its test; " +
         (writer ? "analyse it when it has ended" : "resume it (grainlog-sim --resume " + dir + ")") +
         ", or give --allow-unfinished to analyse what it holds");
-  std::fprintf(stderr, "grainlog-reanalyze: %s: %s; analysing what it holds (--allow-unfinished)\n", dir.c_str(),
-               what.c_str());
+  notes.add(dir + ": " + what + "; analysing what it holds (--allow-unfinished)");
 }
 
 SweepRequest sweepRequest(const MultiscaleOptions& options, FieldKind field, const std::string& states) {
@@ -70,8 +69,9 @@ SweepRequest sweepRequest(const MultiscaleOptions& options, FieldKind field, con
   return r;
 }
 
-MultiscaleSession::MultiscaleSession(const std::string& dir, const MultiscaleOptions& options, bool need_tau_c)
-    : reader_((requireFinishedRun(dir, options.allow_unfinished), dir)),  // refused before any read
+MultiscaleSession::MultiscaleSession(const std::string& dir, const MultiscaleOptions& options, bool need_tau_c,
+                                     Notes& notes)
+    : reader_((requireFinishedRun(dir, options.allow_unfinished, notes), dir)),  // refused before any read
       timeline_(reader_),
       cache_(reader_, rattlerMinContacts(reader_.header().mu > 0.0)) {
   if (options.tau_c) {
@@ -83,7 +83,7 @@ MultiscaleSession::MultiscaleSession(const std::string& dir, const MultiscaleOpt
     tau_c_ = detectCriticalTau(timeline_.macro(), options.quasi_static_inertial_number);
   } catch (const std::runtime_error& e) {
     if (need_tau_c) throw std::invalid_argument(e.what());
-    std::fprintf(stderr, "grainlog-reanalyze: %s; the delta column is nan\n", e.what());
+    notes.add(std::string(e.what()) + "; the delta column is nan");
   }
 }
 

@@ -66,9 +66,9 @@ std::vector<Onset> onsetsAfter(const log::RunLogReader& reader, int64_t first_st
 
 }  // namespace
 
-void summarizeOverlaps(const std::string& dir, const SummarySettings& settings, log::RunSummary& s) {
+void summarizeOverlaps(const std::string& dir, const SummarySettings& settings, log::RunSummary& s, Notes& notes) {
   const std::vector<WindowRequest> windows = parseStrainWindows(settings.chi4_windows);
-  requireFinishedRun(dir, settings.common.allow_unfinished);
+  requireFinishedRun(dir, settings.common.allow_unfinished, notes);
   const log::RunLogReader reader(dir);
   const RunTimeline timeline(reader);
   const std::vector<log::MacroRecord>& macro = timeline.macro();
@@ -76,7 +76,7 @@ void summarizeOverlaps(const std::string& dir, const SummarySettings& settings, 
   const double tau_c = chi4CriticalTau(macro, why);
   if (std::isnan(tau_c)) {
     s.overlaps_skipped = why;
-    std::fprintf(stderr, "grainlog-reanalyze chi4: %s: skipped (%s)\n", dir.c_str(), why.c_str());
+    notes.add(dir + ": chi4's counts skipped (" + why + ")");
     return;
   }
   s.overlap_tau_c = tau_c;
@@ -92,7 +92,7 @@ void summarizeOverlaps(const std::string& dir, const SummarySettings& settings, 
       initialSnapshots(timeline, eps1_c, largest, settings.init_spacing > 0.0 ? settings.init_spacing : largest);
   if (inits.empty()) {
     s.overlaps_skipped = "no snapshot leaves room for the largest window (" + windows.back().text + ") before tau_c";
-    std::fprintf(stderr, "grainlog-reanalyze chi4: %s: %s; skipped\n", dir.c_str(), s.overlaps_skipped.c_str());
+    notes.add(dir + ": " + s.overlaps_skipped + "; chi4's counts skipped");
     return;
   }
   const std::vector<Onset> onsets = onsetsAfter(reader, timeline.snapshots()[inits.front()].step);
@@ -128,8 +128,8 @@ void summarizeOverlaps(const std::string& dir, const SummarySettings& settings, 
     }
     s.overlaps.push_back(std::move(sample));
   }
-  std::fprintf(stderr, "grainlog-reanalyze chi4: %s: %zu initial snapshots (tau_c = %s)\n", dir.c_str(), inits.size(),
-               showNumber(tau_c).c_str());
+  notes.add(dir + ": chi4 from " + std::to_string(inits.size()) + " initial snapshots (tau_c = " + showNumber(tau_c) +
+            ")");
 }
 
 }  // namespace grainlog::reanalysis

@@ -5,13 +5,14 @@
 #include <stdexcept>
 
 #include "grainlog/reanalysis/text_values.h"
+#include "grainlog/vocabulary/run_phase.h"
 
 namespace grainlog::reanalysis {
 
 RunTimeline::RunTimeline(const log::RunLogReader& reader) {
   reader.scanSound([&](const log::BlockInfo&, const log::IntervalRecord& block) {
     for (const log::MacroRecord& m : block.macro)
-      if (m.phase == "biaxial") macro_.push_back(m);
+      if (isPhase(m.phase, RunPhase::kBiaxial)) macro_.push_back(m);
   });
   if (macro_.empty()) throw std::runtime_error("the log has no biaxial samples: nothing to analyse");
   biaxial_start_ = macro_.front().step;  // the phase's first sample is taken at its start
@@ -42,7 +43,7 @@ double detectCriticalTau(const std::vector<log::MacroRecord>& macro, double quas
   long last_quasi_static = -1;
   bool any_biaxial = false;  // the series may hold other phases
   for (size_t i = 0; i < macro.size(); ++i) {
-    if (macro[i].phase != "biaxial") continue;
+    if (!isPhase(macro[i].phase, RunPhase::kBiaxial)) continue;
     any_biaxial = true;
     if (macro[i].inertial_number < quasi_static_inertial_number) last_quasi_static = static_cast<long>(i);
   }
@@ -52,7 +53,7 @@ double detectCriticalTau(const std::vector<log::MacroRecord>& macro, double quas
     throw std::runtime_error("no critical point: I is never in the quasi-static range (" + range +
                              "); give tau_c with --tau-c");
   const size_t next = static_cast<size_t>(last_quasi_static) + 1;
-  if (next >= macro.size() || macro[next].phase != "biaxial")
+  if (next >= macro.size() || !isPhase(macro[next].phase, RunPhase::kBiaxial))
     throw std::runtime_error("no critical point: the run ends in the quasi-static range (" + range +
                              "); give tau_c with --tau-c");
   return macro[next].tau;
@@ -60,13 +61,13 @@ double detectCriticalTau(const std::vector<log::MacroRecord>& macro, double quas
 
 void requireCriticalTauInTest(double tau_c, const std::vector<log::MacroRecord>& macro, const std::string& dir) {
   const auto first = std::find_if(macro.begin(), macro.end(), [](const log::MacroRecord& m) {
-    return m.phase == "biaxial";
+    return isPhase(m.phase, RunPhase::kBiaxial);
   });
   if (first == macro.end()) throw std::invalid_argument(dir + ": --tau-c given, but the log has no biaxial samples");
   double last_tau = first->tau;
   bool sample_before = false;  // a sample of the test after its start and before tau_c
   for (auto m = first; m != macro.end(); ++m) {
-    if (m->phase != "biaxial") continue;
+    if (!isPhase(m->phase, RunPhase::kBiaxial)) continue;
     last_tau = std::max(last_tau, m->tau);
     sample_before = sample_before || (m->tau > first->tau && m->tau < tau_c);
   }

@@ -47,7 +47,7 @@ enum SummarySection : int {
 
 // Reduces the log in `dir` to the sections asked for (program_version is
 // left to the caller: the program that writes the summary).
-log::RunSummary summarizeLog(const std::string& dir, const SummarySettings& settings, int sections);
+log::RunSummary summarizeLog(const std::string& dir, const SummarySettings& settings, int sections, Notes& notes);
 
 // What an ensemble may pool. Its members are one sample each: the same run
 // given twice (a log and its own summary, a summary and its copy, an
@@ -76,18 +76,21 @@ struct EnsembleRules {
 // inputs), and, under `rules.same_experiment`, members whose configs
 // differ in a key outside `rules.allow_mixed` (naming the key and values)
 // and members from a "-dirty" build unless `rules.allow_dirty`.
-// Logs that cannot be used are reported by the reduction and keep an empty
-// section with the reason.
+// Logs that cannot be used keep an empty section with the reason. What the
+// loading has to say (members pooled although they differ, logs analysed
+// unfinished) goes to `notes`.
 std::vector<log::RunSummary> loadSummaries(const std::vector<std::string>& inputs, const SummarySettings& requested,
-                                           int sections, const EnsembleRules& rules = {});
+                                           int sections, const EnsembleRules& rules, Notes& notes);
 
 // "" when every member was made by one engine build and summarized by one
 // build; else a sentence naming the builds and how many members each made.
 std::string buildsNote(const std::vector<log::RunSummary>& members);
 
 // The collapse's l* samples and the decay exponents (collapse, compare).
-void summarizeCrossovers(const std::string& dir, const SummarySettings& settings, log::RunSummary& summary);
+void summarizeCrossovers(const std::string& dir, const SummarySettings& settings, log::RunSummary& summary,
+                         Notes& notes);
 // chi4's counts at each initial snapshot.
-void summarizeOverlaps(const std::string& dir, const SummarySettings& settings, log::RunSummary& summary);
+void summarizeOverlaps(const std::string& dir, const SummarySettings& settings, log::RunSummary& summary,
+                       Notes& notes);
 
 }  // namespace grainlog::reanalysis

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "grainlog/log_format/run_log.h"
+#include "grainlog/reanalysis/notes.h"
 #include "grainlog/reanalysis/sweep.h"
 
 namespace grainlog::reanalysis {
@@ -27,16 +28,17 @@ struct MultiscaleOptions {
 // Every analysis needs a finished run: a log still being written, or one
 // without an outcome (killed, failed), would enter with part of its test.
 // Throws invalid_argument naming the log (and its writer's pid); a run
-// without an outcome passes with `allow_unfinished`, saying on stderr what
-// it holds.
-void requireFinishedRun(const std::string& dir, bool allow_unfinished);
+// without an outcome passes with `allow_unfinished`, with a note of what it
+// holds.
+void requireFinishedRun(const std::string& dir, bool allow_unfinished, Notes& notes);
 // Throws invalid_argument naming the option and the value.
 SweepRequest sweepRequest(const MultiscaleOptions& options, FieldKind field, const std::string& states);
 
 class MultiscaleSession {
  public:
-  // `need_tau_c`: fail when tau_c is neither given nor detected.
-  MultiscaleSession(const std::string& dir, const MultiscaleOptions& options, bool need_tau_c);
+  // `need_tau_c`: fail when tau_c is neither given nor detected (else a
+  // note says so).
+  MultiscaleSession(const std::string& dir, const MultiscaleOptions& options, bool need_tau_c, Notes& notes);
   const RunTimeline& timeline() const { return timeline_; }
   SnapshotCache& cache() { return cache_; }
   std::optional<double> tauC() const { return tau_c_; }

@@ -7,14 +7,10 @@
 
 #include "grainlog/engine/physics/simulation.h"
 #include "grainlog/vocabulary/rattlers.h"
+#include "grainlog/vocabulary/run_phase.h"
 #include "grainlog/vocabulary/words.h"
 
 namespace grainlog {
-
-// The phases of a run; their words are what the log, macro.csv and
-// result.ini write.
-enum class RunPhase { kPrepare, kBiaxial };
-inline constexpr Words<RunPhase, 2> kPhaseWords{{{RunPhase::kPrepare, "prepare"}, {RunPhase::kBiaxial, "biaxial"}}};
 
 // Where strains count from: the start of the current phase.
 struct PhaseReference {
