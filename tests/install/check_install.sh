@@ -3,7 +3,9 @@
 # outside the source and build folders, with a PATH that holds the prefix's
 # bin/ and no build folder:
 #  - the installed programs (stripped of debug info) hold no path into the
-#    source or build folder;
+#    source or build folder (a sanitized build's instrumentation names its
+#    source files for its reports: there, the build folder and the prefix
+#    only);
 #  - moved to another place after the install, the prefix still works:
 #    grainlog-sim runs the prefix's own examples/quick.ini, inspect reads the
 #    log, compare draws its figure with the installed Python package;
@@ -14,8 +16,8 @@
 #    snapshot's grains as inspect does.
 #   tests/install/check_install.sh SOURCE_DIR BUILD_DIR WORK_DIR [CONSUMER_LINK_FLAGS]
 # WORK_DIR is emptied first; CONSUMER_LINK_FLAGS are what the build's own
-# programs link with beyond the libraries (a sanitizer's runtime). Exit 0
-# only when every check passes.
+# programs link with beyond the libraries (a sanitizer's runtime; given, the
+# build is taken for a sanitized one). Exit 0 only when every check passes.
 set -euo pipefail
 source_dir=$(cd "$1" && pwd)
 build_dir=$(cd "$2" && pwd)
@@ -31,7 +33,9 @@ mv "$work/staged" "$work/prefix"  # nothing may hold the path it was installed t
 prefix=$work/prefix
 for program in grainlog-sim grainlog-reanalyze grainlog-campaign; do
   [ -x "$prefix/bin/$program" ] || fail "cmake --install put no $program into bin/"
-  for folder in "$source_dir" "$build_dir" "$work/staged"; do
+  folders=("$build_dir" "$work/staged")
+  [ -n "$consumer_link_flags" ] || folders+=("$source_dir")
+  for folder in "${folders[@]}"; do
     ! grep -qaF "$folder" "$prefix/bin/$program" || fail "the installed $program holds the path $folder"
   done
 done
