@@ -10,8 +10,9 @@
 #     summarized, the summary opened by the installed Python package, and
 #     the consumer (tests/consumer) built against /usr with
 #     find_package(grainlog), counting what inspect counts.
-# Prints what the package installs, its size and its Depends. Needs root,
-# debootstrap and lintian (Debian's packages).
+# Prints what the package installs, its size and its Depends. Installs what
+# it needs first (scripts/setup.sh's packages, lintian and debootstrap); needs
+# root for the fresh root.
 #   scripts/check_package.sh [WORK_DIR]      (default: build-package; emptied first)
 # GRAINLOG_PRISTINE_ROOT: a Debian 12 root made before, copied in place of
 # debootstrap. GRAINLOG_CMAKE_ARGS: more arguments for the package's build.
@@ -24,6 +25,7 @@ work=$(cd "$work" && pwd)
 say() { echo "check_package: $*"; }
 fail() { echo "check_package: $*" >&2; exit 1; }
 
+GRAINLOG_EXTRA_PACKAGES="lintian debootstrap ${GRAINLOG_EXTRA_PACKAGES:-}" GRAINLOG_PACKAGES_ONLY=1 "$root/scripts/setup.sh"
 say "building for x86-64 under /usr"
 # shellcheck disable=SC2086
 cmake -S "$root" -B "$work/build" -DCMAKE_BUILD_TYPE=Release -DCMAKE_INSTALL_PREFIX=/usr -DGRAINLOG_X86_64_V3=OFF \

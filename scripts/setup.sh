@@ -3,7 +3,8 @@
 # project needs (only those missing), then configure and build in Release.
 #   scripts/setup.sh [BUILD_DIR]      (default: build)
 # Environment: GRAINLOG_BUILD_TYPE (Release), GRAINLOG_CMAKE_ARGS (extra args),
-# GRAINLOG_EXTRA_PACKAGES (more Debian packages, e.g. the test step's clang).
+# GRAINLOG_EXTRA_PACKAGES (more Debian packages, e.g. the test step's clang),
+# GRAINLOG_PACKAGES_ONLY=1 (install the packages, build nothing).
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 build_dir=${1:-$root/build}
@@ -31,6 +32,8 @@ if [ ${#missing[@]} -gt 0 ]; then
   "${sudo_cmd[@]}" apt-get update -qq
   DEBIAN_FRONTEND=noninteractive "${sudo_cmd[@]}" apt-get install -y -qq --no-install-recommends "${missing[@]}"
 fi
+
+[ "${GRAINLOG_PACKAGES_ONLY:-0}" != 1 ] || exit 0
 
 jobs=$(nproc 2>/dev/null || echo 2)
 # shellcheck disable=SC2086
