@@ -9,6 +9,7 @@
 
 #include "grainlog/log_format/byte_codec.h"
 #include "grainlog/log_format/format_error.h"
+#include "grainlog/vocabulary/assertions.h"
 
 namespace grainlog::log {
 namespace {
@@ -42,6 +43,7 @@ BlockWriter::~BlockWriter() {
 
 void BlockWriter::append(RecordType type, int64_t first_step, int64_t last_step, const std::vector<uint8_t>& raw,
                          bool compress) {
+  GRAINLOG_ASSERT(first_step <= last_step, "a block covers its steps forward");
   if (raw.size() > kMaxPayload) throw FormatError(path_ + ": block payload too large");
   std::vector<uint8_t> packed(compressBound(raw.size()));
   uLongf packed_size = packed.size();

@@ -7,6 +7,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "grainlog/vocabulary/assertions.h"
+
 namespace grainlog {
 namespace {
 
@@ -39,6 +41,7 @@ size_t WorkSplit::begin(size_t chunks, int part) const {
 }
 
 void WorkSplit::record(int part, size_t chunks, double seconds) {
+  GRAINLOG_ASSERT(part >= 0 && part < parts(), "a part of this split");
   if (chunks == 0 || !(seconds > 0.0)) return;
   rates_[part].rate[pass_] = static_cast<double>(chunks) / seconds;
   rates_[part].last_seconds = seconds;
@@ -80,6 +83,9 @@ bool WorkSplit::moveShares(const std::vector<double>& speed) {
   for (int t = 0; t < n; ++t) next[t] = share(t) + kStep * (target[t] / total_target - share(t));
   for (int t = 0; t < n; ++t) bound_[t + 1] = bound_[t] + next[t];
   bound_[n] = 1.0;
+  // Each share moved between a share and a target, both at least the
+  // floor: no part is left without work, and the bounds still rise to 1.
+  for (int t = 0; t < n; ++t) GRAINLOG_ASSERT(bound_[t] < bound_[t + 1], "every part keeps a share");
   ++moves_;
   return true;
 }
