@@ -91,7 +91,7 @@ TEST(CollapseStudy, SummariesOfAKnownLawGiveItsExponentsBack) {
   for (auto [grains, size] : {std::pair<int64_t, double>{1000, 30.0}, {2500, 48.0}, {10000, 95.0}})
     for (double side : {size * 0.99, size * 1.01}) study.add(syntheticRun(grains, side, rho[k++]));
   EXPECT_EQ(study.logs(), 6u);
-  const auto fit = fitValues(study.fitTable(0, 1));
+  const auto fit = fitValues(study.fitTables(0, 1).fit);
   // The curves are exact at the mean side of each grain count only, so the
   // fit is close, not exact.
   EXPECT_NEAR(fit.at({"stress_rate", "nu"}), 1.3, 0.02);
@@ -111,7 +111,7 @@ TEST(CollapseStudy, SummariesOfAKnownLawGiveItsExponentsBack) {
 TEST(CollapseStudy, OneSizeFixesDAtOne) {
   CollapseStudy study(paperRequest());
   for (double side : {47.0, 48.0, 49.0}) study.add(syntheticRun(2500, side, 0.5));
-  const auto fit = fitValues(study.fitTable(0, 1));
+  const auto fit = fitValues(study.fitTables(0, 1).fit);
   EXPECT_EQ(fit.count({"stress_rate", "d"}), 0u);
   EXPECT_EQ(fit.at({"stress_rate", "d_fixed"}), 1.0);
 }
@@ -152,7 +152,7 @@ TEST(CollapseStudy, TheReadingsOfEquationTwoTreatBoundsEachTheirWay) {
   CollapseStudy exact(paperRequest());
   for (auto [grains, size] : {std::pair<int64_t, double>{1000, 30.0}, {2500, 48.0}, {10000, 95.0}})
     exact.add(syntheticRun(grains, size, 0.5));
-  auto r = readings(exact.readingsTable(0, 1));
+  auto r = readings(exact.fitTables(0, 1).readings);
   for (const char* reading : {"censored", "values", "d_fixed_1"})
     EXPECT_NEAR(value(r.at(std::string(reading) + ",stress_rate,,nu")), 1.3, 1e-6) << reading;
   EXPECT_EQ(value(r.at("d_fixed_1,strain,,d_fixed")), 1.0);
@@ -172,7 +172,7 @@ TEST(CollapseStudy, TheReadingsOfEquationTwoTreatBoundsEachTheirWay) {
       }
     bounded.add(run);
   }
-  r = readings(bounded.readingsTable(0, 1));
+  r = readings(bounded.fitTables(0, 1).readings);
   EXPECT_EQ(bounds(r.at("censored,stress_rate,,nu")), "1");
   EXPECT_EQ(bounds(r.at("values,stress_rate,,nu")), "1") << "the bound it took for a value";
   EXPECT_NEAR(value(r.at("censored,stress_rate,,nu")), 1.3, 1e-3) << "a bound below the law costs nothing";

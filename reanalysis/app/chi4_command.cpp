@@ -97,7 +97,7 @@ int chi4Command(const Arguments& args) {
   Notes notes = notesOnStderr("chi4");
   std::vector<log::RunSummary> members =
       loadSummaries(o.inputs, settings, kOverlapSection, ensembleRules(ensemble), notes);
-  noteBuilds("chi4", members);
+  noteBuilds(notes, members);
   for (log::RunSummary& run : members) by_size[static_cast<size_t>(run.grains)].push_back(std::move(run));
   std::vector<double> window_sizes;
   for (const WindowRequest& w : windows) window_sizes.push_back(w.size);

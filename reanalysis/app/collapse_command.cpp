@@ -80,7 +80,7 @@ int collapseCommand(const Arguments& args) {
   Notes notes = notesOnStderr("collapse");
   const std::vector<log::RunSummary> members =
       loadSummaries(inputs, settings, kCrossoverSection | kStrainWindowUse, ensembleRules(ensemble), notes);
-  noteBuilds("collapse", members);
+  noteBuilds(notes, members);
   for (const log::RunSummary& run : members) {
     if (!run.crossovers_done) {
       std::fprintf(stderr, "grainlog-reanalyze collapse: %s: skipped (%s)\n", run.source.c_str(),
@@ -92,15 +92,14 @@ int collapseCommand(const Arguments& args) {
   if (collapse.logs() == 0) throw std::invalid_argument("no log could be analysed");
 
   const std::string points = collapse.pointsTable();
-  const std::string fits = collapse.fitTable(study.bootstrap, study.seed);
-  const std::string readings = collapse.readingsTable(study.bootstrap, study.seed);
+  const CollapseStudy::Tables fits = collapse.fitTables(study.bootstrap, study.seed);
   std::filesystem::create_directories(folder);
   writeOutputFile(folder / "collapse_points.csv", points);
-  writeOutputFile(folder / "collapse_fit.csv", fits);
-  writeOutputFile(folder / "collapse_readings.csv", readings);
+  writeOutputFile(folder / "collapse_fit.csv", fits.fit);
+  writeOutputFile(folder / "collapse_readings.csv", fits.readings);
   runPlotScript("collapse_figure", {out, study.measure});
   std::printf("grainlog-reanalyze collapse: %zu logs (measure %s) -> %s\n%s", collapse.logs(), study.measure.c_str(),
-              out.c_str(), fits.c_str());
+              out.c_str(), fits.fit.c_str());
   return kExitOk;
 }
 

@@ -124,7 +124,7 @@ int compareCommand(const Arguments& args) {
   const std::vector<log::RunSummary> runs =
       loadSummaries(inputs, settings, no_multiscale ? kMacroSection : kMacroSection | kCrossoverSection,
                     compareRules(), notes);
-  noteBuilds("compare", runs);
+  noteBuilds(notes, runs);
 
   std::vector<std::string> sources;
   std::vector<std::map<std::string, std::string>> configs;

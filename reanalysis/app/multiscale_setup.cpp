@@ -67,9 +67,8 @@ Notes notesOnStderr(const char* command) {
   });
 }
 
-void noteBuilds(const char* command, const std::vector<log::RunSummary>& members) {
-  if (const std::string note = buildsNote(members); !note.empty())
-    std::fprintf(stderr, "grainlog-reanalyze %s: note: %s\n", command, note.c_str());
+void noteBuilds(Notes& notes, const std::vector<log::RunSummary>& members) {
+  if (const std::string note = buildsNote(members); !note.empty()) notes.add("note: " + note);
 }
 
 void addChi4CountOptions(po::options_description& options, SummarySettings& v) {

@@ -27,8 +27,8 @@ struct EnsembleOptions {
 };
 void addEnsembleOptions(po::options_description& options, EnsembleOptions& values);
 EnsembleRules ensembleRules(const EnsembleOptions& values);
-// Says on stderr, as `command`, when the members come from different builds.
-void noteBuilds(const char* command, const std::vector<log::RunSummary>& members);
+// A note when the members come from different builds.
+void noteBuilds(Notes& notes, const std::vector<log::RunSummary>& members);
 // The reductions' notes, each said on stderr as `command` as it comes.
 Notes notesOnStderr(const char* command);
 

@@ -152,20 +152,25 @@ std::string CollapseStudy::pointsTable() const {
          strain_.rows.str() + window_.rows.str();
 }
 
-std::string CollapseStudy::fitTable(int bootstrap, uint64_t seed) {
-  std::ostringstream fits;
+CollapseStudy::Tables CollapseStudy::fitTables(int bootstrap, uint64_t seed) {
+  std::ostringstream fits, readings;
   fits << "fit,parameter,value,error,n_logs,n_sizes,resamples,n_bounds\n";
+  readings << "reading,fit,L,parameter,value,error,n_logs,n_sizes,resamples,n_bounds\n";
   const struct {
     const char* name;
     const char* exponent;
     FitInput* input;
-  } studies[] = {{"stress_rate", "nu", &stress_}, {"strain", "nu", &strain_}, {"strain_window", "alpha", &window_}};
+    bool read;  // eq. 2: read three ways too
+  } studies[] = {{"stress_rate", "nu", &stress_, true},
+                 {"strain", "nu", &strain_, true},
+                 {"strain_window", "alpha", &window_, false}};
   for (const auto& s : studies) {
     poolSizesByGrainCount(s.input->curves, s.input->grains);
     const size_t sizes = distinctSizes(s.input->grains);
     const double fixed_d = sizes < 2 ? 1.0 : 0.0;  // one size cannot tell d: the paper's d = 1
     const CollapseEstimate e = estimateCollapse(s.input->curves, bootstrap, seed, fixed_d);
     fits << fitRows(s.name, s.exponent, e, s.input->curves.size(), sizes, fixed_d);
+    if (s.read) readings << readingRows(s.name, *s.input, e, bootstrap, seed);
   }
   for (const auto& [q, values] : rho_by_q_) {
     double mean = 0.0, var = 0.0;
@@ -174,37 +179,29 @@ std::string CollapseStudy::fitTable(int bootstrap, uint64_t seed) {
     fits << "rho_tau," << (q == 1.0 ? std::string("rho") : "rho_q" + showNumber(q)) << ',' << showNumber(mean) << ','
          << showNumber(std::sqrt(var / values.size())) << ',' << values.size() << ",,0,0\n";
   }
-  return fits.str();
+  return {fits.str(), readings.str()};
 }
 
-std::string CollapseStudy::readingsTable(int bootstrap, uint64_t seed) {
-  std::ostringstream table;
-  table << "reading,fit,L,parameter,value,error,n_logs,n_sizes,resamples,n_bounds\n";
-  const struct {
-    const char* name;
-    FitInput* input;
-  } fields[] = {{"stress_rate", &stress_}, {"strain", &strain_}};
-  for (const auto& f : fields) {
-    std::vector<SampleCurve>& curves = f.input->curves;
-    poolSizesByGrainCount(curves, f.input->grains);
-    const size_t logs = curves.size(), sizes = distinctSizes(f.input->grains);
-    const double censored_d = sizes < 2 ? 1.0 : 0.0;  // as fitTable
-    const std::string field = std::string(f.name) + ",";  // L: empty, every size
-    const CollapseEstimate censored = estimateCollapse(curves, bootstrap, seed, censored_d);
-    CollapseEstimate values = estimateCollapse(boundsAsValues(curves), bootstrap, seed, censored_d);
-    values.fit.bounds = censored.fit.bounds;  // the bounds it took for values
-    table << fitRows("censored," + field, "nu", censored, logs, sizes, censored_d)
-          << fitRows("values," + field, "nu", values, logs, sizes, censored_d)
-          << fitRows("d_fixed_1," + field, "nu", estimateCollapse(curves, bootstrap, seed, 1.0), logs, sizes, 1.0);
-    std::map<double, std::vector<SampleCurve>> by_size;
-    for (const SampleCurve& c : curves) by_size[c.size].push_back(c);
-    for (const auto& [size, members] : by_size) {
-      int bounds = 0;
-      for (const CollapsePoint& p : ensembleMeans(members)) bounds += p.bound != CrossoverBound::kValue;
-      table << powerLawRows(f.name, size, estimatePowerLaw(members, bootstrap, seed), members.size(), bounds);
-    }
+std::string CollapseStudy::readingRows(const char* field, FitInput& in, const CollapseEstimate& censored,
+                                       int bootstrap, uint64_t seed) const {
+  const std::vector<SampleCurve>& curves = in.curves;
+  const size_t logs = curves.size(), sizes = distinctSizes(in.grains);
+  const double censored_d = sizes < 2 ? 1.0 : 0.0;  // the censored fit's
+  const std::string prefix = std::string(field) + ",";  // L: empty, every size
+  CollapseEstimate values = estimateCollapse(boundsAsValues(curves), bootstrap, seed, censored_d);
+  values.fit.bounds = censored.fit.bounds;  // the bounds it took for values
+  std::string rows = fitRows("censored," + prefix, "nu", censored, logs, sizes, censored_d) +
+                     fitRows("values," + prefix, "nu", values, logs, sizes, censored_d) +
+                     fitRows("d_fixed_1," + prefix, "nu", estimateCollapse(curves, bootstrap, seed, 1.0), logs,
+                             sizes, 1.0);
+  std::map<double, std::vector<SampleCurve>> by_size;
+  for (const SampleCurve& c : curves) by_size[c.size].push_back(c);
+  for (const auto& [size, members] : by_size) {
+    int bounds = 0;
+    for (const CollapsePoint& p : ensembleMeans(members)) bounds += p.bound != CrossoverBound::kValue;
+    rows += powerLawRows(field, size, estimatePowerLaw(members, bootstrap, seed), members.size(), bounds);
   }
-  return table.str();
+  return rows;
 }
 
 }  // namespace grainlog::reanalysis

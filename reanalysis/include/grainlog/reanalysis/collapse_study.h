@@ -34,17 +34,19 @@ class CollapseStudy {
 
   // collapse_points.csv: every fitted point, with its log and bound.
   std::string pointsTable() const;
-  // collapse_fit.csv: eq. 2 for the stress rate and the strain, eq. 3 for
-  // the strain windows (with `bootstrap` resamples from `seed`; one size
-  // fixes d = 1, as the paper's), then rho_tau(q) with standard errors.
-  std::string fitTable(int bootstrap, uint64_t seed);
-  // collapse_readings.csv: eq. 2 read three ways for the stress rate and the
-  // strain, with `bootstrap` resamples from `seed`: censored (the bounds
-  // fitted as bounds, fitTable's), values (every mean taken as a value,
+  // The fits, with `bootstrap` resamples from `seed`, each fitted once:
+  // fit, collapse_fit.csv: eq. 2 for the stress rate and the strain, eq. 3
+  // for the strain windows (one size fixes d = 1, as the paper's), then
+  // rho_tau(q) with standard errors; readings, collapse_readings.csv: eq. 2
+  // read three ways for the stress rate and the strain: censored (the bounds
+  // fitted as bounds, the fit table's), values (every mean taken as a value,
   // bounds too: the paper's apparent way), d_fixed_1 (censored, d held at the
   // paper's 1); and beside them power_law, l* = A Delta^-nu at each size over
   // the Delta whose samples are all values (power_law_fit.h).
-  std::string readingsTable(int bootstrap, uint64_t seed);
+  struct Tables {
+    std::string fit, readings;
+  };
+  Tables fitTables(int bootstrap, uint64_t seed);
 
  private:
   // One fit's input: a curve per log with its grain count, and its rows.
@@ -54,6 +56,9 @@ class CollapseStudy {
     std::ostringstream rows;
   };
   void addCurve(FitInput& in, const char* fit, const log::RunSummary& run, log::CrossoverStudy study);
+  // The readings of one field whose censored fit is `censored`.
+  std::string readingRows(const char* field, FitInput& in, const CollapseEstimate& censored, int bootstrap,
+                          uint64_t seed) const;
 
   CollapseRequest request_;
   double smallest_delta_;
