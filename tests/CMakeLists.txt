@@ -102,6 +102,23 @@ target_compile_definitions(grainlog_reanalysis_tests PRIVATE GRAINLOG_FIXTURES_D
 add_dependencies(grainlog_reanalysis_tests grainlog-sim)
 grainlog_discover_tests(grainlog_reanalysis_tests ReferenceFields:fields)
 
+# The key table's own test: a build whose table has the keys of
+# key_table/config_key_probe.def too, compiled into the table, the engine's
+# config and its command line (nothing else names them), to see a key
+# declared once reach every reader of keys; the libraries beneath read the
+# table as this build has it.
+add_executable(grainlog_key_table_tests key_table/test_added_key.cpp ${CMAKE_SOURCE_DIR}/vocabulary/src/config_keys.cpp
+                                        ${CMAKE_SOURCE_DIR}/engine/protocols/src/config.cpp
+                                        ${CMAKE_SOURCE_DIR}/engine/app/cli.cpp)
+target_compile_definitions(grainlog_key_table_tests
+                           PRIVATE GRAINLOG_EXTRA_CONFIG_KEYS="${CMAKE_CURRENT_SOURCE_DIR}/key_table/config_key_probe.def")
+target_include_directories(grainlog_key_table_tests PRIVATE ${CMAKE_SOURCE_DIR}/engine/protocols/include
+                                                            ${CMAKE_SOURCE_DIR}/engine/physics/include
+                                                            ${CMAKE_SOURCE_DIR}/engine/runtime/include)
+target_link_libraries(grainlog_key_table_tests PRIVATE grainlog_campaign grainlog_log_format grainlog_vocabulary
+                                                       Boost::program_options GTest::gtest_main)
+gtest_discover_tests(grainlog_key_table_tests DISCOVERY_TIMEOUT 60)
+
 # The command-line program, driven as a user would.
 add_executable(grainlog_cli_tests test_cli.cpp test_lammps_example_cli.cpp test_multiscale_cli.cpp test_prepared_run_cli.cpp
                                   test_refusals_cli.cpp test_run_log_cli.cpp)

@@ -11,6 +11,7 @@
 #include <thread>
 
 #include "grainlog/log_format/run_id.h"
+#include "grainlog/vocabulary/config_keys.h"
 #include "grainlog/log_format/run_log.h"
 #include "program_runner.h"
 
@@ -288,10 +289,15 @@ TEST_F(Cli, AKeyAtItsDefaultLeavesTheLogAsItWasBeforeTheKey) {
     EXPECT_NE(read(dir_ / "plain" / name), read(dir_ / "excluded" / name)) << name;
   }
   // The defaults a reader fills in for the keys a config leaves out are
-  // the engine's.
+  // the engine's: the key table's, which the help lists for every key.
   const std::string help = run("--help").output;
   for (const auto& [key, text] : grainlog::log::keysWrittenOnlyAwayFromDefault())
-    EXPECT_NE(help.find("--" + key + " arg (=" + (text.empty() ? "\"\"" : text) + ")"), std::string::npos) << key;
+    EXPECT_TRUE(grainlog::findConfigKey(key)->has(grainlog::kQuietAtDefault)) << key;
+  for (const grainlog::ConfigKey& key : grainlog::configKeys()) {
+    const std::string& text = key.default_text;
+    EXPECT_NE(help.find("--" + key.name + " arg (=" + (text.empty() ? "\"\"" : text) + ")"), std::string::npos)
+        << key.name;
+  }
 }
 
 TEST_F(Cli, SameConfigWritesSameBytesOnAnyThreadCount) {

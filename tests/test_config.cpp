@@ -3,6 +3,8 @@
 
 #include <cmath>
 #include <functional>
+#include <type_traits>
+#include <vector>
 
 #include "grainlog/engine/protocols/config.h"
 #include "grainlog/vocabulary/input_error.h"
@@ -208,4 +210,96 @@ TEST(Config, NumbersAreShownExactlyAndShort) {
   EXPECT_EQ(formatNumber(0.04), "0.04");
   EXPECT_EQ(formatNumber(1.0 / 3.0), "0.3333333333333333");
   EXPECT_EQ(formatNumber(1e-6), "1e-06");
+}
+
+namespace {
+
+// Each number key of the table with a way to set its member: the table
+// expanded here as the engine's config expands it.
+struct NumberMember {
+  const char* name;
+  std::function<void(EngineConfig&, double)> set;
+};
+
+template <typename T>
+void assign(T& member, double value) {
+  if constexpr (std::is_arithmetic_v<T>) member = static_cast<T>(value);
+}
+
+template <typename T>
+constexpr bool isNumber(const T*) {
+  return std::is_arithmetic_v<T>;
+}
+
+std::vector<NumberMember> numberMembers() {
+  std::vector<NumberMember> members;
+  const EngineConfig probe;
+#define GRAINLOG_CONFIG_SECTION(section, Struct)
+#define GRAINLOG_CONFIG_SECTION_END(section)
+#define GRAINLOG_CONFIG_KEY(section, name, ...)                                                      \
+  if (isNumber(&probe.section.name))                                                               \
+    members.push_back({#section "." #name, [](EngineConfig& c, double v) { assign(c.section.name, v); }});
+#include "grainlog/vocabulary/config_keys.def"
+#undef GRAINLOG_CONFIG_KEY
+#undef GRAINLOG_CONFIG_SECTION_END
+#undef GRAINLOG_CONFIG_SECTION
+  return members;
+}
+
+}  // namespace
+
+TEST(ConfigKeys, TheConfigsMembersAreTheTablesKeysAtTheirDefaults) {
+  const ConfigValues values = configValues(EngineConfig{});
+  ASSERT_EQ(values.size(), configKeys().size());
+  for (const ConfigKey& key : configKeys()) {
+    ASSERT_TRUE(values.count(key.name)) << key.name;
+    EXPECT_EQ(values.at(key.name), key.default_text) << key.name;
+    EXPECT_FALSE(numberProblem(key, key.kind == KeyKind::kReal || key.kind == KeyKind::kInteger
+                                        ? std::stod(key.default_text)
+                                        : 0.0))
+        << key.name << "'s default is outside its own check";
+    EXPECT_EQ(findConfigKey(key.name), &key);
+  }
+  EXPECT_EQ(findConfigKey("contact.no_such_key"), nullptr);
+}
+
+TEST(ConfigKeys, EveryNumberKeyIsCheckedAtItsBoundsAsTheTableSays) {
+  const std::vector<NumberMember> members = numberMembers();
+  ASSERT_GT(members.size(), 30u);
+  for (const NumberMember& m : members) {
+    const ConfigKey& key = *findConfigKey(m.name);
+    ASSERT_TRUE(key.check.numeric) << m.name;
+    const auto refuses = [&](double value, const std::string& shown) {
+      return rejected([&](EngineConfig& c) { m.set(c, value); }, m.name, shown);
+    };
+    const bool integer = key.kind == KeyKind::kInteger;
+    if (key.check.low > -kUnbounded) {
+      const double outside = key.check.low_closed ? key.check.low - 1 : key.check.low;
+      EXPECT_TRUE(refuses(outside, integer ? std::to_string(static_cast<int64_t>(outside)) : formatNumber(outside)));
+    }
+    if (key.check.high < kUnbounded) {
+      const double outside = key.check.high_closed ? key.check.high + 1 : key.check.high;
+      EXPECT_TRUE(refuses(outside, integer ? std::to_string(static_cast<int64_t>(outside)) : formatNumber(outside)));
+    }
+    if (!integer) EXPECT_TRUE(refuses(std::nan(""), "nan"));
+  }
+}
+
+TEST(ConfigKeys, ATextKeyMustReadBackAsIni) {
+  EXPECT_TRUE(rejected([](EngineConfig& c) { c.grains.from_file = "a\nb.h5"; }, "grains.from_file",
+                       "(a text with a control character)"));
+  EXPECT_TRUE(rejected([](EngineConfig& c) { c.output.dir = ""; }, "output.dir", "\"\""));
+}
+
+TEST(ConfigKeys, AKeyReadOnlyUnderASettingIsRefusedAwayFromItsDefaultWithoutIt) {
+  for (const ConfigKey& key : configKeys()) {
+    if (!key.read_under.setting) continue;
+    ConfigValues values = configValues(EngineConfig{});
+    EXPECT_EQ(missingSetting(key.name, values).has_value(),
+              values.at(key.read_under.setting) != key.read_under.value)
+        << key.name;
+    values[key.read_under.setting] = key.read_under.value;
+    EXPECT_FALSE(missingSetting(key.name, values)) << key.name;
+  }
+  EXPECT_TRUE(rejected([](EngineConfig& c) { c.cell.berendsen_time = 2.0; }, "cell.berendsen_time", "2"));
 }

@@ -299,6 +299,38 @@ TEST_F(Refusals, OnlyKeysTheRunsReadMakeDifferentExperiments) {
       << refused.output;
 }
 
+// A key that a member's config lacks (an engine older than the key, which
+// ran as its default) is compared at its default, from the key table; a
+// key the table does not know cannot be, and a note says so.
+TEST_F(Refusals, AKeyThatAnOlderConfigLacksIsComparedAtItsDefault) {
+  ASSERT_EQ(reanalyze("summarize " + log("a") + " --out " + out("a.h5")).exit_code, 0);
+  ASSERT_EQ(reanalyze("summarize " + log("b") + " --out " + out("b.h5")).exit_code, 0);
+  const auto edited = [&](const std::string& source, const std::string& from, const std::string& to,
+                          const std::string& name) {
+    grainlog::log::RunSummary s = grainlog::log::readRunSummary(out(source));
+    EXPECT_NE(s.config_ini.find(from), std::string::npos) << s.config_ini;
+    s.config_ini.replace(s.config_ini.find(from), from.size(), to);
+    grainlog::log::writeRunSummary(out(name), s);
+    return out(name);
+  };
+  const std::string older = edited("b.h5", "skin = 0.3\n", "", "older.h5");
+  const Result pooled = reanalyze("chi4 " + out("a.h5") + " " + older + " --out " + out("chi4"));
+  EXPECT_EQ(pooled.exit_code, 0) << pooled.output;
+  EXPECT_EQ(pooled.output.find("not compared"), std::string::npos) << pooled.output;
+  const std::string wider = edited("a.h5", "skin = 0.3\n", "skin = 0.4\n", "wider.h5");
+  const Result refused = reanalyze("chi4 " + wider + " " + older + " --out " + out("chi4_refused"));
+  EXPECT_EQ(refused.exit_code, 2) << refused.output;
+  EXPECT_NE(refused.output.find("different experiments (neighbor.skin = 0.4 and 0.3)"), std::string::npos)
+      << refused.output;
+  const std::string newer = edited("b.h5", "[contact]\n", "[contact]\nrolling = 1\n", "newer.h5");
+  const Result noted = reanalyze("chi4 " + out("a.h5") + " " + newer + " --out " + out("chi4_noted"));
+  EXPECT_EQ(noted.exit_code, 0) << noted.output;
+  EXPECT_NE(noted.output.find("differ in which keys their configs have (contact.rolling: engines of different ages), "
+                              "not compared"),
+            std::string::npos)
+      << noted.output;
+}
+
 // A biaxial test continuing another run's preparation is the experiment of
 // a run that prepares its packing itself, and a key a config lacks because
 // the engine writes it only away from its default is at that default.

@@ -8,6 +8,7 @@
 #include <fstream>
 #include <map>
 
+#include "grainlog/vocabulary/config_keys.h"
 #include "grainlog/vocabulary/input_error.h"
 
 namespace grainlog::campaign {
@@ -76,8 +77,7 @@ void addGroupEntry(std::vector<RunGroup>& groups, const std::string& full_key, c
       throw InputError(invalidValue(full_key, value,
                                     "the campaign sets this key itself: prepared_by = GROUP continues the "
                                     "preparations of that group's runs"));
-    if (key == "grains.count" || key == "grains.seed" || key == "biaxial.dsigma1" || key == "output.dir" ||
-        key == "run.threads")
+    if (const ConfigKey* engine_key = findConfigKey(key); engine_key && engine_key->has(kCampaignSets))
       throw InputError(invalidValue(full_key, value,
                                     "the campaign sets this key itself (use grains, dsigma1, "
                                     "samples, [campaign] first_seed and threads_per_run)"));

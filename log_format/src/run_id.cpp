@@ -30,17 +30,15 @@ std::string hexOf(uint64_t checksum) {
 
 }  // namespace
 
+// Definition 1 is fixed as the logs that follow it were written, apart
+// from the key table's roles, which may grow.
 bool notInRunIdentity(const std::string& key) {
   return key.rfind("output.", 0) == 0 || key == "run.threads" || key == "run.max_steps" ||
          key == "numerics.pair_kernel";
 }
 
 const std::map<std::string, std::string>& keysWrittenOnlyAwayFromDefault() {
-  static const std::map<std::string, std::string> keys{{"contact.cell_motion", "included"},
-                                                       {"grains.from_run", ""},
-                                                       {"prepare.fire_alpha", "0"},
-                                                       {"biaxial.early_dsigma1", "0"},
-                                                       {"biaxial.early_until_tau", "0"}};
+  static const std::map<std::string, std::string> keys = quietKeyDefaults();
   return keys;
 }
 

@@ -14,6 +14,7 @@
 #include "arguments.h"
 #include "grainlog/log_format/run_id.h"
 #include "grainlog/log_format/run_log.h"
+#include "grainlog/vocabulary/config_keys.h"
 #include "multiscale_setup.h"
 #include "output_paths.h"
 #include "plot_script.h"
@@ -32,7 +33,8 @@ const char* const kUsage =
 // Keys that name what a run computed or wrote (its output settings too:
 // the macro interval moves the I rule), not where or how fast it ran.
 bool describesTheRun(const std::string& key) {
-  return key != "output.dir" && (key.rfind("output.", 0) == 0 || !log::notInRunIdentity(key));
+  const ConfigKey* known = findConfigKey(key);
+  return !known || !known->has(kHowItRuns);
 }
 
 std::map<std::string, std::string> configKeys(const std::string& ini) {

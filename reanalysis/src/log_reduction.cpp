@@ -182,19 +182,6 @@ log::RunSummary summarizeLog(const std::string& dir, const SummarySettings& sett
 
 namespace {
 
-// Keys in which the members of one ensemble differ: the sample (a run that
-// continues another's preparation names that run's folder).
-bool sampleKey(const std::string& key) {
-  return key == "grains.seed" || key == "grains.count" || key == "grains.from_file" || key == "grains.from_run";
-}
-
-// A key that tells experiments apart: one that either member's run reads
-// (vocabulary/config_keys.h; a key neither reads, like damping_per_mass
-// under damping_form = ratio, is no difference) and not the sample's.
-bool experimentKey(const std::string& key, const Keys& a, const Keys& b) {
-  return !sampleKey(key) && (runReadsKey(key, a) || runReadsKey(key, b));
-}
-
 // A config's keys as the experiment it describes: a key the engine writes
 // only away from its default at that default where the config lacks it,
 // and a biaxial test continuing another run's preparation (grains.from_run)
@@ -206,39 +193,33 @@ Keys experimentKeys(const std::string& config_ini) {
 }
 
 // The members' configs may differ in their samples only (and the keys
-// allowed). A key that one config lacks (an engine older than the key,
-// whose behaviour was the key's default) is not compared, and said so.
+// allowed): compareExperiments over the key table, a key that one config
+// lacks (an engine older than the key, whose behaviour was the key's
+// default) at its default. A key the table does not know, which one
+// config lacks, cannot be compared, and is said so.
 void requireSameExperiment(const std::vector<std::string>& inputs, const std::vector<log::RunSummary>& runs,
                            const EnsembleRules& rules, Notes& notes) {
   if (runs.empty()) return;
   std::vector<Keys> configs;
   for (const log::RunSummary& r : runs) configs.push_back(experimentKeys(r.config_ini));
-  const Keys& first = configs.front();
   for (const std::string& key : rules.allow_mixed)
-    if (std::none_of(configs.begin(), configs.end(), [&](const Keys& c) { return c.count(key) > 0; }))
+    if (!findConfigKey(key) &&
+        std::none_of(configs.begin(), configs.end(), [&](const Keys& c) { return c.count(key) > 0; }))
       throw std::invalid_argument("--allow-mixed " + key +
                                   ": no member's config has this key (a key is section.key, as biaxial.dsigma1)");
-  std::map<std::string, size_t> unmatched_sets;  // keys one side lacks -> members
+  std::map<std::string, size_t> unmatched_sets;  // keys that cannot be compared -> members
   std::set<std::string> mixed;                   // allowed keys in which members do differ
   for (size_t k = 1; k < runs.size(); ++k) {
-    const Keys& other = configs[k];
+    const ExperimentComparison comparison = compareExperiments(configs.front(), configs[k]);
     std::string listed, unmatched;
-    for (const auto& [key, value] : first) {
-      if (!experimentKey(key, first, other)) continue;
-      if (!other.count(key)) {
-        unmatched += (unmatched.empty() ? "" : ", ") + key;
+    for (const KeyDifference& d : comparison.differences) {
+      if (std::find(rules.allow_mixed.begin(), rules.allow_mixed.end(), d.key) != rules.allow_mixed.end()) {
+        mixed.insert(d.key);
         continue;
       }
-      if (other.at(key) == value) continue;
-      if (std::find(rules.allow_mixed.begin(), rules.allow_mixed.end(), key) != rules.allow_mixed.end()) {
-        mixed.insert(key);
-        continue;
-      }
-      listed += (listed.empty() ? "" : ", ") + key + " = " + value + " and " + other.at(key);
+      listed += (listed.empty() ? "" : ", ") + d.key + " = " + d.first + " and " + d.second;
     }
-    for (const auto& [key, value] : other)
-      if (!first.count(key) && experimentKey(key, first, other))
-        unmatched += (unmatched.empty() ? "" : ", ") + key;
+    for (const std::string& key : comparison.not_comparable) unmatched += (unmatched.empty() ? "" : ", ") + key;
     if (!listed.empty())
       throw std::invalid_argument(inputs.front() + " and " + inputs[k] + " are different experiments (" + listed +
                                   "); pool them only if you mean to, with --allow-mixed KEY,...");

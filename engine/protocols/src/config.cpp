@@ -6,15 +6,11 @@
 #include <string>
 #include <type_traits>
 
+#include "grainlog/vocabulary/assertions.h"
 #include "grainlog/vocabulary/input_error.h"
 
 namespace grainlog {
 namespace {
-
-// Largest step factor at which a contact between the two lightest grains
-// still spans more than 10 steps: its duration is pi sqrt(m_min / (2 kn)),
-// i.e. 2.22 / factor steps.
-constexpr double kMaxStepFactor = 0.2;
 
 template <typename T>
 std::string text(const T& value) {
@@ -29,14 +25,6 @@ std::string text(const T& value) {
 template <typename T>
 void require(bool ok, const char* key, T value, const std::string& why) {
   if (!ok) throw InputError(invalidValue(key, text(value), why));
-}
-
-void requirePositive(const char* key, double value) {
-  require(std::isfinite(value) && value > 0.0, key, value, "must be a finite number > 0");
-}
-
-void requireNonNegative(const char* key, double value) {
-  require(std::isfinite(value) && value >= 0.0, key, value, "must be a finite number >= 0");
 }
 
 constexpr double kPi = 3.14159265358979323846;
@@ -103,8 +91,6 @@ void checkPreparationDissipates(const EngineConfig& c) {
 // LAMMPS's Berendsen cell rescales stress-controlled sides only.
 void checkBerendsenCell(const EngineConfig& c) {
   if (c.cell.control != CellDynamics::kBerendsen) return;
-  requirePositive("cell.berendsen_time", c.cell.berendsen_time);
-  requirePositive("cell.bulk_modulus", c.cell.bulk_modulus);
   require(c.biaxial.control == AxisControl::kStress && c.biaxial.lateral_control == AxisControl::kStress,
           "cell.control", std::string("berendsen"),
           "rescales stress-controlled sides only: set biaxial.control = stress and biaxial.lateral_control = stress, "
@@ -116,32 +102,64 @@ void checkBerendsenCell(const EngineConfig& c) {
 // stand in the run's config and id as if it had (two such runs would write
 // the same numbers under two ids). Refused, naming the setting that reads
 // it. A value that is not a number is never its default.
-void refuseKeysNotRead(const EngineConfig& c) {
-  const EngineConfig defaults;
-  struct ReadOnlyUnder {
-    const char* key;
-    double value, default_value;
-    bool read;
-    const char* setting;
-  };
-  const ReadOnlyUnder keys[] = {
-      {"contact.damping_per_mass", c.contact.damping_per_mass, defaults.contact.damping_per_mass,
-       c.contact.damping_form == DampingForm::kPerMass, "contact.damping_form = per_mass"},
-      {"contact.damping_ratio", c.contact.damping_ratio, defaults.contact.damping_ratio,
-       c.contact.damping_form == DampingForm::kRatio, "contact.damping_form = ratio"},
-      {"cell.berendsen_time", c.cell.berendsen_time, defaults.cell.berendsen_time,
-       c.cell.control == CellDynamics::kBerendsen, "cell.control = berendsen"},
-      {"cell.bulk_modulus", c.cell.bulk_modulus, defaults.cell.bulk_modulus,
-       c.cell.control == CellDynamics::kBerendsen, "cell.control = berendsen"},
-      {"biaxial.strain_rate", c.biaxial.strain_rate, defaults.biaxial.strain_rate,
-       c.biaxial.control == AxisControl::kStrainRate, "biaxial.control = strain"},
-      {"biaxial.lateral_strain_rate", c.biaxial.lateral_strain_rate, defaults.biaxial.lateral_strain_rate,
-       c.biaxial.lateral_control == AxisControl::kStrainRate, "biaxial.lateral_control = strain"},
-  };
-  for (const ReadOnlyUnder& k : keys)
-    require(k.read || k.value == k.default_value, k.key, k.value,
-            std::string("is read only under ") + k.setting + ": leave it at its default (" +
-                formatNumber(k.default_value) + ") or set " + k.setting);
+void refuseKeysNotRead(const ConfigValues& values) {
+  for (const ConfigKey& key : configKeys()) {
+    const std::optional<std::string> setting = missingSetting(key.name, values);
+    const std::string& value = values.at(key.name);
+    if (setting && value != key.default_text)
+      throw InputError(invalidValue(key.name, value,
+                                    "is read only under " + *setting + ": leave it at its default (" +
+                                        key.default_text + ") or set " + *setting));
+  }
+}
+
+// A value as an error message shows it: a text with a control character
+// (which would break the message's line) by that fact.
+template <typename T>
+std::string shownValue(const T& value) {
+  if constexpr (std::is_same_v<T, std::string>) {
+    if (value.empty()) return "\"\"";
+    if (std::any_of(value.begin(), value.end(), [](char ch) { return static_cast<unsigned char>(ch) < 0x20; }))
+      return "(a text with a control character)";
+    return value;
+  } else {
+    return text(value);
+  }
+}
+
+// Each key against its own check in the key table: a number within its
+// bounds, a text that reads back as INI (a word's value is checked when
+// it is parsed).
+template <typename T>
+void requireInTable(const char* name, const T& value) {
+  const ConfigKey* key = findConfigKey(name);
+  GRAINLOG_ASSERT(key, "every member of the config is a key of the table");
+  if constexpr (std::is_arithmetic_v<T> || std::is_same_v<T, std::string>) {
+    std::optional<std::string> why;
+    if constexpr (std::is_arithmetic_v<T>)
+      why = numberProblem(*key, static_cast<double>(value));
+    else
+      why = textProblem(*key, value);
+    if (why) throw InputError(invalidValue(name, shownValue(value), *why));
+  }
+}
+
+void requireKeysInTable(const EngineConfig& c) {
+#define GRAINLOG_CONFIG_SECTION(section, Struct)
+#define GRAINLOG_CONFIG_SECTION_END(section)
+#define GRAINLOG_CONFIG_KEY(section, name, ...) requireInTable(#section "." #name, c.section.name);
+#include "grainlog/vocabulary/config_keys.def"
+#undef GRAINLOG_CONFIG_KEY
+#undef GRAINLOG_CONFIG_SECTION_END
+#undef GRAINLOG_CONFIG_SECTION
+}
+
+template <typename T>
+std::string valueText(const T& value) {
+  if constexpr (std::is_enum_v<T>)
+    return nameOf(wordsOf(value), value);
+  else
+    return text(value);
 }
 
 // The cell's oscillation, in elastic times T = 100 sqrt(N) steps: with the
@@ -228,30 +246,28 @@ double snapshotEveryEps1(const EngineConfig& config) {
   return config.output.profile == LogProfile::kMinimal ? 0.0 : config.output.snapshot_every_eps1;
 }
 
+ConfigValues configValues(const EngineConfig& c) {
+  ConfigValues values;
+#define GRAINLOG_CONFIG_SECTION(section, Struct)
+#define GRAINLOG_CONFIG_SECTION_END(section)
+#define GRAINLOG_CONFIG_KEY(section, name, ...) values[#section "." #name] = valueText(c.section.name);
+#include "grainlog/vocabulary/config_keys.def"
+#undef GRAINLOG_CONFIG_KEY
+#undef GRAINLOG_CONFIG_SECTION_END
+#undef GRAINLOG_CONFIG_SECTION
+  return values;
+}
+
 void validate(const EngineConfig& c) {
-  refuseKeysNotRead(c);
-  require(c.grains.count >= 2, "grains.count", c.grains.count, "needs at least 2 grains");
-  require(c.grains.count <= (int64_t{1} << 31), "grains.count", c.grains.count, "grain ids are 32-bit");
-  require(c.grains.seed >= 0, "grains.seed", c.grains.seed, "must be >= 0");
-  require(std::isfinite(c.grains.size_ratio) && c.grains.size_ratio >= 1.0, "grains.size_ratio", c.grains.size_ratio,
-          "Dmax / Dmin must be >= 1 (Dmax smaller than Dmin)");
+  refuseKeysNotRead(configValues(c));
+  requireKeysInTable(c);
 
-  requirePositive("contact.kappa", c.contact.kappa);
-  requirePositive("contact.stiffness_ratio", c.contact.stiffness_ratio);
-  requireNonNegative("contact.mu", c.contact.mu);
-  requireNonNegative("contact.damping_ratio", c.contact.damping_ratio);
-
-  requirePositive("time.step_factor", c.time.step_factor);
-  require(c.time.step_factor <= kMaxStepFactor, "time.step_factor", c.time.step_factor,
-          "too large: a contact would last fewer than 11 steps and go unresolved (at most 0.2; paper: 0.04)");
   // Explicit damping is stable while gamma dt / m_ij < 2 for the lightest pair:
   // 2 zeta sqrt(2) factor < 2.
   require(c.contact.damping_ratio * std::sqrt(2.0) * c.time.step_factor < 1.0, "contact.damping_ratio",
           c.contact.damping_ratio,
           "too large for time.step_factor = " + formatNumber(c.time.step_factor) +
               ": the explicit viscous term would be unstable (zeta * sqrt(2) * factor < 1)");
-
-  requireNonNegative("contact.damping_per_mass", c.contact.damping_per_mass);
   // gamma_n / m_ij = damping_per_mass: the explicit term is stable while
   // damping_per_mass dt < 2 (checked for a generated packing, whose
   // lightest disk has Dmin = 1 / size_ratio; a packing from a file is
@@ -262,27 +278,6 @@ void validate(const EngineConfig& c) {
     require(c.contact.damping_per_mass * dt < 1.0, "contact.damping_per_mass", c.contact.damping_per_mass,
             "too large for dt = " + estimate(dt) + ": the explicit viscous term would be unstable (rate * dt < 1)");
   }
-  requirePositive("cell.mass_ratio", c.cell.mass_ratio);
-  requireNonNegative("cell.damping", c.cell.damping);
-  requirePositive("neighbor.skin", c.neighbor.skin);
-  require(c.neighbor.skin <= 10.0, "neighbor.skin", c.neighbor.skin, "more than 10 Dmin is never useful");
-
-  require(std::isfinite(c.prepare.phi_initial) && c.prepare.phi_initial > 0.0 && c.prepare.phi_initial <= 0.6,
-          "prepare.phi_initial", c.prepare.phi_initial,
-          "must be in (0, 0.6]: a random gas of disks cannot be placed denser");
-  requirePositive("prepare.inertial_number", c.prepare.inertial_number);
-  require(std::isfinite(c.prepare.fire_alpha) && c.prepare.fire_alpha >= 0.0 && c.prepare.fire_alpha < 1.0,
-          "prepare.fire_alpha", c.prepare.fire_alpha,
-          "must be in [0, 1): the share of each velocity turned toward the force (0: off; FIRE's usual 0.1)");
-  requirePositive("prepare.stress_tolerance", c.prepare.stress_tolerance);
-  requirePositive("prepare.velocity_tolerance", c.prepare.velocity_tolerance);
-  requirePositive("prepare.force_tolerance", c.prepare.force_tolerance);
-  require(c.prepare.check_every >= 1, "prepare.check_every", c.prepare.check_every, "must be >= 1");
-  require(c.prepare.max_steps >= 1, "prepare.max_steps", c.prepare.max_steps, "must be >= 1");
-
-  requireNonNegative("biaxial.dsigma1", c.biaxial.dsigma1);
-  requireNonNegative("biaxial.early_dsigma1", c.biaxial.early_dsigma1);
-  requireNonNegative("biaxial.early_until_tau", c.biaxial.early_until_tau);
   if (c.biaxial.early_dsigma1 > 0.0) {
     require(c.biaxial.control == AxisControl::kStress, "biaxial.early_dsigma1", c.biaxial.early_dsigma1,
             "a loading schedule needs biaxial.control = stress");
@@ -300,15 +295,6 @@ void validate(const EngineConfig& c) {
           "biaxial.dsigma1", c.biaxial.dsigma1,
           "must be > 0 under biaxial.control = stress (nothing would load the packing; to hold the axial side, "
           "set biaxial.control = strain with biaxial.strain_rate = 0)");
-  require(std::isfinite(c.biaxial.strain_rate), "biaxial.strain_rate", c.biaxial.strain_rate, "must be finite");
-  require(std::isfinite(c.biaxial.lateral_strain_rate), "biaxial.lateral_strain_rate", c.biaxial.lateral_strain_rate,
-          "must be finite");
-  requirePositive("biaxial.stop_tau", c.biaxial.stop_tau);
-  requirePositive("biaxial.stop_eps1", c.biaxial.stop_eps1);
-  requirePositive("biaxial.stop_inertial_number", c.biaxial.stop_inertial_number);
-
-  require(c.run.max_steps >= 0, "run.max_steps", c.run.max_steps, "must be >= 0");
-  require(c.run.threads >= 1 && c.run.threads <= 1024, "run.threads", c.run.threads, "must be in [1, 1024]");
   require(c.run.protocol != Protocol::kBiaxial || !c.grains.from_file.empty() || !c.grains.from_run.empty(),
           "run.protocol", std::string("biaxial"),
           "a biaxial test alone needs a prepared packing: set grains.from_file or grains.from_run");
@@ -316,22 +302,6 @@ void validate(const EngineConfig& c) {
           "continues another run's preparation with a biaxial test: set run.protocol = biaxial");
   require(c.grains.from_run.empty() || c.grains.from_file.empty(), "grains.from_run", c.grains.from_run,
           "takes the grains from that run's prepared.h5: leave grains.from_file unset");
-  require(!c.output.dir.empty(), "output.dir", std::string("\"\""), "must name a directory");
-  // The config is kept as INI text (run.ini, the header): a control
-  // character would not read back, and the run could never be resumed.
-  require(std::none_of(c.output.dir.begin(), c.output.dir.end(),
-                       [](char ch) { return static_cast<unsigned char>(ch) < 0x20; }),
-          "output.dir", std::string("(a name with a control character)"),
-          "must not hold a newline, tab or other control character (the config is kept as INI text)");
-  require(c.output.macro_every >= 1, "output.macro_every", c.output.macro_every, "must be >= 1");
-  require(c.output.snapshot_every_steps >= 0, "output.snapshot_every_steps", c.output.snapshot_every_steps,
-          "must be >= 0 (0: 100 sqrt(N))");
-  requireNonNegative("output.snapshot_every_eps1", c.output.snapshot_every_eps1);
-  requirePositive("output.snapshot_max_inertial_number", c.output.snapshot_max_inertial_number);
-  require(c.output.event_force_bits >= 0 && c.output.event_force_bits <= 23, "output.event_force_bits",
-          c.output.event_force_bits, "must be 0..23 (23: float32 exactly)");
-  require(std::isfinite(c.numerics.max_overlap) && c.numerics.max_overlap > 0.0 && c.numerics.max_overlap <= 1.0,
-          "numerics.max_overlap", c.numerics.max_overlap, "must be in (0, 1]");
 
   checkStiffness(c);
   checkCellHoldsTheGrains(c);

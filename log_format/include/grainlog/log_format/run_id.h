@@ -31,16 +31,18 @@ inline constexpr int kRunIdDefinition = 2;
 // summary's settings) with its value; comments dropped.
 std::map<std::string, std::string> settingKeys(const std::string& ini);
 
-// Keys that change what a run writes or how fast it runs, never the numbers
-// it computes: output.*, run.threads, run.max_steps (a resumed run may
-// reach further) and numerics.pair_kernel (both kernels write the same
-// bits). Runs that differ only in these are one run.
+// Definition 1's keys outside the identity, as its logs were written:
+// output.*, run.threads, run.max_steps (a resumed run may reach further)
+// and numerics.pair_kernel (both kernels write the same bits). Runs that
+// differ only in these are one run. (Definition 2 follows the key table's
+// kNumbers role instead.)
 bool notInRunIdentity(const std::string& key);
 
-// Keys the engine writes into a log's config only away from their default,
-// with the default's text: a config without one of them is at that
-// default, and a config at every default keeps the bytes and run id it had
-// before the key existed.
+// Keys the engine writes into a log's config only away from their default
+// (kQuietAtDefault in the key table, vocabulary/config_keys.h), with the
+// default's text: a config without one of them is at that default, and a
+// config at every default keeps the bytes and run id it had before the key
+// existed.
 const std::map<std::string, std::string>& keysWrittenOnlyAwayFromDefault();
 
 // settingKeys of a log's config, with each key of
