@@ -20,7 +20,7 @@ namespace grainlog::bench {
 
 class NoObserver : public RunObserver {
  public:
-  void onMacroSample(const MacroSample&) override {}
+  void onMacroRow(const MacroRow&) override {}
 };
 
 inline Packing preparePacking(int64_t n) {

@@ -19,8 +19,8 @@ namespace {
 
 class NullObserver : public RunObserver {
  public:
-  void onMacroSample(const MacroSample& m) override { last = m; }
-  MacroSample last;
+  void onMacroRow(const MacroRow& m) override { last = m; }
+  MacroRow last;
 };
 
 EngineConfig smallConfig(int64_t n) {

@@ -40,7 +40,7 @@ log::RunSummary run(const std::string& name, std::vector<log::OverlapSample> ove
   r.source = name;
   r.overlap_tau_c = 2.0;
   for (int64_t s = 0; s <= kRunSteps; s += 1000) {
-    log::MacroRecord m;
+    MacroRow m;
     m.step = s;
     m.tau = 2.0 * static_cast<double>(s) / kRunSteps;
     r.macro.push_back(m);

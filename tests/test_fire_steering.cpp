@@ -164,8 +164,8 @@ namespace {
 
 class LastSample : public RunObserver {
  public:
-  void onMacroSample(const MacroSample& m) override { last = m; }
-  MacroSample last;
+  void onMacroRow(const MacroRow& m) override { last = m; }
+  MacroRow last;
 };
 
 struct Preparation {

@@ -24,8 +24,8 @@ namespace {
 const std::string kSource = GRAINLOG_SOURCE_DIR;
 const std::string kCase = kSource + "/tests/lammps_reference/berendsen_2500/";
 
-std::vector<log::MacroRecord> macroRows(const std::string& dir) {
-  std::vector<log::MacroRecord> rows;
+std::vector<MacroRow> macroRows(const std::string& dir) {
+  std::vector<MacroRow> rows;
   log::RunLogReader(dir).scanSound([&](const log::BlockInfo&, const log::IntervalRecord& interval) {
     rows.insert(rows.end(), interval.macro.begin(), interval.macro.end());
   });
@@ -50,18 +50,18 @@ TEST_F(LammpsExample, FollowsLammpsBerendsenRunOnItsPacking) {
                  "--output.snapshot_every_steps=500 --output.dir=" +
                      run);
   ASSERT_EQ(r.exit_code, 0) << r.output;
-  const std::vector<log::MacroRecord> rows = macroRows(run);
+  const std::vector<MacroRow> rows = macroRows(run);
   ASSERT_EQ(rows.size(), 5001u);
   const Packing start = loadPacking(kCase + "packing.data");
   const double h_y0 = start.cell.h[1], area0 = start.cell.area();
-  auto area = [&](const log::MacroRecord& m) { return area0 * (1.0 + m.dS_S0); };
+  auto area = [&](const MacroRow& m) { return area0 * (1.0 + m.dS_S0); };
   const std::map<int64_t, lammps_dump::ThermoRow> lammps = lammps_dump::readThermoRows(kCase + "thermo.txt");
   const std::map<int64_t, lammps_dump::ThermoRow> newton_on =
       lammps_dump::readThermoRows(kCase + "thermo_newton_on.txt");
   int compared = 0;
   for (const auto& [step, theirs] : lammps) {
     if (step == 0) continue;
-    const log::MacroRecord& m = rows.at(static_cast<size_t>(step));
+    const MacroRow& m = rows.at(static_cast<size_t>(step));
     ASSERT_EQ(m.step, step);
     const double over_rescaled = area(rows.at(static_cast<size_t>(step) - 1)) / area(m);
     const double ly = h_y0 * (1.0 - m.eps1), lx = area(m) / ly;

@@ -26,6 +26,8 @@
 
 namespace fs = std::filesystem;
 using namespace grainlog::log;
+using grainlog::MacroRow;
+using grainlog::RunPhase;
 
 namespace {
 
@@ -74,8 +76,8 @@ bool sameEvent(const SlipEvent& a, const SlipEvent& b) {
          std::memcmp(&a.ft, &b.ft, 4) == 0;
 }
 
-MacroRecord macroRow(int64_t step, const std::string& phase) {
-  MacroRecord m;
+MacroRow macroRow(int64_t step, RunPhase phase) {
+  MacroRow m;
   m.step = step;
   m.time = 0.1 * static_cast<double>(step);
   m.sigma_xx = 1.0 + 1e-9 * static_cast<double>(step);
@@ -112,7 +114,7 @@ SmallStream writeSmallStream(const std::string& name) {
     std::vector<SlipEvent> events = randomEvents(rng, step, 20 + 15 * static_cast<size_t>(b), 0.5);
     const int64_t last = events.back().step;
     writer.append(RecordType::kInterval, step, last,
-                  encodeInterval(events, step, 0.5, kExactForceBits, {macroRow(last, "biaxial")}));
+                  encodeInterval(events, step, 0.5, kExactForceBits, {macroRow(last, RunPhase::kBiaxial)}));
     s.event_blocks.push_back(events);
     step = last + 1;
   }
@@ -174,7 +176,7 @@ TEST(LogRecords, ChatteringPairsRoundTripThroughTheRecentPairList) {
     if (!events.empty() && events.back().step == e.step && events.back().i >= e.i) continue;  // keep (step, i) order
     events.push_back(e);
   }
-  const std::vector<MacroRecord> rows{macroRow(step, "biaxial")};
+  const std::vector<MacroRow> rows{macroRow(step, RunPhase::kBiaxial)};
   const IntervalRecord back = decodeInterval(encodeInterval(events, 10, 1.0, kExactForceBits, rows), 10, step, "test");
   ASSERT_EQ(back.events.size(), events.size());
   for (size_t k = 0; k < events.size(); ++k) ASSERT_TRUE(sameEvent(back.events[k], events[k])) << "event " << k;
@@ -193,8 +195,9 @@ TEST(LogRecords, OnConeForceCostsNoBytes) {
 }
 
 TEST(LogRecords, MacroRowsRoundTripExactly) {
-  std::vector<MacroRecord> rows{macroRow(0, "prepare"), macroRow(1000, "biaxial"), macroRow(123456789012, "biaxial")};
-  const std::vector<MacroRecord> back = decodeMacro(encodeMacro(rows), "test");
+  std::vector<MacroRow> rows{macroRow(0, RunPhase::kPrepare), macroRow(1000, RunPhase::kBiaxial),
+                             macroRow(123456789012, RunPhase::kBiaxial)};
+  const std::vector<MacroRow> back = decodeMacro(encodeMacro(rows), "test");
   ASSERT_EQ(back.size(), rows.size());
   for (size_t k = 0; k < rows.size(); ++k) {
     EXPECT_EQ(back[k].step, rows[k].step);
@@ -214,7 +217,19 @@ TEST(LogRecords, MalformedPayloadsAreErrorsNotData) {
     const std::vector<uint8_t> part(bytes.begin(), bytes.begin() + static_cast<long>(cut));
     EXPECT_THROW(decodeSlipEvents(part, 0, "test"), FormatError) << "cut at " << cut;
   }
-  std::vector<uint8_t> macro = encodeMacro({macroRow(5, "biaxial")});
+  std::vector<uint8_t> macro = encodeMacro({macroRow(5, RunPhase::kBiaxial)});
+  // A row's phase is a word of the run's phases: "biaxial" (the payload's
+  // last seven bytes) made "shaking" is no phase.
+  std::vector<uint8_t> foreign_phase = macro;
+  const std::string shaking = "shaking";
+  std::copy(shaking.begin(), shaking.end(), foreign_phase.end() - 7);
+  try {
+    decodeMacro(foreign_phase, "test");
+    ADD_FAILURE() << "a row of phase 'shaking' was read";
+  } catch (const FormatError& e) {
+    EXPECT_NE(std::string(e.what()).find("test: phase 'shaking' is none of prepare or biaxial"), std::string::npos)
+        << e.what();
+  }
   macro.resize(macro.size() - 3);
   EXPECT_THROW(decodeMacro(macro, "test"), FormatError);
 }

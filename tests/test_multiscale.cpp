@@ -412,11 +412,11 @@ TEST(Crossover, ACurveThatReachesAnEndOfItsRangeGivesABoundNotAValue) {
 }
 
 TEST(CriticalPoint, IsWhereTheInertialNumberLeavesTheQuasiStaticRangeForGood) {
-  std::vector<grainlog::log::MacroRecord> macro;
+  std::vector<grainlog::MacroRow> macro;
   const double I[] = {1e-3, 2e-5, 3e-5, 2e-4, 4e-5, 5e-5, 3e-4, 2e-3, 5e-3, 1e-2};
   for (int k = 0; k < 10; ++k) {
-    grainlog::log::MacroRecord m;
-    m.phase = k == 0 ? "prepare" : "biaxial";
+    grainlog::MacroRow m;
+    m.phase = k == 0 ? grainlog::RunPhase::kPrepare : grainlog::RunPhase::kBiaxial;
     m.step = k;
     m.tau = 0.2 * k;
     m.inertial_number = I[k];

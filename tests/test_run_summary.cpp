@@ -35,14 +35,14 @@ RunSummary sampleSummary() {
   s.tau_c = 2.0 / 3.0;
   s.median_inertial_number_before_tau_c = 1.25e-6;
   for (int k = 0; k < 5; ++k) {
-    grainlog::log::MacroRecord m;
+    grainlog::MacroRow m;
     m.step = 1000 * k + 7;
     m.time = 0.1 * k;
     m.tau = std::sqrt(2.0) * k;
     m.eps1 = 1e-4 * k / 3.0;
     m.contacts = 4000 + k;
     m.kinetic_energy = 1e-9 / (k + 1);
-    m.phase = k < 2 ? "prepare" : "biaxial";
+    m.phase = k < 2 ? grainlog::RunPhase::kPrepare : grainlog::RunPhase::kBiaxial;
     s.macro.push_back(m);
     s.slip_events.push_back(3 * k + 1);
   }

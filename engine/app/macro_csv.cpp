@@ -20,8 +20,8 @@ MacroCsvWriter::~MacroCsvWriter() {
   if (file_) std::fclose(file_);
 }
 
-void MacroCsvWriter::write(const MacroSample& m) {
-  const std::string row = log::macroCsvRow(macroRecord(m));
+void MacroCsvWriter::write(const MacroRow& m) {
+  const std::string row = log::macroCsvRow(m);
   if (std::fputs(row.c_str(), file_) < 0 || std::fflush(file_) != 0)
     throw std::runtime_error(path_ + ": write failed: " + std::strerror(errno));
 }

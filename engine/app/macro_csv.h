@@ -16,7 +16,7 @@ class MacroCsvWriter {
   MacroCsvWriter(const MacroCsvWriter&) = delete;
   MacroCsvWriter& operator=(const MacroCsvWriter&) = delete;
 
-  void write(const MacroSample& m);
+  void write(const MacroRow& m);
 
  private:
   std::FILE* file_ = nullptr;

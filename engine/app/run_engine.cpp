@@ -86,7 +86,7 @@ struct PreparedStats {
 // preparation ended (with the preparation's frictionless law, which
 // decides the rattlers): what that run's result.ini gives.
 PreparedStats preparedStatsNow(const Simulation& sim, const PhaseReference& ref) {
-  const MacroSample s = measureMacro(sim, ref, nullptr);
+  const MacroRow s = measureMacro(sim, ref, nullptr);
   return {true, s.phi, s.z_star, s.rattler_fraction};
 }
 
@@ -122,7 +122,7 @@ RestoredSimulation simulationFromPrepared(const log::StateRecord& state, const E
 }
 
 std::string resultIni(StopReason stop_reason, const Simulation& sim, const PreparedStats& prepared,
-                      const MacroSample& last) {
+                      const MacroRow& last) {
   std::string out = "# outcome of the run (deterministic: same config, same file)\n[result]\n";
   out += "stop_reason = " + std::string(nameOf(kStopReasonWords, stop_reason)) + "\n";
   out += "final_step = " + std::to_string(sim.stepCount()) + "\n";
@@ -203,7 +203,7 @@ struct PhaseEntry {
   bool in_biaxial = false;       // resumed inside the biaxial test
   bool prepared_before = false;  // restored where another run's preparation ended (grains.from_run)
   PhaseReference reference;      // of the resumed phase
-  MacroSample last_sample;       // the resumed phase's last logged sample
+  MacroRow last_sample;       // the resumed phase's last logged sample
   ContactHistory history;        // for initialize() of a new run
   PeriodicCell restored_cell;    // loading state of the resumed phase
   PreparedStats prepared;
@@ -311,9 +311,9 @@ SnapshotCadence snapshotCadence(const EngineConfig& config, size_t grain_count) 
 // Rows an uninterrupted run would not have: the closing sample that a run
 // stopped by run.max_steps adds off the macro cadence, at the step of the
 // snapshot it is resumed from.
-std::function<bool(const log::MacroRecord&)> closingRowAt(const log::StateRecord& snapshot, int64_t macro_every) {
-  return [=](const log::MacroRecord& row) {
-    return row.step == snapshot.step && row.phase == snapshot.phase && row.step % macro_every != 0 &&
+std::function<bool(const MacroRow&)> closingRowAt(const log::StateRecord& snapshot, int64_t macro_every) {
+  return [=](const MacroRow& row) {
+    return row.step == snapshot.step && isPhase(snapshot.phase, row.phase) && row.step % macro_every != 0 &&
            row.step != snapshot.phase_start_step;
   };
 }
@@ -431,7 +431,7 @@ int resumeEngine(const CommandLine& cl) {
                      "the run again with --overwrite");
   const log::RunLogReader reader(dir);
   announceResumeOnInterrupt(dir);
-  std::vector<log::MacroRecord> series;
+  std::vector<MacroRow> series;
   const log::StreamEnd end = reader.scan([&](const log::BlockInfo&, const log::IntervalRecord& block) {
     series.insert(series.end(), block.macro.begin(), block.macro.end());
   });
@@ -451,7 +451,7 @@ int resumeEngine(const CommandLine& cl) {
   // strain snapshots cannot restart a run bit for bit).
   log::StateRecord snapshot;
   log::ResumePoint point;
-  std::function<bool(const log::MacroRecord&)> drop;
+  std::function<bool(const MacroRow&)> drop;
   for (auto s = reader.snapshots().rbegin(); s != reader.snapshots().rend() && !point.covered; ++s) {
     if (!log::isExactStateFile(s->path)) continue;
     snapshot = reader.readSnapshot(*s);
@@ -462,7 +462,7 @@ int resumeEngine(const CommandLine& cl) {
     throw InputError("--resume " + dir +
                      ": the log has no snapshot to resume from yet; start the run again with "
                      "--overwrite");
-  const RunPhase phase = phaseNamed(snapshot.phase, dir + ": snapshot at step " + std::to_string(snapshot.step));
+  const RunPhase phase = log::phaseNamed(snapshot.phase, dir + ": snapshot at step " + std::to_string(snapshot.step));
   if (snapshot.step >= config.run.max_steps)
     throw InputError(invalidValue("run.max_steps", std::to_string(config.run.max_steps),
                                   "the log's last snapshot is at step " + std::to_string(snapshot.step) +
@@ -472,12 +472,12 @@ int resumeEngine(const CommandLine& cl) {
   entry.resumed = true;
   entry.in_biaxial = phase == RunPhase::kBiaxial;
   entry.reference = referenceOf(snapshot, phase);
-  std::vector<log::MacroRecord> kept;
-  for (const log::MacroRecord& row : series)
+  std::vector<MacroRow> kept;
+  for (const MacroRow& row : series)
     if (row.step <= snapshot.step && !drop(row)) kept.push_back(row);
-  for (const log::MacroRecord& row : kept) {
-    if (row.phase == snapshot.phase) entry.last_sample = macroSample(row);
-    if (row.phase == nameOf(kPhaseWords, RunPhase::kPrepare) && entry.in_biaxial)
+  for (const MacroRow& row : kept) {
+    if (row.phase == phase) entry.last_sample = row;
+    if (row.phase == RunPhase::kPrepare && entry.in_biaxial)
       entry.prepared = {true, row.phi, row.z_star, row.rattler_fraction};
   }
   if (kept.empty() || entry.last_sample.phase != phase)
@@ -500,7 +500,7 @@ int resumeEngine(const CommandLine& cl) {
 
   RunRecorder recorder(std::make_unique<log::RunLogWriter>(dir, point), (fs::path(dir) / "macro.csv").string(),
                        stderrIsTerminal(), snapshotCadence(config, sim.grains().size()), snapshot.next_snapshot_eps1);
-  for (const log::MacroRecord& row : kept) recorder.replayMacroRow(macroSample(row));
+  for (const MacroRow& row : kept) recorder.replayMacroRow(row);
   return runPhases(config, sim, recorder, entry);
 }
 

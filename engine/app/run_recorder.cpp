@@ -34,11 +34,11 @@ RunRecorder::RunRecorder(std::unique_ptr<log::RunLogWriter> log, const std::stri
       cadence_(cadence),
       next_snapshot_eps1_(next_snapshot_eps1) {}
 
-void RunRecorder::onMacroSample(const MacroSample& sample) {
+void RunRecorder::onMacroRow(const MacroRow& sample) {
   macro_csv_.write(sample);
   last_inertial_number_ = sample.inertial_number;
   ScopedSeconds timer(seconds_writing_log_);
-  log_->addMacro(macroRecord(sample));
+  log_->addMacro(sample);
   sample_pending_ = true;  // written with the step's slip onsets, in onState
 }
 

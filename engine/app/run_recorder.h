@@ -32,12 +32,12 @@ class RunRecorder : public RunObserver {
               const SnapshotCadence& cadence, double next_snapshot_eps1);
 
   // A resumed run rewrites macro.csv with the rows the log kept.
-  void replayMacroRow(const MacroSample& sample) {
+  void replayMacroRow(const MacroRow& sample) {
     macro_csv_.write(sample);
     last_inertial_number_ = sample.inertial_number;
   }
 
-  void onMacroSample(const MacroSample& sample) override;
+  void onMacroRow(const MacroRow& sample) override;
   void onProgress(const ProgressState& state) override { progress_.update(state); }
   void onState(const Simulation& sim, const PhaseReference& ref, bool phase_start) override;
 

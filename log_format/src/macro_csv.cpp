@@ -2,7 +2,7 @@
 
 #include <cstdio>
 
-#include "grainlog/log_format/macro_columns.h"
+#include "grainlog/vocabulary/macro_row.h"
 
 namespace grainlog::log {
 
@@ -12,7 +12,7 @@ std::string macroCsvHeader() {
   return header + "phase";
 }
 
-std::string macroCsvRow(const MacroRecord& m) {
+std::string macroCsvRow(const MacroRow& m) {
   std::string row;
   char field[64];
   for (const MacroColumn& c : kMacroColumns) {
@@ -23,7 +23,7 @@ std::string macroCsvRow(const MacroRecord& m) {
     row += field;
     row += ',';
   }
-  return row + m.phase + "\n";
+  return row + nameOf(kPhaseWords, m.phase) + "\n";
 }
 
 }  // namespace grainlog::log

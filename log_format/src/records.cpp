@@ -1,10 +1,10 @@
 #include "grainlog/log_format/records.h"
-#include "grainlog/log_format/macro_columns.h"
 
 #include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstring>
+#include <optional>
 #include <utility>
 
 #include "compressed_section.h"
@@ -202,9 +202,9 @@ std::vector<SlipEvent> decodeSlipEvents(const std::vector<uint8_t>& payload, int
 
 namespace {
 
-// The float64 columns of a macro row, in stream order (macro_columns.h).
-const std::array<double MacroRecord::*, kMacroRealColumns> kStreamReals = [] {
-  std::array<double MacroRecord::*, kMacroRealColumns> reals{};
+// The float64 columns of a macro row, in stream order (vocabulary/macro_row.h).
+const std::array<double MacroRow::*, kMacroRealColumns> kStreamReals = [] {
+  std::array<double MacroRow::*, kMacroRealColumns> reals{};
   size_t k = 0;
   for (const MacroColumn& c : kMacroColumns)
     if (c.real) reals.at(k++) = c.real;
@@ -213,53 +213,58 @@ const std::array<double MacroRecord::*, kMacroRealColumns> kStreamReals = [] {
 
 }  // namespace
 
-std::vector<uint8_t> encodeMacro(const std::vector<MacroRecord>& rows) {
+RunPhase phaseNamed(const std::string& word, const std::string& where) {
+  if (const std::optional<RunPhase> phase = valueOf(kPhaseWords, word)) return *phase;
+  throw FormatError(where + ": phase '" + word + "' is none of " + wordList(kPhaseWords));
+}
+
+std::vector<uint8_t> encodeMacro(const std::vector<MacroRow>& rows) {
   // Column by column; each value XOR the row before, so that what changes
   // slowly (sign, exponent, leading digits) becomes zero bytes.
   ByteWriter w;
   w.putVarint(rows.size());
   int64_t previous_step = 0, previous_contacts = 0;
-  for (const MacroRecord& m : rows) {
+  for (const MacroRow& m : rows) {
     w.putSigned(m.step - previous_step);
     previous_step = m.step;
   }
-  for (double MacroRecord::*column : kStreamReals) {
+  for (double MacroRow::*column : kStreamReals) {
     uint64_t previous = 0;
-    for (const MacroRecord& m : rows) {
+    for (const MacroRow& m : rows) {
       const uint64_t b = bitCast<uint64_t>(m.*column);
       w.putU64(b ^ previous);
       previous = b;
     }
   }
-  for (const MacroRecord& m : rows) {
+  for (const MacroRow& m : rows) {
     w.putSigned(m.contacts - previous_contacts);
     previous_contacts = m.contacts;
   }
-  for (const MacroRecord& m : rows) w.putString(m.phase);
+  for (const MacroRow& m : rows) w.putString(nameOf(kPhaseWords, m.phase));
   return std::move(w.bytes());
 }
 
-std::vector<MacroRecord> decodeMacro(const std::vector<uint8_t>& payload, const std::string& where) {
+std::vector<MacroRow> decodeMacro(const std::vector<uint8_t>& payload, const std::string& where) {
   ByteReader r(payload, where);
   const uint64_t n = r.getVarint();
   if (n > payload.size()) throw FormatError(where + ": macro row count exceeds the block");
-  std::vector<MacroRecord> rows(n);
+  std::vector<MacroRow> rows(n);
   int64_t step = 0, contacts = 0;
-  for (MacroRecord& m : rows) m.step = step = checkedSum(step, r.getSigned(), where, "macro step");
-  for (double MacroRecord::*column : kStreamReals) {
+  for (MacroRow& m : rows) m.step = step = checkedSum(step, r.getSigned(), where, "macro step");
+  for (double MacroRow::*column : kStreamReals) {
     uint64_t previous = 0;
-    for (MacroRecord& m : rows) {
+    for (MacroRow& m : rows) {
       previous ^= r.getU64();
       m.*column = bitCast<double>(previous);
     }
   }
-  for (MacroRecord& m : rows) m.contacts = contacts = checkedSum(contacts, r.getSigned(), where, "macro contact count");
-  for (MacroRecord& m : rows) m.phase = r.getString();
+  for (MacroRow& m : rows) m.contacts = contacts = checkedSum(contacts, r.getSigned(), where, "macro contact count");
+  for (MacroRow& m : rows) m.phase = phaseNamed(r.getString(), where);
   return rows;
 }
 
 std::vector<uint8_t> encodeInterval(const std::vector<SlipEvent>& events, int64_t first_step, double mu,
-                                    int force_mantissa_bits, const std::vector<MacroRecord>& macro) {
+                                    int force_mantissa_bits, const std::vector<MacroRow>& macro) {
   ByteWriter w;
   putCompressedSection(w, encodeSlipEvents(events, first_step, mu, force_mantissa_bits));
   putCompressedSection(w, encodeMacro(macro));

@@ -129,7 +129,7 @@ std::string stateDigest(const StateRecord& s) {
   return hexOf(crc.checksum());
 }
 
-std::string macroSeriesDigest(const std::vector<MacroRecord>& rows) {
+std::string macroSeriesDigest(const std::vector<MacroRow>& rows) {
   if (rows.empty()) return "";
   const std::vector<uint8_t> bytes = encodeMacro(rows);
   Crc64 crc;

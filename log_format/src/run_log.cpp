@@ -124,7 +124,7 @@ RunHeader readRunHeader(const std::string& path) {
 }
 
 ResumePoint resumePoint(const std::string& stream_path, int64_t step,
-                        const std::function<bool(const MacroRecord&)>& drop_row) {
+                        const std::function<bool(const MacroRow&)>& drop_row) {
   ResumePoint point;
   point.step = step;
   point.covered = step < 0;
@@ -147,7 +147,7 @@ ResumePoint resumePoint(const std::string& stream_path, int64_t step,
     point.block_start_step = info.first_step;
     for (const SlipEvent& e : block.events)
       if (e.step <= step) point.pending_events.push_back(e);
-    for (const MacroRecord& m : block.macro)
+    for (const MacroRow& m : block.macro)
       if (m.step <= step && !(drop_row && drop_row(m))) point.pending_macro.push_back(m);
     point.covered = true;
     break;
@@ -199,7 +199,7 @@ void RunLogWriter::addSlipEvents(const std::vector<SlipEvent>& events) {
   pending_events_.insert(pending_events_.end(), events.begin(), events.end());
 }
 
-void RunLogWriter::addMacro(const MacroRecord& row) {
+void RunLogWriter::addMacro(const MacroRow& row) {
   pending_macro_.push_back(row);
 }
 

@@ -1,6 +1,6 @@
 #include "grainlog/log_format/run_summary.h"
 #include "grainlog/log_format/hdf5_lock.h"
-#include "grainlog/log_format/macro_columns.h"
+#include "grainlog/vocabulary/macro_row.h"
 #include "grainlog/log_format/summary_datasets.h"
 
 #include <algorithm>
@@ -17,16 +17,16 @@ namespace {
 constexpr const char* kFormatName = "grainlog-summary";
 
 // --- macro rows as an N x 15 float64 table and a phase index per row ----
-std::vector<double> macroTable(const std::vector<MacroRecord>& macro) {
+std::vector<double> macroTable(const std::vector<MacroRow>& macro) {
   std::vector<double> t;
   t.reserve(macro.size() * kMacroColumns.size());
-  for (const MacroRecord& m : macro)
+  for (const MacroRow& m : macro)
     for (const MacroColumn& c : kMacroColumns) t.push_back(c.valueOf(m));
   return t;
 }
 
-MacroRecord macroRow(const double* r) {
-  MacroRecord m;
+MacroRow macroRow(const double* r) {
+  MacroRow m;
   for (size_t k = 0; k < kMacroColumns.size(); ++k) {
     const MacroColumn& c = kMacroColumns[k];
     if (c.real)
@@ -51,13 +51,14 @@ std::vector<std::string> split(const std::string& text) {
   return out;
 }
 
-void writeMacro(hid_t root, const std::vector<MacroRecord>& macro, const std::vector<int64_t>& slip_events) {
+void writeMacro(hid_t root, const std::vector<MacroRow>& macro, const std::vector<int64_t>& slip_events) {
   h5::Handle g = h5::createGroup(root, "macro");
   std::vector<std::string> phases;
   std::vector<int32_t> phase;
-  for (const MacroRecord& m : macro) {
-    auto at = std::find(phases.begin(), phases.end(), m.phase);
-    if (at == phases.end()) at = phases.insert(phases.end(), m.phase);
+  for (const MacroRow& m : macro) {
+    const std::string word = nameOf(kPhaseWords, m.phase);
+    auto at = std::find(phases.begin(), phases.end(), word);
+    if (at == phases.end()) at = phases.insert(phases.end(), word);
     phase.push_back(static_cast<int32_t>(at - phases.begin()));
   }
   std::string columns;
@@ -70,18 +71,18 @@ void writeMacro(hid_t root, const std::vector<MacroRecord>& macro, const std::ve
   h5::writeArray(g.id(), "slip_events", slip_events);
 }
 
-std::vector<MacroRecord> readMacro(hid_t root, const std::string& path, std::vector<int64_t>& slip_events) {
+std::vector<MacroRow> readMacro(hid_t root, const std::string& path, std::vector<int64_t>& slip_events) {
   h5::Handle g = h5::openGroup(root, "macro", path);
   const std::vector<std::string> phases = split(h5::readStringAttribute(g.id(), "phases", path));
   const std::vector<double> values = h5::readArray<double>(g.id(), "values", path, -1, kMacroColumns.size());
   const size_t rows = values.size() / kMacroColumns.size();
   const std::vector<int32_t> phase = h5::readArray<int32_t>(g.id(), "phase", path, static_cast<long>(rows));
-  std::vector<MacroRecord> macro;
+  std::vector<MacroRow> macro;
   for (size_t k = 0; k < rows; ++k) {
     if (phase[k] < 0 || static_cast<size_t>(phase[k]) >= phases.size())
       throw FormatError(path + ": /macro/phase row " + std::to_string(k) + " names no phase");
     macro.push_back(macroRow(&values[k * kMacroColumns.size()]));
-    macro.back().phase = phases[phase[k]];
+    macro.back().phase = phaseNamed(phases[phase[k]], path + ": /macro/phase row " + std::to_string(k));
   }
   slip_events = h5::readArray<int64_t>(g.id(), "slip_events", path, static_cast<long>(rows));
   return macro;

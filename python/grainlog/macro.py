@@ -6,10 +6,15 @@ import numpy as np
 
 from .stream import Cursor
 
-FLOAT_COLUMNS = ("time", "sigma_xx", "sigma_yy", "sigma_xy", "tau", "eps1", "dS_S0", "inertial_number", "phi",
-                 "z_star", "rattler_fraction", "sliding_fraction", "kinetic_energy")
-DTYPE = np.dtype([("step", "i8")] + [(c, "f8") for c in FLOAT_COLUMNS[:12]] + [("contacts", "i8"),
-                 ("kinetic_energy", "f8"), ("phase", "U16")])
+# The columns of vocabulary/macro_row.h's kMacroColumns, in its order, with
+# their types (python/tests/test_schema.py holds them to it); the stream
+# keeps the float64 ones in this order.
+COLUMNS = (("step", "i8"), ("time", "f8"), ("sigma_xx", "f8"), ("sigma_yy", "f8"), ("sigma_xy", "f8"),
+           ("tau", "f8"), ("eps1", "f8"), ("dS_S0", "f8"), ("inertial_number", "f8"), ("phi", "f8"),
+           ("z_star", "f8"), ("rattler_fraction", "f8"), ("sliding_fraction", "f8"), ("contacts", "i8"),
+           ("kinetic_energy", "f8"))
+FLOAT_COLUMNS = tuple(name for name, kind in COLUMNS if kind == "f8")
+DTYPE = np.dtype(list(COLUMNS) + [("phase", "U16")])
 
 
 def empty() -> np.ndarray:
@@ -19,7 +24,7 @@ def empty() -> np.ndarray:
 def decode(payload: bytes, where: str) -> np.ndarray:
     """The macro rows of one block, as a structured array of DTYPE."""
     r = Cursor(payload, where)
-    n = r.count(8 * len(FLOAT_COLUMNS) + 2, "macro rows")  # each: 13 doubles, a step and a count varint
+    n = r.count(8 * len(FLOAT_COLUMNS) + 2, "macro rows")  # each: its doubles, a step and a count varint
     rows = np.zeros(n, dtype=DTYPE)
     step = 0
     for k in range(n):

@@ -1,6 +1,6 @@
 """The macro series' columns are declared once, in C++
-(log_format/include/grainlog/log_format/macro_columns.h): the package's
-dtype and FORMAT.md's description of the stream follow that order."""
+(vocabulary/include/grainlog/vocabulary/macro_row.h): the package's dtype
+and FORMAT.md's description of the stream follow that order."""
 import os
 import re
 
@@ -15,8 +15,11 @@ def test_the_dtype_has_the_columns_of_the_engines_macro_csv(log_dir):
 
 
 def test_the_declaration_and_format_md_list_the_float64_columns_in_stream_order():
-    declared = open(os.path.join(source_dir(), "log_format/include/grainlog/log_format/macro_columns.h")).read()
-    reals = re.findall(r'\{"(\w+)", &MacroRecord::\w+, nullptr', declared)
+    declared = open(os.path.join(source_dir(), "vocabulary/include/grainlog/vocabulary/macro_row.h")).read()
+    columns = re.findall(r'\{"(\w+)", (&MacroRow::\w+|nullptr), (&MacroRow::\w+|nullptr)', declared)
+    assert len(columns) == 15
+    assert tuple((name, "f8" if real != "nullptr" else "i8") for name, real, _ in columns) == macro.COLUMNS
+    reals = re.findall(r'\{"(\w+)", &MacroRow::\w+, nullptr', declared)
     assert tuple(reals) == macro.FLOAT_COLUMNS
     described = open(os.path.join(source_dir(), "log_format/FORMAT.md")).read()
     sentence = re.search(r"then for each of ([\w\s,]+): n uint64", described).group(1)

@@ -143,7 +143,7 @@ int compareCommand(const Arguments& args) {
   for (size_t k = 0; k < runs.size(); ++k) {
     const log::RunSummary& run = runs[k];
     const std::string label = quotedCsv(names[k]), dir = quotedCsv(run.source);
-    for (const log::MacroRecord& m : run.macro)
+    for (const MacroRow& m : run.macro)
       macro << label << ',' << dir << ',' << m.step << ',' << showNumber(m.tau) << ',' << showNumber(m.eps1) << ','
             << showNumber(m.inertial_number) << ',' << showNumber(m.phi) << ',' << showNumber(m.z_star) << ','
             << showNumber(m.sliding_fraction) << '\n';

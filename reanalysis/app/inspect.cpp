@@ -58,9 +58,9 @@ LogSummary summarize(const log::RunLogReader& reader) {
       s.event_steps.add(static_cast<double>(block.events.back().step));
     }
     s.macro_rows += block.macro.size();
-    for (const log::MacroRecord& m : block.macro) {
+    for (const MacroRow& m : block.macro) {
       s.steps.add(static_cast<double>(m.step));
-      const bool biaxial = isPhase(m.phase, RunPhase::kBiaxial);
+      const bool biaxial = m.phase == RunPhase::kBiaxial;
       s.phase_steps[biaxial ? 1 : 0].add(static_cast<double>(m.step));
       if (biaxial) {
         s.eps1.add(m.eps1);

@@ -22,7 +22,7 @@ int macroCommand(const Arguments& args) {
   std::fputc('\n', stdout);
   int64_t last_step = -1;
   const log::StreamEnd end = reader.scan([&](const log::BlockInfo& info, const log::IntervalRecord& block) {
-    for (const log::MacroRecord& m : block.macro) std::fputs(log::macroCsvRow(m).c_str(), stdout);
+    for (const MacroRow& m : block.macro) std::fputs(log::macroCsvRow(m).c_str(), stdout);
     last_step = info.last_step;
   });
   return reportStreamEnd(reader, end, last_step, "macro");

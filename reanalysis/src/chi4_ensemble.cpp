@@ -28,12 +28,12 @@ double interpolateQ(const std::vector<double>& d, const std::vector<OverlapMomen
 }
 
 // tau at `step`, linear between the macro rows around it.
-double tauAt(const std::vector<log::MacroRecord>& macro, int64_t step) {
+double tauAt(const std::vector<MacroRow>& macro, int64_t step) {
   const auto after = std::lower_bound(macro.begin(), macro.end(), step,
-                                      [](const log::MacroRecord& m, int64_t s) { return m.step < s; });
+                                      [](const MacroRow& m, int64_t s) { return m.step < s; });
   if (after == macro.begin()) return macro.front().tau;
   if (after == macro.end()) return macro.back().tau;
-  const log::MacroRecord& before = *(after - 1);
+  const MacroRow& before = *(after - 1);
   const double f = static_cast<double>(step - before.step) / static_cast<double>(after->step - before.step);
   return before.tau + f * (after->tau - before.tau);
 }

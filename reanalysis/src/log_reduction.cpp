@@ -26,13 +26,13 @@ using Keys = std::map<std::string, std::string>;
 
 // Per macro row, the slip onsets after the previous row up to this one
 // (the first row: those up to it since the biaxial test began).
-std::vector<int64_t> slipEventsPerRow(const log::RunLogReader& reader, const std::vector<log::MacroRecord>& macro) {
+std::vector<int64_t> slipEventsPerRow(const log::RunLogReader& reader, const std::vector<MacroRow>& macro) {
   std::vector<int64_t> counts(macro.size(), 0);
   if (macro.empty()) return counts;
   reader.scanSound([&](const log::BlockInfo&, const log::IntervalRecord& block) {
     for (const log::SlipEvent& e : block.events) {
       const auto row = std::lower_bound(macro.begin(), macro.end(), e.step,
-                                        [](const log::MacroRecord& m, int64_t step) { return m.step < step; });
+                                        [](const MacroRow& m, int64_t step) { return m.step < step; });
       if (row != macro.end()) ++counts[static_cast<size_t>(row - macro.begin())];
     }
   });
@@ -57,7 +57,7 @@ void summarizeMacro(const log::RunLogReader& reader, const MultiscaleOptions& co
     }
   }
   std::vector<double> before;
-  for (const log::MacroRecord& m : s.macro)
+  for (const MacroRow& m : s.macro)
     if (std::isnan(s.tau_c) || m.tau < s.tau_c) before.push_back(m.inertial_number);
   std::sort(before.begin(), before.end());
   if (!before.empty()) s.median_inertial_number_before_tau_c = before[before.size() / 2];

@@ -17,19 +17,19 @@ namespace grainlog::reanalysis {
 namespace {
 
 // The first step at which eps1 reaches `target` (linear between macro rows).
-int64_t stepAtEps1(const std::vector<log::MacroRecord>& macro, double target) {
+int64_t stepAtEps1(const std::vector<MacroRow>& macro, double target) {
   const auto after =
-      std::find_if(macro.begin(), macro.end(), [&](const log::MacroRecord& m) { return m.eps1 >= target; });
+      std::find_if(macro.begin(), macro.end(), [&](const MacroRow& m) { return m.eps1 >= target; });
   if (after == macro.end()) return -1;
   if (after == macro.begin()) return after->step;
-  const log::MacroRecord& a = *(after - 1);
+  const MacroRow& a = *(after - 1);
   const double fraction = (target - a.eps1) / (after->eps1 - a.eps1);
   return a.step + static_cast<int64_t>(std::floor(fraction * static_cast<double>(after->step - a.step)));
 }
 
 // tau_c as chi4 counts to it: detected, or the last tau of a run that
 // stopped in the quasi-static region (all of it is usable). NaN: neither.
-double chi4CriticalTau(const std::vector<log::MacroRecord>& macro, std::string& why) {
+double chi4CriticalTau(const std::vector<MacroRow>& macro, std::string& why) {
   try {
     return detectCriticalTau(macro);
   } catch (const std::runtime_error& e) {
@@ -71,7 +71,7 @@ void summarizeOverlaps(const std::string& dir, const SummarySettings& settings, 
   requireFinishedRun(dir, settings.common.allow_unfinished, notes);
   const log::RunLogReader reader(dir);
   const RunTimeline timeline(reader);
-  const std::vector<log::MacroRecord>& macro = timeline.macro();
+  const std::vector<MacroRow>& macro = timeline.macro();
   std::string why;
   const double tau_c = chi4CriticalTau(macro, why);
   if (std::isnan(tau_c)) {
@@ -81,7 +81,7 @@ void summarizeOverlaps(const std::string& dir, const SummarySettings& settings, 
   }
   s.overlap_tau_c = tau_c;
   const auto critical =
-      std::find_if(macro.begin(), macro.end(), [&](const log::MacroRecord& m) { return m.tau >= tau_c; });
+      std::find_if(macro.begin(), macro.end(), [&](const MacroRow& m) { return m.tau >= tau_c; });
   const double eps1_c = critical == macro.end() ? macro.back().eps1 : critical->eps1;
   const int64_t step_c = critical == macro.end() ? macro.back().step : critical->step;
   // Where the never-slid count ends: tau_c (the paper's), or the run's end.

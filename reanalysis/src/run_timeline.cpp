@@ -11,8 +11,8 @@ namespace grainlog::reanalysis {
 
 RunTimeline::RunTimeline(const log::RunLogReader& reader) {
   reader.scanSound([&](const log::BlockInfo&, const log::IntervalRecord& block) {
-    for (const log::MacroRecord& m : block.macro)
-      if (isPhase(m.phase, RunPhase::kBiaxial)) macro_.push_back(m);
+    for (const MacroRow& m : block.macro)
+      if (m.phase == RunPhase::kBiaxial) macro_.push_back(m);
   });
   if (macro_.empty()) throw std::runtime_error("the log has no biaxial samples: nothing to analyse");
   biaxial_start_ = macro_.front().step;  // the phase's first sample is taken at its start
@@ -20,30 +20,30 @@ RunTimeline::RunTimeline(const log::RunLogReader& reader) {
     if (s.step >= biaxial_start_) snapshots_.push_back(s);
 }
 
-double RunTimeline::interpolate(int64_t step, double log::MacroRecord::*column) const {
+double RunTimeline::interpolate(int64_t step, double MacroRow::*column) const {
   if (macro_.empty()) throw std::runtime_error("the log has no macro series");
   const auto after = std::lower_bound(macro_.begin(), macro_.end(), step,
-                                      [](const log::MacroRecord& m, int64_t s) { return m.step < s; });
+                                      [](const MacroRow& m, int64_t s) { return m.step < s; });
   if (after == macro_.begin()) return macro_.front().*column;
   if (after == macro_.end()) return macro_.back().*column;
-  const log::MacroRecord& b = *after;
-  const log::MacroRecord& a = *(after - 1);
+  const MacroRow& b = *after;
+  const MacroRow& a = *(after - 1);
   const double w = static_cast<double>(step - a.step) / static_cast<double>(b.step - a.step);
   return a.*column + w * (b.*column - a.*column);
 }
 
 double RunTimeline::tauAt(int64_t step) const {
-  return interpolate(step, &log::MacroRecord::tau);
+  return interpolate(step, &MacroRow::tau);
 }
 double RunTimeline::eps1At(int64_t step) const {
-  return interpolate(step, &log::MacroRecord::eps1);
+  return interpolate(step, &MacroRow::eps1);
 }
 
-double detectCriticalTau(const std::vector<log::MacroRecord>& macro, double quasi_static_inertial_number) {
+double detectCriticalTau(const std::vector<MacroRow>& macro, double quasi_static_inertial_number) {
   long last_quasi_static = -1;
   bool any_biaxial = false;  // the series may hold other phases
   for (size_t i = 0; i < macro.size(); ++i) {
-    if (!isPhase(macro[i].phase, RunPhase::kBiaxial)) continue;
+    if (macro[i].phase != RunPhase::kBiaxial) continue;
     any_biaxial = true;
     if (macro[i].inertial_number < quasi_static_inertial_number) last_quasi_static = static_cast<long>(i);
   }
@@ -53,21 +53,21 @@ double detectCriticalTau(const std::vector<log::MacroRecord>& macro, double quas
     throw std::runtime_error("no critical point: I is never in the quasi-static range (" + range +
                              "); give tau_c with --tau-c");
   const size_t next = static_cast<size_t>(last_quasi_static) + 1;
-  if (next >= macro.size() || !isPhase(macro[next].phase, RunPhase::kBiaxial))
+  if (next >= macro.size() || macro[next].phase != RunPhase::kBiaxial)
     throw std::runtime_error("no critical point: the run ends in the quasi-static range (" + range +
                              "); give tau_c with --tau-c");
   return macro[next].tau;
 }
 
-void requireCriticalTauInTest(double tau_c, const std::vector<log::MacroRecord>& macro, const std::string& dir) {
-  const auto first = std::find_if(macro.begin(), macro.end(), [](const log::MacroRecord& m) {
-    return isPhase(m.phase, RunPhase::kBiaxial);
+void requireCriticalTauInTest(double tau_c, const std::vector<MacroRow>& macro, const std::string& dir) {
+  const auto first = std::find_if(macro.begin(), macro.end(), [](const MacroRow& m) {
+    return m.phase == RunPhase::kBiaxial;
   });
   if (first == macro.end()) throw std::invalid_argument(dir + ": --tau-c given, but the log has no biaxial samples");
   double last_tau = first->tau;
   bool sample_before = false;  // a sample of the test after its start and before tau_c
   for (auto m = first; m != macro.end(); ++m) {
-    if (!isPhase(m->phase, RunPhase::kBiaxial)) continue;
+    if (m->phase != RunPhase::kBiaxial) continue;
     last_tau = std::max(last_tau, m->tau);
     sample_before = sample_before || (m->tau > first->tau && m->tau < tau_c);
   }

@@ -84,7 +84,7 @@ double stepsPerElasticTime(size_t grain_count) {
 }
 
 size_t stateSnapshot(const RunTimeline& timeline, StateList::Kind kind, double value, double tau_c) {
-  const std::vector<log::MacroRecord>& macro = timeline.macro();
+  const std::vector<MacroRow>& macro = timeline.macro();
   int64_t step = static_cast<int64_t>(value);
   std::string name = "step " + std::to_string(step);
   if (kind != StateList::Kind::kStep) {
@@ -92,7 +92,7 @@ size_t stateSnapshot(const RunTimeline& timeline, StateList::Kind kind, double v
     const double target = by_delta ? tau_c * (1.0 - value) : value;
     name = (by_delta ? "delta " : "eps1 ") + showNumber(value);
     const auto reached = std::find_if(macro.begin(), macro.end(),
-                                      [&](const log::MacroRecord& m) { return (by_delta ? m.tau : m.eps1) >= target; });
+                                      [&](const MacroRow& m) { return (by_delta ? m.tau : m.eps1) >= target; });
     if (reached == macro.end())
       throw std::invalid_argument("--states: the biaxial test never reaches " + name + " (" +
                                   (by_delta ? "tau " : "eps1 ") + showNumber(target) + ")");

@@ -37,13 +37,16 @@ double elasticEnergy(const Simulation& sim) {
   return e;
 }
 
-MacroSample measureMacro(const Simulation& sim, const PhaseReference& ref, const MacroSample* previous) {
+MacroRow measureMacro(const Simulation& sim, const PhaseReference& ref, const MacroRow* previous) {
   const PeriodicCell& cell = sim.cell();
   const ContactStore& c = sim.contacts();
-  MacroSample m;
+  MacroRow m;
   m.step = sim.stepCount();
   m.time = sim.time();
-  m.stress = sim.internalStress().scaled(1.0 / ref.sigma3);
+  const StressTensor stress = sim.internalStress().scaled(1.0 / ref.sigma3);
+  m.sigma_xx = stress.xx;
+  m.sigma_yy = stress.yy;
+  m.sigma_xy = stress.xy;
   m.tau = deviator(sim) / ref.sigma3;
   m.eps1 = (ref.h_y0 - cell.h[1]) / ref.h_y0;
   m.dS_S0 = (cell.area() - ref.area0) / ref.area0;

@@ -14,7 +14,7 @@ constexpr int64_t kProgressEvery = 1024;
 
 // Returns the reason to stop, if any. `sampled` tells whether `last` was
 // taken at this step.
-using StopRule = std::function<std::optional<StopReason>(const Simulation&, const MacroSample& last, bool sampled)>;
+using StopRule = std::function<std::optional<StopReason>(const Simulation&, const MacroRow& last, bool sampled)>;
 // Fills what only the phase knows: steps left (estimate) and a detail text.
 using DescribeProgress = std::function<void(const Simulation&, ProgressState&)>;
 // What the phase changes in the loading before each step (its schedule).
@@ -25,7 +25,7 @@ using BeforeStep = std::function<void(Simulation&)>;
 // progress, and stop on the phase's rule, the step budget or an error.
 PhaseOutcome runPhase(Simulation& sim, const PhaseReference& ref, int64_t macro_every, StepBudget& budget,
                       RunObserver& observer, const StopRule& stop, const DescribeProgress& describe,
-                      const MacroSample* resumed_last, const BeforeStep& before_step = {}) {
+                      const MacroRow* resumed_last, const BeforeStep& before_step = {}) {
   PhaseOutcome out;
   if (resumed_last) {
     out.last = *resumed_last;  // the phase's start was sampled before the snapshot
@@ -37,7 +37,7 @@ PhaseOutcome runPhase(Simulation& sim, const PhaseReference& ref, int64_t macro_
     }
   } else {
     out.last = measureMacro(sim, ref, nullptr);
-    observer.onMacroSample(out.last);
+    observer.onMacroRow(out.last);
     observer.onState(sim, ref, true);
     if (auto reason = stop(sim, out.last, true)) {
       out.stop_reason = *reason;
@@ -56,7 +56,7 @@ PhaseOutcome runPhase(Simulation& sim, const PhaseReference& ref, int64_t macro_
     const bool sampled = sim.stepCount() % macro_every == 0;
     if (sampled) {
       out.last = measureMacro(sim, ref, &out.last);
-      observer.onMacroSample(out.last);
+      observer.onMacroRow(out.last);
     }
     observer.onState(sim, ref, false);
     if (auto reason = stop(sim, out.last, sampled)) {
@@ -79,7 +79,7 @@ PhaseOutcome runPhase(Simulation& sim, const PhaseReference& ref, int64_t macro_
   // The phase's final state is always in the series.
   if (out.last.step != sim.stepCount()) {
     out.last = measureMacro(sim, ref, &out.last);
-    observer.onMacroSample(out.last);
+    observer.onMacroRow(out.last);
   }
   return out;
 }
@@ -159,12 +159,12 @@ void configurePreparation(Simulation& sim, const EngineConfig& config) {
 }
 
 PhaseOutcome runPreparation(Simulation& sim, const EngineConfig& config, const PhaseReference& ref, StepBudget& budget,
-                            RunObserver& observer, const MacroSample* resumed_last) {
+                            RunObserver& observer, const MacroRow* resumed_last) {
   const PrepareConfig& pc = config.prepare;
   const int64_t start = ref.start_step;
   bool gave_up = false;
   EquilibriumMeasures e;
-  StopRule stop = [&](const Simulation& s, const MacroSample&, bool) -> std::optional<StopReason> {
+  StopRule stop = [&](const Simulation& s, const MacroRow&, bool) -> std::optional<StopReason> {
     const int64_t done = s.stepCount() - start;
     if (done == 0 || done % pc.check_every != 0) return std::nullopt;
     e = measureEquilibrium(s, rattlerMinContacts(s.law().frictional()), kSigma3);
@@ -226,9 +226,9 @@ void configureBiaxial(Simulation& sim, const EngineConfig& config) {
 }
 
 PhaseOutcome runBiaxial(Simulation& sim, const EngineConfig& config, const PhaseReference& reference,
-                        StepBudget& budget, RunObserver& observer, const MacroSample* resumed_last) {
+                        StepBudget& budget, RunObserver& observer, const MacroRow* resumed_last) {
   const BiaxialConfig& bc = config.biaxial;
-  StopRule stop = [&](const Simulation& s, const MacroSample& last, bool sampled) -> std::optional<StopReason> {
+  StopRule stop = [&](const Simulation& s, const MacroRow& last, bool sampled) -> std::optional<StopReason> {
     const PeriodicCell& cell = s.cell();
     if (deviator(s) / kSigma3 >= bc.stop_tau) return StopReason::kStopTau;
     if ((reference.h_y0 - cell.h[1]) / reference.h_y0 >= bc.stop_eps1) return StopReason::kStopEps1;

@@ -9,10 +9,10 @@
 
 namespace grainlog::log {
 
-// The header line (without its newline): the columns of macro_columns.h, then phase.
+// The header line (without its newline): the columns of vocabulary/macro_row.h, then phase.
 std::string macroCsvHeader();
 
 // One row, newline-terminated.
-std::string macroCsvRow(const MacroRecord& m);
+std::string macroCsvRow(const MacroRow& m);
 
 }  // namespace grainlog::log

@@ -6,6 +6,8 @@
 #include <string>
 #include <vector>
 
+#include "grainlog/vocabulary/macro_row.h"
+
 namespace grainlog::log {
 
 // A contact that went from stuck (or new) to sliding during `step`. At onset
@@ -20,16 +22,6 @@ struct SlipEvent {
 // A slip onset's fields, in SlipEvent's order: the columns `grainlog-reanalyze
 // events` prints and the Python package's (python/tests/test_schema.py).
 inline constexpr std::array<const char*, 5> kSlipEventFields{{"step", "i", "j", "fn", "ft"}};
-
-// One macro sample (a row of macro.csv).
-struct MacroRecord {
-  int64_t step = 0;
-  double time = 0, sigma_xx = 0, sigma_yy = 0, sigma_xy = 0, tau = 0, eps1 = 0, dS_S0 = 0;
-  double inertial_number = 0, phi = 0, z_star = 0, rattler_fraction = 0, sliding_fraction = 0;
-  int64_t contacts = 0;
-  double kinetic_energy = 0;
-  std::string phase;
-};
 
 // Slip events, sorted by (step, i, j), steps within [first_step, ...]:
 // column-wise (step deltas; pairs as a rank among the recent pairs or in
@@ -48,19 +40,23 @@ float roundForce(float force, int force_mantissa_bits);
 std::vector<SlipEvent> decodeSlipEvents(const std::vector<uint8_t>& payload, int64_t first_step,
                                         const std::string& where);
 
-std::vector<uint8_t> encodeMacro(const std::vector<MacroRecord>& rows);
-std::vector<MacroRecord> decodeMacro(const std::vector<uint8_t>& payload, const std::string& where);
+// The phase a record's word names; FormatError naming `where` for any
+// other word.
+RunPhase phaseNamed(const std::string& word, const std::string& where);
+
+std::vector<uint8_t> encodeMacro(const std::vector<MacroRow>& rows);
+std::vector<MacroRow> decodeMacro(const std::vector<uint8_t>& payload, const std::string& where);
 
 // What one stream block holds: the slip onsets of its steps and the macro
 // samples taken in them, each section compressed on its own.
 struct IntervalRecord {
   std::vector<SlipEvent> events;
-  std::vector<MacroRecord> macro;
+  std::vector<MacroRow> macro;
   size_t event_bytes = 0, macro_bytes = 0;  // stored size of each section in the payload
 };
 
 std::vector<uint8_t> encodeInterval(const std::vector<SlipEvent>& events, int64_t first_step, double mu,
-                                    int force_mantissa_bits, const std::vector<MacroRecord>& macro);
+                                    int force_mantissa_bits, const std::vector<MacroRow>& macro);
 // Throws FormatError unless every event lies in [first_step, last_step].
 IntervalRecord decodeInterval(const std::vector<uint8_t>& payload, int64_t first_step, int64_t last_step,
                               const std::string& where);

@@ -87,7 +87,7 @@ std::string stateDigest(const StateRecord& state);
 // 16 lower-case hex digits of a macro series' content (CRC-64/XZ of its
 // stream encoding): two logs or summaries of one series, bit for bit, hold
 // one run, whatever ids they claim ("" for no rows).
-std::string macroSeriesDigest(const std::vector<MacroRecord>& rows);
+std::string macroSeriesDigest(const std::vector<MacroRow>& rows);
 
 // The 32 bits of a run id that each stream block carries (never 0; 0 is a
 // block of a log written before run ids). An empty id gives 0.

@@ -61,7 +61,7 @@ class RunLogWriter {
 
   // Slip onsets of one step (sorted by i, j), kept until the next flush.
   void addSlipEvents(const std::vector<SlipEvent>& events);
-  void addMacro(const MacroRecord& row);
+  void addMacro(const MacroRow& row);
   // Writes what is pending as one block ending at `through_step`.
   void flush(int64_t through_step);
   // Has the snapshot written on the writer's own thread, stamped with the
@@ -89,7 +89,7 @@ class RunLogWriter {
   std::unique_ptr<BlockWriter> stream_;
   std::unique_ptr<SnapshotWorker> snapshots_;
   std::vector<SlipEvent> pending_events_;
-  std::vector<MacroRecord> pending_macro_;
+  std::vector<MacroRow> pending_macro_;
   int64_t block_start_step_ = 0;  // first step the next block covers
   double mu_ = 0.0;
   int event_force_bits_ = kExactForceBits;
@@ -168,11 +168,11 @@ struct ResumePoint {
   uint64_t keep_bytes = 0;
   int64_t block_start_step = 0;
   std::vector<SlipEvent> pending_events;
-  std::vector<MacroRecord> pending_macro;
+  std::vector<MacroRow> pending_macro;
   bool covered = false;
 };
 ResumePoint resumePoint(const std::string& stream_path, int64_t step,
-                        const std::function<bool(const MacroRecord&)>& drop_row = {});
+                        const std::function<bool(const MacroRow&)>& drop_row = {});
 
 void writeRunHeader(const std::string& path, const RunHeader& header);
 RunHeader readRunHeader(const std::string& path);

@@ -73,7 +73,7 @@ struct RunSummary {
   double tau_c = std::numeric_limits<double>::quiet_NaN();
   std::string critical_point = "yes";
   double median_inertial_number_before_tau_c = std::numeric_limits<double>::quiet_NaN();
-  std::vector<MacroRecord> macro;    // the log's macro series of the biaxial test
+  std::vector<MacroRow> macro;    // the log's macro series of the biaxial test
   std::vector<int64_t> slip_events;  // per macro row: slip onsets after the previous row, up to this one
   bool crossovers_done = false;      // false: the collapse could not use the log (see crossovers_skipped)
   std::string crossovers_skipped;

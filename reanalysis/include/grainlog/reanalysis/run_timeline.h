@@ -16,7 +16,7 @@ class RunTimeline {
  public:
   explicit RunTimeline(const log::RunLogReader& reader);  // reads the stream; throws without a biaxial test
 
-  const std::vector<log::MacroRecord>& macro() const { return macro_; }
+  const std::vector<MacroRow>& macro() const { return macro_; }
   const std::vector<log::SnapshotEntry>& snapshots() const { return snapshots_; }
   int64_t biaxialStartStep() const { return biaxial_start_; }
 
@@ -25,9 +25,9 @@ class RunTimeline {
   double eps1At(int64_t step) const;
 
  private:
-  double interpolate(int64_t step, double log::MacroRecord::*column) const;
+  double interpolate(int64_t step, double MacroRow::*column) const;
 
-  std::vector<log::MacroRecord> macro_;
+  std::vector<MacroRow> macro_;
   std::vector<log::SnapshotEntry> snapshots_;
   int64_t biaxial_start_ = 0;
 };
@@ -38,12 +38,12 @@ class RunTimeline {
 // so that I has left that range for good. Throws std::runtime_error when the
 // series never leaves it (the run stopped before its critical point) or
 // never is in it (dense flow from the start, as at dsigma1 = 5e-6).
-double detectCriticalTau(const std::vector<log::MacroRecord>& macro, double quasi_static_inertial_number = 1e-4);
+double detectCriticalTau(const std::vector<MacroRow>& macro, double quasi_static_inertial_number = 1e-4);
 
 // A tau_c given by hand must lie inside the log's biaxial test, with a
 // sample of the test between its start and tau_c: else no state of the
 // test has Delta in (0, 1), and every Delta would be served by its first
 // snapshot. Throws std::invalid_argument naming `dir` and the test's range.
-void requireCriticalTauInTest(double tau_c, const std::vector<log::MacroRecord>& macro, const std::string& dir);
+void requireCriticalTauInTest(double tau_c, const std::vector<MacroRow>& macro, const std::string& dir);
 
 }  // namespace grainlog::reanalysis

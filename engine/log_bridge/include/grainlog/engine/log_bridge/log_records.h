@@ -1,23 +1,14 @@
-// Conversion between the engine's values and the run log's stream records
-// (log_format/records.h): macro samples and slip onsets.
+// What the run log's stream records of a simulation beside its macro rows
+// (which the engine samples as the log's MacroRow, vocabulary/macro_row.h):
+// its slip onsets.
 #pragma once
 
 #include <vector>
 
 #include "grainlog/engine/physics/simulation.h"
-#include "grainlog/engine/protocols/observables.h"
 #include "grainlog/log_format/records.h"
 
 namespace grainlog {
-
-// Lossless both ways: a resumed run continues from the logged sample.
-// A record of a phase the engine does not know is a log::FormatError.
-log::MacroRecord macroRecord(const MacroSample& sample);
-MacroSample macroSample(const log::MacroRecord& record);
-
-// The phase a log names by its word (log::FormatError, naming `where`,
-// for any other word).
-RunPhase phaseNamed(const std::string& word, const std::string& where);
 
 // The slip onsets of the last step, by grain ids, forces as stored (float).
 // A contact at onset is on the Coulomb cone; its ft is written as the

@@ -1,11 +1,13 @@
-// Macro observables of a running system (one row of macro.csv) and the
-// preparation's equilibrium measures. Stresses are in units of sigma3 = 1.
+// Macro observables of a running system (a MacroRow, vocabulary/macro_row.h:
+// one row of macro.csv and of the log) and the preparation's equilibrium
+// measures. Stresses are in units of sigma3 = 1.
 #pragma once
 
 #include <cstdint>
 #include <string>
 
 #include "grainlog/engine/physics/simulation.h"
+#include "grainlog/vocabulary/macro_row.h"
 #include "grainlog/vocabulary/rattlers.h"
 #include "grainlog/vocabulary/run_phase.h"
 #include "grainlog/vocabulary/words.h"
@@ -21,22 +23,6 @@ struct PhaseReference {
   int64_t start_step = 0;  // the step the phase began at
 };
 
-struct MacroSample {
-  int64_t step = 0;
-  double time = 0.0;
-  StressTensor stress;           // internal stress (contacts + kinetic)
-  double tau = 0.0;              // prescribed deviator sigma1_ext - sigma3_ext
-  double eps1 = 0.0;             // (h_y0 - h_y) / h_y0
-  double dS_S0 = 0.0;            // (S - S0) / S0
-  double inertial_number = 0.0;  // |d eps1 / dt| sqrt(mbar / sigma3) over the last macro interval
-  double phi = 0.0;
-  double z_star = 0.0;
-  double rattler_fraction = 0.0;
-  double sliding_fraction = 0.0;  // sliding / force-carrying contacts
-  long contacts = 0;              // force-carrying contacts
-  double kinetic_energy = 0.0;    // fluctuating, translational + rotational
-  RunPhase phase = RunPhase::kPrepare;
-};
 
 // Rattler analysis of the current contact network.
 Backbone currentBackbone(const Simulation& sim, int min_contacts);
@@ -51,7 +37,7 @@ double elasticEnergy(const Simulation& sim);
 
 // Samples the macro observables; `previous` gives the last sample of this
 // phase for the inertial number (nullptr at the phase's first sample).
-MacroSample measureMacro(const Simulation& sim, const PhaseReference& ref, const MacroSample* previous);
+MacroRow measureMacro(const Simulation& sim, const PhaseReference& ref, const MacroRow* previous);
 
 struct EquilibriumMeasures {
   double stress_error = 0.0;      // max_a |sigma_aa - sigma_ext_aa| / sigma3

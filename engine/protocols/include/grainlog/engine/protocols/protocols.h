@@ -29,7 +29,7 @@ struct ProgressState {
 class RunObserver {
  public:
   virtual ~RunObserver() = default;
-  virtual void onMacroSample(const MacroSample& sample) = 0;
+  virtual void onMacroRow(const MacroRow& sample) = 0;
   virtual void onProgress(const ProgressState& state) { (void)state; }
   // After every step (after its macro sample, if any), and once when a
   // phase starts (phase_start, after the phase's first sample): where slip
@@ -61,7 +61,7 @@ inline constexpr Words<StopReason, 7> kStopReasonWords{
 struct PhaseOutcome {
   StepStatus status;                           // not ok: the run must stop with this error
   StopReason stop_reason = StopReason::kNone;  // which rule ended the phase
-  MacroSample last;                            // the phase's last macro sample
+  MacroRow last;                            // the phase's last macro sample
 };
 
 // The engine's settings for a config and grain set: dt = factor sqrt(m_min/kn),
@@ -75,11 +75,11 @@ void configurePreparation(Simulation& sim, const EngineConfig& config);
 // resumed_last: when continuing a phase from a snapshot, its last macro
 // sample before the snapshot (the phase's start is then not sampled again).
 PhaseOutcome runPreparation(Simulation& sim, const EngineConfig& config, const PhaseReference& reference,
-                            StepBudget& budget, RunObserver& observer, const MacroSample* resumed_last = nullptr);
+                            StepBudget& budget, RunObserver& observer, const MacroRow* resumed_last = nullptr);
 
 void configureBiaxial(Simulation& sim, const EngineConfig& config);
 PhaseOutcome runBiaxial(Simulation& sim, const EngineConfig& config, const PhaseReference& reference,
-                        StepBudget& budget, RunObserver& observer, const MacroSample* resumed_last = nullptr);
+                        StepBudget& budget, RunObserver& observer, const MacroRow* resumed_last = nullptr);
 
 // Strains of a phase that starts now count from the current cell.
 PhaseReference phaseReferenceNow(const Simulation& sim, RunPhase phase);
