@@ -91,6 +91,24 @@ TEST_F(PackingIo, StateFileIsByteIdenticalWhenWrittenTwice) {
   EXPECT_EQ(bytes_a, bytes_b);
 }
 
+// The grains' state datasets are declared once (log_format's state_file.cpp):
+// FORMAT.md's table has a row for each with its type and shape, and no
+// other /grains row but the properties'.
+TEST_F(PackingIo, FormatMdListsEveryGrainStateDatasetAsWritten) {
+  std::ifstream in(std::string(GRAINLOG_SOURCE_DIR) + "/log_format/FORMAT.md");
+  const std::string format((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::string state = format.substr(format.find("## State file"), format.find("## Run summary") -
+                                                                             format.find("## State file"));
+  const std::vector<log::StateDataset> datasets = log::grainStateDatasets();
+  ASSERT_EQ(datasets.size(), 6u);
+  for (const log::StateDataset& d : datasets)
+    EXPECT_NE(state.find("| `" + d.path + "` | " + d.type + " | " + d.shape + " |"), std::string::npos)
+        << d.path << " (" << d.type << ", " << d.shape << ") is not in FORMAT.md's state table as written";
+  size_t rows = 0;
+  for (size_t at = state.find("| `/grains/"); at != std::string::npos; at = state.find("| `/grains/", at + 1)) ++rows;
+  EXPECT_EQ(rows, datasets.size() + 2) << "a /grains row of FORMAT.md is neither declared nor a property";
+}
+
 TEST_F(PackingIo, LammpsDataRoundTripKeepsMassesAndPositions) {
   writePacking(path("p.data"), packing_, "test");
   EXPECT_EQ(detectPackingFormat(path("p.data")), PackingFormat::kLammpsData);

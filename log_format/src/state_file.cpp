@@ -1,6 +1,7 @@
 #include "grainlog/log_format/state_file.h"
 #include "grainlog/log_format/hdf5_lock.h"
 
+#include <array>
 #include <cstdio>
 #include <cstring>
 #include <fstream>
@@ -84,26 +85,78 @@ h5::FloatWidth widthOf(const StateRecord& s) {
   return s.exact ? h5::FloatWidth::k64 : h5::FloatWidth::k32;
 }
 
+// The grains' changing state as datasets under /grains, declared once for
+// the writer, the reader and FORMAT.md's table (which a test holds to
+// kGrainStateDatasets): each one of GrainState's float64 or int32 arrays,
+// or a pair of them as an N x 2 dataset; a float64 one that follows the
+// record's precision is float32 in a reduced-precision record (radii and
+// masses, the packing's definition, stay exact). In this order.
+struct GrainStateDataset {
+  const char* name;
+  std::vector<double> GrainState::*real_x;  // a float64 column (or a pair's first), or
+  std::vector<int32_t> GrainState::*integer_x;  // an int32 one
+  std::vector<double> GrainState::*real_y;      // a pair's second column, or nullptr
+  std::vector<int32_t> GrainState::*integer_y;
+  h5::Storage storage;  // random-mantissa arrays raw, the rest deflated
+  bool follows_precision;
+  const char* name_in_format_1;  // its name in state formats 1.x, or nullptr
+};
+
+constexpr std::array<GrainStateDataset, 6> kGrainStateDatasets{{
+    {"reduced_position", &GrainState::sx, nullptr, &GrainState::sy, nullptr, h5::Storage::kRaw, true, nullptr},
+    {"image", nullptr, &GrainState::image_x, nullptr, &GrainState::image_y, h5::Storage::kDeflate, false, nullptr},
+    {"fluctuating_velocity", &GrainState::ux, nullptr, &GrainState::uy, nullptr, h5::Storage::kRaw, true, "velocity"},
+    {"spin", &GrainState::spin, nullptr, nullptr, nullptr, h5::Storage::kRaw, true, nullptr},
+    {"force", &GrainState::fx, nullptr, &GrainState::fy, nullptr, h5::Storage::kDeflate, true, nullptr},
+    {"torque", &GrainState::torque, nullptr, nullptr, nullptr, h5::Storage::kDeflate, true, nullptr},
+}};
+
+template <typename T>
+std::vector<T> columnsOf(const GrainState& g, std::vector<T> GrainState::*x, std::vector<T> GrainState::*y) {
+  return y ? interleave(g.*x, g.*y) : g.*x;
+}
+
+void writeGrainState(hid_t grains, const StateRecord& s) {
+  const h5::FloatWidth width = widthOf(s);
+  for (const GrainStateDataset& d : kGrainStateDatasets) {
+    const size_t cols = (d.real_y || d.integer_y) ? 2 : 1;
+    if (d.real_x) {
+      const std::vector<double> values = columnsOf(s, d.real_x, d.real_y);
+      h5::writeFloatArray(grains, d.name, values.data(), s.grainCount(), cols, d.storage,
+                          d.follows_precision ? width : h5::FloatWidth::k64);
+    } else {
+      h5::writeArray(grains, d.name, columnsOf(s, d.integer_x, d.integer_y).data(), s.grainCount(), cols, d.storage);
+    }
+  }
+}
+
+template <typename T>
+void readColumns(hid_t grains, const char* name, const std::string& path, long n, std::vector<T> GrainState::*x,
+                 std::vector<T> GrainState::*y, StateRecord& s) {
+  if (y)
+    split(h5::readArray<T>(grains, name, path, n, 2), s.*x, s.*y);
+  else
+    s.*x = h5::readArray<T>(grains, name, path, n);
+}
+
+void readGrainState(hid_t grains, const std::string& path, const std::array<int32_t, 2>& version, long n,
+                    StateRecord& s) {
+  for (const GrainStateDataset& d : kGrainStateDatasets) {
+    const char* name = version[0] < 2 && d.name_in_format_1 ? d.name_in_format_1 : d.name;
+    if (d.real_x)
+      readColumns(grains, name, path, n, d.real_x, d.real_y, s);
+    else
+      readColumns(grains, name, path, n, d.integer_x, d.integer_y, s);
+  }
+}
+
 void writeGrains(hid_t root, const StateRecord& s) {
   h5::Handle g = h5::createGroup(root, "grains");
-  const size_t n = s.grainCount();
-  const h5::FloatWidth width = widthOf(s);
   h5::writeArray(g.id(), "id", s.id);
   // Random-mantissa float arrays are stored raw (h5::Storage).
   h5::writeArray(g.id(), "radius", s.radius, h5::Storage::kRaw);
   h5::writeArray(g.id(), "mass", s.mass, h5::Storage::kRaw);
-  h5::writeFloatArray(g.id(), "reduced_position", interleave(s.sx, s.sy).data(), n, 2, h5::Storage::kRaw, width);
-  h5::writeArray(g.id(), "image", interleave(s.image_x, s.image_y).data(), n, 2);
-  h5::writeFloatArray(g.id(), "fluctuating_velocity", interleave(s.ux, s.uy).data(), n, 2, h5::Storage::kRaw, width);
-  h5::writeFloatArray(g.id(), "spin", s.spin, h5::Storage::kRaw, width);
-  h5::writeFloatArray(g.id(), "force", interleave(s.fx, s.fy).data(), n, 2, h5::Storage::kDeflate, width);
-  h5::writeFloatArray(g.id(), "torque", s.torque, h5::Storage::kDeflate, width);
-}
-
-// The fluctuating velocity's dataset: `fluctuating_velocity` from state
-// format 2.0 on, `velocity` in 1.x (the name every export gives the total one).
-const char* fluctuatingVelocityName(const std::array<int32_t, 2>& version) {
-  return version[0] >= 2 ? "fluctuating_velocity" : "velocity";
+  writeGrainState(g.id(), s);
 }
 
 void readGrains(hid_t root, const std::string& path, const std::array<int32_t, 2>& version, StateRecord& s) {
@@ -112,12 +165,7 @@ void readGrains(hid_t root, const std::string& path, const std::array<int32_t, 2
   const long n = static_cast<long>(s.id.size());
   s.radius = h5::readArray<double>(g.id(), "radius", path, n);
   s.mass = h5::readArray<double>(g.id(), "mass", path, n);
-  split(h5::readArray<double>(g.id(), "reduced_position", path, n, 2), s.sx, s.sy);
-  split(h5::readArray<int32_t>(g.id(), "image", path, n, 2), s.image_x, s.image_y);
-  split(h5::readArray<double>(g.id(), fluctuatingVelocityName(version), path, n, 2), s.ux, s.uy);
-  s.spin = h5::readArray<double>(g.id(), "spin", path, n);
-  split(h5::readArray<double>(g.id(), "force", path, n, 2), s.fx, s.fy);
-  s.torque = h5::readArray<double>(g.id(), "torque", path, n);
+  readGrainState(g.id(), path, version, n, s);
   for (long k = 0; k < n; ++k) {
     if (s.id[k] != static_cast<uint32_t>(k)) throw FormatError(path + ": /grains/id must list 0..N-1 in order");
     if (!(s.radius[k] > 0.0) || !(s.mass[k] > 0.0))
@@ -181,6 +229,16 @@ bool exactPrecision(hid_t root, const std::string& path) {
 }
 
 }  // namespace
+
+std::vector<StateDataset> grainStateDatasets() {
+  std::vector<StateDataset> out;
+  for (const GrainStateDataset& d : kGrainStateDatasets) {
+    const bool pair = d.real_y || d.integer_y;
+    out.push_back({std::string("/grains/") + d.name,
+                   d.real_x ? (d.follows_precision ? "float64 or float32" : "float64") : "int32", pair ? "N x 2" : "N"});
+  }
+  return out;
+}
 
 bool isExactStateFile(const std::string& path) {
   const auto hdf5 = lockHdf5();

@@ -42,16 +42,7 @@ void copyGrains(const Grains& g, log::StateRecord& s) {
   s.id = g.props.id;
   s.radius = g.props.radius;
   s.mass = g.props.mass;
-  s.sx = g.state.sx;
-  s.sy = g.state.sy;
-  s.image_x = g.state.image_x;
-  s.image_y = g.state.image_y;
-  s.ux = g.state.ux;
-  s.uy = g.state.uy;
-  s.spin = g.state.spin;
-  s.fx = g.state.fx;
-  s.fy = g.state.fy;
-  s.torque = g.state.torque;
+  static_cast<GrainState&>(s) = g.state;
 }
 
 log::StateRecord stateFromPacking(const Packing& packing) {
@@ -70,17 +61,7 @@ log::StateRecord stateFromPacking(const Packing& packing) {
 Packing packingFromState(const log::StateRecord& s) {
   Packing p;
   p.grains = Grains(s.radius, s.mass);
-  GrainState& g = p.grains.state;
-  g.sx = s.sx;
-  g.sy = s.sy;
-  g.image_x = s.image_x;
-  g.image_y = s.image_y;
-  g.ux = s.ux;
-  g.uy = s.uy;
-  g.spin = s.spin;
-  g.fx = s.fx;
-  g.fy = s.fy;
-  g.torque = s.torque;
+  p.grains.state = static_cast<const GrainState&>(s);
   p.cell = cellFromRecord(s.cell);
   p.history = {s.contact_key, s.contact_ft, s.contact_flags};
   return p;

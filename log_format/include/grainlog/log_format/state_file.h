@@ -5,6 +5,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include "grainlog/log_format/format_error.h"
 #include "grainlog/log_format/state_record.h"
@@ -24,6 +25,14 @@ bool isExactStateFile(const std::string& path);
 // The run id a state file carries (a run log's snapshot; "" where it has
 // none), from its root attributes alone.
 std::string stateFileRunId(const std::string& path);
+
+// The datasets of the grains' changing state (vocabulary/grain_state.h),
+// in file order, as FORMAT.md's table gives them: its path, type ("float64
+// or float32" where it follows the record's precision) and shape.
+struct StateDataset {
+  std::string path, type, shape;
+};
+std::vector<StateDataset> grainStateDatasets();
 
 // True when the file begins with the HDF5 signature.
 bool looksLikeHdf5(const std::string& path);

@@ -1,12 +1,16 @@
 // The full state of a running system, as plain data: enough to restart it
-// bit for bit. log_format knows nothing of the engine's types; the engine
-// converts to and from this record. Per-grain arrays are in id order.
+// bit for bit. log_format knows nothing of the engine's types; the grains'
+// changing state is the one both step and keep (vocabulary/grain_state.h),
+// the rest the engine converts to and from this record. Per-grain arrays
+// are in id order.
 #pragma once
 
 #include <array>
 #include <cstdint>
 #include <string>
 #include <vector>
+
+#include "grainlog/vocabulary/grain_state.h"
 
 namespace grainlog::log {
 
@@ -24,7 +28,7 @@ struct CellRecord {
   double max_strain_rate = 1e300;
 };
 
-struct StateRecord {
+struct StateRecord : GrainState {
   int64_t step = 0;
   double dt = 0.0;
   std::string phase;             // "prepare", "biaxial" or "packing"
@@ -35,12 +39,9 @@ struct StateRecord {
   double next_snapshot_eps1 = 0.0;  // the strain-cadence snapshot trigger
   CellRecord cell;
 
+  // The grains' properties; their state is GrainState's arrays.
   std::vector<uint32_t> id;
   std::vector<double> radius, mass;
-  std::vector<double> sx, sy;  // reduced positions in [0, 1)
-  std::vector<int32_t> image_x, image_y;
-  std::vector<double> ux, uy, spin;  // fluctuating velocity, spin
-  std::vector<double> fx, fy, torque;
 
   std::vector<uint64_t> contact_key;  // (min id << 32) | max id, ascending
   std::vector<double> contact_ft;

@@ -9,6 +9,8 @@
 #include <cstdint>
 #include <vector>
 
+#include "grainlog/vocabulary/grain_state.h"
+
 namespace grainlog {
 
 struct GrainProperties {
@@ -19,16 +21,6 @@ struct GrainProperties {
   std::vector<double> inv_inertia;  // disk: I = m R^2 / 2
 };
 
-struct GrainState {
-  // Reduced positions s in [0, 1): r = h s. Image counters record how many
-  // times a grain wrapped, so h (s + image) is continuous in time.
-  std::vector<double> sx, sy;
-  std::vector<int32_t> image_x, image_y;
-  // Fluctuating velocity u (v = hdot h^-1 r + u) and spin.
-  std::vector<double> ux, uy, spin;
-  // Net contact force and torque of the current step.
-  std::vector<double> fx, fy, torque;
-};
 
 class Grains {
  public:
