@@ -17,6 +17,8 @@ packages=(
   libgtest-dev googletest libbenchmark-dev
   help2man
   python3 python3-numpy python3-matplotlib python3-h5py python3-venv python3-pip python3-setuptools
+  # what ctest's Python tests run with: pytest and the clients they check the exports with
+  python3-pytest python3-pandas python3-mdanalysis python3-vtk9
 )
 # shellcheck disable=SC2206
 packages+=(${GRAINLOG_EXTRA_PACKAGES:-})

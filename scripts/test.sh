@@ -37,10 +37,9 @@ report() {
 trap 'status=$?; report || true; exit "$status"' EXIT
 
 phase "set-up and Release build"
-# clang for the fuzzer, clang-tidy for the naming rules; pytest, pandas and
-# the clients the exports are tested with (MDAnalysis, VTK) for the Python
-# package's suite.
-GRAINLOG_EXTRA_PACKAGES="clang libclang-rt-dev clang-tidy python3-pytest python3-pandas python3-mdanalysis python3-vtk9 ${GRAINLOG_EXTRA_PACKAGES:-}" \
+# clang for the fuzzer, clang-tidy for the naming rules (setup.sh installs
+# what ctest's Python tests need).
+GRAINLOG_EXTRA_PACKAGES="clang libclang-rt-dev clang-tidy ${GRAINLOG_EXTRA_PACKAGES:-}" \
   scripts/setup.sh
 phase "Release suite"
 ctest --test-dir build --output-on-failure -j "$jobs"

@@ -16,7 +16,8 @@ file and byte offset, after every sound block before it. Grain ids are
 0-based everywhere, as in the C++ tools' tables.
 """
 from ._version import __version__
-from .errors import FormatError, GrainlogError, NoSuchRunError, NotALogError, RunStartingError
+from .errors import (FormatError, GrainlogError, NoSuchRunError, NotALogError, RunStartingError,
+                     UnfinishedRunWarning)
 from .log import RunLog
 from .snapshots import Snapshot, SnapshotList
 from .stream import StreamEnd
@@ -25,6 +26,7 @@ from .tables import read_chi4, read_collapse, read_crossovers, read_multiscale, 
 
 __all__ = ["__version__", "open_log", "open_summary", "RunLog", "RunSummary", "Snapshot", "SnapshotList",
            "StreamEnd", "GrainlogError", "FormatError", "NoSuchRunError", "NotALogError", "RunStartingError",
+           "UnfinishedRunWarning",
            "read_table", "read_multiscale", "read_crossovers", "read_collapse", "read_chi4"]
 
 

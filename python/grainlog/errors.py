@@ -1,6 +1,8 @@
 """The package's exceptions: one base, and one class for each way a path can
 fail to be the thing asked for, so that a caller can tell them apart."""
-from typing import Optional
+import errno
+import os
+from typing import Optional, Union
 
 
 class GrainlogError(Exception):
@@ -32,7 +34,23 @@ class FormatError(GrainlogError, ValueError):
 
 
 class NoSuchRunError(GrainlogError, FileNotFoundError):
-    """The path does not exist."""
+    """The path does not exist: ``errno`` is ENOENT, ``filename`` and
+    ``path`` the path."""
+
+    def __init__(self, message: str, path: Union[str, "os.PathLike[str]", None] = None):
+        super().__init__(errno.ENOENT, message, path)
+        self.path = path
+
+    def __str__(self) -> str:
+        return str(self.strerror)
+
+
+class UnfinishedRunWarning(UserWarning):
+    """A read of a run whose stream ends without an outcome: the run was
+    killed (its stream may stop mid-block, at an interrupted write) or is
+    still being written. What was read is what the stream holds up to the
+    last sound block; the C++ analyses refuse such a run unless told
+    ``--allow-unfinished``, and ``grainlog-reanalyze events`` notes it."""
 
 
 class NotALogError(FormatError):

@@ -6,17 +6,20 @@ before a damaged one is readable, so a step range that lies wholly before
 the damage is read; a range that reaches it raises FormatError with the byte
 offset and the last good step. A finished run (one with result.ini) must
 reach its final step: a stream that stops short of it is damage too; only a
-run still being written may end early.
+run still being written, or killed, may end early, and a read that reaches
+the end of such a run's stream warns (UnfinishedRunWarning), as
+``grainlog-reanalyze events`` notes it.
 """
 import os
 import struct
+import warnings
 from typing import Any, Dict, Iterator, Optional, Tuple
 
 import numpy as np
 
 from . import events as _events
 from . import macro as _macro
-from .errors import FormatError, NoSuchRunError, NotALogError, RunStartingError
+from .errors import FormatError, NoSuchRunError, NotALogError, RunStartingError, UnfinishedRunWarning
 from .snapshots import RunOfSnapshots, SnapshotList
 from .stream import INTERVAL, Block, Cursor, Stream, StreamEnd, stream_tag
 from .values import Value, ini_values, reference_defaults, scalar
@@ -30,10 +33,17 @@ def _looks_like_hdf5(path: str) -> bool:
         return f.read(8) == b"\x89HDF\r\n\x1a\n"
 
 
+def path_argument(path: Any, what: str) -> str:
+    """`path` as a str (an os.PathLike too); TypeError naming `what` for anything else."""
+    if not isinstance(path, (str, os.PathLike)):
+        raise TypeError("%s: a path (str or os.PathLike), not %r" % (what, path))
+    return os.fspath(path)
+
+
 def check_run_directory(directory: str) -> str:
     """The header's path, or the error that says why `directory` is no log."""
     if not os.path.exists(directory):
-        raise NoSuchRunError("%s: no such file or directory" % directory)
+        raise NoSuchRunError("%s: no such file or directory" % directory, directory)
     if os.path.isfile(directory):
         if _looks_like_hdf5(directory):
             import h5py
@@ -86,8 +96,8 @@ class RunLog:
     snapshots : SnapshotList
     """
 
-    def __init__(self, directory: str):
-        self.directory = directory
+    def __init__(self, directory: "str | os.PathLike[str]"):
+        self.directory = directory = path_argument(directory, "open_log")
         header = check_run_directory(directory)
         import h5py
         try:
@@ -187,6 +197,16 @@ class RunLog:
         if judged.state == "damaged":
             raise FormatError("%s: %s (byte %d)" % (self.stream.path, judged.reason, judged.offset),
                               self.stream.path, judged.offset, judged.last_step)
+        if self.outcome is None and (to_step is None or judged.last_step is None or to_step > judged.last_step):
+            self._warn_unfinished(judged)  # the range asked for reaches past what the stream holds
+
+    def _warn_unfinished(self, end: StreamEnd) -> None:
+        how = ("stops mid-block at byte %d (an interrupted write)" % end.offset if end.state == "truncated"
+               else "ends at a whole block")
+        who = "is being written" if self.is_being_written else "was killed or failed"
+        warnings.warn(UnfinishedRunWarning(
+            "%s: a run without an outcome (no result.ini): it %s; its stream %s, so what was read ends at step %s" %
+            (self.directory, who, how, end.last_step)), stacklevel=3)
 
     def events(self, from_step: Optional[int] = None, to_step: Optional[int] = None,
                as_dataframe: bool = False) -> Any:

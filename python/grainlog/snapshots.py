@@ -4,6 +4,7 @@ read into arrays by grain id."""
 import bisect
 import glob
 import os
+import re
 from typing import Any, Callable, Dict, Iterator, List, Optional, Union
 
 import numpy as np
@@ -19,23 +20,65 @@ def _text(value: Any) -> str:
     return value.decode() if isinstance(value, bytes) else str(value)
 
 
+_STEP_NAME = re.compile(r"^step_(\d+)\.h5$")
+
+
 class Snapshot:
-    """One full state of a log; ``read()`` loads it.
+    """One full state: a log's snapshot (``snapshots/step_N.h5``) or any
+    state file (``prepared.h5``, ``final.h5``, a packing); ``read()`` loads
+    its arrays.
 
     Attributes
     ----------
     path : str
     step : int
-        The global step of the state.
+        The global step of the state (from a snapshot's name; from the
+        file's attributes for another state file).
+    eps1 : float or None
+        The axial strain at this step, from the log's macro series (linear
+        between rows), for a log's snapshot in the biaxial test; None
+        elsewhere.
+    time, phase : from the file's attributes (step * dt, and ``prepare``,
+        ``biaxial`` or ``packing``), without reading its arrays.
     """
 
-    def __init__(self, path: str, run: Optional["RunOfSnapshots"] = None):
-        self.path = path
-        self.step = int(os.path.basename(path)[5:-3])
+    def __init__(self, path: str, run: Optional["RunOfSnapshots"] = None,
+                 eps1_of_step: Optional[Callable[[np.ndarray], np.ndarray]] = None):
+        self.path = os.fspath(path)
+        match = _STEP_NAME.match(os.path.basename(self.path))
+        self.step = int(match.group(1)) if match else int(self._attribute("step"))
         self._run = run
+        self._eps1_of_step = eps1_of_step
 
     def __repr__(self) -> str:
         return "Snapshot(step=%d)" % self.step
+
+    def _attribute(self, name: str) -> Any:
+        import h5py
+        if not os.path.exists(self.path):
+            raise FormatError("%s: no such state file" % self.path, self.path)
+        try:
+            with h5py.File(self.path, "r") as f:
+                if _text(f.attrs.get("format", b"")) != STATE_FORMAT:
+                    raise FormatError("%s: not a grainlog state file" % self.path, self.path)
+                return scalar(f.attrs[name])
+        except (OSError, KeyError) as e:
+            raise FormatError("%s: unreadable state file (%s)" % (self.path, e), self.path) from None
+
+    @property
+    def eps1(self) -> Optional[float]:
+        if self._eps1_of_step is None:
+            return None
+        value = float(self._eps1_of_step(np.array([self.step]))[0])
+        return value if np.isfinite(value) else None
+
+    @property
+    def time(self) -> float:
+        return self.step * float(self._attribute("dt"))
+
+    @property
+    def phase(self) -> str:
+        return _text(self._attribute("phase"))
 
     def read(self, dims: int = 2) -> Dict[str, Any]:
         """The state as arrays by grain id (0-based).
@@ -56,10 +99,11 @@ class Snapshot:
             fluctuating_velocity (what the engine integrates), spin;
             force (N x dims, sigma3 Dmax) and torque (sigma3 Dmax^2): the net
             contact force and torque on each grain, None in files without them;
-            cell (h, the side lengths), cell_rate (hdot);
+            cell (h, the side lengths), cell_rate (hdot), centre (h / 2, of
+            dims components);
             box: ``{"Lx", "Ly", "xy", "is2D"}``, so that
-            ``freud.box.Box(**state["box"])`` is the cell (centre positions
-            on it with ``position - cell / 2``);
+            ``freud.box.Box(**state["box"])`` is the cell (positions centred
+            on it: ``position - centre``);
             contacts: i, j (i < j, int64), fn, ft, touching, sliding;
             exact: False for a float32 strain snapshot (analysis only).
         """
@@ -100,7 +144,7 @@ class Snapshot:
         return {
             "step": step, "time": step * dt, "dt": dt, "phase": _text(f.attrs["phase"]),
             "id": g["id"][...].astype(np.int64), "radius": g["radius"][...], "mass": g["mass"][...],
-            "cell": h, "cell_rate": hdot,
+            "cell": h, "cell_rate": hdot, "centre": np.append(h / 2, 0.0) if dims == 3 else h / 2,
             "box": {"Lx": float(h[0]), "Ly": float(h[1]), "xy": 0.0, "is2D": True},
             "position": lift(s * h), "unwrapped": lift((s + image) * h), "image": image,
             "velocity": lift(hdot * s + u), "fluctuating_velocity": lift(u),
@@ -151,8 +195,8 @@ class SnapshotList:
         """Re-reads the folder (a published snapshot is complete: the engine
         renames it into place)."""
         paths = glob.glob(os.path.join(self.directory, "snapshots", "step_*.h5"))
-        self._items = sorted((Snapshot(p, self._run) for p in paths if os.path.basename(p)[5:-3].isdigit()),
-                             key=lambda s: s.step)
+        self._items = sorted((Snapshot(p, self._run, self._eps1_of_step) for p in paths
+                              if _STEP_NAME.match(os.path.basename(p))), key=lambda s: s.step)
         return self
 
     def __len__(self) -> int:
@@ -176,7 +220,7 @@ class SnapshotList:
 
     def at_step(self, step: int) -> Snapshot:
         """The snapshot taken at exactly `step` (KeyError if there is none)."""
-        k = bisect.bisect_left(self._items, step, key=lambda s: s.step) if self._items else 0
+        k = bisect.bisect_left([s.step for s in self._items], step)
         if k < len(self._items) and self._items[k].step == step:
             return self._items[k]
         raise KeyError("%s: no snapshot at step %d" % (self.directory, step))
@@ -188,9 +232,11 @@ class SnapshotList:
         steps = self.steps
         return self._items[int(np.argmin(np.abs(steps - step)))]
 
-    def nearest_eps1(self, eps1: float) -> Snapshot:
+    def nearest_eps1(self, eps1: float, tolerance: Optional[float] = None) -> Snapshot:
         """The biaxial test's snapshot whose axial strain (from the macro
-        series, linear between rows) is nearest to `eps1`."""
+        series, linear between rows) is nearest to `eps1`; its ``eps1``
+        says how near. With `tolerance`, KeyError where the nearest is
+        farther from `eps1` than that."""
         if self._eps1_of_step is None:
             raise ValueError("these snapshots have no macro series to look eps1 up in")
         steps = self.steps
@@ -199,4 +245,8 @@ class SnapshotList:
         if not valid.any():
             raise KeyError("%s: no snapshot in the biaxial test" % self.directory)
         candidates = np.nonzero(valid)[0]
-        return self._items[int(candidates[np.argmin(np.abs(strains[valid] - eps1))])]
+        k = int(candidates[np.argmin(np.abs(strains[valid] - eps1))])
+        if tolerance is not None and abs(strains[k] - eps1) > tolerance:
+            raise KeyError("%s: the snapshot nearest to eps1 = %g is at eps1 = %g (step %d), farther than the "
+                           "tolerance %g" % (self.directory, eps1, strains[k], self._items[k].step, tolerance))
+        return self._items[k]

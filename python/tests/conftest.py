@@ -44,12 +44,26 @@ def program(variable, name, build_path):
 
 @pytest.fixture(scope="session")
 def sim():
-    return program("GRAINLOG_SIM", "grainlog-sim", os.path.join("engine", "grainlog-sim"))
+    return program("GRAINLOG_SIM", "grainlog-sim", os.path.join("bin", "grainlog-sim"))
 
 
 @pytest.fixture(scope="session")
 def reanalyze():
-    return program("GRAINLOG_REANALYZE", "grainlog-reanalyze", os.path.join("reanalysis", "grainlog-reanalyze"))
+    return program("GRAINLOG_REANALYZE", "grainlog-reanalyze", os.path.join("bin", "grainlog-reanalyze"))
+
+
+def client(module, package):
+    """A client module the tests check the reader with (pandas, MDAnalysis,
+    vtk), imported when a test needs it: a missing one fails that test,
+    naming the Debian package scripts/setup.sh installs."""
+    import importlib
+    import warnings
+    try:
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore")
+            return importlib.import_module(module)
+    except ImportError:
+        pytest.fail("%s is not installed: scripts/setup.sh installs it (Debian's %s)" % (module, package))
 
 
 def run(*args, cwd=None):

@@ -9,11 +9,10 @@ import subprocess
 import sys
 
 import numpy as np
-import pandas
 import pytest
 
 import grainlog
-from conftest import run
+from conftest import client, run
 from grainlog.values import reference_defaults
 
 
@@ -54,6 +53,7 @@ def test_the_help_texts_defaults_are_read_typed():
 
 
 def test_ids_are_int64_and_events_come_as_a_dataframe(log_dir):
+    pandas = client("pandas", "python3-pandas")
     log = grainlog.open_log(log_dir)
     ev = log.events()
     assert ev["i"].dtype == np.int64 and ev["j"].dtype == np.int64
@@ -99,6 +99,7 @@ def test_a_state_has_time_forces_and_a_freud_box(log_dir):
 
 
 def test_the_analysis_tables_come_as_dataframes(log_dir, reanalyze, tmp_path):
+    pandas = client("pandas", "python3-pandas")
     curves, crossovers = str(tmp_path / "tau.csv"), str(tmp_path / "lstar.csv")
     run(reanalyze, "multiscale", log_dir, "--field", "stress-rate", "--states", "delta:0.2", "--windows", "1T",
         "--out", curves, "--crossover", crossovers)

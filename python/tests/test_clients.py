@@ -5,7 +5,7 @@ extension, with masses and 3D forces) and the LAMMPS data file; VTK's XML
 reader opens both .pvd series (grains and contacts apart, binary). Every
 file calls the total velocity vx, vy (or `velocity`) and the fluctuating
 one ux, uy (`fluctuating_velocity`). The clients are Debian's
-python3-mdanalysis and python3-vtk9, which scripts/test.sh installs."""
+python3-mdanalysis and python3-vtk9, which scripts/setup.sh installs."""
 import os
 import unittest
 import warnings
@@ -15,12 +15,7 @@ import numpy as np
 import pytest
 
 import grainlog
-from conftest import run
-
-with warnings.catch_warnings():
-    warnings.simplefilter("ignore")
-    import MDAnalysis as mda
-    import vtk
+from conftest import client, run
 
 
 class Exported(unittest.TestCase):
@@ -53,6 +48,7 @@ def test_the_cell_moves_in_the_chosen_snapshot(exported):
 
 
 def test_mdanalysis_opens_the_h5md_file(exported):
+    mda = client("MDAnalysis", "python3-mdanalysis")
     self = exported
     path = os.path.join(self.dir, "h5md", "trajectory.h5md")
     # The model's units are no SI units, so the file names none, and then
@@ -80,6 +76,7 @@ def test_mdanalysis_opens_the_h5md_file(exported):
 
 
 def test_mdanalysis_reads_the_lammps_data_file_with_total_velocities(exported):
+    mda = client("MDAnalysis", "python3-mdanalysis")
     self = exported
     with warnings.catch_warnings():
         warnings.simplefilter("ignore")
@@ -93,6 +90,7 @@ def test_mdanalysis_reads_the_lammps_data_file_with_total_velocities(exported):
 
 
 def test_vtk_reads_the_grain_and_contact_series(exported):
+    vtk = client("vtk", "python3-vtk9")
     self = exported
     from vtk.util.numpy_support import vtk_to_numpy
     for kind in ("grains", "contacts"):
@@ -144,6 +142,7 @@ def test_every_table_names_the_total_velocity_vx(exported):
 
 
 def test_mdanalysis_opens_the_lammps_dump_by_its_name_with_masses_and_forces(exported):
+    mda = client("MDAnalysis", "python3-mdanalysis")
     self = exported
     with warnings.catch_warnings():
         warnings.simplefilter("ignore")
