@@ -113,6 +113,11 @@ def test_vtk_reads_the_grain_and_contact_series(exported):
                 np.testing.assert_array_equal(vtk_to_numpy(data.GetArray("fluctuating_velocity"))[:, :2],
                                               s["fluctuating_velocity"])
                 np.testing.assert_array_equal(vtk_to_numpy(data.GetArray("id")), s["id"])
+                np.testing.assert_array_equal(vtk_to_numpy(data.GetArray("force"))[:, :2], s["force"])
+                np.testing.assert_array_equal(vtk_to_numpy(data.GetArray("torque")), s["torque"])
+                fields = grid.GetFieldData()
+                np.testing.assert_array_equal(vtk_to_numpy(fields.GetArray("cell"))[0], s["cell"])
+                np.testing.assert_array_equal(vtk_to_numpy(fields.GetArray("cell_rate"))[0], s["cell_rate"])
             else:
                 touching = s["contacts"]["touching"]
                 self.assertEqual(grid.GetNumberOfCells(), int(touching.sum()))
@@ -136,6 +141,8 @@ def test_every_table_names_the_total_velocity_vx(exported):
                            names=True)
     np.testing.assert_allclose(np.c_[grains["vx"], grains["vy"]], s["velocity"], rtol=1e-12, atol=1e-15)
     np.testing.assert_allclose(np.c_[grains["ux"], grains["uy"]], s["fluctuating_velocity"], rtol=1e-12, atol=1e-15)
+    np.testing.assert_array_equal(np.c_[grains["fx"], grains["fy"]], s["force"])
+    np.testing.assert_array_equal(grains["torque"], s["torque"])
     table = np.genfromtxt(os.path.join(self.dir, "converted.csv"), delimiter=",", names=True, skip_header=3)
     np.testing.assert_allclose(np.c_[table["vx"], table["vy"]], s["velocity"], rtol=1e-12, atol=1e-15)
     np.testing.assert_allclose(np.c_[table["ux"], table["uy"]], s["fluctuating_velocity"], rtol=1e-12, atol=1e-15)
@@ -161,4 +168,8 @@ def test_mdanalysis_opens_the_lammps_dump_by_its_name_with_masses_and_forces(exp
     atoms = atoms[np.argsort(atoms[:, header.index("id")])]
     np.testing.assert_allclose(atoms[:, [header.index("fx"), header.index("fy")]], s["force"], rtol=1e-12, atol=1e-15)
     self.assertTrue((atoms[:, header.index("fz")] == 0).all())
+    # The slab is the H5MD box's: z within +-Rmax, its side the largest diameter.
+    bounds = frame.split("ITEM: BOX BOUNDS pp pp ff\n")[1].split("\n")[2].split()
+    self.assertEqual([float(b) for b in bounds], [-s["radius"].max(), s["radius"].max()])
+    np.testing.assert_allclose(u.dimensions[2], 2 * s["radius"].max(), rtol=1e-6)
     np.testing.assert_allclose(atoms[:, header.index("mass")], s["mass"], rtol=1e-15)

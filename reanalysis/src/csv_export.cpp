@@ -1,5 +1,7 @@
-// Spreadsheets: per snapshot grains_STEP.csv and contacts_STEP.csv, and
-// snapshots.csv listing step, time and the cell of each.
+// Spreadsheets: per snapshot grains_STEP.csv (every grain column: position,
+// radius, mass, total and fluctuating velocity, spin, images, unwrapped
+// position, net force and torque) and contacts_STEP.csv, and snapshots.csv
+// listing step, time and the cell of each.
 #include <filesystem>
 
 #include "grainlog/reanalysis/snapshot_export.h"
@@ -19,12 +21,12 @@ class CsvExporter : public SnapshotExporter {
     const log::StateRecord& s = v.state();
     const std::string grains = stepName("grains_", s.step, ".csv"), contacts = stepName("contacts_", s.step, ".csv");
     TextFile g(dir_ + "/" + grains);
-    g.write("id,x,y,radius,mass,vx,vy,ux,uy,spin,image_x,image_y,x_unwrapped,y_unwrapped\n");
+    g.write("id,x,y,radius,mass,vx,vy,ux,uy,spin,image_x,image_y,x_unwrapped,y_unwrapped,fx,fy,torque\n");
     for (size_t k = 0; k < v.grainCount(); ++k) {
       const Vec2 r = v.position(k), vel = v.velocity(k), w = v.unwrapped(k);
-      g.print("%u,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%d,%d,%.17g,%.17g\n", s.id[k], r[0], r[1],
-              s.radius[k], s.mass[k], vel[0], vel[1], s.ux[k], s.uy[k], s.spin[k], s.image_x[k], s.image_y[k], w[0],
-              w[1]);
+      g.print("%u,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%d,%d,%.17g,%.17g,%.17g,%.17g,%.17g\n", s.id[k],
+              r[0], r[1], s.radius[k], s.mass[k], vel[0], vel[1], s.ux[k], s.uy[k], s.spin[k], s.image_x[k],
+              s.image_y[k], w[0], w[1], s.fx[k], s.fy[k], s.torque[k]);
     }
     g.close();
     TextFile c(dir_ + "/" + contacts);

@@ -1,7 +1,8 @@
 // ParaView and VTK: two series, grains.pvd and contacts.pvd, with per
 // snapshot grains_STEP.vtu (a vertex per grain with radius, diameter,
-// velocity, fluctuating velocity, spin and id; show them with a Sphere
-// glyph scaled by `diameter`) and contacts_STEP.vtu (one line per contact,
+// velocity, fluctuating velocity, spin, force, torque and id; show them
+// with a Sphere glyph scaled by `diameter`; the cell's sides and their
+// rates as field data `cell` and `cell_rate`) and contacts_STEP.vtu (one line per contact,
 // from a grain to its partner's nearest image, with normal_force,
 // tangential_force and sliding). Binary XML: every array in one raw
 // appended block after the header (VTK's "appended" format, UInt64 sizes).
@@ -50,20 +51,28 @@ class VtuWriter {
                   "<DataArray type=\"%s\" Name=\"%s\" NumberOfComponents=\"%d\" format=\"appended\" offset=\"%zu\"/>\n",
                   vtkType<T>(), name.c_str(), components, appended_.size());
     sections_[section] += entry;
-    const uint64_t bytes = values.size() * sizeof(T);
-    const char* size = reinterpret_cast<const char*>(&bytes);
-    appended_.insert(appended_.end(), size, size + sizeof bytes);
-    const char* data = reinterpret_cast<const char*>(values.data());
-    appended_.insert(appended_.end(), data, data + bytes);
+    append(values);
+  }
+
+  // A whole-dataset array of one tuple (VTK's FieldData).
+  void addField(const std::string& name, const std::vector<double>& values) {
+    char entry[256];
+    std::snprintf(entry, sizeof entry,
+                  "<DataArray type=\"Float64\" Name=\"%s\" NumberOfTuples=\"1\" NumberOfComponents=\"%zu\" "
+                  "format=\"appended\" offset=\"%zu\"/>\n",
+                  name.c_str(), values.size(), appended_.size());
+    sections_["field_data"] += entry;
+    append(values);
   }
 
   void write(const std::string& path, size_t points, size_t cells, const std::string& point_attributes,
              const std::string& cell_attributes) const {
     TextFile f(path);
-    f.print(
+    f.write(
         "<?xml version=\"1.0\"?>\n<VTKFile type=\"UnstructuredGrid\" version=\"1.0\" byte_order=\"LittleEndian\" "
-        "header_type=\"UInt64\">\n<UnstructuredGrid>\n<Piece NumberOfPoints=\"%zu\" NumberOfCells=\"%zu\">\n",
-        points, cells);
+        "header_type=\"UInt64\">\n<UnstructuredGrid>\n");
+    if (!section("field_data").empty()) f.write("<FieldData>\n" + section("field_data") + "</FieldData>\n");
+    f.print("<Piece NumberOfPoints=\"%zu\" NumberOfCells=\"%zu\">\n", points, cells);
     f.write("<Points>\n" + section("points") + "</Points>\n");
     f.write("<PointData " + point_attributes + ">\n" + section("point_data") + "</PointData>\n");
     f.write("<CellData " + cell_attributes + ">\n" + section("cell_data") + "</CellData>\n");
@@ -75,6 +84,14 @@ class VtuWriter {
   }
 
  private:
+  template <typename T>
+  void append(const std::vector<T>& values) {
+    const uint64_t bytes = values.size() * sizeof(T);
+    const char* size = reinterpret_cast<const char*>(&bytes);
+    appended_.insert(appended_.end(), size, size + sizeof bytes);
+    const char* data = reinterpret_cast<const char*>(values.data());
+    appended_.insert(appended_.end(), data, data + bytes);
+  }
   std::string section(const std::string& name) const {
     const auto it = sections_.find(name);
     return it == sections_.end() ? std::string() : it->second;
@@ -93,13 +110,14 @@ std::vector<double> flat(const std::vector<Vec2>& points) {
 void writeGrains(const SnapshotView& v, const std::string& path) {
   const size_t n = v.grainCount();
   const log::StateRecord& s = v.state();
-  std::vector<Vec2> position, velocity, fluctuating;
+  std::vector<Vec2> position, velocity, fluctuating, force;
   std::vector<double> diameter;
   std::vector<int64_t> connectivity, offsets;
   for (size_t k = 0; k < n; ++k) {
     position.push_back(v.position(k));
     velocity.push_back(v.velocity(k));
     fluctuating.push_back({s.ux[k], s.uy[k]});
+    force.push_back({s.fx[k], s.fy[k]});
     diameter.push_back(2.0 * s.radius[k]);
     connectivity.push_back(static_cast<int64_t>(k));
     offsets.push_back(static_cast<int64_t>(k + 1));
@@ -111,7 +129,11 @@ void writeGrains(const SnapshotView& v, const std::string& path) {
   w.add("point_data", "velocity", 3, flat(velocity));
   w.add("point_data", "fluctuating_velocity", 3, flat(fluctuating));
   w.add("point_data", "spin", 1, s.spin);
+  w.add("point_data", "force", 3, flat(force));
+  w.add("point_data", "torque", 1, s.torque);
   w.add("point_data", "id", 1, s.id);
+  w.addField("cell", {s.cell.h[0], s.cell.h[1]});
+  w.addField("cell_rate", {s.cell.hdot[0], s.cell.hdot[1]});
   w.add("cells", "connectivity", 1, connectivity);
   w.add("cells", "offsets", 1, offsets);
   w.add("cells", "types", 1, std::vector<uint8_t>(n, 1));  // VTK_VERTEX
