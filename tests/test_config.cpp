@@ -282,6 +282,13 @@ TEST(ConfigKeys, EveryNumberKeyIsCheckedAtItsBoundsAsTheTableSays) {
       EXPECT_TRUE(refuses(outside, integer ? std::to_string(static_cast<int64_t>(outside)) : formatNumber(outside)));
     }
     if (!integer) EXPECT_TRUE(refuses(std::nan(""), "nan"));
+    // The values every option meets: each one its check refuses, validate refuses naming the key.
+    for (const double value : {std::nan(""), kUnbounded, -kUnbounded, 0.0, -1.0, 1e300}) {
+      if (integer && !std::isfinite(value)) continue;  // no integer holds them
+      if (integer && std::fabs(value) > 9e18) continue;
+      if (!numberProblem(key, value)) continue;
+      EXPECT_TRUE(refuses(value, integer ? std::to_string(static_cast<int64_t>(value)) : formatNumber(value)));
+    }
   }
 }
 
