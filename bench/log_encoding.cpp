@@ -50,7 +50,7 @@ int main(int argc, char** argv) {
     std::printf("force mantissa bits,bytes/event (events section),bytes/event (with the whole block header)\n");
     for (int k = 0; k < 4; ++k)
       std::printf("%d,%.3f,%.3f\n", bits_options[k], stored[k] / events,
-                  (stored[k] + blocks * static_cast<double>(kBlockHeaderBytes)) / events);
+                  (stored[k] + blocks * static_cast<double>(blockHeaderBytes(kStreamFormatMajor))) / events);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "%s\n", e.what());
     return 1;

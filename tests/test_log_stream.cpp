@@ -284,8 +284,9 @@ TEST(LogStream, NewerMajorVersionIsRefusedByName) {
   const SmallStream s = writeSmallStream("newer.glog");
   std::vector<uint8_t> bytes = readBytes(s.path);
   bytes[4] = static_cast<uint8_t>(kStreamFormatMajor + 1);  // major version of the first block
-  const uint32_t header_crc = static_cast<uint32_t>(crc32(0L, bytes.data(), 44));
-  for (int k = 0; k < 4; ++k) bytes[44 + k] = static_cast<uint8_t>(header_crc >> (8 * k));
+  const size_t crc_at = blockHeaderBytes(kStreamFormatMajor) - 4;
+  const uint32_t header_crc = static_cast<uint32_t>(crc32(0L, bytes.data(), static_cast<uInt>(crc_at)));
+  for (size_t k = 0; k < 4; ++k) bytes[crc_at + k] = static_cast<uint8_t>(header_crc >> (8 * k));
   writeBytes(s.path, bytes, bytes.size());
   StreamEnd end;
   EXPECT_TRUE(readEventBlocks(s.path, end).empty());

@@ -79,11 +79,11 @@ TEST_F(Refusals, ADamagedStreamIsRefusedByEveryAnalysisWithItsOffset) {
   const uint64_t target = offsets[offsets.size() * 6 / 10];
   {
     std::fstream f(damaged + "/stream.glog", std::ios::in | std::ios::out | std::ios::binary);
-    f.seekg(static_cast<std::streamoff>(target + grainlog::log::kBlockHeaderBytes + 3));
+    f.seekg(static_cast<std::streamoff>(target + grainlog::log::blockHeaderBytes(grainlog::log::kStreamFormatMajor) + 3));
     char byte = 0;
     f.read(&byte, 1);
     byte = static_cast<char>(byte ^ 0x5A);
-    f.seekp(static_cast<std::streamoff>(target + grainlog::log::kBlockHeaderBytes + 3));
+    f.seekp(static_cast<std::streamoff>(target + grainlog::log::blockHeaderBytes(grainlog::log::kStreamFormatMajor) + 3));
     f.write(&byte, 1);
   }
   for (const std::string& command : analyses(damaged, dir_.string())) {

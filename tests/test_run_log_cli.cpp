@@ -11,6 +11,8 @@
 #include <vector>
 
 #include "fixture_logs.h"
+#include "grainlog/log_format/block_stream.h"
+#include "grainlog/log_format/run_id.h"
 #include "grainlog/log_format/run_log.h"
 #include "grainlog/log_format/state_file.h"
 #include "program_runner.h"
@@ -140,6 +142,75 @@ TEST_F(RunLog, ResumeAfterAStopIsBitIdenticalInBothPhases) {
   ASSERT_EQ(sim(prepare + "--run.max_steps=33333 --output.dir=" + out("p_split")).exit_code, 0);
   ASSERT_EQ(sim("--resume " + out("p_split") + " --run.max_steps=60000").exit_code, 0);
   expectSameLog("p_whole", "p_split");
+}
+
+namespace {
+
+// Rewrites the log in `dir` as stream format 1 wrote it: 48-byte block
+// headers with the run id's low 32 bits as tag, and the header saying so.
+void toStreamFormatOne(const fs::path& dir) {
+  namespace log = grainlog::log;
+  log::RunHeader header = log::readRunHeader((dir / "header.h5").string());
+  header.stream_format_version = {1, 1};
+  log::writeRunHeader((dir / "header.h5").string(), header);
+  const std::string stream = (dir / "stream.glog").string(), older = stream + ".format1";
+  {
+    log::BlockReader reader(stream);
+    log::BlockWriter writer(older, log::streamTagOf(header.run_id, 1), 1);
+    log::BlockInfo info;
+    std::vector<uint8_t> payload;
+    while (reader.next(info, payload)) writer.append(info.type, info.first_step, info.last_step, payload);
+    ASSERT_EQ(reader.end().kind, log::StreamEnd::kClean) << reader.end().message;
+  }
+  fs::rename(older, stream);
+}
+
+}  // namespace
+
+// A block carries the whole run id: a stream whose tags agree with the
+// header's id in their low 32 bits only (a 1 in 2^32 chance for another
+// run's stream in format 1) is another run's.
+TEST_F(RunLog, ABlockWhoseIdAgreesInItsLow32BitsOnlyIsAnotherRuns) {
+  namespace log = grainlog::log;
+  ASSERT_EQ(sim(biaxial("run") + " --run.max_steps=3000").exit_code, 0);
+  const std::string stream = (dir_ / "run" / "stream.glog").string();
+  const uint64_t tag = log::streamTagOf(log::readRunHeader(out("run") + "/header.h5").run_id, 2);
+  {
+    log::BlockReader reader(stream);
+    log::BlockWriter writer(stream + ".other", tag ^ (uint64_t{1} << 40), 2);
+    log::BlockInfo info;
+    std::vector<uint8_t> payload;
+    while (reader.next(info, payload)) writer.append(info.type, info.first_step, info.last_step, payload);
+  }
+  fs::rename(stream + ".other", stream);
+  const log::StreamEnd end = log::RunLogReader(out("run")).scan([](const log::BlockInfo&, const log::IntervalRecord&) {});
+  EXPECT_EQ(end.kind, log::StreamEnd::kCorrupt);
+  EXPECT_NE(end.message.find("of another run than"), std::string::npos) << end.message;
+  EXPECT_EQ(end.offset, 0u);
+}
+
+// A log of stream format 1 reads as it did, and a run resumed from it goes
+// on in format 1: the format-1 copy of a run stopped early, resumed, holds
+// the bytes of the format-1 copy of the run made whole.
+TEST_F(RunLog, AStreamOfFormatOneReadsAndResumesInItsFormat) {
+  ASSERT_EQ(sim(biaxial("whole")).exit_code, 0);
+  ASSERT_EQ(sim(biaxial("split") + " --run.max_steps=9321").exit_code, 0);
+  const size_t format_two_bytes = fs::file_size(dir_ / "whole" / "stream.glog");
+  toStreamFormatOne(dir_ / "whole");
+  toStreamFormatOne(dir_ / "split");
+  EXPECT_LT(fs::file_size(dir_ / "whole" / "stream.glog"), format_two_bytes);  // 4 bytes less a block
+  const Result resumed = sim("--resume " + out("split") + " --run.max_steps=100000000");
+  ASSERT_EQ(resumed.exit_code, 0) << resumed.output;
+  expectSameLog("whole", "split");
+  grainlog::log::BlockReader reader((dir_ / "split" / "stream.glog").string());
+  grainlog::log::BlockInfo info;
+  std::vector<uint8_t> payload;
+  size_t blocks = 0;
+  for (; reader.next(info, payload); ++blocks) EXPECT_EQ(info.format_major, 1) << "block at " << info.offset;
+  EXPECT_GT(blocks, 3u);
+  const grainlog::log::RunLogReader log(out("split"));
+  EXPECT_EQ(log.scan([](const grainlog::log::BlockInfo&, const grainlog::log::IntervalRecord&) {}).kind,
+            grainlog::log::StreamEnd::kClean);
 }
 
 // The fast preparation's steering and the loading schedule keep no state

@@ -28,8 +28,10 @@ std::string ioError(const std::string& path, const char* what) {
 
 }  // namespace
 
-BlockWriter::BlockWriter(const std::string& path, uint32_t run_tag, int64_t truncate_to)
-    : path_(path), run_tag_(run_tag) {
+BlockWriter::BlockWriter(const std::string& path, uint64_t run_tag, int format_major, int64_t truncate_to)
+    : path_(path), run_tag_(run_tag), format_major_(format_major) {
+  GRAINLOG_ASSERT(format_major == 1 || format_major == kStreamFormatMajor, "a stream format this build writes");
+  GRAINLOG_ASSERT(format_major >= 2 || run_tag <= 0xffffffffu, "a format 1 tag is 32 bits");
   if (truncate_to >= 0 && std::filesystem::exists(path))
     std::filesystem::resize_file(path, static_cast<uintmax_t>(truncate_to));
   file_ = std::fopen(path.c_str(), "ab");
@@ -57,8 +59,8 @@ void BlockWriter::append(RecordType type, int64_t first_step, int64_t last_step,
   }
   ByteWriter h;
   h.putU32(kMagic);
-  h.putU16(kStreamFormatMajor);
-  h.putU16(kStreamFormatMinor);
+  h.putU16(static_cast<uint16_t>(format_major_));
+  h.putU16(format_major_ == kStreamFormatMajor ? kStreamFormatMinor : 1);
   h.putU16(static_cast<uint16_t>(type));
   h.putU16(encoding);
   h.putU32(static_cast<uint32_t>(stored->size()));
@@ -66,13 +68,18 @@ void BlockWriter::append(RecordType type, int64_t first_step, int64_t last_step,
   h.putU32(crc(stored->data(), stored->size()));
   h.putI64(first_step);
   h.putI64(last_step);
-  h.putU32(run_tag_);
+  if (format_major_ >= 2)
+    h.putU64(run_tag_);
+  else
+    h.putU32(static_cast<uint32_t>(run_tag_));
   h.putU32(crc(h.bytes().data(), h.bytes().size()));
-  if (std::fwrite(h.bytes().data(), 1, kBlockHeaderBytes, file_) != kBlockHeaderBytes ||
+  const size_t header_bytes = blockHeaderBytes(format_major_);
+  GRAINLOG_ASSERT(h.bytes().size() == header_bytes, "a block header of its format's size");
+  if (std::fwrite(h.bytes().data(), 1, header_bytes, file_) != header_bytes ||
       (!stored->empty() && std::fwrite(stored->data(), 1, stored->size(), file_) != stored->size()) ||
       std::fflush(file_) != 0)
     throw FormatError(ioError(path_, "write failed"));
-  size_ += kBlockHeaderBytes + stored->size();
+  size_ += header_bytes + stored->size();
 }
 
 void BlockWriter::sync() {
@@ -98,15 +105,28 @@ bool BlockReader::stop(StreamEnd::Kind kind, uint64_t offset, const std::string&
 
 bool BlockReader::next(BlockInfo& info, std::vector<uint8_t>& payload) {
   if (done_) return false;
-  uint8_t header[kBlockHeaderBytes];
-  const size_t got = std::fread(header, 1, kBlockHeaderBytes, file_);
-  if (got == 0) return stop(StreamEnd::kClean, offset_, "end of stream");
-  if (got < kBlockHeaderBytes)
+  // The first 8 bytes (magic and version) say how long the header is.
+  uint8_t header[blockHeaderBytes(kStreamFormatMajor)];
+  constexpr size_t kLead = 8;
+  const size_t lead = std::fread(header, 1, kLead, file_);
+  if (lead == 0) return stop(StreamEnd::kClean, offset_, "end of stream");
+  if (lead < kLead) return stop(StreamEnd::kTruncated, offset_, "incomplete block header (interrupted write)");
+  ByteReader v(header, kLead, path_);
+  const uint32_t magic = v.getU32();
+  const uint16_t major = v.getU16();
+  v.getU16();  // minor: any minor of a major we read
+  if (magic != kMagic || major == 0)
+    return stop(StreamEnd::kCorrupt, offset_, "block header fails its checksum (damaged data)");
+  // A major this build does not know has a header whose size and checksum
+  // it cannot know either: a newer stream, or a damaged version field.
+  if (major > kStreamFormatMajor)
+    return stop(StreamEnd::kNewerVersion, offset_,
+                "stream format " + std::to_string(major) + ".x is newer than this build reads (" +
+                    std::to_string(kStreamFormatMajor) + ".x; or its block header is damaged); use a newer grainlog");
+  const size_t header_bytes = blockHeaderBytes(major);
+  if (std::fread(header + kLead, 1, header_bytes - kLead, file_) < header_bytes - kLead)
     return stop(StreamEnd::kTruncated, offset_, "incomplete block header (interrupted write)");
-  ByteReader h(header, kBlockHeaderBytes, path_);
-  const uint32_t magic = h.getU32();
-  const uint16_t major = h.getU16();
-  h.getU16();  // minor: any minor of our major reads
+  ByteReader h(header + kLead, header_bytes - kLead, path_);
   const uint16_t type = h.getU16();
   const uint16_t encoding = h.getU16();
   const uint32_t stored = h.getU32();
@@ -114,21 +134,17 @@ bool BlockReader::next(BlockInfo& info, std::vector<uint8_t>& payload) {
   const uint32_t payload_crc = h.getU32();
   const int64_t first = h.getI64();
   const int64_t last = h.getI64();
-  const uint32_t run_tag = h.getU32();
+  const uint64_t run_tag = major >= 2 ? h.getU64() : h.getU32();
   const uint32_t header_crc = h.getU32();
   // A complete header that fails its checksum is damage: a killed writer
   // leaves a short file, never wrong bytes.
-  if (magic != kMagic || header_crc != crc(header, kBlockHeaderBytes - 4))
+  if (header_crc != crc(header, header_bytes - 4))
     return stop(StreamEnd::kCorrupt, offset_, "block header fails its checksum (damaged data)");
-  if (major > kStreamFormatMajor)
-    return stop(StreamEnd::kNewerVersion, offset_,
-                "stream format " + std::to_string(major) + ".x is newer than this build reads (" +
-                    std::to_string(kStreamFormatMajor) + ".x); use a newer grainlog");
   // zlib expands at most ~1032:1; anything claiming more is not ours.
   if (stored > kMaxPayload || raw > kMaxPayload || (encoding != kEncodingRaw && encoding != kEncodingZlib) ||
       (encoding == kEncodingZlib && raw > 1032ull * stored + 64))
     return stop(StreamEnd::kCorrupt, offset_, "block header holds impossible sizes");
-  if (offset_ + kBlockHeaderBytes + stored > file_size_)
+  if (offset_ + header_bytes + stored > file_size_)
     return stop(StreamEnd::kTruncated, offset_, "incomplete block payload (interrupted write)");
   std::vector<uint8_t> buffer(stored);
   if (std::fread(buffer.data(), 1, stored, file_) != stored)
@@ -144,8 +160,8 @@ bool BlockReader::next(BlockInfo& info, std::vector<uint8_t>& payload) {
     if (stored != raw) return stop(StreamEnd::kCorrupt, offset_, "raw block with inconsistent sizes");
     payload.swap(buffer);
   }
-  info = {static_cast<RecordType>(type), first, last, offset_, stored, raw, run_tag};
-  offset_ += kBlockHeaderBytes + stored;
+  info = {static_cast<RecordType>(type), first, last, offset_, stored, raw, run_tag, major};
+  offset_ += header_bytes + stored;
   return true;
 }
 

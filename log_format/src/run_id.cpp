@@ -137,11 +137,12 @@ std::string macroSeriesDigest(const std::vector<MacroRow>& rows) {
   return hexOf(crc.checksum());
 }
 
-uint32_t streamTagOf(const std::string& run_id) {
+uint64_t streamTagOf(const std::string& run_id, int stream_major) {
   if (run_id.empty()) return 0;
   if (run_id.size() != 16 || !std::all_of(run_id.begin(), run_id.end(), [](char c) { return std::isxdigit(c); }))
     throw FormatError("run id '" + run_id + "' is not 16 hex digits");
-  const auto tag = static_cast<uint32_t>(std::stoull(run_id, nullptr, 16));
+  const uint64_t id = std::stoull(run_id, nullptr, 16);
+  const uint64_t tag = stream_major >= 2 ? id : (id & 0xffffffffu);
   return tag != 0 ? tag : 1u;
 }
 

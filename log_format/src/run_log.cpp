@@ -46,9 +46,9 @@ std::string snapshotPath(const std::string& dir, int64_t step) {
   return dir + name;
 }
 
-std::string hexTag(uint32_t tag) {
-  char text[9];
-  std::snprintf(text, sizeof text, "%08x", tag);
+std::string hexTag(uint64_t tag, int stream_major) {
+  char text[17];
+  std::snprintf(text, sizeof text, stream_major >= 2 ? "%016llx" : "%08llx", static_cast<unsigned long long>(tag));
   return text;
 }
 
@@ -65,7 +65,7 @@ void writeRunHeader(const std::string& path, const RunHeader& h) {
   h5::writeFileAtomically(path, [&](hid_t root) {
     h5::writeStringAttribute(root, "format", kHeaderFormat);
     h5::writeAttribute(root, "format_version", std::array<int32_t, 2>{kLogFormatMajor, kLogFormatMinor});
-    h5::writeAttribute(root, "stream_format_version", std::array<int32_t, 2>{kStreamFormatMajor, kStreamFormatMinor});
+    h5::writeAttribute(root, "stream_format_version", h.stream_format_version);
     h5::writeAttribute(root, "state_format_version", std::array<int32_t, 2>{kStateFormatMajor, kStateFormatMinor});
     h5::writeStringAttribute(root, "program_version", h.program_version);
     if (!h.run_id.empty()) {
@@ -98,7 +98,7 @@ RunHeader readRunHeader(const std::string& path) {
   if (h5::hasAttribute(root, "run_id")) {  // run log 1.1
     h.run_id = h5::readStringAttribute(root, "run_id", path);
     try {
-      streamTagOf(h.run_id);
+      streamTagOf(h.run_id, kStreamFormatMajor);
     } catch (const FormatError& e) {
       throw FormatError(path + ": " + e.what());
     }
@@ -111,6 +111,12 @@ RunHeader readRunHeader(const std::string& path) {
       throw FormatError(path + ": run id definition " + std::to_string(h.run_id_definition) +
                         " is not one this reader knows (1 to " + std::to_string(kRunIdDefinition) + ")");
   }
+  h.stream_format_version = {1, 0};
+  if (h5::hasAttribute(root, "stream_format_version"))
+    h5::readAttribute(root, "stream_format_version", path, h.stream_format_version);
+  if (h.stream_format_version[0] < 1 || h.stream_format_version[0] > kStreamFormatMajor)
+    throw FormatError(path + ": stream format " + std::to_string(h.stream_format_version[0]) +
+                      ".x is not one this build reads (1.x to " + std::to_string(kStreamFormatMajor) + ".x)");
   if (h5::hasAttribute(root, "config_reference"))  // added in 1.0's development; optional
     h.config_reference = h5::readStringAttribute(root, "config_reference", path);
   h.seed = h5::readAttribute<int64_t>(root, "seed", path);
@@ -136,7 +142,7 @@ ResumePoint resumePoint(const std::string& stream_path, int64_t step,
     const IntervalRecord block = decodeInterval(payload, info.first_step, info.last_step, stream_path);
     const bool drops = drop_row && std::any_of(block.macro.begin(), block.macro.end(), drop_row);
     if (info.last_step < step || (info.last_step == step && !drops)) {
-      point.keep_bytes = info.offset + kBlockHeaderBytes + info.stored_bytes;
+      point.keep_bytes = info.end();
       point.block_start_step = info.last_step + 1;
       point.covered = info.last_step == step;
       if (point.covered) break;
@@ -164,8 +170,10 @@ RunLogWriter::RunLogWriter(const std::string& dir, const RunHeader& header)
   fs::create_directories(dir + "/snapshots");
   RunHeader stamped = header;
   stamped.run_id = run_id_;
+  stamped.stream_format_version = {kStreamFormatMajor, kStreamFormatMinor};
   writeRunHeader(headerPathOf(dir), stamped);
-  stream_ = std::make_unique<BlockWriter>(streamPathOf(dir), streamTagOf(run_id_), 0);
+  stream_ = std::make_unique<BlockWriter>(streamPathOf(dir), streamTagOf(run_id_, kStreamFormatMajor),
+                                          kStreamFormatMajor, 0);
   snapshots_ = std::make_unique<SnapshotWorker>([this] { stream_->sync(); });
 }
 
@@ -187,8 +195,10 @@ RunLogWriter::RunLogWriter(const std::string& dir, const ResumePoint& from) : di
     if (name.find(".tmp") != std::string::npos || (snapshotStepOf(name, step) && step > from.step))
       fs::remove(entry.path());
   }
-  stream_ =
-      std::make_unique<BlockWriter>(streamPathOf(dir), streamTagOf(run_id_), static_cast<int64_t>(from.keep_bytes));
+  // A log goes on in its own stream format.
+  const int stream_major = header.stream_format_version[0];
+  stream_ = std::make_unique<BlockWriter>(streamPathOf(dir), streamTagOf(run_id_, stream_major), stream_major,
+                                          static_cast<int64_t>(from.keep_bytes));
   snapshots_ = std::make_unique<SnapshotWorker>([this] { stream_->sync(); });
   block_start_step_ = from.block_start_step;
   pending_events_ = from.pending_events;

@@ -21,7 +21,7 @@ from . import events as _events
 from . import macro as _macro
 from .errors import FormatError, NoSuchRunError, NotALogError, RunStartingError, UnfinishedRunWarning
 from .snapshots import RunOfSnapshots, SnapshotList
-from .stream import INTERVAL, Block, Cursor, Stream, StreamEnd, stream_tag
+from .stream import INTERVAL, Block, Cursor, Stream, StreamEnd
 from .values import Value, ini_values, reference_defaults, scalar
 
 LOG_FORMAT = "grainlog-run-log"
@@ -122,7 +122,7 @@ class RunLog:
         if self.run_id is not None and not (len(self.run_id) == 16 and
                                             all(c in "0123456789abcdefABCDEF" for c in self.run_id)):
             raise FormatError("%s: run_id %r is not 16 hex digits" % (header, self.run_id), header)
-        self.stream = Stream(os.path.join(directory, "stream.glog"), stream_tag(self.run_id))
+        self.stream = Stream(os.path.join(directory, "stream.glog"), self.run_id, check_tags=self.run_id is not None)
         self.snapshots = SnapshotList(directory, self._eps1_of_steps,
                                       RunOfSnapshots(header, self.run_id, self.radius, self.mass))
         self._macro_cache: Optional[np.ndarray] = None

@@ -1,5 +1,7 @@
 """stream.glog, decoded from its specification (log_format/FORMAT.md): a
-sequence of blocks, each a 48-byte header and a checksummed payload.
+sequence of blocks, each a header (52 bytes in stream format 2, with the
+whole run id as its tag; 48 in format 1, with the id's low 32 bits) and a
+checksummed payload.
 
 Every header and payload checksum is verified. What the reader allocates is
 bounded by the file: a block whose stored length runs past the end of the
@@ -12,9 +14,12 @@ from typing import Iterator, NamedTuple, Optional
 
 from .errors import FormatError
 
-BLOCK_HEADER = struct.Struct("<4sHHHHIIIqqII")  # 48 bytes
+BLOCK_LEAD = struct.Struct("<4sHH")  # magic, major, minor: the header's size follows from the major
+BLOCK_HEADERS = {1: struct.Struct("<4sHHHHIIIqqII"),  # 48 bytes: a 32-bit tag
+                 2: struct.Struct("<4sHHHHIIIqqQI")}  # 52 bytes: the whole run id
+BLOCK_HEADER = BLOCK_HEADERS[2]  # the format this reader's engine writes
 MAGIC = b"GLBK"
-READABLE_MAJOR = 1
+READABLE_MAJOR = 2
 MAX_PAYLOAD = 1 << 30  # the C++ reader's bound on a block's stored and raw sizes
 INTERVAL = 1  # record type: slip events and macro samples
 ZLIB = 1
@@ -113,23 +118,24 @@ class Cursor:
         return _inflate(body, raw_size, self.where + " section")
 
 
-def stream_tag(run_id: Optional[str]) -> int:
-    """The 32 bits of a run id that each of its stream's blocks carries (0:
-    a log from before run ids)."""
+def stream_tag(run_id: Optional[str], major: int = READABLE_MAJOR) -> int:
+    """The tag of a run id that each block of a stream of format `major`
+    carries: the whole id in format 2, its low 32 bits in format 1 (never 0;
+    0: a log from before run ids)."""
     if not run_id:
         return 0
-    tag = int(run_id, 16) & 0xFFFFFFFF
+    tag = int(run_id, 16) if major >= 2 else int(run_id, 16) & 0xFFFFFFFF
     return tag if tag else 1
 
 
 class Stream:
-    """The blocks of one stream.glog file; with `run_tag`, every block must
-    carry it (stream_tag of the header's run id), or the stream is another
-    run's."""
+    """The blocks of one stream.glog file; with `run_id`, every block must
+    carry its tag (stream_tag of the header's run id in the block's format),
+    or the stream is another run's."""
 
-    def __init__(self, path: str, run_tag: Optional[int] = None):
+    def __init__(self, path: str, run_id: Optional[str] = None, check_tags: bool = False):
         self.path = path
-        self.run_tag = run_tag
+        self.run_id, self.check_tags = run_id, check_tags
 
     def _read(self) -> bytes:
         """The file's bytes; none where the engine has not created it yet (a
@@ -152,23 +158,33 @@ class Stream:
         self.end = None
         try:
             while offset < len(data):
-                if offset + BLOCK_HEADER.size > len(data):
+                if offset + BLOCK_LEAD.size > len(data):
                     self.end = StreamEnd("truncated", offset, last_step)
                     return
-                fields = BLOCK_HEADER.unpack_from(data, offset)
-                magic, major, _, kind, encoding, stored, raw, crc, first, last, tag, header_crc = fields
+                magic, major, _ = BLOCK_LEAD.unpack_from(data, offset)
                 where = "%s: block at byte %d" % (self.path, offset)
-                if magic != MAGIC or zlib.crc32(data[offset:offset + 44]) != header_crc:
+                if magic != MAGIC or major == 0:
                     raise _Damage(offset, "damaged header")
                 if major > READABLE_MAJOR:
-                    raise FormatError("%s: stream format %d is newer than this reader" % (where, major), self.path,
-                                      offset)
-                if self.run_tag is not None and tag != self.run_tag:
-                    raise _Damage(offset, "of another run than the header (stream tag %08x, the header's %08x): "
-                                          "the header or the stream is another run's" % (tag, self.run_tag))
+                    raise FormatError("%s: stream format %d is newer than this reader (or its block header is "
+                                      "damaged)" % (where, major), self.path, offset)
+                header = BLOCK_HEADERS[major]
+                if offset + header.size > len(data):
+                    self.end = StreamEnd("truncated", offset, last_step)
+                    return
+                fields = header.unpack_from(data, offset)
+                _, _, _, kind, encoding, stored, raw, crc, first, last, tag, header_crc = fields
+                if zlib.crc32(data[offset:offset + header.size - 4]) != header_crc:
+                    raise _Damage(offset, "damaged header")
+                expected = stream_tag(self.run_id, major)
+                if self.check_tags and tag != expected:
+                    digits = 16 if major >= 2 else 8
+                    raise _Damage(offset, "of another run than the header (stream tag %0*x, the header's %0*x): "
+                                          "the header or the stream is another run's" %
+                                  (digits, tag, digits, expected))
                 if stored > MAX_PAYLOAD or raw > MAX_PAYLOAD or encoding not in (0, ZLIB):
                     raise _Damage(offset, "impossible sizes or encoding in a header that passes its checksum")
-                start = offset + BLOCK_HEADER.size
+                start = offset + header.size
                 if start + stored > len(data):
                     self.end = StreamEnd("truncated", offset, last_step)
                     return

@@ -33,7 +33,7 @@ def rewrite_block(path, offset, payload, raw_size=None, encoding=0):
     fields[4], fields[5], fields[6] = encoding, len(payload), len(payload) if raw_size is None else raw_size
     fields[7] = zlib.crc32(payload)
     header = bytearray(BLOCK_HEADER.pack(*fields))
-    header[44:48] = struct.pack("<I", zlib.crc32(bytes(header[:44])))
+    header[-4:] = struct.pack("<I", zlib.crc32(bytes(header[:-4])))
     open(path, "wb").write(bytes(data[:offset] + header + payload + data[old_end:]))
 
 
@@ -101,7 +101,7 @@ def test_a_block_length_past_the_end_of_a_finished_run_is_damage(log_dir, copy_o
     fields = list(BLOCK_HEADER.unpack_from(data, last.offset))
     fields[5] = 500_000_000  # stored bytes, with a valid header checksum
     header = bytearray(BLOCK_HEADER.pack(*fields))
-    header[44:48] = struct.pack("<I", zlib.crc32(bytes(header[:44])))
+    header[-4:] = struct.pack("<I", zlib.crc32(bytes(header[:-4])))
     data[last.offset:last.offset + BLOCK_HEADER.size] = header
     open(stream, "wb").write(bytes(data))
     with pytest.raises(grainlog.FormatError, match="short of the finished run's final step"):
@@ -117,14 +117,33 @@ def test_a_block_of_another_run_is_refused(log_dir, copy_of):
     second = blocks(foreign)[1]
     data = bytearray(open(stream, "rb").read())
     fields = list(BLOCK_HEADER.unpack_from(data, second.offset))
-    fields[10] ^= 1  # the run tag, with a valid header checksum: a block another run wrote
+    fields[10] ^= 1 << 40  # the run id's high half, with a valid header checksum: a block another run wrote
     header = bytearray(BLOCK_HEADER.pack(*fields))
-    header[44:48] = struct.pack("<I", zlib.crc32(bytes(header[:44])))
+    header[-4:] = struct.pack("<I", zlib.crc32(bytes(header[:-4])))
     data[second.offset:second.offset + BLOCK_HEADER.size] = header
     open(stream, "wb").write(bytes(data))
     with pytest.raises(grainlog.FormatError, match="block at byte %d: of another run" % second.offset) as caught:
         grainlog.open_log(foreign).events()
     assert caught.value.offset == second.offset
+
+
+def test_a_stream_of_format_one_still_reads(log_dir, copy_of):
+    """Format 1's 48-byte blocks carry the run id's low 32 bits."""
+    older = copy_of(log_dir, "format1")
+    stream = os.path.join(older, "stream.glog")
+    data = open(stream, "rb").read()
+    run_id = grainlog.open_log(log_dir).run_id
+    out = bytearray()
+    for b in blocks(older):
+        fields = list(BLOCK_HEADER.unpack_from(data, b.offset))
+        fields[1], fields[2], fields[10] = 1, 1, int(run_id, 16) & 0xFFFFFFFF
+        header = bytearray(grainlog.stream.BLOCK_HEADERS[1].pack(*fields))
+        header[-4:] = struct.pack("<I", zlib.crc32(bytes(header[:-4])))
+        out += header + data[b.offset + BLOCK_HEADER.size:b.offset + BLOCK_HEADER.size + fields[5]]
+    open(stream, "wb").write(bytes(out))
+    assert len(out) == len(data) - 4 * len(blocks(log_dir))
+    np.testing.assert_array_equal(grainlog.open_log(older).events()["step"], grainlog.open_log(log_dir).events()["step"])
+    assert grainlog.open_log(older).stream_end.state == "complete"
 
 
 def test_a_snapshot_of_another_run_is_refused(log_dir, moving_log_dir, copy_of):

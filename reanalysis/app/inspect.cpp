@@ -47,7 +47,7 @@ LogSummary summarize(const log::RunLogReader& reader) {
   s.end = reader.scan([&](const log::BlockInfo& info, const log::IntervalRecord& block) {
     ++s.blocks;
     s.last_block_step = info.last_step;
-    const double stored = static_cast<double>(log::kBlockHeaderBytes + info.stored_bytes);
+    const double stored = static_cast<double>(log::blockHeaderBytes(info.format_major) + info.stored_bytes);
     const double raw = static_cast<double>(block.event_bytes + block.macro_bytes);
     const double event_share = block.macro.empty() ? 1.0 : block.events.empty() ? 0.0 : block.event_bytes / raw;
     s.event_bytes += stored * event_share;

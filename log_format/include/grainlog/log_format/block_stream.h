@@ -1,6 +1,6 @@
 // An append-only stream of framed, checksummed, compressed blocks (the run
-// log's event and macro stream). Each block is a fixed 48-byte header then
-// its payload:
+// log's event and macro stream). Each block is a fixed header then its
+// payload; in stream format 2 the header is 52 bytes:
 //
 //   offset size field
 //   0      4    magic "GLBK"
@@ -9,8 +9,12 @@
 //   12     4    stored payload bytes, 4 raw payload bytes
 //   20     4    CRC-32 of the stored payload
 //   24     8    first step, 8 last step covered by the block
-//   40     4    the run's stream tag (run_id.h; 0: a log from before run ids)
-//   44     4    CRC-32 of header bytes 0..43
+//   40     8    the run's stream tag (run_id.h: its run id; 0: a log from before run ids)
+//   48     4    CRC-32 of header bytes 0..47
+//
+// Stream format 1 (1.0, 1.1), which readers still read and a resumed log
+// of that format goes on writing, has a 48-byte header: a 4-byte tag at 40
+// (the run id's low 32 bits) and the CRC at 44.
 //
 // A writer killed at any instant leaves at most one incomplete block at the
 // end; the reader stops cleanly before it. A block whose checksums fail is
@@ -24,9 +28,11 @@
 
 namespace grainlog::log {
 
-inline constexpr int kStreamFormatMajor = 1;
-inline constexpr int kStreamFormatMinor = 1;  // 1.1: blocks carry the run's tag
-inline constexpr size_t kBlockHeaderBytes = 48;
+inline constexpr int kStreamFormatMajor = 2;  // 2.0: blocks carry the whole run id (1.1: its low 32 bits)
+inline constexpr int kStreamFormatMinor = 0;
+
+// The block header's size in a stream of format `major` (1 or 2).
+constexpr size_t blockHeaderBytes(int major) { return major >= 2 ? 52 : 48; }
 
 enum class RecordType : uint16_t {
   kInterval = 1,  // slip onsets and macro samples of a range of steps (records.h)
@@ -39,15 +45,20 @@ struct BlockInfo {
   uint64_t offset = 0;        // of the block header in the file
   uint32_t stored_bytes = 0;  // payload as stored
   uint32_t raw_bytes = 0;     // payload decoded
-  uint32_t run_tag = 0;       // the writing run's stream tag (run_id.h)
+  uint64_t run_tag = 0;       // the writing run's stream tag (run_id.h)
+  int format_major = kStreamFormatMajor;
+
+  uint64_t end() const { return offset + blockHeaderBytes(format_major) + stored_bytes; }
 };
 
 class BlockWriter {
  public:
   // Opens `path` for appending; truncate_to >= 0 first cuts the file there
   // (resuming drops what followed the last snapshot). Creates the file.
-  // Every block carries run_tag, the run's stream tag.
-  BlockWriter(const std::string& path, uint32_t run_tag, int64_t truncate_to = -1);
+  // Every block carries run_tag, the run's stream tag, in the block layout
+  // of stream format `format_major` (a resumed log keeps its own).
+  BlockWriter(const std::string& path, uint64_t run_tag, int format_major = kStreamFormatMajor,
+              int64_t truncate_to = -1);
   ~BlockWriter();
   BlockWriter(const BlockWriter&) = delete;
   BlockWriter& operator=(const BlockWriter&) = delete;
@@ -64,7 +75,8 @@ class BlockWriter {
  private:
   std::FILE* file_ = nullptr;
   std::string path_;
-  uint32_t run_tag_ = 0;
+  uint64_t run_tag_ = 0;
+  int format_major_ = kStreamFormatMajor;
   uint64_t size_ = 0;
 };
 

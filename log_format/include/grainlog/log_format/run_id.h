@@ -89,8 +89,9 @@ std::string stateDigest(const StateRecord& state);
 // one run, whatever ids they claim ("" for no rows).
 std::string macroSeriesDigest(const std::vector<MacroRow>& rows);
 
-// The 32 bits of a run id that each stream block carries (never 0; 0 is a
-// block of a log written before run ids). An empty id gives 0.
-uint32_t streamTagOf(const std::string& run_id);
+// The tag of a run id that each block of a stream of format `stream_major`
+// carries: the whole id in format 2, its low 32 bits in format 1; never 0
+// (0 is a block of a log written before run ids). An empty id gives 0.
+uint64_t streamTagOf(const std::string& run_id, int stream_major);
 
 }  // namespace grainlog::log

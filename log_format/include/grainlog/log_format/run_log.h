@@ -39,6 +39,8 @@ struct RunHeader {
   int32_t run_id_definition = kRunIdDefinition;  // 1 in a run log 1.1
   std::string initial_state;                     // stateDigest of the state the run starts from (definition 2)
   std::array<int32_t, 2> format_version{kLogFormatMajor, kLogFormatMinor};  // as read from the file
+  // The stream's format, which its blocks follow (a resumed log keeps it).
+  std::array<int32_t, 2> stream_format_version{kStreamFormatMajor, kStreamFormatMinor};
   int64_t seed = 0;
   double dt = 0.0;
   double mu = 0.0;                         // friction of the biaxial test (slip events' cone)
@@ -179,8 +181,8 @@ RunHeader readRunHeader(const std::string& path);
 
 std::string snapshotPath(const std::string& dir, int64_t step);
 
-// A stream tag as 8 hex digits.
-std::string hexTag(uint32_t tag);
+// A stream tag as hex digits: 16 in stream format 2, 8 in format 1.
+std::string hexTag(uint64_t tag, int stream_major);
 
 template <typename OnBlock>
 StreamEnd RunLogReader::scan(OnBlock on_block) const {
@@ -189,16 +191,17 @@ StreamEnd RunLogReader::scan(OnBlock on_block) const {
   std::vector<uint8_t> payload;
   BlockInfo previous;
   bool first_block = true;
-  const uint32_t run_tag = streamTagOf(header_.run_id);
   while (reader.next(info, payload)) {
     const std::string where = streamPath() + " block at byte " + std::to_string(info.offset);
     if (info.type != RecordType::kInterval) continue;
+    const uint64_t run_tag = streamTagOf(header_.run_id, info.format_major);
     if (info.run_tag != run_tag) {
       StreamEnd foreign;
       foreign.kind = StreamEnd::kCorrupt;
       foreign.offset = info.offset;
-      foreign.message = where + ": of another run than " + headerPath() + " (stream tag " + hexTag(info.run_tag) +
-                        ", the header's " + hexTag(run_tag) + "): the header or the stream is another run's";
+      foreign.message = where + ": of another run than " + headerPath() + " (stream tag " + hexTag(info.run_tag, info.format_major) +
+                        ", the header's " + hexTag(run_tag, info.format_major) +
+                        "): the header or the stream is another run's";
       return foreign;
     }
     if (!first_block && (info.first_step < previous.first_step || info.last_step < previous.last_step)) {
