@@ -118,6 +118,12 @@ target_include_directories(grainlog_key_table_tests PRIVATE ${CMAKE_SOURCE_DIR}/
 target_link_libraries(grainlog_key_table_tests PRIVATE grainlog_campaign grainlog_log_format grainlog_vocabulary
                                                        Boost::program_options GTest::gtest_main)
 gtest_discover_tests(grainlog_key_table_tests DISCOVERY_TIMEOUT 60)
+# The Python reader's copy of what the run id reads of the table
+# (python/grainlog/_config_keys.py), held to what the table prints.
+add_executable(grainlog_python_key_table key_table/python_key_table.cpp)
+target_link_libraries(grainlog_python_key_table PRIVATE grainlog_vocabulary)
+add_test(NAME KeyTable.ThePythonCopyIsCurrent
+         COMMAND bash -c "diff <(\"$<TARGET_FILE:grainlog_python_key_table>\") \"${CMAKE_SOURCE_DIR}/python/grainlog/_config_keys.py\" || { echo 'regenerate it: build/tests/grainlog_python_key_table > python/grainlog/_config_keys.py'; exit 1; }")
 
 # The command-line program, driven as a user would.
 add_executable(grainlog_cli_tests test_cli.cpp test_lammps_example_cli.cpp test_multiscale_cli.cpp test_prepared_run_cli.cpp
@@ -145,7 +151,7 @@ gtest_discover_tests(grainlog_campaign_tests DISCOVERY_TIMEOUT 60
 
 # The Python package (python/grainlog) against the programs on real logs,
 # with Debian's python3, numpy, h5py, pandas, pytest and the clients
-# (MDAnalysis, VTK: scripts/test.sh installs them): from the source tree,
+# (MDAnalysis, VTK: scripts/setup.sh installs them): from the source tree,
 # run in the build folder, and from a copy installed by pip into a fresh
 # virtual environment.
 # The logs they read are made by the fixtures' engine (GRAINLOG_FIXTURE_SIM:

@@ -20,6 +20,7 @@ import numpy as np
 from . import events as _events
 from . import macro as _macro
 from .errors import FormatError, NoSuchRunError, NotALogError, RunStartingError, UnfinishedRunWarning
+from .run_id import ids_named
 from .snapshots import RunOfSnapshots, SnapshotList
 from .stream import INTERVAL, Block, Cursor, Stream, StreamEnd
 from .values import Value, ini_values, reference_defaults, scalar
@@ -122,10 +123,25 @@ class RunLog:
         if self.run_id is not None and not (len(self.run_id) == 16 and
                                             all(c in "0123456789abcdefABCDEF" for c in self.run_id)):
             raise FormatError("%s: run_id %r is not 16 hex digits" % (header, self.run_id), header)
+        if self.run_id is not None:
+            self._check_run_id(header)
         self.stream = Stream(os.path.join(directory, "stream.glog"), self.run_id, check_tags=self.run_id is not None)
         self.snapshots = SnapshotList(directory, self._eps1_of_steps,
                                       RunOfSnapshots(header, self.run_id, self.radius, self.mass))
         self._macro_cache: Optional[np.ndarray] = None
+
+    def _check_run_id(self, header: str) -> None:
+        """The header's id must be the one its config and grains make (FORMAT.md,
+        "Run id"), as the C++ readers require."""
+        definition = int(self.header.get("run_id_definition", 1))
+        try:
+            ids = ids_named(definition, self.header["config"], self.header.get("initial_state"), self.radius,
+                            self.mass)
+        except ValueError as e:
+            raise FormatError("%s: %s" % (header, e), header) from None
+        if self.run_id.lower() not in ids:
+            raise FormatError("%s: its run id %s is not the id of the config and grains it holds (%s): the header "
+                              "was edited or is damaged" % (header, self.run_id, ids[0]), header)
 
     def __enter__(self) -> "RunLog":
         return self

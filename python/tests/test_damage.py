@@ -208,3 +208,28 @@ def test_a_log_being_written_says_so(sim, tmp_path):
         engine.send_signal(signal.SIGKILL)
         engine.wait(timeout=60)
     assert not grainlog.open_log(run_dir).is_being_written
+
+
+def test_a_header_whose_config_was_edited_is_refused(log_dir, copy_of):
+    """The header's id is recomputed from its config and grains, as the C++
+    readers do (FORMAT.md, "Run id"): an edited setting with the id kept is
+    refused, naming both ids; the log's own header reads."""
+    import h5py
+    from grainlog.run_id import crc64_xz
+    assert crc64_xz([b"123456789"]) == 0x995DC9BBDF1939FA  # CRC-64/XZ's check value
+    edited = copy_of(log_dir, "edited")
+    with h5py.File(os.path.join(edited, "header.h5"), "r+") as f:
+        config = f.attrs["config"]
+        config = config.decode() if isinstance(config, bytes) else config
+        assert "dsigma1 = 2e-05" in config
+        f.attrs["config"] = config.replace("dsigma1 = 2e-05", "dsigma1 = 1e-05")
+    run_id = grainlog.open_log(log_dir).run_id
+    with pytest.raises(grainlog.FormatError, match="its run id %s is not the id of the config and grains it holds"
+                                                   % run_id):
+        grainlog.open_log(edited)
+    unread = copy_of(log_dir, "unread")  # a key the run does not read is no part of its id
+    with h5py.File(os.path.join(unread, "header.h5"), "r+") as f:
+        config = f.attrs["config"]
+        config = config.decode() if isinstance(config, bytes) else config
+        f.attrs["config"] = config.replace("[run]\n", "[run]\n# a comment\n").replace("threads = 1", "threads = 7")
+    assert grainlog.open_log(unread).run_id == run_id
