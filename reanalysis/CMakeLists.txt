@@ -1,42 +1,25 @@
 # reanalysis: reads run logs through log_format and never runs or links the
 # engine (the rattler rule both use is in vocabulary/).
-# The library rebuilds fields from snapshots, coarse-grains them and exports
-# them; the program grainlog-reanalyze is its command line and draws its
-# figures with the Python package's grainlog.plots (python/). CGAL is
-# confined to src/tessellation.cpp.
-find_package(CGAL REQUIRED)
-add_library(grainlog_reanalysis
-  src/chi4_ensemble.cpp
-  src/coarse_graining.cpp
-  src/collapse_fit.cpp
-  src/collapse_study.cpp
-  src/crossover.cpp
-  src/crossover_reduction.cpp
-  src/csv_export.cpp
-  src/element_strain.cpp
-  src/grain_stress.cpp
-  src/h5md_export.cpp
-  src/lammps_dump_export.cpp
-  src/log_reduction.cpp
-  src/multiscale.cpp
-  src/multiscale_session.cpp
-  src/overlap_reduction.cpp
-  src/power_law_fit.cpp
-  src/run_timeline.cpp
-  src/snapshot_analysis.cpp
-  src/snapshot_export.cpp
-  src/snapshot_view.cpp
-  src/susceptibility.cpp
-  src/sweep.cpp
-  src/tessellation.cpp
-  src/text_values.cpp
-  src/vtk_export.cpp
-  src/window_selection.cpp
-)
-target_include_directories(grainlog_reanalysis PUBLIC include PRIVATE src)
-target_link_libraries(grainlog_reanalysis PUBLIC grainlog_log_format Eigen3::Eigen
-                                          PRIVATE CGAL::CGAL Boost::program_options hdf5::hdf5)
-target_compile_definitions(grainlog_reanalysis PRIVATE ${HDF5_C_DEFINITIONS})
+# The libraries rebuild fields from snapshots, coarse-grain them, reduce
+# logs and ensembles and export snapshots; the program grainlog-reanalyze
+# is their command line and draws its figures with the Python package's
+# grainlog.plots (python/). CGAL is confined to fields/src/tessellation.cpp.
+# Its layers, one library each, linked only along the arrows of
+# ARCHITECTURE.md (tests/layering checks that a wrong include fails to
+# build):
+#   common      numbers and lists as users write them, notes
+#   fields      a snapshot's geometry, tessellation, eq. 1, strain, boxes, l*   -> common
+#   timeline    the macro series, tau_c, the windows                            -> common
+#   reductions  states x windows, an open log, chi4 of one log, summarize       -> fields, timeline
+#   ensembles   the collapse (eqs. 2, 3), the power law, chi4 over summaries    -> reductions
+#   export      snapshots as VTK, H5MD, LAMMPS dump, CSV                        -> fields
+foreach(layer IN ITEMS common fields timeline reductions ensembles export)
+  add_subdirectory(${layer})
+endforeach()
+
+# All of the analysis, for its program and the tests.
+add_library(grainlog_reanalysis INTERFACE)
+target_link_libraries(grainlog_reanalysis INTERFACE grainlog_reanalysis_ensembles grainlog_reanalysis_export)
 
 add_executable(grainlog-reanalyze
   app/chi4_command.cpp

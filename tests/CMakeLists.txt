@@ -181,21 +181,31 @@ add_test(NAME Docs.WhyTauCTable COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/doc
 add_test(NAME Docs.WithinTheirSizes
          COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tests/docs_check/check_document_sizes.py ${CMAKE_SOURCE_DIR})
 
-# The engine's layers, enforced by the build: a source of a lower layer that
-# includes a higher one's header does not compile (each library sees only
-# the headers of the layers it links), and ARCHITECTURE.md's arrows are the
-# CMake graph's.
-foreach(wrong IN ITEMS physics:protocols packings:log_bridge runtime:physics)
-  string(REPLACE ":" ";" pair "${wrong}")
-  list(GET pair 0 lower)
-  list(GET pair 1 higher)
-  set(target layering_${lower}_includes_${higher})
-  add_library(${target} OBJECT EXCLUDE_FROM_ALL layering/${lower}_includes_${higher}.cpp)
-  target_link_libraries(${target} PRIVATE grainlog_${lower})
-  add_test(NAME Layers.${lower}_cannot_include_${higher}
+# The engine's and reanalysis's layers, enforced by the build: a source of
+# a lower layer that includes a higher one's header does not compile (each
+# library sees only the headers of the layers it links), and
+# ARCHITECTURE.md's arrows are the CMake graph's.
+foreach(wrong IN ITEMS engine:physics:protocols engine:packings:log_bridge engine:runtime:physics
+                       reanalysis:fields:reductions reanalysis:timeline:fields reanalysis:export:reductions
+                       reanalysis:reductions:ensembles reanalysis:common:fields)
+  string(REPLACE ":" ";" parts "${wrong}")
+  list(GET parts 0 wing)
+  list(GET parts 1 lower)
+  list(GET parts 2 higher)
+  if(wing STREQUAL "engine")
+    set(source layering/${lower}_includes_${higher}.cpp)
+    set(library grainlog_${lower})
+  else()
+    set(source layering/${wing}_${lower}_includes_${higher}.cpp)
+    set(library grainlog_${wing}_${lower})
+  endif()
+  set(target layering_${wing}_${lower}_includes_${higher})
+  add_library(${target} OBJECT EXCLUDE_FROM_ALL ${source})
+  target_link_libraries(${target} PRIVATE ${library})
+  add_test(NAME Layers.${wing}_${lower}_cannot_include_${higher}
            COMMAND ${CMAKE_COMMAND} --build ${CMAKE_BINARY_DIR} --target ${target})
-  set_tests_properties(Layers.${lower}_cannot_include_${higher} PROPERTIES
-                       PASS_REGULAR_EXPRESSION "grainlog/engine/${higher}/[a-z_]+\\.h: No such file")
+  set_tests_properties(Layers.${wing}_${lower}_cannot_include_${higher} PROPERTIES
+                       PASS_REGULAR_EXPRESSION "grainlog/${wing}/${higher}/[a-z_]+\\.h: No such file")
 endforeach()
 add_test(NAME Layers.ArchitectureNamesTheBuildsArrows
          COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tests/docs_check/check_layer_graph.py ${CMAKE_SOURCE_DIR})

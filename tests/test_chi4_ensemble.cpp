@@ -2,7 +2,7 @@
 // (over samples, 1/n) and chi4 = <Nc> var Q, pooled and by Delta, computed
 // here by hand from the same counts; a summary counted for other windows is
 // refused.
-#include "grainlog/reanalysis/chi4_ensemble.h"
+#include "grainlog/reanalysis/ensembles/chi4_ensemble.h"
 
 #include <gtest/gtest.h>
 

@@ -5,8 +5,8 @@
 #include <cmath>
 #include <random>
 
-#include "grainlog/reanalysis/collapse_fit.h"
-#include "grainlog/reanalysis/power_law_fit.h"
+#include "grainlog/reanalysis/ensembles/collapse_fit.h"
+#include "grainlog/reanalysis/ensembles/power_law_fit.h"
 
 using namespace grainlog::reanalysis;
 

@@ -3,7 +3,7 @@
 // law's exponents back, with only the requested states and windows used,
 // the samples of one grain count pooled into one size, and rho_tau the
 // plain mean of the logs' decay exponents.
-#include "grainlog/reanalysis/collapse_study.h"
+#include "grainlog/reanalysis/ensembles/collapse_study.h"
 
 #include <gtest/gtest.h>
 

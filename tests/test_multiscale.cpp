@@ -10,11 +10,11 @@
 
 #include "builders.h"
 #include "grainlog/engine/log_bridge/state_capture.h"
-#include "grainlog/reanalysis/coarse_graining.h"
-#include "grainlog/reanalysis/crossover.h"
-#include "grainlog/reanalysis/element_strain.h"
-#include "grainlog/reanalysis/multiscale.h"
-#include "grainlog/reanalysis/run_timeline.h"
+#include "grainlog/reanalysis/fields/coarse_graining.h"
+#include "grainlog/reanalysis/fields/crossover.h"
+#include "grainlog/reanalysis/fields/element_strain.h"
+#include "grainlog/reanalysis/fields/multiscale.h"
+#include "grainlog/reanalysis/timeline/run_timeline.h"
 
 namespace gr = grainlog::reanalysis;
 using gr::Vec2;

@@ -20,9 +20,9 @@
 
 #include "fixture_logs.h"
 #include "grainlog/log_format/run_log.h"
-#include "grainlog/reanalysis/coarse_graining.h"
-#include "grainlog/reanalysis/element_strain.h"
-#include "grainlog/reanalysis/multiscale.h"
+#include "grainlog/reanalysis/fields/coarse_graining.h"
+#include "grainlog/reanalysis/fields/element_strain.h"
+#include "grainlog/reanalysis/fields/multiscale.h"
 
 namespace gr = grainlog::reanalysis;
 using gr::Tensor2;

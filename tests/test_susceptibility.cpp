@@ -6,7 +6,7 @@
 #include <cmath>
 #include <random>
 
-#include "grainlog/reanalysis/susceptibility.h"
+#include "grainlog/reanalysis/reductions/susceptibility.h"
 
 using namespace grainlog;
 using namespace grainlog::reanalysis;

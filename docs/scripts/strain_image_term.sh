@@ -22,8 +22,8 @@ if [ ! -x "$tree/build/bin/grainlog-reanalyze" ]; then
   git -C "$root" archive HEAD | tar -x -C "$tree"
   sed -i 's/static_cast<double>(copy\[0\]) - from.state().image_x\[grain\]/static_cast<double>(copy[0])/;
           s/static_cast<double>(copy\[1\]) - from.state().image_y\[grain\]/static_cast<double>(copy[1])/' \
-    "$tree/reanalysis/src/element_strain.cpp"
-  grep -q 'static_cast<double>(copy\[0\]),' "$tree/reanalysis/src/element_strain.cpp" ||
+    "$tree/reanalysis/fields/src/element_strain.cpp"
+  grep -q 'static_cast<double>(copy\[0\]),' "$tree/reanalysis/fields/src/element_strain.cpp" ||
     { echo "strain_image_term: the displacement line was not found" >&2; exit 2; }
   cmake -S "$tree" -B "$tree/build" -DCMAKE_BUILD_TYPE=Release -DGRAINLOG_BUILD_BENCH=OFF > /dev/null
   cmake --build "$tree/build" --target grainlog-reanalyze -j "$(nproc)" > /dev/null

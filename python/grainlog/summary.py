@@ -11,7 +11,7 @@ from .errors import FormatError, NoSuchRunError, NotALogError
 from .values import Value, ini_values, scalar
 
 #: d eps_p, the unit of the options' strain windows written as multiples
-#: ("2p": 2e-5; reanalysis/include/grainlog/reanalysis/window_selection.h).
+#: ("2p": 2e-5; reanalysis/timeline/include/grainlog/reanalysis/timeline/window_selection.h).
 D_EPS_P = 1e-5
 
 SUMMARY_FORMAT = "grainlog-summary"

@@ -4,7 +4,7 @@
 #include <filesystem>
 
 #include "arguments.h"
-#include "grainlog/reanalysis/collapse_study.h"
+#include "grainlog/reanalysis/ensembles/collapse_study.h"
 #include "multiscale_setup.h"
 #include "output_paths.h"
 #include "plot_script.h"

@@ -6,7 +6,7 @@
 
 #include "arguments.h"
 #include "grainlog/log_format/run_log.h"
-#include "grainlog/reanalysis/snapshot_export.h"
+#include "grainlog/reanalysis/export/snapshot_export.h"
 #include "grainlog_version.h"  // generated at build time: cmake/git_version.cmake
 #include "output_paths.h"
 

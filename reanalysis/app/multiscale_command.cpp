@@ -4,7 +4,7 @@
 #include <cstdio>
 
 #include "arguments.h"
-#include "grainlog/reanalysis/sweep.h"
+#include "grainlog/reanalysis/reductions/sweep.h"
 #include "multiscale_setup.h"
 #include "output_paths.h"
 

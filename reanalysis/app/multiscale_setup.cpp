@@ -5,7 +5,7 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "grainlog/reanalysis/text_values.h"
+#include "grainlog/reanalysis/common/text_values.h"
 #include "grainlog_version.h"  // generated at build time: cmake/git_version.cmake
 #include "output_paths.h"
 

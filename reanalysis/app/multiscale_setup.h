@@ -7,8 +7,8 @@
 #include <vector>
 
 #include "arguments.h"
-#include "grainlog/reanalysis/log_reduction.h"
-#include "grainlog/reanalysis/multiscale_session.h"
+#include "grainlog/reanalysis/reductions/log_reduction.h"
+#include "grainlog/reanalysis/reductions/multiscale_session.h"
 
 namespace grainlog::reanalysis::app {
 

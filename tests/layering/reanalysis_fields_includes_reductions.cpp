@@ -1,0 +1,4 @@
+// Must not build: reanalysis's fields layer sits below its reductions layer
+// (ARCHITECTURE.md), and its library does not see their headers. Layers.* in
+// tests/CMakeLists.txt.
+#include "grainlog/reanalysis/reductions/sweep.h"
