@@ -91,7 +91,7 @@ int figuresCommand(const Arguments& args) {
   if (!(region > 0.0)) throw std::invalid_argument("--region " + showNumber(region) + " must be positive");
 
   Notes notes = notesOnStderr("figures");
-  MultiscaleSession session(dir, common, true, notes);
+  MultiscaleSession session(dir, common, MissingTauC::kRefused, notes);
   std::filesystem::create_directories(out);
   FigureTables tables{out, {}};
   const std::string states = "delta:" + deltas;

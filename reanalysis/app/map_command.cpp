@@ -47,7 +47,9 @@ int mapCommand(const Arguments& args) {
   SweepRequest request = sweepRequest(common, parseField(field_text), state);
   if (request.states.values.size() != 1) throw std::invalid_argument("--state '" + state + "': give one state");
   Notes notes = notesOnStderr("map");
-  MultiscaleSession session(dir, common, request.states.kind == StateList::Kind::kDelta, notes);
+  MultiscaleSession session(dir, common,
+                            request.states.kind == StateList::Kind::kDelta ? MissingTauC::kRefused : MissingTauC::kNoted,
+                            notes);
   const std::vector<WindowRequest> windows = session.parseWindows(request.field, window);
   if (windows.size() != 1) throw std::invalid_argument("--window '" + window + "': give one window");
 

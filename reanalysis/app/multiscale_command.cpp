@@ -43,7 +43,9 @@ int multiscaleCommand(const Arguments& args) {
 
   SweepRequest request = sweepRequest(common, parseField(field), states);
   Notes notes = notesOnStderr("multiscale");
-  MultiscaleSession session(dir, common, request.states.kind == StateList::Kind::kDelta, notes);
+  MultiscaleSession session(dir, common,
+                            request.states.kind == StateList::Kind::kDelta ? MissingTauC::kRefused : MissingTauC::kNoted,
+                            notes);
   request.windows = session.parseWindows(request.field, windows);
   const SweepResult result = runSweep(session.timeline(), session.cache(), request, session.tauC());
   for (const std::string& s : result.skipped)

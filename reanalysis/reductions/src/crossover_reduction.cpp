@@ -46,12 +46,10 @@ void addDecays(log::RunSummary& s, const SweepResult& result) {
 
 }  // namespace
 
-void summarizeCrossovers(const std::string& dir, const SummarySettings& settings, log::RunSummary& s, Notes& notes) {
-  std::optional<MultiscaleSession> session;
-  try {
-    session.emplace(dir, settings.common, true, notes);  // refuses an unfinished run itself
-  } catch (const std::exception& e) {
-    s.crossovers_skipped = e.what();
+void summarizeCrossovers(MultiscaleSession& session, const SummarySettings& settings, log::RunSummary& s,
+                         Notes& notes) {
+  if (!session.tauC()) {
+    s.crossovers_skipped = session.missingTauC();
     return;
   }
   const std::vector<double> deltas = parseStates("delta:" + settings.deltas).values;
@@ -61,25 +59,25 @@ void summarizeCrossovers(const std::string& dir, const SummarySettings& settings
   // q = 1 first: l* is read off it; the other moments give rho(q).
   request.q.erase(std::remove(request.q.begin(), request.q.end(), 1.0), request.q.end());
   request.q.insert(request.q.begin(), 1.0);
-  request.windows = session->parseWindows(FieldKind::kStressRate, "1T");
-  const SweepResult stress = runSweep(session->timeline(), session->cache(), request, session->tauC());
+  request.windows = session.parseWindows(FieldKind::kStressRate, "1T");
+  const SweepResult stress = runSweep(session.timeline(), session.cache(), request, session.tauC());
   addSamples(s, log::CrossoverStudy::kStressRate, stress);
   addDecays(s, stress);
 
   request.field = FieldKind::kStrain;
   request.q = {1.0};
-  request.windows = session->parseWindows(FieldKind::kStrain, "1p");
+  request.windows = session.parseWindows(FieldKind::kStrain, "1p");
   addSamples(s, log::CrossoverStudy::kStrain,
-             runSweep(session->timeline(), session->cache(), request, session->tauC()));
+             runSweep(session.timeline(), session.cache(), request, session.tauC()));
 
   SweepRequest windows = sweepRequest(settings.common, FieldKind::kStrain, smallest);
   windows.q = {1.0};
-  windows.windows = session->parseWindows(FieldKind::kStrain, settings.strain_windows);
+  windows.windows = session.parseWindows(FieldKind::kStrain, settings.strain_windows);
   addSamples(s, log::CrossoverStudy::kStrainWindow,
-             runSweep(session->timeline(), session->cache(), windows, session->tauC()));
+             runSweep(session.timeline(), session.cache(), windows, session.tauC()));
   s.crossovers_done = true;
-  notes.add(dir + ": l* samples of N = " + std::to_string(s.grains) + ", tau_c = " +
-            showNumber(session->tauC().value_or(0)));
+  notes.add(session.reader().dir() + ": l* samples of N = " + std::to_string(s.grains) + ", tau_c = " +
+            showNumber(session.tauC().value_or(0)));
 }
 
 }  // namespace grainlog::reanalysis

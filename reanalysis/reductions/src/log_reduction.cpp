@@ -26,35 +26,29 @@ using Keys = std::map<std::string, std::string>;
 
 // Per macro row, the slip onsets after the previous row up to this one
 // (the first row: those up to it since the biaxial test began).
-std::vector<int64_t> slipEventsPerRow(const log::RunLogReader& reader, const std::vector<MacroRow>& macro) {
+std::vector<int64_t> slipEventsPerRow(const std::vector<log::SlipEvent>& events, const std::vector<MacroRow>& macro) {
   std::vector<int64_t> counts(macro.size(), 0);
   if (macro.empty()) return counts;
-  reader.scanSound([&](const log::BlockInfo&, const log::IntervalRecord& block) {
-    for (const log::SlipEvent& e : block.events) {
-      const auto row = std::lower_bound(macro.begin(), macro.end(), e.step,
-                                        [](const MacroRow& m, int64_t step) { return m.step < step; });
-      if (row != macro.end()) ++counts[static_cast<size_t>(row - macro.begin())];
-    }
-  });
+  for (const log::SlipEvent& e : events) {
+    const auto row = std::lower_bound(macro.begin(), macro.end(), e.step,
+                                      [](const MacroRow& m, int64_t step) { return m.step < step; });
+    if (row != macro.end()) ++counts[static_cast<size_t>(row - macro.begin())];
+  }
   return counts;
 }
 
 // The macro series, the critical point (--tau-c, or detected) and the
 // median inertial number before it.
-void summarizeMacro(const log::RunLogReader& reader, const MultiscaleOptions& common, log::RunSummary& s) {
-  const RunTimeline timeline(reader);
-  s.macro = timeline.macro();
+void summarizeMacro(const MultiscaleSession& session, const MultiscaleOptions& common, log::RunSummary& s) {
+  s.macro = session.timeline().macro();
   if (common.tau_c) {
-    requireCriticalTauInTest(*common.tau_c, s.macro, reader.dir());
-    s.tau_c = *common.tau_c;
+    s.tau_c = *common.tau_c;  // the open log checked it lies in the test
     s.critical_point = "given (--tau-c)";
+  } else if (session.tauC()) {
+    s.tau_c = *session.tauC();
   } else {
-    try {
-      s.tau_c = detectCriticalTau(s.macro, common.quasi_static_inertial_number);
-    } catch (const std::runtime_error& e) {
-      s.critical_point = e.what();
-      std::replace(s.critical_point.begin(), s.critical_point.end(), ',', ';');
-    }
+    s.critical_point = session.missingTauC();
+    std::replace(s.critical_point.begin(), s.critical_point.end(), ',', ';');
   }
   std::vector<double> before;
   for (const MacroRow& m : s.macro)
@@ -162,8 +156,14 @@ std::string settingsText(const SummarySettings& v) {
 }
 
 log::RunSummary summarizeLog(const std::string& dir, const SummarySettings& settings, int sections, Notes& notes) {
-  requireFinishedRun(dir, settings.common.allow_unfinished, notes);
-  const log::RunLogReader reader(dir);
+  // The log is opened, checked and its stream scanned once; the slip onsets
+  // the counts per row and chi4 need are taken in that scan.
+  std::vector<log::SlipEvent> events;
+  const bool keep_events = (sections & (kSlipEventSection | kOverlapSection)) != 0;
+  MultiscaleSession session(dir, settings.common, MissingTauC::kKept, notes, [&](const log::IntervalRecord& block) {
+    if (keep_events) events.insert(events.end(), block.events.begin(), block.events.end());
+  });
+  const log::RunLogReader& reader = session.reader();
   log::RunSummary s;
   s.log_program_version = reader.header().program_version;
   s.source = dir;
@@ -173,10 +173,10 @@ log::RunSummary summarizeLog(const std::string& dir, const SummarySettings& sett
   s.result_ini.assign(std::istreambuf_iterator<char>(result), std::istreambuf_iterator<char>());
   s.options = settingsText(settings);
   s.grains = static_cast<int64_t>(reader.header().radius.size());
-  summarizeMacro(reader, settings.common, s);
-  if (sections & kSlipEventSection) s.slip_events = slipEventsPerRow(reader, s.macro);
-  if (sections & kCrossoverSection) summarizeCrossovers(dir, settings, s, notes);
-  if (sections & kOverlapSection) summarizeOverlaps(dir, settings, s, notes);
+  summarizeMacro(session, settings.common, s);
+  if (sections & kSlipEventSection) s.slip_events = slipEventsPerRow(events, s.macro);
+  if (sections & kCrossoverSection) summarizeCrossovers(session, settings, s, notes);
+  if (sections & kOverlapSection) summarizeOverlaps(session, events, settings, s, notes);
   return s;
 }
 

@@ -69,10 +69,10 @@ SweepRequest sweepRequest(const MultiscaleOptions& options, FieldKind field, con
   return r;
 }
 
-MultiscaleSession::MultiscaleSession(const std::string& dir, const MultiscaleOptions& options, bool need_tau_c,
-                                     Notes& notes)
+MultiscaleSession::MultiscaleSession(const std::string& dir, const MultiscaleOptions& options, MissingTauC missing,
+                                     Notes& notes, const RunTimeline::BlockVisitor& visit)
     : reader_((requireFinishedRun(dir, options.allow_unfinished, notes), dir)),  // refused before any read
-      timeline_(reader_),
+      timeline_(reader_, visit),
       cache_(reader_, rattlerMinContacts(reader_.header().mu > 0.0)) {
   if (options.tau_c) {
     tau_c_ = *options.tau_c;
@@ -82,8 +82,9 @@ MultiscaleSession::MultiscaleSession(const std::string& dir, const MultiscaleOpt
   try {
     tau_c_ = detectCriticalTau(timeline_.macro(), options.quasi_static_inertial_number);
   } catch (const std::runtime_error& e) {
-    if (need_tau_c) throw std::invalid_argument(e.what());
-    notes.add(std::string(e.what()) + "; the delta column is nan");
+    if (missing == MissingTauC::kRefused) throw std::invalid_argument(e.what());
+    missing_tau_c_ = e.what();
+    if (missing == MissingTauC::kNoted) notes.add(missing_tau_c_ + "; the delta column is nan");
   }
 }
 

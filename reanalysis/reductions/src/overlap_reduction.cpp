@@ -54,23 +54,22 @@ std::vector<size_t> initialSnapshots(const RunTimeline& timeline, double eps1_c,
   return inits;
 }
 
-std::vector<Onset> onsetsAfter(const log::RunLogReader& reader, int64_t first_step) {
+std::vector<Onset> onsetsAfter(const std::vector<log::SlipEvent>& events, int64_t first_step) {
   std::vector<Onset> onsets;
-  reader.scanSound([&](const log::BlockInfo&, const log::IntervalRecord& block) {
-    for (const log::SlipEvent& e : block.events)
-      if (e.step > first_step) onsets.push_back({e.step, contactKey(e.i, e.j)});
-  });
+  for (const log::SlipEvent& e : events)
+    if (e.step > first_step) onsets.push_back({e.step, contactKey(e.i, e.j)});
   std::stable_sort(onsets.begin(), onsets.end(), [](const Onset& a, const Onset& b) { return a.step < b.step; });
   return onsets;
 }
 
 }  // namespace
 
-void summarizeOverlaps(const std::string& dir, const SummarySettings& settings, log::RunSummary& s, Notes& notes) {
+void summarizeOverlaps(const MultiscaleSession& session, const std::vector<log::SlipEvent>& events,
+                       const SummarySettings& settings, log::RunSummary& s, Notes& notes) {
   const std::vector<WindowRequest> windows = parseStrainWindows(settings.chi4_windows);
-  requireFinishedRun(dir, settings.common.allow_unfinished, notes);
-  const log::RunLogReader reader(dir);
-  const RunTimeline timeline(reader);
+  const log::RunLogReader& reader = session.reader();
+  const std::string& dir = reader.dir();
+  const RunTimeline& timeline = session.timeline();
   const std::vector<MacroRow>& macro = timeline.macro();
   std::string why;
   const double tau_c = chi4CriticalTau(macro, why);
@@ -95,7 +94,7 @@ void summarizeOverlaps(const std::string& dir, const SummarySettings& settings, 
     notes.add(dir + ": " + s.overlaps_skipped + "; chi4's counts skipped");
     return;
   }
-  const std::vector<Onset> onsets = onsetsAfter(reader, timeline.snapshots()[inits.front()].step);
+  const std::vector<Onset> onsets = onsetsAfter(events, timeline.snapshots()[inits.front()].step);
   for (size_t k : inits) {
     const log::StateRecord snapshot = reader.readSnapshot(timeline.snapshots()[k]);
     const StuckContacts stuck = stuckContacts(snapshot, split);

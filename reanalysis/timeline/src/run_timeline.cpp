@@ -9,8 +9,9 @@
 
 namespace grainlog::reanalysis {
 
-RunTimeline::RunTimeline(const log::RunLogReader& reader) {
+RunTimeline::RunTimeline(const log::RunLogReader& reader, const BlockVisitor& visit) {
   reader.scanSound([&](const log::BlockInfo&, const log::IntervalRecord& block) {
+    if (visit) visit(block);
     for (const MacroRow& m : block.macro)
       if (m.phase == RunPhase::kBiaxial) macro_.push_back(m);
   });

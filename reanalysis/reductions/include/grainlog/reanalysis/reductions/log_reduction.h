@@ -86,11 +86,13 @@ std::vector<log::RunSummary> loadSummaries(const std::vector<std::string>& input
 // build; else a sentence naming the builds and how many members each made.
 std::string buildsNote(const std::vector<log::RunSummary>& members);
 
-// The collapse's l* samples and the decay exponents (collapse, compare).
-void summarizeCrossovers(const std::string& dir, const SummarySettings& settings, log::RunSummary& summary,
+// The collapse's l* samples and the decay exponents (collapse, compare),
+// from the open log (none without tau_c: the reason is kept).
+void summarizeCrossovers(MultiscaleSession& session, const SummarySettings& settings, log::RunSummary& summary,
                          Notes& notes);
-// chi4's counts at each initial snapshot.
-void summarizeOverlaps(const std::string& dir, const SummarySettings& settings, log::RunSummary& summary,
-                       Notes& notes);
+// chi4's counts at each initial snapshot, from the open log and
+// its slip onsets (in stream order).
+void summarizeOverlaps(const MultiscaleSession& session, const std::vector<log::SlipEvent>& events,
+                       const SummarySettings& settings, log::RunSummary& summary, Notes& notes);
 
 }  // namespace grainlog::reanalysis

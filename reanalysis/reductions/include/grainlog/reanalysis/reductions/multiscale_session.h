@@ -34,14 +34,24 @@ void requireFinishedRun(const std::string& dir, bool allow_unfinished, Notes& no
 // Throws invalid_argument naming the option and the value.
 SweepRequest sweepRequest(const MultiscaleOptions& options, FieldKind field, const std::string& states);
 
+// What an open log does when tau_c is neither given nor detected: refuse the
+// log (invalid_argument), note it (the Delta column is nan), or keep the
+// reason for its caller (missingTauC()).
+enum class MissingTauC { kRefused, kNoted, kKept };
+
+// One finished log opened once for a command: the finished-run check, the
+// header, one scan of the stream (the timeline, and each block to
+// `visit`), the critical point and the snapshot cache.
 class MultiscaleSession {
  public:
-  // `need_tau_c`: fail when tau_c is neither given nor detected (else a
-  // note says so).
-  MultiscaleSession(const std::string& dir, const MultiscaleOptions& options, bool need_tau_c, Notes& notes);
+  MultiscaleSession(const std::string& dir, const MultiscaleOptions& options, MissingTauC missing, Notes& notes,
+                    const RunTimeline::BlockVisitor& visit = {});
+  const log::RunLogReader& reader() const { return reader_; }
   const RunTimeline& timeline() const { return timeline_; }
   SnapshotCache& cache() { return cache_; }
   std::optional<double> tauC() const { return tau_c_; }
+  // Why there is no tau_c ("" when there is one).
+  const std::string& missingTauC() const { return missing_tau_c_; }
   std::vector<WindowRequest> parseWindows(FieldKind field, const std::string& text) const;
 
  private:
@@ -49,6 +59,7 @@ class MultiscaleSession {
   RunTimeline timeline_;
   SnapshotCache cache_;
   std::optional<double> tau_c_;
+  std::string missing_tau_c_;
 };
 
 }  // namespace grainlog::reanalysis

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -14,7 +15,13 @@ namespace grainlog::reanalysis {
 
 class RunTimeline {
  public:
-  explicit RunTimeline(const log::RunLogReader& reader);  // reads the stream; throws without a biaxial test
+  // What a reader of the stream's blocks sees beside the timeline, in the
+  // one scan the timeline makes (the slip onsets, for chi4 and the counts
+  // per row).
+  using BlockVisitor = std::function<void(const log::IntervalRecord&)>;
+
+  // Reads the stream once (each block also to `visit`); throws without a biaxial test.
+  explicit RunTimeline(const log::RunLogReader& reader, const BlockVisitor& visit = {});
 
   const std::vector<MacroRow>& macro() const { return macro_; }
   const std::vector<log::SnapshotEntry>& snapshots() const { return snapshots_; }
