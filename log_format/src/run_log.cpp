@@ -295,6 +295,7 @@ RunLogReader::RunLogReader(const std::string& dir) : dir_(dir) {
 }
 
 std::optional<std::string> RunLogReader::damage(const StreamEnd& end, int64_t last_step) const {
+  if (end.stopped) return std::nullopt;  // a range read that ended where it was asked to
   if (end.kind == StreamEnd::kCorrupt || end.kind == StreamEnd::kNewerVersion)
     return end.message.empty() ? streamPath() + ": damaged at byte " + std::to_string(end.offset) : end.message;
   if (final_step_ && last_step < *final_step_)

@@ -210,10 +210,12 @@ class RunLog:
         if end is None:
             return  # stopped at to_step, before the stream's end
         judged = self._judged(end)
+        if to_step is not None and judged.last_step is not None and to_step <= judged.last_step:
+            return  # the sound blocks hold the whole range asked for: what follows is not read
         if judged.state == "damaged":
             raise FormatError("%s: %s (byte %d)" % (self.stream.path, judged.reason, judged.offset),
                               self.stream.path, judged.offset, judged.last_step)
-        if self.outcome is None and (to_step is None or judged.last_step is None or to_step > judged.last_step):
+        if self.outcome is None:
             self._warn_unfinished(judged)  # the range asked for reaches past what the stream holds
 
     def _warn_unfinished(self, end: StreamEnd) -> None:

@@ -164,7 +164,7 @@ class Stream:
                 magic, major, _ = BLOCK_LEAD.unpack_from(data, offset)
                 where = "%s: block at byte %d" % (self.path, offset)
                 if magic != MAGIC or major == 0:
-                    raise _Damage(offset, "damaged header")
+                    raise _Damage(offset, "block header fails its checksum (damaged data)")
                 if major > READABLE_MAJOR:
                     raise FormatError("%s: stream format %d is newer than this reader (or its block header is "
                                       "damaged)" % (where, major), self.path, offset)
@@ -175,7 +175,7 @@ class Stream:
                 fields = header.unpack_from(data, offset)
                 _, _, _, kind, encoding, stored, raw, crc, first, last, tag, header_crc = fields
                 if zlib.crc32(data[offset:offset + header.size - 4]) != header_crc:
-                    raise _Damage(offset, "damaged header")
+                    raise _Damage(offset, "block header fails its checksum (damaged data)")
                 expected = stream_tag(self.run_id, major)
                 if self.check_tags and tag != expected:
                     digits = 16 if major >= 2 else 8
@@ -195,7 +195,7 @@ class Stream:
                     return
                 payload = data[start:start + stored]
                 if zlib.crc32(payload) != crc:
-                    raise _Damage(offset, "damaged payload (checksum)")
+                    raise _Damage(offset, "block payload fails its checksum (damaged data)")
                 wanted = from_step is None or last >= from_step
                 if decode and wanted:
                     if encoding == ZLIB:

@@ -64,7 +64,7 @@ def test_a_range_before_the_damage_is_read_and_one_that_reaches_it_raises(log_di
         log.events()
     assert error.value.offset == target.offset
     assert error.value.last_good_step == before
-    assert "block at byte %d: damaged payload" % target.offset in str(error.value)
+    assert "block at byte %d: block payload fails its checksum" % target.offset in str(error.value)
     assert str(before) in str(error.value)
     end = log.stream_end  # the truth after any read
     assert (end.state, end.offset, end.last_step) == ("damaged", target.offset, before)

@@ -125,3 +125,75 @@ def test_a_missing_client_fails_its_test_naming_the_package():
     with pytest.raises(pytest.fail.Exception, match="no_such_client is not installed: scripts/setup.sh installs it "
                                                      r"\(Debian's python3-no-such-client\)"):
         client("no_such_client", "python3-no-such-client")
+
+
+def _cases():
+    import csv
+    path = os.path.join(source_dir(), "tests", "reader_cases", "cases.csv")
+    with open(path) as f:
+        rows = [line for line in f if not line.startswith("#")]
+    return list(csv.DictReader(rows))
+
+
+def _damaged(log_dir, copy_of, case):
+    """A copy of the finished log with the case's damage at its 21st block."""
+    import struct
+    import zlib
+    from grainlog.stream import BLOCK_HEADER
+    copy = copy_of(log_dir, case["name"])
+    if case["finished"] == "no":
+        os.remove(os.path.join(copy, "result.ini"))
+    stream = os.path.join(copy, "stream.glog")
+    blocks = list(grainlog.stream.Stream(stream).blocks(decode=False))
+    target, before = blocks[20], blocks[19]
+    data = bytearray(open(stream, "rb").read())
+    if case["damage"] == "cut_inside":
+        data = data[:target.offset + 7]
+    elif case["damage"] == "cut_at":
+        data = data[:target.offset]
+    elif case["damage"] == "flip_payload":
+        data[target.offset + BLOCK_HEADER.size + 3] ^= 0xFF
+    elif case["damage"] == "retag":
+        fields = list(BLOCK_HEADER.unpack_from(data, target.offset))
+        fields[10] ^= 1 << 40
+        header = bytearray(BLOCK_HEADER.pack(*fields))
+        header[-4:] = struct.pack("<I", zlib.crc32(bytes(header[:-4])))
+        data[target.offset:target.offset + BLOCK_HEADER.size] = header
+    else:
+        raise AssertionError("cases.csv: no damage %r" % case["damage"])
+    open(stream, "wb").write(bytes(data))
+    return copy, before.last_step
+
+
+def _cpp(reanalyze, log, to_step=None):
+    """grainlog-reanalyze events: (outcome, message, event count)."""
+    import subprocess
+    args = [reanalyze, "events", log] + (["--to-step", str(to_step)] if to_step is not None else [])
+    done = subprocess.run(args, capture_output=True, text=True)
+    outcome = "refused" if done.returncode == 1 else "noted" if "note:" in done.stderr else "read"
+    assert done.returncode in (0, 1), done.stderr
+    return outcome, done.stderr, len(done.stdout.splitlines()) - 1
+
+
+def _python(log, to_step=None):
+    """grainlog's events(): (outcome, message, event count)."""
+    with warnings.catch_warnings(record=True) as said:
+        warnings.simplefilter("always")
+        try:
+            events = grainlog.open_log(log).events(to_step=to_step)
+        except grainlog.FormatError as e:
+            return "refused", str(e), None
+    noted = [w for w in said if issubclass(w.category, grainlog.UnfinishedRunWarning)]
+    return ("noted" if noted else "read"), " ".join(str(w.message) for w in noted), len(events["step"])
+
+
+@pytest.mark.parametrize("case", _cases(), ids=lambda c: c["name"])
+def test_both_readers_treat_each_damaged_or_unfinished_log_alike(log_dir, copy_of, reanalyze, case):
+    log, range_end = _damaged(log_dir, copy_of, case)
+    for to_step, expected in ((None, case["whole"]), (range_end, case["range"])):
+        cpp, python = _cpp(reanalyze, log, to_step), _python(log, to_step)
+        assert (cpp[0], python[0]) == (expected, expected), (to_step, cpp[1], python[1])
+        if expected != "refused":
+            assert cpp[2] == python[2], "the readers read different event counts (to_step %s)" % to_step
+        if to_step is None and case["message"]:
+            assert case["message"] in cpp[1] and case["message"] in python[1], (cpp[1], python[1])

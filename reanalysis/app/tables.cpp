@@ -47,12 +47,16 @@ int eventsCommand(const Arguments& args) {
   for (size_t k = 0; k < log::kSlipEventFields.size(); ++k)
     std::printf("%s%c", log::kSlipEventFields[k], k + 1 < log::kSlipEventFields.size() ? ',' : '\n');
   int64_t last_step = -1;
+  // A block that reaches `to` completes the range (a block after it that
+  // repeats its last step holds a phase's first sample, no onset): what
+  // follows, damage too, is not read.
   const log::StreamEnd end = reader.scan([&](const log::BlockInfo& info, const log::IntervalRecord& block) {
     last_step = info.last_step;
-    if (info.last_step < from || info.first_step > to) return;
-    for (const log::SlipEvent& e : block.events)
-      if (e.step >= from && e.step <= to)
-        std::printf("%lld,%u,%u,%.9g,%.9g\n", static_cast<long long>(e.step), e.i, e.j, e.fn, e.ft);
+    if (info.last_step >= from)
+      for (const log::SlipEvent& e : block.events)
+        if (e.step >= from && e.step <= to)
+          std::printf("%lld,%u,%u,%.9g,%.9g\n", static_cast<long long>(e.step), e.i, e.j, e.fn, e.ft);
+    return info.last_step < to;
   });
   return reportStreamEnd(reader, end, last_step, "events");
 }

@@ -85,6 +85,7 @@ struct StreamEnd {
   enum Kind { kClean, kTruncated, kCorrupt, kNewerVersion } kind = kClean;
   uint64_t offset = 0;  // where the first unreadable byte is
   std::string message;
+  bool stopped = false;  // kClean: the reader stopped where its caller asked, before the stream's end
 };
 
 class BlockReader {

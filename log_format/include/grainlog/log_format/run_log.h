@@ -18,6 +18,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 #include "grainlog/log_format/block_stream.h"
@@ -124,6 +125,8 @@ class RunLogReader {
 
   // Calls on_block(const BlockInfo&, const IntervalRecord&) for each block
   // in order, up to the first unreadable byte; returns how the stream ended.
+  // An on_block that returns bool stops the scan where it returns false
+  // (a read of a step range that has what it asked for: `stopped`).
   // A block whose steps go back behind the previous one's (two writers on
   // one log) ends the stream as damaged, at that block's offset.
   template <typename OnBlock>
@@ -213,7 +216,17 @@ StreamEnd RunLogReader::scan(OnBlock on_block) const {
                           std::to_string(previous.last_step) + " (two writers on one log?)";
       return backwards;
     }
-    on_block(info, decodeInterval(payload, info.first_step, info.last_step, where));
+    const IntervalRecord block = decodeInterval(payload, info.first_step, info.last_step, where);
+    if constexpr (std::is_same_v<std::invoke_result_t<OnBlock&, const BlockInfo&, const IntervalRecord&>, bool>) {
+      if (!on_block(info, block)) {
+        StreamEnd stopped;
+        stopped.offset = info.end();
+        stopped.stopped = true;
+        return stopped;
+      }
+    } else {
+      on_block(info, block);
+    }
     previous = info;
     first_block = false;
   }
