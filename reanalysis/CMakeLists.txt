@@ -30,6 +30,7 @@ add_executable(grainlog-reanalyze
   app/main.cpp
   app/multiscale_command.cpp
   app/multiscale_setup.cpp
+  app/option_ranges.cpp
   app/map_command.cpp
   app/output_paths.cpp
   app/figures_command.cpp

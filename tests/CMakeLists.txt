@@ -126,9 +126,9 @@ add_test(NAME KeyTable.ThePythonCopyIsCurrent
          COMMAND bash -c "diff <(\"$<TARGET_FILE:grainlog_python_key_table>\") \"${CMAKE_SOURCE_DIR}/python/grainlog/_config_keys.py\" || { echo 'regenerate it: build/tests/grainlog_python_key_table > python/grainlog/_config_keys.py'; exit 1; }")
 
 # The command-line program, driven as a user would.
-add_executable(grainlog_cli_tests test_cli.cpp test_lammps_example_cli.cpp test_multiscale_cli.cpp test_prepared_run_cli.cpp
-                                  test_refusals_cli.cpp test_run_log_cli.cpp)
-target_link_libraries(grainlog_cli_tests PRIVATE grainlog_test_support GTest::gtest_main)
+add_executable(grainlog_cli_tests test_cli.cpp test_lammps_example_cli.cpp test_multiscale_cli.cpp test_option_ranges_cli.cpp
+                                  test_prepared_run_cli.cpp test_refusals_cli.cpp test_run_log_cli.cpp)
+target_link_libraries(grainlog_cli_tests PRIVATE grainlog_test_support grainlog_reanalysis_common GTest::gtest_main)
 target_compile_definitions(grainlog_cli_tests PRIVATE GRAINLOG_SIM="$<TARGET_FILE:grainlog-sim>"
                                                       GRAINLOG_REANALYZE="$<TARGET_FILE:grainlog-reanalyze>"
                                                       GRAINLOG_SOURCE_DIR="${CMAKE_SOURCE_DIR}"

@@ -6,6 +6,7 @@
 #include "arguments.h"
 #include "grainlog/reanalysis/ensembles/collapse_study.h"
 #include "multiscale_setup.h"
+#include "option_ranges.h"
 #include "output_paths.h"
 #include "plot_script.h"
 
@@ -33,8 +34,8 @@ constexpr double kPlastic = 1e-5;  // d eps_p
 
 struct Study {
   std::string measure = "raw";
-  int bootstrap = 200;
-  uint64_t seed = 1;
+  int64_t bootstrap = 200;  // 0 to 100000 (option_ranges.h): an int once checked
+  int64_t seed = 1;  // 0 or more (a negative one is refused, not wrapped)
 };
 
 }  // namespace
@@ -52,9 +53,9 @@ int collapseCommand(const Arguments& args) {
       "strain-windows", po::value<std::string>(&settings.strain_windows)->default_value(settings.strain_windows),
       "strain windows above d eps_p for eq. 3 (at the smallest Delta)")(
       "measure", po::value<std::string>(&study.measure)->default_value(study.measure),
-      "raw (l*) or ratio (l*/l*_null)")("bootstrap", po::value<int>(&study.bootstrap)->default_value(study.bootstrap),
+      "raw (l*) or ratio (l*/l*_null)")("bootstrap", rangedValue("bootstrap", &study.bootstrap)->default_value(study.bootstrap),
                                         "bootstrap resamples")(
-      "seed", po::value<uint64_t>(&study.seed)->default_value(study.seed), "bootstrap seed");
+      "seed", rangedValue("seed", &study.seed)->default_value(study.seed), "bootstrap seed");
   addMultiscaleOptions(options, settings.common);
   EnsembleOptions ensemble;
   addEnsembleOptions(options, ensemble);
@@ -64,8 +65,6 @@ int collapseCommand(const Arguments& args) {
   if (!parseArguments(args, kUsage, options, positional, vm)) return kExitOk;
   OutputPaths outputs;
   const std::filesystem::path folder = outputs.folder(out);
-  if (study.bootstrap < 0 || study.bootstrap > 100000)
-    throw std::invalid_argument("--bootstrap " + std::to_string(study.bootstrap) + ": 0 to 100000");
   CollapseRequest request;
   request.deltas = parseStates("delta:" + settings.deltas).values;
   request.measure = study.measure;
@@ -92,7 +91,7 @@ int collapseCommand(const Arguments& args) {
   if (collapse.logs() == 0) throw std::invalid_argument("no log could be analysed");
 
   const std::string points = collapse.pointsTable();
-  const CollapseStudy::Tables fits = collapse.fitTables(study.bootstrap, study.seed);
+  const CollapseStudy::Tables fits = collapse.fitTables(static_cast<int>(study.bootstrap), static_cast<uint64_t>(study.seed));
   std::filesystem::create_directories(folder);
   writeOutputFile(folder / "collapse_points.csv", points);
   writeOutputFile(folder / "collapse_fit.csv", fits.fit);

@@ -8,6 +8,7 @@
 
 #include "arguments.h"
 #include "multiscale_setup.h"
+#include "option_ranges.h"
 #include "output_paths.h"
 #include "plot_script.h"
 
@@ -80,7 +81,7 @@ int figuresCommand(const Arguments& args) {
       "windows of the stress-rate window sweep (at the last Delta)")(
       "strain-windows", po::value<std::string>(&strain_windows)->default_value(strain_windows),
       "windows of the strain window sweep (at the last Delta)")(
-      "region", po::value<double>(&region)->default_value(region), "side of Figure 3's excerpt, in Dmax");
+      "region", rangedValue("region", &region)->default_value(region), "side of Figure 3's excerpt, in Dmax");
   addMultiscaleOptions(options, common);
   po::positional_options_description positional;
   positional.add("log", 1);
@@ -88,7 +89,6 @@ int figuresCommand(const Arguments& args) {
   if (!parseArguments(args, kUsage, options, positional, vm)) return kExitOk;
   OutputPaths outputs;
   outputs.folder(out);
-  if (!(region > 0.0)) throw std::invalid_argument("--region " + showNumber(region) + " must be positive");
 
   Notes notes = notesOnStderr("figures");
   MultiscaleSession session(dir, common, MissingTauC::kRefused, notes);

@@ -15,6 +15,7 @@
 #include "grainlog/log_format/state_file.h"
 #include "grainlog/log_format/writer_lock.h"
 #include "grainlog/vocabulary/run_phase.h"
+#include "option_ranges.h"
 #include "stream_report.h"
 
 namespace fs = std::filesystem;
@@ -217,8 +218,8 @@ int inspectCommand(const Arguments& args) {
   double interval = 2.0, idle_timeout = 600.0;
   options.add_options()("log", po::value<std::string>(&dir)->required(), "the run log")(
       "follow", "watch a log being written: a line per change, the report when the run ends")(
-      "interval", po::value<double>(&interval), "seconds between looks with --follow (default 2)")(
-      "idle-timeout", po::value<double>(&idle_timeout),
+      "interval", rangedValue("interval", &interval), "seconds between looks with --follow (default 2)")(
+      "idle-timeout", rangedValue("idle-timeout", &idle_timeout),
       "with --follow, give up after this many seconds without change (default 600)");
   po::positional_options_description positional;
   positional.add("log", 1);
@@ -226,9 +227,6 @@ int inspectCommand(const Arguments& args) {
   if (!parseArguments(args, "Usage: grainlog-reanalyze inspect LOG [--follow [--interval S] [--idle-timeout S]]",
                       options, positional, vm))
     return kExitOk;
-  if (!(interval > 0)) throw std::invalid_argument("--interval " + std::to_string(interval) + ": must be > 0");
-  if (!(idle_timeout > 0))
-    throw std::invalid_argument("--idle-timeout " + std::to_string(idle_timeout) + ": must be > 0");
   const bool ended = !vm.count("follow") || follow(dir, interval, idle_timeout);
   const log::RunLogReader reader(dir);
   const LogSummary s = summarize(reader);

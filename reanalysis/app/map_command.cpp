@@ -4,6 +4,7 @@
 
 #include "arguments.h"
 #include "multiscale_setup.h"
+#include "option_ranges.h"
 #include "output_paths.h"
 #include "plot_script.h"
 
@@ -30,7 +31,7 @@ int mapCommand(const Arguments& args) {
   options.add_options()("log", po::value<std::string>(&dir)->required(), "the run log")(
       "field", po::value<std::string>(&field_text)->required(), "stress-rate or strain")(
       "state", po::value<std::string>(&state)->required(), "one state")(
-      "window", po::value<std::string>(&window)->required(), "one window")("W", po::value<double>(&side)->required(),
+      "window", po::value<std::string>(&window)->required(), "one window")("W", rangedValue("W", &side)->required(),
                                                                            "box side, in Dmax")(
       "out", po::value<std::string>(&out)->required(), "PNG to write")("null", po::bool_switch(&null_model),
                                                                        "draw the null model (values permuted) instead");
@@ -42,7 +43,6 @@ int mapCommand(const Arguments& args) {
   OutputPaths outputs;
   outputs.file(out);
   const std::string csv = outputs.file(out + ".csv", "--out's table");
-  if (!(side > 0.0)) throw std::invalid_argument("--W " + showNumber(side) + " must be positive");
 
   SweepRequest request = sweepRequest(common, parseField(field_text), state);
   if (request.states.values.size() != 1) throw std::invalid_argument("--state '" + state + "': give one state");

@@ -7,24 +7,28 @@
 
 #include "grainlog/reanalysis/common/text_values.h"
 #include "grainlog_version.h"  // generated at build time: cmake/git_version.cmake
+#include "option_ranges.h"
 #include "output_paths.h"
 
 namespace grainlog::reanalysis::app {
 
 void addMultiscaleOptions(po::options_description& options, MultiscaleOptions& v) {
   options.add_options()("q", po::value<std::string>(&v.q)->default_value(v.q), "moments <x^q>, a list")(
-      "tau-c", po::value<double>()->notifier([&v](double x) { v.tau_c = x; }),
+      "tau-c", po::value<double>()->notifier([&v](double x) {
+        requireInRange("tau-c", x);
+        v.tau_c = x;
+      }),
       "tau_c / sigma3 (default: detected from the macro series)")(
-      "quasi-static-I", po::value<double>(&v.quasi_static_inertial_number)->default_value(1e-4),
+      "quasi-static-I", rangedValue("quasi-static-I", &v.quasi_static_inertial_number)->default_value(1e-4),
       "the detector's quasi-static range, I below this")(
       "null-seed",
       po::value<int64_t>()->default_value(1)->notifier([&v](int64_t seed) {
-        if (seed < 0) throw std::invalid_argument("--null-seed " + std::to_string(seed) + " must be 0 or more");
+        requireInRange("null-seed", static_cast<double>(seed));
         v.null_seed = static_cast<uint64_t>(seed);
       }),
       "seed of the null model's permutations")(
-      "smallest-box", po::value<double>(&v.ladder.smallest_box)->default_value(v.ladder.smallest_box),
-      "smallest box side, in Dmax")("box-ratio", po::value<double>(&v.ladder.ratio)->default_value(v.ladder.ratio),
+      "smallest-box", rangedValue("smallest-box", &v.ladder.smallest_box)->default_value(v.ladder.smallest_box),
+      "smallest box side, in Dmax")("box-ratio", rangedValue("box-ratio", &v.ladder.ratio)->default_value(v.ladder.ratio),
                                     "ratio of successive box sides (> 1)")(
       "fluctuations", po::bool_switch(&v.fluctuations),
       "analyse the field less the cell's mean (fields named *-fluctuation)")(
@@ -72,7 +76,7 @@ void noteBuilds(Notes& notes, const std::vector<log::RunSummary>& members) {
 }
 
 void addChi4CountOptions(po::options_description& options, SummarySettings& v) {
-  options.add_options()("init-spacing", po::value<double>(&v.init_spacing),
+  options.add_options()("init-spacing", rangedValue("init-spacing", &v.init_spacing),
                         "chi4: eps1 between initial snapshots (default: the largest window)")(
       "opened", po::value<std::string>(&v.opened)->default_value(v.opened),
       "chi4: a contact that opens in the window: not-slid (w = 1) or slid (w = 0)")(

@@ -5,6 +5,7 @@
 #include "arguments.h"
 #include "grainlog/log_format/macro_csv.h"
 #include "grainlog/log_format/run_log.h"
+#include "option_ranges.h"
 #include "stream_report.h"
 
 namespace grainlog::reanalysis::app {
@@ -33,7 +34,7 @@ int eventsCommand(const Arguments& args) {
   std::string dir;
   int64_t from = std::numeric_limits<int64_t>::min(), to = std::numeric_limits<int64_t>::max();
   options.add_options()("log", po::value<std::string>(&dir)->required(), "the run log")(
-      "from-step", po::value<int64_t>(&from), "first step (inclusive)")("to-step", po::value<int64_t>(&to),
+      "from-step", rangedValue("from-step", &from), "first step (inclusive)")("to-step", rangedValue("to-step", &to),
                                                                         "last step (inclusive)");
   po::positional_options_description positional;
   positional.add("log", 1);

@@ -16,6 +16,7 @@
 #include "grainlog/log_format/run_id.h"
 #include "grainlog/log_format/run_log.h"
 #include "grainlog/reanalysis/common/text_values.h"
+#include "grainlog/vocabulary/assertions.h"
 #include "grainlog/vocabulary/config_keys.h"
 
 namespace grainlog::reanalysis {
@@ -137,8 +138,7 @@ void checkSummarySettings(const SummarySettings& v) {
     throw std::invalid_argument("--count-to '" + v.count_to + "': tau_c or end");
   if (v.networks != "fn" && v.networks != "force")
     throw std::invalid_argument("--networks '" + v.networks + "': fn or force");
-  if (!(v.init_spacing >= 0.0) || !std::isfinite(v.init_spacing))
-    throw std::invalid_argument("--init-spacing " + showNumber(v.init_spacing) + " must be positive");
+  GRAINLOG_ASSERT(v.init_spacing >= 0.0 && std::isfinite(v.init_spacing), "a checked --init-spacing");
   sweepRequest(v.common, FieldKind::kStressRate, "delta:" + v.deltas);  // the common options' checks
 }
 

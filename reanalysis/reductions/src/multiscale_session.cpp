@@ -8,6 +8,7 @@
 #include "grainlog/log_format/run_log.h"
 #include "grainlog/log_format/writer_lock.h"
 #include "grainlog/reanalysis/common/text_values.h"
+#include "grainlog/vocabulary/assertions.h"
 #include "grainlog/vocabulary/rattlers.h"
 
 namespace grainlog::reanalysis {
@@ -52,19 +53,13 @@ SweepRequest sweepRequest(const MultiscaleOptions& options, FieldKind field, con
   r.q = parseExponents(options.q);
   r.null_seed = options.null_seed;
   r.fluctuations = options.fluctuations;
-  // Boxes much smaller than a grain hold no grain centre: the micro-scale is
-  // about one mesh element (the paper's smallest L is 1.1 Dmax).
-  if (!(options.ladder.smallest_box >= 0.25 && std::isfinite(options.ladder.smallest_box)))
-    throw std::invalid_argument("--smallest-box " + showNumber(options.ladder.smallest_box) +
-                                " must be a number of at least 0.25 (Dmax)");
-  if (!(options.ladder.ratio > 1.0 && std::isfinite(options.ladder.ratio)))
-    throw std::invalid_argument("--box-ratio " + showNumber(options.ladder.ratio) + " must be a number above 1");
-  if (options.tau_c && !(*options.tau_c > 0.0 && std::isfinite(*options.tau_c)))
-    throw std::invalid_argument("--tau-c " + showNumber(*options.tau_c) + " must be a positive number");
-  // I is a ratio of time scales; the quasi-static range lies far below 1.
-  if (!(options.quasi_static_inertial_number > 0.0 && options.quasi_static_inertial_number < 1.0))
-    throw std::invalid_argument("--quasi-static-I " + showNumber(options.quasi_static_inertial_number) +
-                                " must be in (0, 1) (the paper's: 1e-4)");
+  // The options' ranges are the command line's (reanalysis/app/option_ranges.h).
+  GRAINLOG_ASSERT(options.ladder.smallest_box >= 0.25 && std::isfinite(options.ladder.smallest_box),
+                  "a box ladder from a checked --smallest-box");
+  GRAINLOG_ASSERT(options.ladder.ratio > 1.0 && std::isfinite(options.ladder.ratio), "a checked --box-ratio");
+  GRAINLOG_ASSERT(!options.tau_c || (*options.tau_c > 0.0 && std::isfinite(*options.tau_c)), "a checked --tau-c");
+  GRAINLOG_ASSERT(options.quasi_static_inertial_number > 0.0 && options.quasi_static_inertial_number < 1.0,
+                  "a checked --quasi-static-I");
   r.ladder = options.ladder;
   return r;
 }
