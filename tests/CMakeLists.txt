@@ -138,7 +138,7 @@ grainlog_discover_tests(grainlog_cli_tests Refusals:refusals Multiscale:fields R
 
 # The campaign runner, driven as a user would (it runs grainlog-sim).
 add_executable(grainlog_campaign_tests test_campaign_cli.cpp)
-target_link_libraries(grainlog_campaign_tests PRIVATE grainlog_test_support GTest::gtest_main)
+target_link_libraries(grainlog_campaign_tests PRIVATE grainlog_test_support grainlog_campaign GTest::gtest_main)
 target_compile_definitions(grainlog_campaign_tests PRIVATE GRAINLOG_CAMPAIGN="$<TARGET_FILE:grainlog-campaign>"
                                                            GRAINLOG_REANALYZE="$<TARGET_FILE:grainlog-reanalyze>")
 add_dependencies(grainlog_campaign_tests grainlog-campaign grainlog-sim grainlog-reanalyze)

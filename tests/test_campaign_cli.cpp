@@ -7,10 +7,12 @@
 #include <sys/stat.h>
 
 #include <algorithm>
+#include <cstdlib>
 #include <filesystem>
 #include <string>
 #include <vector>
 
+#include "grainlog/campaign/campaign_numbers.h"
 #include "program_runner.h"
 #include "published_files.h"
 
@@ -268,7 +270,7 @@ TEST_F(Campaign, EngineKeysAreCheckedByTheEngineBeforeAnythingRuns) {
     EXPECT_NE(r.output.find(std::string(bad).substr(0, std::string(bad).find(' '))), std::string::npos) << r.output;
     EXPECT_FALSE(fs::exists(dir_ / "out/a/seed_0007")) << "nothing ran";
   }
-  const std::pair<const char*, const char*> campaign_keys[] = {{"samples = 1000000000", "at most 1000000 runs"},
+  const std::pair<const char*, const char*> campaign_keys[] = {{"samples = 1000000000", "must be in [1, 1000000]: runs a group"},
                                                                {"samples = 1e9", "not an integer"}};
   for (const auto& [line, message] : campaign_keys) {
     write("s.ini", "[campaign]\nname = s\nbase = base.ini\noutput = " + out("out") +
@@ -533,4 +535,45 @@ TEST_F(Campaign, DriftIsAChangeThatMakesAnotherRun) {
   EXPECT_EQ(resampled.exit_code, 2) << resampled.output;
   EXPECT_NE(resampled.output.find("output.macro_every = 200 in the log, 100 in the campaign file"), std::string::npos)
       << resampled.output;
+}
+
+// Every number of a campaign file and of the command line has its range in
+// one place (campaign/include/grainlog/campaign/campaign_numbers.h): fed nan,
+// inf, 0, a negative and a huge value, the campaign refuses (exit 2, before
+// it runs anything) exactly the values its row refuses, naming the key and
+// the value; a value its row takes plans (--status).
+TEST_F(Campaign, EveryNumberRefusesWhatItsRangeRefuses) {
+  using grainlog::campaign::CampaignNumber;
+  for (const CampaignNumber& row : grainlog::campaign::kCampaignNumbers) {
+    const bool integer = row.kind == grainlog::KeyKind::kInteger;
+    const std::vector<std::string> texts = integer ? std::vector<std::string>{"0", "-1", "1000000000000000000"}
+                                                   : std::vector<std::string>{"nan", "inf", "-inf", "0", "-1", "1e300"};
+    const std::string name = row.name;
+    for (const std::string& text : texts) {
+      std::string campaign_key = name, groups = "[group.a]\ngrains = 100\ndsigma1 = 1e-4\nsamples = 1\n",
+                  head = "", args = out("n.ini") + " --status";
+      if (name.rfind("campaign.", 0) == 0) {
+        head = name.substr(9) + " = " + text + "\n";
+      } else if (name.rfind("group.", 0) == 0) {
+        const std::string key = name.substr(6);
+        campaign_key = "group.a." + key;
+        groups.replace(groups.find(key + " = "), groups.find('\n', groups.find(key + " = ")) - groups.find(key + " = "),
+                       key + " = " + text);
+      } else {
+        args = out("n.ini") + " " + name + " " + text;
+      }
+      write("n.ini", "[campaign]\nname = n\nbase = base.ini\noutput = " + out("out") + "\n" + head + groups);
+      const double value = std::strtod(text.c_str(), nullptr);
+      const grainlog::ConfigKey as_key{name, row.kind, "", "", row.check, grainlog::kNoRole, grainlog::kAlwaysRead, ""};
+      const std::string named = campaign_key + " = " + text + ": ";
+      if (grainlog::numberProblem(as_key, value)) {
+        const Result r = campaign(args);
+        EXPECT_EQ(r.exit_code, 2) << args << "\n" << r.output;
+        EXPECT_NE(r.output.find(named), std::string::npos) << args << "\n" << r.output;
+      } else if (name.rfind("--", 0) != 0) {
+        const Result r = campaign(args);  // --status plans, runs nothing
+        EXPECT_EQ(r.output.find(named), std::string::npos) << args << " refused a value its range takes\n" << r.output;
+      }
+    }
+  }
 }

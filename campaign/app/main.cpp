@@ -10,6 +10,7 @@
 #include <fstream>
 #include <iostream>
 
+#include "grainlog/campaign/campaign_numbers.h"
 #include "grainlog/campaign/campaign_spec.h"
 #include "grainlog/campaign/config_drift.h"
 #include "grainlog/campaign/process_pool.h"
@@ -67,7 +68,7 @@ fs::path defaultReanalyzer() {
 
 Options parseOptions(int argc, char** argv) {
   po::options_description visible("Options");
-  visible.add_options()("help,h", "print this help and exit")("version", "print the version and exit")("jobs", po::value<int>()->default_value(1),
+  visible.add_options()("help,h", "print this help and exit")("version", "print the version and exit")("jobs", po::value<std::string>()->default_value("1"),
                                                               "runs at a time on this machine")(
       "retry-failed", "run again the runs that failed before")("status", "print the state of each run and exit")(
       "replan", po::value<std::string>(),
@@ -75,7 +76,7 @@ Options parseOptions(int argc, char** argv) {
       "and summaries are deleted); without it such runs stop the campaign, named with the keys")(
       "slurm", "write the Slurm job-array script OUTPUT/campaign.sbatch (with prepared_by groups, one more per such "
       "group and OUTPUT/submit.sh, which submits them in order) and exit")(
-      "task", po::value<long long>(), "run number K of the manifest only, then exit (what each array task runs)")(
+      "task", po::value<std::string>(), "run number K of the manifest only, then exit (what each array task runs)")(
       "output", po::value<std::string>(), "campaign folder (default: the file's campaign.output)")(
       "sim", po::value<std::string>(), "the grainlog-sim program (default: $GRAINLOG_SIM, else the one beside this program)")(
       "summaries", po::value<std::string>(), "folder of the run summaries (default: the file's campaign.summaries)")(
@@ -104,14 +105,12 @@ Options parseOptions(int argc, char** argv) {
   Options o;
   if (!vm.count("campaign")) throw InputError("give a campaign file (grainlog-campaign --help)");
   o.campaign_file = vm["campaign"].as<std::string>();
-  o.jobs = vm["jobs"].as<int>();
-  if (o.jobs < 1 || o.jobs > 4096) throw InputError(invalidValue("--jobs", std::to_string(o.jobs), "1 to 4096"));
+  o.jobs = static_cast<int>(numberOf("--jobs", "--jobs", vm["jobs"].as<std::string>()));
   o.status = vm.count("status") > 0;
   o.slurm = vm.count("slurm") > 0;
   o.retry_failed = vm.count("retry-failed") > 0;
   if (vm.count("task")) {
-    o.task = vm["task"].as<long long>();
-    if (o.task < 0) throw InputError(invalidValue("--task", std::to_string(o.task), "a run number, 0 or more"));
+    o.task = static_cast<long long>(numberOf("--task", "--task", vm["task"].as<std::string>()));
   }
   if (vm.count("replan")) {
     if (vm["replan"].as<std::string>() != "restart")

@@ -8,6 +8,8 @@
 #include <fstream>
 #include <map>
 
+#include "grainlog/campaign/campaign_numbers.h"
+#include "grainlog/vocabulary/assertions.h"
 #include "grainlog/vocabulary/config_keys.h"
 #include "grainlog/vocabulary/input_error.h"
 
@@ -33,22 +35,20 @@ T parseValue(const std::string& key, const std::string& text, const char* kind) 
   }
 }
 
-int64_t parseCount(const std::string& key, const std::string& text, int64_t minimum) {
-  const int64_t value = parseValue<int64_t>(key, text, "an integer");
-  if (value < minimum) throw InputError(invalidValue(key, text, "must be at least " + std::to_string(minimum)));
+}  // namespace
+
+double numberOf(const std::string& row, const std::string& key, const std::string& text) {
+  const auto it = std::find_if(kCampaignNumbers.begin(), kCampaignNumbers.end(),
+                               [&](const CampaignNumber& n) { return row == n.name; });
+  GRAINLOG_ASSERT(it != kCampaignNumbers.end(), "every campaign number has its row");
+  const double value = it->kind == KeyKind::kInteger ? static_cast<double>(parseValue<int64_t>(key, text, "an integer"))
+                                                     : parseValue<double>(key, text, "a number");
+  const ConfigKey as_key{row, it->kind, "", "", it->check, kNoRole, kAlwaysRead, ""};
+  if (const std::optional<std::string> why = numberProblem(as_key, value)) throw InputError(invalidValue(key, text, *why));
   return value;
 }
 
-double parsePositive(const std::string& key, const std::string& text) {
-  const double value = parseValue<double>(key, text, "a number");
-  if (!(value > 0.0) || !std::isfinite(value)) throw InputError(invalidValue(key, text, "must be positive"));
-  return value;
-}
-
-// Bounds that keep a typo from planning more runs than memory holds, or
-// seeds past int64.
-constexpr int64_t kMostSamples = 1000000;
-constexpr int64_t kLargestFirstSeed = int64_t{1} << 62;
+namespace {
 
 // "group.NAME.key" -> (NAME, key); key may hold a dot (an engine section.key).
 void addGroupEntry(std::vector<RunGroup>& groups, const std::string& full_key, const std::string& value) {
@@ -62,13 +62,11 @@ void addGroupEntry(std::vector<RunGroup>& groups, const std::string& full_key, c
   auto group = std::find_if(groups.begin(), groups.end(), [&](const RunGroup& g) { return g.name == name; });
   if (group == groups.end()) group = groups.insert(groups.end(), RunGroup{name, 0, 0.0, 0, {}, {}});
   if (key == "grains") {
-    group->grains = parseCount(full_key, value, 2);
+    group->grains = static_cast<int64_t>(numberOf("group.grains", full_key, value));
   } else if (key == "dsigma1") {
-    group->dsigma1 = parsePositive(full_key, value);
+    group->dsigma1 = numberOf("group.dsigma1", full_key, value);
   } else if (key == "samples") {
-    group->samples = parseCount(full_key, value, 1);
-    if (group->samples > kMostSamples)
-      throw InputError(invalidValue(full_key, value, "at most " + std::to_string(kMostSamples) + " runs a group"));
+    group->samples = static_cast<int64_t>(numberOf("group.samples", full_key, value));
   } else if (key == "prepared_by") {
     if (!isPlainName(value)) throw InputError(invalidValue(full_key, value, "the name of another group"));
     group->prepared_by = value;
@@ -154,11 +152,9 @@ CampaignSpec parseCampaign(std::istream& in, const std::filesystem::path& campai
       if (value != "true" && value != "false") throw InputError(invalidValue(o.string_key, value, "true or false"));
       spec.drop_snapshots = value == "true";
     } else if (o.string_key == "campaign.first_seed") {
-      spec.first_seed = parseCount(o.string_key, value, 0);
-      if (spec.first_seed > kLargestFirstSeed)
-        throw InputError(invalidValue(o.string_key, value, "at most 2^62 (seeds count up from it)"));
+      spec.first_seed = static_cast<int64_t>(numberOf("campaign.first_seed", o.string_key, value));
     } else if (o.string_key == "campaign.threads_per_run") {
-      spec.threads_per_run = static_cast<int>(parseCount(o.string_key, value, 1));
+      spec.threads_per_run = static_cast<int>(numberOf("campaign.threads_per_run", o.string_key, value));
     } else {
       throw InputError(invalidValue(o.string_key, value, "unknown key (sections: [campaign], [group.NAME], [slurm])"));
     }

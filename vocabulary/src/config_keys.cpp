@@ -69,12 +69,16 @@ std::string valueIn(const ConfigValues& config, const std::string& key) {
 // "must be in (0, 0.6]".
 std::string boundsText(const ConfigKey& key) {
   const KeyCheck& c = key.check;
+  const bool integer = key.kind == KeyKind::kInteger;
+  const auto shown = [&](double bound) {
+    return integer ? std::to_string(static_cast<long long>(bound)) : formatNumber(bound);
+  };
   if (c.low == -kUnbounded && c.high == kUnbounded) return "must be finite";
   if (c.high == kUnbounded)
-    return std::string(key.kind == KeyKind::kInteger ? "must be " : "must be a finite number ") +
-           (c.low_closed ? ">= " : "> ") + formatNumber(c.low);
-  return std::string("must be in ") + (c.low_closed ? "[" : "(") + formatNumber(c.low) + ", " +
-         formatNumber(c.high) + (c.high_closed ? "]" : ")");
+    return std::string(integer ? "must be " : "must be a finite number ") + (c.low_closed ? ">= " : "> ") +
+           shown(c.low);
+  return std::string("must be in ") + (c.low_closed ? "[" : "(") + shown(c.low) + ", " + shown(c.high) +
+         (c.high_closed ? "]" : ")");
 }
 
 }  // namespace
