@@ -33,9 +33,11 @@ bool sameValue(const std::string& a, const std::string& b) {
 
 // A key whose change makes another run: one the run reads
 // (vocabulary/config_keys.h), or one of the grains' keys that say which
-// grains it starts from (the run id holds the state they make).
+// grains it starts from (kGrainSource: the run id holds the state they
+// make) and that the run uses.
 bool makesAnotherRun(const std::string& key, const Keys& planned) {
-  if (key.rfind("grains.", 0) == 0) return !runIgnoresKey(key, planned);
+  if (const ConfigKey* known = findConfigKey(key); known && known->has(kGrainSource))
+    return !runIgnoresKey(key, planned);
   return runReadsKey(key, planned);
 }
 
