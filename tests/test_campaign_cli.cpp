@@ -564,9 +564,8 @@ TEST_F(Campaign, EveryNumberRefusesWhatItsRangeRefuses) {
       }
       write("n.ini", "[campaign]\nname = n\nbase = base.ini\noutput = " + out("out") + "\n" + head + groups);
       const double value = std::strtod(text.c_str(), nullptr);
-      const grainlog::ConfigKey as_key{name, row.kind, "", "", row.check, grainlog::kNoRole, grainlog::kAlwaysRead, ""};
       const std::string named = campaign_key + " = " + text + ": ";
-      if (grainlog::numberProblem(as_key, value)) {
+      if (grainlog::numberProblem(row.kind, row.check, value)) {
         const Result r = campaign(args);
         EXPECT_EQ(r.exit_code, 2) << args << "\n" << r.output;
         EXPECT_NE(r.output.find(named), std::string::npos) << args << "\n" << r.output;

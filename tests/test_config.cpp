@@ -281,7 +281,9 @@ TEST(ConfigKeys, EveryNumberKeyIsCheckedAtItsBoundsAsTheTableSays) {
       const double outside = key.check.high_closed ? key.check.high + 1 : key.check.high;
       EXPECT_TRUE(refuses(outside, integer ? std::to_string(static_cast<int64_t>(outside)) : formatNumber(outside)));
     }
-    if (!integer) EXPECT_TRUE(refuses(std::nan(""), "nan"));
+    if (!integer) {
+      EXPECT_TRUE(refuses(std::nan(""), "nan"));
+    }
     // The values every option meets: each one its check refuses, validate refuses naming the key.
     for (const double value : {std::nan(""), kUnbounded, -kUnbounded, 0.0, -1.0, 1e300}) {
       if (integer && !std::isfinite(value)) continue;  // no integer holds them

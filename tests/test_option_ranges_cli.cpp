@@ -37,9 +37,8 @@ TEST_F(OptionRanges, EveryOptionRefusesWhatItsRangeRefuses) {
       const std::string command =
           replaced(replaced(replaced(row.command, "VALUE", text), "LOG", nowhere), "OUT", outputs);
       const grainlog::testing::Result r = runProgram(GRAINLOG_REANALYZE, command);
-      const grainlog::ConfigKey as_key{row.name, row.kind, "", "", row.check, grainlog::kNoRole, grainlog::kAlwaysRead, ""};
       const std::string named = "--" + std::string(row.name) + " " + grainlog::reanalysis::showNumber(value) + ": ";
-      if (grainlog::numberProblem(as_key, value)) {
+      if (grainlog::numberProblem(row.kind, row.check, value)) {
         EXPECT_EQ(r.exit_code, 2) << command << "\n" << r.output;
         EXPECT_NE(r.output.find(named), std::string::npos) << command << "\n" << r.output;
       } else {

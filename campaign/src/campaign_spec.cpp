@@ -43,8 +43,8 @@ double numberOf(const std::string& row, const std::string& key, const std::strin
   GRAINLOG_ASSERT(it != kCampaignNumbers.end(), "every campaign number has its row");
   const double value = it->kind == KeyKind::kInteger ? static_cast<double>(parseValue<int64_t>(key, text, "an integer"))
                                                      : parseValue<double>(key, text, "a number");
-  const ConfigKey as_key{row, it->kind, "", "", it->check, kNoRole, kAlwaysRead, ""};
-  if (const std::optional<std::string> why = numberProblem(as_key, value)) throw InputError(invalidValue(key, text, *why));
+  if (const std::optional<std::string> why = numberProblem(it->kind, it->check, value))
+    throw InputError(invalidValue(key, text, *why));
   return value;
 }
 

@@ -17,8 +17,7 @@ const OptionRange& optionRange(const std::string& name) {
 
 void requireInRange(const std::string& name, double value) {
   const OptionRange& range = optionRange(name);
-  const ConfigKey as_key{name, range.kind, "", "", range.check, kNoRole, kAlwaysRead, ""};
-  if (const std::optional<std::string> why = numberProblem(as_key, value))
+  if (const std::optional<std::string> why = numberProblem(range.kind, range.check, value))
     throw std::invalid_argument("--" + name + " " + showNumber(value) + ": " + *why);
 }
 

@@ -67,9 +67,8 @@ std::string valueIn(const ConfigValues& config, const std::string& key) {
 
 // The bounds as a sentence: "must be a finite number > 0", "must be >= 1",
 // "must be in (0, 0.6]".
-std::string boundsText(const ConfigKey& key) {
-  const KeyCheck& c = key.check;
-  const bool integer = key.kind == KeyKind::kInteger;
+std::string boundsText(KeyKind kind, const KeyCheck& c) {
+  const bool integer = kind == KeyKind::kInteger;
   const auto shown = [&](double bound) {
     return integer ? std::to_string(static_cast<long long>(bound)) : formatNumber(bound);
   };
@@ -98,13 +97,20 @@ std::string helpOf(const ConfigKey& key) {
   return std::string(key.help) + (*key.unit ? std::string(" [") + key.unit + "]" : std::string());
 }
 
-std::optional<std::string> numberProblem(const ConfigKey& key, double value) {
-  const KeyCheck& c = key.check;
+std::optional<std::string> numberProblem(KeyKind kind, const KeyCheck& c, double value) {
   if (!c.numeric) return std::nullopt;
   const bool above = c.low_closed ? value >= c.low : value > c.low;
   const bool below = c.high_closed ? value <= c.high : value < c.high;
   if (std::isfinite(value) && above && below) return std::nullopt;
-  return boundsText(key) + (c.why ? std::string(": ") + c.why : std::string());
+  return boundsText(kind, c) + (c.why ? std::string(": ") + c.why : std::string());
+}
+
+std::optional<std::string> numberProblem(const ConfigKey& key, double value) {
+  return numberProblem(key.kind, key.check, value);
+}
+
+bool holdsControlCharacter(const std::string& text) {
+  return std::any_of(text.begin(), text.end(), [](char ch) { return static_cast<unsigned char>(ch) < 0x20; });
 }
 
 std::optional<std::string> textProblem(const ConfigKey& key, const std::string& value) {
@@ -112,7 +118,7 @@ std::optional<std::string> textProblem(const ConfigKey& key, const std::string& 
   if (key.check.required && value.empty()) return std::string("must not be empty");
   // The config is kept as INI text (run.ini, the log's header): a control
   // character would not read back, and the run could never be resumed.
-  if (std::any_of(value.begin(), value.end(), [](char ch) { return static_cast<unsigned char>(ch) < 0x20; }))
+  if (holdsControlCharacter(value))
     return std::string("must not hold a newline, tab or other control character (the config is kept as INI text)");
   return std::nullopt;
 }

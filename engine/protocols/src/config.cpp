@@ -119,8 +119,7 @@ template <typename T>
 std::string shownValue(const T& value) {
   if constexpr (std::is_same_v<T, std::string>) {
     if (value.empty()) return "\"\"";
-    if (std::any_of(value.begin(), value.end(), [](char ch) { return static_cast<unsigned char>(ch) < 0x20; }))
-      return "(a text with a control character)";
+    if (holdsControlCharacter(value)) return "(a text with a control character)";
     return value;
   } else {
     return text(value);

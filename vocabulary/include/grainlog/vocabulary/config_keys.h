@@ -117,6 +117,13 @@ std::string helpOf(const ConfigKey& key);
 // nothing. A number's check for a number key, a text's for a text key.
 std::optional<std::string> numberProblem(const ConfigKey& key, double value);
 std::optional<std::string> textProblem(const ConfigKey& key, const std::string& value);
+// The same for any number of `kind` that `check` bounds (the analysis'
+// options, the campaign's numbers).
+std::optional<std::string> numberProblem(KeyKind kind, const KeyCheck& check, double value);
+
+// Whether `text` holds a newline, tab or other control character (which
+// an INI value, or an error message's line, cannot show).
+bool holdsControlCharacter(const std::string& text);
 
 // The setting that the run of `config` would need to read `key`, where it
 // lacks it ("contact.damping_form = per_mass"), or nothing. A key missing

@@ -7,7 +7,6 @@
 #pragma once
 
 #include <cstdint>
-#include <limits>
 #include <optional>
 #include <string>
 #include <type_traits>
@@ -19,8 +18,6 @@
 #include "grainlog/vocabulary/words.h"
 
 namespace grainlog {
-
-inline constexpr double kInfinity = std::numeric_limits<double>::infinity();
 
 enum class Protocol { kPrepare, kBiaxial, kPrepareThenBiaxial };
 
